@@ -1,0 +1,146 @@
+"""Recipes and the per-layout recipe book (values, cook times, bonus).
+
+Overcooked-AI keeps these settings as class-level globals, so building one layout changes the
+rewards of another. Here a :class:`RecipeBook` is a frozen value owned by its layout.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+
+from overcooked_pz.constants import (
+    DEFAULT_COOK_TIME,
+    DEFAULT_ORDER_BONUS,
+    DEFAULT_RECIPE_VALUE,
+    INGREDIENTS,
+    MAX_INGREDIENTS,
+    ONION,
+    TOMATO,
+)
+
+
+@dataclass(frozen=True, slots=True, order=True)
+class Recipe:
+    """A multiset of 1..3 ingredients, kept sorted so equal recipes compare equal."""
+
+    ingredients: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        if not 1 <= len(self.ingredients) <= MAX_INGREDIENTS:
+            raise ValueError(f"a recipe has 1..{MAX_INGREDIENTS} ingredients, got {self.ingredients}")
+        for ingredient in self.ingredients:
+            if ingredient not in INGREDIENTS:
+                raise ValueError(f"unknown ingredient {ingredient!r} (known: {', '.join(INGREDIENTS)})")
+        object.__setattr__(self, "ingredients", tuple(sorted(self.ingredients)))
+
+    @classmethod
+    def of(cls, ingredients: Iterable[str]) -> Recipe:
+        return cls(tuple(ingredients))
+
+    @classmethod
+    def from_dict(cls, data: Mapping) -> Recipe:
+        return cls(tuple(data["ingredients"]))
+
+    def to_dict(self) -> dict:
+        return {"ingredients": list(self.ingredients)}
+
+    def count(self, ingredient: str) -> int:
+        return self.ingredients.count(ingredient)
+
+    def neighbors(self) -> list[Recipe]:
+        """Recipes reachable by adding one more ingredient."""
+        if len(self.ingredients) >= MAX_INGREDIENTS:
+            return []
+        return [Recipe(self.ingredients + (i,)) for i in INGREDIENTS]
+
+    def __str__(self) -> str:
+        return "+".join(self.ingredients)
+
+
+ALL_RECIPES: tuple[Recipe, ...] = tuple(
+    sorted(
+        {
+            Recipe(combo)
+            for n in range(1, MAX_INGREDIENTS + 1)
+            for combo in itertools.combinations_with_replacement(INGREDIENTS, n)
+        }
+    )
+)
+"""Every recipe of 1..3 onions/tomatoes: the orders when a layout lists none."""
+
+
+@dataclass(frozen=True)
+class RecipeBook:
+    """Values and cook times of recipes, resolved in Overcooked-AI's order of precedence.
+
+    Value: ``delivery_reward``, else ``recipe_values``, else ``onion_value * #onions +
+    tomato_value * #tomatoes`` (both must be set), else 20. Cook time likewise.
+    """
+
+    delivery_reward: float | None = None
+    recipe_values: Mapping[Recipe, float] = field(default_factory=dict)
+    onion_value: float | None = None
+    tomato_value: float | None = None
+    cook_time: int | None = None
+    recipe_times: Mapping[Recipe, int] = field(default_factory=dict)
+    onion_time: int | None = None
+    tomato_time: int | None = None
+    order_bonus: float = DEFAULT_ORDER_BONUS
+
+    def value(self, recipe: Recipe) -> float:
+        return self._values[recipe]
+
+    def time(self, recipe: Recipe) -> int:
+        return self._times[recipe]
+
+    @cached_property
+    def _values(self) -> dict[Recipe, float]:
+        return {r: self._compute_value(r) for r in ALL_RECIPES}
+
+    @cached_property
+    def _times(self) -> dict[Recipe, int]:
+        return {r: self._compute_time(r) for r in ALL_RECIPES}
+
+    def _compute_value(self, recipe: Recipe) -> float:
+        if self.delivery_reward is not None:
+            return self.delivery_reward
+        if recipe in self.recipe_values:
+            return self.recipe_values[recipe]
+        if self.onion_value and self.tomato_value:
+            return self.onion_value * recipe.count(ONION) + self.tomato_value * recipe.count(TOMATO)
+        return DEFAULT_RECIPE_VALUE
+
+    def _compute_time(self, recipe: Recipe) -> int:
+        if self.cook_time is not None:
+            return self.cook_time
+        if recipe in self.recipe_times:
+            return self.recipe_times[recipe]
+        if self.onion_time and self.tomato_time:
+            return self.onion_time * recipe.count(ONION) + self.tomato_time * recipe.count(TOMATO)
+        return DEFAULT_COOK_TIME
+
+    def order_value(self, recipe: Recipe | None, orders: Iterable[Recipe], bonus: Iterable[Recipe]) -> float:
+        """What delivering ``recipe`` pays given the current and bonus orders (0 if not ordered)."""
+        if recipe is None or recipe not in tuple(orders):
+            return 0
+        if recipe in tuple(bonus):
+            return self.order_bonus * self.value(recipe)
+        return self.value(recipe)
+
+    def best_reachable_value(
+        self, recipe: Recipe | None, orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...]
+    ) -> float:
+        """Highest order value reachable by adding ingredients to ``recipe`` (None: empty pot)."""
+        start = list(Recipe((i,)) for i in INGREDIENTS) if recipe is None else [recipe]
+        best, seen, stack = 0.0, set(), start
+        while stack:
+            current = stack.pop()
+            if current in seen:
+                continue
+            seen.add(current)
+            best = max(best, self.order_value(current, orders, bonus))
+            stack.extend(current.neighbors())
+        return best

@@ -1,0 +1,313 @@
+"""The rules of the kitchen: one pure function, ``step(layout, state, joint_action)``.
+
+Exactly Overcooked-AI's ``get_state_transition``: interacts first, in player order, from
+pre-move positions; then movement with collisions (any two players ending on one cell or swapping
+cells keeps every player in place, new facings still apply); then the clock and cooking. Every
+other module (environment, planners, agents, labels) calls this one or :func:`move_players`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+from overcooked_pz.constants import (
+    ACTION_DIRECTION,
+    ACTION_INTERACT,
+    COUNTER,
+    DISH,
+    DISH_DISPENSER,
+    EVENT_TYPES,
+    INGREDIENTS,
+    NUM_ACTIONS,
+    ONION_DISPENSER,
+    POT,
+    SERVING,
+    SOUP,
+    TOMATO_DISPENSER,
+    Pos,
+)
+from overcooked_pz.layout import Layout
+from overcooked_pz.recipes import Recipe
+from overcooked_pz.state import DISH_ITEM, ITEMS, Item, Obj, OvercookedState, PlayerState, Soup
+
+_EMPTY_SOUP = Soup()
+
+
+@dataclass(frozen=True)
+class StepInfo:
+    """What a step produced, by player: sparse and shaped rewards and Overcooked-AI's events."""
+
+    sparse_by_agent: tuple[float, ...]
+    shaped_by_agent: tuple[float, ...]
+    events: dict[str, list[bool]] = field(default_factory=dict)
+
+    @property
+    def sparse(self) -> float:
+        return sum(self.sparse_by_agent)
+
+    @property
+    def shaped(self) -> float:
+        return sum(self.shaped_by_agent)
+
+
+def initial_state(layout: Layout) -> OvercookedState:
+    """The layout's start: its ``start_state`` if it has one, else players at their digits facing
+    north, empty-handed, no objects, the layout's orders."""
+    if layout.start_state is not None:
+        state = OvercookedState.from_dict(layout.start_state, layout.recipe_book.time)
+        if not layout.start_state.get("all_orders"):
+            state = _with_orders(state, layout)
+        return state
+    players = tuple(PlayerState(p, (0, -1)) for p in layout.start_positions)
+    return OvercookedState(players, MappingProxyType({}), 0, layout.orders, layout.bonus_orders)
+
+
+def _with_orders(state: OvercookedState, layout: Layout) -> OvercookedState:
+    return OvercookedState(state.players, state.objects, state.timestep, layout.orders, layout.bonus_orders)
+
+
+def check_joint_action(joint_action: Sequence[int], num_players: int) -> tuple[int, ...]:
+    if len(joint_action) != num_players:
+        raise ValueError(f"expected {num_players} actions, got {len(joint_action)}: {list(joint_action)}")
+    out = []
+    for i, a in enumerate(joint_action):
+        if isinstance(a, bool) or not isinstance(a, int) and not hasattr(a, "__index__"):
+            raise ValueError(f"player {i}: action must be an integer 0..{NUM_ACTIONS - 1}, got {a!r}")
+        a = int(a)
+        if not 0 <= a < NUM_ACTIONS:
+            raise ValueError(f"player {i}: action {a} out of range 0..{NUM_ACTIONS - 1}")
+        out.append(a)
+    return tuple(out)
+
+
+def move_players(layout: Layout, players: Sequence[PlayerState], joint_action: Sequence[int]) -> tuple[PlayerState, ...]:
+    """Movement and the collision rule: the single implementation used everywhere."""
+    moves = layout.moves
+    targets: list[Pos] = []
+    facings: list[Pos] = []
+    for p, a in zip(players, joint_action):
+        d = ACTION_DIRECTION.get(a)
+        if d is None:
+            targets.append(p.position)
+            facings.append(p.orientation)
+        else:
+            targets.append(moves.get((p.position, d), p.position))
+            facings.append(d)
+    old = [p.position for p in players]
+    if is_collision(old, targets):
+        targets = old
+    return tuple(
+        p if (p.position == t and p.orientation == o) else PlayerState(t, o, p.held)
+        for p, t, o in zip(players, targets, facings)
+    )
+
+
+def is_collision(old: Sequence[Pos], new: Sequence[Pos]) -> bool:
+    """Two players ending on one cell, or two players swapping cells (Overcooked-AI's rule)."""
+    n = len(new)
+    if n == 2:
+        return new[0] == new[1] or (new[0] == old[1] and new[1] == old[0])
+    if len(set(new)) < n:
+        return True
+    return any(new[i] == old[j] and new[j] == old[i] for i in range(n) for j in range(i + 1, n))
+
+
+def step(
+    layout: Layout,
+    state: OvercookedState,
+    joint_action: Sequence[int],
+    *,
+    old_dynamics: bool = False,
+    with_events: bool = True,
+) -> tuple[OvercookedState, StepInfo]:
+    """Advance the game one tick. Pure: ``state`` is never changed.
+
+    ``joint_action`` holds one action index per player (0 N, 1 S, 2 E, 3 W, 4 stay, 5 interact);
+    validate untrusted input with :func:`check_joint_action` first.
+    """
+    n = len(state.players)
+    sparse = [0.0] * n
+    shaped = [0.0] * n
+    events: dict[str, list[bool]] = {e: [False] * n for e in EVENT_TYPES} if with_events else {}
+    players = state.players
+    objects = state.objects
+    if ACTION_INTERACT in joint_action:
+        players, objects = _resolve_interacts(layout, state, joint_action, sparse, shaped, events, old_dynamics)
+    players = move_players(layout, players, joint_action)
+    objects = _cook(layout, objects, old_dynamics)
+    new_state = OvercookedState(players, objects, state.timestep + 1, state.all_orders, state.bonus_orders)
+    return new_state, StepInfo(tuple(sparse), tuple(shaped), events)
+
+
+def _cook(layout: Layout, objects, old_dynamics: bool):
+    """Every cooking soup advances one tick; under old dynamics a full idle pot starts first."""
+    changed = None
+    for pos in layout.pots:
+        soup = objects.get(pos)
+        if soup is None:
+            continue
+        tick = soup.cooking_tick
+        if old_dynamics and tick < 0 and len(soup.ingredients) == 3:
+            tick = 0
+            soup = Soup(soup.ingredients, 0, layout.recipe_book.time(Recipe(soup.ingredients)))
+        if tick >= 0 and tick < soup.cook_time:
+            if changed is None:
+                changed = dict(objects)
+            changed[pos] = Soup(soup.ingredients, tick + 1, soup.cook_time)
+    return objects if changed is None else MappingProxyType(changed)
+
+
+@dataclass
+class _PotStates:
+    """Overcooked-AI's ``get_pot_states``, read once before the interacts."""
+
+    ready: int = 0
+    cooking: int = 0
+    partial: int = 0  # idle with 1-2 ingredients
+    full_idle: int = 0  # idle with 3 ingredients
+
+    @property
+    def full(self) -> int:
+        return self.ready + self.cooking + self.full_idle
+
+
+def pot_states(layout: Layout, objects) -> _PotStates:
+    out = _PotStates()
+    for pos in layout.pots:
+        soup = objects.get(pos)
+        if soup is None:
+            continue
+        if soup.is_ready:
+            out.ready += 1
+        elif soup.is_cooking:
+            out.cooking += 1
+        elif len(soup.ingredients) >= 3:
+            out.full_idle += 1
+        elif soup.ingredients:
+            out.partial += 1
+    return out
+
+
+def _resolve_interacts(layout, state, joint_action, sparse, shaped, events, old_dynamics):
+    pots = pot_states(layout, state.objects)
+    players = list(state.players)
+    objects = dict(state.objects)
+    book = layout.recipe_book
+    shaping = layout.shaping
+    log = bool(events)
+    for i, (player, action) in enumerate(zip(state.players, joint_action)):
+        if action != ACTION_INTERACT:
+            continue
+        ox, oy = player.orientation
+        target = (player.position[0] + ox, player.position[1] + oy)
+        terrain = layout.terrain_by_pos[target]
+        held = players[i].held
+        here = objects.get(target)
+        if terrain == COUNTER:
+            if held is not None and here is None:
+                if log:
+                    _log_drop(events, held.name, i, players, pots, len(layout.pots))
+                objects[target] = held
+                players[i] = PlayerState(player.position, player.orientation, None)
+            elif held is None and here is not None:
+                if log:
+                    _log_pickup(events, here.name, i, players, objects, pots, len(layout.pots))
+                del objects[target]
+                players[i] = PlayerState(player.position, player.orientation, here)
+        elif terrain in (ONION_DISPENSER, TOMATO_DISPENSER) and held is None:
+            name = "onion" if terrain == ONION_DISPENSER else "tomato"
+            if log:
+                _log_pickup(events, name, i, players, objects, pots, len(layout.pots))
+            players[i] = PlayerState(player.position, player.orientation, ITEMS[name])
+        elif terrain == DISH_DISPENSER and held is None:
+            if log:
+                _log_pickup(events, DISH, i, players, objects, pots, len(layout.pots))
+            if is_dish_pickup_useful(players, objects, pots):
+                shaped[i] += shaping["DISH_PICKUP_REWARD"]
+            players[i] = PlayerState(player.position, player.orientation, DISH_ITEM)
+        elif terrain == POT and held is None:
+            if not old_dynamics and here is not None and here.is_idle and here.ingredients:
+                objects[target] = Soup(here.ingredients, 0, book.time(Recipe(here.ingredients)))
+        elif terrain == POT:
+            if held.name == DISH and here is not None and here.is_ready:
+                if log:
+                    events["soup_pickup"][i] = True
+                del objects[target]
+                players[i] = PlayerState(player.position, player.orientation, here)
+                shaped[i] += shaping["SOUP_PICKUP_REWARD"]
+            elif held.name in INGREDIENTS:
+                soup = _EMPTY_SOUP if here is None else here
+                if not soup.is_full:
+                    new_soup = Soup(soup.ingredients + (held.name,), -1, -1)
+                    objects[target] = new_soup
+                    players[i] = PlayerState(player.position, player.orientation, None)
+                    shaped[i] += shaping["PLACEMENT_IN_POT_REW"]
+                    if log:
+                        _log_potting(events, state, book, soup, new_soup, held.name, i)
+        elif terrain == SERVING and held is not None and held.name == SOUP:
+            sparse[i] += book.order_value(held.recipe, state.all_orders, state.bonus_orders)
+            players[i] = PlayerState(player.position, player.orientation, None)
+            if log:
+                events["soup_delivery"][i] = True
+    return tuple(players), MappingProxyType(objects)
+
+
+def is_dish_pickup_useful(players: Sequence[PlayerState], objects, pots: _PotStates) -> bool:
+    """Overcooked-AI's rule: no dish on a counter, and fewer dishes in hand than pots that are
+    ready, cooking or idle with 1-2 items. Only defined for two players."""
+    if len(players) != 2:
+        return False
+    if any(isinstance(o, Item) and o.name == DISH for o in objects.values()):
+        return False
+    in_hand = sum(1 for p in players if p.held is not None and p.held.name == DISH)
+    return in_hand < pots.ready + pots.cooking + pots.partial
+
+
+def _other_holds(players, i: int, name: str) -> bool:
+    other = players[1 - i].held
+    return other is not None and other.name == name
+
+
+def _log_pickup(events, name, i, players, objects, pots, num_pots) -> None:
+    events[f"{name}_pickup"][i] = True
+    if len(players) != 2:
+        return
+    if name in INGREDIENTS:
+        useful = not (pots.full == num_pots and not _other_holds(players, i, DISH))
+    elif name == DISH:
+        useful = is_dish_pickup_useful(players, objects, pots)
+    else:
+        return
+    if useful:
+        events[f"useful_{name}_pickup"][i] = True
+
+
+def _log_drop(events, name, i, players, pots, num_pots) -> None:
+    events[f"{name}_drop"][i] = True
+    if len(players) != 2:
+        return
+    if name in INGREDIENTS:
+        useful = pots.full == num_pots and not _other_holds(players, i, DISH)
+    elif name == DISH:
+        useful = pots.full == 0 and not _other_holds(players, i, "onion")
+    else:
+        return
+    if useful:
+        events[f"useful_{name}_drop"][i] = True
+
+
+def _log_potting(events, state, book, old_soup: Obj, new_soup: Soup, name: str, i: int) -> None:
+    events[f"potting_{name}"][i] = True
+    orders, bonus = state.all_orders, state.bonus_orders
+    old_val = book.best_reachable_value(old_soup.recipe, orders, bonus)
+    new_val = book.best_reachable_value(new_soup.recipe, orders, bonus)
+    if old_val == new_val:
+        events[f"optimal_{name}_potting"][i] = True
+    if new_val > 0:
+        events[f"viable_{name}_potting"][i] = True
+    if old_val > 0 and new_val == 0:
+        events[f"catastrophic_{name}_potting"][i] = True
+    if old_val == 0:
+        events[f"useless_{name}_potting"][i] = True
