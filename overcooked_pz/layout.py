@@ -20,6 +20,8 @@ from typing import Any
 
 import yaml
 
+from overcooked_pz.errors import UserError
+
 from overcooked_pz.constants import (
     COUNTER,
     DEFAULT_SHAPING,
@@ -41,7 +43,7 @@ LAYOUT_DIR = Path(__file__).parent / "layouts"
 INGREDIENT_DISPENSER = {"onion": ONION_DISPENSER, "tomato": TOMATO_DISPENSER}
 
 
-class LayoutError(ValueError):
+class LayoutError(UserError):
     """A layout that cannot be used, with where and why."""
 
     def __init__(self, reason: str, source: str | None = None, row: int | None = None, col: int | None = None):

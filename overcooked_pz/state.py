@@ -12,10 +12,11 @@ from types import MappingProxyType
 from typing import Any, Union
 
 from overcooked_pz.constants import DIRECTIONS, DISH, INGREDIENTS, MAX_INGREDIENTS, OBJECT_NAMES, SOUP, Pos
+from overcooked_pz.errors import UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe
 
 
-class StateError(ValueError):
+class StateError(UserError):
     """A state dictionary that does not describe a valid kitchen state."""
 
 

@@ -1,0 +1,5 @@
+import sys
+
+from overcooked_pz.cli import main
+
+sys.exit(main())

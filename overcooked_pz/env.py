@@ -1,0 +1,229 @@
+"""The PettingZoo environment: a thin shell over :func:`overcooked_pz.rules.step`.
+
+| Import | ``overcooked_pz.parallel_env`` / ``overcooked_pz.env`` (AEC) |
+|---|---|
+| Registry id | ``overcooked_pz/Kitchen-v0`` (``pettingzoo.make("parallel", ...)``) |
+| Agents | ``agent_0``, ``agent_1`` (one per player start of the layout) |
+| Actions | ``Discrete(6)``: 0 north, 1 south, 2 east, 3 west, 4 stay, 5 interact |
+| Observations | ``grid`` (W, H, 26) lossless; ``vector``; ``dict`` (with ``action_mask``); ``text`` |
+
+Rewards: by default every agent receives the team's sparse reward (the sum of delivery rewards
+this step); ``reward="individual"`` gives each its own. ``shaped_reward_coef`` adds that multiple
+of the shaped reward. ``infos[agent]`` carries ``sparse_reward``, ``shaped_reward`` (this agent's)
+and ``events`` (Overcooked-AI's event flags for this agent). Episodes truncate at ``horizon``;
+the game never terminates by itself.
+
+``reset(options={"state": <Overcooked-AI state dict>})`` starts from any state, and
+``env.unwrapped.state.to_dict()`` returns the Overcooked-AI state JSON.
+
+Version history: v0, first release.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import EzPickle
+from pettingzoo import ParallelEnv
+from pettingzoo.utils.conversions import parallel_to_aec
+
+from overcooked_pz.constants import NUM_ACTIONS
+from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.observations import ENCODERS
+from overcooked_pz.rules import StepInfo, check_joint_action, initial_state, step
+from overcooked_pz.state import OvercookedState
+
+ENV_ID = "overcooked_pz/Kitchen-v0"
+
+
+class KitchenEnv(ParallelEnv, EzPickle):
+    """Overcooked-AI's kitchen for any number of players (two in the classic layouts)."""
+
+    metadata = {"name": "overcooked_pz_kitchen_v0", "render_modes": ["ansi", "rgb_array", "human"], "render_fps": 6, "is_parallelizable": True}
+
+    def __init__(
+        self,
+        layout: str | Layout = "cramped_room",
+        horizon: int = 400,
+        old_dynamics: bool = False,
+        obs_type: str = "grid",
+        render_mode: str | None = None,
+        reward: str = "team",
+        shaped_reward_coef: float = 0.0,
+        max_cycles: int | None = None,
+    ) -> None:
+        EzPickle.__init__(self, layout, horizon, old_dynamics, obs_type, render_mode, reward, shaped_reward_coef, max_cycles)
+        self.layout = load_layout(layout)
+        if max_cycles is not None:
+            horizon = max_cycles
+        if not isinstance(horizon, int) or horizon < 1:
+            raise ValueError(f"horizon must be a positive integer, got {horizon!r}")
+        if obs_type not in ENCODERS:
+            raise ValueError(f"obs_type {obs_type!r} is not one of {sorted(ENCODERS)}")
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode {render_mode!r} is not one of {self.metadata['render_modes']}")
+        if reward not in ("team", "individual"):
+            raise ValueError(f"reward must be 'team' or 'individual', got {reward!r}")
+        if old_dynamics:
+            bad = [str(r) for r in self.layout.orders if len(r.ingredients) != 3]
+            if bad:
+                raise ValueError(f"old_dynamics needs 3-ingredient orders; {self.layout.name} has {bad}")
+        self.horizon = horizon
+        self.old_dynamics = old_dynamics
+        self.obs_type = obs_type
+        self.render_mode = render_mode
+        self.reward_mode = reward
+        self.shaped_reward_coef = shaped_reward_coef
+        self.possible_agents = [f"agent_{i}" for i in range(self.layout.num_players)]
+        self.agents: list[str] = []
+        self._encoder = ENCODERS[obs_type]
+        n = self.layout.num_players
+        self._observation_space = self._encoder.space(self.layout, n)
+        self._action_space = spaces.Discrete(NUM_ACTIONS)
+        self.state: OvercookedState = initial_state(self.layout)
+        self.last_info: StepInfo | None = None
+        self._renderer = None
+        self._window = None
+
+    # Spaces are built once and the same objects returned every call.
+    def observation_space(self, agent: str) -> spaces.Space:
+        return self._observation_space
+
+    def action_space(self, agent: str) -> spaces.Space:
+        return self._action_space
+
+    def reset(self, seed: int | None = None, options: Mapping[str, Any] | None = None):
+        """Start a game; ``options={"state": dict}`` starts from an Overcooked-AI state.
+
+        The kitchen has no randomness of its own: ``seed`` only seeds the action spaces."""
+        if seed is not None:
+            self._action_space.seed(seed)
+        start = (options or {}).get("state")
+        if start is None:
+            self.state = initial_state(self.layout)
+        else:
+            state = start if isinstance(start, OvercookedState) else OvercookedState.from_dict(start, self.layout.recipe_book.time)
+            self._check_state(state)
+            self.state = state
+        self.agents = list(self.possible_agents)
+        self.last_info = None
+        return self._observations(), {a: {} for a in self.agents}
+
+    def _check_state(self, state: OvercookedState) -> None:
+        if len(state.players) != self.layout.num_players:
+            raise ValueError(f"the state has {len(state.players)} players, layout {self.layout.name} has {self.layout.num_players}")
+        for i, p in enumerate(state.players):
+            if p.position not in self.layout.floor:
+                raise ValueError(f"players[{i}].position {list(p.position)} is not a floor cell of {self.layout.name}")
+
+    def step(self, actions: Mapping[str, Any]):
+        if not self.agents:
+            raise RuntimeError("step() called before reset() or after the episode ended")
+        missing = [a for a in self.agents if a not in actions]
+        if missing:
+            raise ValueError(f"missing action for {', '.join(missing)}")
+        unknown = [a for a in actions if a not in self.possible_agents]
+        if unknown:
+            raise ValueError(f"unknown agent(s) {unknown}; agents are {self.possible_agents}")
+        joint = []
+        for agent in self.agents:
+            a = actions[agent]
+            if isinstance(a, np.ndarray) and a.shape == ():
+                a = a.item()
+            try:
+                joint.extend(check_joint_action([a], 1))
+            except ValueError as exc:
+                raise ValueError(f"{agent}: {str(exc).removeprefix('player 0: ')}") from None
+        self.state, info = step(self.layout, self.state, joint, old_dynamics=self.old_dynamics)
+        self.last_info = info
+        rewards = {}
+        for i, agent in enumerate(self.agents):
+            sparse = info.sparse if self.reward_mode == "team" else info.sparse_by_agent[i]
+            shaped = info.shaped if self.reward_mode == "team" else info.shaped_by_agent[i]
+            rewards[agent] = float(sparse + self.shaped_reward_coef * shaped)
+        infos = {
+            agent: {
+                "sparse_reward": info.sparse_by_agent[i],
+                "shaped_reward": info.shaped_by_agent[i],
+                "events": {e: flags[i] for e, flags in info.events.items()},
+            }
+            for i, agent in enumerate(self.agents)
+        }
+        done = self.state.timestep >= self.horizon
+        terminations = {a: False for a in self.agents}
+        truncations = {a: done for a in self.agents}
+        observations = self._observations()
+        if done:
+            self.agents = []
+        if self.render_mode == "human":
+            self.render()
+        return observations, rewards, terminations, truncations, infos
+
+    def _observations(self) -> dict[str, Any]:
+        return {a: self._encoder.encode(self.layout, self.state, i, self.horizon) for i, a in enumerate(self.possible_agents)}
+
+    def render(self):
+        if self.render_mode is None:
+            return None
+        if self.render_mode == "ansi":
+            from overcooked_pz.render import render_ansi
+
+            return render_ansi(self.layout, self.state)
+        from overcooked_pz.render import render_rgb
+
+        frame = render_rgb(self.layout, self.state, horizon=self.horizon)
+        if self.render_mode == "rgb_array":
+            return frame
+        self._show(frame)
+        return None
+
+    def _show(self, frame: np.ndarray) -> None:
+        try:
+            import pygame
+        except ImportError as exc:
+            raise RuntimeError("render_mode='human' needs pygame: pip install pygame") from exc
+        if self._window is None:
+            pygame.init()
+            self._window = pygame.display.set_mode(frame.shape[1::-1])
+        surface = pygame.surfarray.make_surface(frame.swapaxes(0, 1))
+        self._window.blit(surface, (0, 0))
+        pygame.display.flip()
+
+    def close(self) -> None:
+        if self._window is not None:
+            import pygame
+
+            pygame.quit()
+            self._window = None
+
+    def state_dict(self) -> dict[str, Any]:
+        return self.state.to_dict()
+
+
+def parallel_env(**kwargs: Any) -> KitchenEnv:
+    """The parallel environment (see the module docstring for the arguments)."""
+    return KitchenEnv(**kwargs)
+
+
+def raw_env(**kwargs: Any):
+    return parallel_to_aec(KitchenEnv(**kwargs))
+
+
+def env(**kwargs: Any):
+    """The AEC form of the same game, through PettingZoo's converter."""
+    return raw_env(**kwargs)
+
+
+def register_envs() -> None:
+    """Register with PettingZoo's registry (pettingzoo 1.27+); safe to call twice."""
+    try:
+        from pettingzoo.env_registry.registration import aec_registry, parallel_registry, register
+    except ImportError:  # pettingzoo < 1.27 has no registry
+        return
+    if ENV_ID not in parallel_registry:
+        register("parallel", ENV_ID, entry_point="overcooked_pz.env:parallel_env")
+    if ENV_ID not in aec_registry:
+        register("aec", ENV_ID, entry_point="overcooked_pz.env:env")

@@ -1,0 +1,194 @@
+"""Observation encoders. Each declares its space and turns a state into one agent's view.
+
+The environment picks one by name (``obs_type``); a new observation is a new encoder here and
+never touches the rules.
+
+* ``grid``: Overcooked-AI's lossless encoding, shape ``(W, H, 5n + 16)`` (26 channels for two
+  players). Channels: player locations (ego first), player facings (4 per player, N S E W), pot,
+  counter, onion dispenser, tomato dispenser, dish dispenser, serving cells, onions in an idle
+  pot, tomatoes in an idle pot, onions in a soup, tomatoes in a soup, cook time remaining, soup
+  done, dishes, onions, tomatoes, urgency (all ones in the last 40 steps of the horizon).
+* ``vector``: a planner-free flat vector (ego first): per player x, y, facing one-hot, held
+  one-hot (onion, tomato, dish, soup); per pot onions, tomatoes, idle, cooking, ready, time
+  remaining; counts of loose onions, tomatoes, dishes, soups; remaining-time fraction.
+* ``dict``: ``{"observation": grid, "vector": vector, "action_mask": ones(6)}``, so generic
+  testers sample legal actions (every action is always legal in Overcooked).
+* ``text``: :func:`overcooked_pz.text_view.describe_state`, for language models.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from gymnasium import spaces
+
+from overcooked_pz.constants import (
+    DIRECTIONS,
+    DISH,
+    DISH_DISPENSER,
+    NUM_ACTIONS,
+    ONION,
+    ONION_DISPENSER,
+    POT,
+    SERVING,
+    SOUP,
+    TOMATO,
+    TOMATO_DISPENSER,
+    URGENCY_STEPS,
+    COUNTER,
+)
+from overcooked_pz.layout import Layout
+from overcooked_pz.state import OvercookedState, Soup
+
+HELD_NAMES = (ONION, TOMATO, DISH, SOUP)
+MAP_SYMBOLS = (POT, COUNTER, ONION_DISPENSER, TOMATO_DISPENSER, DISH_DISPENSER, SERVING)
+TEXT_MAX_LENGTH = 8192
+
+
+def ego_order(num_players: int, agent: int) -> list[int]:
+    return [agent] + [i for i in range(num_players) if i != agent]
+
+
+def lossless_grid(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> np.ndarray:
+    """Overcooked-AI's ``lossless_state_encoding`` for ``agent`` (int array, ``[x, y, channel]``)."""
+    n = len(state.players)
+    w, h = layout.width, layout.height
+    out = np.zeros((w, h, 5 * n + 16), dtype=np.int64)
+    order = ego_order(n, agent)
+    for slot, i in enumerate(order):
+        x, y = state.players[i].position
+        out[x, y, slot] = 1
+        out[x, y, n + 4 * slot + DIRECTIONS.index(state.players[i].orientation)] = 1
+    base = 5 * n
+    out[:, :, base : base + 6] = _static_layers(layout)
+    var = base + 6
+    pots = set(layout.pots)
+    placed = [(pos, obj, pos in pots) for pos, obj in state.objects.items()]
+    held = [(p.position, p.held, False) for p in state.players if p.held is not None]
+    for (x, y), obj, in_pot in placed + held:
+        if isinstance(obj, Soup):
+            onions, tomatoes = obj.ingredients.count(ONION), obj.ingredients.count(TOMATO)
+            if in_pot and obj.is_idle:
+                out[x, y, var + 0] += onions
+                out[x, y, var + 1] += tomatoes
+            elif in_pot:
+                out[x, y, var + 2] += onions
+                out[x, y, var + 3] += tomatoes
+                out[x, y, var + 4] += obj.cook_time - obj.cooking_tick
+                out[x, y, var + 5] += int(obj.is_ready)
+            else:  # a plated soup counts as cooked, with no time left
+                out[x, y, var + 2] += onions
+                out[x, y, var + 3] += tomatoes
+                out[x, y, var + 5] += 1
+        elif obj.name == DISH:
+            out[x, y, var + 6] += 1
+        elif obj.name == ONION:
+            out[x, y, var + 7] += 1
+        elif obj.name == TOMATO:
+            out[x, y, var + 8] += 1
+    if horizon - state.timestep < URGENCY_STEPS:
+        out[:, :, var + 9] = 1
+    return out
+
+
+_STATIC_CACHE: dict[int, np.ndarray] = {}
+
+
+def _static_layers(layout: Layout) -> np.ndarray:
+    key = id(layout)
+    cached = _STATIC_CACHE.get(key)
+    if cached is None or cached.shape[:2] != (layout.width, layout.height):
+        cached = np.zeros((layout.width, layout.height, 6), dtype=np.int64)
+        for k, symbol in enumerate(MAP_SYMBOLS):
+            for x, y in layout.locations(symbol):
+                cached[x, y, k] = 1
+        _STATIC_CACHE[key] = cached
+    return cached
+
+
+def feature_vector(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> np.ndarray:
+    """A flat, planner-free description (see the module docstring for the order)."""
+    values: list[float] = []
+    for i in ego_order(len(state.players), agent):
+        p = state.players[i]
+        values += [p.position[0], p.position[1]]
+        values += [float(p.orientation == d) for d in DIRECTIONS]
+        values += [float(p.held is not None and p.held.name == name) for name in HELD_NAMES]
+    for pos in layout.pots:
+        soup = state.objects.get(pos)
+        if soup is None:
+            values += [0, 0, 0, 0, 0, 0]
+        else:
+            values += [
+                soup.ingredients.count(ONION),
+                soup.ingredients.count(TOMATO),
+                float(soup.is_idle),
+                float(soup.is_cooking),
+                float(soup.is_ready),
+                max(soup.cook_time_remaining, 0),
+            ]
+    loose = [o.name for pos, o in state.objects.items() if pos not in layout.pots]
+    values += [loose.count(name) for name in HELD_NAMES]
+    values.append(max(0.0, (horizon - state.timestep) / max(horizon, 1)))
+    return np.asarray(values, dtype=np.float32)
+
+
+@dataclass(frozen=True)
+class Encoder:
+    """One observation type: its space for a layout and its encoding function."""
+
+    name: str
+    space: Callable[[Layout, int], spaces.Space]
+    encode: Callable[[Layout, OvercookedState, int, int], object]
+
+
+def _grid_space(layout: Layout, n: int) -> spaces.Space:
+    return spaces.Box(0, np.iinfo(np.int64).max, (layout.width, layout.height, 5 * n + 16), np.int64)
+
+
+def _vector_space(layout: Layout, n: int) -> spaces.Space:
+    size = n * 10 + 6 * len(layout.pots) + len(HELD_NAMES) + 1
+    return spaces.Box(-np.inf, np.inf, (size,), np.float32)
+
+
+def _dict_space(layout: Layout, n: int) -> spaces.Space:
+    return spaces.Dict(
+        {
+            "observation": _grid_space(layout, n),
+            "vector": _vector_space(layout, n),
+            "action_mask": spaces.Box(0, 1, (NUM_ACTIONS,), np.int8),
+        }
+    )
+
+
+_MASK = np.ones(NUM_ACTIONS, dtype=np.int8)
+
+
+def _dict_encode(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> dict:
+    return {
+        "observation": lossless_grid(layout, state, agent, horizon),
+        "vector": feature_vector(layout, state, agent, horizon),
+        "action_mask": _MASK.copy(),
+    }
+
+
+def _text_space(layout: Layout, n: int) -> spaces.Space:
+    import string
+
+    return spaces.Text(max_length=TEXT_MAX_LENGTH, min_length=0, charset=string.printable)
+
+
+def _text_encode(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> str:
+    from overcooked_pz.text_view import describe_state
+
+    return describe_state(layout, state, agent=agent, horizon=horizon)[:TEXT_MAX_LENGTH]
+
+
+ENCODERS: dict[str, Encoder] = {
+    "grid": Encoder("grid", _grid_space, lossless_grid),
+    "vector": Encoder("vector", _vector_space, feature_vector),
+    "dict": Encoder("dict", _dict_space, _dict_encode),
+    "text": Encoder("text", _text_space, _text_encode),
+}
