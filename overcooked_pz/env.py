@@ -10,7 +10,8 @@
 Rewards: by default every agent receives the team's sparse reward (the sum of delivery rewards
 this step); ``reward="individual"`` gives each its own. ``shaped_reward_coef`` adds that multiple
 of the shaped reward. ``infos[agent]`` carries ``sparse_reward``, ``shaped_reward`` (this agent's)
-and ``events`` (Overcooked-AI's event flags for this agent). Episodes truncate at ``horizon``;
+and ``events``: the Overcooked-AI events this agent fired this step, as ``{name: True}``
+(``env.unwrapped.last_info.events`` has Overcooked-AI's full ``{name: [flag per player]}``). Episodes truncate at ``horizon``;
 the game never terminates by itself.
 
 ``reset(options={"state": <Overcooked-AI state dict>})`` starts from any state, and
@@ -42,7 +43,12 @@ ENV_ID = "overcooked_pz/Kitchen-v0"
 class KitchenEnv(ParallelEnv, EzPickle):
     """Overcooked-AI's kitchen for any number of players (two in the classic layouts)."""
 
-    metadata = {"name": "overcooked_pz_kitchen_v0", "render_modes": ["ansi", "rgb_array", "human"], "render_fps": 6, "is_parallelizable": True}
+    metadata = {
+        "name": "overcooked_pz_kitchen_v0",
+        "render_modes": ["ansi", "rgb_array", "human"],
+        "render_fps": 6,
+        "is_parallelizable": True,
+    }
 
     def __init__(
         self,
@@ -55,7 +61,9 @@ class KitchenEnv(ParallelEnv, EzPickle):
         shaped_reward_coef: float = 0.0,
         max_cycles: int | None = None,
     ) -> None:
-        EzPickle.__init__(self, layout, horizon, old_dynamics, obs_type, render_mode, reward, shaped_reward_coef, max_cycles)
+        EzPickle.__init__(
+            self, layout, horizon, old_dynamics, obs_type, render_mode, reward, shaped_reward_coef, max_cycles
+        )
         self.layout = load_layout(layout)
         if max_cycles is not None:
             horizon = max_cycles
@@ -105,7 +113,11 @@ class KitchenEnv(ParallelEnv, EzPickle):
         if start is None:
             self.state = initial_state(self.layout)
         else:
-            state = start if isinstance(start, OvercookedState) else OvercookedState.from_dict(start, self.layout.recipe_book.time)
+            state = (
+                start
+                if isinstance(start, OvercookedState)
+                else OvercookedState.from_dict(start, self.layout.recipe_book.time)
+            )
             self._check_state(state)
             self.state = state
         self.agents = list(self.possible_agents)
@@ -114,7 +126,9 @@ class KitchenEnv(ParallelEnv, EzPickle):
 
     def _check_state(self, state: OvercookedState) -> None:
         if len(state.players) != self.layout.num_players:
-            raise ValueError(f"the state has {len(state.players)} players, layout {self.layout.name} has {self.layout.num_players}")
+            raise ValueError(
+                f"the state has {len(state.players)} players, layout {self.layout.name} has {self.layout.num_players}"
+            )
         for i, p in enumerate(state.players):
             if p.position not in self.layout.floor:
                 raise ValueError(f"players[{i}].position {list(p.position)} is not a floor cell of {self.layout.name}")
@@ -128,28 +142,16 @@ class KitchenEnv(ParallelEnv, EzPickle):
         unknown = [a for a in actions if a not in self.possible_agents]
         if unknown:
             raise ValueError(f"unknown agent(s) {unknown}; agents are {self.possible_agents}")
-        joint = []
-        for agent in self.agents:
-            a = actions[agent]
-            if isinstance(a, np.ndarray) and a.shape == ():
-                a = a.item()
-            try:
-                joint.extend(check_joint_action([a], 1))
-            except ValueError as exc:
-                raise ValueError(f"{agent}: {str(exc).removeprefix('player 0: ')}") from None
+        joint = [self._action(agent, actions[agent]) for agent in self.agents]
         self.state, info = step(self.layout, self.state, joint, old_dynamics=self.old_dynamics)
         self.last_info = info
-        rewards = {}
-        for i, agent in enumerate(self.agents):
-            sparse = info.sparse if self.reward_mode == "team" else info.sparse_by_agent[i]
-            shaped = info.shaped if self.reward_mode == "team" else info.shaped_by_agent[i]
-            rewards[agent] = float(sparse + self.shaped_reward_coef * shaped)
+        rewards = self._rewards(info)
+        fired: list[dict[str, bool]] = [{} for _ in self.agents]
+        for event, player in info.fired:
+            fired[player][event] = True
+        sparse, shaped = info.sparse_by_agent, info.shaped_by_agent
         infos = {
-            agent: {
-                "sparse_reward": info.sparse_by_agent[i],
-                "shaped_reward": info.shaped_by_agent[i],
-                "events": {e: flags[i] for e, flags in info.events.items()},
-            }
+            agent: {"sparse_reward": sparse[i], "shaped_reward": shaped[i], "events": fired[i]}
             for i, agent in enumerate(self.agents)
         }
         done = self.state.timestep >= self.horizon
@@ -162,8 +164,26 @@ class KitchenEnv(ParallelEnv, EzPickle):
             self.render()
         return observations, rewards, terminations, truncations, infos
 
+    @staticmethod
+    def _action(agent: str, action: Any) -> int:
+        if type(action) is int and 0 <= action < NUM_ACTIONS:
+            return action
+        if isinstance(action, np.ndarray) and action.shape == ():
+            action = action.item()
+        try:
+            return check_joint_action([action], 1)[0]
+        except ValueError as exc:
+            raise ValueError(f"{agent}: {str(exc).removeprefix('player 0: ')}") from None
+
+    def _rewards(self, info: StepInfo) -> dict[str, float]:
+        if self.reward_mode == "team":
+            total = float(info.sparse + self.shaped_reward_coef * info.shaped) if info.fired else 0.0
+            return dict.fromkeys(self.agents, total)
+        coef = self.shaped_reward_coef
+        return {a: float(info.sparse_by_agent[i] + coef * info.shaped_by_agent[i]) for i, a in enumerate(self.agents)}
+
     def _observations(self) -> dict[str, Any]:
-        return {a: self._encoder.encode(self.layout, self.state, i, self.horizon) for i, a in enumerate(self.possible_agents)}
+        return dict(zip(self.possible_agents, self._encoder.encode_all(self.layout, self.state, self.horizon)))
 
     def render(self):
         if self.render_mode is None:

@@ -20,8 +20,6 @@ from typing import Any
 
 import yaml
 
-from overcooked_pz.errors import UserError
-
 from overcooked_pz.constants import (
     COUNTER,
     DEFAULT_SHAPING,
@@ -37,6 +35,7 @@ from overcooked_pz.constants import (
     TOMATO_DISPENSER,
     Pos,
 )
+from overcooked_pz.errors import UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe, RecipeBook
 
 LAYOUT_DIR = Path(__file__).parent / "layouts"
@@ -80,6 +79,8 @@ class Layout:
 
     @property
     def num_players(self) -> int:
+        if self.start_state is not None and self.start_state.get("players"):
+            return len(self.start_state["players"])
         return len(self.start_positions)
 
     def terrain_at(self, pos: Pos) -> str:
@@ -105,7 +106,7 @@ class Layout:
                 out.setdefault(c, []).append((x, y))
         return {k: tuple(v) for k, v in out.items()}
 
-    @property
+    @cached_property
     def pots(self) -> tuple[Pos, ...]:
         return self.locations(POT)
 
@@ -122,6 +123,11 @@ class Layout:
                 nxt = (pos[0] + d[0], pos[1] + d[1])
                 table[(pos, d)] = nxt if nxt in self.floor else pos
         return table
+
+    @cached_property
+    def action_moves(self) -> dict[tuple[Pos, int], Pos]:
+        """``(cell, action index 0..3) -> cell``: :attr:`moves` keyed by action, for the step."""
+        return {(pos, a): self.moves[(pos, d)] for (pos, d) in self.moves for a in (DIRECTIONS.index(d),)}
 
     def neighbors(self, pos: Pos) -> list[Pos]:
         """Floor cells one step from ``pos``."""
@@ -183,7 +189,8 @@ def parse_grid(
     notes: str = "",
 ) -> Layout:
     """Build and validate a :class:`Layout` from grid rows (digits mark player starts)."""
-    rows = [r.strip() for r in grid.strip("\n").split("\n")] if isinstance(grid, str) else [r.strip() for r in grid]
+    rows = grid.strip("\n").split("\n") if isinstance(grid, str) else list(grid)
+    rows = [r.rstrip("\r") for r in rows]
     if not rows or not rows[0]:
         raise LayoutError("the grid is empty", source)
     width = len(rows[0])
@@ -357,8 +364,11 @@ def layout_from_overcooked_ai_dict(data: Mapping[str, Any], name: str, source: s
     start_state = data.get("start_state")
     if start_state is not None and not start_state.get("all_orders"):
         start_state = dict(start_state)
+    if not isinstance(data["grid"], str):
+        raise LayoutError(f"grid: expected a string, got {data['grid']!r}", src)
+    rows = [row.strip() for row in data["grid"].strip("\n").split("\n")]  # as Overcooked-AI reads it
     return parse_grid(
-        data["grid"],
+        rows,
         name=name,
         source=source,
         orders=orders,
@@ -374,7 +384,9 @@ def _per_recipe(data: Mapping[str, Any], key: str, orders: tuple[Recipe, ...], s
     if values is None:
         return {}
     if not orders or len(values) != len(orders):
-        raise LayoutError(f"{key}: needs one entry per order in start_all_orders ({len(orders)}), got {values!r}", source)
+        raise LayoutError(
+            f"{key}: needs one entry per order in start_all_orders ({len(orders)}), got {values!r}", source
+        )
     return dict(zip(orders, values))
 
 
@@ -404,7 +416,18 @@ def _yaml_recipe_settings(raw: Any, source: str, key: str) -> dict[str, Any]:
     return out
 
 
-YAML_FIELDS = {"name", "grid", "orders", "bonus_orders", "values", "cook_times", "order_bonus", "rew_shaping", "notes", "start_state"}
+YAML_FIELDS = {
+    "name",
+    "grid",
+    "orders",
+    "bonus_orders",
+    "values",
+    "cook_times",
+    "order_bonus",
+    "rew_shaping",
+    "notes",
+    "start_state",
+}
 
 
 def layout_from_yaml_dict(data: Mapping[str, Any], source: str | None = None, default_name: str = "custom") -> Layout:
@@ -467,7 +490,9 @@ def read_layout_file(path: str | Path) -> Layout:
             data = yaml.safe_load(text)
         except yaml.YAMLError as exc:
             mark = getattr(exc, "problem_mark", None)
-            raise LayoutError(f"invalid YAML: {getattr(exc, 'problem', exc)}", source, mark.line if mark else None) from None
+            raise LayoutError(
+                f"invalid YAML: {getattr(exc, 'problem', exc)}", source, mark.line if mark else None
+            ) from None
         return layout_from_yaml_dict(data, source, path.stem)
     raise LayoutError("unknown layout file type (expected .layout, .yaml or .yml)", source)
 

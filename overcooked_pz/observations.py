@@ -20,11 +20,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from gymnasium import spaces
 
 from overcooked_pz.constants import (
+    COUNTER,
     DIRECTIONS,
     DISH,
     DISH_DISPENSER,
@@ -37,7 +39,6 @@ from overcooked_pz.constants import (
     TOMATO,
     TOMATO_DISPENSER,
     URGENCY_STEPS,
-    COUNTER,
 )
 from overcooked_pz.layout import Layout
 from overcooked_pz.state import OvercookedState, Soup
@@ -53,18 +54,31 @@ def ego_order(num_players: int, agent: int) -> list[int]:
 
 def lossless_grid(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> np.ndarray:
     """Overcooked-AI's ``lossless_state_encoding`` for ``agent`` (int array, ``[x, y, channel]``)."""
+    return lossless_grids(layout, state, horizon)[agent]
+
+
+def lossless_grids(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
+    """The lossless encoding for every agent: the shared layers are built once."""
     n = len(state.players)
-    w, h = layout.width, layout.height
-    out = np.zeros((w, h, 5 * n + 16), dtype=np.int64)
-    order = ego_order(n, agent)
-    for slot, i in enumerate(order):
-        x, y = state.players[i].position
-        out[x, y, slot] = 1
-        out[x, y, n + 4 * slot + DIRECTIONS.index(state.players[i].orientation)] = 1
+    shared = np.zeros((layout.width, layout.height, 5 * n + 16), dtype=np.int64)
     base = 5 * n
-    out[:, :, base : base + 6] = _static_layers(layout)
-    var = base + 6
-    pots = set(layout.pots)
+    shared[:, :, base : base + 6] = _static_layers(layout)
+    _object_layers(layout, state, shared, base + 6)
+    if horizon - state.timestep < URGENCY_STEPS:
+        shared[:, :, base + 15] = 1
+    out = []
+    for agent in range(n):
+        grid = shared.copy() if agent < n - 1 else shared
+        for slot, i in enumerate(ego_order(n, agent)):
+            x, y = state.players[i].position
+            grid[x, y, slot] = 1
+            grid[x, y, n + 4 * slot + DIRECTIONS.index(state.players[i].orientation)] = 1
+        out.append(grid)
+    return out
+
+
+def _object_layers(layout: Layout, state: OvercookedState, out: np.ndarray, var: int) -> None:
+    pots = layout.pots
     placed = [(pos, obj, pos in pots) for pos, obj in state.objects.items()]
     held = [(p.position, p.held, False) for p in state.players if p.held is not None]
     for (x, y), obj, in_pot in placed + held:
@@ -88,9 +102,6 @@ def lossless_grid(layout: Layout, state: OvercookedState, agent: int, horizon: i
             out[x, y, var + 7] += 1
         elif obj.name == TOMATO:
             out[x, y, var + 8] += 1
-    if horizon - state.timestep < URGENCY_STEPS:
-        out[:, :, var + 9] = 1
-    return out
 
 
 _STATIC_CACHE: dict[int, np.ndarray] = {}
@@ -110,29 +121,55 @@ def _static_layers(layout: Layout) -> np.ndarray:
 
 def feature_vector(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> np.ndarray:
     """A flat, planner-free description (see the module docstring for the order)."""
+    return feature_vectors(layout, state, horizon)[agent]
+
+
+_FACING = {d: [float(d == e) for e in DIRECTIONS] for d in DIRECTIONS}
+_HELD: dict[str | None, list[float]] = {None: [0.0] * len(HELD_NAMES)} | {
+    name: [float(name == other) for other in HELD_NAMES] for name in HELD_NAMES
+}
+
+
+def feature_vectors(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
+    """The feature vector of every agent: built once in player order, then permuted."""
     values: list[float] = []
-    for i in ego_order(len(state.players), agent):
-        p = state.players[i]
-        values += [p.position[0], p.position[1]]
-        values += [float(p.orientation == d) for d in DIRECTIONS]
-        values += [float(p.held is not None and p.held.name == name) for name in HELD_NAMES]
-    for pos in layout.pots:
+    for p in state.players:
+        values += p.position
+        values += _FACING[p.orientation]
+        values += _HELD[None if p.held is None else p.held.name]
+    pots = layout.pots
+    for pos in pots:
         soup = state.objects.get(pos)
         if soup is None:
-            values += [0, 0, 0, 0, 0, 0]
+            values += _NO_POT
         else:
-            values += [
+            values += (
                 soup.ingredients.count(ONION),
                 soup.ingredients.count(TOMATO),
-                float(soup.is_idle),
-                float(soup.is_cooking),
-                float(soup.is_ready),
+                soup.is_idle,
+                soup.is_cooking,
+                soup.is_ready,
                 max(soup.cook_time_remaining, 0),
-            ]
-    loose = [o.name for pos, o in state.objects.items() if pos not in layout.pots]
+            )
+    loose = [o.name for pos, o in state.objects.items() if pos not in pots] if state.objects else ()
     values += [loose.count(name) for name in HELD_NAMES]
     values.append(max(0.0, (horizon - state.timestep) / max(horizon, 1)))
-    return np.asarray(values, dtype=np.float32)
+    flat = np.array(values, dtype=np.float32)
+    return [flat] + [flat[perm] for perm in _ego_permutations(len(state.players), len(values))[1:]]
+
+
+_NO_POT = (0, 0, 0, 0, 0, 0)
+_PLAYER_BLOCK = 10
+
+
+@lru_cache(maxsize=64)
+def _ego_permutations(n: int, size: int) -> list[np.ndarray]:
+    """Index arrays that move each agent's block of the vector to the front."""
+    perms = []
+    for agent in range(n):
+        order = [k for i in ego_order(n, agent) for k in range(i * _PLAYER_BLOCK, (i + 1) * _PLAYER_BLOCK)]
+        perms.append(np.array(order + list(range(n * _PLAYER_BLOCK, size)), dtype=np.intp))
+    return perms
 
 
 @dataclass(frozen=True)
@@ -141,7 +178,11 @@ class Encoder:
 
     name: str
     space: Callable[[Layout, int], spaces.Space]
-    encode: Callable[[Layout, OvercookedState, int, int], object]
+    encode_all: Callable[[Layout, OvercookedState, int], list]
+    """``(layout, state, horizon) -> one observation per agent``, sharing work between agents."""
+
+    def encode(self, layout: Layout, state: OvercookedState, agent: int, horizon: int) -> object:
+        return self.encode_all(layout, state, horizon)[agent]
 
 
 def _grid_space(layout: Layout, n: int) -> spaces.Space:
@@ -150,7 +191,7 @@ def _grid_space(layout: Layout, n: int) -> spaces.Space:
 
 def _vector_space(layout: Layout, n: int) -> spaces.Space:
     size = n * 10 + 6 * len(layout.pots) + len(HELD_NAMES) + 1
-    return spaces.Box(-np.inf, np.inf, (size,), np.float32)
+    return spaces.Box(0.0, float(max(layout.width, layout.height, 100)), (size,), np.float32)
 
 
 def _dict_space(layout: Layout, n: int) -> spaces.Space:
@@ -166,12 +207,10 @@ def _dict_space(layout: Layout, n: int) -> spaces.Space:
 _MASK = np.ones(NUM_ACTIONS, dtype=np.int8)
 
 
-def _dict_encode(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> dict:
-    return {
-        "observation": lossless_grid(layout, state, agent, horizon),
-        "vector": feature_vector(layout, state, agent, horizon),
-        "action_mask": _MASK.copy(),
-    }
+def _dict_encode_all(layout: Layout, state: OvercookedState, horizon: int) -> list[dict]:
+    grids = lossless_grids(layout, state, horizon)
+    vectors = feature_vectors(layout, state, horizon)
+    return [{"observation": g, "vector": v, "action_mask": _MASK.copy()} for g, v in zip(grids, vectors)]
 
 
 def _text_space(layout: Layout, n: int) -> spaces.Space:
@@ -180,15 +219,17 @@ def _text_space(layout: Layout, n: int) -> spaces.Space:
     return spaces.Text(max_length=TEXT_MAX_LENGTH, min_length=0, charset=string.printable)
 
 
-def _text_encode(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> str:
+def _text_encode_all(layout: Layout, state: OvercookedState, horizon: int) -> list[str]:
     from overcooked_pz.text_view import describe_state
 
-    return describe_state(layout, state, agent=agent, horizon=horizon)[:TEXT_MAX_LENGTH]
+    return [
+        describe_state(layout, state, agent=i, horizon=horizon)[:TEXT_MAX_LENGTH] for i in range(len(state.players))
+    ]
 
 
 ENCODERS: dict[str, Encoder] = {
-    "grid": Encoder("grid", _grid_space, lossless_grid),
-    "vector": Encoder("vector", _vector_space, feature_vector),
-    "dict": Encoder("dict", _dict_space, _dict_encode),
-    "text": Encoder("text", _text_space, _text_encode),
+    "grid": Encoder("grid", _grid_space, lossless_grids),
+    "vector": Encoder("vector", _vector_space, feature_vectors),
+    "dict": Encoder("dict", _dict_space, _dict_encode_all),
+    "text": Encoder("text", _text_space, _text_encode_all),
 }

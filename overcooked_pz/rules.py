@@ -9,13 +9,14 @@ other module (environment, planners, agents, labels) calls this one or :func:`mo
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from types import MappingProxyType
 
 from overcooked_pz.constants import (
-    ACTION_DIRECTION,
     ACTION_INTERACT,
+    ACTION_STAY,
     COUNTER,
+    DIRECTIONS,
     DISH,
     DISH_DISPENSER,
     EVENT_TYPES,
@@ -35,13 +36,25 @@ from overcooked_pz.state import DISH_ITEM, ITEMS, Item, Obj, OvercookedState, Pl
 _EMPTY_SOUP = Soup()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class StepInfo:
-    """What a step produced, by player: sparse and shaped rewards and Overcooked-AI's events."""
+    """What a step produced, by player: sparse and shaped rewards and Overcooked-AI's events.
+
+    ``fired`` lists the ``(event, player)`` pairs that happened; :attr:`events` expands them into
+    Overcooked-AI's ``{event: [flag per player]}`` form on demand (most steps fire nothing).
+    """
 
     sparse_by_agent: tuple[float, ...]
     shaped_by_agent: tuple[float, ...]
-    events: dict[str, list[bool]] = field(default_factory=dict)
+    fired: tuple[tuple[str, int], ...] = ()
+
+    @property
+    def events(self) -> dict[str, list[bool]]:
+        n = len(self.sparse_by_agent)
+        out = {e: [False] * n for e in EVENT_TYPES}
+        for event, player in self.fired:
+            out[event][player] = True
+        return out
 
     @property
     def sparse(self) -> float:
@@ -82,26 +95,33 @@ def check_joint_action(joint_action: Sequence[int], num_players: int) -> tuple[i
     return tuple(out)
 
 
-def move_players(layout: Layout, players: Sequence[PlayerState], joint_action: Sequence[int]) -> tuple[PlayerState, ...]:
-    """Movement and the collision rule: the single implementation used everywhere."""
-    moves = layout.moves
-    targets: list[Pos] = []
-    facings: list[Pos] = []
-    for p, a in zip(players, joint_action):
-        d = ACTION_DIRECTION.get(a)
-        if d is None:
-            targets.append(p.position)
-            facings.append(p.orientation)
-        else:
-            targets.append(moves.get((p.position, d), p.position))
-            facings.append(d)
+def move_players(
+    layout: Layout, players: Sequence[PlayerState], joint_action: Sequence[int]
+) -> tuple[PlayerState, ...]:
+    """Movement and the collision rule: the single implementation used everywhere.
+
+    A direction action always turns the player; it moves only onto floor, and if any two
+    players would end on one cell or swap cells, every player stays where it was."""
+    moves = layout.action_moves
     old = [p.position for p in players]
+    targets = list(old)
+    moved = False
+    for k, (p, a) in enumerate(zip(players, joint_action)):
+        if a < ACTION_STAY:
+            targets[k] = moves[(p.position, a)]
+            moved = True
+    if not moved:
+        return tuple(players)
     if is_collision(old, targets):
         targets = old
-    return tuple(
-        p if (p.position == t and p.orientation == o) else PlayerState(t, o, p.held)
-        for p, t, o in zip(players, targets, facings)
-    )
+    out = []
+    for p, t, a in zip(players, targets, joint_action):
+        if a < ACTION_STAY:
+            facing = DIRECTIONS[a]
+            if t != p.position or facing != p.orientation:
+                p = PlayerState(t, facing, p.held)
+        out.append(p)
+    return tuple(out)
 
 
 def is_collision(old: Sequence[Pos], new: Sequence[Pos]) -> bool:
@@ -127,18 +147,29 @@ def step(
     ``joint_action`` holds one action index per player (0 N, 1 S, 2 E, 3 W, 4 stay, 5 interact);
     validate untrusted input with :func:`check_joint_action` first.
     """
-    n = len(state.players)
-    sparse = [0.0] * n
-    shaped = [0.0] * n
-    events: dict[str, list[bool]] = {e: [False] * n for e in EVENT_TYPES} if with_events else {}
     players = state.players
     objects = state.objects
     if ACTION_INTERACT in joint_action:
-        players, objects = _resolve_interacts(layout, state, joint_action, sparse, shaped, events, old_dynamics)
+        n = len(players)
+        sparse = [0.0] * n
+        shaped = [0.0] * n
+        fired: list[tuple[str, int]] | None = [] if with_events else None
+        players, objects = _resolve_interacts(layout, state, joint_action, sparse, shaped, fired, old_dynamics)
+        info = StepInfo(tuple(sparse), tuple(shaped), tuple(fired or ()))
+    else:
+        info = _QUIET.get(len(players)) or _quiet_info(len(players))
     players = move_players(layout, players, joint_action)
-    objects = _cook(layout, objects, old_dynamics)
-    new_state = OvercookedState(players, objects, state.timestep + 1, state.all_orders, state.bonus_orders)
-    return new_state, StepInfo(tuple(sparse), tuple(shaped), events)
+    if objects:
+        objects = _cook(layout, objects, old_dynamics)
+    return OvercookedState(players, objects, state.timestep + 1, state.all_orders, state.bonus_orders), info
+
+
+_QUIET = {n: StepInfo((0.0,) * n, (0.0,) * n) for n in range(1, 10)}
+
+
+def _quiet_info(n: int) -> StepInfo:
+    """The (shared, immutable) info of a step without interacts."""
+    return _QUIET.get(n) or StepInfo((0.0,) * n, (0.0,) * n)
 
 
 def _cook(layout: Layout, objects, old_dynamics: bool):
@@ -190,13 +221,14 @@ def pot_states(layout: Layout, objects) -> _PotStates:
     return out
 
 
-def _resolve_interacts(layout, state, joint_action, sparse, shaped, events, old_dynamics):
+def _resolve_interacts(layout, state, joint_action, sparse, shaped, fired, old_dynamics):
     pots = pot_states(layout, state.objects)
     players = list(state.players)
     objects = dict(state.objects)
     book = layout.recipe_book
     shaping = layout.shaping
-    log = bool(events)
+    log = fired is not None
+    events = _Recorder(fired) if log else None
     for i, (player, action) in enumerate(zip(state.players, joint_action)):
         if action != ACTION_INTERACT:
             continue
@@ -252,6 +284,24 @@ def _resolve_interacts(layout, state, joint_action, sparse, shaped, events, old_
             if log:
                 events["soup_delivery"][i] = True
     return tuple(players), MappingProxyType(objects)
+
+
+class _Recorder:
+    """Collects fired events with the ``events[name][player] = True`` idiom of Overcooked-AI."""
+
+    def __init__(self, fired: list[tuple[str, int]]) -> None:
+        self.fired = fired
+
+    def __getitem__(self, name: str) -> _Recorder._Slot:
+        return _Recorder._Slot(self.fired, name)
+
+    class _Slot:
+        def __init__(self, fired: list[tuple[str, int]], name: str) -> None:
+            self.fired, self.name = fired, name
+
+        def __setitem__(self, player: int, value: bool) -> None:
+            if value:
+                self.fired.append((self.name, player))
 
 
 def is_dish_pickup_useful(players: Sequence[PlayerState], objects, pots: _PotStates) -> bool:

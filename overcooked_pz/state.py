@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from types import MappingProxyType
-from typing import Any, Union
+from typing import Any
 
 from overcooked_pz.constants import DIRECTIONS, DISH, INGREDIENTS, MAX_INGREDIENTS, OBJECT_NAMES, SOUP, Pos
 from overcooked_pz.errors import UserError
@@ -62,7 +62,7 @@ class Soup:
         return max(0, self.cook_time - self.cooking_tick) if not self.is_idle else -1
 
 
-Obj = Union[Item, Soup]
+Obj = Item | Soup
 ONION_ITEM, TOMATO_ITEM, DISH_ITEM = Item("onion"), Item("tomato"), Item(DISH)
 ITEMS: dict[str, Item] = {"onion": ONION_ITEM, "tomato": TOMATO_ITEM, DISH: DISH_ITEM}
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from overcooked_pz.constants import ACTION_INTERACT, DIRECTION_ACTION, ACTION_STAY
+from overcooked_pz.constants import ACTION_INTERACT, ACTION_STAY, DIRECTION_ACTION
 from overcooked_pz.layout import load_layout, parse_grid
 from overcooked_pz.recipes import RecipeBook
 from overcooked_pz.rules import step
@@ -90,7 +90,9 @@ def test_human_human_games_replay_exactly(trial: str) -> None:
         # Chained replay from the first state ...
         chained, info = step(layout, chained, joint)
         expected = normalise(json.loads(rows[t + 1]["state"]))
-        assert normalise(chained.to_dict()) == expected, f"{trial} step {t}: {first_difference(expected, normalise(chained.to_dict()))}"
+        assert normalise(chained.to_dict()) == expected, (
+            f"{trial} step {t}: {first_difference(expected, normalise(chained.to_dict()))}"
+        )
         assert info.sparse == float(rows[t]["reward"]), f"{trial} step {t}: reward {info.sparse} != {rows[t]['reward']}"
         # ... and one step from each recorded state.
         recorded = OvercookedState.from_dict(json.loads(rows[t]["state"]), layout.recipe_book.time)

@@ -14,12 +14,14 @@ from collections.abc import Sequence
 
 from overcooked_pz.errors import UserError
 
-COMMANDS = ("demo", "render")
+COMMANDS = ("demo", "render", "sweep", "report", "replay")
 """Sub-command modules, in the order ``--help`` lists them."""
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="overcooked-pz", description="Overcooked-AI's kitchen for human-robot teaming research.")
+    parser = argparse.ArgumentParser(
+        prog="overcooked-pz", description="Overcooked-AI's kitchen for human-robot teaming research."
+    )
     parser.add_argument("-v", "--verbose", action="store_true", help="log progress details")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
@@ -29,7 +31,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    logging.basicConfig(
+        level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s"
+    )
     try:
         return int(args.func(args) or 0)
     except UserError as exc:

@@ -121,7 +121,9 @@ def distances(layout: Layout, position: Pos, blocked: Iterable[Pos] = ()) -> dic
     return out
 
 
-def interact_cost(layout: Layout, position: Pos, orientation: Pos, target: Pos, blocked: Iterable[Pos] = ()) -> int | None:
+def interact_cost(
+    layout: Layout, position: Pos, orientation: Pos, target: Pos, blocked: Iterable[Pos] = ()
+) -> int | None:
     """Actions needed to interact with ``target`` (moves, a turn if needed, interact)."""
     plan = plan_to_interact(layout, position, orientation, target, blocked)
     return None if plan is None else plan.cost

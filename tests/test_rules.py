@@ -1,0 +1,172 @@
+"""One tiny inline kitchen per rule of Overcooked-AI's step."""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+from overcooked_pz.constants import ACTION_EAST as E
+from overcooked_pz.constants import ACTION_INTERACT as I
+from overcooked_pz.constants import ACTION_NORTH as N
+from overcooked_pz.constants import ACTION_SOUTH as S
+from overcooked_pz.constants import ACTION_STAY as STAY
+from overcooked_pz.constants import ACTION_WEST as W
+from overcooked_pz.layout import parse_grid
+from overcooked_pz.recipes import Recipe, RecipeBook
+from overcooked_pz.rules import initial_state, step
+from overcooked_pz.state import DISH_ITEM, ONION_ITEM, TOMATO_ITEM, OvercookedState, PlayerState, Soup
+
+UP, DOWN, RIGHT, LEFT = (0, -1), (0, 1), (1, 0), (-1, 0)
+
+
+def kitchen(rows: list[str], **kwargs):
+    return parse_grid(rows, **kwargs)
+
+
+def with_players(state: OvercookedState, *players: PlayerState, objects: dict | None = None) -> OvercookedState:
+    return OvercookedState(
+        tuple(players), MappingProxyType(objects or {}), state.timestep, state.all_orders, state.bonus_orders
+    )
+
+
+CRAMPED = kitchen(["XXPXX", "O  2O", "X1  X", "XDXSX"], orders=[Recipe(("onion",) * 3)])
+
+
+def test_blocked_move_turns_without_moving() -> None:
+    state = initial_state(CRAMPED)
+    state, _ = step(CRAMPED, state, [W, STAY])  # (0, 2) is a counter
+    assert state.players[0].position == (1, 2) and state.players[0].orientation == LEFT
+
+
+def test_same_cell_collision_keeps_both_but_applies_facings() -> None:
+    state = with_players(initial_state(CRAMPED), PlayerState((1, 2), UP), PlayerState((3, 2), UP))
+    state, _ = step(CRAMPED, state, [E, W])  # both want (2, 2)
+    assert [p.position for p in state.players] == [(1, 2), (3, 2)]
+    assert [p.orientation for p in state.players] == [RIGHT, LEFT]
+
+
+def test_swap_is_a_collision() -> None:
+    state = with_players(initial_state(CRAMPED), PlayerState((1, 2), UP), PlayerState((2, 2), UP))
+    state, _ = step(CRAMPED, state, [E, W])
+    assert [p.position for p in state.players] == [(1, 2), (2, 2)]
+
+
+def test_following_into_a_vacated_cell_is_allowed_but_not_into_a_staying_partner() -> None:
+    state = with_players(initial_state(CRAMPED), PlayerState((1, 2), UP), PlayerState((2, 2), UP))
+    moved, _ = step(CRAMPED, state, [E, E])
+    assert [p.position for p in moved.players] == [(2, 2), (3, 2)]
+    blocked, _ = step(CRAMPED, state, [E, STAY])
+    assert [p.position for p in blocked.players] == [(1, 2), (2, 2)]
+
+
+def test_interacts_use_positions_before_the_move_and_player_order() -> None:
+    # Both face the same counter (2, 3)? Use the counter at (1, 0): player 0 puts an onion down,
+    # player 1 (order 2) then picks it up in the same step.
+    room = kitchen(["XXPXX", "O12 O", "X   X", "XDXSX"])
+    state = with_players(initial_state(room), PlayerState((1, 1), UP, ONION_ITEM), PlayerState((2, 1), LEFT))
+    # player 1 faces player 0's cell (floor): nothing. Player 0 drops on (1, 0) while moving away.
+    state, info = step(room, state, [I, STAY])
+    assert state.objects[(1, 0)] == ONION_ITEM and state.players[0].held is None
+    assert ("onion_drop", 0) in info.fired
+    # Interact happens where the player stood before its move: take it back while pressing south.
+    state, _ = step(room, state, [I, S])
+    assert state.players[0].held == ONION_ITEM and (1, 0) not in state.objects
+
+
+def test_pot_fills_to_three_then_refuses() -> None:
+    state = with_players(initial_state(CRAMPED), PlayerState((2, 1), UP, ONION_ITEM), PlayerState((3, 2), UP))
+    for k in range(3):
+        state, info = step(CRAMPED, state, [I, STAY])
+        assert state.objects[(2, 0)].ingredients == ("onion",) * (k + 1)
+        assert info.shaped_by_agent[0] == 3
+        state = with_players(state, PlayerState((2, 1), UP, ONION_ITEM), state.players[1], objects=dict(state.objects))
+    state, info = step(CRAMPED, state, [I, STAY])
+    assert state.players[0].held == ONION_ITEM and info.shaped_by_agent[0] == 0
+
+
+def test_new_dynamics_cooking_starts_on_empty_hand_interact_and_takes_cook_time() -> None:
+    soup = Soup(("onion",), -1, -1)
+    state = with_players(
+        initial_state(CRAMPED), PlayerState((2, 1), UP), PlayerState((3, 2), UP), objects={(2, 0): soup}
+    )
+    state, _ = step(CRAMPED, state, [I, STAY])
+    assert state.objects[(2, 0)].cooking_tick == 1 and state.objects[(2, 0)].cook_time == 20
+    for _ in range(18):
+        state, _ = step(CRAMPED, state, [STAY, STAY])
+    assert not state.objects[(2, 0)].is_ready
+    state, _ = step(CRAMPED, state, [STAY, STAY])  # the 20th step counting the one that started it
+    assert state.objects[(2, 0)].is_ready
+
+
+def test_old_dynamics_start_by_themselves_and_ignore_empty_hands() -> None:
+    state = with_players(
+        initial_state(CRAMPED), PlayerState((2, 1), UP), PlayerState((3, 2), UP), objects={(2, 0): Soup(("onion",) * 2)}
+    )
+    state, _ = step(CRAMPED, state, [I, STAY], old_dynamics=True)
+    assert state.objects[(2, 0)].is_idle
+    state = with_players(state, PlayerState((2, 1), UP, ONION_ITEM), state.players[1], objects=dict(state.objects))
+    state, _ = step(CRAMPED, state, [I, STAY], old_dynamics=True)
+    assert state.objects[(2, 0)].cooking_tick == 1
+
+
+def test_plating_consumes_the_dish_and_delivery_pays_the_order_value() -> None:
+    ready = Soup(("onion",) * 3, 20, 20)
+    state = with_players(
+        initial_state(CRAMPED), PlayerState((2, 1), UP, DISH_ITEM), PlayerState((1, 1), UP), objects={(2, 0): ready}
+    )
+    state, info = step(CRAMPED, state, [I, STAY])
+    assert state.players[0].held == ready and (2, 0) not in state.objects
+    assert info.shaped_by_agent[0] == 5
+    state = with_players(state, PlayerState((3, 2), DOWN, ready), state.players[1])
+    state, info = step(CRAMPED, state, [I, STAY])
+    assert info.sparse_by_agent == (20, 0) and state.players[0].held is None
+
+
+def test_unordered_soup_pays_zero_and_bonus_pays_double() -> None:
+    book = RecipeBook(onion_value=3, tomato_value=2)
+    room = kitchen(
+        ["XXPXX", "O  2T", "X1  X", "XDXSX"],
+        orders=[Recipe(("onion", "tomato"))],
+        bonus_orders=[Recipe(("onion", "tomato"))],
+        recipe_book=book,
+    )
+    for soup, paid in [(Soup(("tomato", "onion"), 5, 5), 10), (Soup(("onion",), 5, 5), 0)]:
+        state = with_players(initial_state(room), PlayerState((3, 2), DOWN, soup), PlayerState((1, 1), UP))
+        _, info = step(room, state, [I, STAY])
+        assert info.sparse == paid
+
+
+def test_dish_pickup_is_useful_only_when_a_pot_needs_it_and_no_dish_is_on_a_counter() -> None:
+    base = initial_state(CRAMPED)
+    at_dishes = PlayerState((1, 2), DOWN)
+    partner = PlayerState((3, 1), UP)
+    _, info = step(CRAMPED, with_players(base, at_dishes, partner), [I, STAY])
+    assert info.shaped == 0  # no pot in use
+    cooking = {(2, 0): Soup(("onion",) * 3, 3, 20)}
+    _, info = step(CRAMPED, with_players(base, at_dishes, partner, objects=cooking), [I, STAY])
+    assert info.shaped == 3 and ("useful_dish_pickup", 0) in info.fired
+    full_idle = {(2, 0): Soup(("onion",) * 3)}
+    _, info = step(CRAMPED, with_players(base, at_dishes, partner, objects=full_idle), [I, STAY])
+    assert info.shaped == 0  # an idle 3-item pot does not count
+    dish_on_counter = {(2, 0): Soup(("onion",) * 3, 3, 20), (0, 2): DISH_ITEM}
+    _, info = step(CRAMPED, with_players(base, at_dishes, partner, objects=dish_on_counter), [I, STAY])
+    assert info.shaped == 0
+    partner_has_dish = PlayerState((3, 1), UP, DISH_ITEM)
+    _, info = step(CRAMPED, with_players(base, at_dishes, partner_has_dish, objects=cooking), [I, STAY])
+    assert info.shaped == 0
+
+
+def test_dispensers_give_only_to_empty_hands() -> None:
+    room = kitchen(["XXPXX", "O  2T", "X1  X", "XDXSX"])
+    state = with_players(initial_state(room), PlayerState((3, 1), RIGHT), PlayerState((1, 1), LEFT))
+    state, info = step(room, state, [I, I])
+    assert state.players[0].held == TOMATO_ITEM and state.players[1].held == ONION_ITEM
+    assert ("tomato_pickup", 0) in info.fired and ("onion_pickup", 1) in info.fired
+    again, _ = step(room, state, [I, I])
+    assert again.players == state.players
+
+
+def test_step_is_pure() -> None:
+    state = with_players(initial_state(CRAMPED), PlayerState((2, 1), UP, ONION_ITEM), PlayerState((3, 2), UP))
+    snapshot = state.to_dict()
+    step(CRAMPED, state, [I, N])
+    assert state.to_dict() == snapshot
