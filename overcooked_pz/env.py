@@ -134,35 +134,43 @@ class KitchenEnv(ParallelEnv, EzPickle):
                 raise ValueError(f"players[{i}].position {list(p.position)} is not a floor cell of {self.layout.name}")
 
     def step(self, actions: Mapping[str, Any]):
-        if not self.agents:
+        agents = self.agents
+        if not agents:
             raise RuntimeError("step() called before reset() or after the episode ended")
-        missing = [a for a in self.agents if a not in actions]
-        if missing:
-            raise ValueError(f"missing action for {', '.join(missing)}")
-        unknown = [a for a in actions if a not in self.possible_agents]
-        if unknown:
-            raise ValueError(f"unknown agent(s) {unknown}; agents are {self.possible_agents}")
-        joint = [self._action(agent, actions[agent]) for agent in self.agents]
+        if len(actions) != len(agents) or any(a not in actions for a in agents):
+            self._check_action_keys(actions)
+        joint = [self._action(agent, actions[agent]) for agent in agents]
         self.state, info = step(self.layout, self.state, joint, old_dynamics=self.old_dynamics)
         self.last_info = info
         rewards = self._rewards(info)
-        fired: list[dict[str, bool]] = [{} for _ in self.agents]
-        for event, player in info.fired:
-            fired[player][event] = True
+        if info.fired:
+            fired: list[dict[str, bool]] = [{} for _ in agents]
+            for event, player in info.fired:
+                fired[player][event] = True
+        else:
+            fired = [{} for _ in agents]
         sparse, shaped = info.sparse_by_agent, info.shaped_by_agent
         infos = {
             agent: {"sparse_reward": sparse[i], "shaped_reward": shaped[i], "events": fired[i]}
-            for i, agent in enumerate(self.agents)
+            for i, agent in enumerate(agents)
         }
         done = self.state.timestep >= self.horizon
-        terminations = {a: False for a in self.agents}
-        truncations = {a: done for a in self.agents}
+        terminations = dict.fromkeys(agents, False)
+        truncations = dict.fromkeys(agents, done)
         observations = self._observations()
         if done:
             self.agents = []
         if self.render_mode == "human":
             self.render()
         return observations, rewards, terminations, truncations, infos
+
+    def _check_action_keys(self, actions: Mapping[str, Any]) -> None:
+        missing = [a for a in self.agents if a not in actions]
+        if missing:
+            raise ValueError(f"missing action for {', '.join(missing)}")
+        unknown = [a for a in actions if a not in self.possible_agents]
+        if unknown:
+            raise ValueError(f"unknown agent(s) {unknown}; agents are {self.possible_agents}")
 
     @staticmethod
     def _action(agent: str, action: Any) -> int:
