@@ -1,0 +1,231 @@
+"""Procedural kitchens with a chosen teaming fluency, for benchmarks beyond the shipped layouts.
+
+A grid starts as counters; floor is grown from one seed cell, each step adding a counter cell
+next to the floor. An *openness* drawn per layout weights cells by how many floor neighbours they
+would have: low openness grows 1-wide corridors and dead ends (low fluency), high openness grows
+rooms with pillars (high fluency). Pots, dishes, serving cells and dispensers go on counters next to
+the floor, then two starts on distinct free cells.
+
+Filters, in order: the grid parses (:func:`parse_grid`); it is *solvable* by the rule of
+:func:`overcooked_pz.analysis.solo_solvable`: some player (each player with ``every_solo``), with
+its partner standing still on its start, reaches a pot, dishes, a serving cell and the dispensers of
+some order, so a delivery exists even if the partner never moves (the floor is one region by
+construction, so fluency is then above 0); its fluency lies in the asked range; and it is new up to
+mirror images (the canonical terrain string, starts ignored). Only ``random.Random(seed)`` is used,
+so equal arguments give equal layouts.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import random
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+import yaml
+
+from overcooked_pz.analysis import solo_solvable, teaming_fluency
+from overcooked_pz.constants import COUNTER, DIRECTIONS, DISH_DISPENSER, FLOOR, POT, SERVING, Pos
+from overcooked_pz.layout import INGREDIENT_DISPENSER, Layout, LayoutError, flood, parse_grid
+from overcooked_pz.recipes import Recipe
+
+DEFAULT_ORDERS: tuple[tuple[str, ...], ...] = (("onion", "onion", "onion"),)
+OPENNESS_RANGE = (0.03, 30.0)
+"""Log-uniform range of the openness weight; see the module docstring."""
+START_TRIES = 20
+
+
+def _interior(width: int, height: int) -> list[Pos]:
+    return [(x, y) for y in range(1, height - 1) for x in range(1, width - 1)]
+
+
+def _floor_neighbours(cell: Pos, floor: set[Pos]) -> int:
+    return sum((cell[0] + dx, cell[1] + dy) in floor for dx, dy in DIRECTIONS)
+
+
+def carve_floor(rng: random.Random, width: int, height: int, num_free: int, openness: float) -> set[Pos]:
+    """Grow a connected floor of ``num_free`` interior cells from a random seed cell.
+
+    A candidate with ``k`` floor neighbours has weight ``openness ** (k - 1)``.
+    """
+    interior = set(_interior(width, height))
+    floor = {rng.choice(sorted(interior))}
+    while len(floor) < min(num_free, len(interior)):
+        frontier = sorted(c for c in interior - floor if _floor_neighbours(c, floor))
+        weights = [openness ** (_floor_neighbours(c, floor) - 1) for c in frontier]
+        floor.add(rng.choices(frontier, weights=weights)[0])
+    return floor
+
+
+def add_pillars(rng: random.Random, floor: set[Pos], count: int) -> set[Pos]:
+    """Turn up to ``count`` floor cells with four floor neighbours into counters (pillars),
+    keeping the floor connected: open rooms with pillars are how high fluency looks."""
+    floor = set(floor)
+    for _ in range(count):
+        spots = sorted(c for c in floor if _floor_neighbours(c, floor) == 4)
+        rng.shuffle(spots)
+        for spot in spots:
+            rest = floor - {spot}
+            if len(flood(frozenset(rest), next(iter(sorted(rest))))) == len(rest):
+                floor = rest
+                break
+    return floor
+
+
+def _feature_symbols(rng: random.Random, orders: Sequence[Recipe]) -> list[str]:
+    """One pot (sometimes two), dishes, serving, and a dispenser per needed ingredient."""
+    symbols = [POT, DISH_DISPENSER, SERVING]
+    symbols += [INGREDIENT_DISPENSER[i] for i in sorted({i for r in orders for i in r.ingredients})]
+    if rng.random() < 0.3:
+        symbols.append(POT)
+    return symbols
+
+
+def place_features(
+    rng: random.Random, width: int, height: int, floor: set[Pos], symbols: Sequence[str]
+) -> dict[Pos, str] | None:
+    """Put each symbol on a distinct non-floor cell next to the floor; ``None`` if there is no room."""
+    spots = sorted(
+        (x, y) for y in range(height) for x in range(width) if (x, y) not in floor and _floor_neighbours((x, y), floor)
+    )
+    if len(spots) < len(symbols):
+        return None
+    return dict(zip(rng.sample(spots, len(symbols)), symbols))
+
+
+def grid_rows(width: int, height: int, floor: set[Pos], features: dict[Pos, str], starts: Sequence[Pos]) -> list[str]:
+    """The grid text: counters, floor, features and player digits."""
+    rows = []
+    for y in range(height):
+        row = []
+        for x in range(width):
+            cell = (x, y)
+            row.append(features.get(cell, FLOOR if cell in floor else COUNTER))
+        rows.append(row)
+    for k, (x, y) in enumerate(starts):
+        rows[y][x] = str(k + 1)
+    return ["".join(r) for r in rows]
+
+
+def canonical_terrain(layout: Layout) -> str:
+    """The terrain string that is least among the layout and its mirror images (starts ignored)."""
+    rows = list(layout.terrain)
+    variants = [rows, [r[::-1] for r in rows], rows[::-1], [r[::-1] for r in rows[::-1]]]
+    return min("\n".join(v) for v in variants)
+
+
+def random_layout(
+    rng: random.Random,
+    *,
+    size: tuple[int, int],
+    num_free: int,
+    orders: Sequence[Recipe],
+    name: str,
+    openness: float | None = None,
+    pillars: int | None = None,
+    every_solo: bool = False,
+) -> Layout | None:
+    """One candidate kitchen, or ``None`` when this draw fails to parse or is not solvable.
+
+    ``openness`` and ``pillars`` are drawn when not given (pillars only in open, room-like draws).
+    """
+    width, height = size
+    lo, hi = OPENNESS_RANGE
+    weight = openness if openness is not None else math.exp(rng.uniform(math.log(lo), math.log(hi)))
+    if pillars is None:
+        pillars = rng.randint(0, max(0, num_free // 8)) if weight > 1.0 else 0
+    interior = (width - 2) * (height - 2)
+    grown = carve_floor(rng, width, height, min(interior, num_free + pillars), weight)
+    floor = add_pillars(rng, grown, len(grown) - num_free)
+    if len(floor) != num_free:
+        return None
+    features = place_features(rng, width, height, floor, _feature_symbols(rng, orders))
+    if features is None or len(floor) < 2:
+        return None
+    cells = sorted(floor)
+    for _ in range(START_TRIES):
+        starts = rng.sample(cells, 2)
+        try:
+            layout = parse_grid(grid_rows(width, height, floor, features, starts), name=name, orders=orders)
+        except LayoutError:
+            return None
+        if solo_solvable(layout, every=every_solo):
+            return layout
+    return None
+
+
+class _BlockDumper(yaml.SafeDumper):
+    """Writes multi-line strings (the grid) as ``|`` blocks, as in the shipped YAML layouts."""
+
+
+def _str_block(dumper: yaml.SafeDumper, value: str) -> Any:
+    style = "|" if "\n" in value else None
+    return dumper.represent_scalar("tag:yaml.org,2002:str", value, style=style)
+
+
+_BlockDumper.add_representer(str, _str_block)
+
+
+def layout_yaml(layout: Layout) -> str:
+    """The layout in our YAML format (readable by :func:`overcooked_pz.layout.read_layout_file`)."""
+    data = layout.to_yaml_dict()
+    data["grid"] = data["grid"] + "\n"
+    return yaml.dump(data, Dumper=_BlockDumper, sort_keys=False, default_flow_style=None, width=1000)
+
+
+def _recipes(orders: Iterable[Iterable[str]]) -> tuple[Recipe, ...]:
+    return tuple(Recipe(tuple(o)) for o in orders)
+
+
+def generate_layouts(
+    n: int,
+    *,
+    size: tuple[int, int] = (9, 7),
+    fluency: tuple[float, float] = (0.0, 1.0),
+    seed: int = 0,
+    orders: Iterable[Iterable[str]] = DEFAULT_ORDERS,
+    max_tries: int = 20_000,
+    free_cells: tuple[int, int] | None = None,
+    name_prefix: str = "generated",
+    every_solo: bool = False,
+) -> list[Layout]:
+    """Up to ``n`` distinct solvable kitchens of ``size`` (width, height) with fluency in ``fluency``.
+
+    ``free_cells`` bounds the floor size (default: 35%..85% of the interior). Stops after
+    ``max_tries`` candidates, so fewer than ``n`` come back when the range is hard to hit.
+    ``every_solo`` asks that each player, not just one, can deliver while the other stands still.
+    """
+    width, height = size
+    if width < 4 or height < 4:
+        raise ValueError(f"size must be at least 4x4, got {width}x{height}")
+    if n < 0 or max_tries < 0:
+        raise ValueError(f"n and max_tries must be >= 0, got {n} and {max_tries}")
+    lo, hi = fluency
+    if not 0.0 <= lo <= hi <= 1.0:
+        raise ValueError(f"fluency range must satisfy 0 <= lo <= hi <= 1, got {lo}:{hi}")
+    interior = (width - 2) * (height - 2)
+    free_lo, free_hi = free_cells or (max(2, round(0.35 * interior)), max(2, round(0.85 * interior)))
+    if not 2 <= free_lo <= free_hi <= interior:
+        raise ValueError(f"free_cells must lie in 2..{interior} for {width}x{height}, got {free_lo}:{free_hi}")
+    recipes = _recipes(orders)
+    if not recipes:
+        raise ValueError("orders must name at least one recipe")
+    rng = random.Random(seed)
+    seen: set[str] = set()
+    out: list[Layout] = []
+    for _ in range(max_tries):
+        if len(out) >= n:
+            break
+        name = f"{name_prefix}_{len(out) + 1:03d}"
+        num_free = rng.randint(free_lo, free_hi)
+        layout = random_layout(rng, size=size, num_free=num_free, orders=recipes, name=name, every_solo=every_solo)
+        if layout is None:
+            continue
+        value = teaming_fluency(layout).fluency
+        key = canonical_terrain(layout)
+        if lo - 1e-9 <= value <= hi + 1e-9 and key not in seen:
+            seen.add(key)
+            notes = f"generated (seed {seed}, {width}x{height}): fluency {value:.2%}"
+            out.append(dataclasses.replace(layout, notes=notes))
+    return out
