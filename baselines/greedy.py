@@ -1,0 +1,441 @@
+"""The scripted partners of the paper: :class:`GreedyAgent` (GA) and the instruction-following
+:class:`InstructableGreedy`, the stand-in for a human in closed-loop runs.
+
+The subtask rules live in :func:`overcooked_pz.tasks.greedy_choices` (shared with the analysis);
+this module adds motion, noise, and getting unstuck.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+from overcooked_pz.constants import (
+    ACTION_DIRECTION,
+    ACTION_INTERACT,
+    ACTION_STAY,
+    DIRECTION_ACTION,
+    DIRECTIONS,
+    NUM_ACTIONS,
+    Pos,
+)
+from overcooked_pz.errors import UserError
+from overcooked_pz.layout import Layout
+from overcooked_pz.planning.bfs import distances, plan_to_cell, plan_to_interact
+from overcooked_pz.policy import Message, Policy, cell_of
+from overcooked_pz.state import OvercookedState, PlayerState
+from overcooked_pz.tasks import (
+    DROP_ITEM,
+    PICKUP_ITEM,
+    PICKUP_OF,
+    Subtask,
+    greedy_choices,
+    interact_cost,
+    region,
+    resolve_target,
+    subtask_done,
+)
+
+WORK_TERRAIN = frozenset("OTPDS")
+"""Cells agents come to work at: an idle agent does not wait next to them."""
+STUCK_WINDOW = 4
+"""Ticks of pose history: a pose seen again this soon after a move means no progress (blocked,
+or dancing with the partner around the same cells)."""
+BLOCK_MODES = ("always", "adjacent", "never")
+
+
+def _adjacent(a: Pos, b: Pos) -> bool:
+    return abs(a[0] - b[0]) + abs(a[1] - b[1]) == 1
+
+
+def waiting_cells(layout: Layout, pos: Pos) -> tuple[Pos, ...]:
+    """Open floor cells of ``pos``'s region to wait on: three or more floor neighbours and no
+    pot, dispenser or serving cell next to them (else any cell with three or more neighbours)."""
+    return _waiting_cells(layout.terrain, layout.floor, region(layout, pos))
+
+
+@lru_cache(maxsize=256)
+def _waiting_cells(terrain: tuple[str, ...], floor: frozenset[Pos], cells: frozenset[Pos]) -> tuple[Pos, ...]:
+    def degree(c: Pos) -> int:
+        return sum((c[0] + dx, c[1] + dy) in floor for dx, dy in DIRECTIONS)
+
+    def near_feature(c: Pos) -> bool:
+        return any(terrain[c[1] + dy][c[0] + dx] in WORK_TERRAIN for dx, dy in DIRECTIONS)
+
+    open_cells = [c for c in cells if degree(c) >= 3]
+    quiet = [c for c in open_cells if not near_feature(c)]
+    return tuple(sorted(quiet or open_cells))
+
+
+class GreedyAgent(Policy):
+    """Overcooked-AI's GreedyHumanModel generalised to every order (see
+    :func:`~overcooked_pz.tasks.greedy_choices`): each tick it picks the lowest-cost subtask of the
+    first rule that applies and takes the first action of the BFS plan to it.
+
+    ``block_partner``: ``"always"`` (default) plans around the partner's current cell, falling
+    back to the plan through it when that is the only way (measured, 400 steps, seeds 0-2: it
+    avoids the head-on deadlocks of ring kitchens, coordination_ring 100-120 -> 200,
+    counter_circuit_o_1order 40-60 -> 160-180); ``"adjacent"`` only when the partner is next to
+    it; ``"never"`` ignores the partner, as Overcooked-AI's GreedyHumanModel does.
+    ``auto_unstuck``: when its (position, orientation, held item) repeats within
+    :data:`STUCK_WINDOW` ticks after a move and the plan asks for another move, take a random
+    action that changes its position, or stay (counted in ``stats.counters["stuck_steps"]``). An
+    agent with nothing to do waits on an open cell (:func:`waiting_cells`) and steps aside when
+    its partner comes next to it. ``handoffs`` (default True): what it cannot use itself goes on a
+    counter its partner reaches (False: Overcooked-AI's rule, which scores 0 on
+    forced_coordination). ``boltzmann_rationality`` (None: argmin)
+    samples subtasks with probability ~ exp(-beta * cost), resampled only when the candidate set
+    changes (so it does not dither), and actions by exp(-beta * cost-to-go). ``noise``: the
+    probability of a uniformly random action. It never adapts and never talks.
+    """
+
+    name = "greedy"
+
+    def __init__(
+        self,
+        auto_unstuck: bool = True,
+        boltzmann_rationality: float | None = None,
+        noise: float = 0.0,
+        block_partner: str = "always",
+        handoffs: bool = True,
+        old_dynamics: bool = False,
+    ) -> None:
+        super().__init__()
+        if block_partner not in BLOCK_MODES:
+            raise UserError(f"block_partner: {block_partner!r} is not one of {', '.join(BLOCK_MODES)}")
+        if not 0 <= noise <= 1:
+            raise UserError(f"noise: {noise} is not a probability in [0, 1]")
+        if boltzmann_rationality is not None and boltzmann_rationality < 0:
+            raise UserError(f"boltzmann_rationality: {boltzmann_rationality} must be >= 0")
+        self.auto_unstuck = auto_unstuck
+        self.boltzmann_rationality = boltzmann_rationality
+        self.noise = noise
+        self.block_partner = block_partner
+        self.handoffs = handoffs
+        self.old_dynamics = old_dynamics
+        self._init_episode()
+
+    def _init_episode(self) -> None:
+        self.subtask: Subtask | None = None
+        self._recent: deque[tuple[Pos, Pos, str | None]] = deque(maxlen=STUCK_WINDOW)
+        self._last_action: int = ACTION_STAY
+        self._options_key: tuple[Subtask, ...] = ()
+
+    def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
+        super().reset(layout, index, seed)
+        self._init_episode()
+        self.stats.counters.setdefault("stuck_steps", 0)
+
+    # -------------------------------------------------------------- choice
+
+    def choose_subtask(self, state: OvercookedState) -> Subtask | None:
+        """The subtask to work on this tick."""
+        assert self.layout is not None
+        options = greedy_choices(self.layout, state, self.index, self.old_dynamics, self.handoffs)
+        if not options:
+            return None
+        if self.boltzmann_rationality is None:
+            return min(options, key=lambda o: (o[1], o[0].sort_key))[0]
+        key = tuple(sorted((s for s, _ in options), key=lambda t: t.sort_key))
+        if key == self._options_key and self.subtask in key:
+            return self.subtask
+        self._options_key = key
+        return self._sample([s for s, _ in options], [c for _, c in options])
+
+    def _sample(self, items: list[Any], costs: list[float]) -> Any:
+        beta = self.boltzmann_rationality or 0.0
+        low = min(costs)
+        weights = [math.exp(-beta * (c - low)) if c < math.inf else 0.0 for c in costs]
+        if sum(weights) <= 0:
+            return self.rng.choice(items)
+        return self.rng.choices(items, weights)[0]
+
+    # -------------------------------------------------------------- motion
+
+    def _blocked(self, state: OvercookedState) -> tuple[Pos, ...]:
+        me = state.players[self.index].position
+        others = [p.position for i, p in enumerate(state.players) if i != self.index]
+        if self.block_partner == "never":
+            return ()
+        if self.block_partner == "always":
+            return tuple(others)
+        return tuple(p for p in others if _adjacent(p, me))
+
+    def action_towards(self, state: OvercookedState, target: Pos) -> int:
+        """First action of the plan to interact with ``target`` (around the partner if possible)."""
+        assert self.layout is not None
+        me = state.players[self.index]
+        blocked = self._blocked(state)
+        plan = plan_to_interact(self.layout, me.position, me.orientation, target, blocked)
+        if plan is None and blocked:
+            blocked = ()
+            plan = plan_to_interact(self.layout, me.position, me.orientation, target)
+        if plan is None:
+            return ACTION_STAY
+        if self.boltzmann_rationality is not None:
+            return self._boltzmann_action(state, target, blocked)
+        return plan.actions[0]
+
+    def action_to_cell(self, state: OvercookedState, cell: Pos) -> int:
+        """First action of the plan to stand on ``cell``; stay when there or unreachable."""
+        assert self.layout is not None
+        me = state.players[self.index]
+        blocked = self._blocked(state)
+        plan = plan_to_cell(self.layout, me.position, me.orientation, cell, blocked)
+        if plan is None and blocked:
+            plan = plan_to_cell(self.layout, me.position, me.orientation, cell)
+        return plan.actions[0] if plan is not None and plan.actions else ACTION_STAY
+
+    def _boltzmann_action(self, state: OvercookedState, target: Pos, blocked: tuple[Pos, ...]) -> int:
+        assert self.layout is not None
+        me = state.players[self.index]
+        block = frozenset(blocked)
+        here = interact_cost(self.layout, me, target, block)
+        costs = []
+        for action in range(NUM_ACTIONS):
+            if action == ACTION_INTERACT:
+                costs.append(1.0 if here == 1 else here + 1)
+            elif action == ACTION_STAY:
+                costs.append(here + 1)
+            else:
+                d = ACTION_DIRECTION[action]
+                nxt = self.layout.moves[(me.position, d)]
+                nxt = me.position if nxt in block else nxt
+                costs.append(1 + interact_cost(self.layout, PlayerState(nxt, d), target, block))
+        return self._sample(list(range(NUM_ACTIONS)), costs)
+
+    def _unstick(self, state: OvercookedState) -> int:
+        """A random action that changes position, or stay (Overcooked-AI keeps staying among the
+        options, which breaks the lock-step cycles two agents fall into in single-file passages)."""
+        assert self.layout is not None
+        me = state.players[self.index].position
+        others = {p.position for i, p in enumerate(state.players) if i != self.index}
+        moves = [DIRECTION_ACTION[d] for d in DIRECTIONS if (n := self.layout.moves[(me, d)]) != me and n not in others]
+        return self.rng.choice(moves + [ACTION_STAY])
+
+    # -------------------------------------------------------------- act
+
+    def act(self, state: OvercookedState, clock: Any = None) -> int:
+        action = self._act(state)
+        return self._finish(state, action)
+
+    def _act(self, state: OvercookedState) -> int:
+        assert self.layout is not None
+        self.subtask = self.choose_subtask(state)
+        if self.subtask is None:
+            return self._idle(state)
+        target = self.subtask.target
+        assert target is not None
+        return self.action_towards(state, target)
+
+    def _idle(self, state: OvercookedState) -> int:
+        """Nothing to do: wait on the nearest open cell (see :func:`waiting_cells`), so an idle
+        agent never parks in a doorway or on a stand cell, and step aside when the partner is next
+        to it."""
+        assert self.layout is not None
+        me = state.players[self.index].position
+        others = {p.position for i, p in enumerate(state.players) if i != self.index}
+        spots = [c for c in waiting_cells(self.layout, me) if c not in others]
+        if spots and me not in spots:
+            dist = distances(self.layout, me, tuple(others))
+            reachable_spots = [c for c in spots if c in dist]
+            if reachable_spots:
+                return self.action_to_cell(state, min(reachable_spots, key=lambda c: (dist[c], c)))
+        if self.auto_unstuck and any(_adjacent(p, me) for p in others):
+            return self._unstick(state)
+        return ACTION_STAY
+
+    def _finish(self, state: OvercookedState, action: int) -> int:
+        me = state.players[self.index]
+        pose = (me.position, me.orientation, None if me.held is None else me.held.name)
+        moved_last = self._last_action in ACTION_DIRECTION
+        if self.auto_unstuck and moved_last and pose in self._recent and action in ACTION_DIRECTION:
+            self.stats.count("stuck_steps")
+            action = self._unstick(state)
+        self._recent.append(pose)
+        if self.noise and self.rng.random() < self.noise:
+            action = self.rng.randrange(NUM_ACTIONS)
+        self._last_action = action
+        return action
+
+
+# ---------------------------------------------------------------- instructions
+
+
+@dataclass
+class _Instruction:
+    """An accepted instruction waiting for its reaction delay, then executed."""
+
+    intent: dict[str, Any]
+    sender: int
+    start: int
+    arrived: int | None = None
+    sender_at_arrival: Pos | None = None
+    picked: bool = False
+
+
+ADAPT_ACTIONS = ("adapt_to", "move_to", "goto")
+
+
+class InstructableGreedy(GreedyAgent):
+    """A :class:`GreedyAgent` that follows the partner's instructions (``Message.intent``):
+
+    - ``{"action": "adapt_to", "cell": [x, y]}``: walk to the cell and wait there until the
+      instructor's path is clear (it has moved and is no longer next to us, or it reached the
+      end of ``intent["path"]`` when given), or ``adapt_timeout`` ticks after arriving; then resume.
+    - ``{"action": "pickup", "item": "dish"}``: put down what it holds, pick that item up.
+    - ``{"action": "drop", "item": "onion", "cell": [x, y]}``: get the item if needed, put it on
+      that counter (the nearest empty one without a cell).
+    - ``{"action": "wait", "ticks": n}``: stay ``n`` ticks (default 5).
+    - ``{"action": "subtask", "subtask": "pot ingredient into pot at (2, 0)"}``: do that subtask.
+
+    Each instruction is accepted with probability ``compliance`` and acted on ``reaction_delay``
+    ticks after it was sent; a newer one replaces the current one. Counts go to
+    ``instructions_followed`` / ``instructions_ignored`` / ``instructions_completed``.
+    """
+
+    name = "instructable"
+
+    def __init__(
+        self,
+        compliance: float = 1.0,
+        reaction_delay: int = 0,
+        adapt_timeout: int = 20,
+        **greedy: Any,
+    ) -> None:
+        if not 0 <= compliance <= 1:
+            raise UserError(f"compliance: {compliance} is not a probability in [0, 1]")
+        if reaction_delay < 0 or adapt_timeout < 1:
+            raise UserError("reaction_delay must be >= 0 and adapt_timeout >= 1")
+        super().__init__(**greedy)
+        self.compliance = compliance
+        self.reaction_delay = reaction_delay
+        self.adapt_timeout = adapt_timeout
+        self.instruction: _Instruction | None = None
+        self._prev: OvercookedState | None = None
+
+    def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
+        super().reset(layout, index, seed)
+        for key in ("instructions_followed", "instructions_ignored", "instructions_completed"):
+            self.stats.counters.setdefault(key, 0)
+        self.instruction = None
+        self._prev = None
+
+    def receive(self, message: Message) -> None:
+        if message.kind != "instruction" or not message.intent.get("action"):
+            return
+        if self.rng.random() >= self.compliance:
+            self.stats.count("instructions_ignored")
+            return
+        self.stats.count("instructions_followed")
+        self.instruction = _Instruction(dict(message.intent), message.sender, message.timestep + self.reaction_delay)
+
+    def _act(self, state: OvercookedState) -> int:
+        prev, self._prev = self._prev, state
+        todo = self.instruction
+        if todo is None or state.timestep < todo.start:
+            return super()._act(state)
+        action = self._follow(state, prev, todo)
+        if action is None:
+            self.instruction = None
+            self.stats.count("instructions_completed")
+            return super()._act(state)
+        return action
+
+    def _follow(self, state: OvercookedState, prev: OvercookedState | None, todo: _Instruction) -> int | None:
+        """The action for the current instruction, or None when it is finished (or impossible)."""
+        kind = todo.intent["action"]
+        if kind in ADAPT_ACTIONS:
+            return self._adapt(state, todo)
+        if kind == "wait":
+            return ACTION_STAY if state.timestep < todo.start + int(todo.intent.get("ticks", 5)) else None
+        if kind == "pickup":
+            return self._pickup(state, str(todo.intent.get("item", "")))
+        if kind == "drop":
+            return self._drop(state, todo)
+        if kind == "subtask":
+            return self._subtask(state, prev, todo)
+        return None
+
+    def _adapt(self, state: OvercookedState, todo: _Instruction) -> int | None:
+        assert self.layout is not None
+        try:
+            cell = cell_of(todo.intent["cell"])
+        except (KeyError, TypeError, ValueError, IndexError):
+            return None
+        me = state.players[self.index]
+        if cell not in self.layout.floor or state.timestep > todo.start + 3 * self.adapt_timeout:
+            return None
+        sender = state.players[todo.sender].position if todo.sender < len(state.players) else None
+        if me.position != cell:
+            return self.action_to_cell(state, cell)
+        if todo.arrived is None:
+            todo.arrived, todo.sender_at_arrival = state.timestep, sender
+        if state.timestep - todo.arrived >= self.adapt_timeout:
+            return None
+        if sender is not None and self._path_clear(todo, sender, me.position):
+            return None
+        return ACTION_STAY
+
+    def _path_clear(self, todo: _Instruction, sender: Pos, me: Pos) -> bool:
+        path = todo.intent.get("path")
+        if path:
+            return sender == cell_of(path[-1])
+        return sender != todo.sender_at_arrival and not _adjacent(sender, me)
+
+    def _pickup(self, state: OvercookedState, item: str) -> int | None:
+        me = state.players[self.index]
+        if item not in PICKUP_OF:
+            return None
+        if me.held is not None:
+            if me.held.name == item:
+                return None
+            return self._do(state, Subtask(DROP_ITEM))
+        return self._do(state, Subtask(PICKUP_OF[item]))
+
+    def _drop(self, state: OvercookedState, todo: _Instruction) -> int | None:
+        me = state.players[self.index]
+        item = str(todo.intent.get("item", ""))
+        cell = todo.intent.get("cell")
+        target = cell_of(cell) if cell is not None else None
+        if me.held is None:
+            if todo.picked:
+                return None  # dropped
+            if item not in PICKUP_OF:
+                return None
+            return self._do(state, Subtask(PICKUP_OF[item]))
+        if item and me.held.name != item:
+            return self._do(state, Subtask(DROP_ITEM)) if not todo.picked else None
+        todo.picked = True
+        if target is not None and target in state.objects:
+            target = None
+        return self._do(state, Subtask(DROP_ITEM, target))
+
+    def _subtask(self, state: OvercookedState, prev: OvercookedState | None, todo: _Instruction) -> int | None:
+        assert self.layout is not None
+        try:
+            subtask = Subtask.parse(str(todo.intent.get("subtask", "")))
+        except ValueError:
+            return None
+        if (
+            prev is not None
+            and todo.arrived is not None
+            and subtask_done(self.layout, prev, state, self.index, subtask)
+        ):
+            return None
+        todo.arrived = state.timestep
+        if state.timestep > todo.start + 3 * self.adapt_timeout:
+            return None
+        return self._do(state, subtask)
+
+    def _do(self, state: OvercookedState, subtask: Subtask) -> int | None:
+        assert self.layout is not None
+        resolved = resolve_target(self.layout, state, self.index, subtask)
+        if resolved is None or resolved.target is None:
+            return None
+        if subtask.kind == PICKUP_ITEM and resolved.target not in state.objects:
+            return None
+        return self.action_towards(state, resolved.target)
