@@ -1,0 +1,74 @@
+"""``overcooked-pz study``: serve the instruction-rating study; ``study report``: its table and chart."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from overcooked_pz.errors import UserError
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "study",
+        help="rate the agent's instructions on benchmark frames in the browser (and report)",
+        description=(
+            "Serve a page showing each frame with the agent's instruction, asking for 1-5 ratings "
+            "of reasonability and consistency; ratings go to --db. "
+            "'study report --db DB' prints mean (sd) per frame and saves a bar chart."
+        ),
+    )
+    parser.add_argument("--frames", help="a frame file or a folder of frame files (YAML/JSON)")
+    parser.add_argument(
+        "--instructions",
+        help="instructions to rate instead of the oracle's: YAML/JSON {frame id: text} or JSONL {id, instruction}",
+    )
+    parser.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
+    parser.add_argument("--port", type=int, default=8001, help="port (default 8001)")
+    parser.add_argument("--db", default="study.sqlite", help="SQLite file for the ratings (default study.sqlite)")
+    parser.set_defaults(func=run)
+    sub = parser.add_subparsers(dest="study_command", metavar="SUBCOMMAND")
+    report = sub.add_parser(
+        "report",
+        help="the ratings table (mean (sd) per frame) and a bar chart",
+        description="Print the ratings table and save ratings.png (and ratings.md) in --out.",
+    )
+    report.add_argument(
+        "--db", dest="report_db", default="study.sqlite", help="the study's SQLite file (default study.sqlite)"
+    )
+    report.add_argument(
+        "--out", default=None, help="folder for ratings.png and ratings.md (default: next to the database)"
+    )
+    report.set_defaults(func=run_report)
+
+
+def run(args: argparse.Namespace) -> int:
+    if not args.frames:
+        raise UserError("--frames: give a frame file or folder (or use 'study report')")
+    try:
+        from aiohttp import web
+    except ImportError:
+        raise UserError("the study server needs aiohttp: pip install 'overcooked-pz[web]'") from None
+    from overcooked_pz.web.study import StudyConfig, make_study_app
+
+    app = make_study_app(StudyConfig(args.frames, args.db, args.instructions))
+    shown = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
+    print(f"overcooked-pz study: open http://{shown}:{args.port}/study (ratings go to {args.db})")
+    web.run_app(app, host=args.host, port=args.port, print=None)
+    return 0
+
+
+def run_report(args: argparse.Namespace) -> int:
+    from overcooked_pz.web.study import markdown_table, plot_ratings, summarize
+
+    rows = summarize(args.report_db)
+    if not rows:
+        raise UserError(f"{args.report_db}: no ratings yet")
+    table = markdown_table(rows)
+    print(table)
+    out = Path(args.out) if args.out else Path(args.report_db).resolve().parent
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "ratings.md").write_text(table + "\n")
+    chart = plot_ratings(rows, out / "ratings.png")
+    print(f"\nwrote {out / 'ratings.md'} and {chart}")
+    return 0
