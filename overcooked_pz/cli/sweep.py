@@ -1,0 +1,105 @@
+"""``overcooked-pz sweep CONFIG.yaml``: run a sweep (resuming), then print its report table."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from overcooked_pz.errors import UserError
+from overcooked_pz.harness.config import load_config
+from overcooked_pz.harness.executors import EXECUTORS, run_sweep
+from overcooked_pz.harness.report import default_report_dir, write_report
+from overcooked_pz.harness.results import load_records
+from overcooked_pz.harness.runner import episodes, record_key
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "sweep",
+        help="run teams x layouts x seeds x clocks from a YAML config",
+        description=(
+            "Run every episode of a sweep config not yet in its results file (JSON Lines; a rerun "
+            "resumes), then write the report (report.md, summary.csv, plots) next to the results "
+            "and print the score table."
+        ),
+    )
+    parser.add_argument("config", metavar="CONFIG", help="sweep YAML (e.g. configs/quickstart.yaml)")
+    parser.add_argument(
+        "--workers",
+        type=_positive,
+        default=1,
+        help="processes to run episodes on (default 1; >1 implies --executor process)",
+    )
+    parser.add_argument(
+        "--executor",
+        choices=EXECUTORS,
+        default=None,
+        help="serial (default), process, or ray (address from the config or RAY_ADDRESS)",
+    )
+    parser.add_argument("--output", default=None, help="results file (default: the config's output)")
+    parser.add_argument("--limit", type=_positive, default=None, help="run at most N unfinished episodes")
+    parser.add_argument(
+        "--report-dir",
+        default=None,
+        help="where the report goes (default: 'report' beside results.jsonl, else RESULTS_report)",
+    )
+    parser.add_argument("--no-report", action="store_true", help="skip the report at the end")
+    parser.add_argument("--dry-run", action="store_true", help="validate the config and list the episodes to run")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    config = load_config(args.config)
+    executor = args.executor or ("process" if args.workers > 1 else "serial")
+    if executor == "serial" and args.workers > 1:
+        raise UserError("--workers: needs --executor process or ray (serial runs one episode at a time)")
+    output = Path(args.output or config.output)
+    if args.dry_run:
+        return _dry_run(config, output, args.limit)
+    summary = run_sweep(
+        config,
+        output=str(output),
+        executor=executor,
+        workers=args.workers,
+        limit=args.limit,
+        progress=None if args.quiet else sys.stderr,
+    )
+    print(
+        f"{config.name}: ran {summary.ran} episodes in {summary.wall_s:.1f}s ({summary.skipped} already finished, {summary.total} in the config) -> {summary.path}"
+    )
+    if args.no_report:
+        return 0
+    keys = {spec.key for spec in episodes(config)}
+    records = [r for r in load_records(output) if record_key(r) in keys]
+    report = write_report(records, args.report_dir or default_report_dir(output), title=config.name)
+    print()
+    print(report.table)
+    print()
+    print("wrote " + ", ".join(str(f) for f in report.files))
+    return 0
+
+
+def _dry_run(config, output: Path, limit: int | None) -> int:
+    from overcooked_pz.harness.executors import pending_specs
+    from overcooked_pz.harness.results import ResultsFile
+
+    todo, skipped = pending_specs(config, ResultsFile(output), limit)
+    print(
+        f"{config.name}: {config.num_episodes} episodes ({len(config.teams)} teams x {len(config.layouts)} layouts x {len(config.clocks)} clocks x {len(config.seeds)} seeds), config hash {config.config_hash}"
+    )
+    print(f"{skipped} already in {output}; {len(todo)} to run")
+    for spec in todo:
+        print(f"  {spec.team.name}  {spec.layout}  seed {spec.seed}  {spec.clock.label}")
+    return 0

@@ -1,0 +1,460 @@
+"""Sweep configs: YAML in, typed frozen dataclasses out, every error naming the field and value.
+
+A sweep is teams x layouts x seeds x clocks::
+
+    name: quickstart
+    teams:
+      - name: GA+GA
+        partners: [{name: greedy}, {name: greedy, params: {noise: 0.1}}]
+    layouts: [cramped_room, monta_07]      # or {fluency: "0.0:0.5"} or {names: [...]}
+    seeds: {n: 3}                           # or [0, 1, 2]
+    clocks: [{mode: paused}, {mode: realtime, tick_hz: 6.67, latency: {fixed: 0.5}}]
+    horizon: 400
+    old_dynamics: false
+    record: false                           # keep trajectories for ``overcooked-pz replay``
+    output: runs/quickstart/results.jsonl   # the default: runs/NAME/results.jsonl
+    ray: {address: auto}
+
+A partner ``name`` is a registered policy (``baselines.make_policy``) or ``module:Class`` for a
+:class:`~overcooked_pz.policy.Policy` of your own.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import importlib
+import json
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
+from overcooked_pz.errors import UserError
+from overcooked_pz.layout import LAYOUT_DIR, LayoutError, layout_names, load_layout
+
+DOCUMENTED_POLICIES = ("greedy", "instructable", "random", "stay")
+"""Names the baselines registry is documented to hold (used if it cannot list its own)."""
+BENCHMARK_DIR = LAYOUT_DIR / "benchmark"
+TOP_LEVEL = ("name", "teams", "layouts", "seeds", "clocks", "horizon", "old_dynamics", "record", "output", "ray")
+
+
+# ----------------------------------------------------------------------------- policies
+def known_policy_names() -> tuple[str, ...]:
+    """The registry's policy names (``baselines``), however that package chooses to list them."""
+    try:
+        baselines = importlib.import_module("baselines")
+    except ImportError:
+        return DOCUMENTED_POLICIES
+    lister = getattr(baselines, "policy_names", None) or getattr(baselines, "available_policies", None)
+    if callable(lister):
+        return tuple(sorted(lister()))
+    for attr in ("POLICIES", "REGISTRY", "POLICY_REGISTRY"):
+        table = getattr(baselines, attr, None)
+        if isinstance(table, Mapping):
+            return tuple(sorted(table))
+    return DOCUMENTED_POLICIES
+
+
+def _check_params(name: str, params: Mapping[str, Any], where: str) -> None:
+    """Unknown parameter names fail at load time, not in the middle of a sweep."""
+    try:
+        lister = importlib.import_module("baselines").policy_parameters
+        known = list(lister(name))
+    except (ImportError, AttributeError, UserError):
+        return
+    for key in params:
+        if key not in known:
+            close = difflib.get_close_matches(key, known, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise UserError(f"{where}.{key}: unknown parameter of {name!r} (known: {', '.join(known) or 'none'}){hint}")
+
+
+def import_policy_class(name: str, where: str) -> type:
+    """``package.module:Class`` -> the class, or a UserError naming the field."""
+    module_name, _, attr = name.partition(":")
+    try:
+        cls = getattr(importlib.import_module(module_name), attr)
+    except (ImportError, AttributeError) as exc:
+        raise UserError(f"{where}: cannot import policy {name!r}: {exc}") from None
+    if not isinstance(cls, type):
+        raise UserError(f"{where}: {name!r} is not a class")
+    return cls
+
+
+# ----------------------------------------------------------------------------- dataclasses
+@dataclass(frozen=True)
+class PartnerSpec:
+    """One player of a team: a policy name and its parameters."""
+
+    name: str
+    params: Mapping[str, Any] = field(default_factory=dict)
+    deliberate: Mapping[str, str] | None = None
+    """If set (``{while_thinking, module}``), every decision goes through the clock
+    (:class:`overcooked_pz.clock.DeliberatingPolicy`): a stand-in for a slow model's pace."""
+
+    def to_config(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"name": self.name, "params": dict(self.params)}
+        if self.deliberate is not None:
+            out["deliberate"] = dict(self.deliberate)
+        return out
+
+
+@dataclass(frozen=True)
+class TeamSpec:
+    """Two partners; player 0 is ``partners[0]``."""
+
+    name: str
+    partners: tuple[PartnerSpec, ...]
+
+    def to_config(self) -> dict[str, Any]:
+        return {"name": self.name, "partners": [p.to_config() for p in self.partners]}
+
+    @property
+    def partners_key(self) -> str:
+        """The partners as canonical JSON: part of the episode key, so a renamed parameter reruns."""
+        return canonical_json([p.to_config() for p in self.partners])
+
+
+@dataclass(frozen=True)
+class SweepConfig:
+    """A resolved sweep: every layout name checked, seeds expanded, clocks parsed."""
+
+    name: str
+    teams: tuple[TeamSpec, ...]
+    layouts: tuple[str, ...]
+    seeds: tuple[int, ...]
+    clocks: tuple[ClockSpec, ...]
+    horizon: int = 400
+    old_dynamics: bool = False
+    record: bool = False
+    output: str = "runs/sweep/results.jsonl"
+    ray_address: str | None = None
+    fluency: Mapping[str, float | None] = field(default_factory=dict)
+    """Teaming fluency of each layout (``None`` where it cannot be computed)."""
+
+    def to_config(self) -> dict[str, Any]:
+        """The resolved config as plain data (what the hash and ``--dry-run`` listings show)."""
+        return {
+            "name": self.name,
+            "teams": [t.to_config() for t in self.teams],
+            "layouts": list(self.layouts),
+            "seeds": list(self.seeds),
+            "clocks": [c.to_config() for c in self.clocks],
+            "horizon": self.horizon,
+            "old_dynamics": self.old_dynamics,
+            "record": self.record,
+        }
+
+    @property
+    def config_hash(self) -> str:
+        """A stable hash of the settings every episode shares (horizon, dynamics).
+
+        Teams, layouts, seeds and clocks are in each episode's own key, so growing a sweep keeps
+        the episodes already run; changing the horizon or dynamics starts over.
+        """
+        return stable_hash({"horizon": self.horizon, "old_dynamics": self.old_dynamics})
+
+    @property
+    def num_episodes(self) -> int:
+        return len(self.teams) * len(self.layouts) * len(self.seeds) * len(self.clocks)
+
+
+def canonical_json(value: Any) -> str:
+    return json.dumps(value, sort_keys=True, separators=(",", ":"), default=str)
+
+
+def stable_hash(value: Any) -> str:
+    return hashlib.sha256(canonical_json(value).encode()).hexdigest()[:12]
+
+
+# ----------------------------------------------------------------------------- parsing
+def load_config(path: str | Path) -> SweepConfig:
+    """Read and validate a sweep YAML file."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise UserError(f"{path}: cannot read config: {exc.strerror or exc}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = f": line {mark.line + 1}" if mark else ""
+        raise UserError(f"{path}{line}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
+    try:
+        return parse_config(data, default_name=path.stem)
+    except UserError as exc:
+        raise UserError(f"{path}: {exc}") from None
+
+
+def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
+    """Validate plain data (a parsed YAML document) into a :class:`SweepConfig`."""
+    if not isinstance(data, Mapping):
+        raise UserError(f"expected a mapping at the top level, got {type(data).__name__}")
+    for key in data:
+        if key not in TOP_LEVEL:
+            close = difflib.get_close_matches(str(key), TOP_LEVEL, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(TOP_LEVEL)})"
+            raise UserError(f"{key}: unknown field{hint}")
+    name = data.get("name", default_name)
+    if not isinstance(name, str) or not name:
+        raise UserError(f"name: expected a non-empty string, got {name!r}")
+    if "teams" not in data:
+        raise UserError("teams: required (a list of {name, partners: [{name: greedy}, {name: greedy}]})")
+    teams = parse_teams(data["teams"])
+    layouts = parse_layouts(data.get("layouts", ["cramped_room"]))
+    horizon = _positive_int(data.get("horizon", 400), "horizon")
+    old_dynamics = _bool(data.get("old_dynamics", False), "old_dynamics")
+    _check_old_dynamics(layouts, old_dynamics)
+    return SweepConfig(
+        name=name,
+        teams=teams,
+        layouts=layouts,
+        seeds=parse_seeds(data.get("seeds", [0])),
+        clocks=parse_clocks(data.get("clocks", [{"mode": "paused"}])),
+        horizon=horizon,
+        old_dynamics=old_dynamics,
+        record=_bool(data.get("record", False), "record"),
+        output=_string(data.get("output", f"runs/{name}/results.jsonl"), "output"),
+        ray_address=parse_ray(data.get("ray")),
+        fluency={n: layout_fluency(n) for n in layouts},
+    )
+
+
+def _positive_int(value: Any, where: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+        raise UserError(f"{where}: expected a positive integer, got {value!r}")
+    return value
+
+
+def _bool(value: Any, where: str) -> bool:
+    if not isinstance(value, bool):
+        raise UserError(f"{where}: expected true or false, got {value!r}")
+    return value
+
+
+def _string(value: Any, where: str) -> str:
+    if not isinstance(value, str) or not value:
+        raise UserError(f"{where}: expected a non-empty string, got {value!r}")
+    return value
+
+
+def _list(value: Any, where: str) -> list[Any]:
+    if not isinstance(value, Sequence) or isinstance(value, str) or not value:
+        raise UserError(f"{where}: expected a non-empty list, got {value!r}")
+    return list(value)
+
+
+def parse_partner(data: Any, where: str, known: Sequence[str]) -> PartnerSpec:
+    if isinstance(data, str):
+        data = {"name": data}
+    if not isinstance(data, Mapping):
+        raise UserError(f"{where}: expected {{name: POLICY, params: {{...}}}}, got {data!r}")
+    extra = sorted(set(data) - {"name", "params", "deliberate"})
+    if extra:
+        raise UserError(f"{where}.{extra[0]}: unknown field (known: name, params, deliberate)")
+    name = data.get("name")
+    if not isinstance(name, str) or not name:
+        raise UserError(f"{where}.name: expected a policy name, got {name!r}")
+    if ":" in name:
+        import_policy_class(name, f"{where}.name")
+    elif name not in known:
+        close = difflib.get_close_matches(name, known, n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        raise UserError(f"{where}.name: unknown policy {name!r} (known: {', '.join(known)}){hint}")
+    params = data.get("params") or {}
+    if not isinstance(params, Mapping) or not all(isinstance(k, str) for k in params):
+        raise UserError(f"{where}.params: expected a mapping of parameter names, got {params!r}")
+    if ":" not in name:
+        _check_params(name, params, f"{where}.params")
+    return PartnerSpec(name, dict(params), parse_deliberate(data.get("deliberate"), f"{where}.deliberate"))
+
+
+def parse_deliberate(data: Any, where: str) -> dict[str, str] | None:
+    """``true`` | ``{while_thinking: stay|continue, module: NAME}`` -> settings, ``None`` if off."""
+    if data is None or data is False:
+        return None
+    if data is True:
+        data = {}
+    if not isinstance(data, Mapping):
+        raise UserError(f"{where}: expected true or {{while_thinking: stay, module: decide}}, got {data!r}")
+    extra = sorted(set(data) - {"while_thinking", "module"})
+    if extra:
+        raise UserError(f"{where}.{extra[0]}: unknown field (known: while_thinking, module)")
+    out = {
+        "module": data.get("module", "decide"),
+        "while_thinking": check_while_thinking(data.get("while_thinking", "stay"), f"{where}.while_thinking"),
+    }
+    if not isinstance(out["module"], str) or not out["module"]:
+        raise UserError(f"{where}.module: expected a module name, got {out['module']!r}")
+    return out
+
+
+def parse_teams(data: Any) -> tuple[TeamSpec, ...]:
+    known = known_policy_names()
+    teams = []
+    names: set[str] = set()
+    for i, team in enumerate(_list(data, "teams")):
+        where = f"teams[{i}]"
+        if not isinstance(team, Mapping):
+            raise UserError(f"{where}: expected {{name, partners}}, got {team!r}")
+        extra = sorted(set(team) - {"name", "partners"})
+        if extra:
+            raise UserError(f"{where}.{extra[0]}: unknown field (known: name, partners)")
+        raw = team.get("partners")
+        if not isinstance(raw, Sequence) or isinstance(raw, str) or len(raw) != 2:
+            raise UserError(f"{where}.partners: expected two partner specs, got {raw!r}")
+        partners = tuple(parse_partner(p, f"{where}.partners[{k}]", known) for k, p in enumerate(raw))
+        name = team.get("name", "+".join(p.name for p in partners))
+        if not isinstance(name, str) or not name:
+            raise UserError(f"{where}.name: expected a non-empty string, got {name!r}")
+        if name in names:
+            raise UserError(f"{where}.name: duplicate team name {name!r}")
+        names.add(name)
+        teams.append(TeamSpec(name, partners))
+    return tuple(teams)
+
+
+_RANGE = re.compile(r"^\s*([0-9]*\.?[0-9]+)\s*:\s*([0-9]*\.?[0-9]+)\s*$")
+
+
+def parse_fluency_range(value: Any, where: str) -> tuple[float, float]:
+    if isinstance(value, (list, tuple)) and len(value) == 2:
+        value = f"{value[0]}:{value[1]}"
+    match = _RANGE.match(value) if isinstance(value, str) else None
+    if match is None:
+        raise UserError(f"{where}: expected 'lo:hi' (e.g. '0.0:0.5'), got {value!r}")
+    lo, hi = float(match.group(1)), float(match.group(2))
+    if lo > hi:
+        raise UserError(f"{where}: lo {lo:g} is above hi {hi:g} in {value!r}")
+    return lo, hi
+
+
+def benchmark_layout_names() -> list[str]:
+    """Shipped benchmark layouts (``overcooked_pz/layouts/benchmark/``), sorted."""
+    if not BENCHMARK_DIR.is_dir():
+        return []
+    return sorted(p.stem for p in BENCHMARK_DIR.rglob("*") if p.suffix in (".layout", ".yaml", ".yml"))
+
+
+def parse_layouts(data: Any) -> tuple[str, ...]:
+    """A list of names, ``{names: [...]}``, ``{fluency: "lo:hi"}`` (benchmark layouts), or both."""
+    if isinstance(data, str):
+        data = [data]
+    if isinstance(data, Mapping):
+        extra = sorted(set(data) - {"names", "fluency"})
+        if extra or not data:
+            raise UserError(
+                f"layouts.{extra[0] if extra else ''}: expected a list of names, {{names: [...]}} or {{fluency: 'lo:hi'}}"
+            )
+        names = (
+            [_layout_name(n, f"layouts.names[{i}]") for i, n in enumerate(_list(data["names"], "layouts.names"))]
+            if "names" in data
+            else []
+        )
+        if "fluency" in data:
+            lo, hi = parse_fluency_range(data["fluency"], "layouts.fluency")
+            picked = [
+                n
+                for n in benchmark_layout_names()
+                if (f := layout_fluency(n)) is not None and lo - 1e-9 <= f <= hi + 1e-9
+            ]
+            if not picked:
+                raise UserError(f"layouts.fluency: no shipped benchmark layout has fluency in {lo:g}:{hi:g}")
+            names += [n for n in picked if n not in names]
+        return tuple(names)
+    names = [_layout_name(n, f"layouts[{i}]") for i, n in enumerate(_list(data, "layouts"))]
+    dupes = sorted({n for n in names if names.count(n) > 1})
+    if dupes:
+        raise UserError(f"layouts: {dupes[0]!r} is listed twice")
+    return tuple(names)
+
+
+def _layout_name(value: Any, where: str) -> str:
+    if not isinstance(value, str) or not value:
+        raise UserError(f"{where}: expected a layout name or path, got {value!r}")
+    names = layout_names()
+    if value not in names and not Path(value).suffix and not Path(value).exists():
+        close = difflib.get_close_matches(value, names, n=3, cutoff=0.5)
+        hint = (
+            f"; did you mean {', '.join(map(repr, close))}?"
+            if close
+            else " (see 'overcooked-pz render --help' for shipped names)"
+        )
+        raise UserError(f"{where}: unknown layout {value!r}{hint}")
+    try:
+        layout = load_layout(value)
+    except LayoutError as exc:
+        raise UserError(f"{where}: {exc}") from None
+    if layout.num_players != 2:
+        raise UserError(f"{where}: {value!r} has {layout.num_players} players; teams are pairs")
+    return value
+
+
+@cache
+def layout_fluency(name: str) -> float | None:
+    """Teaming fluency of a layout, or ``None`` if the analysis module is not available."""
+    try:
+        from overcooked_pz.analysis import teaming_fluency
+    except ImportError:
+        return None
+    return round(float(teaming_fluency(load_layout(name)).fluency), 4)
+
+
+def _check_old_dynamics(layouts: Sequence[str], old_dynamics: bool) -> None:
+    if not old_dynamics:
+        return
+    for i, name in enumerate(layouts):
+        bad = [str(r) for r in load_layout(name).orders if len(r.ingredients) != 3]
+        if bad:
+            raise UserError(f"layouts[{i}]: old_dynamics needs 3-ingredient orders; {name!r} has {bad}")
+
+
+def parse_seeds(data: Any) -> tuple[int, ...]:
+    """``[0, 1, 2]`` or ``{n: 3}`` (seeds 0..n-1) or ``{n: 3, start: 100}``."""
+    if isinstance(data, Mapping):
+        extra = sorted(set(data) - {"n", "start"})
+        if extra:
+            raise UserError(f"seeds.{extra[0]}: unknown field (known: n, start)")
+        n = _positive_int(data.get("n"), "seeds.n")
+        start = data.get("start", 0)
+        if isinstance(start, bool) or not isinstance(start, int) or start < 0:
+            raise UserError(f"seeds.start: expected an integer >= 0, got {start!r}")
+        return tuple(range(start, start + n))
+    if isinstance(data, int) and not isinstance(data, bool):
+        data = [data]
+    seeds = _list(data, "seeds")
+    for i, s in enumerate(seeds):
+        if isinstance(s, bool) or not isinstance(s, int) or s < 0:
+            raise UserError(f"seeds[{i}]: expected an integer >= 0, got {s!r}")
+    if len(set(seeds)) != len(seeds):
+        raise UserError(f"seeds: duplicate seeds in {seeds}")
+    return tuple(seeds)
+
+
+def parse_clocks(data: Any) -> tuple[ClockSpec, ...]:
+    clocks = tuple(parse_clock(c, f"clocks[{i}]") for i, c in enumerate(_list(data, "clocks")))
+    labels = [c.label for c in clocks]
+    for i, label in enumerate(labels):
+        if labels.index(label) != i:
+            raise UserError(f"clocks[{i}]: same clock as clocks[{labels.index(label)}] ({label})")
+        if clocks[i].mode == "wallclock":
+            raise UserError(f"clocks[{i}].mode: 'wallclock' is for live play; sweeps use 'paused' or 'realtime'")
+    return clocks
+
+
+def parse_ray(data: Any) -> str | None:
+    if data is None:
+        return None
+    if not isinstance(data, Mapping) or set(data) - {"address"}:
+        raise UserError(f"ray: expected {{address: ADDRESS}}, got {data!r}")
+    address = data.get("address")
+    if address is not None and not isinstance(address, str):
+        raise UserError(f"ray.address: expected a string like 'auto' or 'ray://host:10001', got {address!r}")
+    return address

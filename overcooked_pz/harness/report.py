@@ -1,0 +1,236 @@
+"""Summaries of a results file: the score table, a CSV, and plots.
+
+The table has one row per team (and clock, when a sweep used several) and one column per layout,
+layouts ordered by teaming fluency, most fluent first, each cell ``mean ± std (n)`` of the score.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections import defaultdict
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from overcooked_pz.errors import UserError
+
+
+@dataclass(frozen=True)
+class Cell:
+    """The episodes of one team, clock and layout."""
+
+    team: str
+    clock: str
+    layout: str
+    fluency: float | None
+    n: int
+    mean: float
+    std: float
+    deliveries: float
+    collisions: float
+    blocked_steps: float
+    stuck_steps: float
+    adaptations: float
+    instructions: float
+
+
+def _mean(xs: Sequence[float]) -> float:
+    return sum(xs) / len(xs) if xs else 0.0
+
+
+def _std(xs: Sequence[float]) -> float:
+    """Sample standard deviation (0 for a single episode)."""
+    if len(xs) < 2:
+        return 0.0
+    m = _mean(xs)
+    return math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
+
+
+def summarize(records: Sequence[Mapping[str, Any]]) -> list[Cell]:
+    """One :class:`Cell` per (team, clock, layout), teams and clocks in first-seen order."""
+    groups: dict[tuple[str, str, str], list[Mapping[str, Any]]] = defaultdict(list)
+    for rec in records:
+        groups[(rec["team"], rec["clock"], rec["layout"])].append(rec)
+    cells = []
+    for (team, clock, layout), recs in groups.items():
+        scores = [float(r["score"]) for r in recs]
+        cells.append(
+            Cell(
+                team,
+                clock,
+                layout,
+                recs[0].get("fluency"),
+                len(recs),
+                _mean(scores),
+                _std(scores),
+                *(
+                    _mean([float(r.get(k, 0)) for r in recs])
+                    for k in ("deliveries", "collisions", "blocked_steps", "stuck_steps", "adaptations", "instructions")
+                ),
+            )
+        )
+    return cells
+
+
+def layout_order(cells: Sequence[Cell]) -> list[str]:
+    """Layouts by fluency, descending; layouts without a fluency last, by name."""
+    fluency: dict[str, float | None] = {}
+    for c in cells:
+        fluency.setdefault(c.layout, c.fluency)
+    return sorted(fluency, key=lambda n: (fluency[n] is None, -(fluency[n] or 0.0), n))
+
+
+def row_labels(cells: Sequence[Cell]) -> list[tuple[str, str]]:
+    seen: dict[tuple[str, str], None] = {}
+    for c in cells:
+        seen.setdefault((c.team, c.clock), None)
+    return list(seen)
+
+
+def markdown_table(cells: Sequence[Cell]) -> str:
+    """Score mean ± std (n) per team (and clock) and layout, as a Markdown table."""
+    layouts = layout_order(cells)
+    rows = row_labels(cells)
+    several_clocks = len({c for _, c in rows}) > 1
+    by_key = {(c.team, c.clock, c.layout): c for c in cells}
+    fluency = {c.layout: c.fluency for c in cells}
+    head = ["team", *(["clock"] if several_clocks else [])]
+    header = head + [f"{n} ({fluency[n]:.2f})" if fluency[n] is not None else n for n in layouts]
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(["---"] * len(head) + ["---:"] * len(layouts)) + "|"]
+    for team, clock in rows:
+        out = [team, *([clock] if several_clocks else [])]
+        for layout in layouts:
+            c = by_key.get((team, clock, layout))
+            out.append("" if c is None else f"{c.mean:.1f} ± {c.std:.1f} ({c.n})")
+        lines.append("| " + " | ".join(out) + " |")
+    return "\n".join(lines)
+
+
+def write_csv(cells: Sequence[Cell], path: Path) -> Path:
+    fields = list(Cell.__dataclass_fields__)
+    order = {n: i for i, n in enumerate(layout_order(cells))}
+    with path.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(fields)
+        for c in sorted(cells, key=lambda c: (c.team, c.clock, order[c.layout])):
+            writer.writerow([round(v, 4) if isinstance(v, float) else v for v in (getattr(c, k) for k in fields)])
+    return path
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def plot_score_vs_fluency(cells: Sequence[Cell], path: Path) -> Path | None:
+    """Mean score (± std) against layout fluency: a panel per clock, a line per team (one
+    colour per team across panels)."""
+    plotted = [c for c in cells if c.fluency is not None]
+    if not plotted:
+        return None
+    plt = _pyplot()
+    clocks = list(dict.fromkeys(c.clock for c in plotted))
+    teams = list(dict.fromkeys(c.team for c in plotted))
+    colors = {t: f"C{i % 10}" for i, t in enumerate(teams)}
+    fig, axes = plt.subplots(1, len(clocks), figsize=(5.5 * len(clocks), 4.2), sharey=True, squeeze=False)
+    for ax, clock in zip(axes[0], clocks):
+        for team in teams:
+            pts = sorted((c.fluency, c.mean, c.std) for c in plotted if (c.team, c.clock) == (team, clock))
+            if pts:
+                ax.errorbar(
+                    [p[0] for p in pts],
+                    [p[1] for p in pts],
+                    yerr=[p[2] for p in pts],
+                    marker="o",
+                    capsize=3,
+                    color=colors[team],
+                    label=team,
+                )
+        ax.set_title(f"clock: {clock}", fontsize="medium")
+        ax.set_xlabel("teaming fluency")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("score (mean ± std)")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(teams), 4), fontsize="small", frameon=False)
+    fig.suptitle("Score vs teaming fluency")
+    fig.tight_layout(rect=(0, 0.08 + 0.04 * ((len(teams) - 1) // 4), 1, 1))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def latency_samples(records: Sequence[Mapping[str, Any]]) -> dict[str, list[float]]:
+    """Latencies by ``team / module [clock]`` (players' prefixes dropped), over every record."""
+    out: dict[str, list[float]] = defaultdict(list)
+    for rec in records:
+        for key, xs in (rec.get("latency_samples") or {}).items():
+            module = key.split(".", 1)[-1]
+            out[f"{rec['team']} / {module} [{rec['clock']}]"].extend(float(x) for x in xs)
+    return {k: v for k, v in out.items() if v}
+
+
+def plot_latency_histograms(records: Sequence[Mapping[str, Any]], path: Path) -> Path | None:
+    """One histogram per module of the seconds a decision took."""
+    samples = latency_samples(records)
+    if not samples:
+        return None
+    plt = _pyplot()
+    n = len(samples)
+    cols = min(3, n)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 3 * rows), squeeze=False)
+    for ax, (name, xs) in zip(axes.flat, sorted(samples.items())):
+        ax.hist(xs, bins=30, color="#4c72b0")
+        ax.set_title(name, fontsize="small")
+        ax.set_xlabel("seconds")
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def default_report_dir(results: str | Path) -> Path:
+    """``runs/NAME/results.jsonl`` -> ``runs/NAME/report``; ``x/foo.jsonl`` -> ``x/foo_report``."""
+    results = Path(results)
+    return results.parent / "report" if results.stem == "results" else results.with_name(results.stem + "_report")
+
+
+@dataclass(frozen=True)
+class Report:
+    """The table and the files written."""
+
+    table: str
+    files: tuple[Path, ...]
+
+
+def write_report(records: Sequence[Mapping[str, Any]], out_dir: str | Path, title: str = "Results") -> Report:
+    """report.md, summary.csv, score_vs_fluency.png and latency_hist.png (when there are latencies)."""
+    if not records:
+        raise UserError("no records to report")
+    out = Path(out_dir)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"{out}: cannot create report folder: {exc.strerror or exc}") from None
+    cells = summarize(records)
+    table = markdown_table(cells)
+    files = [out / "report.md", write_csv(cells, out / "summary.csv")]
+    plots = [
+        plot_score_vs_fluency(cells, out / "score_vs_fluency.png"),
+        plot_latency_histograms(records, out / "latency_hist.png"),
+    ]
+    files += [p for p in plots if p is not None]
+    images = "".join(f"\n![{p.stem}]({p.name})\n" for p in files if p.suffix == ".png")
+    episodes = sum(c.n for c in cells)
+    files[0].write_text(
+        f"# {title}\n\n{episodes} episodes; score mean ± std (episodes), layouts by teaming fluency (descending).\n\n{table}\n{images}"
+    )
+    return Report(table, tuple(files))

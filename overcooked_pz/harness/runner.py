@@ -1,0 +1,339 @@
+"""One game between two policies, measured: ``run_episode(EpisodeSpec) -> record``.
+
+The loop is the pure :func:`overcooked_pz.rules.step`; each tick both policies act on the same
+state with their own clock, then the messages they sent are handed to the partner (so an
+instruction sent at tick ``t`` is read before tick ``t + 1``), then the clocks advance.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import math
+import platform
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from overcooked_pz.clock import Clock, ClockSpec, DeliberatingPolicy, make_clock
+from overcooked_pz.constants import ACTION_DIRECTION, NUM_ACTIONS
+from overcooked_pz.errors import UserError
+from overcooked_pz.harness.config import PartnerSpec, SweepConfig, TeamSpec, canonical_json, import_policy_class
+from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.policy import Policy
+from overcooked_pz.rules import initial_state, is_collision, step
+from overcooked_pz.state import OvercookedState
+
+RECORD_VERSION = 1
+"""Bumped when the record's fields change meaning."""
+MAX_LATENCY_SAMPLES = 2000
+"""Per player and module; enough for a histogram, bounded so a results line stays small."""
+MAX_FAILURE_SAMPLES = 5
+"""Malformed model outputs kept (raw text included) per episode; the rest are only counted."""
+
+
+@dataclass(frozen=True)
+class EpisodeSpec:
+    """Everything one game needs; picklable so it can travel to a worker process or Ray."""
+
+    team: TeamSpec
+    layout: str
+    seed: int
+    clock: ClockSpec = field(default_factory=ClockSpec)
+    horizon: int = 400
+    old_dynamics: bool = False
+    record: bool = False
+    config_hash: str = ""
+    fluency: float | None = None
+
+    @property
+    def key(self) -> str:
+        """The results file's identity of this episode (finished keys are skipped on resume)."""
+        return episode_key(
+            self.config_hash, self.team.name, self.team.partners_key, self.layout, self.seed, self.clock.label
+        )
+
+
+def episode_key(config_hash: str, team: str, partners: str, layout: str, seed: int, clock: str) -> str:
+    return json.dumps([config_hash, team, partners, layout, seed, clock])
+
+
+def record_key(record: Mapping[str, Any]) -> str:
+    """The key of a finished record (same as its spec's :attr:`EpisodeSpec.key`)."""
+    partners = canonical_json(record["partners"])
+    return episode_key(
+        record["config_hash"], record["team"], partners, record["layout"], record["seed"], record["clock"]
+    )
+
+
+def episodes(config: SweepConfig) -> list[EpisodeSpec]:
+    """The sweep's episodes, in a fixed order (team, layout, clock, seed)."""
+    return [
+        EpisodeSpec(
+            team,
+            layout,
+            seed,
+            clock,
+            config.horizon,
+            config.old_dynamics,
+            config.record,
+            config.config_hash,
+            config.fluency.get(layout),
+        )
+        for team in config.teams
+        for layout in config.layouts
+        for clock in config.clocks
+        for seed in config.seeds
+    ]
+
+
+# ----------------------------------------------------------------------------- policies
+def build_policy(partner: PartnerSpec) -> Policy:
+    """A fresh policy from the registry (``baselines.make_policy``) or a ``module:Class``,
+    wrapped in a :class:`DeliberatingPolicy` when the spec asks for it."""
+    policy = _bare_policy(partner)
+    if partner.deliberate is not None:
+        policy = DeliberatingPolicy(policy, partner.deliberate["module"], partner.deliberate["while_thinking"])
+    return policy
+
+
+def _bare_policy(partner: PartnerSpec) -> Policy:
+    if ":" in partner.name:
+        return import_policy_class(partner.name, partner.name)(**partner.params)
+    try:
+        from baselines import make_policy
+    except ImportError as exc:
+        raise UserError(f"policy {partner.name!r}: the baselines package is not importable ({exc})") from None
+    return make_policy(partner.name, **partner.params)
+
+
+def _with_dynamics(partner: PartnerSpec, old_dynamics: bool) -> PartnerSpec:
+    """Tell a registry policy that plans with the rules (greedy) which cooking rules are in force."""
+    if not old_dynamics or ":" in partner.name or "old_dynamics" in partner.params:
+        return partner
+    try:
+        from baselines import policy_parameters
+
+        accepted = policy_parameters(partner.name)
+    except (ImportError, UserError):
+        return partner
+    if "old_dynamics" not in accepted:
+        return partner
+    return replace(partner, params={**partner.params, "old_dynamics": True})
+
+
+def player_seed(seed: int, index: int) -> int:
+    """Each player's own seed, so swapping partners does not share random streams."""
+    return seed * 1000 + index
+
+
+# ----------------------------------------------------------------------------- counting
+@dataclass
+class _Tally:
+    """What the runner counts by itself, independent of what policies report."""
+
+    score: float = 0.0
+    score_by_agent: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    shaped_by_agent: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    deliveries: int = 0
+    wasted_deliveries: int = 0
+    collisions: int = 0
+    blocked_steps: int = 0
+    messages: int = 0
+
+
+def intended_targets(layout: Layout, state: OvercookedState, actions: Sequence[int]) -> list[tuple[int, int]]:
+    """Where each player would end up if it were alone (terrain blocks, partners do not)."""
+    out = []
+    for p, a in zip(state.players, actions):
+        d = ACTION_DIRECTION.get(a)
+        out.append(p.position if d is None else layout.moves.get((p.position, d), p.position))
+    return out
+
+
+def _count_step(
+    tally: _Tally, layout: Layout, state: OvercookedState, new_state: OvercookedState, actions: Sequence[int], info: Any
+) -> None:
+    old = [p.position for p in state.players]
+    targets = intended_targets(layout, state, actions)
+    moving = any(t != o for t, o in zip(targets, old))
+    if moving and is_collision(old, targets):
+        tally.collisions += 1
+    for i, (o, t) in enumerate(zip(old, targets)):
+        if t != o and new_state.players[i].position == o:
+            tally.blocked_steps += 1
+    tally.score += info.sparse
+    for i in range(len(actions)):
+        tally.score_by_agent[i] += info.sparse_by_agent[i]
+        tally.shaped_by_agent[i] += info.shaped_by_agent[i]
+    for i, delivered in enumerate(info.events.get("soup_delivery", ())):
+        if delivered and info.sparse_by_agent[i] > 0:
+            tally.deliveries += 1
+        elif delivered:
+            tally.wasted_deliveries += 1
+
+
+def _deliver(policies: Sequence[Policy], tally: _Tally, log: list[dict[str, Any]] | None, tick: int) -> None:
+    for i, policy in enumerate(policies):
+        outbox, policy.outbox = policy.outbox, []
+        for message in outbox:
+            tally.messages += 1
+            for j, other in enumerate(policies):
+                if j != i:
+                    other.receive(message)
+            if log is not None:
+                log.append(
+                    {"tick": tick, "sender": i, "kind": message.kind, "text": message.text, "intent": message.intent}
+                )
+
+
+def _check_action(action: Any, index: int, name: str) -> int:
+    if isinstance(action, bool) or not hasattr(action, "__index__") or not 0 <= int(action) < NUM_ACTIONS:
+        raise RuntimeError(
+            f"player {index} ({name}) returned action {action!r}; expected an integer 0..{NUM_ACTIONS - 1}"
+        )
+    return int(action)
+
+
+# ----------------------------------------------------------------------------- statistics
+def latency_stats(samples: Sequence[float]) -> dict[str, float | int]:
+    """n, mean, p50, p95 and max of a module's latencies in seconds."""
+    xs = sorted(samples)
+    if not xs:
+        return {"n": 0}
+    return {
+        "n": len(xs),
+        "mean": round(sum(xs) / len(xs), 6),
+        "p50": round(_percentile(xs, 0.5), 6),
+        "p95": round(_percentile(xs, 0.95), 6),
+        "max": round(xs[-1], 6),
+    }
+
+
+def _percentile(xs: Sequence[float], q: float) -> float:
+    """Linear interpolation between closest ranks (numpy's default), on sorted ``xs``."""
+    pos = (len(xs) - 1) * q
+    lo, hi = math.floor(pos), math.ceil(pos)
+    return xs[lo] + (xs[hi] - xs[lo]) * (pos - lo)
+
+
+def _policy_summary(policies: Sequence[Policy]) -> dict[str, Any]:
+    latency: dict[str, Any] = {}
+    samples: dict[str, list[float]] = {}
+    counters: list[dict[str, int]] = []
+    failures: list[dict[str, Any]] = []
+    for i, policy in enumerate(policies):
+        for module, xs in sorted(policy.stats.latencies.items()):
+            latency[f"p{i}.{module}"] = latency_stats(xs)
+            samples[f"p{i}.{module}"] = [round(x, 6) for x in xs[:MAX_LATENCY_SAMPLES]]
+        counters.append(dict(sorted(policy.stats.counters.items())))
+        failures += [{"player": i, **f} for f in policy.stats.failures]
+    return {
+        "latency": latency,
+        "latency_samples": samples,
+        "counters": counters,
+        "failures": len(failures),
+        "failure_samples": json.loads(json.dumps(failures[:MAX_FAILURE_SAMPLES], default=str)),
+    }
+
+
+# ----------------------------------------------------------------------------- the episode
+def run_episode(spec: EpisodeSpec) -> dict[str, Any]:
+    """Play one game and return its results record (see :mod:`overcooked_pz.harness.results`).
+
+    Errors name the episode: a :class:`UserError` (a bad policy parameter, say) keeps its one
+    line with the episode in front; anything else keeps its traceback with a note."""
+    where = f"{spec.team.name} on {spec.layout}, seed {spec.seed}, clock {spec.clock.label}"
+    try:
+        return _run_episode(spec)
+    except UserError as exc:
+        raise UserError(f"{where}: {exc}") from None
+    except Exception as exc:
+        exc.add_note(f"in episode {where}")
+        raise
+
+
+def _run_episode(spec: EpisodeSpec) -> dict[str, Any]:
+    start = time.perf_counter()
+    layout = load_layout(spec.layout)
+    policies = [build_policy(_with_dynamics(p, spec.old_dynamics)) for p in spec.team.partners]
+    clocks: list[Clock] = []
+    for i, policy in enumerate(policies):
+        policy.reset(layout, i, seed=player_seed(spec.seed, i))
+        clocks.append(make_clock(spec.clock, policy.stats, seed=f"{spec.seed}:{i}:{spec.clock.label}"))
+    try:
+        tally, trajectory = _play(spec, layout, policies, clocks)
+    finally:
+        for clock in clocks:
+            clock.close()
+        for policy in policies:
+            policy.close()
+    summary = _policy_summary(policies)
+    counters = summary["counters"]
+    record: dict[str, Any] = {
+        "config_hash": spec.config_hash,
+        "team": spec.team.name,
+        "partners": [p.to_config() for p in spec.team.partners],
+        "layout": spec.layout,
+        "fluency": spec.fluency,
+        "seed": spec.seed,
+        "clock": spec.clock.label,
+        "horizon": spec.horizon,
+        "score": tally.score,
+        "score_by_agent": tally.score_by_agent,
+        "shaped_by_agent": tally.shaped_by_agent,
+        "deliveries": tally.deliveries,
+        "wasted_deliveries": tally.wasted_deliveries,
+        "collisions": tally.collisions,
+        "blocked_steps": tally.blocked_steps,
+        "stuck_steps": sum(c.get("stuck_steps", 0) for c in counters),
+        "messages": tally.messages,
+        "adaptations": sum(c.get("adaptations", 0) for c in counters),
+        "instructions": sum(c.get("instructions_sent", 0) for c in counters),
+        **summary,
+        "wall_time": round(time.perf_counter() - start, 4),
+        "version": _version(),
+        "record_version": RECORD_VERSION,
+        "python": platform.python_version(),
+    }
+    if trajectory is not None:
+        record["trajectory"] = trajectory
+    return record
+
+
+def _play(
+    spec: EpisodeSpec, layout: Layout, policies: Sequence[Policy], clocks: Sequence[Clock]
+) -> tuple[_Tally, dict[str, Any] | None]:
+    tally = _Tally(score_by_agent=[0.0] * len(policies), shaped_by_agent=[0.0] * len(policies))
+    state = initial_state(layout)
+    states: list[dict[str, Any]] | None = [state.to_dict()] if spec.record else None
+    actions_log: list[list[int]] = []
+    messages: list[dict[str, Any]] | None = [] if spec.record else None
+    for tick in range(spec.horizon):
+        actions = [_check_action(p.act(state, c), i, p.name) for i, (p, c) in enumerate(zip(policies, clocks))]
+        _deliver(policies, tally, messages, tick)
+        new_state, info = step(layout, state, actions, old_dynamics=spec.old_dynamics)
+        _count_step(tally, layout, state, new_state, actions, info)
+        for clock in clocks:
+            clock.advance()
+        state = new_state
+        if states is not None:
+            states.append(state.to_dict())
+            actions_log.append(actions)
+    if states is None:
+        return tally, None
+    return tally, {
+        "layout": spec.layout,
+        "horizon": spec.horizon,
+        "states": states,
+        "actions": actions_log,
+        "messages": messages,
+    }
+
+
+def _version() -> str:
+    try:
+        return str(importlib.import_module("overcooked_pz").__version__)
+    except (ImportError, AttributeError):
+        return "unknown"

@@ -1,0 +1,457 @@
+"""The sweep harness: config validation, episodes, resumable results, executors, report, replay."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from overcooked_pz.constants import ACTION_STAY
+from overcooked_pz.errors import UserError
+from overcooked_pz.harness.config import benchmark_layout_names, layout_fluency, load_config, parse_config
+from overcooked_pz.harness.executors import run_sweep
+from overcooked_pz.harness.replay import load_trajectory, write_replay
+from overcooked_pz.harness.report import markdown_table, summarize, write_report
+from overcooked_pz.harness.results import ResultsFile, load_records
+from overcooked_pz.harness.runner import episodes, latency_stats, record_key, run_episode
+from overcooked_pz.policy import Policy
+from overcooked_pz.state import OvercookedState
+
+REPO = Path(__file__).resolve().parents[1]
+TESTS = Path(__file__).resolve().parent
+
+
+# ----------------------------------------------------------------------------- test policies
+class Wanderer(Policy):
+    """Random moves decided through the clock, so latencies and late landings are exercised;
+    stays while a decision is pending. Sends one instruction every 50 ticks."""
+
+    name = "wanderer"
+
+    def __init__(self, talk: bool = False) -> None:
+        super().__init__()
+        self.talk = talk
+
+    def reset(self, layout: Any, index: int, seed: int | None = None) -> None:
+        super().reset(layout, index, seed)
+        self.thought: Any = None
+        self.pending_since: list[int] = []
+
+    def act(self, state: OvercookedState, clock: Any) -> int:
+        if self.talk and state.timestep % 50 == 0:
+            self.send("please move", timestep=state.timestep, action="move")
+        if self.thought is None:
+            self.thought = clock.think("planner", self.rng.randrange, 6)
+        if not self.thought.ready:
+            return ACTION_STAY
+        action, self.thought = self.thought.result(), None
+        return action
+
+    def receive(self, message: Any) -> None:
+        self.stats.count("adaptations")
+
+
+WANDERER = f"{__name__}:Wanderer"
+
+
+def tiny_config(tmp_path: Path, **overrides: Any) -> dict[str, Any]:
+    data: dict[str, Any] = {
+        "name": "tiny",
+        "teams": [
+            {"name": "W+W", "partners": [{"name": WANDERER, "params": {"talk": True}}, {"name": WANDERER}]},
+            {"name": "GA+stay", "partners": [{"name": "greedy"}, {"name": "stay"}]},
+        ],
+        "layouts": ["cramped_room", "asymmetric_advantages"],
+        "seeds": {"n": 2},
+        "clocks": [{"mode": "paused"}, {"mode": "realtime", "tick_hz": 6, "latency": {"fixed": 0.5}}],
+        "horizon": 40,
+        "output": str(tmp_path / "results.jsonl"),
+    }
+    data.update(overrides)
+    return data
+
+
+def without_wall_time(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    out = [{k: v for k, v in r.items() if k not in ("wall_time", "latency", "latency_samples")} for r in records]
+    return sorted(out, key=lambda r: json.dumps([r["team"], r["layout"], r["seed"], r["clock"]]))
+
+
+# ----------------------------------------------------------------------------- config
+@pytest.mark.parametrize(
+    ("patch", "message"),
+    [
+        (
+            {"teams": [{"partners": ["greedy", "greedy"]}, {"partners": [{"name": "gredy"}, "greedy"]}]},
+            "teams[1].partners[0].name: unknown policy 'gredy' (known: greedy, instructable, ",
+        ),
+        ({"layouts": {"fluency": "low"}}, "layouts.fluency: expected 'lo:hi' (e.g. '0.0:0.5'), got 'low'"),
+        ({"layouts": ["cramped_room", "cramped_rom"]}, "layouts[1]: unknown layout 'cramped_rom'"),
+        ({"seeds": [0, -1]}, "seeds[1]: expected an integer >= 0, got -1"),
+        ({"seeds": {"n": 0}}, "seeds.n: expected a positive integer, got 0"),
+        ({"horizon": "400"}, "horizon: expected a positive integer, got '400'"),
+        (
+            {"teams": [{"name": "x", "partners": ["greedy"]}]},
+            "teams[0].partners: expected two partner specs, got ['greedy']",
+        ),
+        (
+            {"teams": [{"partners": [{"name": "greedy", "parms": {}}, "stay"]}]},
+            "teams[0].partners[0].parms: unknown field (known: name, params, deliberate)",
+        ),
+        (
+            {"clocks": [{"mode": "realtime", "latency": {"fixed": "slow"}}]},
+            "clocks[0].latency.fixed: expected a number, got 'slow'",
+        ),
+        ({"horizn": 10}, "horizn: unknown field; did you mean 'horizon'?"),
+        ({"ray": {"adress": "auto"}}, "ray: expected {address: ADDRESS}"),
+    ],
+)
+def test_config_errors_name_field_and_value(tmp_path: Path, patch: dict[str, Any], message: str) -> None:
+    with pytest.raises(UserError, match="^" + re.escape(message)):
+        parse_config(tiny_config(tmp_path, **patch))
+
+
+def test_unknown_policy_lists_the_registry_and_suggests(tmp_path: Path) -> None:
+    with pytest.raises(UserError) as err:
+        parse_config(tiny_config(tmp_path, teams=[{"partners": ["gredy", "stay"]}]))
+    message = str(err.value)
+    assert all(name in message for name in ("greedy", "instructable", "random", "stay"))
+    assert message.endswith("did you mean 'greedy'?")
+
+
+def test_config_file_errors_name_the_file(tmp_path: Path) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text("teams: [\n")
+    with pytest.raises(UserError, match=r"bad.yaml: line \d+: invalid YAML"):
+        load_config(path)
+    path.write_text("teams: [{partners: [greedy, gredy]}]\n")
+    with pytest.raises(UserError, match=r"bad.yaml: teams\[0\].partners\[1\].name: unknown policy 'gredy'"):
+        load_config(path)
+
+
+def test_config_resolves_and_hashes_stably(tmp_path: Path) -> None:
+    a = parse_config(tiny_config(tmp_path))
+    b = parse_config(tiny_config(tmp_path, seeds=[0, 1, 2], name="other"))
+    assert a.seeds == (0, 1) and a.num_episodes == 2 * 2 * 2 * 2 == len(episodes(a))
+    assert a.teams[1].name == "GA+stay" and a.teams[0].partners[0].params == {"talk": True}
+    assert a.clocks[1].label == "realtime@6Hz/fixed0.5"
+    assert a.config_hash == b.config_hash, "growing a sweep keeps its hash, so finished episodes are kept"
+    assert a.config_hash != parse_config(tiny_config(tmp_path, horizon=41)).config_hash
+    assert a.fluency["cramped_room"] == layout_fluency("cramped_room")
+
+
+def test_fluency_selection_picks_benchmark_layouts_in_range(tmp_path: Path) -> None:
+    names = benchmark_layout_names()
+    if not names:
+        with pytest.raises(UserError, match="layouts.fluency: no shipped benchmark layout"):
+            parse_config(tiny_config(tmp_path, layouts={"fluency": "0.0:1.0"}))
+        return
+    config = parse_config(tiny_config(tmp_path, layouts={"fluency": "0.0:0.5", "names": ["cramped_room"]}))
+    assert config.layouts[0] == "cramped_room"
+    picked = config.layouts[1:]
+    assert picked and all(0.0 <= config.fluency[n] <= 0.5 for n in picked)
+    assert set(picked) == {n for n in names if layout_fluency(n) <= 0.5}
+
+
+# ----------------------------------------------------------------------------- episodes
+def test_episode_record_counts_and_delayed_decisions(tmp_path: Path) -> None:
+    config = parse_config(tiny_config(tmp_path))
+    specs = {(s.team.name, s.layout, s.seed, s.clock.mode): s for s in episodes(config)}
+    paused = run_episode(specs[("W+W", "cramped_room", 0, "paused")])
+    late = run_episode(specs[("W+W", "cramped_room", 0, "realtime")])
+    # paused: a decision every tick; realtime at 6 Hz with 0.5 s: a decision lands 3 ticks later
+    assert paused["latency"]["p0.planner"]["n"] == 40
+    assert late["latency"]["p0.planner"]["n"] == 10
+    assert late["latency"]["p1.planner"] == {"n": 10, "mean": 0.5, "p50": 0.5, "p95": 0.5, "max": 0.5}
+    assert paused["messages"] == 1 and paused["instructions"] == 1 and paused["adaptations"] == 1
+    for key in (
+        "config_hash",
+        "team",
+        "partners",
+        "layout",
+        "fluency",
+        "seed",
+        "clock",
+        "score",
+        "deliveries",
+        "collisions",
+        "blocked_steps",
+        "stuck_steps",
+        "adaptations",
+        "instructions",
+        "latency",
+        "wall_time",
+        "version",
+    ):
+        assert key in paused
+    assert paused == {
+        **run_episode(specs[("W+W", "cramped_room", 0, "paused")]),
+        "wall_time": paused["wall_time"],
+        "latency": paused["latency"],
+        "latency_samples": paused["latency_samples"],
+    }
+
+
+def test_greedy_team_delivers_and_stay_partner_blocks(tmp_path: Path) -> None:
+    config = parse_config(
+        tiny_config(
+            tmp_path,
+            horizon=200,
+            teams=[
+                {"name": "GA+GA", "partners": ["greedy", "greedy"]},
+                {"name": "S+GA", "partners": ["stay", "greedy"]},
+            ],
+        )
+    )
+    by_team = {
+        s.team.name: run_episode(s)
+        for s in episodes(config)
+        if s.layout == "cramped_room" and s.seed == 0 and s.clock.mode == "paused"
+    }
+    assert by_team["GA+GA"]["deliveries"] > 0 and by_team["GA+GA"]["score"] == 20 * by_team["GA+GA"]["deliveries"]
+    assert by_team["S+GA"]["blocked_steps"] > 0 and by_team["S+GA"]["collisions"] > 0
+    assert by_team["S+GA"]["stuck_steps"] == sum(c.get("stuck_steps", 0) for c in by_team["S+GA"]["counters"])
+
+
+def test_latency_stats() -> None:
+    assert latency_stats([]) == {"n": 0}
+    assert latency_stats([1.0, 2.0, 3.0, 4.0, 5.0]) == {"n": 5, "mean": 3.0, "p50": 3.0, "p95": 4.8, "max": 5.0}
+
+
+def test_recorded_trajectory_replays_the_game(tmp_path: Path) -> None:
+    config = parse_config(tiny_config(tmp_path, record=True))
+    record = run_episode(episodes(config)[0])
+    traj = record["trajectory"]
+    assert len(traj["states"]) == 41 and len(traj["actions"]) == 40
+    from overcooked_pz.layout import load_layout
+    from overcooked_pz.rules import step
+
+    layout = load_layout(traj["layout"])
+    state = OvercookedState.from_dict(traj["states"][0])
+    for actions, expected in zip(traj["actions"], traj["states"][1:]):
+        state, _ = step(layout, state, actions)
+        assert state.to_dict() == expected
+
+
+# ----------------------------------------------------------------------------- results file
+def test_resume_after_a_kill_mid_write(tmp_path: Path) -> None:
+    config = parse_config(tiny_config(tmp_path))
+    path = Path(config.output)
+    full = run_sweep(config)
+    assert (full.ran, full.skipped) == (16, 0)
+    reference = without_wall_time(load_records(path))
+    # simulate a kill: 5 complete lines and half of the 6th
+    lines = path.read_bytes().splitlines(keepends=True)
+    path.write_bytes(b"".join(lines[:5]) + lines[5][: len(lines[5]) // 2])
+    assert len(ResultsFile(path).records()) == 5
+    again = run_sweep(config)
+    assert (again.ran, again.skipped) == (11, 5)
+    records = load_records(path)
+    keys = [record_key(r) for r in records]
+    assert len(keys) == len(set(keys)) == 16
+    assert without_wall_time(records) == reference
+    assert all(line.endswith("\n") for line in path.read_text().splitlines(keepends=True))
+    assert run_sweep(config).ran == 0
+
+
+def test_limit_and_growing_a_sweep(tmp_path: Path) -> None:
+    config = parse_config(tiny_config(tmp_path))
+    assert run_sweep(config, limit=3).ran == 3
+    assert run_sweep(config).ran == 13
+    grown = parse_config(tiny_config(tmp_path, seeds=[0, 1, 2]))
+    assert run_sweep(grown).ran == 8
+
+
+def test_two_workers_give_the_same_records_as_serial(tmp_path: Path) -> None:
+    config = parse_config(tiny_config(tmp_path))
+    run_sweep(config, output=str(tmp_path / "serial.jsonl"))
+    run_sweep(config, output=str(tmp_path / "pool.jsonl"), executor="process", workers=2)
+    serial = without_wall_time(load_records(tmp_path / "serial.jsonl"))
+    pool = without_wall_time(load_records(tmp_path / "pool.jsonl"))
+    assert len(serial) == 16 and pool == serial
+
+
+def test_ray_executor_runs_a_two_episode_sweep(tmp_path: Path) -> None:
+    ray = pytest.importorskip("ray")
+    config = parse_config(
+        tiny_config(
+            tmp_path,
+            teams=[{"name": "GA+GA", "partners": ["greedy", "greedy"]}],
+            layouts=["cramped_room"],
+            clocks=["paused"],
+        )
+    )
+    ray.init(num_cpus=1, include_dashboard=False, log_to_driver=False)
+    try:
+        summary = run_sweep(config, executor="ray")
+    finally:
+        ray.shutdown()
+    assert summary.ran == 2
+    serial = tmp_path / "serial.jsonl"
+    run_sweep(config, output=str(serial))
+    assert without_wall_time(load_records(config.output)) == without_wall_time(load_records(serial))
+
+
+# ----------------------------------------------------------------------------- report, replay
+def test_report_table_csv_and_plots(tmp_path: Path) -> None:
+    config = parse_config(tiny_config(tmp_path))
+    run_sweep(config)
+    records = load_records(config.output)
+    cells = summarize(records)
+    table = markdown_table(cells)
+    header = table.splitlines()[0]
+    # layouts by fluency, descending: cramped_room (0.5) before asymmetric_advantages (0.43)
+    assert header.index("cramped_room") < header.index("asymmetric_advantages")
+    assert re.search(r"\| W\+W \| paused \| \d+\.\d ± \d+\.\d \(2\) \|", table)
+    report = write_report(records, tmp_path / "report")
+    names = {p.name for p in report.files}
+    assert names == {"report.md", "summary.csv", "score_vs_fluency.png", "latency_hist.png"}
+    for p in report.files:
+        assert p.stat().st_size > 0
+    assert (tmp_path / "report" / "score_vs_fluency.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    csv_lines = (tmp_path / "report" / "summary.csv").read_text().splitlines()
+    assert csv_lines[0].startswith("team,clock,layout,fluency,n,mean,std") and len(csv_lines) == 1 + 8
+
+
+def test_replay_writes_a_gif_and_a_strip(tmp_path: Path) -> None:
+    config = parse_config(
+        tiny_config(tmp_path, record=True, horizon=12, seeds=[0], layouts=["cramped_room"], clocks=["paused"])
+    )
+    run_sweep(config)
+    traj = load_trajectory(config.output, episode=1)
+    gif = write_replay(traj, tmp_path / "ep.gif")
+    assert gif.read_bytes()[:6] == b"GIF89a"
+    from PIL import Image
+
+    with Image.open(gif) as im:
+        assert im.n_frames == 13
+    strip = write_replay(traj, tmp_path / "ep.png", every=4)
+    assert strip.read_bytes()[:4] == b"\x89PNG"
+    with pytest.raises(UserError, match="--episode: .* has episodes 0..1, got 5"):
+        load_trajectory(config.output, episode=5)
+
+
+def test_replay_without_trajectory_says_how_to_record(tmp_path: Path) -> None:
+    config = parse_config(tiny_config(tmp_path, horizon=5, seeds=[0], layouts=["cramped_room"], clocks=["paused"]))
+    run_sweep(config)
+    with pytest.raises(UserError, match="record: true"):
+        load_trajectory(config.output, 0)
+
+
+# ----------------------------------------------------------------------------- CLI
+def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO), str(TESTS)])}
+    return subprocess.run(
+        [sys.executable, "-m", "overcooked_pz", *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=120
+    )
+
+
+def test_sweep_report_replay_cli(tmp_path: Path) -> None:
+    config = tmp_path / "tiny.yaml"
+    import yaml
+
+    config.write_text(yaml.safe_dump(tiny_config(tmp_path, record=True, horizon=20, seeds=[0])))
+    done = _cli("sweep", str(config), "--workers", "2", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "tiny: ran 8 episodes" in done.stdout
+    assert "| team | clock | cramped_room (0.50) |" in done.stdout
+    assert "8/8 episodes" in done.stderr
+    assert (tmp_path / "report" / "score_vs_fluency.png").exists()
+    again = _cli("sweep", str(config), "--no-report", cwd=tmp_path)
+    assert "ran 0 episodes" in again.stdout and "8 already finished" in again.stdout
+    report = _cli("report", str(tmp_path / "results.jsonl"), "--out", str(tmp_path / "rep"), cwd=tmp_path)
+    assert report.returncode == 0 and (tmp_path / "rep" / "report.md").exists()
+    replay = _cli(
+        "replay", str(tmp_path / "results.jsonl"), "--episode", "2", "--out", str(tmp_path / "ep.gif"), cwd=tmp_path
+    )
+    assert replay.returncode == 0, replay.stderr
+    assert (tmp_path / "ep.gif").read_bytes()[:3] == b"GIF"
+
+
+def test_cli_errors_are_one_line(tmp_path: Path) -> None:
+    config = tmp_path / "bad.yaml"
+    config.write_text("teams: [{name: t, partners: [greedy, gredy]}]\n")
+    done = _cli("sweep", str(config), cwd=tmp_path)
+    assert done.returncode == 2
+    assert done.stderr.strip().count("\n") == 0
+    assert "teams[0].partners[1].name: unknown policy 'gredy'" in done.stderr
+    missing = _cli("report", str(tmp_path / "nope.jsonl"), cwd=tmp_path)
+    assert missing.returncode == 2 and "no such results file" in missing.stderr
+
+
+def test_ray_missing_is_a_clear_error(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "ray", None)
+    config = parse_config(tiny_config(tmp_path))
+    with pytest.raises(UserError, match=re.escape("pip install 'overcooked-pz[ray]'")):
+        run_sweep(config, executor="ray")
+
+
+# ----------------------------------------------------------------------------- shipped configs
+def test_quickstart_config_is_valid_and_small() -> None:
+    config = load_config(REPO / "configs" / "quickstart.yaml")
+    assert config.horizon == 400 and len(config.clocks) == 2 and config.record
+    assert {c.mode for c in config.clocks} == {"paused", "realtime"}
+    fluencies = [config.fluency[n] for n in config.layouts]
+    assert max(fluencies) - min(fluencies) >= 0.5, "the quickstart spans teaming fluency"
+    assert config.num_episodes <= 150
+    slow = config.teams[1].partners[0]
+    assert slow.deliberate == {"module": "decide", "while_thinking": "stay"}
+
+
+def test_paper_overall_config() -> None:
+    path = REPO / "configs" / "paper_overall.yaml"
+    if not {"monta_07", "monta_19", "monta_27"} <= set(benchmark_layout_names()):
+        with pytest.raises(UserError, match=r"layouts\[0\]: unknown layout 'monta_07'"):
+            load_config(path)
+        return
+    config = load_config(path)
+    assert config.layouts == ("monta_07", "monta_19", "monta_27") and config.seeds == (0, 1, 2, 3, 4)
+    assert [c.mode for c in config.clocks] == ["paused", "realtime"]
+    assert all(t.partners[1].name == "greedy" for t in config.teams)
+
+
+def test_dry_run_lists_pending_episodes(tmp_path: Path) -> None:
+    import yaml
+
+    config = tmp_path / "tiny.yaml"
+    config.write_text(yaml.safe_dump(tiny_config(tmp_path)))
+    done = _cli("sweep", str(config), "--dry-run", "--limit", "3", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "16 episodes (2 teams x 2 layouts x 2 clocks x 2 seeds)" in done.stdout
+    assert "0 already in" in done.stdout and done.stdout.count("  W+W  cramped_room") == 3
+    assert not (tmp_path / "results.jsonl").exists()
+
+
+def test_trajectories_live_beside_the_results(tmp_path: Path) -> None:
+    config = parse_config(tiny_config(tmp_path, record=True, horizon=6, seeds=[0], clocks=["paused"]))
+    run_sweep(config)
+    records = load_records(config.output)
+    assert all("trajectory" not in r and r["trajectory_file"].startswith("results.trajectories/") for r in records)
+    files = sorted((tmp_path / "results.trajectories").iterdir())
+    assert len(files) == 4 and all(f.name.endswith(".json.gz") for f in files)
+    traj = load_trajectory(tmp_path / records[0]["trajectory_file"])
+    assert traj == load_trajectory(config.output, 0) and len(traj["states"]) == 7
+
+
+def test_two_sweeps_cannot_write_one_file(tmp_path: Path) -> None:
+    config = parse_config(tiny_config(tmp_path))
+    results = ResultsFile(config.output)
+    results.prepare()
+    with results.lock():
+        with pytest.raises(UserError, match="another sweep is writing to this results file"):
+            run_sweep(config)
+    assert run_sweep(config).ran == 16
+
+
+def test_old_dynamics_reaches_planning_partners(tmp_path: Path) -> None:
+    from overcooked_pz.harness.runner import _with_dynamics
+
+    config = parse_config(tiny_config(tmp_path, old_dynamics=True))
+    greedy, stay = config.teams[1].partners
+    assert _with_dynamics(greedy, True).params == {"old_dynamics": True}
+    assert _with_dynamics(stay, True) == stay and _with_dynamics(greedy, False) == greedy
