@@ -246,7 +246,12 @@ def env(**kwargs: Any):
 
 
 def register_envs() -> None:
-    """Register with PettingZoo's registry (pettingzoo 1.27+); safe to call twice."""
+    """Register ``overcooked_pz/Kitchen-v0`` with PettingZoo's registry (pettingzoo 1.27+), and its
+    single-agent view (:mod:`overcooked_pz.single_agent`) with Gymnasium's; safe to call twice."""
+    import gymnasium
+
+    if ENV_ID not in gymnasium.registry:
+        gymnasium.register(id=ENV_ID, entry_point="overcooked_pz.single_agent:make_single_agent")
     try:
         from pettingzoo.env_registry.registration import aec_registry, parallel_registry, register
     except ImportError:  # pettingzoo < 1.27 has no registry

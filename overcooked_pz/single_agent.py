@@ -20,7 +20,7 @@ import gymnasium
 import numpy as np
 
 from overcooked_pz.clock import Clock, make_clock, parse_clock
-from overcooked_pz.env import ENV_ID, KitchenEnv
+from overcooked_pz.env import KitchenEnv
 from overcooked_pz.layout import Layout
 from overcooked_pz.policy import Policy
 
@@ -126,14 +126,3 @@ class SingleAgentKitchen(gymnasium.Env):
 def make_single_agent(**kwargs: Any) -> SingleAgentKitchen:
     """The entry point Gymnasium's registry calls."""
     return SingleAgentKitchen(**kwargs)
-
-
-def register_gymnasium() -> None:
-    """Register ``overcooked_pz/Kitchen-v0`` in Gymnasium's registry; safe to call twice."""
-    if ENV_ID not in gymnasium.registry:
-        gymnasium.register(
-            id=ENV_ID,
-            entry_point="overcooked_pz.single_agent:make_single_agent",
-            max_episode_steps=None,
-            disable_env_checker=False,
-        )

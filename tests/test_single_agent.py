@@ -8,9 +8,9 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 from overcooked_pz.constants import ACTION_STAY
-from overcooked_pz.env import ENV_ID
+from overcooked_pz.env import ENV_ID, register_envs
 from overcooked_pz.policy import Policy
-from overcooked_pz.single_agent import SingleAgentKitchen, register_gymnasium
+from overcooked_pz.single_agent import SingleAgentKitchen
 
 
 class Talker(Policy):
@@ -24,8 +24,8 @@ class Talker(Policy):
 
 @pytest.fixture(scope="module", autouse=True)
 def registered() -> None:
-    register_gymnasium()
-    register_gymnasium()  # twice is harmless
+    register_envs()
+    register_envs()  # twice is harmless
 
 
 @pytest.mark.parametrize("obs_type", ["grid", "vector", "dict"])

@@ -34,13 +34,13 @@ from typing import Any
 
 import yaml
 
+from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
-from overcooked_pz.layout import LAYOUT_DIR, LayoutError, layout_names, load_layout
+from overcooked_pz.layout import LayoutError, layout_names, load_layout
 
 DOCUMENTED_POLICIES = ("greedy", "instructable", "random", "stay")
 """Names the baselines registry is documented to hold (used if it cannot list its own)."""
-BENCHMARK_DIR = LAYOUT_DIR / "benchmark"
 TOP_LEVEL = ("name", "teams", "layouts", "seeds", "clocks", "horizon", "old_dynamics", "record", "output", "ray")
 
 
@@ -334,13 +334,6 @@ def parse_fluency_range(value: Any, where: str) -> tuple[float, float]:
     if lo > hi:
         raise UserError(f"{where}: lo {lo:g} is above hi {hi:g} in {value!r}")
     return lo, hi
-
-
-def benchmark_layout_names() -> list[str]:
-    """Shipped benchmark layouts (``overcooked_pz/layouts/benchmark/``), sorted."""
-    if not BENCHMARK_DIR.is_dir():
-        return []
-    return sorted(p.stem for p in BENCHMARK_DIR.rglob("*") if p.suffix in (".layout", ".yaml", ".yml"))
 
 
 def parse_layouts(data: Any) -> tuple[str, ...]:
