@@ -14,7 +14,7 @@ from collections.abc import Sequence
 
 from overcooked_pz.errors import UserError
 
-COMMANDS = ("demo", "render", "sweep", "report", "replay", "layouts", "play", "study")
+COMMANDS = ("demo", "render", "sweep", "report", "replay", "layouts", "play", "study", "scenarios", "evaluate-modules")
 """Sub-command modules, in the order ``--help`` lists them."""
 
 

@@ -1,0 +1,39 @@
+"""``overcooked-pz evaluate-modules CONFIG.yaml``: the paper's module table for every model.
+
+The config lists frame sets (paths, or ``{generate: {...}}``) and models, each with up to a
+monitor, a subtask adapter and a path adapter given by ``kind`` (built-in ``oracle``/``never`` or
+``package.module:factory``). Writes ``metrics.json``, ``table.md`` and ``radar.png``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from overcooked_pz.scenarios.evaluate import load_eval_config, markdown_table, run_evaluation, write_outputs
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "evaluate-modules",
+        help="score monitors and adapters on frame sets (SR and latency per module)",
+        description=(
+            "Score each model's monitor (SR_m, L_m), subtask adapter (SR_sa, L_sa) and path adapter "
+            "(closed loop: SR_pa, L_pa) against the oracle on the config's frame sets; write metrics.json, "
+            "table.md and radar.png."
+        ),
+    )
+    parser.add_argument("config", metavar="CONFIG", help="YAML with sets and models (e.g. configs/modules_oracle.yaml)")
+    parser.add_argument("--out", default=None, help="output folder (default: the config's out, else runs/CONFIG-NAME)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    config = load_eval_config(args.config, out=args.out)
+    sizes = ", ".join(f"{s.name} ({len(s.frames)})" for s in config.sets)
+    print(f"evaluating {len(config.models)} model(s) on {sizes}", file=sys.stderr)
+    results = run_evaluation(config, progress=lambda line: print(line, file=sys.stderr))
+    files = write_outputs(results, config.out)
+    print(markdown_table(results))
+    print("wrote " + ", ".join(str(f) for f in files))
+    return 0

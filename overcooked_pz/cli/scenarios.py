@@ -1,0 +1,140 @@
+"""``overcooked-pz scenarios``: the fine-grained benchmark's frames.
+
+``generate`` writes a balanced, layout-split set; ``show`` draws a frame like the paper's figure;
+``label`` prints the oracle's label; ``list`` tabulates a folder of frames.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from overcooked_pz.errors import UserError
+from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.frame import Frame, load_frames
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "scenarios",
+        help="generate, draw, label and list benchmark frames",
+        description="Frames of the MonTA fine-grained benchmark: generate sets, draw, label and list frames.",
+    )
+    sub = parser.add_subparsers(dest="action", required=True, metavar="ACTION")
+
+    gen = sub.add_parser(
+        "generate",
+        help="write a balanced set split by layout",
+        description=(
+            "Sample frames on the low-fluency benchmark layouts, label them with the oracle, keep them so "
+            "that every label type is equally represented, and write DIR/{train,val,test} and DIR/manifest.json."
+        ),
+    )
+    gen.add_argument("--n", type=int, default=2000, help="frames in all (default 2000)")
+    gen.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    gen.add_argument("--out", required=True, help="output folder")
+    gen.add_argument(
+        "--split", default="0.7:0.15:0.15", help="train:val:test ratios, split by layout (default 0.7:0.15:0.15)"
+    )
+    gen.add_argument(
+        "--layouts", nargs="*", default=None, help="layouts to use (default: benchmark layouts with fluency < 50%%)"
+    )
+    gen.add_argument(
+        "--jobs", type=int, default=1, help="processes labelling candidates (default 1; output does not depend on it)"
+    )
+    gen.set_defaults(func=_generate)
+
+    show = sub.add_parser(
+        "show",
+        help="draw a frame as a PNG",
+        description=(
+            "Draw a frame: both agents, their goal cells (G) in their colours, their greedy paths as arrows "
+            "and the oracle's instruction as the caption."
+        ),
+    )
+    show.add_argument("frame", metavar="FRAME", help="a frame file (or a file/folder with --id)")
+    show.add_argument("--id", default=None, help="which frame of a multi-frame file or folder")
+    show.add_argument("--out", default="frame.png", help="PNG to write (default frame.png)")
+    show.add_argument("--tile", type=int, default=60, help="pixels per cell (default 60)")
+    show.set_defaults(func=_show)
+
+    lab = sub.add_parser("label", help="print a frame's oracle label as JSON")
+    lab.add_argument("frame", metavar="FRAME", help="a frame file (or a file/folder with --id)")
+    lab.add_argument("--id", default=None, help="which frame of a multi-frame file or folder")
+    lab.add_argument("--alternatives", type=int, default=5, help="alternatives to print (default 5; -1 all)")
+    lab.set_defaults(func=_label)
+
+    lst = sub.add_parser("list", help="table of the frames in a folder or file")
+    lst.add_argument("path", metavar="DIR", help="a frame folder or file")
+    lst.add_argument("--oracle", action="store_true", help="recompute each label (default: the stored expected type)")
+    lst.set_defaults(func=_list)
+
+
+def _pick(path: str, frame_id: str | None) -> Frame:
+    frames = load_frames(path)
+    if frame_id is None:
+        if len(frames) != 1:
+            raise UserError(f"{path}: holds {len(frames)} frames; choose one with --id")
+        return frames[0]
+    for frame in frames:
+        if frame.id == frame_id:
+            return frame
+    raise UserError(f"{path}: no frame with id {frame_id!r} (ids: {', '.join(f.id for f in frames[:10])}...)")
+
+
+def _generate(args: argparse.Namespace) -> int:
+    from overcooked_pz.scenarios.generate import GenerateConfig, GenerateError, generate, parse_split, write_set
+
+    if args.n < 1 or args.jobs < 1:
+        raise GenerateError("--n and --jobs must be positive")
+    config = GenerateConfig(args.n, args.seed, parse_split(args.split), tuple(args.layouts or ()), args.jobs)
+    result = generate(config, progress=lambda line: print(line, file=sys.stderr))
+    root = write_set(result, args.out)
+    m = result.manifest
+    print(
+        f"wrote {sum(m['totals'].values())} frames to {root} in {m['seconds']}s: "
+        + ", ".join(f"{s} {n}" for s, n in m["totals"].items())
+    )
+    for split, counts in m["counts"].items():
+        print(
+            f"  {split:<5} "
+            + "  ".join(f"{t}={c}" for t, c in counts.items())
+            + f"  layouts: {', '.join(m['layouts'][split])}"
+        )
+    return 0
+
+
+def _show(args: argparse.Namespace) -> int:
+    from overcooked_pz.render import save_png
+    from overcooked_pz.scenarios.draw import draw_situation
+
+    if not 8 <= args.tile <= 400:
+        raise UserError(f"--tile: {args.tile} is out of range (8 to 400 pixels)")
+    frame = _pick(args.frame, args.id)
+    image = draw_situation(frame.situation, tile=args.tile)
+    path = save_png(image, args.out)
+    print(f"wrote {path} ({image.shape[1]}x{image.shape[0]} pixels, frame {frame.id}, {frame.description})")
+    return 0
+
+
+def _label(args: argparse.Namespace) -> int:
+    frame = _pick(args.frame, args.id)
+    data = oracle.label(frame.situation).to_dict()
+    if args.alternatives >= 0:
+        data["alternatives"] = data["alternatives"][: args.alternatives]
+    print(json.dumps({"id": frame.id, "layout": frame.layout_name, "description": frame.description, **data}, indent=1))
+    return 0
+
+
+def _list(args: argparse.Namespace) -> int:
+    frames = load_frames(args.path)
+    rows = []
+    for f in frames:
+        kind = oracle.label(f.situation, with_cbs=False).type if args.oracle else (f.expected or {}).get("type", "?")
+        rows.append((f.id, f.layout_name, f.description, kind))
+    widths = [max(len(h), *(len(r[k]) for r in rows)) for k, h in enumerate(("id", "layout", "description", "type"))]
+    print("  ".join(h.ljust(w) for h, w in zip(("id", "layout", "description", "type"), widths)))
+    for row in rows:
+        print("  ".join(c.ljust(w) for c, w in zip(row, widths)))
+    return 0

@@ -1,0 +1,157 @@
+"""Text views of a :class:`~overcooked_pz.scenarios.frame.Situation` for the MonTA models.
+
+The prompt inputs of the paper's appendix: a grid with ``X`` for every obstacle (counters and
+features), ``a``/``A`` the robot and its target, ``b``/``B`` the human and its (inferred) target,
+one line explaining coordinates, both greedy paths as cell lists, then per view the candidate
+adaptation plans with their lengths or the numbered subtasks of each agent, the recipe book and
+the kitchen's items. What matters comes first: an embedding model truncates at 256 tokens, so
+:func:`monitor_view` is short (grid, positions, goals, paths) and the option lists come last.
+Everything is derived from the layout, the state and the planners, so views never disagree with
+the oracle.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from overcooked_pz.constants import FLOOR, POT, Pos
+from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.tasks import DROP_ITEM, Subtask, interact_cost, valid_subtasks
+from overcooked_pz.text_view import object_words, pot_words
+
+COORDINATES = "Cells are (x, y): x counts columns from 0 at the left, y rows from 0 at the top."
+LEGEND = "Legend: X obstacle, . floor, a you, A your target, b human, B human's target, * both targets."
+MAX_PATH_OPTIONS = 3
+"""Candidate give-way plans listed per agent in :func:`path_view`."""
+MAX_DROPS = 3
+"""Counters listed per agent to drop on in :func:`subtask_view` (the nearest)."""
+
+
+def _cell(pos: Pos) -> str:
+    return f"({pos[0]},{pos[1]})"
+
+
+def _cells(cells: Sequence[Pos]) -> str:
+    return " ".join(_cell(c) for c in cells)
+
+
+def grid_lines(situation: Situation) -> list[str]:
+    """The kitchen as the appendix draws it, with an ``x`` ruler and ``y=`` row labels."""
+    s = situation
+    marks: dict[Pos, str] = {}
+    targets = {s.goals[s.robot].target: "A", s.goals[s.human].target: "B"}
+    if s.goals[s.robot].target == s.goals[s.human].target:
+        targets = {s.goals[s.robot].target: "*"}
+    marks.update({cell: m for cell, m in targets.items() if cell is not None})
+    marks[s.state.players[s.robot].position] = "a"
+    marks[s.state.players[s.human].position] = "b"
+    width = len(str(s.layout.height - 1))
+    lines = [f"{'x':>{width + 2}} " + "".join(str(x % 10) for x in range(s.layout.width))]
+    for y, row in enumerate(s.layout.terrain):
+        cells = "".join(marks.get((x, y), "." if c == FLOOR else "X") for x, c in enumerate(row))
+        lines.append(f"y={y:<{width}} {cells}")
+    return lines
+
+
+def _goal_words(subtask: Subtask) -> str:
+    return str(subtask)
+
+
+def _agent_lines(situation: Situation) -> list[str]:
+    s = situation
+    out = []
+    for agent, who, letter in ((s.robot, "You", "a"), (s.human, "Human", "b")):
+        p = s.state.players[agent]
+        out.append(
+            f"{who} ({letter}) at {_cell(p.position)} holding {object_words(p.held)}; goal: "
+            f"{_goal_words(s.goals[agent])} ({letter.upper()})."
+        )
+    return out
+
+
+def _path_lines(situation: Situation) -> list[str]:
+    s = situation
+    out = []
+    for agent, who in ((s.robot, "Your"), (s.human, "Human")):
+        cells = s.paths[agent]
+        out.append(f"{who} path ({len(cells) - 1} steps): {_cells(cells)}")
+    return out
+
+
+def _header(situation: Situation) -> list[str]:
+    s = situation
+    return [f"Kitchen {s.layout.name} ({s.layout.width}x{s.layout.height}). {COORDINATES}", LEGEND, *grid_lines(s)]
+
+
+def monitor_view(situation: Situation) -> str:
+    """The fast monitor's input: grid, positions, goals and both greedy paths."""
+    return "\n".join([*_header(situation), *_agent_lines(situation), *_path_lines(situation)])
+
+
+def recipe_lines(situation: Situation) -> list[str]:
+    s = situation
+    book = s.layout.recipe_book
+    orders = "; ".join(
+        f"{r} = {book.order_value(r, s.state.all_orders, s.state.bonus_orders):g}" for r in s.state.all_orders
+    )
+    return [f"Recipe book (soup = value): {orders}."]
+
+
+def item_lines(situation: Situation) -> list[str]:
+    """Pots with contents, objects on counters and held items (features by coordinates)."""
+    s = situation
+    lines = [f"Pot {_cell(p)}: {pot_words(s.state.objects.get(p))}." for p in s.layout.pots]
+    placed = sorted((pos, o) for pos, o in s.state.objects.items() if s.layout.terrain_at(pos) != POT)
+    if placed:
+        lines.append("On counters: " + "; ".join(f"{object_words(o)} at {_cell(pos)}" for pos, o in placed) + ".")
+    features = []
+    for symbol, name in (("O", "onions"), ("T", "tomatoes"), ("D", "dishes"), ("S", "serving")):
+        cells = s.layout.locations(symbol)
+        if cells:
+            features.append(f"{name} {' '.join(_cell(c) for c in cells)}")
+    lines.append("Dispensers and serving: " + "; ".join(features) + ".")
+    return lines
+
+
+def agent_subtasks(situation: Situation, agent: int, drops: int = MAX_DROPS) -> list[Subtask]:
+    """An agent's valid subtasks, with only its ``drops`` nearest counters to drop on."""
+    s = situation
+    player = s.state.players[agent]
+    valid = valid_subtasks(s.layout, s.state, agent)
+    near = sorted(
+        (g for g in valid if g.kind == DROP_ITEM), key=lambda g: (interact_cost(s.layout, player, g.target), g)
+    )
+    keep = set(near[:drops])
+    return [g for g in valid if g.kind != DROP_ITEM or g in keep]
+
+
+def subtask_options(situation: Situation) -> tuple[list[Subtask], list[Subtask]]:
+    """The numbered options of :func:`subtask_view`: the robot's subtasks, the human's."""
+    s = situation
+    return agent_subtasks(s, s.robot), agent_subtasks(s, s.human)
+
+
+def subtask_view(situation: Situation) -> str:
+    """The subtask adapter's input: the monitor view, kitchen items, recipes, numbered subtasks."""
+    mine, theirs = subtask_options(situation)
+    lines = [monitor_view(situation), *item_lines(situation), *recipe_lines(situation)]
+    lines.append("Your subtasks: " + "; ".join(f"{k}. {g}" for k, g in enumerate(mine, 1)) + ".")
+    lines.append("Human subtasks: " + "; ".join(f"{k}. {g}" for k, g in enumerate(theirs, 1)) + ".")
+    return "\n".join(lines)
+
+
+def path_candidates(situation: Situation, per_agent: int = MAX_PATH_OPTIONS) -> list[oracle.Option]:
+    """The numbered options of :func:`path_view`: each agent's cheapest give-way plans."""
+    s = situation
+    options = oracle.path_options(s, s.robot)[:per_agent] + oracle.path_options(s, s.human)[:per_agent]
+    return sorted(options, key=lambda o: (o.cost, o.adapting != "robot", o.temp_cell))
+
+
+def path_view(situation: Situation) -> str:
+    """The path adapter's input: the monitor view, then numbered give-way plans with lengths."""
+    lines = [monitor_view(situation), "Plans (who moves to a temporary cell, waits, then goes on; team steps):"]
+    for k, option in enumerate(path_candidates(situation), 1):
+        who = "you" if option.adapting == "robot" else "human"
+        lines.append(f"{k}. {who} to {_cell(option.temp_cell)} wait {option.wait}, {option.cost:g} steps")
+    return "\n".join(lines)

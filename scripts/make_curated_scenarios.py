@@ -1,0 +1,119 @@
+"""One-off: write the curated frame sets under scenarios/ (committed; rerun to rebuild them).
+
+``scenarios/path_adaptation/``: 21 frames (ids 0-20) with the paper's mix of 4 other-adapt, 4
+self-adapt and 13 both-ok path conflicts; ``scenarios/subtask_adaptation/``: 20 subtask conflicts
+(7 other-adapt, 7 self-adapt, 6 both-ok; frame 0 other-adapt, 2 self-adapt, 3 both-ok as in the
+paper). Every frame is a seeded draw of the generator's sampler on a low-fluency benchmark layout,
+searched until the oracle gives the wanted type (and, where possible, the wanted goal kind);
+``expected`` is the oracle's label, copied in for readers. Usage:
+
+    python scripts/make_curated_scenarios.py [--root scenarios]
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+from pathlib import Path
+
+from overcooked_pz.layout import load_layout
+from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.frame import Situation, describe_goals, make_frame, save_frame
+from overcooked_pz.scenarios.generate import sample_situation
+
+OT, SE, BO = "other", "self", "both"
+PATH_TYPES = (OT, SE, BO, BO, BO, OT, SE, BO, BO, BO, OT, SE, BO, BO, BO, OT, SE, BO, BO, BO, BO)
+SUBTASK_TYPES = (OT, OT, SE, BO, OT, SE, BO, OT, SE, BO, OT, SE, BO, OT, SE, BO, OT, SE, BO, SE)
+PATH_LAYOUTS = (
+    "monta_17",
+    "monta_18",
+    "monta_19",
+    "monta_21",
+    "monta_23",
+    "monta_24",
+    "monta_26",
+    "monta_27",
+    "monta_20",
+    "monta_25",
+)
+SUBTASK_LAYOUTS = (
+    "monta_17",
+    "monta_18",
+    "monta_19",
+    "monta_20",
+    "monta_21",
+    "monta_23",
+    "monta_24",
+    "monta_25",
+    "monta_26",
+    "monta_27",
+)
+SUBTASK_KINDS = (
+    "pickup_onion",
+    "pickup_dish",
+    "pickup_tomato",
+    "drop_item",
+    "serve_soup",
+    "pickup_item",
+    "pot_ingredient",
+)
+PLAIN_PATH_KINDS = frozenset(
+    {"pickup_onion", "pickup_tomato", "pickup_dish", "pot_ingredient", "serve_soup", "deliver_soup", "start_cooking"}
+)
+TRIES = 40_000
+STRICT = 15_000
+"""Attempts that must also match the preferred goal kinds before the preference is dropped."""
+
+
+def _search(set_name: str, slot: int, want: str, layouts: tuple[str, ...], accept) -> tuple[Situation, oracle.Label]:
+    for attempt in range(TRIES):
+        layout = load_layout(layouts[(slot + attempt) % len(layouts)])
+        situation = sample_situation(layout, random.Random(f"curated:{set_name}:{slot}:{attempt}"))
+        if situation is None:
+            continue
+        kind = oracle.assess(situation)
+        if kind is None or not want.startswith(kind):
+            continue
+        if attempt < STRICT and not accept(situation):
+            continue
+        label = oracle.label(situation)
+        if label.type == want:
+            return situation, label
+    raise SystemExit(f"{set_name} slot {slot}: no {want} frame in {TRIES} attempts")
+
+
+def build(root: Path) -> None:
+    for k, who in enumerate(PATH_TYPES):
+
+        def plain(s: Situation) -> bool:
+            return all(g.kind in PLAIN_PATH_KINDS for g in s.goals)
+
+        situation, label = _search("path", k, f"path_{who}", PATH_LAYOUTS, plain)
+        _write(root / "path_adaptation", f"path_{k:02d}", situation, label)
+    for k, who in enumerate(SUBTASK_TYPES):
+        preferred = SUBTASK_KINDS[k % len(SUBTASK_KINDS)]
+
+        def kinded(s: Situation, preferred: str = preferred) -> bool:
+            return s.goals[s.robot].kind == preferred
+
+        situation, label = _search("subtask", k, f"subtask_{who}", SUBTASK_LAYOUTS, kinded)
+        _write(root / "subtask_adaptation", f"subtask_{k:02d}", situation, label)
+
+
+def _write(folder: Path, frame_id: str, situation: Situation, label: oracle.Label) -> None:
+    description = f"{describe_goals(situation.goals, situation.robot)} ({situation.layout.name})"
+    frame = make_frame(
+        frame_id, situation.layout, situation.state, situation.goals, situation.robot, description, label.summary()
+    )
+    path = save_frame(frame, folder / f"{frame_id}.yaml")
+    print(f"{path}: {label.type:<14} {description}: {label.instruction}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--root", default="scenarios", help="where path_adaptation/ and subtask_adaptation/ go")
+    build(Path(parser.parse_args().root))
+
+
+if __name__ == "__main__":
+    main()
