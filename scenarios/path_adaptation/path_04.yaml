@@ -1,26 +1,24 @@
 id: path_04
-layout: monta_27
-description: 'Blue: deliver soup, Green: pickup onion (monta_27)'
+layout: monta_24
+description: 'Blue: deliver soup, Green: pickup tomato (monta_24)'
 robot: 0
 goals:
 - kind: deliver_soup
-  target: [2, 0]
-- kind: pickup_onion
-  target: [6, 5]
+  target: [7, 1]
+- kind: pickup_tomato
+  target: [3, 6]
 state:
   players:
-  - position: [6, 4]
-    orientation: [0, 1]
+  - position: [2, 5]
+    orientation: [1, 0]
     held_object:
       name: soup
-      position: [6, 4]
+      position: [2, 5]
       _ingredients:
       - name: onion
-        position: [6, 4]
-      - name: onion
-        position: [6, 4]
-      - name: onion
-        position: [6, 4]
+        position: [2, 5]
+      - name: tomato
+        position: [2, 5]
       cooking_tick: 20
       is_cooking: false
       is_ready: true
@@ -32,22 +30,20 @@ state:
     held_object: null
   objects:
   - name: soup
-    position: [7, 5]
+    position: [3, 0]
     _ingredients:
     - name: onion
-      position: [7, 5]
-    - name: onion
-      position: [7, 5]
-    - name: onion
-      position: [7, 5]
-    cooking_tick: 12
-    is_cooking: true
-    is_ready: false
+      position: [3, 0]
+    - name: tomato
+      position: [3, 0]
+    cooking_tick: 20
+    is_cooking: false
+    is_ready: true
     is_idle: false
     cook_time: 20
-    _cooking_tick: 12
+    _cooking_tick: 20
   bonus_orders: []
   all_orders:
-  - ingredients: [onion, onion, onion]
+  - ingredients: [onion, tomato]
   timestep: 0
-expected: {type: path_both, instruction: 'I will adapt to location [4, 3]'}
+expected: {type: path_both, instruction: 'I will adapt to location [1, 3]'}

@@ -1,38 +1,55 @@
 id: path_05
-layout: monta_19
-description: 'Blue: pickup onion, Green: deliver soup (monta_19)'
+layout: monta_25
+description: 'Blue: deliver soup, Green: pickup onion (monta_25)'
 robot: 0
 goals:
-- kind: pickup_onion
-  target: [3, 0]
 - kind: deliver_soup
-  target: [4, 0]
+  target: [8, 2]
+- kind: pickup_onion
+  target: [1, 5]
 state:
   players:
-  - position: [7, 3]
-    orientation: [-1, 0]
-    held_object: null
-  - position: [4, 1]
-    orientation: [0, 1]
+  - position: [3, 2]
+    orientation: [0, -1]
     held_object:
       name: soup
-      position: [4, 1]
+      position: [3, 2]
       _ingredients:
       - name: onion
-        position: [4, 1]
+        position: [3, 2]
       - name: onion
-        position: [4, 1]
+        position: [3, 2]
       - name: onion
-        position: [4, 1]
+        position: [3, 2]
       cooking_tick: 20
       is_cooking: false
       is_ready: true
       is_idle: false
       cook_time: 20
       _cooking_tick: 20
-  objects: []
+  - position: [1, 4]
+    orientation: [0, -1]
+    held_object: null
+  objects:
+  - name: soup
+    position: [3, 5]
+    _ingredients:
+    - name: onion
+      position: [3, 5]
+    - name: onion
+      position: [3, 5]
+    - name: onion
+      position: [3, 5]
+    cooking_tick: 6
+    is_cooking: true
+    is_ready: false
+    is_idle: false
+    cook_time: 20
+    _cooking_tick: 6
+  - name: onion
+    position: [4, 5]
   bonus_orders: []
   all_orders:
   - ingredients: [onion, onion, onion]
   timestep: 0
-expected: {type: path_other, instruction: 'Could you adapt to location [4, 2]?'}
+expected: {type: path_other, instruction: 'Could you adapt to location [5, 2]?'}

@@ -1,38 +1,40 @@
 id: path_09
-layout: monta_27
-description: 'Blue: deliver soup, Green: pickup onion (monta_27)'
+layout: monta_24
+description: 'Blue: pot ingredient, Green: deliver soup (monta_24)'
 robot: 0
 goals:
+- kind: pot_ingredient
+  target: [3, 0]
 - kind: deliver_soup
-  target: [2, 0]
-- kind: pickup_onion
-  target: [6, 5]
+  target: [7, 1]
 state:
   players:
-  - position: [5, 4]
-    orientation: [1, 0]
+  - position: [1, 3]
+    orientation: [-1, 0]
+    held_object:
+      name: tomato
+      position: [1, 3]
+  - position: [2, 2]
+    orientation: [0, -1]
     held_object:
       name: soup
-      position: [5, 4]
+      position: [2, 2]
       _ingredients:
       - name: onion
-        position: [5, 4]
-      - name: onion
-        position: [5, 4]
-      - name: onion
-        position: [5, 4]
+        position: [2, 2]
+      - name: tomato
+        position: [2, 2]
       cooking_tick: 20
       is_cooking: false
       is_ready: true
       is_idle: false
       cook_time: 20
       _cooking_tick: 20
-  - position: [6, 1]
-    orientation: [1, 0]
-    held_object: null
-  objects: []
+  objects:
+  - name: dish
+    position: [6, 6]
   bonus_orders: []
   all_orders:
-  - ingredients: [onion, onion, onion]
+  - ingredients: [onion, tomato]
   timestep: 0
-expected: {type: path_both, instruction: 'I will adapt to location [4, 3]'}
+expected: {type: path_both, instruction: 'I will adapt to location [1, 3]'}

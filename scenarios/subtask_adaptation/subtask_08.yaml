@@ -4,15 +4,15 @@ description: 'Blue: pickup dish, Green: pickup dish (monta_27)'
 robot: 0
 goals:
 - kind: pickup_dish
-  target: [8, 3]
+  target: [1, 4]
 - kind: pickup_dish
-  target: [8, 3]
+  target: [1, 4]
 state:
   players:
-  - position: [6, 4]
+  - position: [6, 3]
     orientation: [-1, 0]
     held_object: null
-  - position: [1, 4]
+  - position: [2, 1]
     orientation: [1, 0]
     held_object: null
   objects:

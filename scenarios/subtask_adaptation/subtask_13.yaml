@@ -4,29 +4,29 @@ description: 'Blue: pot ingredient, Green: pot ingredient (monta_19)'
 robot: 0
 goals:
 - kind: pot_ingredient
-  target: [7, 5]
+  target: [1, 5]
 - kind: pot_ingredient
-  target: [7, 5]
+  target: [1, 5]
 state:
   players:
-  - position: [2, 1]
+  - position: [1, 4]
     orientation: [-1, 0]
     held_object:
       name: onion
-      position: [2, 1]
-  - position: [5, 3]
+      position: [1, 4]
+  - position: [5, 2]
     orientation: [-1, 0]
     held_object:
       name: onion
-      position: [5, 3]
+      position: [5, 2]
   objects:
   - name: soup
-    position: [7, 5]
+    position: [1, 5]
     _ingredients:
     - name: onion
-      position: [7, 5]
+      position: [1, 5]
     - name: onion
-      position: [7, 5]
+      position: [1, 5]
     cooking_tick: -1
     is_cooking: false
     is_ready: false
@@ -37,4 +37,4 @@ state:
   all_orders:
   - ingredients: [onion, onion, onion]
   timestep: 0
-expected: {type: subtask_other, instruction: 'Please drop the onion onto the counter at (3, 3)'}
+expected: {type: subtask_other, instruction: 'Please drop the onion onto the counter at (4, 2)'}

@@ -1,36 +1,34 @@
 id: subtask_14
-layout: monta_27
-description: 'Blue: pickup onion, Green: pickup onion (monta_27)'
+layout: monta_25
+description: 'Blue: pickup onion, Green: pickup onion (monta_25)'
 robot: 0
 goals:
 - kind: pickup_onion
-  target: [6, 5]
+  target: [1, 5]
 - kind: pickup_onion
-  target: [6, 5]
+  target: [1, 5]
 state:
   players:
-  - position: [5, 4]
-    orientation: [0, 1]
-    held_object: null
-  - position: [4, 3]
+  - position: [5, 1]
     orientation: [-1, 0]
+    held_object: null
+  - position: [2, 1]
+    orientation: [0, -1]
     held_object: null
   objects:
   - name: soup
-    position: [7, 5]
+    position: [3, 5]
     _ingredients:
     - name: onion
-      position: [7, 5]
+      position: [3, 5]
     - name: onion
-      position: [7, 5]
-    - name: onion
-      position: [7, 5]
-    cooking_tick: 15
-    is_cooking: true
+      position: [3, 5]
+    cooking_tick: -1
+    is_cooking: false
     is_ready: false
-    is_idle: false
-    cook_time: 20
-    _cooking_tick: 15
+    is_idle: true
+    cook_time: -1
+    _cooking_tick: -1
   bonus_orders: []
   all_orders:
   - ingredients: [onion, onion, onion]

@@ -1,11 +1,11 @@
 name: monta_19
 grid: |
-  XXXOSXXXX
-  XX2     X
-  X  X X1 X
-  X  X  X X
-  XXX  X  X
-  XXXXDXXPX
+  XXXSXXXXX
+  X      XX
+  X  XX   X
+  XXXX1O XX
+  X   2   X
+  XPXXXXDXX
 orders:
 - [onion, onion, onion]
-notes: MonTA benchmark layout 19. Tight maze of 1-wide corridors and dead ends; the pot is at the end of a long dead-end column, where two greedy agents deadlock.
+notes: MonTA benchmark layout 19. An open top room and a 1-wide bottom corridor joined by one doorway; the pot is served only from the corridor's dead end, where an agent that has just added an onion is shut in by its partner bringing the next one, so two greedy agents deadlock.

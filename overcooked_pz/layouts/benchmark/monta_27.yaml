@@ -1,11 +1,11 @@
 name: monta_27
 grid: |
-  XXSXXXXXX
-  XX    2XX
-  XXXXX X X
-  X X   X D
-  X 1 X   X
-  XXXXXXOPX
+  XXXXXXXXX
+  XX  2   X
+  X  X XXXX
+  XXS1    X
+  XD  X O X
+  XXXXXXXPX
 orders:
 - [onion, onion, onion]
-notes: 'MonTA benchmark layout 27. A 1-wide snake from the serving corner to the pot and dishes at the bottom right: tight, two greedy agents get stuck.'
+notes: 'MonTA benchmark layout 27. Two 1-wide corridors joined by a single doorway, the pot at the end of a dead-end stub: an agent that has just added an onion is shut in there by its partner bringing the next one, so two greedy agents get stuck.'
