@@ -486,7 +486,53 @@ def subtasks_conflict(
         )
     if goal_a.kind == goal_b.kind and goal_a.kind in (DROP_ITEM, PICKUP_ITEM) and same_target:
         return Conflict("same_counter", f"both use counter {goal_a.target}", pair)
+    supplies = [_supplied_ingredient(state, i, g) for i, g in zip(agents, pair)]
+    if supplies[0] and supplies[1]:
+        return _one_slot_conflict(layout, state, pair, supplies[0], supplies[1])
     return None
+
+
+def _supplied_ingredient(state: OvercookedState, agent: int, goal: Subtask) -> tuple[str, Pos | None] | None:
+    """The ingredient a goal brings to a pot, and the pot when the goal names one."""
+    if goal.kind in (PICKUP_ONION, PICKUP_TOMATO):
+        return ITEMS_OF[goal.kind], None
+    held = _held_name(state.players[agent])
+    if goal.kind == POT_INGREDIENT and held in INGREDIENTS:
+        return held, goal.target
+    return None
+
+
+def _pot_options(layout: Layout, state: OvercookedState, contents: dict[Pos, tuple[str, ...]], supply) -> list[Pos]:
+    """Idle pots where the supplied ingredient still leads to a paid order."""
+    name, pot = supply
+    pots = [pot] if pot is not None else list(contents)
+    return [
+        p
+        for p in pots
+        if p in contents
+        and len(contents[p]) < MAX_INGREDIENTS
+        and reachable_value(layout, state, contents[p] + (name,)) > 0
+    ]
+
+
+def _one_slot_conflict(layout: Layout, state: OvercookedState, pair, supply_a, supply_b) -> Conflict | None:
+    """Two ingredients on their way where the pots can use only one of them: each goal is useful
+    alone, but not both (e.g. the last slot of the only pot, one wanting onion, the other tomato)."""
+    contents = {p: s.ingredients if (s := soup_at(state, p)) else () for p in layout.pots}
+    contents = {p: c for p, c in contents.items() if (s := soup_at(state, p)) is None or s.is_idle}
+    options_a = _pot_options(layout, state, contents, supply_a)
+    options_b = _pot_options(layout, state, contents, supply_b)
+    if not options_a or not options_b:
+        return None  # one of them is useless on its own: not a conflict of the pair
+    for pa in options_a:
+        for pb in options_b:
+            if pa != pb:
+                return None
+            both = contents[pa] + (supply_a[0], supply_b[0])
+            if len(both) <= MAX_INGREDIENTS and reachable_value(layout, state, both) > 0:
+                return None
+    names = f"{supply_a[0]} and {supply_b[0]}"
+    return Conflict("one_slot_left", f"the pots can use the {names} on their way, but not both", pair)
 
 
 # ------------------------------------------------------------------ completion and plans

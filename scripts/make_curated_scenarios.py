@@ -57,6 +57,16 @@ SUBTASK_KINDS = (
     "pickup_item",
     "pot_ingredient",
 )
+PAPER_SUBTASK_PAIRS = {
+    0: ("pickup_onion", "pot_ingredient"),
+    1: ("pickup_onion", "pickup_onion"),
+    2: ("pickup_tomato", "pickup_onion"),
+    3: ("pickup_dish", "pickup_dish"),
+    4: ("pot_ingredient", "pickup_onion"),
+    5: ("pickup_onion", "pickup_tomato"),
+}
+"""Goal pairs (robot, human) of the paper's subtask frames, preferred where the rules give them
+the wanted type (its frame 3, "pickup dish vs pickup onion", is no resource conflict here)."""
 PLAIN_PATH_KINDS = frozenset(
     {"pickup_onion", "pickup_tomato", "pickup_dish", "pot_ingredient", "serve_soup", "deliver_soup", "start_cooking"}
 )
@@ -91,10 +101,11 @@ def build(root: Path) -> None:
         situation, label = _search("path", k, f"path_{who}", PATH_LAYOUTS, plain)
         _write(root / "path_adaptation", f"path_{k:02d}", situation, label)
     for k, who in enumerate(SUBTASK_TYPES):
-        preferred = SUBTASK_KINDS[k % len(SUBTASK_KINDS)]
+        preferred = PAPER_SUBTASK_PAIRS.get(k, (SUBTASK_KINDS[k % len(SUBTASK_KINDS)], None))
 
-        def kinded(s: Situation, preferred: str = preferred) -> bool:
-            return s.goals[s.robot].kind == preferred
+        def kinded(s: Situation, preferred: tuple[str, str | None] = preferred) -> bool:
+            robot, human = preferred
+            return s.goals[s.robot].kind == robot and human in (None, s.goals[1 - s.robot].kind)
 
         situation, label = _search("subtask", k, f"subtask_{who}", SUBTASK_LAYOUTS, kinded)
         _write(root / "subtask_adaptation", f"subtask_{k:02d}", situation, label)

@@ -10,8 +10,8 @@ import pytest
 from overcooked_pz.constants import ACTION_INTERACT, ACTION_STAY, NORTH, SOUTH, WEST, Pos
 from overcooked_pz.layout import Layout, parse_grid
 from overcooked_pz.recipes import Recipe
-from overcooked_pz.rules import step
-from overcooked_pz.state import Item, Obj, OvercookedState, PlayerState, Soup
+from overcooked_pz.rules import initial_state, step
+from overcooked_pz.state import ONION_ITEM, Item, Obj, OvercookedState, PlayerState, Soup
 from overcooked_pz.tasks import (
     SUBTASK_KINDS,
     Subtask,
@@ -295,3 +295,26 @@ def test_greedy_subtask_rules() -> None:
     assert greedy_subtask(KITCHEN, full, 0) == Subtask("start_cooking", POT)
     holding = make_state(KITCHEN, held=(READY, None))
     assert greedy_subtask(KITCHEN, holding, 0) == Subtask("deliver_soup", (3, 3))
+
+
+def test_one_slot_left_conflicts_when_two_ingredients_head_for_the_last_useful_slot() -> None:
+    """The paper's subtask frames: "pickup tomato" vs "pickup onion", "pickup onion" vs "pot ingredient"."""
+    room = parse_grid(
+        ["XXPXX", "O  2T", "X1  X", "XDXSX"], orders=[Recipe(("onion",) * 3), Recipe(("onion", "onion", "tomato"))]
+    )
+    start = initial_state(room)
+
+    def with_pot(*ingredients: str, partner_holds=None) -> OvercookedState:
+        players = (start.players[0], PlayerState(start.players[1].position, (0, -1), partner_holds))
+        return OvercookedState(
+            players, MappingProxyType({(2, 0): Soup(ingredients)}), 0, start.all_orders, start.bonus_orders
+        )
+
+    onion, tomato = Subtask("pickup_onion", (0, 1)), Subtask("pickup_tomato", (4, 1))
+    conflict = subtasks_conflict(room, with_pot("onion", "onion"), tomato, onion)
+    assert conflict is not None and conflict.kind == "one_slot_left"
+    carried = subtasks_conflict(
+        room, with_pot("onion", "onion", partner_holds=ONION_ITEM), onion, Subtask("pot_ingredient", (2, 0))
+    )
+    assert carried is not None and carried.kind == "one_slot_left"
+    assert subtasks_conflict(room, with_pot("onion"), tomato, onion) is None  # two slots: both fit

@@ -1,36 +1,23 @@
 id: subtask_01
-layout: monta_27
-description: 'Blue: pickup dish, Green: pickup dish (monta_27)'
+layout: monta_24
+description: 'Blue: pickup onion, Green: pickup onion (monta_24)'
 robot: 0
 goals:
-- kind: pickup_dish
-  target: [1, 4]
-- kind: pickup_dish
-  target: [1, 4]
+- kind: pickup_onion
+  target: [6, 3]
+- kind: pickup_onion
+  target: [6, 3]
 state:
   players:
-  - position: [2, 2]
+  - position: [4, 1]
     orientation: [1, 0]
     held_object: null
-  - position: [5, 3]
+  - position: [2, 3]
     orientation: [-1, 0]
     held_object: null
-  objects:
-  - name: soup
-    position: [7, 5]
-    _ingredients:
-    - name: onion
-      position: [7, 5]
-    cooking_tick: -1
-    is_cooking: false
-    is_ready: false
-    is_idle: true
-    cook_time: -1
-    _cooking_tick: -1
-  - name: onion
-    position: [5, 2]
+  objects: []
   bonus_orders: []
   all_orders:
-  - ingredients: [onion, onion, onion]
+  - ingredients: [onion, tomato]
   timestep: 0
-expected: {type: subtask_other, instruction: 'Please pick up the onion from the counter at (5, 2)'}
+expected: {type: subtask_other, instruction: Please pick up the tomato}

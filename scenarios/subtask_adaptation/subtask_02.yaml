@@ -1,38 +1,35 @@
 id: subtask_02
-layout: monta_24
-description: 'Blue: pickup tomato, Green: pickup tomato (monta_24)'
+layout: monta_21
+description: 'Blue: pickup tomato, Green: pickup onion (monta_21)'
 robot: 0
 goals:
 - kind: pickup_tomato
-  target: [3, 6]
-- kind: pickup_tomato
-  target: [3, 6]
+  target: [5, 1]
+- kind: pickup_onion
+  target: [5, 2]
 state:
   players:
-  - position: [3, 1]
-    orientation: [-1, 0]
+  - position: [4, 2]
+    orientation: [0, 1]
     held_object: null
-  - position: [6, 4]
+  - position: [4, 1]
     orientation: [0, 1]
     held_object: null
   objects:
   - name: soup
-    position: [3, 0]
+    position: [3, 1]
     _ingredients:
     - name: onion
-      position: [3, 0]
-    - name: tomato
-      position: [3, 0]
-    cooking_tick: 5
-    is_cooking: true
+      position: [3, 1]
+    cooking_tick: -1
+    is_cooking: false
     is_ready: false
-    is_idle: false
-    cook_time: 20
-    _cooking_tick: 5
-  - name: onion
-    position: [5, 0]
+    is_idle: true
+    cook_time: -1
+    _cooking_tick: -1
   bonus_orders: []
   all_orders:
-  - ingredients: [onion, tomato]
+  - ingredients: [onion, onion, onion]
+  - ingredients: [onion, tomato, tomato]
   timestep: 0
-expected: {type: subtask_self, instruction: I will pick up the dish}
+expected: {type: subtask_self, instruction: I will pick up the onion}

@@ -1,44 +1,25 @@
 id: subtask_04
-layout: monta_17
-description: 'Blue: serve soup, Green: serve soup (monta_17)'
+layout: monta_24
+description: 'Blue: pot ingredient, Green: pickup onion (monta_24)'
 robot: 0
 goals:
-- kind: serve_soup
-  target: [0, 1]
-- kind: serve_soup
-  target: [0, 1]
+- kind: pot_ingredient
+  target: [3, 0]
+- kind: pickup_onion
+  target: [6, 3]
 state:
   players:
-  - position: [6, 1]
-    orientation: [0, -1]
+  - position: [6, 2]
+    orientation: [-1, 0]
     held_object:
-      name: dish
-      position: [6, 1]
-  - position: [5, 3]
-    orientation: [0, -1]
-    held_object:
-      name: dish
-      position: [5, 3]
-  objects:
-  - name: soup
-    position: [0, 1]
-    _ingredients:
-    - name: onion
-      position: [0, 1]
-    - name: onion
-      position: [0, 1]
-    - name: onion
-      position: [0, 1]
-    cooking_tick: 13
-    is_cooking: true
-    is_ready: false
-    is_idle: false
-    cook_time: 20
-    _cooking_tick: 13
-  - name: onion
-    position: [4, 3]
+      name: onion
+      position: [6, 2]
+  - position: [4, 1]
+    orientation: [0, 1]
+    held_object: null
+  objects: []
   bonus_orders: []
   all_orders:
-  - ingredients: [onion, onion, onion]
+  - ingredients: [onion, tomato]
   timestep: 0
-expected: {type: subtask_other, instruction: 'Please drop the dish onto the counter at (5, 2)'}
+expected: {type: subtask_other, instruction: Please pick up the tomato}

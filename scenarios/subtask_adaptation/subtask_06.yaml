@@ -1,30 +1,26 @@
 id: subtask_06
 layout: monta_21
-description: 'Blue: pot ingredient, Green: pot ingredient (monta_21)'
+description: 'Blue: pot ingredient, Green: pickup onion (monta_21)'
 robot: 0
 goals:
 - kind: pot_ingredient
   target: [3, 1]
-- kind: pot_ingredient
-  target: [3, 1]
+- kind: pickup_onion
+  target: [5, 2]
 state:
   players:
-  - position: [4, 4]
-    orientation: [0, -1]
+  - position: [2, 1]
+    orientation: [1, 0]
     held_object:
-      name: onion
-      position: [4, 4]
-  - position: [1, 4]
+      name: tomato
+      position: [2, 1]
+  - position: [1, 2]
     orientation: [0, -1]
-    held_object:
-      name: onion
-      position: [1, 4]
+    held_object: null
   objects:
   - name: soup
     position: [3, 1]
     _ingredients:
-    - name: onion
-      position: [3, 1]
     - name: onion
       position: [3, 1]
     cooking_tick: -1
@@ -38,4 +34,4 @@ state:
   - ingredients: [onion, onion, onion]
   - ingredients: [onion, tomato, tomato]
   timestep: 0
-expected: {type: subtask_both, instruction: 'I will drop the onion onto the counter at (3, 4)'}
+expected: {type: subtask_both, instruction: 'I will drop the tomato onto the counter at (2, 3)'}
