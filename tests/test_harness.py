@@ -455,3 +455,28 @@ def test_old_dynamics_reaches_planning_partners(tmp_path: Path) -> None:
     greedy, stay = config.teams[1].partners
     assert _with_dynamics(greedy, True).params == {"old_dynamics": True}
     assert _with_dynamics(stay, True) == stay and _with_dynamics(greedy, False) == greedy
+
+
+def test_report_puts_many_layouts_in_rows_and_reports_the_fluency_trend() -> None:
+    from overcooked_pz.harness.report import Cell, fluency_correlations
+
+    fields = list(Cell.__dataclass_fields__)
+    cells = []
+    for k, fluency in enumerate([0.9, 0.7, 0.5, 0.3, 0.1]):
+        values = {
+            "team": "T",
+            "clock": "paused",
+            "layout": f"L{k}",
+            "fluency": fluency,
+            "n": 1,
+            "mean": 100.0 - 20 * k,
+            "std": 0.0,
+        }
+        cells.append(Cell(**{f: values.get(f, 0.0) for f in fields}))
+    table = markdown_table(cells)
+    lines = table.splitlines()
+    assert lines[0] == "| layout (fluency) | T |"
+    assert lines[2].startswith("| L0 (0.90) | 100.0 ± 0.0 (1) |")
+    [(label, rho)] = fluency_correlations(cells)
+    assert label == "T [paused]" and rho == pytest.approx(1.0)
+    assert "Spearman correlation of mean score with fluency, T [paused]: +1.00" in table

@@ -90,22 +90,78 @@ def row_labels(cells: Sequence[Cell]) -> list[tuple[str, str]]:
 
 
 def markdown_table(cells: Sequence[Cell]) -> str:
-    """Score mean ± std (n) per team (and clock) and layout, as a Markdown table."""
+    """Score mean ± std (n) per team (and clock) and layout, as a Markdown table: one column per
+    team, one row per layout (most fluent first) when there are more layouts than teams, else the
+    transpose."""
     layouts = layout_order(cells)
     rows = row_labels(cells)
     several_clocks = len({c for _, c in rows}) > 1
     by_key = {(c.team, c.clock, c.layout): c for c in cells}
     fluency = {c.layout: c.fluency for c in cells}
-    head = ["team", *(["clock"] if several_clocks else [])]
-    header = head + [f"{n} ({fluency[n]:.2f})" if fluency[n] is not None else n for n in layouts]
-    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(["---"] * len(head) + ["---:"] * len(layouts)) + "|"]
-    for team, clock in rows:
-        out = [team, *([clock] if several_clocks else [])]
-        for layout in layouts:
-            c = by_key.get((team, clock, layout))
-            out.append("" if c is None else f"{c.mean:.1f} ± {c.std:.1f} ({c.n})")
-        lines.append("| " + " | ".join(out) + " |")
+
+    def layout_label(name: str) -> str:
+        return f"{name} ({fluency[name]:.2f})" if fluency[name] is not None else name
+
+    def team_label(team: str, clock: str) -> str:
+        return f"{team} [{clock}]" if several_clocks else team
+
+    def value(team: str, clock: str, layout: str) -> str:
+        c = by_key.get((team, clock, layout))
+        return "" if c is None else f"{c.mean:.1f} ± {c.std:.1f} ({c.n})"
+
+    if len(layouts) > len(rows):
+        header = ["layout (fluency)", *(team_label(t, c) for t, c in rows)]
+        body = [[layout_label(n), *(value(t, c, n) for t, c in rows)] for n in layouts]
+        align = ["---"] + ["---:"] * len(rows)
+    else:
+        head = ["team", *(["clock"] if several_clocks else [])]
+        header = head + [layout_label(n) for n in layouts]
+        body = [[t, *([c] if several_clocks else []), *(value(t, c, n) for n in layouts)] for t, c in rows]
+        align = ["---"] * len(head) + ["---:"] * len(layouts)
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(align) + "|"]
+    lines += ["| " + " | ".join(row) + " |" for row in body]
+    corr = fluency_correlations(cells)
+    if corr:
+        lines.append("")
+        lines += [f"Spearman correlation of mean score with fluency, {label}: {rho:+.2f}" for label, rho in corr]
     return "\n".join(lines)
+
+
+def fluency_correlations(cells: Sequence[Cell]) -> list[tuple[str, float]]:
+    """Per team (and clock) with at least 4 layouts of known fluency: Spearman's rho of mean score
+    against fluency (does the team suffer as the kitchen gets tighter?)."""
+    out = []
+    for team, clock in row_labels(cells):
+        pairs = [(c.fluency, c.mean) for c in cells if c.team == team and c.clock == clock and c.fluency is not None]
+        if len(pairs) >= 4:
+            rho = _spearman([p[0] for p in pairs], [p[1] for p in pairs])
+            if rho is not None:
+                out.append((f"{team} [{clock}]", rho))
+    return out
+
+
+def _ranks(xs: Sequence[float]) -> list[float]:
+    order = sorted(range(len(xs)), key=lambda i: xs[i])
+    ranks = [0.0] * len(xs)
+    i = 0
+    while i < len(order):
+        j = i
+        while j + 1 < len(order) and xs[order[j + 1]] == xs[order[i]]:
+            j += 1
+        for k in range(i, j + 1):
+            ranks[order[k]] = (i + j) / 2 + 1
+        i = j + 1
+    return ranks
+
+
+def _spearman(xs: Sequence[float], ys: Sequence[float]) -> float | None:
+    rx, ry = _ranks(xs), _ranks(ys)
+    mx, my = _mean(rx), _mean(ry)
+    sx = sum((a - mx) ** 2 for a in rx) ** 0.5
+    sy = sum((b - my) ** 2 for b in ry) ** 0.5
+    if sx == 0 or sy == 0:
+        return None
+    return sum((a - mx) * (b - my) for a, b in zip(rx, ry)) / (sx * sy)
 
 
 def write_csv(cells: Sequence[Cell], path: Path) -> Path:
