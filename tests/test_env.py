@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 import pickle
+from functools import partial
+from types import SimpleNamespace
 
 import numpy as np
 import pettingzoo
@@ -40,9 +42,14 @@ def test_api_for_every_observation_type(obs_type: str) -> None:
         api_test(overcooked_pz.env(layout="cramped_room", horizon=20, obs_type=obs_type), num_cycles=30)
 
 
-def test_render_and_max_cycles() -> None:
-    render_test(lambda render_mode=None: overcooked_pz.env(layout="cramped_room", horizon=10, render_mode=render_mode))
-    max_cycles_test(overcooked_pz)
+@pytest.mark.parametrize("name", ALL_LAYOUTS)
+def test_render_and_max_cycles_on_every_shipped_layout(name: str) -> None:
+    render_test(lambda render_mode=None: overcooked_pz.env(layout=name, horizon=4, render_mode=render_mode))
+    max_cycles_test(
+        SimpleNamespace(
+            parallel_env=partial(overcooked_pz.parallel_env, layout=name), env=partial(overcooked_pz.env, layout=name)
+        )
+    )
 
 
 def test_multi_step_seed_determinism() -> None:
