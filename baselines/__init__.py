@@ -6,6 +6,7 @@ here once, so importing a module never changes what another sees.
 
 from __future__ import annotations
 
+import importlib
 import inspect
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
@@ -16,12 +17,30 @@ from baselines.simple import RandomAgent, StayAgent
 from overcooked_pz.errors import UserError
 from overcooked_pz.policy import Policy
 
+
+class LazyPolicy:
+    """A registry entry imported on first use (``module:Class``), so listing the registry never
+    loads model code."""
+
+    def __init__(self, dotted: str) -> None:
+        self.dotted = dotted
+
+    def load(self) -> Callable[..., Policy]:
+        module_name, _, attr = self.dotted.partition(":")
+        return getattr(importlib.import_module(module_name), attr)
+
+    def __call__(self, **params: Any) -> Policy:
+        return self.load()(**params)
+
+
 POLICIES: Mapping[str, Callable[..., Policy]] = MappingProxyType(
     {
         "greedy": GreedyAgent,
         "instructable": InstructableGreedy,
         "random": RandomAgent,
         "stay": StayAgent,
+        "saa": LazyPolicy("baselines.saa:SAA"),
+        "monta": LazyPolicy("monta.agent:MonTA"),
     }
 )
 """Name -> policy class (constructor keyword arguments are the policy's parameters)."""
@@ -46,7 +65,8 @@ def policy_parameters(name: str) -> list[str]:
 def _factory(name: str) -> Callable[..., Policy]:
     if name not in POLICIES:
         raise UserError(f"unknown policy {name!r} (known: {', '.join(sorted(POLICIES))})")
-    return POLICIES[name]
+    factory = POLICIES[name]
+    return factory.load() if isinstance(factory, LazyPolicy) else factory
 
 
 def make_policy(name: str, **params: Any) -> Policy:

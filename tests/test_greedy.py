@@ -183,7 +183,7 @@ def test_registry() -> None:
     assert isinstance(make_policy("greedy", noise=0.2), GreedyAgent)
     assert isinstance(make_policy("instructable", compliance=0.5, noise=0.1), InstructableGreedy)
     assert isinstance(make_policy("random"), RandomAgent) and isinstance(make_policy("stay"), StayAgent)
-    with pytest.raises(UserError, match="known: greedy, instructable, random, stay"):
+    with pytest.raises(UserError, match="known: greedy, instructable, monta, random, saa, stay"):
         make_policy("grredy")
     with pytest.raises(UserError, match="unknown parameter.*nosie"):
         make_policy("greedy", nosie=0.1)

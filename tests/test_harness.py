@@ -412,7 +412,8 @@ def test_paper_overall_config() -> None:
     config = load_config(path)
     assert config.layouts == ("monta_07", "monta_19", "monta_27") and config.seeds == (0, 1, 2, 3, 4)
     assert [c.mode for c in config.clocks] == ["paused", "realtime"]
-    assert all(t.partners[1].name == "greedy" for t in config.teams)
+    assert all(t.partners[1].name in ("greedy", "instructable") for t in config.teams)
+    assert {t.partners[0].name for t in config.teams} >= {"greedy", "saa", "monta"}
 
 
 def test_dry_run_lists_pending_episodes(tmp_path: Path) -> None:

@@ -138,14 +138,36 @@ def _since(start: float) -> float:
 
 # ------------------------------------------------------------------ registry
 
+
+def _monta_kind(role: str, kind: str) -> Callable[..., Any]:
+    """A kind of the ``monta`` package (:data:`monta.modules.MONTA_KINDS`), imported when built."""
+
+    def factory(**params: Any) -> Any:
+        from monta.modules import MONTA_KINDS
+
+        return MONTA_KINDS[role][kind](**params)
+
+    factory.__name__ = f"monta_{kind}"
+    return factory
+
+
 MODULE_KINDS: Mapping[str, Mapping[str, Callable[..., Any]]] = MappingProxyType(
     {
-        "monitor": MappingProxyType({"oracle": OracleMonitor, "never": NeverAdaptMonitor}),
-        "subtask_adapter": MappingProxyType({"oracle": OracleSubtaskAdapter}),
-        "path_adapter": MappingProxyType({"oracle": OraclePathAdapter}),
+        "monitor": MappingProxyType(
+            {
+                "oracle": OracleMonitor,
+                "never": NeverAdaptMonitor,
+                **{k: _monta_kind("monitor", k) for k in ("embedding", "prompted", "lora")},
+            }
+        ),
+        "subtask_adapter": MappingProxyType(
+            {"oracle": OracleSubtaskAdapter, "llm": _monta_kind("subtask_adapter", "llm")}
+        ),
+        "path_adapter": MappingProxyType({"oracle": OraclePathAdapter, "llm": _monta_kind("path_adapter", "llm")}),
     }
 )
-"""Built-in kinds per role. Anything else is ``kind: package.module:factory``; a factory is
+"""Built-in kinds per role (``embedding``/``prompted``/``lora`` monitors and ``llm`` adapters
+come from the ``monta`` package, imported on first use). Anything else is ``kind: package.module:factory``; a factory is
 called with the entry's other keys as keyword arguments."""
 
 

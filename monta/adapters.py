@@ -1,0 +1,241 @@
+"""MonTA's System-2 adapters: a language model picks among options the planning tools list.
+
+* :class:`LLMSubtaskAdapter`: given both agents' numbered valid subtasks
+  (:func:`~overcooked_pz.scenarios.views.subtask_options`), says who changes and to which one:
+  itself ("I will pick up the dish") or the human ("Please drop the onion onto the counter at
+  (x, y)", with the machine-readable intent a simulated partner follows).
+* :class:`LLMPathAdapter`: given both greedy paths and the candidate give-way plans with their
+  team costs (:func:`~overcooked_pz.scenarios.views.path_candidates`), says who adapts and
+  where: "I will adapt to location [x, y]" or "Could you adapt to location [x, y]?".
+
+``mode="score"`` scores the option labels as continuations in one forward pass (local models);
+``mode="generate"`` asks for a JSON answer and repairs it (served models, see
+:mod:`monta.parsing`). An answer that cannot be used is a proposal with ``failure`` set and the
+raw text kept; the adapters never raise on model output.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from typing import Any
+
+from monta.backends import ModelBackend
+from monta.monitors.prompted import backend_from
+from monta.parsing import Parsed, nearest_cell, parse_choice, parse_side, parse_subtask_answer
+from monta.prompts import JSON_HINTS, load_template, parse_template_id
+from overcooked_pz.errors import UserError
+from overcooked_pz.planning import first_collision
+from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.scenarios.modules import PathProposal, SubtaskProposal
+from overcooked_pz.scenarios.views import MAX_PATH_OPTIONS, path_candidates, path_view, subtask_options, subtask_view
+from overcooked_pz.tasks import Subtask, subtasks_conflict
+
+DEFAULT_BACKEND: Mapping[str, Any] = {"kind": "local", "model": "smollm2-135m", "threads": 1}
+MODES = ("score", "generate")
+
+
+def _check_mode(mode: str) -> str:
+    if mode not in MODES:
+        raise UserError(f"adapter.mode: expected one of {', '.join(MODES)}, got {mode!r}")
+    return mode
+
+
+def _since(start: float) -> float:
+    return time.perf_counter() - start
+
+
+def subtask_conflict_text(situation: Situation) -> str:
+    """The recipe-DAG reason the goals conflict (the monitor's level says one is there)."""
+    s = situation
+    conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
+    return "they may conflict." if conflict is None else f"{conflict.reason}."
+
+
+def path_conflict_text(situation: Situation) -> str:
+    """Where and when the greedy paths first collide."""
+    hit = first_collision(*situation.paths)
+    if hit is None:
+        return "they may collide."
+    return f"at step {hit.time} ({hit.kind} at {list(hit.cells[0])}/{list(hit.cells[1])})."
+
+
+# ------------------------------------------------------------------ subtask adapter
+
+
+def subtask_prompt(situation: Situation, template: str = "subtask_adapter_v1", json_answer: bool = False) -> str:
+    name, version = parse_template_id(template)
+    hint = JSON_HINTS["subtask_adapter"] if json_answer else ""
+    return load_template(name, version).render(
+        conflict=subtask_conflict_text(situation), view=subtask_view(situation), json_hint=hint
+    )
+
+
+def subtask_choice_labels(mine: list[Subtask], theirs: list[Subtask]) -> list[tuple[str, str, Subtask]]:
+    """(option text scored, side, subtask): ``" you 1"`` ... then ``" human 1"`` ..."""
+    return [(f" you {k}", "robot", g) for k, g in enumerate(mine, 1)] + [
+        (f" human {k}", "human", g) for k, g in enumerate(theirs, 1)
+    ]
+
+
+def subtask_proposal(situation: Situation, side: str, subtask: Subtask, **extra: Any) -> SubtaskProposal:
+    """The proposal, instruction and intent of "``side`` changes to ``subtask``"."""
+    s = situation
+    adapting = "robot" if side == "robot" else "human"
+    agent = s.robot if adapting == "robot" else s.human
+    instruction = oracle.subtask_instruction(adapting, subtask, s.state.players[agent].held)  # type: ignore[arg-type]
+    intent = oracle.subtask_intent(adapting, subtask)  # type: ignore[arg-type]
+    if adapting == "robot":
+        return SubtaskProposal(subtask, None, instruction, intent, **extra)
+    return SubtaskProposal(s.goals[s.robot], subtask, instruction, intent, **extra)
+
+
+def subtask_failure(situation: Situation, raw: str, reason: str, latency: float) -> SubtaskProposal:
+    s = situation
+    return SubtaskProposal(s.goals[s.robot], None, oracle.NO_ADAPTATION, oracle.NONE_INTENT, latency, raw, reason)
+
+
+class LLMSubtaskAdapter:
+    """Chooses who changes subtask and to which valid one (see the module docstring)."""
+
+    def __init__(
+        self,
+        backend: ModelBackend | Mapping[str, Any] | str | None = None,
+        *,
+        mode: str = "score",
+        prompt: str = "subtask_adapter_v1",
+        max_new_tokens: int = 48,
+        length_normalize: bool = False,
+    ) -> None:
+        self.backend = backend_from(backend, DEFAULT_BACKEND, "subtask_adapter.backend")
+        self.mode = _check_mode(mode)
+        self.prompt = prompt
+        self.max_new_tokens = max_new_tokens
+        self.length_normalize = length_normalize
+        load_template(*parse_template_id(prompt))
+
+    def propose(self, situation: Situation) -> SubtaskProposal:
+        start = time.perf_counter()
+        mine, theirs = subtask_options(situation)
+        if not mine and not theirs:
+            return subtask_failure(situation, "", "no valid subtask for either agent", _since(start))
+        try:
+            if self.mode == "score":
+                return self._score(situation, mine, theirs, start)
+            return self._generate(situation, mine, theirs, start)
+        except UserError as exc:
+            return subtask_failure(situation, "", f"backend: {exc}", _since(start))
+
+    def _score(self, situation: Situation, mine: list[Subtask], theirs: list[Subtask], start: float) -> SubtaskProposal:
+        labels = subtask_choice_labels(mine, theirs)
+        prompt = subtask_prompt(situation, self.prompt)
+        scores = self.backend.score_options(prompt, [t for t, _, _ in labels], length_normalize=self.length_normalize)
+        text, side, goal = labels[scores.best]
+        return subtask_proposal(situation, side, goal, latency_s=_since(start), raw_text=text.strip())
+
+    def _generate(
+        self, situation: Situation, mine: list[Subtask], theirs: list[Subtask], start: float
+    ) -> SubtaskProposal:
+        prompt = subtask_prompt(situation, self.prompt, json_answer=True)
+        reply = self.backend.generate(prompt, max_new_tokens=self.max_new_tokens, stop=["\n\n"])
+        parsed: Parsed[tuple[str, Subtask]] = parse_subtask_answer(reply.text, mine, theirs)
+        if not parsed.ok or parsed.value is None:
+            return subtask_failure(situation, reply.text, parsed.failure or "unusable answer", _since(start))
+        side, goal = parsed.value
+        return subtask_proposal(situation, side, goal, latency_s=_since(start), raw_text=reply.text)
+
+
+# ------------------------------------------------------------------ path adapter
+
+
+def path_prompt(situation: Situation, template: str = "path_adapter_v1", json_answer: bool = False) -> str:
+    name, version = parse_template_id(template)
+    hint = JSON_HINTS["path_adapter"] if json_answer else ""
+    return load_template(name, version).render(
+        conflict=path_conflict_text(situation), view=path_view(situation), json_hint=hint
+    )
+
+
+def path_proposal(option: oracle.Option, **extra: Any) -> PathProposal:
+    return PathProposal(option.adapting, option.temp_cell, option.instruction, option.intent, **extra)
+
+
+def path_failure(raw: str, reason: str, latency: float) -> PathProposal:
+    return PathProposal(None, None, oracle.NO_ADAPTATION, oracle.NONE_INTENT, latency, raw, reason)
+
+
+def match_path_answer(text: str, options: list[oracle.Option]) -> Parsed[oracle.Option]:
+    """A plan from ``{"option": N}``/``"2"``, else from ``{"adapting", "cell"}`` matched to the
+    nearest listed cell of that side (any side when not named)."""
+    from monta.parsing import extract_json, parse_cell
+
+    choice = parse_choice(text, len(options))
+    data = extract_json(text)
+    fields = data.value if data.ok and data.value is not None else {}
+    cell = parse_cell(fields.get("cell")) if fields else parse_cell(text)
+    if cell is not None:
+        side = parse_side(str(fields.get("adapting", "")) if fields else text)
+        pool = [o for o in options if side is None or o.adapting == side] or options
+        near, moved = nearest_cell(cell, [o.temp_cell for o in pool if o.temp_cell is not None])
+        found = next((o for o in pool if o.temp_cell == near), None)
+        if found is not None and (not choice.ok or not moved):
+            return Parsed(found, text, moved)
+    if choice.ok and choice.value is not None:
+        return Parsed(options[choice.value], text, choice.repaired)
+    return Parsed(None, text, False, choice.failure or "no plan in the output")
+
+
+class LLMPathAdapter:
+    """Chooses who gives way and to which temporary cell (see the module docstring)."""
+
+    def __init__(
+        self,
+        backend: ModelBackend | Mapping[str, Any] | str | None = None,
+        *,
+        mode: str = "score",
+        prompt: str = "path_adapter_v1",
+        per_agent: int = MAX_PATH_OPTIONS,
+        max_new_tokens: int = 40,
+    ) -> None:
+        self.backend = backend_from(backend, DEFAULT_BACKEND, "path_adapter.backend")
+        self.mode = _check_mode(mode)
+        self.prompt = prompt
+        self.per_agent = per_agent
+        self.max_new_tokens = max_new_tokens
+        load_template(*parse_template_id(prompt))
+
+    def propose(self, situation: Situation) -> PathProposal:
+        start = time.perf_counter()
+        if any(p is None for p in situation.plans):
+            return path_failure("", "an agent's goal is unreachable", _since(start))
+        options = path_candidates(situation, self.per_agent)
+        if not options:
+            return path_failure("", "no agent can give way", _since(start))
+        try:
+            if self.mode == "score":
+                prompt = path_prompt(situation, self.prompt)
+                scores = self.backend.score_options(prompt, [f" {k}" for k in range(1, len(options) + 1)])
+                return path_proposal(options[scores.best], latency_s=_since(start), raw_text=str(scores.best + 1))
+            reply = self.backend.generate(
+                path_prompt(situation, self.prompt, json_answer=True), max_new_tokens=self.max_new_tokens, stop=["\n\n"]
+            )
+        except UserError as exc:
+            return path_failure("", f"backend: {exc}", _since(start))
+        parsed = match_path_answer(reply.text, options)
+        if not parsed.ok or parsed.value is None:
+            return path_failure(reply.text, parsed.failure or "unusable answer", _since(start))
+        return path_proposal(parsed.value, latency_s=_since(start), raw_text=reply.text)
+
+
+__all__ = [
+    "DEFAULT_BACKEND",
+    "MODES",
+    "LLMPathAdapter",
+    "LLMSubtaskAdapter",
+    "match_path_answer",
+    "path_prompt",
+    "subtask_choice_labels",
+    "subtask_prompt",
+    "subtask_proposal",
+]

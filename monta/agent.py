@@ -1,0 +1,620 @@
+"""MonTA: Monitor-then-Adapt. A greedy robot that watches for trouble every tick and adapts.
+
+Every tick the robot builds a :class:`~overcooked_pz.scenarios.frame.Situation` (its own goal,
+the human's inferred goal: what a greedy partner would do next, or the subtask it was asked to
+do) and hands it to the fast **monitor** through ``clock.think`` (so under a real-time clock the
+monitor's own latency costs ticks too, and its answer is about a slightly old state). Only when
+the monitor says "adapt" is the matching slow **adapter** asked, also through ``clock.think``;
+while it thinks the robot keeps executing its greedy plan. Its proposal is then carried out:
+
+* a new robot subtask: executed greedily by BFS until done (a notice "I will ..." is sent);
+* a new human subtask: an instruction ("Please drop the onion onto the counter at (x, y)") with
+  the intent :class:`~baselines.greedy.InstructableGreedy` follows;
+* the robot gives way: it walks to the temporary cell, waits until the monitor, shown its
+  committed route from there, sees no collision (or ``max_wait`` ticks), then resumes;
+* the human gives way: "Could you adapt to location [x, y]?" with ``{"action": "adapt_to"}``.
+
+An adaptation is over when the monitor says no adaptation is needed (or its timeout passes);
+``cooldown`` ticks later the next one may start. A model that fails or answers out of format
+is counted in ``stats.failures`` and the robot simply keeps its greedy plan.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from baselines.greedy import GreedyAgent
+from monta.modules import make
+from overcooked_pz.constants import ACTION_STAY, Pos
+from overcooked_pz.errors import UserError
+from overcooked_pz.layout import Layout
+from overcooked_pz.planning import distances, plan_to_cell
+from overcooked_pz.policy import partner_index
+from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
+from overcooked_pz.state import OvercookedState
+from overcooked_pz.tasks import (
+    DROP_ITEM,
+    PICKUP_DISH,
+    PICKUP_ITEM,
+    PICKUP_ONION,
+    PICKUP_TOMATO,
+    Subtask,
+    greedy_choices,
+    greedy_plan,
+    greedy_subtask,
+    interact_cost,
+    subtask_done,
+    valid_subtasks,
+)
+
+ORACLE_KINDS = ("oracle",)
+HUMAN_MODELS = ("greedy", "instructed")
+
+
+@dataclass(frozen=True)
+class Detour:
+    """The robot giving way: walk to ``cell``, wait there, then go on; started at ``tick``."""
+
+    cell: Pos
+    tick: int
+    arrived: int | None = None
+
+
+@dataclass(frozen=True)
+class Override:
+    """A subtask that replaces an agent's greedy choice until done or ``until``."""
+
+    subtask: Subtask
+    until: int
+
+
+@dataclass(frozen=True)
+class Handoff:
+    """An item passed over a counter when nobody can give way: ``giver`` (``robot``/``human``)
+    puts ``item`` on ``counter``, then the other takes it (``stage`` ``giving`` -> ``taking``)."""
+
+    counter: Pos
+    giver: str
+    item: str
+    tick: int
+    stage: str = "giving"
+
+
+def handoff_counter(layout: Layout, state: OvercookedState, giver: int, taker: int) -> Pos | None:
+    """The empty counter the giver reaches without passing the taker and the taker reaches
+    without passing the giver, cheapest for both together (None: no such counter)."""
+    g, t = state.players[giver], state.players[taker]
+    best: tuple[float, float, Pos] | None = None
+    for cell in layout.counters:
+        if cell in state.objects:
+            continue
+        cost_g = interact_cost(layout, g, cell, frozenset({t.position}))
+        cost_t = interact_cost(layout, t, cell, frozenset({g.position}))
+        if math.isinf(cost_g) or math.isinf(cost_t):
+            continue
+        key = (cost_g + cost_t, cost_g, cell)
+        best = key if best is None or key < best else best
+    return None if best is None else best[2]
+
+
+def give_way_cell(layout: Layout, state: OvercookedState, agent: int, avoid: frozenset[Pos]) -> Pos | None:
+    """The nearest floor cell ``agent`` reaches (the partner's cell blocked) off the cells in ``avoid``."""
+    me = state.players[agent].position
+    others = tuple(p.position for i, p in enumerate(state.players) if i != agent)
+    dist = distances(layout, me, others)
+    options = [c for c in dist if c not in avoid and c != me]
+    return min(options, key=lambda c: (dist[c], c)) if options else None
+
+
+def partner_intent(subtask: Subtask, held: str | None) -> dict[str, Any]:
+    """An instruction's intent in the vocabulary a simulated partner follows (see
+    :class:`~baselines.greedy.InstructableGreedy`), with the subtask kept for readers."""
+    target = None if subtask.target is None else list(subtask.target)
+    base = {"subtask": str(subtask), "target": target}
+    if subtask.kind == DROP_ITEM and held:
+        return {**base, "action": "drop", "item": held, "cell": target}
+    items = {PICKUP_ONION: "onion", PICKUP_TOMATO: "tomato", PICKUP_DISH: "dish"}
+    if subtask.kind in items:
+        return {**base, "action": "pickup", "item": items[subtask.kind]}
+    return {**base, "action": "subtask"}
+
+
+def _is_oracle(spec: Any) -> bool:
+    kind = spec.get("kind") if isinstance(spec, Mapping) else spec
+    return isinstance(kind, str) and kind in ORACLE_KINDS
+
+
+class MonTA(GreedyAgent):
+    """Monitor-then-Adapt (see the module docstring).
+
+    ``monitor``, ``subtask_adapter``, ``path_adapter``: module config entries (e.g. ``{kind:
+    embedding, path: DIR}``, ``{kind: llm, backend: {kind: local, model: smollm2-135m}}``) or
+    built objects; None disables that adaptation. ``allow_oracle`` must be True to use the
+    planning-tool oracles (MonTA-oracle, the upper bound). ``cooldown``: ticks between the end of
+    one adaptation and the next adapter call. ``max_wait``: ticks the robot waits at a temporary
+    cell at most. ``adapt_timeout``: ticks an adaptation may last before it counts as over.
+    ``human_model``: ``greedy`` (the partner's next greedy subtask) or ``instructed`` (that, or the
+    subtask it was last asked to do while the request is fresh). ``monitor_every``: ticks between
+    monitor calls. ``handoff``: when the robot has been blocked ``patience`` ticks and nobody can
+    give way (a one-wide corridor), pass the item over a counter both reach, a planning-tool
+    fallback counted in ``handoffs`` ("I will drop the onion onto the counter at (x, y)" then
+    "Please pick up the item from the counter at (x, y)", or "Please drop ..." to the human; an
+    empty-handed human is asked to adapt to a location; an idle robot on the human's path steps
+    off it, counted in ``make_way``). Other keywords go to :class:`~baselines.greedy.GreedyAgent`.
+    """
+
+    name = "monta"
+
+    def __init__(
+        self,
+        monitor: Any = None,
+        subtask_adapter: Any = None,
+        path_adapter: Any = None,
+        *,
+        allow_oracle: bool = False,
+        cooldown: int = 4,
+        max_wait: int = 12,
+        adapt_timeout: int = 30,
+        human_model: str = "instructed",
+        monitor_every: int = 1,
+        handoff: bool = True,
+        patience: int = 3,
+        **greedy: Any,
+    ) -> None:
+        super().__init__(**greedy)
+        specs = {"monitor": monitor, "subtask_adapter": subtask_adapter, "path_adapter": path_adapter}
+        if monitor is None:
+            raise UserError("monta: monitor is required (e.g. {kind: embedding, path: DIR} or oracle)")
+        if not allow_oracle and any(_is_oracle(s) for s in specs.values()):
+            raise UserError("monta: oracle modules need allow_oracle: true (MonTA-oracle is the upper bound)")
+        if human_model not in HUMAN_MODELS:
+            raise UserError(f"monta.human_model: expected one of {', '.join(HUMAN_MODELS)}, got {human_model!r}")
+        if min(cooldown, max_wait, adapt_timeout, monitor_every - 1) < 0:
+            raise UserError("monta: cooldown, max_wait, adapt_timeout must be >= 0 and monitor_every >= 1")
+        self.specs = specs
+        self.cooldown = cooldown
+        self.max_wait = max_wait
+        self.adapt_timeout = adapt_timeout
+        self.human_model = human_model
+        self.monitor_every = monitor_every
+        self.handoff = handoff
+        self.patience = patience
+        self._modules: dict[str, Any] | None = None
+        self._init_monta()
+
+    # -------------------------------------------------------------- setup
+
+    def modules(self) -> dict[str, Any]:
+        """The three modules, built on first use (model loads are cached per process)."""
+        if self._modules is None:
+            self._modules = {role: make(role, spec) for role, spec in self.specs.items()}
+        return self._modules
+
+    def _init_monta(self) -> None:
+        self.decision: MonitorDecision | None = None
+        self._monitor_thought: Any = None
+        self._adapter_thought: Any = None
+        self._adapter_role: str | None = None
+        self._robot_override: Override | None = None
+        self._human_override: Override | None = None
+        self._detour: Detour | None = None
+        self._adapting_since: int | None = None
+        self._next_adapt = 0
+        self._prev: OvercookedState | None = None
+        self._last_monitor = -(10**9)
+        self._clock: Any = None
+        self._handoff: Handoff | None = None
+        self._blocked_ticks = 0
+
+    def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
+        super().reset(layout, index, seed)
+        self._init_monta()
+        self.modules()
+        for key in (
+            "adaptations",
+            "subtask_adaptations",
+            "path_adaptations",
+            "instructions_sent",
+            "notices_sent",
+            "handoffs",
+        ):
+            self.stats.counters.setdefault(key, 0)
+
+    @property
+    def human(self) -> int:
+        return partner_index(self.index)
+
+    # -------------------------------------------------------------- act
+
+    def act(self, state: OvercookedState, clock: Any = None) -> int:
+        self._clock = clock
+        self._track_progress(state)
+        self._end_stale(state)
+        situation = self.situation(state)
+        self._collect_monitor(state, situation)  # a decision asked for on an earlier tick
+        if situation is not None and self._monitor_thought is None and self._monitor_due(state):
+            self._monitor_thought = self._think("monitor", self.modules()["monitor"].assess, situation)
+            self._last_monitor = state.timestep
+            self._collect_monitor(state, situation)  # lands now under the paused clock
+        self._collect_adapter(state)
+        if self.handoff:
+            self._handoff_step(state)
+        return super().act(state, clock)
+
+    def _monitor_due(self, state: OvercookedState) -> bool:
+        return state.timestep - self._last_monitor >= self.monitor_every
+
+    def _think(self, module: str, fn: Any, *args: Any) -> Any:
+        if self._clock is None or not hasattr(self._clock, "think"):
+            from overcooked_pz.clock import PausedClock
+
+            self._clock = PausedClock(self.stats)
+        return self._clock.think(module, fn, *args)
+
+    def _result(self, thought: Any, module: str, state: OvercookedState) -> Any:
+        """A landed thought's value, or None (a module that raised counts as a failure)."""
+        try:
+            return thought.result()
+        except Exception as exc:  # a module must never end the episode
+            self._fail(module, state, "", f"{type(exc).__name__}: {exc}")
+            return None
+
+    def _fail(self, module: str, state: OvercookedState, raw: str, reason: str) -> None:
+        self.stats.count("failures")
+        self.stats.failures.append({"module": module, "tick": state.timestep, "raw_text": raw[:500], "failure": reason})
+
+    # -------------------------------------------------------------- goals and situations
+
+    def robot_goal(self, state: OvercookedState) -> Subtask | None:
+        """The robot's own goal: an adapted subtask while it lasts, else the greedy choice."""
+        if self._robot_override is not None:
+            return self._robot_override.subtask
+        return self.choose_subtask(state)
+
+    def human_goal(self, state: OvercookedState) -> Subtask | None:
+        """The human's inferred goal (see ``human_model``)."""
+        assert self.layout is not None
+        if self.human_model == "instructed" and self._human_override is not None:
+            return self._human_override.subtask
+        return greedy_subtask(self.layout, state, self.human)
+
+    def situation(self, state: OvercookedState) -> Situation | None:
+        """What the modules see now (None when an agent has no goal to judge)."""
+        assert self.layout is not None
+        mine, theirs = self.robot_goal(state), self.human_goal(state)
+        if mine is None or theirs is None:
+            return None
+        goals = (mine, theirs) if self.index == 0 else (theirs, mine)
+        routes = self._routes(state, mine)
+        return Situation(self.layout, state, goals, self.index, routes)
+
+    def _routes(self, state: OvercookedState, goal: Subtask) -> dict[int, tuple[Pos, ...]] | None:
+        """The robot's committed route while it gives way: to the temporary cell (or there), then on."""
+        assert self.layout is not None
+        if self._detour is None:
+            return None
+        me = state.players[self.index]
+        first = plan_to_cell(self.layout, me.position, me.orientation, self._detour.cell)
+        if first is None:
+            return None
+        plan = greedy_plan(
+            self.layout, state.with_players(_moved(state, self.index, self._detour.cell)), self.index, goal
+        )
+        if plan is None:
+            return None
+        return {self.index: first.cells + plan.cells[1:]}
+
+    # -------------------------------------------------------------- progress and timeouts
+
+    def _track_progress(self, state: OvercookedState) -> None:
+        assert self.layout is not None
+        prev, self._prev = self._prev, state
+        if prev is None:
+            return
+        for attr, agent in (("_robot_override", self.index), ("_human_override", self.human)):
+            override: Override | None = getattr(self, attr)
+            if override is not None and subtask_done(self.layout, prev, state, agent, override.subtask):
+                setattr(self, attr, None)
+                self.stats.count("adapted_subtasks_done")
+
+    def _end_stale(self, state: OvercookedState) -> None:
+        """Drop overrides that expired or stopped being valid, and adaptations that timed out."""
+        assert self.layout is not None
+        t = state.timestep
+        for attr, agent in (("_robot_override", self.index), ("_human_override", self.human)):
+            override: Override | None = getattr(self, attr)
+            if override is None:
+                continue
+            if t > override.until or override.subtask not in valid_subtasks(self.layout, state, agent):
+                setattr(self, attr, None)
+        if self._detour is not None and self._detour.arrived is not None and t - self._detour.arrived > self.max_wait:
+            self._detour = None
+        if self._detour is not None and t - self._detour.tick > self.adapt_timeout:
+            self._detour = None
+        if self._adapting_since is not None and t - self._adapting_since > self.adapt_timeout:
+            self._finish_adaptation(t)
+
+    def _finish_adaptation(self, tick: int) -> None:
+        self._adapting_since = None
+        self._next_adapt = tick + self.cooldown
+
+    # -------------------------------------------------------------- monitor
+
+    def _collect_monitor(self, state: OvercookedState, situation: Situation | None) -> None:
+        thought = self._monitor_thought
+        if thought is None or not thought.ready:
+            return
+        self._monitor_thought = None
+        decision = self._result(thought, "monitor", state)
+        if not isinstance(decision, MonitorDecision):
+            return
+        if decision.failure:
+            self._fail("monitor", state, decision.raw_text, decision.failure)
+        self.decision = decision
+        if not decision.adapt:
+            if self._detour is not None and self._detour.arrived is not None:
+                self._detour = None  # the way is clear: resume
+            if self._adapting_since is not None and self._detour is None:
+                self._finish_adaptation(state.timestep)
+            return
+        self._maybe_adapt(state, decision, situation)
+
+    def _maybe_adapt(self, state: OvercookedState, decision: MonitorDecision, situation: Situation | None) -> None:
+        busy = self._adapter_thought is not None or self._adapting_since is not None or self._detour is not None
+        if busy or situation is None or state.timestep < self._next_adapt:
+            return
+        role = "subtask_adapter" if decision.kind == "subtask" else "path_adapter"
+        adapter = self.modules().get(role)
+        if adapter is None:
+            return
+        self._adapter_role = role
+        self._adapter_thought = self._think(role, adapter.propose, situation)
+
+    # -------------------------------------------------------------- adapters
+
+    def _collect_adapter(self, state: OvercookedState) -> None:
+        thought, role = self._adapter_thought, self._adapter_role
+        if thought is None or role is None or not thought.ready:
+            return
+        self._adapter_thought = self._adapter_role = None
+        proposal = self._result(thought, role, state)
+        if proposal is None:
+            return
+        if getattr(proposal, "failure", None):
+            self._fail(role, state, proposal.raw_text, proposal.failure)
+            self._next_adapt = state.timestep + self.cooldown
+            return
+        applied = (
+            self._apply_subtask(state, proposal)
+            if isinstance(proposal, SubtaskProposal)
+            else self._apply_path(state, proposal)
+        )
+        if applied:
+            self.stats.count("adaptations")
+            self.stats.count("subtask_adaptations" if role == "subtask_adapter" else "path_adaptations")
+            self._adapting_since = state.timestep
+        else:
+            self._next_adapt = state.timestep + self.cooldown
+
+    def _apply_subtask(self, state: OvercookedState, proposal: SubtaskProposal) -> bool:
+        """Carry out a subtask proposal if it still fits the (possibly newer) state."""
+        assert self.layout is not None
+        until = state.timestep + self.adapt_timeout
+        human = proposal.human_subtask
+        if human is not None:
+            if human not in valid_subtasks(self.layout, state, self.human):
+                self.stats.count("stale_proposals")
+                return False
+            held = state.players[self.human].held
+            self.send(
+                proposal.instruction,
+                kind="instruction",
+                timestep=state.timestep,
+                **partner_intent(human, None if held is None else held.name),
+            )
+            self._human_override = Override(human, until)
+            return True
+        robot = proposal.robot_subtask
+        if robot is None or robot not in valid_subtasks(self.layout, state, self.index):
+            self.stats.count("stale_proposals")
+            return False
+        self._robot_override = Override(robot, until)
+        self.send(proposal.instruction, kind="notice", timestep=state.timestep, **dict(proposal.intent))
+        return True
+
+    def _apply_path(self, state: OvercookedState, proposal: PathProposal) -> bool:
+        assert self.layout is not None
+        cell = proposal.temp_cell
+        if proposal.adapting_agent is None or cell is None or cell not in self.layout.floor:
+            return False
+        intent = dict(proposal.intent) or {"action": "adapt_to", "cell": list(cell)}
+        intent.setdefault("action", "adapt_to")
+        if proposal.adapting_agent == "human":
+            self.send(proposal.instruction, kind="instruction", timestep=state.timestep, **intent)
+            return True
+        me = state.players[self.index]
+        if plan_to_cell(self.layout, me.position, me.orientation, cell) is None:
+            return False
+        self._detour = Detour(cell, state.timestep)
+        self.send(proposal.instruction, kind="notice", timestep=state.timestep, **intent)
+        return True
+
+    # -------------------------------------------------------------- handoffs (planning fallback)
+
+    def choose_subtask(self, state: OvercookedState) -> Subtask | None:
+        """The greedy choice, never taking back an item the robot just handed over."""
+        assert self.layout is not None
+        h = self._handoff
+        if h is None or h.giver != "robot" or h.stage != "taking":
+            return super().choose_subtask(state)
+        options = [o for o in greedy_choices(self.layout, state, self.index, self.old_dynamics, self.handoffs)]
+        options = [o for o in options if o[0].target != h.counter]
+        return min(options, key=lambda o: (o[1], o[0].sort_key))[0] if options else None
+
+    def _is_blocked(self, state: OvercookedState) -> bool:
+        """The robot's goal is reachable, but not around the partner."""
+        assert self.layout is not None
+        goal = self.robot_goal(state)
+        if goal is None:
+            return False
+        if greedy_plan(self.layout, state, self.index, goal, avoid_partner=True) is not None:
+            return False
+        return greedy_plan(self.layout, state, self.index, goal) is not None
+
+    def _make_way(self, state: OvercookedState) -> bool:
+        """An idle robot standing on the human's way steps off it ("I will adapt to location ...")."""
+        assert self.layout is not None
+        goal = self.human_goal(state)
+        if self._detour is not None or self.robot_goal(state) is not None or goal is None:
+            return False
+        plan = greedy_plan(self.layout, state, self.human, goal)
+        me = state.players[self.index].position
+        if plan is None or me not in plan.cells:
+            return False
+        cell = give_way_cell(self.layout, state, self.index, frozenset(plan.cells))
+        if cell is None:
+            return False
+        self._detour = Detour(cell, state.timestep)
+        self.send(
+            oracle.path_instruction("robot", cell),
+            kind="notice",
+            timestep=state.timestep,
+            **oracle.path_intent("robot", cell),
+        )
+        self.stats.count("make_way")
+        return True
+
+    def _handoff_step(self, state: OvercookedState) -> None:
+        if self._make_way(state):
+            return
+        self._blocked_ticks = self._blocked_ticks + 1 if self._is_blocked(state) else 0
+        if self._handoff is not None:
+            self._advance_handoff(state)
+            return
+        busy = self._adapter_thought is not None or self._adapting_since is not None or self._detour is not None
+        if busy or self._blocked_ticks < self.patience:
+            return
+        if self._start_handoff(state):
+            self.stats.count("handoffs")
+            self.stats.count("adaptations")
+            self._adapting_since = state.timestep
+            self._blocked_ticks = 0
+
+    def _start_handoff(self, state: OvercookedState) -> bool:
+        assert self.layout is not None
+        t, until = state.timestep, state.timestep + self.adapt_timeout
+        robot, human = state.players[self.index], state.players[self.human]
+        if self.human_goal(state) is None and self._ask_give_way(state):
+            return True
+        if robot.held is not None:
+            cell = handoff_counter(self.layout, state, self.index, self.human)
+            if cell is None:
+                return False
+            drop = Subtask(DROP_ITEM, cell)
+            self._robot_override = Override(drop, until)
+            self._handoff = Handoff(cell, "robot", robot.held.name, t)
+            self.send(
+                oracle.subtask_instruction("robot", drop, robot.held),
+                kind="notice",
+                timestep=t,
+                **oracle.subtask_intent("robot", drop),
+            )
+            return True
+        if human.held is not None:
+            cell = handoff_counter(self.layout, state, self.human, self.index)
+            if cell is None:
+                return False
+            drop = Subtask(DROP_ITEM, cell)
+            self._handoff = Handoff(cell, "human", human.held.name, t)
+            self._human_override = Override(drop, until)
+            self.send(
+                oracle.subtask_instruction("human", drop, human.held),
+                kind="instruction",
+                timestep=t,
+                **partner_intent(drop, human.held.name),
+            )
+            return True
+        return self._ask_give_way(state)
+
+    def _ask_give_way(self, state: OvercookedState) -> bool:
+        """Ask the human to step off the robot's path ("Could you adapt to location [x, y]?")."""
+        assert self.layout is not None
+        goal = self.robot_goal(state)
+        plan = None if goal is None else greedy_plan(self.layout, state, self.index, goal)
+        cell = None if plan is None else give_way_cell(self.layout, state, self.human, frozenset(plan.cells))
+        if cell is None:
+            return False
+        t = state.timestep
+        self.send(
+            oracle.path_instruction("human", cell), kind="instruction", timestep=t, **oracle.path_intent("human", cell)
+        )
+        return True
+
+    def _advance_handoff(self, state: OvercookedState) -> None:
+        """Giving -> taking -> done (or abandoned after ``adapt_timeout``)."""
+        h = self._handoff
+        assert h is not None and self.layout is not None
+        t, until = state.timestep, state.timestep + self.adapt_timeout
+        placed = h.counter in state.objects
+        if t - h.tick > 2 * self.adapt_timeout:
+            self._handoff = None
+            self._finish_adaptation(t)
+            return
+        if h.stage == "giving" and placed:
+            self._handoff = Handoff(h.counter, h.giver, h.item, t, "taking")
+            take = Subtask(PICKUP_ITEM, h.counter)
+            if h.giver == "robot" and state.players[self.human].held is not None:
+                self._robot_override = None  # the human's hands are full: the drop only clears the way
+                return
+            if h.giver == "robot":
+                self._robot_override = None
+                self._human_override = Override(take, until)
+                self.send(
+                    oracle.subtask_instruction("human", take, None).replace("the item", f"the {h.item}"),
+                    kind="instruction",
+                    timestep=t,
+                    **partner_intent(take, None),
+                )
+            else:
+                self._robot_override = Override(take, until)
+            return
+        if h.stage == "giving" and self._robot_override is None and h.giver == "robot":
+            self._handoff = None  # the drop was abandoned
+            self._finish_adaptation(t)
+            return
+        if h.stage == "taking" and not placed:
+            self._handoff = None
+            self._finish_adaptation(t)
+
+    # -------------------------------------------------------------- motion
+
+    def _act(self, state: OvercookedState) -> int:
+        detour = self._detour
+        if detour is not None:
+            me = state.players[self.index].position
+            if me != detour.cell:
+                return self.action_to_cell(state, detour.cell)
+            if detour.arrived is None:
+                self._detour = Detour(detour.cell, detour.tick, state.timestep)
+            self.stats.count("wait_steps")
+            return ACTION_STAY
+        if self._robot_override is not None:
+            self.subtask = self._robot_override.subtask
+            assert self.subtask.target is not None
+            return self.action_towards(state, self.subtask.target)
+        return super()._act(state)
+
+
+def _moved(state: OvercookedState, agent: int, cell: Pos) -> tuple[Any, ...]:
+    """The players with ``agent`` standing on ``cell`` (its route from there is planned)."""
+    from dataclasses import replace
+
+    return tuple(replace(p, position=cell) if i == agent else p for i, p in enumerate(state.players))
+
+
+__all__ = ["Detour", "Handoff", "MonTA", "Override", "give_way_cell", "handoff_counter", "partner_intent"]

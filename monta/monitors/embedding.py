@@ -1,0 +1,255 @@
+"""The paper's embedding monitor: is this moment closer to labelled "adapt" or "no-adapt" moments?
+
+The situation's monitor view is embedded (MiniLM by default) and compared by cosine similarity
+with two labelled example sets built from generated frames with oracle labels. The margin
+``max_sim(adapt) - max_sim(no_adapt)`` is compared against a threshold calibrated on a validation
+split (best balanced accuracy); the conflict level is the nearest adapt example's. ``top_k > 1``
+uses the mean of the ``k`` highest similarities per set instead of the maximum (measured on the
+seed-0 held-out split: balanced accuracy 0.57 with k=1, 0.73 with k=5). One embedding
+and one matrix product per decision, so it runs well above the 7 Hz target on a CPU.
+
+MiniLM reads only the first 256 tokens, so the embedded text puts the agents, their goals and
+their paths first and the grid after (:func:`embedding_text`); its version is saved with the
+examples, and a monitor refuses to load examples embedded from another view.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from monta.backends import ModelBackend, make_backend
+from overcooked_pz.errors import UserError
+from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.scenarios.modules import MonitorDecision
+from overcooked_pz.scenarios.views import COORDINATES, LEGEND, monitor_view
+
+VIEW_VERSION = "monitor_view:agents-first:v1"
+DEFAULT_BACKEND: Mapping[str, Any] = {"kind": "embedding", "threads": 1}
+CLASSES = ("none", "subtask", "path")
+_FRONT = ("You (", "Human (", "Your path", "Human path")
+
+
+def embedding_text(situation: Situation) -> str:
+    """The monitor view with what matters first: agents and paths, then the grid (no legend)."""
+    lines = [ln for ln in monitor_view(situation).splitlines() if ln not in (LEGEND,) and COORDINATES not in ln]
+    first = [ln for ln in lines if ln.startswith(_FRONT)]
+    rest = [ln for ln in lines if not ln.startswith(_FRONT)]
+    return "\n".join(first + rest)
+
+
+def truth_class(situation: Situation) -> str:
+    """The oracle's monitor answer as a class name (``none``, ``subtask``, ``path``)."""
+    return oracle.assess(situation) or "none"
+
+
+@dataclass(frozen=True)
+class ExampleSet:
+    """Labelled examples: unit embeddings (rows) and their classes."""
+
+    vectors: np.ndarray
+    classes: tuple[str, ...]
+    ids: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if len(self.vectors) != len(self.classes):
+            raise UserError(f"examples: {len(self.vectors)} vectors for {len(self.classes)} classes")
+        if "none" not in self.classes or not set(self.classes) - {"none"}:
+            raise UserError("examples: need both no-adapt ('none') and adapt ('subtask'/'path') examples")
+
+
+def _unit(rows: np.ndarray) -> np.ndarray:
+    norms = np.linalg.norm(rows, axis=-1, keepdims=True)
+    return rows / np.where(norms > 0, norms, 1.0)
+
+
+def _backend(spec: ModelBackend | Mapping[str, Any] | str | None) -> ModelBackend:
+    if isinstance(spec, ModelBackend):
+        return spec
+    return make_backend(dict(DEFAULT_BACKEND) if spec is None else spec, where="monitor.backend")
+
+
+@lru_cache(maxsize=8)
+def generated_situations(n: int, seed: int, split: str) -> tuple[tuple[str, Situation], ...]:
+    """Oracle-balanced generated frames of one split, as (id, situation); cached per process."""
+    from overcooked_pz.scenarios.frame import frame_from_dict
+    from overcooked_pz.scenarios.generate import GenerateConfig, generate
+
+    data = generate(GenerateConfig(n=n, seed=seed)).frames[split]
+    return tuple((d["id"], frame_from_dict(d, d["id"]).situation) for d in data)
+
+
+class EmbeddingMonitor:
+    """Nearest labelled examples by cosine similarity (see the module docstring).
+
+    Build from a saved folder (``path``), from generated frames (``build: {n, seed}``: the train
+    split gives the examples, the val split calibrates the threshold unless ``threshold`` is
+    given) or from an :class:`ExampleSet`. With both ``path`` and ``build``, the folder is loaded
+    when it holds a saved monitor, else built once and saved there (so a sweep builds it once).
+    """
+
+    def __init__(
+        self,
+        backend: ModelBackend | Mapping[str, Any] | str | None = None,
+        *,
+        path: str | None = None,
+        build: Mapping[str, Any] | None = None,
+        examples: ExampleSet | None = None,
+        threshold: float | None = None,
+        top_k: int = 1,
+    ) -> None:
+        if not isinstance(top_k, int) or top_k < 1:
+            raise UserError(f"monitor.top_k: expected an int >= 1, got {top_k!r}")
+        self.top_k = top_k
+        self.backend = _backend(backend)
+        self.model_id = self.backend.backend_id
+        self.view_version = VIEW_VERSION
+        val: tuple[tuple[str, Situation], ...] = ()
+        if path is not None and (build is None or (Path(path) / "monitor.json").exists()):
+            examples, stored, self.top_k = _read(Path(path), self.model_id, top_k)
+            threshold = stored if threshold is None else threshold
+        elif examples is None:
+            opts = dict(build or {})
+            n, seed = int(opts.get("n", 420)), int(opts.get("seed", 0))
+            examples = self.embed_examples(generated_situations(n, seed, "train"))
+            if threshold is None:
+                val = generated_situations(n, seed, "val")
+        self._set_examples(examples)
+        self.threshold = 0.0 if threshold is None else float(threshold)
+        if val:
+            self.calibrate([s for _, s in val], [truth_class(s) for _, s in val])
+        if path is not None and build is not None and not (Path(path) / "monitor.json").exists():
+            self.save(path)
+
+    def _set_examples(self, examples: ExampleSet) -> None:
+        self.examples = examples
+        self._adapt = np.array([c != "none" for c in examples.classes])
+
+    # -------------------------------------------------------------- examples
+
+    def embed_examples(self, items: Sequence[tuple[str, Situation]]) -> ExampleSet:
+        """Embed labelled situations (labels from the oracle) as an example set."""
+        texts = [embedding_text(s) for _, s in items]
+        vectors = _unit(self.backend.embed(texts)) if texts else np.zeros((0, 1), np.float32)
+        return ExampleSet(
+            vectors.astype(np.float32), tuple(truth_class(s) for _, s in items), tuple(i for i, _ in items)
+        )
+
+    # -------------------------------------------------------------- deciding
+
+    def scores(self, situations: Sequence[Situation]) -> tuple[np.ndarray, list[str]]:
+        """Per situation: the margin (adapt minus no-adapt similarity) and the nearest adapt class."""
+        if not situations:
+            return np.zeros(0), []
+        query = _unit(self.backend.embed([embedding_text(s) for s in situations]))
+        sims = query @ self.examples.vectors.T
+        adapt = _top_mean(np.where(self._adapt, sims, -np.inf), self.top_k)
+        keep = _top_mean(np.where(~self._adapt, sims, -np.inf), self.top_k)
+        nearest = np.where(self._adapt, sims, -np.inf).argmax(axis=1)
+        return adapt - keep, [self.examples.classes[k] for k in nearest]
+
+    def assess(self, situation: Situation) -> MonitorDecision:
+        start = time.perf_counter()
+        try:
+            margins, kinds = self.scores([situation])
+        except UserError as exc:
+            return MonitorDecision(False, None, time.perf_counter() - start, "", f"embedding failed: {exc}")
+        margin = float(margins[0])
+        adapt = margin > self.threshold
+        raw = f"margin={margin:.4f} threshold={self.threshold:.4f} nearest={kinds[0]}"
+        return MonitorDecision(adapt, kinds[0] if adapt else None, time.perf_counter() - start, raw)  # type: ignore[arg-type]
+
+    def calibrate(self, situations: Sequence[Situation], classes: Sequence[str]) -> float:
+        """The threshold with the best balanced accuracy (adapt vs none) on labelled situations;
+        sets and returns it."""
+        margins, _ = self.scores(situations)
+        self.threshold = best_threshold(margins, [c != "none" for c in classes])
+        return self.threshold
+
+    # -------------------------------------------------------------- files
+
+    def save(self, folder: str | Path) -> Path:
+        """``examples.npy`` (unit embeddings) and ``monitor.json`` (threshold, model, view, labels)."""
+        out = Path(folder)
+        out.mkdir(parents=True, exist_ok=True)
+        np.save(out / "examples.npy", self.examples.vectors)
+        meta = {
+            "kind": "embedding",
+            "threshold": self.threshold,
+            "model": self.model_id,
+            "view_version": self.view_version,
+            "top_k": self.top_k,
+            "classes": list(self.examples.classes),
+            "ids": list(self.examples.ids),
+            "dim": int(self.examples.vectors.shape[1]),
+        }
+        (out / "monitor.json").write_text(json.dumps(meta, indent=1))
+        return out
+
+    @classmethod
+    def load(
+        cls, folder: str | Path, backend: ModelBackend | Mapping[str, Any] | str | None = None
+    ) -> EmbeddingMonitor:
+        return cls(backend, path=str(folder))
+
+
+def _top_mean(sims: np.ndarray, k: int) -> np.ndarray:
+    """Per row, the mean of the ``k`` largest finite similarities (k=1: the paper's maximum)."""
+    k = max(1, min(k, int(np.isfinite(sims[0]).sum()) if len(sims) else 1))
+    return np.sort(sims, axis=1)[:, -k:].mean(axis=1)
+
+
+def _read(folder: Path, model_id: str, top_k: int) -> tuple[ExampleSet, float, int]:
+    try:
+        meta = json.loads((folder / "monitor.json").read_text())
+        vectors = np.load(folder / "examples.npy")
+    except (OSError, ValueError) as exc:
+        raise UserError(f"monitor.path: {folder}: cannot read a saved embedding monitor ({exc})") from None
+    if meta.get("view_version") != VIEW_VERSION:
+        raise UserError(
+            f"monitor.path: {folder} was embedded from view {meta.get('view_version')!r}, not {VIEW_VERSION!r}"
+        )
+    if meta.get("model") != model_id:
+        raise UserError(f"monitor.path: {folder} was embedded with {meta.get('model')!r}, this backend is {model_id!r}")
+    examples = ExampleSet(vectors.astype(np.float32), tuple(meta["classes"]), tuple(meta.get("ids", ())))
+    stored_k = int(meta.get("top_k", 1))
+    if stored_k != top_k and top_k != 1:
+        raise UserError(f"monitor.path: {folder} was calibrated with top_k={stored_k}, not {top_k}")
+    return examples, float(meta["threshold"]), stored_k
+
+
+def best_threshold(margins: np.ndarray, positive: Sequence[bool]) -> float:
+    """The cut (``adapt`` when margin > cut) maximising balanced accuracy; midpoints between
+    sorted margins are tried, ties go to the smaller cut."""
+    pos = np.asarray(positive, dtype=bool)
+    values = np.sort(np.unique(np.asarray(margins, dtype=float)))
+    if values.size == 0 or pos.all() or not pos.any():
+        return 0.0
+    cuts = np.concatenate([[values[0] - 1e-6], (values[:-1] + values[1:]) / 2, [values[-1] + 1e-6]])
+    best, best_cut = -1.0, 0.0
+    for cut in cuts:
+        pred = margins > cut
+        score = (pred[pos].mean() + (~pred[~pos]).mean()) / 2
+        if score > best + 1e-12:
+            best, best_cut = float(score), float(cut)
+    return best_cut
+
+
+__all__ = [
+    "CLASSES",
+    "VIEW_VERSION",
+    "EmbeddingMonitor",
+    "ExampleSet",
+    "best_threshold",
+    "embedding_text",
+    "generated_situations",
+    "truth_class",
+]
