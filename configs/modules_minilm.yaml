@@ -26,4 +26,13 @@ models:
       path: runs/monitors/minilm_n420_s0_top5
       build: {n: 420, seed: 0}
       top_k: 5
+  # Beyond the paper: a logistic-regression classifier on the same embeddings, with more examples
+  # (the seed-0 n=2000 train split), threshold calibrated on its val split.
+  - name: minilm-logistic
+    monitor:
+      kind: embedding
+      backend: {kind: embedding, model: all-minilm-l6-v2, threads: 1, use_cache: false}
+      path: runs/monitors/minilm_logistic_n2000_s0
+      build: {n: 2000, seed: 0}
+      classifier: logistic
   - {name: oracle, monitor: {kind: oracle}, subtask_adapter: {kind: oracle}, path_adapter: {kind: oracle}}

@@ -1,16 +1,21 @@
 """The paper's embedding monitor: is this moment closer to labelled "adapt" or "no-adapt" moments?
 
-The situation's monitor view is embedded (MiniLM by default) and compared by cosine similarity
-with two labelled example sets built from generated frames with oracle labels. The margin
-``max_sim(adapt) - max_sim(no_adapt)`` is compared against a threshold calibrated on a validation
-split (best balanced accuracy); the conflict level is the nearest adapt example's. ``top_k > 1``
-uses the mean of the ``k`` highest similarities per set instead of the maximum (measured on the
-seed-0 held-out split: balanced accuracy 0.57 with k=1, 0.73 with k=5). One embedding
-and one matrix product per decision, so it runs well above the 7 Hz target on a CPU.
+The situation is written as text (:func:`embedding_text`), embedded (MiniLM by default) and
+compared by cosine similarity with two labelled example sets built from generated frames with
+oracle labels. The margin ``max_sim(adapt) - max_sim(no_adapt)`` is compared against a threshold
+calibrated on a validation split (best balanced accuracy); the conflict level is the nearest
+adapt example's. ``top_k > 1`` uses the mean of the ``k`` highest similarities per set.
+``classifier: logistic`` replaces the nearest-example rule by a class-balanced linear classifier
+on the same embeddings (our addition: the "embedding classifier" of the brief).
 
-MiniLM reads only the first 256 tokens, so the embedded text puts the agents, their goals and
-their paths first and the grid after (:func:`embedding_text`); its version is saved with the
-examples, and a monitor refuses to load examples embedded from another view.
+Measured (``configs/modules_minilm.yaml``: curated 41 frames + 70 held-out generated frames, 2
+CPU cores): with the paper's text (the monitor view alone) the nearest rule reached SR_m 45%;
+spelling the relations out first (:func:`~overcooked_pz.scenarios.views.situation_summary`)
+lifted it to 60%, and the logistic classifier on n=2000 generated frames to 81.5%, at 9-18 Hz.
+
+MiniLM reads only the first 256 tokens, so the embedded text puts the summary, the agents, their
+goals and their paths first and the grid after; its version is saved with the examples, and a
+monitor refuses to load examples embedded from another view.
 """
 
 from __future__ import annotations
@@ -30,20 +35,26 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision
-from overcooked_pz.scenarios.views import COORDINATES, LEGEND, monitor_view
+from overcooked_pz.scenarios.views import COORDINATES, LEGEND, monitor_view, situation_summary
 
-VIEW_VERSION = "monitor_view:agents-first:v1"
+VIEW_VERSION = "summary+monitor_view:agents-first:v2"
 DEFAULT_BACKEND: Mapping[str, Any] = {"kind": "embedding", "threads": 1}
 CLASSES = ("none", "subtask", "path")
+CLASSIFIERS = ("nearest", "logistic")
+"""``nearest``: the paper's rule (max cosine similarity to each labelled set), its threshold
+calibrated on the val split; ``logistic``: a class-balanced linear classifier on the same
+embeddings, deciding at logit 0 unless calibrated (``calibrate-monitor``): the generated val
+split holds few no-adapt frames, too few to move a threshold reliably."""
 _FRONT = ("You (", "Human (", "Your path", "Human path")
 
 
 def embedding_text(situation: Situation) -> str:
-    """The monitor view with what matters first: agents and paths, then the grid (no legend)."""
+    """What matters first: the situation in words (:func:`situation_summary`), then the monitor
+    view's agents and paths, then the grid (no legend)."""
     lines = [ln for ln in monitor_view(situation).splitlines() if ln not in (LEGEND,) and COORDINATES not in ln]
     first = [ln for ln in lines if ln.startswith(_FRONT)]
     rest = [ln for ln in lines if not ln.startswith(_FRONT)]
-    return "\n".join(first + rest)
+    return "\n".join([situation_summary(situation), *first, *rest])
 
 
 def truth_class(situation: Situation) -> str:
@@ -105,22 +116,27 @@ class EmbeddingMonitor:
         examples: ExampleSet | None = None,
         threshold: float | None = None,
         top_k: int = 1,
+        classifier: str = "nearest",
     ) -> None:
         if not isinstance(top_k, int) or top_k < 1:
             raise UserError(f"monitor.top_k: expected an int >= 1, got {top_k!r}")
+        if classifier not in CLASSIFIERS:
+            raise UserError(f"monitor.classifier: {classifier!r} is not one of {', '.join(CLASSIFIERS)}")
         self.top_k = top_k
+        self.classifier = classifier
+        self.weights: np.ndarray | None = None
         self.backend = _backend(backend)
         self.model_id = self.backend.backend_id
         self.view_version = VIEW_VERSION
         val: tuple[tuple[str, Situation], ...] = ()
         if path is not None and (build is None or (Path(path) / "monitor.json").exists()):
-            examples, stored, self.top_k = _read(Path(path), self.model_id, top_k)
+            examples, stored, self.top_k, self.weights = _read(Path(path), self.model_id, top_k, classifier)
             threshold = stored if threshold is None else threshold
         elif examples is None:
             opts = dict(build or {})
             n, seed = int(opts.get("n", 420)), int(opts.get("seed", 0))
             examples = self.embed_examples(generated_situations(n, seed, "train"))
-            if threshold is None:
+            if threshold is None and self.classifier == "nearest":
                 val = generated_situations(n, seed, "val")
         self._set_examples(examples)
         self.threshold = 0.0 if threshold is None else float(threshold)
@@ -132,6 +148,8 @@ class EmbeddingMonitor:
     def _set_examples(self, examples: ExampleSet) -> None:
         self.examples = examples
         self._adapt = np.array([c != "none" for c in examples.classes])
+        if self.classifier == "logistic" and self.weights is None:
+            self.weights = fit_logistic(examples.vectors, self._adapt)
 
     # -------------------------------------------------------------- examples
 
@@ -151,10 +169,13 @@ class EmbeddingMonitor:
             return np.zeros(0), []
         query = _unit(self.backend.embed([embedding_text(s) for s in situations]))
         sims = query @ self.examples.vectors.T
+        nearest = np.where(self._adapt, sims, -np.inf).argmax(axis=1)
+        kinds = [self.examples.classes[k] for k in nearest]
+        if self.weights is not None:
+            return query @ self.weights[:-1] + self.weights[-1], kinds
         adapt = _top_mean(np.where(self._adapt, sims, -np.inf), self.top_k)
         keep = _top_mean(np.where(~self._adapt, sims, -np.inf), self.top_k)
-        nearest = np.where(self._adapt, sims, -np.inf).argmax(axis=1)
-        return adapt - keep, [self.examples.classes[k] for k in nearest]
+        return adapt - keep, kinds
 
     def assess(self, situation: Situation) -> MonitorDecision:
         start = time.perf_counter()
@@ -181,7 +202,10 @@ class EmbeddingMonitor:
         out = Path(folder)
         out.mkdir(parents=True, exist_ok=True)
         np.save(out / "examples.npy", self.examples.vectors)
+        if self.weights is not None:
+            np.save(out / "classifier.npy", self.weights)
         meta = {
+            "classifier": self.classifier,
             "kind": "embedding",
             "threshold": self.threshold,
             "model": self.model_id,
@@ -198,7 +222,11 @@ class EmbeddingMonitor:
     def load(
         cls, folder: str | Path, backend: ModelBackend | Mapping[str, Any] | str | None = None
     ) -> EmbeddingMonitor:
-        return cls(backend, path=str(folder))
+        try:
+            classifier = json.loads((Path(folder) / "monitor.json").read_text()).get("classifier", "nearest")
+        except (OSError, ValueError) as exc:
+            raise UserError(f"monitor.path: {folder}: cannot read a saved embedding monitor ({exc})") from None
+        return cls(backend, path=str(folder), classifier=classifier)
 
 
 def _top_mean(sims: np.ndarray, k: int) -> np.ndarray:
@@ -207,12 +235,17 @@ def _top_mean(sims: np.ndarray, k: int) -> np.ndarray:
     return np.sort(sims, axis=1)[:, -k:].mean(axis=1)
 
 
-def _read(folder: Path, model_id: str, top_k: int) -> tuple[ExampleSet, float, int]:
+def _read(folder: Path, model_id: str, top_k: int, classifier: str) -> tuple[ExampleSet, float, int, np.ndarray | None]:
     try:
         meta = json.loads((folder / "monitor.json").read_text())
         vectors = np.load(folder / "examples.npy")
+        weights = np.load(folder / "classifier.npy") if meta.get("classifier") == "logistic" else None
     except (OSError, ValueError) as exc:
         raise UserError(f"monitor.path: {folder}: cannot read a saved embedding monitor ({exc})") from None
+    if meta.get("classifier", "nearest") != classifier:
+        raise UserError(
+            f"monitor.path: {folder} holds a {meta.get('classifier', 'nearest')!r} monitor, not {classifier!r}"
+        )
     if meta.get("view_version") != VIEW_VERSION:
         raise UserError(
             f"monitor.path: {folder} was embedded from view {meta.get('view_version')!r}, not {VIEW_VERSION!r}"
@@ -223,7 +256,25 @@ def _read(folder: Path, model_id: str, top_k: int) -> tuple[ExampleSet, float, i
     stored_k = int(meta.get("top_k", 1))
     if stored_k != top_k and top_k != 1:
         raise UserError(f"monitor.path: {folder} was calibrated with top_k={stored_k}, not {top_k}")
-    return examples, float(meta["threshold"]), stored_k
+    return examples, float(meta["threshold"]), stored_k, weights
+
+
+def fit_logistic(
+    vectors: np.ndarray, positive: np.ndarray, *, l2: float = 1e-4, steps: int = 4000, rate: float = 0.5
+) -> np.ndarray:
+    """A class-balanced L2 logistic regression (adapt vs no-adapt) on the example embeddings by
+    full-batch gradient descent; returns ``[w..., b]``. Deterministic, numpy only, and the same
+    one matrix product per decision as the nearest-example rule."""
+    x = np.asarray(vectors, dtype=np.float64)
+    y = np.asarray(positive, dtype=np.float64)
+    weight = np.where(y > 0, 0.5 / max(y.mean(), 1e-9), 0.5 / max(1 - y.mean(), 1e-9))
+    w, b = np.zeros(x.shape[1]), 0.0
+    for _ in range(steps):
+        p = 1 / (1 + np.exp(-(x @ w + b)))
+        g = (p - y) * weight
+        w -= rate * (x.T @ g / len(y) + l2 * w)
+        b -= rate * float(g.mean())
+    return np.concatenate([w, [b]]).astype(np.float32)
 
 
 def best_threshold(margins: np.ndarray, positive: Sequence[bool]) -> float:
@@ -245,6 +296,7 @@ def best_threshold(margins: np.ndarray, positive: Sequence[bool]) -> float:
 
 __all__ = [
     "CLASSES",
+    "CLASSIFIERS",
     "VIEW_VERSION",
     "EmbeddingMonitor",
     "ExampleSet",

@@ -155,3 +155,44 @@ def path_view(situation: Situation) -> str:
         who = "you" if option.adapting == "robot" else "human"
         lines.append(f"{k}. {who} to {_cell(option.temp_cell)} wait {option.wait}, {option.cost:g} steps")
     return "\n".join(lines)
+
+
+def situation_summary(situation: Situation) -> str:
+    """The monitor's situation in plain words, relations first: the two goals and whether they
+    share a kind or a target, what each agent holds, the pots, and how the two greedy paths meet
+    (shared cells, head-on or crossing, who gets there first). An embedding model reads only its
+    first 256 tokens and cannot compare coordinate lists, so the relations it needs are spelled
+    out; everything here is read off the state and the greedy BFS paths, never the oracle."""
+    s = situation
+    r, h = s.robot, s.human
+    goal_r, goal_h = s.goals[r], s.goals[h]
+    held = [s.state.players[i].held for i in (r, h)]
+    kind = "the same kind of" if goal_r.kind == goal_h.kind else "different"
+    target = "the same target" if goal_r.target == goal_h.target else "different targets"
+    lines = [
+        f"Blue (you) will {goal_r}; green (human) will {goal_h}.",
+        f"They do {kind} subtasks at {target}.",
+        f"Blue holds {object_words(held[0]) if held[0] else 'nothing'}; green holds "
+        f"{object_words(held[1]) if held[1] else 'nothing'}.",
+    ]
+    lines += [f"Pot {_cell(p)} {pot_words(s.state.objects.get(p))}." for p in s.layout.pots]
+    lines.append(_paths_sentence(s.paths[r], s.paths[h]))
+    (xr, yr), (xh, yh) = s.state.players[r].position, s.state.players[h].position
+    lines.append(f"Blue and green are {abs(xr - xh) + abs(yr - yh)} steps apart.")
+    return " ".join(lines)
+
+
+def _paths_sentence(path_r: Sequence[Pos], path_h: Sequence[Pos]) -> str:
+    on_h, on_r = set(path_h), set(path_r)
+    shared = on_r & on_h
+    if not shared:
+        return "Their paths share no cell."
+    first_r = next(i for i, c in enumerate(path_r) if c in on_h)
+    first_h = next(i for i, c in enumerate(path_h) if c in on_r)
+    moves_r = {(a, b) for a, b in zip(path_r, path_r[1:]) if a != b}
+    head_on = any((b, a) in moves_r for a, b in zip(path_h, path_h[1:]) if a != b)
+    how = "head-on, in opposite directions" if head_on else "crossing or following"
+    return (
+        f"Their paths share {len(shared)} cells, {how}; blue reaches the first shared cell at step "
+        f"{first_r}, green at step {first_h}."
+    )
