@@ -132,6 +132,11 @@ def test_evaluate_modules_writes_json_table_radar(tmp_path, capsys):
     assert "| metric | oracle | never |" in table
     assert (out / "radar.png").read_bytes()[:4] == b"\x89PNG"
     assert "SR_pa" in capsys.readouterr().out
+    said = [json.loads(line) for line in (out / "instructions_oracle.jsonl").read_text().splitlines()]
+    by_id = {row["id"]: row["instruction"] for row in said}
+    path_00 = load_frames(SETS[0] / "path_00.yaml")[0]
+    assert by_id["path_00"] == path_00.expected["instruction"]  # what the study shows for this model
+    assert not (out / "instructions_never.jsonl").exists()  # no adapters, nothing said
 
 
 def test_shipped_config_loads():

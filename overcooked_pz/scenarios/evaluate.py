@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import time
 from collections import Counter
 from collections.abc import Callable, Iterable, Mapping, Sequence
@@ -162,7 +163,17 @@ def evaluate_subtask_adapter(
             ok, why = subtask_success(frame.situation, proposal.robot_subtask, proposal.human_subtask)
             side = "other" if proposal.human_subtask is not None else "self"
         right_side = side is not None and (label.who == "both" or side == label.who)
-        rows.append({"id": frame.id, "ok": ok, "why": why, "who": side, "right_side": right_side, "latency_s": latency})
+        rows.append(
+            {
+                "id": frame.id,
+                "ok": ok,
+                "why": why,
+                "who": side,
+                "right_side": right_side,
+                "latency_s": latency,
+                "instruction": proposal.instruction,
+            }
+        )
     return _adapter_summary(rows, lat, extra={"who_accuracy": _ratio(sum(r["right_side"] for r in rows), len(rows))})
 
 
@@ -195,6 +206,8 @@ class LoopResult:
     adapter_latencies: tuple[float, ...] = ()
     why: str = ""
     trace: tuple[tuple[Pos, Pos], ...] = field(default=(), repr=False)
+    instructions: tuple[str, ...] = ()
+    """What the path adapter said, call by call (for the instruction-rating study)."""
 
 
 def step_limit(situation: Situation, margin: int = STEP_MARGIN) -> int:
@@ -299,6 +312,7 @@ def closed_loop(
     mon_lat: list[float] = []
     ada_lat: list[float] = []
     trace: list[tuple[Pos, Pos]] = []
+    said: list[str] = []
     for t in range(limit + 1):
         routes = {i: d.route for i, d in detours.items()}
         current = Situation(layout, state, goals, robot, routes or None)
@@ -308,6 +322,7 @@ def closed_loop(
         if decision.adapt and decision.kind == "path" and not detours and adapter is not None:
             proposal, latency = _timed(lambda c=current: adapter.propose(c))
             ada_lat.append(latency)
+            said.append(proposal.instruction)
             agent = {"robot": robot, "human": 1 - robot}.get(proposal.adapting_agent or "")
             if not proposal.failure and agent is not None and proposal.temp_cell in layout.floor:
                 detour = _detour(current, agent, proposal.temp_cell)
@@ -319,7 +334,7 @@ def closed_loop(
         hold = decision.adapt
         actions, done = zip(*(_next_action(current, i, detours.get(i), hold) for i in range(2)))
         if all(done):
-            return LoopResult(True, t, limit, tuple(mon_lat), tuple(ada_lat), "both done", tuple(trace))
+            return LoopResult(True, t, limit, tuple(mon_lat), tuple(ada_lat), "both done", tuple(trace), tuple(said))
         if t == limit:
             break
         players = move_players(layout, state.players, actions)
@@ -330,7 +345,7 @@ def closed_loop(
                 del detours[i]
             else:
                 detours[i] = moved
-    return LoopResult(False, limit, limit, tuple(mon_lat), tuple(ada_lat), "out of steps", tuple(trace))
+    return LoopResult(False, limit, limit, tuple(mon_lat), tuple(ada_lat), "out of steps", tuple(trace), tuple(said))
 
 
 def evaluate_path_adapter(
@@ -355,6 +370,7 @@ def evaluate_path_adapter(
                 "steps": result.steps,
                 "limit": result.limit,
                 "adapter_calls": len(result.adapter_latencies),
+                "instruction": result.instructions[0] if result.instructions else None,
             }
         )
     return _adapter_summary(rows, lat)
@@ -596,7 +612,25 @@ def write_outputs(results: Mapping[str, Any], out: str | Path) -> list[Path]:
     metrics.write_text(json.dumps(_finite(results), indent=1, default=str, allow_nan=False))
     table = root / "table.md"
     table.write_text(markdown_table(results))
-    return [metrics, table, radar_plot(results, root / "radar.png")]
+    return [metrics, table, radar_plot(results, root / "radar.png"), *write_instructions(results, root)]
+
+
+def write_instructions(results: Mapping[str, Any], root: Path) -> list[Path]:
+    """Per model with adapters, ``instructions_<model>.jsonl``: what it said on each conflict
+    frame (``{id, instruction}``), the input of ``overcooked-pz study --instructions``."""
+    paths = []
+    for name, model in results.get("models", {}).items():
+        rows = []
+        for role in ("subtask_adapter", "path_adapter"):
+            part = (model.get("all") or {}).get(role) or {}
+            rows += [
+                {"id": r["id"], "instruction": r["instruction"]} for r in part.get("frames", []) if r.get("instruction")
+            ]
+        if rows:
+            path = root / f"instructions_{re.sub(r'[^A-Za-z0-9_.-]', '_', name)}.jsonl"
+            path.write_text("".join(json.dumps(r) + "\n" for r in rows))
+            paths.append(path)
+    return paths
 
 
 def _finite(value: Any) -> Any:
