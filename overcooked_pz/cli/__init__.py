@@ -14,7 +14,20 @@ from collections.abc import Sequence
 
 from overcooked_pz.errors import UserError
 
-COMMANDS = ("demo", "render", "sweep", "report", "replay", "layouts", "play", "study", "scenarios", "evaluate-modules")
+COMMANDS = (
+    "demo",
+    "render",
+    "sweep",
+    "report",
+    "replay",
+    "layouts",
+    "play",
+    "study",
+    "scenarios",
+    "evaluate-modules",
+    "train-monitor",
+    "calibrate-monitor",
+)
 """Sub-command modules, in the order ``--help`` lists them."""
 
 

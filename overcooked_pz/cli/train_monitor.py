@@ -1,0 +1,122 @@
+"""``overcooked-pz train-monitor CONFIG.yaml``: fine-tune a monitor (or an adapter) with LoRA, resumably.
+
+Rerunning the same command after an interruption continues from the last checkpoint in the
+config's ``out``; ``--restart`` discards it. The adapter directory it writes loads in MonTA as
+``monitor: {kind: lora, adapter: OUT}``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+from collections.abc import Mapping
+from typing import Any
+
+CONFIG_HELP = "training YAML (e.g. configs/monitor_lora_cpu.yaml)"
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "train-monitor",
+        help="fine-tune a small LM as a monitor or adapter (LoRA), evaluated on held-out layouts",
+        description=(
+            "Build a labelled set from generated frames (oracle or teacher labels, split by layout), "
+            "fine-tune a causal LM with LoRA by scoring the answer options, evaluate SR and latency on "
+            "the val split after each epoch, keep the best adapter and write it with its metadata. "
+            "A rerun resumes from the last checkpoint."
+        ),
+    )
+    parser.add_argument("config", metavar="CONFIG", help=CONFIG_HELP)
+    parser.add_argument("--out", default=None, help="adapter directory (default: the config's out)")
+    parser.add_argument("--restart", action="store_true", help="discard a checkpoint in OUT and train from scratch")
+    parser.add_argument("--check", action="store_true", help="validate the config and the data, then stop")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.set_defaults(func=run)
+
+
+class BarProgress:
+    """A tqdm bar with the running loss and the last held-out score (plain lines without tqdm)."""
+
+    def __init__(self, quiet: bool) -> None:
+        self.quiet = quiet
+        self.bar: Any = None
+        self.last_eval = ""
+
+    def start(self, total: int, done: int) -> None:
+        if self.quiet:
+            return
+        try:
+            from tqdm import tqdm
+        except ImportError:
+            return
+        self.bar = tqdm(total=total, initial=done, unit="step", file=sys.stderr, dynamic_ncols=True)
+
+    def step(self, step: int, loss: float, accuracy: float) -> None:
+        if self.bar is not None:
+            self.bar.update(1)
+            self.bar.set_postfix_str(f"loss {loss:.3f} acc {accuracy:.2f}{self.last_eval}")
+        elif not self.quiet and step % 10 == 0:
+            print(f"step {step}: loss {loss:.3f} acc {accuracy:.2f}{self.last_eval}", file=sys.stderr)
+
+    def evaluated(self, epoch: int, metrics: Mapping[str, Any]) -> None:
+        sr, lat = metrics.get("SR"), metrics.get("L")
+        self.last_eval = f" | val SR {_pct(sr)}"
+        self.message(f"epoch {epoch}: val SR {_pct(sr)}, L {_sec(lat)} on {metrics.get('n')} frames")
+
+    def message(self, text: str) -> None:
+        if self.quiet:
+            return
+        if self.bar is not None:
+            self.bar.write(text, file=sys.stderr)
+        else:
+            print(text, file=sys.stderr)
+
+
+def _interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
+def _pct(value: Any) -> str:
+    return "-" if value is None else f"{100 * value:.1f}%"
+
+
+def _sec(value: Any) -> str:
+    return "-" if value is None else f"{value:.3f} s"
+
+
+def run(args: argparse.Namespace) -> int:
+    from monta.training.config import load_config
+
+    config = load_config(args.config, {"out": args.out} if args.out else None)
+    if args.check:
+        return _check(config)
+    from monta.training.lora import train
+
+    progress = BarProgress(args.quiet)
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # a killed job saves its checkpoint too
+    try:
+        result = train(config, progress, restart=args.restart)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        if progress.bar is not None:
+            progress.bar.close()
+    meta = result.metadata
+    print(f"adapter: {result.out}")
+    print(
+        f"best epoch {meta.get('best_epoch')}: val SR {_pct(meta.get('best_val_SR'))}; train time {meta.get('train_time_s')} s"
+    )
+    for name, metrics in (meta.get("test") or {}).items():
+        print(f"test ({name}): SR {_pct(metrics.get('SR'))}, L {_sec(metrics.get('L'))}, n {metrics.get('n')}")
+    return 0
+
+
+def _check(config: Any) -> int:
+    from monta.training.lora import SilentProgress, prepare_data, resolve_base
+
+    resolve_base(config.base_model, config.gguf_file)
+    dataset, teacher = prepare_data(config, SilentProgress())
+    sizes = {s: len(v) for s, v in dataset.splits.items()}
+    print(json.dumps({"template": dataset.template_id, "sizes": sizes, **dataset.info, **teacher}, indent=1))
+    return 0

@@ -1,0 +1,379 @@
+"""train-monitor: config checks, datasets, a tiny LoRA run with resume, LoRAMonitor, calibration.
+
+The training tests use a randomly initialised 2-layer Llama with a character tokenizer built here
+(no download, a few seconds), saved as an ordinary Hugging Face folder, so the "any HF path as
+base" route is what they exercise.
+"""
+
+from __future__ import annotations
+
+import json
+import string
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from monta.training.config import TrainConfigError, config_from_dict, load_config
+from monta.training.dataset import (
+    MONITOR_CLASSES,
+    TEMPLATES,
+    Example,
+    build_dataset,
+    check_dataset,
+    make_example,
+)
+from overcooked_pz.errors import UserError
+from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.frame import load_frames
+from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
+
+LAYOUTS = ("monta_15", "monta_17", "monta_18", "monta_19", "monta_20", "monta_26")
+
+
+@pytest.fixture(scope="module")
+def frames_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A small generated set (train/val/test on disjoint layouts)."""
+    root = tmp_path_factory.mktemp("frames")
+    write_set(generate(GenerateConfig(n=42, seed=1, layouts=LAYOUTS)), root)
+    return root
+
+
+# ------------------------------------------------------------------ config
+
+
+def _base(**changes: object) -> dict:
+    data: dict = {"out": "x", "data": {"frames": "f"}}
+    data.update(changes)
+    return data
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        ({"data": {"frames": "f"}}, "out: missing"),
+        (_base(train={"learning_rate": 1e-3}), "train.learning_rate: unknown field"),
+        (_base(extra=1), "config: extra: unknown field"),
+        (_base(train={"epochs": "2"}), "train.epochs: expected int"),
+        (_base(train={"epochs": 0}), "train.epochs: expected a number >= 1"),
+        (_base(task="critic"), "task: 'critic' is not one of"),
+        (_base(data={}), "give exactly one of 'frames'"),
+        (_base(data={"frames": "f", "generate": {"n": 10}}), "give exactly one of 'frames'"),
+        (_base(lora={"target_modules": "q_proj"}), "lora.target_modules: expected a list of strings"),
+        (_base(lora={"dropout": 1.5}), "lora.dropout"),
+    ],
+)
+def test_config_errors_name_the_field(data: dict, message: str) -> None:
+    with pytest.raises(TrainConfigError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        config_from_dict(data)
+
+
+def test_shipped_configs_load() -> None:
+    root = Path(__file__).parent.parent / "configs"
+    for name in ("monitor_lora_cpu.yaml", "monitor_lora_full.yaml", "adapter_lora_cpu.yaml"):
+        config = load_config(root / name)
+        assert config.base_model == "smollm2-135m"
+    assert load_config(root / "adapter_lora_cpu.yaml").task == "path_adapter"
+
+
+def test_fingerprint_ignores_runtime_only() -> None:
+    a = config_from_dict(_base())
+    assert a.fingerprint() == config_from_dict(_base(runtime={"threads": 2})).fingerprint()
+    assert a.fingerprint() != config_from_dict(_base(seed=3)).fingerprint()
+
+
+# ------------------------------------------------------------------ datasets
+
+
+def test_monitor_dataset_is_balanced_and_split_by_layout(frames_dir: Path) -> None:
+    config = config_from_dict(_base()).data
+    dataset = build_dataset("monitor", config, frames_dir, seed=0)
+    train = dataset.splits["train"]
+    counts = {c: sum(ex.label == c for ex in train) for c in MONITOR_CLASSES}
+    assert len(set(counts.values())) == 1 and counts["none"] > 0
+    layouts = {s: {ex.frame.layout_name for ex in exs} for s, exs in dataset.splits.items()}
+    assert not layouts["train"] & layouts["val"] and not layouts["train"] & layouts["test"]
+    for ex in train:
+        assert ex.prompted.prompt.endswith("Answer:")
+        assert MONITOR_CLASSES[ex.target] == (oracle.assess(ex.frame.situation) or "none")
+    assert dataset.data_hash() == build_dataset("monitor", config, frames_dir, seed=0).data_hash()
+
+
+def test_adapter_examples_target_the_oracle_plan(frames_dir: Path) -> None:
+    frames = load_frames(frames_dir / "train")
+    for task in ("subtask_adapter", "path_adapter"):
+        examples = [e for e in (make_example(task, f) for f in frames) if e is not None]
+        assert examples, task
+        for ex in examples:
+            label = oracle.label(ex.frame.situation, with_cbs=False)
+            assert label.conflict == task.removesuffix("_adapter")
+            value = ex.prompted.choices[ex.target].value
+            adapting = value[0] if task == "subtask_adapter" else value.adapting
+            assert adapting == label.plan.adapting
+
+
+def test_bad_datasets_stop_before_training(frames_dir: Path) -> None:
+    dataset = build_dataset("monitor", config_from_dict(_base()).data, frames_dir, seed=0)
+    train = list(dataset.splits["train"])
+    one_label = [Example(ex.frame, ex.prompted, 0) for ex in train]
+    with pytest.raises(TrainConfigError, match="same answer"):
+        check_dataset("monitor", {**dataset.splits, "train": one_label})
+    with pytest.raises(TrainConfigError, match="no usable examples"):
+        check_dataset("monitor", {**dataset.splits, "train": ()})
+    leaked = {**dataset.splits, "val": dataset.splits["val"] + (train[0],)}
+    with pytest.raises(TrainConfigError, match="splits must be by layout"):
+        check_dataset("monitor", leaked)
+
+
+def test_teacher_labels_replace_the_train_split(frames_dir: Path) -> None:
+    from monta.backends import BackendError, FakeBackend
+    from monta.training.distill import distill, parse_choice
+
+    assert parse_choice("I think: Path, because", (" none", " subtask", " path")) == 2
+    assert parse_choice("no idea", (" none", " subtask", " path")) is None
+    dataset = build_dataset("monitor", config_from_dict(_base()).data, frames_dir, seed=0)
+    with pytest.raises(TrainConfigError, match="same answer"):
+        distill(dataset, {"kind": "fake", "scores": {"none": 0.0}})  # a teacher that never adapts teaches nothing
+
+    class Talker(FakeBackend):
+        """A teacher that only generates (as a chat API may): its text is parsed."""
+
+        def _score_options(self, prompt: object, options: object) -> object:
+            raise BackendError("fake: this backend does not score options")
+
+    replies = {"holding nothing; goal": "subtask, I think", "holding a dish": "Path."}
+    teacher = Talker("talker", replies=replies, default_reply="none", use_cache=False)
+    taught, info = distill(dataset, teacher)
+    train = taught.splits["train"]
+    assert len(train) == len(dataset.splits["train"]) and info["teacher_unparsed"] == 0
+    for ex in train:
+        reply = teacher.generate(ex.prompted.prompt, max_new_tokens=8).text
+        assert ex.target == parse_choice(reply, ex.prompted.options)
+    assert 0 <= info["teacher_agreement"] <= 1
+    assert taught.splits["val"] == dataset.splits["val"]  # held-out labels stay the oracle's
+
+
+# ------------------------------------------------------------------ a tiny training run
+
+
+@pytest.fixture(scope="module")
+def tiny_model(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A random 2-layer Llama with a character-level tokenizer, as a Hugging Face folder."""
+    torch = pytest.importorskip("torch")
+    pytest.importorskip("peft")
+    transformers = pytest.importorskip("transformers")
+    from tokenizers import Regex, Tokenizer, models, pre_tokenizers
+
+    folder = tmp_path_factory.mktemp("tiny_llama")
+    vocab = {"<unk>": 0, "<pad>": 1, "</s>": 2, **{c: k + 3 for k, c in enumerate(sorted(set(string.printable)))}}
+    tok = Tokenizer(models.WordLevel(vocab, unk_token="<unk>"))
+    tok.pre_tokenizer = pre_tokenizers.Split(Regex(r"[\s\S]"), behavior="isolated")
+    fast = transformers.PreTrainedTokenizerFast(
+        tokenizer_object=tok, unk_token="<unk>", pad_token="<pad>", eos_token="</s>"
+    )
+    torch.manual_seed(0)
+    config = transformers.LlamaConfig(
+        vocab_size=len(vocab),
+        hidden_size=32,
+        intermediate_size=64,
+        num_hidden_layers=2,
+        num_attention_heads=2,
+        num_key_value_heads=2,
+        max_position_embeddings=4096,
+    )
+    transformers.LlamaForCausalLM(config).save_pretrained(folder)
+    fast.save_pretrained(folder)
+    return folder
+
+
+def _tiny_config(tiny_model: Path, frames_dir: Path, out: Path, **train: object) -> object:
+    return config_from_dict(
+        {
+            "out": str(out),
+            "base_model": str(tiny_model),
+            "data": {"frames": str(frames_dir), "train_per_class": 2, "val_per_class": 1, "test_per_class": 1},
+            "lora": {"r": 4, "alpha": 8, "target_modules": ["q_proj", "v_proj"], "layers": 1},
+            "train": {"epochs": 1, "batch_size": 2, "save_every": 1, "lr": 1e-2, **train},
+            "runtime": {"device": "cpu", "dtype": "float32", "threads": 1},
+        }
+    )
+
+
+class _Interrupt:
+    """Progress that presses Ctrl-C after ``at`` steps."""
+
+    def __init__(self, at: int) -> None:
+        self.at = at
+
+    def start(self, total: int, done: int) -> None:
+        pass
+
+    def step(self, step: int, loss: float, accuracy: float) -> None:
+        assert np.isfinite(loss)
+        if step == self.at:
+            raise KeyboardInterrupt
+
+    def evaluated(self, epoch: int, metrics: object) -> None:
+        pass
+
+    def message(self, text: str) -> None:
+        pass
+
+
+@pytest.fixture(scope="module")
+def trained(tiny_model: Path, frames_dir: Path, tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
+    """An adapter trained in two sessions: interrupted after 2 steps, then resumed to the end."""
+    from monta.training.lora import CHECKPOINT, train
+
+    out = tmp_path_factory.mktemp("adapter")
+    config = _tiny_config(tiny_model, frames_dir, out)
+    with pytest.raises(KeyboardInterrupt):
+        train(config, _Interrupt(2))
+    state = json.loads((out / CHECKPOINT / "state.json").read_text())
+    assert state["step"] == 2
+    result = train(config)
+    assert not (out / CHECKPOINT).exists()
+    return out, dict(result.metadata)
+
+
+def test_training_writes_adapter_and_metadata(trained: tuple[Path, dict]) -> None:
+    out, meta = trained
+    assert (out / "adapter_config.json").is_file() and (out / "adapter_model.safetensors").is_file()
+    saved = json.loads((out / "monta_adapter.json").read_text())
+    assert saved["complete"] and saved["template_id"] == TEMPLATES["monitor"].id
+    assert saved["options"] == sorted(f" {c}" for c in MONITOR_CLASSES)
+    assert saved["resumed_from_steps"] == [2] and saved["steps"] == 3  # 6 examples / batch 2
+    assert [e["epoch"] for e in saved["epochs"]] == [0, 1]
+    assert {"SR", "L", "accuracy"} <= set(saved["epochs"][1]["val"])
+    assert set(saved["test"]) == {"untuned", "tuned"}
+    for key in ("base_model", "data_hash", "seed", "train_time_s", "dtype"):
+        assert saved[key] is not None, key
+
+
+def test_lora_monitor_loads_and_answers(trained: tuple[Path, dict], frames_dir: Path) -> None:
+    from monta.monitors.lora import LoRAMonitor
+    from overcooked_pz.scenarios.modules import Monitor, MonitorDecision
+
+    out, _ = trained
+    monitor = LoRAMonitor(adapter=str(out), device="cpu", threads=1)
+    assert isinstance(monitor, Monitor)
+    frame = load_frames(frames_dir / "test")[0]
+    decision = monitor.assess(frame.situation)
+    assert isinstance(decision, MonitorDecision) and decision.failure is None
+    assert decision.raw_text.strip() in MONITOR_CLASSES
+    assert decision.adapt == (decision.raw_text.strip() != "none")
+
+
+def test_mismatched_adapters_are_refused(
+    trained: tuple[Path, dict], tmp_path: Path, frames_dir: Path, tiny_model: Path
+) -> None:
+    import shutil
+
+    from monta.monitors.lora import LoRAMonitor, LoRAPathAdapter
+    from monta.training.lora import train
+
+    out, _ = trained
+    with pytest.raises(UserError, match="trained on base"):
+        LoRAMonitor(adapter=str(out), base="some/other-model")
+    with pytest.raises(UserError, match="trained for task 'monitor'"):
+        LoRAPathAdapter(adapter=str(out))
+    stale = tmp_path / "stale"
+    shutil.copytree(out, stale)
+    meta = json.loads((stale / "monta_adapter.json").read_text())
+    (stale / "monta_adapter.json").write_text(json.dumps({**meta, "template_id": "lora_monitor_v0"}))
+    with pytest.raises(UserError, match="prompt template 'lora_monitor_v0'"):
+        LoRAMonitor(adapter=str(stale))
+    config = _tiny_config(tiny_model, frames_dir, tmp_path / "next", init_adapter=str(stale))
+    with pytest.raises(UserError, match="train.init_adapter"):
+        train(config)
+    assert not (tmp_path / "next").exists()  # refused before anything was written
+
+
+def test_adapters_train_and_propose(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
+    from monta.monitors.lora import LoRAPathAdapter, LoRASubtaskAdapter
+    from monta.training.lora import train
+    from overcooked_pz.scenarios.evaluate import subtask_success
+
+    modules = {"path_adapter": LoRAPathAdapter, "subtask_adapter": LoRASubtaskAdapter}
+    for task, module in modules.items():
+        out = tmp_path / task
+        config = _tiny_config(tiny_model, frames_dir, out, eval_before=False, test_after=False)
+        data = {"frames": str(frames_dir), "max_train": 4, "max_val": 1}
+        config = replace(config, task=task, data=replace(config.data, **data))
+        meta = train(config).metadata
+        assert 0 <= meta["epochs"][-1]["val"]["option_accuracy"] <= 1
+        adapter = module(adapter=str(out))
+        frame = next(e.frame for e in (make_example(task, f) for f in load_frames(frames_dir / "test")) if e)
+        proposal = adapter.propose(frame.situation)
+        assert proposal.failure is None and proposal.raw_text.strip() in "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+        if task == "path_adapter":
+            assert proposal.temp_cell in frame.layout.floor
+        else:
+            ok, why = subtask_success(frame.situation, proposal.robot_subtask, proposal.human_subtask)
+            assert isinstance(ok, bool) and why
+
+
+def test_missing_base_model_stops_before_training(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
+    from monta.training.lora import train
+
+    config = _tiny_config(tiny_model, frames_dir, tmp_path / "out")
+    with pytest.raises(TrainConfigError, match="base_model"):
+        train(replace(config, base_model=str(tmp_path / "no_such_model")))
+    assert not (tmp_path / "out").exists()
+
+
+def test_changed_config_does_not_resume_a_checkpoint(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
+    from monta.training.lora import train
+
+    out = tmp_path / "out"
+    with pytest.raises(KeyboardInterrupt):
+        train(_tiny_config(tiny_model, frames_dir, out, eval_before=False), _Interrupt(1))
+    with pytest.raises(TrainConfigError, match="checkpoint of a different config"):
+        train(_tiny_config(tiny_model, frames_dir, out, eval_before=False, lr=1e-3))
+
+
+def test_changed_data_does_not_resume_a_checkpoint(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
+    import shutil
+
+    from monta.training.lora import train
+
+    frames, out = tmp_path / "frames", tmp_path / "out"
+    shutil.copytree(frames_dir, frames)
+    config = _tiny_config(tiny_model, frames, out, eval_before=False)
+    with pytest.raises(KeyboardInterrupt):
+        train(config, _Interrupt(1))
+    shutil.rmtree(frames)
+    write_set(generate(GenerateConfig(n=42, seed=2, layouts=LAYOUTS)), frames)
+    with pytest.raises(TrainConfigError, match="trained on other data"):
+        train(config)
+
+
+# ------------------------------------------------------------------ calibration
+
+
+def test_threshold_maximises_balanced_accuracy() -> None:
+    from monta.training.calibrate import calibrate_threshold, rates
+
+    rng = np.random.default_rng(0)
+    positive = np.r_[np.ones(12, bool), np.zeros(60, bool)]  # imbalanced on purpose
+    margins = np.r_[rng.normal(0.3, 0.1, 12), rng.normal(0.0, 0.1, 60)]
+    result = calibrate_threshold(list(margins), list(positive))
+    brute = max(sum(rates(margins, positive, c)) / 2 for c in np.r_[margins - 1e-9, margins + 1e-9])
+    assert result.balanced_accuracy == pytest.approx(brute)
+    assert result.n_positive == 12 and result.n_negative == 60
+    with pytest.raises(UserError, match="both adapt and no-adapt"):
+        calibrate_threshold([0.1, 0.2], [True, True])
+
+
+def test_calibrate_monitor_saves_a_loadable_monitor(frames_dir: Path, tmp_path: Path) -> None:
+    from monta.backends import FakeBackend
+    from monta.monitors.embedding import EmbeddingMonitor
+    from monta.training.calibrate import calibrate_monitor
+
+    backend = FakeBackend(dim=128)
+    summary = calibrate_monitor(frames_dir / "val", frames_dir / "train", tmp_path / "mon", backend=backend)
+    assert summary["shared_layouts"] == [] and summary["examples"] > 0
+    loaded = EmbeddingMonitor(backend, path=str(tmp_path / "mon"))
+    assert loaded.threshold == pytest.approx(summary["threshold"])
+    assert loaded.assess(load_frames(frames_dir / "val")[0].situation).failure is None
