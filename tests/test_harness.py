@@ -481,3 +481,18 @@ def test_report_puts_many_layouts_in_rows_and_reports_the_fluency_trend() -> Non
     [(label, rho)] = fluency_correlations(cells)
     assert label == "T [paused]" and rho == pytest.approx(1.0)
     assert "Spearman correlation of mean score with fluency, T [paused]: +1.00" in table
+
+
+def test_config_files_that_are_not_yaml_mappings_are_named_with_the_line(tmp_path: Path) -> None:
+    from overcooked_pz.yaml_io import read_yaml_mapping
+
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("name: x\nteams: [a, b\n")
+    with pytest.raises(UserError, match=r"broken.yaml: line \d+: invalid YAML"):
+        load_config(broken)
+    listed = tmp_path / "list.yaml"
+    listed.write_text("- 1\n- 2\n")
+    with pytest.raises(UserError, match=r"list.yaml: expected a mapping of sets and models, got list"):
+        read_yaml_mapping(listed, UserError, "sets and models")
+    with pytest.raises(UserError, match=r"missing.yaml: cannot read"):
+        load_config(tmp_path / "missing.yaml")

@@ -16,9 +16,8 @@ from pathlib import Path
 from types import UnionType
 from typing import Any, Union, get_args, get_origin, get_type_hints
 
-import yaml
-
 from overcooked_pz.errors import UserError
+from overcooked_pz.yaml_io import read_yaml_mapping
 
 TASKS = ("monitor", "subtask_adapter", "path_adapter")
 """What the model learns to choose: the monitor's class, or an adapter's option."""
@@ -236,14 +235,7 @@ def load_config(path: str | Path, overrides: Mapping[str, Any] | None = None) ->
     A relative ``data.frames`` is tried from the working folder, then from the config's folder.
     """
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise TrainConfigError(f"{path}: cannot read: {exc.strerror}") from None
-    except yaml.YAMLError as exc:
-        raise TrainConfigError(f"{path}: not valid YAML: {exc}") from None
-    if not isinstance(data, Mapping):
-        raise TrainConfigError(f"{path}: expected a mapping of settings")
+    data = read_yaml_mapping(path, TrainConfigError)
     data = {**data, **(overrides or {})}
     config = config_from_dict(data, str(path))
     frames = config.data.frames

@@ -32,12 +32,11 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import LayoutError, layout_names, load_layout
+from overcooked_pz.yaml_io import read_yaml
 
 DOCUMENTED_POLICIES = ("greedy", "instructable", "random", "stay")
 """Names the baselines registry is documented to hold (used if it cannot list its own)."""
@@ -177,16 +176,7 @@ def stable_hash(value: Any) -> str:
 def load_config(path: str | Path) -> SweepConfig:
     """Read and validate a sweep YAML file."""
     path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise UserError(f"{path}: cannot read config: {exc.strerror or exc}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f": line {mark.line + 1}" if mark else ""
-        raise UserError(f"{path}{line}: invalid YAML: {getattr(exc, 'problem', exc)}") from None
+    data = read_yaml(path)
     try:
         return parse_config(data, default_name=path.stem)
     except UserError as exc:

@@ -30,8 +30,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from overcooked_pz.constants import ACTION_INTERACT, ACTION_STAY, DIRECTION_ACTION, DIRECTIONS, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.planning import NoPlanError, arrival, cbs, plan_to_cell
@@ -48,6 +46,7 @@ from overcooked_pz.scenarios.modules import (
     make_module,
 )
 from overcooked_pz.tasks import resolve_target, subtasks_conflict, valid_subtasks
+from overcooked_pz.yaml_io import read_yaml_mapping
 
 MONITOR_HZ = 10.0
 ADAPTER_HZ = 0.5
@@ -457,14 +456,7 @@ def load_eval_config(
     """Read an evaluate-modules YAML: ``sets`` (frame files/folders or generated sets), ``models``
     and ``out``; relative paths are tried from the working folder, then the config's folder."""
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise EvalConfigError(f"{path}: cannot read: {exc.strerror}") from None
-    except yaml.YAMLError as exc:
-        raise EvalConfigError(f"{path}: not valid YAML: {exc}") from None
-    if not isinstance(data, Mapping):
-        raise EvalConfigError(f"{path}: expected a mapping with sets and models")
+    data = read_yaml_mapping(path, EvalConfigError, "sets and models")
     sets = data.get("sets")
     models = data.get("models")
     if not isinstance(sets, list) or not sets:
