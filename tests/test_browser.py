@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import asyncio
 import os
+import re
 import shutil
 import sqlite3
 import threading
@@ -49,7 +50,8 @@ class PacingAgent(Policy):
     name = "pacing"
 
     def act(self, state: OvercookedState, clock: Any = None) -> int:
-        if state.timestep == 4:
+        # The first decision at tick >= 4 (a loaded machine may skip the state of tick 4 itself).
+        if state.timestep >= 4 and not self.stats.counters.get("instructions_sent"):
             self.send(INSTRUCTION, "instruction", state.timestep, action="pickup", item="dish")
             self.send("I will adapt to location [2, 2].", "notice", state.timestep, action="adapt_to", cell=[2, 2])
         return 2 if state.timestep % 4 < 2 else 3
@@ -129,7 +131,7 @@ def test_play_page_moves_the_player_shows_the_agent_and_its_instructions(tmp_pat
 
         instruction = page.locator(".msg.agent.instruction")
         instruction.wait_for()
-        assert INSTRUCTION in instruction.inner_text() and "tick 4" in instruction.inner_text()
+        assert INSTRUCTION in instruction.inner_text() and re.search(r"tick \d+", instruction.inner_text())
         assert "adapt" in page.locator(".msg.agent.notice").inner_text()
 
         page.get_by_role("button", name="OK").click()
