@@ -21,7 +21,7 @@ import numpy as np
 
 from .base import BackendError, ModelBackend
 from .cache import ResultCache
-from .local import apply_threads, resolve_device
+from .local import apply_threads, check_model_and_threads, resolve_device
 
 __all__ = ["DEFAULT_EMBEDDING_MODEL", "SentenceTransformerBackend", "TruncationInfo", "resolve_embedding_model"]
 
@@ -100,10 +100,7 @@ class SentenceTransformerBackend(ModelBackend):
         cache: ResultCache | None = None,
         use_cache: bool = True,
     ) -> None:
-        if not isinstance(model, str) or not model:
-            raise BackendError(f"model: expected a model name, path or id, got {model!r}")
-        if threads is not None and (not isinstance(threads, int) or isinstance(threads, bool) or threads < 1):
-            raise BackendError(f"threads: expected an int >= 1 or null, got {threads!r}")
+        check_model_and_threads(model, threads)
         if not isinstance(batch_size, int) or batch_size < 1:
             raise BackendError(f"batch_size: expected an int >= 1, got {batch_size!r}")
         self.device = resolve_device(device)

@@ -110,6 +110,14 @@ def resolve_model(model: str, gguf_file: str | None = None) -> ModelSource:
     return ModelSource(str(folder), gguf_file or files[0].name, local_files_only=True)
 
 
+def check_model_and_threads(model: Any, threads: Any) -> None:
+    """The two arguments every local backend takes, checked with errors naming field and value."""
+    if not isinstance(model, str) or not model:
+        raise BackendError(f"model: expected a model name, path or id, got {model!r}")
+    if threads is not None and (not isinstance(threads, int) or isinstance(threads, bool) or threads < 1):
+        raise BackendError(f"threads: expected an int >= 1 or null, got {threads!r}")
+
+
 def resolve_device(device: str) -> str:
     """``"auto"`` is cuda when torch sees a GPU, else cpu; ``cpu``, ``cuda`` and ``cuda:N`` pass."""
     torch = _require_torch()
@@ -212,10 +220,7 @@ class LocalTransformersBackend(ModelBackend):
         cache: ResultCache | None = None,
         use_cache: bool = True,
     ) -> None:
-        if not isinstance(model, str) or not model:
-            raise BackendError(f"model: expected a model name, path or id, got {model!r}")
-        if threads is not None and (not isinstance(threads, int) or isinstance(threads, bool) or threads < 1):
-            raise BackendError(f"threads: expected an int >= 1 or null, got {threads!r}")
+        check_model_and_threads(model, threads)
         self.source = resolve_model(model, gguf_file)
         self.device = resolve_device(device)
         self.dtype = resolve_dtype(dtype, self.device)
