@@ -104,17 +104,125 @@ def _components(cells: frozenset[Pos]) -> list[set[Pos]]:
 
 
 def is_collision_point(layout: Layout, cell: Pos, index: _FeatureIndex | None = None) -> bool:
-    """Whether an agent still on ``cell`` can leave a partner on some other free cell stuck."""
+    """Whether an agent still on ``cell`` can leave a partner on some other free cell stuck.
+
+    The definition, one flood of ``floor - {cell}`` per call: :func:`teaming_fluency` answers the
+    same question for every cell at once in linear time.
+    """
     index = index or _FeatureIndex(layout)
     rest = layout.floor - {cell}
     return any(not index.region_can_finish(region) for region in _components(rest))
 
 
-def teaming_fluency(layout: Layout) -> FluencyReport:
-    """The paper's teaming fluency: regions are labelled once per blocked cell, not per partner."""
+def _collision_points_reference(layout: Layout) -> tuple[Pos, ...]:
+    """Collision points by the definition, one flood per free cell (quadratic): the test oracle
+    of :func:`collision_points` and the baseline of ``scripts/bench_fluency.py``."""
     index = _FeatureIndex(layout)
+    free = sorted(layout.floor, key=lambda p: (p[1], p[0]))
+    return tuple(c for c in free if is_collision_point(layout, c, index))
+
+
+@dataclass(frozen=True)
+class _Counts:
+    """Per-feature cell counts packed into one int (one field per feature bit, then the cell count),
+    so the cells of a region can be added *and subtracted*, which OR-ed masks cannot."""
+
+    num_bits: int
+    width: int
+
+    def of(self, mask: int) -> int:
+        """The packed counts of one cell with feature ``mask``."""
+        out = 1 << (self.num_bits * self.width)
+        for k in range(self.num_bits):
+            if mask >> k & 1:
+                out |= 1 << (k * self.width)
+        return out
+
+    def mask(self, packed: int) -> int:
+        """The features some counted cell touches."""
+        field = (1 << self.width) - 1
+        return sum(1 << k for k in range(self.num_bits) if packed >> (k * self.width) & field)
+
+    def cells(self, packed: int) -> int:
+        return packed >> (self.num_bits * self.width)
+
+
+def collision_points(layout: Layout) -> tuple[Pos, ...]:
+    """Every collision point in one depth-first pass (Tarjan's articulation points), linear time.
+
+    Removing cell ``c`` leaves the other floor components untouched and splits ``c``'s component
+    into the DFS subtrees of the children ``v`` with ``low[v] >= disc[c]`` plus the rest of the
+    component; packed feature counts (:class:`_Counts`) give each piece's features by subtraction,
+    so each piece is checked once. Same result as :func:`_collision_points_reference`.
+    """
+    index = _FeatureIndex(layout)
+    floor = layout.floor
+    counts = _Counts(len(index.bits), max(2, len(floor).bit_length() + 1))
+    own = {c: counts.of(m) for c, m in index.cell_masks.items()}
+
+    def fails(packed: int) -> bool:
+        m = counts.mask(packed)
+        return not any(m & need == need for need in index.order_masks)
+
+    disc: dict[Pos, int] = {}
+    low: dict[Pos, int] = {}
+    sub: dict[Pos, int] = {}  # packed counts of the DFS subtree
+    cut: dict[Pos, int] = {}  # packed counts of the subtrees cut off when the cell is removed
+    cut_fails: set[Pos] = set()  # cells whose removal cuts off a subtree that cannot finish
+    component_of: dict[Pos, int] = {}
+    totals: list[int] = []
+    for root in sorted(floor):
+        if root in disc:
+            continue
+        comp = len(totals)
+        parent: dict[Pos, Pos | None] = {root: None}
+        disc[root] = low[root] = len(disc)
+        sub[root], cut[root], component_of[root] = own[root], 0, comp
+        stack = [(root, iter(DIRECTIONS))]
+        while stack:
+            u, moves = stack[-1]
+            for dx, dy in moves:
+                v = (u[0] + dx, u[1] + dy)
+                if v not in floor:
+                    continue
+                if v not in disc:
+                    parent[v] = u
+                    disc[v] = low[v] = len(disc)
+                    sub[v], cut[v], component_of[v] = own[v], 0, comp
+                    stack.append((v, iter(DIRECTIONS)))
+                    break
+                if v != parent[u]:
+                    low[u] = min(low[u], disc[v])
+            else:
+                stack.pop()
+                p = parent[u]
+                if p is not None:
+                    low[p] = min(low[p], low[u])
+                    sub[p] += sub[u]
+                    if low[u] >= disc[p]:
+                        cut[p] += sub[u]
+                        if fails(sub[u]):
+                            cut_fails.add(p)
+        totals.append(sub[root])
+    failing = [fails(t) for t in totals]
+    num_failing = sum(failing)
+    out = []
+    for c in sorted(floor, key=lambda p: (p[1], p[0])):
+        comp = component_of[c]
+        rest = totals[comp] - own[c] - cut[c]
+        if (
+            num_failing - failing[comp] > 0
+            or c in cut_fails
+            or (counts.cells(rest) > 0 and fails(rest))
+        ):
+            out.append(c)
+    return tuple(out)
+
+
+def teaming_fluency(layout: Layout) -> FluencyReport:
+    """The paper's teaming fluency, from :func:`collision_points` (linear in the free cells)."""
     free = tuple(sorted(layout.floor, key=lambda p: (p[1], p[0])))
-    collisions = tuple(c for c in free if is_collision_point(layout, c, index))
+    collisions = collision_points(layout)
     fluency = (len(free) - len(collisions)) / len(free) if free else 0.0
     return FluencyReport(free_cells=free, collision_points=collisions, fluency=fluency)
 

@@ -5,6 +5,7 @@ proves every benchmark kitchen solvable."""
 from __future__ import annotations
 
 import dataclasses
+import random
 import subprocess
 import sys
 import time
@@ -15,16 +16,20 @@ import pytest
 from overcooked_pz.analysis import (
     BENCHMARK_IDS,
     FluencyReport,
+    _collision_points_reference,
     benchmark_layout_names,
+    collision_points,
     is_collision_point,
     region_can_finish,
     solo_solvable,
     teaming_fluency,
 )
 from overcooked_pz.constants import ACTION_STAY, DISH_DISPENSER, POT, SERVING, Pos
+from overcooked_pz.generator import random_layout
 from overcooked_pz.layout import (
     INGREDIENT_DISPENSER,
     Layout,
+    LayoutError,
     adjacent_floor,
     flood,
     load_layout,
@@ -181,6 +186,72 @@ def test_matches_brute_force_definition(name: str) -> None:
     report = teaming_fluency(layout)
     assert report.collision_points == _naive_collision_points(layout)
     assert all(is_collision_point(layout, c) for c in report.collision_points)
+
+
+@pytest.mark.parametrize("name", sorted(shipped_layout_paths()))
+def test_linear_pass_equals_the_reference_on_shipped_layouts(name: str) -> None:
+    layout = load_layout(name)
+    assert collision_points(layout) == _collision_points_reference(layout)
+
+
+def _random_grid(rng: random.Random, width: int, height: int) -> Layout | None:
+    """A random kitchen, floor often split into pockets, features anywhere on counters, 1-2 orders."""
+    rows = [["X"] * width for _ in range(height)]
+    floor = [(x, y) for y in range(1, height - 1) for x in range(1, width - 1) if rng.random() < rng.uniform(0.4, 0.9)]
+    for x, y in floor:
+        rows[y][x] = " "
+    cells = set(floor)
+    counters = [
+        (x, y)
+        for y in range(height)
+        for x in range(width)
+        if rows[y][x] == "X" and {(x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)} & cells
+    ]
+    if len(floor) < 2 or len(counters) < 8:
+        return None
+    for (x, y), symbol in zip(rng.sample(counters, rng.randint(5, 8)), "PODSTPOD"):
+        rows[y][x] = symbol
+    for k, (x, y) in enumerate(rng.sample(floor, 2)):
+        rows[y][x] = str(k + 1)
+    try:
+        return parse_grid(["".join(r) for r in rows], orders=rng.sample(ALL_RECIPES, rng.randint(1, 2)))
+    except LayoutError:
+        return None
+
+
+def test_linear_pass_equals_the_reference_on_random_grids() -> None:
+    rng = random.Random(13)
+    layouts = [g for _ in range(400) if (g := _random_grid(rng, rng.randint(4, 11), rng.randint(4, 9)))]
+    assert len(layouts) > 100
+    for layout in layouts:
+        assert collision_points(layout) == _collision_points_reference(layout), layout.grid_string()
+
+
+def test_linear_pass_equals_the_reference_on_generated_kitchens() -> None:
+    rng = random.Random(5)
+    layouts = []
+    while len(layouts) < 15:
+        size = (rng.randint(6, 10), rng.randint(5, 8))
+        layout = random_layout(rng, size=size, num_free=rng.randint(8, 20), orders=ONIONS, name="g")
+        if layout is not None:
+            layouts.append(layout)
+    for layout in layouts:
+        assert collision_points(layout) == _collision_points_reference(layout), layout.grid_string()
+
+
+def test_linear_pass_handles_a_30x30_kitchen_like_the_reference() -> None:
+    rng = random.Random(2)
+    rows = [["X"] * 30 for _ in range(30)]
+    for y in range(1, 29):
+        for x in range(1, 29):
+            if y == 1 or rng.random() > 0.3:
+                rows[y][x] = " "
+    rows[0][3], rows[0][6], rows[0][9], rows[0][12] = "P", "O", "D", "S"
+    rows[1][1], rows[1][28] = "1", "2"
+    layout = parse_grid(["".join(r) for r in rows], orders=ONIONS)
+    found = collision_points(layout)
+    assert found == _collision_points_reference(layout)
+    assert len(found) > 20  # the pocketed floor makes many cells collision points: the case is not trivial
 
 
 def test_all_shipped_layouts_are_fast() -> None:
