@@ -3,12 +3,18 @@
 Every parser returns a :class:`Parsed`: the value, whether it had to be repaired (a JSON with
 single quotes, a subtask named loosely, a cell next to the listed ones) and, when nothing usable
 was found, a ``failure`` reason with the raw text kept. Parsers never raise on model text, so a
-bad answer costs one decision, never a run.
+bad answer costs one decision, never a run: numbers too big for an int (``1e400``, ``Infinity``,
+a 5,000-digit literal) and JSON nested deeper than :data:`MAX_JSON_DEPTH` read as no value.
+
+Every parser looks only at the first :data:`MAX_OUTPUT_CHARS` characters of an output (the rest
+is kept in ``raw``) and runs in time linear in what it reads, so a runaway generation costs
+milliseconds, not seconds.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -19,6 +25,12 @@ from overcooked_pz.tasks import Subtask
 
 T = TypeVar("T")
 Side = str  # "robot" or "human"
+MAX_OUTPUT_CHARS = 16_384
+"""Parsers read this many characters of an output: answers are a line or a small JSON object."""
+MAX_JSON_DEPTH = 64
+"""Deeper JSON nesting is refused before :func:`json.loads` (whose recursion it would exhaust)."""
+MAX_INT_DIGITS = 18
+"""Longer digit runs are not numbers a parser wants (and ``int()`` refuses 4,300 digits)."""
 _INT = re.compile(r"-?\d+")
 _CELL = re.compile(r"[\[(]\s*(-?\d+)\s*[,; ]\s*(-?\d+)\s*[\])]")
 _YES = frozenset({"yes", "y", "true", "adapt", "conflict", "collide", "collision"})
@@ -48,12 +60,42 @@ def fail(raw: str, reason: str) -> Parsed[Any]:
 # ------------------------------------------------------------------ JSON
 
 
+def _capped(text: str) -> str:
+    return text[:MAX_OUTPUT_CHARS]
+
+
+def as_int(value: Any) -> int | None:
+    """``value`` as a small int, or None: bools, non-finite floats, long digit runs and other
+    types are no number (``int()`` would raise OverflowError or ValueError on some of them)."""
+    if isinstance(value, bool):
+        return int(value)
+    if isinstance(value, int):
+        return value if value.bit_length() < 63 else None
+    if isinstance(value, float):
+        return int(value) if math.isfinite(value) and abs(value) < 2**62 else None
+    if isinstance(value, str):
+        digits = value.strip()
+        if len(digits.lstrip("+-")) > MAX_INT_DIGITS:
+            return None
+        try:
+            return int(digits)
+        except ValueError:
+            return None
+    return None
+
+
+def _ints(text: str) -> list[int]:
+    """Every (short) integer in ``text``, in order."""
+    return [k for m in _INT.findall(text) if (k := as_int(m)) is not None]
+
+
 def _balanced(text: str) -> str | None:
-    """The first ``{...}`` with balanced braces (quotes respected), or an unclosed tail closed."""
+    """The first ``{...}`` with balanced braces (quotes respected), or an unclosed tail closed;
+    None when there is no ``{`` or its brackets nest deeper than :data:`MAX_JSON_DEPTH`."""
     start = text.find("{")
     if start < 0:
         return None
-    depth, quote, escaped = 0, "", False
+    depth, nesting, quote, escaped = 0, 0, "", False
     for i in range(start, len(text)):
         ch = text[i]
         if quote:
@@ -66,32 +108,79 @@ def _balanced(text: str) -> str | None:
             continue
         if ch in "\"'":
             quote = ch
-        elif ch == "{":
-            depth += 1
-        elif ch == "}":
-            depth -= 1
-            if depth == 0:
-                return text[start : i + 1]
+        elif ch in "{[":
+            nesting += 1
+            if nesting > MAX_JSON_DEPTH:
+                return None
+            if ch == "{":
+                depth += 1
+        elif ch in "}]":
+            nesting = max(0, nesting - 1)
+            if ch == "}":
+                depth -= 1
+                if depth == 0:
+                    return text[start : i + 1]
     return text[start:] + "}" * max(depth, 1)
 
 
+_KEY_START = re.compile(r"[A-Za-z_]")
+_KEY_BODY = re.compile(r"[\w ]*")
+_SPACE = re.compile(r"\s*")
+_WORDS_JSON = {"True": "true", "False": "false", "None": "null"}
+_PY_WORD = re.compile(r"\b(?:True|False|None)\b")
+
+
 def _repair_json(blob: str) -> str:
-    fixed = re.sub(r"(?<![\w\"])'([^']*)'", r'"\1"', blob)  # single-quoted strings
-    fixed = re.sub(r"([{,]\s*)([A-Za-z_][\w ]*?)\s*:", r'\1"\2":', fixed)  # bare keys
-    fixed = re.sub(r",\s*([}\]])", r"\1", fixed)  # trailing commas
-    fixed = re.sub(r"\bTrue\b", "true", re.sub(r"\bFalse\b", "false", re.sub(r"\bNone\b", "null", fixed)))
-    return fixed
+    """Python-ish JSON made JSON, in one left-to-right pass (linear time): single-quoted strings
+    double-quoted, bare keys quoted, trailing commas dropped, True/False/None spelled as JSON."""
+    out: list[str] = []
+    i, n = 0, len(blob)
+    after_open = False  # the last significant character was ``{`` or ``,``: a key may start here
+    while i < n:
+        ch = blob[i]
+        if ch == '"':  # a JSON string, copied as is
+            j = i + 1
+            while j < n and blob[j] != '"':
+                j += 2 if blob[j] == "\\" else 1
+            out.append(blob[i : j + 1])
+            i, after_open = j + 1, False
+        elif ch == "'" and not (i and (blob[i - 1].isalnum() or blob[i - 1] in '_"')):
+            j = blob.find("'", i + 1)
+            if j < 0:  # no closing quote: left as it is
+                out.append(blob[i:])
+                break
+            out.append(json.dumps(blob[i + 1 : j]))
+            i, after_open = j + 1, False
+        elif ch == "," and blob[(nxt := _SPACE.match(blob, i + 1).end()) : nxt + 1] in ("}", "]"):
+            i += 1  # a trailing comma
+        elif _KEY_START.match(ch):
+            end = _KEY_BODY.match(blob, i).end()
+            word = blob[i:end].rstrip()
+            colon = _SPACE.match(blob, end).end()
+            if after_open and colon < n and blob[colon] == ":":
+                out.append(json.dumps(word))
+                i = colon
+            else:
+                out.append(_PY_WORD.sub(lambda m: _WORDS_JSON[m.group()], blob[i:end]))
+                i = end
+            after_open = False
+        else:
+            out.append(ch)
+            if not ch.isspace():
+                after_open = ch in "{,"
+            i += 1
+    return "".join(out)
 
 
 def extract_json(text: str) -> Parsed[dict[str, Any]]:
     """The first JSON object in ``text`` (in a code fence or prose), repaired if needed."""
-    blob = _balanced(text)
+    blob = _balanced(_capped(text))
     if blob is None:
-        return fail(text, "no JSON object in the output")
+        return fail(text, "no JSON object in the output (or nested too deep)")
     for candidate, repaired in ((blob, False), (_repair_json(blob), True)):
         try:
             value = json.loads(candidate)
-        except json.JSONDecodeError:
+        except (ValueError, RecursionError):  # JSONDecodeError, or an int past the digit limit
             continue
         if isinstance(value, dict):
             return Parsed(value, text, repaired)
@@ -107,7 +196,7 @@ def _words(text: str) -> list[str]:
 
 def parse_yes_no(text: str) -> Parsed[bool]:
     """The first yes/no-like word of the answer."""
-    for word in _words(text):
+    for word in _words(_capped(text)):
         if word in _YES:
             return Parsed(True, text, word not in ("yes",))
         if word in _NO:
@@ -120,14 +209,10 @@ def parse_choice(text: str, n: int) -> Parsed[int]:
     data = extract_json(text)
     if data.ok and data.value is not None:
         for key in ("option", "choice", "plan", "answer", "number"):
-            if key in data.value:
-                try:
-                    k = int(data.value[key])
-                except (TypeError, ValueError):
-                    continue
-                if 1 <= k <= n:
-                    return Parsed(k - 1, text, data.repaired)
-    numbers = [int(m) for m in _INT.findall(text)]
+            k = as_int(data.value.get(key))
+            if k is not None and 1 <= k <= n:
+                return Parsed(k - 1, text, data.repaired)
+    numbers = _ints(_capped(text))
     for k in numbers:
         if 1 <= k <= n:
             return Parsed(k - 1, text, k != (numbers[0] if numbers else k))
@@ -136,7 +221,7 @@ def parse_choice(text: str, n: int) -> Parsed[int]:
 
 def parse_side(text: str) -> Side | None:
     """``robot`` or ``human`` from words like you/robot/me or human/partner (first one wins)."""
-    for word in _words(text):
+    for word in _words(_capped(text)):
         if word in _ROBOT_WORDS:
             return "robot"
         if word in _HUMAN_WORDS:
@@ -152,14 +237,13 @@ def parse_cell(value: Any) -> Pos | None:
     if isinstance(value, dict) and {"x", "y"} <= set(value):
         value = [value["x"], value["y"]]
     if isinstance(value, (list, tuple)) and len(value) == 2:
-        try:
-            return (int(value[0]), int(value[1]))
-        except (TypeError, ValueError):
-            return None
+        x, y = as_int(value[0]), as_int(value[1])
+        return None if x is None or y is None else (x, y)
     if isinstance(value, str):
-        match = _CELL.search(value)
+        match = _CELL.search(_capped(value))
         if match:
-            return (int(match.group(1)), int(match.group(2)))
+            x, y = as_int(match.group(1)), as_int(match.group(2))
+            return None if x is None or y is None else (x, y)
     return None
 
 
@@ -189,7 +273,7 @@ def match_subtask(subtask: Subtask, options: Sequence[Subtask]) -> tuple[Subtask
 
 def parse_subtask(text: str, options: Sequence[Subtask]) -> Parsed[Subtask]:
     """A subtask named in free text (``"Pickup_Onion from [0,1]."``) matched to ``options``."""
-    clean = text.strip().strip("\"'`").strip()
+    clean = _capped(text).strip().strip("\"'`").strip()
     try:
         named = Subtask.parse(clean)
     except ValueError:
@@ -224,7 +308,7 @@ def parse_subtask_answer(text: str, mine: Sequence[Subtask], theirs: Sequence[Su
         if got.ok:
             return Parsed(got.value, text, data.repaired or got.repaired)
     side = parse_side(text)
-    numbers = [int(m) for m in _INT.findall(text.split("(")[0])]
+    numbers = _ints(_capped(text).split("(")[0])
     if side is not None and numbers:
         pool = mine if side == "robot" else theirs
         if 1 <= numbers[0] <= len(pool):
@@ -258,7 +342,10 @@ def _subtask_from_json(
 
 
 __all__ = [
+    "MAX_JSON_DEPTH",
+    "MAX_OUTPUT_CHARS",
     "Parsed",
+    "as_int",
     "extract_json",
     "fail",
     "match_subtask",

@@ -210,11 +210,7 @@ def collision_points(layout: Layout) -> tuple[Pos, ...]:
     for c in sorted(floor, key=lambda p: (p[1], p[0])):
         comp = component_of[c]
         rest = totals[comp] - own[c] - cut[c]
-        if (
-            num_failing - failing[comp] > 0
-            or c in cut_fails
-            or (counts.cells(rest) > 0 and fails(rest))
-        ):
+        if num_failing - failing[comp] > 0 or c in cut_fails or (counts.cells(rest) > 0 and fails(rest)):
             out.append(c)
     return tuple(out)
 

@@ -77,7 +77,9 @@ def series(sizes: list[int], reference_up_to: int, repeat: int) -> None:
             if _collision_points_reference(layout) != found:
                 raise SystemExit(f"{layout.name}: the linear pass and the reference disagree")
             ref_text, ratio_text = f"{ref:.3f}", f"{ref / new:.0f}x"
-        print(f"{size:>3}x{size:<3}  {len(layout.floor):>6}  {len(found):>5}  {new:>9.4f}  {ref_text:>11}  {ratio_text:>7}")
+        print(
+            f"{size:>3}x{size:<3}  {len(layout.floor):>6}  {len(found):>5}  {new:>9.4f}  {ref_text:>11}  {ratio_text:>7}"
+        )
     print(f"(reference run only up to {reference_up_to}x{reference_up_to}: it is quadratic in the free cells)")
 
 

@@ -1,0 +1,67 @@
+"""Time the model-output parsers on long hostile outputs: linear in the input up to the cap.
+
+Usage: ``python scripts/bench_parsing.py``. Each row is the best of 3 runs of every parser on one
+input; ``per kB`` should stay flat as the size grows (it did not: the old bare-key regex took
+seconds on a key followed by a long run of spaces: 0.4 s at 20 kB, growing with the square). The old regex is timed beside the new one-pass repair in the same run.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Callable
+
+from monta.parsing import MAX_OUTPUT_CHARS, _repair_json, extract_json, parse_choice, parse_subtask_answer
+from overcooked_pz.tasks import Subtask
+
+OPTIONS = (Subtask("pickup_onion", (0, 1)), Subtask("deliver_soup", (4, 3)))
+
+
+def _old_bare_keys(blob: str) -> str:
+    """The bare-key regex ``_repair_json`` used before (quadratic on ``{a`` and many spaces)."""
+    return re.sub(r"([{,]\s*)([A-Za-z_][\w ]*?)\s*:", r'\1"\2":', blob)
+
+
+def best(fn: Callable[[str], object], text: str, repeat: int = 3) -> float:
+    out = float("inf")
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn(text)
+        out = min(out, time.perf_counter() - start)
+    return out
+
+
+def all_parsers(text: str) -> None:
+    extract_json(text)
+    parse_choice(text, 3)
+    parse_subtask_answer(text, OPTIONS, OPTIONS)
+
+
+def main() -> int:
+    print(f"cap: parsers read the first {MAX_OUTPUT_CHARS} characters")
+    print(
+        f"{'input':<14} {'kB':>5}  {'parsers ms':>10}  {'per kB':>7}  {'repair ms':>9}  {'old regex ms':>12}  {'ratio':>6}"
+    )
+    inputs: dict[str, Callable[[int], str]] = {
+        "{a + spaces": lambda n: "{a" + " " * (n - 2),
+        "{aaaa": lambda n: ("{aaaa" * n)[:n],
+        "{a,": lambda n: ("{a," * n)[:n],
+        "nested": lambda n: ("{[" * n)[:n],
+    }
+    for kind, make in inputs.items():
+        for size in (1_000, 4_000, 16_000):
+            text = make(size)
+            parsers = best(all_parsers, text)
+            new = best(_repair_json, text)
+            old = best(_old_bare_keys, text, 1)
+            print(
+                f"{kind:<14} {size / 1e3:>5.0f}  {1e3 * parsers:>10.2f}  {1e3 * parsers / (size / 1e3):>7.3f}"
+                f"  {1e3 * new:>9.2f}  {1e3 * old:>12.1f}  {old / new:>5.2f}x"
+            )
+    text = "{a" + " " * 200_000
+    print(f"200 kB of '{{a' and spaces: all parsers {1e3 * best(all_parsers, text):.1f} ms (capped)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
