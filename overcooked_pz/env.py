@@ -35,7 +35,7 @@ from overcooked_pz.constants import NUM_ACTIONS
 from overcooked_pz.layout import Layout, load_layout
 from overcooked_pz.observations import ENCODERS
 from overcooked_pz.rules import StepInfo, check_joint_action, initial_state, step
-from overcooked_pz.state import OvercookedState
+from overcooked_pz.state import OvercookedState, check_state
 
 ENV_ID = "overcooked_pz/Kitchen-v0"
 
@@ -104,7 +104,8 @@ class KitchenEnv(ParallelEnv, EzPickle):
         return self._action_space
 
     def reset(self, seed: int | None = None, options: Mapping[str, Any] | None = None):
-        """Start a game; ``options={"state": dict}`` starts from an Overcooked-AI state.
+        """Start a game; ``options={"state": dict}`` starts from an Overcooked-AI state (an
+        impossible one raises :class:`~overcooked_pz.errors.StateError` naming the field).
 
         The kitchen has no randomness of its own: ``seed`` only seeds the action spaces."""
         if seed is not None:
@@ -113,25 +114,14 @@ class KitchenEnv(ParallelEnv, EzPickle):
         if start is None:
             self.state = initial_state(self.layout)
         else:
-            state = (
-                start
+            self.state = (
+                check_state(start, self.layout)
                 if isinstance(start, OvercookedState)
-                else OvercookedState.from_dict(start, self.layout.recipe_book.time)
+                else OvercookedState.from_dict(start, layout=self.layout)
             )
-            self._check_state(state)
-            self.state = state
         self.agents = list(self.possible_agents)
         self.last_info = None
         return self._observations(), {a: {} for a in self.agents}
-
-    def _check_state(self, state: OvercookedState) -> None:
-        if len(state.players) != self.layout.num_players:
-            raise ValueError(
-                f"the state has {len(state.players)} players, layout {self.layout.name} has {self.layout.num_players}"
-            )
-        for i, p in enumerate(state.players):
-            if p.position not in self.layout.floor:
-                raise ValueError(f"players[{i}].position {list(p.position)} is not a floor cell of {self.layout.name}")
 
     def step(self, actions: Mapping[str, Any]):
         agents = self.agents

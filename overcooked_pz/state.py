@@ -9,15 +9,25 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from types import MappingProxyType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from overcooked_pz.constants import DIRECTIONS, DISH, INGREDIENTS, MAX_INGREDIENTS, OBJECT_NAMES, SOUP, Pos
-from overcooked_pz.errors import UserError
+from overcooked_pz.constants import (
+    COUNTER,
+    DIRECTIONS,
+    DISH,
+    INGREDIENTS,
+    MAX_INGREDIENTS,
+    OBJECT_NAMES,
+    POT,
+    SOUP,
+    TERRAIN_NAMES,
+    Pos,
+)
+from overcooked_pz.errors import StateError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe
 
-
-class StateError(UserError):
-    """A state dictionary that does not describe a valid kitchen state."""
+if TYPE_CHECKING:
+    from overcooked_pz.layout import Layout
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,12 +119,19 @@ class OvercookedState:
         }
 
     @classmethod
-    def from_dict(cls, data: Mapping[str, Any], recipe_time: Any = None) -> OvercookedState:
+    def from_dict(
+        cls, data: Mapping[str, Any], recipe_time: Any = None, layout: Layout | None = None
+    ) -> OvercookedState:
         """Read Overcooked-AI's state JSON; raises :class:`StateError` naming the bad field.
 
         ``recipe_time`` (a ``Recipe -> int`` callable) fills the cook time of a cooking soup that
-        does not carry one.
+        does not carry one (the layout's recipe book when ``layout`` is given). With ``layout`` the
+        state is also checked to be possible in that kitchen (:func:`check_state`).
         """
+        if layout is not None and recipe_time is None:
+            recipe_time = layout.recipe_book.time
+        if not isinstance(data, Mapping):
+            raise StateError(f"a state is a mapping with players and objects, got {type(data).__name__}")
         try:
             players = tuple(_player_from_dict(p, i, recipe_time) for i, p in enumerate(data["players"]))
             objects: dict[Pos, Obj] = {}
@@ -128,16 +145,98 @@ class OvercookedState:
             timestep = int(data.get("timestep", 0))
         except StateError:
             raise
-        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        except (KeyError, TypeError, ValueError, AttributeError, OverflowError) as exc:
             raise StateError(f"malformed state: {type(exc).__name__}: {exc}") from None
         positions = [p.position for p in players]
         if len(set(positions)) != len(positions):
             raise StateError(f"two players share a cell: {positions}")
-        return cls(players, MappingProxyType(objects), timestep, orders, bonus)
+        state = cls(players, MappingProxyType(objects), timestep, orders, bonus)
+        return state if layout is None else check_state(state, layout)
+
+
+MAX_TICK = 2**31 - 1
+"""Timesteps and cook times above this are refused: no game lasts that long, and observations
+keep ticks in fixed-size integer arrays."""
+
+
+def check_state(state: OvercookedState, layout: Layout) -> OvercookedState:
+    """``state`` if it is possible in ``layout``, else :class:`StateError` naming the field.
+
+    The one check of a state against a kitchen, used by ``env.reset(options={"state": ...})``, by
+    frames and replays (through ``from_dict(..., layout=...)``): what the rules could never produce
+    would crash or silently wrap later (numpy reads ``(-3, 0)`` as a cell from the far edge).
+    """
+    if not 0 <= state.timestep <= MAX_TICK:
+        raise StateError(f"{state.timestep} is not in 0..{MAX_TICK}", "timestep")
+    if len(state.players) != layout.num_players:
+        raise StateError(
+            f"the state has {len(state.players)}, layout {layout.name} has {layout.num_players}", "players"
+        )
+    for i, p in enumerate(state.players):
+        where = f"players[{i}]"
+        if p.position not in layout.floor:
+            raise StateError(
+                f"{list(p.position)} is not a floor cell ({_where(layout, p.position)})", f"{where}.position"
+            )
+        if isinstance(p.held, Soup):
+            _check_soup(p.held, f"{where}.held_object")
+            if not p.held.is_ready:
+                raise StateError(
+                    f"a player only ever holds a ready soup, this one is {_stage(p.held)}", f"{where}.held_object"
+                )
+    for k, (pos, obj) in enumerate(state.objects.items()):
+        where = f"objects[{k}]"
+        terrain = layout.terrain_at(pos) if _inside(layout, pos) else None
+        if terrain not in (COUNTER, POT):
+            raise StateError(
+                f"{obj.name} at {list(pos)} is not on a counter or pot ({_where(layout, pos)})", f"{where}.position"
+            )
+        if terrain == POT and not isinstance(obj, Soup):
+            raise StateError(f"a pot holds a soup, not {obj.name!r} (at {list(pos)})", f"{where}.name")
+        if isinstance(obj, Soup):
+            _check_soup(obj, where)
+            if terrain == COUNTER and not obj.is_ready:
+                raise StateError(f"a soup on a counter is a plated, ready soup; this one is {_stage(obj)}", where)
+    return state
+
+
+def _inside(layout: Layout, pos: Pos) -> bool:
+    return 0 <= pos[0] < layout.width and 0 <= pos[1] < layout.height
+
+
+def _where(layout: Layout, pos: Pos) -> str:
+    if not _inside(layout, pos):
+        return f"outside the {layout.width}x{layout.height} grid"
+    symbol = layout.terrain_at(pos)
+    return TERRAIN_NAMES.get(symbol, repr(symbol))
+
+
+def _stage(soup: Soup) -> str:
+    if soup.is_idle:
+        return "not cooking yet"
+    return f"cooking (tick {soup.cooking_tick} of {soup.cook_time})"
+
+
+def _check_soup(soup: Soup, where: str) -> None:
+    if not soup.ingredients:
+        raise StateError("a soup with no ingredients (an empty pot holds no object)", f"{where}._ingredients")
+    if soup.cooking_tick < -1:
+        raise StateError(f"{soup.cooking_tick} (-1 is idle, 0 and up cooking)", f"{where}.cooking_tick")
+    if not soup.is_idle and not 0 < soup.cook_time <= MAX_TICK:
+        raise StateError(f"{soup.cook_time} is not in 1..{MAX_TICK} (ticks a cooking soup takes)", f"{where}.cook_time")
+    if soup.cooking_tick > soup.cook_time:
+        raise StateError(
+            f"{soup.cooking_tick} is past the cook time {soup.cook_time} (a soup stops counting when ready)",
+            f"{where}.cooking_tick",
+        )
 
 
 def _pos(value: Any, where: str) -> Pos:
-    if not isinstance(value, (list, tuple)) or len(value) != 2 or not all(isinstance(v, int) for v in value):
+    if (
+        not isinstance(value, (list, tuple))
+        or len(value) != 2
+        or not all(isinstance(v, int) and not isinstance(v, bool) for v in value)
+    ):
         raise StateError(f"{where}: expected [x, y] integers, got {value!r}")
     return (int(value[0]), int(value[1]))
 
@@ -161,6 +260,10 @@ def object_from_dict(data: Mapping[str, Any], where: str = "object", recipe_time
         return ITEMS[name]
     if "state" in data:  # legacy soup representation: [ingredient, count, cook time]
         ingredient, count, time = data["state"]
+        if ingredient not in INGREDIENTS or not 0 < int(count) <= MAX_INGREDIENTS:
+            raise StateError(
+                f"{where}.state: expected [ingredient, 1..{MAX_INGREDIENTS}, cook time], got {data['state']!r}"
+            )
         tick = -1 if time == 0 else int(time)
         return Soup((ingredient,) * int(count), tick, 20 if tick >= 0 else -1)
     ingredients = tuple(i["name"] if isinstance(i, Mapping) else i for i in data.get("_ingredients", []))

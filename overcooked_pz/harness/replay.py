@@ -65,7 +65,7 @@ def frames(trajectory: Mapping[str, Any], start: int = 0, stop: int | None = Non
     out = []
     for k, raw in enumerate(trajectory["states"][start:stop:every]):
         try:
-            state = OvercookedState.from_dict(raw, layout.recipe_book.time)
+            state = OvercookedState.from_dict(raw, layout=layout)
         except StateError as exc:
             raise UserError(f"trajectory state {start + k * every}: {exc}") from None
         out.append(render_rgb(layout, state, horizon=horizon))

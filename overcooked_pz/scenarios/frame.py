@@ -25,7 +25,7 @@ from overcooked_pz.constants import COUNTER, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout, load_layout
 from overcooked_pz.planning.bfs import Plan
-from overcooked_pz.state import OvercookedState
+from overcooked_pz.state import OvercookedState, StateError
 from overcooked_pz.tasks import (
     SOURCE_TERRAIN,
     SUBTASK_KINDS,
@@ -203,20 +203,11 @@ def _state(data: Any, layout: Layout, source: str) -> OvercookedState:
     if not isinstance(data, Mapping):
         raise FrameError(source, "state", f"expected Overcooked-AI state JSON (a mapping), got {data!r}")
     try:
-        state = OvercookedState.from_dict(data, layout.recipe_book.time)
-    except UserError as exc:
-        raise FrameError(source, "state", str(exc)) from None
+        state = OvercookedState.from_dict(data, layout=layout)
+    except StateError as exc:
+        raise FrameError(source, f"state.{exc.field}" if exc.field else "state", exc.reason) from None
     if len(state.players) != 2:
         raise FrameError(source, "state.players", f"a frame has exactly 2 players, got {len(state.players)}")
-    for i, p in enumerate(state.players):
-        if p.position not in layout.floor:
-            what = "outside the grid" if not _inside(layout, p.position) else f"on {layout.terrain_at(p.position)!r}"
-            raise FrameError(source, f"state.players[{i}].position", f"{list(p.position)} is not a floor cell ({what})")
-    for pos, obj in state.objects.items():
-        if not _inside(layout, pos) or pos in layout.floor:
-            raise FrameError(source, "state.objects", f"{obj.name} at {list(pos)} is not on a counter or pot")
-        if layout.terrain_at(pos) not in (COUNTER, "P"):
-            raise FrameError(source, "state.objects", f"{obj.name} at {list(pos)} lies on {layout.terrain_at(pos)!r}")
     return state
 
 
