@@ -16,10 +16,11 @@ from overcooked_pz.constants import ACTION_STAY
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import benchmark_layout_names, layout_fluency, load_config, parse_config
 from overcooked_pz.harness.executors import run_sweep
+from overcooked_pz.harness.keys import record_key
 from overcooked_pz.harness.replay import load_trajectory, write_replay
 from overcooked_pz.harness.report import markdown_table, summarize, write_report
 from overcooked_pz.harness.results import ResultsFile, load_records
-from overcooked_pz.harness.runner import episodes, latency_stats, record_key, run_episode
+from overcooked_pz.harness.runner import episodes, latency_stats, run_episode
 from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState
 

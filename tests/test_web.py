@@ -24,7 +24,7 @@ from overcooked_pz.constants import ACTION_STAY  # noqa: E402
 from overcooked_pz.errors import UserError  # noqa: E402
 from overcooked_pz.harness.replay import load_trajectory  # noqa: E402
 from overcooked_pz.harness.results import load_records  # noqa: E402
-from overcooked_pz.harness.runner import record_key  # noqa: E402
+from overcooked_pz.harness.keys import record_key  # noqa: E402
 from overcooked_pz.layout import load_layout  # noqa: E402
 from overcooked_pz.policy import Message, Policy  # noqa: E402
 from overcooked_pz.state import OvercookedState  # noqa: E402

@@ -3,15 +3,20 @@
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
+from types import FrameType
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import load_config
-from overcooked_pz.harness.executors import EXECUTORS, run_sweep
+from overcooked_pz.harness.executors import EXECUTORS, SweepInterrupted, run_sweep
+from overcooked_pz.harness.keys import record_key
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
-from overcooked_pz.harness.runner import episodes, record_key
+from overcooked_pz.harness.runner import episodes
 
 
 def _positive(text: str) -> int:
@@ -68,14 +73,23 @@ def run(args: argparse.Namespace) -> int:
     output = Path(args.output or config.output)
     if args.dry_run:
         return _dry_run(config, output, args.limit)
-    summary = run_sweep(
-        config,
-        output=str(output),
-        executor=executor,
-        workers=args.workers,
-        limit=args.limit,
-        progress=None if args.quiet else sys.stderr,
-    )
+    try:
+        with _sigterm_as_interrupt():
+            summary = run_sweep(
+                config,
+                output=str(output),
+                executor=executor,
+                workers=args.workers,
+                limit=args.limit,
+                progress=None if args.quiet else sys.stderr,
+            )
+    except SweepInterrupted as stop:
+        print(
+            f"overcooked-pz sweep: {stop.reason}: stopped the workers; {stop.ran} episode(s) finished in this run"
+            f" are saved in {stop.path}; rerun the same command to resume",
+            file=sys.stderr,
+        )
+        return 143 if stop.reason == "SIGTERM" else 130
     print(
         f"{config.name}: ran {summary.ran} episodes in {summary.wall_s:.1f}s ({summary.skipped} already finished, {summary.total} in the config) -> {summary.path}"
     )
@@ -91,15 +105,36 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+@contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """SIGTERM stops a sweep as Ctrl-C does (workers ended, finished records kept, one line)."""
+
+    def handler(signum: int, frame: FrameType | None) -> None:
+        raise KeyboardInterrupt("SIGTERM")
+
+    try:
+        previous = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread: leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def _dry_run(config, output: Path, limit: int | None) -> int:
     from overcooked_pz.harness.executors import pending_specs
     from overcooked_pz.harness.results import ResultsFile
 
-    todo, skipped = pending_specs(config, ResultsFile(output), limit)
+    pending = pending_specs(config, ResultsFile(output), limit)
+    todo, skipped = pending.todo, pending.skipped
     print(
         f"{config.name}: {config.num_episodes} episodes ({len(config.teams)} teams x {len(config.layouts)} layouts x {len(config.clocks)} clocks x {len(config.seeds)} seeds), config hash {config.config_hash}"
     )
     print(f"{skipped} already in {output}; {len(todo)} to run")
+    for line in pending.changed:
+        print(f"  note: {line}")
     for spec in todo:
         print(f"  {spec.team.name}  {spec.layout}  seed {spec.seed}  {spec.clock.label}")
     return 0

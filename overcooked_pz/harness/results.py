@@ -1,12 +1,15 @@
 """The results file: JSON Lines, one finished episode per line, written so a kill loses nothing.
 
 Each record is appended, flushed and fsynced as soon as its episode finishes. An episode's key is
-(config hash, team, partners, layout, seed, clock); rerunning a sweep skips the keys already in
-the file. A torn last line (the process was killed mid-write) is ignored and cut off before the
-next append, so the file stays valid JSON Lines.
+its team, layout, seed and clock plus a hash of every setting that changes its results
+(:mod:`overcooked_pz.harness.keys`); rerunning a sweep skips the keys already in the file. A torn
+last line (the process was killed mid-write) is ignored and cut off before the next append, so the
+file stays valid JSON Lines. A complete line that is not a JSON object (edited by hand, a disk
+error) is moved once to ``NAME.jsonl.rejected`` beside the file, with a warning saying so. Both
+repairs happen only under the sweep's lock, so a second sweep that is refused edits nothing.
 
 Record fields: ``config_hash``, ``team``, ``partners``, ``layout``, ``fluency``, ``seed``,
-``clock``, ``horizon``, ``score``, ``score_by_agent``, ``shaped_by_agent``, ``deliveries`` (soups
+``clock``, ``settings`` (hashes of team, layout, clock and run settings), ``horizon``, ``score``, ``score_by_agent``, ``shaped_by_agent``, ``deliveries`` (soups
 that earned a reward), ``wasted_deliveries`` (soups served that matched no order),
 ``collisions`` (ticks where the intended moves collided), ``blocked_steps`` (player-ticks where a
 move was blocked by the partner), ``stuck_steps`` (what the policies count as stuck, summed),
@@ -31,7 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from overcooked_pz.errors import UserError
-from overcooked_pz.harness.runner import record_key
+from overcooked_pz.harness.keys import record_key
 
 log = logging.getLogger(__name__)
 
@@ -62,29 +65,64 @@ class ResultsFile:
                     return
                 try:
                     rec = json.loads(raw)
-                except ValueError:
+                except (ValueError, RecursionError):
                     log.warning("%s: line %d is not valid JSON: skipped", self.path, number)
                     continue
                 if isinstance(rec, dict):
                     yield offset, rec
 
     def repair(self) -> int:
-        """Cut a torn last line off the file; returns the bytes removed."""
+        """Cut a torn last line off the file and move invalid complete lines to
+        ``NAME.jsonl.rejected``; returns the bytes removed. Call it holding :meth:`lock`."""
         if not self.path.exists():
             return 0
         size = self.path.stat().st_size
-        good = 0
+        good, bad, rejected = 0, [], []
         with self.path.open("rb") as f:
-            for raw in f:
-                if raw.endswith(b"\n"):
+            for number, raw in enumerate(f, 1):
+                if not raw.endswith(b"\n"):
+                    break
+                if _is_record(raw):
                     good += len(raw)
-        if good < size:
+                else:
+                    bad.append(number)
+                    rejected.append(raw)
+        if rejected:
+            self._move_aside(bad, rejected)
+        elif good < size:
             with self.path.open("r+b") as f:
                 f.truncate(good)
                 f.flush()
                 os.fsync(f.fileno())
             log.warning("%s: removed a torn last line (%d bytes)", self.path, size - good)
-        return size - good
+        return size - self.path.stat().st_size
+
+    @property
+    def rejected_path(self) -> Path:
+        """Where invalid lines go: ``NAME.jsonl.rejected`` beside the file."""
+        return self.path.with_name(self.path.name + ".rejected")
+
+    def _move_aside(self, numbers: list[int], lines: list[bytes]) -> None:
+        """Append the invalid lines to the ``.rejected`` file, then rewrite the results without
+        them (and without a torn tail) through a temporary file and an atomic rename."""
+        with self.rejected_path.open("ab") as f:
+            f.writelines(line if line.endswith(b"\n") else line + b"\n" for line in lines)
+            f.flush()
+            os.fsync(f.fileno())
+        tmp = self.path.with_name(self.path.name + ".tmp")
+        with self.path.open("rb") as src, tmp.open("wb") as dst:
+            dst.writelines(raw for raw in src if raw.endswith(b"\n") and _is_record(raw))
+            dst.flush()
+            os.fsync(dst.fileno())
+        os.replace(tmp, self.path)
+        shown = ", ".join(map(str, numbers[:5])) + (", ..." if len(numbers) > 5 else "")
+        log.warning(
+            "%s: moved %d invalid line(s) (line %s) to %s; the finished records are kept",
+            self.path,
+            len(numbers),
+            shown,
+            self.rejected_path,
+        )
 
     @property
     def trajectory_dir(self) -> Path:
@@ -134,14 +172,21 @@ class ResultsFile:
                 fcntl.flock(f.fileno(), fcntl.LOCK_UN)
 
     def prepare(self) -> None:
-        """Make the folder and repair the file before a sweep appends to it."""
+        """Make the folder before a sweep appends to the file (repairs wait for :meth:`lock`)."""
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise UserError(f"{self.path}: cannot create results folder: {exc.strerror or exc}") from None
         if self.path.is_dir():
             raise UserError(f"{self.path}: is a folder; give a results file path (e.g. results/sweep.jsonl)")
-        self.repair()
+
+
+def _is_record(raw: bytes) -> bool:
+    """Whether a complete line holds a JSON object (what :meth:`ResultsFile.records` keeps)."""
+    try:
+        return isinstance(json.loads(raw), dict)
+    except (ValueError, RecursionError):
+        return False
 
 
 def load_records(path: str | Path) -> list[dict[str, Any]]:

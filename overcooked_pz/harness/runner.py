@@ -12,21 +12,22 @@ import json
 import math
 import platform
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
 from overcooked_pz.clock import Clock, ClockSpec, DeliberatingPolicy, make_clock
 from overcooked_pz.constants import ACTION_DIRECTION, NUM_ACTIONS
 from overcooked_pz.errors import UserError
-from overcooked_pz.harness.config import PartnerSpec, SweepConfig, TeamSpec, canonical_json, import_policy_class
+from overcooked_pz.harness.config import PartnerSpec, SweepConfig, TeamSpec, import_policy_class, stable_hash
+from overcooked_pz.harness.keys import Settings, episode_key, identity
 from overcooked_pz.layout import Layout, load_layout
 from overcooked_pz.policy import Policy
 from overcooked_pz.rules import initial_state, is_collision, step
 from overcooked_pz.state import OvercookedState
 
-RECORD_VERSION = 1
-"""Bumped when the record's fields change meaning."""
+RECORD_VERSION = 2
+"""Bumped when the record's fields change meaning (2: ``settings`` hashes in the key)."""
 MAX_LATENCY_SAMPLES = 2000
 """Per player and module; enough for a histogram, bounded so a results line stays small."""
 MAX_FAILURE_SAMPLES = 5
@@ -46,29 +47,30 @@ class EpisodeSpec:
     record: bool = False
     config_hash: str = ""
     fluency: float | None = None
+    settings: Settings = ()
+    """Hashes of what changes results (:data:`overcooked_pz.harness.keys.SETTINGS_PARTS`)."""
 
     @property
     def key(self) -> str:
-        """The results file's identity of this episode (finished keys are skipped on resume)."""
-        return episode_key(
-            self.config_hash, self.team.name, self.team.partners_key, self.layout, self.seed, self.clock.label
-        )
+        """The results file's key of this episode (finished keys are skipped on resume)."""
+        return episode_key(self.team.name, self.layout, self.seed, self.clock.label, dict(self.settings))
+
+    @property
+    def identity(self) -> str:
+        """The episode as a person names it; a finished one with other settings is reported."""
+        return identity(self.team.name, self.layout, self.seed, self.clock.label)
 
 
-def episode_key(config_hash: str, team: str, partners: str, layout: str, seed: int, clock: str) -> str:
-    return json.dumps([config_hash, team, partners, layout, seed, clock])
-
-
-def record_key(record: Mapping[str, Any]) -> str:
-    """The key of a finished record (same as its spec's :attr:`EpisodeSpec.key`)."""
-    partners = canonical_json(record["partners"])
-    return episode_key(
-        record["config_hash"], record["team"], partners, record["layout"], record["seed"], record["clock"]
-    )
+def layout_hash(name: str) -> str:
+    """A hash of a layout's content (grid, orders, recipe book, shaping, start state), so an
+    edited layout file under the same name reruns."""
+    layout = load_layout(name)
+    return stable_hash({**layout.to_yaml_dict(), "start_state": layout.start_state})
 
 
 def episodes(config: SweepConfig) -> list[EpisodeSpec]:
     """The sweep's episodes, in a fixed order (team, layout, clock, seed)."""
+    layouts = {name: layout_hash(name) for name in config.layouts}
     return [
         EpisodeSpec(
             team,
@@ -80,6 +82,12 @@ def episodes(config: SweepConfig) -> list[EpisodeSpec]:
             config.record,
             config.config_hash,
             config.fluency.get(layout),
+            (
+                ("team", stable_hash(team.partners_key)),
+                ("layout", layouts[layout]),
+                ("clock", stable_hash(clock.to_config())),
+                ("run", config.config_hash),
+            ),
         )
         for team in config.teams
         for layout in config.layouts
@@ -279,6 +287,7 @@ def _run_episode(spec: EpisodeSpec) -> dict[str, Any]:
         "fluency": spec.fluency,
         "seed": spec.seed,
         "clock": spec.clock.label,
+        "settings": dict(spec.settings),
         "horizon": spec.horizon,
         "score": tally.score,
         "score_by_agent": tally.score_by_agent,
