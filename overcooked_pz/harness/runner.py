@@ -14,6 +14,7 @@ import platform
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
 from overcooked_pz.clock import Clock, ClockSpec, DeliberatingPolicy, make_clock
@@ -21,7 +22,7 @@ from overcooked_pz.constants import ACTION_DIRECTION, NUM_ACTIONS
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import PartnerSpec, SweepConfig, TeamSpec, import_policy_class, stable_hash
 from overcooked_pz.harness.keys import Settings, episode_key, identity
-from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.layout import Layout, load_layout, read_layout_file
 from overcooked_pz.policy import Policy
 from overcooked_pz.rules import initial_state, is_collision, step
 from overcooked_pz.state import OvercookedState
@@ -63,8 +64,9 @@ class EpisodeSpec:
 
 def layout_hash(name: str) -> str:
     """A hash of a layout's content (grid, orders, recipe book, shaping, start state), so an
-    edited layout file under the same name reruns."""
-    layout = load_layout(name)
+    edited layout file under the same name reruns (a file is read afresh, not from the cache)."""
+    path = Path(name)
+    layout = read_layout_file(path) if path.suffix in (".layout", ".yaml", ".yml") else load_layout(name)
     return stable_hash({**layout.to_yaml_dict(), "start_state": layout.start_state})
 
 
