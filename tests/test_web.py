@@ -22,9 +22,9 @@ from baselines import StayAgent  # noqa: E402
 from overcooked_pz.cli import main  # noqa: E402
 from overcooked_pz.constants import ACTION_STAY  # noqa: E402
 from overcooked_pz.errors import UserError  # noqa: E402
+from overcooked_pz.harness.keys import record_key  # noqa: E402
 from overcooked_pz.harness.replay import load_trajectory  # noqa: E402
 from overcooked_pz.harness.results import load_records  # noqa: E402
-from overcooked_pz.harness.keys import record_key  # noqa: E402
 from overcooked_pz.layout import load_layout  # noqa: E402
 from overcooked_pz.policy import Message, Policy  # noqa: E402
 from overcooked_pz.state import OvercookedState  # noqa: E402
@@ -187,7 +187,7 @@ def test_garbage_gets_error_frames_and_the_server_survives(tmp_path: Path) -> No
 def test_oversize_frames_are_rejected(tmp_path: Path) -> None:
     async def go() -> None:
         async with serve(tmp_path) as client:
-            ws, _ = await join(client, "session-big")
+            ws, first = await join(client, "session-big")
             await ws.send_str(json.dumps({"type": "chat", "text": "y" * MAX_FRAME_BYTES}))
             assert "too large" in (await frame(ws, "error"))["error"]
             await ws.send_json({"type": "ping"})
@@ -198,7 +198,7 @@ def test_oversize_frames_are_rejected(tmp_path: Path) -> None:
                 msg = await ws.receive(timeout=5)
             assert msg.type in (WSMsgType.CLOSE, WSMsgType.CLOSED, WSMsgType.CLOSING, WSMsgType.ERROR)
             ws2, hello = await join(client, "session-big")
-            assert hello["resumed"] or hello["tick"] >= 0
+            assert hello["game_id"] == first["game_id"]  # the hang-up kept the game for the grace period
             await move_until(ws2, "west")
 
     run(go())
@@ -384,9 +384,9 @@ def test_game_rules_without_a_server() -> None:
         time.sleep(0.005)
     result = game.advance()
     assert result.actions == (ACTION_STAY, 1) and game.state.players[HUMAN].position == (3, 2)
-    with pytest.raises(UserError):
+    with pytest.raises(UserError, match="unknown action .jump."):
         game.set_action("jump")
-    with pytest.raises(UserError):
+    with pytest.raises(UserError, match="empty message"):
         game.add_chat("\x00\x01")
     for k in range(10):
         game.add_chat(f"message {k}")
@@ -450,9 +450,12 @@ def test_study_ratings_are_stored_and_reported(tmp_path: Path, capsys: pytest.Ca
             ):
                 r = await client.post("/api/study/ratings", json=bad)
                 assert r.status == 400 and not (await r.json())["ok"]
-            r = await client.post("/api/study/ratings", data=b"{not json")
+            json_type = {"Content-Type": "application/json"}
+            r = await client.post("/api/study/ratings", data=b"{not json", headers=json_type)
             assert r.status == 400
-            r = await client.post("/api/study/ratings", data=b"x" * 10_000)
+            r = await client.post("/api/study/ratings", data=b"[" * 3000, headers=json_type)
+            assert r.status == 400
+            r = await client.post("/api/study/ratings", data=b"x" * 10_000, headers=json_type)
             assert r.status in (400, 413)
             data = await (await client.get("/api/study/items?participant=p1")).json()
             assert sorted(data["rated"]) == sorted(ids)

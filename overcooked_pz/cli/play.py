@@ -35,7 +35,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         help="a partner parameter (YAML value); repeatable",
     )
     parser.add_argument(
-        "--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, this machine only)"
+        "--host",
+        default="127.0.0.1",
+        help="address to listen on (default 127.0.0.1, this machine only; any other needs the printed token)",
     )
     parser.add_argument("--port", type=int, default=8000, help="port (default 8000)")
     parser.add_argument("--tick-hz", type=float, default=6.0, help="game ticks a second (default 6)")
@@ -45,6 +47,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         "--grace", type=float, default=60.0, help="seconds a game waits for a dropped page to come back (default 60)"
     )
     parser.add_argument("--max-sessions", type=int, default=64, help="most games at once (default 64)")
+    parser.add_argument(
+        "--max-sessions-per-client", type=int, default=8, help="most games one client address holds (default 8)"
+    )
+    _add_access_arguments(parser)
     parser.set_defaults(func=run)
     sub = parser.add_subparsers(dest="play_command", metavar="SUBCOMMAND")
     export = sub.add_parser(
@@ -61,7 +67,20 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         choices=("finished", "abandoned", "interrupted", "running"),
         help="export games with this status (repeatable; default finished)",
     )
+    export.add_argument(
+        "--include-aborted",
+        action="store_true",
+        help="also export games cut off by a server crash (marked 'aborted' at the next start)",
+    )
     export.set_defaults(func=run_export)
+
+
+def _add_access_arguments(parser: argparse.ArgumentParser) -> None:
+    try:
+        from overcooked_pz.web.guard import add_arguments
+    except ImportError:  # no aiohttp: 'play' says so when run
+        return
+    add_arguments(parser)
 
 
 def parse_params(pairs: list[str]) -> dict[str, Any]:
@@ -84,22 +103,34 @@ def run(args: argparse.Namespace) -> int:
     except ImportError:
         raise UserError("the play server needs aiohttp: pip install 'overcooked-pz[web]'") from None
     from overcooked_pz.web.games import GameConfig
+    from overcooked_pz.web.guard import Access, banner_url
     from overcooked_pz.web.server import ServerConfig, make_app
 
     game = GameConfig(args.layout, args.partner, parse_params(args.partner_param), args.tick_hz, args.horizon)
-    config = ServerConfig(game, args.db, grace_s=args.grace, max_sessions=args.max_sessions)
-    app = make_app(config)
-    shown = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
-    print(
-        f"overcooked-pz play: open http://{shown}:{args.port}/ (layout {args.layout}, partner {args.partner}; games go to {args.db})"
+    access = Access.for_host(args.host, args.allow_origin, args.token)
+    config = ServerConfig(
+        game,
+        args.db,
+        grace_s=args.grace,
+        max_sessions=args.max_sessions,
+        max_sessions_per_client=args.max_sessions_per_client,
+        access=access,
     )
+    app = make_app(config)
+    url, warning = banner_url(args.host, args.port, "/", access)
+    if warning:
+        print(f"overcooked-pz play: {warning}")
+    print(f"overcooked-pz play: open {url} (layout {args.layout}, partner {args.partner}; games go to {args.db})")
     web.run_app(app, host=args.host, port=args.port, print=None)
     return 0
 
 
 def run_export(args: argparse.Namespace) -> int:
-    from overcooked_pz.web.recording import export_jsonl
+    from overcooked_pz.web.recording import count_games, export_jsonl
 
-    n = export_jsonl(args.db, args.out, tuple(args.status or ("finished",)))
-    print(f"wrote {n} game(s) to {args.out}")
+    statuses = tuple(args.status or ("finished",)) + (("aborted",) if args.include_aborted else ())
+    n = export_jsonl(args.db, args.out, statuses)
+    left = {k: v for k, v in sorted(count_games(args.db).items()) if k not in statuses}
+    note = f" ({', '.join(f'{v} {k}' for k, v in left.items())} not exported; see --status, --include-aborted)" if left else ""
+    print(f"wrote {n} game(s) to {args.out}{note}")
     return 0

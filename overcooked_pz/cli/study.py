@@ -26,6 +26,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     parser.add_argument("--port", type=int, default=8001, help="port (default 8001)")
     parser.add_argument("--db", default="study.sqlite", help="SQLite file for the ratings (default study.sqlite)")
+    from overcooked_pz.cli.play import _add_access_arguments
+
+    _add_access_arguments(parser)
     parser.set_defaults(func=run)
     sub = parser.add_subparsers(dest="study_command", metavar="SUBCOMMAND")
     report = sub.add_parser(
@@ -49,11 +52,15 @@ def run(args: argparse.Namespace) -> int:
         from aiohttp import web
     except ImportError:
         raise UserError("the study server needs aiohttp: pip install 'overcooked-pz[web]'") from None
+    from overcooked_pz.web.guard import Access, banner_url
     from overcooked_pz.web.study import StudyConfig, make_study_app
 
-    app = make_study_app(StudyConfig(args.frames, args.db, args.instructions))
-    shown = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
-    print(f"overcooked-pz study: open http://{shown}:{args.port}/study (ratings go to {args.db})")
+    access = Access.for_host(args.host, args.allow_origin, args.token)
+    app = make_study_app(StudyConfig(args.frames, args.db, args.instructions), access=access)
+    url, warning = banner_url(args.host, args.port, "/study", access)
+    if warning:
+        print(f"overcooked-pz study: {warning}")
+    print(f"overcooked-pz study: open {url} (ratings go to {args.db})")
     web.run_app(app, host=args.host, port=args.port, print=None)
     return 0
 

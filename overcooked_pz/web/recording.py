@@ -78,9 +78,10 @@ CREATE INDEX IF NOT EXISTS messages_game ON messages(game_id, tick);
 CREATE INDEX IF NOT EXISTS latencies_game ON latencies(game_id);
 """
 
-GAME_STATUSES = ("running", "finished", "abandoned", "interrupted")
+GAME_STATUSES = ("running", "finished", "abandoned", "interrupted", "aborted")
 """``abandoned``: the person left for longer than the grace period; ``interrupted``: the server
-stopped mid-game."""
+stopped mid-game; ``aborted``: the server died mid-game (crash, ``kill -9``), found at the next
+start (a game still ``running`` when a server opens the database)."""
 
 
 def connect(path: str | Path) -> sqlite3.Connection:
@@ -125,6 +126,13 @@ class Recorder:
         self._lock = threading.Lock()
         with self._lock:
             self._db.executescript(SCHEMA)
+            self.aborted = self._db.execute(
+                "UPDATE games SET status='aborted',"
+                " ticks=(SELECT COALESCE(MAX(tick), 0) FROM ticks WHERE game_id=games.id),"
+                " ended_at=(SELECT COALESCE(MAX(wall_time), games.started_at) FROM ticks WHERE game_id=games.id)"
+                " WHERE status='running'"
+            ).rowcount
+        """Games a previous server left ``running`` (it crashed), marked ``aborted`` now."""
 
     def next_game_id(self) -> int:
         """The id the next game will get: its seed, so every recorded game has its own key."""
@@ -330,6 +338,15 @@ def iter_records(path: str | Path, statuses: Sequence[str] = ("finished",)) -> I
     try:
         for game_id in game_ids(db, statuses):
             yield game_record(db, game_id)
+    finally:
+        db.close()
+
+
+def count_games(db_path: str | Path) -> dict[str, int]:
+    """How many games the database holds per status."""
+    db = open_existing(db_path)
+    try:
+        return {str(r[0]): int(r[1]) for r in db.execute("SELECT status, COUNT(*) FROM games GROUP BY status")}
     finally:
         db.close()
 

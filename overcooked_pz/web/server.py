@@ -10,7 +10,12 @@ Socket protocol (JSON text frames, at most :data:`MAX_FRAME_BYTES` each). From t
 "west"|"stay"|"interact"}``, ``{"type": "chat", "text": "..."}``, ``{"type": "restart"}``,
 ``{"type": "ping"}``. From the server: ``hello`` (the whole game, on join), ``tick``,
 ``message`` (a panel line), ``over``, ``pong`` and ``error`` (``{"type": "error", "error":
-"..."}``, the answer to anything malformed; the connection stays open).
+"..."}``, the answer to anything malformed, however deeply nested; the connection stays open).
+
+Safety (:mod:`overcooked_pz.web.guard`): same-origin pages only (``--allow-origin`` widens it),
+an access token when bound beyond loopback, at most ``max_sessions_per_client`` sessions per
+client address, and a socket that never joins is closed after ``join_timeout_s`` seconds, so
+nobody can fill the server with idle sockets.
 """
 
 from __future__ import annotations
@@ -31,6 +36,7 @@ from aiohttp import WSMsgType, web
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout, layout_names, load_layout
 from overcooked_pz.web.games import Game, GameConfig, PolicyFactory
+from overcooked_pz.web.guard import Access, guard
 from overcooked_pz.web.recording import Recorder
 
 log = logging.getLogger(__name__)
@@ -54,6 +60,11 @@ class ServerConfig:
     max_sessions: int = 64
     layouts: tuple[str, ...] = ()
     """Layouts a page may ask for (``?layout=NAME``); empty means every shipped layout."""
+    max_sessions_per_client: int = 8
+    """Sessions one client address may hold at once (tabs of one person, not a flood)."""
+    join_timeout_s: float = 5.0
+    """A session with no game this long after its socket opened is closed and forgotten."""
+    access: Access = field(default_factory=Access)
 
 
 def new_session_id() -> str:
@@ -81,10 +92,14 @@ def default_policy_factory(config: GameConfig) -> PolicyFactory:
 class Session:
     """One person's game and the sockets showing it."""
 
-    def __init__(self, session_id: str) -> None:
+    def __init__(self, session_id: str, client: str, now: float) -> None:
         self.id = session_id
+        self.client = client
+        self.created_at = now
         self.game: Game | None = None
         self.sockets: set[web.WebSocketResponse] = set()
+        self.pending: set[web.WebSocketResponse] = set()
+        """Sockets open on this session that have not joined yet."""
         self.task: asyncio.Task[None] | None = None
         self.left_at: float | None = None
 
@@ -96,6 +111,13 @@ class GameHub:
         self.config = config
         self.policy_factory = policy_factory
         self.recorder = Recorder(config.db_path) if config.db_path else None
+        if self.recorder is not None and self.recorder.aborted:
+            log.warning(
+                "%s: %d game(s) cut off by an earlier server crash marked 'aborted'"
+                " (export them with 'play export --include-aborted')",
+                config.db_path,
+                self.recorder.aborted,
+            )
         self.sessions: dict[str, Session] = {}
         self.allowed_layouts = frozenset(config.layouts or layout_names())
         self._layouts: dict[str, Layout] = {}
@@ -120,11 +142,16 @@ class GameHub:
         session.task = asyncio.get_running_loop().create_task(self._tick_loop(session, game))
         return game
 
-    def session(self, session_id: str) -> Session:
+    def session(self, session_id: str, client: str = "") -> Session:
         if session_id not in self.sessions:
             if len(self.sessions) >= self.config.max_sessions:
                 raise UserError("the server is full; try again later")
-            self.sessions[session_id] = Session(session_id)
+            mine = sum(1 for s in self.sessions.values() if s.client == client)
+            if mine >= self.config.max_sessions_per_client:
+                raise UserError(
+                    f"too many sessions from your address (at most {self.config.max_sessions_per_client}); close a tab"
+                )
+            self.sessions[session_id] = Session(session_id, client, asyncio.get_running_loop().time())
         return self.sessions[session_id]
 
     async def _tick_loop(self, session: Session, game: Game) -> None:
@@ -171,10 +198,18 @@ class GameHub:
         if not session.sockets:
             session.left_at = asyncio.get_running_loop().time()
 
-    def sweep(self) -> None:
-        """Give up on sessions whose person has been gone longer than the grace period."""
+    def sweep(self) -> list[web.WebSocketResponse]:
+        """Give up on sessions whose person has been gone longer than the grace period, and on
+        sessions that never joined a game within ``join_timeout_s``; returns the sockets of the
+        latter, for the janitor to close."""
         now = asyncio.get_running_loop().time()
+        to_close: list[web.WebSocketResponse] = []
         for sid, session in list(self.sessions.items()):
+            if session.game is None and now - session.created_at >= self.config.join_timeout_s:
+                log.info("session %s never joined a game: closed", sid)
+                to_close += [*session.pending, *session.sockets]
+                del self.sessions[sid]
+                continue
             if session.sockets or session.left_at is None or now - session.left_at < self.config.grace_s:
                 continue
             if session.game is not None and session.game.running:
@@ -183,11 +218,15 @@ class GameHub:
                 )
                 session.game.finish("abandoned")
             del self.sessions[sid]
+        return to_close
 
     async def _janitor_loop(self) -> None:
         while True:
-            await asyncio.sleep(max(0.05, min(1.0, self.config.grace_s / 4)))
-            self.sweep()
+            await asyncio.sleep(max(0.05, min(1.0, self.config.grace_s / 4, self.config.join_timeout_s / 4)))
+            for ws in self.sweep():
+                await _send_error(ws, "no join frame in time: connection closed (reload the page)")
+                with contextlib.suppress(ConnectionError, RuntimeError):
+                    await ws.close()
 
     async def start(self, _app: web.Application | None = None) -> None:
         self._janitor = asyncio.get_running_loop().create_task(self._janitor_loop())
@@ -223,6 +262,7 @@ class GameHub:
             game = session.game
             if game is None:
                 game = self.new_game(session, data.get("layout"))
+            session.pending.discard(ws)
             self.attach(session, ws)
             await ws.send_json({**game.snapshot(), "type": "hello", "resumed": game.tick > 0})
             return
@@ -252,7 +292,7 @@ def parse_frame(raw: str) -> dict[str, Any]:
         raise UserError(f"frame too large (at most {MAX_FRAME_BYTES} bytes)")
     try:
         data = json.loads(raw)
-    except ValueError:
+    except (ValueError, RecursionError):  # RecursionError: nested deeper than the parser's stack
         raise UserError("frame is not valid JSON") from None
     if not isinstance(data, dict):
         raise UserError("frame must be a JSON object")
@@ -274,11 +314,13 @@ async def websocket(request: web.Request) -> web.WebSocketResponse:
         await ws.close()
         return ws
     try:
-        session = hub.session(str(session_id))
+        session = hub.session(str(session_id), request.remote or "")
     except UserError as exc:
         await _send_error(ws, str(exc))
         await ws.close()
         return ws
+    if ws not in session.sockets:
+        session.pending.add(ws)
     try:
         async for msg in ws:
             if msg.type == WSMsgType.TEXT:
@@ -295,6 +337,7 @@ async def websocket(request: web.Request) -> web.WebSocketResponse:
                 log.info("session %s: socket error %s", session.id, ws.exception())
                 break
     finally:
+        session.pending.discard(ws)
         hub.detach(session, ws)
     return ws
 
@@ -329,7 +372,7 @@ def make_app(config: ServerConfig, policy_factory: PolicyFactory | None = None) 
         raise UserError(f"--layout: unknown layout {config.game.layout!r} (see 'overcooked-pz layouts')")
     hub = GameHub(config, policy_factory or default_policy_factory(config.game))
     hub.layout(config.game.layout)
-    app = web.Application(client_max_size=HARD_FRAME_BYTES)
+    app = web.Application(client_max_size=HARD_FRAME_BYTES, middlewares=[guard(config.access)])
     app[HUB_KEY] = hub
     app.router.add_get("/", index)
     app.router.add_get("/ws", websocket)

@@ -323,15 +323,17 @@ class StudyConfig:
     instructions: str | None = None
 
 
-def make_study_app(config: StudyConfig, items: Sequence[StudyItem] | None = None) -> Any:
-    """The study application: ``/study`` (the page), its item list, PNGs and ratings."""
+def make_study_app(config: StudyConfig, items: Sequence[StudyItem] | None = None, access: Any = None) -> Any:
+    """The study application: ``/study`` (the page), its item list, PNGs and ratings, behind the
+    same origin and token checks as the play server (:mod:`overcooked_pz.web.guard`)."""
+    from overcooked_pz.web.guard import Access, guard
     from overcooked_pz.web.server import STATIC_DIR
 
     items = list(items) if items is not None else load_items(config.frames, read_instructions(config.instructions))
     store = StudyStore(config.db_path)
     store.save_items(items)
     state = _StudyState(items, store)
-    app = web.Application(client_max_size=MAX_BODY_BYTES)
+    app = web.Application(client_max_size=MAX_BODY_BYTES, middlewares=[guard(access or Access())])
     app.router.add_get("/", _to_study)
     app.router.add_get("/study", _study_page(STATIC_DIR))
     app.router.add_get("/api/study/items", state.list_items)
@@ -346,15 +348,15 @@ def make_study_app(config: StudyConfig, items: Sequence[StudyItem] | None = None
     return app
 
 
-async def _to_study(_request: Any) -> Any:
-    raise web.HTTPFound("/study")
+async def _to_study(request: Any) -> Any:
+    raise web.HTTPFound(request.rel_url.with_path("/study"))  # the query (an access token) goes along
 
 
 def _study_page(static: Path) -> Callable[[Any], Any]:
     async def page(request: Any) -> Any:
         participant = request.query.get("participant")
         if not isinstance(participant, str) or not PARTICIPANT_RE.match(participant):
-            raise web.HTTPFound(request.rel_url.with_query({"participant": "p" + secrets.token_hex(4)}))
+            raise web.HTTPFound(request.rel_url.update_query({"participant": "p" + secrets.token_hex(4)}))
         return web.FileResponse(static / "study.html", headers={"Cache-Control": "no-store"})
 
     return page
@@ -390,7 +392,7 @@ class _StudyState:
                 raise UserError("request too large")
             try:
                 body = json.loads(raw)
-            except ValueError:
+            except (ValueError, RecursionError):
                 raise UserError("body is not valid JSON") from None
             participant, item, reasonability, consistency = check_rating(body, self.known)
         except UserError as exc:
