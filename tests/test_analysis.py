@@ -76,7 +76,8 @@ PAPER_TABLE: dict[int, tuple[int, str]] = {
 def test_benchmark_ids_are_the_papers_22() -> None:
     assert BENCHMARK_IDS == tuple(sorted(PAPER_TABLE))
     assert len(BENCHMARK_IDS) == 22
-    assert benchmark_layout_names()[0] == "monta_01" and benchmark_layout_names()[-1] == "monta_27"
+    assert benchmark_layout_names()[0] == "monta_01"
+    assert benchmark_layout_names()[-1] == "monta_27"
 
 
 @pytest.mark.parametrize("paper_id", sorted(PAPER_TABLE))
@@ -98,10 +99,13 @@ def test_benchmark_free_cell_examples() -> None:
 @pytest.mark.parametrize("name", benchmark_layout_names())
 def test_benchmark_layout_is_a_sound_kitchen(name: str) -> None:
     layout = load_layout(name)
-    assert 5 <= layout.width <= 11 and 5 <= layout.height <= 9
-    assert layout.num_players == 2 and len(set(layout.start_positions)) == 2
+    assert 5 <= layout.width <= 11
+    assert 5 <= layout.height <= 9
+    assert layout.num_players == 2
+    assert len(set(layout.start_positions)) == 2
     assert set(layout.start_positions) <= layout.floor
-    assert layout.notes and "\n" not in layout.notes
+    assert layout.notes
+    assert "\n" not in layout.notes
     assert layout.orders != ALL_RECIPES
     assert solo_solvable(layout)
 
@@ -127,7 +131,9 @@ def test_one_wide_corridor_every_cell_is_a_collision_point() -> None:
 def test_open_room_with_duplicated_features_has_none() -> None:
     layout = parse_grid(["XOPDSX", "O    S", "D 12 P", "XSDPOX"], orders=ONIONS)
     report = teaming_fluency(layout)
-    assert report.num_free == 8 and report.num_collision == 0 and report.fluency == 1.0
+    assert report.num_free == 8
+    assert report.num_collision == 0
+    assert report.fluency == 1.0
 
 
 def test_doorway_to_empty_spur_is_a_collision_point_but_the_spur_end_is_not() -> None:
@@ -156,14 +162,16 @@ def test_second_order_makes_a_tomato_only_cell_harmless() -> None:
 
 def test_split_floor_makes_every_cell_a_collision_point() -> None:
     report = teaming_fluency(load_layout("forced_coordination"))
-    assert report.num_collision == report.num_free and report.fluency == 0.0
+    assert report.num_collision == report.num_free
+    assert report.fluency == 0.0
 
 
 def test_report_is_frozen_and_counts() -> None:
     report = teaming_fluency(load_layout("cramped_room"))
     assert isinstance(report, FluencyReport)
-    assert (report.num_free, report.num_collision) == (6, 3) and report.fluency == 0.5
-    with pytest.raises(dataclasses.FrozenInstanceError):
+    assert (report.num_free, report.num_collision) == (6, 3)
+    assert report.fluency == 0.5
+    with pytest.raises(dataclasses.FrozenInstanceError, match="cannot assign to field"):
         report.fluency = 1.0  # type: ignore[misc]
 
 
@@ -340,24 +348,31 @@ def _cli(*args: str) -> subprocess.CompletedProcess[str]:
 def test_cli_analyze_smoke() -> None:
     out = _cli("analyze", "monta_07")
     assert out.returncode == 0, out.stderr
-    assert "monta_07" in out.stdout and "9x6" in out.stdout and "82.61%" in out.stdout
+    assert "monta_07" in out.stdout
+    assert "9x6" in out.stdout
+    assert "82.61%" in out.stdout
 
 
 def test_cli_analyze_default_is_the_benchmark_sorted_by_fluency(tmp_path) -> None:
     out = _cli("analyze", "--png-dir", str(tmp_path))
     assert out.returncode == 0, out.stderr
     rows = [line.split()[0] for line in out.stdout.splitlines()[1:] if line.startswith("monta_")]
-    assert rows[0] == "monta_01" and rows[-1] == "monta_22" and len(rows) == 22
+    assert rows[0] == "monta_01"
+    assert rows[-1] == "monta_22"
+    assert len(rows) == 22
     assert len(list(tmp_path.glob("monta_*.png"))) == 22
 
 
 def test_cli_analyze_unknown_layout_is_a_user_error() -> None:
     out = _cli("analyze", "no_such_kitchen")
-    assert out.returncode == 2 and "no_such_kitchen" in out.stderr and "Traceback" not in out.stderr
+    assert out.returncode == 2
+    assert "no_such_kitchen" in out.stderr
+    assert "Traceback" not in out.stderr
 
 
 def test_cli_list_names_sources() -> None:
     out = _cli("list")
     assert out.returncode == 0
     lines = dict(line.split() for line in out.stdout.splitlines())
-    assert lines["monta_19"] == "benchmark" and lines["cramped_room"] == "overcooked_ai"
+    assert lines["monta_19"] == "benchmark"
+    assert lines["cramped_room"] == "overcooked_ai"

@@ -118,7 +118,7 @@ def test_config_errors_name_field_and_value(tmp_path: Path, patch: dict[str, Any
 
 
 def test_unknown_policy_lists_the_registry_and_suggests(tmp_path: Path) -> None:
-    with pytest.raises(UserError) as err:
+    with pytest.raises(UserError, match="unknown policy .gredy.") as err:
         parse_config(tiny_config(tmp_path, teams=[{"partners": ["gredy", "stay"]}]))
     message = str(err.value)
     assert all(name in message for name in ("greedy", "instructable", "random", "stay"))
@@ -138,8 +138,10 @@ def test_config_file_errors_name_the_file(tmp_path: Path) -> None:
 def test_config_resolves_and_hashes_stably(tmp_path: Path) -> None:
     a = parse_config(tiny_config(tmp_path))
     b = parse_config(tiny_config(tmp_path, seeds=[0, 1, 2], name="other"))
-    assert a.seeds == (0, 1) and a.num_episodes == 2 * 2 * 2 * 2 == len(episodes(a))
-    assert a.teams[1].name == "GA+stay" and a.teams[0].partners[0].params == {"talk": True}
+    assert a.seeds == (0, 1)
+    assert a.num_episodes == 2 * 2 * 2 * 2 == len(episodes(a))
+    assert a.teams[1].name == "GA+stay"
+    assert a.teams[0].partners[0].params == {"talk": True}
     assert a.clocks[1].label == "realtime@6Hz/fixed0.5"
     assert a.config_hash == b.config_hash, "growing a sweep keeps its hash, so finished episodes are kept"
     assert a.config_hash != parse_config(tiny_config(tmp_path, horizon=41)).config_hash
@@ -155,7 +157,8 @@ def test_fluency_selection_picks_benchmark_layouts_in_range(tmp_path: Path) -> N
     config = parse_config(tiny_config(tmp_path, layouts={"fluency": "0.0:0.5", "names": ["cramped_room"]}))
     assert config.layouts[0] == "cramped_room"
     picked = config.layouts[1:]
-    assert picked and all(0.0 <= config.fluency[n] <= 0.5 for n in picked)
+    assert picked
+    assert all(0.0 <= config.fluency[n] <= 0.5 for n in picked)
     assert set(picked) == {n for n in names if layout_fluency(n) <= 0.5}
 
 
@@ -169,7 +172,9 @@ def test_episode_record_counts_and_delayed_decisions(tmp_path: Path) -> None:
     assert paused["latency"]["p0.planner"]["n"] == 40
     assert late["latency"]["p0.planner"]["n"] == 10
     assert late["latency"]["p1.planner"] == {"n": 10, "mean": 0.5, "p50": 0.5, "p95": 0.5, "max": 0.5}
-    assert paused["messages"] == 1 and paused["instructions"] == 1 and paused["adaptations"] == 1
+    assert paused["messages"] == 1
+    assert paused["instructions"] == 1
+    assert paused["adaptations"] == 1
     for key in (
         "config_hash",
         "team",
@@ -214,8 +219,10 @@ def test_greedy_team_delivers_and_stay_partner_blocks(tmp_path: Path) -> None:
         for s in episodes(config)
         if s.layout == "cramped_room" and s.seed == 0 and s.clock.mode == "paused"
     }
-    assert by_team["GA+GA"]["deliveries"] > 0 and by_team["GA+GA"]["score"] == 20 * by_team["GA+GA"]["deliveries"]
-    assert by_team["S+GA"]["blocked_steps"] > 0 and by_team["S+GA"]["collisions"] > 0
+    assert by_team["GA+GA"]["deliveries"] > 0
+    assert by_team["GA+GA"]["score"] == 20 * by_team["GA+GA"]["deliveries"]
+    assert by_team["S+GA"]["blocked_steps"] > 0
+    assert by_team["S+GA"]["collisions"] > 0
     assert by_team["S+GA"]["stuck_steps"] == sum(c.get("stuck_steps", 0) for c in by_team["S+GA"]["counters"])
 
 
@@ -228,7 +235,8 @@ def test_recorded_trajectory_replays_the_game(tmp_path: Path) -> None:
     config = parse_config(tiny_config(tmp_path, record=True))
     record = run_episode(episodes(config)[0])
     traj = record["trajectory"]
-    assert len(traj["states"]) == 41 and len(traj["actions"]) == 40
+    assert len(traj["states"]) == 41
+    assert len(traj["actions"]) == 40
     from overcooked_pz.layout import load_layout
     from overcooked_pz.rules import step
 
@@ -274,7 +282,8 @@ def test_two_workers_give_the_same_records_as_serial(tmp_path: Path) -> None:
     run_sweep(config, output=str(tmp_path / "pool.jsonl"), executor="process", workers=2)
     serial = without_wall_time(load_records(tmp_path / "serial.jsonl"))
     pool = without_wall_time(load_records(tmp_path / "pool.jsonl"))
-    assert len(serial) == 16 and pool == serial
+    assert len(serial) == 16
+    assert pool == serial
 
 
 def test_ray_executor_runs_a_two_episode_sweep(tmp_path: Path) -> None:
@@ -316,7 +325,8 @@ def test_report_table_csv_and_plots(tmp_path: Path) -> None:
         assert p.stat().st_size > 0
     assert (tmp_path / "report" / "score_vs_fluency.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     csv_lines = (tmp_path / "report" / "summary.csv").read_text().splitlines()
-    assert csv_lines[0].startswith("team,clock,layout,fluency,n,mean,std") and len(csv_lines) == 1 + 8
+    assert csv_lines[0].startswith("team,clock,layout,fluency,n,mean,std")
+    assert len(csv_lines) == 1 + 8
 
 
 def test_replay_writes_a_gif_and_a_strip(tmp_path: Path) -> None:
@@ -364,9 +374,11 @@ def test_sweep_report_replay_cli(tmp_path: Path) -> None:
     assert "8/8 episodes" in done.stderr
     assert (tmp_path / "report" / "score_vs_fluency.png").exists()
     again = _cli("sweep", str(config), "--no-report", cwd=tmp_path)
-    assert "ran 0 episodes" in again.stdout and "8 already finished" in again.stdout
+    assert "ran 0 episodes" in again.stdout
+    assert "8 already finished" in again.stdout
     report = _cli("report", str(tmp_path / "results.jsonl"), "--out", str(tmp_path / "rep"), cwd=tmp_path)
-    assert report.returncode == 0 and (tmp_path / "rep" / "report.md").exists()
+    assert report.returncode == 0
+    assert (tmp_path / "rep" / "report.md").exists()
     replay = _cli(
         "replay", str(tmp_path / "results.jsonl"), "--episode", "2", "--out", str(tmp_path / "ep.gif"), cwd=tmp_path
     )
@@ -382,7 +394,8 @@ def test_cli_errors_are_one_line(tmp_path: Path) -> None:
     assert done.stderr.strip().count("\n") == 0
     assert "teams[0].partners[1].name: unknown policy 'gredy'" in done.stderr
     missing = _cli("report", str(tmp_path / "nope.jsonl"), cwd=tmp_path)
-    assert missing.returncode == 2 and "no such results file" in missing.stderr
+    assert missing.returncode == 2
+    assert "no such results file" in missing.stderr
 
 
 def test_ray_missing_is_a_clear_error(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -395,7 +408,9 @@ def test_ray_missing_is_a_clear_error(tmp_path: Path, monkeypatch: pytest.Monkey
 # ----------------------------------------------------------------------------- shipped configs
 def test_quickstart_config_is_valid_and_small() -> None:
     config = load_config(REPO / "configs" / "quickstart.yaml")
-    assert config.horizon == 400 and len(config.clocks) == 2 and config.record
+    assert config.horizon == 400
+    assert len(config.clocks) == 2
+    assert config.record
     assert {c.mode for c in config.clocks} == {"paused", "realtime"}
     fluencies = [config.fluency[n] for n in config.layouts]
     assert max(fluencies) - min(fluencies) >= 0.5, "the quickstart spans teaming fluency"
@@ -411,7 +426,8 @@ def test_paper_overall_config() -> None:
             load_config(path)
         return
     config = load_config(path)
-    assert config.layouts == ("monta_07", "monta_19", "monta_27") and config.seeds == (0, 1, 2, 3, 4)
+    assert config.layouts == ("monta_07", "monta_19", "monta_27")
+    assert config.seeds == (0, 1, 2, 3, 4)
     assert [c.mode for c in config.clocks] == ["paused", "realtime"]
     assert all(t.partners[1].name in ("greedy", "instructable") for t in config.teams)
     assert {t.partners[0].name for t in config.teams} >= {"greedy", "saa", "monta"}
@@ -425,7 +441,8 @@ def test_dry_run_lists_pending_episodes(tmp_path: Path) -> None:
     done = _cli("sweep", str(config), "--dry-run", "--limit", "3", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert "16 episodes (2 teams x 2 layouts x 2 clocks x 2 seeds)" in done.stdout
-    assert "0 already in" in done.stdout and done.stdout.count("  W+W  cramped_room") == 3
+    assert "0 already in" in done.stdout
+    assert done.stdout.count("  W+W  cramped_room") == 3
     assert not (tmp_path / "results.jsonl").exists()
 
 
@@ -435,9 +452,11 @@ def test_trajectories_live_beside_the_results(tmp_path: Path) -> None:
     records = load_records(config.output)
     assert all("trajectory" not in r and r["trajectory_file"].startswith("results.trajectories/") for r in records)
     files = sorted((tmp_path / "results.trajectories").iterdir())
-    assert len(files) == 4 and all(f.name.endswith(".json.gz") for f in files)
+    assert len(files) == 4
+    assert all(f.name.endswith(".json.gz") for f in files)
     traj = load_trajectory(tmp_path / records[0]["trajectory_file"])
-    assert traj == load_trajectory(config.output, 0) and len(traj["states"]) == 7
+    assert traj == load_trajectory(config.output, 0)
+    assert len(traj["states"]) == 7
 
 
 def test_two_sweeps_cannot_write_one_file(tmp_path: Path) -> None:
@@ -456,7 +475,8 @@ def test_old_dynamics_reaches_planning_partners(tmp_path: Path) -> None:
     config = parse_config(tiny_config(tmp_path, old_dynamics=True))
     greedy, stay = config.teams[1].partners
     assert _with_dynamics(greedy, True).params == {"old_dynamics": True}
-    assert _with_dynamics(stay, True) == stay and _with_dynamics(greedy, False) == greedy
+    assert _with_dynamics(stay, True) == stay
+    assert _with_dynamics(greedy, False) == greedy
 
 
 def test_report_puts_many_layouts_in_rows_and_reports_the_fluency_trend() -> None:
@@ -480,7 +500,8 @@ def test_report_puts_many_layouts_in_rows_and_reports_the_fluency_trend() -> Non
     assert lines[0] == "| layout (fluency) | T |"
     assert lines[2].startswith("| L0 (0.90) | 100.0 ± 0.0 (1) |")
     [(label, rho)] = fluency_correlations(cells)
-    assert label == "T [paused]" and rho == pytest.approx(1.0)
+    assert label == "T [paused]"
+    assert rho == pytest.approx(1.0)
     assert "Spearman correlation of mean score with fluency, T [paused]: +1.00" in table
 
 

@@ -141,7 +141,7 @@ def test_from_dict_with_a_layout_checks_the_state() -> None:
 
 
 def test_state_error_is_a_user_error_with_field_and_reason() -> None:
-    with pytest.raises(StateError) as info:
+    with pytest.raises(StateError, match="timestep") as info:
         _reset(_state(timestep=-5))
     assert isinstance(info.value, UserError)
     assert info.value.field == "timestep"

@@ -116,9 +116,11 @@ def test_page_redirects_to_a_session_and_serves_the_game(tmp_path: Path) -> None
     async def go() -> None:
         async with serve(tmp_path) as client:
             r = await client.get("/", allow_redirects=False)
-            assert r.status == 302 and "session=" in r.headers["Location"]
+            assert r.status == 302
+            assert "session=" in r.headers["Location"]
             r = await client.get(r.headers["Location"])
-            assert r.status == 200 and "kitchen" in await r.text()
+            assert r.status == 200
+            assert "kitchen" in await r.text()
             assert "opz_session" in r.cookies
             r = await client.get("/static/game.js")
             assert r.status == 200
@@ -132,7 +134,8 @@ def test_actions_move_the_player(tmp_path: Path) -> None:
     async def go() -> None:
         async with serve(tmp_path) as client:
             ws, hello = await join(client, "session-move")
-            assert hello["layout"]["name"] == "cramped_room" and hello["human_index"] == HUMAN
+            assert hello["layout"]["name"] == "cramped_room"
+            assert hello["human_index"] == HUMAN
             assert human_pos(hello) == [3, 1]
             tick = await move_until(ws, "west")
             assert human_pos(tick) == [2, 1]
@@ -141,7 +144,8 @@ def test_actions_move_the_player(tmp_path: Path) -> None:
             # no key: the person stays
             later = await frame(ws, "tick")
             later = await frame(ws, "tick")
-            assert later["actions"][HUMAN] == ACTION_STAY and human_pos(later) == [2, 2]
+            assert later["actions"][HUMAN] == ACTION_STAY
+            assert human_pos(later) == [2, 2]
 
     run(go())
 
@@ -229,8 +233,10 @@ def test_reconnect_resumes_the_same_game(tmp_path: Path) -> None:
             await ws.close()
             await asyncio.sleep(0.3)  # the game goes on meanwhile
             ws2, again = await join(client, "session-again")
-            assert again["game_id"] == hello["game_id"] and again["resumed"]
-            assert again["tick"] > 5 and human_pos(again) == [2, 1]
+            assert again["game_id"] == hello["game_id"]
+            assert again["resumed"]
+            assert again["tick"] > 5
+            assert human_pos(again) == [2, 1]
             tick = await move_until(ws2, "south")
             assert human_pos(tick) == [2, 2]
 
@@ -244,7 +250,8 @@ def test_a_game_is_abandoned_after_the_grace_period(tmp_path: Path) -> None:
             await ws.close()
             await asyncio.sleep(1.0)
             ws2, again = await join(client, "session-leave")
-            assert again["game_id"] != hello["game_id"] and not again["resumed"]
+            assert again["game_id"] != hello["game_id"]
+            assert not again["resumed"]
 
     run(go())
     db = sqlite3.connect(tmp_path / "games.sqlite")
@@ -281,13 +288,17 @@ def test_agent_messages_reach_the_panel_and_chat_reaches_the_agent(tmp_path: Pat
             ws, hello = await join(client, "session-talk")
             first = await frame(ws, "message")
             second = await frame(ws, "message")
-            assert first["message"]["role"] == "agent" and first["message"]["kind"] == "instruction"
-            assert first["message"]["text"] == "Please bring a dish." and first["message"]["tick"] >= 2
-            assert second["message"]["kind"] == "notice" and second["message"]["intent"]["action"] == "adapt_to"
+            assert first["message"]["role"] == "agent"
+            assert first["message"]["kind"] == "instruction"
+            assert first["message"]["text"] == "Please bring a dish."
+            assert first["message"]["tick"] >= 2
+            assert second["message"]["kind"] == "notice"
+            assert second["message"]["intent"]["action"] == "adapt_to"
             for text in ("OK", "No", "on my way"):
                 await ws.send_json({"type": "chat", "text": text})
                 echo = await frame(ws, "message")
-                assert echo["message"]["role"] == "human" and echo["message"]["text"] == text
+                assert echo["message"]["role"] == "human"
+                assert echo["message"]["text"] == text
             for _ in range(5):
                 await frame(ws, "tick")
             ws2, again = await join(client, "session-talk")
@@ -298,7 +309,8 @@ def test_agent_messages_reach_the_panel_and_chat_reaches_the_agent(tmp_path: Pat
 
     run(go())
     heard = agents[-1].heard
-    assert [m.text for m in heard] == ["OK", "No", "on my way"] and all(m.kind == "chat" for m in heard)
+    assert [m.text for m in heard] == ["OK", "No", "on my way"]
+    assert all(m.kind == "chat" for m in heard)
     assert [m.intent for m in heard] == [{"reply": "ok"}, {"reply": "no"}, {}]
 
 
@@ -311,7 +323,8 @@ def test_a_slow_agent_never_stalls_the_tick(tmp_path: Path) -> None:
             elapsed = time.monotonic() - start
             assert elapsed < 2.5  # 20 ticks at 20 Hz (1 s), though every act takes 0.3 s (6 s if it stalled)
             missed = [t["agent_missed"] for t in ticks]
-            assert sum(missed) >= 12 and not all(missed)
+            assert sum(missed) >= 12
+            assert not all(missed)
             moved = [t for t in ticks if t["actions"][0] == 2]
             assert moved, "the slow agent's answers still land now and then"
 
@@ -328,7 +341,8 @@ def test_games_are_recorded_and_export_to_results(tmp_path: Path) -> None:
             assert over["score"] == 0
             await ws.send_json({"type": "restart"})
             again = await frame(ws, "hello")
-            assert again["game_id"] != hello["game_id"] and again["tick"] == 0
+            assert again["game_id"] != hello["game_id"]
+            assert again["tick"] == 0
 
     run(go())
     db_path = tmp_path / "games.sqlite"
@@ -337,8 +351,10 @@ def test_games_are_recorded_and_export_to_results(tmp_path: Path) -> None:
     assert games[0][1:] == ("finished", 24, "cramped_room", "test")
     first = games[0][0]
     ticks = db.execute("SELECT tick, state, actions FROM ticks WHERE game_id=? ORDER BY tick", (first,)).fetchall()
-    assert [t[0] for t in ticks] == list(range(25)) and ticks[0][2] is None
-    assert json.loads(ticks[1][1])["timestep"] == 1 and len(json.loads(ticks[1][2])) == 2
+    assert [t[0] for t in ticks] == list(range(25))
+    assert ticks[0][2] is None
+    assert json.loads(ticks[1][1])["timestep"] == 1
+    assert len(json.loads(ticks[1][2])) == 2
     roles = db.execute("SELECT role, kind, text, tick FROM messages WHERE game_id=? ORDER BY id", (first,)).fetchall()
     assert ("human", "chat", "hello robot") in [r[:3] for r in roles]
     assert ("agent", "instruction", "Please bring a dish.") in [r[:3] for r in roles]
@@ -363,11 +379,14 @@ def test_games_are_recorded_and_export_to_results(tmp_path: Path) -> None:
         "latency",
     ):
         assert key in rec, key
-    assert rec["team"] == "test+human" and rec["partners"][1]["name"] == "human" and rec["instructions"] == 1
+    assert rec["team"] == "test+human"
+    assert rec["partners"][1]["name"] == "human"
+    assert rec["instructions"] == 1
     assert rec["latency"]["p0.act"]["n"] >= 20
     record_key(rec)
     trajectory = load_trajectory(out, 0)
-    assert len(trajectory["states"]) == 25 and len(trajectory["actions"]) == 24
+    assert len(trajectory["states"]) == 25
+    assert len(trajectory["actions"]) == 24
     assert trajectory["states"][0] == json.loads(ticks[0][1])
     assert any(m["text"] == "hello robot" for m in trajectory["messages"])
     assert export_jsonl(db_path, out, ("finished", "interrupted")) == 2
@@ -383,7 +402,8 @@ def test_game_rules_without_a_server() -> None:
     while game._future is not None and not game._future.done() and time.monotonic() < deadline:
         time.sleep(0.005)
     result = game.advance()
-    assert result.actions == (ACTION_STAY, 1) and game.state.players[HUMAN].position == (3, 2)
+    assert result.actions == (ACTION_STAY, 1)
+    assert game.state.players[HUMAN].position == (3, 2)
     with pytest.raises(UserError, match="unknown action .jump."):
         game.set_action("jump")
     with pytest.raises(UserError, match="empty message"):
@@ -393,7 +413,8 @@ def test_game_rules_without_a_server() -> None:
     with pytest.raises(UserError, match="too many"):
         game.add_chat("one more")
     game.advance()
-    assert game.advance().over and game.status == "finished"
+    assert game.advance().over
+    assert game.status == "finished"
 
 
 # ----------------------------------------------------------------------------- study
@@ -427,20 +448,24 @@ def test_study_ratings_are_stored_and_reported(tmp_path: Path, capsys: pytest.Ca
         app = make_study_app(StudyConfig(str(frames), str(db_path)))
         async with TestClient(TestServer(app)) as client:
             r = await client.get("/study", allow_redirects=False)
-            assert r.status == 302 and "participant=" in r.headers["Location"]
+            assert r.status == 302
+            assert "participant=" in r.headers["Location"]
             assert (await client.get("/study?participant=p1")).status == 200
             data = await (await client.get("/api/study/items?participant=p1")).json()
-            assert [i["id"] for i in data["items"]] == ids and data["rated"] == []
+            assert [i["id"] for i in data["items"]] == ids
+            assert data["rated"] == []
             assert data["items"][0]["instruction"] == "Instruction 0"
             png = await client.get(data["items"][0]["image"])
-            assert png.status == 200 and (await png.read())[:4] == b"\x89PNG"
+            assert png.status == 200
+            assert (await png.read())[:4] == b"\x89PNG"
             assert (await client.get("/study/frames/../../etc/passwd.png")).status == 404
             assert (await client.get("/study/frames/nope.png")).status == 404
             ratings = [("p1", ids[0], 5, 4), ("p2", ids[0], 3, 4), ("p1", ids[1], 2, 1), ("p2", ids[1], 4, 5)]
             for participant, item, reas, cons in [("p1", ids[0], 1, 1), *ratings]:
                 body = {"participant": participant, "item": item, "reasonability": reas, "consistency": cons}
                 r = await client.post("/api/study/ratings", json=body)
-                assert r.status == 200 and (await r.json())["ok"]
+                assert r.status == 200
+                assert (await r.json())["ok"]
             for bad in (
                 {"participant": "p1", "item": ids[0], "reasonability": 6, "consistency": 1},
                 {"participant": "p1", "item": ids[0], "reasonability": True, "consistency": 1},
@@ -449,7 +474,8 @@ def test_study_ratings_are_stored_and_reported(tmp_path: Path, capsys: pytest.Ca
                 [1, 2],
             ):
                 r = await client.post("/api/study/ratings", json=bad)
-                assert r.status == 400 and not (await r.json())["ok"]
+                assert r.status == 400
+                assert not (await r.json())["ok"]
             json_type = {"Content-Type": "application/json"}
             r = await client.post("/api/study/ratings", data=b"{not json", headers=json_type)
             assert r.status == 400
@@ -463,9 +489,12 @@ def test_study_ratings_are_stored_and_reported(tmp_path: Path, capsys: pytest.Ca
     run(go())
     rows = summarize(db_path)
     assert [r.item for r in rows] == [*ids, "All"]
-    assert rows[0].n == 2 and rows[0].reasonability_mean == 4.0 and rows[0].consistency_mean == 4.0
+    assert rows[0].n == 2
+    assert rows[0].reasonability_mean == 4.0
+    assert rows[0].consistency_mean == 4.0
     assert rows[0].reasonability_sd == pytest.approx(2**0.5)
-    assert rows[1].reasonability_mean == 3.0 and rows[-1].n == 4
+    assert rows[1].reasonability_mean == 3.0
+    assert rows[-1].n == 4
     out = tmp_path / "report"
     assert main(["study", "report", "--db", str(db_path), "--out", str(out)]) == 0
     printed = capsys.readouterr().out
