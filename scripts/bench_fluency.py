@@ -12,6 +12,7 @@ import argparse
 import random
 import time
 from collections.abc import Callable
+from typing import Any
 
 from overcooked_pz.analysis import _collision_points_reference, collision_points, teaming_fluency
 from overcooked_pz.constants import COUNTER, DISH_DISPENSER, FLOOR, ONION_DISPENSER, POT, SERVING, TOMATO_DISPENSER
@@ -19,12 +20,12 @@ from overcooked_pz.layout import Layout, flood, load_layout, parse_grid, shipped
 from overcooked_pz.recipes import Recipe
 
 
-def time_one(fn: Callable[[Layout], object], layout: Layout, repeat: int) -> float:
-    """Best wall time of ``repeat`` calls, in seconds (best resists noise)."""
+def time_one(fn: Callable[[Any], object], arg: Any, repeat: int) -> float:
+    """Best wall time of ``repeat`` calls ``fn(arg)``, in seconds (best resists noise)."""
     best = float("inf")
     for _ in range(repeat):
         start = time.perf_counter()
-        fn(layout)
+        fn(arg)
         best = min(best, time.perf_counter() - start)
     return best
 

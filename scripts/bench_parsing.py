@@ -8,8 +8,9 @@ seconds on a key followed by a long run of spaces: 0.4 s at 20 kB, growing with 
 from __future__ import annotations
 
 import re
-import time
 from collections.abc import Callable
+
+from bench_fluency import time_one  # run as a script: scripts/ is on the path
 
 from monta.parsing import MAX_OUTPUT_CHARS, _repair_json, extract_json, parse_choice, parse_subtask_answer
 from overcooked_pz.tasks import Subtask
@@ -20,15 +21,6 @@ OPTIONS = (Subtask("pickup_onion", (0, 1)), Subtask("deliver_soup", (4, 3)))
 def _old_bare_keys(blob: str) -> str:
     """The bare-key regex ``_repair_json`` used before (quadratic on ``{a`` and many spaces)."""
     return re.sub(r"([{,]\s*)([A-Za-z_][\w ]*?)\s*:", r'\1"\2":', blob)
-
-
-def best(fn: Callable[[str], object], text: str, repeat: int = 3) -> float:
-    out = float("inf")
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn(text)
-        out = min(out, time.perf_counter() - start)
-    return out
 
 
 def all_parsers(text: str) -> None:
@@ -51,15 +43,15 @@ def main() -> int:
     for kind, make in inputs.items():
         for size in (1_000, 4_000, 16_000):
             text = make(size)
-            parsers = best(all_parsers, text)
-            new = best(_repair_json, text)
-            old = best(_old_bare_keys, text, 1)
+            parsers = time_one(all_parsers, text, 3)
+            new = time_one(_repair_json, text, 3)
+            old = time_one(_old_bare_keys, text, 1)
             print(
                 f"{kind:<14} {size / 1e3:>5.0f}  {1e3 * parsers:>10.2f}  {1e3 * parsers / (size / 1e3):>7.3f}"
                 f"  {1e3 * new:>9.2f}  {1e3 * old:>12.1f}  {old / new:>5.2f}x"
             )
     text = "{a" + " " * 200_000
-    print(f"200 kB of '{{a' and spaces: all parsers {1e3 * best(all_parsers, text):.1f} ms (capped)")
+    print(f"200 kB of '{{a' and spaces: all parsers {1e3 * time_one(all_parsers, text, 3):.1f} ms (capped)")
     return 0
 
 
