@@ -142,7 +142,7 @@ class OvercookedState:
                 objects[pos] = object_from_dict(o, f"objects[{k}]", recipe_time)
             orders = tuple(Recipe.from_dict(r) for r in data.get("all_orders") or []) or ALL_RECIPES
             bonus = tuple(Recipe.from_dict(r) for r in data.get("bonus_orders") or [])
-            timestep = int(data.get("timestep", 0))
+            timestep = _int(data.get("timestep", 0), "timestep")
         except StateError:
             raise
         except (KeyError, TypeError, ValueError, AttributeError, OverflowError) as exc:
@@ -231,6 +231,16 @@ def _check_soup(soup: Soup, where: str) -> None:
         )
 
 
+def _int(value: Any, where: str) -> int:
+    """An integer field (a whole float such as ``3.0`` too); infinity, NaN and text are refused
+    naming the field, not with ``int()``'s OverflowError."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise StateError(f"expected an integer, got {value!r}", where)
+    if isinstance(value, float) and not (value.is_integer() and abs(value) <= MAX_TICK):
+        raise StateError(f"expected an integer, got {value!r}", where)
+    return int(value)
+
+
 def _pos(value: Any, where: str) -> Pos:
     if (
         not isinstance(value, (list, tuple))
@@ -264,7 +274,7 @@ def object_from_dict(data: Mapping[str, Any], where: str = "object", recipe_time
             raise StateError(
                 f"{where}.state: expected [ingredient, 1..{MAX_INGREDIENTS}, cook time], got {data['state']!r}"
             )
-        tick = -1 if time == 0 else int(time)
+        tick = -1 if time == 0 else _int(time, f"{where}.state")
         return Soup((ingredient,) * int(count), tick, 20 if tick >= 0 else -1)
     ingredients = tuple(i["name"] if isinstance(i, Mapping) else i for i in data.get("_ingredients", []))
     for i in ingredients:
@@ -272,8 +282,8 @@ def object_from_dict(data: Mapping[str, Any], where: str = "object", recipe_time
             raise StateError(f"{where}._ingredients: unknown ingredient {i!r}")
     if len(ingredients) > MAX_INGREDIENTS:
         raise StateError(f"{where}._ingredients: more than {MAX_INGREDIENTS} ingredients")
-    tick = int(data.get("cooking_tick", data.get("_cooking_tick", -1)))
-    cook_time = int(data.get("cook_time", -1) or -1)
+    tick = _int(data.get("cooking_tick", data.get("_cooking_tick", -1)), f"{where}.cooking_tick")
+    cook_time = _int(data.get("cook_time", -1) or -1, f"{where}.cook_time")
     if tick >= 0 and cook_time < 0:
         if not ingredients:
             raise StateError(f"{where}: a cooking soup without ingredients")

@@ -85,7 +85,11 @@ IMPOSSIBLE = {
         },
         r"objects\[0\]\.cooking_tick: 1000000000000000000000000000000 is past the cook time 20",
     ),
-    "infinite timestep": ({"timestep": float("inf")}, r"malformed state: OverflowError"),
+    "infinite timestep": ({"timestep": float("inf")}, r"timestep: expected an integer, got inf"),
+    "infinite cooking tick": (
+        {"objects": [{"name": "soup", "position": [2, 0], "_ingredients": ["onion"], "cooking_tick": float("inf")}]},
+        r"objects\[0\]\.cooking_tick: expected an integer, got inf",
+    ),
     "legacy soup of a billion onions": (
         {"objects": [{"name": "soup", "position": [2, 0], "state": ["onion", 10**9, 0]}]},
         r"objects\[0\]\.state: expected \[ingredient, 1\.\.3, cook time\]",
