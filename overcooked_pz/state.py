@@ -133,15 +133,21 @@ class OvercookedState:
         if not isinstance(data, Mapping):
             raise StateError(f"a state is a mapping with players and objects, got {type(data).__name__}")
         try:
-            players = tuple(_player_from_dict(p, i, recipe_time) for i, p in enumerate(data["players"]))
+            if "players" not in data:
+                raise StateError("missing (a list of players)", "players")
+            raw_players = _list(data["players"], "players")
+            players = tuple(
+                _player_from_dict(_mapping(p, f"players[{i}]"), i, recipe_time) for i, p in enumerate(raw_players)
+            )
             objects: dict[Pos, Obj] = {}
-            for k, o in enumerate(data.get("objects", [])):
+            for k, o in enumerate(_list(data.get("objects", []), "objects")):
+                o = _mapping(o, f"objects[{k}]")
                 pos = _pos(o.get("position"), f"objects[{k}].position")
                 if pos in objects:
                     raise StateError(f"objects[{k}]: two objects at {pos}")
                 objects[pos] = object_from_dict(o, f"objects[{k}]", recipe_time)
-            orders = tuple(Recipe.from_dict(r) for r in data.get("all_orders") or []) or ALL_RECIPES
-            bonus = tuple(Recipe.from_dict(r) for r in data.get("bonus_orders") or [])
+            orders = _recipes(data.get("all_orders"), "all_orders") or ALL_RECIPES
+            bonus = _recipes(data.get("bonus_orders"), "bonus_orders")
             timestep = _int(data.get("timestep", 0), "timestep")
         except StateError:
             raise
@@ -231,6 +237,30 @@ def _check_soup(soup: Soup, where: str) -> None:
         )
 
 
+def _list(value: Any, where: str) -> list[Any]:
+    if not isinstance(value, list | tuple):
+        raise StateError(f"expected a list, got {value!r:.60}", where)
+    return list(value)
+
+
+def _mapping(value: Any, where: str) -> Mapping[str, Any]:
+    if not isinstance(value, Mapping):
+        raise StateError(f"expected a mapping, got {value!r:.60}", where)
+    return value
+
+
+def _recipes(value: Any, where: str) -> tuple[Recipe, ...]:
+    out = []
+    for k, raw in enumerate(_list(value or [], where)):
+        try:
+            out.append(Recipe.from_dict(_mapping(raw, f"{where}[{k}]")))
+        except StateError:
+            raise
+        except (KeyError, TypeError, ValueError) as exc:
+            raise StateError(f"not a recipe ({exc})", f"{where}[{k}]") from None
+    return tuple(out)
+
+
 def _int(value: Any, where: str) -> int:
     """An integer field (a whole float such as ``3.0`` too); infinity, NaN and text are refused
     naming the field, not with ``int()``'s OverflowError."""
@@ -258,7 +288,11 @@ def _player_from_dict(data: Mapping[str, Any], index: int, recipe_time: Any) -> 
     if orientation not in DIRECTIONS:
         raise StateError(f"{where}.orientation: {list(orientation)} is not one of {[list(d) for d in DIRECTIONS]}")
     held = data.get("held_object")
-    obj = None if held is None else object_from_dict(held, f"{where}.held_object", recipe_time)
+    obj = (
+        None
+        if held is None
+        else object_from_dict(_mapping(held, f"{where}.held_object"), f"{where}.held_object", recipe_time)
+    )
     return PlayerState(pos, orientation, obj)
 
 
@@ -269,17 +303,19 @@ def object_from_dict(data: Mapping[str, Any], where: str = "object", recipe_time
     if name != SOUP:
         return ITEMS[name]
     if "state" in data:  # legacy soup representation: [ingredient, count, cook time]
-        ingredient, count, time = data["state"]
-        if ingredient not in INGREDIENTS or not 0 < int(count) <= MAX_INGREDIENTS:
+        legacy = _list(data["state"], f"{where}.state")
+        ingredient, count, time = legacy if len(legacy) == 3 else (None, 0, 0)
+        if ingredient not in INGREDIENTS or isinstance(count, bool) or count not in range(1, MAX_INGREDIENTS + 1):
             raise StateError(
                 f"{where}.state: expected [ingredient, 1..{MAX_INGREDIENTS}, cook time], got {data['state']!r}"
             )
         tick = -1 if time == 0 else _int(time, f"{where}.state")
         return Soup((ingredient,) * int(count), tick, 20 if tick >= 0 else -1)
-    ingredients = tuple(i["name"] if isinstance(i, Mapping) else i for i in data.get("_ingredients", []))
+    raw = _list(data.get("_ingredients", []), f"{where}._ingredients")
+    ingredients = tuple(i.get("name") if isinstance(i, Mapping) else i for i in raw)
     for i in ingredients:
-        if i not in INGREDIENTS:
-            raise StateError(f"{where}._ingredients: unknown ingredient {i!r}")
+        if not isinstance(i, str) or i not in INGREDIENTS:
+            raise StateError(f"{where}._ingredients: unknown ingredient {i!r:.40} (known: {', '.join(INGREDIENTS)})")
     if len(ingredients) > MAX_INGREDIENTS:
         raise StateError(f"{where}._ingredients: more than {MAX_INGREDIENTS} ingredients")
     tick = _int(data.get("cooking_tick", data.get("_cooking_tick", -1)), f"{where}.cooking_tick")

@@ -230,7 +230,8 @@ def test_mutated_state_loads_or_raises_state_error(seed: int, count: int, cookin
     env = overcooked_pz.parallel_env(layout=LAYOUT)
     try:
         env.reset(options={"state": data})
-    except StateError:
+    except StateError as exc:
+        assert not str(exc).startswith("malformed state"), "the refusal names the field, not a Python error"
         return
     check_state(env.state, env.layout)  # what loaded is possible, so the engine can use it
     observations, *_ = env.step({a: 5 for a in env.agents})
