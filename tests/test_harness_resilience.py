@@ -276,7 +276,7 @@ def test_sigterm_stops_the_workers_keeps_records_and_says_one_line(tmp_path: Pat
     stderr = (tmp_path / "stderr.txt").read_text()
     assert proc.returncode == 143
     lines = [line for line in stderr.splitlines() if line.strip()]
-    assert lines[-1].startswith("overcooked-pz sweep: SIGTERM: stopped the workers; ")
+    assert lines[-1].startswith("overcooked-pz sweep: SIGTERM: stopped; ")
     assert "Traceback" not in stderr
     assert _wait_for(lambda: not _alive(workers), 10), f"still alive: {_alive(workers)}"
     records = load_records(results)

@@ -85,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
             )
     except SweepInterrupted as stop:
         print(
-            f"overcooked-pz sweep: {stop.reason}: stopped the workers; {stop.ran} episode(s) finished in this run"
+            f"overcooked-pz sweep: {stop.reason}: stopped; {stop.ran} episode(s) finished in this run"
             f" are saved in {stop.path}; rerun the same command to resume",
             file=sys.stderr,
         )

@@ -5,6 +5,7 @@ pool or on Ray, into a resumable JSON Lines results file, with reports and repla
 |---|---|
 | :mod:`~overcooked_pz.harness.config` | ``load_config(path) -> SweepConfig`` (validated, frozen) |
 | :mod:`~overcooked_pz.harness.runner` | ``run_episode(EpisodeSpec) -> record`` |
+| :mod:`~overcooked_pz.harness.keys` | an episode's key: identity plus settings hashes (resume) |
 | :mod:`~overcooked_pz.harness.results` | ``ResultsFile``: append + fsync, resume, torn-line repair |
 | :mod:`~overcooked_pz.harness.executors` | ``run_sweep(config, executor=..., workers=...)`` |
 | :mod:`~overcooked_pz.harness.report` | ``write_report(records, out_dir)``: table, CSV, plots |
