@@ -39,6 +39,7 @@ POLICIES: Mapping[str, Callable[..., Policy]] = MappingProxyType(
         "instructable": InstructableGreedy,
         "random": RandomAgent,
         "stay": StayAgent,
+        "joint": LazyPolicy("baselines.joint:JointPlanner"),
         "saa": LazyPolicy("baselines.saa:SAA"),
         "monta": LazyPolicy("monta.agent:MonTA"),
     }

@@ -1,0 +1,297 @@
+"""The centralized joint planner: one planner controls both players, the ceiling of each layout.
+
+Why it is a ceiling rather than a partner: it sees both players' next subtasks and plans both
+paths together, so it never picks a pair of jobs whose paths cannot both be walked, and no
+player ever waits on the other by accident. Each tick it
+
+1. keeps the committed pair of subtasks until the kitchen's task state changes (something picked
+   up, put down, cooked, delivered) or a committed subtask stops being valid, then re-assigns:
+   the pairs of :func:`~overcooked_pz.tasks.optimal_assignment` in order of estimated time to
+   the next delivery, each planned jointly with :func:`~overcooked_pz.planning.cbs` to the
+   subtasks' stand cells (a player without a subtask parks where it costs its partner least),
+   the first ``candidates`` pairs compared by estimate plus the delay the joint plan adds;
+2. replans the two paths with CBS from where the players stand, and plays its own player's
+   next step: a move, a wait, a turn towards the target, or the interact.
+
+Both seats run this same deterministic computation on the same states, so they agree without
+talking (CBS is bounded by expanded nodes, never by wall time, for that reason). Use it in
+both seats: ``partners: [{name: joint}, {name: joint}]``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+from baselines.greedy import waiting_cells
+from overcooked_pz.constants import ACTION_INTERACT, ACTION_STAY, DIRECTION_ACTION, DIRECTIONS, Pos
+from overcooked_pz.layout import Layout
+from overcooked_pz.planning.bfs import distances
+from overcooked_pz.planning.cbs import NoPlanError, cbs
+from overcooked_pz.policy import Policy
+from overcooked_pz.state import OvercookedState, Soup
+from overcooked_pz.tasks import (
+    DROP_ITEM,
+    PICKUP_ITEM,
+    Subtask,
+    estimate_delivery_time,
+    greedy_choices,
+    interact_cost,
+    region,
+    subtasks_conflict,
+    valid_subtasks,
+)
+
+PARKING_CANDIDATES = 6
+"""Cells an idle player considers to park on (its own cell first, then the nearest quiet cells)."""
+IDLE_COST = 40.0
+"""The first-step cost given to parking, so that a player only idles when its work would delay
+the team's next delivery."""
+HANDOFF_COST = 20.0
+"""Extra first-step cost of a hand-off over a counter that the greedy rules did not propose."""
+TIE_WEIGHT = 0.01
+"""Weight of the summed first-step costs beside the estimated time to the next delivery."""
+CBS_NODES = 400
+"""Constraint-tree nodes per joint plan: bounded by count, so both seats compute the same plan."""
+
+
+@dataclass(frozen=True)
+class JointPlan:
+    """The committed pair of subtasks and the stand (or parking) cell of each player."""
+
+    subtasks: tuple[Subtask | None, Subtask | None]
+    goals: tuple[Pos, Pos]
+    score: float
+
+
+def task_signature(state: OvercookedState) -> tuple[Any, ...]:
+    """What the task assignment depends on: held items and objects, not cooking progress (a soup
+    counts as cooking or ready)."""
+    held = tuple(p.held.name if p.held else None for p in state.players)
+    objects = []
+    for pos, obj in sorted(state.objects.items()):
+        if isinstance(obj, Soup):
+            objects.append((pos, obj.name, obj.ingredients, obj.is_idle, obj.is_ready))
+        else:
+            objects.append((pos, obj.name))
+    return held, tuple(objects)
+
+
+def stand_cells(layout: Layout, target: Pos, reach: frozenset[Pos]) -> list[Pos]:
+    """Floor cells next to ``target`` that the player can reach (where it stands to interact)."""
+    return [c for dx, dy in DIRECTIONS if (c := (target[0] + dx, target[1] + dy)) in reach]
+
+
+def parking_cells(layout: Layout, position: Pos) -> list[Pos]:
+    """The player's own cell, then the nearest quiet cells of its region; in corridors with no
+    quiet cell, the nearest cells of any kind (a dead end or a bend out of the partner's way)."""
+    dist = distances(layout, position)
+    quiet = sorted((c for c in waiting_cells(layout, position) if c != position), key=lambda c: (dist.get(c, 99), c))
+    near = sorted((c for c in dist if c != position and c not in quiet), key=lambda c: (dist[c], c))
+    return [position, *(quiet + near)[: PARKING_CANDIDATES - 1]]
+
+
+def joint_paths(layout: Layout, starts: tuple[Pos, Pos], goals: tuple[Pos, Pos]) -> tuple[tuple[Pos, ...], ...] | None:
+    """Both players' collision-free timed paths (None when CBS finds none within its node budget)."""
+    if goals[0] == goals[1]:
+        return None
+    try:
+        result = cbs(layout, starts=list(starts), goals=list(goals), max_nodes=CBS_NODES, time_limit=60.0)
+    except NoPlanError:
+        return None
+    return tuple(tuple(path) for path in result.paths)
+
+
+class PathCache:
+    """Joint paths of one layout by (starts, goals): the assignment and the step ask for the same
+    plans many times within an episode."""
+
+    def __init__(self, layout: Layout, size: int = 4096) -> None:
+        self.layout = layout
+        self._paths = lru_cache(maxsize=size)(lambda starts, goals: joint_paths(layout, starts, goals))
+
+    def __call__(self, starts: tuple[Pos, Pos], goals: tuple[Pos, Pos]) -> tuple[tuple[Pos, ...], ...] | None:
+        return self._paths(starts, goals)
+
+
+def _goal_options(layout: Layout, state: OvercookedState, agent: int, subtask: Subtask | None) -> list[Pos]:
+    position = state.players[agent].position
+    if subtask is None or subtask.target is None:
+        return parking_cells(layout, position)
+    return stand_cells(layout, subtask.target, region(layout, position))
+
+
+def plan_pair(
+    paths_of: PathCache, state: OvercookedState, pair: tuple[Subtask | None, Subtask | None], estimate: float
+) -> JointPlan | None:
+    """The best stand / parking cells for ``pair`` and its score: the estimated time to the next
+    delivery plus what the joint paths add to the players' separate shortest walks."""
+    layout = paths_of.layout
+    starts = (state.players[0].position, state.players[1].position)
+    dist = [distances(layout, s) for s in starts]
+    best: JointPlan | None = None
+    for g0 in _goal_options(layout, state, 0, pair[0]):
+        for g1 in _goal_options(layout, state, 1, pair[1]):
+            paths = paths_of(starts, (g0, g1))
+            if paths is None:
+                continue
+            delay = 0.0
+            for k, (goal, path) in enumerate(zip((g0, g1), paths)):
+                if pair[k] is not None:
+                    delay += _arrival(path) - dist[k].get(goal, math.inf)
+                else:
+                    delay += 0.1 * _arrival(path)  # idle: parking close by is cheaper
+            score = estimate + delay
+            if best is None or score < best.score:
+                best = JointPlan(pair, (g0, g1), score)
+    return best
+
+
+def _arrival(path: Sequence[Pos]) -> int:
+    """Steps until the path reaches its last cell for good."""
+    last = len(path) - 1
+    while last > 0 and path[last - 1] == path[-1]:
+        last -= 1
+    return last
+
+
+def candidate_pairs(
+    layout: Layout, state: OvercookedState, old_dynamics: bool = False, handoffs: bool = False
+) -> list[tuple[tuple[Subtask | None, Subtask | None], float]]:
+    """Every non-conflicting pair of the players' greedy options (or parking), with its estimated
+    time to the next delivery, best first. The greedy rules propose the jobs (so counters are used
+    for hand-offs only where a kitchen needs them); the joint planner chooses among them."""
+    options: list[list[tuple[Subtask | None, float]]] = []
+    for agent in (0, 1):
+        choices = sorted(greedy_choices(layout, state, agent, old_dynamics), key=lambda o: (o[1], o[0].sort_key))
+        extra = _extra_handoffs(layout, state, agent, choices, old_dynamics) if handoffs else []
+        options.append([*choices, *extra, (None, IDLE_COST)])
+    pairs = []
+    for a, cost_a in options[0]:
+        for b, cost_b in options[1]:
+            if subtasks_conflict(layout, state, a, b) is not None:
+                continue
+            estimate = estimate_delivery_time(layout, state, (a, b), old_dynamics)
+            # Ties on the next delivery are common (the other player's job does not change it):
+            # then the cheaper first steps win, so nobody idles while there is work.
+            pairs.append(((a, b), estimate + TIE_WEIGHT * (cost_a + cost_b)))
+    pairs.sort(key=lambda p: (p[1], str(p[0])))
+    return pairs
+
+
+def _extra_handoffs(
+    layout: Layout,
+    state: OvercookedState,
+    agent: int,
+    choices: Sequence[tuple[Subtask, float]],
+    old_dynamics: bool,
+) -> list[tuple[Subtask, float]]:
+    """Hand-offs the greedy rules do not offer in a connected kitchen: put the held item on one of
+    the two nearest free counters reachable from two sides, or take an item off a counter. In a 1-wide corridor they are
+    the only way past the partner; their extra cost keeps them for when nothing else is feasible."""
+    player = state.players[agent]
+    proposed = {s for s, _ in choices}
+    extra: list[tuple[Subtask, float]] = []
+    valid = [s for s in valid_subtasks(layout, state, agent, old_dynamics) if s not in proposed]
+    drops = [s for s in valid if s.kind == DROP_ITEM and _between_cells(layout, s.target)]
+    drops.sort(key=lambda s: (interact_cost(layout, player, s.target), s.sort_key))
+    extra += [(s, interact_cost(layout, player, s.target) + HANDOFF_COST) for s in drops[:2]]
+    pickups = [s for s in valid if s.kind == PICKUP_ITEM]
+    extra += [(s, interact_cost(layout, player, s.target) + HANDOFF_COST) for s in pickups]
+    return extra
+
+
+def _between_cells(layout: Layout, counter: Pos | None) -> bool:
+    """Whether a counter can be reached from two sides (a hand-off spot between two corridors)."""
+    assert counter is not None
+    return sum((counter[0] + dx, counter[1] + dy) in layout.floor for dx, dy in DIRECTIONS) >= 2
+
+
+def assign(paths_of: PathCache, state: OvercookedState, old_dynamics: bool = False, candidates: int = 6) -> JointPlan:
+    """The committed pair for this state: the best of the first ``candidates`` feasible pairs of
+    the greedy options; only when those leave both players idle, hand-offs over counters too."""
+    for handoffs in (False, True):
+        plans: list[JointPlan] = []
+        for pair, estimate in candidate_pairs(paths_of.layout, state, old_dynamics, handoffs):
+            plan = plan_pair(paths_of, state, pair, estimate)
+            if plan is not None:
+                plans.append(plan)
+            if len(plans) >= candidates:
+                break
+        best = min(plans, key=lambda p: (p.score, str(p.subtasks))) if plans else None
+        if best is not None and best.subtasks != (None, None):
+            return best
+    return best or JointPlan((None, None), starts_of(state), math.inf)
+
+
+def starts_of(state: OvercookedState) -> tuple[Pos, Pos]:
+    return state.players[0].position, state.players[1].position
+
+
+def still_valid(layout: Layout, state: OvercookedState, plan: JointPlan, old_dynamics: bool) -> bool:
+    """Whether each committed subtask is still among the player's valid subtasks."""
+    for agent, subtask in enumerate(plan.subtasks):
+        if subtask is not None and subtask not in valid_subtasks(layout, state, agent, old_dynamics):
+            return False
+    return True
+
+
+def next_action(paths_of: PathCache, state: OvercookedState, plan: JointPlan, agent: int) -> int:
+    """The player's action this tick: follow the joint path; at the stand cell turn to the target,
+    then interact."""
+    paths = paths_of(starts_of(state), plan.goals)
+    player = state.players[agent]
+    if paths is None:
+        return ACTION_STAY
+    path = paths[agent]
+    nxt = path[1] if len(path) > 1 else path[0]
+    if nxt != player.position:
+        return DIRECTION_ACTION[(nxt[0] - player.position[0], nxt[1] - player.position[1])]
+    subtask = plan.subtasks[agent]
+    if subtask is None or subtask.target is None or player.position != plan.goals[agent]:
+        return ACTION_STAY
+    facing = (subtask.target[0] - player.position[0], subtask.target[1] - player.position[1])
+    if player.orientation == facing:
+        return ACTION_INTERACT
+    return DIRECTION_ACTION[facing]
+
+
+class JointPlanner(Policy):
+    """One seat of the centralized joint-planner team (put it in both seats).
+
+    ``candidates``: how many feasible pairs of subtasks to compare by estimate plus joint delay.
+    """
+
+    name = "joint"
+
+    def __init__(self, candidates: int = 6, old_dynamics: bool = False) -> None:
+        super().__init__()
+        if int(candidates) < 1:
+            raise ValueError(f"joint: candidates must be at least 1, got {candidates!r}")
+        self.candidates = int(candidates)
+        self.old_dynamics = bool(old_dynamics)
+        self._plan: JointPlan | None = None
+        self._signature: tuple[Any, ...] | None = None
+        self._paths: PathCache | None = None
+
+    def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
+        super().reset(layout, index, seed)
+        self._plan = None
+        self._signature = None
+        self._paths = PathCache(layout)
+
+    def act(self, state: OvercookedState, clock: Any) -> int:
+        assert self.layout is not None and self._paths is not None
+        signature = task_signature(state)
+        if (
+            self._plan is None
+            or signature != self._signature
+            or not still_valid(self.layout, state, self._plan, self.old_dynamics)
+        ):
+            self._plan = assign(self._paths, state, self.old_dynamics, self.candidates)
+            self._signature = signature
+            self.stats.count("assignments")
+        return next_action(self._paths, state, self._plan, self.index)

@@ -1,0 +1,69 @@
+"""The centralized joint planner: both seats agree, it never deadlocks where two greedy agents do."""
+
+from __future__ import annotations
+
+import pytest
+
+import overcooked_pz
+from baselines import make_policy
+from baselines.joint import JointPlanner, candidate_pairs, parking_cells
+from overcooked_pz.rules import step
+from overcooked_pz.tasks import subtasks_conflict
+
+
+def play(layout_name: str, names: tuple[str, str], ticks: int = 400) -> tuple[int, list[tuple]]:
+    layout = overcooked_pz.load_layout(layout_name)
+    env = overcooked_pz.parallel_env(layout=layout_name)
+    env.reset(seed=0)
+    state = env.unwrapped.state
+    policies = [make_policy(name) for name in names]
+    for i, policy in enumerate(policies):
+        policy.reset(layout, i, seed=i)
+    score, plans = 0, []
+    for _ in range(ticks):
+        actions = tuple(p.act(state, None) for p in policies)
+        plans.append(tuple(getattr(p, "_plan", None) for p in policies))
+        state, info = step(layout, state, actions)
+        score += int(sum(info.sparse_by_agent))
+    return score, plans
+
+
+def test_both_seats_commit_to_the_same_plan_every_tick() -> None:
+    _, plans = play("monta_19", ("joint", "joint"), ticks=150)
+    disagreements = [t for t, (a, b) in enumerate(plans) if a != b]
+    assert disagreements == []
+
+
+def test_joint_team_delivers_where_two_greedy_agents_deadlock() -> None:
+    greedy, _ = play("monta_27", ("greedy", "greedy"))
+    joint, _ = play("monta_27", ("joint", "joint"))
+    assert greedy == 0
+    assert joint >= 100
+
+
+def test_joint_team_matches_greedy_pair_on_an_open_kitchen() -> None:
+    greedy, _ = play("cramped_room", ("greedy", "greedy"))
+    joint, _ = play("cramped_room", ("joint", "joint"))
+    assert joint >= greedy
+
+
+def test_candidate_pairs_never_conflict_on_the_recipe_dag() -> None:
+    layout = overcooked_pz.load_layout("cramped_room")
+    env = overcooked_pz.parallel_env(layout="cramped_room")
+    env.reset(seed=0)
+    state = env.unwrapped.state
+    pairs = candidate_pairs(layout, state, handoffs=True)
+    conflicting = [pair for pair, _ in pairs if subtasks_conflict(layout, state, *pair) is not None]
+    assert conflicting == []
+
+
+def test_parking_starts_at_the_players_own_cell_and_stays_in_its_region() -> None:
+    layout = overcooked_pz.load_layout("monta_22")
+    cells = parking_cells(layout, (5, 3))
+    assert cells[0] == (5, 3)
+    assert set(cells) <= layout.floor
+
+
+def test_joint_planner_rejects_a_non_positive_candidate_count() -> None:
+    with pytest.raises(ValueError, match="candidates must be at least 1"):
+        JointPlanner(candidates=0)
