@@ -1,45 +1,17 @@
-"""MonTA's module kinds for the scenario evaluator and the agent: one table, imported lazily.
+"""Build one MonTA module of a role from a config entry, for :class:`monta.agent.MonTA`.
 
-``overcooked-pz evaluate-modules`` builds modules with
-:func:`overcooked_pz.scenarios.modules.make_module`; :data:`MONTA_KINDS` is the ``extra``
-registry it takes (and :func:`make` builds one module of a role from a config entry the same
-way, for :class:`monta.agent.MonTA`). Kinds per role:
-
-* monitor: ``embedding``, ``prompted``, ``lora`` (plus the built-in ``oracle``, ``never``);
-* subtask_adapter / path_adapter: ``llm`` (plus ``oracle``).
+MonTA's kinds (monitor: ``embedding``, ``prompted``, ``lora``; subtask_adapter / path_adapter:
+``llm``) register through the entry-point group ``overcooked_pz.modules`` in ``pyproject.toml``,
+so :func:`overcooked_pz.scenarios.modules.make_module` (and ``overcooked-pz evaluate-modules``)
+finds them next to the built-in ``oracle`` and ``never`` without importing this package.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-from types import MappingProxyType
+from collections.abc import Mapping
 from typing import Any
 
-from monta.monitors import MONITOR_KINDS, load_kind
 from overcooked_pz.scenarios.modules import make_module
-
-
-def _lazy(dotted: str) -> Callable[..., Any]:
-    """A factory that imports ``module:Name`` when first called (no model code at import)."""
-
-    def factory(**params: Any) -> Any:
-        return load_kind(dotted)(**params)
-
-    factory.__name__ = factory.__qualname__ = dotted.rpartition(":")[2]
-    factory.__doc__ = f"Builds {dotted} (imported on first use)."
-    return factory
-
-
-MONTA_KINDS: Mapping[str, Mapping[str, Callable[..., Any]]] = MappingProxyType(
-    {
-        "monitor": MappingProxyType(
-            {k: _lazy(v) for k, v in MONITOR_KINDS.items() if k in ("embedding", "prompted", "lora")}
-        ),
-        "subtask_adapter": MappingProxyType({"llm": _lazy("monta.adapters:LLMSubtaskAdapter")}),
-        "path_adapter": MappingProxyType({"llm": _lazy("monta.adapters:LLMPathAdapter")}),
-    }
-)
-"""Role -> kind -> factory: the ``extra`` registry of ``make_module``/``load_eval_config``."""
 
 
 def make(role: str, spec: Mapping[str, Any] | str | Any | None) -> Any:
@@ -49,7 +21,7 @@ def make(role: str, spec: Mapping[str, Any] | str | Any | None) -> Any:
         return spec
     if isinstance(spec, str):
         spec = {"kind": spec}
-    return make_module(role, spec, MONTA_KINDS)
+    return make_module(role, spec)
 
 
-__all__ = ["MONTA_KINDS", "make"]
+__all__ = ["make"]

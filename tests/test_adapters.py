@@ -9,7 +9,7 @@ import pytest
 
 from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter, match_path_answer, subtask_choice_labels
 from monta.backends import FakeBackend, ResultCache
-from monta.modules import MONTA_KINDS, make
+from monta.modules import make
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.evaluate import subtask_success
 from overcooked_pz.scenarios.frame import Situation
@@ -100,7 +100,7 @@ def test_path_answers_are_clamped_to_listed_cells(labelled: list[Any]) -> None:
 
 
 def test_monta_kinds_plug_into_the_scenario_registry() -> None:
-    adapter = make_module("path_adapter", {"kind": "llm", "backend": {"kind": "fake"}}, MONTA_KINDS)
+    adapter = make_module("path_adapter", {"kind": "llm", "backend": {"kind": "fake"}})
     assert isinstance(adapter, LLMPathAdapter)
     assert isinstance(make("subtask_adapter", {"kind": "llm", "backend": {"kind": "fake"}}), LLMSubtaskAdapter)
     assert make("monitor", None) is None

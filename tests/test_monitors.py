@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from monta.backends import FakeBackend, ResultCache, make_backend
-from monta.monitors import MONITOR_KINDS, make_monitor
+from monta.monitors import make_monitor
 from monta.monitors.embedding import (
     EmbeddingMonitor,
     ExampleSet,
@@ -123,11 +123,10 @@ def _raise(*_: Any, **__: Any) -> Any:
 
 
 def test_registry_builds_monitors_lazily() -> None:
-    assert MONITOR_KINDS["lora"] == "monta.monitors.lora:LoRAMonitor"
     assert isinstance(make_monitor("oracle"), OracleMonitor)
     built = make_monitor({"kind": "prompted", "backend": {"kind": "fake"}})
     assert isinstance(built, PromptedMonitor)
-    with pytest.raises(UserError, match="unknown monitor kind"):
+    with pytest.raises(UserError, match="unknown kind 'psychic'"):
         make_monitor({"kind": "psychic"})
 
 

@@ -8,7 +8,7 @@ from typing import Any
 import pytest
 
 from baselines import make_policy, policy_parameters
-from baselines.saa import SAA, saa_options
+from monta.saa import SAA, saa_options
 from monta.agent import MonTA, handoff_counter, partner_intent
 from monta.backends import FakeBackend, ResultCache
 from monta.backends.base import NormalPrompt, OptionScores

@@ -15,7 +15,8 @@ A sweep is teams x layouts x seeds x clocks::
     output: runs/quickstart/results.jsonl   # the default: runs/NAME/results.jsonl
     ray: {address: auto}
 
-A partner ``name`` is a registered policy (``baselines.make_policy``) or ``module:Class`` for a
+A partner ``name`` is a registered policy (entry-point group ``overcooked_pz.policies``, see
+:mod:`overcooked_pz.plugins`) or ``module:Class`` for a
 :class:`~overcooked_pz.policy.Policy` of your own.
 """
 
@@ -23,7 +24,6 @@ from __future__ import annotations
 
 import difflib
 import hashlib
-import importlib
 import json
 import re
 from collections.abc import Mapping, Sequence
@@ -36,51 +36,31 @@ from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import LayoutError, layout_names, load_layout
+from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
 from overcooked_pz.yaml_io import read_yaml
 
-DOCUMENTED_POLICIES = ("greedy", "instructable", "random", "stay")
-"""Names the baselines registry is documented to hold (used if it cannot list its own)."""
 TOP_LEVEL = ("name", "teams", "layouts", "seeds", "clocks", "horizon", "old_dynamics", "record", "output", "ray")
 
 
 # ----------------------------------------------------------------------------- policies
 def known_policy_names() -> tuple[str, ...]:
-    """The registry's policy names (``baselines``), however that package chooses to list them."""
-    try:
-        baselines = importlib.import_module("baselines")
-    except ImportError:
-        return DOCUMENTED_POLICIES
-    lister = getattr(baselines, "policy_names", None) or getattr(baselines, "available_policies", None)
-    if callable(lister):
-        return tuple(sorted(lister()))
-    for attr in ("POLICIES", "REGISTRY", "POLICY_REGISTRY"):
-        table = getattr(baselines, attr, None)
-        if isinstance(table, Mapping):
-            return tuple(sorted(table))
-    return DOCUMENTED_POLICIES
+    """The registered policy names (entry-point group ``overcooked_pz.policies``)."""
+    return tuple(POLICIES)
 
 
 def _check_params(name: str, params: Mapping[str, Any], where: str) -> None:
     """Unknown parameter names fail at load time, not in the middle of a sweep."""
-    try:
-        lister = importlib.import_module("baselines").policy_parameters
-        known = list(lister(name))
-    except (ImportError, AttributeError, UserError):
-        return
+    known = policy_parameters(name)
     for key in params:
         if key not in known:
-            close = difflib.get_close_matches(key, known, n=1)
-            hint = f"; did you mean {close[0]!r}?" if close else ""
-            raise UserError(f"{where}.{key}: unknown parameter of {name!r} (known: {', '.join(known) or 'none'}){hint}")
+            raise UserError(
+                f"{where}.{key}: unknown parameter of {name!r} (known: {', '.join(known) or 'none'}){did_you_mean(key, known)}"
+            )
 
 
 def import_policy_class(name: str, where: str) -> type:
     """``package.module:Class`` -> the class, or a UserError naming the field."""
-    module_name, _, attr = name.partition(":")
-    try:
-        cls = getattr(importlib.import_module(module_name), attr)
-    except (ImportError, AttributeError) as exc:
-        raise UserError(f"{where}: cannot import policy {name!r}: {exc}") from None
+    cls = load_object(name, where)
     if not isinstance(cls, type):
         raise UserError(f"{where}: {name!r} is not a class")
     return cls
@@ -255,9 +235,7 @@ def parse_partner(data: Any, where: str, known: Sequence[str]) -> PartnerSpec:
     if ":" in name:
         import_policy_class(name, f"{where}.name")
     elif name not in known:
-        close = difflib.get_close_matches(name, known, n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
-        raise UserError(f"{where}.name: unknown policy {name!r} (known: {', '.join(known)}){hint}")
+        raise UserError(f"{where}.name: unknown policy {name!r} (known: {', '.join(known)}){did_you_mean(name, known)}")
     params = data.get("params") or {}
     if not isinstance(params, Mapping) or not all(isinstance(k, str) for k in params):
         raise UserError(f"{where}.params: expected a mapping of parameter names, got {params!r}")

@@ -21,6 +21,7 @@ from overcooked_pz.constants import ACTION_DIRECTION, NUM_ACTIONS
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import PartnerSpec, SweepConfig, TeamSpec, canonical_json, import_policy_class
 from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.plugins import make_policy, policy_parameters
 from overcooked_pz.policy import Policy
 from overcooked_pz.rules import initial_state, is_collision, step
 from overcooked_pz.state import OvercookedState
@@ -90,7 +91,7 @@ def episodes(config: SweepConfig) -> list[EpisodeSpec]:
 
 # ----------------------------------------------------------------------------- policies
 def build_policy(partner: PartnerSpec) -> Policy:
-    """A fresh policy from the registry (``baselines.make_policy``) or a ``module:Class``,
+    """A fresh policy from the registry (:func:`overcooked_pz.plugins.make_policy`) or a ``module:Class``,
     wrapped in a :class:`DeliberatingPolicy` when the spec asks for it."""
     policy = _bare_policy(partner)
     if partner.deliberate is not None:
@@ -101,10 +102,6 @@ def build_policy(partner: PartnerSpec) -> Policy:
 def _bare_policy(partner: PartnerSpec) -> Policy:
     if ":" in partner.name:
         return import_policy_class(partner.name, partner.name)(**partner.params)
-    try:
-        from baselines import make_policy
-    except ImportError as exc:
-        raise UserError(f"policy {partner.name!r}: the baselines package is not importable ({exc})") from None
     return make_policy(partner.name, **partner.params)
 
 
@@ -113,10 +110,8 @@ def _with_dynamics(partner: PartnerSpec, old_dynamics: bool) -> PartnerSpec:
     if not old_dynamics or ":" in partner.name or "old_dynamics" in partner.params:
         return partner
     try:
-        from baselines import policy_parameters
-
         accepted = policy_parameters(partner.name)
-    except (ImportError, UserError):
+    except UserError:
         return partner
     if "old_dynamics" not in accepted:
         return partner

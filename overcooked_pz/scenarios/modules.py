@@ -8,13 +8,13 @@ module that cannot answer (a model's unparsable text) returns a result with ``fa
 than raising, so one bad answer costs one frame, not the run.
 
 Other implementations (language-model and embedding modules in the ``monta`` package) only need
-these protocols; :data:`MODULE_KINDS` maps config ``kind`` names to factories, and a config may
-also name any factory as ``kind: package.module:factory`` (see :func:`make_module`).
+these protocols and register their kinds through entry points (:mod:`overcooked_pz.plugins`);
+:data:`MODULE_KINDS` holds the built-in ones, and a config may also name any factory as
+``kind: package.module:factory`` (see :func:`make_module`).
 """
 
 from __future__ import annotations
 
-import importlib
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -23,6 +23,7 @@ from typing import Any, Literal, Protocol, runtime_checkable
 
 from overcooked_pz.constants import Pos
 from overcooked_pz.errors import UserError
+from overcooked_pz.plugins import did_you_mean, module_kinds
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.tasks import Subtask
@@ -139,43 +140,29 @@ def _since(start: float) -> float:
 # ------------------------------------------------------------------ registry
 
 
-def _monta_kind(role: str, kind: str) -> Callable[..., Any]:
-    """A kind of the ``monta`` package (:data:`monta.modules.MONTA_KINDS`), imported when built."""
-
-    def factory(**params: Any) -> Any:
-        from monta.modules import MONTA_KINDS
-
-        return MONTA_KINDS[role][kind](**params)
-
-    factory.__name__ = f"monta_{kind}"
-    return factory
-
-
 MODULE_KINDS: Mapping[str, Mapping[str, Callable[..., Any]]] = MappingProxyType(
     {
-        "monitor": MappingProxyType(
-            {
-                "oracle": OracleMonitor,
-                "never": NeverAdaptMonitor,
-                **{k: _monta_kind("monitor", k) for k in ("embedding", "prompted", "lora")},
-            }
-        ),
-        "subtask_adapter": MappingProxyType(
-            {"oracle": OracleSubtaskAdapter, "llm": _monta_kind("subtask_adapter", "llm")}
-        ),
-        "path_adapter": MappingProxyType({"oracle": OraclePathAdapter, "llm": _monta_kind("path_adapter", "llm")}),
+        "monitor": MappingProxyType({"oracle": OracleMonitor, "never": NeverAdaptMonitor}),
+        "subtask_adapter": MappingProxyType({"oracle": OracleSubtaskAdapter}),
+        "path_adapter": MappingProxyType({"oracle": OraclePathAdapter}),
     }
 )
-"""Built-in kinds per role (``embedding``/``prompted``/``lora`` monitors and ``llm`` adapters
-come from the ``monta`` package, imported on first use). Anything else is ``kind: package.module:factory``; a factory is
+"""The kitchen's own kinds per role. Other packages add theirs through the entry-point group
+``overcooked_pz.modules`` (``"monitor.embedding" = "monta.monitors.embedding:EmbeddingMonitor"``,
+see :mod:`overcooked_pz.plugins`); anything else is ``kind: package.module:factory``. A factory is
 called with the entry's other keys as keyword arguments."""
+
+
+def known_kinds(role: str) -> list[str]:
+    """Every kind ``role`` accepts by name: built-in and registered through entry points."""
+    return sorted({*MODULE_KINDS.get(role, {}), *module_kinds(role)})
 
 
 def make_module(
     role: str, spec: Mapping[str, Any] | None, extra: Mapping[str, Mapping[str, Callable[..., Any]]] | None = None
 ) -> Any:
     """Build one module from a config entry like ``{kind: oracle}`` or
-    ``{kind: monta.monitors:EmbeddingMonitor, model: ...}``; None when ``spec`` is None.
+    ``{kind: monta.monitors.embedding:EmbeddingMonitor, model: ...}``; None when ``spec`` is None.
 
     ``extra`` adds kinds per role (a caller's own registry), looked up before the built-ins.
     """
@@ -186,26 +173,25 @@ def make_module(
     kind = spec["kind"]
     params = {k: v for k, v in spec.items() if k != "kind"}
     table = {**MODULE_KINDS.get(role, {}), **((extra or {}).get(role, {}))}
-    if kind in table:
-        factory = table[kind]
-    elif ":" in kind:
-        factory = _import(role, kind)
-    else:
-        known = ", ".join(sorted(table)) or "none"
-        raise ModuleConfigError(f"{role}.kind: unknown kind {kind!r} (built-in: {known}; or 'package.module:factory')")
+    registered = module_kinds(role)
+    try:
+        if kind in table:
+            factory = table[kind]
+        elif ":" in kind or kind in registered:
+            factory = registered.load(kind, f"{role}.kind")
+        else:
+            known = sorted({*table, *registered})
+            raise ModuleConfigError(
+                f"{role}.kind: unknown kind {kind!r} (known: {', '.join(known) or 'none'}; "
+                f"or 'package.module:factory'){did_you_mean(kind, known)}"
+            )
+    except ModuleConfigError:
+        raise
+    except UserError as exc:
+        raise ModuleConfigError(str(exc)) from None
+    if not callable(factory):
+        raise ModuleConfigError(f"{role}.kind: {kind!r} is not callable")
     try:
         return factory(**params)
     except TypeError as exc:
         raise ModuleConfigError(f"{role}: {kind} does not take {sorted(params)}: {exc}") from None
-
-
-def _import(role: str, dotted: str) -> Callable[..., Any]:
-    module_name, _, attr = dotted.partition(":")
-    try:
-        module = importlib.import_module(module_name)
-    except ImportError as exc:
-        raise ModuleConfigError(f"{role}.kind: cannot import {module_name!r}: {exc}") from None
-    factory = getattr(module, attr, None)
-    if not callable(factory):
-        raise ModuleConfigError(f"{role}.kind: {module_name} has no callable {attr!r}")
-    return factory

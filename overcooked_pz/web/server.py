@@ -65,7 +65,7 @@ def valid_session(value: Any) -> bool:
 
 
 def default_policy_factory(config: GameConfig) -> PolicyFactory:
-    """Policies by registry name (``baselines.make_policy``) or ``module:Class``."""
+    """Policies by registry name (:func:`overcooked_pz.plugins.make_policy`) or ``module:Class``."""
     from overcooked_pz.harness.config import PartnerSpec
     from overcooked_pz.harness.runner import build_policy
 
