@@ -15,15 +15,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from monta.monitors.choices import MONITOR_CLASSES, TEMPLATES
 from monta.training.config import TrainConfigError, config_from_dict, load_config
-from monta.training.dataset import (
-    MONITOR_CLASSES,
-    TEMPLATES,
-    Example,
-    build_dataset,
-    check_dataset,
-    make_example,
-)
+from monta.training.dataset import Example, build_dataset, check_dataset, make_example
 from overcooked_pz.errors import UserError
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import load_frames

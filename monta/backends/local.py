@@ -175,11 +175,13 @@ def load_model(source: ModelSource, dtype: torch.dtype, device: str) -> LoadedMo
     key = (source, str(dtype), device)
     with _LOAD_LOCK:
         if key not in _LOADED:
-            _LOADED[key] = _load(source, dtype, device)
+            _LOADED[key] = load_private(source, dtype, device)
         return _LOADED[key]
 
 
-def _load(source: ModelSource, dtype: torch.dtype, device: str) -> LoadedModel:
+def load_private(source: ModelSource, dtype: torch.dtype, device: str) -> LoadedModel:
+    """A new copy of the model, never shared (:func:`load_model` shares one per process); for
+    callers that change the weights, like LoRA training."""
     torch = _require_torch()
     from transformers import AutoModelForCausalLM, AutoTokenizer
 

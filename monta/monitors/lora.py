@@ -9,54 +9,18 @@ scoring the answer options (``score_options`` of the local backend, with the ada
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 from typing import Any
 
 from monta.backends.base import BackendError, OptionScores
-from monta.training.dataset import TEMPLATES, Prompted
-from overcooked_pz.errors import UserError
+from monta.monitors.adapter_format import METADATA, AdapterError, check_metadata, load_adapter_backend, read_metadata
+from monta.monitors.choices import TEMPLATES, Prompted
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
 
-METADATA = "monta_adapter.json"
-FORMAT = "monta-lora-adapter/1"
-
-__all__ = ["METADATA", "LoRAMonitor", "LoRAPathAdapter", "LoRASubtaskAdapter", "check_metadata", "read_metadata"]
-
-
-class AdapterError(UserError):
-    """An adapter directory that cannot be used as asked (missing, other task, base or template)."""
-
-
-def read_metadata(adapter: str | Path) -> dict[str, Any]:
-    """The adapter's metadata; a folder without one is not an adapter of ours."""
-    path = Path(adapter) / METADATA
-    if not path.is_file():
-        raise AdapterError(f"adapter: {adapter} has no {METADATA} (train one with: overcooked-pz train-monitor CONFIG)")
-    try:
-        meta = json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError) as exc:
-        raise AdapterError(f"adapter: cannot read {path}: {exc}") from None
-    if not isinstance(meta, dict) or meta.get("format") != FORMAT:
-        raise AdapterError(f"adapter: {path} is not a {FORMAT} metadata file")
-    return meta
-
-
-def check_metadata(meta: dict[str, Any], *, task: str, base: str | None = None, where: str = "adapter") -> None:
-    """Refuse an adapter for another task, another base model or a prompt template this code lacks."""
-    if meta.get("task") != task:
-        raise AdapterError(f"{where}: trained for task {meta.get('task')!r}, not {task!r}")
-    if base is not None and base != meta.get("base_model"):
-        raise AdapterError(f"{where}: trained on base {meta.get('base_model')!r}, not {base!r}; use that base")
-    expected = TEMPLATES[task].id
-    if meta.get("template_id") != expected:
-        raise AdapterError(
-            f"{where}: trained with prompt template {meta.get('template_id')!r}, but this code has {expected!r}; "
-            "retrain the adapter (a tuned model only knows the prompt it was tuned on)"
-        )
+__all__ = ["METADATA", "AdapterError", "LoRAMonitor", "LoRAPathAdapter", "LoRASubtaskAdapter", "check_metadata", "read_metadata"]
 
 
 class _LoRAChooser:
@@ -77,8 +41,6 @@ class _LoRAChooser:
         if backend is None:
             if adapter is None:
                 raise AdapterError("adapter: give the directory written by train-monitor")
-            from monta.training.lora import load_adapter_backend
-
             meta = read_metadata(adapter)
             check_metadata(meta, task=self.task, base=base)
             backend = load_adapter_backend(Path(adapter), meta, device=device, dtype=dtype, threads=threads)

@@ -1,20 +1,7 @@
 """Labelled examples for fine-tuning: a prompt, the answer options, and which option is right.
 
-Every task is a choice among options scored as continuations of the prompt (see
-:mod:`monta.training.lora` for why). The prompts are versioned here (:data:`TEMPLATES`): an
-adapter records the id it was trained with and :class:`~monta.monitors.lora.LoRAMonitor` refuses
-another, because a tuned model only knows the exact wording it was tuned on.
-
-* ``monitor``: one 3-way question, options ``" none" / " subtask" / " path"`` (the evaluator's
-  classes), so a single forward pass answers both "adapt?" and "at which level?". The agents,
-  pots and both greedy paths side by side, one line per step (v1 had the grid and two path
-  lists, which SmolLM2-135M did not learn from in a CPU budget: a clash was two far-apart cells).
-* ``subtask_adapter``: the valid subtasks of both agents (each agent's current goal excluded),
-  lettered; the answer is the oracle's plan (who changes, and to what).
-* ``path_adapter``: the candidate give-way plans of :func:`~overcooked_pz.scenarios.views.path_candidates`
-  with their team steps, lettered. Both candidate lists are shuffled by a hash of the situation,
-  because sorted by cost the oracle's answer is nearly always ``A`` and a model would learn the
-  letter, not the kitchen.
+The prompts themselves are the monitors' (:mod:`monta.monitors.choices`, versioned there in
+:data:`TEMPLATES`), so training depends on the monitors and never the reverse.
 
 Splits come from the generator, which splits BY LAYOUT, so val/test kitchens are never trained on.
 """
@@ -25,54 +12,18 @@ import hashlib
 import json
 import random
 from collections import Counter
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from overcooked_pz.planning.collisions import cell_at
-from overcooked_pz.scenarios import oracle, views
+from monta.monitors.choices import MONITOR_CLASSES, TEMPLATES, Prompted
+from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Frame, Situation, load_frames
-from overcooked_pz.tasks import Subtask
 
 from .config import DataConfig, TrainConfigError
 
 SPLITS = ("train", "val", "test")
-MONITOR_CLASSES = ("none", "subtask", "path")
-LETTERS = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
-CONFLICT_RULES = (
-    "Adapt at the subtask level when the two subtasks conflict (both fetch the last ingredient a pot needs, "
-    "both fill its last slot, both plate or deliver one soup, both fetch a dish for one soup, or both use one "
-    "counter cell); at the path level when the paths collide (same cell at the same step, or a swap); else none."
-)
-
-
-@dataclass(frozen=True)
-class Choice:
-    """One answer option: the text scored after the prompt and what it means to the caller."""
-
-    text: str
-    value: Any
-
-
-@dataclass(frozen=True)
-class Prompted:
-    """A situation as the model sees it: the prompt and its options, in order."""
-
-    prompt: str
-    choices: tuple[Choice, ...]
-
-    @property
-    def options(self) -> tuple[str, ...]:
-        return tuple(c.text for c in self.choices)
-
-
-@dataclass(frozen=True)
-class Template:
-    """A task's versioned prompt builder."""
-
-    id: str
-    build: Callable[[Situation], Prompted]
 
 
 @dataclass(frozen=True)
@@ -104,108 +55,6 @@ class Dataset:
             for ex in self.splits.get(split, ()):
                 digest.update(json.dumps([split, ex.prompted.prompt, ex.prompted.options, ex.target]).encode())
         return digest.hexdigest()[:16]
-
-
-# ------------------------------------------------------------------ templates
-
-
-def _state_lines(situation: Situation) -> list[str]:
-    """Pots and counter objects (subtask conflicts depend on them); dispensers are in the grid."""
-    return views.item_lines(situation)[:-1]
-
-
-def _shuffled(situation: Situation, items: Sequence[Any]) -> list[Any]:
-    """A fixed order per situation: the same prompt at training and inference, no cost order to exploit."""
-    seed = hashlib.sha256(views.monitor_view(situation).encode()).hexdigest()
-    order = list(items)
-    random.Random(seed).shuffle(order)
-    return order
-
-
-def _agent_lines(situation: Situation) -> list[str]:
-    """Where each agent is, what it holds and its goal (the monitor view's own sentences)."""
-    return [ln for ln in views.monitor_view(situation).splitlines() if ln.startswith(("You (", "Human ("))]
-
-
-def step_lines(situation: Situation) -> list[str]:
-    """Both greedy paths side by side, one line per step (an agent stays at its last cell).
-
-    The same cells as the view's two path lists, laid out so that a clash is one line (same
-    cell) or two adjacent lines (a swap) rather than two positions far apart in the prompt.
-    """
-    s = situation
-    mine, theirs = s.paths[s.robot], s.paths[s.human]
-    lines = []
-    for t in range(max(len(mine), len(theirs))):
-        a, b = cell_at(mine, t), cell_at(theirs, t)
-        lines.append(f"{t}: ({a[0]},{a[1]}) ({b[0]},{b[1]})")
-    return lines
-
-
-def monitor_prompt(situation: Situation) -> Prompted:
-    lines = [
-        "Overcooked kitchen. You are the robot (a); the human is (b). Cells are (x,y).",
-        *_agent_lines(situation),
-        *_state_lines(situation),
-        "Greedy paths, step: your cell, human cell",
-        *step_lines(situation),
-        CONFLICT_RULES,
-        "Must someone adapt now, and at which level? Answer none, subtask or path.",
-        "Answer:",
-    ]
-    return Prompted("\n".join(lines), tuple(Choice(f" {c}", c) for c in MONITOR_CLASSES))
-
-
-def subtask_candidates(situation: Situation) -> list[tuple[str, Subtask]]:
-    """``("robot" | "human", new subtask)`` for every valid subtask other than the agent's goal."""
-    s = situation
-    mine, theirs = views.subtask_options(s)
-    out = [("robot", g) for g in mine if g != s.goals[s.robot]]
-    out += [("human", g) for g in theirs if g != s.goals[s.human]]
-    return _shuffled(s, out)[: len(LETTERS)]
-
-
-def subtask_prompt(situation: Situation) -> Prompted:
-    s = situation
-    candidates = subtask_candidates(s)
-    lines = [
-        "You are the robot (a) in a two-player Overcooked kitchen; the human is (b).",
-        views.monitor_view(s),
-        *views.item_lines(s),
-        *views.recipe_lines(s),
-        f"Your subtask ({s.goals[s.robot]}) conflicts with the human's ({s.goals[s.human]}). One of you must change.",
-        "Options:",
-        *(f"{LETTERS[k]}. {'you' if who == 'robot' else 'human'}: {goal}" for k, (who, goal) in enumerate(candidates)),
-        "Which option resolves the conflict at the lowest team cost? Answer with its letter.",
-        "Answer:",
-    ]
-    return Prompted("\n".join(lines), tuple(Choice(f" {LETTERS[k]}", c) for k, c in enumerate(candidates)))
-
-
-def path_prompt(situation: Situation) -> Prompted:
-    s = situation
-    candidates = _shuffled(s, views.path_candidates(s))[: len(LETTERS)]
-    lines = [
-        "You are the robot (a) in a two-player Overcooked kitchen; the human is (b).",
-        views.monitor_view(s),
-        "The two paths collide. One agent goes to a temporary cell, waits, then goes on. Options (team steps):",
-        *(
-            f"{LETTERS[k]}. {'you' if o.adapting == 'robot' else 'human'} to ({o.temp_cell[0]},{o.temp_cell[1]}) "
-            f"wait {o.wait}, {o.cost:g} steps"
-            for k, o in enumerate(candidates)
-        ),
-        "Which option resolves the collision in the fewest team steps? Answer with its letter.",
-        "Answer:",
-    ]
-    return Prompted("\n".join(lines), tuple(Choice(f" {LETTERS[k]}", o) for k, o in enumerate(candidates)))
-
-
-TEMPLATES: Mapping[str, Template] = {
-    "monitor": Template("lora_monitor_v2", monitor_prompt),
-    "subtask_adapter": Template("lora_subtask_adapter_v1", subtask_prompt),
-    "path_adapter": Template("lora_path_adapter_v1", path_prompt),
-}
-"""Task -> versioned prompt. Change a prompt's wording only together with its id."""
 
 
 # ------------------------------------------------------------------ oracle targets

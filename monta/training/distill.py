@@ -15,8 +15,9 @@ from dataclasses import replace
 from typing import Any
 
 from monta.backends import BackendError, ModelBackend, make_backend
+from monta.monitors.choices import Prompted
 
-from .dataset import Dataset, Example, Prompted, check_dataset, with_targets
+from .dataset import Dataset, Example, check_dataset, with_targets
 
 TEACHER_TOKENS = 8
 

@@ -23,30 +23,30 @@ import math
 import random
 import shutil
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
-from monta.backends.base import BackendError, ModelBackend
+from monta.backends.base import BackendError
 from monta.backends.local import (
-    LoadedModel,
-    LocalTransformersBackend,
     ModelSource,
     apply_threads,
     resolve_device,
     resolve_dtype,
-    resolve_model,
 )
-from monta.monitors.lora import (
+from monta.monitors import adapter_format
+from monta.monitors.adapter_format import (
     FORMAT,
     METADATA,
-    LoRAMonitor,
-    LoRAPathAdapter,
-    LoRASubtaskAdapter,
+    AdapterBackend,
+    AdapterError,
     check_metadata,
     read_metadata,
+    require_llm,
 )
+from monta.monitors.lora import LoRAMonitor, LoRAPathAdapter, LoRASubtaskAdapter
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.evaluate import evaluate_monitor, evaluate_path_adapter, evaluate_subtask_adapter
 from overcooked_pz.scenarios.frame import FrameError
@@ -101,79 +101,19 @@ class TrainResult:
 # ------------------------------------------------------------------ model loading
 
 
-def _require() -> Any:
+@contextmanager
+def _config_errors() -> Iterator[None]:
+    """The adapter format's loading errors, raised as training-config errors (before any step)."""
     try:
-        import peft  # noqa: F401
-        import torch
-    except ImportError as exc:
-        raise TrainConfigError(
-            f"training needs torch, transformers and peft ({exc}); pip install 'overcooked-pz[llm]'"
-        ) from None
-    return torch
+        yield
+    except AdapterError as exc:
+        raise TrainConfigError(str(exc)) from None
 
 
 def resolve_base(name: str, gguf_file: str | None) -> ModelSource:
-    """The base model's source, checked before anything is loaded: a clear error for a missing one."""
-    try:
-        source = resolve_model(name, gguf_file)
-    except BackendError as exc:
-        raise TrainConfigError(f"base_model: {exc}") from None
-    path = Path(source.path).expanduser()
-    looks_local = source.path.startswith((".", "/", "~")) or path.exists()
-    if looks_local and not path.is_dir():
-        raise TrainConfigError(
-            f"base_model: {source.path!r} is not a folder (give a model folder or a Hugging Face id)"
-        )
-    if path.is_dir() and not (path / "config.json").is_file() and not source.gguf_file:
-        raise TrainConfigError(f"base_model: {source.path} has no config.json (not a transformers model folder)")
-    if source.gguf_file and not (path / source.gguf_file).is_file() and path.is_dir():
-        raise TrainConfigError(f"gguf_file: no {source.gguf_file} in {source.path}")
-    return source
-
-
-def load_fresh(source: ModelSource, dtype: torch.dtype, device: str) -> LoadedModel:
-    """A private copy of the base (never the process-wide shared one, which LoRA layers would alter)."""
-    from monta.backends.local import _load
-
-    try:
-        return _load(source, dtype, device)
-    except BackendError as exc:
-        raise TrainConfigError(f"base_model: {exc}") from None
-
-
-class AdapterBackend(LocalTransformersBackend):
-    """The local backend around a model that already carries an adapter (prompt rendering, option
-    scoring and timing are the local backend's own, so tuned and untuned models are scored alike)."""
-
-    kind = "lora"
-
-    def __init__(
-        self, loaded: LoadedModel, *, name: str, device: str, threads: int | None, use_cache: bool = True
-    ) -> None:
-        ModelBackend.__init__(self, f"lora:{name}", use_cache=use_cache)
-        self.source = None
-        self.device = device
-        self.dtype = loaded.model.dtype
-        self.threads = threads
-        self.model_name = name
-        self._loaded = loaded
-
-
-def load_adapter_backend(
-    adapter: Path, meta: Mapping[str, Any], *, device: str = "cpu", dtype: str | None = None, threads: int | None = 1
-) -> AdapterBackend:
-    """Base model per the metadata, with the adapter's weights, ready to score (eval mode, cached)."""
-    _require()
-    from peft import PeftModel
-
-    apply_threads(threads)
-    source = resolve_base(meta["base_model"], meta.get("gguf_file"))
-    where = resolve_device(device)
-    chosen = resolve_dtype(dtype or meta.get("dtype", "auto"), where)
-    loaded = load_fresh(source, chosen, where)
-    model = PeftModel.from_pretrained(loaded.model, str(adapter)).to(where).eval()
-    name = f"{adapter.resolve()}@{meta.get('data_hash', '')}:{meta.get('best_epoch', '')}"
-    return AdapterBackend(dataclasses.replace(loaded, model=model), name=name, device=where, threads=threads)
+    """:func:`~monta.monitors.adapter_format.resolve_base`, failing as a training-config error."""
+    with _config_errors():
+        return adapter_format.resolve_base(name, gguf_file)
 
 
 def _lora_model(base: Any, config: TrainConfig) -> Any:
@@ -463,7 +403,8 @@ def train(config: TrainConfig, progress: Progress | None = None, *, restart: boo
                 f"{out} is already trained (best epoch {meta.get('best_epoch')}); --restart to train again"
             )
             return TrainResult(out, meta)
-    torch = _require()
+    with _config_errors():
+        torch = require_llm()
     source = resolve_base(config.base_model, config.gguf_file)
     _check_init_adapter(config)
     state = _load_state(out, config.fingerprint())
@@ -498,7 +439,8 @@ class _Run:
         except BackendError as exc:
             raise TrainConfigError(f"runtime: {exc}") from None
         start = time.perf_counter()
-        loaded = load_fresh(source, self.dtype, self.device)
+        with _config_errors():
+            loaded = adapter_format.load_fresh(source, self.dtype, self.device)
         torch.manual_seed(config.seed)
         random.seed(config.seed)
         self.model = _load_init(_lora_model(loaded.model, config), config)

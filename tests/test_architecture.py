@@ -1,0 +1,91 @@
+"""The package structure stays true: dependencies point one way (``overcooked_pz`` <- ``baselines``
+<- ``monta``, the CLI on top of everything) and no two modules import each other, even indirectly.
+
+A static check with :mod:`ast` over the source files, so function-level imports count too.
+"""
+
+from __future__ import annotations
+
+import ast
+from collections.abc import Iterator
+from pathlib import Path
+
+import networkx as nx
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("overcooked_pz", "baselines", "monta")
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def _sources() -> dict[str, Path]:
+    return {_module_name(p): p for pkg in PACKAGES for p in sorted((ROOT / pkg).rglob("*.py"))}
+
+
+def _imported(name: str, path: Path, modules: set[str]) -> Iterator[str]:
+    """Every project module ``name`` imports anywhere in its file (the module itself, not its parents)."""
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            targets = [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join([*anchor, base] if base else anchor)
+            targets = [f"{base}.{alias.name}" if f"{base}.{alias.name}" in modules else base for alias in node.names]
+        else:
+            continue
+        for target in targets:
+            while target and target not in modules:
+                target = target.rpartition(".")[0]
+            if target and target != name:
+                yield target
+
+
+def _graph() -> nx.DiGraph:
+    sources = _sources()
+    graph = nx.DiGraph()
+    graph.add_nodes_from(sources)
+    for name, path in sources.items():
+        graph.add_edges_from((name, target) for target in _imported(name, path, set(sources)))
+    return graph
+
+
+GRAPH = _graph()
+
+
+def _top(module: str) -> str:
+    return module.split(".")[0]
+
+
+def _edges_from(prefix: str) -> list[tuple[str, str]]:
+    return [(a, b) for a, b in GRAPH.edges if a == prefix or a.startswith(prefix + ".")]
+
+
+def test_the_graph_sees_function_level_imports() -> None:
+    # plugins.load_object imports by name at run time; the CLI imports monta inside its commands
+    assert ("overcooked_pz.cli.train_monitor", "monta.training.config") in GRAPH.edges
+
+
+def test_the_kitchen_imports_neither_baselines_nor_monta_except_the_cli() -> None:
+    bad = [
+        (a, b)
+        for a, b in _edges_from("overcooked_pz")
+        if _top(b) in ("baselines", "monta") and not (a == "overcooked_pz.cli" or a.startswith("overcooked_pz.cli."))
+    ]
+    assert bad == []
+
+
+def test_baselines_never_import_monta() -> None:
+    assert [(a, b) for a, b in _edges_from("baselines") if _top(b) == "monta"] == []
+
+
+def test_no_import_cycles_between_modules() -> None:
+    cycles = [sorted(c) for c in nx.strongly_connected_components(GRAPH) if len(c) > 1]
+    assert cycles == []
