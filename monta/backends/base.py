@@ -199,7 +199,8 @@ def render_plain(messages: Sequence[Message]) -> str:
     return "\n".join(lines) + "\nassistant:"
 
 
-def _check_options(options: Sequence[str]) -> tuple[str, ...]:
+def check_options(options: Sequence[str]) -> tuple[str, ...]:
+    """The options as a tuple, or a BackendError naming the bad one (every backend checks alike)."""
     if isinstance(options, str) or not isinstance(options, Sequence) or not options:
         raise BackendError(f"options: expected a non-empty list of str, got {options!r:.80}")
     for i, option in enumerate(options):
@@ -288,7 +289,7 @@ class ModelBackend:
         options losing just for being long.
         """
         normal = normalize_prompt(prompt)
-        opts = _check_options(options)
+        opts = check_options(options)
         result = self._timed(
             "score_options",
             {"prompt": normal, "options": opts},

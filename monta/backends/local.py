@@ -29,12 +29,13 @@ from .base import (
     NormalPrompt,
     OptionScores,
     Prompt,
-    _check_options,
+    check_options,
     normalize_prompt,
     render_plain,
     truncate_at_stop,
 )
 from .cache import ResultCache
+from .scoring import OptionTree, score_option_trees
 
 if TYPE_CHECKING:
     import torch
@@ -253,14 +254,16 @@ class LocalTransformersBackend(ModelBackend):
             return text, True
         return render_plain(prompt), False
 
-    def _prompt_ids(self, prompt: NormalPrompt) -> list[int]:
+    def prompt_ids(self, prompt: NormalPrompt) -> list[int]:
+        """The prompt's token ids as the model sees them (rendered, special tokens as the template has them)."""
         text, templated = self.render(prompt)
         ids = list(self.tokenizer(text, add_special_tokens=not templated)["input_ids"])
         if not ids:
             raise BackendError("prompt: it has no tokens (give some text to continue)")
         return ids
 
-    def _option_ids(self, options: tuple[str, ...]) -> list[list[int]]:
+    def option_ids(self, options: tuple[str, ...]) -> list[list[int]]:
+        """Each option's token ids as a continuation (no special tokens)."""
         return [list(self.tokenizer(o, add_special_tokens=False)["input_ids"]) for o in options]
 
     def _check_length(self, n_tokens: int) -> None:
@@ -274,7 +277,7 @@ class LocalTransformersBackend(ModelBackend):
         self, prompt: NormalPrompt, max_new_tokens: int, temperature: float, stop: tuple[str, ...]
     ) -> Generation:
         torch = _require_torch()
-        ids = self._prompt_ids(prompt)
+        ids = self.prompt_ids(prompt)
         self._check_length(len(ids) + max_new_tokens)
         tok = self.tokenizer
         kwargs: dict[str, Any] = {
@@ -298,51 +301,19 @@ class LocalTransformersBackend(ModelBackend):
 
     def _score_options(self, prompt: NormalPrompt, options: tuple[str, ...]) -> OptionScores:
         torch = _require_torch()
-        prompt_ids, option_ids = self._prompt_ids(prompt), self._option_ids(options)
-        n_prompt = len(prompt_ids)
-        self._check_length(n_prompt + max(len(o) for o in option_ids))
-        ids, positions, spans = list(prompt_ids), list(range(n_prompt)), []
-        for o in option_ids:
-            spans.append((len(ids), len(o)))
-            ids += o
-            positions += range(n_prompt, n_prompt + len(o))
-        mask = self._tree_mask(n_prompt, spans, len(ids))
-        keep = len(ids) - n_prompt + 1  # logits from the prompt's last token on
+        tree = OptionTree(tuple(self.prompt_ids(prompt)), tuple(tuple(o) for o in self.option_ids(options)))
+        self._check_length(len(tree.prompt_ids) + max(len(o) for o in tree.option_ids))
         with self._loaded.lock, torch.inference_mode():
             apply_threads(self.threads)
-            out = self.model(
-                input_ids=torch.tensor([ids], device=self.device),
-                attention_mask=mask,
-                position_ids=torch.tensor([positions], device=self.device),
-                logits_to_keep=keep,
-                use_cache=False,
-            )
-        logprobs = torch.log_softmax(out.logits[0, -keep:].float(), dim=-1)
-        sums = []
-        for (start, length), o in zip(spans, option_ids):
-            # row 0 predicts every option's first token; token j > 0 is predicted at start + j - 1
-            rows = [0] + [start + j - n_prompt for j in range(1, length)]
-            sums.append(float(logprobs[rows, o].sum()))
-        return OptionScores.build(options, sums, [len(o) for o in option_ids], method="continuation")
-
-    def _tree_mask(self, n_prompt: int, spans: list[tuple[int, int]], total: int) -> torch.Tensor:
-        """A (1, 1, T, T) additive mask: causal over the prompt, each option sees the prompt and itself."""
-        torch = _require_torch()
-        allow = torch.zeros(total, total, dtype=torch.bool)
-        allow[:n_prompt, :n_prompt] = torch.ones(n_prompt, n_prompt, dtype=torch.bool).tril()
-        for start, length in spans:
-            allow[start : start + length, :n_prompt] = True
-            allow[start : start + length, start : start + length] = torch.ones(length, length, dtype=torch.bool).tril()
-        dtype = self.model.dtype
-        mask = torch.zeros(total, total, dtype=dtype).masked_fill(~allow, torch.finfo(dtype).min)
-        return mask[None, None].to(self.device)
+            sums = score_option_trees(self.model, [tree], self.device)[0].tolist()
+        return OptionScores.build(options, sums, [len(o) for o in tree.option_ids], method="continuation")
 
     def score_options_sequential(self, prompt: Prompt, options: Sequence[str]) -> list[float]:
         """The reference for ``score_options``: one plain forward pass per option (slow; for tests and benchmarks)."""
         torch = _require_torch()
-        prompt_ids = self._prompt_ids(normalize_prompt(prompt))
+        prompt_ids = self.prompt_ids(normalize_prompt(prompt))
         sums = []
-        for o in self._option_ids(_check_options(options)):
+        for o in self.option_ids(check_options(options)):
             with self._loaded.lock, torch.inference_mode():
                 apply_threads(self.threads)
                 logits = self.model(input_ids=torch.tensor([prompt_ids + o], device=self.device)).logits[0]

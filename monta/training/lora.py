@@ -36,6 +36,7 @@ from monta.backends.local import (
     resolve_device,
     resolve_dtype,
 )
+from monta.backends.scoring import OptionTree, score_option_trees
 from monta.monitors import adapter_format
 from monta.monitors.adapter_format import (
     FORMAT,
@@ -142,80 +143,24 @@ def _lora_model(base: Any, config: TrainConfig) -> Any:
 
 
 @dataclass(frozen=True)
-class Encoded:
-    prompt_ids: tuple[int, ...]
-    option_ids: tuple[tuple[int, ...], ...]
+class Encoded(OptionTree):
+    """An example as token ids, with the index of its right option."""
+
     target: int
 
 
 def encode(backend: AdapterBackend, example: Example) -> Encoded:
     """Token ids exactly as ``score_options`` makes them (same rendering, same special tokens)."""
-    prompt = backend._prompt_ids(example.prompted.prompt)
-    options = backend._option_ids(example.prompted.options)
+    prompt = backend.prompt_ids(example.prompted.prompt)
+    options = backend.option_ids(example.prompted.options)
     return Encoded(tuple(prompt), tuple(tuple(o) for o in options), example.target)
-
-
-def option_scores(model: Any, batch: Sequence[Encoded], device: str) -> torch.Tensor:
-    """(B, K) summed log-probs of each example's options (-inf where an example has fewer than K).
-
-    Each sequence is prompt + every option, with a tree mask (prompt causal; each option sees the
-    prompt and itself) and positions restarting after the prompt, as ``score_options`` does.
-    """
-    import torch
-
-    trees = []
-    for e in batch:
-        n, ids, pos, spans = len(e.prompt_ids), list(e.prompt_ids), list(range(len(e.prompt_ids))), []
-        for o in e.option_ids:
-            spans.append((len(ids), len(o)))
-            ids += o
-            pos += range(n, n + len(o))
-        trees.append((n, ids, pos, spans))
-    total = max(len(t[1]) for t in trees)
-    n_opts = max(len(e.option_ids) for e in batch)
-    allow = torch.zeros(len(batch), total, total, dtype=torch.bool)
-    input_ids = torch.zeros(len(batch), total, dtype=torch.long)
-    positions = torch.zeros(len(batch), total, dtype=torch.long)
-    picks: list[tuple[int, int, int, int]] = []  # (example, option, predicting position, token)
-    for b, (n, ids, pos, spans) in enumerate(trees):
-        input_ids[b, : len(ids)] = torch.tensor(ids)
-        positions[b, : len(pos)] = torch.tensor(pos)
-        allow[b, :n, :n] = torch.ones(n, n, dtype=torch.bool).tril()
-        for k, ((start, length), o) in enumerate(zip(spans, batch[b].option_ids)):
-            allow[b, start : start + length, :n] = True
-            allow[b, start : start + length, start : start + length] = torch.ones(
-                length, length, dtype=torch.bool
-            ).tril()
-            picks += [(b, k, n - 1 if j == 0 else start + j - 1, tok) for j, tok in enumerate(o)]
-        idle = torch.arange(len(ids), total)
-        allow[b, idle, idle] = True  # padding attends to itself only (never an all-masked row)
-    needed = sorted({p[2] for p in picks})
-    row_of = {p: i for i, p in enumerate(needed)}
-    dtype = model.dtype
-    mask = torch.zeros(allow.shape, dtype=dtype).masked_fill(~allow, torch.finfo(dtype).min)[:, None]
-    out = model(
-        input_ids=input_ids.to(device),
-        attention_mask=mask.to(device),
-        position_ids=positions.to(device),
-        logits_to_keep=torch.tensor(needed, device=device),
-        use_cache=False,
-    )
-    logprobs = torch.log_softmax(out.logits.float(), dim=-1)
-    bs, ks, rows, toks = (
-        torch.tensor(col, device=device) for col in zip(*[(b, k, row_of[p], t) for b, k, p, t in picks])
-    )
-    values = logprobs[bs, rows, toks]
-    scores = torch.zeros(len(batch), n_opts, device=device).index_put((bs, ks), values, accumulate=True)
-    present = torch.zeros(len(batch), n_opts, dtype=torch.bool, device=device)
-    present[bs, ks] = True
-    return scores.masked_fill(~present, -math.inf)
 
 
 def batch_loss(model: Any, batch: Sequence[Encoded], device: str) -> tuple[torch.Tensor, float]:
     """Cross-entropy over the option scores, and the batch's accuracy."""
     import torch
 
-    scores = option_scores(model, batch, device)
+    scores = score_option_trees(model, batch, device)
     targets = torch.tensor([e.target for e in batch], device=device)
     loss = torch.nn.functional.cross_entropy(scores, targets)
     accuracy = float((scores.argmax(-1) == targets).float().mean())

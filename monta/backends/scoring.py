@@ -1,0 +1,81 @@
+"""The one option scorer: every answer option of a prompt scored in ONE forward pass.
+
+Each sequence is the prompt followed by every option, with a tree attention mask (the prompt is
+causal; each option sees the prompt and itself, never another option) and positions restarting
+after the prompt, so option ``k`` gets exactly the log-probability it would get as the prompt's
+only continuation. A batch pads its sequences to one length. Inference
+(:meth:`monta.backends.local.LocalTransformersBackend.score_options`, a batch of one) and LoRA
+training (:mod:`monta.training.lora`, a batch of examples, with gradients) both call
+:func:`score_option_trees`, so a tuned model is trained on the very numbers it is judged by.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    import torch
+
+
+@dataclass(frozen=True)
+class OptionTree:
+    """A prompt's token ids and each option's token ids (as the backend tokenises them)."""
+
+    prompt_ids: tuple[int, ...]
+    option_ids: tuple[tuple[int, ...], ...]
+
+
+def score_option_trees(model: Any, trees: Sequence[OptionTree], device: str) -> torch.Tensor:
+    """(B, K) summed log-probs of each tree's options (``-inf`` where a tree has fewer than K).
+
+    Differentiable (no ``inference_mode`` here: callers that do not train enter it themselves).
+    """
+    import torch
+
+    layouts = []
+    for tree in trees:
+        n, ids, pos, spans = len(tree.prompt_ids), list(tree.prompt_ids), list(range(len(tree.prompt_ids))), []
+        for o in tree.option_ids:
+            spans.append((len(ids), len(o)))
+            ids += o
+            pos += range(n, n + len(o))
+        layouts.append((n, ids, pos, spans))
+    total = max(len(ids) for _, ids, _, _ in layouts)
+    n_opts = max(len(t.option_ids) for t in trees)
+    allow = torch.zeros(len(trees), total, total, dtype=torch.bool)
+    input_ids = torch.zeros(len(trees), total, dtype=torch.long)
+    positions = torch.zeros(len(trees), total, dtype=torch.long)
+    for b, (n, ids, pos, spans) in enumerate(layouts):
+        input_ids[b, : len(ids)] = torch.tensor(ids)
+        positions[b, : len(pos)] = torch.tensor(pos)
+        allow[b, :n, :n] = torch.ones(n, n, dtype=torch.bool).tril()
+        for start, length in spans:
+            allow[b, start : start + length, :n] = True
+            allow[b, start : start + length, start : start + length] = torch.ones(length, length, dtype=torch.bool).tril()
+        idle = torch.arange(len(ids), total)
+        allow[b, idle, idle] = True  # padding attends to itself only (never an all-masked row)
+    first = min(n for n, _, _, _ in layouts) - 1  # the earliest row that predicts a token: a prompt's last
+    keep = total - first
+    dtype = model.dtype
+    mask = torch.zeros(allow.shape, dtype=dtype).masked_fill(~allow, torch.finfo(dtype).min)[:, None]
+    out = model(
+        input_ids=input_ids.to(device),
+        attention_mask=mask.to(device),
+        position_ids=positions.to(device),
+        logits_to_keep=keep,
+        use_cache=False,
+    )
+    logprobs = torch.log_softmax(out.logits[:, -keep:].float(), dim=-1)
+    missing = torch.tensor(-math.inf, device=logprobs.device)
+    rows = []
+    for b, ((n, _, _, spans), tree) in enumerate(zip(layouts, trees)):
+        sums = []
+        for (start, length), o in zip(spans, tree.option_ids):
+            # the prompt's last token predicts every option's first; token j > 0 is predicted at start + j - 1
+            predicting = [n - 1] + [start + j - 1 for j in range(1, length)]
+            sums.append(logprobs[b, [p - first for p in predicting], list(o)].sum())
+        rows.append(torch.stack(sums + [missing] * (n_opts - len(sums))))
+    return torch.stack(rows)
