@@ -27,7 +27,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any
 
 from monta.backends.base import BackendError
 from monta.backends.local import (
@@ -43,52 +43,24 @@ from monta.monitors.adapter_format import (
     METADATA,
     AdapterBackend,
     AdapterError,
-    check_metadata,
-    read_metadata,
     require_llm,
 )
 from monta.monitors.lora import LoRAMonitor, LoRAPathAdapter, LoRASubtaskAdapter
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.evaluate import evaluate_monitor, evaluate_path_adapter, evaluate_subtask_adapter
-from overcooked_pz.scenarios.frame import FrameError
 
+from .checkpoint import CHECKPOINT, check_resumable, load_init, load_state, restore, save_checkpoint
 from .config import TrainConfig, TrainConfigError
-from .dataset import Dataset, Example, build_dataset
+from .data import check_init_adapter, prepare_data
+from .dataset import Dataset, Example
+from .events import SilentProgress, TrainEvents
 
 if TYPE_CHECKING:
     import torch
 
 log = logging.getLogger(__name__)
 
-CHECKPOINT = "checkpoint"
-STATE = "state.json"
-OPTIMIZER = "optimizer.pt"
 MODULES = {"monitor": LoRAMonitor, "subtask_adapter": LoRASubtaskAdapter, "path_adapter": LoRAPathAdapter}
-
-
-class Progress(Protocol):
-    """What the trainer reports; the CLI draws a progress bar, tests may interrupt from ``step``."""
-
-    def start(self, total: int, done: int) -> None: ...
-    def step(self, step: int, loss: float, accuracy: float) -> None: ...
-    def evaluated(self, epoch: int, metrics: Mapping[str, Any]) -> None: ...
-    def message(self, text: str) -> None: ...
-
-
-class SilentProgress:
-    """Reports nothing but log lines (the default outside the CLI)."""
-
-    def start(self, total: int, done: int) -> None:
-        pass
-
-    def step(self, step: int, loss: float, accuracy: float) -> None:
-        pass
-
-    def evaluated(self, epoch: int, metrics: Mapping[str, Any]) -> None:
-        pass
-
-    def message(self, text: str) -> None:
-        log.info(text)
 
 
 @dataclass(frozen=True)
@@ -206,115 +178,7 @@ def _evaluate_now(task: str, model: Any, backend: AdapterBackend, examples: Sequ
     return metrics
 
 
-# ------------------------------------------------------------------ checkpoints
-
-
-def _save_checkpoint(out: Path, model: Any, optimizer: Any, scheduler: Any, state: Mapping[str, Any]) -> None:
-    """Adapter weights, optimizer and progress, written to a temporary folder then swapped in."""
-    import torch
-
-    final, tmp = out / CHECKPOINT, out / f"{CHECKPOINT}.tmp"
-    shutil.rmtree(tmp, ignore_errors=True)
-    model.save_pretrained(str(tmp))
-    torch.save(
-        {"optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict(), "rng": torch.get_rng_state()},
-        tmp / OPTIMIZER,
-    )
-    (tmp / STATE).write_text(json.dumps(state, indent=1))
-    old = out / f"{CHECKPOINT}.old"
-    shutil.rmtree(old, ignore_errors=True)
-    if final.exists():
-        final.rename(old)
-    tmp.rename(final)
-    shutil.rmtree(old, ignore_errors=True)
-
-
-def _load_state(out: Path, fingerprint: str) -> dict[str, Any] | None:
-    path = out / CHECKPOINT / STATE
-    if not path.is_file():
-        return None
-    state = json.loads(path.read_text())
-    if state.get("fingerprint") != fingerprint:
-        raise TrainConfigError(
-            f"out: {out} holds a checkpoint of a different config; rerun with --restart to discard it, or pick another out"
-        )
-    return state
-
-
-def _check_resumable(out: Path, state: Mapping[str, Any], dataset: Dataset) -> None:
-    """A checkpoint continues only on the data it was trained on (same frames, template and teacher)."""
-    if state.get("data_hash") != dataset.data_hash():
-        raise TrainConfigError(
-            f"out: the checkpoint in {out} was trained on other data or another prompt template "
-            f"({state.get('data_hash')} vs {dataset.data_hash()}); rerun with --restart, or pick another out"
-        )
-
-
-def _restore(out: Path, model: Any, optimizer: Any, scheduler: Any) -> None:
-    import torch
-    from peft import set_peft_model_state_dict
-    from safetensors.torch import load_file
-
-    folder = out / CHECKPOINT
-    set_peft_model_state_dict(model, load_file(str(folder / "adapter_model.safetensors")))
-    saved = torch.load(folder / OPTIMIZER, weights_only=False)
-    optimizer.load_state_dict(saved["optimizer"])
-    scheduler.load_state_dict(saved["scheduler"])
-    torch.set_rng_state(saved["rng"])
-
-
 # ------------------------------------------------------------------ the run
-
-
-def prepare_data(config: TrainConfig, progress: Progress) -> tuple[Dataset, dict[str, Any]]:
-    """The dataset (frames folder or freshly generated into OUT/data), with the teacher's labels if any."""
-    if config.data.frames is not None:
-        dataset = build_dataset(config.task, config.data, config.data.frames, config.seed)
-    else:
-        try:
-            dataset = build_dataset(config.task, config.data, _generated(config, progress), config.seed)
-        except FrameError as exc:  # frames of an older layout or generator: draw them again
-            progress.message(f"regenerating the data ({exc})")
-            dataset = build_dataset(config.task, config.data, _generated(config, progress, fresh=True), config.seed)
-    teacher_info: dict[str, Any] = {"teacher": "oracle"}
-    if config.data.teacher is not None:
-        from .distill import distill
-
-        dataset, teacher_info = distill(dataset, config.data.teacher, progress.message)
-    return dataset, teacher_info
-
-
-def _generated(config: TrainConfig, progress: Progress, *, fresh: bool = False) -> Path:
-    from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
-
-    spec = dict(config.data.generate or {})
-    unknown = set(spec) - {"n", "seed", "layouts", "jobs", "split"}
-    if unknown:
-        raise TrainConfigError(
-            f"data.generate.{sorted(unknown)[0]}: unknown field (known: n, seed, layouts, jobs, split)"
-        )
-    target = Path(config.out) / "data"
-    stamp = target / "generate.json"
-    if stamp.is_file() and json.loads(stamp.read_text()) == spec and not fresh:
-        return target
-    shutil.rmtree(target, ignore_errors=True)
-    gen = GenerateConfig(
-        n=int(spec.get("n", 700)),
-        seed=int(spec.get("seed", config.seed)),
-        layouts=tuple(spec.get("layouts") or ()),
-        jobs=int(spec.get("jobs", 1)),
-        **({"split": tuple(spec["split"])} if "split" in spec else {}),
-    )
-    progress.message(f"generating {gen.n} frames (seed {gen.seed}) into {target}")
-    write_set(generate(gen, progress=progress.message), target)
-    stamp.write_text(json.dumps(spec))
-    return target
-
-
-def _check_init_adapter(config: TrainConfig) -> None:
-    path = config.train.init_adapter
-    if path is not None:
-        check_metadata(read_metadata(path), task=config.task, base=config.base_model, where="train.init_adapter")
 
 
 def _schedule(step: int, warmup: int, total: int) -> float:
@@ -330,7 +194,7 @@ def _batches(n: int, size: int, seed: int, epoch: int) -> list[list[int]]:
     return [order[i : i + size] for i in range(0, n, size)]
 
 
-def train(config: TrainConfig, progress: Progress | None = None, *, restart: bool = False) -> TrainResult:
+def train(config: TrainConfig, progress: TrainEvents | None = None, *, restart: bool = False) -> TrainResult:
     """Build the data, fine-tune, evaluate every epoch, keep the best; resume from OUT's checkpoint.
 
     Every input problem (unknown base, empty or single-label data, an init adapter of another base
@@ -351,11 +215,11 @@ def train(config: TrainConfig, progress: Progress | None = None, *, restart: boo
     with _config_errors():
         torch = require_llm()
     source = resolve_base(config.base_model, config.gguf_file)
-    _check_init_adapter(config)
-    state = _load_state(out, config.fingerprint())
+    check_init_adapter(config)
+    state = load_state(out, config.fingerprint())
     dataset, teacher_info = prepare_data(config, progress)
     if state is not None:
-        _check_resumable(out, state, dataset)
+        check_resumable(out, state, dataset)
     out.mkdir(parents=True, exist_ok=True)
     return _Run(config, progress, torch, source, dataset, teacher_info, state).run()
 
@@ -366,7 +230,7 @@ class _Run:
     def __init__(
         self,
         config: TrainConfig,
-        progress: Progress,
+        progress: TrainEvents,
         torch: Any,
         source: ModelSource,
         dataset: Dataset,
@@ -388,7 +252,7 @@ class _Run:
             loaded = adapter_format.load_fresh(source, self.dtype, self.device)
         torch.manual_seed(config.seed)
         random.seed(config.seed)
-        self.model = _load_init(_lora_model(loaded.model, config), config)
+        self.model = load_init(_lora_model(loaded.model, config), config)
         self.model.to(self.device)
         self.load_s = time.perf_counter() - start
         self.backend = AdapterBackend(
@@ -420,7 +284,7 @@ class _Run:
             "resumed_from": [],
         }
         if state is not None:
-            _restore(self.out, self.model, self.optimizer, self.scheduler)
+            restore(self.out, self.model, self.optimizer, self.scheduler)
             self.state["resumed_from"].append(state["step"])
             progress.message(f"resuming from step {state['step']} (epoch {state['epoch']}, batch {state['batch']})")
 
@@ -487,7 +351,7 @@ class _Run:
             self._write_metadata(complete=False)
 
     def _checkpoint(self) -> None:
-        _save_checkpoint(self.out, self.model, self.optimizer, self.scheduler, self.state)
+        save_checkpoint(self.out, self.model, self.optimizer, self.scheduler, self.state)
 
     # -- the end ----------------------------------------------------------------------------------
 
@@ -554,18 +418,6 @@ class _Run:
         }
         (self.out / METADATA).write_text(json.dumps(meta, indent=1, default=_json_default))
         return meta
-
-
-def _load_init(model: Any, config: TrainConfig) -> Any:
-    """Start from ``train.init_adapter``'s weights when given (already checked for base and template)."""
-    path = config.train.init_adapter
-    if path is None:
-        return model
-    from peft import set_peft_model_state_dict
-    from safetensors.torch import load_file
-
-    set_peft_model_state_dict(model, load_file(str(Path(path) / "adapter_model.safetensors")))
-    return model
 
 
 def _option_set(dataset: Dataset) -> list[str]:

@@ -10,8 +10,6 @@ from __future__ import annotations
 import argparse
 import json
 import signal
-import sys
-from collections.abc import Mapping
 from typing import Any
 
 CONFIG_HELP = "training YAML (e.g. configs/monitor_lora_cpu.yaml)"
@@ -36,44 +34,6 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run)
 
 
-class BarProgress:
-    """A tqdm bar with the running loss and the last held-out score (plain lines without tqdm)."""
-
-    def __init__(self, quiet: bool) -> None:
-        self.quiet = quiet
-        self.bar: Any = None
-        self.last_eval = ""
-
-    def start(self, total: int, done: int) -> None:
-        if self.quiet:
-            return
-        try:
-            from tqdm import tqdm
-        except ImportError:
-            return
-        self.bar = tqdm(total=total, initial=done, unit="step", file=sys.stderr, dynamic_ncols=True)
-
-    def step(self, step: int, loss: float, accuracy: float) -> None:
-        if self.bar is not None:
-            self.bar.update(1)
-            self.bar.set_postfix_str(f"loss {loss:.3f} acc {accuracy:.2f}{self.last_eval}")
-        elif not self.quiet and step % 10 == 0:
-            print(f"step {step}: loss {loss:.3f} acc {accuracy:.2f}{self.last_eval}", file=sys.stderr)
-
-    def evaluated(self, epoch: int, metrics: Mapping[str, Any]) -> None:
-        sr, lat = metrics.get("SR"), metrics.get("L")
-        self.last_eval = f" | val SR {_pct(sr)}"
-        self.message(f"epoch {epoch}: val SR {_pct(sr)}, L {_sec(lat)} on {metrics.get('n')} frames")
-
-    def message(self, text: str) -> None:
-        if self.quiet:
-            return
-        if self.bar is not None:
-            self.bar.write(text, file=sys.stderr)
-        else:
-            print(text, file=sys.stderr)
-
-
 def _interrupt(signum: int, frame: Any) -> None:
     raise KeyboardInterrupt
 
@@ -92,16 +52,16 @@ def run(args: argparse.Namespace) -> int:
     config = load_config(args.config, {"out": args.out} if args.out else None)
     if args.check:
         return _check(config)
+    from monta.training.events import ShownProgress
     from monta.training.lora import train
 
-    progress = BarProgress(args.quiet)
+    progress = ShownProgress(args.quiet)
     previous = signal.signal(signal.SIGTERM, _interrupt)  # a killed job saves its checkpoint too
     try:
         result = train(config, progress, restart=args.restart)
     finally:
         signal.signal(signal.SIGTERM, previous)
-        if progress.bar is not None:
-            progress.bar.close()
+        progress.close()
     meta = result.metadata
     print(f"adapter: {result.out}")
     print(

@@ -19,50 +19,11 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import SweepConfig
 from overcooked_pz.harness.results import ResultsFile
 from overcooked_pz.harness.runner import EpisodeSpec, episodes, run_episode
+from overcooked_pz.progress import Progress
 
 log = logging.getLogger(__name__)
 EXECUTORS = ("serial", "process", "ray")
 RAY_HINT = "pip install 'overcooked-pz[ray]'"
-
-
-# ----------------------------------------------------------------------------- progress
-class Progress:
-    """A plain-text progress bar: redrawn in place on a terminal, a line every few seconds
-    otherwise (logs, CI)."""
-
-    def __init__(self, total: int, stream: TextIO | None = None, every_s: float = 5.0, width: int = 30) -> None:
-        self.total, self.stream, self.every_s, self.width = total, stream, every_s, width
-        self.done = 0
-        self.start = time.perf_counter()
-        self._last = -1e9
-        self._tty = bool(stream is not None and getattr(stream, "isatty", lambda: False)())
-
-    def line(self) -> str:
-        elapsed = time.perf_counter() - self.start
-        frac = self.done / self.total if self.total else 1.0
-        filled = int(round(frac * self.width))
-        rate = self.done / elapsed * 60 if elapsed > 0 else 0.0
-        eta = (self.total - self.done) / (self.done / elapsed) if self.done and elapsed > 0 else None
-        eta_text = f" eta {eta:.0f}s" if eta is not None and self.done < self.total else ""
-        return f"[{'#' * filled}{'.' * (self.width - filled)}] {self.done}/{self.total} episodes {elapsed:.0f}s {rate:.1f}/min{eta_text}"
-
-    def update(self, n: int = 1) -> None:
-        self.done += n
-        if self.stream is None:
-            return
-        now = time.perf_counter()
-        if self._tty:
-            self.stream.write("\r" + self.line())
-            self.stream.flush()
-        elif now - self._last >= self.every_s or self.done >= self.total:
-            self.stream.write(self.line() + "\n")
-            self.stream.flush()
-            self._last = now
-
-    def close(self) -> None:
-        if self.stream is not None and self._tty:
-            self.stream.write("\n")
-            self.stream.flush()
 
 
 # ----------------------------------------------------------------------------- executors

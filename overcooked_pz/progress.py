@@ -1,0 +1,85 @@
+"""The project's one progress display: every long command (sweeps, training, ...) shows this.
+
+Plain text, no dependency: ``[#####.....] 12/40 episodes 31s 23.2/min eta 73s``, redrawn in
+place on a terminal and printed as a line every few seconds otherwise (logs, CI), so a user
+always sees the count, the rate and the time left. Commands write it to stderr, keeping stdout
+for results.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from typing import TextIO
+
+
+class Progress:
+    """Count, rate and ETA of ``total`` units of work; ``stream=None`` draws nothing.
+
+    ``done`` starts the count where a resumed run left off (the rate and ETA count only the
+    work done since this display started).
+    """
+
+    def __init__(
+        self,
+        total: int,
+        stream: TextIO | None = None,
+        every_s: float = 5.0,
+        width: int = 30,
+        *,
+        unit: str = "episodes",
+        done: int = 0,
+    ) -> None:
+        self.total, self.stream, self.every_s, self.width, self.unit = total, stream, every_s, width, unit
+        self.done = self.initial = done
+        self.postfix = ""
+        self.start = time.perf_counter()
+        self._last = -1e9
+        self._tty = bool(stream is not None and getattr(stream, "isatty", lambda: False)())
+
+    @classmethod
+    def on_stderr(cls, total: int, *, unit: str, done: int = 0) -> Progress:
+        """The display as commands show it: on stderr."""
+        return cls(total, sys.stderr, unit=unit, done=done)
+
+    def line(self) -> str:
+        elapsed = time.perf_counter() - self.start
+        frac = self.done / self.total if self.total else 1.0
+        filled = int(round(frac * self.width))
+        new = self.done - self.initial
+        rate = new / elapsed * 60 if elapsed > 0 else 0.0
+        eta = (self.total - self.done) / (new / elapsed) if new and elapsed > 0 else None
+        eta_text = f" eta {eta:.0f}s" if eta is not None and self.done < self.total else ""
+        postfix = f" {self.postfix}" if self.postfix else ""
+        bar = f"[{'#' * filled}{'.' * (self.width - filled)}]"
+        return f"{bar} {self.done}/{self.total} {self.unit} {elapsed:.0f}s {rate:.1f}/min{eta_text}{postfix}"
+
+    def update(self, n: int = 1, postfix: str | None = None) -> None:
+        """``n`` more units done; ``postfix`` (e.g. the running loss) replaces the line's tail."""
+        self.done += n
+        if postfix is not None:
+            self.postfix = postfix
+        if self.stream is None:
+            return
+        now = time.perf_counter()
+        if self._tty:
+            self.stream.write("\r" + self.line())
+            self.stream.flush()
+        elif now - self._last >= self.every_s or self.done >= self.total:
+            self.stream.write(self.line() + "\n")
+            self.stream.flush()
+            self._last = now
+
+    def write(self, text: str) -> None:
+        """A message on its own line (above the bar on a terminal)."""
+        if self.stream is None:
+            return
+        self.stream.write(("\r\033[K" if self._tty else "") + text + "\n")
+        if self._tty:
+            self.stream.write(self.line())
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.stream is not None and self._tty:
+            self.stream.write("\n")
+            self.stream.flush()
