@@ -17,7 +17,9 @@ that interface:
 * ``wallclock``: for live play (the browser): ``fn`` runs on a background thread and the result
   lands when the thread finishes.
 
-Every latency is recorded into the policy's :class:`~overcooked_pz.policy.PolicyStats`.
+Every latency is recorded into the policy's :class:`~overcooked_pz.stats.PolicyStats`. The latency
+models are :mod:`overcooked_pz.latency`; a policy made to pay for every decision is
+:class:`overcooked_pz.deliberating.DeliberatingPolicy`.
 """
 
 from __future__ import annotations
@@ -32,14 +34,11 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
 
-from overcooked_pz.constants import ACTION_STAY
 from overcooked_pz.errors import UserError
-from overcooked_pz.layout import Layout
-from overcooked_pz.policy import Message, Policy, PolicyStats
-from overcooked_pz.state import OvercookedState
+from overcooked_pz.latency import LatencySpec, parse_latency
+from overcooked_pz.stats import PolicyStats
 
 CLOCK_MODES = ("paused", "realtime", "wallclock")
-LATENCY_KINDS = ("measured", "fixed", "normal", "lognormal", "uniform")
 WHILE_THINKING = ("continue", "stay")
 """What a policy does while a thought is pending: keep executing its previous plan, or stay."""
 DEFAULT_TICK_HZ = 6.67
@@ -57,126 +56,6 @@ def check_while_thinking(value: Any, where: str = "while_thinking") -> str:
     if value not in WHILE_THINKING:
         raise UserError(f"{where}: expected one of {', '.join(WHILE_THINKING)}, got {value!r}")
     return str(value)
-
-
-# ----------------------------------------------------------------------------- latency models
-@dataclass(frozen=True)
-class LatencyModel:
-    """Seconds one decision takes: ``measured`` or drawn from a distribution.
-
-    Parameters: ``fixed`` ``{seconds}``; ``normal`` ``{mean, std}`` (cut at 0); ``lognormal``
-    ``{mean, std}`` of the latency itself in seconds (not of its logarithm); ``uniform``
-    ``{low, high}``.
-    """
-
-    kind: str = "measured"
-    params: tuple[tuple[str, float], ...] = ()
-
-    def param(self, name: str) -> float:
-        return dict(self.params)[name]
-
-    def sample(self, rng: random.Random, measured: float) -> float:
-        """This decision's latency, given what running it actually took."""
-        if self.kind == "measured":
-            return measured
-        if self.kind == "fixed":
-            return self.param("seconds")
-        if self.kind == "normal":
-            return max(0.0, rng.gauss(self.param("mean"), self.param("std")))
-        if self.kind == "lognormal":
-            mean, std = self.param("mean"), self.param("std")
-            sigma2 = math.log1p((std / mean) ** 2)
-            return rng.lognormvariate(math.log(mean) - sigma2 / 2, math.sqrt(sigma2))
-        return rng.uniform(self.param("low"), self.param("high"))
-
-    def label(self) -> str:
-        if not self.params:
-            return self.kind
-        if self.kind == "fixed":
-            return f"fixed{self.param('seconds'):g}"
-        return self.kind + "(" + ",".join(f"{k}={v:g}" for k, v in self.params) + ")"
-
-    def to_config(self) -> Any:
-        if self.kind == "measured":
-            return "measured"
-        if self.kind == "fixed":
-            return {"fixed": self.param("seconds")}
-        return {self.kind: dict(self.params)}
-
-
-_PARAMS = {"normal": ("mean", "std"), "lognormal": ("mean", "std"), "uniform": ("low", "high")}
-
-
-def _number(value: Any, where: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise UserError(f"{where}: expected a number, got {value!r}")
-    if value < 0:
-        raise UserError(f"{where}: expected seconds >= 0, got {value!r}")
-    return float(value)
-
-
-def parse_latency_model(data: Any, where: str) -> LatencyModel:
-    """``measured`` | ``{fixed: 0.5}`` | ``{normal: {mean: 1, std: 0.3}}`` | ... as a model."""
-    if data == "measured" or data == {"measured": None} or data == {"measured": True}:
-        return LatencyModel()
-    if isinstance(data, (int, float)) and not isinstance(data, bool):
-        return LatencyModel("fixed", (("seconds", _number(data, where)),))
-    if not isinstance(data, Mapping) or len(data) != 1:
-        raise UserError(
-            f"{where}: expected 'measured' or one of {{fixed: S}}, {{normal: {{mean, std}}}}, {{lognormal: {{mean, std}}}}, {{uniform: {{low, high}}}}; got {data!r}"
-        )
-    ((kind, value),) = data.items()
-    if kind not in LATENCY_KINDS:
-        raise UserError(f"{where}: unknown latency model {kind!r} (known: {', '.join(LATENCY_KINDS)})")
-    if kind == "fixed":
-        return LatencyModel("fixed", (("seconds", _number(value, f"{where}.fixed")),))
-    names = _PARAMS[kind]
-    if not isinstance(value, Mapping) or set(value) != set(names):
-        raise UserError(f"{where}.{kind}: expected {{{', '.join(names)}}}, got {value!r}")
-    params = tuple((n, _number(value[n], f"{where}.{kind}.{n}")) for n in names)
-    model = LatencyModel(kind, params)
-    if kind == "lognormal" and model.param("mean") <= 0:
-        raise UserError(f"{where}.lognormal.mean: must be > 0, got {model.param('mean')!r}")
-    if kind == "uniform" and model.param("low") > model.param("high"):
-        raise UserError(f"{where}.uniform: low {model.param('low')!r} is above high {model.param('high')!r}")
-    return model
-
-
-@dataclass(frozen=True)
-class LatencySpec:
-    """A latency model per module, with a default for modules not named."""
-
-    default: LatencyModel = field(default_factory=LatencyModel)
-    modules: tuple[tuple[str, LatencyModel], ...] = ()
-
-    def model(self, module: str) -> LatencyModel:
-        return dict(self.modules).get(module, self.default)
-
-    def label(self) -> str:
-        parts = [self.default.label()] + [f"{m}={lm.label()}" for m, lm in self.modules]
-        return ";".join(parts)
-
-    def to_config(self) -> Any:
-        if not self.modules:
-            return self.default.to_config()
-        return {"default": self.default.to_config(), "modules": {m: lm.to_config() for m, lm in self.modules}}
-
-
-def parse_latency(data: Any, where: str) -> LatencySpec:
-    """One model for every module, or ``{default: MODEL, modules: {monitor: MODEL, ...}}``."""
-    if data is None:
-        return LatencySpec()
-    if not isinstance(data, Mapping) or not set(data) & {"default", "modules"}:
-        return LatencySpec(parse_latency_model(data, where))
-    extra = sorted(set(data) - {"default", "modules"})
-    if extra:
-        raise UserError(f"{where}.{extra[0]}: unknown field (known: default, modules)")
-    default = parse_latency_model(data.get("default", "measured"), f"{where}.default")
-    modules = data.get("modules") or {}
-    if not isinstance(modules, Mapping):
-        raise UserError(f"{where}.modules: expected a mapping of module names to models, got {modules!r}")
-    parsed = tuple(sorted((str(m), parse_latency_model(v, f"{where}.modules.{m}")) for m, v in modules.items()))
-    return LatencySpec(default, parsed)
 
 
 # ----------------------------------------------------------------------------- clock specs
@@ -398,66 +277,3 @@ def make_clock(spec: ClockSpec, stats: PolicyStats | None = None, seed: Any = 0)
     if spec.mode == "realtime":
         return SimulatedRealtimeClock(stats, spec.tick_hz, spec.latency, seed)
     return WallClock(stats, spec.tick_hz)
-
-
-# ----------------------------------------------------------------------------- deliberation
-class DeliberatingPolicy(Policy):
-    """Any policy made to pay for its decisions: each ``act`` of the inner policy goes through
-    ``clock.think(module, ...)`` on the state of the tick it was asked on, so under a realtime
-    clock it lands late, on a stale state, like a language-model agent's. While a decision is
-    pending the wrapper stays (``while_thinking="stay"``) or repeats its last action
-    (``"continue"``). Under the paused clock it plays exactly like the inner policy.
-    """
-
-    def __init__(self, inner: Policy, module: str = "decide", while_thinking: str = "stay") -> None:
-        self.inner = inner
-        super().__init__()
-        self.module = module
-        self.while_thinking = check_while_thinking(while_thinking)
-        self.name = f"{inner.name}~"
-        self._pending: Thought | None = None
-        self._last = ACTION_STAY
-        self._inner_clock = PausedClock()
-
-    # The inner policy's stats and outbox are the wrapper's, so the runner sees what it reports.
-    @property  # type: ignore[override]
-    def stats(self) -> PolicyStats:
-        return self.inner.stats
-
-    @stats.setter
-    def stats(self, value: PolicyStats) -> None:
-        self.inner.stats = value
-
-    @property  # type: ignore[override]
-    def outbox(self) -> list[Message]:
-        return self.inner.outbox
-
-    @outbox.setter
-    def outbox(self, value: list[Message]) -> None:
-        self.inner.outbox = value
-
-    def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
-        self.inner.reset(layout, index, seed)
-        self.layout, self.index = layout, index
-        self._inner_clock = PausedClock(PolicyStats())
-        self._pending, self._last = None, ACTION_STAY
-
-    def act(self, state: OvercookedState, clock: Any) -> int:
-        if self._pending is None:
-            self._pending = clock.think(self.module, self._decide, state)
-        if not self._pending.ready:
-            self.stats.count("ticks_thinking")
-            return ACTION_STAY if self.while_thinking == "stay" else self._last
-        action, self._pending = self._pending.result(), None
-        self._last = action
-        return action
-
-    def _decide(self, state: OvercookedState) -> int:
-        self._inner_clock.tick = state.timestep
-        return int(self.inner.act(state, self._inner_clock))
-
-    def receive(self, message: Message) -> None:
-        self.inner.receive(message)
-
-    def close(self) -> None:
-        self.inner.close()

@@ -17,9 +17,11 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from typing import Any
 
+from overcooked_pz.clock import Clock
 from overcooked_pz.constants import Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.state import OvercookedState
+from overcooked_pz.stats import PolicyStats
 
 
 @dataclass(frozen=True)
@@ -38,24 +40,6 @@ class Message:
     kind: str = "instruction"
     intent: dict[str, Any] = field(default_factory=dict)
     timestep: int = 0
-
-
-@dataclass
-class PolicyStats:
-    """What a policy reports at the end of an episode (goes into the results file)."""
-
-    latencies: dict[str, list[float]] = field(default_factory=dict)
-    """Seconds per decision, by module (e.g. ``"monitor"``, ``"subtask_adapter"``)."""
-    counters: dict[str, int] = field(default_factory=dict)
-    """Event counts, e.g. ``adaptations``, ``instructions_sent``, ``stuck_steps``."""
-    failures: list[dict[str, Any]] = field(default_factory=list)
-    """Malformed model outputs and the like, with the raw text kept."""
-
-    def count(self, key: str, n: int = 1) -> None:
-        self.counters[key] = self.counters.get(key, 0) + n
-
-    def record_latency(self, module: str, seconds: float) -> None:
-        self.latencies.setdefault(module, []).append(seconds)
 
 
 class Policy(ABC):
@@ -79,7 +63,7 @@ class Policy(ABC):
         self.stats = PolicyStats()
 
     @abstractmethod
-    def act(self, state: OvercookedState, clock: Any) -> int:
+    def act(self, state: OvercookedState, clock: Clock) -> int:
         """The action for this tick (0 N, 1 S, 2 E, 3 W, 4 stay, 5 interact)."""
 
     def receive(self, message: Message) -> None:

@@ -11,8 +11,6 @@ import pytest
 
 from overcooked_pz.clock import (
     ClockSpec,
-    DeliberatingPolicy,
-    LatencyModel,
     NotReady,
     PausedClock,
     SimulatedRealtimeClock,
@@ -20,10 +18,11 @@ from overcooked_pz.clock import (
     check_while_thinking,
     make_clock,
     parse_clock,
-    parse_latency,
 )
 from overcooked_pz.constants import ACTION_STAY
+from overcooked_pz.deliberating import DeliberatingPolicy
 from overcooked_pz.errors import UserError
+from overcooked_pz.latency import LatencyModel, parse_latency
 from overcooked_pz.policy import Policy, PolicyStats
 
 

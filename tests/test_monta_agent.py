@@ -8,12 +8,13 @@ from typing import Any
 import pytest
 
 from baselines import make_policy, policy_parameters
-from monta.saa import SAA, saa_options
 from monta.agent import MonTA, handoff_counter, partner_intent
 from monta.backends import FakeBackend, ResultCache
 from monta.backends.base import NormalPrompt, OptionScores
-from overcooked_pz.clock import ClockSpec, PausedClock, make_clock, parse_latency
+from monta.saa import SAA, saa_options
+from overcooked_pz.clock import ClockSpec, PausedClock, make_clock
 from overcooked_pz.errors import UserError
+from overcooked_pz.latency import parse_latency
 from overcooked_pz.layout import load_layout
 from overcooked_pz.policy import Policy
 from overcooked_pz.rules import initial_state, step

@@ -75,7 +75,7 @@ class PartnerSpec:
     params: Mapping[str, Any] = field(default_factory=dict)
     deliberate: Mapping[str, str] | None = None
     """If set (``{while_thinking, module}``), every decision goes through the clock
-    (:class:`overcooked_pz.clock.DeliberatingPolicy`): a stand-in for a slow model's pace."""
+    (:class:`overcooked_pz.deliberating.DeliberatingPolicy`): a stand-in for a slow model's pace."""
 
     def to_config(self) -> dict[str, Any]:
         out: dict[str, Any] = {"name": self.name, "params": dict(self.params)}

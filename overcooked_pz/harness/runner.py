@@ -16,8 +16,9 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from overcooked_pz.clock import Clock, ClockSpec, DeliberatingPolicy, make_clock
+from overcooked_pz.clock import Clock, ClockSpec, make_clock
 from overcooked_pz.constants import ACTION_DIRECTION, NUM_ACTIONS
+from overcooked_pz.deliberating import DeliberatingPolicy
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import PartnerSpec, SweepConfig, TeamSpec, canonical_json, import_policy_class
 from overcooked_pz.layout import Layout, load_layout
