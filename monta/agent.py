@@ -9,7 +9,7 @@ while it thinks the robot keeps executing its greedy plan. Its proposal is then 
 
 * a new robot subtask: executed greedily by BFS until done (a notice "I will ..." is sent);
 * a new human subtask: an instruction ("Please drop the onion onto the counter at (x, y)") with
-  the intent :class:`~baselines.greedy.InstructableGreedy` follows;
+  the intent :class:`~baselines.instructable.InstructableGreedy` follows;
 * the robot gives way: it walks to the temporary cell, waits until the monitor, shown its
   committed route from there, sees no collision (or ``max_wait`` ticks), then resumes;
 * the human gives way: "Could you adapt to location [x, y]?" with ``{"action": "adapt_to"}``.
@@ -21,33 +21,23 @@ is counted in ``stats.failures`` and the robot simply keeps its greedy plan.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
-from baselines.greedy import GreedyAgent
+from monta.handoff import Detour, Handoff, HandoffFallback, Override, give_way_cell, handoff_counter, partner_intent
 from monta.modules import make
 from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
-from overcooked_pz.planning import distances, plan_to_cell
+from overcooked_pz.planning import plan_to_cell
 from overcooked_pz.policy import partner_index
-from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import (
-    DROP_ITEM,
-    PICKUP_DISH,
-    PICKUP_ITEM,
-    PICKUP_ONION,
-    PICKUP_TOMATO,
     Subtask,
-    greedy_choices,
     greedy_plan,
     greedy_subtask,
-    interact_cost,
     subtask_done,
     valid_subtasks,
 )
@@ -56,80 +46,12 @@ ORACLE_KINDS = ("oracle",)
 HUMAN_MODELS = ("greedy", "instructed")
 
 
-@dataclass(frozen=True)
-class Detour:
-    """The robot giving way: walk to ``cell``, wait there, then go on; started at ``tick``."""
-
-    cell: Pos
-    tick: int
-    arrived: int | None = None
-
-
-@dataclass(frozen=True)
-class Override:
-    """A subtask that replaces an agent's greedy choice until done or ``until``."""
-
-    subtask: Subtask
-    until: int
-
-
-@dataclass(frozen=True)
-class Handoff:
-    """An item passed over a counter when nobody can give way: ``giver`` (``robot``/``human``)
-    puts ``item`` on ``counter``, then the other takes it (``stage`` ``giving`` -> ``taking``)."""
-
-    counter: Pos
-    giver: str
-    item: str
-    tick: int
-    stage: str = "giving"
-
-
-def handoff_counter(layout: Layout, state: OvercookedState, giver: int, taker: int) -> Pos | None:
-    """The empty counter the giver reaches without passing the taker and the taker reaches
-    without passing the giver, cheapest for both together (None: no such counter)."""
-    g, t = state.players[giver], state.players[taker]
-    best: tuple[float, float, Pos] | None = None
-    for cell in layout.counters:
-        if cell in state.objects:
-            continue
-        cost_g = interact_cost(layout, g, cell, frozenset({t.position}))
-        cost_t = interact_cost(layout, t, cell, frozenset({g.position}))
-        if math.isinf(cost_g) or math.isinf(cost_t):
-            continue
-        key = (cost_g + cost_t, cost_g, cell)
-        best = key if best is None or key < best else best
-    return None if best is None else best[2]
-
-
-def give_way_cell(layout: Layout, state: OvercookedState, agent: int, avoid: frozenset[Pos]) -> Pos | None:
-    """The nearest floor cell ``agent`` reaches (the partner's cell blocked) off the cells in ``avoid``."""
-    me = state.players[agent].position
-    others = tuple(p.position for i, p in enumerate(state.players) if i != agent)
-    dist = distances(layout, me, others)
-    options = [c for c in dist if c not in avoid and c != me]
-    return min(options, key=lambda c: (dist[c], c)) if options else None
-
-
-def partner_intent(subtask: Subtask, held: str | None) -> dict[str, Any]:
-    """An instruction's intent in the vocabulary a simulated partner follows (see
-    :class:`~baselines.greedy.InstructableGreedy`), with the subtask kept for readers."""
-    target = None if subtask.target is None else list(subtask.target)
-    base = {"subtask": str(subtask), "target": target}
-    if subtask.kind == DROP_ITEM and held:
-        return {**base, "action": "drop", "item": held, "cell": target}
-    items = {PICKUP_ONION: "onion", PICKUP_TOMATO: "tomato", PICKUP_DISH: "dish"}
-    if subtask.kind in items:
-        return {**base, "action": "pickup", "item": items[subtask.kind]}
-    return {**base, "action": "subtask"}
-
-
 def _is_oracle(spec: Any) -> bool:
     kind = spec.get("kind") if isinstance(spec, Mapping) else spec
     return isinstance(kind, str) and kind in ORACLE_KINDS
 
 
-class MonTA(GreedyAgent):
+class MonTA(HandoffFallback):
     """Monitor-then-Adapt (see the module docstring).
 
     ``monitor``, ``subtask_adapter``, ``path_adapter``: module config entries (e.g. ``{kind:
@@ -443,153 +365,6 @@ class MonTA(GreedyAgent):
         self._detour = Detour(cell, state.timestep)
         self.send(proposal.instruction, kind="notice", timestep=state.timestep, **intent)
         return True
-
-    # -------------------------------------------------------------- handoffs (planning fallback)
-
-    def choose_subtask(self, state: OvercookedState) -> Subtask | None:
-        """The greedy choice, never taking back an item the robot just handed over."""
-        assert self.layout is not None
-        h = self._handoff
-        if h is None or h.giver != "robot" or h.stage != "taking":
-            return super().choose_subtask(state)
-        options = [o for o in greedy_choices(self.layout, state, self.index, self.old_dynamics, self.handoffs)]
-        options = [o for o in options if o[0].target != h.counter]
-        return min(options, key=lambda o: (o[1], o[0].sort_key))[0] if options else None
-
-    def _is_blocked(self, state: OvercookedState) -> bool:
-        """The robot's goal is reachable, but not around the partner."""
-        assert self.layout is not None
-        goal = self.robot_goal(state)
-        if goal is None:
-            return False
-        if greedy_plan(self.layout, state, self.index, goal, avoid_partner=True) is not None:
-            return False
-        return greedy_plan(self.layout, state, self.index, goal) is not None
-
-    def _make_way(self, state: OvercookedState) -> bool:
-        """An idle robot standing on the human's way steps off it ("I will adapt to location ...")."""
-        assert self.layout is not None
-        goal = self.human_goal(state)
-        if self._detour is not None or self.robot_goal(state) is not None or goal is None:
-            return False
-        plan = greedy_plan(self.layout, state, self.human, goal)
-        me = state.players[self.index].position
-        if plan is None or me not in plan.cells:
-            return False
-        cell = give_way_cell(self.layout, state, self.index, frozenset(plan.cells))
-        if cell is None:
-            return False
-        self._detour = Detour(cell, state.timestep)
-        self.send(
-            oracle.path_instruction("robot", cell),
-            kind="notice",
-            timestep=state.timestep,
-            **oracle.path_intent("robot", cell),
-        )
-        self.stats.count("make_way")
-        return True
-
-    def _handoff_step(self, state: OvercookedState) -> None:
-        if self._make_way(state):
-            return
-        self._blocked_ticks = self._blocked_ticks + 1 if self._is_blocked(state) else 0
-        if self._handoff is not None:
-            self._advance_handoff(state)
-            return
-        busy = self._adapter_thought is not None or self._adapting_since is not None or self._detour is not None
-        if busy or self._blocked_ticks < self.patience:
-            return
-        if self._start_handoff(state):
-            self.stats.count("handoffs")
-            self.stats.count("adaptations")
-            self._adapting_since = state.timestep
-            self._blocked_ticks = 0
-
-    def _start_handoff(self, state: OvercookedState) -> bool:
-        assert self.layout is not None
-        t, until = state.timestep, state.timestep + self.adapt_timeout
-        robot, human = state.players[self.index], state.players[self.human]
-        if self.human_goal(state) is None and self._ask_give_way(state):
-            return True
-        if robot.held is not None:
-            cell = handoff_counter(self.layout, state, self.index, self.human)
-            if cell is None:
-                return False
-            drop = Subtask(DROP_ITEM, cell)
-            self._robot_override = Override(drop, until)
-            self._handoff = Handoff(cell, "robot", robot.held.name, t)
-            self.send(
-                oracle.subtask_instruction("robot", drop, robot.held),
-                kind="notice",
-                timestep=t,
-                **oracle.subtask_intent("robot", drop),
-            )
-            return True
-        if human.held is not None:
-            cell = handoff_counter(self.layout, state, self.human, self.index)
-            if cell is None:
-                return False
-            drop = Subtask(DROP_ITEM, cell)
-            self._handoff = Handoff(cell, "human", human.held.name, t)
-            self._human_override = Override(drop, until)
-            self.send(
-                oracle.subtask_instruction("human", drop, human.held),
-                kind="instruction",
-                timestep=t,
-                **partner_intent(drop, human.held.name),
-            )
-            return True
-        return self._ask_give_way(state)
-
-    def _ask_give_way(self, state: OvercookedState) -> bool:
-        """Ask the human to step off the robot's path ("Could you adapt to location [x, y]?")."""
-        assert self.layout is not None
-        goal = self.robot_goal(state)
-        plan = None if goal is None else greedy_plan(self.layout, state, self.index, goal)
-        cell = None if plan is None else give_way_cell(self.layout, state, self.human, frozenset(plan.cells))
-        if cell is None:
-            return False
-        t = state.timestep
-        self.send(
-            oracle.path_instruction("human", cell), kind="instruction", timestep=t, **oracle.path_intent("human", cell)
-        )
-        return True
-
-    def _advance_handoff(self, state: OvercookedState) -> None:
-        """Giving -> taking -> done (or abandoned after ``adapt_timeout``)."""
-        h = self._handoff
-        assert h is not None and self.layout is not None
-        t, until = state.timestep, state.timestep + self.adapt_timeout
-        placed = h.counter in state.objects
-        if t - h.tick > 2 * self.adapt_timeout:
-            self._handoff = None
-            self._finish_adaptation(t)
-            return
-        if h.stage == "giving" and placed:
-            self._handoff = Handoff(h.counter, h.giver, h.item, t, "taking")
-            take = Subtask(PICKUP_ITEM, h.counter)
-            if h.giver == "robot" and state.players[self.human].held is not None:
-                self._robot_override = None  # the human's hands are full: the drop only clears the way
-                return
-            if h.giver == "robot":
-                self._robot_override = None
-                self._human_override = Override(take, until)
-                self.send(
-                    oracle.subtask_instruction("human", take, None).replace("the item", f"the {h.item}"),
-                    kind="instruction",
-                    timestep=t,
-                    **partner_intent(take, None),
-                )
-            else:
-                self._robot_override = Override(take, until)
-            return
-        if h.stage == "giving" and self._robot_override is None and h.giver == "robot":
-            self._handoff = None  # the drop was abandoned
-            self._finish_adaptation(t)
-            return
-        if h.stage == "taking" and not placed:
-            self._handoff = None
-            self._finish_adaptation(t)
 
     # -------------------------------------------------------------- motion
 
