@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from overcooked_pz.analysis import solo_solvable, teaming_fluency
-from overcooked_pz.cli.layouts import LayoutsArgumentError, parse_fluency_range, parse_orders, parse_size
+from overcooked_pz.cli.layouts import LayoutsArgumentError, parse_orders, parse_size
 from overcooked_pz.errors import UserError
 from overcooked_pz.generator import (
     canonical_terrain,
@@ -20,6 +20,7 @@ from overcooked_pz.generator import (
     layout_yaml,
     random_layout,
 )
+from overcooked_pz.harness.config import parse_fluency_range
 from overcooked_pz.layout import flood, load_layout, parse_grid, read_layout_file
 from overcooked_pz.recipes import Recipe
 
@@ -127,7 +128,7 @@ def test_bad_generator_arguments(kwargs: dict) -> None:
 
 
 def test_option_parsers() -> None:
-    assert parse_fluency_range("0.1:0.3") == (0.1, 0.3)
+    assert parse_fluency_range("0.1:0.3", "--fluency") == (0.1, 0.3)
     assert parse_size("9x7") == (9, 7) and parse_size("11X9") == (11, 9)
     assert parse_orders("onion,onion,onion;onion,tomato") == (("onion", "onion", "onion"), ("onion", "tomato"))
 
@@ -135,7 +136,7 @@ def test_option_parsers() -> None:
 @pytest.mark.parametrize("text", ["0.3", "0.3:0.1", "a:b", "0:2", ""])
 def test_bad_fluency_names_option_and_value(text: str) -> None:
     with pytest.raises(LayoutsArgumentError, match="--fluency") as info:
-        parse_fluency_range(text)
+        parse_fluency_range(text, "--fluency", LayoutsArgumentError)
     assert repr(text) in str(info.value)
 
 

@@ -17,7 +17,7 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import benchmark_layout_names, layout_fluency, load_config, parse_config
 from overcooked_pz.harness.executors import run_sweep
 from overcooked_pz.harness.replay import load_trajectory, write_replay
-from overcooked_pz.harness.report import markdown_table, summarize, write_report
+from overcooked_pz.harness.report import score_table, summarize_scores, write_report
 from overcooked_pz.harness.results import ResultsFile, load_records
 from overcooked_pz.harness.runner import episodes, latency_stats, record_key, run_episode
 from overcooked_pz.policy import Policy
@@ -90,7 +90,8 @@ def without_wall_time(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
             {"teams": [{"partners": ["greedy", "greedy"]}, {"partners": [{"name": "gredy"}, "greedy"]}]},
             "teams[1].partners[0].name: unknown policy 'gredy' (known: greedy, instructable, ",
         ),
-        ({"layouts": {"fluency": "low"}}, "layouts.fluency: expected 'lo:hi' (e.g. '0.0:0.5'), got 'low'"),
+        ({"layouts": {"fluency": "low"}}, "layouts.fluency: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got 'low'"),
+        ({"layouts": {"fluency": "0.2:1.5"}}, "layouts.fluency: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got '0.2:1.5'"),
         ({"layouts": ["cramped_room", "cramped_rom"]}, "layouts[1]: unknown layout 'cramped_rom'"),
         ({"seeds": [0, -1]}, "seeds[1]: expected an integer >= 0, got -1"),
         ({"seeds": {"n": 0}}, "seeds.n: expected a positive integer, got 0"),
@@ -302,8 +303,8 @@ def test_report_table_csv_and_plots(tmp_path: Path) -> None:
     config = parse_config(tiny_config(tmp_path))
     run_sweep(config)
     records = load_records(config.output)
-    cells = summarize(records)
-    table = markdown_table(cells)
+    cells = summarize_scores(records)
+    table = score_table(cells)
     header = table.splitlines()[0]
     # layouts by fluency, descending: cramped_room (0.5) before asymmetric_advantages (0.43)
     assert header.index("cramped_room") < header.index("asymmetric_advantages")
@@ -474,7 +475,7 @@ def test_report_puts_many_layouts_in_rows_and_reports_the_fluency_trend() -> Non
             "std": 0.0,
         }
         cells.append(Cell(**{f: values.get(f, 0.0) for f in fields}))
-    table = markdown_table(cells)
+    table = score_table(cells)
     lines = table.splitlines()
     assert lines[0] == "| layout (fluency) | T |"
     assert lines[2].startswith("| L0 (0.90) | 100.0 ± 0.0 (1) |")

@@ -122,10 +122,10 @@ def test_bad_datasets_stop_before_training(frames_dir: Path) -> None:
 
 def test_teacher_labels_replace_the_train_split(frames_dir: Path) -> None:
     from monta.backends import BackendError, FakeBackend
-    from monta.training.distill import distill, parse_choice
+    from monta.training.distill import distill, parse_option_word
 
-    assert parse_choice("I think: Path, because", (" none", " subtask", " path")) == 2
-    assert parse_choice("no idea", (" none", " subtask", " path")) is None
+    assert parse_option_word("I think: Path, because", (" none", " subtask", " path")) == 2
+    assert parse_option_word("no idea", (" none", " subtask", " path")) is None
     dataset = build_dataset("monitor", config_from_dict(_base()).data, frames_dir, seed=0)
     with pytest.raises(TrainConfigError, match="same answer"):
         distill(dataset, {"kind": "fake", "scores": {"none": 0.0}})  # a teacher that never adapts teaches nothing
@@ -143,7 +143,7 @@ def test_teacher_labels_replace_the_train_split(frames_dir: Path) -> None:
     assert len(train) == len(dataset.splits["train"]) and info["teacher_unparsed"] == 0
     for ex in train:
         reply = teacher.generate(ex.prompted.prompt, max_new_tokens=8).text
-        assert ex.target == parse_choice(reply, ex.prompted.options)
+        assert ex.target == parse_option_word(reply, ex.prompted.options)
     assert 0 <= info["teacher_agreement"] <= 1
     assert taught.splits["val"] == dataset.splits["val"]  # held-out labels stay the oracle's
 

@@ -417,7 +417,7 @@ def make_frames(folder: Path) -> list[str]:
 
 
 def test_study_ratings_are_stored_and_reported(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    from overcooked_pz.web.study import StudyConfig, make_study_app, summarize
+    from overcooked_pz.web.study import StudyConfig, make_study_app, summarize_ratings
 
     frames = tmp_path / "frames"
     ids = make_frames(frames)
@@ -458,7 +458,7 @@ def test_study_ratings_are_stored_and_reported(tmp_path: Path, capsys: pytest.Ca
             assert sorted(data["rated"]) == sorted(ids)
 
     run(go())
-    rows = summarize(db_path)
+    rows = summarize_ratings(db_path)
     assert [r.item for r in rows] == [*ids, "All"]
     assert rows[0].n == 2 and rows[0].reasonability_mean == 4.0 and rows[0].consistency_mean == 4.0
     assert rows[0].reasonability_sd == pytest.approx(2**0.5)

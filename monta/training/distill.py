@@ -22,7 +22,7 @@ from .dataset import Dataset, Example, check_dataset, with_targets
 TEACHER_TOKENS = 8
 
 
-def parse_choice(text: str, options: tuple[str, ...]) -> int | None:
+def parse_option_word(text: str, options: tuple[str, ...]) -> int | None:
     """The option whose word comes first in ``text`` (case-insensitive), else None."""
     words = {o.strip().lower(): k for k, o in enumerate(options)}
     for word in re.findall(r"[A-Za-z0-9_]+", text):
@@ -39,7 +39,7 @@ def teacher_choice(teacher: ModelBackend, prompted: Prompted) -> int | None:
         if "does not score" not in str(exc):
             raise
     reply = teacher.generate(prompted.prompt, max_new_tokens=TEACHER_TOKENS)
-    return parse_choice(reply.text, prompted.options)
+    return parse_option_word(reply.text, prompted.options)
 
 
 def distill(

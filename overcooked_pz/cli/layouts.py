@@ -14,6 +14,7 @@ from pathlib import Path
 from overcooked_pz.analysis import FluencyReport, benchmark_layout_names, teaming_fluency
 from overcooked_pz.errors import UserError
 from overcooked_pz.generator import generate_layouts, layout_yaml
+from overcooked_pz.harness.config import parse_fluency_range
 from overcooked_pz.layout import LAYOUT_DIR, Layout, load_layout, shipped_layout_paths
 from overcooked_pz.render import Annotations, render_rgb, save_png
 from overcooked_pz.rules import initial_state
@@ -24,18 +25,6 @@ MAX_SIDE = 20
 
 class LayoutsArgumentError(UserError):
     """A ``layouts`` option that cannot be parsed or is out of range."""
-
-
-def parse_fluency_range(text: str) -> tuple[float, float]:
-    """``LO:HI`` with ``0 <= LO <= HI <= 1`` (fractions, e.g. ``0.1:0.3``)."""
-    parts = text.split(":")
-    try:
-        lo, hi = (float(p) for p in parts) if len(parts) == 2 else (None, None)
-    except ValueError:
-        lo, hi = None, None
-    if lo is None or hi is None or not 0.0 <= lo <= hi <= 1.0:
-        raise LayoutsArgumentError(f"--fluency: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got {text!r}")
-    return lo, hi
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -144,7 +133,7 @@ def run_analyze(args: argparse.Namespace) -> int:
 
 
 def run_generate(args: argparse.Namespace) -> int:
-    fluency = parse_fluency_range(args.fluency)
+    fluency = parse_fluency_range(args.fluency, "--fluency", LayoutsArgumentError)
     size = parse_size(args.size)
     orders = parse_orders(args.orders)
     if args.n < 1 or args.max_tries < 1:

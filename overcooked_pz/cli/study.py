@@ -59,12 +59,12 @@ def run(args: argparse.Namespace) -> int:
 
 
 def run_report(args: argparse.Namespace) -> int:
-    from overcooked_pz.web.study import markdown_table, plot_ratings, summarize
+    from overcooked_pz.web.study import plot_ratings, ratings_table, summarize_ratings
 
-    rows = summarize(args.report_db)
+    rows = summarize_ratings(args.report_db)
     if not rows:
         raise UserError(f"{args.report_db}: no ratings yet")
-    table = markdown_table(rows)
+    table = ratings_table(rows)
     print(table)
     out = Path(args.out) if args.out else Path(args.report_db).resolve().parent
     out.mkdir(parents=True, exist_ok=True)

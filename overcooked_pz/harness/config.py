@@ -25,7 +25,7 @@ from __future__ import annotations
 import difflib
 import hashlib
 import json
-import re
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cache
@@ -289,18 +289,17 @@ def parse_teams(data: Any) -> tuple[TeamSpec, ...]:
     return tuple(teams)
 
 
-_RANGE = re.compile(r"^\s*([0-9]*\.?[0-9]+)\s*:\s*([0-9]*\.?[0-9]+)\s*$")
-
-
-def parse_fluency_range(value: Any, where: str) -> tuple[float, float]:
-    if isinstance(value, (list, tuple)) and len(value) == 2:
-        value = f"{value[0]}:{value[1]}"
-    match = _RANGE.match(value) if isinstance(value, str) else None
-    if match is None:
-        raise UserError(f"{where}: expected 'lo:hi' (e.g. '0.0:0.5'), got {value!r}")
-    lo, hi = float(match.group(1)), float(match.group(2))
-    if lo > hi:
-        raise UserError(f"{where}: lo {lo:g} is above hi {hi:g} in {value!r}")
+def parse_fluency_range(value: Any, where: str, error: type[UserError] = UserError) -> tuple[float, float]:
+    """A teaming-fluency band ``"LO:HI"`` (or ``[LO, HI]``) with ``0 <= LO <= HI <= 1``: the one
+    parser of configs and the CLI (``error`` is the caller's error class)."""
+    text = f"{value[0]}:{value[1]}" if isinstance(value, (list, tuple)) and len(value) == 2 else value
+    parts = text.split(":") if isinstance(text, str) else []
+    try:
+        lo, hi = (float(p) for p in parts) if len(parts) == 2 else (math.nan, math.nan)
+    except ValueError:
+        lo, hi = math.nan, math.nan
+    if not 0.0 <= lo <= hi <= 1.0:  # false for nan too
+        raise error(f"{where}: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got {text!r}")
     return lo, hi
 
 

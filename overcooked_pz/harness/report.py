@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.tables import markdown_table
 
 
 @dataclass(frozen=True)
@@ -48,7 +49,7 @@ def _std(xs: Sequence[float]) -> float:
     return math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1))
 
 
-def summarize(records: Sequence[Mapping[str, Any]]) -> list[Cell]:
+def summarize_scores(records: Sequence[Mapping[str, Any]]) -> list[Cell]:
     """One :class:`Cell` per (team, clock, layout), teams and clocks in first-seen order."""
     groups: dict[tuple[str, str, str], list[Mapping[str, Any]]] = defaultdict(list)
     for rec in records:
@@ -89,7 +90,7 @@ def row_labels(cells: Sequence[Cell]) -> list[tuple[str, str]]:
     return list(seen)
 
 
-def markdown_table(cells: Sequence[Cell]) -> str:
+def score_table(cells: Sequence[Cell]) -> str:
     """Score mean ± std (n) per team (and clock) and layout, as a Markdown table: one column per
     team, one row per layout (most fluent first) when there are more layouts than teams, else the
     transpose."""
@@ -112,14 +113,13 @@ def markdown_table(cells: Sequence[Cell]) -> str:
     if len(layouts) > len(rows):
         header = ["layout (fluency)", *(team_label(t, c) for t, c in rows)]
         body = [[layout_label(n), *(value(t, c, n) for t, c in rows)] for n in layouts]
-        align = ["---"] + ["---:"] * len(rows)
+        numeric = [False] + [True] * len(rows)
     else:
         head = ["team", *(["clock"] if several_clocks else [])]
         header = head + [layout_label(n) for n in layouts]
         body = [[t, *([c] if several_clocks else []), *(value(t, c, n) for n in layouts)] for t, c in rows]
-        align = ["---"] * len(head) + ["---:"] * len(layouts)
-    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(align) + "|"]
-    lines += ["| " + " | ".join(row) + " |" for row in body]
+        numeric = [False] * len(head) + [True] * len(layouts)
+    lines = [markdown_table(header, body, numeric)]
     corr = fluency_correlations(cells)
     if corr:
         lines.append("")
@@ -276,8 +276,8 @@ def write_report(records: Sequence[Mapping[str, Any]], out_dir: str | Path, titl
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise UserError(f"{out}: cannot create report folder: {exc.strerror or exc}") from None
-    cells = summarize(records)
-    table = markdown_table(cells)
+    cells = summarize_scores(records)
+    table = score_table(cells)
     files = [out / "report.md", write_csv(cells, out / "summary.csv")]
     plots = [
         plot_score_vs_fluency(cells, out / "score_vs_fluency.png"),

@@ -26,6 +26,7 @@ from typing import Any
 import yaml
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.tables import markdown_table
 
 try:  # the report works without the web extra; only the server needs aiohttp
     from aiohttp import web
@@ -227,7 +228,7 @@ def _mean_sd(xs: Sequence[float]) -> tuple[float, float]:
     return m, sd
 
 
-def summarize(db_path: str | Path) -> list[ItemSummary]:
+def summarize_ratings(db_path: str | Path) -> list[ItemSummary]:
     """Per item (in study order, then any rated item no longer listed), with an ``All`` row last."""
     path = Path(db_path)
     if not path.is_file():
@@ -261,16 +262,20 @@ def _row(item: str, instruction: str, pairs: Sequence[tuple[int, int]]) -> ItemS
     return ItemSummary(item, instruction, len(pairs), rm, rsd, cm, csd)
 
 
-def markdown_table(rows: Sequence[ItemSummary]) -> str:
+def ratings_table(rows: Sequence[ItemSummary]) -> str:
     """The paper's table: mean (sd) of each scale per frame."""
-    lines = ["| Frame | n | Reasonability | Consistency | Instruction |", "| --- | ---: | ---: | ---: | --- |"]
-    for r in rows:
-        text = r.instruction.replace("|", "\\|")
-        lines.append(
-            f"| {r.item} | {r.n} | {r.reasonability_mean:.2f} ({r.reasonability_sd:.2f}) |"
-            f" {r.consistency_mean:.2f} ({r.consistency_sd:.2f}) | {text} |"
+    body = [
+        (
+            r.item,
+            r.n,
+            f"{r.reasonability_mean:.2f} ({r.reasonability_sd:.2f})",
+            f"{r.consistency_mean:.2f} ({r.consistency_sd:.2f})",
+            r.instruction,
         )
-    return "\n".join(lines)
+        for r in rows
+    ]
+    header = ("Frame", "n", "Reasonability", "Consistency", "Instruction")
+    return markdown_table(header, body, (False, True, True, True, False))
 
 
 def plot_ratings(rows: Sequence[ItemSummary], path: str | Path) -> Path:
