@@ -43,10 +43,14 @@ def test_subtask_choice_maps_to_the_human_instruction_and_intent(labelled: list[
     adapter = LLMSubtaskAdapter(fake(**{f"human_{k}": 0.0}))
     assert isinstance(adapter, SubtaskAdapter)
     proposal = adapter.propose(s)
-    assert proposal.failure is None and proposal.raw_text == f"human {k}"
-    assert proposal.human_subtask == label.plan.goals[s.human] and proposal.robot_subtask == s.goals[s.robot]
-    assert proposal.instruction == label.instruction and proposal.instruction.startswith("Please ")
-    assert proposal.intent["agent"] == "human" and proposal.intent["action"] == "change_subtask"
+    assert proposal.failure is None
+    assert proposal.raw_text == f"human {k}"
+    assert proposal.human_subtask == label.plan.goals[s.human]
+    assert proposal.robot_subtask == s.goals[s.robot]
+    assert proposal.instruction == label.instruction
+    assert proposal.instruction.startswith("Please ")
+    assert proposal.intent["agent"] == "human"
+    assert proposal.intent["action"] == "change_subtask"
     assert subtask_success(s, proposal.robot_subtask, proposal.human_subtask)[0]
 
 
@@ -55,7 +59,8 @@ def test_subtask_choice_of_the_robot_is_a_notice(labelled: list[Any]) -> None:
     mine, theirs = subtask_options(s)
     assert [t for t, _, _ in subtask_choice_labels(mine, theirs)][0] == " you 1"
     proposal = LLMSubtaskAdapter(fake(you_1=0.0)).propose(s)
-    assert proposal.robot_subtask == mine[0] and proposal.human_subtask is None
+    assert proposal.robot_subtask == mine[0]
+    assert proposal.human_subtask is None
     assert proposal.instruction.startswith("I will ")
 
 
@@ -64,10 +69,14 @@ def test_generated_json_is_parsed_and_garbage_is_a_failure(labelled: list[Any]) 
     _, theirs = subtask_options(s)
     good = FakeBackend("g", default_reply="{'adapting': 'human', 'option': 1}")
     proposal = LLMSubtaskAdapter(good, mode="generate").propose(s)
-    assert proposal.failure is None and proposal.human_subtask == theirs[0]
+    assert proposal.failure is None
+    assert proposal.human_subtask == theirs[0]
     bad = LLMSubtaskAdapter(FakeBackend("bad", default_reply="bananas are yellow"), mode="generate").propose(s)
-    assert isinstance(bad, SubtaskProposal) and bad.failure and bad.raw_text == "bananas are yellow"
-    assert bad.instruction == oracle.NO_ADAPTATION and bad.robot_subtask == s.goals[s.robot]
+    assert isinstance(bad, SubtaskProposal)
+    assert bad.failure
+    assert bad.raw_text == "bananas are yellow"
+    assert bad.instruction == oracle.NO_ADAPTATION
+    assert bad.robot_subtask == s.goals[s.robot]
 
 
 def test_path_choice_maps_to_who_adapts_and_where(labelled: list[Any]) -> None:
@@ -78,11 +87,14 @@ def test_path_choice_maps_to_who_adapts_and_where(labelled: list[Any]) -> None:
     assert isinstance(adapter, PathAdapter)
     proposal = adapter.propose(s)
     cell = options[k - 1].temp_cell
-    assert proposal.adapting_agent == "human" and proposal.temp_cell == cell
+    assert proposal.adapting_agent == "human"
+    assert proposal.temp_cell == cell
     assert proposal.instruction == f"Could you adapt to location [{cell[0]}, {cell[1]}]?"
-    assert proposal.intent["action"] == "adapt_to" and proposal.intent["cell"] == list(cell)
+    assert proposal.intent["action"] == "adapt_to"
+    assert proposal.intent["cell"] == list(cell)
     mine = LLMPathAdapter(fake(**{"1": 0.0})).propose(first(labelled, "path_self"))
-    assert mine.adapting_agent == "robot" and mine.instruction.startswith("I will adapt to location [")
+    assert mine.adapting_agent == "robot"
+    assert mine.instruction.startswith("I will adapt to location [")
 
 
 def test_path_answers_are_clamped_to_listed_cells(labelled: list[Any]) -> None:
@@ -92,11 +104,15 @@ def test_path_answers_are_clamped_to_listed_cells(labelled: list[Any]) -> None:
     near = match_path_answer(
         f'{{"adapting": "{options[0].adapting}", "cell": [{target[0]}, {target[1] + 9}]}}', options
     )
-    assert near.ok and near.repaired and near.value.adapting == options[0].adapting
+    assert near.ok
+    assert near.repaired
+    assert near.value.adapting == options[0].adapting
     assert not match_path_answer("who knows", options).ok
     reply = FakeBackend("p", default_reply="plan number 99")
     failed = LLMPathAdapter(reply, mode="generate").propose(s)
-    assert isinstance(failed, PathProposal) and failed.failure and failed.adapting_agent is None
+    assert isinstance(failed, PathProposal)
+    assert failed.failure
+    assert failed.adapting_agent is None
 
 
 def test_monta_kinds_plug_into_the_scenario_registry() -> None:
@@ -111,5 +127,7 @@ def test_smollm2_adapters_answer_in_range(labelled: list[Any]) -> None:
     backend = {"kind": "local", "model": "smollm2-135m", "threads": 1}
     sub = LLMSubtaskAdapter(backend).propose(first(labelled, "subtask_other"))
     path = LLMPathAdapter(backend).propose(first(labelled, "path_other"))
-    assert sub.failure is None and sub.instruction != oracle.NO_ADAPTATION
-    assert path.failure is None and path.temp_cell is not None
+    assert sub.failure is None
+    assert sub.instruction != oracle.NO_ADAPTATION
+    assert path.failure is None
+    assert path.temp_cell is not None

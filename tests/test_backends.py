@@ -125,7 +125,8 @@ def test_served_generate_sends_chat_and_reads_usage(server: FakeOpenAI, monkeypa
         "temperature": 0.0,
         "stop": ["\n"],
     }
-    assert backend.stats[-1].method == "generate" and backend.stats[-1].latency_s == result.latency_s
+    assert backend.stats[-1].method == "generate"
+    assert backend.stats[-1].latency_s == result.latency_s
 
 
 def test_served_sends_no_key_when_the_variable_is_unset(server: FakeOpenAI, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -137,7 +138,8 @@ def test_served_sends_no_key_when_the_variable_is_unset(server: FakeOpenAI, monk
 def test_served_retries_a_500_then_succeeds(server: FakeOpenAI) -> None:
     server.script["/v1/chat/completions"] = [(500, {"error": "boom"}, {}), (429, b"slow down", {"Retry-After": "0"})]
     result = served(server).generate("hi", max_new_tokens=3)
-    assert result.text == "Paris." and len(server.requests) == 3
+    assert result.text == "Paris."
+    assert len(server.requests) == 3
 
 
 def test_served_gives_up_after_the_last_retry_naming_url_and_status(
@@ -146,13 +148,16 @@ def test_served_gives_up_after_the_last_retry_naming_url_and_status(
     monkeypatch.setenv("TEST_KEY", "sk-secret-123")
     server.script["/v1/chat/completions"] = [(503, {"error": "down"}, {})] * 5
     caplog.set_level(logging.DEBUG)
-    with pytest.raises(BackendError) as error:
+    with pytest.raises(BackendError, match="HTTP 503") as error:
         served(server, retries=2, api_key_env="TEST_KEY").generate("hi", max_new_tokens=3)
     message = str(error.value)
-    assert f"{server.url}/chat/completions" in message and "HTTP 503" in message and "3 attempts" in message
+    assert f"{server.url}/chat/completions" in message
+    assert "HTTP 503" in message
+    assert "3 attempts" in message
     assert len(server.requests) == 3
     assert isinstance(error.value, UserError)
-    assert "sk-secret-123" not in message and "sk-secret-123" not in caplog.text
+    assert "sk-secret-123" not in message
+    assert "sk-secret-123" not in caplog.text
 
 
 def test_served_does_not_retry_a_client_error(server: FakeOpenAI) -> None:
@@ -191,19 +196,25 @@ def test_served_connection_refused_is_a_backend_error() -> None:
 def test_served_score_options_reads_top_logprobs(server: FakeOpenAI) -> None:
     server.script["/v1/chat/completions"] = [(200, chat_body("2", top=[("2", -0.1), (" 1", -2.5), ("3", -5.0)]), {})]
     scores = served(server).score_options("Pick a fruit", [" rock", " apple", " chair"])
-    assert scores.method == "choice_logprobs" and scores.best == 1 and scores.best_option == " apple"
+    assert scores.method == "choice_logprobs"
+    assert scores.best == 1
+    assert scores.best_option == " apple"
     assert scores.logprobs == (-2.5, -0.1, -5.0)
     body = server.requests[0][2]
-    assert body["logprobs"] is True and body["max_tokens"] == 1
+    assert body["logprobs"] is True
+    assert body["max_tokens"] == 1
     assert "1. rock\n2. apple\n3. chair" in body["messages"][-1]["content"]
 
 
 def test_served_score_options_falls_back_to_parsing_the_number(server: FakeOpenAI) -> None:
     server.script["/v1/chat/completions"] = [(200, chat_body("2"), {}), (200, chat_body("I choose 2."), {})]
     scores = served(server).score_options([{"role": "user", "content": "Pick a fruit"}], ["rock", "apple"])
-    assert scores.method == "choice_parsed" and scores.best == 1
-    assert scores.logprobs == (-math.inf, 0.0) and scores.probs == (0.0, 1.0)
-    assert len(server.requests) == 2 and "logprobs" not in server.requests[1][2]
+    assert scores.method == "choice_parsed"
+    assert scores.best == 1
+    assert scores.logprobs == (-math.inf, 0.0)
+    assert scores.probs == (0.0, 1.0)
+    assert len(server.requests) == 2
+    assert "logprobs" not in server.requests[1][2]
 
 
 def test_served_score_options_without_a_number_is_an_error(server: FakeOpenAI) -> None:
@@ -215,7 +226,8 @@ def test_served_score_options_without_a_number_is_an_error(server: FakeOpenAI) -
 def test_served_embed_orders_rows_and_caches_texts(server: FakeOpenAI) -> None:
     backend = served(server)
     vectors = backend.embed(["a", "bbb"])
-    assert vectors.shape == (2, 3) and vectors[:, 0].tolist() == [1.0, 3.0]
+    assert vectors.shape == (2, 3)
+    assert vectors[:, 0].tolist() == [1.0, 3.0]
     again = backend.embed(["bbb", "cc"])
     assert again[:, 0].tolist() == [3.0, 2.0]
     assert server.requests[1][2]["input"] == ["cc"]  # "bbb" came from the cache
@@ -241,19 +253,24 @@ def test_fake_generate_is_canned_and_deterministic() -> None:
     assert backend.generate("where is the onion?", max_new_tokens=10).text == "go to onion . then pot"
     assert backend.generate("where is the onion?", max_new_tokens=10, stop=" .").text == "go to onion"
     short = backend.generate("where is the onion?", max_new_tokens=2)
-    assert short.text == "go to" and short.finish_reason == "length" and short.completion_tokens == 2
+    assert short.text == "go to"
+    assert short.finish_reason == "length"
+    assert short.completion_tokens == 2
     assert backend.generate([{"role": "user", "content": "nothing"}], max_new_tokens=4).text == "stay"
 
 
 def test_fake_score_options_and_normalisation() -> None:
     backend = fake(scores={"go to onion": -2.0, "go to the far dish rack": -3.0})
     scores = backend.score_options("next?", ["stay", " go to onion", "go to the far dish rack"])
-    assert scores.logprobs == (-10.0, -2.0, -3.0) and scores.best == 1
-    assert math.isclose(sum(scores.probs), 1.0) and math.isclose(scores.margin, 1.0)
+    assert scores.logprobs == (-10.0, -2.0, -3.0)
+    assert scores.best == 1
+    assert math.isclose(sum(scores.probs), 1.0)
+    assert math.isclose(scores.margin, 1.0)
     normalised = backend.score_options(
         "next?", ["stay", " go to onion", "go to the far dish rack"], length_normalize=True
     )
-    assert normalised.best == 2 and normalised.logprobs == scores.logprobs  # -3/6 beats -2/3
+    assert normalised.best == 2
+    assert normalised.logprobs == scores.logprobs  # -3/6 beats -2/3
     assert normalised.cached  # normalisation reuses the cached scores
 
 
@@ -261,7 +278,8 @@ def test_fake_embed_is_deterministic_and_similarity_follows_words() -> None:
     backend = fake(dim=256)
     texts = ["the chef picks up an onion", "the chef picks up onions now", "deliver soup quickly"]
     vectors = backend.embed(texts)
-    assert vectors.shape == (3, 256) and vectors.dtype == np.float32
+    assert vectors.shape == (3, 256)
+    assert vectors.dtype == np.float32
     assert np.allclose(np.linalg.norm(vectors, axis=1), 1.0)
     assert vectors[0] @ vectors[1] > vectors[0] @ vectors[2]
     assert np.array_equal(vectors, FakeBackend(dim=256, use_cache=False).embed(texts))
@@ -272,22 +290,29 @@ def test_embed_results_are_copies_of_the_cache() -> None:
     first = backend.embed(["x y"])
     first[:] = 0.0
     second = backend.embed(["x y"])
-    assert np.linalg.norm(second) > 0.5 and backend.stats[-1].cached
+    assert np.linalg.norm(second) > 0.5
+    assert backend.stats[-1].cached
 
 
 def test_latency_is_recorded_and_cache_hits_are_fast() -> None:
     backend = fake(latency_s=0.05, default_reply="ok")
     slow = backend.generate("hi", max_new_tokens=3)
     hit = backend.generate("hi", max_new_tokens=3)
-    assert slow.latency_s >= 0.05 and not slow.cached
-    assert hit.cached and hit.latency_s < 0.01 and hit.text == slow.text
+    assert slow.latency_s >= 0.05
+    assert not slow.cached
+    assert hit.cached
+    assert hit.latency_s < 0.01
+    assert hit.text == slow.text
     sampled = backend.generate("hi", max_new_tokens=3, temperature=0.7)
     assert not sampled.cached  # sampling is never served from the cache
     summary = backend.latency_summary()["generate"]
-    assert summary.calls == 3 and summary.cached == 1 and summary.max_s >= 0.05
+    assert summary.calls == 3
+    assert summary.cached == 1
+    assert summary.max_s >= 0.05
     assert [s.cached for s in backend.stats] == [False, True, False]
     info = backend.cache.info()
-    assert info.hits == 1 and info.hits_by_method == {"generate": 1}
+    assert info.hits == 1
+    assert info.hits_by_method == {"generate": 1}
 
 
 def test_backend_without_a_method_says_so() -> None:
@@ -322,11 +347,15 @@ def test_cache_is_lru_and_counts() -> None:
     cache.put(b, 2)
     assert cache.get(a) == (True, 1)  # a is now the most recent
     cache.put(c, 3)
-    assert cache.get(b) == (False, None) and cache.get(c) == (True, 3) and len(cache) == 2
+    assert cache.get(b) == (False, None)
+    assert cache.get(c) == (True, 3)
+    assert len(cache) == 2
     info = cache.info()
-    assert (info.hits, info.misses, info.size) == (2, 1, 2) and math.isclose(info.hit_rate, 2 / 3)
+    assert (info.hits, info.misses, info.size) == (2, 1, 2)
+    assert math.isclose(info.hit_rate, 2 / 3)
     cache.clear()
-    assert cache.info().hits == 0 and len(cache) == 0
+    assert cache.info().hits == 0
+    assert len(cache) == 0
 
 
 def test_cache_keys_separate_backends_and_methods() -> None:
@@ -345,11 +374,13 @@ def test_cache_keys_separate_backends_and_methods() -> None:
 
 def test_make_backend_builds_each_kind(server: FakeOpenAI) -> None:
     backend = make_backend({"kind": "fake", "default_reply": "stay", "latency_s": 0.0})
-    assert isinstance(backend, FakeBackend) and backend.generate("x", max_new_tokens=1).text == "stay"
+    assert isinstance(backend, FakeBackend)
+    assert backend.generate("x", max_new_tokens=1).text == "stay"
     assert isinstance(make_backend("fake"), FakeBackend)
     assert make_backend("fake:slow").backend_id == "fake:slow"
     openai = make_backend({"kind": "openai", "base_url": server.url, "model": "gpt-4o", "retries": 0})
-    assert isinstance(openai, OpenAICompatibleBackend) and openai.root == server.url
+    assert isinstance(openai, OpenAICompatibleBackend)
+    assert openai.root == server.url
 
 
 @pytest.mark.parametrize(
@@ -401,8 +432,11 @@ def minilm() -> Any:
 
 def test_smollm2_ranks_the_obvious_option_first(smol: Any) -> None:
     scores = smol.score_options("The capital of France is", [" a banana", " Paris"])
-    assert scores.best == 1 and scores.method == "continuation" and scores.token_counts[1] == 1
-    assert scores.probs[1] > 0.99 and scores.latency_s > 0
+    assert scores.best == 1
+    assert scores.method == "continuation"
+    assert scores.token_counts[1] == 1
+    assert scores.probs[1] > 0.99
+    assert scores.latency_s > 0
 
 
 def test_smollm2_one_pass_scoring_equals_per_option_scoring(smol: Any) -> None:
@@ -420,9 +454,12 @@ def test_smollm2_one_pass_scoring_equals_per_option_scoring(smol: Any) -> None:
 
 def test_smollm2_generates_text_with_token_counts(smol: Any) -> None:
     chat = smol.generate([{"role": "user", "content": "Name a vegetable."}], max_new_tokens=8)
-    assert chat.text.strip() and 1 <= chat.completion_tokens <= 8 and chat.prompt_tokens > 5
+    assert chat.text.strip()
+    assert 1 <= chat.completion_tokens <= 8
+    assert chat.prompt_tokens > 5
     raw = smol.generate("1, 2, 3, 4,", max_new_tokens=12, stop=[" 7"])
-    assert "7" not in raw.text and raw.finish_reason == "stop"
+    assert "7" not in raw.text
+    assert raw.finish_reason == "stop"
     assert smol.generate("1, 2, 3, 4,", max_new_tokens=12, stop=[" 7"]).cached
 
 
@@ -434,7 +471,8 @@ def test_registry_reuses_the_loaded_model(smol: Any) -> None:
 def test_minilm_embeddings_shape_and_similarity(minilm: Any) -> None:
     texts = ["The chef puts an onion in the pot.", "An onion goes into the cooking pot.", "Stock prices fell sharply."]
     vectors = minilm.embed(texts)
-    assert vectors.shape == (3, 384) and minilm.dim == 384
+    assert vectors.shape == (3, 384)
+    assert minilm.dim == 384
     assert np.allclose(np.linalg.norm(vectors, axis=1), 1.0, atol=1e-4)
     assert vectors[0] @ vectors[1] > vectors[0] @ vectors[2] + 0.2
 
@@ -443,9 +481,13 @@ def test_minilm_truncation_report(minilm: Any) -> None:
     assert minilm.max_tokens == 256
     long = "onion " * 300 + "THE END"
     short, cut = minilm.truncation_report(["a short text", long])
-    assert not short.truncated and short.kept_chars == len("a short text")
-    assert cut.truncated and cut.tokens > 256 and cut.dropped_tokens == cut.tokens - 256
-    assert cut.kept_chars < len(long) and "THE END" not in long[: cut.kept_chars]
+    assert not short.truncated
+    assert short.kept_chars == len("a short text")
+    assert cut.truncated
+    assert cut.tokens > 256
+    assert cut.dropped_tokens == cut.tokens - 256
+    assert cut.kept_chars < len(long)
+    assert "THE END" not in long[: cut.kept_chars]
 
 
 @pytest.mark.skipif(SMOL_MISSING is not None, reason=f"transformers: {SMOL_MISSING}")

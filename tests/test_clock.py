@@ -39,10 +39,13 @@ def test_paused_lands_at_once_and_records_latency() -> None:
     stats = PolicyStats()
     clock = PausedClock(stats)
     clock.advance(7)
-    thought = clock.think("monitor", lambda x: x * 2, 21)
-    assert thought.ready and thought.result() == 42
-    assert thought.ready_tick == 7 and thought.ticks_late == 0
-    assert len(stats.latencies["monitor"]) == 1 and stats.latencies["monitor"][0] >= 0
+    thought = clock.think("monitor", lambda x: (time.sleep(0.002), x * 2)[1], 21)
+    assert thought.ready
+    assert thought.result() == 42
+    assert thought.ready_tick == 7
+    assert thought.ticks_late == 0
+    assert len(stats.latencies["monitor"]) == 1
+    assert stats.latencies["monitor"][0] >= 0.002  # the measured time of the work, not a default
     assert not clock.realtime
 
 
@@ -57,10 +60,11 @@ def test_fixed_half_second_at_6hz_lands_three_ticks_later() -> None:
     for _ in range(2):
         clock.advance()
         assert not thought.ready
-        with pytest.raises(NotReady):
+        with pytest.raises(NotReady, match="lands at tick"):
             thought.result()
     clock.advance()
-    assert thought.ready and thought.result() == "plan"
+    assert thought.ready
+    assert thought.result() == "plan"
     assert stats.latencies == {"planner": [0.5]}
 
 
@@ -92,7 +96,11 @@ def test_per_module_models_and_seeded_draws() -> None:
         return [clock.think("llm", lambda: None).latency for _ in range(20)]
 
     assert draws(1) == draws(1) != draws(2)
-    assert all(x >= 0 for x in draws(3))
+    cut = LatencyModel("normal", (("mean", 0.0), ("std", 1.0)))
+    rng = random.Random(0)
+    samples = [cut.sample(rng, 0.0) for _ in range(200)]
+    assert min(samples) == 0.0  # a draw below zero is cut at zero
+    assert max(samples) > 0.0
     assert parse_latency(spec.to_config(), "latency") == spec
 
 
@@ -119,7 +127,7 @@ def test_errors_are_kept_for_result() -> None:
 
     thought = clock.think("llm", boom)
     assert thought.ready
-    with pytest.raises(KeyError):
+    with pytest.raises(KeyError, match="bad output"):
         thought.result()
 
 
@@ -165,7 +173,8 @@ def test_labels_are_stable_and_distinct() -> None:
     paused = parse_clock("paused", "c")
     fixed = parse_clock({"mode": "realtime", "tick_hz": 6.67, "latency": {"fixed": 0.5}}, "c")
     normal = parse_clock({"mode": "realtime", "latency": {"normal": {"mean": 1, "std": 0.2}}}, "c")
-    assert paused.label == "paused" and paused == ClockSpec()
+    assert paused.label == "paused"
+    assert paused == ClockSpec()
     assert fixed.label == "realtime@6.67Hz/fixed0.5"
     assert len({paused.label, fixed.label, normal.label}) == 3
     assert parse_clock(fixed.to_config(), "c") == fixed
@@ -214,11 +223,14 @@ def test_deliberating_policy_pays_for_each_decision(while_thinking: str) -> None
         assert actions == wait + [2] + wait + [3]
     else:
         assert actions == [ACTION_STAY] * 3 + [2, 2, 2, 2, 3]
-    assert policy.stats.counters["decisions"] == 2 and policy.stats.latencies["decide"] == [0.5, 0.5]
+    assert policy.stats.counters["decisions"] == 2
+    assert policy.stats.latencies["decide"] == [0.5, 0.5]
     policy.send("hi")
-    assert policy.inner.outbox and policy.outbox is policy.inner.outbox
+    assert policy.inner.outbox
+    assert policy.outbox is policy.inner.outbox
 
 
 def test_named_clock_labels() -> None:
     spec = parse_clock({"mode": "realtime", "name": "rt-0.6s", "latency": {"fixed": 0.6}}, "c")
-    assert spec.label == "rt-0.6s" and parse_clock(spec.to_config(), "c") == spec
+    assert spec.label == "rt-0.6s"
+    assert parse_clock(spec.to_config(), "c") == spec

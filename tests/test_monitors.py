@@ -51,9 +51,11 @@ def test_best_threshold_maximises_balanced_accuracy() -> None:
 def test_embedding_text_puts_the_summary_then_agents_first(train: list[Any]) -> None:
     situation = train[0][1]
     lines = embedding_text(situation).splitlines()
-    assert lines[0] == situation_summary(situation) and lines[0].startswith("Blue (you) will ")
+    assert lines[0] == situation_summary(situation)
+    assert lines[0].startswith("Blue (you) will ")
     assert "paths share" in lines[0]
-    assert lines[1].startswith("You (a) at") and "Human path" in lines[4]
+    assert lines[1].startswith("You (a) at")
+    assert "Human path" in lines[4]
 
 
 def test_logistic_embedding_monitor_separates_and_round_trips(train: list[Any], tmp_path: Path) -> None:
@@ -65,7 +67,8 @@ def test_logistic_embedding_monitor_separates_and_round_trips(train: list[Any], 
     assert margins[truth].mean() > margins[~truth].mean()  # it learned the training labels
     monitor.save(tmp_path / "m")
     again = EmbeddingMonitor.load(tmp_path / "m", backend)
-    assert again.classifier == "logistic" and np.allclose(again.scores([train[0][1]])[0], margins[:1])
+    assert again.classifier == "logistic"
+    assert np.allclose(again.scores([train[0][1]])[0], margins[:1])
     with pytest.raises(UserError, match="holds a 'logistic' monitor, not 'nearest'"):
         EmbeddingMonitor(backend, path=str(tmp_path / "m"))
     with pytest.raises(UserError, match="monitor.classifier"):
@@ -77,7 +80,8 @@ def test_embedding_monitor_with_a_fake_backend_round_trips(train: list[Any], tmp
     monitor = EmbeddingMonitor(backend, examples=EmbeddingMonitor(backend, examples=_dummy()).embed_examples(train))
     assert isinstance(monitor, Monitor)
     decision = monitor.assess(train[0][1])
-    assert decision.latency_s >= 0 and "margin=" in decision.raw_text
+    assert decision.latency_s > 0  # measured around the embedding call, not left at the default 0
+    assert "margin=" in decision.raw_text
     assert balanced_accuracy(monitor, train) == 1.0  # every example is its own nearest neighbour
     monitor.threshold = 0.0123
     monitor.save(tmp_path / "mon")
@@ -106,7 +110,8 @@ def test_prompted_monitor_scores_yes_no_per_level(train: list[Any]) -> None:
     assert only_path.assess(situation).kind == "path"
     no = PromptedMonitor(FakeBackend("no", scores={" yes": -3.0, " no": -1.0}))
     decision = no.assess(situation)
-    assert not decision.adapt and "subtask=-2.000 path=-2.000" == decision.raw_text
+    assert not decision.adapt
+    assert "subtask=-2.000 path=-2.000" == decision.raw_text
     biased = PromptedMonitor(FakeBackend("b", scores={" yes": -1.0, " no": -2.0}), bias={"subtask": 5, "path": 5})
     assert not biased.assess(situation).adapt
 
@@ -115,7 +120,9 @@ def test_prompted_monitor_reports_backend_failures(train: list[Any]) -> None:
     monitor = PromptedMonitor(FakeBackend("x"))
     monitor.backend.score_options = _raise  # type: ignore[method-assign]
     decision = monitor.assess(train[0][1])
-    assert not decision.adapt and decision.failure and "context" in decision.failure
+    assert not decision.adapt
+    assert decision.failure
+    assert "context" in decision.failure
 
 
 def _raise(*_: Any, **__: Any) -> Any:
@@ -146,4 +153,6 @@ def test_minilm_embedding_monitor_beats_chance_on_held_out_frames(tmp_path: Path
 def test_smollm2_prompted_monitor_answers(train: list[Any]) -> None:
     monitor = PromptedMonitor({"kind": "local", "model": "smollm2-135m", "threads": 1})
     decision = monitor.assess(train[0][1])
-    assert decision.failure is None and decision.latency_s > 0 and "subtask=" in decision.raw_text
+    assert decision.failure is None
+    assert decision.latency_s > 0
+    assert "subtask=" in decision.raw_text

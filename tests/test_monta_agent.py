@@ -61,8 +61,10 @@ def test_oracle_monta_beats_greedy_pairs_where_they_get_stuck(layout: str) -> No
     monta = make_policy("monta", **ORACLE)
     partner = make_policy("instructable")
     score = play(layout, [monta, partner])
-    assert greedy == 0 and score > greedy
-    assert monta.stats.counters["adaptations"] > 0 and monta.stats.counters["instructions_sent"] > 0
+    assert greedy == 0
+    assert score > greedy
+    assert monta.stats.counters["adaptations"] > 0
+    assert monta.stats.counters["instructions_sent"] > 0
     assert partner.stats.counters["instructions_followed"] > 0
     assert monta.stats.latencies["monitor"]
 
@@ -81,7 +83,8 @@ def test_monta_in_simulated_real_time_keeps_playing_while_it_thinks() -> None:
     )
     monta = make_policy("monta", **ORACLE)
     score = play("monta_07", [monta, make_policy("instructable")], horizon=200, clock=clock)
-    assert score > 0 and monta.stats.counters["adaptations"] > 0
+    assert score > 0
+    assert monta.stats.counters["adaptations"] > 0
     assert all(x == 1.0 for x in monta.stats.latencies.get("path_adapter", [1.0]))
 
 
@@ -107,7 +110,9 @@ class GreedyPicker(FakeBackend):
 
     def _score_options(self, prompt: NormalPrompt, options: tuple[str, ...]) -> OptionScores:
         agent = self.agent
-        assert agent is not None and agent.layout is not None and agent._prev is not None
+        assert agent is not None
+        assert agent.layout is not None
+        assert agent._prev is not None
         state = agent._prev
         listed = saa_options(agent.layout, state, agent.index)
         want = greedy_subtask(agent.layout, state, agent.index)
@@ -122,7 +127,9 @@ def test_saa_delivers_with_a_model_that_picks_greedy_subtasks() -> None:
     saa = SAA(picker)
     picker.agent = saa
     score = play("monta_07", [saa, make_policy("greedy")], horizon=300)
-    assert score > 0 and saa.stats.counters["decisions"] > 5 and not saa.stats.failures
+    assert score > 0
+    assert saa.stats.counters["decisions"] > 5
+    assert not saa.stats.failures
 
 
 def test_malformed_model_output_never_crashes_an_episode() -> None:
@@ -136,8 +143,10 @@ def test_malformed_model_output_never_crashes_an_episode() -> None:
     )
     saa = make_policy("saa", backend=garbage, mode="generate")
     play("monta_07", [monta, saa], horizon=120)
-    assert monta.stats.counters["failures"] > 0 and monta.stats.failures[0]["raw_text"].startswith("}{")
-    assert saa.stats.counters["failures"] > 0 and "bananas" in saa.stats.failures[0]["raw_text"]
+    assert monta.stats.counters["failures"] > 0
+    assert monta.stats.failures[0]["raw_text"].startswith("}{")
+    assert saa.stats.counters["failures"] > 0
+    assert "bananas" in saa.stats.failures[0]["raw_text"]
 
 
 class Exploding:
@@ -149,5 +158,9 @@ class Exploding:
 
 def test_a_module_that_raises_is_a_failure_not_a_crash() -> None:
     monta = MonTA(monitor=Exploding())
-    assert play("monta_07", [monta, make_policy("greedy")], horizon=60) >= 0
-    assert monta.stats.failures and "boom" in monta.stats.failures[0]["failure"]
+    score = play("monta_07", [monta, make_policy("greedy")], horizon=200)
+    # a failing monitor leaves MonTA playing exactly as with one that never asks to adapt
+    assert score == play("monta_07", [MonTA(monitor="never"), make_policy("greedy")], horizon=200)
+    assert score > 0
+    assert monta.stats.failures
+    assert "boom" in monta.stats.failures[0]["failure"]

@@ -38,7 +38,8 @@ def situations() -> list[Situation]:
 def test_every_template_has_a_version_and_an_id() -> None:
     have = available()
     for name in TEMPLATE_NAMES:
-        assert have[name] == sorted(have[name]) and have[name]
+        assert have[name] == sorted(have[name])
+        assert have[name]
         assert template_id(name) == f"{name}_v{have[name][-1]}"
     assert parse_template_id("monitor_path_v1") == ("monitor_path", 1)
     assert parse_template_id("monitor_path")[0] == "monitor_path"
@@ -70,7 +71,8 @@ def test_templates_render_under_the_token_budget(situations: list[Situation]) ->
 def test_json_is_extracted_and_repaired() -> None:
     assert extract_json('```json\n{"option": 2}\n```').value == {"option": 2}
     fixed = extract_json("Sure! {'adapting': 'human', option: 2,} hope it helps")
-    assert fixed.value == {"adapting": "human", "option": 2} and fixed.repaired
+    assert fixed.value == {"adapting": "human", "option": 2}
+    assert fixed.repaired
     assert extract_json('{"cell": [3, 2]').value == {"cell": [3, 2]}
     assert not extract_json("no braces here").ok
     assert extract_json("{nonsense: :}").failure
@@ -81,7 +83,9 @@ def test_choices_and_yes_no() -> None:
     assert parse_choice("I pick plan 2.", 3).value == 1
     assert parse_choice('{"option": "1"}', 3).value == 0
     hopeless = parse_choice("plan 7", 3)
-    assert not hopeless.ok and "1..3" in (hopeless.failure or "") and hopeless.raw == "plan 7"
+    assert not hopeless.ok
+    assert "1..3" in (hopeless.failure or "")
+    assert hopeless.raw == "plan 7"
     assert parse_yes_no(" Yes, they collide").value is True
     assert parse_yes_no("no.").value is False
     assert not parse_yes_no("maybe").ok
@@ -103,7 +107,9 @@ def test_subtasks_are_fuzzy_matched_to_valid_ones() -> None:
     assert parse_subtask_answer(" you 2", mine, theirs).value == ("robot", mine[1])
     assert parse_subtask_answer('{"adapting": "human", "option": 1}', mine, theirs).value == ("human", theirs[0])
     loose = parse_subtask_answer("The human should pickup dish from (4, 2)", mine, theirs)
-    assert loose.value == ("human", theirs[0]) and loose.repaired
+    assert loose.value == ("human", theirs[0])
+    assert loose.repaired
     assert parse_subtask_answer('{"agent": "robot", "subtask": "drop item on counter at (2, 2)"}', mine, theirs).ok
     bad = parse_subtask_answer("I like turtles", mine, theirs)
-    assert not bad.ok and bad.raw == "I like turtles"
+    assert not bad.ok
+    assert bad.raw == "I like turtles"

@@ -85,9 +85,11 @@ def test_monitor_dataset_is_balanced_and_split_by_layout(frames_dir: Path) -> No
     dataset = build_dataset("monitor", config, frames_dir, seed=0)
     train = dataset.splits["train"]
     counts = {c: sum(ex.label == c for ex in train) for c in MONITOR_CLASSES}
-    assert len(set(counts.values())) == 1 and counts["none"] > 0
+    assert len(set(counts.values())) == 1
+    assert counts["none"] > 0
     layouts = {s: {ex.frame.layout_name for ex in exs} for s, exs in dataset.splits.items()}
-    assert not layouts["train"] & layouts["val"] and not layouts["train"] & layouts["test"]
+    assert not layouts["train"] & layouts["val"]
+    assert not layouts["train"] & layouts["test"]
     for ex in train:
         assert ex.prompted.prompt.endswith("Answer:")
         assert MONITOR_CLASSES[ex.target] == (oracle.assess(ex.frame.situation) or "none")
@@ -140,11 +142,13 @@ def test_teacher_labels_replace_the_train_split(frames_dir: Path) -> None:
     teacher = Talker("talker", replies=replies, default_reply="none", use_cache=False)
     taught, info = distill(dataset, teacher)
     train = taught.splits["train"]
-    assert len(train) == len(dataset.splits["train"]) and info["teacher_unparsed"] == 0
+    assert len(train) == len(dataset.splits["train"])
+    assert info["teacher_unparsed"] == 0
     for ex in train:
         reply = teacher.generate(ex.prompted.prompt, max_new_tokens=8).text
         assert ex.target == parse_option_word(reply, ex.prompted.options)
-    assert 0 <= info["teacher_agreement"] <= 1
+    agree = [t.target == o.target for t, o in zip(train, dataset.splits["train"])]
+    assert info["teacher_agreement"] == pytest.approx(sum(agree) / len(agree))
     assert taught.splits["val"] == dataset.splits["val"]  # held-out labels stay the oracle's
 
 
@@ -206,7 +210,7 @@ class _Interrupt:
     def step(self, step: int, loss: float, accuracy: float) -> None:
         assert np.isfinite(loss)
         if step == self.at:
-            raise KeyboardInterrupt
+            raise KeyboardInterrupt(f"test interrupt at step {step}")
 
     def evaluated(self, epoch: int, metrics: object) -> None:
         pass
@@ -222,7 +226,7 @@ def trained(tiny_model: Path, frames_dir: Path, tmp_path_factory: pytest.TempPat
 
     out = tmp_path_factory.mktemp("adapter")
     config = _tiny_config(tiny_model, frames_dir, out)
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt, match="test interrupt at step"):
         train(config, _Interrupt(2))
     state = json.loads((out / CHECKPOINT / "state.json").read_text())
     assert state["step"] == 2
@@ -233,11 +237,14 @@ def trained(tiny_model: Path, frames_dir: Path, tmp_path_factory: pytest.TempPat
 
 def test_training_writes_adapter_and_metadata(trained: tuple[Path, dict]) -> None:
     out, meta = trained
-    assert (out / "adapter_config.json").is_file() and (out / "adapter_model.safetensors").is_file()
+    assert (out / "adapter_config.json").is_file()
+    assert (out / "adapter_model.safetensors").is_file()
     saved = json.loads((out / "monta_adapter.json").read_text())
-    assert saved["complete"] and saved["template_id"] == TEMPLATES["monitor"].id
+    assert saved["complete"]
+    assert saved["template_id"] == TEMPLATES["monitor"].id
     assert saved["options"] == sorted(f" {c}" for c in MONITOR_CLASSES)
-    assert saved["resumed_from_steps"] == [2] and saved["steps"] == 3  # 6 examples / batch 2
+    assert saved["resumed_from_steps"] == [2]
+    assert saved["steps"] == 3  # 6 examples / batch 2
     assert [e["epoch"] for e in saved["epochs"]] == [0, 1]
     assert {"SR", "L", "accuracy"} <= set(saved["epochs"][1]["val"])
     assert set(saved["test"]) == {"untuned", "tuned"}
@@ -254,7 +261,8 @@ def test_lora_monitor_loads_and_answers(trained: tuple[Path, dict], frames_dir: 
     assert isinstance(monitor, Monitor)
     frame = load_frames(frames_dir / "test")[0]
     decision = monitor.assess(frame.situation)
-    assert isinstance(decision, MonitorDecision) and decision.failure is None
+    assert isinstance(decision, MonitorDecision)
+    assert decision.failure is None
     assert decision.raw_text.strip() in MONITOR_CLASSES
     assert decision.adapt == (decision.raw_text.strip() != "none")
 
@@ -296,16 +304,26 @@ def test_adapters_train_and_propose(tmp_path: Path, frames_dir: Path, tiny_model
         data = {"frames": str(frames_dir), "max_train": 4, "max_val": 1}
         config = replace(config, task=task, data=replace(config.data, **data))
         meta = train(config).metadata
-        assert 0 <= meta["epochs"][-1]["val"]["option_accuracy"] <= 1
         adapter = module(adapter=str(out))
+        # the reported accuracy is the kept adapter's agreement with the oracle's option on val
+        val = build_dataset(task, config.data, frames_dir, config.seed).splits["val"]
+        hits = [adapter.choose(ex.frame.situation)[1].best == ex.target for ex in val]
+        assert meta["epochs"][-1]["val"]["option_accuracy"] == pytest.approx(sum(hits) / len(hits))
         frame = next(e.frame for e in (make_example(task, f) for f in load_frames(frames_dir / "test")) if e)
+        prompted = TEMPLATES[task].build(frame.situation)
         proposal = adapter.propose(frame.situation)
-        assert proposal.failure is None and proposal.raw_text.strip() in "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+        assert proposal.failure is None
+        assert proposal.raw_text in prompted.options  # the answer is one of this prompt's lettered options
+        chosen = prompted.choices[prompted.options.index(proposal.raw_text)].value
         if task == "path_adapter":
+            assert proposal.adapting_agent == chosen.adapting
+            assert proposal.temp_cell == chosen.temp_cell
             assert proposal.temp_cell in frame.layout.floor
         else:
+            who, goal = chosen
+            assert (proposal.robot_subtask if who == "robot" else proposal.human_subtask) == goal
             ok, why = subtask_success(frame.situation, proposal.robot_subtask, proposal.human_subtask)
-            assert isinstance(ok, bool) and why
+            assert why, "subtask_success gives its reason"
 
 
 def test_missing_base_model_stops_before_training(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
@@ -321,7 +339,7 @@ def test_changed_config_does_not_resume_a_checkpoint(tmp_path: Path, frames_dir:
     from monta.training.lora import train
 
     out = tmp_path / "out"
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt, match="test interrupt at step"):
         train(_tiny_config(tiny_model, frames_dir, out, eval_before=False), _Interrupt(1))
     with pytest.raises(TrainConfigError, match="checkpoint of a different config"):
         train(_tiny_config(tiny_model, frames_dir, out, eval_before=False, lr=1e-3))
@@ -335,7 +353,7 @@ def test_changed_data_does_not_resume_a_checkpoint(tmp_path: Path, frames_dir: P
     frames, out = tmp_path / "frames", tmp_path / "out"
     shutil.copytree(frames_dir, frames)
     config = _tiny_config(tiny_model, frames, out, eval_before=False)
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt, match="test interrupt at step"):
         train(config, _Interrupt(1))
     shutil.rmtree(frames)
     write_set(generate(GenerateConfig(n=42, seed=2, layouts=LAYOUTS)), frames)
@@ -355,7 +373,8 @@ def test_threshold_maximises_balanced_accuracy() -> None:
     result = calibrate_threshold(list(margins), list(positive))
     brute = max(sum(rates(margins, positive, c)) / 2 for c in np.r_[margins - 1e-9, margins + 1e-9])
     assert result.balanced_accuracy == pytest.approx(brute)
-    assert result.n_positive == 12 and result.n_negative == 60
+    assert result.n_positive == 12
+    assert result.n_negative == 60
     with pytest.raises(UserError, match="both adapt and no-adapt"):
         calibrate_threshold([0.1, 0.2], [True, True])
 
@@ -367,7 +386,8 @@ def test_calibrate_monitor_saves_a_loadable_monitor(frames_dir: Path, tmp_path: 
 
     backend = FakeBackend(dim=128)
     summary = calibrate_monitor(frames_dir / "val", frames_dir / "train", tmp_path / "mon", backend=backend)
-    assert summary["shared_layouts"] == [] and summary["examples"] > 0
+    assert summary["shared_layouts"] == []
+    assert summary["examples"] > 0
     loaded = EmbeddingMonitor(backend, path=str(tmp_path / "mon"))
     assert loaded.threshold == pytest.approx(summary["threshold"])
     assert loaded.assess(load_frames(frames_dir / "val")[0].situation).failure is None
