@@ -99,7 +99,9 @@ class Registry(Mapping[str, Callable[..., Any]]):
                     f"{where}: unknown {self.what} {name!r}: no entry points in group {self.group!r} "
                     "(install the package: pip install -e .)"
                 )
-            raise UserError(f"{where}: unknown {self.what} {name!r} (known: {', '.join(known)}){did_you_mean(name, known)}")
+            raise UserError(
+                f"{where}: unknown {self.what} {name!r} (known: {', '.join(known)}){did_you_mean(name, known)}"
+            )
         try:
             return self[name]
         except ImportError as exc:

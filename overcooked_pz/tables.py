@@ -6,7 +6,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 
-def markdown_table(header: Sequence[str], rows: Sequence[Sequence[object]], numeric: Sequence[bool] | None = None) -> str:
+def markdown_table(
+    header: Sequence[str], rows: Sequence[Sequence[object]], numeric: Sequence[bool] | None = None
+) -> str:
     """A GitHub Markdown table: ``header`` strings, then one line per row (cells shown with
     ``str``, a ``|`` inside a cell escaped). ``numeric[i]`` right-aligns column ``i`` (default: the
     first column left, the others right)."""

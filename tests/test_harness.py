@@ -90,8 +90,14 @@ def without_wall_time(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
             {"teams": [{"partners": ["greedy", "greedy"]}, {"partners": [{"name": "gredy"}, "greedy"]}]},
             "teams[1].partners[0].name: unknown policy 'gredy' (known: greedy, instructable, ",
         ),
-        ({"layouts": {"fluency": "low"}}, "layouts.fluency: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got 'low'"),
-        ({"layouts": {"fluency": "0.2:1.5"}}, "layouts.fluency: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got '0.2:1.5'"),
+        (
+            {"layouts": {"fluency": "low"}},
+            "layouts.fluency: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got 'low'",
+        ),
+        (
+            {"layouts": {"fluency": "0.2:1.5"}},
+            "layouts.fluency: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got '0.2:1.5'",
+        ),
         ({"layouts": ["cramped_room", "cramped_rom"]}, "layouts[1]: unknown layout 'cramped_rom'"),
         ({"seeds": [0, -1]}, "seeds[1]: expected an integer >= 0, got -1"),
         ({"seeds": {"n": 0}}, "seeds.n: expected a positive integer, got 0"),

@@ -54,7 +54,9 @@ def score_option_trees(model: Any, trees: Sequence[OptionTree], device: str) -> 
         allow[b, :n, :n] = torch.ones(n, n, dtype=torch.bool).tril()
         for start, length in spans:
             allow[b, start : start + length, :n] = True
-            allow[b, start : start + length, start : start + length] = torch.ones(length, length, dtype=torch.bool).tril()
+            allow[b, start : start + length, start : start + length] = torch.ones(
+                length, length, dtype=torch.bool
+            ).tril()
         idle = torch.arange(len(ids), total)
         allow[b, idle, idle] = True  # padding attends to itself only (never an all-masked row)
     first = min(n for n, _, _, _ in layouts) - 1  # the earliest row that predicts a token: a prompt's last

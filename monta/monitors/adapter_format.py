@@ -36,6 +36,7 @@ if TYPE_CHECKING:
 METADATA = "monta_adapter.json"
 FORMAT = "monta-lora-adapter/1"
 
+
 class AdapterError(UserError):
     """An adapter directory that cannot be used as asked (missing, other task, base or template)."""
 
@@ -68,7 +69,6 @@ def check_metadata(meta: Mapping[str, Any], *, task: str, base: str | None = Non
         )
 
 
-
 # ------------------------------------------------------------------ loading
 
 
@@ -93,9 +93,7 @@ def resolve_base(name: str, gguf_file: str | None) -> ModelSource:
     path = Path(source.path).expanduser()
     looks_local = source.path.startswith((".", "/", "~")) or path.exists()
     if looks_local and not path.is_dir():
-        raise AdapterError(
-            f"base_model: {source.path!r} is not a folder (give a model folder or a Hugging Face id)"
-        )
+        raise AdapterError(f"base_model: {source.path!r} is not a folder (give a model folder or a Hugging Face id)")
     if path.is_dir() and not (path / "config.json").is_file() and not source.gguf_file:
         raise AdapterError(f"base_model: {source.path} has no config.json (not a transformers model folder)")
     if source.gguf_file and not (path / source.gguf_file).is_file() and path.is_dir():

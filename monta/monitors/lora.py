@@ -20,7 +20,15 @@ from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
 
-__all__ = ["METADATA", "AdapterError", "LoRAMonitor", "LoRAPathAdapter", "LoRASubtaskAdapter", "check_metadata", "read_metadata"]
+__all__ = [
+    "METADATA",
+    "AdapterError",
+    "LoRAMonitor",
+    "LoRAPathAdapter",
+    "LoRASubtaskAdapter",
+    "check_metadata",
+    "read_metadata",
+]
 
 
 class _LoRAChooser:
