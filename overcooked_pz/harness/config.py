@@ -235,7 +235,7 @@ def parse_partner(data: Any, where: str, known: Sequence[str]) -> PartnerSpec:
     if ":" in name:
         import_policy_class(name, f"{where}.name")
     elif name not in known:
-        raise UserError(f"{where}.name: unknown policy {name!r} (known: {', '.join(known)}){did_you_mean(name, known)}")
+        POLICIES.load(name, f"{where}.name")  # raises: unknown (did you mean ...?) or nothing installed
     params = data.get("params") or {}
     if not isinstance(params, Mapping) or not all(isinstance(k, str) for k in params):
         raise UserError(f"{where}.params: expected a mapping of parameter names, got {params!r}")
