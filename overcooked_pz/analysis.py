@@ -14,7 +14,8 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from overcooked_pz.constants import DIRECTIONS, DISH_DISPENSER, POT, SERVING, Pos
-from overcooked_pz.layout import INGREDIENT_DISPENSER, LAYOUT_DIR, Layout, flood
+from overcooked_pz.layout import LAYOUT_DIR, Layout, flood
+from overcooked_pz.tiles import STANDARD_TILES
 
 _BASE_FEATURES = (POT, DISH_DISPENSER, SERVING)
 BENCHMARK_DIR = LAYOUT_DIR / "benchmark"
@@ -52,7 +53,7 @@ class _FeatureIndex:
 
     @cached_property
     def bits(self) -> dict[str, int]:
-        symbols = list(_BASE_FEATURES) + sorted(set(INGREDIENT_DISPENSER.values()))
+        symbols = list(_BASE_FEATURES) + sorted(STANDARD_TILES.ingredient_dispensers)
         return {s: 1 << k for k, s in enumerate(symbols)}
 
     @cached_property
@@ -76,7 +77,7 @@ class _FeatureIndex:
         for recipe in self.layout.orders:
             mask = base
             for ingredient in recipe.ingredients:
-                mask |= self.bits[INGREDIENT_DISPENSER[ingredient]]
+                mask |= self.bits[STANDARD_TILES.dispenser_of[ingredient]]
             out.add(mask)
         return tuple(sorted(out))
 

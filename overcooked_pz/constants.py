@@ -1,7 +1,8 @@
 """Name-to-index tables and fixed numbers of the Overcooked-AI kitchen, in one place.
 
 Everything here mirrors Overcooked-AI (see ``OVERCOOKED_AI_FACTS.md`` in the shared reference);
-a new tile or ingredient is added here and in the tile tables below, nowhere else.
+a new tile or ingredient gets its symbol or name here and its behaviour and look in the tile table
+(:mod:`overcooked_pz.tiles`), nowhere else.
 """
 
 from __future__ import annotations
@@ -32,25 +33,10 @@ DIRECTION_ACTION: Final[dict[Pos, int]] = {d: a for a, d in ACTION_DIRECTION.ite
 # Terrain symbols of the layout grid.
 FLOOR, COUNTER, ONION_DISPENSER, TOMATO_DISPENSER = " ", "X", "O", "T"
 POT, DISH_DISPENSER, SERVING = "P", "D", "S"
-TERRAIN_SYMBOLS: Final[frozenset[str]] = frozenset(" XOTPDS")
-TERRAIN_NAMES: Final[dict[str, str]] = {
-    FLOOR: "floor",
-    COUNTER: "counter",
-    ONION_DISPENSER: "onion dispenser",
-    TOMATO_DISPENSER: "tomato dispenser",
-    POT: "pot",
-    DISH_DISPENSER: "dish dispenser",
-    SERVING: "serving cell",
-}
 
 ONION, TOMATO, DISH, SOUP = "onion", "tomato", "dish", "soup"
 INGREDIENTS: Final[tuple[str, ...]] = (ONION, TOMATO)
 """Ingredients in Overcooked-AI's order; recipes sort theirs alphabetically."""
-DISPENSED_BY: Final[dict[str, str]] = {
-    ONION_DISPENSER: ONION,
-    TOMATO_DISPENSER: TOMATO,
-    DISH_DISPENSER: DISH,
-}
 OBJECT_NAMES: Final[tuple[str, ...]] = (ONION, TOMATO, DISH, SOUP)
 MAX_INGREDIENTS: Final[int] = 3
 

@@ -26,11 +26,12 @@ from typing import Any
 import yaml
 
 from overcooked_pz.analysis import solo_solvable, teaming_fluency
-from overcooked_pz.constants import COUNTER, DIRECTIONS, DISH_DISPENSER, FLOOR, POT, SERVING, Pos
-from overcooked_pz.layout import INGREDIENT_DISPENSER, Layout, LayoutError, flood, parse_grid
+from overcooked_pz.constants import COUNTER, DIRECTIONS, DISH_DISPENSER, FLOOR, ONION, POT, SERVING, Pos
+from overcooked_pz.layout import Layout, LayoutError, flood, parse_grid
 from overcooked_pz.recipes import Recipe
+from overcooked_pz.tiles import STANDARD_TILES
 
-DEFAULT_ORDERS: tuple[tuple[str, ...], ...] = (("onion", "onion", "onion"),)
+DEFAULT_ORDERS: tuple[tuple[str, ...], ...] = ((ONION, ONION, ONION),)
 OPENNESS_RANGE = (0.03, 30.0)
 """Log-uniform range of the openness weight; see the module docstring."""
 START_TRIES = 20
@@ -76,7 +77,7 @@ def add_pillars(rng: random.Random, floor: set[Pos], count: int) -> set[Pos]:
 def _feature_symbols(rng: random.Random, orders: Sequence[Recipe]) -> list[str]:
     """One pot (sometimes two), dishes, serving, and a dispenser per needed ingredient."""
     symbols = [POT, DISH_DISPENSER, SERVING]
-    symbols += [INGREDIENT_DISPENSER[i] for i in sorted({i for r in orders for i in r.ingredients})]
+    symbols += [STANDARD_TILES.dispenser_of[i] for i in sorted({i for r in orders for i in r.ingredients})]
     if rng.random() < 0.3:
         symbols.append(POT)
     return symbols
@@ -175,7 +176,7 @@ def layout_yaml(layout: Layout) -> str:
 
 
 def _recipes(orders: Iterable[Iterable[str]]) -> tuple[Recipe, ...]:
-    return tuple(Recipe(tuple(o)) for o in orders)
+    return tuple(Recipe.checked(o) for o in orders)
 
 
 def generate_layouts(

@@ -21,25 +21,20 @@ from typing import Any
 import yaml
 
 from overcooked_pz.constants import (
-    COUNTER,
     DEFAULT_SHAPING,
     DIRECTIONS,
     DISH_DISPENSER,
     FLOOR,
     INGREDIENTS,
-    ONION_DISPENSER,
     POT,
     SERVING,
-    TERRAIN_NAMES,
-    TERRAIN_SYMBOLS,
-    TOMATO_DISPENSER,
     Pos,
 )
 from overcooked_pz.errors import UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe, RecipeBook
+from overcooked_pz.tiles import STANDARD_TILES, TileSet
 
 LAYOUT_DIR = Path(__file__).parent / "layouts"
-INGREDIENT_DISPENSER = {"onion": ONION_DISPENSER, "tomato": TOMATO_DISPENSER}
 
 
 class LayoutError(UserError):
@@ -67,6 +62,8 @@ class Layout:
     start_state: Mapping[str, Any] | None = None
     notes: str = ""
     source: str | None = None
+    tiles: TileSet = STANDARD_TILES
+    """What each terrain symbol does and how it is drawn (the standard seven unless given)."""
 
     # ------------------------------------------------------------ geometry
     @property
@@ -93,7 +90,7 @@ class Layout:
     @cached_property
     def floor(self) -> frozenset[Pos]:
         """Cells a player can stand on."""
-        return frozenset(p for p, c in self.terrain_by_pos.items() if c == FLOOR)
+        return frozenset(p for p, c in self.terrain_by_pos.items() if self.tiles[c].walkable)
 
     def locations(self, symbol: str) -> tuple[Pos, ...]:
         return self._locations.get(symbol, ())
@@ -110,9 +107,10 @@ class Layout:
     def pots(self) -> tuple[Pos, ...]:
         return self.locations(POT)
 
-    @property
+    @cached_property
     def counters(self) -> tuple[Pos, ...]:
-        return self.locations(COUNTER)
+        """Cells an object can be put down on (the tiles that hold objects)."""
+        return tuple(p for s, t in self.tiles.tiles.items() if t.holds_object for p in self.locations(s))
 
     @cached_property
     def moves(self) -> dict[tuple[Pos, Pos], Pos]:
@@ -187,8 +185,10 @@ def parse_grid(
     shaping: Mapping[str, float] | None = None,
     start_state: Mapping[str, Any] | None = None,
     notes: str = "",
+    tiles: TileSet = STANDARD_TILES,
 ) -> Layout:
-    """Build and validate a :class:`Layout` from grid rows (digits mark player starts)."""
+    """Build and validate a :class:`Layout` from grid rows (digits mark player starts); ``tiles``
+    says which symbols exist and what they do."""
     rows = grid.strip("\n").split("\n") if isinstance(grid, str) else list(grid)
     rows = [r.rstrip("\r") for r in rows]
     if not rows or not rows[0]:
@@ -206,16 +206,15 @@ def parse_grid(
                     raise LayoutError(f"player start {c} appears twice", source, y, x)
                 starts[int(c)] = (x, y)
                 c = FLOOR
-            elif c not in TERRAIN_SYMBOLS:
+            elif c not in tiles:
                 raise LayoutError(
-                    f"unknown symbol {c!r} (known: X counter, O onion, T tomato, P pot, D dish, S serving,"
-                    " space floor, 1-9 player starts)",
+                    f"unknown symbol {c!r} (known: {_known_symbols(tiles)}, space floor, 1-9 player starts)",
                     source,
                     y,
                     x,
                 )
             out.append(c)
-            if c == FLOOR and (x in (0, width - 1) or y in (0, len(rows) - 1)):
+            if tiles[c].walkable and (x in (0, width - 1) or y in (0, len(rows) - 1)):
                 raise LayoutError("floor on the border: the kitchen must be closed", source, y, x)
         terrain.append("".join(out))
     if start_state is None:
@@ -235,16 +234,27 @@ def parse_grid(
         start_state=start_state,
         notes=notes,
         source=source,
+        tiles=tiles,
     )
     _check_features(layout)
     return layout
 
 
+def _known_symbols(tiles: TileSet) -> str:
+    """``X counter, O onion, ..., S serving``: the non-floor symbols, each with its first word."""
+    return ", ".join(f"{s} {t.name.split()[0]}" for s, t in tiles.tiles.items() if not t.walkable)
+
+
 def _check_features(layout: Layout) -> None:
     """Every feature a delivery needs exists and is reachable from some player start."""
-    needed = {POT: "pot", DISH_DISPENSER: "dish dispenser", SERVING: "serving cell"}
+    tiles = layout.tiles
+    needed = {s: tiles.describe(s) for s in (POT, DISH_DISPENSER, SERVING)}
     for ingredient in sorted(layout.required_ingredients):
-        needed[INGREDIENT_DISPENSER[ingredient]] = f"{ingredient} dispenser"
+        symbol = tiles.dispenser_of.get(ingredient)
+        if symbol is None:
+            raise LayoutError(f"the orders need {ingredient!r}, which no tile dispenses", layout.source)
+        needed[symbol] = tiles.describe(symbol)
+    dispensers = tiles.ingredient_dispensers
     starts = list(layout.start_positions)
     if layout.start_state is not None:
         starts += [tuple(p["position"]) for p in layout.start_state.get("players", [])]
@@ -256,16 +266,17 @@ def _check_features(layout: Layout) -> None:
     for symbol, what in needed.items():
         cells = layout.locations(symbol)
         if not cells:
-            if symbol in (ONION_DISPENSER, TOMATO_DISPENSER) and len(layout.orders) < len(ALL_RECIPES):
+            if symbol in dispensers and len(layout.orders) < len(ALL_RECIPES):
                 raise LayoutError(f"the orders need a {what}, and the grid has none", layout.source)
-            if symbol in (ONION_DISPENSER, TOMATO_DISPENSER):
+            if symbol in dispensers:
                 continue
             raise LayoutError(f"missing feature: the grid has no {what} ({symbol})", layout.source)
         if not any(adjacent_floor(layout, c) & reachable for c in cells):
             x, y = cells[0]
             raise LayoutError(f"unreachable {what}: no player can stand next to it", layout.source, y, x)
-    if not (layout.locations(ONION_DISPENSER) or layout.locations(TOMATO_DISPENSER)):
-        raise LayoutError("missing feature: the grid has no ingredient dispenser (O or T)", layout.source)
+    if not any(layout.locations(s) for s in dispensers):
+        names = " or ".join(dispensers)
+        raise LayoutError(f"missing feature: the grid has no ingredient dispenser ({names})", layout.source)
 
 
 def adjacent_floor(layout: Layout, cell: Pos) -> set[Pos]:
@@ -335,7 +346,7 @@ def _recipes(raw: Any, source: str, field_name: str) -> tuple[Recipe, ...]:
     for k, item in enumerate(raw):
         ingredients = item.get("ingredients") if isinstance(item, dict) else item
         try:
-            out.append(Recipe(tuple(ingredients)))
+            out.append(Recipe.checked(ingredients))
         except (TypeError, ValueError) as exc:
             raise LayoutError(f"{field_name}[{k}]: {exc}", source) from None
     return tuple(out)
@@ -410,7 +421,7 @@ def _yaml_recipe_settings(raw: Any, source: str, key: str) -> dict[str, Any]:
             out[k] = v
         else:
             try:
-                out["per_recipe"][Recipe(tuple(str(k).replace(",", "+").split("+")))] = v
+                out["per_recipe"][Recipe.checked(str(k).replace(",", "+").split("+"))] = v
             except ValueError as exc:
                 raise LayoutError(f"{key}: bad key {k!r}: {exc}", source) from None
     return out
@@ -535,4 +546,4 @@ def load_layout(name_or_path: str | Path | Layout) -> Layout:
 
 
 def describe_terrain(symbol: str) -> str:
-    return TERRAIN_NAMES[symbol]
+    return STANDARD_TILES.describe(symbol)

@@ -24,25 +24,35 @@ from overcooked_pz.constants import (
 
 @dataclass(frozen=True, slots=True, order=True)
 class Recipe:
-    """A multiset of 1..3 ingredients, kept sorted so equal recipes compare equal."""
+    """A multiset of 1..3 ingredients, kept sorted so equal recipes compare equal.
+
+    The constructor checks the count only, so a kitchen with its own ingredients (its layout's
+    tile table) can cook them; readers of user input use :meth:`checked`, which also checks the
+    names."""
 
     ingredients: tuple[str, ...]
 
     def __post_init__(self) -> None:
         if not 1 <= len(self.ingredients) <= MAX_INGREDIENTS:
             raise ValueError(f"a recipe has 1..{MAX_INGREDIENTS} ingredients, got {self.ingredients}")
-        for ingredient in self.ingredients:
-            if ingredient not in INGREDIENTS:
-                raise ValueError(f"unknown ingredient {ingredient!r} (known: {', '.join(INGREDIENTS)})")
         object.__setattr__(self, "ingredients", tuple(sorted(self.ingredients)))
 
     @classmethod
+    def checked(cls, ingredients: Iterable[str], known: tuple[str, ...] = INGREDIENTS) -> Recipe:
+        """A recipe of ``ingredients``, each one of ``known``; ValueError naming the first unknown one."""
+        out = tuple(ingredients)
+        for ingredient in out:
+            if ingredient not in known:
+                raise ValueError(f"unknown ingredient {ingredient!r} (known: {', '.join(known)})")
+        return cls(out)
+
+    @classmethod
     def of(cls, ingredients: Iterable[str]) -> Recipe:
-        return cls(tuple(ingredients))
+        return cls.checked(ingredients)
 
     @classmethod
     def from_dict(cls, data: Mapping) -> Recipe:
-        return cls(tuple(data["ingredients"]))
+        return cls.checked(data["ingredients"])
 
     def to_dict(self) -> dict:
         return {"ingredients": list(self.ingredients)}
@@ -50,11 +60,11 @@ class Recipe:
     def count(self, ingredient: str) -> int:
         return self.ingredients.count(ingredient)
 
-    def neighbors(self) -> list[Recipe]:
-        """Recipes reachable by adding one more ingredient."""
+    def neighbors(self, ingredients: tuple[str, ...] = INGREDIENTS) -> list[Recipe]:
+        """Recipes reachable by adding one more of ``ingredients``."""
         if len(self.ingredients) >= MAX_INGREDIENTS:
             return []
-        return [Recipe(self.ingredients + (i,)) for i in INGREDIENTS]
+        return [Recipe(self.ingredients + (i,)) for i in ingredients]
 
     def __str__(self) -> str:
         return "+".join(self.ingredients)
@@ -91,10 +101,12 @@ class RecipeBook:
     order_bonus: float = DEFAULT_ORDER_BONUS
 
     def value(self, recipe: Recipe) -> float:
-        return self._values[recipe]
+        value = self._values.get(recipe)  # precomputed for the standard recipes
+        return self._compute_value(recipe) if value is None else value
 
     def time(self, recipe: Recipe) -> int:
-        return self._times[recipe]
+        time = self._times.get(recipe)
+        return self._compute_time(recipe) if time is None else time
 
     @cached_property
     def _values(self) -> dict[Recipe, float]:
@@ -131,10 +143,14 @@ class RecipeBook:
         return self.value(recipe)
 
     def best_reachable_value(
-        self, recipe: Recipe | None, orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...]
+        self,
+        recipe: Recipe | None,
+        orders: tuple[Recipe, ...],
+        bonus: tuple[Recipe, ...],
+        ingredients: tuple[str, ...] = INGREDIENTS,
     ) -> float:
-        """Highest order value reachable by adding ingredients to ``recipe`` (None: empty pot)."""
-        start = list(Recipe((i,)) for i in INGREDIENTS) if recipe is None else [recipe]
+        """Highest order value reachable by adding ``ingredients`` to ``recipe`` (None: empty pot)."""
+        start = list(Recipe((i,)) for i in ingredients) if recipe is None else [recipe]
         best, seen, stack = 0.0, set(), start
         while stack:
             current = stack.pop()
@@ -142,5 +158,5 @@ class RecipeBook:
                 continue
             seen.add(current)
             best = max(best, self.order_value(current, orders, bonus))
-            stack.extend(current.neighbors())
+            stack.extend(current.neighbors(ingredients))
         return best

@@ -8,30 +8,27 @@ other module (environment, planners, agents, labels) calls this one or :func:`mo
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
 
 from overcooked_pz.constants import (
     ACTION_INTERACT,
     ACTION_STAY,
-    COUNTER,
     DIRECTIONS,
     DISH,
-    DISH_DISPENSER,
     EVENT_TYPES,
-    INGREDIENTS,
     NUM_ACTIONS,
-    ONION_DISPENSER,
+    ONION,
     POT,
-    SERVING,
-    SOUP,
-    TOMATO_DISPENSER,
     Pos,
 )
 from overcooked_pz.layout import Layout
-from overcooked_pz.recipes import Recipe
-from overcooked_pz.state import DISH_ITEM, ITEMS, Item, Obj, OvercookedState, PlayerState, Soup
+from overcooked_pz.recipes import Recipe, RecipeBook
+from overcooked_pz.state import ITEMS, Item, Obj, OvercookedState, PlayerState, Soup
+
+Objects = Mapping[Pos, Obj]
+"""Objects by cell (read-only)."""
 
 _EMPTY_SOUP = Soup()
 
@@ -52,8 +49,8 @@ class StepInfo:
     def events(self) -> dict[str, list[bool]]:
         n = len(self.sparse_by_agent)
         out = {e: [False] * n for e in EVENT_TYPES}
-        for event, player in self.fired:
-            out[event][player] = True
+        for event, player in self.fired:  # a test kitchen's extra ingredient adds its own names
+            out.setdefault(event, [False] * n)[player] = True
         return out
 
     @property
@@ -82,6 +79,7 @@ def _with_orders(state: OvercookedState, layout: Layout) -> OvercookedState:
 
 
 def check_joint_action(joint_action: Sequence[int], num_players: int) -> tuple[int, ...]:
+    """The joint action as plain ints, or ValueError naming the player and the bad action."""
     if len(joint_action) != num_players:
         raise ValueError(f"expected {num_players} actions, got {len(joint_action)}: {list(joint_action)}")
     out = []
@@ -164,12 +162,7 @@ def step(
     players = state.players
     objects = state.objects
     if ACTION_INTERACT in joint_action:
-        n = len(players)
-        sparse = [0.0] * n
-        shaped = [0.0] * n
-        fired: list[tuple[str, int]] | None = [] if with_events else None
-        players, objects = _resolve_interacts(layout, state, joint_action, sparse, shaped, fired, old_dynamics)
-        info = StepInfo(tuple(sparse), tuple(shaped), tuple(fired or ()))
+        players, objects, info = _resolve_interacts(layout, state, joint_action, old_dynamics, with_events)
     else:
         info = _QUIET.get(len(players)) or _quiet_info(len(players))
     players = move_players(layout, players, joint_action)
@@ -186,9 +179,9 @@ def _quiet_info(n: int) -> StepInfo:
     return _QUIET.get(n) or StepInfo((0.0,) * n, (0.0,) * n)
 
 
-def _cook(layout: Layout, objects, old_dynamics: bool):
+def _cook(layout: Layout, objects: Objects, old_dynamics: bool) -> Objects:
     """Every cooking soup advances one tick; under old dynamics a full idle pot starts first."""
-    changed = None
+    changed: dict[Pos, Obj] | None = None
     for pos in layout.pots:
         soup = objects.get(pos)
         if soup is None:
@@ -205,7 +198,7 @@ def _cook(layout: Layout, objects, old_dynamics: bool):
 
 
 @dataclass
-class _PotStates:
+class PotStates:
     """Overcooked-AI's ``get_pot_states``, read once before the interacts."""
 
     ready: int = 0
@@ -218,8 +211,9 @@ class _PotStates:
         return self.ready + self.cooking + self.full_idle
 
 
-def pot_states(layout: Layout, objects) -> _PotStates:
-    out = _PotStates()
+def pot_states(layout: Layout, objects: Objects) -> PotStates:
+    """Count the pots by state (ready, cooking, partial, full and idle)."""
+    out = PotStates()
     for pos in layout.pots:
         soup = objects.get(pos)
         if soup is None:
@@ -235,92 +229,85 @@ def pot_states(layout: Layout, objects) -> _PotStates:
     return out
 
 
-def _resolve_interacts(layout, state, joint_action, sparse, shaped, fired, old_dynamics):
+def _resolve_interacts(
+    layout: Layout,
+    state: OvercookedState,
+    joint_action: Sequence[int],
+    old_dynamics: bool,
+    with_events: bool,
+) -> tuple[tuple[PlayerState, ...], Objects, StepInfo]:
+    """Every interact, in player order, from the positions before the move; what each tile does
+    comes from the layout's tile table (:mod:`overcooked_pz.tiles`)."""
     pots = pot_states(layout, state.objects)
     players = list(state.players)
     objects = dict(state.objects)
+    n = len(players)
+    sparse = [0.0] * n
+    shaped = [0.0] * n
+    fired: list[tuple[str, int]] = []
     book = layout.recipe_book
     shaping = layout.shaping
-    log = fired is not None
-    events = _Recorder(fired) if log else None
+    tiles = layout.tiles
+    num_pots = len(layout.pots)
     for i, (player, action) in enumerate(zip(state.players, joint_action)):
         if action != ACTION_INTERACT:
             continue
         ox, oy = player.orientation
         target = (player.position[0] + ox, player.position[1] + oy)
         terrain = layout.terrain_by_pos[target]
+        tile = tiles[terrain]
         held = players[i].held
         here = objects.get(target)
-        if terrain == COUNTER:
+        events: tuple[str, ...] = ()
+        if tile.holds_object:
             if held is not None and here is None:
-                if log:
-                    _log_drop(events, held.name, i, players, pots, len(layout.pots))
+                if with_events:
+                    events = _drop_events(held.name, i, players, pots, num_pots, tiles.ingredient_names)
                 objects[target] = held
                 players[i] = PlayerState(player.position, player.orientation, None)
             elif held is None and here is not None:
-                if log:
-                    _log_pickup(events, here.name, i, players, objects, pots, len(layout.pots))
+                if with_events:
+                    events = _pickup_events(here.name, i, players, objects, pots, num_pots, tiles.ingredient_names)
                 del objects[target]
                 players[i] = PlayerState(player.position, player.orientation, here)
-        elif terrain in (ONION_DISPENSER, TOMATO_DISPENSER) and held is None:
-            name = "onion" if terrain == ONION_DISPENSER else "tomato"
-            if log:
-                _log_pickup(events, name, i, players, objects, pots, len(layout.pots))
-            players[i] = PlayerState(player.position, player.orientation, ITEMS[name])
-        elif terrain == DISH_DISPENSER and held is None:
-            if log:
-                _log_pickup(events, DISH, i, players, objects, pots, len(layout.pots))
-            if is_dish_pickup_useful(players, objects, pots):
+        elif tile.dispenses is not None and held is None:
+            name = tile.dispenses
+            if with_events:
+                events = _pickup_events(name, i, players, objects, pots, num_pots, tiles.ingredient_names)
+            if name == DISH and is_dish_pickup_useful(players, objects, pots):
                 shaped[i] += shaping["DISH_PICKUP_REWARD"]
-            players[i] = PlayerState(player.position, player.orientation, DISH_ITEM)
+            players[i] = PlayerState(player.position, player.orientation, ITEMS.get(name) or Item(name))
         elif terrain == POT and held is None:
             if not old_dynamics and here is not None and here.is_idle and here.ingredients:
                 objects[target] = Soup(here.ingredients, 0, book.time(Recipe(here.ingredients)))
-        elif terrain == POT:
+        elif terrain == POT and held is not None and held.name in tile.accepts:
             if held.name == DISH and here is not None and here.is_ready:
-                if log:
-                    events["soup_pickup"][i] = True
+                events = ("soup_pickup",)
                 del objects[target]
                 players[i] = PlayerState(player.position, player.orientation, here)
                 shaped[i] += shaping["SOUP_PICKUP_REWARD"]
-            elif held.name in INGREDIENTS:
+            elif held.name != DISH:
                 soup = _EMPTY_SOUP if here is None else here
                 if not soup.is_full:
                     new_soup = Soup(soup.ingredients + (held.name,), -1, -1)
                     objects[target] = new_soup
                     players[i] = PlayerState(player.position, player.orientation, None)
                     shaped[i] += shaping["PLACEMENT_IN_POT_REW"]
-                    if log:
-                        _log_potting(events, state, book, soup, new_soup, held.name, i)
-        elif terrain == SERVING and held is not None and held.name == SOUP:
+                    if with_events:
+                        events = _potting_events(state, book, soup, new_soup, held.name, tiles.ingredient_names)
+        elif held is not None and held.name in tile.accepts:  # the serving cell takes a soup
             sparse[i] += book.order_value(held.recipe, state.all_orders, state.bonus_orders)
             players[i] = PlayerState(player.position, player.orientation, None)
-            if log:
-                events["soup_delivery"][i] = True
-    return tuple(players), MappingProxyType(objects)
+            events = ("soup_delivery",)
+        if with_events:
+            fired += [(e, i) for e in events]
+    info = StepInfo(tuple(sparse), tuple(shaped), tuple(fired))
+    return tuple(players), MappingProxyType(objects), info
 
 
-class _Recorder:
-    """Collects fired events with the ``events[name][player] = True`` idiom of Overcooked-AI."""
-
-    def __init__(self, fired: list[tuple[str, int]]) -> None:
-        self.fired = fired
-
-    def __getitem__(self, name: str) -> _Recorder._Slot:
-        return _Recorder._Slot(self.fired, name)
-
-    class _Slot:
-        def __init__(self, fired: list[tuple[str, int]], name: str) -> None:
-            self.fired, self.name = fired, name
-
-        def __setitem__(self, player: int, value: bool) -> None:
-            if value:
-                self.fired.append((self.name, player))
-
-
-def is_dish_pickup_useful(players: Sequence[PlayerState], objects, pots: _PotStates) -> bool:
+def is_dish_pickup_useful(players: Sequence[PlayerState], objects: Objects, pots: PotStates) -> bool:
     """Overcooked-AI's rule: no dish on a counter, and fewer dishes in hand than pots that are
-    ready, cooking or idle with 1-2 items. Only defined for two players."""
+    ready, cooking or idle with 1-2 items. Two players only (as in Overcooked-AI): False otherwise."""
     if len(players) != 2:
         return False
     if any(isinstance(o, Item) and o.name == DISH for o in objects.values()):
@@ -329,49 +316,65 @@ def is_dish_pickup_useful(players: Sequence[PlayerState], objects, pots: _PotSta
     return in_hand < pots.ready + pots.cooking + pots.partial
 
 
-def _other_holds(players, i: int, name: str) -> bool:
+def _partner_holds(players: Sequence[PlayerState], i: int, name: str) -> bool:
+    """Whether player ``i``'s partner holds ``name``. Two players only: the partner is ``1 - i``."""
     other = players[1 - i].held
     return other is not None and other.name == name
 
 
-def _log_pickup(events, name, i, players, objects, pots, num_pots) -> None:
-    events[f"{name}_pickup"][i] = True
+def _pickup_events(
+    name: str,
+    i: int,
+    players: Sequence[PlayerState],
+    objects: Objects,
+    pots: PotStates,
+    num_pots: int,
+    ingredients: tuple[str, ...],
+) -> tuple[str, ...]:
+    """``<name>_pickup``, plus ``useful_<name>_pickup`` by Overcooked-AI's rule (two players only:
+    with more, usefulness is undefined and never fires)."""
+    events = (f"{name}_pickup",)
     if len(players) != 2:
-        return
-    if name in INGREDIENTS:
-        useful = not (pots.full == num_pots and not _other_holds(players, i, DISH))
+        return events
+    if name in ingredients:
+        useful = not (pots.full == num_pots and not _partner_holds(players, i, DISH))
     elif name == DISH:
         useful = is_dish_pickup_useful(players, objects, pots)
     else:
-        return
-    if useful:
-        events[f"useful_{name}_pickup"][i] = True
+        return events
+    return events + (f"useful_{name}_pickup",) if useful else events
 
 
-def _log_drop(events, name, i, players, pots, num_pots) -> None:
-    events[f"{name}_drop"][i] = True
+def _drop_events(
+    name: str, i: int, players: Sequence[PlayerState], pots: PotStates, num_pots: int, ingredients: tuple[str, ...]
+) -> tuple[str, ...]:
+    """``<name>_drop``, plus ``useful_<name>_drop`` by Overcooked-AI's rule (two players only)."""
+    events = (f"{name}_drop",)
     if len(players) != 2:
-        return
-    if name in INGREDIENTS:
-        useful = pots.full == num_pots and not _other_holds(players, i, DISH)
+        return events
+    if name in ingredients:
+        useful = pots.full == num_pots and not _partner_holds(players, i, DISH)
     elif name == DISH:
-        useful = pots.full == 0 and not _other_holds(players, i, "onion")
+        useful = pots.full == 0 and not _partner_holds(players, i, ONION)  # Overcooked-AI checks onions only
     else:
-        return
-    if useful:
-        events[f"useful_{name}_drop"][i] = True
+        return events
+    return events + (f"useful_{name}_drop",) if useful else events
 
 
-def _log_potting(events, state, book, old_soup: Obj, new_soup: Soup, name: str, i: int) -> None:
-    events[f"potting_{name}"][i] = True
+def _potting_events(
+    state: OvercookedState, book: RecipeBook, old_soup: Soup, new_soup: Soup, name: str, ingredients: tuple[str, ...]
+) -> tuple[str, ...]:
+    """``potting_<name>`` and Overcooked-AI's optimal / viable / catastrophic / useless labels."""
     orders, bonus = state.all_orders, state.bonus_orders
-    old_val = book.best_reachable_value(old_soup.recipe, orders, bonus)
-    new_val = book.best_reachable_value(new_soup.recipe, orders, bonus)
+    old_val = book.best_reachable_value(old_soup.recipe, orders, bonus, ingredients)
+    new_val = book.best_reachable_value(new_soup.recipe, orders, bonus, ingredients)
+    events = [f"potting_{name}"]
     if old_val == new_val:
-        events[f"optimal_{name}_potting"][i] = True
+        events.append(f"optimal_{name}_potting")
     if new_val > 0:
-        events[f"viable_{name}_potting"][i] = True
+        events.append(f"viable_{name}_potting")
     if old_val > 0 and new_val == 0:
-        events[f"catastrophic_{name}_potting"][i] = True
+        events.append(f"catastrophic_{name}_potting")
     if old_val == 0:
-        events[f"useless_{name}_potting"][i] = True
+        events.append(f"useless_{name}_potting")
+    return tuple(events)

@@ -11,7 +11,17 @@ from dataclasses import dataclass, replace
 from types import MappingProxyType
 from typing import Any
 
-from overcooked_pz.constants import DIRECTIONS, DISH, INGREDIENTS, MAX_INGREDIENTS, OBJECT_NAMES, SOUP, Pos
+from overcooked_pz.constants import (
+    DIRECTIONS,
+    DISH,
+    INGREDIENTS,
+    MAX_INGREDIENTS,
+    OBJECT_NAMES,
+    ONION,
+    SOUP,
+    TOMATO,
+    Pos,
+)
 from overcooked_pz.errors import UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe
 
@@ -63,8 +73,9 @@ class Soup:
 
 
 Obj = Item | Soup
-ONION_ITEM, TOMATO_ITEM, DISH_ITEM = Item("onion"), Item("tomato"), Item(DISH)
-ITEMS: dict[str, Item] = {"onion": ONION_ITEM, "tomato": TOMATO_ITEM, DISH: DISH_ITEM}
+ITEMS: dict[str, Item] = {name: Item(name) for name in INGREDIENTS + (DISH,)}
+"""The shared item values of the standard kitchen (equal to any ``Item`` of the same name)."""
+ONION_ITEM, TOMATO_ITEM, DISH_ITEM = ITEMS[ONION], ITEMS[TOMATO], ITEMS[DISH]
 
 
 @dataclass(frozen=True, slots=True)

@@ -23,7 +23,6 @@ from overcooked_pz.analysis import (
 )
 from overcooked_pz.constants import ACTION_STAY, DISH_DISPENSER, POT, SERVING, Pos
 from overcooked_pz.layout import (
-    INGREDIENT_DISPENSER,
     Layout,
     adjacent_floor,
     flood,
@@ -35,6 +34,7 @@ from overcooked_pz.planning import plan_to_interact
 from overcooked_pz.recipes import ALL_RECIPES, Recipe
 from overcooked_pz.rules import initial_state, step
 from overcooked_pz.state import OvercookedState, Soup
+from overcooked_pz.tiles import STANDARD_TILES
 
 ONIONS = (Recipe(("onion", "onion", "onion")),)
 
@@ -229,12 +229,12 @@ def _solo_delivery(layout: Layout, worker: int) -> float:
     """One player cooks and serves an order alone, through the engine, while the partner stays."""
     region = _solo_region(layout, worker)
     recipe = next(
-        r for r in layout.orders if all(_reachable(layout, region, INGREDIENT_DISPENSER[i]) for i in r.ingredients)
+        r for r in layout.orders if all(_reachable(layout, region, STANDARD_TILES.dispenser_of[i]) for i in r.ingredients)
     )
     pot = _reachable(layout, region, POT)[:1]
     state = initial_state(layout)
     for ingredient in recipe.ingredients:
-        state, _ = _go_interact(layout, state, worker, _reachable(layout, region, INGREDIENT_DISPENSER[ingredient]))
+        state, _ = _go_interact(layout, state, worker, _reachable(layout, region, STANDARD_TILES.dispenser_of[ingredient]))
         state, _ = _go_interact(layout, state, worker, pot)
     state, _ = _go_interact(layout, state, worker, pot)  # empty-handed interact starts the cooking
     state, _ = _go_interact(layout, state, worker, _reachable(layout, region, DISH_DISPENSER))

@@ -8,6 +8,7 @@ ends with ``interact``. ``blocked`` cells (usually the partner's) count as non-f
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -15,6 +16,7 @@ from functools import lru_cache
 
 from overcooked_pz.constants import ACTION_INTERACT, DIRECTION_ACTION, DIRECTIONS, Pos
 from overcooked_pz.layout import Layout
+from overcooked_pz.state import PlayerState
 
 Node = tuple[Pos, Pos]  # (cell, facing)
 
@@ -122,8 +124,15 @@ def distances(layout: Layout, position: Pos, blocked: Iterable[Pos] = ()) -> dic
 
 
 def interact_cost(
-    layout: Layout, position: Pos, orientation: Pos, target: Pos, blocked: Iterable[Pos] = ()
-) -> int | None:
-    """Actions needed to interact with ``target`` (moves, a turn if needed, interact)."""
-    plan = plan_to_interact(layout, position, orientation, target, blocked)
-    return None if plan is None else plan.cost
+    layout: Layout, player: PlayerState, target: Pos, blocked: Iterable[Pos] = frozenset()
+) -> float:
+    """Actions to interact with ``target`` (moves, a turn if needed, interact): the length of
+    :func:`plan_to_interact`'s plan, read from the cached BFS tree without building the plan;
+    ``math.inf`` when unreachable (so costs add and compare without a None check)."""
+    dist = _tree(layout, player.position, player.orientation, blocked).dist
+    best = math.inf
+    for dx, dy in DIRECTIONS:
+        d = dist.get(((target[0] - dx, target[1] - dy), (dx, dy)))
+        if d is not None and d < best:
+            best = d
+    return best + 1
