@@ -63,7 +63,15 @@ def test_invariants_hold_for_random_play(layout: Layout, actions: list[tuple[int
         positions = [p.position for p in state.players]
         assert len(set(positions)) == len(positions), "two players on one cell"
         assert all(p in layout.floor for p in positions), "a player left the floor"
-        moved = [a != b for a, b in zip([p.position for p in before.players], positions)]
+        old_positions = [p.position for p in before.players]
+        swapped = [
+            (i, j)
+            for i in range(len(positions))
+            for j in range(i + 1, len(positions))
+            if positions[i] == old_positions[j] and positions[j] == old_positions[i]
+        ]
+        assert not swapped, f"players {swapped} swapped cells"
+        moved = [a != b for a, b in zip(old_positions, positions)]
         assert all(not m or joint[i] < 4 for i, m in enumerate(moved)), "a player moved without a move action"
         old, new = inventory(before), inventory(state)
         interacting = sum(1 for a in joint if a == ACTION_INTERACT)

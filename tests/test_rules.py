@@ -4,16 +4,21 @@ from __future__ import annotations
 
 from types import MappingProxyType
 
+import pytest
+
+import overcooked_pz
 from overcooked_pz.constants import ACTION_EAST as E
 from overcooked_pz.constants import ACTION_INTERACT as I
 from overcooked_pz.constants import ACTION_NORTH as N
-from overcooked_pz.constants import ACTION_SOUTH as S
 from overcooked_pz.constants import ACTION_STAY as STAY
 from overcooked_pz.constants import ACTION_WEST as W
-from overcooked_pz.layout import parse_grid
+from overcooked_pz.constants import Pos
+from overcooked_pz.layout import Layout, LayoutError, parse_grid
+from overcooked_pz.planning.bfs import plan_to_interact
 from overcooked_pz.recipes import Recipe, RecipeBook
-from overcooked_pz.rules import initial_state, step
-from overcooked_pz.state import DISH_ITEM, ONION_ITEM, TOMATO_ITEM, OvercookedState, PlayerState, Soup
+from overcooked_pz.rules import StepInfo, initial_state, step
+from overcooked_pz.state import DISH_ITEM, ONION_ITEM, TOMATO_ITEM, Item, OvercookedState, PlayerState, Soup
+from overcooked_pz.tiles import STANDARD_TILES, Ingredient
 
 UP, DOWN, RIGHT, LEFT = (0, -1), (0, 1), (1, 0), (-1, 0)
 
@@ -58,18 +63,37 @@ def test_following_into_a_vacated_cell_is_allowed_but_not_into_a_staying_partner
     assert [p.position for p in blocked.players] == [(1, 2), (2, 2)]
 
 
-def test_interacts_use_positions_before_the_move_and_player_order() -> None:
-    # Both face the same counter (2, 3)? Use the counter at (1, 0): player 0 puts an onion down,
-    # player 1 (order 2) then picks it up in the same step.
-    room = kitchen(["XXPXX", "O12 O", "X   X", "XDXSX"])
-    state = with_players(initial_state(room), PlayerState((1, 1), UP, ONION_ITEM), PlayerState((2, 1), LEFT))
-    # player 1 faces player 0's cell (floor): nothing. Player 0 drops on (1, 0) while moving away.
-    state, info = step(room, state, [I, STAY])
-    assert state.objects[(1, 0)] == ONION_ITEM and state.players[0].held is None
-    assert ("onion_drop", 0) in info.fired
-    # Interact happens where the player stood before its move: take it back while pressing south.
-    state, _ = step(room, state, [I, S])
-    assert state.players[0].held == ONION_ITEM and (1, 0) not in state.objects
+# A counter (2, 1) between the two players: both face it and press interact in one step.
+FACING = kitchen(["XXXPX", "O1X2O", "X   X", "XDXSX"])
+
+
+def test_interacts_resolve_in_player_order_in_one_step() -> None:
+    # Player 0 drops first, so player 1 picks the onion up in the same step.
+    state = with_players(initial_state(FACING), PlayerState((1, 1), RIGHT, ONION_ITEM), PlayerState((3, 1), LEFT))
+    state, info = step(FACING, state, [I, I])
+    assert state.players[0].held is None
+    assert state.players[1].held == ONION_ITEM
+    assert (2, 1) not in state.objects
+    assert info.fired == (("onion_drop", 0), ("onion_pickup", 1), ("useful_onion_pickup", 1))
+
+
+def test_interacts_in_reverse_roles_show_the_order_matters() -> None:
+    # Player 0 is empty-handed and goes first: it finds an empty counter, then player 1 drops.
+    state = with_players(initial_state(FACING), PlayerState((1, 1), RIGHT), PlayerState((3, 1), LEFT, ONION_ITEM))
+    state, _ = step(FACING, state, [I, I])
+    assert state.players[0].held is None
+    assert state.players[1].held is None
+    assert state.objects[(2, 1)] == ONION_ITEM
+
+
+def test_interacts_use_positions_before_the_move() -> None:
+    # Player 1 walks away from (1, 2) while player 0 interacts: player 0 still faces the counter
+    # from where it stood, and player 1's move lands in the same step.
+    state = with_players(initial_state(FACING), PlayerState((1, 1), RIGHT, ONION_ITEM), PlayerState((1, 2), UP))
+    state, _ = step(FACING, state, [I, E])
+    assert state.objects[(2, 1)] == ONION_ITEM
+    assert state.players[0].position == (1, 1)
+    assert state.players[1].position == (2, 2)
 
 
 def test_pot_fills_to_three_then_refuses() -> None:
@@ -170,3 +194,48 @@ def test_step_is_pure() -> None:
     snapshot = state.to_dict()
     step(CRAMPED, state, [I, N])
     assert state.to_dict() == snapshot
+
+
+
+def _play_to(layout: Layout, state: OvercookedState, target: Pos) -> tuple[OvercookedState, StepInfo]:
+    """Walk player 0 to ``target`` and interact once (player 1 stays); the last step's info."""
+    player = state.players[0]
+    plan = plan_to_interact(layout, player.position, player.orientation, target, [state.players[1].position])
+    assert plan is not None, f"no way to {target}"
+    for action in plan.actions:
+        state, info = overcooked_pz.step(layout, state, [action, STAY])
+    return state, info
+
+
+def test_a_third_ingredient_is_one_tile_table_entry_and_cooks_into_a_delivery() -> None:
+    # A test-only ingredient with its own dispenser symbol, carried by this layout's tile table:
+    # the standard table (and every other layout) stays as it is.
+    tiles = STANDARD_TILES.with_ingredient(Ingredient("lettuce", "L", (90, 200, 60), (40, 120, 30), (200, 240, 180)))
+    room = parse_grid(["XXPXX", "L1  X", "X 2 X", "XDXSX"], orders=[Recipe(("lettuce",) * 3)], tiles=tiles)
+    assert "L" not in STANDARD_TILES
+    assert "L" not in CRAMPED.tiles
+    state = initial_state(room)
+    for k in range(3):
+        state, info = _play_to(room, state, (0, 1))
+        assert state.players[0].held == Item("lettuce")
+        assert ("lettuce_pickup", 0) in info.fired
+        state, info = _play_to(room, state, (2, 0))
+        assert state.objects[(2, 0)].ingredients == ("lettuce",) * (k + 1)
+        assert info.shaped_by_agent == (3, 0)
+    state, _ = _play_to(room, state, (2, 0))  # empty hands: start cooking
+    assert state.objects[(2, 0)].is_cooking
+    state, _ = _play_to(room, state, (1, 3))
+    assert state.players[0].held == DISH_ITEM
+    while not state.objects[(2, 0)].is_ready:
+        state, _ = overcooked_pz.step(room, state, [STAY, STAY])
+    state, _ = _play_to(room, state, (2, 0))
+    assert state.players[0].held == Soup(("lettuce",) * 3, 20, 20)
+    state, info = _play_to(room, state, (3, 3))
+    assert state.players[0].held is None
+    assert info.sparse_by_agent == (20, 0)
+    assert info.events["soup_delivery"] == [True, False]
+
+
+def test_an_unknown_symbol_of_another_tile_table_is_refused_by_the_standard_one() -> None:
+    with pytest.raises(LayoutError, match=r"unknown symbol 'L' \(known: X counter, O onion, T tomato, P pot, D dish"):
+        parse_grid(["XXPXX", "L1  X", "X  2X", "XDXSX"])
