@@ -64,6 +64,8 @@ class Ingredient:
     colour: Colour
     dark: Colour
     box: Colour
+    shape: str = "plain"
+    """How the frame draws it: ``tip`` (a bulb with a tip), ``leaf`` (a green leaf), ``plain``."""
     letter: str = ""
 
     @property
@@ -152,8 +154,8 @@ def _dispenser(ingredient: Ingredient) -> Tile:
 
 
 STANDARD_INGREDIENTS: tuple[Ingredient, ...] = (
-    Ingredient(ONION, ONION_DISPENSER, (226, 170, 52), (160, 112, 24), (246, 222, 160)),
-    Ingredient(TOMATO, TOMATO_DISPENSER, (214, 48, 38), (140, 24, 18), (240, 176, 168)),
+    Ingredient(ONION, ONION_DISPENSER, (226, 170, 52), (160, 112, 24), (246, 222, 160), shape="tip"),
+    Ingredient(TOMATO, TOMATO_DISPENSER, (214, 48, 38), (140, 24, 18), (240, 176, 168), shape="leaf"),
 )
 """Overcooked-AI's two ingredients, in its order."""
 
