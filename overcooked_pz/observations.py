@@ -31,20 +31,21 @@ from overcooked_pz.constants import (
     DISH,
     DISH_DISPENSER,
     NUM_ACTIONS,
+    OBJECT_NAMES,
     ONION,
-    ONION_DISPENSER,
     POT,
     SERVING,
-    SOUP,
     TOMATO,
-    TOMATO_DISPENSER,
     URGENCY_STEPS,
 )
 from overcooked_pz.layout import Layout
 from overcooked_pz.state import OvercookedState, Soup
+from overcooked_pz.tiles import STANDARD_TILES
 
-HELD_NAMES = (ONION, TOMATO, DISH, SOUP)
-MAP_SYMBOLS = (POT, COUNTER, ONION_DISPENSER, TOMATO_DISPENSER, DISH_DISPENSER, SERVING)
+HELD_NAMES = OBJECT_NAMES
+MAP_SYMBOLS = (POT, COUNTER, *STANDARD_TILES.ingredient_dispensers, DISH_DISPENSER, SERVING)
+"""The lossless encoding's six terrain layers, in Overcooked-AI's order (its channels are fixed to
+the standard tiles and two ingredients)."""
 TEXT_MAX_LENGTH = 8192
 
 

@@ -10,39 +10,29 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from overcooked_pz.constants import (
-    COUNTER,
-    DIRECTIONS,
-    DISH_DISPENSER,
-    FLOOR,
-    ONION_DISPENSER,
-    POT,
-    SERVING,
-    TOMATO_DISPENSER,
-    Pos,
-)
+from overcooked_pz.constants import DIRECTIONS, POT, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.recipes import Recipe
 from overcooked_pz.state import Obj, OvercookedState, Soup
+from overcooked_pz.tiles import STANDARD_TILES, TileSet
 
 COORDINATES = "Coordinates (x, y): x column from the left, y row from the top (north is y-1, south y+1)."
 FACING = dict(zip(DIRECTIONS, ("north (up)", "south (down)", "east (right)", "west (left)"), strict=True))
-LETTERS = {"onion": "o", "tomato": "t", "dish": "d", "soup": "s"}
-SYMBOL_LEGEND = (
-    (COUNTER, "X counter"),
-    (ONION_DISPENSER, "O onion dispenser"),
-    (TOMATO_DISPENSER, "T tomato dispenser"),
-    (DISH_DISPENSER, "D dish dispenser"),
-    (POT, "P pot"),
-    (SERVING, "S serving cell"),
-)
-FEATURES = (
-    (ONION_DISPENSER, "Onion dispensers"),
-    (TOMATO_DISPENSER, "Tomato dispensers"),
-    (DISH_DISPENSER, "Dish dispensers"),
-    (POT, "Pots"),
-    (SERVING, "Serving cells"),
-)
+LETTERS = STANDARD_TILES.letters
+
+
+def symbol_legend(tiles: TileSet) -> tuple[tuple[str, str], ...]:
+    """``(symbol, "X counter")`` for every tile but the floor, in the tile table's order."""
+    return tuple((s, f"{s} {t.name}") for s, t in tiles.tiles.items() if not t.walkable)
+
+
+def features(tiles: TileSet) -> tuple[tuple[str, str], ...]:
+    """``(symbol, "Onion dispensers")`` for the tiles listed by cell in the description."""
+    return tuple((s, t.legend) for s, t in tiles.tiles.items() if t.legend)
+
+
+SYMBOL_LEGEND = symbol_legend(STANDARD_TILES)
+FEATURES = features(STANDARD_TILES)
 
 
 def fmt_pos(pos: Pos) -> str:
@@ -87,17 +77,19 @@ def grid_rows(layout: Layout, state: OvercookedState | None = None) -> list[str]
             if (x, y) in players:
                 cells.append(str(players[(x, y)] % 10))
             elif obj is not None and symbol != POT:
-                cells.append(LETTERS.get(obj.name, "?"))
+                cells.append(layout.tiles.letters.get(obj.name, "?"))
             else:
-                cells.append("." if symbol == FLOOR else symbol)
+                cells.append("." if layout.tiles[symbol].walkable else symbol)
         rows.append(f"y={y:<{width}} {''.join(cells)}")
     return rows
 
 
 def _legend(layout: Layout) -> str:
     present = set("".join(layout.terrain))
-    parts = [text for symbol, text in SYMBOL_LEGEND if symbol in present]
-    return "Legend: " + ", ".join(parts) + ", . floor, digits players, o/t/d/s onion/tomato/dish/soup on a counter."
+    parts = [text for symbol, text in symbol_legend(layout.tiles) if symbol in present]
+    letters = layout.tiles.letters
+    objects = f"{'/'.join(letters.values())} {'/'.join(letters)}"
+    return "Legend: " + ", ".join(parts) + f", . floor, digits players, {objects} on a counter."
 
 
 def _player_lines(state: OvercookedState, agent: int) -> list[str]:
@@ -147,7 +139,7 @@ def describe_state(layout: Layout, state: OvercookedState, *, agent: int = 0, ho
         "On counters: " + ("; ".join(f"{object_words(o)} at {fmt_pos(p)}" for p, o in placed) or "nothing") + ".",
     ]
     lines += [f"Pot at {fmt_pos(p)}: {pot_words(state.objects.get(p))}." for p in layout.pots]
-    lines += [f"{name}: {fmt_cells(layout.locations(s))}." for s, name in FEATURES if s != POT and layout.locations(s)]
+    lines += [f"{name}: {fmt_cells(layout.locations(s))}." for s, name in features(layout.tiles) if s != POT and layout.locations(s)]
     lines += _order_lines(layout, state)
     lines.append(_time_line(state, horizon))
     return "\n".join(lines)

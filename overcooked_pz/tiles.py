@@ -134,11 +134,18 @@ class TileSet:
         if ingredient.dispenser in self.tiles:
             raise ValueError(f"symbol {ingredient.dispenser!r} is already the {self.tiles[ingredient.dispenser].name}")
         ingredients = self.ingredients + (ingredient,)
-        tiles = dict(self.tiles)
-        tiles[ingredient.dispenser] = _dispenser(ingredient)
         names = tuple(i.name for i in ingredients)
-        tiles[POT] = replace(tiles[POT], accepts=frozenset(names + (DISH,)))
-        tiles[COUNTER] = replace(tiles[COUNTER], accepts=frozenset(names + (DISH, SOUP)))
+        tiles: dict[str, Tile] = {}
+        for symbol, tile in self.tiles.items():  # the new dispenser goes after the other ingredients'
+            if symbol == self.ingredient_dispensers[-1]:
+                tiles[symbol] = tile
+                tiles[ingredient.dispenser] = _dispenser(ingredient)
+            elif symbol == POT:
+                tiles[symbol] = replace(tile, accepts=frozenset(names + (DISH,)))
+            elif tile.holds_object:
+                tiles[symbol] = replace(tile, accepts=frozenset(names + (DISH, SOUP)))
+            else:
+                tiles[symbol] = tile
         return TileSet(MappingProxyType(tiles), ingredients, names + (DISH, SOUP))
 
 
@@ -166,8 +173,8 @@ def _standard() -> TileSet:
         Tile(FLOOR, "floor", walkable=True, colour="floor"),
         Tile(COUNTER, "counter", accepts=frozenset(OBJECT_NAMES), holds_object=True, colour="counter"),
         *(_dispenser(i) for i in STANDARD_INGREDIENTS),
-        Tile(POT, "pot", accepts=frozenset(names + (DISH,)), colour="pot", legend="Pots"),
         Tile(DISH_DISPENSER, "dish dispenser", dispenses=DISH, colour="dish_box", legend="Dish dispensers"),
+        Tile(POT, "pot", accepts=frozenset(names + (DISH,)), colour="pot", legend="Pots"),
         Tile(SERVING, "serving cell", accepts=frozenset({SOUP}), colour="serving", legend="Serving cells"),
     ]
     return TileSet(MappingProxyType({t.symbol: t for t in tiles}), STANDARD_INGREDIENTS)

@@ -237,5 +237,5 @@ def test_a_third_ingredient_is_one_tile_table_entry_and_cooks_into_a_delivery() 
 
 
 def test_an_unknown_symbol_of_another_tile_table_is_refused_by_the_standard_one() -> None:
-    with pytest.raises(LayoutError, match=r"unknown symbol 'L' \(known: X counter, O onion, T tomato, P pot, D dish"):
+    with pytest.raises(LayoutError, match=r"unknown symbol 'L' \(known: X counter, O onion, T tomato, D dish, P pot, S serving, space floor"):
         parse_grid(["XXPXX", "L1  X", "X  2X", "XDXSX"])
