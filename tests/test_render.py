@@ -31,6 +31,7 @@ from overcooked_pz.render import (
 )
 from overcooked_pz.rules import initial_state, step
 from overcooked_pz.state import Item, OvercookedState, PlayerState, Soup
+from overcooked_pz.tiles import STANDARD_TILES, Ingredient
 
 ROOT = Path(__file__).resolve().parents[1]
 TILE = 40
@@ -305,3 +306,25 @@ def test_cli_demo_writes_strip_and_gif(tmp_path):
 def test_cli_demo_bad_steps(tmp_path):
     result = _cli("demo", "--steps", "0", cwd=tmp_path)
     assert result.returncode == 2 and "--steps" in result.stderr
+
+
+LETTUCE = Ingredient("lettuce", "L", (90, 200, 60), (40, 120, 30), (200, 240, 180))
+
+
+def test_a_third_ingredient_is_drawn_from_its_tile_table_entry() -> None:
+    tiles = STANDARD_TILES.with_ingredient(LETTUCE)
+    room = overcooked_pz.layout.parse_grid(
+        ["XXPXX", "L1  X", "X 2 X", "XDXSX"], orders=[overcooked_pz.Recipe(("lettuce",) * 3)], tiles=tiles
+    )
+    state = initial_state(room)
+    lettuce = Item("lettuce")
+    state = OvercookedState(
+        (PlayerState((1, 1), (0, -1), lettuce), state.players[1]), MappingProxyType({(4, 1): lettuce}), 0, room.orders
+    )
+    frame = render_rgb(room, state, tile=40)
+    crate = frame[40 + 8, 0 + 20]  # the dispenser's crate, left of the pot row
+    assert tuple(crate) == LETTUCE.box
+    body = frame[40 + 20, 4 * 40 + 20]  # the lettuce on the counter at (4, 1)
+    assert tuple(body) == LETTUCE.colour
+    assert render_ansi(room, state).splitlines()[1].startswith("L 0^")
+    assert render_ansi(room, state).splitlines()[1].rstrip().endswith("l")

@@ -13,6 +13,7 @@ from overcooked_pz.recipes import Recipe
 from overcooked_pz.rules import initial_state
 from overcooked_pz.state import Item, OvercookedState, PlayerState, Soup
 from overcooked_pz.text_view import describe_layout, describe_state, grid_rows
+from overcooked_pz.tiles import STANDARD_TILES, Ingredient
 
 
 @pytest.fixture(scope="module")
@@ -130,3 +131,17 @@ def test_describe_layout():
     assert "Starts: agent_0 (4, 3), agent_1 (4, 1)." in text
     assert f"{Recipe(('onion', 'tomato'))} (value 34, cooks 22 ticks)" in text
     assert set(text) <= set(string.printable)
+
+
+def test_a_third_ingredient_is_described_from_its_tile_table_entry() -> None:
+    tiles = STANDARD_TILES.with_ingredient(Ingredient("lettuce", "L", (90, 200, 60), (40, 120, 30), (200, 240, 180)))
+    room = overcooked_pz.layout.parse_grid(
+        ["XXPXX", "L1  X", "X 2 X", "XDXSX"], orders=[Recipe(("lettuce",) * 3)], tiles=tiles
+    )
+    state = initial_state(room)
+    state = OvercookedState(state.players, MappingProxyType({(4, 1): Item("lettuce")}), 0, room.orders)
+    text = describe_state(room, state)
+    assert "L lettuce dispenser" in text
+    assert "Lettuce dispensers: (0, 1)." in text
+    assert "o/t/l/d/s onion/tomato/lettuce/dish/soup on a counter" in text
+    assert "y=1 L0..l" in text
