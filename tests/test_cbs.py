@@ -66,9 +66,11 @@ def assert_valid(layout: Layout, result: CBSResult, starts: tuple[Pos, ...], goa
     assert all(len(p) == length for p in result.paths)
     costs = []
     for path, start, goal in zip(result.paths, starts, goals):
-        assert path[0] == start and path[-1] == goal
+        assert path[0] == start
+        assert path[-1] == goal
         for u, v in itertools.pairwise(path):
-            assert v in layout.floor and (u == v or v in layout.neighbors(u))
+            assert v in layout.floor
+            assert u == v or v in layout.neighbors(u)
         arrival = max((t for t, c in enumerate(path) if c != goal), default=-1) + 1
         costs.append(arrival)
     assert sum(costs) == result.cost
@@ -99,7 +101,7 @@ def test_cbs_cost_matches_brute_force(name: str, merge: str) -> None:
     for starts, goals in random_pairs(layout, 150, seed=len(name)):
         expected = brute_force_cost(layout, starts, goals)
         if expected is None:
-            with pytest.raises(NoPlanError):
+            with pytest.raises(NoPlanError, match=r"no collision-free plan exists|is unreachable from its start"):
                 cbs(layout, starts, goals, merge_after=merge_after)
             continue
         result = cbs(layout, starts, goals, merge_after=merge_after)
@@ -130,7 +132,8 @@ def test_agent_on_its_goal_steps_aside_and_returns() -> None:
     starts, goals = ((3, 1), (1, 1)), ((3, 1), (7, 1))
     result = cbs(layout, starts, goals)
     assert_valid(layout, result, starts, goals)
-    assert result.costs[0] > 0 and result.cost == brute_force_cost(layout, starts, goals)
+    assert result.costs[0] > 0
+    assert result.cost == brute_force_cost(layout, starts, goals)
 
 
 @pytest.mark.parametrize(
@@ -179,7 +182,8 @@ def test_three_agents_are_collision_free_and_optimal() -> None:
         result = cbs(layout, starts, goals)
         for t in range(1, len(result.paths[0])):
             assert not is_collision([p[t - 1] for p in result.paths], [p[t] for p in result.paths])
-        assert [p[0] for p in result.paths] == list(starts) and [p[-1] for p in result.paths] == list(goals)
+        assert [p[0] for p in result.paths] == list(starts)
+        assert [p[-1] for p in result.paths] == list(goals)
         for merge_after in (0, 10**9):  # one joint A* over all three / plain CBS
             assert cbs(layout, starts, goals, merge_after=merge_after).cost == result.cost
 

@@ -48,7 +48,8 @@ def test_mdp_test_random_trace_matches_every_state_and_reward() -> None:
     trace = json.loads((DATA / "mdp_test_random_1500.json").read_text())
     layout = load_layout("mdp_test")
     states, actions, rewards = trace["ep_states"][0], trace["ep_actions"][0], trace["ep_rewards"][0]
-    assert len(actions) == 1500 and len(states) == 1500  # states[t] is the state before actions[t]
+    assert len(actions) == 1500
+    assert len(states) == 1500  # states[t] is the state before actions[t]
     state = OvercookedState.from_dict(states[0], layout.recipe_book.time)
     for t, (joint, reward) in enumerate(zip(actions, rewards)):
         state, info = step(layout, state, [action_index(a) for a in joint])

@@ -74,7 +74,8 @@ def test_reset_from_state_dict_and_back() -> None:
     for a in [0, 3, 5, 2, 0, 5]:  # agent 0 walks to the onion, takes it, goes to the pot, pots it
         env.step({"agent_0": a, "agent_1": 4})
     saved = env.unwrapped.state.to_dict()
-    assert saved["objects"] and saved["objects"][0]["name"] == "soup"
+    assert saved["objects"]
+    assert saved["objects"][0]["name"] == "soup"
     other = overcooked_pz.parallel_env(layout="cramped_room")
     other.reset(options={"state": saved})
     assert other.state.to_dict() == saved
@@ -107,7 +108,8 @@ def test_delivery_rewards_both_agents_by_default_and_infos_carry_events() -> Non
     team.reset(options={"state": state})
     _, rewards, _, _, infos = team.step({"agent_0": 5, "agent_1": 4})
     assert rewards == {"agent_0": 20.0, "agent_1": 20.0}
-    assert infos["agent_0"]["sparse_reward"] == 20 and infos["agent_1"]["sparse_reward"] == 0
+    assert infos["agent_0"]["sparse_reward"] == 20
+    assert infos["agent_1"]["sparse_reward"] == 0
     assert infos["agent_0"]["events"] == {"soup_delivery": True}
     solo = overcooked_pz.parallel_env(layout=layout, reward="individual")
     solo.reset(options={"state": state})
@@ -153,7 +155,8 @@ def test_spaces_are_the_same_objects_every_call_and_env_pickles() -> None:
     assert env.observation_space("agent_0") is env.observation_space("agent_1")
     assert env.action_space("agent_0") is env.action_space("agent_0")
     copy = pickle.loads(pickle.dumps(env))
-    assert copy.layout.terrain == env.layout.terrain and copy.obs_type == "vector"
+    assert copy.layout.terrain == env.layout.terrain
+    assert copy.obs_type == "vector"
 
 
 def test_lossless_grid_channels() -> None:
@@ -162,8 +165,10 @@ def test_lossless_grid_channels() -> None:
     obs, _ = env.reset()
     grid = obs["agent_0"]
     assert grid.shape == (5, 4, 26)
-    assert grid[1, 2, 0] == 1 and grid[3, 1, 1] == 1  # ego first, partner second
-    assert obs["agent_1"][3, 1, 0] == 1 and obs["agent_1"][1, 2, 1] == 1
+    assert grid[1, 2, 0] == 1
+    assert grid[3, 1, 1] == 1  # ego first, partner second
+    assert obs["agent_1"][3, 1, 0] == 1
+    assert obs["agent_1"][1, 2, 1] == 1
     assert grid[2, 0, 10] == 1  # pot layer
     assert grid[:, :, 25].sum() == 0  # urgency only in the last 40 steps
     late = initial_state(layout)

@@ -61,7 +61,8 @@ def test_layouts_are_valid_solvable_and_distinct_up_to_mirrors() -> None:
     assert len({canonical_terrain(layout) for layout in layouts}) == 30
     for layout in layouts:
         assert (layout.width, layout.height) == (8, 6)
-        assert layout.num_players == 2 and len(set(layout.start_positions)) == 2
+        assert layout.num_players == 2
+        assert len(set(layout.start_positions)) == 2
         assert solo_solvable(layout)
         assert len(flood(layout.floor, next(iter(layout.floor)))) == len(layout.floor)  # one region
 
@@ -80,7 +81,8 @@ def test_free_cells_and_orders_are_honoured() -> None:
     for layout in layouts:
         assert 20 <= len(layout.floor) <= 22
         assert layout.orders == (Recipe(("onion", "tomato")),)
-        assert layout.locations("T") and layout.locations("O")
+        assert layout.locations("T")
+        assert layout.locations("O")
 
 
 def test_carved_floor_is_connected_and_inside_the_border() -> None:
@@ -110,16 +112,24 @@ def test_yaml_round_trip(tmp_path: Path) -> None:
     path = tmp_path / f"{layout.name}.yaml"
     path.write_text(layout_yaml(layout), encoding="utf-8")
     back = read_layout_file(path)
-    assert back.terrain == layout.terrain and back.start_positions == layout.start_positions
-    assert back.orders == layout.orders and back.notes == layout.notes
+    assert back.terrain == layout.terrain
+    assert back.start_positions == layout.start_positions
+    assert back.orders == layout.orders
+    assert back.notes == layout.notes
 
 
 @pytest.mark.parametrize(
-    "kwargs",
-    [{"size": (3, 7)}, {"fluency": (0.5, 0.2)}, {"fluency": (-0.1, 0.5)}, {"free_cells": (1, 5)}, {"orders": ()}],
+    ("kwargs", "message"),
+    [
+        ({"size": (3, 7)}, r"size must be at least 4x4, got 3x7"),
+        ({"fluency": (0.5, 0.2)}, r"fluency range must satisfy 0 <= lo <= hi <= 1, got 0.5:0.2"),
+        ({"fluency": (-0.1, 0.5)}, r"fluency range must satisfy 0 <= lo <= hi <= 1, got -0.1:0.5"),
+        ({"free_cells": (1, 5)}, r"free_cells must lie in 2..35 for 9x7, got 1:5"),
+        ({"orders": ()}, r"orders must name at least one recipe"),
+    ],
 )
-def test_bad_generator_arguments(kwargs: dict) -> None:
-    with pytest.raises(ValueError):
+def test_bad_generator_arguments(kwargs: dict, message: str) -> None:
+    with pytest.raises(ValueError, match=message):
         generate_layouts(1, **kwargs)
 
 
@@ -128,7 +138,8 @@ def test_bad_generator_arguments(kwargs: dict) -> None:
 
 def test_option_parsers() -> None:
     assert parse_fluency_range("0.1:0.3") == (0.1, 0.3)
-    assert parse_size("9x7") == (9, 7) and parse_size("11X9") == (11, 9)
+    assert parse_size("9x7") == (9, 7)
+    assert parse_size("11X9") == (11, 9)
     assert parse_orders("onion,onion,onion;onion,tomato") == (("onion", "onion", "onion"), ("onion", "tomato"))
 
 
@@ -174,4 +185,6 @@ def test_cli_generate_writes_loadable_yaml(tmp_path: Path) -> None:
 def test_cli_generate_bad_option_is_a_user_error(option: str, value: str) -> None:
     out = _cli("generate", option, value)
     assert out.returncode == 2
-    assert option in out.stderr and value in out.stderr and "Traceback" not in out.stderr
+    assert option in out.stderr
+    assert value in out.stderr
+    assert "Traceback" not in out.stderr

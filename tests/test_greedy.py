@@ -94,7 +94,8 @@ def test_instructable_walks_to_the_adapt_to_cell_and_waits() -> None:
     message = Message(0, "please move to (1, 1)", intent={"action": "adapt_to", "cell": list(cell)})
     states = run_with_instruction(partner, message, 30)
     at = [t for t, s in enumerate(states) if s.players[1].position == cell]
-    assert at and at[0] <= 6
+    assert at
+    assert at[0] <= 6
     first = at[0]
     assert all(s.players[1].position == cell for s in states[first : first + 8])
     assert partner.stats.counters["instructions_followed"] == 1
@@ -107,7 +108,8 @@ def test_instructable_resumes_once_the_instructors_path_is_clear() -> None:
     intent = {"action": "adapt_to", "cell": [1, 1], "path": [[2, 2], [1, 2]]}
     states = run_with_instruction(partner, Message(0, "let me pass", intent=intent), 15)
     at = [t for t, s in enumerate(states) if s.players[1].position == (1, 1)]
-    assert at and states[-1].players[1].position != (1, 1)
+    assert at
+    assert states[-1].players[1].position != (1, 1)
     assert partner.stats.counters["instructions_completed"] == 1
 
 
@@ -115,7 +117,8 @@ def test_instructable_ignores_with_zero_compliance_and_delays() -> None:
     go = Message(0, "go", intent={"action": "adapt_to", "cell": [1, 1]})
     ignoring = InstructableGreedy(compliance=0.0)
     states = run_with_instruction(ignoring, go, 10)
-    assert ignoring.stats.counters["instructions_ignored"] == 1 and ignoring.instruction is None
+    assert ignoring.stats.counters["instructions_ignored"] == 1
+    assert ignoring.instruction is None
     plain = run_with_instruction(InstructableGreedy(), Message(0, "hi", kind="chat"), 10)
     assert [s.players for s in states] == [s.players for s in plain]
     late = InstructableGreedy(reaction_delay=5)
@@ -151,7 +154,8 @@ def test_determinism_per_seed() -> None:
     a = play(layout, noisy(), 150, seed=3)
     b = play(layout, noisy(), 150, seed=3)
     c = play(layout, noisy(), 150, seed=4)
-    assert a[2] == b[2] and a[0] == b[0]
+    assert a[2] == b[2]
+    assert a[0] == b[0]
     assert a[2] != c[2]
 
 
@@ -182,7 +186,8 @@ def test_registry() -> None:
     assert set(POLICIES) >= {"greedy", "instructable", "random", "stay"}
     assert isinstance(make_policy("greedy", noise=0.2), GreedyAgent)
     assert isinstance(make_policy("instructable", compliance=0.5, noise=0.1), InstructableGreedy)
-    assert isinstance(make_policy("random"), RandomAgent) and isinstance(make_policy("stay"), StayAgent)
+    assert isinstance(make_policy("random"), RandomAgent)
+    assert isinstance(make_policy("stay"), StayAgent)
     with pytest.raises(UserError, match="known: greedy, instructable, monta, random, saa, stay"):
         make_policy("grredy")
     with pytest.raises(UserError, match="unknown parameter.*nosie"):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -63,7 +64,7 @@ def test_recipe_values_come_from_the_layout() -> None:
 
 
 def test_unknown_name_lists_closest_first() -> None:
-    with pytest.raises(LayoutError) as info:
+    with pytest.raises(LayoutError, match="unknown layout 'cramped_rom'") as info:
         load_layout("cramped_rom")
     message = str(info.value)
     assert "unknown layout 'cramped_rom'" in message
@@ -84,7 +85,7 @@ def test_unknown_name_lists_closest_first() -> None:
     ],
 )
 def test_malformed_layouts_name_row_column_and_reason(rows: list[str], where: str, reason: str) -> None:
-    with pytest.raises(LayoutError) as info:
+    with pytest.raises(LayoutError, match=f"^bad.yaml.*{re.escape(reason)}") as info:
         parse_grid(rows, source="bad.yaml")
     message = str(info.value)
     assert message.startswith("bad.yaml")
@@ -104,7 +105,8 @@ def test_yaml_format_round_trips(tmp_path: Path) -> None:
     copy = read_layout_file(path)
     assert copy.terrain == original.terrain
     assert copy.start_positions == original.start_positions
-    assert copy.orders == original.orders and copy.bonus_orders == original.bonus_orders
+    assert copy.orders == original.orders
+    assert copy.bonus_orders == original.bonus_orders
     for recipe in original.orders:
         assert copy.recipe_book.value(recipe) == original.recipe_book.value(recipe)
         assert copy.recipe_book.time(recipe) == original.recipe_book.time(recipe)

@@ -57,7 +57,8 @@ def test_plan_to_interact_takes_an_onion(name: str) -> None:
     assert plan.actions[-1] == ACTION_INTERACT
     states = run(layout, state, plan)
     assert [s.players[0].position for s in states] == list(plan.cells)
-    assert states[-1].players[0].held is not None and states[-1].players[0].held.name == "onion"
+    assert states[-1].players[0].held is not None
+    assert states[-1].players[0].held.name == "onion"
     assert states[-1].players[0].orientation == plan.orientation
 
 
@@ -65,9 +66,11 @@ def test_turning_costs_a_step() -> None:
     layout = parse_grid(CRAMPED)
     facing_west = plan_to_interact(layout, (1, 1), WEST, (0, 1))
     facing_north = plan_to_interact(layout, (1, 1), NORTH, (0, 1))
-    assert facing_west is not None and facing_north is not None
+    assert facing_west is not None
+    assert facing_north is not None
     assert facing_west.actions == (ACTION_INTERACT,)
-    assert facing_north.cost == 2 and facing_north.cells == ((1, 1), (1, 1), (1, 1))
+    assert facing_north.cost == 2
+    assert facing_north.cells == ((1, 1), (1, 1), (1, 1))
     states = run(layout, state_with(layout, ((1, 1), NORTH), ((3, 1), NORTH)), facing_north)
     assert states[-1].players[0].held.name == "onion"
 
@@ -76,11 +79,15 @@ def test_blocked_partner_cell_is_avoided() -> None:
     layout = parse_grid(CRAMPED)
     free = plan_to_cell(layout, (1, 1), NORTH, (3, 1))
     around = plan_to_cell(layout, (1, 1), NORTH, (3, 1), blocked=[(2, 1)])
-    assert free is not None and around is not None
-    assert free.cost == 2 and (2, 1) in free.cells
-    assert around.cost == 4 and (2, 1) not in around.cells
+    assert free is not None
+    assert around is not None
+    assert free.cost == 2
+    assert (2, 1) in free.cells
+    assert around.cost == 4
+    assert (2, 1) not in around.cells
     states = run(layout, state_with(layout, ((1, 1), NORTH), ((2, 1), SOUTH)), around)
-    assert states[-1].players[0].position == (3, 1) and states[-1].players[1].position == (2, 1)
+    assert states[-1].players[0].position == (3, 1)
+    assert states[-1].players[1].position == (2, 1)
 
 
 def test_unreachable_target_has_no_plan() -> None:
@@ -95,19 +102,22 @@ def test_vertex_collision() -> None:
     a = ((1, 1), (2, 1))
     b = ((3, 1), (2, 1))
     hit = first_collision(a, b)
-    assert hit is not None and (hit.time, hit.kind, hit.cells) == (1, "vertex", ((2, 1), (2, 1)))
+    assert hit is not None
+    assert (hit.time, hit.kind, hit.cells) == (1, "vertex", ((2, 1), (2, 1)))
 
 
 def test_swap_collision() -> None:
     hit = first_collision(((1, 1), (2, 1)), ((2, 1), (1, 1)))
-    assert hit is not None and (hit.time, hit.kind) == (1, "swap")
+    assert hit is not None
+    assert (hit.time, hit.kind) == (1, "swap")
 
 
 def test_following_is_no_collision_and_plans_wait_at_their_end() -> None:
     assert first_collision(((1, 1), (2, 1), (3, 1)), ((2, 1), (3, 1), (3, 2))) is None
     # b stops at (2, 1); a walks into it two steps later
     hit = first_collision(((1, 1), (1, 2), (2, 2), (2, 1)), ((3, 1), (2, 1)))
-    assert hit is not None and (hit.time, hit.kind) == (3, "vertex")
+    assert hit is not None
+    assert (hit.time, hit.kind) == (3, "vertex")
     assert first_collision(((1, 1),), ((1, 1),)).time == 0
     assert len(list(collisions(((1, 1), (2, 1), (1, 1)), ((2, 1), (1, 1), (2, 1))))) == 2
 
@@ -129,7 +139,8 @@ def corridor_paths() -> tuple[Layout, tuple[tuple[Pos, ...], tuple[Pos, ...]]]:
     layout = parse_grid(BAY_CORRIDOR)
     a = plan_to_cell(layout, (1, 1), NORTH, (7, 1))
     b = plan_to_cell(layout, (7, 1), NORTH, (1, 1))
-    assert a is not None and b is not None
+    assert a is not None
+    assert b is not None
     return layout, (a.cells, b.cells)
 
 
@@ -145,7 +156,9 @@ def test_adaptation_candidates_are_ordered_and_flagged() -> None:
         0, (3, 2), 1, ((1, 1), (2, 1), (3, 1), (3, 2), (3, 2), (3, 1), (4, 1), (5, 1), (6, 1), (7, 1)), 9, False
     )
     for plan in plans:
-        assert plan.cells[0] == (1, 1) and plan.cells[-1] == (7, 1) and plan.cost == len(plan.cells) - 1
+        assert plan.cells[0] == (1, 1)
+        assert plan.cells[-1] == (7, 1)
+        assert plan.cost == len(plan.cells) - 1
         assert (first_collision(plan.cells, paths[1]) is not None) == plan.collides
         assert plan.temp_cell in plan.cells
     assert [p.temp_cell for p in plans if not p.collides] == [(3, 2)]
@@ -172,8 +185,11 @@ def test_best_adaptation_picks_the_agent_that_can_give_way() -> None:
     layout, paths = corridor_paths()
     result = best_adaptation(layout, paths)
     agent, plan = result
-    assert agent == 0 and plan is not None and plan.temp_cell == (3, 2)
-    assert result.plans[1] is None and result.team_costs == (15, None)
+    assert agent == 0
+    assert plan is not None
+    assert plan.temp_cell == (3, 2)
+    assert result.plans[1] is None
+    assert result.team_costs == (15, None)
     assert result.team_costs[0] == cbs(layout, (paths[0][0], paths[1][0]), (paths[0][-1], paths[1][-1])).cost
 
 
@@ -181,10 +197,13 @@ def test_best_adaptation_reports_both_on_a_tie() -> None:
     layout = parse_grid(["XXPXXX", "O1   X", "X    X", "X   2O", "XDXSXX"])
     a = plan_to_cell(layout, (1, 1), NORTH, (4, 1))
     b = plan_to_cell(layout, (4, 3), NORTH, (1, 3))
-    assert a is not None and b is not None
+    assert a is not None
+    assert b is not None
     assert first_collision(a.cells, b.cells) is None
     result = best_adaptation(layout, (a.cells, b.cells))
-    assert result.agent == "both" and result.tie and result.delays == (0, 0)
+    assert result.agent == "both"
+    assert result.tie
+    assert result.delays == (0, 0)
 
 
 def test_arrival_counts_the_final_wait() -> None:

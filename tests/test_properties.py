@@ -83,10 +83,12 @@ def test_invariants_hold_for_random_play(layout: Layout, actions: list[tuple[int
         lost = old - new
         if not delivered:
             # Without a delivery only a dish can vanish: consumed when plating a soup (soup + 1).
-            assert set(lost) <= {"dish"} and lost["dish"] <= new["soup"] - old["soup"] + lost["dish"]
+            assert set(lost) <= {"dish"}
+            assert lost["dish"] <= new["soup"] - old["soup"] + lost["dish"]
         for i in delivered:
             soup = before.players[i].held
-            assert isinstance(soup, Soup) and soup.is_ready
+            assert isinstance(soup, Soup)
+            assert soup.is_ready
             deliveries_value += layout.recipe_book.order_value(soup.recipe, before.all_orders, before.bonus_orders)
         assert info.sparse == 0 or delivered, "sparse reward without a delivery"
         score += info.sparse

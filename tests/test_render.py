@@ -67,7 +67,9 @@ def crop(frame: np.ndarray, cell: tuple[int, int]) -> np.ndarray:
 
 def test_frame_shape_and_grid_origin(layout):
     frame = render_rgb(layout, initial_state(layout), horizon=400)
-    assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+    assert frame.dtype == np.uint8
+    assert frame.ndim == 3
+    assert frame.shape[2] == 3
     assert frame.shape[1] == layout.width * TILE
     assert frame.shape[0] > layout.height * TILE  # the status bar sits below the grid
     assert cell_box(1, 2, TILE) == (40, 80, 79, 119)
@@ -181,7 +183,8 @@ def test_ansi_grid_players_and_lines(layout):
     text = render_ansi(layout, initial_state(layout))
     rows = text.splitlines()
     assert rows[0].replace(" ", "") == "XXPXX"
-    assert "0^" in rows[2] and "1^" in rows[1]
+    assert "0^" in rows[2]
+    assert "1^" in rows[1]
     assert "agent_0 (0) at (1,2) facing north holding nothing" in text
     assert "pot (2,0): empty" in text
 
@@ -194,9 +197,11 @@ def test_ansi_shows_held_item_objects_and_pot(layout):
     assert "P*" in text.splitlines()[0]
     assert text.splitlines()[2].startswith("d ")
     idle = render_ansi(layout, make_state(layout, pot=Soup(("onion", "tomato"))))
-    assert "P2" in idle and "onion+tomato idle" in idle
+    assert "P2" in idle
+    assert "onion+tomato idle" in idle
     ready = render_ansi(layout, make_state(layout, pot=Soup(("onion",) * 3, 20, 20)))
-    assert "P!" in ready and "ready" in ready
+    assert "P!" in ready
+    assert "ready" in ready
 
 
 def test_ansi_facing_arrows(layout):
@@ -221,7 +226,8 @@ def test_save_png_gif_strip(tmp_path, layout):
         assert im.n_frames == len(frames)
     strip = save_strip(frames, tmp_path / "s.png", columns=2)
     with Image.open(strip) as im:
-        assert im.width > 2 * frames[0].shape[1] and im.height > 2 * frames[0].shape[0]
+        assert im.width > 2 * frames[0].shape[1]
+        assert im.height > 2 * frames[0].shape[0]
     assert frame_strip(frames, columns=10).width < 5 * frames[0].shape[1]
 
 
@@ -280,7 +286,8 @@ def test_cli_render_writes_png(tmp_path):
     assert "XXPXX" in result.stdout.replace(" ", "")
     assert out.stat().st_size > 0
     with Image.open(out) as im:
-        assert im.width == 5 * 30 and im.height > 4 * 30
+        assert im.width == 5 * 30
+        assert im.height > 4 * 30
 
 
 def test_cli_render_unknown_layout(tmp_path):
@@ -296,16 +303,19 @@ def test_cli_demo_writes_strip_and_gif(tmp_path):
     result = _cli("demo", "--steps", "12", "--seed", "3", "--out", str(out), "--gif", str(gif), cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert "score" in result.stdout
-    assert out.stat().st_size > 0 and gif.stat().st_size > 0
+    assert out.stat().st_size > 0
+    assert gif.stat().st_size > 0
     with Image.open(out) as im:
-        assert im.width > 4 * 5 * 40 and im.height > 2 * 4 * 40  # 8 frames, 4 to a row
+        assert im.width > 4 * 5 * 40
+        assert im.height > 2 * 4 * 40  # 8 frames, 4 to a row
     with Image.open(gif) as im:
         assert im.n_frames == 13
 
 
 def test_cli_demo_bad_steps(tmp_path):
     result = _cli("demo", "--steps", "0", cwd=tmp_path)
-    assert result.returncode == 2 and "--steps" in result.stderr
+    assert result.returncode == 2
+    assert "--steps" in result.stderr
 
 
 LETTUCE = Ingredient("lettuce", "L", (90, 200, 60), (40, 120, 30), (200, 240, 180))

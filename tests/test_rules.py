@@ -39,7 +39,8 @@ CRAMPED = kitchen(["XXPXX", "O  2O", "X1  X", "XDXSX"], orders=[Recipe(("onion",
 def test_blocked_move_turns_without_moving() -> None:
     state = initial_state(CRAMPED)
     state, _ = step(CRAMPED, state, [W, STAY])  # (0, 2) is a counter
-    assert state.players[0].position == (1, 2) and state.players[0].orientation == LEFT
+    assert state.players[0].position == (1, 2)
+    assert state.players[0].orientation == LEFT
 
 
 def test_same_cell_collision_keeps_both_but_applies_facings() -> None:
@@ -104,7 +105,8 @@ def test_pot_fills_to_three_then_refuses() -> None:
         assert info.shaped_by_agent[0] == 3
         state = with_players(state, PlayerState((2, 1), UP, ONION_ITEM), state.players[1], objects=dict(state.objects))
     state, info = step(CRAMPED, state, [I, STAY])
-    assert state.players[0].held == ONION_ITEM and info.shaped_by_agent[0] == 0
+    assert state.players[0].held == ONION_ITEM
+    assert info.shaped_by_agent[0] == 0
 
 
 def test_new_dynamics_cooking_starts_on_empty_hand_interact_and_takes_cook_time() -> None:
@@ -113,7 +115,8 @@ def test_new_dynamics_cooking_starts_on_empty_hand_interact_and_takes_cook_time(
         initial_state(CRAMPED), PlayerState((2, 1), UP), PlayerState((3, 2), UP), objects={(2, 0): soup}
     )
     state, _ = step(CRAMPED, state, [I, STAY])
-    assert state.objects[(2, 0)].cooking_tick == 1 and state.objects[(2, 0)].cook_time == 20
+    assert state.objects[(2, 0)].cooking_tick == 1
+    assert state.objects[(2, 0)].cook_time == 20
     for _ in range(18):
         state, _ = step(CRAMPED, state, [STAY, STAY])
     assert not state.objects[(2, 0)].is_ready
@@ -138,11 +141,13 @@ def test_plating_consumes_the_dish_and_delivery_pays_the_order_value() -> None:
         initial_state(CRAMPED), PlayerState((2, 1), UP, DISH_ITEM), PlayerState((1, 1), UP), objects={(2, 0): ready}
     )
     state, info = step(CRAMPED, state, [I, STAY])
-    assert state.players[0].held == ready and (2, 0) not in state.objects
+    assert state.players[0].held == ready
+    assert (2, 0) not in state.objects
     assert info.shaped_by_agent[0] == 5
     state = with_players(state, PlayerState((3, 2), DOWN, ready), state.players[1])
     state, info = step(CRAMPED, state, [I, STAY])
-    assert info.sparse_by_agent == (20, 0) and state.players[0].held is None
+    assert info.sparse_by_agent == (20, 0)
+    assert state.players[0].held is None
 
 
 def test_unordered_soup_pays_zero_and_bonus_pays_double() -> None:
@@ -167,7 +172,8 @@ def test_dish_pickup_is_useful_only_when_a_pot_needs_it_and_no_dish_is_on_a_coun
     assert info.shaped == 0  # no pot in use
     cooking = {(2, 0): Soup(("onion",) * 3, 3, 20)}
     _, info = step(CRAMPED, with_players(base, at_dishes, partner, objects=cooking), [I, STAY])
-    assert info.shaped == 3 and ("useful_dish_pickup", 0) in info.fired
+    assert info.shaped == 3
+    assert ("useful_dish_pickup", 0) in info.fired
     full_idle = {(2, 0): Soup(("onion",) * 3)}
     _, info = step(CRAMPED, with_players(base, at_dishes, partner, objects=full_idle), [I, STAY])
     assert info.shaped == 0  # an idle 3-item pot does not count
@@ -183,8 +189,10 @@ def test_dispensers_give_only_to_empty_hands() -> None:
     room = kitchen(["XXPXX", "O  2T", "X1  X", "XDXSX"])
     state = with_players(initial_state(room), PlayerState((3, 1), RIGHT), PlayerState((1, 1), LEFT))
     state, info = step(room, state, [I, I])
-    assert state.players[0].held == TOMATO_ITEM and state.players[1].held == ONION_ITEM
-    assert ("tomato_pickup", 0) in info.fired and ("onion_pickup", 1) in info.fired
+    assert state.players[0].held == TOMATO_ITEM
+    assert state.players[1].held == ONION_ITEM
+    assert ("tomato_pickup", 0) in info.fired
+    assert ("onion_pickup", 1) in info.fired
     again, _ = step(room, state, [I, I])
     assert again.players == state.players
 
@@ -194,7 +202,6 @@ def test_step_is_pure() -> None:
     snapshot = state.to_dict()
     step(CRAMPED, state, [I, N])
     assert state.to_dict() == snapshot
-
 
 
 def _play_to(layout: Layout, state: OvercookedState, target: Pos) -> tuple[OvercookedState, StepInfo]:
@@ -237,5 +244,6 @@ def test_a_third_ingredient_is_one_tile_table_entry_and_cooks_into_a_delivery() 
 
 
 def test_an_unknown_symbol_of_another_tile_table_is_refused_by_the_standard_one() -> None:
-    with pytest.raises(LayoutError, match=r"unknown symbol 'L' \(known: X counter, O onion, T tomato, D dish, P pot, S serving, space floor"):
+    known = r"X counter, O onion, T tomato, D dish, P pot, S serving, space floor"
+    with pytest.raises(LayoutError, match=rf"unknown symbol 'L' \(known: {known}"):
         parse_grid(["XXPXX", "L1  X", "X  2X", "XDXSX"])

@@ -84,7 +84,9 @@ def test_partner_instance_messages_and_render() -> None:
     _, _, _, _, info = env.step(np.int64(4))
     assert info["messages"] == ["hello"]
     frame = env.render()
-    assert frame.ndim == 3 and frame.shape[2] == 3 and frame.dtype == np.uint8
+    assert frame.ndim == 3
+    assert frame.shape[2] == 3
+    assert frame.dtype == np.uint8
     env.close()
 
 

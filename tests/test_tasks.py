@@ -68,7 +68,7 @@ def test_subtask_text_is_readable_and_parse_is_lenient() -> None:
     assert Subtask.parse("pickup onion") == Subtask("pickup_onion")
     with pytest.raises(ValueError, match="not a subtask"):
         Subtask.parse("juggle onions")
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"unknown subtask kind 'juggle' \(known: pickup_onion, pickup_tomato, "):
         Subtask("juggle")
 
 
@@ -101,7 +101,8 @@ def test_valid_holding_ingredient() -> None:
     state = make_state(KITCHEN, held=(ONION, None), objects={(0, 2): DISH})
     valid = valid_subtasks(KITCHEN, state, 0)
     assert Subtask("pot_ingredient", POT) in valid
-    assert Subtask("drop_item", (4, 2)) in valid and Subtask("drop_item", (0, 2)) not in valid
+    assert Subtask("drop_item", (4, 2)) in valid
+    assert Subtask("drop_item", (0, 2)) not in valid
     assert kinds(valid) == {"pot_ingredient", "drop_item"}
     full = make_state(KITCHEN, held=(ONION, None), objects={POT: COOKING})
     assert kinds(valid_subtasks(KITCHEN, full, 0)) == {"drop_item"}
@@ -195,7 +196,8 @@ def test_dag_order_and_done_flags() -> None:
 
 def test_dag_cooking_pot_and_plated_soup() -> None:
     dag = recipe_dag(KITCHEN, make_state(KITCHEN, held=(READY, DISH), objects={POT: COOKING}))
-    assert dag.nodes[("start_cooking", POT, 0)]["done"] and dag.nodes[("pickup_dish", POT, 0)]["done"]
+    assert dag.nodes[("start_cooking", POT, 0)]["done"]
+    assert dag.nodes[("pickup_dish", POT, 0)]["done"]
     assert set(dag_frontier(dag)) == {Subtask("serve_soup", POT), Subtask("deliver_soup")}
     assert "start_cooking" not in {n[0] for n in recipe_dag(KITCHEN, make_state(KITCHEN), old_dynamics=True)}
 
@@ -213,7 +215,8 @@ def test_optimal_assignment_sends_the_nearer_agent_for_the_dish() -> None:
     # player 0 stands next to the dish dispenser (1, 3), player 1 across the kitchen
     near0 = make_state(KITCHEN, p0=(1, 2), p1=(3, 1), objects={POT: READY})
     best = optimal_assignment(KITCHEN, near0)
-    assert best.goals[0] == Subtask("pickup_dish", (1, 3)) and best.goals[1] != Subtask("pickup_dish", (1, 3))
+    assert best.goals[0] == Subtask("pickup_dish", (1, 3))
+    assert best.goals[1] != Subtask("pickup_dish", (1, 3))
     assert best.cost == min(c for _, c in best.alternatives)
     far0 = make_state(KITCHEN, p0=(3, 1), p1=(1, 2), objects={POT: READY})
     assert optimal_assignment(KITCHEN, far0).goals[1] == Subtask("pickup_dish", (1, 3))
@@ -224,7 +227,8 @@ def test_optimal_assignment_skips_conflicting_pairs() -> None:
     for pair, _ in optimal_assignment(KITCHEN, state).alternatives:
         assert subtasks_conflict(KITCHEN, state, *pair) is None
     full = optimal_assignment(KITCHEN, make_state(KITCHEN))
-    assert full.cost < 200 and len(full.alternatives) >= 2
+    assert full.cost < 200
+    assert len(full.alternatives) >= 2
 
 
 # ------------------------------------------------------------------ completion and plans
@@ -232,7 +236,8 @@ def test_optimal_assignment_skips_conflicting_pairs() -> None:
 
 def run_plan(layout: Layout, state: OvercookedState, agent: int, subtask: Subtask) -> tuple[OvercookedState, bool]:
     plan = greedy_plan(layout, state, agent, subtask)
-    assert plan is not None and plan.actions[-1] == ACTION_INTERACT
+    assert plan is not None
+    assert plan.actions[-1] == ACTION_INTERACT
     done = False
     for action in plan.actions:
         joint = [ACTION_STAY, ACTION_STAY]
@@ -280,8 +285,10 @@ def test_greedy_plan_avoids_the_partner_when_asked() -> None:
     state = make_state(corridor, p0=(1, 1), p1=(3, 1), held=(ONION, None), facing=(SOUTH, NORTH))
     through = greedy_plan(corridor, state, 0, Subtask("pot_ingredient"))
     around = greedy_plan(corridor, state, 0, Subtask("pot_ingredient"), avoid_partner=True)
-    assert through is not None and around is not None
-    assert (3, 1) in through.cells and (3, 1) not in around.cells
+    assert through is not None
+    assert around is not None
+    assert (3, 1) in through.cells
+    assert (3, 1) not in around.cells
     assert around.cost > through.cost
 
 
@@ -312,9 +319,11 @@ def test_one_slot_left_conflicts_when_two_ingredients_head_for_the_last_useful_s
 
     onion, tomato = Subtask("pickup_onion", (0, 1)), Subtask("pickup_tomato", (4, 1))
     conflict = subtasks_conflict(room, with_pot("onion", "onion"), tomato, onion)
-    assert conflict is not None and conflict.kind == "one_slot_left"
+    assert conflict is not None
+    assert conflict.kind == "one_slot_left"
     carried = subtasks_conflict(
         room, with_pot("onion", "onion", partner_holds=ONION_ITEM), onion, Subtask("pot_ingredient", (2, 0))
     )
-    assert carried is not None and carried.kind == "one_slot_left"
+    assert carried is not None
+    assert carried.kind == "one_slot_left"
     assert subtasks_conflict(room, with_pot("onion"), tomato, onion) is None  # two slots: both fit

@@ -89,7 +89,8 @@ def test_timer_text_follows_the_state(layout):
         state = OvercookedState(initial_state(layout).players, MappingProxyType({(2, 0): soup}), tick, layout.orders)
         return describe_state(layout, state, horizon=50)
 
-    assert "17 of 20 ticks left" in text(3) and "Timestep 3 of 50; 47 steps left." in text(3)
+    assert "17 of 20 ticks left" in text(3)
+    assert "Timestep 3 of 50; 47 steps left." in text(3)
     assert "12 of 20 ticks left" in text(8)
 
 
@@ -126,7 +127,8 @@ def test_describe_layout():
     text = describe_layout(layout)
     assert "Pots: (3, 0) (use from (3, 1) facing north); (5, 0) (use from (5, 1) facing north)." in text
     assert "Onion dispensers: (3, 4) (use from (3, 3) facing south)." in text
-    assert "Serving cells: (4, 4)" in text and "Dish dispensers: (4, 0)" in text
+    assert "Serving cells: (4, 4)" in text
+    assert "Dish dispensers: (4, 0)" in text
     assert "(2, 2)" in text.split("Counters: ")[1]
     assert "Starts: agent_0 (4, 3), agent_1 (4, 1)." in text
     assert f"{Recipe(('onion', 'tomato'))} (value 34, cooks 22 ticks)" in text
