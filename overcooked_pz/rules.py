@@ -4,6 +4,12 @@ Exactly Overcooked-AI's ``get_state_transition``: interacts first, in player ord
 pre-move positions; then movement with collisions (any two players ending on one cell or swapping
 cells keeps every player in place, new facings still apply); then the clock and cooking. Every
 other module (environment, planners, agents, labels) calls this one or :func:`move_players`.
+
+What a cell does on interact (hold an object, dispense an item, take a held object) comes from
+the layout's tile table (:mod:`overcooked_pz.tiles`). Any number of players move and interact;
+two limits come from Overcooked-AI, which defines them for two players only: the "useful"
+pickup/drop events and the dish-pickup shaping reward (:func:`is_dish_pickup_useful`) never fire
+with more players.
 """
 
 from __future__ import annotations
@@ -248,6 +254,7 @@ def _resolve_interacts(
     book = layout.recipe_book
     shaping = layout.shaping
     tiles = layout.tiles
+    tile_of = tiles.tiles
     num_pots = len(layout.pots)
     for i, (player, action) in enumerate(zip(state.players, joint_action)):
         if action != ACTION_INTERACT:
@@ -255,7 +262,7 @@ def _resolve_interacts(
         ox, oy = player.orientation
         target = (player.position[0] + ox, player.position[1] + oy)
         terrain = layout.terrain_by_pos[target]
-        tile = tiles[terrain]
+        tile = tile_of[terrain]
         held = players[i].held
         here = objects.get(target)
         events: tuple[str, ...] = ()

@@ -17,7 +17,7 @@ from typing import Any
 
 import yaml
 
-from overcooked_pz.constants import INGREDIENTS
+from overcooked_pz.constants import INGREDIENTS, ONION, TOMATO
 from overcooked_pz.layout.model import Layout, LayoutError, parse_grid
 from overcooked_pz.recipes import Recipe, RecipeBook
 
@@ -185,12 +185,12 @@ def layout_from_yaml_dict(data: Mapping[str, Any], source: str | None = None, de
     book = RecipeBook(
         delivery_reward=values.get("single"),
         recipe_values=values.get("per_recipe", {}),
-        onion_value=values.get("onion"),
-        tomato_value=values.get("tomato"),
+        onion_value=values.get(ONION),
+        tomato_value=values.get(TOMATO),
         cook_time=times.get("single"),
         recipe_times=times.get("per_recipe", {}),
-        onion_time=times.get("onion"),
-        tomato_time=times.get("tomato"),
+        onion_time=times.get(ONION),
+        tomato_time=times.get(TOMATO),
         order_bonus=float(data.get("order_bonus", 2)),
     )
     return parse_grid(

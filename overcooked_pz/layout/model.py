@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
 
-from overcooked_pz.constants import DEFAULT_SHAPING, DIRECTIONS, DISH_DISPENSER, FLOOR, POT, SERVING, Pos
+from overcooked_pz.constants import DEFAULT_SHAPING, DIRECTIONS, DISH_DISPENSER, FLOOR, ONION, POT, SERVING, TOMATO, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe, RecipeBook
 from overcooked_pz.tiles import STANDARD_TILES, TileSet
@@ -137,7 +137,7 @@ class Layout:
             elif per_recipe or onion:
                 entry: dict[str, Any] = {}
                 if onion:
-                    entry.update(onion=onion, tomato=tomato)
+                    entry.update({ONION: onion, TOMATO: tomato})
                 entry.update({str(r): v for r, v in per_recipe.items()})
                 data[key] = entry
         if book.order_bonus != 2:
