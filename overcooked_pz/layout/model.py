@@ -85,6 +85,11 @@ class Layout:
     def pots(self) -> tuple[Pos, ...]:
         return self.locations(POT)
 
+    def holds_object(self, pos: Pos) -> bool:
+        """Whether an object can be put down on ``pos`` (a counter, in the standard tile table)."""
+        symbol = self.terrain_by_pos.get(pos)
+        return symbol is not None and self.tiles[symbol].holds_object
+
     @cached_property
     def counters(self) -> tuple[Pos, ...]:
         """Cells an object can be put down on (the tiles that hold objects)."""

@@ -6,7 +6,7 @@ from collections import Counter
 
 import networkx as nx
 
-from overcooked_pz.constants import COUNTER, DISH, Pos
+from overcooked_pz.constants import DISH, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.recipes import Recipe
 from overcooked_pz.state import OvercookedState, Soup
@@ -66,7 +66,7 @@ def recipe_dag(layout: Layout, state: OvercookedState, old_dynamics: bool = Fals
         dag.add_edge(dish, (SERVE_SOUP, pot, 0))
         dag.add_edge((SERVE_SOUP, pot, 0), (DELIVER_SOUP, pot, 0))
     plated = [p.position for p in state.players if isinstance(p.held, Soup)]
-    plated += [pos for pos, obj in state.objects.items() if isinstance(obj, Soup) and layout.terrain_at(pos) == COUNTER]
+    plated += [pos for pos, obj in state.objects.items() if isinstance(obj, Soup) and layout.holds_object(pos)]
     for k, where in enumerate(plated):
         node = (DELIVER_SOUP, where, k)
         dag.add_node(node, subtask=Subtask(DELIVER_SOUP), done=False, recipe=state_soup_recipe(state, where))

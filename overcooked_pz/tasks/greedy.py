@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
-from overcooked_pz.constants import COUNTER, DISH, DISH_DISPENSER, INGREDIENTS, SERVING, SOUP, Pos
+from overcooked_pz.constants import DISH, DISH_DISPENSER, INGREDIENTS, SERVING, SOUP, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import Plan, interact_cost, plan_to_interact
 from overcooked_pz.state import OvercookedState, PlayerState, Soup
@@ -62,7 +62,7 @@ def _shared_counters(layout: Layout, state: OvercookedState, agent: int) -> list
         if other.position in own_region:
             continue
         out |= mine & reachable(layout, other.position)
-    return sorted(c for c in out if layout.terrain_at(c) == COUNTER and c not in state.objects)
+    return sorted(c for c in out if layout.holds_object(c) and c not in state.objects)
 
 
 def _others_reach(layout: Layout, state: OvercookedState, agent: int) -> frozenset[Pos]:

@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Sequence
 
-from overcooked_pz.constants import COUNTER, INGREDIENTS, MAX_INGREDIENTS, Pos
+from overcooked_pz.constants import INGREDIENTS, MAX_INGREDIENTS, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.recipes import Recipe
 from overcooked_pz.state import OvercookedState, PlayerState, Soup
@@ -81,7 +81,7 @@ def held_name(player: PlayerState) -> str | None:
 
 
 def counter_items(layout: Layout, state: OvercookedState, name: str) -> list[Pos]:
-    return [pos for pos, obj in state.objects.items() if obj.name == name and layout.terrain_at(pos) == COUNTER]
+    return [pos for pos, obj in state.objects.items() if obj.name == name and layout.holds_object(pos)]
 
 
 def soon_soups(layout: Layout, state: OvercookedState) -> list[Pos]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from overcooked_pz.constants import COUNTER, DISH, INGREDIENTS, POT, SERVING, SOUP, Pos
+from overcooked_pz.constants import DISH, INGREDIENTS, POT, SERVING, SOUP, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import interact_cost
 from overcooked_pz.state import OvercookedState
@@ -37,11 +37,11 @@ def subtask_done(layout: Layout, before: OvercookedState, after: OvercookedState
     kind = subtask.kind
     if kind in SOURCE_TERRAIN:
         item = ITEMS_OF[kind]
-        return h0 is None and h1 == item and (terrain == SOURCE_TERRAIN[kind] or terrain == COUNTER)
+        return h0 is None and h1 == item and (terrain == SOURCE_TERRAIN[kind] or layout.holds_object(cell))
     if kind == PICKUP_ITEM:
-        return h0 is None and h1 is not None and terrain == COUNTER and cell not in after.objects
+        return h0 is None and h1 is not None and layout.holds_object(cell) and cell not in after.objects
     if kind == DROP_ITEM:
-        return h0 is not None and h1 is None and terrain == COUNTER and cell in after.objects
+        return h0 is not None and h1 is None and layout.holds_object(cell) and cell in after.objects
     if kind == POT_INGREDIENT:
         s0, s1 = soup_at(before, cell), soup_at(after, cell)
         n0 = len(s0.ingredients) if s0 else 0

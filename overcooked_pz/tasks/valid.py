@@ -8,7 +8,6 @@ from overcooked_pz.state import OvercookedState, Soup
 from overcooked_pz.tasks.needs import is_optimal_addition, recipe_value, soon_soups, soup_at
 from overcooked_pz.tasks.reach import reachable
 from overcooked_pz.tasks.subtasks import (
-    COUNTER,
     DELIVER_SOUP,
     DROP_ITEM,
     INGREDIENT_PICKUPS,
@@ -49,7 +48,7 @@ def valid_subtasks(layout: Layout, state: OvercookedState, agent: int, old_dynam
                     if recipe_value(layout, state, soup.ingredients) > 0 or len(soup.ingredients) >= MAX_INGREDIENTS:
                         out.append(Subtask(START_COOKING, pot))
         out += [
-            Subtask(PICKUP_ITEM, c) for c in sorted(state.objects) if c in reach and layout.terrain_at(c) == COUNTER
+            Subtask(PICKUP_ITEM, c) for c in sorted(state.objects) if c in reach and layout.holds_object(c)
         ]
         return out
     if held.name in INGREDIENTS:
