@@ -13,7 +13,7 @@ ingredient built by :meth:`TileSet.with_ingredient`), so nothing global is ever 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from functools import cached_property
 from types import MappingProxyType
 
@@ -84,17 +84,12 @@ class TileSet:
 
     tiles: Mapping[str, Tile]
     ingredients: tuple[Ingredient, ...]
-    objects: tuple[str, ...] = field(default=OBJECT_NAMES)
 
     def __getitem__(self, symbol: str) -> Tile:
         return self.tiles[symbol]
 
     def __contains__(self, symbol: object) -> bool:
         return symbol in self.tiles
-
-    @cached_property
-    def symbols(self) -> frozenset[str]:
-        return frozenset(self.tiles)
 
     @cached_property
     def ingredient_names(self) -> tuple[str, ...]:
@@ -146,7 +141,7 @@ class TileSet:
                 tiles[symbol] = replace(tile, accepts=frozenset(names + (DISH, SOUP)))
             else:
                 tiles[symbol] = tile
-        return TileSet(MappingProxyType(tiles), ingredients, names + (DISH, SOUP))
+        return TileSet(MappingProxyType(tiles), ingredients)
 
 
 def _dispenser(ingredient: Ingredient) -> Tile:

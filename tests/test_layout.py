@@ -12,6 +12,7 @@ import yaml
 from overcooked_pz import LayoutError, load_layout
 from overcooked_pz.layout import LAYOUT_DIR, layout_from_yaml_dict, parse_grid, read_layout_file
 from overcooked_pz.recipes import Recipe
+from overcooked_pz.tiles import STANDARD_TILES, Ingredient
 
 REFERENCE_DIR = LAYOUT_DIR / "overcooked_ai"
 CLASSIC = [
@@ -119,3 +120,14 @@ def test_yaml_errors_name_the_field() -> None:
         layout_from_yaml_dict({"grid": "XXPXX\nO1 2O\nXDXSX", "values": {"onion": "lots"}}, "k.yaml")
     with pytest.raises(LayoutError, match=r"orders\[0\]: unknown ingredient 'beef'"):
         layout_from_yaml_dict({"grid": "XXPXX\nO1 2O\nXDXSX", "orders": [["beef"]]}, "k.yaml")
+
+
+def test_a_tile_table_refuses_a_second_tile_on_a_taken_symbol() -> None:
+    clash = Ingredient("okra", "O", (1, 1, 1), (0, 0, 0), (2, 2, 2))
+    with pytest.raises(ValueError, match="symbol 'O' is already the onion dispenser"):
+        STANDARD_TILES.with_ingredient(clash)
+
+
+def test_an_order_for_an_ingredient_no_tile_dispenses_is_refused() -> None:
+    with pytest.raises(LayoutError, match="the orders need 'okra', which no tile dispenses"):
+        parse_grid(["XXPXX", "O1 2O", "X   X", "XDXSX"], orders=[Recipe(("okra",))])
