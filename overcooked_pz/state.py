@@ -12,15 +12,14 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from overcooked_pz.constants import (
-    COUNTER,
     DIRECTIONS,
     DISH,
     INGREDIENTS,
     MAX_INGREDIENTS,
     OBJECT_NAMES,
-    POT,
+    ONION,
     SOUP,
-    TERRAIN_NAMES,
+    TOMATO,
     Pos,
 )
 from overcooked_pz.errors import StateError
@@ -73,8 +72,9 @@ class Soup:
 
 
 Obj = Item | Soup
-ONION_ITEM, TOMATO_ITEM, DISH_ITEM = Item("onion"), Item("tomato"), Item(DISH)
-ITEMS: dict[str, Item] = {"onion": ONION_ITEM, "tomato": TOMATO_ITEM, DISH: DISH_ITEM}
+ITEMS: dict[str, Item] = {name: Item(name) for name in INGREDIENTS + (DISH,)}
+"""The shared item values of the standard kitchen (equal to any ``Item`` of the same name)."""
+ONION_ITEM, TOMATO_ITEM, DISH_ITEM = ITEMS[ONION], ITEMS[TOMATO], ITEMS[DISH]
 
 
 @dataclass(frozen=True, slots=True)
@@ -192,16 +192,16 @@ def check_state(state: OvercookedState, layout: Layout) -> OvercookedState:
                 )
     for k, (pos, obj) in enumerate(state.objects.items()):
         where = f"objects[{k}]"
-        terrain = layout.terrain_at(pos) if _inside(layout, pos) else None
-        if terrain not in (COUNTER, POT):
+        in_pot, on_counter = pos in layout.pots, layout.holds_object(pos)
+        if not (in_pot or on_counter):
             raise StateError(
                 f"{obj.name} at {list(pos)} is not on a counter or pot ({_where(layout, pos)})", f"{where}.position"
             )
-        if terrain == POT and not isinstance(obj, Soup):
+        if in_pot and not isinstance(obj, Soup):
             raise StateError(f"a pot holds a soup, not {obj.name!r} (at {list(pos)})", f"{where}.name")
         if isinstance(obj, Soup):
             _check_soup(obj, where)
-            if terrain == COUNTER and not obj.is_ready:
+            if on_counter and not obj.is_ready:
                 raise StateError(f"a soup on a counter is a plated, ready soup; this one is {_stage(obj)}", where)
     return state
 
@@ -213,8 +213,7 @@ def _inside(layout: Layout, pos: Pos) -> bool:
 def _where(layout: Layout, pos: Pos) -> str:
     if not _inside(layout, pos):
         return f"outside the {layout.width}x{layout.height} grid"
-    symbol = layout.terrain_at(pos)
-    return TERRAIN_NAMES.get(symbol, repr(symbol))
+    return layout.tiles.describe(layout.terrain_at(pos))
 
 
 def _stage(soup: Soup) -> str:

@@ -23,71 +23,44 @@ import math
 import random
 import shutil
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any
 
-from monta.backends.base import BackendError, ModelBackend
+from monta.backends.base import BackendError
 from monta.backends.local import (
-    LoadedModel,
-    LocalTransformersBackend,
     ModelSource,
     apply_threads,
     resolve_device,
     resolve_dtype,
-    resolve_model,
 )
-from monta.monitors.lora import (
+from monta.backends.scoring import OptionTree, score_option_trees
+from monta.monitors import adapter_format
+from monta.monitors.adapter_format import (
     FORMAT,
     METADATA,
-    LoRAMonitor,
-    LoRAPathAdapter,
-    LoRASubtaskAdapter,
-    check_metadata,
-    read_metadata,
+    AdapterBackend,
+    AdapterError,
+    require_llm,
 )
+from monta.monitors.lora import LoRAMonitor, LoRAPathAdapter, LoRASubtaskAdapter
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.evaluate import evaluate_monitor, evaluate_path_adapter, evaluate_subtask_adapter
-from overcooked_pz.scenarios.frame import FrameError
 
+from .checkpoint import CHECKPOINT, check_resumable, load_init, load_state, restore, save_checkpoint
 from .config import TrainConfig, TrainConfigError
-from .dataset import Dataset, Example, build_dataset
+from .data import check_init_adapter, prepare_data
+from .dataset import Dataset, Example
+from .events import SilentProgress, TrainEvents
 
 if TYPE_CHECKING:
     import torch
 
 log = logging.getLogger(__name__)
 
-CHECKPOINT = "checkpoint"
-STATE = "state.json"
-OPTIMIZER = "optimizer.pt"
 MODULES = {"monitor": LoRAMonitor, "subtask_adapter": LoRASubtaskAdapter, "path_adapter": LoRAPathAdapter}
-
-
-class Progress(Protocol):
-    """What the trainer reports; the CLI draws a progress bar, tests may interrupt from ``step``."""
-
-    def start(self, total: int, done: int) -> None: ...
-    def step(self, step: int, loss: float, accuracy: float) -> None: ...
-    def evaluated(self, epoch: int, metrics: Mapping[str, Any]) -> None: ...
-    def message(self, text: str) -> None: ...
-
-
-class SilentProgress:
-    """Reports nothing but log lines (the default outside the CLI)."""
-
-    def start(self, total: int, done: int) -> None:
-        pass
-
-    def step(self, step: int, loss: float, accuracy: float) -> None:
-        pass
-
-    def evaluated(self, epoch: int, metrics: Mapping[str, Any]) -> None:
-        pass
-
-    def message(self, text: str) -> None:
-        log.info(text)
 
 
 @dataclass(frozen=True)
@@ -101,79 +74,19 @@ class TrainResult:
 # ------------------------------------------------------------------ model loading
 
 
-def _require() -> Any:
+@contextmanager
+def _config_errors() -> Iterator[None]:
+    """The adapter format's loading errors, raised as training-config errors (before any step)."""
     try:
-        import peft  # noqa: F401
-        import torch
-    except ImportError as exc:
-        raise TrainConfigError(
-            f"training needs torch, transformers and peft ({exc}); pip install 'overcooked-pz[llm]'"
-        ) from None
-    return torch
+        yield
+    except AdapterError as exc:
+        raise TrainConfigError(str(exc)) from None
 
 
 def resolve_base(name: str, gguf_file: str | None) -> ModelSource:
-    """The base model's source, checked before anything is loaded: a clear error for a missing one."""
-    try:
-        source = resolve_model(name, gguf_file)
-    except BackendError as exc:
-        raise TrainConfigError(f"base_model: {exc}") from None
-    path = Path(source.path).expanduser()
-    looks_local = source.path.startswith((".", "/", "~")) or path.exists()
-    if looks_local and not path.is_dir():
-        raise TrainConfigError(
-            f"base_model: {source.path!r} is not a folder (give a model folder or a Hugging Face id)"
-        )
-    if path.is_dir() and not (path / "config.json").is_file() and not source.gguf_file:
-        raise TrainConfigError(f"base_model: {source.path} has no config.json (not a transformers model folder)")
-    if source.gguf_file and not (path / source.gguf_file).is_file() and path.is_dir():
-        raise TrainConfigError(f"gguf_file: no {source.gguf_file} in {source.path}")
-    return source
-
-
-def load_fresh(source: ModelSource, dtype: torch.dtype, device: str) -> LoadedModel:
-    """A private copy of the base (never the process-wide shared one, which LoRA layers would alter)."""
-    from monta.backends.local import _load
-
-    try:
-        return _load(source, dtype, device)
-    except BackendError as exc:
-        raise TrainConfigError(f"base_model: {exc}") from None
-
-
-class AdapterBackend(LocalTransformersBackend):
-    """The local backend around a model that already carries an adapter (prompt rendering, option
-    scoring and timing are the local backend's own, so tuned and untuned models are scored alike)."""
-
-    kind = "lora"
-
-    def __init__(
-        self, loaded: LoadedModel, *, name: str, device: str, threads: int | None, use_cache: bool = True
-    ) -> None:
-        ModelBackend.__init__(self, f"lora:{name}", use_cache=use_cache)
-        self.source = None
-        self.device = device
-        self.dtype = loaded.model.dtype
-        self.threads = threads
-        self.model_name = name
-        self._loaded = loaded
-
-
-def load_adapter_backend(
-    adapter: Path, meta: Mapping[str, Any], *, device: str = "cpu", dtype: str | None = None, threads: int | None = 1
-) -> AdapterBackend:
-    """Base model per the metadata, with the adapter's weights, ready to score (eval mode, cached)."""
-    _require()
-    from peft import PeftModel
-
-    apply_threads(threads)
-    source = resolve_base(meta["base_model"], meta.get("gguf_file"))
-    where = resolve_device(device)
-    chosen = resolve_dtype(dtype or meta.get("dtype", "auto"), where)
-    loaded = load_fresh(source, chosen, where)
-    model = PeftModel.from_pretrained(loaded.model, str(adapter)).to(where).eval()
-    name = f"{adapter.resolve()}@{meta.get('data_hash', '')}:{meta.get('best_epoch', '')}"
-    return AdapterBackend(dataclasses.replace(loaded, model=model), name=name, device=where, threads=threads)
+    """:func:`~monta.monitors.adapter_format.resolve_base`, failing as a training-config error."""
+    with _config_errors():
+        return adapter_format.resolve_base(name, gguf_file)
 
 
 def _lora_model(base: Any, config: TrainConfig) -> Any:
@@ -202,80 +115,24 @@ def _lora_model(base: Any, config: TrainConfig) -> Any:
 
 
 @dataclass(frozen=True)
-class Encoded:
-    prompt_ids: tuple[int, ...]
-    option_ids: tuple[tuple[int, ...], ...]
+class Encoded(OptionTree):
+    """An example as token ids, with the index of its right option."""
+
     target: int
 
 
 def encode(backend: AdapterBackend, example: Example) -> Encoded:
     """Token ids exactly as ``score_options`` makes them (same rendering, same special tokens)."""
-    prompt = backend._prompt_ids(example.prompted.prompt)
-    options = backend._option_ids(example.prompted.options)
+    prompt = backend.prompt_ids(example.prompted.prompt)
+    options = backend.option_ids(example.prompted.options)
     return Encoded(tuple(prompt), tuple(tuple(o) for o in options), example.target)
-
-
-def option_scores(model: Any, batch: Sequence[Encoded], device: str) -> torch.Tensor:
-    """(B, K) summed log-probs of each example's options (-inf where an example has fewer than K).
-
-    Each sequence is prompt + every option, with a tree mask (prompt causal; each option sees the
-    prompt and itself) and positions restarting after the prompt, as ``score_options`` does.
-    """
-    import torch
-
-    trees = []
-    for e in batch:
-        n, ids, pos, spans = len(e.prompt_ids), list(e.prompt_ids), list(range(len(e.prompt_ids))), []
-        for o in e.option_ids:
-            spans.append((len(ids), len(o)))
-            ids += o
-            pos += range(n, n + len(o))
-        trees.append((n, ids, pos, spans))
-    total = max(len(t[1]) for t in trees)
-    n_opts = max(len(e.option_ids) for e in batch)
-    allow = torch.zeros(len(batch), total, total, dtype=torch.bool)
-    input_ids = torch.zeros(len(batch), total, dtype=torch.long)
-    positions = torch.zeros(len(batch), total, dtype=torch.long)
-    picks: list[tuple[int, int, int, int]] = []  # (example, option, predicting position, token)
-    for b, (n, ids, pos, spans) in enumerate(trees):
-        input_ids[b, : len(ids)] = torch.tensor(ids)
-        positions[b, : len(pos)] = torch.tensor(pos)
-        allow[b, :n, :n] = torch.ones(n, n, dtype=torch.bool).tril()
-        for k, ((start, length), o) in enumerate(zip(spans, batch[b].option_ids)):
-            allow[b, start : start + length, :n] = True
-            allow[b, start : start + length, start : start + length] = torch.ones(
-                length, length, dtype=torch.bool
-            ).tril()
-            picks += [(b, k, n - 1 if j == 0 else start + j - 1, tok) for j, tok in enumerate(o)]
-        idle = torch.arange(len(ids), total)
-        allow[b, idle, idle] = True  # padding attends to itself only (never an all-masked row)
-    needed = sorted({p[2] for p in picks})
-    row_of = {p: i for i, p in enumerate(needed)}
-    dtype = model.dtype
-    mask = torch.zeros(allow.shape, dtype=dtype).masked_fill(~allow, torch.finfo(dtype).min)[:, None]
-    out = model(
-        input_ids=input_ids.to(device),
-        attention_mask=mask.to(device),
-        position_ids=positions.to(device),
-        logits_to_keep=torch.tensor(needed, device=device),
-        use_cache=False,
-    )
-    logprobs = torch.log_softmax(out.logits.float(), dim=-1)
-    bs, ks, rows, toks = (
-        torch.tensor(col, device=device) for col in zip(*[(b, k, row_of[p], t) for b, k, p, t in picks])
-    )
-    values = logprobs[bs, rows, toks]
-    scores = torch.zeros(len(batch), n_opts, device=device).index_put((bs, ks), values, accumulate=True)
-    present = torch.zeros(len(batch), n_opts, dtype=torch.bool, device=device)
-    present[bs, ks] = True
-    return scores.masked_fill(~present, -math.inf)
 
 
 def batch_loss(model: Any, batch: Sequence[Encoded], device: str) -> tuple[torch.Tensor, float]:
     """Cross-entropy over the option scores, and the batch's accuracy."""
     import torch
 
-    scores = option_scores(model, batch, device)
+    scores = score_option_trees(model, batch, device)
     targets = torch.tensor([e.target for e in batch], device=device)
     loss = torch.nn.functional.cross_entropy(scores, targets)
     accuracy = float((scores.argmax(-1) == targets).float().mean())
@@ -321,115 +178,7 @@ def _evaluate_now(task: str, model: Any, backend: AdapterBackend, examples: Sequ
     return metrics
 
 
-# ------------------------------------------------------------------ checkpoints
-
-
-def _save_checkpoint(out: Path, model: Any, optimizer: Any, scheduler: Any, state: Mapping[str, Any]) -> None:
-    """Adapter weights, optimizer and progress, written to a temporary folder then swapped in."""
-    import torch
-
-    final, tmp = out / CHECKPOINT, out / f"{CHECKPOINT}.tmp"
-    shutil.rmtree(tmp, ignore_errors=True)
-    model.save_pretrained(str(tmp))
-    torch.save(
-        {"optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict(), "rng": torch.get_rng_state()},
-        tmp / OPTIMIZER,
-    )
-    (tmp / STATE).write_text(json.dumps(state, indent=1))
-    old = out / f"{CHECKPOINT}.old"
-    shutil.rmtree(old, ignore_errors=True)
-    if final.exists():
-        final.rename(old)
-    tmp.rename(final)
-    shutil.rmtree(old, ignore_errors=True)
-
-
-def _load_state(out: Path, fingerprint: str) -> dict[str, Any] | None:
-    path = out / CHECKPOINT / STATE
-    if not path.is_file():
-        return None
-    state = json.loads(path.read_text())
-    if state.get("fingerprint") != fingerprint:
-        raise TrainConfigError(
-            f"out: {out} holds a checkpoint of a different config; rerun with --restart to discard it, or pick another out"
-        )
-    return state
-
-
-def _check_resumable(out: Path, state: Mapping[str, Any], dataset: Dataset) -> None:
-    """A checkpoint continues only on the data it was trained on (same frames, template and teacher)."""
-    if state.get("data_hash") != dataset.data_hash():
-        raise TrainConfigError(
-            f"out: the checkpoint in {out} was trained on other data or another prompt template "
-            f"({state.get('data_hash')} vs {dataset.data_hash()}); rerun with --restart, or pick another out"
-        )
-
-
-def _restore(out: Path, model: Any, optimizer: Any, scheduler: Any) -> None:
-    import torch
-    from peft import set_peft_model_state_dict
-    from safetensors.torch import load_file
-
-    folder = out / CHECKPOINT
-    set_peft_model_state_dict(model, load_file(str(folder / "adapter_model.safetensors")))
-    saved = torch.load(folder / OPTIMIZER, weights_only=False)
-    optimizer.load_state_dict(saved["optimizer"])
-    scheduler.load_state_dict(saved["scheduler"])
-    torch.set_rng_state(saved["rng"])
-
-
 # ------------------------------------------------------------------ the run
-
-
-def prepare_data(config: TrainConfig, progress: Progress) -> tuple[Dataset, dict[str, Any]]:
-    """The dataset (frames folder or freshly generated into OUT/data), with the teacher's labels if any."""
-    if config.data.frames is not None:
-        dataset = build_dataset(config.task, config.data, config.data.frames, config.seed)
-    else:
-        try:
-            dataset = build_dataset(config.task, config.data, _generated(config, progress), config.seed)
-        except FrameError as exc:  # frames of an older layout or generator: draw them again
-            progress.message(f"regenerating the data ({exc})")
-            dataset = build_dataset(config.task, config.data, _generated(config, progress, fresh=True), config.seed)
-    teacher_info: dict[str, Any] = {"teacher": "oracle"}
-    if config.data.teacher is not None:
-        from .distill import distill
-
-        dataset, teacher_info = distill(dataset, config.data.teacher, progress.message)
-    return dataset, teacher_info
-
-
-def _generated(config: TrainConfig, progress: Progress, *, fresh: bool = False) -> Path:
-    from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
-
-    spec = dict(config.data.generate or {})
-    unknown = set(spec) - {"n", "seed", "layouts", "jobs", "split"}
-    if unknown:
-        raise TrainConfigError(
-            f"data.generate.{sorted(unknown)[0]}: unknown field (known: n, seed, layouts, jobs, split)"
-        )
-    target = Path(config.out) / "data"
-    stamp = target / "generate.json"
-    if stamp.is_file() and json.loads(stamp.read_text()) == spec and not fresh:
-        return target
-    shutil.rmtree(target, ignore_errors=True)
-    gen = GenerateConfig(
-        n=int(spec.get("n", 700)),
-        seed=int(spec.get("seed", config.seed)),
-        layouts=tuple(spec.get("layouts") or ()),
-        jobs=int(spec.get("jobs", 1)),
-        **({"split": tuple(spec["split"])} if "split" in spec else {}),
-    )
-    progress.message(f"generating {gen.n} frames (seed {gen.seed}) into {target}")
-    write_set(generate(gen, progress=progress.message), target)
-    stamp.write_text(json.dumps(spec))
-    return target
-
-
-def _check_init_adapter(config: TrainConfig) -> None:
-    path = config.train.init_adapter
-    if path is not None:
-        check_metadata(read_metadata(path), task=config.task, base=config.base_model, where="train.init_adapter")
 
 
 def _schedule(step: int, warmup: int, total: int) -> float:
@@ -445,7 +194,7 @@ def _batches(n: int, size: int, seed: int, epoch: int) -> list[list[int]]:
     return [order[i : i + size] for i in range(0, n, size)]
 
 
-def train(config: TrainConfig, progress: Progress | None = None, *, restart: bool = False) -> TrainResult:
+def train(config: TrainConfig, progress: TrainEvents | None = None, *, restart: bool = False) -> TrainResult:
     """Build the data, fine-tune, evaluate every epoch, keep the best; resume from OUT's checkpoint.
 
     Every input problem (unknown base, empty or single-label data, an init adapter of another base
@@ -463,13 +212,14 @@ def train(config: TrainConfig, progress: Progress | None = None, *, restart: boo
                 f"{out} is already trained (best epoch {meta.get('best_epoch')}); --restart to train again"
             )
             return TrainResult(out, meta)
-    torch = _require()
+    with _config_errors():
+        torch = require_llm()
     source = resolve_base(config.base_model, config.gguf_file)
-    _check_init_adapter(config)
-    state = _load_state(out, config.fingerprint())
+    check_init_adapter(config)
+    state = load_state(out, config.fingerprint())
     dataset, teacher_info = prepare_data(config, progress)
     if state is not None:
-        _check_resumable(out, state, dataset)
+        check_resumable(out, state, dataset)
     out.mkdir(parents=True, exist_ok=True)
     return _Run(config, progress, torch, source, dataset, teacher_info, state).run()
 
@@ -480,7 +230,7 @@ class _Run:
     def __init__(
         self,
         config: TrainConfig,
-        progress: Progress,
+        progress: TrainEvents,
         torch: Any,
         source: ModelSource,
         dataset: Dataset,
@@ -498,10 +248,11 @@ class _Run:
         except BackendError as exc:
             raise TrainConfigError(f"runtime: {exc}") from None
         start = time.perf_counter()
-        loaded = load_fresh(source, self.dtype, self.device)
+        with _config_errors():
+            loaded = adapter_format.load_fresh(source, self.dtype, self.device)
         torch.manual_seed(config.seed)
         random.seed(config.seed)
-        self.model = _load_init(_lora_model(loaded.model, config), config)
+        self.model = load_init(_lora_model(loaded.model, config), config)
         self.model.to(self.device)
         self.load_s = time.perf_counter() - start
         self.backend = AdapterBackend(
@@ -533,7 +284,7 @@ class _Run:
             "resumed_from": [],
         }
         if state is not None:
-            _restore(self.out, self.model, self.optimizer, self.scheduler)
+            restore(self.out, self.model, self.optimizer, self.scheduler)
             self.state["resumed_from"].append(state["step"])
             progress.message(f"resuming from step {state['step']} (epoch {state['epoch']}, batch {state['batch']})")
 
@@ -600,7 +351,7 @@ class _Run:
             self._write_metadata(complete=False)
 
     def _checkpoint(self) -> None:
-        _save_checkpoint(self.out, self.model, self.optimizer, self.scheduler, self.state)
+        save_checkpoint(self.out, self.model, self.optimizer, self.scheduler, self.state)
 
     # -- the end ----------------------------------------------------------------------------------
 
@@ -667,18 +418,6 @@ class _Run:
         }
         (self.out / METADATA).write_text(json.dumps(meta, indent=1, default=_json_default))
         return meta
-
-
-def _load_init(model: Any, config: TrainConfig) -> Any:
-    """Start from ``train.init_adapter``'s weights when given (already checked for base and template)."""
-    path = config.train.init_adapter
-    if path is None:
-        return model
-    from peft import set_peft_model_state_dict
-    from safetensors.torch import load_file
-
-    set_peft_model_state_dict(model, load_file(str(Path(path) / "adapter_model.safetensors")))
-    return model
 
 
 def _option_set(dataset: Dataset) -> list[str]:
