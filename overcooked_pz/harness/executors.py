@@ -127,16 +127,6 @@ def run_processes(specs: Sequence[EpisodeSpec], workers: int = 2, **_: Any) -> I
         pool.shutdown()
 
 
-def _take(it: Iterator[EpisodeSpec], n: int) -> list[EpisodeSpec]:
-    out = []
-    for _ in range(n):
-        try:
-            out.append(next(it))
-        except StopIteration:
-            break
-    return out
-
-
 def import_ray() -> Any:
     try:
         import ray
