@@ -3,21 +3,24 @@
 Kinds: ``local`` (:class:`LocalTransformersBackend`), ``openai`` (:class:`OpenAICompatibleBackend`),
 ``embedding`` (:class:`SentenceTransformerBackend`) and ``fake`` (:class:`FakeBackend`). The other
 fields are the class's keyword arguments, so a config can say anything the constructor can; a
-string ``"kind"`` or ``"kind:model"`` is shorthand for a dict with just those.
+string ``"kind"`` or ``"kind:model"`` is shorthand for a dict with just those. Local and embedding
+models stay offline unless the spec says ``allow_download: true`` (:mod:`.resolve`);
+:func:`check_backend` checks a spec that far without loading it (``sweep --dry-run``).
 """
 
 from __future__ import annotations
 
 import inspect
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from typing import Any
 
 from overcooked_pz.errors import UserError
 
 from .base import BackendError, FakeBackend, ModelBackend
 from .cache import ResultCache
+from .resolve import resolve_model_id
 
-__all__ = ["KINDS", "make_backend"]
+__all__ = ["KINDS", "backend_specs", "check_backend", "make_backend"]
 
 
 def _local() -> type[ModelBackend]:
@@ -61,14 +64,8 @@ def _as_dict(spec: Mapping[str, Any] | str, where: str) -> dict[str, Any]:
     return dict(spec)
 
 
-def make_backend(
-    spec: Mapping[str, Any] | str, *, where: str = "backend", cache: ResultCache | None = None
-) -> ModelBackend:
-    """The backend a config describes; ``where`` names it in errors (e.g. ``"monitor.backend"``).
-
-    Raises UserError naming the field and value for an unknown kind, an unknown or missing field,
-    or a value the backend rejects.
-    """
+def _checked(spec: Mapping[str, Any] | str, where: str) -> tuple[str, type[ModelBackend], dict[str, Any], set[str]]:
+    """Kind, class, fields and allowed field names of a spec whose kind and fields are valid."""
     fields = _as_dict(spec, where)
     kind = fields.pop("kind", None)
     if kind not in KINDS:
@@ -85,11 +82,56 @@ def make_backend(
     missing = sorted(required - set(fields))
     if missing:
         raise UserError(f"{where}.{missing[0]}: missing, kind {kind!r} needs {', '.join(sorted(required))}")
+    return kind, cls, fields, allowed
+
+
+def _where(error: BackendError, where: str, allowed: set[str]) -> BackendError:
+    """The backend's ``field: message`` with the spec's place in front."""
+    message = str(error)
+    prefix = f"{where}." if message.split(":", 1)[0] in allowed else f"{where}: "
+    return BackendError(prefix + message)
+
+
+def check_backend(spec: Mapping[str, Any] | str, *, where: str = "backend") -> None:
+    """Everything :func:`make_backend` checks before loading: kind, fields, and the model id resolved
+    to files (offline; see :mod:`.resolve`). Loads no weights and imports no torch."""
+    kind, cls, fields, allowed = _checked(spec, where)
+    if kind not in ("local", "embedding"):
+        return
+    model = fields.get("model", inspect.signature(cls.__init__).parameters["model"].default)
+    if not isinstance(model, str) or not model:
+        raise UserError(f"{where}.model: expected a model name, path or id, got {model!r}")
+    try:
+        resolve_model_id(model, allow_download=fields.get("allow_download"))
+    except BackendError as error:
+        raise _where(error, where, allowed) from error
+
+
+def backend_specs(value: Any, where: str) -> Iterator[tuple[str, Any]]:
+    """Every ``backend:`` entry nested anywhere in a policy's params, with its place (for ``--dry-run``)."""
+    if isinstance(value, Mapping):
+        for key, item in value.items():
+            place = f"{where}.{key}"
+            if key == "backend" and isinstance(item, Mapping | str):
+                yield place, item
+            else:
+                yield from backend_specs(item, place)
+    elif isinstance(value, list | tuple):
+        for i, item in enumerate(value):
+            yield from backend_specs(item, f"{where}[{i}]")
+
+
+def make_backend(
+    spec: Mapping[str, Any] | str, *, where: str = "backend", cache: ResultCache | None = None
+) -> ModelBackend:
+    """The backend a config describes; ``where`` names it in errors (e.g. ``"monitor.backend"``).
+
+    Raises UserError naming the field and value for an unknown kind, an unknown or missing field,
+    or a value the backend rejects.
+    """
+    _, cls, fields, allowed = _checked(spec, where)
     kwargs = dict(fields, cache=cache) if cache is not None else fields
     try:
         return cls(**kwargs)
     except BackendError as error:
-        message = str(error)
-        field = message.split(":", 1)[0]
-        prefix = f"{where}." if field in allowed else f"{where}: "
-        raise BackendError(prefix + message) from error
+        raise _where(error, where, allowed) from error

@@ -117,7 +117,7 @@ def resolve_base(name: str, gguf_file: str | None) -> ModelSource:
     try:
         source = resolve_model(name, gguf_file)
     except BackendError as exc:
-        raise TrainConfigError(f"base_model: {exc}") from None
+        raise TrainConfigError(f"base_model: {str(exc).removeprefix('model: ')}") from None
     path = Path(source.path).expanduser()
     looks_local = source.path.startswith((".", "/", "~")) or path.exists()
     if looks_local and not path.is_dir():

@@ -55,7 +55,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         help="where the report goes (default: 'report' beside results.jsonl, else RESULTS_report)",
     )
     parser.add_argument("--no-report", action="store_true", help="skip the report at the end")
-    parser.add_argument("--dry-run", action="store_true", help="validate the config and list the episodes to run")
+    parser.add_argument("--dry-run", action="store_true", help="validate the config and its backend specs (models resolved, not loaded), list the episodes to run")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.set_defaults(func=run)
 
@@ -95,10 +95,19 @@ def _dry_run(config, output: Path, limit: int | None) -> int:
     from overcooked_pz.harness.executors import pending_specs
     from overcooked_pz.harness.results import ResultsFile
 
+    from monta.backends.registry import backend_specs, check_backend
+
+    checked = 0
+    for t, team in enumerate(config.teams):
+        for p, partner in enumerate(team.partners):
+            for where, spec in backend_specs(partner.params, f"teams[{t}].partners[{p}].params"):
+                check_backend(spec, where=where)
+                checked += 1
     todo, skipped = pending_specs(config, ResultsFile(output), limit)
     print(
         f"{config.name}: {config.num_episodes} episodes ({len(config.teams)} teams x {len(config.layouts)} layouts x {len(config.clocks)} clocks x {len(config.seeds)} seeds), config hash {config.config_hash}"
     )
+    print(f"{checked} backend spec(s) resolved offline (no weights loaded)")
     print(f"{skipped} already in {output}; {len(todo)} to run")
     for spec in todo:
         print(f"  {spec.team.name}  {spec.layout}  seed {spec.seed}  {spec.clock.label}")

@@ -90,6 +90,7 @@ def run(args: argparse.Namespace) -> int:
     from monta.training.config import load_config
 
     config = load_config(args.config, {"out": args.out} if args.out else None)
+    _check_models(config)
     if args.check:
         return _check(config)
     from monta.training.lora import train
@@ -112,10 +113,19 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _check(config: Any) -> int:
-    from monta.training.lora import SilentProgress, prepare_data, resolve_base
+def _check_models(config: Any) -> None:
+    """The base model and a teacher's backend resolved (offline, no weights) before any frame is made."""
+    from monta.backends.registry import check_backend
+    from monta.training.lora import resolve_base
 
     resolve_base(config.base_model, config.gguf_file)
+    if config.data.teacher is not None:
+        check_backend(config.data.teacher, where="data.teacher")
+
+
+def _check(config: Any) -> int:
+    from monta.training.lora import SilentProgress, prepare_data
+
     dataset, teacher = prepare_data(config, SilentProgress())
     sizes = {s: len(v) for s, v in dataset.splits.items()}
     print(json.dumps({"template": dataset.template_id, "sizes": sizes, **dataset.info, **teacher}, indent=1))
