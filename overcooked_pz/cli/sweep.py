@@ -92,10 +92,9 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _dry_run(config, output: Path, limit: int | None) -> int:
+    from monta.backends.registry import backend_specs, check_backend
     from overcooked_pz.harness.executors import pending_specs
     from overcooked_pz.harness.results import ResultsFile
-
-    from monta.backends.registry import backend_specs, check_backend
 
     checked = 0
     for t, team in enumerate(config.teams):
