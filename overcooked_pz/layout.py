@@ -12,7 +12,7 @@ import ast
 import difflib
 import math
 from collections import deque
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -513,6 +513,13 @@ def layout_names() -> list[str]:
 _CACHE: dict[str, Layout] = {}
 
 
+def unknown_layout_message(name: str, names: Sequence[str]) -> str:
+    """The one wording for a layout name not shipped: the 3 closest names, and where to see them all."""
+    close = difflib.get_close_matches(name, list(names), n=3, cutoff=0.5)
+    hint = f"; did you mean {', '.join(map(repr, close))}?" if close else ""
+    return f"unknown layout {name!r}{hint} ('overcooked-pz layouts list' shows all {len(names)})"
+
+
 def load_layout(name_or_path: str | Path | Layout) -> Layout:
     """A shipped layout by name, a layout file by path, or the given :class:`Layout` itself."""
     if isinstance(name_or_path, Layout):
@@ -526,9 +533,7 @@ def load_layout(name_or_path: str | Path | Layout) -> Layout:
     else:
         paths = shipped_layout_paths()
         if key not in paths:
-            names = sorted(paths)
-            close = difflib.get_close_matches(key, names, n=len(names), cutoff=0.0)
-            raise LayoutError(f"unknown layout {key!r}; shipped layouts, closest first: {', '.join(close)}")
+            raise LayoutError(unknown_layout_message(key, sorted(paths)))
         layout = read_layout_file(paths[key])
     _CACHE[key] = layout
     return layout

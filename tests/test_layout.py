@@ -62,13 +62,12 @@ def test_recipe_values_come_from_the_layout() -> None:
     assert load_layout("cramped_room").recipe_book.value(Recipe(("onion",) * 3)) == 20
 
 
-def test_unknown_name_lists_closest_first() -> None:
+def test_unknown_name_lists_the_three_closest_first() -> None:
     with pytest.raises(LayoutError) as info:
         load_layout("cramped_rom")
     message = str(info.value)
-    assert "unknown layout 'cramped_rom'" in message
-    listed = message.split("closest first: ")[1].split(", ")
-    assert listed[0] == "cramped_room"
+    assert message.startswith("<layout>: unknown layout 'cramped_rom'; did you mean 'cramped_room', ")
+    assert message.count("'cramped_") == 4, "the name and its 3 closest"
 
 
 @pytest.mark.parametrize(

@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import importlib.metadata
 import logging
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from overcooked_pz.errors import UserError
 
@@ -31,14 +32,53 @@ COMMANDS = (
 """Sub-command modules, in the order ``--help`` lists them."""
 
 
+def _version() -> str:
+    """The installed distribution's version (the package's own when run from a checkout)."""
+    try:
+        return importlib.metadata.version("overcooked-pz")
+    except importlib.metadata.PackageNotFoundError:
+        from overcooked_pz import __version__
+
+        return __version__
+
+
+def _print_help(parser: argparse.ArgumentParser) -> Callable[[argparse.Namespace], int]:
+    def show(args: argparse.Namespace) -> int:
+        parser.print_help()
+        return 0
+
+    return show
+
+
+def _finish(parser: argparse.ArgumentParser) -> None:
+    """Every (sub-)sub-command gets a description (its help line when it has none), and a command
+    whose action is missing prints its help instead of a usage error."""
+    for action in parser._actions:
+        if not isinstance(action, argparse._SubParsersAction):
+            continue
+        helps = {choice.dest: choice.help for choice in action._choices_actions}
+        for name, child in action.choices.items():
+            if child.description is None and helps.get(name):
+                text = str(helps[name])
+                child.description = text[0].upper() + text[1:] + ("" if text.endswith(".") else ".")
+            _finish(child)
+        if action.required and parser.get_default("func") is None:
+            action.required = False
+            parser.set_defaults(func=_print_help(parser))
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="overcooked-pz", description="Overcooked-AI's kitchen for human-robot teaming research."
+        prog="overcooked-pz",
+        description="Overcooked-AI's kitchen for human-robot teaming research.",
+        epilog="'overcooked-pz COMMAND -h' shows a command's options.",
     )
     parser.add_argument("-v", "--verbose", action="store_true", help="log progress details")
+    parser.add_argument("--version", action="version", version=f"overcooked-pz {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
         importlib.import_module(f"overcooked_pz.cli.{name.replace('-', '_')}").add_parser(sub)
+    _finish(parser)
     return parser
 
 

@@ -68,16 +68,35 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     )
     sub = parser.add_subparsers(dest="layouts_command", required=True, metavar="ACTION")
 
-    listing = sub.add_parser("list", help="shipped layout names and where they come from")
+    listing = sub.add_parser(
+        "list",
+        help="shipped layout names and where they come from",
+        description="Print every shipped layout's name and its source folder (overcooked_ai, benchmark, ...).",
+    )
     listing.set_defaults(func=run)
 
-    analyze = sub.add_parser("analyze", help="free cells, collision points and fluency per layout")
+    analyze = sub.add_parser(
+        "analyze",
+        help="free cells, collision points and fluency per layout",
+        description=(
+            "Print size, free cells, collision points (CP: cells where a player standing still can leave "
+            "its partner unable to finish) and teaming fluency (the share of free cells that are not "
+            "collision points), most fluent first; --png-dir also draws each kitchen, collision points crossed."
+        ),
+    )
     analyze.add_argument("layouts", nargs="*", metavar="LAYOUT", help="names or files (default: the 22 benchmarks)")
     analyze.add_argument("--all", action="store_true", help="every shipped layout")
     analyze.add_argument("--png-dir", default=None, help="also draw each layout, collision points crossed, here")
     analyze.set_defaults(func=run)
 
-    generate = sub.add_parser("generate", help="procedural kitchens with fluency in a range, as YAML")
+    generate = sub.add_parser(
+        "generate",
+        help="procedural kitchens with fluency in a range, as YAML",
+        description=(
+            "Draw random kitchens of one size, keep those whose teaming fluency falls in --fluency, print "
+            "their table and, with --out, write each as a YAML layout file that every command loads."
+        ),
+    )
     generate.add_argument("--fluency", default="0:1", help="LO:HI fraction range (default 0:1)")
     generate.add_argument("--size", default="9x7", help="grid WxH (default 9x7)")
     generate.add_argument("--n", type=int, default=10, help="how many kitchens (default 10)")

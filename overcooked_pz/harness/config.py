@@ -35,7 +35,7 @@ from typing import Any
 from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
-from overcooked_pz.layout import LayoutError, layout_names, load_layout
+from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.yaml_io import read_yaml
 
 DOCUMENTED_POLICIES = ("greedy", "instructable", "random", "stay")
@@ -364,13 +364,7 @@ def _layout_name(value: Any, where: str) -> str:
         raise UserError(f"{where}: expected a layout name or path, got {value!r}")
     names = layout_names()
     if value not in names and not Path(value).suffix and not Path(value).exists():
-        close = difflib.get_close_matches(value, names, n=3, cutoff=0.5)
-        hint = (
-            f"; did you mean {', '.join(map(repr, close))}?"
-            if close
-            else " (see 'overcooked-pz render --help' for shipped names)"
-        )
-        raise UserError(f"{where}: unknown layout {value!r}{hint}")
+        raise UserError(f"{where}: {unknown_layout_message(value, names)}")
     try:
         layout = load_layout(value)
     except LayoutError as exc:
