@@ -543,11 +543,20 @@ def _chip_height(font_size: int) -> int:
     return int(font_size * 1.6)
 
 
-def _bar_lines(state: OvercookedState, horizon: int | None, caption: str) -> list[str]:
+def _bar_lines(state: OvercookedState, horizon: int | None, caption: str, width: int, font_size: int) -> list[str]:
+    """The clock line, then the caption's lines, each wrapped at spaces to the bar's width (never cut off)."""
     clock = f"t {state.timestep}"
     if horizon is not None:
         clock += f"/{horizon}   {max(0, horizon - state.timestep)} left"
-    return [clock] + ([caption] if caption else [])
+    room, font, lines = width - 2 * max(4, font_size // 2), get_font(font_size), [clock]
+    for part in caption.splitlines():
+        first = len(lines)
+        for word in part.split():
+            if len(lines) > first and text_size(f"{lines[-1]} {word}", font)[0] <= room:
+                lines[-1] += f" {word}"
+            else:
+                lines.append(word)
+    return lines
 
 
 def _bar_height(chips: Sequence[tuple[Recipe, str, int]], width: int, font_size: int, lines: int) -> int:
@@ -607,7 +616,7 @@ def render_image(
     notes = annotations or Annotations()
     width, grid_h = layout.width * tile, layout.height * tile
     font_size = max(10, min(18, tile * 3 // 10))
-    lines = _bar_lines(state, horizon, notes.caption)
+    lines = _bar_lines(state, horizon, notes.caption, width, font_size)
     chips = _order_chips(layout, state, font_size)
     bar_h = _bar_height(chips, width, font_size, len(lines))
     image = Image.new("RGB", (width, grid_h + bar_h), pal["floor"])

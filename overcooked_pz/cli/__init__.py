@@ -10,6 +10,7 @@ import argparse
 import importlib
 import importlib.metadata
 import logging
+import os
 import sys
 from collections.abc import Callable, Sequence
 
@@ -92,6 +93,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except UserError as exc:
         print(f"overcooked-pz {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # e.g. piped into head: the reader has all it wants
+        sys.stderr = sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - keep the exit quiet
+        return 0
     except KeyboardInterrupt:
         print(f"overcooked-pz {args.command}: interrupted", file=sys.stderr)
         return 130

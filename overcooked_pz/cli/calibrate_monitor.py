@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from typing import Any
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -23,12 +24,28 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         "--backend", default=None, help="embedding backend spec, e.g. embedding or embedding:PATH (default MiniLM)"
     )
     parser.add_argument("--limit", type=int, default=None, help="use at most N frames of each folder")
+    parser.add_argument("--json", action="store_true", help="print the summary as JSON instead of lines")
     parser.set_defaults(func=run)
+
+
+def summary_lines(summary: dict[str, Any]) -> list[str]:
+    """The calibration summary for a reader: rates as percentages of their n, the threshold to 4 digits."""
+    val = summary["validation"]
+    shared = summary["shared_layouts"]
+    return [
+        f"saved the monitor to {summary['out']} (threshold {summary['threshold']:.4g} on the similarity margin)",
+        f"validation ({val['adapt']} adapt, {val['none']} none frames): balanced accuracy "
+        f"{summary['balanced_accuracy']:.1%}, adapt recall {summary['adapt_recall']:.1%} of {val['adapt']}, "
+        f"no-adapt recall {summary['no_adapt_recall']:.1%} of {val['none']}",
+        f"examples: {summary['examples']} frames; layouts in both examples and validation: "
+        + (", ".join(shared) if shared else "none"),
+        f"oracle types on validation: {', '.join(summary['oracle_types'])}",
+    ]
 
 
 def run(args: argparse.Namespace) -> int:
     from monta.training.calibrate import calibrate_monitor
 
     summary = calibrate_monitor(args.frames, args.examples, args.out, backend=args.backend, limit=args.limit)
-    print(json.dumps(summary, indent=1))
+    print(json.dumps(summary, indent=1) if args.json else "\n".join(summary_lines(summary)))
     return 0

@@ -140,7 +140,7 @@ def fluency_table(rows: Sequence[tuple[Layout, FluencyReport]]) -> str:
 
 def write_png(layout: Layout, report: FluencyReport, folder: Path) -> Path:
     """The kitchen at its start, each collision point under a red cross."""
-    caption = f"{layout.name}: fluency {report.fluency:.2%} ({report.num_collision}/{report.num_free} collision points)"
+    caption = f"{layout.name}\nfluency {report.fluency:.2%} ({report.num_collision}/{report.num_free} collision points)"
     notes = Annotations(crosses=report.collision_points, caption=caption)
     frame = render_rgb(layout, initial_state(layout), annotations=notes)
     return save_png(frame, folder / f"{layout.name}.png")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from overcooked_pz.harness.replay import load_trajectory, write_replay
+from overcooked_pz.harness.replay import load_episode, write_replay
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -33,9 +33,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    trajectory = load_trajectory(args.source, args.episode)
+    trajectory, about = load_episode(args.source, args.episode)
     every = args.every or (25 if args.out.endswith(".png") else 1)
-    path = write_replay(trajectory, args.out, fps=args.fps, every=every, start=args.start, stop=args.stop)
+    path = write_replay(
+        trajectory, args.out, fps=args.fps, every=every, start=args.start, stop=args.stop, about=about
+    )
     ticks = len(trajectory["states"][args.start : args.stop : every])
     print(f"wrote {path} ({ticks} frames of {trajectory['layout']})")
     return 0

@@ -6,6 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from overcooked_pz.errors import UserError
+from overcooked_pz.harness.config import load_config
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
 
@@ -27,8 +29,28 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run)
 
 
+def check_results_path(path: Path) -> None:
+    """One line for a file that is no results file at all (a sweep config, say), not a warning per line."""
+    if not path.is_file():
+        return  # load_records says so
+    if path.suffix in (".yaml", ".yml"):
+        hint = f"run 'overcooked-pz sweep {path}', then report its output"
+        try:
+            output = Path(load_config(path).output)
+            if output.is_file():
+                hint = f"its results are in {output}: overcooked-pz report {output}"
+        except UserError:
+            pass
+        raise UserError(f"{path}: this is a config, not a results file; {hint}")
+    with path.open("rb") as f:
+        first = next((line.strip() for line in f if line.strip()), b"")
+    if first and not first.startswith(b"{"):
+        raise UserError(f"{path}: not a results file (JSON Lines, one episode per line, as 'overcooked-pz sweep' writes)")
+
+
 def run(args: argparse.Namespace) -> int:
     path = Path(args.results)
+    check_results_path(path)
     records = load_records(path)
     hashes = sorted({str(r.get("config_hash")) for r in records})
     if len(hashes) > 1:

@@ -15,20 +15,32 @@ from typing import Any
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.results import load_records
-from overcooked_pz.layout import load_layout
+from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.rules import step
 from overcooked_pz.state import OvercookedState, StateError
+
+CAPTION_FIELDS = ("team", "seed", "clock")
+"""Record fields each replay frame names (with the score so far; the bar shows the tick)."""
 
 
 def load_trajectory(source: str | Path, episode: int = 0) -> dict[str, Any]:
     """The trajectory of episode ``episode`` of a results file, or of a one-episode JSON file
     (``.json`` or ``.json.gz``: a record or a trajectory)."""
+    return load_episode(source, episode)[0]
+
+
+def load_episode(source: str | Path, episode: int = 0) -> tuple[dict[str, Any], dict[str, Any]]:
+    """:func:`load_trajectory`'s trajectory, and the record's team, seed and clock (those it has)."""
     path = Path(source)
     if path.name.endswith((".json", ".json.gz")):
-        return _trajectory_of(_read_json(path), str(path), path.parent)
-    records = load_records(path)
-    if not 0 <= episode < len(records):
-        raise UserError(f"--episode: {path} has episodes 0..{len(records) - 1}, got {episode}")
-    return _trajectory_of(records[episode], f"{path}: episode {episode}", path.parent)
+        data, where = _read_json(path), str(path)
+    else:
+        records = load_records(path)
+        if not 0 <= episode < len(records):
+            raise UserError(f"--episode: {path} has episodes 0..{len(records) - 1}, got {episode}")
+        data, where = records[episode], f"{path}: episode {episode}"
+    about = {k: data[k] for k in CAPTION_FIELDS if isinstance(data, Mapping) and k in data}
+    return _trajectory_of(data, where, path.parent), about
 
 
 def _read_json(path: Path) -> Any:
@@ -56,20 +68,54 @@ def recorded_episodes(records: Sequence[Mapping[str, Any]]) -> list[int]:
     return [i for i, r in enumerate(records) if "trajectory" in r or "trajectory_file" in r]
 
 
-def frames(trajectory: Mapping[str, Any], start: int = 0, stop: int | None = None, every: int = 1) -> list[Any]:
-    """Rendered RGB frames of ticks ``start:stop:every``."""
-    from overcooked_pz.render import render_rgb
+def _states(trajectory: Mapping[str, Any], layout: Layout) -> list[OvercookedState]:
+    states = []
+    for k, raw in enumerate(trajectory["states"]):
+        try:
+            states.append(OvercookedState.from_dict(raw, layout.recipe_book.time))
+        except StateError as exc:
+            raise UserError(f"trajectory state {k}: {exc}") from None
+    return states
+
+
+def scores_so_far(layout: Layout, states: Sequence[OvercookedState], actions: Sequence[Sequence[int]]) -> list[float]:
+    """The team's score at each tick: tick ``k``'s delivery rewards summed, by the rules' own step."""
+    totals, total = [0.0], 0.0
+    for state, joint in zip(states, actions):
+        total += sum(step(layout, state, tuple(joint), with_events=False)[1].sparse_by_agent)
+        totals.append(total)
+    return totals
+
+
+def caption(about: Mapping[str, Any], score: float | None) -> str:
+    """``GA+GA, seed 0, paused`` over ``score 40`` (the parts the trajectory knows)."""
+    head = ", ".join(f"seed {about['seed']}" if k == "seed" else str(about[k]) for k in CAPTION_FIELDS if k in about)
+    tail = "" if score is None else f"score {score:g}"
+    return "\n".join(p for p in (head, tail) if p)
+
+
+def frames(
+    trajectory: Mapping[str, Any],
+    start: int = 0,
+    stop: int | None = None,
+    every: int = 1,
+    about: Mapping[str, Any] | None = None,
+) -> list[Any]:
+    """Rendered RGB frames of ticks ``start:stop:every``, each captioned with the team, seed, clock
+    and score so far (the status bar shows the tick)."""
+    from overcooked_pz.render import Annotations, render_rgb
 
     layout = load_layout(trajectory["layout"])
     horizon = trajectory.get("horizon")
-    out = []
-    for k, raw in enumerate(trajectory["states"][start:stop:every]):
-        try:
-            state = OvercookedState.from_dict(raw, layout.recipe_book.time)
-        except StateError as exc:
-            raise UserError(f"trajectory state {start + k * every}: {exc}") from None
-        out.append(render_rgb(layout, state, horizon=horizon))
-    return out
+    states = _states(trajectory, layout)
+    actions = trajectory.get("actions") or []
+    scores: list[float | None] = list(scores_so_far(layout, states, actions)) if actions else []
+    scores += [None] * (len(states) - len(scores))
+    about = about or {}
+    return [
+        render_rgb(layout, state, horizon=horizon, annotations=Annotations(caption=caption(about, score)))
+        for state, score in list(zip(states, scores))[start:stop:every]
+    ]
 
 
 def write_replay(
@@ -79,8 +125,10 @@ def write_replay(
     every: int = 1,
     start: int = 0,
     stop: int | None = None,
+    about: Mapping[str, Any] | None = None,
 ) -> Path:
-    """``.gif``: an animation; ``.png``: a contact strip (every ``every``-th tick)."""
+    """``.gif``: an animation; ``.png``: a contact strip (every ``every``-th tick); ``about`` (the
+    record's team, seed, clock) goes into each frame's caption."""
     from overcooked_pz.render import save_gif, save_strip
 
     out = Path(out)
@@ -88,7 +136,7 @@ def write_replay(
         raise UserError(f"--out: expected a .gif or .png path, got {str(out)!r}")
     if every < 1:
         raise UserError(f"--every: expected a positive integer, got {every}")
-    images = frames(trajectory, start, stop, every)
+    images = frames(trajectory, start, stop, every, about)
     if not images:
         raise UserError(f"no ticks in {start}:{stop} of a {len(trajectory['states'])}-state trajectory")
     return save_gif(images, out, fps=fps) if out.suffix == ".gif" else save_strip(images, out)

@@ -40,6 +40,12 @@ def _mean(xs: Sequence[float]) -> float:
     return sum(xs) / len(xs) if xs else 0.0
 
 
+def _median(xs: Sequence[float]) -> float:
+    ordered = sorted(xs)
+    mid = len(ordered) // 2
+    return ordered[mid] if len(ordered) % 2 else (ordered[mid - 1] + ordered[mid]) / 2
+
+
 def _std(xs: Sequence[float]) -> float:
     """Sample standard deviation (0 for a single episode)."""
     if len(xs) < 2:
@@ -184,37 +190,55 @@ def _pyplot() -> Any:
     return plt
 
 
+MARKERS = ("o", "s", "^", "D", "v", "P", "X", "<", ">", "*")
+"""One marker shape per team, so series that coincide stay told apart by shape as well as by offset."""
+
+
 def plot_score_vs_fluency(cells: Sequence[Cell], path: Path) -> Path | None:
-    """Mean score (± std) against layout fluency: a panel per clock, a line per team (one
-    colour per team across panels)."""
+    """Mean score (± std) per layout, layouts left to right by falling teaming fluency: a panel per
+    clock, one marker shape and colour per team, teams side by side within a layout's slot (never
+    drawn on top of each other) and no lines, since neighbouring layouts are unrelated kitchens."""
     plotted = [c for c in cells if c.fluency is not None]
     if not plotted:
         return None
     plt = _pyplot()
     clocks = list(dict.fromkeys(c.clock for c in plotted))
     teams = list(dict.fromkeys(c.team for c in plotted))
-    colors = {t: f"C{i % 10}" for i, t in enumerate(teams)}
-    fig, axes = plt.subplots(1, len(clocks), figsize=(5.5 * len(clocks), 4.2), sharey=True, squeeze=False)
+    layouts = [n for n in layout_order(plotted)]
+    fluency = {c.layout: c.fluency for c in plotted}
+    slot = {name: i for i, name in enumerate(layouts)}
+    width = 0.7 / len(teams)  # each team's offset inside a layout's slot
+    offset = {t: (i - (len(teams) - 1) / 2) * width for i, t in enumerate(teams)}
+    panel_w = max(5.5, 0.9 + 0.75 * len(layouts) * max(1.0, len(teams) / 4))
+    fig, axes = plt.subplots(1, len(clocks), figsize=(panel_w * len(clocks), 4.6), sharey=True, squeeze=False)
     for ax, clock in zip(axes[0], clocks):
-        for team in teams:
-            pts = sorted((c.fluency, c.mean, c.std) for c in plotted if (c.team, c.clock) == (team, clock))
+        for i, team in enumerate(teams):
+            pts = [c for c in plotted if (c.team, c.clock) == (team, clock)]
             if pts:
                 ax.errorbar(
-                    [p[0] for p in pts],
-                    [p[1] for p in pts],
-                    yerr=[p[2] for p in pts],
-                    marker="o",
+                    [slot[c.layout] + offset[team] for c in pts],
+                    [c.mean for c in pts],
+                    yerr=[c.std for c in pts],
+                    fmt=MARKERS[i % len(MARKERS)],
+                    markersize=6,
                     capsize=3,
-                    color=colors[team],
+                    color=f"C{i % 10}",
                     label=team,
                 )
+        for boundary in range(1, len(layouts)):
+            ax.axvline(boundary - 0.5, color="0.85", linewidth=0.8)
+        ax.set_xticks(range(len(layouts)))
+        ax.set_xticklabels(
+            [f"{n}\n{fluency[n]:.2f}" for n in layouts], fontsize="small", rotation=30 if len(layouts) > 6 else 0
+        )
+        ax.set_xlim(-0.5, len(layouts) - 0.5)
         ax.set_title(f"clock: {clock}", fontsize="medium")
-        ax.set_xlabel("teaming fluency")
-        ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("score (mean ± std)")
+        ax.set_xlabel("layout and teaming fluency (most fluent left)")
+        ax.grid(alpha=0.3, axis="y")
+    axes[0][0].set_ylabel("score (mean ± std over seeds)")
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=min(len(teams), 4), fontsize="small", frameon=False)
-    fig.suptitle("Score vs teaming fluency")
+    fig.suptitle("Score per layout, layouts by teaming fluency")
     fig.tight_layout(rect=(0, 0.08 + 0.04 * ((len(teams) - 1) // 4), 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -243,10 +267,12 @@ def plot_latency_histograms(records: Sequence[Mapping[str, Any]], path: Path) ->
     fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 3 * rows), squeeze=False)
     for ax, (name, xs) in zip(axes.flat, sorted(samples.items())):
         ax.hist(xs, bins=30, color="#4c72b0")
-        ax.set_title(name, fontsize="small")
-        ax.set_xlabel("seconds")
+        ax.set_title(f"{name}\nn={len(xs)}, median {_median(xs):.3g} s", fontsize="small")
+        ax.set_xlabel("seconds per decision")
+        ax.set_ylabel("decisions")
     for ax in list(axes.flat)[n:]:
         ax.axis("off")
+    fig.suptitle("Decision latency per module (team / module [clock])")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -261,7 +287,7 @@ def default_report_dir(results: str | Path) -> Path:
 
 @dataclass(frozen=True)
 class Report:
-    """The table and the files written."""
+    """The table (a caption line saying what its numbers are, then Markdown) and the files written."""
 
     table: str
     files: tuple[Path, ...]
@@ -277,7 +303,12 @@ def write_report(records: Sequence[Mapping[str, Any]], out_dir: str | Path, titl
     except OSError as exc:
         raise UserError(f"{out}: cannot create report folder: {exc.strerror or exc}") from None
     cells = summarize(records)
-    table = markdown_table(cells)
+    episodes = sum(c.n for c in cells)
+    caption = (
+        f"{episodes} episodes; each cell is the score's mean ± std (episodes) over seeds, "
+        "layouts by teaming fluency (in brackets), most fluent first."
+    )
+    table = f"{caption}\n\n{markdown_table(cells)}"
     files = [out / "report.md", write_csv(cells, out / "summary.csv")]
     plots = [
         plot_score_vs_fluency(cells, out / "score_vs_fluency.png"),
@@ -285,8 +316,5 @@ def write_report(records: Sequence[Mapping[str, Any]], out_dir: str | Path, titl
     ]
     files += [p for p in plots if p is not None]
     images = "".join(f"\n![{p.stem}]({p.name})\n" for p in files if p.suffix == ".png")
-    episodes = sum(c.n for c in cells)
-    files[0].write_text(
-        f"# {title}\n\n{episodes} episodes; score mean ± std (episodes), layouts by teaming fluency (descending).\n\n{table}\n{images}"
-    )
+    files[0].write_text(f"# {title}\n\n{table}\n{images}")
     return Report(table, tuple(files))
