@@ -22,6 +22,46 @@
     scale.append(end);
   }
 
+  // The server draws each frame at TILE pixels a cell (overcooked_pz/web/study.py, png_bytes) with
+  // the status bar below the grid; an item may say its own "tile", "width" and "height" instead.
+  const TILE = 56;
+  const BAR = [44, 46, 54]; // the status bar's fill (render.py DEFAULT_COLORS["bar"])
+
+  // Grid rows: the first TILE-aligned row whose left edge has the bar's colour starts the bar.
+  function gridRows(img, tile) {
+    const canvas = document.createElement("canvas");
+    canvas.width = 2; canvas.height = img.naturalHeight;
+    const ctx = canvas.getContext("2d");
+    ctx.drawImage(img, 0, 0);
+    for (let y = 0; y * tile < img.naturalHeight; y++) {
+      const [r, g, b] = ctx.getImageData(0, y * tile + 1, 1, 1).data;
+      if (Math.abs(r - BAR[0]) + Math.abs(g - BAR[1]) + Math.abs(b - BAR[2]) < 6) return y;
+    }
+    return Math.floor(img.naturalHeight / tile);
+  }
+
+  function labels(box, count, along, step, total) {
+    box.replaceChildren();
+    for (let i = 0; i < count; i++) {
+      const span = document.createElement("span");
+      span.textContent = String(i);
+      span.style[along] = `${((i + 0.5) * step * 100) / total}%`;
+      box.append(span);
+    }
+  }
+
+  // Column numbers (x) above the grid, row numbers (y) beside it, so "[5, 3]" can be found.
+  function drawCoordinates(item) {
+    const img = el("frame");
+    const tile = item.tile || TILE;
+    const width = item.width || Math.round(img.naturalWidth / tile);
+    const height = item.height || gridRows(img, tile);
+    labels(el("coord-cols"), width, "left", tile, img.naturalWidth);
+    labels(el("coord-rows"), height, "top", tile, img.naturalHeight);
+    el("coord-note").textContent = "Locations are [x, y]: x is the column (numbers above), y the row (numbers at the left), from 0.";
+    study.grid = { width, height };
+  }
+
   function show() {
     while (study.index < study.items.length && study.rated.has(study.items[study.index].id)) study.index++;
     if (study.index >= study.items.length) {
@@ -31,6 +71,7 @@
     }
     const item = study.items[study.index];
     el("item").hidden = false;
+    el("frame").onload = () => drawCoordinates(item);
     el("frame").src = item.image;
     el("description").textContent = item.description;
     el("instruction").textContent = item.instruction;
