@@ -4,13 +4,19 @@ The environment picks one by name (``obs_type``); a new observation is a new enc
 never touches the rules.
 
 * ``grid``: Overcooked-AI's lossless encoding, shape ``(W, H, 5n + 16)`` (26 channels for two
-  players). Channels: player locations (ego first), player facings (4 per player, N S E W), pot,
+  players), as ``uint8`` with per-channel bounds (1 for flags, 3 for ingredient counts, the layout's
+  longest cook time for time remaining; a layout cooking longer than 255 ticks gets ``int32``). Channels: player locations (ego first), player facings (4 per player, N S E W), pot,
   counter, onion dispenser, tomato dispenser, dish dispenser, serving cells, onions in an idle
   pot, tomatoes in an idle pot, onions in a soup, tomatoes in a soup, cook time remaining, soup
   done, dishes, onions, tomatoes, urgency (all ones in the last 40 steps of the horizon).
 * ``vector``: a planner-free flat vector (ego first): per player x, y, facing one-hot, held
   one-hot (onion, tomato, dish, soup); per pot onions, tomatoes, idle, cooking, ready, time
   remaining; counts of loose onions, tomatoes, dishes, soups; remaining-time fraction.
+* ``vector_padded``: ``vector`` padded to a size that depends only on the number of players, so one
+  policy spans kitchens: the player blocks, then ``MAX_POTS`` (8) pot slots of 7 values (a
+  "present" flag, then the 6 pot values; absent pots are all zeros), then the 5 tail values; size
+  ``10n + 61`` (81 for two players), bounds 0 to 255. Layouts with more than 8 pots, a side over
+  255 or a cook time over 255 are refused when the environment is made.
 * ``dict``: ``{"observation": grid, "vector": vector, "action_mask": ones(6)}``, so generic
   testers sample legal actions (every action is always legal in Overcooked).
 * ``text``: :func:`overcooked_pz.text_view.describe_state`, for language models.
@@ -30,6 +36,7 @@ from overcooked_pz.constants import (
     DIRECTIONS,
     DISH,
     DISH_DISPENSER,
+    MAX_INGREDIENTS,
     NUM_ACTIONS,
     ONION,
     ONION_DISPENSER,
@@ -41,6 +48,7 @@ from overcooked_pz.constants import (
     URGENCY_STEPS,
 )
 from overcooked_pz.layout import Layout
+from overcooked_pz.recipes import ALL_RECIPES
 from overcooked_pz.state import OvercookedState, Soup
 
 HELD_NAMES = (ONION, TOMATO, DISH, SOUP)
@@ -57,10 +65,30 @@ def lossless_grid(layout: Layout, state: OvercookedState, agent: int, horizon: i
     return lossless_grids(layout, state, horizon)[agent]
 
 
+def max_cook_time(layout: Layout) -> int:
+    """The longest cook time of any recipe in the layout's book: the bound of the time-left channel."""
+    book = layout.recipe_book
+    return max(book.time(r) for r in ALL_RECIPES)
+
+
+def grid_dtype(layout: Layout) -> np.dtype:
+    """``uint8`` unless the layout cooks for more than 255 ticks (then ``int32``)."""
+    return np.dtype(np.uint8 if max_cook_time(layout) <= np.iinfo(np.uint8).max else np.int32)
+
+
+def grid_high(layout: Layout, n: int) -> np.ndarray:
+    """Per-channel upper bounds of the lossless grid (see the module docstring)."""
+    high = np.ones(5 * n + 16, dtype=np.int64)
+    var = 5 * n + 6
+    high[var : var + 4] = MAX_INGREDIENTS  # ingredients in an idle pot / in a soup
+    high[var + 4] = max_cook_time(layout)
+    return np.broadcast_to(high, (layout.width, layout.height, 5 * n + 16)).astype(grid_dtype(layout))
+
+
 def lossless_grids(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
     """The lossless encoding for every agent: the shared layers are built once."""
     n = len(state.players)
-    shared = np.zeros((layout.width, layout.height, 5 * n + 16), dtype=np.int64)
+    shared = np.zeros((layout.width, layout.height, 5 * n + 16), dtype=grid_dtype(layout))
     base = 5 * n
     shared[:, :, base : base + 6] = _static_layers(layout)
     _object_layers(layout, state, shared, base + 6)
@@ -111,7 +139,7 @@ def _static_layers(layout: Layout) -> np.ndarray:
     key = id(layout)
     cached = _STATIC_CACHE.get(key)
     if cached is None or cached.shape[:2] != (layout.width, layout.height):
-        cached = np.zeros((layout.width, layout.height, 6), dtype=np.int64)
+        cached = np.zeros((layout.width, layout.height, 6), dtype=np.uint8)
         for k, symbol in enumerate(MAP_SYMBOLS):
             for x, y in layout.locations(symbol):
                 cached[x, y, k] = 1
@@ -186,12 +214,56 @@ class Encoder:
 
 
 def _grid_space(layout: Layout, n: int) -> spaces.Space:
-    return spaces.Box(0, np.iinfo(np.int64).max, (layout.width, layout.height, 5 * n + 16), np.int64)
+    high = grid_high(layout, n)
+    return spaces.Box(np.zeros_like(high), high, high.shape, high.dtype)
 
 
 def _vector_space(layout: Layout, n: int) -> spaces.Space:
     size = n * 10 + 6 * len(layout.pots) + len(HELD_NAMES) + 1
     return spaces.Box(0.0, float(max(layout.width, layout.height, 100)), (size,), np.float32)
+
+
+MAX_POTS = 8
+"""Pot slots in ``vector_padded`` (the most any shipped layout has is 4)."""
+PADDED_HIGH = 255
+"""``vector_padded``'s upper bound for every value: layout sides and cook times must stay within it."""
+_POT_SLOT = 7  # present flag + the 6 pot values
+_TAIL = len(HELD_NAMES) + 1  # loose item counts + remaining-time fraction
+
+
+def padded_size(n: int) -> int:
+    """``vector_padded``'s length for ``n`` players (81 for two): the same on every layout."""
+    return n * _PLAYER_BLOCK + MAX_POTS * _POT_SLOT + _TAIL
+
+
+def _check_paddable(layout: Layout) -> None:
+    pots, side, cook = len(layout.pots), max(layout.width, layout.height), max_cook_time(layout)
+    if pots > MAX_POTS or side > PADDED_HIGH or cook > PADDED_HIGH:
+        raise ValueError(
+            f"obs_type 'vector_padded': layout {layout.name!r} has {pots} pots, side {side}, cook time {cook}; "
+            f"the padded vector holds at most {MAX_POTS} pots, sides and cook times up to {PADDED_HIGH} (use 'vector')"
+        )
+
+
+def _padded_space(layout: Layout, n: int) -> spaces.Space:
+    _check_paddable(layout)
+    return spaces.Box(0.0, float(PADDED_HIGH), (padded_size(n),), np.float32)
+
+
+def padded_vectors(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
+    """:func:`feature_vectors` with the pot values moved into ``MAX_POTS`` flagged slots (see the docstring)."""
+    n, pots = len(state.players), len(layout.pots)
+    head = n * _PLAYER_BLOCK
+    out = []
+    for flat in feature_vectors(layout, state, horizon):
+        padded = np.zeros(padded_size(n), dtype=np.float32)
+        padded[:head] = flat[:head]
+        slots = padded[head : head + MAX_POTS * _POT_SLOT].reshape(MAX_POTS, _POT_SLOT)
+        slots[:pots, 0] = 1.0
+        slots[:pots, 1:] = flat[head : head + 6 * pots].reshape(pots, 6)
+        padded[-_TAIL:] = flat[-_TAIL:]
+        out.append(padded)
+    return out
 
 
 def _dict_space(layout: Layout, n: int) -> spaces.Space:
@@ -230,6 +302,7 @@ def _text_encode_all(layout: Layout, state: OvercookedState, horizon: int) -> li
 ENCODERS: dict[str, Encoder] = {
     "grid": Encoder("grid", _grid_space, lossless_grids),
     "vector": Encoder("vector", _vector_space, feature_vectors),
+    "vector_padded": Encoder("vector_padded", _padded_space, padded_vectors),
     "dict": Encoder("dict", _dict_space, _dict_encode_all),
     "text": Encoder("text", _text_space, _text_encode_all),
 }

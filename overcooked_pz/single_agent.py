@@ -9,6 +9,10 @@ partner acts on the same state each tick with a paused clock (its thinking costs
 unless ``partner_clock`` says otherwise (e.g. ``{"mode": "realtime", "latency": {"fixed": 0.5}}``).
 Messages the partner sends arrive in ``info["messages"]``. Rewards and observations are those of
 :class:`overcooked_pz.env.KitchenEnv` for the agent's player.
+
+The registry entry has ``max_episode_steps=None`` on purpose: the kitchen truncates itself at its
+``horizon`` argument, and a fixed registry limit would cut longer horizons short (or disagree with
+shorter ones). ``env.unwrapped.horizon`` is the episode length.
 """
 
 from __future__ import annotations
