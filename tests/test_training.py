@@ -241,6 +241,8 @@ def test_training_writes_adapter_and_metadata(trained: tuple[Path, dict]) -> Non
     out, meta = trained
     assert (out / "adapter_config.json").is_file() and (out / "adapter_model.safetensors").is_file()
     saved = json.loads((out / "monta_adapter.json").read_text())
+    peft_config = json.loads((out / "adapter_config.json").read_text())
+    assert peft_config["base_model_name_or_path"] == saved["base_model"], "the model's id as configured"
     assert saved["complete"] and saved["template_id"] == TEMPLATES["monitor"].id
     assert saved["options"] == sorted(f" {c}" for c in MONITOR_CLASSES)
     assert saved["resumed_from_steps"] == [2] and saved["steps"] == 3  # 6 examples / batch 2
@@ -249,6 +251,18 @@ def test_training_writes_adapter_and_metadata(trained: tuple[Path, dict]) -> Non
     assert set(saved["test"]) == {"untuned", "tuned"}
     for key in ("base_model", "data_hash", "seed", "train_time_s", "dtype"):
         assert saved[key] is not None, key
+
+
+def test_adapter_config_names_the_model_id_not_the_files(tiny_model: Path, frames_dir: Path, tmp_path: Path) -> None:
+    import transformers
+
+    from monta.training.lora import _lora_model
+
+    config = replace(_tiny_config(tiny_model, frames_dir, tmp_path), base_model="smollm2-135m")
+    model = _lora_model(transformers.AutoModelForCausalLM.from_pretrained(tiny_model), config)
+    model.save_pretrained(str(tmp_path / "adapter"))
+    saved = json.loads((tmp_path / "adapter" / "adapter_config.json").read_text())
+    assert saved["base_model_name_or_path"] == "smollm2-135m"
 
 
 def test_lora_monitor_loads_and_answers(trained: tuple[Path, dict], frames_dir: Path) -> None:

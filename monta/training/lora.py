@@ -193,9 +193,12 @@ def _lora_model(base: Any, config: TrainConfig) -> Any:
         task_type="CAUSAL_LM",
     )
     try:
-        return get_peft_model(base, lora)
+        model = get_peft_model(base, lora)
     except ValueError as exc:
         raise TrainConfigError(f"lora.target_modules: {exc}") from None
+    for settings_ in model.peft_config.values():  # adapter_config.json names the model's id, not this venv's path
+        settings_.base_model_name_or_path = config.base_model
+    return model
 
 
 # ------------------------------------------------------------------ one forward pass for all options

@@ -100,6 +100,23 @@ def run(args: argparse.Namespace) -> int:
 def run_export(args: argparse.Namespace) -> int:
     from overcooked_pz.web.recording import export_jsonl
 
-    n = export_jsonl(args.db, args.out, tuple(args.status or ("finished",)))
-    print(f"wrote {n} game(s) to {args.out}")
+    statuses = tuple(args.status or ("finished",))
+    n = export_jsonl(args.db, args.out, statuses)
+    print(f"wrote {n} game(s) to {args.out} (status {', '.join(statuses)})")
+    others = _other_games(args.db, statuses)
+    if others:
+        counts = ", ".join(f"{count} {status}" for status, count in others.items())
+        print(f"not exported: {counts} (add e.g. --status {next(iter(others))} to include them)")
     return 0
+
+
+def _other_games(db_path: str, statuses: tuple[str, ...]) -> dict[str, int]:
+    """Games left out of the export, counted by status (abandoned, interrupted, running)."""
+    from overcooked_pz.web.recording import GAME_STATUSES, game_ids, open_existing
+
+    db = open_existing(db_path)
+    try:
+        counts = {s: len(game_ids(db, (s,))) for s in GAME_STATUSES if s not in statuses}
+    finally:
+        db.close()
+    return {s: n for s, n in counts.items() if n}

@@ -34,7 +34,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         description="Print the ratings table and save ratings.png (and ratings.md) in --out.",
     )
     report.add_argument(
-        "--db", dest="report_db", default="study.sqlite", help="the study's SQLite file (default study.sqlite)"
+        "--db",
+        dest="report_db",
+        default=None,
+        help="the study's SQLite file, relative to the current folder (default: study's --db, study.sqlite)",
     )
     report.add_argument(
         "--out", default=None, help="folder for ratings.png and ratings.md (default: next to the database)"
@@ -61,12 +64,15 @@ def run(args: argparse.Namespace) -> int:
 def run_report(args: argparse.Namespace) -> int:
     from overcooked_pz.web.study import markdown_table, plot_ratings, summarize
 
-    rows = summarize(args.report_db)
+    db = Path(args.report_db or args.db)  # 'study --db X report' means X too
+    if not db.is_file():
+        raise UserError(f"{db}: no such database (looked in {db.resolve().parent}; give --db PATH)")
+    rows = summarize(db)
     if not rows:
-        raise UserError(f"{args.report_db}: no ratings yet")
+        raise UserError(f"{db}: no ratings yet")
     table = markdown_table(rows)
     print(table)
-    out = Path(args.out) if args.out else Path(args.report_db).resolve().parent
+    out = Path(args.out) if args.out else db.resolve().parent
     out.mkdir(parents=True, exist_ok=True)
     (out / "ratings.md").write_text(table + "\n")
     chart = plot_ratings(rows, out / "ratings.png")

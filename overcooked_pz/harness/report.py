@@ -194,31 +194,44 @@ MARKERS = ("o", "s", "^", "D", "v", "P", "X", "<", ">", "*")
 """One marker shape per team, so series that coincide stay told apart by shape as well as by offset."""
 
 
+def score_points(cells: Sequence[Cell]) -> dict[tuple[str, str], list[tuple[float, Cell]]]:
+    """Where each (clock, team)'s cells go on the score plot: layout ``k`` (by falling fluency) owns
+    the slot ``k - 0.35 .. k + 0.35`` and each team its own offset in it, so no two teams share a
+    point even with equal scores."""
+    plotted = [c for c in cells if c.fluency is not None]
+    teams = list(dict.fromkeys(c.team for c in plotted))
+    slot = {name: i for i, name in enumerate(layout_order(plotted))}
+    width = 0.7 / max(len(teams), 1)
+    offset = {t: (i - (len(teams) - 1) / 2) * width for i, t in enumerate(teams)}
+    points: dict[tuple[str, str], list[tuple[float, Cell]]] = {}
+    for c in plotted:
+        points.setdefault((c.clock, c.team), []).append((slot[c.layout] + offset[c.team], c))
+    return points
+
+
 def plot_score_vs_fluency(cells: Sequence[Cell], path: Path) -> Path | None:
     """Mean score (± std) per layout, layouts left to right by falling teaming fluency: a panel per
     clock, one marker shape and colour per team, teams side by side within a layout's slot (never
     drawn on top of each other) and no lines, since neighbouring layouts are unrelated kitchens."""
-    plotted = [c for c in cells if c.fluency is not None]
-    if not plotted:
+    points = score_points(cells)
+    if not points:
         return None
     plt = _pyplot()
+    plotted = [c for c in cells if c.fluency is not None]
     clocks = list(dict.fromkeys(c.clock for c in plotted))
     teams = list(dict.fromkeys(c.team for c in plotted))
-    layouts = [n for n in layout_order(plotted)]
+    layouts = layout_order(plotted)
     fluency = {c.layout: c.fluency for c in plotted}
-    slot = {name: i for i, name in enumerate(layouts)}
-    width = 0.7 / len(teams)  # each team's offset inside a layout's slot
-    offset = {t: (i - (len(teams) - 1) / 2) * width for i, t in enumerate(teams)}
     panel_w = max(5.5, 0.9 + 0.75 * len(layouts) * max(1.0, len(teams) / 4))
     fig, axes = plt.subplots(1, len(clocks), figsize=(panel_w * len(clocks), 4.6), sharey=True, squeeze=False)
     for ax, clock in zip(axes[0], clocks):
         for i, team in enumerate(teams):
-            pts = [c for c in plotted if (c.team, c.clock) == (team, clock)]
+            pts = points.get((clock, team), [])
             if pts:
                 ax.errorbar(
-                    [slot[c.layout] + offset[team] for c in pts],
-                    [c.mean for c in pts],
-                    yerr=[c.std for c in pts],
+                    [x for x, _ in pts],
+                    [c.mean for _, c in pts],
+                    yerr=[c.std for _, c in pts],
                     fmt=MARKERS[i % len(MARKERS)],
                     markersize=6,
                     capsize=3,
@@ -305,7 +318,7 @@ def write_report(records: Sequence[Mapping[str, Any]], out_dir: str | Path, titl
     cells = summarize(records)
     episodes = sum(c.n for c in cells)
     caption = (
-        f"{episodes} episodes; each cell is the score's mean ± std (episodes) over seeds, "
+        f"{episodes} episode{'' if episodes == 1 else 's'}; each cell is the score's mean ± std (episodes) over seeds, "
         "layouts by teaming fluency (in brackets), most fluent first."
     )
     table = f"{caption}\n\n{markdown_table(cells)}"
