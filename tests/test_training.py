@@ -260,7 +260,7 @@ def test_adapter_config_names_the_model_id_not_the_files(tiny_model: Path, frame
 
     config = replace(_tiny_config(tiny_model, frames_dir, tmp_path), base_model="smollm2-135m")
     model = _lora_model(transformers.AutoModelForCausalLM.from_pretrained(tiny_model), config)
-    model.save_pretrained(str(tmp_path / "adapter"))
+    model.save_pretrained(str(tmp_path / "adapter"), save_embedding_layers=False)
     saved = json.loads((tmp_path / "adapter" / "adapter_config.json").read_text())
     assert saved["base_model_name_or_path"] == "smollm2-135m"
 

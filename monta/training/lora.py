@@ -333,7 +333,7 @@ def _save_checkpoint(out: Path, model: Any, optimizer: Any, scheduler: Any, stat
 
     final, tmp = out / CHECKPOINT, out / f"{CHECKPOINT}.tmp"
     shutil.rmtree(tmp, ignore_errors=True)
-    model.save_pretrained(str(tmp))
+    model.save_pretrained(str(tmp), save_embedding_layers=False)  # no vocabulary check (a hub call for an id)
     torch.save(
         {"optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict(), "rng": torch.get_rng_state()},
         tmp / OPTIMIZER,
@@ -599,7 +599,7 @@ class _Run:
         key = list(selection_key(metrics))
         if epoch > 0 and (st["best"] is None or key > st["best"].get("key", [st["best"]["SR"], 0.0])):
             st["best"] = {"epoch": epoch, "step": st["step"], "SR": key[0], "key": key}
-            self.model.save_pretrained(str(self.out))
+            self.model.save_pretrained(str(self.out), save_embedding_layers=False)
             self._write_metadata(complete=False)
 
     def _checkpoint(self) -> None:
