@@ -260,3 +260,15 @@ def test_replay_frames_carry_team_seed_clock_and_score(tmp_path: Path, capsys: p
     final = scores_so_far(layout, states, trajectory["actions"])[-1]
     assert final == load_records(tmp_path / "results.jsonl")[0]["score"]
     assert caption(about, final) == f"GA+GA, seed 3, paused\nscore {final:g}"
+
+
+def test_caption_wraps_inside_a_narrow_kitchen() -> None:
+    from overcooked_pz.layout import load_layout
+    from overcooked_pz.render import DEFAULT_COLORS, Annotations, render_rgb
+    from overcooked_pz.rules import initial_state
+
+    layout = load_layout("forced_coordination")  # 5 cells wide
+    caption = "forced_coordination: fluency 0.00% (6/6 collision points)"
+    image = render_rgb(layout, initial_state(layout), annotations=Annotations(caption=caption))
+    bar = image[layout.height * 40 :, -4:]  # the status bar's right edge: wrapped text never reaches it
+    assert {tuple(int(v) for v in px) for px in bar.reshape(-1, 3)} == {DEFAULT_COLORS["bar"]}
