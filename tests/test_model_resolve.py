@@ -78,3 +78,9 @@ def test_backend_specs_finds_every_nested_backend() -> None:
     }
     found = [where for where, _ in backend_specs(params, "p")]
     assert found == ["p.monitor.backend", "p.subtask_adapter.backend"]
+
+
+def test_allow_download_is_a_backend_field(no_network: None) -> None:
+    check_backend({"kind": "local", "model": "someone/not-cached-xyz", "allow_download": True}, where="b")
+    with pytest.raises(BackendError, match=r"^b\.model: .*allow_download: true"):
+        check_backend({"kind": "embedding", "model": "someone/not-cached-xyz"}, where="b")
