@@ -84,3 +84,8 @@ def test_allow_download_is_a_backend_field(no_network: None) -> None:
     check_backend({"kind": "local", "model": "someone/not-cached-xyz", "allow_download": True}, where="b")
     with pytest.raises(BackendError, match=r"^b\.model: .*allow_download: true"):
         check_backend({"kind": "embedding", "model": "someone/not-cached-xyz"}, where="b")
+
+
+def test_missing_folder_is_refused_before_loading(tmp_path) -> None:
+    with pytest.raises(BackendError, match=r"^model: no such folder '/.*/nope'"):
+        resolve_model_id(str(tmp_path / "nope"))

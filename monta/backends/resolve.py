@@ -106,8 +106,11 @@ def resolve_model_id(model: str, *, allow_download: bool | None = None) -> Resol
     """
     if model in SHIPPED_MODELS:
         return _shipped(SHIPPED_MODELS[model])
-    if model.startswith((".", "/", "~")) or Path(model).expanduser().exists():
-        return ResolvedModel(str(Path(model).expanduser()), None, local_files_only=True)
+    folder = Path(model).expanduser()
+    if folder.exists():
+        return ResolvedModel(str(folder), None, local_files_only=True)
+    if model.startswith((".", "/", "~")):
+        raise BackendError(f"model: no such folder {model!r} (a path must exist; a Hugging Face id has no leading . / ~)")
     close = close_model_names(model)
     hint = f"; did you mean {' or '.join(repr(c) for c in close)}?" if close else ""
     if close and "/" not in model:
