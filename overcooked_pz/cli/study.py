@@ -62,15 +62,15 @@ def run(args: argparse.Namespace) -> int:
 
 
 def run_report(args: argparse.Namespace) -> int:
-    from overcooked_pz.web.study import markdown_table, plot_ratings, summarize
+    from overcooked_pz.web.study import plot_ratings, ratings_table, summarize_ratings
 
     db = Path(args.report_db or args.db)  # 'study --db X report' means X too
     if not db.is_file():
         raise UserError(f"{db}: no such database (looked in {db.resolve().parent}; give --db PATH)")
-    rows = summarize(db)
+    rows = summarize_ratings(db)
     if not rows:
         raise UserError(f"{db}: no ratings yet")
-    table = markdown_table(rows)
+    table = ratings_table(rows)
     print(table)
     out = Path(args.out) if args.out else db.resolve().parent
     out.mkdir(parents=True, exist_ok=True)
