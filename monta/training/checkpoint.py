@@ -28,7 +28,7 @@ def save_checkpoint(out: Path, model: Any, optimizer: Any, scheduler: Any, state
 
     final, tmp = out / CHECKPOINT, out / f"{CHECKPOINT}.tmp"
     shutil.rmtree(tmp, ignore_errors=True)
-    model.save_pretrained(str(tmp))
+    model.save_pretrained(str(tmp), save_embedding_layers=False)  # no vocabulary check (a hub call for an id)
     torch.save(
         {"optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict(), "rng": torch.get_rng_state()},
         tmp / OPTIMIZER,

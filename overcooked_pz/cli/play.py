@@ -134,3 +134,4 @@ def run_export(args: argparse.Namespace) -> int:
     note = f" ({', '.join(f'{v} {k}' for k, v in left.items())} not exported; see --status, --include-aborted)" if left else ""
     print(f"wrote {n} game(s) to {args.out}{note}")
     return 0
+

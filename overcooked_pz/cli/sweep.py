@@ -60,7 +60,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         help="where the report goes (default: 'report' beside results.jsonl, else RESULTS_report)",
     )
     parser.add_argument("--no-report", action="store_true", help="skip the report at the end")
-    parser.add_argument("--dry-run", action="store_true", help="validate the config and list the episodes to run")
+    parser.add_argument("--dry-run", action="store_true", help="validate the config and its backend specs (models resolved, not loaded), list the episodes to run")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.set_defaults(func=run)
 
@@ -124,14 +124,22 @@ def _sigterm_as_interrupt() -> Iterator[None]:
 
 
 def _dry_run(config, output: Path, limit: int | None) -> int:
+    from monta.backends.registry import backend_specs, check_backend
     from overcooked_pz.harness.executors import pending_specs
     from overcooked_pz.harness.results import ResultsFile
 
+    checked = 0
+    for t, team in enumerate(config.teams):
+        for p, partner in enumerate(team.partners):
+            for where, spec in backend_specs(partner.params, f"teams[{t}].partners[{p}].params"):
+                check_backend(spec, where=where)
+                checked += 1
     pending = pending_specs(config, ResultsFile(output), limit)
     todo, skipped = pending.todo, pending.skipped
     print(
         f"{config.name}: {config.num_episodes} episodes ({len(config.teams)} teams x {len(config.layouts)} layouts x {len(config.clocks)} clocks x {len(config.seeds)} seeds), config hash {config.config_hash}"
     )
+    print(f"{checked} backend spec(s) resolved offline (no weights loaded)")
     print(f"{skipped} already in {output}; {len(todo)} to run")
     for line in pending.changed:
         print(f"  note: {line}")

@@ -11,6 +11,7 @@ from overcooked_pz.layout.files import (
     read_layout_file,
     read_overcooked_ai_dict,
     shipped_layout_paths,
+    unknown_layout_message,
 )
 from overcooked_pz.layout.model import Layout, LayoutError, adjacent_floor, describe_terrain, flood, parse_grid
 
@@ -30,4 +31,5 @@ __all__ = [
     "read_layout_file",
     "read_overcooked_ai_dict",
     "shipped_layout_paths",
+    "unknown_layout_message",
 ]

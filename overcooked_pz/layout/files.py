@@ -11,7 +11,7 @@ from __future__ import annotations
 import ast
 import difflib
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -247,6 +247,13 @@ def layout_names() -> list[str]:
 _CACHE: dict[str, Layout] = {}
 
 
+def unknown_layout_message(name: str, names: Sequence[str]) -> str:
+    """The one wording for a layout name not shipped: the 3 closest names, and where to see them all."""
+    close = difflib.get_close_matches(name, list(names), n=3, cutoff=0.5)
+    hint = f"; did you mean {', '.join(map(repr, close))}?" if close else ""
+    return f"unknown layout {name!r}{hint} ('overcooked-pz layouts list' shows all {len(names)})"
+
+
 def load_layout(name_or_path: str | Path | Layout) -> Layout:
     """A shipped layout by name, a layout file by path, or the given :class:`Layout` itself."""
     if isinstance(name_or_path, Layout):
@@ -260,9 +267,7 @@ def load_layout(name_or_path: str | Path | Layout) -> Layout:
     else:
         paths = shipped_layout_paths()
         if key not in paths:
-            names = sorted(paths)
-            close = difflib.get_close_matches(key, names, n=len(names), cutoff=0.0)
-            raise LayoutError(f"unknown layout {key!r}; shipped layouts, closest first: {', '.join(close)}")
+            raise LayoutError(unknown_layout_message(key, sorted(paths)))
         layout = read_layout_file(paths[key])
     _CACHE[key] = layout
     return layout
