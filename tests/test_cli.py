@@ -173,7 +173,7 @@ def test_play_export_counts_the_games_left_out(tmp_path: Path, capsys: pytest.Ca
     recorder.close()
     assert main(["play", "export", str(tmp_path / "games.sqlite"), "--out", str(tmp_path / "g.jsonl")]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[1] == "not exported: 1 running, 2 abandoned, 1 interrupted (add e.g. --status running to include them)"
+    assert out[0].endswith("(2 abandoned, 1 interrupted, 1 running not exported; see --status, --include-aborted)")
 
 
 def test_study_report_reads_the_db_as_given(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
