@@ -89,13 +89,31 @@ def _backend(spec: ModelBackend | Mapping[str, Any] | str | None) -> ModelBacken
 
 
 @lru_cache(maxsize=8)
-def generated_situations(n: int, seed: int, split: str) -> tuple[tuple[str, Situation], ...]:
-    """Oracle-balanced generated frames of one split, as (id, situation); cached per process."""
+def generated_situations(
+    n: int, seed: int, split: str, exclude_layouts: tuple[str, ...] = ()
+) -> tuple[tuple[str, Situation], ...]:
+    """Oracle-balanced generated frames of one split, as (id, situation); cached per process.
+    ``exclude_layouts``: kitchens never drawn from (the ones the monitor will be evaluated on)."""
     from overcooked_pz.scenarios.frame import frame_from_dict
     from overcooked_pz.scenarios.generate import GenerateConfig, generate
 
-    data = generate(GenerateConfig(n=n, seed=seed)).frames[split]
+    data = generate(GenerateConfig(n=n, seed=seed, exclude_layouts=exclude_layouts)).frames[split]
     return tuple((d["id"], frame_from_dict(d, d["id"]).situation) for d in data)
+
+
+BUILD_FIELDS = ("n", "seed", "exclude_layouts")
+
+
+def _build_options(build: Mapping[str, Any] | None) -> tuple[int, int, tuple[str, ...]]:
+    """``build: {n, seed, exclude_layouts}`` checked, every error naming the field."""
+    opts = dict(build or {})
+    for key in opts:
+        if key not in BUILD_FIELDS:
+            raise UserError(f"monitor.build.{key}: unknown field (known: {', '.join(BUILD_FIELDS)})")
+    exclude = opts.get("exclude_layouts") or []
+    if isinstance(exclude, str) or not all(isinstance(x, str) for x in exclude):
+        raise UserError(f"monitor.build.exclude_layouts: expected a list of layout names, got {exclude!r}")
+    return int(opts.get("n", 420)), int(opts.get("seed", 0)), tuple(exclude)
 
 
 class EmbeddingMonitor:
@@ -129,15 +147,19 @@ class EmbeddingMonitor:
         self.model_id = self.backend.backend_id
         self.view_version = VIEW_VERSION
         val: tuple[tuple[str, Situation], ...] = ()
+        self.train_layouts: tuple[str, ...] | None = None
+        """The kitchens the examples (and the calibration frames) come from; None: not recorded."""
         if path is not None and (build is None or (Path(path) / "monitor.json").exists()):
             examples, stored, self.top_k, self.weights = _read(Path(path), self.model_id, top_k, classifier)
             threshold = stored if threshold is None else threshold
+            self.train_layouts = _stored_layouts(Path(path))
         elif examples is None:
-            opts = dict(build or {})
-            n, seed = int(opts.get("n", 420)), int(opts.get("seed", 0))
-            examples = self.embed_examples(generated_situations(n, seed, "train"))
+            n, seed, exclude = _build_options(build)
+            train = generated_situations(n, seed, "train", exclude)
+            examples = self.embed_examples(train)
             if threshold is None and self.classifier == "nearest":
-                val = generated_situations(n, seed, "val")
+                val = generated_situations(n, seed, "val", exclude)
+            self.train_layouts = tuple(sorted({s.layout.name for _, s in train + val}))
         self._set_examples(examples)
         self.threshold = 0.0 if threshold is None else float(threshold)
         if val:
@@ -214,6 +236,7 @@ class EmbeddingMonitor:
             "classes": list(self.examples.classes),
             "ids": list(self.examples.ids),
             "dim": int(self.examples.vectors.shape[1]),
+            "train_layouts": None if self.train_layouts is None else list(self.train_layouts),
         }
         (out / "monitor.json").write_text(json.dumps(meta, indent=1))
         return out
@@ -227,6 +250,11 @@ class EmbeddingMonitor:
         except (OSError, ValueError) as exc:
             raise UserError(f"monitor.path: {folder}: cannot read a saved embedding monitor ({exc})") from None
         return cls(backend, path=str(folder), classifier=classifier)
+
+
+def _stored_layouts(folder: Path) -> tuple[str, ...] | None:
+    layouts = json.loads((folder / "monitor.json").read_text()).get("train_layouts")
+    return None if layouts is None else tuple(layouts)
 
 
 def _top_mean(sims: np.ndarray, k: int) -> np.ndarray:

@@ -79,6 +79,7 @@ def calibrate_monitor(
     margins, _ = monitor.scores(situations)
     result = calibrate_threshold(list(margins), [truth_class(s) != "none" for s in situations])
     monitor.threshold = result.threshold
+    monitor.train_layouts = tuple(sorted({f.layout_name for f in [*train, *val]}))
     folder = monitor.save(out)
     return {
         "out": str(folder),

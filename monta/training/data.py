@@ -40,10 +40,10 @@ def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = Fals
     from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
 
     spec = dict(config.data.generate or {})
-    unknown = set(spec) - {"n", "seed", "layouts", "jobs", "split"}
+    unknown = set(spec) - {"n", "seed", "layouts", "jobs", "split", "exclude_layouts"}
     if unknown:
         raise TrainConfigError(
-            f"data.generate.{sorted(unknown)[0]}: unknown field (known: n, seed, layouts, jobs, split)"
+            f"data.generate.{sorted(unknown)[0]}: unknown field (known: n, seed, layouts, jobs, split, exclude_layouts)"
         )
     target = Path(config.out) / "data"
     stamp = target / "generate.json"
@@ -55,6 +55,7 @@ def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = Fals
         seed=int(spec.get("seed", config.seed)),
         layouts=tuple(spec.get("layouts") or ()),
         jobs=int(spec.get("jobs", 1)),
+        exclude_layouts=tuple(spec.get("exclude_layouts") or ()),
         **({"split": tuple(spec["split"])} if "split" in spec else {}),
     )
     progress.message(f"generating {gen.n} frames (seed {gen.seed}) into {target}")

@@ -35,6 +35,7 @@ from typing import Any
 from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
+from overcooked_pz.harness.heldout import check_held_out
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
 from overcooked_pz.yaml_io import read_yaml
@@ -179,6 +180,7 @@ def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
         raise UserError("teams: required (a list of {name, partners: [{name: greedy}, {name: greedy}]})")
     teams = parse_teams(data["teams"])
     layouts = parse_layouts(data.get("layouts", ["cramped_room"]))
+    check_held_out(teams, layouts)
     horizon = _positive_int(data.get("horizon", 400), "horizon")
     old_dynamics = _bool(data.get("old_dynamics", False), "old_dynamics")
     _check_old_dynamics(layouts, old_dynamics)

@@ -61,6 +61,8 @@ class GenerateConfig:
     layouts: tuple[str, ...] = ()
     """Empty: the benchmark layouts with fluency below :data:`FLUENCY_LIMIT`."""
     jobs: int = 1
+    exclude_layouts: tuple[str, ...] = ()
+    """Layouts never drawn from (the evaluation kitchens of whatever learns from these frames)."""
 
 
 def parse_split(text: str) -> tuple[float, float, float]:
@@ -260,11 +262,26 @@ class GeneratedSet:
     manifest: dict[str, Any]
 
 
+def layout_pool(config: GenerateConfig) -> list[str]:
+    """The layouts a config draws from: its ``layouts`` (or the low-fluency ones) less the excluded."""
+    names = [n for n in (config.layouts or low_fluency_layouts()) if n not in config.exclude_layouts]
+    if not names:
+        raise GenerateError(f"exclude_layouts: {list(config.exclude_layouts)} leaves no layout to draw from")
+    return names
+
+
+def planned_layouts(config: GenerateConfig) -> dict[str, list[str]]:
+    """The layouts of each split :func:`generate` will use (the same seeded split, without drawing frames)."""
+    names = layout_pool(config)
+    support = {n: layout_support(n) for n in names}
+    return split_layouts(names, config.split, random.Random(config.seed), support)
+
+
 def generate(config: GenerateConfig, progress: Callable[[str], None] | None = None) -> GeneratedSet:
     """Every split's frames (as frame dicts, ``expected`` filled) and the manifest."""
     if config.n < len(oracle.LABEL_TYPES):
         raise GenerateError(f"--n: {config.n} is too small to hold every one of {len(oracle.LABEL_TYPES)} label types")
-    names = list(config.layouts) or low_fluency_layouts()
+    names = layout_pool(config)
     for name in names:
         load_layout(name)
     want = quotas(config.n, config.split)
@@ -290,6 +307,7 @@ def generate(config: GenerateConfig, progress: Callable[[str], None] | None = No
         "n": config.n,
         "split": list(config.split),
         "layouts": layouts,
+        "exclude_layouts": list(config.exclude_layouts),
         "counts": {s: {t: counts[s].get(t, 0) for t in oracle.LABEL_TYPES} for s in SPLITS},
         "totals": {s: len(frames[s]) for s in SPLITS},
         "candidates": tried,
@@ -350,8 +368,10 @@ __all__ = [
     "GenerateError",
     "GeneratedSet",
     "generate",
+    "layout_pool",
     "low_fluency_layouts",
     "parse_split",
+    "planned_layouts",
     "quotas",
     "sample_situation",
     "sample_state",

@@ -1,0 +1,63 @@
+# The paper's overall result on held-out kitchens: every learned module is built on layouts
+# disjoint from the evaluated ones (monta_07, monta_19, monta_27), and the sweep refuses to load
+# otherwise (overcooked_pz/harness/heldout.py). Ten seeds, paused and real time (each decision
+# lands after the wall time it really took: measured latencies).
+#
+#   overcooked-pz sweep configs/paper_overall_heldout.yaml --workers 2
+#   overcooked-pz report runs/paper_overall_heldout/results.jsonl --baseline GA+GA
+#
+# Agents (player 0) with a greedy partner (GA) or the instruction-following greedy partner (IG):
+# GA, SAA (SmolLM2-135M picks each next subtask), learned MonTA (MiniLM embedding monitor with the
+# logistic classifier, every tick, its examples generated on the low-fluency benchmark layouts
+# minus the evaluated ones; SmolLM2-135M subtask and path adapters, prompted, so they learn
+# nothing from any layout) and MonTA-oracle (planning-tool oracle modules: the reference).
+# Teams are listed fastest first, so an interrupted run (rerun the command to resume) has every
+# cheap team complete. The monitor's examples (n=2000, seed 0, about 5 minutes on 2 cores) are
+# built on first use and saved under runs/monitors/; build them once before a parallel sweep:
+#   python -c "from monta.monitors.embedding import EmbeddingMonitor as M; M({'kind': 'embedding', 'model': 'all-minilm-l6-v2', 'threads': 1}, path='runs/monitors/minilm_logistic_n2000_s0_heldout', build={'n': 2000, 'seed': 0, 'exclude_layouts': ['monta_07', 'monta_19', 'monta_27']}, classifier='logistic')"
+# Size: 6 teams x 3 layouts x 10 seeds x 2 clocks = 360 episodes, 180 of them with models (40-90 s
+# each on 2 shared CPU cores, about 1.5-2 hours with --workers 2); GA and MonTA-oracle episodes
+# take about a second. configs/paper_overall_heldout_n3.yaml is the first three seeds of it (same
+# output and episode keys: running it first, then this file, runs nothing twice).
+name: paper_overall_heldout
+teams:
+  - name: GA+GA
+    partners: [{name: greedy}, {name: greedy}]
+  - name: MonTA-oracle+GA
+    partners:
+      - name: monta
+        params: &oracle {monitor: oracle, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true}
+      - {name: greedy}
+  - name: MonTA-oracle+IG
+    partners:
+      - {name: monta, params: *oracle}
+      - {name: instructable}
+  - name: MonTA+GA
+    partners:
+      - name: monta
+        params: &monta
+          monitor:
+            kind: embedding
+            backend: {kind: embedding, model: all-minilm-l6-v2, threads: 1}
+            path: runs/monitors/minilm_logistic_n2000_s0_heldout
+            build: {n: 2000, seed: 0, exclude_layouts: [monta_07, monta_19, monta_27]}
+            classifier: logistic
+          subtask_adapter: {kind: llm, backend: {kind: local, model: smollm2-135m, threads: 1}}
+          path_adapter: {kind: llm, backend: {kind: local, model: smollm2-135m, threads: 1}}
+      - {name: greedy}
+  - name: MonTA+IG
+    partners:
+      - {name: monta, params: *monta}
+      - {name: instructable}
+  - name: SAA+GA
+    partners:
+      - name: saa
+        params: {backend: {kind: local, model: smollm2-135m, threads: 1}}
+      - {name: greedy}
+layouts: [monta_07, monta_19, monta_27]
+seeds: {n: 10}
+clocks:
+  - {mode: paused}
+  - {mode: realtime, tick_hz: 6.67, latency: measured}
+horizon: 400
+output: runs/paper_overall_heldout/results.jsonl

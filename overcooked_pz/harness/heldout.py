@@ -1,0 +1,115 @@
+"""Held-out evaluation kitchens: a sweep may not evaluate a learned module on a layout it learned from.
+
+Anything learned (embedding-monitor examples and thresholds, a calibrated monitor, a LoRA monitor
+or adapter) records the layouts it was built on: ``train_layouts`` in an embedding monitor's
+``monitor.json``, ``data.layouts`` (train and val) in a LoRA adapter's ``monta_adapter.json``.
+A monitor that is built on first use (``build: {n, seed, exclude_layouts}``) is checked against
+the layouts its build will draw (the generator's seeded split, computed without drawing frames).
+The split is a config field: ``exclude_layouts`` in a monitor's ``build`` and in a training
+config's ``data.generate``.
+
+The check walks every partner's parameters (any nesting), so it knows modules by their shape,
+not by the package that implements them: a mapping with ``adapter: DIR`` is a LoRA module, one
+with ``kind: embedding`` an embedding monitor. Prompted models (``kind: llm``), oracles and plain
+policies learn nothing and pass.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from overcooked_pz.errors import UserError
+
+ADAPTER_METADATA = "monta_adapter.json"
+MONITOR_METADATA = "monitor.json"
+LEARNING_SPLITS = ("train", "val")
+"""Splits a module learns from (val picks the threshold or the best checkpoint)."""
+
+
+class HeldOutError(UserError):
+    """A sweep evaluates a learned module on a layout it was trained on."""
+
+
+def _walk(value: Any, where: str) -> Iterator[tuple[str, Mapping[str, Any]]]:
+    if isinstance(value, Mapping):
+        yield where, value
+        for key, item in value.items():
+            yield from _walk(item, f"{where}.{key}")
+    elif isinstance(value, Sequence) and not isinstance(value, str):
+        for k, item in enumerate(value):
+            yield from _walk(item, f"{where}[{k}]")
+
+
+def _read_json(path: Path, where: str) -> dict[str, Any]:
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        raise HeldOutError(f"{where}: cannot read {path} ({exc})") from None
+    if not isinstance(data, dict):
+        raise HeldOutError(f"{where}: {path} is not a JSON object")
+    return data
+
+
+def _adapter_layouts(folder: Path, where: str) -> tuple[str, ...]:
+    meta = _read_json(folder / ADAPTER_METADATA, where)
+    by_split = (meta.get("data") or {}).get("layouts")
+    if not isinstance(by_split, Mapping):
+        raise HeldOutError(f"{where}: {folder} records no training layouts (data.layouts); retrain it")
+    return tuple(sorted({n for s in LEARNING_SPLITS for n in by_split.get(s, ())}))
+
+
+def _planned(build: Mapping[str, Any], where: str) -> tuple[str, ...]:
+    from overcooked_pz.scenarios.generate import GenerateConfig, planned_layouts
+
+    exclude = build.get("exclude_layouts") or ()
+    if isinstance(exclude, str) or not isinstance(exclude, Sequence):
+        raise HeldOutError(f"{where}.build.exclude_layouts: expected a list of layout names, got {exclude!r}")
+    config = GenerateConfig(n=int(build.get("n", 420)), seed=int(build.get("seed", 0)), exclude_layouts=tuple(exclude))
+    splits = planned_layouts(config)
+    return tuple(sorted({n for s in LEARNING_SPLITS for n in splits.get(s, ())}))
+
+
+def _embedding_layouts(spec: Mapping[str, Any], where: str) -> tuple[str, ...]:
+    path, build = spec.get("path"), spec.get("build")
+    if isinstance(path, str) and (Path(path) / MONITOR_METADATA).is_file():
+        stored = _read_json(Path(path) / MONITOR_METADATA, where).get("train_layouts")
+        if stored is None:
+            raise HeldOutError(
+                f"{where}.path: {path} records no training layouts (built before they were recorded); delete it to rebuild"
+            )
+        return tuple(stored)
+    if path is not None and build is None:
+        return ()  # nothing saved there: the monitor's own loading refuses it with its own line
+    return _planned(build if isinstance(build, Mapping) else {}, where)
+
+
+def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tuple[str, ...]]]:
+    """Every learned module inside a partner's ``params``: (its field, the layouts it learned from)."""
+    found: list[tuple[str, tuple[str, ...]]] = []
+    for at, spec in _walk(params, where):
+        adapter = spec.get("adapter")
+        if isinstance(adapter, str) and (Path(adapter) / ADAPTER_METADATA).is_file():
+            found.append((f"{at}.adapter", _adapter_layouts(Path(adapter), f"{at}.adapter")))
+        elif spec.get("kind") == "embedding" and "model" not in spec:  # a backend spec names a model
+            found.append((at, _embedding_layouts(spec, at)))
+    return found
+
+
+def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
+    """Refuse (one line) a sweep that evaluates a learned module on a layout it was trained on."""
+    evaluated = set(layouts)
+    for i, team in enumerate(teams):
+        for k, partner in enumerate(team.partners):
+            for at, learned in learned_layouts(partner.params, f"teams[{i}].partners[{k}].params"):
+                overlap = sorted(evaluated & set(learned))
+                if overlap:
+                    raise HeldOutError(
+                        f"{at}: trained on {', '.join(overlap)}, which this sweep evaluates "
+                        f"(team {team.name!r}); build it with exclude_layouts: {sorted(evaluated)}"
+                    )
+
+
+__all__ = ["HeldOutError", "check_held_out", "learned_layouts"]

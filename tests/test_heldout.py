@@ -1,0 +1,79 @@
+"""The held-out rule: a sweep refuses a learned module trained on a layout it evaluates."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from overcooked_pz.harness.config import parse_config
+from overcooked_pz.harness.heldout import HeldOutError, learned_layouts
+
+
+def _sweep(monitor: dict, layouts: list[str]) -> dict:
+    return {
+        "name": "t",
+        "teams": [{"name": "MonTA+GA", "partners": [{"name": "monta", "params": {"monitor": monitor}}, "greedy"]}],
+        "layouts": layouts,
+    }
+
+
+def _saved_monitor(folder: Path, layouts: list[str] | None) -> str:
+    folder.mkdir(parents=True)
+    (folder / "monitor.json").write_text(json.dumps({"kind": "embedding", "train_layouts": layouts}))
+    return str(folder)
+
+
+def test_sweep_refuses_monitor_trained_on_an_evaluated_layout(tmp_path: Path) -> None:
+    path = _saved_monitor(tmp_path / "m", ["monta_19", "monta_21"])
+    with pytest.raises(HeldOutError, match=r"params\.monitor: trained on monta_19, which this sweep evaluates"):
+        parse_config(_sweep({"kind": "embedding", "path": path}, ["monta_07", "monta_19"]))
+
+
+def test_sweep_accepts_monitor_trained_on_other_layouts(tmp_path: Path) -> None:
+    path = _saved_monitor(tmp_path / "m", ["monta_21", "monta_22"])
+    config = parse_config(_sweep({"kind": "embedding", "path": path}, ["monta_07", "monta_19"]))
+    assert config.layouts == ("monta_07", "monta_19")
+
+
+def test_monitor_without_recorded_layouts_is_refused(tmp_path: Path) -> None:
+    path = _saved_monitor(tmp_path / "m", None)
+    with pytest.raises(HeldOutError, match="records no training layouts"):
+        parse_config(_sweep({"kind": "embedding", "path": path, "build": {"n": 420}}, ["monta_07"]))
+
+
+def test_sweep_refuses_lora_adapter_trained_on_an_evaluated_layout(tmp_path: Path) -> None:
+    adapter = tmp_path / "a"
+    adapter.mkdir()
+    meta = {"data": {"layouts": {"train": ["monta_27"], "val": ["monta_20"], "test": ["monta_07"]}}}
+    (adapter / "monta_adapter.json").write_text(json.dumps(meta))
+    with pytest.raises(HeldOutError, match=r"path_adapter\.adapter: trained on monta_27"):
+        parse_config(
+            {
+                "teams": [{"partners": [{"name": "monta", "params": {"path_adapter": {"kind": "lora", "adapter": str(adapter)}}}, "greedy"]}],
+                "layouts": ["monta_27"],
+            }
+        )
+
+
+def test_lora_adapter_test_split_layouts_do_not_count(tmp_path: Path) -> None:
+    adapter = tmp_path / "a"
+    adapter.mkdir()
+    (adapter / "monta_adapter.json").write_text(json.dumps({"data": {"layouts": {"train": ["monta_21"], "test": ["monta_07"]}}}))
+    found = learned_layouts({"path_adapter": {"kind": "lora", "adapter": str(adapter)}}, "p")
+    assert found == [("p.path_adapter.adapter", ("monta_21",))]
+
+
+def test_build_on_first_use_is_checked_against_its_planned_split() -> None:
+    with pytest.raises(HeldOutError, match="build it with exclude_layouts"):
+        parse_config(_sweep({"kind": "embedding", "build": {"n": 420, "seed": 0}}, ["monta_19", "monta_27"]))
+    held_out = {"kind": "embedding", "build": {"n": 420, "seed": 0, "exclude_layouts": ["monta_19", "monta_27"]}}
+    assert parse_config(_sweep(held_out, ["monta_19", "monta_27"])).layouts == ("monta_19", "monta_27")
+
+
+def test_shipped_paper_overall_configs_pass_the_check() -> None:
+    from overcooked_pz.harness.config import load_config
+
+    for name in ("paper_overall", "paper_overall_heldout"):
+        assert load_config(Path("configs") / f"{name}.yaml").layouts == ("monta_07", "monta_19", "monta_27")
