@@ -18,7 +18,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         help="summarize a results file: table, CSV, plots",
         description=(
             "Print the mean ± std score per team and layout (layouts by teaming fluency, most fluent "
-            "first) as Markdown, and write report.md, summary.csv, score_vs_fluency.png and, when "
+            "first) as Markdown, then the mean with its seeded 95% bootstrap interval and n, marked where "
+            "it differs significantly from --baseline (paired permutation test), and write report.md, "
+            "summary.csv, score_vs_fluency.png, score_against_fluency.png (4+ layouts) and, when "
             "policies recorded latencies, latency_hist.png."
         ),
     )
@@ -26,6 +28,13 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--out", default=None, help="report folder (default: 'report' beside results.jsonl, else RESULTS_report)"
     )
+    parser.add_argument(
+        "--baseline",
+        default=None,
+        metavar="TEAM",
+        help="team the significance marks compare against (default: GA+GA if present, else the first team)",
+    )
+    parser.add_argument("--seed", type=int, default=0, help="seed of the bootstrap and permutation resampling (default 0)")
     parser.set_defaults(func=run)
 
 
@@ -60,7 +69,8 @@ def run(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
     out = Path(args.out) if args.out else default_report_dir(path)
-    report = write_report(records, out, title=path.parent.name if path.stem == "results" else path.stem)
+    title = path.parent.name if path.stem == "results" else path.stem
+    report = write_report(records, out, title=title, baseline=args.baseline, seed=args.seed)
     print(report.table)
     print()
     print("wrote " + ", ".join(str(f) for f in report.files))

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.harness.intervals import ALPHA, bootstrap_interval, compare
 from overcooked_pz.tables import markdown_table
 
 
@@ -170,6 +171,56 @@ def _spearman(xs: Sequence[float], ys: Sequence[float]) -> float | None:
     return sum((a - mx) * (b - my) for a, b in zip(rx, ry)) / (sx * sy)
 
 
+def seed_scores(records: Sequence[Mapping[str, Any]]) -> dict[tuple[str, str, str], dict[int, float]]:
+    """Score by seed per (team, clock, layout): what the intervals and tests resample."""
+    out: dict[tuple[str, str, str], dict[int, float]] = defaultdict(dict)
+    for rec in records:
+        out[(rec["team"], rec["clock"], rec["layout"])][int(rec["seed"])] = float(rec["score"])
+    return dict(out)
+
+
+def default_baseline(cells: Sequence[Cell]) -> str:
+    """``GA+GA`` when the sweep has it (the paper's baseline), else the first team."""
+    teams = [t for t, _ in row_labels(cells)]
+    return "GA+GA" if "GA+GA" in teams else teams[0]
+
+
+def interval_table(records: Sequence[Mapping[str, Any]], baseline: str | None = None, seed: int = 0) -> str:
+    """Mean score, seeded 95% bootstrap interval and n per team (and clock) and layout, one row per
+    team; ▲/▼ where a team differs from ``baseline`` on that layout and clock by a two-sided
+    permutation test at p < 0.05 (paired by seed)."""
+    cells = summarize_scores(records)
+    baseline = baseline or default_baseline(cells)
+    rows = row_labels(cells)
+    if baseline not in {t for t, _ in rows}:
+        raise UserError(f"--baseline: no team {baseline!r} in the results (teams: {', '.join(dict.fromkeys(t for t, _ in rows))})")
+    scores = seed_scores(records)
+    layouts = layout_order(cells)
+    several_clocks = len({c for _, c in rows}) > 1
+
+    def value(team: str, clock: str, layout: str) -> str:
+        per_seed = scores.get((team, clock, layout))
+        if not per_seed:
+            return ""
+        xs = list(per_seed.values())
+        lo, hi = bootstrap_interval(xs, seed=seed)
+        text = f"{sum(xs) / len(xs):.1f} [{lo:.1f}, {hi:.1f}] ({len(xs)})"
+        base = scores.get((baseline, clock, layout))
+        if team != baseline and base:
+            text += compare(per_seed, base, seed=seed).mark
+        return text
+
+    fluency = {c.layout: c.fluency for c in cells}
+    head = ["team", *(["clock"] if several_clocks else [])]
+    header = head + [f"{n} ({fluency[n]:.2f})" if fluency[n] is not None else n for n in layouts]
+    body = [[t, *([c] if several_clocks else []), *(value(t, c, n) for n in layouts)] for t, c in rows]
+    caption = (
+        f"Mean score [95% bootstrap interval of the mean, seed {seed}] (n seeds); ▲/▼: above/below {baseline} "
+        f"on that layout and clock, two-sided paired permutation test p < {ALPHA:g}."
+    )
+    return f"{caption}\n\n{markdown_table(header, body, [False] * len(head) + [True] * len(layouts))}"
+
+
 def write_csv(cells: Sequence[Cell], path: Path) -> Path:
     fields = list(Cell.__dataclass_fields__)
     order = {n: i for i, n in enumerate(layout_order(cells))}
@@ -258,6 +309,48 @@ def plot_score_vs_fluency(cells: Sequence[Cell], path: Path) -> Path | None:
     return path
 
 
+def plot_score_against_fluency(records: Sequence[Mapping[str, Any]], path: Path, seed: int = 0) -> Path | None:
+    """Mean score against the layout's teaming fluency (x is the fluency itself), a panel per clock,
+    one marker per team and layout with its 95% bootstrap interval: does a team keep its score as
+    the kitchen gets tighter? Written when at least 4 layouts have a fluency."""
+    cells = [c for c in summarize_scores(records) if c.fluency is not None]
+    if len({c.layout for c in cells}) < 4:
+        return None
+    scores = seed_scores(records)
+    plt = _pyplot()
+    clocks = list(dict.fromkeys(c.clock for c in cells))
+    teams = list(dict.fromkeys(c.team for c in cells))
+    fig, axes = plt.subplots(1, len(clocks), figsize=(6.5 * len(clocks), 4.8), sharey=True, squeeze=False)
+    for ax, clock in zip(axes[0], clocks):
+        for i, team in enumerate(teams):
+            mine = sorted((c for c in cells if c.team == team and c.clock == clock), key=lambda c: c.fluency or 0.0)
+            if not mine:
+                continue
+            bounds = [bootstrap_interval(list(scores[(team, clock, c.layout)].values()), seed=seed) for c in mine]
+            ax.errorbar(
+                [c.fluency for c in mine],
+                [c.mean for c in mine],
+                yerr=[[c.mean - lo for c, (lo, _) in zip(mine, bounds)], [hi - c.mean for c, (_, hi) in zip(mine, bounds)]],
+                fmt=MARKERS[i % len(MARKERS)],
+                markersize=5,
+                capsize=2,
+                alpha=0.85,
+                color=f"C{i % 10}",
+                label=f"{team} ({len(mine)} layouts, n={min(c.n for c in mine)}-{max(c.n for c in mine)})",
+            )
+        ax.set_title(f"clock: {clock}", fontsize="medium")
+        ax.set_xlabel("teaming fluency of the layout")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("score (mean, 95% bootstrap interval over seeds)")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(teams), 3), fontsize="small", frameon=False)
+    fig.suptitle("Score against teaming fluency")
+    fig.tight_layout(rect=(0, 0.08 + 0.04 * ((len(teams) - 1) // 3), 1, 1))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def latency_samples(records: Sequence[Mapping[str, Any]]) -> dict[str, list[float]]:
     """Latencies by ``team / module [clock]`` (players' prefixes dropped), over every record."""
     out: dict[str, list[float]] = defaultdict(list)
@@ -306,8 +399,16 @@ class Report:
     files: tuple[Path, ...]
 
 
-def write_report(records: Sequence[Mapping[str, Any]], out_dir: str | Path, title: str = "Results") -> Report:
-    """report.md, summary.csv, score_vs_fluency.png and latency_hist.png (when there are latencies)."""
+def write_report(
+    records: Sequence[Mapping[str, Any]],
+    out_dir: str | Path,
+    title: str = "Results",
+    baseline: str | None = None,
+    seed: int = 0,
+) -> Report:
+    """report.md (the score table, then the bootstrap-interval table with significance marks
+    against ``baseline``), summary.csv, score_vs_fluency.png, score_against_fluency.png (4+
+    layouts) and latency_hist.png (when there are latencies)."""
     if not records:
         raise UserError("no records to report")
     out = Path(out_dir)
@@ -321,10 +422,11 @@ def write_report(records: Sequence[Mapping[str, Any]], out_dir: str | Path, titl
         f"{episodes} episode{'' if episodes == 1 else 's'}; each cell is the score's mean ± std (episodes) over seeds, "
         "layouts by teaming fluency (in brackets), most fluent first."
     )
-    table = f"{caption}\n\n{score_table(cells)}"
+    table = f"{caption}\n\n{score_table(cells)}\n\n{interval_table(records, baseline, seed)}"
     files = [out / "report.md", write_csv(cells, out / "summary.csv")]
     plots = [
         plot_score_vs_fluency(cells, out / "score_vs_fluency.png"),
+        plot_score_against_fluency(records, out / "score_against_fluency.png", seed),
         plot_latency_histograms(records, out / "latency_hist.png"),
     ]
     files += [p for p in plots if p is not None]
