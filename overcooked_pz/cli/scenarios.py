@@ -1,7 +1,8 @@
 """``overcooked-pz scenarios``: the fine-grained benchmark's frames.
 
 ``generate`` writes a balanced, layout-split set; ``show`` draws a frame like the paper's figure;
-``label`` prints the oracle's label; ``list`` tabulates a folder of frames.
+``label`` prints the oracle's label; ``list`` tabulates a folder of frames; ``harvest`` keeps the
+conflict and deadlock moments of played games (:mod:`overcooked_pz.scenarios.harvest`).
 """
 
 from __future__ import annotations
@@ -65,6 +66,20 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     lab.add_argument("--alternatives", type=int, default=5, help="alternatives to print (default 5; -1 all)")
     lab.set_defaults(func=_label)
 
+    har = sub.add_parser(
+        "harvest",
+        help="play games and keep their conflict and deadlock moments as labelled frames",
+        description=(
+            "Play a sweep-like CONFIG (teams, layouts, seeds, horizon) plus a harvest: section, keep the "
+            "ticks where a conflict or a deadlock arises, label them (oracle), drop exact, mirror and near "
+            "duplicates, split by layout and write OUT/{train,val,test} and OUT/manifest.json."
+        ),
+    )
+    har.add_argument("config", metavar="CONFIG", help="harvest YAML (e.g. configs/harvest_live.yaml)")
+    har.add_argument("--out", default=None, help="output folder (default: the config's harvest.out)")
+    har.add_argument("--quiet", action="store_true", help="no progress bar")
+    har.set_defaults(func=_harvest)
+
     lst = sub.add_parser("list", help="table of the frames in a folder or file")
     lst.add_argument("path", metavar="DIR", help="a frame folder or file")
     lst.add_argument("--oracle", action="store_true", help="recompute each label (default: the stored expected type)")
@@ -102,6 +117,36 @@ def _generate(args: argparse.Namespace) -> int:
             + "  ".join(f"{t}={c}" for t, c in counts.items())
             + f"  layouts: {', '.join(m['layouts'][split])}"
         )
+    return 0
+
+
+def _harvest(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from overcooked_pz.harness.runner import episodes
+    from overcooked_pz.progress import Progress
+    from overcooked_pz.scenarios.generate import write_set
+    from overcooked_pz.scenarios.harvest import harvest, load_harvest_config
+
+    config = load_harvest_config(args.config)
+    if args.out:
+        config = replace(config, settings=replace(config.settings, out=args.out))
+    total = len(episodes(config.sweep))
+    progress = None if args.quiet else Progress.on_stderr(total, unit="games")
+    try:
+        result = harvest(config, progress=progress)
+    finally:
+        if progress is not None:
+            progress.close()
+    root = write_set(result, config.settings.out)
+    m = result.manifest
+    print(
+        f"wrote {sum(m['totals'].values())} live frames to {root} from {total} games: "
+        + ", ".join(f"{s} {n}" for s, n in m["totals"].items())
+        + f"; moments {m['moments']}, duplicates dropped {m['duplicates']}, unlabelled {m['unlabelled']}"
+    )
+    for split, counts in m["counts"].items():
+        print(f"  {split:<5} " + "  ".join(f"{t}={c}" for t, c in counts.items() if c) + f"  layouts: {', '.join(m['layouts'][split])}")
     return 0
 
 

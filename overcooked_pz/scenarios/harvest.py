@@ -1,0 +1,422 @@
+"""Harvested live frames: the moments of real games where a conflict or a deadlock arises.
+
+``overcooked-pz scenarios harvest CONFIG`` plays a sweep-like config (teams, layouts, seeds,
+horizon: read by :func:`overcooked_pz.harness.config.parse_config`, so it is validated the way
+a sweep is) with an extra ``harvest:`` section, and keeps two kinds of moment per game:
+
+* **conflict onset**: the tick where the oracle's monitor (:func:`oracle.assess`) starts saying
+  "adapt" for the situation with both goals inferred the way MonTA infers its partner's
+  (:meth:`Situation.from_game`); the ticks after it, while the conflict lasts, are the same moment;
+* **deadlock onset**: the tick where neither player has progressed for ``deadlock_ticks`` ticks
+  (each stayed within two cells and kept its held item, and no pot changed) while both have goals.
+
+Each moment is labelled by one function (:data:`LABELLERS`, chosen by ``labeller:``), kept when
+the label is resolvable, then de-duplicated: *exact* (same layout, players, goals, robot,
+objects), *mirror* (the same moment with the two players' roles swapped) and *near* (same layout,
+held items, pot contents, goals and robot, every player within ``tolerance`` cells, Manhattan,
+of a kept frame). The layouts are then split into disjoint train/val/test sets, so a module can
+learn from live frames without ever seeing its evaluation kitchens.
+"""
+
+from __future__ import annotations
+
+import random
+from collections import Counter, defaultdict
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+from overcooked_pz.errors import UserError
+from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.frame import Situation, make_frame
+from overcooked_pz.scenarios.generate import SPLITS, GeneratedSet
+from overcooked_pz.state import OvercookedState
+from overcooked_pz.tasks import Subtask, greedy_subtask
+from overcooked_pz.yaml_io import read_yaml
+
+HARVEST_FIELDS = (
+    "out",
+    "deadlock_ticks",
+    "tolerance",
+    "split",
+    "split_seed",
+    "test_layouts",
+    "robot",
+    "labeller",
+    "max_per_type",
+)
+
+Labeller = Callable[[Situation], "Mapping[str, Any] | None"]
+"""A moment's label as the frame's ``expected`` summary (with ``type``), or None to drop it."""
+
+
+def oracle_labeller(situation: Situation) -> Mapping[str, Any] | None:
+    """The planning oracle's label of the moment (None when it cannot resolve it)."""
+    label = oracle.label(situation, with_cbs=False)
+    return label.summary() if label.resolvable else None
+
+
+LABELLERS: dict[str, Labeller] = {"oracle": oracle_labeller}
+"""Labellers by config name; a counterfactual (simulating) labeller registers here."""
+
+
+class HarvestError(UserError):
+    """A bad harvest config: the message names the file and field."""
+
+
+# ----------------------------------------------------------------------------- config
+@dataclass(frozen=True)
+class HarvestSettings:
+    out: str = "runs/harvest"
+    deadlock_ticks: int = 8
+    tolerance: int = 1
+    split: tuple[float, float, float] = (0.6, 0.2, 0.2)
+    split_seed: int = 0
+    test_layouts: tuple[str, ...] = ()
+    """Layouts whose frames always go to test (e.g. a sweep's evaluation kitchens, so nothing
+    learned from the train split ever saw them); the rest are split by ``split``."""
+    robot: int = 0
+    labeller: str = "oracle"
+    max_per_type: int | None = None
+    """Keep at most this many frames of each label type (the first found), for a balanced set."""
+
+
+@dataclass(frozen=True)
+class HarvestConfig:
+    sweep: Any
+    """The :class:`~overcooked_pz.harness.config.SweepConfig` of the games to play."""
+    settings: HarvestSettings
+
+
+def _int(value: Any, where: str, low: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < low:
+        raise HarvestError(f"{where}: expected an integer >= {low}, got {value!r}")
+    return value
+
+
+def parse_settings(data: Any) -> HarvestSettings:
+    """The ``harvest:`` section, every error naming the field."""
+    if data is None:
+        return HarvestSettings()
+    if not isinstance(data, Mapping):
+        raise HarvestError(f"harvest: expected a mapping of {', '.join(HARVEST_FIELDS)}, got {data!r}")
+    for key in data:
+        if key not in HARVEST_FIELDS:
+            raise HarvestError(f"harvest.{key}: unknown field (known: {', '.join(HARVEST_FIELDS)})")
+    out = data.get("out", HarvestSettings.out)
+    if not isinstance(out, str) or not out:
+        raise HarvestError(f"harvest.out: expected a folder path, got {out!r}")
+    split = data.get("split", list(HarvestSettings.split))
+    if (
+        not isinstance(split, Sequence)
+        or isinstance(split, str)
+        or len(split) != 3
+        or not all(isinstance(x, (int, float)) and not isinstance(x, bool) and x >= 0 for x in split)
+        or sum(split) <= 0
+    ):
+        raise HarvestError(f"harvest.split: expected three non-negative ratios [train, val, test], got {split!r}")
+    labeller = data.get("labeller", "oracle")
+    if labeller not in LABELLERS:
+        raise HarvestError(f"harvest.labeller: {labeller!r} is not one of {', '.join(LABELLERS)}")
+    robot = _int(data.get("robot", 0), "harvest.robot", 0)
+    if robot > 1:
+        raise HarvestError(f"harvest.robot: expected 0 or 1, got {robot!r}")
+    cap = data.get("max_per_type")
+    pinned = data.get("test_layouts") or []
+    if isinstance(pinned, str) or not isinstance(pinned, Sequence) or not all(isinstance(x, str) for x in pinned):
+        raise HarvestError(f"harvest.test_layouts: expected a list of layout names, got {pinned!r}")
+    total = float(sum(split))
+    return HarvestSettings(
+        out=out,
+        deadlock_ticks=_int(data.get("deadlock_ticks", HarvestSettings.deadlock_ticks), "harvest.deadlock_ticks", 2),
+        tolerance=_int(data.get("tolerance", HarvestSettings.tolerance), "harvest.tolerance", 0),
+        split=(split[0] / total, split[1] / total, split[2] / total),
+        split_seed=_int(data.get("split_seed", 0), "harvest.split_seed", 0),
+        test_layouts=tuple(pinned),
+        robot=robot,
+        labeller=labeller,
+        max_per_type=None if cap is None else _int(cap, "harvest.max_per_type", 1),
+    )
+
+
+def load_harvest_config(path: str | Path) -> HarvestConfig:
+    """A sweep YAML (teams, layouts, seeds, horizon) plus a ``harvest:`` section."""
+    from overcooked_pz.harness.config import parse_config
+
+    path = Path(path)
+    data = read_yaml(path)
+    if not isinstance(data, Mapping):
+        raise HarvestError(f"{path}: expected a mapping at the top level")
+    rest = {k: v for k, v in data.items() if k != "harvest"}
+    try:
+        return HarvestConfig(parse_config(rest, default_name=path.stem), parse_settings(data.get("harvest")))
+    except UserError as exc:
+        raise HarvestError(f"{path}: {exc}") from None
+
+
+# ----------------------------------------------------------------------------- moments
+@dataclass(frozen=True)
+class Moment:
+    tick: int
+    kind: str
+    """``conflict`` or ``deadlock``."""
+    situation: Situation
+
+
+def _pots(layout: Layout, state: OvercookedState) -> tuple[Any, ...]:
+    return tuple(state.objects.get(p) for p in layout.pots)
+
+
+def _stalled(layout: Layout, window: Sequence[OvercookedState]) -> bool:
+    """Neither player got anywhere over ``window``: each stayed within two cells with the same
+    held item, and the pots did not change."""
+    pots = {repr(_pots(layout, s)) for s in window}
+    if len(pots) > 1:
+        return False
+    for i in range(len(window[0].players)):
+        if len({s.players[i].position for s in window}) > 2 or len({repr(s.players[i].held) for s in window}) > 1:
+            return False
+    return True
+
+
+def _standin() -> Callable[[Layout, OvercookedState, int], Subtask | None] | None:
+    """The live-situation model's goal for an agent with no greedy subtask (idle), where that
+    model is installed (:mod:`overcooked_pz.scenarios.live`); without it such moments are skipped."""
+    try:
+        from overcooked_pz.scenarios.live import standin_goal
+    except ImportError:
+        return None
+    return standin_goal
+
+
+def live_situation(layout: Layout, state: OvercookedState, robot: int = 0) -> Situation | None:
+    """The moment as the monitor sees it: each player's greedy subtask, an idle player's stand-in
+    goal; None when a player has no goal at all."""
+    standin = _standin()
+    goals = []
+    for i in range(len(state.players)):
+        goal = greedy_subtask(layout, state, i) or (standin(layout, state, i) if standin else None)
+        if goal is None:
+            return None
+        goals.append(goal)
+    return Situation(layout, state, (goals[0], goals[1]), robot)
+
+
+def find_moments(
+    layout: Layout, states: Sequence[OvercookedState], robot: int = 0, deadlock_ticks: int = 8
+) -> Iterator[Moment]:
+    """The conflict and deadlock onsets of one game (states[t] is the state before tick t's actions)."""
+    conflict_before = False
+    stalled_before = False
+    for tick, state in enumerate(states):
+        situation = live_situation(layout, state, robot)
+        if situation is None:  # an agent with nothing it could do: nothing to judge
+            conflict_before = stalled_before = False
+            continue
+        conflict = oracle.assess(situation) is not None
+        if conflict and not conflict_before:
+            yield Moment(tick, "conflict", situation)
+        conflict_before = conflict
+        window = states[max(0, tick - deadlock_ticks) : tick + 1]
+        stalled = len(window) > deadlock_ticks and _stalled(layout, window)
+        if stalled and not stalled_before:
+            yield Moment(tick, "deadlock", situation)
+        stalled_before = stalled
+
+
+# ----------------------------------------------------------------------------- de-duplication
+def _swapped(situation: Situation) -> Situation:
+    """The same moment with the players' seats swapped (the robot stays the same person)."""
+    s = situation
+    state = s.state.with_players(tuple(reversed(s.state.players)))
+    return Situation(s.layout, state, (s.goals[1], s.goals[0]), 1 - s.robot)
+
+
+def _players_key(situation: Situation, positions: bool) -> str:
+    s = situation
+    robot, human = s.state.players[s.robot], s.state.players[s.human]
+    parts = [f"{p.held.name if p.held else '-'}" + (f"@{p.position}" if positions else "") for p in (robot, human)]
+    pots = ",".join(repr(s.state.objects.get(p)) for p in s.layout.pots)
+    return f"{s.layout.name}|{'|'.join(parts)}|{s.goals[s.robot]}|{s.goals[s.human]}|{pots}"
+
+
+def exact_key(situation: Situation) -> str:
+    """Seat-independent key: the robot's and the human's cells, facings, held items and goals,
+    every object; a moment and its mirror (seats swapped) share it."""
+    s = situation
+    robot, human = s.state.players[s.robot], s.state.players[s.human]
+    objects = sorted((str(k), repr(v)) for k, v in s.state.objects.items())
+    return f"{_players_key(s, True)}|{robot.orientation}|{human.orientation}|{objects}"
+
+
+def is_mirror(a: Situation, b: Situation) -> bool:
+    """``b`` is ``a`` with the seats swapped."""
+    return a.robot != b.robot and exact_key(a) == exact_key(b)
+
+
+def _distance(a: Situation, b: Situation) -> int:
+    pa = (a.state.players[a.robot].position, a.state.players[a.human].position)
+    pb = (b.state.players[b.robot].position, b.state.players[b.human].position)
+    return max(abs(x[0] - y[0]) + abs(x[1] - y[1]) for x, y in zip(pa, pb))
+
+
+class Deduplicator:
+    """Keeps the first of every group of duplicates; counts what it dropped and why."""
+
+    def __init__(self, tolerance: int = 1) -> None:
+        self.tolerance = tolerance
+        self.kept: dict[str, list[Situation]] = defaultdict(list)
+        """Kept situations by their position-free key (layout, held items, goals, pots)."""
+        self.exact: set[str] = set()
+        self.dropped: Counter[str] = Counter()
+
+    def add(self, situation: Situation) -> bool:
+        """True when ``situation`` is new (and now kept)."""
+        key = exact_key(situation)
+        bucket = self.kept[_players_key(situation, False)]
+        if key in self.exact:
+            same = next(s for s in bucket if exact_key(s) == key)
+            self.dropped["mirror" if is_mirror(same, situation) else "exact"] += 1
+            return False
+        if any(_distance(s, situation) <= self.tolerance for s in bucket):
+            self.dropped["near"] += 1
+            return False
+        self.exact.add(key)
+        bucket.append(situation)
+        return True
+
+
+# ----------------------------------------------------------------------------- splitting
+def split_by_layout(
+    layouts: Sequence[str], ratios: Sequence[float], seed: int, test: Sequence[str] = ()
+) -> dict[str, list[str]]:
+    """Disjoint, seeded layout lists per split: ``test`` layouts in test; of the others, with
+    enough layouts every split with a positive ratio gets at least one, the rest by ratio
+    (largest remainder)."""
+    pinned = sorted(set(layouts) & set(test))
+    names = sorted(set(layouts) - set(pinned))
+    random.Random(seed).shuffle(names)
+    wanted = [r > 0 for r in ratios]
+    sizes = [1 if w and len(names) >= sum(wanted) else 0 for w in wanted]
+    spare = len(names) - sum(sizes)
+    shares = [r * spare for r in ratios]
+    extra = [int(x) for x in shares]
+    for k in sorted(range(3), key=lambda k: (-(shares[k] - extra[k]), k))[: spare - sum(extra)]:
+        extra[k] += 1
+    out, start = {}, 0
+    for split, size in zip(SPLITS, (a + b for a, b in zip(sizes, extra))):
+        out[split] = sorted(names[start : start + size])
+        start += size
+    out["test"] = sorted(out["test"] + pinned)
+    return out
+
+
+# ----------------------------------------------------------------------------- the whole harvest
+def _states(record: Mapping[str, Any]) -> list[OvercookedState]:
+    return [OvercookedState.from_dict(d) for d in record["trajectory"]["states"]]
+
+
+def harvest(
+    config: HarvestConfig,
+    play: Callable[[Any], Mapping[str, Any]] | None = None,
+    progress: Any = None,
+) -> GeneratedSet:
+    """Play every episode of the config (recorded), collect, label and de-duplicate its moments,
+    split them by layout; ``play`` runs one :class:`EpisodeSpec` (default: the sweep runner)."""
+    from overcooked_pz.harness.runner import episodes, run_episode
+
+    settings = config.settings
+    label_of = LABELLERS[settings.labeller]
+    specs = [replace(spec, record=True) for spec in episodes(config.sweep)]
+    dedup = Deduplicator(settings.tolerance)
+    frames: list[dict[str, Any]] = []
+    found: Counter[str] = Counter()
+    unlabelled = capped = 0
+    types: Counter[str] = Counter()
+    for spec in specs:
+        record = (play or run_episode)(spec)
+        layout = load_layout(spec.layout)
+        for moment in find_moments(layout, _states(record), settings.robot, settings.deadlock_ticks):
+            found[moment.kind] += 1
+            if not dedup.add(moment.situation):
+                continue
+            expected = label_of(moment.situation)
+            if expected is None:
+                unlabelled += 1
+                continue
+            kind = str(expected["type"])
+            if settings.max_per_type is not None and types[kind] >= settings.max_per_type:
+                capped += 1
+                continue
+            types[kind] += 1
+            s = moment.situation
+            frame_id = f"live_{Path(spec.layout).stem}_{spec.team.name}_s{spec.seed}_t{moment.tick:03d}"
+            frame = make_frame(
+                _safe(frame_id),
+                s.layout,
+                s.state,
+                s.goals,
+                s.robot,
+                f"live {moment.kind} onset: {spec.team.name} seed {spec.seed} tick {moment.tick}",
+            )
+            frames.append({**frame.to_dict(), "expected": dict(expected)})
+        if progress is not None:
+            progress.update(1, postfix=f"{len(frames)} frames")
+    return _split(frames, settings, found, dedup, unlabelled, capped, config)
+
+
+def _safe(text: str) -> str:
+    return "".join(c if c.isalnum() or c in "_-" else "-" for c in text)
+
+
+def _split(
+    frames: list[dict[str, Any]],
+    settings: HarvestSettings,
+    found: Counter[str],
+    dedup: Deduplicator,
+    unlabelled: int,
+    capped: int,
+    config: HarvestConfig,
+) -> GeneratedSet:
+    layouts = split_by_layout([f["layout"] for f in frames], settings.split, settings.split_seed, settings.test_layouts)
+    where = {name: split for split, names in layouts.items() for name in names}
+    by_split: dict[str, list[dict[str, Any]]] = {s: [f for f in frames if where[f["layout"]] == s] for s in SPLITS}
+    manifest = {
+        "kind": "live",
+        "config": config.sweep.name,
+        "teams": [t.name for t in config.sweep.teams],
+        "seeds": list(config.sweep.seeds),
+        "horizon": config.sweep.horizon,
+        "labeller": settings.labeller,
+        "deadlock_ticks": settings.deadlock_ticks,
+        "tolerance": settings.tolerance,
+        "split": list(settings.split),
+        "test_layouts": list(settings.test_layouts),
+        "layouts": layouts,
+        "moments": dict(found),
+        "duplicates": dict(dedup.dropped),
+        "unlabelled": unlabelled,
+        "over_cap": capped,
+        "counts": {s: {t: sum(f["expected"]["type"] == t for f in by_split[s]) for t in oracle.LABEL_TYPES} for s in SPLITS},
+        "totals": {s: len(by_split[s]) for s in SPLITS},
+    }
+    return GeneratedSet(by_split, manifest)
+
+
+__all__ = [
+    "LABELLERS",
+    "Deduplicator",
+    "HarvestConfig",
+    "HarvestError",
+    "HarvestSettings",
+    "Moment",
+    "exact_key",
+    "find_moments",
+    "harvest",
+    "load_harvest_config",
+    "oracle_labeller",
+    "parse_settings",
+    "split_by_layout",
+]
