@@ -138,3 +138,32 @@ def test_cli_harvest_writes_the_set(tmp_path: Path, capsys: pytest.CaptureFixtur
     manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())
     assert manifest["kind"] == "live"
     assert "live frames" in capsys.readouterr().out
+
+
+LIVE = Path(__file__).resolve().parents[1] / "scenarios" / "live"
+
+
+def test_shipped_live_set_labels_are_the_oracles() -> None:
+    from overcooked_pz.scenarios.frame import load_frames
+
+    frames = load_frames(LIVE / "train") + load_frames(LIVE / "val") + load_frames(LIVE / "test")
+    wrong = [f.id for f in frames if (f.expected or {}).get("type") != oracle.label(f.situation, with_cbs=False).type]
+    assert wrong == []
+
+
+def test_shipped_live_set_keeps_paper_kitchens_out_of_training() -> None:
+    manifest = json.loads((LIVE / "manifest.json").read_text())
+    learned = set(manifest["layouts"]["train"]) | set(manifest["layouts"]["val"])
+    assert learned.isdisjoint({"monta_07", "monta_19", "monta_27"})
+
+
+def test_shipped_live_set_is_balanced_over_types() -> None:
+    manifest = json.loads((LIVE / "manifest.json").read_text())
+    assert max(max(c.values()) for c in manifest["counts"].values()) <= 6
+
+
+def test_balance_takes_layouts_in_turn() -> None:
+    from overcooked_pz.scenarios.harvest import balance
+
+    frames = [{"layout": name, "expected": {"type": "path_self"}, "k": k} for k, name in enumerate("AAAB")]
+    assert [f["k"] for f in balance(frames, 2)] == [0, 3]

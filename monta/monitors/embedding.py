@@ -101,11 +101,21 @@ def generated_situations(
     return tuple((d["id"], frame_from_dict(d, d["id"]).situation) for d in data)
 
 
-BUILD_FIELDS = ("n", "seed", "exclude_layouts")
+def live_situations(folder: str, split: str) -> tuple[tuple[str, Situation], ...]:
+    """Harvested live frames of one split (``overcooked-pz scenarios harvest``), as (id, situation)."""
+    from overcooked_pz.scenarios.frame import load_frames
+
+    path = Path(folder) / split
+    if not Path(folder).is_dir():
+        raise UserError(f"monitor.build.live: {folder} is not a folder of harvested frames")
+    return tuple((f.id, f.situation) for f in load_frames(path)) if path.is_dir() else ()
 
 
-def _build_options(build: Mapping[str, Any] | None) -> tuple[int, int, tuple[str, ...]]:
-    """``build: {n, seed, exclude_layouts}`` checked, every error naming the field."""
+BUILD_FIELDS = ("n", "seed", "exclude_layouts", "live")
+
+
+def _build_options(build: Mapping[str, Any] | None) -> tuple[int, int, tuple[str, ...], str | None]:
+    """``build: {n, seed, exclude_layouts, live}`` checked, every error naming the field."""
     opts = dict(build or {})
     for key in opts:
         if key not in BUILD_FIELDS:
@@ -113,15 +123,19 @@ def _build_options(build: Mapping[str, Any] | None) -> tuple[int, int, tuple[str
     exclude = opts.get("exclude_layouts") or []
     if isinstance(exclude, str) or not all(isinstance(x, str) for x in exclude):
         raise UserError(f"monitor.build.exclude_layouts: expected a list of layout names, got {exclude!r}")
-    return int(opts.get("n", 420)), int(opts.get("seed", 0)), tuple(exclude)
+    live = opts.get("live")
+    if live is not None and (not isinstance(live, str) or not live):
+        raise UserError(f"monitor.build.live: expected a folder of harvested frames, got {live!r}")
+    return int(opts.get("n", 420)), int(opts.get("seed", 0)), tuple(exclude), live
 
 
 class EmbeddingMonitor:
     """Nearest labelled examples by cosine similarity (see the module docstring).
 
-    Build from a saved folder (``path``), from generated frames (``build: {n, seed}``: the train
-    split gives the examples, the val split calibrates the threshold unless ``threshold`` is
-    given) or from an :class:`ExampleSet`. With both ``path`` and ``build``, the folder is loaded
+    Build from a saved folder (``path``), from generated frames (``build: {n, seed,
+    exclude_layouts, live}``: the train split, plus the harvested live frames' train split when
+    ``live`` names a harvest folder, gives the examples, the val splits calibrate the threshold
+    unless ``threshold`` is given) or from an :class:`ExampleSet`. With both ``path`` and ``build``, the folder is loaded
     when it holds a saved monitor, else built once and saved there (so a sweep builds it once).
     """
 
@@ -154,11 +168,12 @@ class EmbeddingMonitor:
             threshold = stored if threshold is None else threshold
             self.train_layouts = _stored_layouts(Path(path))
         elif examples is None:
-            n, seed, exclude = _build_options(build)
-            train = generated_situations(n, seed, "train", exclude)
+            n, seed, exclude, live = _build_options(build)
+            extra = {s: live_situations(live, s) if live else () for s in ("train", "val")}
+            train = generated_situations(n, seed, "train", exclude) + extra["train"]
             examples = self.embed_examples(train)
             if threshold is None and self.classifier == "nearest":
-                val = generated_situations(n, seed, "val", exclude)
+                val = generated_situations(n, seed, "val", exclude) + extra["val"]
             self.train_layouts = tuple(sorted({s.layout.name for _, s in train + val}))
         self._set_examples(examples)
         self.threshold = 0.0 if threshold is None else float(threshold)

@@ -3,8 +3,9 @@
 Anything learned (embedding-monitor examples and thresholds, a calibrated monitor, a LoRA monitor
 or adapter) records the layouts it was built on: ``train_layouts`` in an embedding monitor's
 ``monitor.json``, ``data.layouts`` (train and val) in a LoRA adapter's ``monta_adapter.json``.
-A monitor that is built on first use (``build: {n, seed, exclude_layouts}``) is checked against
-the layouts its build will draw (the generator's seeded split, computed without drawing frames).
+A monitor that is built on first use (``build: {n, seed, exclude_layouts, live}``) is checked
+against the layouts its build will draw (the generator's seeded split, computed without drawing
+frames) and, with ``live``, the harvested set's train and val layouts (its manifest).
 The split is a config field: ``exclude_layouts`` in a monitor's ``build`` and in a training
 config's ``data.generate``.
 
@@ -69,7 +70,19 @@ def _planned(build: Mapping[str, Any], where: str) -> tuple[str, ...]:
         raise HeldOutError(f"{where}.build.exclude_layouts: expected a list of layout names, got {exclude!r}")
     config = GenerateConfig(n=int(build.get("n", 420)), seed=int(build.get("seed", 0)), exclude_layouts=tuple(exclude))
     splits = planned_layouts(config)
-    return tuple(sorted({n for s in LEARNING_SPLITS for n in splits.get(s, ())}))
+    learned = {n for s in LEARNING_SPLITS for n in splits.get(s, ())}
+    live = build.get("live")
+    if isinstance(live, str):
+        learned |= _harvest_layouts(Path(live), f"{where}.build.live")
+    return tuple(sorted(learned))
+
+
+def _harvest_layouts(folder: Path, where: str) -> set[str]:
+    """The learning splits' layouts of a harvested frame set (its manifest)."""
+    by_split = _read_json(folder / "manifest.json", where).get("layouts")
+    if not isinstance(by_split, Mapping):
+        raise HeldOutError(f"{where}: {folder}/manifest.json records no layouts per split")
+    return {n for s in LEARNING_SPLITS for n in by_split.get(s, ())}
 
 
 def _embedding_layouts(spec: Mapping[str, Any], where: str) -> tuple[str, ...]:

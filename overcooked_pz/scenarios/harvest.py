@@ -8,7 +8,12 @@ a sweep is) with an extra ``harvest:`` section, and keeps two kinds of moment pe
   "adapt" for the situation with both goals inferred the way MonTA infers its partner's
   (:meth:`Situation.from_game`); the ticks after it, while the conflict lasts, are the same moment;
 * **deadlock onset**: the tick where neither player has progressed for ``deadlock_ticks`` ticks
-  (each stayed within two cells and kept its held item, and no pot changed) while both have goals.
+  (each stayed within two cells and kept its held item, and no pot changed) while both have goals;
+* optionally a **calm** moment every ``calm_every`` ticks (no conflict, no deadlock): the
+  negatives a monitor learning from live frames needs.
+
+An idle player (no greedy subtask) is judged by the live-situation model's stand-in goal where
+that model is installed (:mod:`overcooked_pz.scenarios.live`), else the moment is skipped.
 
 Each moment is labelled by one function (:data:`LABELLERS`, chosen by ``labeller:``), kept when
 the label is resolvable, then de-duplicated: *exact* (same layout, players, goals, robot,
@@ -46,6 +51,7 @@ HARVEST_FIELDS = (
     "robot",
     "labeller",
     "max_per_type",
+    "calm_every",
 )
 
 Labeller = Callable[[Situation], "Mapping[str, Any] | None"]
@@ -79,8 +85,12 @@ class HarvestSettings:
     learned from the train split ever saw them); the rest are split by ``split``."""
     robot: int = 0
     labeller: str = "oracle"
+    calm_every: int | None = None
+    """Also keep a calm moment (no conflict, no deadlock) every this many ticks: the negatives a
+    monitor learning from live frames needs; None: conflicts and deadlocks only."""
     max_per_type: int | None = None
-    """Keep at most this many frames of each label type (the first found), for a balanced set."""
+    """Per split, keep at most this many frames of each label type, taken round-robin over the
+    split's layouts (in game order within a layout): a set balanced over types and kitchens."""
 
 
 @dataclass(frozen=True)
@@ -138,6 +148,7 @@ def parse_settings(data: Any) -> HarvestSettings:
         robot=robot,
         labeller=labeller,
         max_per_type=None if cap is None else _int(cap, "harvest.max_per_type", 1),
+        calm_every=None if data.get("calm_every") is None else _int(data["calm_every"], "harvest.calm_every", 1),
     )
 
 
@@ -161,7 +172,7 @@ def load_harvest_config(path: str | Path) -> HarvestConfig:
 class Moment:
     tick: int
     kind: str
-    """``conflict`` or ``deadlock``."""
+    """``conflict``, ``deadlock`` or ``calm``."""
     situation: Situation
 
 
@@ -205,9 +216,14 @@ def live_situation(layout: Layout, state: OvercookedState, robot: int = 0) -> Si
 
 
 def find_moments(
-    layout: Layout, states: Sequence[OvercookedState], robot: int = 0, deadlock_ticks: int = 8
+    layout: Layout,
+    states: Sequence[OvercookedState],
+    robot: int = 0,
+    deadlock_ticks: int = 8,
+    calm_every: int | None = None,
 ) -> Iterator[Moment]:
-    """The conflict and deadlock onsets of one game (states[t] is the state before tick t's actions)."""
+    """The conflict and deadlock onsets of one game (states[t] is the state before tick t's
+    actions), and with ``calm_every`` a calm moment every that many ticks."""
     conflict_before = False
     stalled_before = False
     for tick, state in enumerate(states):
@@ -223,6 +239,8 @@ def find_moments(
         stalled = len(window) > deadlock_ticks and _stalled(layout, window)
         if stalled and not stalled_before:
             yield Moment(tick, "deadlock", situation)
+        elif calm_every and not (conflict or stalled) and tick % calm_every == 0:
+            yield Moment(tick, "calm", situation)
         stalled_before = stalled
 
 
@@ -313,6 +331,24 @@ def split_by_layout(
     return out
 
 
+def balance(frames: Sequence[dict[str, Any]], cap: int) -> list[dict[str, Any]]:
+    """At most ``cap`` frames per label type, round-robin over layouts (sorted), game order within
+    a layout; the kept frames stay in their original order."""
+    keep: set[int] = set()
+    for kind in dict.fromkeys(f["expected"]["type"] for f in frames):
+        queues: dict[str, list[int]] = defaultdict(list)
+        for k, f in enumerate(frames):
+            if f["expected"]["type"] == kind:
+                queues[f["layout"]].append(k)
+        chosen: list[int] = []
+        while len(chosen) < cap and any(queues.values()):
+            for name in sorted(queues):
+                if queues[name] and len(chosen) < cap:
+                    chosen.append(queues[name].pop(0))
+        keep.update(chosen)
+    return [f for k, f in enumerate(frames) if k in keep]
+
+
 # ----------------------------------------------------------------------------- the whole harvest
 def _states(record: Mapping[str, Any]) -> list[OvercookedState]:
     return [OvercookedState.from_dict(d) for d in record["trajectory"]["states"]]
@@ -333,12 +369,12 @@ def harvest(
     dedup = Deduplicator(settings.tolerance)
     frames: list[dict[str, Any]] = []
     found: Counter[str] = Counter()
-    unlabelled = capped = 0
-    types: Counter[str] = Counter()
+    unlabelled = 0
     for spec in specs:
         record = (play or run_episode)(spec)
         layout = load_layout(spec.layout)
-        for moment in find_moments(layout, _states(record), settings.robot, settings.deadlock_ticks):
+        moments = find_moments(layout, _states(record), settings.robot, settings.deadlock_ticks, settings.calm_every)
+        for moment in moments:
             found[moment.kind] += 1
             if not dedup.add(moment.situation):
                 continue
@@ -346,11 +382,6 @@ def harvest(
             if expected is None:
                 unlabelled += 1
                 continue
-            kind = str(expected["type"])
-            if settings.max_per_type is not None and types[kind] >= settings.max_per_type:
-                capped += 1
-                continue
-            types[kind] += 1
             s = moment.situation
             frame_id = f"live_{Path(spec.layout).stem}_{spec.team.name}_s{spec.seed}_t{moment.tick:03d}"
             frame = make_frame(
@@ -359,12 +390,12 @@ def harvest(
                 s.state,
                 s.goals,
                 s.robot,
-                f"live {moment.kind} onset: {spec.team.name} seed {spec.seed} tick {moment.tick}",
+                f"live {moment.kind}{'' if moment.kind == 'calm' else ' onset'}: {spec.team.name} seed {spec.seed} tick {moment.tick}",
             )
             frames.append({**frame.to_dict(), "expected": dict(expected)})
         if progress is not None:
             progress.update(1, postfix=f"{len(frames)} frames")
-    return _split(frames, settings, found, dedup, unlabelled, capped, config)
+    return _split(frames, settings, found, dedup, unlabelled, config)
 
 
 def _safe(text: str) -> str:
@@ -377,12 +408,16 @@ def _split(
     found: Counter[str],
     dedup: Deduplicator,
     unlabelled: int,
-    capped: int,
     config: HarvestConfig,
 ) -> GeneratedSet:
     layouts = split_by_layout([f["layout"] for f in frames], settings.split, settings.split_seed, settings.test_layouts)
     where = {name: split for split, names in layouts.items() for name in names}
     by_split: dict[str, list[dict[str, Any]]] = {s: [f for f in frames if where[f["layout"]] == s] for s in SPLITS}
+    capped = 0
+    if settings.max_per_type is not None:
+        for split, kept in by_split.items():
+            by_split[split] = balance(kept, settings.max_per_type)
+            capped += len(kept) - len(by_split[split])
     manifest = {
         "kind": "live",
         "config": config.sweep.name,
@@ -412,6 +447,7 @@ __all__ = [
     "HarvestError",
     "HarvestSettings",
     "Moment",
+    "balance",
     "exact_key",
     "find_moments",
     "harvest",
