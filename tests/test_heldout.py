@@ -10,6 +10,8 @@ import pytest
 from overcooked_pz.harness.config import parse_config
 from overcooked_pz.harness.heldout import HeldOutError, learned_layouts
 
+CONFIGS = Path(__file__).resolve().parents[1] / "configs"
+
 
 def _sweep(monitor: dict, layouts: list[str]) -> dict:
     return {
@@ -75,5 +77,12 @@ def test_build_on_first_use_is_checked_against_its_planned_split() -> None:
 def test_shipped_paper_overall_configs_pass_the_check() -> None:
     from overcooked_pz.harness.config import load_config
 
-    for name in ("paper_overall", "paper_overall_heldout"):
-        assert load_config(Path("configs") / f"{name}.yaml").layouts == ("monta_07", "monta_19", "monta_27")
+    for name in ("paper_overall", "paper_overall_heldout", "paper_overall_heldout_n3"):
+        assert load_config(CONFIGS / f"{name}.yaml").layouts == ("monta_07", "monta_19", "monta_27")
+
+
+def test_fluency_plot_models_config_evaluates_all_benchmark_layouts_held_out() -> None:
+    from overcooked_pz.analysis import benchmark_layout_names
+    from overcooked_pz.harness.config import load_config
+
+    assert set(load_config(CONFIGS / "paper_fluency_models.yaml").layouts) == set(benchmark_layout_names())

@@ -90,14 +90,16 @@ def _backend(spec: ModelBackend | Mapping[str, Any] | str | None) -> ModelBacken
 
 @lru_cache(maxsize=8)
 def generated_situations(
-    n: int, seed: int, split: str, exclude_layouts: tuple[str, ...] = ()
+    n: int, seed: int, split: str, exclude_layouts: tuple[str, ...] = (), layouts: tuple[str, ...] = ()
 ) -> tuple[tuple[str, Situation], ...]:
     """Oracle-balanced generated frames of one split, as (id, situation); cached per process.
+    ``layouts``: the kitchens drawn from (default: the low-fluency benchmark ones);
     ``exclude_layouts``: kitchens never drawn from (the ones the monitor will be evaluated on)."""
     from overcooked_pz.scenarios.frame import frame_from_dict
     from overcooked_pz.scenarios.generate import GenerateConfig, generate
 
-    data = generate(GenerateConfig(n=n, seed=seed, exclude_layouts=exclude_layouts)).frames[split]
+    config = GenerateConfig(n=n, seed=seed, layouts=layouts, exclude_layouts=exclude_layouts)
+    data = generate(config).frames[split]
     return tuple((d["id"], frame_from_dict(d, d["id"]).situation) for d in data)
 
 
@@ -111,22 +113,39 @@ def live_situations(folder: str, split: str) -> tuple[tuple[str, Situation], ...
     return tuple((f.id, f.situation) for f in load_frames(path)) if path.is_dir() else ()
 
 
-BUILD_FIELDS = ("n", "seed", "exclude_layouts", "live")
+BUILD_FIELDS = ("n", "seed", "layouts", "exclude_layouts", "live")
 
 
-def _build_options(build: Mapping[str, Any] | None) -> tuple[int, int, tuple[str, ...], str | None]:
-    """``build: {n, seed, exclude_layouts, live}`` checked, every error naming the field."""
+@dataclass(frozen=True)
+class BuildOptions:
+    """``build: {n, seed, layouts, exclude_layouts, live}``: what the examples are generated from."""
+
+    n: int = 420
+    seed: int = 0
+    layouts: tuple[str, ...] = ()
+    exclude_layouts: tuple[str, ...] = ()
+    live: str | None = None
+
+
+def _names(opts: Mapping[str, Any], key: str) -> tuple[str, ...]:
+    names = opts.get(key) or []
+    if isinstance(names, str) or not all(isinstance(x, str) for x in names):
+        raise UserError(f"monitor.build.{key}: expected a list of layout names, got {names!r}")
+    return tuple(names)
+
+
+def _build_options(build: Mapping[str, Any] | None) -> BuildOptions:
+    """The ``build`` mapping checked, every error naming the field."""
     opts = dict(build or {})
     for key in opts:
         if key not in BUILD_FIELDS:
             raise UserError(f"monitor.build.{key}: unknown field (known: {', '.join(BUILD_FIELDS)})")
-    exclude = opts.get("exclude_layouts") or []
-    if isinstance(exclude, str) or not all(isinstance(x, str) for x in exclude):
-        raise UserError(f"monitor.build.exclude_layouts: expected a list of layout names, got {exclude!r}")
     live = opts.get("live")
     if live is not None and (not isinstance(live, str) or not live):
         raise UserError(f"monitor.build.live: expected a folder of harvested frames, got {live!r}")
-    return int(opts.get("n", 420)), int(opts.get("seed", 0)), tuple(exclude), live
+    return BuildOptions(
+        int(opts.get("n", 420)), int(opts.get("seed", 0)), _names(opts, "layouts"), _names(opts, "exclude_layouts"), live
+    )
 
 
 class EmbeddingMonitor:
@@ -168,12 +187,12 @@ class EmbeddingMonitor:
             threshold = stored if threshold is None else threshold
             self.train_layouts = _stored_layouts(Path(path))
         elif examples is None:
-            n, seed, exclude, live = _build_options(build)
-            extra = {s: live_situations(live, s) if live else () for s in ("train", "val")}
-            train = generated_situations(n, seed, "train", exclude) + extra["train"]
+            b = _build_options(build)
+            extra = {s: live_situations(b.live, s) if b.live else () for s in ("train", "val")}
+            train = generated_situations(b.n, b.seed, "train", b.exclude_layouts, b.layouts) + extra["train"]
             examples = self.embed_examples(train)
             if threshold is None and self.classifier == "nearest":
-                val = generated_situations(n, seed, "val", exclude) + extra["val"]
+                val = generated_situations(b.n, b.seed, "val", b.exclude_layouts, b.layouts) + extra["val"]
             self.train_layouts = tuple(sorted({s.layout.name for _, s in train + val}))
         self._set_examples(examples)
         self.threshold = 0.0 if threshold is None else float(threshold)

@@ -65,10 +65,17 @@ def _adapter_layouts(folder: Path, where: str) -> tuple[str, ...]:
 def _planned(build: Mapping[str, Any], where: str) -> tuple[str, ...]:
     from overcooked_pz.scenarios.generate import GenerateConfig, planned_layouts
 
-    exclude = build.get("exclude_layouts") or ()
-    if isinstance(exclude, str) or not isinstance(exclude, Sequence):
-        raise HeldOutError(f"{where}.build.exclude_layouts: expected a list of layout names, got {exclude!r}")
-    config = GenerateConfig(n=int(build.get("n", 420)), seed=int(build.get("seed", 0)), exclude_layouts=tuple(exclude))
+    names = {}
+    for key in ("layouts", "exclude_layouts"):
+        names[key] = build.get(key) or ()
+        if isinstance(names[key], str) or not isinstance(names[key], Sequence):
+            raise HeldOutError(f"{where}.build.{key}: expected a list of layout names, got {names[key]!r}")
+    config = GenerateConfig(
+        n=int(build.get("n", 420)),
+        seed=int(build.get("seed", 0)),
+        layouts=tuple(names["layouts"]),
+        exclude_layouts=tuple(names["exclude_layouts"]),
+    )
     splits = planned_layouts(config)
     learned = {n for s in LEARNING_SPLITS for n in splits.get(s, ())}
     live = build.get("live")

@@ -1,0 +1,39 @@
+# The model teams of the score-against-fluency plot (configs/paper_fluency.yaml, same output):
+# SAA (SmolLM2-135M picks each subtask) and learned MonTA (MiniLM monitor + SmolLM2 adapters), each
+# with a greedy partner, on all 22 benchmark layouts, paused.
+#   overcooked-pz sweep configs/paper_fluency_models.yaml --workers 2
+# Held out: no benchmark layout can be in the monitor's training set when all 22 are evaluated, so
+# its examples are generated on 12 other kitchens (none of the 22 benchmark or the 5 classic
+# evaluation layouts); the sweep refuses to load otherwise.
+# Size, honestly: 2 teams x 22 layouts x 2 seeds = 88 episodes of 40-90 s each on 2 shared cores,
+# about an hour with --workers 2 (plus about 4 minutes to build the monitor's examples on first
+# use): so 2 seeds here against 10 for the cheap teams; raise seeds.n when there is time.
+name: paper_fluency_models
+teams:
+  - name: SAA+GA
+    partners:
+      - name: saa
+        params: {backend: {kind: local, model: smollm2-135m, threads: 1}}
+      - {name: greedy}
+  - name: MonTA+GA
+    partners:
+      - name: monta
+        params:
+          monitor:
+            kind: embedding
+            backend: {kind: embedding, model: all-minilm-l6-v2, threads: 1}
+            path: runs/monitors/minilm_logistic_n2000_s0_offbench
+            build:
+              n: 2000
+              seed: 0
+              layouts: [corridor, bottleneck, small_corridor, cramped_corridor, centre_pots, large_room,
+                        scenario2, soup_coordination, unident, pipeline, schelling, five_by_five]
+            classifier: logistic
+          subtask_adapter: {kind: llm, backend: {kind: local, model: smollm2-135m, threads: 1}}
+          path_adapter: {kind: llm, backend: {kind: local, model: smollm2-135m, threads: 1}}
+      - {name: greedy}
+layouts: {fluency: "0.0:1.0"}
+seeds: {n: 2}
+clocks: [{mode: paused}]
+horizon: 400
+output: runs/paper_fluency/results.jsonl
