@@ -4,10 +4,13 @@
 self-adapt and 13 both-ok path conflicts; ``scenarios/subtask_adaptation/``: 20 subtask conflicts
 (7 other-adapt, 7 self-adapt, 6 both-ok; frame 0 other-adapt, 2 self-adapt, 3 both-ok as in the
 paper). Every frame is a seeded draw of the generator's sampler on a low-fluency benchmark layout,
-searched until the oracle gives the wanted type (and, where possible, the wanted goal kind);
-``expected`` is the oracle's label, copied in for readers. Usage:
+searched until the oracle gives the wanted type (and, where possible, the wanted goal kind)
+and the frame is well posed; ``expected`` is the oracle's label, copied in for readers.
+``--only ID...`` rebuilds just those frames (e.g. after an oracle fix made them another type);
+``--relabel`` rewrites every frame's ``expected`` from the current oracle and prints the changes.
+Usage:
 
-    python scripts/make_curated_scenarios.py [--root scenarios]
+    python scripts/make_curated_scenarios.py [--root scenarios] [--only path_00 subtask_07] [--relabel]
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ from pathlib import Path
 
 from overcooked_pz.layout import load_layout
 from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Situation, describe_goals, make_frame, save_frame
+from overcooked_pz.scenarios.frame import Situation, describe_goals, load_frame, make_frame, save_frame
 from overcooked_pz.scenarios.generate import sample_situation
 
 OT, SE, BO = "other", "self", "both"
@@ -87,13 +90,15 @@ def _search(set_name: str, slot: int, want: str, layouts: tuple[str, ...], accep
         if attempt < STRICT and not accept(situation):
             continue
         label = oracle.label(situation)
-        if label.type == want:
+        if label.type == want and not oracle.ill_posed(situation):
             return situation, label
     raise SystemExit(f"{set_name} slot {slot}: no {want} frame in {TRIES} attempts")
 
 
-def build(root: Path) -> None:
+def build(root: Path, only: frozenset[str] = frozenset()) -> None:
     for k, who in enumerate(PATH_TYPES):
+        if only and f"path_{k:02d}" not in only:
+            continue
 
         def plain(s: Situation) -> bool:
             return all(g.kind in PLAIN_PATH_KINDS for g in s.goals)
@@ -101,6 +106,8 @@ def build(root: Path) -> None:
         situation, label = _search("path", k, f"path_{who}", PATH_LAYOUTS, plain)
         _write(root / "path_adaptation", f"path_{k:02d}", situation, label)
     for k, who in enumerate(SUBTASK_TYPES):
+        if only and f"subtask_{k:02d}" not in only:
+            continue
         preferred = PAPER_SUBTASK_PAIRS.get(k, (SUBTASK_KINDS[k % len(SUBTASK_KINDS)], None))
 
         def kinded(s: Situation, preferred: tuple[str, str | None] = preferred) -> bool:
@@ -120,10 +127,28 @@ def _write(folder: Path, frame_id: str, situation: Situation, label: oracle.Labe
     print(f"{path}: {label.type:<14} {description}: {label.instruction}")
 
 
+def relabel(root: Path) -> None:
+    """Rewrite each curated frame's ``expected`` (and description) from the current oracle."""
+    for folder in ("path_adaptation", "subtask_adaptation"):
+        for path in sorted((root / folder).glob("*.yaml")):
+            frame = load_frame(path)
+            label = oracle.label(frame.situation)
+            if dict(frame.expected or {}) != label.summary():
+                print(f"{path}: {(frame.expected or {}).get('type')} -> {label.type}")
+            s = frame.situation
+            _write(root / folder, frame.id, Situation(s.layout, s.state, s.goals, s.robot), label)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--root", default="scenarios", help="where path_adaptation/ and subtask_adaptation/ go")
-    build(Path(parser.parse_args().root))
+    parser.add_argument("--only", nargs="*", default=(), help="frame ids to rebuild (default: all)")
+    parser.add_argument("--relabel", action="store_true", help="only rewrite every frame's expected label")
+    args = parser.parse_args()
+    if args.relabel:
+        relabel(Path(args.root))
+    else:
+        build(Path(args.root), frozenset(args.only))
 
 
 if __name__ == "__main__":

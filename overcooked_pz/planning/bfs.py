@@ -4,6 +4,14 @@ Its edges are exactly the kitchen's movement rule (:attr:`Layout.moves`): a dire
 moves onto free floor, or only turns the player when the way is blocked. So a plan's length
 counts the turn a player needs when it arrives facing the wrong way, and a plan to a feature
 ends with ``interact``. ``blocked`` cells (usually the partner's) count as non-floor.
+
+**Tie-break.** Open floors have many equally short paths; the one returned is fixed, and it is
+the one the greedy agent (``baselines.greedy``), the scenario labels and MonTA all walk, since
+they all plan here: nodes are expanded first-in first-out and each node's children in
+:data:`~overcooked_pz.constants.DIRECTIONS` order (north, south, east, west), a node keeping the
+first parent that reaches it. So among shortest paths the one whose earliest differing move
+comes first in that order wins (e.g. north before east: up, then across). A plan to interact
+stands on the feature's side reached soonest, ties again in ``DIRECTIONS`` order.
 """
 
 from __future__ import annotations

@@ -7,6 +7,7 @@ an object on a counter, and goals drawn from :func:`~overcooked_pz.tasks.valid_s
 fit the held item and the state), half the time the human's chosen among those that conflict with
 the robot's. The oracle labels it; a candidate is kept while its label type's quota is open, so
 every type of :data:`~overcooked_pz.scenarios.oracle.LABEL_TYPES` is equally represented.
+Ill-posed subtask frames (:func:`~overcooked_pz.scenarios.oracle.ill_posed`) are rejected.
 
 Candidates are labelled in rounds, in parallel when ``jobs > 1``, and accepted in index order, so
 the output depends on the seed only. Layouts are split BY LAYOUT: test (and val) kitchens never
@@ -243,7 +244,7 @@ def _candidate(args: tuple[int, str, int, tuple[str, ...], frozenset[str]]) -> t
     if all(t in full for t in kind_types):
         return None
     label = oracle.label(situation, with_cbs=False)
-    if not label.resolvable or label.type in full:
+    if not label.resolvable or label.type in full or oracle.ill_posed(situation):
         return None
     frame = make_frame(f"{split}_{k:06d}", layout, situation.state, situation.goals, situation.robot)
     data = frame.to_dict()

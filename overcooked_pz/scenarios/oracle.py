@@ -7,8 +7,13 @@ The rule, in order:
    no longer conflicts, costed by :func:`~overcooked_pz.tasks.estimate_delivery_time` (the
    estimate :func:`~overcooked_pz.tasks.optimal_assignment` minimises, restricted to pairs that
    keep one of the two goals). The cheaper side adapts; equal best costs are "both".
-2. **Path conflict**: the two greedy BFS paths (:attr:`Situation.paths`) collide under the
-   kitchen's rule (:func:`~overcooked_pz.planning.first_collision`). Options are
+   A frame where neither goal is useful even alone (e.g. both fetch an onion the pots no longer
+   need) is ill-posed (:func:`ill_posed`): no side "should" change, so it is no benchmark frame.
+2. **Path conflict**: the two greedy BFS paths (:attr:`Situation.paths`; ties broken as the
+   greedy agent breaks them, see :mod:`~overcooked_pz.planning.bfs`) collide under the kitchen's
+   rule (:func:`~overcooked_pz.planning.first_collision`), where the agent that finishes first
+   does not stand on its goal forever: after its interact it steps out of the partner's way if it
+   can (:func:`expected_paths`, :func:`~overcooked_pz.planning.adaptation.step_aside`). Options are
    :func:`~overcooked_pz.planning.adaptation_plans` of each agent (go to a temporary cell, wait,
    continue), team cost = the plan's cost plus the partner's arrival on its unchanged path (as in
    :func:`~overcooked_pz.planning.best_adaptation`); the cheaper side adapts, ties are "both".
@@ -29,6 +34,7 @@ from typing import Any, Literal
 
 from overcooked_pz.constants import Pos
 from overcooked_pz.planning import NoPlanError, adaptation_plans, arrival, cbs, first_collision
+from overcooked_pz.planning.adaptation import step_aside
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.state import Obj
 from overcooked_pz.tasks import (
@@ -44,6 +50,7 @@ from overcooked_pz.tasks import (
     Conflict,
     Subtask,
     estimate_delivery_time,
+    ingredient_needs,
     interact_cost,
     subtasks_conflict,
     valid_subtasks,
@@ -203,11 +210,52 @@ def subtask_conflict(situation: Situation) -> Conflict | None:
     return subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
 
 
+def expected_paths(situation: Situation) -> tuple[tuple[Pos, ...], tuple[Pos, ...]]:
+    """Both timed paths as the agents will walk them: the greedy paths, the one that ends first
+    continued by :func:`~overcooked_pz.planning.adaptation.step_aside` (after its interact a
+    real agent moves on rather than blocking its goal cell for ever)."""
+    a, b = situation.paths
+    if any(p is None for p in situation.plans) or len(a) == len(b):
+        return a, b
+    if len(a) < len(b):
+        return step_aside(situation.layout, a, b), b
+    return a, step_aside(situation.layout, b, a)
+
+
 def paths_collide(situation: Situation) -> bool:
-    """Whether the two greedy paths collide (unreachable goals never count as a path conflict)."""
+    """Whether the agents' expected paths collide (unreachable goals never count as a path conflict)."""
     if any(p is None for p in situation.plans):
         return False
-    return first_collision(*situation.paths) is not None
+    return first_collision(*expected_paths(situation)) is not None
+
+
+def _dishes_wanted(situation: Situation) -> int:
+    s = situation
+    soups = sum(1 for p in s.layout.pots if s.state.objects.get(p) is not None)
+    out = sum(1 for p in s.state.players if p.held is not None and p.held.name == "dish")
+    out += sum(1 for pos, o in s.state.objects.items() if o.name == "dish" and pos not in s.layout.pots)
+    return soups - out
+
+
+def useful_alone(situation: Situation, agent: int) -> bool:
+    """Whether ``agent``'s goal would be useful with no partner: a fetched ingredient some idle pot
+    still needs, a dish some soup still needs; other kinds are useful when valid."""
+    s = situation
+    goal = s.goals[agent]
+    if goal.kind in (PICKUP_ONION, PICKUP_TOMATO):
+        return ingredient_needs(s.layout, s.state)[goal.item] >= 1
+    if goal.kind == PICKUP_DISH:
+        return _dishes_wanted(s) >= 1
+    return True
+
+
+def ill_posed(situation: Situation) -> str | None:
+    """Why a subtask-conflict frame asks a question with no right answer (neither goal is useful
+    even alone, so no side "should" change), or None when it is well posed."""
+    if subtask_conflict(situation) is None or any(useful_alone(situation, i) for i in range(2)):
+        return None
+    s = situation
+    return f"neither {s.goals[0]} nor {s.goals[1]} is useful on its own"
 
 
 def assess(situation: Situation) -> ConflictKind | None:
@@ -317,7 +365,7 @@ def _label_path(situation: Situation, with_cbs: bool) -> Label:
     best_r = mine[0].cost if mine else math.inf
     best_h = theirs[0].cost if theirs else math.inf
     who = _winner(best_r, best_h)
-    hit = first_collision(*s.paths)
+    hit = first_collision(*expected_paths(s))
     assert hit is not None
     reason = f"greedy paths collide at t={hit.time} ({hit.kind} at {list(hit.cells[0])}/{list(hit.cells[1])})"
     bound = cbs_cost(s) if with_cbs else None

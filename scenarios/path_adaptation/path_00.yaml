@@ -1,53 +1,36 @@
 id: path_00
-layout: monta_27
-description: 'Blue: pickup dish, Green: deliver soup (monta_27)'
+layout: monta_20
+description: 'Blue: pickup dish, Green: pot ingredient (monta_20)'
 robot: 0
 goals:
 - kind: pickup_dish
-  target: [1, 4]
-- kind: deliver_soup
-  target: [2, 3]
+  target: [0, 2]
+- kind: pot_ingredient
+  target: [4, 4]
 state:
   players:
-  - position: [1, 2]
-    orientation: [1, 0]
-    held_object: null
   - position: [5, 3]
+    orientation: [-1, 0]
+    held_object: null
+  - position: [1, 1]
     orientation: [0, -1]
     held_object:
-      name: soup
-      position: [5, 3]
-      _ingredients:
-      - name: onion
-        position: [5, 3]
-      - name: onion
-        position: [5, 3]
-      - name: onion
-        position: [5, 3]
-      cooking_tick: 20
-      is_cooking: false
-      is_ready: true
-      is_idle: false
-      cook_time: 20
-      _cooking_tick: 20
+      name: tomato
+      position: [1, 1]
   objects:
   - name: soup
-    position: [7, 5]
+    position: [4, 4]
     _ingredients:
     - name: onion
-      position: [7, 5]
-    - name: onion
-      position: [7, 5]
+      position: [4, 4]
     cooking_tick: -1
     is_cooking: false
     is_ready: false
     is_idle: true
     cook_time: -1
     _cooking_tick: -1
-  - name: onion
-    position: [3, 5]
   bonus_orders: []
   all_orders:
-  - ingredients: [onion, onion, onion]
+  - ingredients: [onion, tomato]
   timestep: 0
-expected: {type: path_other, instruction: 'Could you adapt to location [5, 3]?'}
+expected: {type: path_other, instruction: 'Could you adapt to location [2, 3]?'}

@@ -52,4 +52,4 @@ state:
   all_orders:
   - ingredients: [onion, onion, onion]
   timestep: 0
-expected: {type: path_self, instruction: 'I will adapt to location [1, 2]'}
+expected: {type: path_both, instruction: 'I will adapt to location [1, 2]'}

@@ -23,4 +23,4 @@ state:
   - ingredients: [onion, onion, onion]
   - ingredients: [onion, tomato, tomato]
   timestep: 0
-expected: {type: path_both, instruction: 'I will adapt to location [4, 2]'}
+expected: {type: path_both, instruction: 'I will adapt to location [3, 2]'}

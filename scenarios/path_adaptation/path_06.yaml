@@ -1,43 +1,28 @@
 id: path_06
-layout: monta_27
-description: 'Blue: deliver soup, Green: pickup dish (monta_27)'
+layout: monta_18
+description: 'Blue: pot ingredient, Green: pickup dish (monta_18)'
 robot: 0
 goals:
-- kind: deliver_soup
-  target: [2, 3]
+- kind: pot_ingredient
+  target: [5, 1]
 - kind: pickup_dish
-  target: [1, 4]
+  target: [1, 0]
 state:
   players:
-  - position: [4, 3]
-    orientation: [1, 0]
+  - position: [1, 3]
+    orientation: [0, -1]
     held_object:
-      name: soup
-      position: [4, 3]
-      _ingredients:
-      - name: onion
-        position: [4, 3]
-      - name: onion
-        position: [4, 3]
-      - name: onion
-        position: [4, 3]
-      cooking_tick: 20
-      is_cooking: false
-      is_ready: true
-      is_idle: false
-      cook_time: 20
-      _cooking_tick: 20
-  - position: [1, 2]
-    orientation: [1, 0]
+      name: tomato
+      position: [1, 3]
+  - position: [4, 1]
+    orientation: [-1, 0]
     held_object: null
   objects:
   - name: soup
-    position: [7, 5]
+    position: [5, 1]
     _ingredients:
-    - name: onion
-      position: [7, 5]
-    - name: onion
-      position: [7, 5]
+    - name: tomato
+      position: [5, 1]
     cooking_tick: -1
     is_cooking: false
     is_ready: false
@@ -46,6 +31,6 @@ state:
     _cooking_tick: -1
   bonus_orders: []
   all_orders:
-  - ingredients: [onion, onion, onion]
+  - ingredients: [tomato, tomato, tomato]
   timestep: 0
-expected: {type: path_self, instruction: 'I will adapt to location [5, 3]'}
+expected: {type: path_self, instruction: 'I will adapt to location [1, 2]'}

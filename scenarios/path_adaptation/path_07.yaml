@@ -24,4 +24,4 @@ state:
   all_orders:
   - ingredients: [onion, onion, onion]
   timestep: 0
-expected: {type: path_both, instruction: 'I will adapt to location [2, 1]'}
+expected: {type: path_both, instruction: 'I will adapt to location [1, 2]'}

@@ -1,36 +1,39 @@
 id: subtask_09
-layout: monta_20
-description: 'Blue: pickup tomato, Green: pickup tomato (monta_20)'
+layout: monta_26
+description: 'Blue: pickup tomato, Green: pickup tomato (monta_26)'
 robot: 0
 goals:
 - kind: pickup_tomato
-  target: [3, 0]
+  target: [6, 0]
 - kind: pickup_tomato
-  target: [3, 0]
+  target: [6, 0]
 state:
   players:
-  - position: [1, 1]
-    orientation: [1, 0]
+  - position: [5, 4]
+    orientation: [0, 1]
     held_object: null
-  - position: [1, 2]
-    orientation: [-1, 0]
+  - position: [3, 4]
+    orientation: [1, 0]
     held_object: null
   objects:
   - name: soup
-    position: [4, 4]
+    position: [7, 1]
     _ingredients:
     - name: onion
-      position: [4, 4]
+      position: [7, 1]
     - name: tomato
-      position: [4, 4]
-    cooking_tick: 4
-    is_cooking: true
+      position: [7, 1]
+    cooking_tick: -1
+    is_cooking: false
     is_ready: false
-    is_idle: false
-    cook_time: 20
-    _cooking_tick: 4
+    is_idle: true
+    cook_time: -1
+    _cooking_tick: -1
+  - name: tomato
+    position: [5, 5]
   bonus_orders: []
   all_orders:
-  - ingredients: [onion, tomato]
+  - ingredients: [onion, onion, onion]
+  - ingredients: [onion, tomato, tomato]
   timestep: 0
-expected: {type: subtask_both, instruction: I will pick up the dish}
+expected: {type: subtask_both, instruction: 'I will pick up the tomato from the counter at (5, 5)'}

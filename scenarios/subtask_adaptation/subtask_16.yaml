@@ -1,40 +1,35 @@
 id: subtask_16
-layout: monta_18
-description: 'Blue: pickup tomato, Green: pickup tomato (monta_18)'
+layout: monta_26
+description: 'Blue: pickup tomato, Green: pickup onion (monta_26)'
 robot: 0
 goals:
 - kind: pickup_tomato
-  target: [5, 2]
-- kind: pickup_tomato
-  target: [5, 2]
+  target: [6, 0]
+- kind: pickup_onion
+  target: [0, 1]
 state:
   players:
-  - position: [4, 4]
-    orientation: [0, 1]
-    held_object: null
-  - position: [2, 2]
+  - position: [5, 1]
     orientation: [1, 0]
+    held_object: null
+  - position: [1, 1]
+    orientation: [-1, 0]
     held_object: null
   objects:
   - name: soup
-    position: [5, 1]
+    position: [7, 1]
     _ingredients:
-    - name: tomato
-      position: [5, 1]
-    - name: tomato
-      position: [5, 1]
-    - name: tomato
-      position: [5, 1]
-    cooking_tick: 20
+    - name: onion
+      position: [7, 1]
+    cooking_tick: -1
     is_cooking: false
-    is_ready: true
-    is_idle: false
-    cook_time: 20
-    _cooking_tick: 20
-  - name: dish
-    position: [0, 3]
+    is_ready: false
+    is_idle: true
+    cook_time: -1
+    _cooking_tick: -1
   bonus_orders: []
   all_orders:
-  - ingredients: [tomato, tomato, tomato]
+  - ingredients: [onion, onion, onion]
+  - ingredients: [onion, tomato, tomato]
   timestep: 0
 expected: {type: subtask_other, instruction: Please pick up the dish}
