@@ -25,7 +25,7 @@ from typing import Literal
 from overcooked_pz.constants import DIRECTIONS, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import distances, plan_to_cell
-from overcooked_pz.planning.collisions import cell_at, first_collision
+from overcooked_pz.planning.collisions import cell_at
 from overcooked_pz.rules import is_collision
 
 Path = tuple[Pos, ...]

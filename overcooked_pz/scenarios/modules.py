@@ -151,6 +151,19 @@ def _monta_kind(role: str, kind: str) -> Callable[..., Any]:
     return factory
 
 
+def _trivial_kind(role: str, kind: str) -> Callable[..., Any]:
+    """A trivial chooser of :mod:`~overcooked_pz.scenarios.choices`, imported when built."""
+
+    def factory(**params: Any) -> Any:
+        from overcooked_pz.scenarios.choices import trivial_factory
+
+        return trivial_factory(role, kind)(**params)
+
+    factory.__name__ = f"trivial_{kind}"
+    return factory
+
+
+TRIVIAL = ("first", "last", "random", "nearest", "self", "other", "never")
 MODULE_KINDS: Mapping[str, Mapping[str, Callable[..., Any]]] = MappingProxyType(
     {
         "monitor": MappingProxyType(
@@ -161,13 +174,24 @@ MODULE_KINDS: Mapping[str, Mapping[str, Callable[..., Any]]] = MappingProxyType(
             }
         ),
         "subtask_adapter": MappingProxyType(
-            {"oracle": OracleSubtaskAdapter, "llm": _monta_kind("subtask_adapter", "llm")}
+            {
+                "oracle": OracleSubtaskAdapter,
+                "llm": _monta_kind("subtask_adapter", "llm"),
+                **{k: _trivial_kind("subtask_adapter", k) for k in TRIVIAL},
+            }
         ),
-        "path_adapter": MappingProxyType({"oracle": OraclePathAdapter, "llm": _monta_kind("path_adapter", "llm")}),
+        "path_adapter": MappingProxyType(
+            {
+                "oracle": OraclePathAdapter,
+                "llm": _monta_kind("path_adapter", "llm"),
+                **{k: _trivial_kind("path_adapter", k) for k in TRIVIAL},
+            }
+        ),
     }
 )
 """Built-in kinds per role (``embedding``/``prompted``/``lora`` monitors and ``llm`` adapters
-come from the ``monta`` package, imported on first use). Anything else is ``kind: package.module:factory``; a factory is
+come from the ``monta`` package, imported on first use; the trivial choosers ``first``, ``last``,
+``random``, ``nearest``, ``self``, ``other`` and ``never`` from :mod:`~overcooked_pz.scenarios.choices`). Anything else is ``kind: package.module:factory``; a factory is
 called with the entry's other keys as keyword arguments."""
 
 

@@ -8,11 +8,18 @@ the kitchen's items. What matters comes first: an embedding model truncates at 2
 :func:`monitor_view` is short (grid, positions, goals, paths) and the option lists come last.
 Everything is derived from the layout, the state and the planners, so views never disagree with
 the oracle.
+
+Candidate lists (numbered subtasks, give-way plans) are shown in a seeded random order
+(:func:`shuffled`), never sorted by cost: a model that always answers "1" must not score as if it
+had judged the costs. The order depends only on the situation and :data:`ORDER_SEED`, so every
+model (and a trivial chooser) sees the same list.
 """
 
 from __future__ import annotations
 
+import random
 from collections.abc import Sequence
+from typing import TypeVar
 
 from overcooked_pz.constants import FLOOR, POT, Pos
 from overcooked_pz.scenarios import oracle
@@ -26,6 +33,24 @@ MAX_PATH_OPTIONS = 3
 """Candidate give-way plans listed per agent in :func:`path_view`."""
 MAX_DROPS = 3
 """Counters listed per agent to drop on in :func:`subtask_view` (the nearest)."""
+ORDER_SEED = 0
+"""Default seed of the candidate order (see :func:`shuffled`)."""
+T = TypeVar("T")
+
+
+def situation_key(situation: Situation) -> str:
+    """A stable text of what makes a situation itself (layout, players, goals, objects)."""
+    s = situation
+    players = ";".join(f"{p.position}{p.orientation}{p.held.name if p.held else '-'}" for p in s.state.players)
+    objects = ";".join(f"{pos}{o.name}" for pos, o in sorted(s.state.objects.items()))
+    return f"{s.layout.name}|{players}|{s.goals[0]}|{s.goals[1]}|{s.robot}|{objects}"
+
+
+def shuffled(items: Sequence[T], situation: Situation, seed: int = ORDER_SEED, salt: str = "") -> list[T]:
+    """``items`` in a random order drawn from ``seed`` and the situation (reproducible)."""
+    out = list(items)
+    random.Random(f"{seed}:{salt}:{situation_key(situation)}").shuffle(out)
+    return out
 
 
 def _cell(pos: Pos) -> str:
@@ -126,32 +151,48 @@ def agent_subtasks(situation: Situation, agent: int, drops: int = MAX_DROPS) -> 
     return [g for g in valid if g.kind != DROP_ITEM or g in keep]
 
 
-def subtask_options(situation: Situation) -> tuple[list[Subtask], list[Subtask]]:
-    """The numbered options of :func:`subtask_view`: the robot's subtasks, the human's."""
+def subtask_options(situation: Situation, seed: int = ORDER_SEED) -> tuple[list[Subtask], list[Subtask]]:
+    """The numbered options of :func:`subtask_view`: the robot's subtasks, the human's, each in
+    the seeded order of :func:`shuffled`."""
     s = situation
-    return agent_subtasks(s, s.robot), agent_subtasks(s, s.human)
+    return (
+        shuffled(agent_subtasks(s, s.robot), s, seed, "robot"),
+        shuffled(agent_subtasks(s, s.human), s, seed, "human"),
+    )
 
 
-def subtask_view(situation: Situation) -> str:
+def subtask_context(situation: Situation) -> list[str]:
+    """What a subtask adapter reads before any option list: the monitor view, items, recipes."""
+    return [monitor_view(situation), *item_lines(situation), *recipe_lines(situation)]
+
+
+def subtask_view(situation: Situation, seed: int = ORDER_SEED) -> str:
     """The subtask adapter's input: the monitor view, kitchen items, recipes, numbered subtasks."""
-    mine, theirs = subtask_options(situation)
-    lines = [monitor_view(situation), *item_lines(situation), *recipe_lines(situation)]
+    mine, theirs = subtask_options(situation, seed)
+    lines = subtask_context(situation)
     lines.append("Your subtasks: " + "; ".join(f"{k}. {g}" for k, g in enumerate(mine, 1)) + ".")
     lines.append("Human subtasks: " + "; ".join(f"{k}. {g}" for k, g in enumerate(theirs, 1)) + ".")
     return "\n".join(lines)
 
 
-def path_candidates(situation: Situation, per_agent: int = MAX_PATH_OPTIONS) -> list[oracle.Option]:
-    """The numbered options of :func:`path_view`: each agent's cheapest give-way plans."""
+def path_candidates(
+    situation: Situation, per_agent: int = MAX_PATH_OPTIONS, seed: int = ORDER_SEED
+) -> list[oracle.Option]:
+    """The numbered options of :func:`path_view`: per agent its cheapest give-way plan and
+    ``per_agent - 1`` others drawn (seeded) from the rest of its collision-free plans, so the
+    list asks for a judgement of cost; all in the seeded order of :func:`shuffled`."""
     s = situation
-    options = oracle.path_options(s, s.robot)[:per_agent] + oracle.path_options(s, s.human)[:per_agent]
-    return sorted(options, key=lambda o: (o.cost, o.adapting != "robot", o.temp_cell))
+    options: list[oracle.Option] = []
+    for agent in (s.robot, s.human):
+        mine = oracle.path_options(s, agent)
+        options += mine[:1] + shuffled(mine[1:], s, seed, f"pick{agent}")[: max(0, per_agent - 1)]
+    return shuffled(options, s, seed, "path")
 
 
-def path_view(situation: Situation) -> str:
+def path_view(situation: Situation, seed: int = ORDER_SEED) -> str:
     """The path adapter's input: the monitor view, then numbered give-way plans with lengths."""
     lines = [monitor_view(situation), "Plans (who moves to a temporary cell, waits, then goes on; team steps):"]
-    for k, option in enumerate(path_candidates(situation), 1):
+    for k, option in enumerate(path_candidates(situation, seed=seed), 1):
         who = "you" if option.adapting == "robot" else "human"
         lines.append(f"{k}. {who} to {_cell(option.temp_cell)} wait {option.wait}, {option.cost:g} steps")
     return "\n".join(lines)
