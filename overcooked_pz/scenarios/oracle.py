@@ -315,9 +315,10 @@ def _label_subtask(situation: Situation, conflict: Conflict) -> Label:
 # ------------------------------------------------------------------ path options
 
 
-def path_options(situation: Situation, agent: int) -> list[Option]:
+def path_options(situation: Situation, agent: int, blocked: bool = False) -> list[Option]:
     """Every collision-free "go to a temporary cell, wait, continue" plan of ``agent`` against the
-    partner's unchanged greedy path, cheapest team cost first."""
+    partner's unchanged greedy path, cheapest team cost first; with ``blocked``, the plans that
+    cannot clear the partner instead (cost infinite), nearest temporary cell first."""
     s = situation
     paths = s.paths
     goals = tuple(p[-1] for p in paths)
@@ -325,9 +326,9 @@ def path_options(situation: Situation, agent: int) -> list[Option]:
     adapting: Adapting = "robot" if agent == s.robot else "human"
     out = []
     for plan in adaptation_plans(s.layout, paths, agent, goals=goals):
-        if plan.collides:
-            break  # collision-free plans come first
-        cost = plan.cost + partner_arrival
+        if plan.collides != blocked:
+            continue
+        cost = math.inf if blocked else plan.cost + partner_arrival
         out.append(
             Option(
                 adapting,
@@ -339,7 +340,7 @@ def path_options(situation: Situation, agent: int) -> list[Option]:
                 cells=plan.cells,
             )
         )
-    out.sort(key=_path_order)
+    out.sort(key=(lambda o: (len(o.cells), o.temp_cell)) if blocked else _path_order)
     return out
 
 

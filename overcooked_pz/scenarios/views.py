@@ -17,6 +17,7 @@ model (and a trivial chooser) sees the same list.
 
 from __future__ import annotations
 
+import math
 import random
 from collections.abc import Sequence
 from typing import TypeVar
@@ -178,14 +179,20 @@ def subtask_view(situation: Situation, seed: int = ORDER_SEED) -> str:
 def path_candidates(
     situation: Situation, per_agent: int = MAX_PATH_OPTIONS, seed: int = ORDER_SEED
 ) -> list[oracle.Option]:
-    """The numbered options of :func:`path_view`: per agent its cheapest give-way plan and
-    ``per_agent - 1`` others drawn (seeded) from the rest of its collision-free plans, so the
-    list asks for a judgement of cost; all in the seeded order of :func:`shuffled`."""
+    """The numbered options of :func:`path_view`, per agent: its cheapest give-way plan, the plan
+    through its nearest temporary cell that does NOT clear the partner (a tempting wrong answer)
+    and others drawn (seeded) from the rest of its collision-free plans, ``per_agent`` in all;
+    everything in the seeded order of :func:`shuffled`, so neither "first", "cheapest-looking"
+    nor "nearest cell" answers the question."""
     s = situation
     options: list[oracle.Option] = []
     for agent in (s.robot, s.human):
-        mine = oracle.path_options(s, agent)
-        options += mine[:1] + shuffled(mine[1:], s, seed, f"pick{agent}")[: max(0, per_agent - 1)]
+        clear = oracle.path_options(s, agent)
+        if not clear:
+            continue
+        blocked = oracle.path_options(s, agent, blocked=True)[:1] if per_agent > 1 else []
+        others = shuffled(clear[1:], s, seed, f"pick{agent}")[: max(0, per_agent - 1 - len(blocked))]
+        options += clear[:1] + blocked + others
     return shuffled(options, s, seed, "path")
 
 
@@ -194,7 +201,10 @@ def path_view(situation: Situation, seed: int = ORDER_SEED) -> str:
     lines = [monitor_view(situation), "Plans (who moves to a temporary cell, waits, then goes on; team steps):"]
     for k, option in enumerate(path_candidates(situation, seed=seed), 1):
         who = "you" if option.adapting == "robot" else "human"
-        lines.append(f"{k}. {who} to {_cell(option.temp_cell)} wait {option.wait}, {option.cost:g} steps")
+        if option.cost == math.inf:
+            lines.append(f"{k}. {who} to {_cell(option.temp_cell)}: cannot let the other pass")
+        else:
+            lines.append(f"{k}. {who} to {_cell(option.temp_cell)} wait {option.wait}, {option.cost:g} steps")
     return "\n".join(lines)
 
 
