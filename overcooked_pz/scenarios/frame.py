@@ -23,7 +23,7 @@ import yaml
 
 from overcooked_pz.constants import COUNTER, Pos
 from overcooked_pz.errors import UserError
-from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.layout import Layout, layout_from_yaml_dict, load_layout, shipped_layout_paths
 from overcooked_pz.planning.bfs import Plan
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import (
@@ -130,6 +130,8 @@ class Frame:
         return Situation(self.layout, self.state, self.goals, self.robot)
 
     def to_dict(self) -> dict[str, Any]:
+        """The frame file's mapping; a layout that is not the shipped one of its name (a user's
+        own kitchen) is embedded as ``layout_data``, so the file loads back anywhere."""
         out: dict[str, Any] = {
             "id": self.id,
             "layout": self.layout.name,
@@ -140,7 +142,16 @@ class Frame:
         }
         if self.expected is not None:
             out["expected"] = dict(self.expected)
+        if not _is_shipped(self.layout):
+            out["layout_data"] = self.layout.to_yaml_dict()
         return out
+
+
+def _is_shipped(layout: Layout) -> bool:
+    """Whether ``load_layout(layout.name)`` gives this very kitchen back."""
+    if layout.name not in shipped_layout_paths():
+        return False
+    return load_layout(layout.name).to_yaml_dict() == layout.to_yaml_dict()
 
 
 def goal_to_dict(goal: Subtask) -> dict[str, Any]:
@@ -171,13 +182,12 @@ def frame_from_dict(data: Any, source: str = "<frame>") -> Frame:
     """Validate one frame mapping; every problem raises :class:`FrameError`."""
     if not isinstance(data, Mapping):
         raise FrameError(source, "<frame>", f"expected a mapping, got {type(data).__name__}")
-    unknown = set(data) - {"id", "layout", "description", "robot", "goals", "state", "expected"}
+    known = ("id", "layout", "layout_data", "description", "robot", "goals", "state", "expected")
+    unknown = set(data) - set(known)
     if unknown:
-        raise FrameError(
-            source, sorted(unknown)[0], "unknown field (known: id, layout, description, robot, goals, state, expected)"
-        )
+        raise FrameError(source, sorted(unknown)[0], f"unknown field (known: {', '.join(known)})")
     frame_id = str(data.get("id", Path(source).stem))
-    layout = _layout(data.get("layout"), source)
+    layout = _layout(data.get("layout"), source, data.get("layout_data"))
     state = _state(data.get("state"), layout, source)
     robot = data.get("robot", 0)
     if robot not in (0, 1) or isinstance(robot, bool):
@@ -190,9 +200,16 @@ def frame_from_dict(data: Any, source: str = "<frame>") -> Frame:
     return Frame(frame_id, layout, state, goals, robot, description, expected, source)
 
 
-def _layout(name: Any, source: str) -> Layout:
+def _layout(name: Any, source: str, embedded: Any = None) -> Layout:
     if not isinstance(name, str) or not name:
         raise FrameError(source, "layout", f"expected a layout name, got {name!r}")
+    if embedded is not None:
+        if not isinstance(embedded, Mapping):
+            raise FrameError(source, "layout_data", f"expected a layout mapping (name, grid, ...), got {embedded!r}")
+        try:
+            return layout_from_yaml_dict(embedded, f"{source}: layout_data", default_name=name)
+        except UserError as exc:
+            raise FrameError(source, "layout_data", str(exc)) from None
     try:
         return load_layout(name)
     except UserError as exc:

@@ -11,7 +11,8 @@ Ill-posed subtask frames (:func:`~overcooked_pz.scenarios.oracle.ill_posed`) are
 
 Candidates are labelled in rounds, in parallel when ``jobs > 1``, and accepted in index order, so
 the output depends on the seed only. Layouts are split BY LAYOUT: test (and val) kitchens never
-appear in training.
+appear in training; and no frame is a near duplicate of an evaluation frame (the curated sets by
+default, :mod:`~overcooked_pz.scenarios.dedup`), since those sit on training layouts too.
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ from overcooked_pz.layout import Layout, load_layout
 from overcooked_pz.recipes import Recipe
 from overcooked_pz.rules import initial_state
 from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.dedup import curated_keys, near_key
 from overcooked_pz.scenarios.frame import Situation, make_frame
 from overcooked_pz.state import ITEMS, Obj, OvercookedState, PlayerState, Soup
 from overcooked_pz.tasks import DROP_ITEM, Subtask, reachable, region, subtasks_conflict, valid_subtasks
@@ -62,6 +64,9 @@ class GenerateConfig:
     layouts: tuple[str, ...] = ()
     """Empty: the benchmark layouts with fluency below :data:`FLUENCY_LIMIT`."""
     jobs: int = 1
+    exclude: frozenset[str] | None = None
+    """Near keys (:func:`~overcooked_pz.scenarios.dedup.near_key`) no frame may have; None: the
+    curated evaluation frames (:func:`~overcooked_pz.scenarios.dedup.curated_keys`)."""
 
 
 def parse_split(text: str) -> tuple[float, float, float]:
@@ -231,13 +236,16 @@ def sample_situation(layout: Layout, rng: random.Random, robot: int = 0) -> Situ
     return Situation(layout, state, goals, robot)
 
 
-def _candidate(args: tuple[int, str, int, tuple[str, ...], frozenset[str]]) -> tuple[str, dict[str, Any]] | None:
-    """Draw and label candidate ``k`` of a split; skip the costly part when its kind is full."""
-    seed, split, k, layout_names, full = args
+def _candidate(
+    args: tuple[int, str, int, tuple[str, ...], frozenset[str], frozenset[str]],
+) -> tuple[str, dict[str, Any]] | None:
+    """Draw and label candidate ``k`` of a split; skip the costly part when its kind is full,
+    and any near duplicate of an excluded (evaluation) frame."""
+    seed, split, k, layout_names, full, exclude = args
     rng = random.Random(f"{seed}:{split}:{k}")
     layout = load_layout(rng.choice(layout_names))
     situation = sample_situation(layout, rng)
-    if situation is None:
+    if situation is None or (exclude and near_key(situation) in exclude):
         return None
     kind = oracle.assess(situation)
     kind_types = [t for t in oracle.LABEL_TYPES if t.startswith(kind or "no_adapt")]
@@ -269,6 +277,7 @@ def generate(config: GenerateConfig, progress: Callable[[str], None] | None = No
     for name in names:
         load_layout(name)
     want = quotas(config.n, config.split)
+    exclude = curated_keys() if config.exclude is None else config.exclude
     started = time.perf_counter()
     frames: dict[str, list[dict[str, Any]]] = {}
     tried: dict[str, int] = {}
@@ -279,7 +288,7 @@ def generate(config: GenerateConfig, progress: Callable[[str], None] | None = No
         if progress:
             progress(f"layouts by split: {layouts}")
         for split in SPLITS:
-            frames[split], tried[split] = _fill(config, split, tuple(layouts[split]), want[split], pool)
+            frames[split], tried[split] = _fill(config, split, tuple(layouts[split]), want[split], pool, exclude)
             if progress:
                 progress(f"{split}: {len(frames[split])} frames from {tried[split]} candidates")
     finally:
@@ -294,6 +303,7 @@ def generate(config: GenerateConfig, progress: Callable[[str], None] | None = No
         "counts": {s: {t: counts[s].get(t, 0) for t in oracle.LABEL_TYPES} for s in SPLITS},
         "totals": {s: len(frames[s]) for s in SPLITS},
         "candidates": tried,
+        "excluded_near_keys": len(exclude),
         "seconds": round(time.perf_counter() - started, 2),
     }
     return GeneratedSet(frames, manifest)
@@ -305,6 +315,7 @@ def _fill(
     names: tuple[str, ...],
     want: dict[str, int],
     pool: ProcessPoolExecutor | None,
+    exclude: frozenset[str] = frozenset(),
 ) -> tuple[list[dict[str, Any]], int]:
     """Label candidates in rounds until every type's quota of this split is met."""
     have: Counter[str] = Counter()
@@ -317,7 +328,7 @@ def _fill(
             missing = {t: want[t] - have[t] for t in want if have[t] < want[t]}
             raise GenerateError(f"split {split} ({', '.join(names)}): no frames found for {missing} in {k} candidates")
         full = frozenset(t for t in want if have[t] >= want[t])
-        batch = [(config.seed, split, i, names, full) for i in range(k, k + ROUND)]
+        batch = [(config.seed, split, i, names, full, exclude) for i in range(k, k + ROUND)]
         results = (
             pool.map(_candidate, batch, chunksize=max(1, ROUND // (2 * config.jobs)))
             if pool
