@@ -2,7 +2,8 @@
 
 The config lists frame sets (paths, or ``{generate: {...}}``) and models, each with up to a
 monitor, a subtask adapter and a path adapter given by ``kind`` (built-in ``oracle``/``never`` or
-``package.module:factory``). Writes ``metrics.json``, ``table.md`` and ``radar.png``.
+``package.module:factory``). Prints the held-out table (and the training-layout frames apart)
+and writes ``metrics.json``, ``table.md`` and ``radar.png``.
 """
 
 from __future__ import annotations
@@ -10,7 +11,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from overcooked_pz.scenarios.evaluate import load_eval_config, markdown_table, run_evaluation, write_outputs
+from overcooked_pz.harness.executors import Progress
+from overcooked_pz.scenarios.evaluate import load_eval_config, run_evaluation
+from overcooked_pz.scenarios.report import report_markdown, write_outputs
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -31,9 +34,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     config = load_eval_config(args.config, out=args.out)
     sizes = ", ".join(f"{s.name} ({len(s.frames)})" for s in config.sets)
-    print(f"evaluating {len(config.models)} model(s) on {sizes}", file=sys.stderr)
-    results = run_evaluation(config, progress=lambda line: print(line, file=sys.stderr))
+    held = ", ".join(config.held_out_layouts)
+    print(f"evaluating {len(config.models)} model(s) on {sizes}; headline: layouts {held}", file=sys.stderr)
+    bar = Progress(len(config.models) * sum(len(s.frames) for s in config.sets), sys.stderr, unit="frames")
+    results = run_evaluation(config, progress=lambda line: print(line, file=sys.stderr), tick=bar.update)
+    bar.close()
     files = write_outputs(results, config.out)
-    print(markdown_table(results))
+    print(report_markdown(results))
     print("wrote " + ", ".join(str(f) for f in files))
     return 0

@@ -74,6 +74,8 @@ def _check(rule: str) -> str:
 class TrivialSubtaskAdapter:
     """Changes the goal of the side and to the subtask a trivial ``rule`` picks from the list."""
 
+    protocol = "options"
+
     def __init__(self, rule: str = "first", seed: int = 0, order_seed: int = ORDER_SEED) -> None:
         self.rule, self.seed, self.order_seed = _check(rule), seed, order_seed
 
@@ -94,6 +96,8 @@ class TrivialPathAdapter:
     """Gives way with the listed plan a trivial ``rule`` picks (``nearest``: the temporary cell
     fewest moves from its agent)."""
 
+    protocol = "options"
+
     def __init__(self, rule: str = "first", seed: int = 0, order_seed: int = ORDER_SEED) -> None:
         self.rule, self.seed, self.order_seed = _check(rule), seed, order_seed
 
@@ -112,6 +116,8 @@ class TrivialPathAdapter:
 class NeverSubtaskAdapter:
     """Keeps both goals: the no-coordination baseline (fails every subtask conflict)."""
 
+    protocol = "none"
+
     def propose(self, situation: Situation) -> SubtaskProposal:
         s = situation
         return SubtaskProposal(s.goals[s.robot], None, oracle.NO_ADAPTATION, failure="never adapts")
@@ -119,6 +125,8 @@ class NeverSubtaskAdapter:
 
 class NeverPathAdapter:
     """Never gives way: the no-coordination baseline."""
+
+    protocol = "none"
 
     def propose(self, situation: Situation) -> PathProposal:
         return PathProposal(None, None, oracle.NO_ADAPTATION, failure="never adapts")

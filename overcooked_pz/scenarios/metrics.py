@@ -4,8 +4,8 @@ Ground truth is always the oracle, recomputed per frame (a frame's ``expected`` 
 Every rate is a :func:`rate`: the count, n and a 95% Wilson interval.
 
 * **Monitor** (SR_m): the predicted class is ``none``, ``subtask`` or ``path``; SR_m is the
-  balanced accuracy (mean recall over the classes present, with a normal-approximation interval
-  over the per-class recalls), shown with every class's recall, so a constant monitor cannot
+  balanced accuracy (mean recall over the classes present; interval: the mean of the per-class
+  Wilson bounds), shown with every class's recall, so a constant monitor cannot
   score 100% on a one-class set unnoticed. Chance: 1 / classes present.
 * **Subtask adapter** (SR_sa), on resolvable subtask-conflict frames: a success only when the
   proposed pair is valid and conflict-free, the side that changes is the oracle's (either where
@@ -71,15 +71,25 @@ def rate(k: int, n: int) -> dict[str, Any]:
     return {"rate": k / n if n else None, "k": k, "n": n, "ci": wilson(k, n)}
 
 
+def flat(name: str, value: Mapping[str, Any]) -> dict[str, Any]:
+    """A rate as ``name`` (the value), ``name_k``, ``name_n`` and ``name_ci`` keys, so callers that
+    read ``metrics["SR"]`` get a number."""
+    out = {name: value["rate"], f"{name}_n": value["n"], f"{name}_ci": value["ci"]}
+    if "k" in value:
+        out[f"{name}_k"] = value["k"]
+    return out
+
+
 def balanced(recalls: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
-    """Balanced accuracy over the classes present, with a normal-approximation 95% interval."""
+    """Balanced accuracy over the classes present; its interval is the mean of the per-class
+    Wilson bounds (conservative, and never zero-width like a normal approximation at 0 or 1)."""
     present = [r for r in recalls.values() if r["n"]]
     if not present:
         return {"rate": None, "n": 0, "ci": None}
     value = sum(r["rate"] for r in present) / len(present)
-    var = sum(r["rate"] * (1 - r["rate"]) / r["n"] for r in present) / len(present) ** 2
-    half = Z95 * math.sqrt(var)
-    return {"rate": value, "n": sum(r["n"] for r in present), "ci": (max(0.0, value - half), min(1.0, value + half))}
+    lo = sum(r["ci"][0] for r in present) / len(present)
+    hi = sum(r["ci"][1] for r in present) / len(present)
+    return {"rate": value, "n": sum(r["n"] for r in present), "ci": (lo, hi)}
 
 
 def latency_summary(values: Sequence[float], hz: float) -> dict[str, Any]:
@@ -125,12 +135,12 @@ def monitor_summary(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     tp = sum(1 for t, p in zip(truth, pred) if t != "none" and p != "none")
     present = sum(1 for c in CLASSES if truth.count(c))
     return {
-        "SR": balanced(recall),
+        **flat("SR", balanced(recall)),
         "chance": 1 / present if present else None,
-        "accuracy": rate(sum(1 for t, p in zip(truth, pred) if t == p), len(truth)),
+        **flat("accuracy", rate(sum(1 for t, p in zip(truth, pred) if t == p), len(truth))),
         "class_recall": recall,
-        "precision": rate(tp, sum(1 for p in pred if p != "none")),
-        "recall": rate(tp, sum(1 for t in truth if t != "none")),
+        **flat("precision", rate(tp, sum(1 for p in pred if p != "none"))),
+        **flat("recall", rate(tp, sum(1 for t in truth if t != "none"))),
         **latency_summary([r["latency_s"] for r in rows], MONITOR_HZ),
         "n": len(rows),
         "frames": list(rows),
@@ -142,6 +152,22 @@ def evaluate_monitor(monitor: Monitor, frames: Sequence[Frame], labels: Sequence
 
 
 # ------------------------------------------------------------------ subtask adapter
+
+
+def subtask_success(situation: Situation, robot_goal: Any, human_goal: Any) -> tuple[bool, str]:
+    """Whether a proposed pair is valid for both agents and conflict-free (side and cost aside),
+    and why not: the weakest condition of SR_sa, for training-time checks."""
+    s = situation
+    goals = list(s.goals)
+    for agent, proposed in ((s.robot, robot_goal), (s.human, human_goal)):
+        goal = s.goals[agent] if proposed is None else proposed
+        if goal.target is None:
+            goal = resolve_target(s.layout, s.state, agent, goal) or goal
+        if goal != s.goals[agent] and goal not in valid_subtasks(s.layout, s.state, agent):
+            return False, f"{'robot' if agent == s.robot else 'human'} subtask {goal} is not valid now"
+        goals[agent] = goal
+    conflict = subtasks_conflict(s.layout, s.state, goals[0], goals[1])
+    return (conflict is None, "ok" if conflict is None else f"still conflicts: {conflict.kind}")
 
 
 def subtask_judgement(
@@ -239,8 +265,8 @@ def adapter_summary(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     chance = [r["chance"] for r in rows if "chance" in r]
     chance_who = [r["chance_who"] for r in rows if "chance_who" in r]
     return {
-        "SR": rate(sum(1 for r in rows if r["ok"]), n),
-        "who": rate(sum(1 for r in rows if r["right_side"]), n),
+        **flat("SR", rate(sum(1 for r in rows if r["ok"]), n)),
+        **flat("who", rate(sum(1 for r in rows if r["right_side"]), n)),
         "regret": _mean(regrets),
         "regret_n": len(regrets),
         "chance": _mean(chance),
