@@ -10,8 +10,12 @@
 
 ``mode="score"`` scores the option labels as continuations in one forward pass (local models);
 ``mode="generate"`` asks for a JSON answer and repairs it (served models, see
-:mod:`monta.parsing`). An answer that cannot be used is a proposal with ``failure`` set and the
-raw text kept; the adapters never raise on model output.
+:mod:`monta.parsing`). ``protocol="free_text"`` is the paper's own protocol: no list at all, the
+model writes who adapts and the cell (``human (3, 2)``) or the subtask (``you: pickup dish``)
+itself, greedily generated and read with :mod:`monta.parsing` (a subtask is matched to the
+nearest valid one of that agent; a cell is taken as written), then scored by the same rule as a
+listed choice. An answer that cannot be used is a proposal with ``failure`` set and the raw text
+kept; the adapters never raise on model output.
 """
 
 from __future__ import annotations
@@ -22,24 +26,61 @@ from typing import Any
 
 from monta.backends import ModelBackend
 from monta.monitors.prompted import backend_from
-from monta.parsing import Parsed, nearest_cell, parse_choice, parse_side, parse_subtask_answer
+from monta.parsing import (
+    Parsed,
+    nearest_cell,
+    parse_cell,
+    parse_choice,
+    parse_side,
+    parse_subtask,
+    parse_subtask_answer,
+)
 from monta.prompts import JSON_HINTS, load_template, parse_template_id
 from overcooked_pz.errors import UserError
 from overcooked_pz.planning import first_collision
 from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.choices import path_proposal, subtask_proposal
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import PathProposal, SubtaskProposal
-from overcooked_pz.scenarios.views import MAX_PATH_OPTIONS, path_candidates, path_view, subtask_options, subtask_view
-from overcooked_pz.tasks import Subtask, subtasks_conflict
+from overcooked_pz.scenarios.views import (
+    MAX_PATH_OPTIONS,
+    monitor_view,
+    path_candidates,
+    path_view,
+    subtask_context,
+    subtask_options,
+    subtask_view,
+)
+from overcooked_pz.tasks import Subtask, subtasks_conflict, valid_subtasks
 
 DEFAULT_BACKEND: Mapping[str, Any] = {"kind": "local", "model": "smollm2-135m", "threads": 1}
 MODES = ("score", "generate")
+PROTOCOLS = ("options", "free_text")
+FREE_TEXT_TOKENS = 16
+FREE_PATH_PROMPT = (
+    "You are the robot (a) in a two-player Overcooked kitchen, working with a human partner (b). Your greedy "
+    "path and the human's collide: {conflict}\n{view}\nOne agent must give way: it walks to a temporary cell, "
+    "waits there until the other has passed, then goes on to its goal, costing the team the fewest steps. "
+    "Who gives way, and to which cell? Answer like: human (3, 2)\nAnswer:"
+)
+FREE_SUBTASK_PROMPT = (
+    "You are the robot (a) in a two-player Overcooked kitchen, working with a human partner (b). Your subtasks "
+    "conflict: {conflict}\n{view}\nOne of you must change to another subtask so the team delivers soonest. "
+    "Who changes, and to which subtask? Answer like: human: pickup dish\nAnswer:"
+)
+"""The free-text prompts: the adapter views without any candidate list."""
 
 
 def _check_mode(mode: str) -> str:
     if mode not in MODES:
         raise UserError(f"adapter.mode: expected one of {', '.join(MODES)}, got {mode!r}")
     return mode
+
+
+def _check_protocol(protocol: str) -> str:
+    if protocol not in PROTOCOLS:
+        raise UserError(f"adapter.protocol: expected one of {', '.join(PROTOCOLS)}, got {protocol!r}")
+    return protocol
 
 
 def _since(start: float) -> float:
@@ -79,18 +120,6 @@ def subtask_choice_labels(mine: list[Subtask], theirs: list[Subtask]) -> list[tu
     ]
 
 
-def subtask_proposal(situation: Situation, side: str, subtask: Subtask, **extra: Any) -> SubtaskProposal:
-    """The proposal, instruction and intent of "``side`` changes to ``subtask``"."""
-    s = situation
-    adapting = "robot" if side == "robot" else "human"
-    agent = s.robot if adapting == "robot" else s.human
-    instruction = oracle.subtask_instruction(adapting, subtask, s.state.players[agent].held)  # type: ignore[arg-type]
-    intent = oracle.subtask_intent(adapting, subtask)  # type: ignore[arg-type]
-    if adapting == "robot":
-        return SubtaskProposal(subtask, None, instruction, intent, **extra)
-    return SubtaskProposal(s.goals[s.robot], subtask, instruction, intent, **extra)
-
-
 def subtask_failure(situation: Situation, raw: str, reason: str, latency: float) -> SubtaskProposal:
     s = situation
     return SubtaskProposal(s.goals[s.robot], None, oracle.NO_ADAPTATION, oracle.NONE_INTENT, latency, raw, reason)
@@ -107,9 +136,11 @@ class LLMSubtaskAdapter:
         prompt: str = "subtask_adapter_v1",
         max_new_tokens: int = 48,
         length_normalize: bool = False,
+        protocol: str = "options",
     ) -> None:
         self.backend = backend_from(backend, DEFAULT_BACKEND, "subtask_adapter.backend")
         self.mode = _check_mode(mode)
+        self.protocol = _check_protocol(protocol).replace("_", " ")
         self.prompt = prompt
         self.max_new_tokens = max_new_tokens
         self.length_normalize = length_normalize
@@ -121,6 +152,8 @@ class LLMSubtaskAdapter:
         if not mine and not theirs:
             return subtask_failure(situation, "", "no valid subtask for either agent", _since(start))
         try:
+            if self.protocol == "free text":
+                return self._free_text(situation, start)
             if self.mode == "score":
                 return self._score(situation, mine, theirs, start)
             return self._generate(situation, mine, theirs, start)
@@ -133,6 +166,21 @@ class LLMSubtaskAdapter:
         scores = self.backend.score_options(prompt, [t for t, _, _ in labels], length_normalize=self.length_normalize)
         text, side, goal = labels[scores.best]
         return subtask_proposal(situation, side, goal, latency_s=_since(start), raw_text=text.strip())
+
+    def _free_text(self, situation: Situation, start: float) -> SubtaskProposal:
+        """No list: the model names the side and the subtask itself."""
+        s = situation
+        view = "\n".join(subtask_context(s))
+        prompt = FREE_SUBTASK_PROMPT.format(conflict=subtask_conflict_text(s), view=view)
+        reply = self.backend.generate(prompt, max_new_tokens=FREE_TEXT_TOKENS, stop=["\n"])
+        side = parse_side(reply.text)
+        if side is None:
+            return subtask_failure(s, reply.text, "no side (you/human) in the answer", _since(start))
+        agent = s.robot if side == "robot" else s.human
+        named = parse_subtask(reply.text.split(":", 1)[-1], valid_subtasks(s.layout, s.state, agent))
+        if not named.ok or named.value is None:
+            return subtask_failure(s, reply.text, named.failure or "no subtask in the answer", _since(start))
+        return subtask_proposal(s, side, named.value, latency_s=_since(start), raw_text=reply.text)
 
     def _generate(
         self, situation: Situation, mine: list[Subtask], theirs: list[Subtask], start: float
@@ -155,10 +203,6 @@ def path_prompt(situation: Situation, template: str = "path_adapter_v1", json_an
     return load_template(name, version).render(
         conflict=path_conflict_text(situation), view=path_view(situation), json_hint=hint
     )
-
-
-def path_proposal(option: oracle.Option, **extra: Any) -> PathProposal:
-    return PathProposal(option.adapting, option.temp_cell, option.instruction, option.intent, **extra)
 
 
 def path_failure(raw: str, reason: str, latency: float) -> PathProposal:
@@ -197,9 +241,11 @@ class LLMPathAdapter:
         prompt: str = "path_adapter_v1",
         per_agent: int = MAX_PATH_OPTIONS,
         max_new_tokens: int = 40,
+        protocol: str = "options",
     ) -> None:
         self.backend = backend_from(backend, DEFAULT_BACKEND, "path_adapter.backend")
         self.mode = _check_mode(mode)
+        self.protocol = _check_protocol(protocol).replace("_", " ")
         self.prompt = prompt
         self.per_agent = per_agent
         self.max_new_tokens = max_new_tokens
@@ -209,6 +255,8 @@ class LLMPathAdapter:
         start = time.perf_counter()
         if any(p is None for p in situation.plans):
             return path_failure("", "an agent's goal is unreachable", _since(start))
+        if self.protocol == "free text":
+            return self._free_text(situation, start)
         options = path_candidates(situation, self.per_agent)
         if not options:
             return path_failure("", "no agent can give way", _since(start))
@@ -227,10 +275,30 @@ class LLMPathAdapter:
             return path_failure(reply.text, parsed.failure or "unusable answer", _since(start))
         return path_proposal(parsed.value, latency_s=_since(start), raw_text=reply.text)
 
+    def _free_text(self, situation: Situation, start: float) -> PathProposal:
+        """No list: the model names who gives way and the temporary cell itself."""
+        prompt = FREE_PATH_PROMPT.format(conflict=path_conflict_text(situation), view=monitor_view(situation))
+        try:
+            reply = self.backend.generate(prompt, max_new_tokens=FREE_TEXT_TOKENS, stop=["\n"])
+        except UserError as exc:
+            return path_failure("", f"backend: {exc}", _since(start))
+        side, cell = parse_side(reply.text), parse_cell(reply.text)
+        if side is None or cell is None:
+            return path_failure(reply.text, "no side and cell (e.g. human (3, 2)) in the answer", _since(start))
+        return PathProposal(
+            side,
+            cell,
+            oracle.path_instruction(side, cell),
+            oracle.path_intent(side, cell),
+            latency_s=_since(start),
+            raw_text=reply.text,
+        )
+
 
 __all__ = [
     "DEFAULT_BACKEND",
     "MODES",
+    "PROTOCOLS",
     "LLMPathAdapter",
     "LLMSubtaskAdapter",
     "match_path_answer",

@@ -21,8 +21,9 @@ from typing import Any
 
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.scenarios.metrics import MONITOR_HZ
 
-TARGET_MONITOR_HZ = 7.0
+TARGET_MONITOR_HZ = MONITOR_HZ
 
 
 def held_out(n: int) -> list[Situation]:

@@ -27,6 +27,13 @@ from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import Monitor, OracleMonitor, OraclePathAdapter, PathAdapter
 
+MONITOR_HZ = 7.0
+"""The paper's monitor frequency target (MonTA: "a lightweight Monitor ... at high frequency (7 Hz)")."""
+ADAPTER_HZ = 0.5
+"""The adapters' target (one plan every two seconds)."""
+ADAPTER_EVERY = round(MONITOR_HZ / ADAPTER_HZ)
+"""Loop steps (monitor ticks) between two adapter calls: the adapter's slower clock, so an
+adapter whose answer cannot be used is asked again 14 steps later, not at every step."""
 STEP_SLACK = 2
 """Steps allowed beyond the oracle's own closed-loop makespan (see :func:`step_limit`)."""
 UNBOUNDED = 200
@@ -168,6 +175,7 @@ def closed_loop(
     trace: list[tuple[Pos, Pos]] = []
     said: list[str] = []
     choice: tuple[str, Pos] | None = None
+    asked = -ADAPTER_EVERY
     for t in range(limit + 1):
         base = Situation(layout, state, goals, robot, {i: d.route for i, d in detours.items()} or None)
         for i in range(2):
@@ -187,7 +195,14 @@ def closed_loop(
         trace.append((state.players[0].position, state.players[1].position))
         decision, latency = timed(lambda c=current: monitor.assess(c))
         mon_lat.append(latency)
-        if decision.adapt and decision.kind == "path" and not detours and adapter is not None:
+        if (
+            decision.adapt
+            and decision.kind == "path"
+            and not detours
+            and adapter is not None
+            and t - asked >= ADAPTER_EVERY
+        ):
+            asked = t
             proposal, latency = timed(lambda c=current: adapter.propose(c))
             ada_lat.append(latency)
             said.append(proposal.instruction)

@@ -1,6 +1,7 @@
 """The ``evaluate-modules`` config: frame sets, models, and the scoring settings.
 
-``sets``: frame files/folders (``PATH`` or ``{path, name?, limit?}``) or generated sets
+``sets``: frame files/folders (``PATH`` or ``{path, name?, limit?, layouts?}``; ``layouts`` keeps
+only the frames on those kitchens) or generated sets
 (``{generate: {n, seed, layouts?}, name}``). ``models``: ``{name, monitor?, subtask_adapter?,
 path_adapter?}``, each module ``{kind, ...keyword arguments}`` (see
 :func:`~overcooked_pz.scenarios.modules.make_module`). ``held_out_layouts``: the kitchens never
@@ -75,6 +76,11 @@ def _frame_set(spec: Any, base: Path, where: str) -> FrameSet:
         name = str(spec.get("name", Path(spec["path"]).name))
     else:
         raise EvalConfigError(f"{where}: needs 'path' or 'generate'")
+    only = spec.get("layouts") if "path" in spec else None
+    if only is not None:
+        if not isinstance(only, list) or not all(isinstance(n, str) for n in only):
+            raise EvalConfigError(f"{where}.layouts: expected a list of layout names, got {only!r}")
+        frames = [f for f in frames if f.layout_name in only]
     if limit is not None:
         frames = frames[: int(limit)]
     return FrameSet(name, tuple(frames))

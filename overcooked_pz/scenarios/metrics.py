@@ -31,7 +31,7 @@ from typing import Any
 
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.choices import path_proposal, subtask_candidates
-from overcooked_pz.scenarios.closed_loop import STEP_SLACK, closed_loop, timed
+from overcooked_pz.scenarios.closed_loop import ADAPTER_HZ, MONITOR_HZ, STEP_SLACK, closed_loop, timed
 from overcooked_pz.scenarios.frame import Frame, Situation
 from overcooked_pz.scenarios.modules import (
     Monitor,
@@ -45,10 +45,6 @@ from overcooked_pz.scenarios.modules import (
 from overcooked_pz.scenarios.views import path_candidates
 from overcooked_pz.tasks import estimate_delivery_time, resolve_target, subtasks_conflict, valid_subtasks
 
-MONITOR_HZ = 7.0
-"""The paper's monitor frequency target (MonTA: "a lightweight Monitor ... at high frequency (7 Hz)")."""
-ADAPTER_HZ = 0.5
-"""The adapters' target (one plan every two seconds)."""
 CLASSES = ("none", "subtask", "path")
 Z95 = 1.959963984540054
 

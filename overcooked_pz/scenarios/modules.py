@@ -1,6 +1,6 @@
 """The three MonTA module interfaces, the planning-tool oracles and the never-adapt baseline.
 
-A **Monitor** says, fast (the paper's target is 10 Hz), whether anyone must adapt and at which
+A **Monitor** says, fast (the paper's target is 7 Hz), whether anyone must adapt and at which
 level; a **SubtaskAdapter** proposes new subtasks (and the instruction to the human); a
 **PathAdapter** picks who gives way and to which temporary cell (target 0.5 Hz for adapters).
 Each gets a :class:`~overcooked_pz.scenarios.frame.Situation` and returns a frozen result; a
