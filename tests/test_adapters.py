@@ -10,9 +10,11 @@ import pytest
 from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter, match_path_answer, subtask_choice_labels
 from monta.backends import FakeBackend, ResultCache
 from monta.modules import MONTA_KINDS, make
+from overcooked_pz.errors import UserError
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.evaluate import subtask_success
 from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.scenarios.metrics import path_judgement, subtask_judgement
 from overcooked_pz.scenarios.modules import PathAdapter, PathProposal, SubtaskAdapter, SubtaskProposal, make_module
 from overcooked_pz.scenarios.views import path_candidates, subtask_options
 
@@ -81,8 +83,11 @@ def test_path_choice_maps_to_who_adapts_and_where(labelled: list[Any]) -> None:
     assert proposal.adapting_agent == "human" and proposal.temp_cell == cell
     assert proposal.instruction == f"Could you adapt to location [{cell[0]}, {cell[1]}]?"
     assert proposal.intent["action"] == "adapt_to" and proposal.intent["cell"] == list(cell)
-    mine = LLMPathAdapter(fake(**{"1": 0.0})).propose(first(labelled, "path_self"))
-    assert mine.adapting_agent == "robot" and mine.instruction.startswith("I will adapt to location [")
+    s = first(labelled, "path_self")
+    k = next(i for i, o in enumerate(path_candidates(s), 1) if o.adapting == "robot")
+    mine = LLMPathAdapter(fake(**{str(k): 0.0})).propose(s)
+    assert mine.adapting_agent == "robot"
+    assert mine.instruction.startswith("I will adapt to location [")
 
 
 def test_path_answers_are_clamped_to_listed_cells(labelled: list[Any]) -> None:
@@ -97,6 +102,37 @@ def test_path_answers_are_clamped_to_listed_cells(labelled: list[Any]) -> None:
     reply = FakeBackend("p", default_reply="plan number 99")
     failed = LLMPathAdapter(reply, mode="generate").propose(s)
     assert isinstance(failed, PathProposal) and failed.failure and failed.adapting_agent is None
+
+
+def test_free_text_path_answer_is_read_and_scored_like_a_choice(labelled: list[Any]) -> None:
+    s = first(labelled, "path_other")
+    label = oracle.label(s, with_cbs=False)
+    x, y = label.plan.temp_cell
+    listed = {"Plans (": " robot (0, 0)", "Your subtasks": " robot (0, 0)"}  # what it says if shown a list
+    backend = FakeBackend("free", replies=listed, default_reply=f" human ({x}, {y})")
+    adapter = LLMPathAdapter(backend, protocol="free_text")
+    assert adapter.protocol == "free text"
+    proposal = adapter.propose(s)
+    assert (proposal.adapting_agent, proposal.temp_cell) == ("human", (x, y))
+    assert proposal.instruction == f"Could you adapt to location [{x}, {y}]?"
+    assert path_judgement(s, label, (proposal.adapting_agent, proposal.temp_cell))["ok"]
+    vague = LLMPathAdapter(FakeBackend("v", default_reply=" 1"), protocol="free_text").propose(s)
+    assert vague.failure == "no side and cell (e.g. human (3, 2)) in the answer"
+
+
+def test_free_text_subtask_answer_is_matched_to_a_valid_subtask(labelled: list[Any]) -> None:
+    s = first(labelled, "subtask_other")
+    label = oracle.label(s, with_cbs=False)
+    goal = label.plan.goals[s.human]
+    reply = FakeBackend("free", default_reply=f" human: {goal}")
+    proposal = LLMSubtaskAdapter(reply, protocol="free_text").propose(s)
+    assert proposal.failure is None
+    assert proposal.human_subtask == goal
+    assert subtask_judgement(s, label, proposal.robot_subtask, proposal.human_subtask)["ok"]
+    nothing = LLMSubtaskAdapter(FakeBackend("n", default_reply=" human: change"), protocol="free_text").propose(s)
+    assert nothing.failure == "no subtask named in the output"
+    with pytest.raises(UserError, match="adapter.protocol: expected one of options, free_text"):
+        LLMPathAdapter(FakeBackend("x"), protocol="list")
 
 
 def test_monta_kinds_plug_into_the_scenario_registry() -> None:
