@@ -380,11 +380,7 @@ def path_summary(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
 
 
 def evaluate_path_adapter(
-    adapter: PathAdapter | None,
-    monitor: Monitor | None,
-    frames: Sequence[Frame],
-    labels: Sequence[oracle.Label],
-    margin: float = 0.0,
-    slack: int = STEP_SLACK,
+    adapter: PathAdapter | None, monitor: Monitor | None, *data: Sequence[Any], **options: Any
 ) -> dict[str, Any]:
-    return path_summary(path_rows(adapter, monitor, frames, labels, margin, slack))
+    """:func:`path_summary` of :func:`path_rows` (frames, labels and its options)."""
+    return path_summary(path_rows(adapter, monitor, *data, **options))
