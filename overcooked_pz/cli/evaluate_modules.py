@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from overcooked_pz.harness.executors import Progress
+from overcooked_pz.progress import Progress
 from overcooked_pz.scenarios.evaluate import load_eval_config, run_evaluation
 from overcooked_pz.scenarios.report import report_markdown, write_outputs
 
@@ -36,8 +36,8 @@ def run(args: argparse.Namespace) -> int:
     sizes = ", ".join(f"{s.name} ({len(s.frames)})" for s in config.sets)
     held = ", ".join(config.held_out_layouts)
     print(f"evaluating {len(config.models)} model(s) on {sizes}; headline: layouts {held}", file=sys.stderr)
-    bar = Progress(len(config.models) * sum(len(s.frames) for s in config.sets), sys.stderr, unit="frames")
-    results = run_evaluation(config, progress=lambda line: print(line, file=sys.stderr), tick=bar.update)
+    bar = Progress.on_stderr(len(config.models) * sum(len(s.frames) for s in config.sets), unit="frames")
+    results = run_evaluation(config, progress=bar.write, tick=bar.update)
     bar.close()
     files = write_outputs(results, config.out)
     print(report_markdown(results))

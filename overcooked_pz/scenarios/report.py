@@ -15,6 +15,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from overcooked_pz import tables
 from overcooked_pz.scenarios.metrics import ADAPTER_HZ, CLASSES, MONITOR_HZ
 from overcooked_pz.scenarios.oracle import NO_ADAPTATION
 
@@ -128,7 +129,7 @@ def _chance_row(results: Mapping[str, Any], part: str) -> list[str]:
 
 
 def _table(head: list[str] | tuple[str, ...], rows: list[list[str]]) -> list[str]:
-    return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head), *("| " + " | ".join(r) + " |" for r in rows)]
+    return tables.markdown_table(head, rows, numeric=[False] * len(head)).splitlines()
 
 
 def markdown_table(results: Mapping[str, Any], part: str = "held_out") -> str:
