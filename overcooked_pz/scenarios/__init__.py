@@ -2,8 +2,11 @@
 interfaces and evaluation of MonTA's monitor and adapters.
 
 ``frame`` (files and the :class:`Situation` modules see), ``oracle`` (labels from the planners),
-``generate`` (balanced sets split by layout), ``views`` (prompt texts), ``modules`` (protocols,
-oracles, registry), ``evaluate`` (SR/L metrics, closed loop, table and radar), ``draw`` (figures).
+``generate`` (balanced sets split by layout), ``dedup`` (keys that keep evaluation frames out of
+training sets), ``views`` (prompt texts, candidate lists in a seeded order), ``modules``
+(protocols, oracles, registry), ``choices`` (trivial choosers), ``closed_loop`` (the path
+adapter's rollout), ``metrics`` (SR, who, regret, chance, intervals), ``eval_config`` and
+``report`` (the evaluate-modules YAML and tables), ``evaluate`` (the run), ``draw`` (figures).
 """
 
 from overcooked_pz.scenarios.frame import Frame, FrameError, Situation, load_frame, load_frames, save_frame
