@@ -8,7 +8,8 @@
 # on them, and a generated set); the curated frames on training layouts are left out to keep the
 # run short (configs/modules_oracle.yaml shows them apart).
 # Sized for 2 shared CPU cores (1 torch thread, ~0.4-2 s a call): 66 subtask and 69 path frames,
-# about 280 adapter calls per model; expected wall time 10-15 minutes in all.
+# about 280 adapter calls per model; 10-15 minutes on 2 idle cores (measured: 20 minutes with the
+# cores shared, load average 8, ~3.4 s a call).
 out: runs/modules_smollm2
 held_out_layouts: [monta_18, monta_24]
 sets:
