@@ -11,7 +11,7 @@ import yaml
 
 from overcooked_pz.cli import main
 from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.choices import RULES, TrivialPathAdapter, TrivialSubtaskAdapter
+from overcooked_pz.scenarios.choices import RULES, TRIVIAL_KINDS, TrivialPathAdapter, TrivialSubtaskAdapter
 from overcooked_pz.scenarios.closed_loop import ADAPTER_EVERY, MONITOR_HZ, closed_loop, reference_steps
 from overcooked_pz.scenarios.eval_config import EvalConfigError, load_eval_config
 from overcooked_pz.scenarios.evaluate import run_evaluation
@@ -155,9 +155,10 @@ def test_never_adapt_fails_every_conflict_frame(frames_and_labels):
     m = evaluate_monitor(NeverAdaptMonitor(), frames, labels)
     assert not any(row["ok"] for row in m["frames"] if row["truth"] != "none")
     assert m["recall"] == 0.0
-    never_sa = make_module("subtask_adapter", {"kind": "never"})
+    never_sa = make_module("subtask_adapter", {"kind": "never"}, TRIVIAL_KINDS)
     assert evaluate_subtask_adapter(never_sa, frames, labels)["SR"] == 0.0
-    pa = evaluate_path_adapter(make_module("path_adapter", {"kind": "never"}), NeverAdaptMonitor(), frames, labels)
+    never_pa = make_module("path_adapter", {"kind": "never"}, TRIVIAL_KINDS)
+    pa = evaluate_path_adapter(never_pa, NeverAdaptMonitor(), frames, labels)
     assert pa["n"] == 21
     assert not any(row["ok"] for row in pa["frames"])
 
@@ -221,8 +222,8 @@ def test_make_module_registry_trivial_kinds_and_dotted_hook():
     hooked = make_module("path_adapter", {"kind": "overcooked_pz.scenarios.modules:OraclePathAdapter"})
     assert isinstance(hooked, OraclePathAdapter)
     for rule in RULES:
-        assert make_module("path_adapter", {"kind": rule}).rule == rule
-        assert make_module("subtask_adapter", {"kind": rule, "seed": 3}).seed == 3
+        assert make_module("path_adapter", {"kind": rule}, TRIVIAL_KINDS).rule == rule
+        assert make_module("subtask_adapter", {"kind": rule, "seed": 3}, TRIVIAL_KINDS).seed == 3
     extra = {"monitor": {"mine": NeverAdaptMonitor}}
     assert isinstance(make_module("monitor", {"kind": "mine"}, extra), NeverAdaptMonitor)
     assert make_module("monitor", None) is None

@@ -12,7 +12,8 @@ so "first" is not "cheapest". ``never`` proposes nothing (the no-coordination ba
 from __future__ import annotations
 
 import random
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
+from types import MappingProxyType
 from typing import Any
 
 from overcooked_pz.planning import distances
@@ -24,6 +25,7 @@ from overcooked_pz.tasks import Subtask, interact_cost
 
 RULES = ("first", "last", "random", "nearest", "self", "other")
 """The trivial choosers (config ``kind`` names of both adapter roles), and ``never``."""
+ADAPTER_ROLES = ("subtask_adapter", "path_adapter")
 
 
 def subtask_proposal(situation: Situation, side: str, subtask: Subtask, **extra: Any) -> SubtaskProposal:
@@ -132,7 +134,7 @@ class NeverPathAdapter:
         return PathProposal(None, None, oracle.NO_ADAPTATION, failure="never adapts")
 
 
-def trivial_factory(role: str, rule: str) -> Any:
+def trivial_factory(role: str, rule: str) -> Callable[..., Any]:
     """A config factory for ``kind: <rule>`` of an adapter role (``seed``/``order_seed`` keywords)."""
     if rule == "never":
         return NeverSubtaskAdapter if role == "subtask_adapter" else NeverPathAdapter
@@ -143,3 +145,10 @@ def trivial_factory(role: str, rule: str) -> Any:
 
     factory.__name__ = f"{rule}_chooser"
     return factory
+
+
+TRIVIAL_KINDS: Mapping[str, Mapping[str, Callable[..., Any]]] = MappingProxyType(
+    {role: MappingProxyType({k: trivial_factory(role, k) for k in (*RULES, "never")}) for role in ADAPTER_ROLES}
+)
+"""Role -> kind -> factory of the baselines, the registry ``evaluate-modules`` adds to
+:func:`~overcooked_pz.scenarios.modules.make_module` (``kind: first`` ... ``kind: never``)."""

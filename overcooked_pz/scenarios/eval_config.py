@@ -4,7 +4,8 @@
 only the frames on those kitchens) or generated sets
 (``{generate: {n, seed, layouts?}, name}``). ``models``: ``{name, monitor?, subtask_adapter?,
 path_adapter?}``, each module ``{kind, ...keyword arguments}`` (see
-:func:`~overcooked_pz.scenarios.modules.make_module`). ``held_out_layouts``: the kitchens never
+:func:`~overcooked_pz.scenarios.modules.make_module`; the adapters' trivial choosers ``first``,
+``last``, ``random``, ``nearest``, ``self``, ``other`` and ``never`` are kinds here too). ``held_out_layouts``: the kitchens never
 used to build or train anything (default: the seed-0 test layouts); the headline table holds
 only frames on them, frames on other layouts are reported apart. ``margin`` (default 0): how far
 above the oracle's best estimated cost a plan may be and still succeed; ``step_slack`` (default
@@ -19,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.scenarios.choices import TRIVIAL_KINDS
 from overcooked_pz.scenarios.closed_loop import STEP_SLACK
 from overcooked_pz.scenarios.frame import Frame, frame_from_dict, load_frames
 from overcooked_pz.scenarios.modules import ROLES, Monitor, PathAdapter, SubtaskAdapter, make_module
@@ -105,7 +107,8 @@ def _model(spec: Any, where: str, registry: Mapping[str, Mapping[str, Callable[.
     unknown = set(spec) - {"name", *ROLES}
     if unknown:
         raise EvalConfigError(f"{where}: unknown key {sorted(unknown)[0]!r} (known: name, {', '.join(ROLES)})")
-    modules = {role: make_module(role, spec.get(role), registry) for role in ROLES}
+    kinds = {role: {**TRIVIAL_KINDS.get(role, {}), **(registry or {}).get(role, {})} for role in ROLES}
+    modules = {role: make_module(role, spec.get(role), kinds) for role in ROLES}
     return ModelEntry(spec["name"], **modules)
 
 

@@ -140,32 +140,14 @@ def _since(start: float) -> float:
 # ------------------------------------------------------------------ registry
 
 
-def _trivial_kind(role: str, kind: str) -> Callable[..., Any]:
-    """A trivial chooser of :mod:`~overcooked_pz.scenarios.choices`, imported when built."""
-
-    def factory(**params: Any) -> Any:
-        from overcooked_pz.scenarios.choices import trivial_factory
-
-        return trivial_factory(role, kind)(**params)
-
-    factory.__name__ = f"trivial_{kind}"
-    return factory
-
-
-TRIVIAL = ("first", "last", "random", "nearest", "self", "other", "never")
 MODULE_KINDS: Mapping[str, Mapping[str, Callable[..., Any]]] = MappingProxyType(
     {
         "monitor": MappingProxyType({"oracle": OracleMonitor, "never": NeverAdaptMonitor}),
-        "subtask_adapter": MappingProxyType(
-            {"oracle": OracleSubtaskAdapter, **{k: _trivial_kind("subtask_adapter", k) for k in TRIVIAL}}
-        ),
-        "path_adapter": MappingProxyType(
-            {"oracle": OraclePathAdapter, **{k: _trivial_kind("path_adapter", k) for k in TRIVIAL}}
-        ),
+        "subtask_adapter": MappingProxyType({"oracle": OracleSubtaskAdapter}),
+        "path_adapter": MappingProxyType({"oracle": OraclePathAdapter}),
     }
 )
-"""The kitchen's own kinds per role (the adapters' trivial choosers ``first``, ``last``,
-``random``, ``nearest``, ``self``, ``other``, ``never`` from :mod:`~overcooked_pz.scenarios.choices`). Other packages add theirs through the entry-point group
+"""The kitchen's own kinds per role. Other packages add theirs through the entry-point group
 ``overcooked_pz.modules`` (``"monitor.embedding" = "monta.monitors.embedding:EmbeddingMonitor"``,
 see :mod:`overcooked_pz.plugins`); anything else is ``kind: package.module:factory``. A factory is
 called with the entry's other keys as keyword arguments."""
