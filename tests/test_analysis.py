@@ -5,6 +5,7 @@ proves every benchmark kitchen solvable."""
 from __future__ import annotations
 
 import dataclasses
+import random
 import subprocess
 import sys
 import time
@@ -15,16 +16,19 @@ import pytest
 from overcooked_pz.analysis import (
     BENCHMARK_IDS,
     FluencyReport,
+    _collision_points_reference,
     benchmark_layout_names,
+    collision_points,
     is_collision_point,
     region_can_finish,
     solo_solvable,
     teaming_fluency,
 )
 from overcooked_pz.constants import ACTION_STAY, DISH_DISPENSER, POT, SERVING, Pos
+from overcooked_pz.generator import random_layout
 from overcooked_pz.layout import (
-    INGREDIENT_DISPENSER,
     Layout,
+    LayoutError,
     adjacent_floor,
     flood,
     load_layout,
@@ -35,6 +39,7 @@ from overcooked_pz.planning import plan_to_interact
 from overcooked_pz.recipes import ALL_RECIPES, Recipe
 from overcooked_pz.rules import initial_state, step
 from overcooked_pz.state import OvercookedState, Soup
+from overcooked_pz.tiles import STANDARD_TILES
 
 ONIONS = (Recipe(("onion", "onion", "onion")),)
 
@@ -71,7 +76,8 @@ PAPER_TABLE: dict[int, tuple[int, str]] = {
 def test_benchmark_ids_are_the_papers_22() -> None:
     assert BENCHMARK_IDS == tuple(sorted(PAPER_TABLE))
     assert len(BENCHMARK_IDS) == 22
-    assert benchmark_layout_names()[0] == "monta_01" and benchmark_layout_names()[-1] == "monta_27"
+    assert benchmark_layout_names()[0] == "monta_01"
+    assert benchmark_layout_names()[-1] == "monta_27"
 
 
 @pytest.mark.parametrize("paper_id", sorted(PAPER_TABLE))
@@ -93,10 +99,13 @@ def test_benchmark_free_cell_examples() -> None:
 @pytest.mark.parametrize("name", benchmark_layout_names())
 def test_benchmark_layout_is_a_sound_kitchen(name: str) -> None:
     layout = load_layout(name)
-    assert 5 <= layout.width <= 11 and 5 <= layout.height <= 9
-    assert layout.num_players == 2 and len(set(layout.start_positions)) == 2
+    assert 5 <= layout.width <= 11
+    assert 5 <= layout.height <= 9
+    assert layout.num_players == 2
+    assert len(set(layout.start_positions)) == 2
     assert set(layout.start_positions) <= layout.floor
-    assert layout.notes and "\n" not in layout.notes
+    assert layout.notes
+    assert "\n" not in layout.notes
     assert layout.orders != ALL_RECIPES
     assert solo_solvable(layout)
 
@@ -122,7 +131,9 @@ def test_one_wide_corridor_every_cell_is_a_collision_point() -> None:
 def test_open_room_with_duplicated_features_has_none() -> None:
     layout = parse_grid(["XOPDSX", "O    S", "D 12 P", "XSDPOX"], orders=ONIONS)
     report = teaming_fluency(layout)
-    assert report.num_free == 8 and report.num_collision == 0 and report.fluency == 1.0
+    assert report.num_free == 8
+    assert report.num_collision == 0
+    assert report.fluency == 1.0
 
 
 def test_doorway_to_empty_spur_is_a_collision_point_but_the_spur_end_is_not() -> None:
@@ -151,14 +162,16 @@ def test_second_order_makes_a_tomato_only_cell_harmless() -> None:
 
 def test_split_floor_makes_every_cell_a_collision_point() -> None:
     report = teaming_fluency(load_layout("forced_coordination"))
-    assert report.num_collision == report.num_free and report.fluency == 0.0
+    assert report.num_collision == report.num_free
+    assert report.fluency == 0.0
 
 
 def test_report_is_frozen_and_counts() -> None:
     report = teaming_fluency(load_layout("cramped_room"))
     assert isinstance(report, FluencyReport)
-    assert (report.num_free, report.num_collision) == (6, 3) and report.fluency == 0.5
-    with pytest.raises(dataclasses.FrozenInstanceError):
+    assert (report.num_free, report.num_collision) == (6, 3)
+    assert report.fluency == 0.5
+    with pytest.raises(dataclasses.FrozenInstanceError, match="cannot assign to field"):
         report.fluency = 1.0  # type: ignore[misc]
 
 
@@ -181,6 +194,72 @@ def test_matches_brute_force_definition(name: str) -> None:
     report = teaming_fluency(layout)
     assert report.collision_points == _naive_collision_points(layout)
     assert all(is_collision_point(layout, c) for c in report.collision_points)
+
+
+@pytest.mark.parametrize("name", sorted(shipped_layout_paths()))
+def test_linear_pass_equals_the_reference_on_shipped_layouts(name: str) -> None:
+    layout = load_layout(name)
+    assert collision_points(layout) == _collision_points_reference(layout)
+
+
+def _random_grid(rng: random.Random, width: int, height: int) -> Layout | None:
+    """A random kitchen, floor often split into pockets, features anywhere on counters, 1-2 orders."""
+    rows = [["X"] * width for _ in range(height)]
+    floor = [(x, y) for y in range(1, height - 1) for x in range(1, width - 1) if rng.random() < rng.uniform(0.4, 0.9)]
+    for x, y in floor:
+        rows[y][x] = " "
+    cells = set(floor)
+    counters = [
+        (x, y)
+        for y in range(height)
+        for x in range(width)
+        if rows[y][x] == "X" and {(x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)} & cells
+    ]
+    if len(floor) < 2 or len(counters) < 8:
+        return None
+    for (x, y), symbol in zip(rng.sample(counters, rng.randint(5, 8)), "PODSTPOD"):
+        rows[y][x] = symbol
+    for k, (x, y) in enumerate(rng.sample(floor, 2)):
+        rows[y][x] = str(k + 1)
+    try:
+        return parse_grid(["".join(r) for r in rows], orders=rng.sample(ALL_RECIPES, rng.randint(1, 2)))
+    except LayoutError:
+        return None
+
+
+def test_linear_pass_equals_the_reference_on_random_grids() -> None:
+    rng = random.Random(13)
+    layouts = [g for _ in range(400) if (g := _random_grid(rng, rng.randint(4, 11), rng.randint(4, 9)))]
+    assert len(layouts) > 100
+    for layout in layouts:
+        assert collision_points(layout) == _collision_points_reference(layout), layout.grid_string()
+
+
+def test_linear_pass_equals_the_reference_on_generated_kitchens() -> None:
+    rng = random.Random(5)
+    layouts = []
+    while len(layouts) < 15:
+        size = (rng.randint(6, 10), rng.randint(5, 8))
+        layout = random_layout(rng, size=size, num_free=rng.randint(8, 20), orders=ONIONS, name="g")
+        if layout is not None:
+            layouts.append(layout)
+    for layout in layouts:
+        assert collision_points(layout) == _collision_points_reference(layout), layout.grid_string()
+
+
+def test_linear_pass_handles_a_30x30_kitchen_like_the_reference() -> None:
+    rng = random.Random(2)
+    rows = [["X"] * 30 for _ in range(30)]
+    for y in range(1, 29):
+        for x in range(1, 29):
+            if y == 1 or rng.random() > 0.3:
+                rows[y][x] = " "
+    rows[0][3], rows[0][6], rows[0][9], rows[0][12] = "P", "O", "D", "S"
+    rows[1][1], rows[1][28] = "1", "2"
+    layout = parse_grid(["".join(r) for r in rows], orders=ONIONS)
+    found = collision_points(layout)
+    assert found == _collision_points_reference(layout)
+    assert len(found) > 20  # the pocketed floor makes many cells collision points: the case is not trivial
 
 
 def test_all_shipped_layouts_are_fast() -> None:
@@ -229,12 +308,12 @@ def _solo_delivery(layout: Layout, worker: int) -> float:
     """One player cooks and serves an order alone, through the engine, while the partner stays."""
     region = _solo_region(layout, worker)
     recipe = next(
-        r for r in layout.orders if all(_reachable(layout, region, INGREDIENT_DISPENSER[i]) for i in r.ingredients)
+        r for r in layout.orders if all(_reachable(layout, region, STANDARD_TILES.dispenser_of[i]) for i in r.ingredients)
     )
     pot = _reachable(layout, region, POT)[:1]
     state = initial_state(layout)
     for ingredient in recipe.ingredients:
-        state, _ = _go_interact(layout, state, worker, _reachable(layout, region, INGREDIENT_DISPENSER[ingredient]))
+        state, _ = _go_interact(layout, state, worker, _reachable(layout, region, STANDARD_TILES.dispenser_of[ingredient]))
         state, _ = _go_interact(layout, state, worker, pot)
     state, _ = _go_interact(layout, state, worker, pot)  # empty-handed interact starts the cooking
     state, _ = _go_interact(layout, state, worker, _reachable(layout, region, DISH_DISPENSER))
@@ -269,24 +348,31 @@ def _cli(*args: str) -> subprocess.CompletedProcess[str]:
 def test_cli_analyze_smoke() -> None:
     out = _cli("analyze", "monta_07")
     assert out.returncode == 0, out.stderr
-    assert "monta_07" in out.stdout and "9x6" in out.stdout and "82.61%" in out.stdout
+    assert "monta_07" in out.stdout
+    assert "9x6" in out.stdout
+    assert "82.61%" in out.stdout
 
 
 def test_cli_analyze_default_is_the_benchmark_sorted_by_fluency(tmp_path) -> None:
     out = _cli("analyze", "--png-dir", str(tmp_path))
     assert out.returncode == 0, out.stderr
     rows = [line.split()[0] for line in out.stdout.splitlines()[1:] if line.startswith("monta_")]
-    assert rows[0] == "monta_01" and rows[-1] == "monta_22" and len(rows) == 22
+    assert rows[0] == "monta_01"
+    assert rows[-1] == "monta_22"
+    assert len(rows) == 22
     assert len(list(tmp_path.glob("monta_*.png"))) == 22
 
 
 def test_cli_analyze_unknown_layout_is_a_user_error() -> None:
     out = _cli("analyze", "no_such_kitchen")
-    assert out.returncode == 2 and "no_such_kitchen" in out.stderr and "Traceback" not in out.stderr
+    assert out.returncode == 2
+    assert "no_such_kitchen" in out.stderr
+    assert "Traceback" not in out.stderr
 
 
 def test_cli_list_names_sources() -> None:
     out = _cli("list")
     assert out.returncode == 0
     lines = dict(line.split() for line in out.stdout.splitlines())
-    assert lines["monta_19"] == "benchmark" and lines["cramped_room"] == "overcooked_ai"
+    assert lines["monta_19"] == "benchmark"
+    assert lines["cramped_room"] == "overcooked_ai"

@@ -106,9 +106,12 @@ def _lora_model(base: Any, config: TrainConfig) -> Any:
         task_type="CAUSAL_LM",
     )
     try:
-        return get_peft_model(base, lora)
+        model = get_peft_model(base, lora)
     except ValueError as exc:
         raise TrainConfigError(f"lora.target_modules: {exc}") from None
+    for settings_ in model.peft_config.values():  # adapter_config.json names the model's id, not this venv's path
+        settings_.base_model_name_or_path = config.base_model
+    return model
 
 
 # ------------------------------------------------------------------ one forward pass for all options
@@ -347,7 +350,7 @@ class _Run:
         key = list(selection_key(metrics))
         if epoch > 0 and (st["best"] is None or key > st["best"].get("key", [st["best"]["SR"], 0.0])):
             st["best"] = {"epoch": epoch, "step": st["step"], "SR": key[0], "key": key}
-            self.model.save_pretrained(str(self.out))
+            self.model.save_pretrained(str(self.out), save_embedding_layers=False)
             self._write_metadata(complete=False)
 
     def _checkpoint(self) -> None:

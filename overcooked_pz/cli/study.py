@@ -26,6 +26,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     parser.add_argument("--port", type=int, default=8001, help="port (default 8001)")
     parser.add_argument("--db", default="study.sqlite", help="SQLite file for the ratings (default study.sqlite)")
+    from overcooked_pz.cli.play import _add_access_arguments
+
+    _add_access_arguments(parser)
     parser.set_defaults(func=run)
     sub = parser.add_subparsers(dest="study_command", metavar="SUBCOMMAND")
     report = sub.add_parser(
@@ -34,7 +37,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         description="Print the ratings table and save ratings.png (and ratings.md) in --out.",
     )
     report.add_argument(
-        "--db", dest="report_db", default="study.sqlite", help="the study's SQLite file (default study.sqlite)"
+        "--db",
+        dest="report_db",
+        default=None,
+        help="the study's SQLite file, relative to the current folder (default: study's --db, study.sqlite)",
     )
     report.add_argument(
         "--out", default=None, help="folder for ratings.png and ratings.md (default: next to the database)"
@@ -49,11 +55,15 @@ def run(args: argparse.Namespace) -> int:
         from aiohttp import web
     except ImportError:
         raise UserError("the study server needs aiohttp: pip install 'overcooked-pz[web]'") from None
+    from overcooked_pz.web.guard import Access, banner_url
     from overcooked_pz.web.study import StudyConfig, make_study_app
 
-    app = make_study_app(StudyConfig(args.frames, args.db, args.instructions))
-    shown = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
-    print(f"overcooked-pz study: open http://{shown}:{args.port}/study (ratings go to {args.db})")
+    access = Access.for_host(args.host, args.allow_origin, args.token)
+    app = make_study_app(StudyConfig(args.frames, args.db, args.instructions), access=access)
+    url, warning = banner_url(args.host, args.port, "/study", access)
+    if warning:
+        print(f"overcooked-pz study: {warning}")
+    print(f"overcooked-pz study: open {url} (ratings go to {args.db})")
     web.run_app(app, host=args.host, port=args.port, print=None)
     return 0
 
@@ -61,12 +71,15 @@ def run(args: argparse.Namespace) -> int:
 def run_report(args: argparse.Namespace) -> int:
     from overcooked_pz.web.study import plot_ratings, ratings_table, summarize_ratings
 
-    rows = summarize_ratings(args.report_db)
+    db = Path(args.report_db or args.db)  # 'study --db X report' means X too
+    if not db.is_file():
+        raise UserError(f"{db}: no such database (looked in {db.resolve().parent}; give --db PATH)")
+    rows = summarize_ratings(db)
     if not rows:
-        raise UserError(f"{args.report_db}: no ratings yet")
+        raise UserError(f"{db}: no ratings yet")
     table = ratings_table(rows)
     print(table)
-    out = Path(args.out) if args.out else Path(args.report_db).resolve().parent
+    out = Path(args.out) if args.out else db.resolve().parent
     out.mkdir(parents=True, exist_ok=True)
     (out / "ratings.md").write_text(table + "\n")
     chart = plot_ratings(rows, out / "ratings.png")
