@@ -12,6 +12,7 @@ sets:
   - {name: path_adaptation, path: scenarios/path_adaptation}
   - {name: subtask_adaptation, path: scenarios/subtask_adaptation}
   - {name: generated_test, generate: {n: 140, seed: 0, layouts: [monta_18, monta_24]}}
+  - {name: live_test, path: scenarios/live/test}   # harvested from games: reported apart (kind: live)
 models:
   - name: minilm-nearest
     monitor:

@@ -13,6 +13,7 @@ sets:
   - {name: path_adaptation, path: scenarios/path_adaptation}
   - {name: subtask_adaptation, path: scenarios/subtask_adaptation}
   - {name: generated_test, generate: {n: 140, seed: 0, layouts: [monta_18, monta_24]}}
+  - {name: live_test, path: scenarios/live/test}   # harvested from games: reported apart (kind: live)
 models:
   - {name: oracle, monitor: {kind: oracle}, subtask_adapter: {kind: oracle}, path_adapter: {kind: oracle}}
   - {name: never, monitor: {kind: never}, subtask_adapter: {kind: never}, path_adapter: {kind: never}}

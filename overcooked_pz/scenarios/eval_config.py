@@ -1,8 +1,9 @@
 """The ``evaluate-modules`` config: frame sets, models, and the scoring settings.
 
-``sets``: frame files/folders (``PATH`` or ``{path, name?, limit?, layouts?}``; ``layouts`` keeps
-only the frames on those kitchens) or generated sets
-(``{generate: {n, seed, layouts?}, name}``). ``models``: ``{name, monitor?, subtask_adapter?,
+``sets``: frame files/folders (``PATH`` or ``{path, name?, limit?, layouts?, kind?}``; ``layouts``
+keeps only the frames on those kitchens; ``kind: live`` marks frames harvested from games, reported
+apart from the synthetic ones, the default for a folder whose ``manifest.json`` says so) or
+generated sets (``{generate: {n, seed, layouts?}, name}``). ``models``: ``{name, monitor?, subtask_adapter?,
 path_adapter?}``, each module ``{kind, ...keyword arguments}`` (see
 :func:`~overcooked_pz.scenarios.modules.make_module`; the adapters' trivial choosers ``first``,
 ``last``, ``random``, ``nearest``, ``self``, ``other`` and ``never`` are kinds here too). ``held_out_layouts``: the kitchens never
@@ -14,6 +15,7 @@ above the oracle's best estimated cost a plan may be and still succeed; ``step_s
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,10 +38,32 @@ class EvalConfigError(UserError):
     """An evaluate-modules config that cannot be used."""
 
 
+SET_KINDS = ("synthetic", "live")
+"""Where a set's frames come from: drawn or curated moments, or moments harvested from games."""
+
+
 @dataclass(frozen=True)
 class FrameSet:
     name: str
     frames: tuple[Frame, ...]
+    kind: str = "synthetic"
+
+
+def _set_kind(spec: Mapping[str, Any], path: Path | None, where: str) -> str:
+    """The set's ``kind``: given, else ``live`` where a harvest manifest beside the frames says so."""
+    kind = spec.get("kind")
+    if kind is None and path is not None:
+        for manifest in (path / "manifest.json", path.parent / "manifest.json"):
+            if manifest.is_file():
+                try:
+                    kind = json.loads(manifest.read_text()).get("kind")
+                except (OSError, ValueError, AttributeError):
+                    kind = None
+                break
+    kind = kind or "synthetic"
+    if kind not in SET_KINDS:
+        raise EvalConfigError(f"{where}.kind: expected one of {', '.join(SET_KINDS)}, got {kind!r}")
+    return kind
 
 
 @dataclass(frozen=True)
@@ -68,6 +92,7 @@ def _frame_set(spec: Any, base: Path, where: str) -> FrameSet:
     if not isinstance(spec, Mapping):
         raise EvalConfigError(f"{where}: expected a path or a mapping, got {spec!r}")
     limit = spec.get("limit")
+    path: Path | None = None
     if "generate" in spec:
         frames = _generated(spec["generate"], f"{where}.generate")
         name = str(spec.get("name", "generated"))
@@ -85,7 +110,7 @@ def _frame_set(spec: Any, base: Path, where: str) -> FrameSet:
         frames = [f for f in frames if f.layout_name in only]
     if limit is not None:
         frames = frames[: int(limit)]
-    return FrameSet(name, tuple(frames))
+    return FrameSet(name, tuple(frames), _set_kind(spec, path, where))
 
 
 def _generated(spec: Any, where: str) -> list[Frame]:

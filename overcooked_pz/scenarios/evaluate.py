@@ -46,6 +46,13 @@ from overcooked_pz.scenarios.modules import OraclePathAdapter, OracleSubtaskAdap
 from overcooked_pz.scenarios.report import headline, markdown_table, radar_plot, radar_values, write_outputs
 
 PARTS = ("held_out", "training_layouts")
+LIVE_PARTS = ("live_held_out", "live_training_layouts")
+"""The same two parts over the live (harvested) sets, reported apart from the synthetic ones."""
+
+
+def part_of(kind: str, held_out: bool) -> str:
+    """The report part of a row: synthetic sets make the headline, live sets their own parts."""
+    return (PARTS if kind != "live" else LIVE_PARTS)[0 if held_out else 1]
 
 
 def protocol(model: ModelEntry) -> str:
@@ -114,6 +121,7 @@ def _rows(
     for rows in out.values():
         for row in rows:
             row["set"], row["held_out"] = fs.name, row["layout"] in held
+            row["part"] = part_of(fs.kind, row["held_out"])
     return out
 
 
@@ -138,8 +146,8 @@ def summarize(
     return out
 
 
-def _split(rows: Mapping[str, Sequence[Mapping[str, Any]]], held_out: bool) -> dict[str, list[Mapping[str, Any]]]:
-    return {role: [r for r in part if r["held_out"] == held_out] for role, part in rows.items()}
+def _split(rows: Mapping[str, Sequence[Mapping[str, Any]]], part: str) -> dict[str, list[Mapping[str, Any]]]:
+    return {role: [r for r in got if r["part"] == part] for role, got in rows.items()}
 
 
 def run_evaluation(
@@ -147,7 +155,8 @@ def run_evaluation(
     progress: Callable[[str], None] | None = None,
     tick: Callable[[], None] | None = None,
 ) -> dict[str, Any]:
-    """Metrics per model: ``held_out`` (the headline), ``training_layouts`` (apart) and per set.
+    """Metrics per model: ``held_out`` (the headline), ``training_layouts`` (apart), the same two
+    over live sets (``live_held_out``, ``live_training_layouts``, when there are any) and per set.
     ``progress`` gets a line per model, ``tick`` is called after every frame of every model."""
     labels = {fs.name: [oracle.label(f.situation, with_cbs=False) for f in fs.frames] for fs in config.sets}
     held = set(config.held_out_layouts)
@@ -166,6 +175,7 @@ def run_evaluation(
             fs.name: {
                 "n": len(fs.frames),
                 "held_out": sum(1 for f in fs.frames if f.layout_name in held),
+                "kind": fs.kind,
                 "types": dict(Counter(lb.type for lb in labels[fs.name])),
             }
             for fs in config.sets
@@ -181,7 +191,8 @@ def run_evaluation(
             for role in rows:
                 rows[role] += got[role]
         entry = {"protocol": protocol(model), "sets": per_set}
-        entry.update({part: summarize(model, _split(rows, part == "held_out")) for part in PARTS})
+        live = any(fs.kind == "live" for fs in config.sets)
+        entry.update({part: summarize(model, _split(rows, part)) for part in PARTS + (LIVE_PARTS if live else ())})
         results["models"][model.name] = entry
         if progress:
             progress(f"{model.name}: " + ", ".join(f"{k}={_short(v)}" for k, v in headline(entry["held_out"]).items()))

@@ -23,6 +23,8 @@ ROLE_SHORT = (("monitor", "m"), ("subtask_adapter", "sa"), ("path_adapter", "pa"
 PART_TITLES = {
     "held_out": "held-out layouts (never used to build, calibrate or train anything)",
     "training_layouts": "frames on training layouts (shown apart; not the headline)",
+    "live_held_out": "live frames (harvested from games) on held-out layouts",
+    "live_training_layouts": "live frames (harvested from games) on training layouts",
 }
 
 
@@ -174,10 +176,12 @@ def markdown_table(results: Mapping[str, Any], part: str = "held_out") -> str:
 
 
 def report_markdown(results: Mapping[str, Any]) -> str:
-    """Both tables: the held-out headline first, the training-layout frames apart."""
+    """The held-out headline first, the training-layout frames apart, then the live sets' two
+    parts (synthetic and live frames are never pooled)."""
     parts = [markdown_table(results, "held_out")]
-    if any(_has_frames(e["training_layouts"]) for e in results["models"].values()):
-        parts.append(markdown_table(results, "training_layouts"))
+    for part in ("training_layouts", "live_held_out", "live_training_layouts"):
+        if any(_has_frames(e.get(part) or {}) for e in results["models"].values()):
+            parts.append(markdown_table(results, part))
     return "\n".join(parts)
 
 
@@ -246,7 +250,7 @@ def write_instructions(results: Mapping[str, Any], root: Path) -> list[Path]:
     paths = []
     for name, model in results.get("models", {}).items():
         rows = []
-        for part in ("held_out", "training_layouts"):
+        for part in PART_TITLES:
             for role in ("subtask_adapter", "path_adapter"):
                 summary = (model.get(part) or {}).get(role) or {}
                 rows += [
