@@ -20,8 +20,8 @@ teams:
           monitor:
             kind: embedding
             backend: {kind: embedding, model: all-minilm-l6-v2, threads: 1}
-            path: runs/monitors/minilm_logistic_n2000_s0_heldout
-            build: {n: 2000, seed: 0, exclude_layouts: [monta_07, monta_19, monta_27]}
+            path: runs/monitors/minilm_logistic_n2000_s0_heldout_live
+            build: {n: 2000, seed: 0, exclude_layouts: [monta_07, monta_19, monta_27], live: scenarios/live}
             classifier: logistic
           subtask_adapter: {kind: llm, backend: {kind: local, model: smollm2-135m, threads: 1}}
           path_adapter: {kind: llm, backend: {kind: local, model: smollm2-135m, threads: 1}}

@@ -19,7 +19,8 @@ Each moment is labelled by one function (:data:`LABELLERS`, chosen by ``labeller
 the label is resolvable, then de-duplicated: *exact* (same layout, players, goals, robot,
 objects), *mirror* (the same moment with the two players' roles swapped) and *near* (same layout,
 held items, pot contents, goals and robot, every player within ``tolerance`` cells, Manhattan,
-of a kept frame). The layouts are then split into disjoint train/val/test sets, so a module can
+of a kept frame); near duplicates of the curated evaluation frames
+(:func:`~overcooked_pz.scenarios.dedup.curated_keys`) are dropped too. The layouts are then split into disjoint train/val/test sets, so a module can
 learn from live frames without ever seeing its evaluation kitchens.
 """
 
@@ -35,6 +36,7 @@ from typing import Any
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout, load_layout
 from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.dedup import curated_keys, near_key
 from overcooked_pz.scenarios.frame import Situation, make_frame
 from overcooked_pz.scenarios.generate import SPLITS, GeneratedSet
 from overcooked_pz.state import OvercookedState
@@ -281,10 +283,12 @@ def _distance(a: Situation, b: Situation) -> int:
 
 
 class Deduplicator:
-    """Keeps the first of every group of duplicates; counts what it dropped and why."""
+    """Keeps the first of every group of duplicates; counts what it dropped and why. ``exclude``:
+    near keys (:func:`~overcooked_pz.scenarios.dedup.near_key`) of evaluation frames, never kept."""
 
-    def __init__(self, tolerance: int = 1) -> None:
+    def __init__(self, tolerance: int = 1, exclude: frozenset[str] = frozenset()) -> None:
         self.tolerance = tolerance
+        self.exclude = exclude
         self.kept: dict[str, list[Situation]] = defaultdict(list)
         """Kept situations by their position-free key (layout, held items, goals, pots)."""
         self.exact: set[str] = set()
@@ -292,6 +296,9 @@ class Deduplicator:
 
     def add(self, situation: Situation) -> bool:
         """True when ``situation`` is new (and now kept)."""
+        if self.exclude and near_key(situation) in self.exclude:
+            self.dropped["evaluation"] += 1
+            return False
         key = exact_key(situation)
         bucket = self.kept[_players_key(situation, False)]
         if key in self.exact:
@@ -366,7 +373,7 @@ def harvest(
     settings = config.settings
     label_of = LABELLERS[settings.labeller]
     specs = [replace(spec, record=True) for spec in episodes(config.sweep)]
-    dedup = Deduplicator(settings.tolerance)
+    dedup = Deduplicator(settings.tolerance, curated_keys())
     frames: list[dict[str, Any]] = []
     found: Counter[str] = Counter()
     unlabelled = 0
