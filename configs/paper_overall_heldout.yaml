@@ -15,6 +15,7 @@
 # Teams are listed fastest first, so an interrupted run (rerun the command to resume) has every
 # cheap team complete. The monitor's examples (n=2000, seed 0, about 5 minutes on 2 cores) are
 # built on first use and saved under runs/monitors/; build them once before a parallel sweep:
+#   python -c "from monta.monitors.embedding import EmbeddingMonitor as M; M({'kind': 'embedding', 'model': 'all-minilm-l6-v2', 'threads': 1}, path='runs/monitors/minilm_logistic_n2000_s0_heldout_live', build={'n': 2000, 'seed': 0, 'exclude_layouts': ['monta_07', 'monta_19', 'monta_27'], 'live': 'scenarios/live'}, classifier='logistic')"
 # Size: 6 teams x 3 layouts x 10 seeds x 2 clocks = 360 episodes, 180 of them with models (40-90 s
 # each on 2 shared CPU cores, about 1.5-2 hours with --workers 2); GA and MonTA-oracle episodes
 # take about a second. configs/paper_overall_heldout_n3.yaml is the first three seeds of it (same
