@@ -21,6 +21,7 @@ from overcooked_pz.scenarios.harvest import (
     live_situation,
     load_harvest_config,
     split_by_layout,
+    swapped_seats,
 )
 from overcooked_pz.state import PlayerState
 
@@ -88,9 +89,7 @@ def _situation(layout_name: str = "monta_20"):
 def test_dedup_drops_exact_and_mirror_copies() -> None:
     s = _situation()
     dedup = Deduplicator(tolerance=0)
-    swapped = replace(
-        s, state=s.state.with_players(tuple(reversed(s.state.players))), goals=(s.goals[1], s.goals[0]), robot=1
-    )
+    swapped = swapped_seats(s)
     assert [dedup.add(s), dedup.add(s), dedup.add(swapped)] == [True, False, False]
     assert dict(dedup.dropped) == {"exact": 1, "mirror": 1}
 
