@@ -299,13 +299,18 @@ def plot_score_vs_fluency(cells: Sequence[Cell], path: Path) -> Path | None:
         ax.set_title(f"clock: {clock}", fontsize="medium")
         ax.set_xlabel("layout and teaming fluency (most fluent left)")
         ax.grid(alpha=0.3, axis="y")
-    axes[0][0].set_ylabel("score (mean ± std over seeds)")
+    return _finish(fig, axes, "score (mean ± std over seeds)", "Score per layout, layouts by teaming fluency", 4, path)
+
+
+def _finish(fig: Any, axes: Any, ylabel: str, title: str, per_row: int, path: Path) -> Path:
+    """The shared end of the score plots: y label, one legend below the panels, save, close."""
+    axes[0][0].set_ylabel(ylabel)
     handles, labels = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=min(len(teams), 4), fontsize="small", frameon=False)
-    fig.suptitle("Score per layout, layouts by teaming fluency")
-    fig.tight_layout(rect=(0, 0.08 + 0.04 * ((len(teams) - 1) // 4), 1, 1))
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), per_row), fontsize="small", frameon=False)
+    fig.suptitle(title)
+    fig.tight_layout(rect=(0, 0.08 + 0.04 * ((len(labels) - 1) // per_row), 1, 1))
     fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _pyplot().close(fig)
     return path
 
 
@@ -341,14 +346,7 @@ def plot_score_against_fluency(records: Sequence[Mapping[str, Any]], path: Path,
         ax.set_title(f"clock: {clock}", fontsize="medium")
         ax.set_xlabel("teaming fluency of the layout")
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("score (mean, 95% bootstrap interval over seeds)")
-    handles, labels = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=min(len(teams), 3), fontsize="small", frameon=False)
-    fig.suptitle("Score against teaming fluency")
-    fig.tight_layout(rect=(0, 0.08 + 0.04 * ((len(teams) - 1) // 3), 1, 1))
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _finish(fig, axes, "score (mean, 95% bootstrap interval over seeds)", "Score against teaming fluency", 3, path)
 
 
 def latency_samples(records: Sequence[Mapping[str, Any]]) -> dict[str, list[float]]:
