@@ -40,3 +40,13 @@ def test_build_records_generated_and_live_layouts(built) -> None:
 def test_unknown_build_field_is_named() -> None:
     with pytest.raises(UserError, match=r"monitor\.build\.nn: unknown field"):
         embedding.EmbeddingMonitor(FakeBackend("emb", dim=8, cache=ResultCache()), build={"nn": 3})
+
+
+def test_calibrated_monitor_records_example_and_calibration_layouts(tmp_path: Path) -> None:
+    from monta.training.calibrate import calibrate_monitor
+
+    backend = FakeBackend("emb", dim=64, cache=ResultCache())
+    calibrate_monitor(LIVE / "val", LIVE / "train", tmp_path / "cal", backend)
+    stored = json.loads((tmp_path / "cal" / "monitor.json").read_text())["train_layouts"]
+    expected = {f.layout_name for split in ("train", "val") for f in load_frames(LIVE / split)}
+    assert stored == sorted(expected)
