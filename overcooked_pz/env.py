@@ -247,11 +247,16 @@ def env(**kwargs: Any):
 
 def register_envs() -> None:
     """Register ``overcooked_pz/Kitchen-v0`` with PettingZoo's registry (pettingzoo 1.27+), and its
-    single-agent view (:mod:`overcooked_pz.single_agent`) with Gymnasium's; safe to call twice."""
+    single-agent view (:mod:`overcooked_pz.single_agent`) with Gymnasium's, whose ``make_vec``
+    builds the batched self-play kitchen (:mod:`overcooked_pz.vector.gym_env`); safe to call twice."""
     import gymnasium
 
     if ENV_ID not in gymnasium.registry:
-        gymnasium.register(id=ENV_ID, entry_point="overcooked_pz.single_agent:make_single_agent")
+        gymnasium.register(
+            id=ENV_ID,
+            entry_point="overcooked_pz.single_agent:make_single_agent",
+            vector_entry_point="overcooked_pz.vector.gym_env:make_vector_env",
+        )
     try:
         from pettingzoo.env_registry.registration import aec_registry, parallel_registry, register
     except ImportError:  # pettingzoo < 1.27 has no registry
