@@ -41,6 +41,7 @@ POLICIES: Mapping[str, Callable[..., Policy]] = MappingProxyType(
         "stay": StayAgent,
         "saa": LazyPolicy("baselines.saa:SAA"),
         "monta": LazyPolicy("monta.agent:MonTA"),
+        "ppo": LazyPolicy("baselines.ppo.policy:PPOPolicy"),
     }
 )
 """Name -> policy class (constructor keyword arguments are the policy's parameters)."""

@@ -3,6 +3,9 @@ keeps its invariants, converts to and from OvercookedState, and speaks Gymnasium
 
 from __future__ import annotations
 
+import datetime
+import os
+
 import gymnasium
 import numpy as np
 import pytest
@@ -16,7 +19,20 @@ from overcooked_pz.vector.differential import Mismatch, random_actions, run_diff
 from overcooked_pz.vector.gym_env import KitchenVectorEnv
 from overcooked_pz.vector.tables import DISH_CODE, SOUP_CODE, T_DISH, T_ONION, T_SERVING, T_TOMATO
 
-LAYOUTS = layout_names()
+CLASSIC = ("cramped_room", "asymmetric_advantages", "coordination_ring", "forced_coordination", "counter_circuit_o_1order")
+
+
+def _rotation() -> list[tuple[int, str]]:
+    """The classic layouts every run, and a third of the others, rotating by day (or by
+    ``OVERCOOKED_PZ_VECTOR_ROTATION``=0/1/2): three runs cover every shipped layout, and
+    ``scripts/check_vector.py`` covers them all at 256 kitchens x 400 steps."""
+    shift = os.environ.get("OVERCOOKED_PZ_VECTOR_ROTATION")
+    turn = int(shift) if shift is not None else datetime.date.today().toordinal() % 3
+    names = layout_names()
+    return [(i, n) for i, n in enumerate(names) if n in CLASSIC or i % 3 == turn]
+
+
+LAYOUTS = _rotation()
 
 
 def _old_ok(name: str) -> bool:
@@ -37,7 +53,7 @@ def greedy_actions(layout, num_envs: int, old_dynamics: bool, seed: int = 0):
     return choose
 
 
-@pytest.mark.parametrize("index, name", list(enumerate(LAYOUTS)))
+@pytest.mark.parametrize("index, name", LAYOUTS)
 def test_random_stream_equals_scalar_step(index: int, name: str) -> None:
     """8 kitchens x 400 random steps; old dynamics on every other layout that allows it."""
     old = index % 2 == 1 and _old_ok(name)
@@ -46,7 +62,7 @@ def test_random_stream_equals_scalar_step(index: int, name: str) -> None:
     assert result.resets == 8
 
 
-@pytest.mark.parametrize("index, name", list(enumerate(LAYOUTS)))
+@pytest.mark.parametrize("index, name", LAYOUTS)
 def test_greedy_stream_equals_scalar_step(index: int, name: str) -> None:
     """8 greedy kitchens x 200 steps with a horizon of 120 (one automatic reset on the way);
     the dynamics alternate the other way round from the random test."""

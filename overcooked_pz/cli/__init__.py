@@ -27,6 +27,7 @@ COMMANDS = (
     "evaluate-modules",
     "train-monitor",
     "calibrate-monitor",
+    "train-ppo",
 )
 """Sub-command modules, in the order ``--help`` lists them."""
 

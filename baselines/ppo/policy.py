@@ -1,0 +1,74 @@
+"""The ``ppo`` partner: a trained self-play PPO policy, loaded from its folder, as a
+:class:`~overcooked_pz.policy.Policy` (so sweeps pair it with MonTA, SAA, GA like any partner).
+
+    {name: ppo, params: {checkpoint: runs/ppo_cramped}}
+
+It sees what it was trained on (the lossless grid, or the feature vector, of its player) and
+samples its action from the network's distribution with the policy's seeded generator
+(``sample: false`` takes the most likely action instead).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from overcooked_pz.errors import UserError
+from overcooked_pz.layout import Layout
+from overcooked_pz.observations import feature_vector, lossless_grid
+from overcooked_pz.policy import Policy
+from overcooked_pz.state import OvercookedState
+
+SHIPPED = Path(__file__).parent / "checkpoints" / "cramped_room"
+"""The policy trained by ``configs/ppo_cramped.yaml`` (shipped: it is small)."""
+
+
+class PPOPolicy(Policy):
+    """A trained PPO actor (see the module docstring)."""
+
+    name = "ppo"
+
+    def __init__(self, checkpoint: str = str(SHIPPED), sample: bool = True, device: str = "cpu") -> None:
+        super().__init__()
+        from baselines.ppo.model import load_policy
+
+        self.model, self.meta = load_policy(checkpoint, device)
+        self.checkpoint = str(checkpoint)
+        self.sample = sample
+        self.device = device
+        self.horizon = int(self.meta.get("horizon", 400))
+        self.obs_kind = self.meta.get("obs", "grid")
+
+    def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
+        super().reset(layout, index, seed)
+        size = int(np.prod(self._observe(layout, _start(layout)).shape))
+        if size != self.model.obs_size:
+            raise UserError(
+                f"ppo: {self.checkpoint} was trained on {self.meta.get('layout')} ({self.model.obs_size} inputs); "
+                f"layout {layout.name} gives {size}: train a policy on it (overcooked-pz train-ppo)"
+            )
+
+    def _observe(self, layout: Layout, state: OvercookedState) -> np.ndarray:
+        if self.obs_kind == "vector":
+            return feature_vector(layout, state, self.index, self.horizon)
+        return lossless_grid(layout, state, self.index, self.horizon)
+
+    def act(self, state: OvercookedState, clock: Any) -> int:
+        import torch
+
+        assert self.layout is not None, "reset() first"
+        x = torch.as_tensor(self._observe(self.layout, state).reshape(1, -1), dtype=torch.float32, device=self.device)
+        with torch.no_grad():
+            logits, _ = self.model(x)
+        probs = torch.softmax(logits[0].double(), dim=-1).cpu().numpy()
+        if not self.sample:
+            return int(probs.argmax())
+        return int(min(np.searchsorted(np.cumsum(probs), self.rng.random() * probs.sum()), len(probs) - 1))
+
+
+def _start(layout: Layout) -> OvercookedState:
+    from overcooked_pz.rules import initial_state
+
+    return initial_state(layout)

@@ -1,0 +1,391 @@
+"""Self-play PPO on the batched kitchen (torch): both players share one network, every player of
+every kitchen is an actor. Shaped rewards are annealed away linearly, as in the Overcooked
+literature (Carroll et al. 2019; JaxMARL's IPPO), so the policy ends up optimising the sparse
+delivery reward.
+
+The output folder holds ``policy.pt`` + ``meta.json`` (what the ``ppo`` partner loads),
+``checkpoint.pt`` (everything needed to resume: weights, optimiser, counters, random states and
+the kitchens), ``curve.jsonl`` (one line per update) and ``curve.png`` (the learning curve).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, TextIO
+
+import numpy as np
+import torch
+from torch.distributions import Categorical
+
+from baselines.ppo.config import PPOConfig
+from baselines.ppo.model import ActorCritic, save_policy
+from overcooked_pz.errors import UserError
+from overcooked_pz.vector import BatchedKitchen
+
+try:  # the harness's progress display (it may move to overcooked_pz.progress)
+    from overcooked_pz.progress import Progress  # type: ignore[import-not-found]
+except ImportError:
+    from overcooked_pz.harness.executors import Progress
+
+CHECKPOINT = "checkpoint.pt"
+CURVE = "curve.jsonl"
+COMPATIBLE = ("layout", "obs", "hidden", "num_envs", "horizon", "old_dynamics")
+"""Fields a resumed run must share with the checkpoint."""
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    out: Path
+    updates: int
+    env_steps: int
+    wall_s: float
+    evaluation: dict[str, Any]
+
+
+def mean_ci(values: list[float] | np.ndarray) -> tuple[float, float]:
+    """Mean and the half-width of its normal-approximation 95% interval."""
+    x = np.asarray(values, dtype=np.float64)
+    if x.size == 0:
+        return float("nan"), float("nan")
+    half = 1.96 * x.std(ddof=1) / math.sqrt(x.size) if x.size > 1 else float("nan")
+    return float(x.mean()), float(half)
+
+
+def flat_obs(obs: np.ndarray, device: str) -> torch.Tensor:
+    """``[N, players, ...]`` observations as ``[N * players, features]`` float32."""
+    n, p = obs.shape[:2]
+    return torch.from_numpy(obs.reshape(n * p, -1)).to(device=device, dtype=torch.float32)
+
+
+class _Trainer:
+    def __init__(self, config: PPOConfig, stream: TextIO | None) -> None:
+        self.config = config
+        self.stream = stream
+        self.out = Path(config.out)
+        torch.set_num_threads(config.threads)
+        torch.manual_seed(config.seed)
+        self.rng = np.random.default_rng(config.seed)
+        self.kitchens = BatchedKitchen(
+            config.layout, config.num_envs, horizon=config.horizon, old_dynamics=config.old_dynamics, obs_type=config.obs
+        )
+        self.obs = self.kitchens.reset()
+        self.obs_size = int(np.prod(self.obs.shape[2:]))
+        self.device = config.device
+        try:
+            self.model = ActorCritic(self.obs_size, config.hidden).to(self.device)
+        except (RuntimeError, AssertionError) as exc:
+            raise UserError(f"device: cannot use {config.device!r}: {exc}") from None
+        self.optimizer = torch.optim.Adam(self.model.parameters(), lr=config.lr, eps=1e-5)
+        self.update = 0
+        self.env_steps = 0
+        self.wall_s = 0.0
+        self.episode_sparse = np.zeros(config.num_envs)
+        self.episode_shaped = np.zeros(config.num_envs)
+
+    # ------------------------------------------------------------ checkpoints
+    def save(self) -> None:
+        self.out.mkdir(parents=True, exist_ok=True)
+        k = self.kitchens.kitchen
+        state = {
+            "model": self.model.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "update": self.update,
+            "env_steps": self.env_steps,
+            "wall_s": self.wall_s,
+            "config": self.config.to_dict(),
+            "numpy_rng": self.rng.bit_generator.state,
+            "torch_rng": torch.get_rng_state(),
+            "kitchens": {name: getattr(k, name).copy() for name in k._FIELDS},
+            "episode_sparse": self.episode_sparse.copy(),
+            "episode_shaped": self.episode_shaped.copy(),
+        }
+        torch.save(state, self.out / (CHECKPOINT + ".tmp"))
+        (self.out / (CHECKPOINT + ".tmp")).replace(self.out / CHECKPOINT)
+        save_policy(self.out, self.model, self.meta())
+
+    def meta(self, evaluation: dict[str, Any] | None = None) -> dict[str, Any]:
+        c = self.config
+        return {
+            "kind": "overcooked_pz ppo self-play",
+            "layout": c.layout,
+            "obs": c.obs,
+            "obs_shape": list(self.obs.shape[2:]),
+            "obs_size": self.obs_size,
+            "hidden": list(c.hidden),
+            "horizon": c.horizon,
+            "old_dynamics": c.old_dynamics,
+            "updates": self.update,
+            "env_steps": self.env_steps,
+            "wall_s": round(self.wall_s, 1),
+            "config": c.to_dict(),
+            "evaluation": evaluation,
+        }
+
+    def load(self) -> bool:
+        path = self.out / CHECKPOINT
+        if not path.exists():
+            return False
+        try:
+            state = torch.load(path, map_location=self.device, weights_only=False)
+        except (OSError, RuntimeError, EOFError) as exc:
+            raise UserError(f"{path}: cannot read the checkpoint ({exc}); rerun with --restart") from None
+        saved = state["config"]
+        for key in COMPATIBLE:
+            mine = self.config.to_dict()[key]
+            if saved.get(key) != mine:
+                raise UserError(
+                    f"{path}: the checkpoint has {key} {saved.get(key)!r}, the config {mine!r}; "
+                    "rerun with --restart or another out"
+                )
+        self.model.load_state_dict(state["model"])
+        self.optimizer.load_state_dict(state["optimizer"])
+        self.update, self.env_steps, self.wall_s = state["update"], state["env_steps"], state["wall_s"]
+        self.rng.bit_generator.state = state["numpy_rng"]
+        torch.set_rng_state(state["torch_rng"])
+        k = self.kitchens.kitchen
+        for name, value in state["kitchens"].items():
+            getattr(k, name)[...] = value
+        self.episode_sparse, self.episode_shaped = state["episode_sparse"], state["episode_shaped"]
+        self.obs = self.kitchens.observe()
+        return True
+
+    # ------------------------------------------------------------ training
+    def shaped_coef(self) -> float:
+        c = self.config
+        return max(0.0, c.shaped_coef * (1.0 - self.env_steps / c.shaping_horizon))
+
+    def rollout(self) -> dict[str, Any]:
+        c = self.config
+        n, p = c.num_envs, 2
+        actors = n * p
+        T = c.rollout_steps
+        obs_buf = torch.zeros((T, actors, self.obs_size), dtype=torch.float32, device=self.device)
+        act_buf = torch.zeros((T, actors), dtype=torch.long, device=self.device)
+        logp_buf = torch.zeros((T, actors), device=self.device)
+        val_buf = torch.zeros((T, actors), device=self.device)
+        rew_buf = torch.zeros((T, actors), device=self.device)
+        done_buf = torch.zeros((T, actors), device=self.device)
+        finished_sparse: list[float] = []
+        finished_shaped: list[float] = []
+        coef = self.shaped_coef()
+        for t in range(T):
+            x = flat_obs(self.obs, self.device)
+            with torch.no_grad():
+                logits, value = self.model(x)
+                dist = Categorical(logits=logits)
+                action = dist.sample()
+            obs_buf[t] = x
+            act_buf[t] = action
+            logp_buf[t] = dist.log_prob(action)
+            val_buf[t] = value
+            out = self.kitchens.step(action.cpu().numpy().reshape(n, p))
+            team = out.sparse.sum(axis=1)
+            reward = np.repeat(team, p).astype(np.float32) + coef * out.shaped.reshape(-1)
+            rew_buf[t] = torch.from_numpy(reward).to(self.device)
+            done_buf[t] = torch.from_numpy(np.repeat(out.done, p).astype(np.float32)).to(self.device)
+            self.episode_sparse += team
+            self.episode_shaped += out.shaped.sum(axis=1)
+            if out.done.any():
+                finished_sparse += self.episode_sparse[out.done].tolist()
+                finished_shaped += self.episode_shaped[out.done].tolist()
+                self.episode_sparse[out.done] = 0
+                self.episode_shaped[out.done] = 0
+            self.obs = out.obs
+        with torch.no_grad():
+            _, last_value = self.model(flat_obs(self.obs, self.device))
+        adv = torch.zeros_like(rew_buf)
+        gae = torch.zeros(actors, device=self.device)
+        for t in reversed(range(T)):
+            next_value = last_value if t == T - 1 else val_buf[t + 1]
+            alive = 1.0 - done_buf[t]
+            delta = rew_buf[t] + c.gamma * next_value * alive - val_buf[t]
+            gae = delta + c.gamma * c.gae_lambda * alive * gae
+            adv[t] = gae
+        self.env_steps += n * T
+        return {
+            "obs": obs_buf.reshape(T * actors, -1),
+            "actions": act_buf.reshape(-1),
+            "logp": logp_buf.reshape(-1),
+            "values": val_buf.reshape(-1),
+            "advantages": adv.reshape(-1),
+            "returns": (adv + val_buf).reshape(-1),
+            "finished_sparse": finished_sparse,
+            "finished_shaped": finished_shaped,
+            "shaped_coef": coef,
+        }
+
+    def learn(self, batch: dict[str, Any]) -> dict[str, float]:
+        c = self.config
+        if c.anneal_lr:
+            for group in self.optimizer.param_groups:
+                group["lr"] = c.lr * max(0.0, 1.0 - self.update / c.num_updates)
+        size = batch["obs"].shape[0]
+        mb = size // c.minibatches
+        stats = {"policy_loss": 0.0, "value_loss": 0.0, "entropy": 0.0}
+        count = 0
+        for _ in range(c.epochs):
+            order = torch.from_numpy(self.rng.permutation(size)).to(self.device)
+            for start in range(0, size - mb + 1, mb):
+                idx = order[start : start + mb]
+                logits, value = self.model(batch["obs"][idx])
+                dist = Categorical(logits=logits)
+                logp = dist.log_prob(batch["actions"][idx])
+                adv = batch["advantages"][idx]
+                adv = (adv - adv.mean()) / (adv.std() + 1e-8)
+                ratio = torch.exp(logp - batch["logp"][idx])
+                policy_loss = -torch.min(ratio * adv, ratio.clamp(1 - c.clip, 1 + c.clip) * adv).mean()
+                old_v, ret = batch["values"][idx], batch["returns"][idx]
+                clipped_v = old_v + (value - old_v).clamp(-c.clip, c.clip)
+                value_loss = 0.5 * torch.max((value - ret) ** 2, (clipped_v - ret) ** 2).mean()
+                entropy = dist.entropy().mean()
+                loss = policy_loss + c.vf_coef * value_loss - c.ent_coef * entropy
+                self.optimizer.zero_grad()
+                loss.backward()
+                torch.nn.utils.clip_grad_norm_(self.model.parameters(), c.max_grad_norm)
+                self.optimizer.step()
+                stats["policy_loss"] += policy_loss.item()
+                stats["value_loss"] += value_loss.item()
+                stats["entropy"] += entropy.item()
+                count += 1
+        self.update += 1
+        return {k: v / max(count, 1) for k, v in stats.items()}
+
+    def log(self, batch: dict[str, Any], stats: dict[str, float], elapsed: float) -> dict[str, Any]:
+        sparse, half = mean_ci(batch["finished_sparse"])
+        shaped, _ = mean_ci(batch["finished_shaped"])
+        line = {
+            "update": self.update,
+            "env_steps": self.env_steps,
+            "wall_s": round(self.wall_s, 2),
+            "shaped_coef": round(batch["shaped_coef"], 4),
+            "episodes": len(batch["finished_sparse"]),
+            "sparse_mean": None if math.isnan(sparse) else round(sparse, 3),
+            "sparse_ci95": None if math.isnan(half) else round(half, 3),
+            "shaped_mean": None if math.isnan(shaped) else round(shaped, 3),
+            "steps_per_s": round(self.config.batch_size / elapsed, 1) if elapsed > 0 else None,
+            **{k: round(v, 5) for k, v in stats.items()},
+        }
+        with (self.out / CURVE).open("a") as fh:
+            fh.write(json.dumps(line) + "\n")
+        return line
+
+
+def evaluate(model: ActorCritic, config: PPOConfig, episodes: int, seed: int = 12345) -> dict[str, Any]:
+    """Self-play of the trained policy (sampled actions) for ``episodes`` full games: the team's
+    sparse reward per episode, mean and 95% interval."""
+    kitchens = BatchedKitchen(
+        config.layout, episodes, horizon=config.horizon, old_dynamics=config.old_dynamics, obs_type=config.obs
+    )
+    obs = kitchens.reset()
+    generator = torch.Generator(device="cpu").manual_seed(seed)
+    totals = np.zeros(episodes)
+    for _ in range(config.horizon):
+        with torch.no_grad():
+            logits, _ = model(flat_obs(obs, config.device))
+            probs = torch.softmax(logits.cpu(), dim=-1)
+            action = torch.multinomial(probs, 1, generator=generator).squeeze(-1)
+        out = kitchens.step(action.numpy().reshape(episodes, 2))
+        totals += out.sparse.sum(axis=1)
+        obs = out.obs
+    mean, half = mean_ci(totals)
+    return {"episodes": episodes, "sparse_mean": round(mean, 2), "sparse_ci95": round(half, 2), "soups_mean": round(mean / 20, 2)}
+
+
+def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool = False) -> TrainResult:
+    """Train (or resume) as the config says; writes the folder described in the module doc."""
+    out = Path(config.out)
+    if restart and out.exists():
+        for name in (CHECKPOINT, CURVE, "policy.pt", "meta.json", "curve.png"):
+            (out / name).unlink(missing_ok=True)
+    trainer = _Trainer(config, stream)
+    resumed = trainer.load()
+    out.mkdir(parents=True, exist_ok=True)
+    if not resumed:
+        (out / CURVE).unlink(missing_ok=True)
+    total_episodes = config.num_updates * config.batch_size // config.horizon
+    progress = Progress(total_episodes, stream)
+    progress.done = trainer.env_steps // config.horizon
+    _say(stream, f"{'resuming at update ' + str(trainer.update) if resumed else 'training'}: {config.layout}, "
+         f"{config.num_envs} kitchens x 2 players, {config.num_updates} updates of {config.batch_size} kitchen-steps, "
+         f"torch threads {config.threads}, device {config.device}")  # fmt: skip
+    limit = None if config.time_limit_min is None else config.time_limit_min * 60
+    last_line = 0.0
+    try:
+        while trainer.update < config.num_updates and (limit is None or trainer.wall_s < limit):
+            t0 = time.perf_counter()
+            batch = trainer.rollout()
+            stats = trainer.learn(batch)
+            elapsed = time.perf_counter() - t0
+            trainer.wall_s += elapsed
+            line = trainer.log(batch, stats, elapsed)
+            progress.update(line["episodes"])
+            if time.perf_counter() - last_line > 30 or trainer.update == config.num_updates:
+                last_line = time.perf_counter()
+                _say(stream, f"update {trainer.update}/{config.num_updates}: {trainer.env_steps:,} steps, "
+                     f"sparse/episode {line['sparse_mean']} ± {line['sparse_ci95']} (n {line['episodes']}), "
+                     f"shaped coef {line['shaped_coef']:.2f}, {line['steps_per_s']} steps/s, {trainer.wall_s / 60:.1f} min")  # fmt: skip
+            if trainer.update % config.checkpoint_every == 0:
+                trainer.save()
+    except KeyboardInterrupt:
+        trainer.save()
+        progress.close()
+        _say(stream, f"interrupted: checkpoint saved at update {trainer.update} in {out}; rerun to resume")
+        raise
+    progress.close()
+    trainer.save()
+    evaluation = evaluate(trainer.model, config, config.eval_episodes)
+    save_policy(out, trainer.model, trainer.meta(evaluation))
+    plot_curve(out)
+    return TrainResult(out, trainer.update, trainer.env_steps, trainer.wall_s, evaluation)
+
+
+def _say(stream: TextIO | None, text: str) -> None:
+    if stream is not None:
+        stream.write(("\n" if getattr(stream, "isatty", lambda: False)() else "") + text + "\n")
+        stream.flush()
+
+
+def read_curve(out: str | Path) -> list[dict[str, Any]]:
+    path = Path(out) / CURVE
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()] if path.exists() else []
+
+
+def plot_curve(out: str | Path) -> Path | None:
+    """``curve.png``: sparse reward per episode (mean and 95% band) against kitchen-steps, with
+    the shaped-reward weight; None if matplotlib is missing."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    rows = [r for r in read_curve(out) if r.get("sparse_mean") is not None]
+    if not rows:
+        return None
+    x = np.array([r["env_steps"] for r in rows]) / 1e6
+    y = np.array([r["sparse_mean"] for r in rows])
+    h = np.array([r["sparse_ci95"] or 0.0 for r in rows])
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    ax.plot(x, y, color="tab:blue", label="sparse reward / episode (self-play)")
+    ax.fill_between(x, y - h, y + h, color="tab:blue", alpha=0.2)
+    ax.axhline(150, color="grey", ls="--", lw=0.8, label="target 150")
+    ax.set_xlabel("kitchen-steps (millions)")
+    ax.set_ylabel("sparse reward per 400-step episode")
+    ax2 = ax.twinx()
+    ax2.plot(x, [r["shaped_coef"] for r in rows], color="tab:orange", lw=0.8, label="shaped-reward weight")
+    ax2.set_ylabel("shaped-reward weight")
+    ax2.set_ylim(0, 1.05)
+    ax.legend(loc="upper left", fontsize=8)
+    ax2.legend(loc="lower right", fontsize=8)
+    ax.set_title(f"PPO self-play, {rows[-1].get('layout', Path(out).name)}")
+    fig.tight_layout()
+    path = Path(out) / "curve.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -1,0 +1,68 @@
+"""``overcooked-pz train-ppo CONFIG.yaml``: self-play PPO on the batched kitchen, resumably.
+
+Rerunning the same command after an interruption continues from the checkpoint in the config's
+``out``; ``--restart`` discards it. The folder it writes loads as the partner
+``{name: ppo, params: {checkpoint: OUT}}``. Needs torch (``pip install 'overcooked-pz[llm]'`` or
+any torch build).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+from typing import Any
+
+from overcooked_pz.errors import UserError
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "train-ppo",
+        help="train a self-play PPO partner on the batched kitchen (torch; resumable)",
+        description=(
+            "Self-play PPO (both players share one network) on N batched kitchens, with the shaped "
+            "reward annealed to 0; progress, checkpoints every few updates, resume on rerun, a "
+            "learning curve (curve.jsonl, curve.png) and a final self-play evaluation."
+        ),
+    )
+    parser.add_argument("config", metavar="CONFIG", help="training YAML (e.g. configs/ppo_cramped.yaml)")
+    parser.add_argument("--out", default=None, help="output folder (default: the config's out)")
+    parser.add_argument("--device", default=None, help="torch device (default: the config's, cpu)")
+    parser.add_argument("--threads", type=int, default=None, help="torch threads (default: the config's, 1)")
+    parser.add_argument("--restart", action="store_true", help="discard a checkpoint in OUT and train from scratch")
+    parser.add_argument("--check", action="store_true", help="validate the config, then stop")
+    parser.add_argument("--quiet", action="store_true", help="no progress output")
+    parser.set_defaults(func=run)
+
+
+def _interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
+def run(args: argparse.Namespace) -> int:
+    from baselines.ppo.config import load_config
+
+    overrides = {k: v for k, v in (("out", args.out), ("device", args.device), ("threads", args.threads)) if v is not None}
+    config = load_config(args.config, overrides)
+    if args.check:
+        print(json.dumps(config.to_dict(), indent=1))
+        return 0
+    try:
+        from baselines.ppo.train import train
+    except ImportError as exc:
+        raise UserError(f"train-ppo needs torch ({exc}); install a torch build first") from None
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # a killed job saves its checkpoint too
+    try:
+        result = train(config, None if args.quiet else sys.stderr, restart=args.restart)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    ev = result.evaluation
+    print(f"policy: {result.out} ({result.updates} updates, {result.env_steps:,} kitchen-steps, {result.wall_s / 60:.1f} min)")
+    print(
+        f"self-play sparse reward per {config.horizon}-step episode: {ev['sparse_mean']} ± {ev['sparse_ci95']} "
+        f"(95% CI, n {ev['episodes']} episodes)"
+    )
+    print(f"learning curve: {result.out / 'curve.png'}; pair it as {{name: ppo, params: {{checkpoint: {result.out}}}}}")
+    return 0
