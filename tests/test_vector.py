@@ -19,7 +19,13 @@ from overcooked_pz.vector.differential import Mismatch, random_actions, run_diff
 from overcooked_pz.vector.gym_env import KitchenVectorEnv
 from overcooked_pz.vector.tables import DISH_CODE, SOUP_CODE, T_DISH, T_ONION, T_SERVING, T_TOMATO
 
-CLASSIC = ("cramped_room", "asymmetric_advantages", "coordination_ring", "forced_coordination", "counter_circuit_o_1order")
+CLASSIC = (
+    "cramped_room",
+    "asymmetric_advantages",
+    "coordination_ring",
+    "forced_coordination",
+    "counter_circuit_o_1order",
+)
 
 
 def _rotation() -> list[tuple[int, str]]:

@@ -60,7 +60,9 @@ def load_policy(folder: str | Path, device: str = "cpu") -> tuple[ActorCritic, d
     try:
         meta = json.loads((folder / META_FILE).read_text())
     except OSError as exc:
-        raise UserError(f"{folder}: not a trained PPO policy folder (no readable {META_FILE}: {exc.strerror})") from None
+        raise UserError(
+            f"{folder}: not a trained PPO policy folder (no readable {META_FILE}: {exc.strerror})"
+        ) from None
     except json.JSONDecodeError as exc:
         raise UserError(f"{folder / META_FILE}: invalid JSON: {exc}") from None
     try:

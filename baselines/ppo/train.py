@@ -71,7 +71,11 @@ class _Trainer:
         torch.manual_seed(config.seed)
         self.rng = np.random.default_rng(config.seed)
         self.kitchens = BatchedKitchen(
-            config.layout, config.num_envs, horizon=config.horizon, old_dynamics=config.old_dynamics, obs_type=config.obs
+            config.layout,
+            config.num_envs,
+            horizon=config.horizon,
+            old_dynamics=config.old_dynamics,
+            obs_type=config.obs,
         )
         self.obs = self.kitchens.reset()
         self.obs_size = int(np.prod(self.obs.shape[2:]))
@@ -293,7 +297,12 @@ def evaluate(model: ActorCritic, config: PPOConfig, episodes: int, seed: int = 1
         totals += out.sparse.sum(axis=1)
         obs = out.obs
     mean, half = mean_ci(totals)
-    return {"episodes": episodes, "sparse_mean": round(mean, 2), "sparse_ci95": round(half, 2), "soups_mean": round(mean / 20, 2)}
+    return {
+        "episodes": episodes,
+        "sparse_mean": round(mean, 2),
+        "sparse_ci95": round(half, 2),
+        "soups_mean": round(mean / 20, 2),
+    }
 
 
 def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool = False) -> TrainResult:
@@ -307,14 +316,13 @@ def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool =
     out.mkdir(parents=True, exist_ok=True)
     if not resumed:
         (out / CURVE).unlink(missing_ok=True)
-    total_episodes = config.num_updates * config.batch_size // config.horizon
-    progress = Progress(total_episodes, stream)
-    progress.done = trainer.env_steps // config.horizon
+    remaining = (config.num_updates - trainer.update) * config.batch_size // config.horizon
+    progress = Progress(remaining, stream)
     _say(stream, f"{'resuming at update ' + str(trainer.update) if resumed else 'training'}: {config.layout}, "
          f"{config.num_envs} kitchens x 2 players, {config.num_updates} updates of {config.batch_size} kitchen-steps, "
          f"torch threads {config.threads}, device {config.device}")  # fmt: skip
     limit = None if config.time_limit_min is None else config.time_limit_min * 60
-    last_line = 0.0
+    last_line, last_sparse = 0.0, "-"
     try:
         while trainer.update < config.num_updates and (limit is None or trainer.wall_s < limit):
             t0 = time.perf_counter()
@@ -324,10 +332,12 @@ def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool =
             trainer.wall_s += elapsed
             line = trainer.log(batch, stats, elapsed)
             progress.update(line["episodes"])
+            if line["episodes"]:
+                last_sparse = f"{line['sparse_mean']:.1f} ± {line['sparse_ci95'] or 0.0:.1f} (n {line['episodes']})"
             if time.perf_counter() - last_line > 30 or trainer.update == config.num_updates:
                 last_line = time.perf_counter()
                 _say(stream, f"update {trainer.update}/{config.num_updates}: {trainer.env_steps:,} steps, "
-                     f"sparse/episode {line['sparse_mean']} ± {line['sparse_ci95']} (n {line['episodes']}), "
+                     f"sparse/episode {last_sparse}, "
                      f"shaped coef {line['shaped_coef']:.2f}, {line['steps_per_s']} steps/s, {trainer.wall_s / 60:.1f} min")  # fmt: skip
             if trainer.update % config.checkpoint_every == 0:
                 trainer.save()

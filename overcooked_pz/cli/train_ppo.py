@@ -44,7 +44,9 @@ def _interrupt(signum: int, frame: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     from baselines.ppo.config import load_config
 
-    overrides = {k: v for k, v in (("out", args.out), ("device", args.device), ("threads", args.threads)) if v is not None}
+    overrides = {
+        k: v for k, v in (("out", args.out), ("device", args.device), ("threads", args.threads)) if v is not None
+    }
     config = load_config(args.config, overrides)
     if args.check:
         print(json.dumps(config.to_dict(), indent=1))
@@ -59,7 +61,9 @@ def run(args: argparse.Namespace) -> int:
     finally:
         signal.signal(signal.SIGTERM, previous)
     ev = result.evaluation
-    print(f"policy: {result.out} ({result.updates} updates, {result.env_steps:,} kitchen-steps, {result.wall_s / 60:.1f} min)")
+    print(
+        f"policy: {result.out} ({result.updates} updates, {result.env_steps:,} kitchen-steps, {result.wall_s / 60:.1f} min)"
+    )
     print(
         f"self-play sparse reward per {config.horizon}-step episode: {ev['sparse_mean']} ± {ev['sparse_ci95']} "
         f"(95% CI, n {ev['episodes']} episodes)"

@@ -30,8 +30,10 @@ class Progress:
     """A plain-text progress bar: redrawn in place on a terminal, a line every few seconds
     otherwise (logs, CI)."""
 
-    def __init__(self, total: int, stream: TextIO | None = None, every_s: float = 5.0, width: int = 30) -> None:
-        self.total, self.stream, self.every_s, self.width = total, stream, every_s, width
+    def __init__(
+        self, total: int, stream: TextIO | None = None, every_s: float = 5.0, width: int = 30, unit: str = "episodes"
+    ) -> None:
+        self.total, self.stream, self.every_s, self.width, self.unit = total, stream, every_s, width, unit
         self.done = 0
         self.start = time.perf_counter()
         self._last = -1e9
@@ -44,7 +46,7 @@ class Progress:
         rate = self.done / elapsed * 60 if elapsed > 0 else 0.0
         eta = (self.total - self.done) / (self.done / elapsed) if self.done and elapsed > 0 else None
         eta_text = f" eta {eta:.0f}s" if eta is not None and self.done < self.total else ""
-        return f"[{'#' * filled}{'.' * (self.width - filled)}] {self.done}/{self.total} episodes {elapsed:.0f}s {rate:.1f}/min{eta_text}"
+        return f"[{'#' * filled}{'.' * (self.width - filled)}] {self.done}/{self.total} {self.unit} {elapsed:.0f}s {rate:.1f}/min{eta_text}"
 
     def update(self, n: int = 1) -> None:
         self.done += n

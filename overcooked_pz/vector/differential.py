@@ -90,30 +90,38 @@ def run_differential(
 
 def _compare_all(batch, states, obs, out, infos, dones, horizon, t, check_obs) -> None:
     layout = batch.layout
+    label = f"{layout.name}{' (old dynamics)' if batch.kitchen.old_dynamics else ''}"
     for e, state in enumerate(states):
-        where = f"{layout.name}{' (old dynamics)' if batch.kitchen.old_dynamics else ''}: env {e}, step {t}"
         got = batch.kitchen.get_state(e)
         if got != state:
-            raise Mismatch(f"{where}: {_state_difference(got, state)}")
-        if out is not None:
-            for field in ("sparse", "shaped"):
-                mine = tuple(float(x) for x in getattr(out, field)[e])
-                theirs = tuple(float(x) for x in getattr(infos[e], f"{field}_by_agent"))
-                if mine != theirs:
-                    raise Mismatch(f"{where}: {field} reward by player: batched {mine}, scalar {theirs}")
-            if bool(out.done[e]) != dones[e]:
-                raise Mismatch(f"{where}: done: batched {bool(out.done[e])}, scalar {dones[e]}")
-        if not check_obs:
-            continue
-        grids = lossless_grids(layout, state, horizon)
-        vectors = feature_vectors(layout, state, horizon)
-        for agent in range(len(state.players)):
-            mine, theirs = obs["grid"][e, agent], grids[agent]
-            if mine.shape != theirs.shape or not np.array_equal(mine, theirs):
-                raise Mismatch(f"{where}: grid[agent {agent}]{_array_difference(mine, theirs, ('x', 'y', 'channel'))}")
-            mine, theirs = obs["vector"][e, agent], vectors[agent]
-            if mine.shape != theirs.shape or not np.array_equal(mine, theirs):
-                raise Mismatch(f"{where}: vector[agent {agent}]{_array_difference(mine, theirs, ('index',))}")
+            raise Mismatch(f"{label}: env {e}, step {t}: {_state_difference(got, state)}")
+    if out is not None:
+        for field in ("sparse", "shaped"):
+            theirs = np.array([getattr(info, f"{field}_by_agent") for info in infos], dtype=np.float64)
+            mine = getattr(out, field).astype(np.float64)
+            if not np.array_equal(mine, theirs):
+                e = int(np.argwhere(mine != theirs)[0][0])
+                raise Mismatch(
+                    f"{label}: env {e}, step {t}: {field} reward by player: batched {tuple(mine[e])}, scalar {tuple(theirs[e])}"
+                )
+        theirs_done = np.array(dones)
+        if not np.array_equal(out.done, theirs_done):
+            e = int(np.argwhere(out.done != theirs_done)[0][0])
+            raise Mismatch(f"{label}: env {e}, step {t}: done: batched {bool(out.done[e])}, scalar {dones[e]}")
+    if not check_obs:
+        return
+    for kind, encode, axes in (
+        ("grid", lossless_grids, ("x", "y", "channel")),
+        ("vector", feature_vectors, ("index",)),
+    ):
+        theirs = np.stack([np.stack(encode(layout, state, horizon)) for state in states])
+        mine = obs[kind]
+        if mine.shape != theirs.shape or not np.array_equal(mine, theirs):
+            if mine.shape != theirs.shape:
+                raise Mismatch(f"{label}: step {t}: {kind} shape: batched {mine.shape}, scalar {theirs.shape}")
+            e, agent = (int(v) for v in np.argwhere(mine != theirs)[0][:2])
+            diff = _array_difference(mine[e, agent], theirs[e, agent], axes)
+            raise Mismatch(f"{label}: env {e}, step {t}: {kind}[agent {agent}]{diff}")
 
 
 def _array_difference(mine: np.ndarray, theirs: np.ndarray, axes: tuple[str, ...]) -> str:

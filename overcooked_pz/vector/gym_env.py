@@ -55,7 +55,9 @@ class KitchenVectorEnv(gymnasium.vector.VectorEnv):
         probe = BatchedKitchen(layout, 1, horizon=horizon, old_dynamics=old_dynamics, obs_type="none")
         players = probe.num_players
         if not isinstance(num_envs, (int, np.integer)) or num_envs < players or num_envs % players:
-            raise ValueError(f"num_envs must be a positive multiple of {players} (the layout's players), got {num_envs!r}")
+            raise ValueError(
+                f"num_envs must be a positive multiple of {players} (the layout's players), got {num_envs!r}"
+            )
         self.kitchens = BatchedKitchen(
             probe.layout, num_envs // players, horizon=horizon, old_dynamics=old_dynamics, obs_type=obs_type
         )

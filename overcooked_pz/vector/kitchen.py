@@ -25,6 +25,7 @@ from overcooked_pz.vector.tables import (
     ITEM_NAMES,
     NOTHING,
     OBJECT_CODES,
+    ONION_CODE,
     SOUP_CODE,
     T_COUNTER,
     T_DISH,
@@ -33,7 +34,6 @@ from overcooked_pz.vector.tables import (
     T_SERVING,
     T_TOMATO,
     TOMATO_CODE,
-    ONION_CODE,
     LayoutTables,
     soup_code,
     soup_ingredients,
@@ -90,7 +90,9 @@ class VectorKitchen:
         """One kitchen's arrays for ``state`` (checked against the layout and the batch's orders)."""
         t = self.tables
         if len(state.players) != self.num_players:
-            raise ValueError(f"the state has {len(state.players)} players, layout {self.layout.name} has {self.num_players}")
+            raise ValueError(
+                f"the state has {len(state.players)} players, layout {self.layout.name} has {self.num_players}"
+            )
         start = t.start
         if state.all_orders != start.all_orders or state.bonus_orders != start.bonus_orders:
             raise ValueError("the state's orders differ from the layout's: a batch shares one set of orders")
@@ -109,7 +111,9 @@ class VectorKitchen:
         }
         for i, player in enumerate(state.players):
             if player.position not in self.layout.floor:
-                raise ValueError(f"players[{i}].position {list(player.position)} is not a floor cell of {self.layout.name}")
+                raise ValueError(
+                    f"players[{i}].position {list(player.position)} is not a floor cell of {self.layout.name}"
+                )
             out["pos"][i] = t.cell(player.position)
             out["ori"][i] = DIRECTIONS.index(player.orientation)
             if player.held is not None:
@@ -343,5 +347,3 @@ def _decode_object(kind: int, code: int, tick: int, time: int) -> Obj | None:
     if kind == SOUP_CODE:
         return Soup(soup_ingredients(code), int(tick), int(time))
     return ITEMS[ITEM_NAMES[int(kind)]]
-
-

@@ -164,7 +164,9 @@ class LayoutTables:
         book, start = self.layout.recipe_book, self.start
         return np.array(
             [
-                book.order_value(Recipe(ing), start.all_orders, start.bonus_orders) if (ing := soup_ingredients(c)) else 0
+                book.order_value(Recipe(ing), start.all_orders, start.bonus_orders)
+                if (ing := soup_ingredients(c))
+                else 0
                 for c in range(NUM_SOUP_CODES)
             ],
             dtype=np.float32,

@@ -1,0 +1,185 @@
+"""Env-steps/s of the batched kitchen (with lossless grid observations of both agents) at 1, 64,
+1,024 and 4,096 kitchens on the classic layouts, against our single ``env.step`` and JaxMARL's
+Overcooked on the CPU, all measured in this one run.
+
+JaxMARL runs in a side interpreter (``--jax-python``, default ``/opt/venv-jax/bin/python``; make
+one with ``python3 -m venv /opt/venv-jax && /opt/venv-jax/bin/pip install jax jaxlib jaxmarl``);
+without it that column is skipped with a note. JaxMARL is timed as it is meant to run: one jitted
+``lax.scan`` of ``vmap(env.step)`` with random actions drawn inside, observations kept alive, after
+a compile call. Each figure is the best of ``--repeats`` timings (the machine is shared).
+Targets: ours >= JaxMARL at 4,096 kitchens on every classic layout (aim 2x), and ours at 1,024
+>= 20x our single ``env.step``.
+
+    python scripts/bench_vector.py [--sizes 1 64 1024 4096] [--json out.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from overcooked_pz.env import KitchenEnv  # noqa: E402
+from overcooked_pz.vector import BatchedKitchen  # noqa: E402
+
+CLASSIC = {
+    "cramped_room": "cramped_room",
+    "asymmetric_advantages": "asymm_advantages",
+    "coordination_ring": "coord_ring",
+    "forced_coordination": "forced_coord",
+    "counter_circuit_o_1order": "counter_circuit",
+}
+"""Our layout -> JaxMARL's name for it."""
+
+JAX_SCRIPT = r"""
+import json, sys, time, io, contextlib
+with contextlib.redirect_stdout(io.StringIO()):
+    import jax, jax.numpy as jnp
+    from jaxmarl import make
+    from jaxmarl.environments.overcooked import overcooked_layouts
+jobs, repeats, budget = json.loads(sys.argv[1])
+out = {}
+for name, sizes in jobs.items():
+    env = make("overcooked", layout=overcooked_layouts[name])
+    agents = list(env.agents)
+    out[name] = {}
+    for n in sizes:
+        steps = max(20, min(2000, budget // n))
+        def run(key, n=n, steps=steps):
+            obs, state = jax.vmap(env.reset)(jax.random.split(key, n))
+            def body(carry, _):
+                state, key = carry
+                key, ka, ks = jax.random.split(key, 3)
+                acts = {a: jax.random.randint(jax.random.fold_in(ka, i), (n,), 0, 6) for i, a in enumerate(agents)}
+                obs, state, rew, done, info = jax.vmap(env.step)(jax.random.split(ks, n), state, acts)
+                return (state, key), sum(obs[a].sum() for a in agents)
+            (_, _), kept = jax.lax.scan(body, (state, key), None, steps)
+            return kept
+        fn = jax.jit(run)
+        fn(jax.random.PRNGKey(0)).block_until_ready()  # compile
+        best = float("inf")
+        for r in range(repeats):
+            t = time.perf_counter()
+            fn(jax.random.PRNGKey(r + 1)).block_until_ready()
+            best = min(best, time.perf_counter() - t)
+        out[name][n] = n * steps / best
+print(json.dumps({"rates": out, "jax": jax.__version__, "devices": [str(d) for d in jax.devices()]}))
+"""
+
+
+def _steps(n: int, budget: int) -> int:
+    return max(20, min(2000, budget // n))
+
+
+def bench_ours(layout: str, n: int, repeats: int, budget: int, copy: bool = False) -> float:
+    kitchens = BatchedKitchen(layout, n, obs_type="grid")
+    steps = _steps(n, budget)
+    actions = np.random.default_rng(0).integers(0, 6, size=(steps, n, kitchens.num_players))
+    kitchens.reset()
+    for a in actions[:5]:  # warm up the buffers
+        kitchens.step(a)
+    best = float("inf")
+    for _ in range(repeats):
+        t = time.perf_counter()
+        for a in actions:
+            out = kitchens.step(a)
+            if copy:
+                out.obs.copy()
+        best = min(best, time.perf_counter() - t)
+    return n * steps / best
+
+
+def bench_single(layout: str, repeats: int, steps: int = 2000) -> float:
+    env = KitchenEnv(layout, horizon=400, obs_type="grid")
+    agents = env.possible_agents
+    joint = np.random.default_rng(0).integers(0, 6, size=(steps, len(agents))).tolist()
+    best = float("inf")
+    for _ in range(repeats):
+        env.reset()
+        t = time.perf_counter()
+        for a in joint:
+            if not env.agents:
+                env.reset()
+            env.step(dict(zip(agents, a)))
+        best = min(best, time.perf_counter() - t)
+    return steps / best
+
+
+def bench_jax(python: str, sizes: list[int], repeats: int, budget: int) -> tuple[dict | None, str]:
+    if not Path(python).exists():
+        return None, f"JaxMARL skipped: no interpreter at {python} (see the module docstring)"
+    jobs = {CLASSIC[name]: sizes for name in CLASSIC}
+    env = dict(os.environ, JAX_PLATFORMS="cpu")
+    try:
+        proc = subprocess.run(
+            [python, "-c", JAX_SCRIPT, json.dumps([jobs, repeats, budget])],
+            capture_output=True, text=True, timeout=3600, env=env,
+        )  # fmt: skip
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        return None, f"JaxMARL skipped: {exc}"
+    if proc.returncode != 0:
+        return None, f"JaxMARL skipped: it failed: {proc.stderr.strip().splitlines()[-1:]}"
+    data = json.loads(proc.stdout.strip().splitlines()[-1])
+    note = f"JaxMARL {data['jax']} on {', '.join(data['devices'])}"
+    return {ours: {int(k): v for k, v in data["rates"][theirs].items()} for ours, theirs in CLASSIC.items()}, note
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[1, 64, 1024, 4096])
+    parser.add_argument("--layouts", nargs="+", default=list(CLASSIC), choices=list(CLASSIC))
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--budget", type=int, default=200_000, help="kitchen-steps per timing (at most 2,000 steps)")
+    parser.add_argument("--jax-python", default="/opt/venv-jax/bin/python")
+    parser.add_argument("--json", default=None, help="also write the figures here")
+    args = parser.parse_args()
+    print(f"load average before: {os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs", file=sys.stderr)
+    print("JaxMARL ...", file=sys.stderr)
+    jax_rates, note = bench_jax(args.jax_python, args.sizes, args.repeats, args.budget)
+    print(note, file=sys.stderr)
+    rows = []
+    for layout in args.layouts:
+        print(f"{layout} ...", file=sys.stderr)
+        single = bench_single(layout, args.repeats)
+        row = {"layout": layout, "single_env_step": single, "ours": {}, "ours_copied": {}, "jaxmarl": {}}
+        for n in args.sizes:
+            row["ours"][n] = bench_ours(layout, n, args.repeats, args.budget)
+            row["ours_copied"][n] = bench_ours(layout, n, args.repeats, args.budget, copy=True)
+            if jax_rates is not None:
+                row["jaxmarl"][n] = jax_rates[layout].get(n)
+        rows.append(row)
+    big, mid = max(args.sizes), 1024 if 1024 in args.sizes else max(args.sizes)
+    head = " | ".join(f"{n}: ours / copied / JaxMARL" for n in args.sizes)
+    print(f"\nenv-steps/s with grid observations (best of {args.repeats}); {note}")
+    print(f"| layout | single env.step | {head} | ours/JaxMARL @{big} | ours@{mid} / env.step |")
+    print("|---|---|" + "---|" * len(args.sizes) + "---|---|")
+    for row in rows:
+        cells = []
+        for n in args.sizes:
+            j = row["jaxmarl"].get(n)
+            cells.append(f"{_fmt(row['ours'][n])} / {_fmt(row['ours_copied'][n])} / {_fmt(j) if j else '-'}")
+        j = row["jaxmarl"].get(big)
+        vs_jax = f"{row['ours'][big] / j:.2f}x" if j else "-"
+        print(
+            f"| {row['layout']} | {_fmt(row['single_env_step'])} | {' | '.join(cells)} | {vs_jax} | {row['ours'][mid] / row['single_env_step']:.1f}x |"
+        )
+    print(f"load average after: {os.getloadavg()[0]:.2f}", file=sys.stderr)
+    if args.json:
+        Path(args.json).write_text(json.dumps({"note": note, "rows": rows, "load_after": os.getloadavg()[0]}, indent=1))
+    return 0
+
+
+def _fmt(rate: float) -> str:
+    return f"{rate / 1e6:.2f}M" if rate >= 1e6 else f"{rate / 1e3:.0f}k" if rate >= 1e3 else f"{rate:.0f}"
+
+
+if __name__ == "__main__":
+    sys.exit(main())

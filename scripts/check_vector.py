@@ -1,0 +1,91 @@
+"""The full differential check of the batched kitchen: on every shipped layout, random and greedy
+joint-action streams, new dynamics and (where the orders allow it) old dynamics, 256 kitchens x
+400 steps each; every batch entry's state, rewards, done flag, grid and vector observations
+must equal the scalar step's after every step (``overcooked_pz.vector.differential``). The test
+suite runs a small rotation of this; run this before trusting a change to the batched step.
+
+    python scripts/check_vector.py [--envs 256] [--steps 400] [--layouts cramped_room ...] [--json out.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from baselines.greedy import GreedyAgent  # noqa: E402
+from overcooked_pz.harness.executors import Progress  # noqa: E402
+from overcooked_pz.layout import layout_names, load_layout  # noqa: E402
+from overcooked_pz.vector.differential import Mismatch, random_actions, run_differential  # noqa: E402
+
+
+def greedy_actions(layout, num_envs: int, old_dynamics: bool, seed: int = 0):
+    """A noisy GreedyAgent per player and kitchen, seeded apart so the kitchens diverge."""
+    agents = [
+        [GreedyAgent(noise=0.15, old_dynamics=old_dynamics) for _ in range(layout.num_players)] for _ in range(num_envs)
+    ]
+    for e, team in enumerate(agents):
+        for i, agent in enumerate(team):
+            agent.reset(layout, i, seed * 100_000 + e * 10 + i)
+
+    def choose(t, states):
+        return np.array([[a.act(s, None) for a in team] for team, s in zip(agents, states)], dtype=np.int64)
+
+    return choose
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--envs", type=int, default=256)
+    parser.add_argument("--steps", type=int, default=400)
+    parser.add_argument("--layouts", nargs="+", default=None, help="default: every shipped layout")
+    parser.add_argument("--streams", nargs="+", default=["random", "greedy"], choices=["random", "greedy"])
+    parser.add_argument("--json", default=None, help="write the per-run results here")
+    args = parser.parse_args()
+    names = args.layouts or layout_names()
+    jobs = []
+    for name in names:
+        old_ok = all(len(r.ingredients) == 3 for r in load_layout(name).orders)
+        for old in (False, True) if old_ok else (False,):
+            for stream in args.streams:
+                jobs.append((name, old, stream))
+    progress = Progress(len(jobs), sys.stderr, unit="runs")
+    results, failures = [], []
+    start = time.perf_counter()
+    for k, (name, old, stream) in enumerate(jobs):
+        layout = load_layout(name)
+        if stream == "random":
+            source = random_actions(args.envs, layout.num_players, seed=k, interact_bias=0.3)
+        else:
+            source = greedy_actions(layout, args.envs, old, seed=k)
+        t = time.perf_counter()
+        try:
+            r = run_differential(layout, args.envs, args.steps, source, old_dynamics=old)
+            results.append({**r.__dict__, "stream": stream, "seconds": round(time.perf_counter() - t, 1)})
+        except Mismatch as exc:
+            failures.append(str(exc))
+            print(f"MISMATCH {exc}", file=sys.stderr)
+        progress.update()
+    progress.close()
+    transitions = sum(r["transitions"] for r in results)
+    deliveries = sum(r["deliveries"] for r in results)
+    print(
+        f"{len(results)}/{len(jobs)} runs equal ({len(names)} layouts, streams {'+'.join(args.streams)}, "
+        f"{args.envs} kitchens x {args.steps} steps): {transitions:,} kitchen-steps, {deliveries:,} deliveries "
+        f"compared, {len(failures)} mismatches, {time.perf_counter() - start:.0f} s"
+    )
+    for f in failures:
+        print(f"  {f}")
+    if args.json:
+        Path(args.json).write_text(json.dumps({"results": results, "failures": failures}, indent=1))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
