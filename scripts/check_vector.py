@@ -4,7 +4,7 @@ joint-action streams, new dynamics and (where the orders allow it) old dynamics,
 must equal the scalar step's after every step (``overcooked_pz.vector.differential``). The test
 suite runs a small rotation of this; run this before trusting a change to the batched step.
 
-    python scripts/check_vector.py [--envs 256] [--steps 400] [--layouts cramped_room ...] [--json out.json]
+    python scripts/check_vector.py [--envs 256] [--steps 400] [--layouts cramped_room ...] [--jsonl runs.jsonl]
 """
 
 from __future__ import annotations
@@ -46,15 +46,15 @@ def main() -> int:
     parser.add_argument("--steps", type=int, default=400)
     parser.add_argument("--layouts", nargs="+", default=None, help="default: every shipped layout")
     parser.add_argument("--streams", nargs="+", default=["random", "greedy"], choices=["random", "greedy"])
-    parser.add_argument("--json", default=None, help="write the per-run results here")
+    parser.add_argument("--jsonl", default=None, help="append one line per finished run here (as it goes)")
     args = parser.parse_args()
     names = args.layouts or layout_names()
-    jobs = []
-    for name in names:
-        old_ok = all(len(r.ingredients) == 3 for r in load_layout(name).orders)
-        for old in (False, True) if old_ok else (False,):
-            for stream in args.streams:
-                jobs.append((name, old, stream))
+    jobs = []  # every layout once per (dynamics, stream) before the next pass
+    for old in (False, True):
+        for stream in args.streams:
+            for name in names:
+                if not old or all(len(r.ingredients) == 3 for r in load_layout(name).orders):
+                    jobs.append((name, old, stream))
     progress = Progress(len(jobs), sys.stderr, unit="runs")
     results, failures = [], []
     start = time.perf_counter()
@@ -67,10 +67,15 @@ def main() -> int:
         t = time.perf_counter()
         try:
             r = run_differential(layout, args.envs, args.steps, source, old_dynamics=old)
-            results.append({**r.__dict__, "stream": stream, "seconds": round(time.perf_counter() - t, 1)})
+            record = {**r.__dict__, "stream": stream, "seconds": round(time.perf_counter() - t, 1), "equal": True}
+            results.append(record)
         except Mismatch as exc:
             failures.append(str(exc))
+            record = {"layout": name, "old_dynamics": old, "stream": stream, "equal": False, "mismatch": str(exc)}
             print(f"MISMATCH {exc}", file=sys.stderr)
+        if args.jsonl:
+            with open(args.jsonl, "a") as fh:
+                fh.write(json.dumps(record) + "\n")
         progress.update()
     progress.close()
     transitions = sum(r["transitions"] for r in results)
@@ -82,8 +87,6 @@ def main() -> int:
     )
     for f in failures:
         print(f"  {f}")
-    if args.json:
-        Path(args.json).write_text(json.dumps({"results": results, "failures": failures}, indent=1))
     return 1 if failures else 0
 
 

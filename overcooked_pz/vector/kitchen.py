@@ -139,23 +139,30 @@ class VectorKitchen:
     def get_state(self, index: int) -> OvercookedState:
         """Batch entry ``index`` as an :class:`OvercookedState` (equal to the scalar game's)."""
         t = self.tables
-        players = []
-        for i in range(self.num_players):
-            held = _decode_object(
-                self.held[index, i], self.held_code[index, i], self.held_tick[index, i], self.held_time[index, i]
+        held = zip(
+            self.held[index].tolist(),
+            self.held_code[index].tolist(),
+            self.held_tick[index].tolist(),
+            self.held_time[index].tolist(),
+        )
+        players = tuple(
+            PlayerState(t.pos(cell), DIRECTIONS[facing], _decode_object(*h))
+            for cell, facing, h in zip(self.pos[index].tolist(), self.ori[index].tolist(), held)
+        )
+        cells = np.flatnonzero(self.obj[index])
+        objects = {
+            t.pos(cell): _decode_object(*o)
+            for cell, *o in zip(
+                cells.tolist(),
+                self.obj[index, cells].tolist(),
+                self.soup_code[index, cells].tolist(),
+                self.soup_tick[index, cells].tolist(),
+                self.soup_time[index, cells].tolist(),
             )
-            players.append(PlayerState(t.pos(self.pos[index, i]), DIRECTIONS[int(self.ori[index, i])], held))
-        objects: dict = {}
-        for cell in np.flatnonzero(self.obj[index]):
-            objects[t.pos(cell)] = _decode_object(
-                self.obj[index, cell],
-                self.soup_code[index, cell],
-                self.soup_tick[index, cell],
-                self.soup_time[index, cell],
-            )
+        }
         start = t.start
         return OvercookedState(
-            tuple(players), MappingProxyType(objects), int(self.timestep[index]), start.all_orders, start.bonus_orders
+            players, MappingProxyType(objects), int(self.timestep[index]), start.all_orders, start.bonus_orders
         )
 
     def set_state(self, index: int, state: OvercookedState) -> None:
@@ -345,5 +352,5 @@ def _decode_object(kind: int, code: int, tick: int, time: int) -> Obj | None:
     if kind == NOTHING:
         return None
     if kind == SOUP_CODE:
-        return Soup(soup_ingredients(code), int(tick), int(time))
-    return ITEMS[ITEM_NAMES[int(kind)]]
+        return Soup(soup_ingredients(code), tick, time)
+    return ITEMS[ITEM_NAMES[kind]]

@@ -88,7 +88,7 @@ class LayoutTables:
         return pos[0] * self.layout.height + pos[1]
 
     def pos(self, cell: int) -> Pos:
-        return divmod(int(cell), self.layout.height)
+        return divmod(cell, self.layout.height)
 
     @cached_property
     def terrain(self) -> np.ndarray:
