@@ -39,6 +39,14 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe, RecipeBook
 
 LAYOUT_DIR = Path(__file__).parent / "layouts"
+CLASSIC_LAYOUTS = (
+    "cramped_room",
+    "asymmetric_advantages",
+    "coordination_ring",
+    "forced_coordination",
+    "counter_circuit_o_1order",
+)
+"""The five layouts of Carroll et al. (2019), the usual benchmark set (the one-order counter circuit)."""
 INGREDIENT_DISPENSER = {"onion": ONION_DISPENSER, "tomato": TOMATO_DISPENSER}
 
 

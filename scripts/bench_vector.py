@@ -28,15 +28,12 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from overcooked_pz.env import KitchenEnv  # noqa: E402
+from overcooked_pz.layout import CLASSIC_LAYOUTS  # noqa: E402
 from overcooked_pz.vector import BatchedKitchen  # noqa: E402
 
-CLASSIC = {
-    "cramped_room": "cramped_room",
-    "asymmetric_advantages": "asymm_advantages",
-    "coordination_ring": "coord_ring",
-    "forced_coordination": "forced_coord",
-    "counter_circuit_o_1order": "counter_circuit",
-}
+CLASSIC = dict(
+    zip(CLASSIC_LAYOUTS, ("cramped_room", "asymm_advantages", "coord_ring", "forced_coord", "counter_circuit"))
+)
 """Our layout -> JaxMARL's name for it."""
 
 JAX_SCRIPT = r"""

@@ -15,29 +15,12 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from baselines.greedy import GreedyAgent  # noqa: E402
+from baselines.batch import greedy_joint_actions  # noqa: E402
 from overcooked_pz.harness.executors import Progress  # noqa: E402
 from overcooked_pz.layout import layout_names, load_layout  # noqa: E402
 from overcooked_pz.vector.differential import Mismatch, random_actions, run_differential  # noqa: E402
-
-
-def greedy_actions(layout, num_envs: int, old_dynamics: bool, seed: int = 0):
-    """A noisy GreedyAgent per player and kitchen, seeded apart so the kitchens diverge."""
-    agents = [
-        [GreedyAgent(noise=0.15, old_dynamics=old_dynamics) for _ in range(layout.num_players)] for _ in range(num_envs)
-    ]
-    for e, team in enumerate(agents):
-        for i, agent in enumerate(team):
-            agent.reset(layout, i, seed * 100_000 + e * 10 + i)
-
-    def choose(t, states):
-        return np.array([[a.act(s, None) for a in team] for team, s in zip(agents, states)], dtype=np.int64)
-
-    return choose
 
 
 def main() -> int:
@@ -63,7 +46,7 @@ def main() -> int:
         if stream == "random":
             source = random_actions(args.envs, layout.num_players, seed=k, interact_bias=0.3)
         else:
-            source = greedy_actions(layout, args.envs, old, seed=k)
+            source = greedy_joint_actions(layout, args.envs, old_dynamics=old, seed=k)
         t = time.perf_counter()
         try:
             r = run_differential(layout, args.envs, args.steps, source, old_dynamics=old)

@@ -11,21 +11,13 @@ import numpy as np
 import pytest
 
 import overcooked_pz  # noqa: F401  (registers the ids)
-from baselines.greedy import GreedyAgent
-from overcooked_pz.layout import layout_names, load_layout
+from baselines.batch import greedy_joint_actions
+from overcooked_pz.layout import CLASSIC_LAYOUTS, layout_names, load_layout
 from overcooked_pz.rules import initial_state, step
 from overcooked_pz.vector import BatchedKitchen, VectorKitchen
 from overcooked_pz.vector.differential import Mismatch, random_actions, run_differential
 from overcooked_pz.vector.gym_env import KitchenVectorEnv
 from overcooked_pz.vector.tables import DISH_CODE, SOUP_CODE, T_DISH, T_ONION, T_SERVING, T_TOMATO
-
-CLASSIC = (
-    "cramped_room",
-    "asymmetric_advantages",
-    "coordination_ring",
-    "forced_coordination",
-    "counter_circuit_o_1order",
-)
 
 
 def _rotation() -> list[tuple[int, str]]:
@@ -35,7 +27,7 @@ def _rotation() -> list[tuple[int, str]]:
     shift = os.environ.get("OVERCOOKED_PZ_VECTOR_ROTATION")
     turn = int(shift) if shift is not None else datetime.date.today().toordinal() % 3
     names = layout_names()
-    return [(i, n) for i, n in enumerate(names) if n in CLASSIC or i % 3 == turn]
+    return [(i, n) for i, n in enumerate(names) if n in CLASSIC_LAYOUTS or i % 3 == turn]
 
 
 LAYOUTS = _rotation()
@@ -46,17 +38,7 @@ def _old_ok(name: str) -> bool:
 
 
 def greedy_actions(layout, num_envs: int, old_dynamics: bool, seed: int = 0):
-    """A noisy GreedyAgent per player and kitchen (different seeds: the kitchens diverge)."""
-    n = layout.num_players
-    agents = [[GreedyAgent(noise=0.15, old_dynamics=old_dynamics) for _ in range(n)] for _ in range(num_envs)]
-    for e, team in enumerate(agents):
-        for i, agent in enumerate(team):
-            agent.reset(layout, i, seed * 1000 + e * 10 + i)
-
-    def choose(t, states):
-        return np.array([[a.act(s, None) for a in team] for team, s in zip(agents, states)], dtype=np.int64)
-
-    return choose
+    return greedy_joint_actions(layout, num_envs, old_dynamics=old_dynamics, seed=seed)
 
 
 @pytest.mark.parametrize("index, name", LAYOUTS)
