@@ -393,7 +393,9 @@ def plot_curve(out: str | Path) -> Path | None:
     ax2.set_ylim(0, 1.05)
     ax.legend(loc="upper left", fontsize=8)
     ax2.legend(loc="lower right", fontsize=8)
-    ax.set_title(f"PPO self-play, {rows[-1].get('layout', Path(out).name)}")
+    meta_path = Path(out) / "meta.json"
+    layout = json.loads(meta_path.read_text()).get("layout", "?") if meta_path.exists() else "?"
+    ax.set_title(f"PPO self-play on {layout}: {x[-1]:.1f}M kitchen-steps in {rows[-1]['wall_s'] / 60:.1f} min", fontsize=10)
     fig.tight_layout()
     path = Path(out) / "curve.png"
     fig.savefig(path, dpi=110)
