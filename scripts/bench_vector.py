@@ -110,10 +110,10 @@ def bench_single(layout: str, repeats: int, steps: int = 2000) -> float:
     return steps / best
 
 
-def bench_jax(python: str, sizes: list[int], repeats: int, budget: int) -> tuple[dict | None, str]:
+def bench_jax(python: str, layouts: list[str], sizes: list[int], repeats: int, budget: int) -> tuple[dict | None, str]:
     if not Path(python).exists():
         return None, f"JaxMARL skipped: no interpreter at {python} (see the module docstring)"
-    jobs = {CLASSIC[name]: sizes for name in CLASSIC}
+    jobs = {CLASSIC[name]: sizes for name in layouts}
     env = dict(os.environ, JAX_PLATFORMS="cpu")
     try:
         proc = subprocess.run(
@@ -126,7 +126,8 @@ def bench_jax(python: str, sizes: list[int], repeats: int, budget: int) -> tuple
         return None, f"JaxMARL skipped: it failed: {proc.stderr.strip().splitlines()[-1:]}"
     data = json.loads(proc.stdout.strip().splitlines()[-1])
     note = f"JaxMARL {data['jax']} on {', '.join(data['devices'])}"
-    return {ours: {int(k): v for k, v in data["rates"][theirs].items()} for ours, theirs in CLASSIC.items()}, note
+    rates = {ours: {int(k): v for k, v in data["rates"][CLASSIC[ours]].items()} for ours in layouts}
+    return rates, note
 
 
 def main() -> int:
@@ -139,12 +140,11 @@ def main() -> int:
     parser.add_argument("--json", default=None, help="also write the figures here")
     args = parser.parse_args()
     print(f"load average before: {os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs", file=sys.stderr)
-    print("JaxMARL ...", file=sys.stderr)
-    jax_rates, note = bench_jax(args.jax_python, args.sizes, args.repeats, args.budget)
-    print(note, file=sys.stderr)
-    rows = []
-    for layout in args.layouts:
-        print(f"{layout} ...", file=sys.stderr)
+    rows, note = [], ""
+    for layout in args.layouts:  # JaxMARL and ours back to back per layout: under the same load
+        print(f"{layout}: JaxMARL ...", file=sys.stderr)
+        jax_rates, note = bench_jax(args.jax_python, [layout], args.sizes, args.repeats, args.budget)
+        print(f"{layout}: ours ...", file=sys.stderr)
         single = bench_single(layout, args.repeats)
         row = {"layout": layout, "single_env_step": single, "ours": {}, "ours_copied": {}, "jaxmarl": {}}
         for n in args.sizes:

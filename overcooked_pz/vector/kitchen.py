@@ -68,14 +68,16 @@ class VectorKitchen:
         n, p, c = self.num_envs, self.num_players, self.tables.num_cells
         self.pos = np.zeros((n, p), dtype=np.intp)
         self.ori = np.zeros((n, p), dtype=np.intp)
-        self.held = np.zeros((n, p), dtype=np.int8)
-        self.held_code = np.zeros((n, p), dtype=np.int8)
-        self.held_tick = np.full((n, p), -1, dtype=np.int32)
-        self.held_time = np.full((n, p), -1, dtype=np.int32)
-        self.obj = np.zeros((n, c), dtype=np.int8)
-        self.soup_code = np.zeros((n, c), dtype=np.int8)
-        self.soup_tick = np.full((n, c), -1, dtype=np.int32)
-        self.soup_time = np.full((n, c), -1, dtype=np.int32)
+        # Objects on cells and in hands share one array per field, cells first then one slot per
+        # player's hand, so that the observation finds every object with one scan.
+        self.slots_kind = np.zeros((n, c + p), dtype=np.int8)
+        self.slots_code = np.zeros((n, c + p), dtype=np.int8)
+        self.slots_tick = np.full((n, c + p), -1, dtype=np.int32)
+        self.slots_time = np.full((n, c + p), -1, dtype=np.int32)
+        self.obj, self.held = self.slots_kind[:, :c], self.slots_kind[:, c:]
+        self.soup_code, self.held_code = self.slots_code[:, :c], self.slots_code[:, c:]
+        self.soup_tick, self.held_tick = self.slots_tick[:, :c], self.slots_tick[:, c:]
+        self.soup_time, self.held_time = self.slots_time[:, :c], self.slots_time[:, c:]
         self.timestep = np.zeros(n, dtype=np.int64)
         self._start = VectorKitchen._arrays_of(self, self.tables.start)
         self.reset()

@@ -55,6 +55,12 @@ class BatchObserver:
         self.vector_size = p * _PLAYER_BLOCK + _POT_BLOCK * len(t.pots) + len(HELD_NAMES) + 1
         self._perms = _ego_permutations(p, self.vector_size)
         self._not_pot = np.flatnonzero(~t.is_pot)
+        self._slot_is_pot = np.concatenate([t.is_pot, np.zeros(p, dtype=bool)])
+        self._soup_channels = (self._var + np.arange(6, dtype=np.intp))[None, :]
+        # [soup code, in an idle pot] -> channels var+0..3 (onions, tomatoes idle; in a soup)
+        self._soup_layers = np.zeros((len(t.soup_onions), 2, 4), dtype=np.int32)
+        self._soup_layers[:, 1, 0], self._soup_layers[:, 1, 1] = t.soup_onions, t.soup_tomatoes
+        self._soup_layers[:, 0, 2], self._soup_layers[:, 0, 3] = t.soup_onions, t.soup_tomatoes
 
     # ------------------------------------------------------------------ grid
     def grid(self) -> np.ndarray:
@@ -71,41 +77,37 @@ class BatchObserver:
         at = env_base[:, None, None] + cell_of * ch
         players = (at + self._player_offsets[None]).ravel()
         facings = (at + self._facing_offsets[None] + ori_of).ravel()
-        # objects on cells and in hands, shared by every agent
-        envs, cells = np.nonzero(k.obj)
-        kinds = k.obj[envs, cells]
-        held_env, held_player = np.nonzero(k.held)
-        all_env = np.concatenate([envs, held_env])
-        all_cell = np.concatenate([cells, k.pos[held_env, held_player]])
-        all_kind = np.concatenate([kinds, k.held[held_env, held_player]])
-        all_code = np.concatenate([k.soup_code[envs, cells], k.held_code[held_env, held_player]])
-        all_tick = np.concatenate([k.soup_tick[envs, cells], k.held_tick[held_env, held_player]])
-        all_time = np.concatenate([k.soup_time[envs, cells], k.held_time[held_env, held_player]])
-        in_pot = np.concatenate([t.is_pot[cells], np.zeros(held_env.size, dtype=bool)])
-        shared_at = all_env * self._env_stride + all_cell * ch
-        item = all_kind != SOUP_CODE
-        item_idx = shared_at[item] + self._item_channel[all_kind[item]]
+        # objects on cells and in hands (one scan of the slots), shared by every agent
+        width = t.num_cells + k.num_players
+        found = np.flatnonzero(k.slots_kind)
+        envs, cols = np.divmod(found, width)
+        kinds = k.slots_kind.ravel().take(found)
+        hand = cols >= t.num_cells
+        cells = cols
+        if hand.any():
+            cells = cols.copy()
+            cells[hand] = k.pos.ravel().take(envs[hand] * k.num_players + (cols[hand] - t.num_cells))
+        shared_at = envs * self._env_stride + cells * ch
+        item = kinds != SOUP_CODE
+        item_idx = shared_at[item] + self._item_channel.take(kinds[item])
         soup = ~item
-        s_at = shared_at[soup]
-        code = all_code[soup]
-        tick, time, pot = all_tick[soup], all_time[soup], in_pot[soup]
-        onions, tomatoes = t.soup_onions[code], t.soup_tomatoes[code]
-        idle_pot = pot & (tick < 0)
-        cooking_pot = pot & (tick >= 0)
-        soup_values = np.stack(
-            [
-                onions * idle_pot,
-                tomatoes * idle_pot,
-                onions * ~idle_pot,
-                tomatoes * ~idle_pot,
-                (time - tick) * cooking_pot,
-                np.where(pot, cooking_pot & (tick >= time), True),
-            ],
-            axis=1,
-        )
-        soup_idx = s_at[:, None] + (self._var + np.arange(6))[None, :]
-        shared_idx = np.concatenate([item_idx, soup_idx.ravel()])
-        shared_val = np.concatenate([np.ones(item_idx.size, dtype=self.grid_dtype), soup_values.ravel()])
+        if soup.any():
+            where = found[soup]
+            code = k.slots_code.ravel().take(where)
+            tick = k.slots_tick.ravel().take(where)
+            time = k.slots_time.ravel().take(where)
+            pot = self._slot_is_pot.take(cols[soup])
+            idle_pot = pot & (tick < 0)
+            cooking_pot = pot & (tick >= 0)
+            soup_values = np.empty((where.size, 6), dtype=np.int32)
+            soup_values[:, :4] = self._soup_layers[code, idle_pot.view(np.int8)]
+            soup_values[:, 4] = (time - tick) * cooking_pot
+            soup_values[:, 5] = ~pot | (cooking_pot & (tick >= time))
+            soup_idx = shared_at[soup][:, None] + self._soup_channels
+            shared_idx = np.concatenate([item_idx, soup_idx.ravel()])
+            shared_val = np.concatenate([np.ones(item_idx.size, dtype=np.int32), soup_values.ravel()])
+        else:
+            shared_idx, shared_val = item_idx, np.ones(item_idx.size, dtype=np.int32)
         obj_idx = (shared_idx[:, None] + self._agent_offsets[None, :]).ravel()
         obj_val = np.repeat(shared_val, k.num_players)
         flat = self._flat
