@@ -38,17 +38,16 @@ class BatchObserver:
             for pos in kitchen.layout.locations(symbol):
                 self._grid[:, :, t.cell(pos), base + k] = 1
         self._flat = self._grid.reshape(-1)
-        self._dirty = np.zeros(0, dtype=np.intp)
+        self._prev: tuple[np.ndarray, ...] | None = None
         self._urgent = np.zeros(0, dtype=np.intp)
         self._var = base + 6
         self._urgency_channel = base + 15
         self._agent_stride = c * self.channels
         self._env_stride = p * self._agent_stride
-        ego = np.array([ego_order(p, a) for a in range(p)], dtype=np.intp)  # [agent, slot] -> player
-        self._ego = ego
-        slots = np.arange(p, dtype=np.intp)
-        self._player_offsets = (np.arange(p)[:, None] * self._agent_stride + slots[None, :]).astype(np.intp)
-        self._facing_offsets = self._player_offsets + p + 3 * slots[None, :]  # channel p + 4 * slot
+        self._slot_of = np.zeros((p, p), dtype=np.intp)  # [agent, player] -> slot in its view
+        for agent in range(p):
+            for slot, player in enumerate(ego_order(p, agent)):
+                self._slot_of[agent, player] = slot
         self._agent_offsets = np.arange(p, dtype=np.intp) * self._agent_stride
         self._item_channel = np.zeros(5, dtype=np.intp)
         self._item_channel[[DISH_CODE, ONION_CODE, TOMATO_CODE]] = self._var + np.array([6, 7, 8])
@@ -64,57 +63,38 @@ class BatchObserver:
 
     # ------------------------------------------------------------------ grid
     def grid(self) -> np.ndarray:
-        """The lossless encoding of every agent of every kitchen (a view; see the module doc)."""
+        """The lossless encoding of every agent of every kitchen (a view; see the module doc).
+
+        Only what changed since the last call is rewritten: the slots (cells and hands) whose
+        object changed and the players that moved or turned are erased at their old place and
+        drawn at the new one."""
         k = self.kitchen
         t = k.tables
-        ch = self.channels
-        self._flat[self._dirty] = 0
-        n_env = k.num_envs
-        env_base = np.arange(n_env, dtype=np.intp) * self._env_stride
-        # players: [env, agent, slot] -> flat index of the location and facing channels
-        cell_of = k.pos[:, self._ego]  # [env, agent, slot]
-        ori_of = k.ori[:, self._ego]
-        at = env_base[:, None, None] + cell_of * ch
-        players = (at + self._player_offsets[None]).ravel()
-        facings = (at + self._facing_offsets[None] + ori_of).ravel()
-        # objects on cells and in hands (one scan of the slots), shared by every agent
-        width = t.num_cells + k.num_players
-        found = np.flatnonzero(k.slots_kind)
-        envs, cols = np.divmod(found, width)
-        kinds = k.slots_kind.ravel().take(found)
-        hand = cols >= t.num_cells
-        cells = cols
-        if hand.any():
-            cells = cols.copy()
-            cells[hand] = k.pos.ravel().take(envs[hand] * k.num_players + (cols[hand] - t.num_cells))
-        shared_at = envs * self._env_stride + cells * ch
-        item = kinds != SOUP_CODE
-        item_idx = shared_at[item] + self._item_channel.take(kinds[item])
-        soup = ~item
-        if soup.any():
-            where = found[soup]
-            code = k.slots_code.ravel().take(where)
-            tick = k.slots_tick.ravel().take(where)
-            time = k.slots_time.ravel().take(where)
-            pot = self._slot_is_pot.take(cols[soup])
-            idle_pot = pot & (tick < 0)
-            cooking_pot = pot & (tick >= 0)
-            soup_values = np.empty((where.size, 6), dtype=np.int32)
-            soup_values[:, :4] = self._soup_layers[code, idle_pot.view(np.int8)]
-            soup_values[:, 4] = (time - tick) * cooking_pot
-            soup_values[:, 5] = ~pot | (cooking_pot & (tick >= time))
-            soup_idx = shared_at[soup][:, None] + self._soup_channels
-            shared_idx = np.concatenate([item_idx, soup_idx.ravel()])
-            shared_val = np.concatenate([np.ones(item_idx.size, dtype=np.int32), soup_values.ravel()])
-        else:
-            shared_idx, shared_val = item_idx, np.ones(item_idx.size, dtype=np.int32)
-        obj_idx = (shared_idx[:, None] + self._agent_offsets[None, :]).ravel()
-        obj_val = np.repeat(shared_val, k.num_players)
         flat = self._flat
-        flat[players] = 1
-        flat[facings] = 1
-        flat[obj_idx] = obj_val
-        self._dirty = np.concatenate([players, facings, obj_idx])
+        kind, code, tick, time = k.slots_kind, k.slots_code, k.slots_tick, k.slots_time
+        prev = self._prev
+        if prev is None:
+            changed_slots = np.flatnonzero(kind)
+            changed_players = np.arange(k.num_envs * k.num_players, dtype=np.intp)
+        else:
+            pkind, pcode, ptick, ptime, ppos, pori = prev
+            diff = (kind != pkind) | (code != pcode) | (tick != ptick) | (time != ptime)
+            moved = k.pos != ppos
+            diff[:, t.num_cells :] |= moved
+            changed_slots = np.flatnonzero(diff)
+            changed_players = np.flatnonzero(moved | (k.ori != pori))
+            old = changed_slots[pkind.ravel().take(changed_slots) != 0]
+            if old.size:
+                flat[self._object_writes(old, pkind, pcode, ptick, ptime, ppos)[0]] = 0
+            if changed_players.size:
+                flat[self._player_writes(changed_players, ppos, pori)] = 0
+            changed_slots = changed_slots[kind.ravel().take(changed_slots) != 0]
+        if changed_slots.size:
+            idx, val = self._object_writes(changed_slots, kind, code, tick, time, k.pos)
+            flat[idx] = val
+        if changed_players.size:
+            flat[self._player_writes(changed_players, k.pos, k.ori)] = 1
+        self._remember()
         # urgency: all ones in the last URGENCY_STEPS steps
         grid = self._grid
         if self._urgent.size:
@@ -122,7 +102,65 @@ class BatchObserver:
         self._urgent = np.flatnonzero(self.horizon - k.timestep < URGENCY_STEPS)
         if self._urgent.size:
             grid[self._urgent, :, :, self._urgency_channel] = 1
-        return grid.reshape(n_env, k.num_players, t.width, t.height, ch)
+        return grid.reshape(k.num_envs, k.num_players, t.width, t.height, self.channels)
+
+    def _remember(self) -> None:
+        k = self.kitchen
+        if self._prev is None:
+            self._prev = tuple(
+                np.array(a, copy=True) for a in (k.slots_kind, k.slots_code, k.slots_tick, k.slots_time, k.pos, k.ori)
+            )
+            return
+        for mine, now in zip(self._prev, (k.slots_kind, k.slots_code, k.slots_tick, k.slots_time, k.pos, k.ori)):
+            np.copyto(mine, now)
+
+    def _player_writes(self, players: np.ndarray, pos: np.ndarray, ori: np.ndarray) -> np.ndarray:
+        """Flat indices of the location and facing channels of ``players`` (flat ``env * P +
+        player`` indices) in every agent's view, for the given positions and facings."""
+        p, ch = self.kitchen.num_players, self.channels
+        envs, who = np.divmod(players, p)
+        slot = self._slot_of[:, who]  # [agent, k]
+        at = envs * self._env_stride + pos.ravel().take(players) * ch
+        base = at[None, :] + self._agent_offsets[:, None]
+        located = base + slot
+        facing = base + p + 4 * slot + ori.ravel().take(players)[None, :]
+        return np.concatenate([located.ravel(), facing.ravel()])
+
+    def _object_writes(self, slots, kind, code, tick, time, pos) -> tuple[np.ndarray, np.ndarray]:
+        """Flat indices and values of the object channels of the given (flat, non-empty) slots
+        in every agent's view, for the given slot arrays and player positions."""
+        k, t, ch = self.kitchen, self.kitchen.tables, self.channels
+        width = t.num_cells + k.num_players
+        envs, cols = np.divmod(slots, width)
+        kinds = kind.ravel().take(slots)
+        cells = cols
+        hand = cols >= t.num_cells
+        if hand.any():
+            cells = cols.copy()
+            cells[hand] = pos.ravel().take(envs[hand] * k.num_players + (cols[hand] - t.num_cells))
+        shared_at = envs * self._env_stride + cells * ch
+        item = kinds != SOUP_CODE
+        shared_idx = shared_at[item] + self._item_channel.take(kinds[item])
+        shared_val = np.ones(shared_idx.size, dtype=np.int32)
+        soup = ~item
+        if soup.any():
+            where = slots[soup]
+            s_code = code.ravel().take(where)
+            s_tick = tick.ravel().take(where)
+            s_time = time.ravel().take(where)
+            pot = self._slot_is_pot.take(cols[soup])
+            idle_pot = pot & (s_tick < 0)
+            cooking_pot = pot & (s_tick >= 0)
+            values = np.empty((where.size, 6), dtype=np.int32)
+            values[:, :4] = self._soup_layers[s_code, idle_pot.view(np.int8)]
+            values[:, 4] = (s_time - s_tick) * cooking_pot
+            values[:, 5] = ~pot | (cooking_pot & (s_tick >= s_time))
+            soup_idx = shared_at[soup][:, None] + self._soup_channels
+            nonzero = values != 0
+            shared_idx = np.concatenate([shared_idx, soup_idx[nonzero]])
+            shared_val = np.concatenate([shared_val, values[nonzero]])
+        idx = (shared_idx[:, None] + self._agent_offsets[None, :]).ravel()
+        return idx, np.repeat(shared_val, k.num_players)
 
     # ------------------------------------------------------------------ vector
     def vector(self) -> np.ndarray:
