@@ -6,7 +6,8 @@ JaxMARL runs in a side interpreter (``--jax-python``, default ``/opt/venv-jax/bi
 one with ``python3 -m venv /opt/venv-jax && /opt/venv-jax/bin/pip install jax jaxlib jaxmarl``);
 without it that column is skipped with a note. JaxMARL is timed as it is meant to run: one jitted
 ``lax.scan`` of ``vmap(env.step)`` with random actions drawn inside, observations kept alive, after
-a compile call. Each figure is the best of ``--repeats`` timings (the machine is shared).
+a compile call. Each figure is the best of ``--repeats`` rounds, every round timing each of our measurements
+in turn (the machine is shared).
 Targets: ours >= JaxMARL at 4,096 kitchens on every classic layout (aim 2x), and ours at 1,024
 >= 20x our single ``env.step``.
 
@@ -76,38 +77,50 @@ def _steps(n: int, budget: int) -> int:
     return max(20, min(2000, budget // n))
 
 
-def bench_ours(layout: str, n: int, repeats: int, budget: int, copy: bool = False) -> float:
-    kitchens = BatchedKitchen(layout, n, obs_type="grid")
-    steps = _steps(n, budget)
-    actions = np.random.default_rng(0).integers(0, 6, size=(steps, n, kitchens.num_players))
-    kitchens.reset()
-    for a in actions[:5]:  # warm up the buffers
-        kitchens.step(a)
-    best = float("inf")
-    for _ in range(repeats):
-        t = time.perf_counter()
-        for a in actions:
-            out = kitchens.step(a)
-            if copy:
-                out.obs.copy()
-        best = min(best, time.perf_counter() - t)
-    return n * steps / best
+def _time_ours(kitchens: BatchedKitchen, actions: np.ndarray, copy: bool) -> float:
+    t = time.perf_counter()
+    for a in actions:
+        out = kitchens.step(a)
+        if copy:
+            out.obs.copy()
+    return time.perf_counter() - t
 
 
-def bench_single(layout: str, repeats: int, steps: int = 2000) -> float:
-    env = KitchenEnv(layout, horizon=400, obs_type="grid")
+def _time_single(env: KitchenEnv, joint: list) -> float:
+    env.reset()
     agents = env.possible_agents
-    joint = np.random.default_rng(0).integers(0, 6, size=(steps, len(agents))).tolist()
-    best = float("inf")
+    t = time.perf_counter()
+    for a in joint:
+        if not env.agents:
+            env.reset()
+        env.step(dict(zip(agents, a)))
+    return time.perf_counter() - t
+
+
+def bench_layout(layout: str, sizes: list[int], repeats: int, budget: int, single_steps: int = 2000) -> dict:
+    """Our rates on one layout; the repeats go round every measurement in turn, so that a burst
+    of load elsewhere on the machine hits all of them alike (each figure: its best round)."""
+    env = KitchenEnv(layout, horizon=400, obs_type="grid")
+    joint = np.random.default_rng(0).integers(0, 6, size=(single_steps, len(env.possible_agents))).tolist()
+    setups = {}
+    for n in sizes:
+        kitchens = BatchedKitchen(layout, n, obs_type="grid")
+        actions = np.random.default_rng(0).integers(0, 6, size=(_steps(n, budget), n, kitchens.num_players))
+        kitchens.reset()
+        for a in actions[:5]:  # warm up the buffers
+            kitchens.step(a)
+        setups[n] = (kitchens, actions)
+    best = {"single": float("inf")} | {(n, c): float("inf") for n in sizes for c in (False, True)}
     for _ in range(repeats):
-        env.reset()
-        t = time.perf_counter()
-        for a in joint:
-            if not env.agents:
-                env.reset()
-            env.step(dict(zip(agents, a)))
-        best = min(best, time.perf_counter() - t)
-    return steps / best
+        best["single"] = min(best["single"], _time_single(env, joint))
+        for n, (kitchens, actions) in setups.items():
+            for c in (False, True):
+                best[(n, c)] = min(best[(n, c)], _time_ours(kitchens, actions, c))
+    return {
+        "single_env_step": single_steps / best["single"],
+        "ours": {n: n * len(setups[n][1]) / best[(n, False)] for n in sizes},
+        "ours_copied": {n: n * len(setups[n][1]) / best[(n, True)] for n in sizes},
+    }
 
 
 def bench_jax(python: str, layouts: list[str], sizes: list[int], repeats: int, budget: int) -> tuple[dict | None, str]:
@@ -134,7 +147,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[1, 64, 1024, 4096])
     parser.add_argument("--layouts", nargs="+", default=list(CLASSIC), choices=list(CLASSIC))
-    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--budget", type=int, default=200_000, help="kitchen-steps per timing (at most 2,000 steps)")
     parser.add_argument("--jax-python", default="/opt/venv-jax/bin/python")
     parser.add_argument("--json", default=None, help="also write the figures here")
@@ -145,11 +158,8 @@ def main() -> int:
         print(f"{layout}: JaxMARL ...", file=sys.stderr)
         jax_rates, note = bench_jax(args.jax_python, [layout], args.sizes, args.repeats, args.budget)
         print(f"{layout}: ours ...", file=sys.stderr)
-        single = bench_single(layout, args.repeats)
-        row = {"layout": layout, "single_env_step": single, "ours": {}, "ours_copied": {}, "jaxmarl": {}}
+        row = {"layout": layout, **bench_layout(layout, args.sizes, args.repeats, args.budget), "jaxmarl": {}}
         for n in args.sizes:
-            row["ours"][n] = bench_ours(layout, n, args.repeats, args.budget)
-            row["ours_copied"][n] = bench_ours(layout, n, args.repeats, args.budget, copy=True)
             if jax_rates is not None:
                 row["jaxmarl"][n] = jax_rates[layout].get(n)
         rows.append(row)
