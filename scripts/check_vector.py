@@ -18,8 +18,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from baselines.batch import greedy_joint_actions  # noqa: E402
-from overcooked_pz.harness.executors import Progress  # noqa: E402
 from overcooked_pz.layout import layout_names, load_layout  # noqa: E402
+from overcooked_pz.progress import Progress  # noqa: E402
 from overcooked_pz.vector.differential import Mismatch, random_actions, run_differential  # noqa: E402
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -11,6 +12,7 @@ import yaml
 from overcooked_pz import LayoutError, load_layout
 from overcooked_pz.layout import LAYOUT_DIR, layout_from_yaml_dict, parse_grid, read_layout_file
 from overcooked_pz.recipes import Recipe
+from overcooked_pz.tiles import STANDARD_TILES, Ingredient
 
 REFERENCE_DIR = LAYOUT_DIR / "overcooked_ai"
 CLASSIC = [
@@ -62,13 +64,12 @@ def test_recipe_values_come_from_the_layout() -> None:
     assert load_layout("cramped_room").recipe_book.value(Recipe(("onion",) * 3)) == 20
 
 
-def test_unknown_name_lists_closest_first() -> None:
-    with pytest.raises(LayoutError) as info:
+def test_unknown_name_lists_the_three_closest_first() -> None:
+    with pytest.raises(LayoutError, match="unknown layout 'cramped_rom'") as info:
         load_layout("cramped_rom")
     message = str(info.value)
-    assert "unknown layout 'cramped_rom'" in message
-    listed = message.split("closest first: ")[1].split(", ")
-    assert listed[0] == "cramped_room"
+    assert message.startswith("<layout>: unknown layout 'cramped_rom'; did you mean 'cramped_room', ")
+    assert message.count("'cramped_") == 4, "the name and its 3 closest"
 
 
 @pytest.mark.parametrize(
@@ -84,7 +85,7 @@ def test_unknown_name_lists_closest_first() -> None:
     ],
 )
 def test_malformed_layouts_name_row_column_and_reason(rows: list[str], where: str, reason: str) -> None:
-    with pytest.raises(LayoutError) as info:
+    with pytest.raises(LayoutError, match=f"^bad.yaml.*{re.escape(reason)}") as info:
         parse_grid(rows, source="bad.yaml")
     message = str(info.value)
     assert message.startswith("bad.yaml")
@@ -104,7 +105,8 @@ def test_yaml_format_round_trips(tmp_path: Path) -> None:
     copy = read_layout_file(path)
     assert copy.terrain == original.terrain
     assert copy.start_positions == original.start_positions
-    assert copy.orders == original.orders and copy.bonus_orders == original.bonus_orders
+    assert copy.orders == original.orders
+    assert copy.bonus_orders == original.bonus_orders
     for recipe in original.orders:
         assert copy.recipe_book.value(recipe) == original.recipe_book.value(recipe)
         assert copy.recipe_book.time(recipe) == original.recipe_book.time(recipe)
@@ -117,3 +119,14 @@ def test_yaml_errors_name_the_field() -> None:
         layout_from_yaml_dict({"grid": "XXPXX\nO1 2O\nXDXSX", "values": {"onion": "lots"}}, "k.yaml")
     with pytest.raises(LayoutError, match=r"orders\[0\]: unknown ingredient 'beef'"):
         layout_from_yaml_dict({"grid": "XXPXX\nO1 2O\nXDXSX", "orders": [["beef"]]}, "k.yaml")
+
+
+def test_a_tile_table_refuses_a_second_tile_on_a_taken_symbol() -> None:
+    clash = Ingredient("okra", "O", (1, 1, 1), (0, 0, 0), (2, 2, 2))
+    with pytest.raises(ValueError, match="symbol 'O' is already the onion dispenser"):
+        STANDARD_TILES.with_ingredient(clash)
+
+
+def test_an_order_for_an_ingredient_no_tile_dispenses_is_refused() -> None:
+    with pytest.raises(LayoutError, match="the orders need 'okra', which no tile dispenses"):
+        parse_grid(["XXPXX", "O1 2O", "X   X", "XDXSX"], orders=[Recipe(("okra",))])

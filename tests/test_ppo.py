@@ -13,7 +13,7 @@ import pytest
 
 pytest.importorskip("torch")
 
-from baselines import POLICIES, make_policy  # noqa: E402
+from baselines import make_policy  # noqa: E402
 from baselines.ppo.config import load_config, parse_config  # noqa: E402
 from baselines.ppo.policy import SHIPPED  # noqa: E402
 from overcooked_pz.cli import main  # noqa: E402
@@ -22,6 +22,8 @@ from overcooked_pz.layout import load_layout  # noqa: E402
 from overcooked_pz.rules import initial_state, step  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
+PPO = "baselines.ppo.policy:PPOPolicy"
+"""The ``ppo`` entry point's target (the name resolves once the package is installed)."""
 TINY = {"num_envs": 4, "rollout_steps": 16, "minibatches": 2, "epochs": 1, "eval_episodes": 2, "checkpoint_every": 1}
 
 
@@ -82,7 +84,7 @@ def test_resume_refuses_an_incompatible_checkpoint(tmp_path: Path) -> None:
         train(parse_config({**TINY, "num_envs": 8, "out": str(tmp_path), "total_env_steps": 256}), None)
 
 
-def test_ppo_is_a_registered_partner_that_follows_its_network(tmp_path: Path) -> None:
+def test_ppo_partner_follows_its_network(tmp_path: Path) -> None:
     """``make_policy("ppo", checkpoint=...)`` loads the folder; with ``sample=False`` it takes
     the network's most likely action on its player's lossless grid."""
     import torch
@@ -93,16 +95,22 @@ def test_ppo_is_a_registered_partner_that_follows_its_network(tmp_path: Path) ->
     layout = load_layout("cramped_room")
     model = ActorCritic(5 * 4 * 26, [8])
     save_policy(tmp_path, model, {"obs": "grid", "obs_size": 520, "hidden": [8], "horizon": 400, "layout": layout.name})
-    assert "ppo" in POLICIES
-    policy = make_policy("ppo", checkpoint=str(tmp_path), sample=False)
+    policy = make_policy(PPO, checkpoint=str(tmp_path), sample=False)
     policy.reset(layout, 1, seed=0)
     state = initial_state(layout)
     logits, _ = model(torch.as_tensor(lossless_grid(layout, state, 1, 400).reshape(1, -1), dtype=torch.float32))
     assert policy.act(state, None) == int(logits.argmax())
 
 
+def test_ppo_is_declared_as_a_policy_entry_point() -> None:
+    tomllib = pytest.importorskip("tomllib")
+
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    assert data["project"]["entry-points"]["overcooked_pz.policies"]["ppo"] == PPO
+
+
 def test_ppo_refuses_a_layout_of_another_shape() -> None:
-    policy = make_policy("ppo", checkpoint=str(SHIPPED))
+    policy = make_policy(PPO, checkpoint=str(SHIPPED))
     with pytest.raises(UserError, match="was trained on cramped_room"):
         policy.reset(load_layout("counter_circuit"), 0, seed=0)
 
@@ -111,7 +119,7 @@ def test_shipped_policy_scores_in_self_play_through_the_scalar_game() -> None:
     """The shipped checkpoint, run as two scalar partners (obs from the scalar encoder, not the
     batched one it trained on), delivers soups: a stay pair scores 0, a random pair ~0."""
     layout = load_layout("cramped_room")
-    agents = [make_policy("ppo", checkpoint=str(SHIPPED)) for _ in range(2)]
+    agents = [make_policy(PPO, checkpoint=str(SHIPPED)) for _ in range(2)]
     for i, agent in enumerate(agents):
         agent.reset(layout, i, seed=i)
     state, score = initial_state(layout), 0.0

@@ -13,6 +13,7 @@ from overcooked_pz.recipes import Recipe
 from overcooked_pz.rules import initial_state
 from overcooked_pz.state import Item, OvercookedState, PlayerState, Soup
 from overcooked_pz.text_view import describe_layout, describe_state, grid_rows
+from overcooked_pz.tiles import STANDARD_TILES, Ingredient
 
 
 @pytest.fixture(scope="module")
@@ -88,7 +89,8 @@ def test_timer_text_follows_the_state(layout):
         state = OvercookedState(initial_state(layout).players, MappingProxyType({(2, 0): soup}), tick, layout.orders)
         return describe_state(layout, state, horizon=50)
 
-    assert "17 of 20 ticks left" in text(3) and "Timestep 3 of 50; 47 steps left." in text(3)
+    assert "17 of 20 ticks left" in text(3)
+    assert "Timestep 3 of 50; 47 steps left." in text(3)
     assert "12 of 20 ticks left" in text(8)
 
 
@@ -125,8 +127,23 @@ def test_describe_layout():
     text = describe_layout(layout)
     assert "Pots: (3, 0) (use from (3, 1) facing north); (5, 0) (use from (5, 1) facing north)." in text
     assert "Onion dispensers: (3, 4) (use from (3, 3) facing south)." in text
-    assert "Serving cells: (4, 4)" in text and "Dish dispensers: (4, 0)" in text
+    assert "Serving cells: (4, 4)" in text
+    assert "Dish dispensers: (4, 0)" in text
     assert "(2, 2)" in text.split("Counters: ")[1]
     assert "Starts: agent_0 (4, 3), agent_1 (4, 1)." in text
     assert f"{Recipe(('onion', 'tomato'))} (value 34, cooks 22 ticks)" in text
     assert set(text) <= set(string.printable)
+
+
+def test_a_third_ingredient_is_described_from_its_tile_table_entry() -> None:
+    tiles = STANDARD_TILES.with_ingredient(Ingredient("lettuce", "L", (90, 200, 60), (40, 120, 30), (200, 240, 180)))
+    room = overcooked_pz.layout.parse_grid(
+        ["XXPXX", "L1  X", "X 2 X", "XDXSX"], orders=[Recipe(("lettuce",) * 3)], tiles=tiles
+    )
+    state = initial_state(room)
+    state = OvercookedState(state.players, MappingProxyType({(4, 1): Item("lettuce")}), 0, room.orders)
+    text = describe_state(room, state)
+    assert "L lettuce dispenser" in text
+    assert "Lettuce dispensers: (0, 1)." in text
+    assert "o/t/l/d/s onion/tomato/lettuce/dish/soup on a counter" in text
+    assert "y=1 L0..l" in text

@@ -25,12 +25,8 @@ from torch.distributions import Categorical
 from baselines.ppo.config import PPOConfig
 from baselines.ppo.model import ActorCritic, save_policy
 from overcooked_pz.errors import UserError
+from overcooked_pz.progress import Progress
 from overcooked_pz.vector import BatchedKitchen
-
-try:  # the harness's progress display (it may move to overcooked_pz.progress)
-    from overcooked_pz.progress import Progress  # type: ignore[import-not-found]
-except ImportError:
-    from overcooked_pz.harness.executors import Progress
 
 CHECKPOINT = "checkpoint.pt"
 CURVE = "curve.jsonl"
@@ -316,8 +312,8 @@ def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool =
     out.mkdir(parents=True, exist_ok=True)
     if not resumed:
         (out / CURVE).unlink(missing_ok=True)
-    remaining = (config.num_updates - trainer.update) * config.batch_size // config.horizon
-    progress = Progress(remaining, stream)
+    total_episodes = config.num_updates * config.batch_size // config.horizon
+    progress = Progress(total_episodes, stream, unit="episodes", done=trainer.env_steps // config.horizon)
     _say(stream, f"{'resuming at update ' + str(trainer.update) if resumed else 'training'}: {config.layout}, "
          f"{config.num_envs} kitchens x 2 players, {config.num_updates} updates of {config.batch_size} kitchen-steps, "
          f"torch threads {config.threads}, device {config.device}")  # fmt: skip
@@ -331,9 +327,9 @@ def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool =
             elapsed = time.perf_counter() - t0
             trainer.wall_s += elapsed
             line = trainer.log(batch, stats, elapsed)
-            progress.update(line["episodes"])
             if line["episodes"]:
                 last_sparse = f"{line['sparse_mean']:.1f} ± {line['sparse_ci95'] or 0.0:.1f} (n {line['episodes']})"
+            progress.update(line["episodes"], postfix=f"sparse/episode {last_sparse}")
             if time.perf_counter() - last_line > 30 or trainer.update == config.num_updates:
                 last_line = time.perf_counter()
                 _say(stream, f"update {trainer.update}/{config.num_updates}: {trainer.env_steps:,} steps, "

@@ -14,6 +14,7 @@ from pathlib import Path
 from overcooked_pz.analysis import FluencyReport, benchmark_layout_names, teaming_fluency
 from overcooked_pz.errors import UserError
 from overcooked_pz.generator import generate_layouts, layout_yaml
+from overcooked_pz.harness.config import parse_fluency_range
 from overcooked_pz.layout import LAYOUT_DIR, Layout, load_layout, shipped_layout_paths
 from overcooked_pz.render import Annotations, render_rgb, save_png
 from overcooked_pz.rules import initial_state
@@ -24,18 +25,6 @@ MAX_SIDE = 20
 
 class LayoutsArgumentError(UserError):
     """A ``layouts`` option that cannot be parsed or is out of range."""
-
-
-def parse_fluency_range(text: str) -> tuple[float, float]:
-    """``LO:HI`` with ``0 <= LO <= HI <= 1`` (fractions, e.g. ``0.1:0.3``)."""
-    parts = text.split(":")
-    try:
-        lo, hi = (float(p) for p in parts) if len(parts) == 2 else (None, None)
-    except ValueError:
-        lo, hi = None, None
-    if lo is None or hi is None or not 0.0 <= lo <= hi <= 1.0:
-        raise LayoutsArgumentError(f"--fluency: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got {text!r}")
-    return lo, hi
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -68,16 +57,35 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     )
     sub = parser.add_subparsers(dest="layouts_command", required=True, metavar="ACTION")
 
-    listing = sub.add_parser("list", help="shipped layout names and where they come from")
+    listing = sub.add_parser(
+        "list",
+        help="shipped layout names and where they come from",
+        description="Print every shipped layout's name and its source folder (overcooked_ai, benchmark, ...).",
+    )
     listing.set_defaults(func=run)
 
-    analyze = sub.add_parser("analyze", help="free cells, collision points and fluency per layout")
+    analyze = sub.add_parser(
+        "analyze",
+        help="free cells, collision points and fluency per layout",
+        description=(
+            "Print size, free cells, collision points (CP: cells where a player standing still can leave "
+            "its partner unable to finish) and teaming fluency (the share of free cells that are not "
+            "collision points), most fluent first; --png-dir also draws each kitchen, collision points crossed."
+        ),
+    )
     analyze.add_argument("layouts", nargs="*", metavar="LAYOUT", help="names or files (default: the 22 benchmarks)")
     analyze.add_argument("--all", action="store_true", help="every shipped layout")
     analyze.add_argument("--png-dir", default=None, help="also draw each layout, collision points crossed, here")
     analyze.set_defaults(func=run)
 
-    generate = sub.add_parser("generate", help="procedural kitchens with fluency in a range, as YAML")
+    generate = sub.add_parser(
+        "generate",
+        help="procedural kitchens with fluency in a range, as YAML",
+        description=(
+            "Draw random kitchens of one size, keep those whose teaming fluency falls in --fluency, print "
+            "their table and, with --out, write each as a YAML layout file that every command loads."
+        ),
+    )
     generate.add_argument("--fluency", default="0:1", help="LO:HI fraction range (default 0:1)")
     generate.add_argument("--size", default="9x7", help="grid WxH (default 9x7)")
     generate.add_argument("--n", type=int, default=10, help="how many kitchens (default 10)")
@@ -121,7 +129,7 @@ def fluency_table(rows: Sequence[tuple[Layout, FluencyReport]]) -> str:
 
 def write_png(layout: Layout, report: FluencyReport, folder: Path) -> Path:
     """The kitchen at its start, each collision point under a red cross."""
-    caption = f"{layout.name}: fluency {report.fluency:.2%} ({report.num_collision}/{report.num_free} collision points)"
+    caption = f"{layout.name}\nfluency {report.fluency:.2%} ({report.num_collision}/{report.num_free} collision points)"
     notes = Annotations(crosses=report.collision_points, caption=caption)
     frame = render_rgb(layout, initial_state(layout), annotations=notes)
     return save_png(frame, folder / f"{layout.name}.png")
@@ -144,7 +152,7 @@ def run_analyze(args: argparse.Namespace) -> int:
 
 
 def run_generate(args: argparse.Namespace) -> int:
-    fluency = parse_fluency_range(args.fluency)
+    fluency = parse_fluency_range(args.fluency, "--fluency", LayoutsArgumentError)
     size = parse_size(args.size)
     orders = parse_orders(args.orders)
     if args.n < 1 or args.max_tries < 1:

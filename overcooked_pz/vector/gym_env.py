@@ -66,11 +66,7 @@ class KitchenVectorEnv(gymnasium.vector.VectorEnv):
         self.reward_mode = reward
         self.shaped_reward_coef = float(shaped_reward_coef)
         self.copy = copy
-        scalar_space = ENCODERS[obs_type].space(probe.layout, players)
-        if obs_type == "grid":
-            dtype = self.kitchens.observer.grid_dtype
-            scalar_space = spaces.Box(0, np.iinfo(dtype).max, scalar_space.shape, dtype)
-        self.single_observation_space = scalar_space
+        self.single_observation_space = ENCODERS[obs_type].space(probe.layout, players)
         self.single_action_space = spaces.Discrete(NUM_ACTIONS)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from overcooked_pz.constants import URGENCY_STEPS
-from overcooked_pz.observations import HELD_NAMES, MAP_SYMBOLS, _ego_permutations, ego_order
+from overcooked_pz.observations import HELD_NAMES, MAP_SYMBOLS, _ego_permutations, ego_order, grid_dtype
 from overcooked_pz.vector.kitchen import VectorKitchen
 from overcooked_pz.vector.tables import DISH_CODE, ONION_CODE, SOUP_CODE, TOMATO_CODE
 
@@ -31,7 +31,7 @@ class BatchObserver:
         t = kitchen.tables
         n, p, c = kitchen.num_envs, kitchen.num_players, t.num_cells
         self.channels = 5 * p + 16
-        self.grid_dtype = np.int8 if t.max_cook_time <= 127 else np.int16
+        self.grid_dtype = grid_dtype(kitchen.layout)
         self._grid = np.zeros((n, p, c, self.channels), dtype=self.grid_dtype)
         base = 5 * p
         for k, symbol in enumerate(MAP_SYMBOLS):

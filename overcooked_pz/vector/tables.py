@@ -184,10 +184,6 @@ class LayoutTables:
         return table
 
     @cached_property
-    def max_cook_time(self) -> int:
-        return int(self.soup_time.max())
-
-    @cached_property
     def shaping(self) -> tuple[float, float, float]:
         """Placement in pot, useful dish pickup, soup pickup."""
         s = self.layout.shaping

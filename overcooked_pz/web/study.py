@@ -26,6 +26,7 @@ from typing import Any
 import yaml
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.tables import markdown_table
 
 try:  # the report works without the web extra; only the server needs aiohttp
     from aiohttp import web
@@ -227,7 +228,7 @@ def _mean_sd(xs: Sequence[float]) -> tuple[float, float]:
     return m, sd
 
 
-def summarize(db_path: str | Path) -> list[ItemSummary]:
+def summarize_ratings(db_path: str | Path) -> list[ItemSummary]:
     """Per item (in study order, then any rated item no longer listed), with an ``All`` row last."""
     path = Path(db_path)
     if not path.is_file():
@@ -261,16 +262,20 @@ def _row(item: str, instruction: str, pairs: Sequence[tuple[int, int]]) -> ItemS
     return ItemSummary(item, instruction, len(pairs), rm, rsd, cm, csd)
 
 
-def markdown_table(rows: Sequence[ItemSummary]) -> str:
+def ratings_table(rows: Sequence[ItemSummary]) -> str:
     """The paper's table: mean (sd) of each scale per frame."""
-    lines = ["| Frame | n | Reasonability | Consistency | Instruction |", "| --- | ---: | ---: | ---: | --- |"]
-    for r in rows:
-        text = r.instruction.replace("|", "\\|")
-        lines.append(
-            f"| {r.item} | {r.n} | {r.reasonability_mean:.2f} ({r.reasonability_sd:.2f}) |"
-            f" {r.consistency_mean:.2f} ({r.consistency_sd:.2f}) | {text} |"
+    body = [
+        (
+            r.item,
+            r.n,
+            f"{r.reasonability_mean:.2f} ({r.reasonability_sd:.2f})",
+            f"{r.consistency_mean:.2f} ({r.consistency_sd:.2f})",
+            r.instruction,
         )
-    return "\n".join(lines)
+        for r in rows
+    ]
+    header = ("Frame", "n", "Reasonability", "Consistency", "Instruction")
+    return markdown_table(header, body, (False, True, True, True, False))
 
 
 def plot_ratings(rows: Sequence[ItemSummary], path: str | Path) -> Path:
@@ -323,15 +328,17 @@ class StudyConfig:
     instructions: str | None = None
 
 
-def make_study_app(config: StudyConfig, items: Sequence[StudyItem] | None = None) -> Any:
-    """The study application: ``/study`` (the page), its item list, PNGs and ratings."""
+def make_study_app(config: StudyConfig, items: Sequence[StudyItem] | None = None, access: Any = None) -> Any:
+    """The study application: ``/study`` (the page), its item list, PNGs and ratings, behind the
+    same origin and token checks as the play server (:mod:`overcooked_pz.web.guard`)."""
+    from overcooked_pz.web.guard import Access, guard
     from overcooked_pz.web.server import STATIC_DIR
 
     items = list(items) if items is not None else load_items(config.frames, read_instructions(config.instructions))
     store = StudyStore(config.db_path)
     store.save_items(items)
     state = _StudyState(items, store)
-    app = web.Application(client_max_size=MAX_BODY_BYTES)
+    app = web.Application(client_max_size=MAX_BODY_BYTES, middlewares=[guard(access or Access())])
     app.router.add_get("/", _to_study)
     app.router.add_get("/study", _study_page(STATIC_DIR))
     app.router.add_get("/api/study/items", state.list_items)
@@ -346,15 +353,15 @@ def make_study_app(config: StudyConfig, items: Sequence[StudyItem] | None = None
     return app
 
 
-async def _to_study(_request: Any) -> Any:
-    raise web.HTTPFound("/study")
+async def _to_study(request: Any) -> Any:
+    raise web.HTTPFound(request.rel_url.with_path("/study"))  # the query (an access token) goes along
 
 
 def _study_page(static: Path) -> Callable[[Any], Any]:
     async def page(request: Any) -> Any:
         participant = request.query.get("participant")
         if not isinstance(participant, str) or not PARTICIPANT_RE.match(participant):
-            raise web.HTTPFound(request.rel_url.with_query({"participant": "p" + secrets.token_hex(4)}))
+            raise web.HTTPFound(request.rel_url.update_query({"participant": "p" + secrets.token_hex(4)}))
         return web.FileResponse(static / "study.html", headers={"Cache-Control": "no-store"})
 
     return page
@@ -390,7 +397,7 @@ class _StudyState:
                 raise UserError("request too large")
             try:
                 body = json.loads(raw)
-            except ValueError:
+            except (ValueError, RecursionError):
                 raise UserError("body is not valid JSON") from None
             participant, item, reasonability, consistency = check_rating(body, self.known)
         except UserError as exc:
