@@ -391,7 +391,9 @@ def plot_curve(out: str | Path) -> Path | None:
     ax2.legend(loc="lower right", fontsize=8)
     meta_path = Path(out) / "meta.json"
     layout = json.loads(meta_path.read_text()).get("layout", "?") if meta_path.exists() else "?"
-    ax.set_title(f"PPO self-play on {layout}: {x[-1]:.1f}M kitchen-steps in {rows[-1]['wall_s'] / 60:.1f} min", fontsize=10)
+    ax.set_title(
+        f"PPO self-play on {layout}: {x[-1]:.1f}M kitchen-steps in {rows[-1]['wall_s'] / 60:.1f} min", fontsize=10
+    )
     fig.tight_layout()
     path = Path(out) / "curve.png"
     fig.savefig(path, dpi=110)
