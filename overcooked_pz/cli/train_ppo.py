@@ -12,8 +12,8 @@ import argparse
 import json
 import signal
 import sys
-from typing import Any
 
+from overcooked_pz.cli.train_monitor import _interrupt  # SIGTERM as Ctrl-C: the checkpoint is saved
 from overcooked_pz.errors import UserError
 
 
@@ -35,10 +35,6 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--check", action="store_true", help="validate the config, then stop")
     parser.add_argument("--quiet", action="store_true", help="no progress output")
     parser.set_defaults(func=run)
-
-
-def _interrupt(signum: int, frame: Any) -> None:
-    raise KeyboardInterrupt
 
 
 def run(args: argparse.Namespace) -> int:
