@@ -153,23 +153,43 @@ class ResultsFile:
             f.flush()
             os.fsync(f.fileno())
 
+    @property
+    def lock_path(self) -> Path:
+        return self.path.with_name(self.path.name + ".lock")
+
     @contextlib.contextmanager
     def lock(self) -> Iterator[None]:
-        """Hold ``NAME.jsonl.lock`` so two sweeps never append to one file at once (POSIX)."""
+        """Hold ``NAME.jsonl.lock`` so two sweeps never append to one file at once (POSIX).
+
+        The lock file is removed while still held, so a finished or failed run leaves none; a
+        sweep that opened the file just before it was removed finds, after acquiring, that the
+        path no longer names its file (or names a newer one) and tries again on the new file.
+        """
         try:
             import fcntl
         except ImportError:  # Windows: no advisory locks; one writer is the user's job
             yield
             return
-        with self.path.with_name(self.path.name + ".lock").open("w") as f:
+        while True:
+            f = self.lock_path.open("a")
             try:
                 fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
             except BlockingIOError:
+                f.close()
                 raise UserError(f"{self.path}: another sweep is writing to this results file") from None
             try:
-                yield
-            finally:
-                fcntl.flock(f.fileno(), fcntl.LOCK_UN)
+                same = os.path.samestat(os.fstat(f.fileno()), os.stat(self.lock_path))
+            except FileNotFoundError:
+                same = False
+            if same:
+                break
+            f.close()  # the holder removed it between our open and our lock: lock the new file
+        try:
+            yield
+        finally:
+            with contextlib.suppress(FileNotFoundError):
+                self.lock_path.unlink()
+            f.close()  # closing releases the lock, after the file is gone
 
     def prepare(self) -> None:
         """Make the folder before a sweep appends to the file (repairs wait for :meth:`lock`)."""
