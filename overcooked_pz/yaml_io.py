@@ -16,11 +16,15 @@ def read_yaml(path: str | Path, error: type[UserError] = UserError) -> Any:
     """The parsed document; ``error`` (a :class:`UserError`) names the file and line on failure."""
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise error(f"{path}: cannot read: {exc.strerror or exc}") from None
+    except UnicodeDecodeError as exc:
+        raise error(f"{path}: not UTF-8 text (byte {exc.start}: {exc.object[exc.start:exc.start + 1]!r})") from None
     try:
         return yaml.safe_load(text)
+    except RecursionError:
+        raise error(f"{path}: invalid YAML: nested too deeply") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = f": line {mark.line + 1}" if mark else ""

@@ -109,19 +109,46 @@ def without_wall_time(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
         ),
         (
             {"teams": [{"partners": [{"name": "greedy", "parms": {}}, "stay"]}]},
-            "teams[0].partners[0].parms: unknown field (known: name, params, deliberate)",
+            "teams[0].partners[0].parms: unknown field; did you mean 'params'?",
         ),
         (
             {"clocks": [{"mode": "realtime", "latency": {"fixed": "slow"}}]},
             "clocks[0].latency.fixed: expected a number, got 'slow'",
         ),
         ({"horizn": 10}, "horizn: unknown field; did you mean 'horizon'?"),
-        ({"ray": {"adress": "auto"}}, "ray: expected {address: ADDRESS}"),
+        ({"ray": {"adress": "auto"}}, "ray.adress: unknown field; did you mean 'address'?"),
+        ({"seed": 1}, "seed: unknown field; did you mean 'seeds'?"),
+        ({"zzz": 1}, "zzz: unknown field (known: name, teams, layouts, seeds, clocks, horizon, "),
+        ({"horizon": 10**21}, "horizon: at most 1e+06 (ticks per episode"),
+        ({"horizon": 1.5}, "horizon: expected a positive integer, got 1.5"),
+        ({"seeds": {"n": 10**12}}, "seeds.n: at most 100000 (seeds per team"),
+        ({"seeds": {"n": 2, "begin": 1}}, "seeds.begin: unknown field (known: n, start)"),
+        ({"teams": []}, "teams: expected a non-empty list, got []"),
+        ({"record": "yes"}, "record: expected true or false, got 'yes'"),
+        ({"name": ""}, "name: expected a non-empty string, got ''"),
+        (
+            {"teams": [{"partners": ["stay", {"name": "greedy", "params": {"noise": "lots"}}]}]},
+            "teams[0].partners[1].params.noise: expected a number, got 'lots'",
+        ),
+        (
+            {"teams": [{"partners": ["stay", {"name": "greedy", "params": {"noise": 5}}]}]},
+            "teams[0].partners[1].params: noise: 5 is not a probability in [0, 1]",
+        ),
+        (
+            {"teams": [{"partners": ["stay", {"name": WANDERER, "params": {"talk": "often"}}]}]},
+            "teams[0].partners[1].params.talk: expected true or false, got 'often'",
+        ),
+        (
+            {"teams": [{"partners": ["stay", {"name": "greedy", "deliberate": {"modul": "x"}}]}]},
+            "teams[0].partners[1].deliberate.modul: unknown field; did you mean 'module'?",
+        ),
+        ([1, 2], "expected a mapping, got [1, 2]"),
     ],
 )
-def test_config_errors_name_field_and_value(tmp_path: Path, patch: dict[str, Any], message: str) -> None:
+def test_config_errors_name_field_and_value(tmp_path: Path, patch: Any, message: str) -> None:
+    data = tiny_config(tmp_path, **patch) if isinstance(patch, dict) else patch
     with pytest.raises(UserError, match="^" + re.escape(message)):
-        parse_config(tiny_config(tmp_path, **patch))
+        parse_config(data)
 
 
 def test_unknown_policy_lists_the_registry_and_suggests(tmp_path: Path) -> None:
@@ -525,3 +552,36 @@ def test_config_files_that_are_not_yaml_mappings_are_named_with_the_line(tmp_pat
         read_yaml_mapping(listed, UserError, "sets and models")
     with pytest.raises(UserError, match=r"missing.yaml: cannot read"):
         load_config(tmp_path / "missing.yaml")
+
+
+def test_config_files_that_are_not_utf8_or_nest_too_deeply_get_one_line(tmp_path: Path) -> None:
+    latin = tmp_path / "latin.yaml"
+    latin.write_bytes(b"name: caf\xe9\n")
+    with pytest.raises(UserError, match=r"latin.yaml: not UTF-8 text \(byte 9: b'\\xe9'\)"):
+        load_config(latin)
+    deep = tmp_path / "deep.yaml"
+    deep.write_text("teams: " + "[" * 3000 + "]" * 3000 + "\n")
+    with pytest.raises(UserError, match=r"deep.yaml: invalid YAML: nested too deeply"):
+        load_config(deep)
+
+
+def test_bad_policy_parameters_are_refused_by_dry_run_not_inside_the_episode(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    import yaml
+
+    path = tmp_path / "noisy.yaml"
+    data = tiny_config(tmp_path, teams=[{"partners": ["stay", {"name": "greedy", "params": {"noise": "lots"}}]}])
+    path.write_text(yaml.safe_dump(data))
+    done = subprocess.run(
+        [sys.executable, "-m", "overcooked_pz", "sweep", str(path), "--dry-run"],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "PYTHONPATH": str(REPO)},
+    )
+    assert done.returncode == 2
+    assert done.stderr.strip().splitlines()[-1].endswith(
+        "noisy.yaml: teams[0].partners[1].params.noise: expected a number, got 'lots'"
+    )
+    assert "Traceback" not in done.stderr

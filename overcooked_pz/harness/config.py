@@ -22,7 +22,6 @@ A partner ``name`` is a registered policy (entry-point group ``overcooked_pz.pol
 
 from __future__ import annotations
 
-import difflib
 import hashlib
 import json
 import math
@@ -30,16 +29,22 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
+
+from pydantic import BeforeValidator, model_validator
 
 from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
+from overcooked_pz.validation import NON_EMPTY, Bool, Int, Name, Schema, Str, check_parameters, refuse, shown, validate
 from overcooked_pz.yaml_io import read_yaml
 
-TOP_LEVEL = ("name", "teams", "layouts", "seeds", "clocks", "horizon", "old_dynamics", "record", "output", "ray")
+MAX_HORIZON = 1_000_000
+HORIZON_WHY = "ticks per episode: 1e6 is about 42 hours of play at 6.67 Hz"
+MAX_SEEDS = 100_000
+SEEDS_WHY = "seeds per team, layout and clock; a sweep that size would not finish"
 
 
 # ----------------------------------------------------------------------------- policies
@@ -49,13 +54,15 @@ def known_policy_names() -> tuple[str, ...]:
 
 
 def _check_params(name: str, params: Mapping[str, Any], where: str) -> None:
-    """Unknown parameter names fail at load time, not in the middle of a sweep."""
+    """Unknown parameter names, values of the wrong type (``noise: lots``) and values the
+    constructor refuses (``noise: 5``) fail at load time, not in the middle of a sweep."""
     known = policy_parameters(name)
     for key in params:
         if key not in known:
             raise UserError(
                 f"{where}.{key}: unknown parameter of {name!r} (known: {', '.join(known) or 'none'}){did_you_mean(key, known)}"
             )
+    check_parameters(POLICIES.load(name, where), params, where)
 
 
 def import_policy_class(name: str, where: str) -> type:
@@ -152,6 +159,76 @@ def stable_hash(value: Any) -> str:
     return hashlib.sha256(canonical_json(value).encode()).hexdigest()[:12]
 
 
+# ----------------------------------------------------------------------------- the file's schema
+def _partner_shape(value: Any) -> Any:
+    return {"name": value} if isinstance(value, str) else value
+
+
+def _deliberate_shape(value: Any) -> Any:
+    return {True: {}, False: None}.get(value, value) if isinstance(value, bool) else value
+
+
+def _two(value: Any) -> Any:
+    if not isinstance(value, list) or len(value) != 2:
+        refuse(f"expected two partner specs, got {shown(value)}")
+    return value
+
+
+class DeliberateSchema(Schema):
+    """``deliberate: true`` or ``{while_thinking: stay|continue, module: NAME}``."""
+
+    while_thinking: Str = "stay"
+    module: Name = "decide"
+
+
+class PartnerSchema(Schema):
+    """``greedy`` or ``{name: POLICY, params: {...}, deliberate: ...}``."""
+
+    name: Name
+    params: dict[Str, Any] | None = None
+    deliberate: Annotated[DeliberateSchema | None, BeforeValidator(_deliberate_shape)] = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _shape(cls, value: Any) -> Any:
+        return _partner_shape(value)
+
+
+class TeamSchema(Schema):
+    name: Name | None = None
+    partners: Annotated[list[PartnerSchema], BeforeValidator(_two)]
+
+
+class RaySchema(Schema):
+    address: Str | None = None
+    """``auto`` or ``ray://host:10001``."""
+
+
+class SeedRangeSchema(Schema):
+    """``seeds: {n: 3, start: 100}``: seeds 100..102, bounded before anything is allocated."""
+
+    n: Annotated[int, Int(1, MAX_SEEDS, SEEDS_WHY)]
+    start: Annotated[int, Int(0)] = 0
+
+
+SeedList = Annotated[list[Annotated[int, Int(0)]], NON_EMPTY]
+
+
+class SweepSchema(Schema):
+    """A sweep file as written; :func:`parse_config` resolves it into a :class:`SweepConfig`."""
+
+    name: Name | None = None
+    teams: Annotated[list[TeamSchema], NON_EMPTY]
+    layouts: Any = ("cramped_room",)
+    seeds: Any = (0,)
+    clocks: Any = ({"mode": "paused"},)
+    horizon: Annotated[int, Int(1, MAX_HORIZON, HORIZON_WHY)] = 400
+    old_dynamics: Bool = False
+    record: Bool = False
+    output: Name | None = None
+    ray: RaySchema | None = None
+
+
 # ----------------------------------------------------------------------------- parsing
 def load_config(path: str | Path) -> SweepConfig:
     """Read and validate a sweep YAML file."""
@@ -165,54 +242,24 @@ def load_config(path: str | Path) -> SweepConfig:
 
 def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
     """Validate plain data (a parsed YAML document) into a :class:`SweepConfig`."""
-    if not isinstance(data, Mapping):
-        raise UserError(f"expected a mapping at the top level, got {type(data).__name__}")
-    for key in data:
-        if key not in TOP_LEVEL:
-            close = difflib.get_close_matches(str(key), TOP_LEVEL, n=1)
-            hint = f"; did you mean {close[0]!r}?" if close else f" (known: {', '.join(TOP_LEVEL)})"
-            raise UserError(f"{key}: unknown field{hint}")
-    name = data.get("name", default_name)
-    if not isinstance(name, str) or not name:
-        raise UserError(f"name: expected a non-empty string, got {name!r}")
-    if "teams" not in data:
-        raise UserError("teams: required (a list of {name, partners: [{name: greedy}, {name: greedy}]})")
-    teams = parse_teams(data["teams"])
-    layouts = parse_layouts(data.get("layouts", ["cramped_room"]))
-    horizon = _positive_int(data.get("horizon", 400), "horizon")
-    old_dynamics = _bool(data.get("old_dynamics", False), "old_dynamics")
-    _check_old_dynamics(layouts, old_dynamics)
+    raw = validate(SweepSchema, data)
+    name = raw.name or default_name
+    teams = parse_teams(raw.teams)
+    layouts = parse_layouts(raw.layouts)
+    _check_old_dynamics(layouts, raw.old_dynamics)
     return SweepConfig(
         name=name,
         teams=teams,
         layouts=layouts,
-        seeds=parse_seeds(data.get("seeds", [0])),
-        clocks=parse_clocks(data.get("clocks", [{"mode": "paused"}])),
-        horizon=horizon,
-        old_dynamics=old_dynamics,
-        record=_bool(data.get("record", False), "record"),
-        output=_string(data.get("output", f"runs/{name}/results.jsonl"), "output"),
-        ray_address=parse_ray(data.get("ray")),
+        seeds=parse_seeds(raw.seeds),
+        clocks=parse_clocks(raw.clocks),
+        horizon=raw.horizon,
+        old_dynamics=raw.old_dynamics,
+        record=raw.record,
+        output=raw.output or f"runs/{name}/results.jsonl",
+        ray_address=raw.ray.address if raw.ray else None,
         fluency={n: layout_fluency(n) for n in layouts},
     )
-
-
-def _positive_int(value: Any, where: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-        raise UserError(f"{where}: expected a positive integer, got {value!r}")
-    return value
-
-
-def _bool(value: Any, where: str) -> bool:
-    if not isinstance(value, bool):
-        raise UserError(f"{where}: expected true or false, got {value!r}")
-    return value
-
-
-def _string(value: Any, where: str) -> str:
-    if not isinstance(value, str) or not value:
-        raise UserError(f"{where}: expected a non-empty string, got {value!r}")
-    return value
 
 
 def _list(value: Any, where: str) -> list[Any]:
@@ -222,26 +269,22 @@ def _list(value: Any, where: str) -> list[Any]:
 
 
 def parse_partner(data: Any, where: str, known: Sequence[str]) -> PartnerSpec:
-    if isinstance(data, str):
-        data = {"name": data}
-    if not isinstance(data, Mapping):
-        raise UserError(f"{where}: expected {{name: POLICY, params: {{...}}}}, got {data!r}")
-    extra = sorted(set(data) - {"name", "params", "deliberate"})
-    if extra:
-        raise UserError(f"{where}.{extra[0]}: unknown field (known: name, params, deliberate)")
-    name = data.get("name")
-    if not isinstance(name, str) or not name:
-        raise UserError(f"{where}.name: expected a policy name, got {name!r}")
+    """One partner (``greedy`` or ``{name, params, deliberate}``): policy and parameters checked."""
+    spec = data if isinstance(data, PartnerSchema) else validate(PartnerSchema, data, at=where)
+    name = spec.name
     if ":" in name:
         import_policy_class(name, f"{where}.name")
     elif name not in known:
         POLICIES.load(name, f"{where}.name")  # raises: unknown (did you mean ...?) or nothing installed
-    params = data.get("params") or {}
-    if not isinstance(params, Mapping) or not all(isinstance(k, str) for k in params):
-        raise UserError(f"{where}.params: expected a mapping of parameter names, got {params!r}")
+    params = dict(spec.params or {})
     if ":" not in name:
         _check_params(name, params, f"{where}.params")
-    return PartnerSpec(name, dict(params), parse_deliberate(data.get("deliberate"), f"{where}.deliberate"))
+    else:
+        check_parameters(import_policy_class(name, f"{where}.name"), params, f"{where}.params")
+    deliberate = spec.deliberate
+    return PartnerSpec(
+        name, params, None if deliberate is None else parse_deliberate(deliberate.model_dump(), f"{where}.deliberate")
+    )
 
 
 def parse_deliberate(data: Any, where: str) -> dict[str, str] | None:
@@ -265,23 +308,15 @@ def parse_deliberate(data: Any, where: str) -> dict[str, str] | None:
 
 
 def parse_teams(data: Any) -> tuple[TeamSpec, ...]:
+    """Teams (schemas, or plain data checked here): partners resolved, names unique."""
     known = known_policy_names()
+    raw = data if all(isinstance(t, TeamSchema) for t in data) else validate(list[TeamSchema], data, at="teams")
     teams = []
     names: set[str] = set()
-    for i, team in enumerate(_list(data, "teams")):
+    for i, team in enumerate(raw):
         where = f"teams[{i}]"
-        if not isinstance(team, Mapping):
-            raise UserError(f"{where}: expected {{name, partners}}, got {team!r}")
-        extra = sorted(set(team) - {"name", "partners"})
-        if extra:
-            raise UserError(f"{where}.{extra[0]}: unknown field (known: name, partners)")
-        raw = team.get("partners")
-        if not isinstance(raw, Sequence) or isinstance(raw, str) or len(raw) != 2:
-            raise UserError(f"{where}.partners: expected two partner specs, got {raw!r}")
-        partners = tuple(parse_partner(p, f"{where}.partners[{k}]", known) for k, p in enumerate(raw))
-        name = team.get("name", "+".join(p.name for p in partners))
-        if not isinstance(name, str) or not name:
-            raise UserError(f"{where}.name: expected a non-empty string, got {name!r}")
+        partners = tuple(parse_partner(p, f"{where}.partners[{k}]", known) for k, p in enumerate(team.partners))
+        name = team.name or "+".join(p.name for p in partners)
         if name in names:
             raise UserError(f"{where}.name: duplicate team name {name!r}")
         names.add(name)
@@ -373,20 +408,13 @@ def _check_old_dynamics(layouts: Sequence[str], old_dynamics: bool) -> None:
 def parse_seeds(data: Any) -> tuple[int, ...]:
     """``[0, 1, 2]`` or ``{n: 3}`` (seeds 0..n-1) or ``{n: 3, start: 100}``."""
     if isinstance(data, Mapping):
-        extra = sorted(set(data) - {"n", "start"})
-        if extra:
-            raise UserError(f"seeds.{extra[0]}: unknown field (known: n, start)")
-        n = _positive_int(data.get("n"), "seeds.n")
-        start = data.get("start", 0)
-        if isinstance(start, bool) or not isinstance(start, int) or start < 0:
-            raise UserError(f"seeds.start: expected an integer >= 0, got {start!r}")
-        return tuple(range(start, start + n))
+        seed_range = validate(SeedRangeSchema, data, at="seeds")
+        return tuple(range(seed_range.start, seed_range.start + seed_range.n))
     if isinstance(data, int) and not isinstance(data, bool):
         data = [data]
-    seeds = _list(data, "seeds")
-    for i, s in enumerate(seeds):
-        if isinstance(s, bool) or not isinstance(s, int) or s < 0:
-            raise UserError(f"seeds[{i}]: expected an integer >= 0, got {s!r}")
+    seeds = validate(SeedList, data, at="seeds")  # type: ignore[arg-type]
+    if len(seeds) > MAX_SEEDS:
+        raise UserError(f"seeds: at most {MAX_SEEDS} ({SEEDS_WHY}), got {len(seeds)}")
     if len(set(seeds)) != len(seeds):
         raise UserError(f"seeds: duplicate seeds in {seeds}")
     return tuple(seeds)
@@ -401,14 +429,3 @@ def parse_clocks(data: Any) -> tuple[ClockSpec, ...]:
         if clocks[i].mode == "wallclock":
             raise UserError(f"clocks[{i}].mode: 'wallclock' is for live play; sweeps use 'paused' or 'realtime'")
     return clocks
-
-
-def parse_ray(data: Any) -> str | None:
-    if data is None:
-        return None
-    if not isinstance(data, Mapping) or set(data) - {"address"}:
-        raise UserError(f"ray: expected {{address: ADDRESS}}, got {data!r}")
-    address = data.get("address")
-    if address is not None and not isinstance(address, str):
-        raise UserError(f"ray.address: expected a string like 'auto' or 'ray://host:10001', got {address!r}")
-    return address
