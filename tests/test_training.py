@@ -8,6 +8,7 @@ base" route is what they exercise.
 from __future__ import annotations
 
 import json
+import re
 import string
 from dataclasses import replace
 from pathlib import Path
@@ -49,17 +50,21 @@ def _base(**changes: object) -> dict:
         ({"data": {"frames": "f"}}, "out: missing"),
         (_base(train={"learning_rate": 1e-3}), "train.learning_rate: unknown field"),
         (_base(extra=1), "config: extra: unknown field"),
-        (_base(train={"epochs": "2"}), "train.epochs: expected int"),
-        (_base(train={"epochs": 0}), "train.epochs: expected a number >= 1"),
+        (_base(train={"epochs": "2"}), "train.epochs: expected a positive integer, got '2'"),
+        (_base(train={"epochs": 0}), "train.epochs: expected a positive integer, got 0"),
+        (_base(train={"epochs": 10**9}), "train.epochs: at most 10000 (more passes over the data only overfit)"),
+        (_base(train={"epoch": 1}), "train.epoch: unknown field; did you mean 'epochs'?"),
+        (_base(runtime={"threads": True}), "runtime.threads: expected a positive integer, got True"),
         (_base(task="critic"), "task: 'critic' is not one of"),
         (_base(data={}), "give exactly one of 'frames'"),
         (_base(data={"frames": "f", "generate": {"n": 10}}), "give exactly one of 'frames'"),
-        (_base(lora={"target_modules": "q_proj"}), "lora.target_modules: expected a list of strings"),
+        (_base(lora={"target_modules": "q_proj"}), "lora.target_modules: expected a non-empty list, got 'q_proj'"),
+        (_base(lora={"target_modules": ["q_proj", 3]}), "lora.target_modules[1]: expected a string, got 3"),
         (_base(lora={"dropout": 1.5}), "lora.dropout"),
     ],
 )
 def test_config_errors_name_the_field(data: dict, message: str) -> None:
-    with pytest.raises(TrainConfigError, match=message.replace("(", r"\(").replace(")", r"\)")):
+    with pytest.raises(TrainConfigError, match=re.escape(message)):
         config_from_dict(data)
 
 

@@ -1,7 +1,8 @@
-"""The ``train-monitor`` config: one YAML file, read into frozen dataclasses, checked field by field.
+"""The ``train-monitor`` config: one YAML file, read into frozen (pydantic) dataclasses.
 
-Every section rejects unknown keys and wrong types with a :class:`TrainConfigError` naming the
-field, so a typo (``learning_rate`` for ``lr``) stops the command before a model is loaded instead
+The field types declare what each setting accepts and its bounds; the project's one validator
+(:mod:`overcooked_pz.validation`) rejects unknown keys and wrong types with a
+:class:`TrainConfigError` naming the field, so a typo (``learning_rate`` for ``lr``) stops the command before a model is loaded instead
 of silently training with a default. Nothing here imports torch: a config can be checked anywhere.
 """
 
@@ -11,24 +12,35 @@ import dataclasses
 import hashlib
 import json
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
-from types import UnionType
-from typing import Any, Union, get_args, get_origin, get_type_hints
+from typing import Annotated, Any
+
+from pydantic import BeforeValidator
+from pydantic.dataclasses import dataclass
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.validation import CONFIG, NON_EMPTY, Bool, Int, Name, Number, Str, validate
 from overcooked_pz.yaml_io import read_yaml_mapping
 
 TASKS = ("monitor", "subtask_adapter", "path_adapter")
 """What the model learns to choose: the monitor's class, or an adapter's option."""
 DEFAULT_BASE = "smollm2-135m"
 
+Count = Annotated[int, Int(1)]
+"""A count of examples, steps or layers (at least 1)."""
+
+
+def _section(value: Any) -> Any:
+    """``lora: null`` (or an empty section) means the defaults."""
+    return {} if value is None else value
+
 
 class TrainConfigError(UserError):
     """A training config (or its inputs) that cannot be used; raised before any training starts."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, config=CONFIG)
 class DataConfig:
     """Where the labelled examples come from.
 
@@ -38,71 +50,79 @@ class DataConfig:
     stay oracle-labelled, since that is what SR_m measures.
     """
 
-    frames: str | None = None
+    frames: Name | None = None
     generate: Mapping[str, Any] | None = None
     teacher: Mapping[str, Any] | str | None = None
-    train_per_class: int | None = None
+    train_per_class: Count | None = None
     """Monitor: examples kept per class on the train split (balanced); None keeps the smallest class's count."""
-    val_per_class: int | None = None
-    test_per_class: int | None = None
-    max_train: int | None = None
+    val_per_class: Count | None = None
+    test_per_class: Count | None = None
+    max_train: Count | None = None
     """Adapters: at most this many examples per split (adapters have no classes to balance)."""
-    max_val: int | None = None
-    max_test: int | None = None
+    max_val: Count | None = None
+    max_test: Count | None = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, config=CONFIG)
 class LoraSettings:
     """The adapter's shape. ``layers``: LoRA on the top N transformer layers only (None: all),
     which on a CPU cuts the backward pass to those layers."""
 
-    r: int = 16
-    alpha: int = 32
-    dropout: float = 0.05
-    target_modules: tuple[str, ...] = ("q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj")
-    layers: int | None = None
+    r: Annotated[int, Int(1, 4096, "a LoRA rank past the model's width adds nothing")] = 16
+    alpha: Count = 32
+    dropout: Annotated[float, Number(0, 0.99, "a dropout of 1 drops everything")] = 0.05
+    target_modules: Annotated[tuple[Str, ...], NON_EMPTY] = (
+        "q_proj",
+        "k_proj",
+        "v_proj",
+        "o_proj",
+        "gate_proj",
+        "up_proj",
+        "down_proj",
+    )
+    layers: Count | None = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, config=CONFIG)
 class OptimSettings:
     """The optimisation loop; ``save_every`` steps a checkpoint is written, so a rerun resumes."""
 
-    epochs: int = 2
-    batch_size: int = 4
-    lr: float = 5e-4
-    weight_decay: float = 0.0
-    warmup_steps: int = 10
-    max_steps: int | None = None
-    save_every: int = 25
-    eval_before: bool = True
+    epochs: Annotated[int, Int(1, 10_000, "more passes over the data only overfit")] = 2
+    batch_size: Annotated[int, Int(1, 65_536, "a batch that size does not fit in memory")] = 4
+    lr: Annotated[float, Number(1e-12, 10.0, "a learning rate that large diverges")] = 5e-4
+    weight_decay: Annotated[float, Number(0)] = 0.0
+    warmup_steps: Annotated[int, Int(0)] = 10
+    max_steps: Count | None = None
+    save_every: Count = 25
+    eval_before: Bool = True
     """Evaluate the untuned model first (epoch 0), so the gain is measured, not assumed."""
-    test_after: bool = True
+    test_after: Bool = True
     """Evaluate the best adapter on the test split (held-out layouts) at the end."""
-    init_adapter: str | None = None
+    init_adapter: Name | None = None
     """Start from an earlier adapter of this base and template (its metadata is checked)."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, config=CONFIG)
 class RuntimeSettings:
-    device: str = "auto"
-    dtype: str = "auto"
-    threads: int | None = 1
+    device: Name = "auto"
+    dtype: Name = "auto"
+    threads: Annotated[int, Int(1, 1024, "more threads than cores only slow torch down")] | None = 1
     """torch intra-op threads (process-wide); 1 was fastest on a loaded 2-core machine."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, config=CONFIG)
 class TrainConfig:
     """Everything one ``train-monitor`` run needs; ``out`` is the adapter directory it writes."""
 
-    out: str
-    task: str = "monitor"
-    base_model: str = DEFAULT_BASE
-    gguf_file: str | None = None
-    seed: int = 0
-    data: DataConfig = field(default_factory=DataConfig)
-    lora: LoraSettings = field(default_factory=LoraSettings)
-    train: OptimSettings = field(default_factory=OptimSettings)
-    runtime: RuntimeSettings = field(default_factory=RuntimeSettings)
+    out: Name
+    task: Str = "monitor"
+    base_model: Str = DEFAULT_BASE
+    gguf_file: Name | None = None
+    seed: Annotated[int, Int(0)] = 0
+    data: Annotated[DataConfig, BeforeValidator(_section)] = field(default_factory=DataConfig)
+    lora: Annotated[LoraSettings, BeforeValidator(_section)] = field(default_factory=LoraSettings)
+    train: Annotated[OptimSettings, BeforeValidator(_section)] = field(default_factory=OptimSettings)
+    runtime: Annotated[RuntimeSettings, BeforeValidator(_section)] = field(default_factory=RuntimeSettings)
 
     def to_dict(self) -> dict[str, Any]:
         return _plain(dataclasses.asdict(self))
@@ -114,14 +134,6 @@ class TrainConfig:
         return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
 
 
-_SECTIONS: dict[str, type] = {
-    "data": DataConfig,
-    "lora": LoraSettings,
-    "train": OptimSettings,
-    "runtime": RuntimeSettings,
-}
-
-
 def _plain(value: Any) -> Any:
     if isinstance(value, Mapping):
         return {str(k): _plain(v) for k, v in value.items()}
@@ -130,89 +142,15 @@ def _plain(value: Any) -> Any:
     return value
 
 
-def _accepts(kind: Any, value: Any) -> tuple[bool, Any]:
-    """Whether ``value`` fits one member of a field's type, and the value converted to it."""
-    origin = get_origin(kind) or kind
-    if origin is tuple:
-        ok = isinstance(value, (list, tuple)) and bool(value) and all(isinstance(v, str) for v in value)
-        return ok, tuple(value) if ok else value
-    if origin is Mapping:
-        return isinstance(value, Mapping), value
-    if kind is bool:
-        return isinstance(value, bool), value
-    if kind in (int, float):
-        ok = isinstance(value, (int, float) if kind is float else int) and not isinstance(value, bool)
-        return ok, kind(value) if ok else value
-    return isinstance(value, kind), value
-
-
-def _type_name(kind: Any) -> str:
-    origin = get_origin(kind) or kind
-    names = {tuple: "a list of strings", Mapping: "a mapping"}
-    return names.get(origin, getattr(kind, "__name__", str(kind)))
-
-
-def _check_type(where: str, value: Any, hint: Any) -> Any:
-    """``value`` converted to the field's type (tuples from lists), or a clear error."""
-    members = [a for a in (get_args(hint) if get_origin(hint) in (Union, UnionType) else (hint,))]
-    if value is None:
-        if type(None) in members:
-            return None
-        raise TrainConfigError(f"{where}: must not be null")
-    for kind in (m for m in members if m is not type(None)):
-        ok, converted = _accepts(kind, value)
-        if ok:
-            return converted
-    wanted = " or ".join(_type_name(m) for m in members if m is not type(None))
-    raise TrainConfigError(f"{where}: expected {wanted}, got {value!r:.80}")
-
-
-def _section(cls: type, data: Any, where: str) -> Any:
-    if data is None:
-        return cls()
-    if not isinstance(data, Mapping):
-        raise TrainConfigError(f"{where}: expected a mapping, got {data!r:.80}")
-    hints = get_type_hints(cls)
-    known = [f.name for f in dataclasses.fields(cls)]
-    kwargs: dict[str, Any] = {}
-    for key, value in data.items():
-        name = f"{where}.{key}" if where else str(key)
-        if key not in known:
-            raise TrainConfigError(f"{name}: unknown field (known: {', '.join(known)})")
-        if key in _SECTIONS and cls is TrainConfig:
-            kwargs[key] = _section(_SECTIONS[key], value, name)
-        else:
-            kwargs[key] = _check_type(name, value, hints[key])
-    return cls(**kwargs)
-
-
 def _validate(config: TrainConfig) -> None:
+    """The checks that span fields (the per-field ones are in the types)."""
     if config.task not in TASKS:
         raise TrainConfigError(f"task: {config.task!r} is not one of {', '.join(TASKS)}")
     if not config.base_model:
         raise TrainConfigError(f"base_model: must name a model (default {DEFAULT_BASE!r})")
-    d, lo, t = config.data, config.lora, config.train
+    d = config.data
     if (d.frames is None) == (d.generate is None):
         raise TrainConfigError("data: give exactly one of 'frames' (a generated folder) or 'generate' ({n, seed})")
-    positive = {
-        "lora.r": lo.r,
-        "lora.alpha": lo.alpha,
-        "lora.layers": lo.layers,
-        "train.epochs": t.epochs,
-        "train.batch_size": t.batch_size,
-        "train.save_every": t.save_every,
-        "train.max_steps": t.max_steps,
-        "runtime.threads": config.runtime.threads,
-        **{f"data.{k}": getattr(d, k) for k in ("train_per_class", "val_per_class", "test_per_class")},
-        **{f"data.{k}": getattr(d, k) for k in ("max_train", "max_val", "max_test")},
-    }
-    for name, value in positive.items():
-        if value is not None and value < 1:
-            raise TrainConfigError(f"{name}: expected a number >= 1, got {value!r}")
-    if not 0 <= lo.dropout < 1:
-        raise TrainConfigError(f"lora.dropout: expected 0 <= dropout < 1, got {lo.dropout!r}")
-    if t.lr <= 0 or t.weight_decay < 0 or t.warmup_steps < 0:
-        raise TrainConfigError("train: lr must be > 0, weight_decay and warmup_steps >= 0")
 
 
 def config_from_dict(data: Any, where: str = "config") -> TrainConfig:
@@ -222,7 +160,7 @@ def config_from_dict(data: Any, where: str = "config") -> TrainConfig:
             raise TrainConfigError(f"expected a mapping of settings, got {data!r:.80}")
         if "out" not in data:
             raise TrainConfigError("out: missing (the adapter directory to write)")
-        config = _section(TrainConfig, data, "")
+        config = validate(TrainConfig, data, error=TrainConfigError)
         _validate(config)
     except TrainConfigError as exc:
         raise TrainConfigError(f"{where}: {exc}") from None
