@@ -113,7 +113,7 @@ def test_yaml_format_round_trips(tmp_path: Path) -> None:
 
 
 def test_yaml_errors_name_the_field() -> None:
-    with pytest.raises(LayoutError, match=r"unknown field\(s\) \['colour'\]"):
+    with pytest.raises(LayoutError, match=r"k.yaml: colour: unknown field \(known: bonus_orders, "):
         layout_from_yaml_dict({"grid": "XXPXX\nO1 2O\nXDXSX", "colour": "red"}, "k.yaml")
     with pytest.raises(LayoutError, match=r"values.onion: expected a number, got 'lots'"):
         layout_from_yaml_dict({"grid": "XXPXX\nO1 2O\nXDXSX", "values": {"onion": "lots"}}, "k.yaml")

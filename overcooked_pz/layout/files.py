@@ -17,23 +17,40 @@ from typing import Any
 
 import yaml
 
-from overcooked_pz.constants import INGREDIENTS, ONION, TOMATO
+from overcooked_pz.constants import DEFAULT_SHAPING, INGREDIENTS, ONION, TOMATO
 from overcooked_pz.layout.model import Layout, LayoutError, parse_grid
+from overcooked_pz.plugins import did_you_mean
 from overcooked_pz.recipes import Recipe, RecipeBook
+from overcooked_pz.state import MAX_TICK
+from overcooked_pz.validation import shown
 
 LAYOUT_DIR = Path(__file__).parent.parent / "layouts"
 
 
+_CONSTANTS = (str, int, float, bool, type(None))
+
+
 def _literal(node: ast.AST, source: str) -> Any:
     """Evaluate a Python literal, allowing ``float('inf')``-style calls and nothing else."""
-    if isinstance(node, ast.Constant):
+    line = getattr(node, "lineno", None)
+    if isinstance(node, ast.Constant) and isinstance(node.value, _CONSTANTS):
         return node.value
     if isinstance(node, ast.Dict):
-        return {_literal(k, source): _literal(v, source) for k, v in zip(node.keys, node.values)}  # type: ignore[arg-type]
+        if any(k is None for k in node.keys):
+            raise LayoutError("only literals are allowed, found a '**' unpacking in a dict", source, line)
+        out: dict[Any, Any] = {}
+        for k, v in zip(node.keys, node.values):
+            key = _literal(k, source)  # type: ignore[arg-type]
+            if not isinstance(key, (str, int, float, bool, type(None))):
+                raise LayoutError(f"a dict key must be a string or number, got {shown(key)}", source, line)
+            out[key] = _literal(v, source)
+        return out
     if isinstance(node, (ast.List, ast.Tuple)):
         return [_literal(e, source) for e in node.elts]
     if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
         value = _literal(node.operand, source)
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise LayoutError(f"a sign goes before a number, got {shown(value)}", source, line)
         return -value if isinstance(node.op, ast.USub) else value
     if isinstance(node, ast.Name) and node.id in ("None", "True", "False", "inf"):
         return {"None": None, "True": True, "False": False, "inf": math.inf}[node.id]
@@ -45,16 +62,26 @@ def _literal(node: ast.AST, source: str) -> Any:
         and not node.keywords
         and isinstance(node.args[0], ast.Constant)
     ):
-        return float(node.args[0].value) if node.func.id == "float" else int(node.args[0].value)
-    raise LayoutError(f"only literals are allowed, found {ast.dump(node)[:60]}", source, getattr(node, "lineno", None))
+        arg = node.args[0].value
+        try:
+            if isinstance(arg, (bool, bytes, complex)) or not isinstance(arg, (str, int, float)):
+                raise TypeError
+            return float(arg) if node.func.id == "float" else int(arg)
+        except (TypeError, ValueError, OverflowError):
+            raise LayoutError(f"{node.func.id}({shown(arg)}) is not a number", source, line) from None
+    raise LayoutError(f"only literals are allowed, found {ast.dump(node)[:60]}", source, line)
 
 
 def read_overcooked_ai_dict(text: str, source: str) -> dict[str, Any]:
     try:
         tree = ast.parse(text, mode="eval")
+        data = _literal(tree.body, source)
     except SyntaxError as exc:
         raise LayoutError(f"not a Python literal: {exc.msg}", source, exc.lineno) from None
-    data = _literal(tree.body, source)
+    except (RecursionError, MemoryError):
+        raise LayoutError("not a usable literal: nested too deeply", source) from None
+    except ValueError as exc:  # e.g. an integer literal past Python's digit limit
+        raise LayoutError(f"not a usable literal: {exc}", source) from None
     if not isinstance(data, dict):
         raise LayoutError("a .layout file holds one dict", source)
     return data
@@ -64,15 +91,62 @@ def _recipes(raw: Any, source: str, field_name: str) -> tuple[Recipe, ...]:
     if raw is None:
         return ()
     if not isinstance(raw, list):
-        raise LayoutError(f"{field_name}: expected a list of orders, got {raw!r}", source)
+        raise LayoutError(f"{field_name}: expected a list of orders, got {shown(raw)}", source)
     out = []
     for k, item in enumerate(raw):
         ingredients = item.get("ingredients") if isinstance(item, dict) else item
+        if not isinstance(ingredients, list) or not all(isinstance(i, str) for i in ingredients):
+            raise LayoutError(f"{field_name}[{k}]: expected a list of ingredient names, got {shown(item)}", source)
         try:
             out.append(Recipe.checked(ingredients))
         except (TypeError, ValueError) as exc:
             raise LayoutError(f"{field_name}[{k}]: {exc}", source) from None
     return tuple(out)
+
+
+def _number(data: Mapping[str, Any], key: str, source: str, *, time: bool = False, default: Any = None) -> Any:
+    """``data[key]`` if it is a number (a cook time: an integer in 0..MAX_TICK), else a
+    LayoutError naming the field; booleans are not numbers (``True`` would score 1)."""
+    value = data.get(key, default)
+    return _checked_number(value, key, source, time=time)
+
+
+def _checked_number(value: Any, key: str, source: str, *, time: bool = False, infinite: bool = False) -> Any:
+    if value is None:
+        return None
+    if time:
+        if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= MAX_TICK:
+            raise LayoutError(f"{key}: expected an integer number of ticks in 0..{MAX_TICK}, got {shown(value)}", source)
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or math.isnan(value):
+        raise LayoutError(f"{key}: expected a number, got {shown(value)}", source)
+    if not infinite and (not math.isfinite(value) or abs(value) > 1e300):
+        raise LayoutError(f"{key}: expected a finite number, got {shown(value)}", source)
+    return value
+
+
+def _shaping(raw: Any, source: str, key: str) -> dict[str, float] | None:
+    """Reward shaping: a mapping of Overcooked-AI's shaping names to numbers."""
+    if raw is None or raw == {}:
+        return None
+    if not isinstance(raw, Mapping):
+        raise LayoutError(f"{key}: expected a mapping of shaping names to numbers, got {shown(raw)}", source)
+    for name, value in raw.items():
+        if name not in DEFAULT_SHAPING:
+            raise LayoutError(
+                f"{key}.{name}: unknown shaping reward (known: {', '.join(DEFAULT_SHAPING)}){did_you_mean(str(name), list(DEFAULT_SHAPING))}",
+                source,
+            )
+        _checked_number(value, f"{key}.{name}", source)
+    return dict(raw)
+
+
+def _start_state(raw: Any, source: str) -> Mapping[str, Any] | None:
+    if raw is None:
+        return None
+    if not isinstance(raw, Mapping):
+        raise LayoutError(f"start_state: expected a state mapping (players, objects), got {shown(raw)}", source)
+    return dict(raw)
 
 
 def layout_from_overcooked_ai_dict(data: Mapping[str, Any], name: str, source: str | None = None) -> Layout:
@@ -85,21 +159,19 @@ def layout_from_overcooked_ai_dict(data: Mapping[str, Any], name: str, source: s
     recipe_values = _per_recipe(data, "recipe_values", orders, src)
     recipe_times = _per_recipe(data, "recipe_times", orders, src)
     book = RecipeBook(
-        delivery_reward=data.get("delivery_reward"),
+        delivery_reward=_number(data, "delivery_reward", src),
         recipe_values=recipe_values,
-        onion_value=data.get("onion_value"),
-        tomato_value=data.get("tomato_value"),
-        cook_time=data.get("cook_time"),
+        onion_value=_number(data, "onion_value", src),
+        tomato_value=_number(data, "tomato_value", src),
+        cook_time=_number(data, "cook_time", src, time=True),
         recipe_times=recipe_times,
-        onion_time=data.get("onion_time"),
-        tomato_time=data.get("tomato_time"),
-        order_bonus=data.get("order_bonus", 2),
+        onion_time=_number(data, "onion_time", src, time=True),
+        tomato_time=_number(data, "tomato_time", src, time=True),
+        order_bonus=_checked_number(data.get("order_bonus", 2), "order_bonus", src, infinite=True),
     )
-    start_state = data.get("start_state")
-    if start_state is not None and not start_state.get("all_orders"):
-        start_state = dict(start_state)
+    start_state = _start_state(data.get("start_state"), src)
     if not isinstance(data["grid"], str):
-        raise LayoutError(f"grid: expected a string, got {data['grid']!r}", src)
+        raise LayoutError(f"grid: expected a string, got {shown(data['grid'])}", src)
     rows = [row.strip() for row in data["grid"].strip("\n").split("\n")]  # as Overcooked-AI reads it
     return parse_grid(
         rows,
@@ -108,7 +180,7 @@ def layout_from_overcooked_ai_dict(data: Mapping[str, Any], name: str, source: s
         orders=orders,
         bonus_orders=bonus,
         recipe_book=book,
-        shaping=data.get("rew_shaping_params") or None,
+        shaping=_shaping(data.get("rew_shaping_params"), src, "rew_shaping_params"),
         start_state=start_state,
     )
 
@@ -117,11 +189,12 @@ def _per_recipe(data: Mapping[str, Any], key: str, orders: tuple[Recipe, ...], s
     values = data.get(key)
     if values is None:
         return {}
-    if not orders or len(values) != len(orders):
+    if not isinstance(values, list) or not orders or len(values) != len(orders):
         raise LayoutError(
-            f"{key}: needs one entry per order in start_all_orders ({len(orders)}), got {values!r}", source
+            f"{key}: needs one entry per order in start_all_orders ({len(orders)}), got {shown(values)}", source
         )
-    return dict(zip(orders, values))
+    time = key == "recipe_times"
+    return {r: _checked_number(v, f"{key}[{k}]", source, time=time) for k, (r, v) in enumerate(zip(orders, values))}
 
 
 # ------------------------------------------------------------ native YAML
@@ -130,16 +203,14 @@ def _per_recipe(data: Mapping[str, Any], key: str, orders: tuple[Recipe, ...], s
 def _yaml_recipe_settings(raw: Any, source: str, key: str) -> dict[str, Any]:
     """``values`` / ``cook_times``: a number for all recipes, or a mapping of ingredient or
     recipe (``onion+onion+tomato``) to number."""
+    time = key == "cook_times"
     if raw is None:
         return {}
-    if isinstance(raw, (int, float)) and not isinstance(raw, bool):
-        return {"single": raw}
     if not isinstance(raw, dict):
-        raise LayoutError(f"{key}: expected a number or a mapping, got {raw!r}", source)
+        return {"single": _checked_number(raw, key, source, time=time)}
     out: dict[str, Any] = {"per_recipe": {}}
     for k, v in raw.items():
-        if not isinstance(v, (int, float)) or isinstance(v, bool):
-            raise LayoutError(f"{key}.{k}: expected a number, got {v!r}", source)
+        _checked_number(v, f"{key}.{k}", source, time=time)
         if k in INGREDIENTS:
             out[k] = v
         else:
@@ -172,14 +243,20 @@ def layout_from_yaml_dict(data: Mapping[str, Any], source: str | None = None, de
     src = source or default_name
     if not isinstance(data, Mapping):
         raise LayoutError("a layout YAML file holds a mapping", src)
-    unknown = set(data) - YAML_FIELDS
+    unknown = sorted(map(str, set(data) - YAML_FIELDS))
     if unknown:
-        raise LayoutError(f"unknown field(s) {sorted(unknown)} (known: {sorted(YAML_FIELDS)})", src)
+        raise LayoutError(
+            f"{unknown[0]}: unknown field (known: {', '.join(sorted(YAML_FIELDS))}){did_you_mean(unknown[0], sorted(YAML_FIELDS))}",
+            src,
+        )
     if "grid" not in data:
         raise LayoutError("missing field 'grid'", src)
     grid = data["grid"]
     if not isinstance(grid, (str, list)):
-        raise LayoutError(f"grid: expected text or a list of rows, got {grid!r}", src)
+        raise LayoutError(f"grid: expected text or a list of rows, got {shown(grid)}", src)
+    for key in ("name", "notes"):
+        if not isinstance(data.get(key, ""), str):
+            raise LayoutError(f"{key}: expected a string, got {shown(data[key])}", src)
     values = _yaml_recipe_settings(data.get("values"), src, "values")
     times = _yaml_recipe_settings(data.get("cook_times"), src, "cook_times")
     book = RecipeBook(
@@ -191,7 +268,7 @@ def layout_from_yaml_dict(data: Mapping[str, Any], source: str | None = None, de
         recipe_times=times.get("per_recipe", {}),
         onion_time=times.get(ONION),
         tomato_time=times.get(TOMATO),
-        order_bonus=float(data.get("order_bonus", 2)),
+        order_bonus=_checked_number(data.get("order_bonus", 2), "order_bonus", src, infinite=True),
     )
     return parse_grid(
         grid,
@@ -200,8 +277,8 @@ def layout_from_yaml_dict(data: Mapping[str, Any], source: str | None = None, de
         orders=_recipes(data.get("orders"), src, "orders"),
         bonus_orders=_recipes(data.get("bonus_orders"), src, "bonus_orders"),
         recipe_book=book,
-        shaping=data.get("rew_shaping"),
-        start_state=data.get("start_state"),
+        shaping=_shaping(data.get("rew_shaping"), src, "rew_shaping"),
+        start_state=_start_state(data.get("start_state"), src),
         notes=str(data.get("notes", "")),
     )
 
@@ -217,11 +294,15 @@ def read_layout_file(path: str | Path) -> Layout:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise LayoutError(f"cannot read: {exc.strerror}", source) from None
+    except UnicodeDecodeError as exc:
+        raise LayoutError(f"not UTF-8 text (byte {exc.start})", source) from None
     if path.suffix == ".layout":
         return layout_from_overcooked_ai_dict(read_overcooked_ai_dict(text, source), path.stem, source)
     if path.suffix in (".yaml", ".yml"):
         try:
             data = yaml.safe_load(text)
+        except RecursionError:
+            raise LayoutError("invalid YAML: nested too deeply", source) from None
         except yaml.YAMLError as exc:
             mark = getattr(exc, "problem_mark", None)
             raise LayoutError(

@@ -10,7 +10,7 @@ from functools import cached_property
 from typing import Any
 
 from overcooked_pz.constants import DEFAULT_SHAPING, DIRECTIONS, DISH_DISPENSER, FLOOR, ONION, POT, SERVING, TOMATO, Pos
-from overcooked_pz.errors import UserError
+from overcooked_pz.errors import StateError, UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe, RecipeBook
 from overcooked_pz.tiles import STANDARD_TILES, TileSet
 
@@ -173,6 +173,9 @@ def parse_grid(
     """Build and validate a :class:`Layout` from grid rows (digits mark player starts); ``tiles``
     says which symbols exist and what they do."""
     rows = grid.strip("\n").split("\n") if isinstance(grid, str) else list(grid)
+    for y, row in enumerate(rows):
+        if not isinstance(row, str):
+            raise LayoutError(f"grid: a row is text like 'XXPXX', got {row!r:.60}", source, y)
     rows = [r.rstrip("\r") for r in rows]
     if not rows or not rows[0]:
         raise LayoutError("the grid is empty", source)
@@ -220,7 +223,20 @@ def parse_grid(
         tiles=tiles,
     )
     _check_features(layout)
+    _check_start_state(layout)
     return layout
+
+
+def _check_start_state(layout: Layout) -> None:
+    """A ``start_state`` must be a state the kitchen allows (the one state check decides)."""
+    if layout.start_state is None:
+        return
+    from overcooked_pz.state import OvercookedState  # the state module reads layouts; import late
+
+    try:
+        OvercookedState.from_dict(layout.start_state, layout=layout)
+    except StateError as exc:
+        raise LayoutError(f"start_state.{exc}" if exc.field else f"start_state: {exc}", layout.source) from None
 
 
 def _known_symbols(tiles: TileSet) -> str:
@@ -240,7 +256,18 @@ def _check_features(layout: Layout) -> None:
     dispensers = tiles.ingredient_dispensers
     starts = list(layout.start_positions)
     if layout.start_state is not None:
-        starts += [tuple(p["position"]) for p in layout.start_state.get("players", [])]
+        players = layout.start_state.get("players")
+        if not isinstance(players, list) or not players:
+            raise LayoutError(f"start_state.players: expected a list of players, got {players!r:.60}", layout.source)
+        for i, p in enumerate(players):
+            position = p.get("position") if isinstance(p, Mapping) else None
+            if (
+                not isinstance(position, (list, tuple))
+                or len(position) != 2
+                or not all(isinstance(v, int) and not isinstance(v, bool) for v in position)
+            ):
+                raise LayoutError(f"start_state.players[{i}].position: expected [x, y], got {position!r:.60}", layout.source)
+            starts.append((position[0], position[1]))
     reachable: set[Pos] = set()
     for start in starts:
         if start not in layout.floor:
