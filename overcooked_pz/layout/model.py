@@ -267,6 +267,8 @@ def _check_features(layout: Layout) -> None:
                 or not all(isinstance(v, int) and not isinstance(v, bool) for v in position)
             ):
                 raise LayoutError(f"start_state.players[{i}].position: expected [x, y], got {position!r:.60}", layout.source)
+            if (position[0], position[1]) not in layout.floor:
+                raise LayoutError(f"start_state.players[{i}].position: {list(position)} is not a floor cell", layout.source)
             starts.append((position[0], position[1]))
     reachable: set[Pos] = set()
     for start in starts:
