@@ -3,14 +3,23 @@
 Plain text, no dependency: ``[#####.....] 12/40 episodes 31s 23.2/min eta 73s``, redrawn in
 place on a terminal and printed as a line every few seconds otherwise (logs, CI), so a user
 always sees the count, the rate and the time left. Commands write it to stderr, keeping stdout
-for results.
+for results. :func:`quiet_libraries` keeps the libraries' own bars and warnings (a GGUF model's
+"Converting and de-quantizing" bar, peft's config warnings) off the screen while a model loads.
 """
 
 from __future__ import annotations
 
+import contextlib
+import io
+import logging
+import re
 import sys
 import time
+import warnings
+from collections.abc import Iterator
 from typing import TextIO
+
+log = logging.getLogger(__name__)
 
 
 class Progress:
@@ -83,3 +92,46 @@ class Progress:
         if self.stream is not None and self._tty:
             self.stream.write("\n")
             self.stream.flush()
+
+
+# ----------------------------------------------------------------------------- foreign output
+_BAR = re.compile(r"[^\r\n]*\d+%\|[^\r\n]*(?:\r|\n|$)|[^\r\n]*\|\s*\d+/\d+ \[[^\r\n]*(?:\r|\n|$)")
+"""A tqdm-style progress bar line (``desc:  42%|####   | 5/12 [00:01<00:02, 4.2it/s]``)."""
+LIBRARY_LOGGERS = ("transformers", "peft", "sentence_transformers", "huggingface_hub", "accelerate", "gguf")
+
+
+def strip_bars(text: str) -> str:
+    """``text`` without tqdm-style progress bars (what a library draws while it loads)."""
+    return _BAR.sub("", text)
+
+
+@contextlib.contextmanager
+def quiet_libraries(what: str, loggers: tuple[str, ...] = LIBRARY_LOGGERS) -> Iterator[list[str]]:
+    """Run a model load without the libraries' own progress bars and warnings: they are folded
+    into one debug line of ours (``what``: N warnings hidden), and any other text written to
+    stderr meanwhile is passed on afterwards, so nothing but the bars is lost.
+
+    Temporary by design: the libraries' loggers, the warning filters and ``sys.stderr`` are
+    restored on exit, so importing or using a library elsewhere is unaffected. The yielded list
+    collects the hidden warning messages.
+    """
+    hidden: list[str] = []
+    levels = {name: logging.getLogger(name).level for name in loggers}
+    captured = io.StringIO()
+    try:
+        for name in loggers:
+            logging.getLogger(name).setLevel(logging.ERROR)
+        with warnings.catch_warnings(record=True) as caught, contextlib.redirect_stderr(captured):
+            warnings.simplefilter("always")
+            try:
+                yield hidden
+            finally:
+                hidden.extend(str(w.message).splitlines()[0] for w in caught)
+    finally:
+        for name, level in levels.items():
+            logging.getLogger(name).setLevel(level)
+        rest = strip_bars(captured.getvalue()).strip()
+        if rest:
+            sys.stderr.write(rest + "\n")
+        if hidden:
+            log.debug("%s: %d library warning(s) hidden: %s", what, len(hidden), "; ".join(dict.fromkeys(hidden)))

@@ -17,6 +17,8 @@ from typing import Any
 
 import numpy as np
 
+from overcooked_pz.progress import quiet_libraries
+
 from .base import BackendError, ModelBackend
 from .cache import ResultCache
 from .local import apply_threads, check_model_and_threads, resolve_device
@@ -65,7 +67,8 @@ def _load(path: str, device: str, local_only: bool) -> tuple[Any, threading.Lock
                 ) from error
             start = time.perf_counter()
             try:
-                model = SentenceTransformer(path, device=device, local_files_only=local_only)
+                with quiet_libraries(f"loading {path}"):
+                    model = SentenceTransformer(path, device=device, local_files_only=local_only)
             except (OSError, ValueError) as error:
                 raise BackendError(f"model: could not load {path!r} ({error})") from error
             log.info("loaded %s on %s in %.1f s", path, device, time.perf_counter() - start)

@@ -20,6 +20,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from overcooked_pz.progress import quiet_libraries
+
 from .base import (
     BackendError,
     Generation,
@@ -179,11 +181,12 @@ def load_private(source: ModelSource, dtype: torch.dtype, device: str) -> Loaded
     if source.gguf_file:
         common["gguf_file"] = source.gguf_file
     try:
-        tokenizer = AutoTokenizer.from_pretrained(source.path, **common)
-        # GGUF weights are dequantised in fp32 and cast after: asking transformers for bf16 directly
-        # gives the same weights plus a warning meant for its packed-kernel path
-        load_dtype = torch.float32 if source.gguf_file else dtype
-        model = AutoModelForCausalLM.from_pretrained(source.path, **common, **{_dtype_kwarg(): load_dtype})
+        with quiet_libraries(f"loading {source.path}"):  # the GGUF de-quantizing bar, load warnings
+            tokenizer = AutoTokenizer.from_pretrained(source.path, **common)
+            # GGUF weights are dequantised in fp32 and cast after: asking transformers for bf16 directly
+            # gives the same weights plus a warning meant for its packed-kernel path
+            load_dtype = torch.float32 if source.gguf_file else dtype
+            model = AutoModelForCausalLM.from_pretrained(source.path, **common, **{_dtype_kwarg(): load_dtype})
     except (OSError, ValueError) as error:
         raise BackendError(f"model: could not load {source.path!r} ({error})") from error
     model = model.to(device=device, dtype=dtype).eval()

@@ -29,6 +29,7 @@ from monta.backends.local import (
 )
 from monta.monitors.choices import TEMPLATES
 from overcooked_pz.errors import UserError
+from overcooked_pz.progress import quiet_libraries
 
 if TYPE_CHECKING:
     import torch
@@ -139,6 +140,7 @@ def load_adapter_backend(
     where = resolve_device(device)
     chosen = resolve_dtype(dtype or meta.get("dtype", "auto"), where)
     loaded = load_fresh(source, chosen, where)
-    model = PeftModel.from_pretrained(loaded.model, str(adapter)).to(where).eval()
+    with quiet_libraries(f"loading the adapter {adapter}"):  # peft: "Could not find a config file"
+        model = PeftModel.from_pretrained(loaded.model, str(adapter)).to(where).eval()
     name = f"{adapter.resolve()}@{meta.get('data_hash', '')}:{meta.get('best_epoch', '')}"
     return AdapterBackend(dataclasses.replace(loaded, model=model), name=name, device=where, threads=threads)
