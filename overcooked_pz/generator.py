@@ -28,6 +28,7 @@ import yaml
 from overcooked_pz.analysis import solo_solvable, teaming_fluency
 from overcooked_pz.constants import COUNTER, DIRECTIONS, DISH_DISPENSER, FLOOR, ONION, POT, SERVING, Pos
 from overcooked_pz.layout import Layout, LayoutError, flood, parse_grid
+from overcooked_pz.progress import Progress
 from overcooked_pz.recipes import Recipe
 from overcooked_pz.tiles import STANDARD_TILES
 
@@ -190,12 +191,14 @@ def generate_layouts(
     free_cells: tuple[int, int] | None = None,
     name_prefix: str = "generated",
     every_solo: bool = False,
+    progress: Progress | None = None,
 ) -> list[Layout]:
     """Up to ``n`` distinct solvable kitchens of ``size`` (width, height) with fluency in ``fluency``.
 
     ``free_cells`` bounds the floor size (default: 35%..85% of the interior). Stops after
     ``max_tries`` candidates, so fewer than ``n`` come back when the range is hard to hit.
     ``every_solo`` asks that each player, not just one, can deliver while the other stands still.
+    ``progress`` (the project's display, counting kitchens found) shows the candidates tried.
     """
     width, height = size
     if width < 4 or height < 4:
@@ -215,9 +218,11 @@ def generate_layouts(
     rng = random.Random(seed)
     seen: set[str] = set()
     out: list[Layout] = []
-    for _ in range(max_tries):
+    for tries in range(max_tries):
         if len(out) >= n:
             break
+        if progress is not None and tries % 50 == 0:
+            progress.update(0, postfix=f"{tries} of at most {max_tries} candidates tried")
         name = f"{name_prefix}_{len(out) + 1:03d}"
         num_free = rng.randint(free_lo, free_hi)
         layout = random_layout(rng, size=size, num_free=num_free, orders=recipes, name=name, every_solo=every_solo)
@@ -229,4 +234,6 @@ def generate_layouts(
             seen.add(key)
             notes = f"generated (seed {seed}, {width}x{height}): fluency {value:.2%}"
             out.append(dataclasses.replace(layout, notes=notes))
+            if progress is not None:
+                progress.update(1, postfix=f"{tries + 1} of at most {max_tries} candidates tried")
     return out

@@ -16,6 +16,7 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.generator import generate_layouts, layout_yaml
 from overcooked_pz.harness.config import parse_fluency_range
 from overcooked_pz.layout import LAYOUT_DIR, Layout, load_layout, shipped_layout_paths
+from overcooked_pz.progress import Progress
 from overcooked_pz.render import Annotations, render_rgb, save_png
 from overcooked_pz.rules import initial_state
 
@@ -157,16 +158,21 @@ def run_generate(args: argparse.Namespace) -> int:
     orders = parse_orders(args.orders)
     if args.n < 1 or args.max_tries < 1:
         raise LayoutsArgumentError(f"--n and --max-tries: must be at least 1, got {args.n} and {args.max_tries}")
-    layouts = generate_layouts(
-        args.n,
-        size=size,
-        fluency=fluency,
-        seed=args.seed,
-        orders=orders,
-        max_tries=args.max_tries,
-        name_prefix=args.prefix,
-        every_solo=args.every_solo,
-    )
+    bar = Progress.on_stderr(args.n, unit="layouts")
+    try:
+        layouts = generate_layouts(
+            args.n,
+            size=size,
+            fluency=fluency,
+            seed=args.seed,
+            orders=orders,
+            max_tries=args.max_tries,
+            name_prefix=args.prefix,
+            every_solo=args.every_solo,
+            progress=bar,
+        )
+    finally:
+        bar.close()
     if layouts:
         print(fluency_table([(layout, teaming_fluency(layout)) for layout in layouts]))
     print(f"generated {len(layouts)} of {args.n} layout(s) with fluency {fluency[0]:.0%}..{fluency[1]:.0%}")
