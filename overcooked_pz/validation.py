@@ -32,14 +32,15 @@ from overcooked_pz.errors import UserError
 
 T = TypeVar("T")
 
-CONFIG = ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True)
-"""What every schema shares: unknown fields are errors, validated values are frozen."""
+CONFIG = ConfigDict(extra="forbid", arbitrary_types_allowed=True)
+"""What every schema shares: unknown fields are errors (for a pydantic dataclass, pass it as
+``@dataclass(frozen=True, config=CONFIG)``)."""
 
 
 class Schema(BaseModel):
     """Base of every config section: unknown fields forbidden, values frozen."""
 
-    model_config = CONFIG
+    model_config = ConfigDict(**CONFIG, frozen=True)
 
 
 Str = Annotated[str, Strict()]

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections.abc import Sequence
 from typing import Any
+
+from overcooked_pz.progress import Progress
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -43,9 +46,42 @@ def summary_lines(summary: dict[str, Any]) -> list[str]:
     ]
 
 
-def run(args: argparse.Namespace) -> int:
-    from monta.training.calibrate import calibrate_monitor
+EMBED_BATCH = 32
+"""Texts embedded per call while the progress display counts them."""
 
-    summary = calibrate_monitor(args.frames, args.examples, args.out, backend=args.backend, limit=args.limit)
+
+def counted(backend: Any, bar: Progress) -> Any:
+    """``backend`` with its ``embed`` split into batches that advance ``bar`` (this object only:
+    the command made it, and nothing else embeds with it)."""
+    import numpy as np
+
+    embed = backend.embed
+
+    def embed_counted(texts: Sequence[str]) -> Any:
+        rows = []
+        for start in range(0, len(texts), EMBED_BATCH):
+            rows.append(embed(list(texts[start : start + EMBED_BATCH])))
+            bar.update(len(rows[-1]))
+        return np.concatenate(rows)
+
+    backend.embed = embed_counted
+    return backend
+
+
+def run(args: argparse.Namespace) -> int:
+    from monta.backends import make_backend
+    from monta.monitors.embedding import DEFAULT_BACKEND
+    from monta.training.calibrate import calibrate_monitor
+    from overcooked_pz.scenarios.frame import load_frames
+
+    total = sum(len(load_frames(folder)[: args.limit]) for folder in (args.examples, args.frames))
+    bar = Progress.on_stderr(total, unit="frames embedded")
+    bar.write("loading the embedding model ...")
+    try:
+        spec = dict(DEFAULT_BACKEND) if args.backend is None else args.backend
+        backend = counted(make_backend(spec, where="--backend"), bar)
+        summary = calibrate_monitor(args.frames, args.examples, args.out, backend=backend, limit=args.limit)
+    finally:
+        bar.close()
     print(json.dumps(summary, indent=1) if args.json else "\n".join(summary_lines(summary)))
     return 0
