@@ -51,6 +51,12 @@ class Progress:
         """The display as commands show it: on stderr."""
         return cls(total, sys.stderr, unit=unit, done=done)
 
+    def restart(self) -> None:
+        """Count the rate and ETA from now (after a slow start, like loading a model, that the
+        work to come does not repeat)."""
+        self.start = time.perf_counter()
+        self.initial = self.done
+
     def line(self) -> str:
         elapsed = time.perf_counter() - self.start
         frac = self.done / self.total if self.total else 1.0

@@ -80,6 +80,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         spec = dict(DEFAULT_BACKEND) if args.backend is None else args.backend
         backend = counted(make_backend(spec, where="--backend"), bar)
+        bar.restart()
         summary = calibrate_monitor(args.frames, args.examples, args.out, backend=backend, limit=args.limit)
     finally:
         bar.close()
