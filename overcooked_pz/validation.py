@@ -180,7 +180,9 @@ _WANTED = {
 def one_line(exc: ValidationError, root: Any = None, at: str = "") -> str:
     """The first of pydantic's errors as ``field.path: what, got VALUE`` (the project's style);
     ``at`` is the path of ``root`` itself in a larger document (``seeds``)."""
-    err = exc.errors(include_url=False)[0]
+    errors = exc.errors(include_url=False)
+    typos = [e for e in errors if e["type"] in ("extra_forbidden", "unexpected_keyword_argument")]
+    err = (typos or errors)[0]  # a misspelled field explains the "required" one beside it
     loc, kind, value, ctx = tuple(err["loc"]), err["type"], err.get("input"), err.get("ctx") or {}
     inner = _path(loc)
     where = at + ("." if at and inner and not inner.startswith("[") else "") + inner

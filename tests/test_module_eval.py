@@ -4,6 +4,7 @@ never-adapt do not, chance levels and intervals are shown, latencies are real ca
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -293,11 +294,42 @@ def test_shipped_configs_load():
 def test_bad_config_names_the_key(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text(yaml.safe_dump({"sets": [str(SETS[0])], "models": [{"name": "x", "monitr": {"kind": "oracle"}}]}))
-    with pytest.raises(EvalConfigError, match="unknown key 'monitr'"):
+    with pytest.raises(EvalConfigError, match=re.escape("c.yaml: models[0].monitr: unknown field; did you mean 'monitor'?")):
         load_eval_config(path)
     path.write_text(yaml.safe_dump({"sets": [str(SETS[0])], "models": [{"name": "x"}], "margin": -1}))
-    with pytest.raises(EvalConfigError, match="margin: expected a non-negative float"):
+    with pytest.raises(EvalConfigError, match="c.yaml: margin: expected a non-negative number, got -1"):
         load_eval_config(path)
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        ({"sets": [{"generate": {"n": "lots"}}]}, "sets[0].generate.n: expected a positive integer, got 'lots'"),
+        ({"sets": [{"generate": {"n": 10**12}}]}, "sets[0].generate.n: at most 100000 (frames per generated set"),
+        ({"sets": [{"name": "x"}]}, "sets[0]: needs exactly one of 'path' (frame files) or 'generate' ({n, seed})"),
+        ({"sets": [{"path": "a", "limit": 0}]}, "sets[0].limit: expected a positive integer, got 0"),
+        ({"sets": []}, "sets: expected a non-empty list, got []"),
+        ({"sets": [str(SETS[0])], "models": [{"name": "x", "monitor": {"kind": "oracl"}}]}, "models[0].monitor.kind: unknown kind 'oracl'"),
+        ({"sets": ["a"], "models": [{"nam": "x"}]}, "models[0].nam: unknown field; did you mean 'name'?"),
+        ({"sets": ["a"], "step_slack": True}, "step_slack: expected an integer in [0, 100000], got True"),
+        ({"sets": ["a"], "setts": 1}, "setts: unknown field; did you mean 'sets'?"),
+    ],
+)
+def test_eval_config_errors_are_one_line_naming_the_field(tmp_path: Path, data: dict, message: str) -> None:
+    path = tmp_path / "c.yaml"
+    path.write_text(yaml.safe_dump({"models": [{"name": "x"}], **data}))
+    with pytest.raises(EvalConfigError, match="^" + re.escape(f"{path}: {message}")):
+        load_eval_config(path)
+
+
+def test_module_parameters_are_checked_against_the_constructor_types() -> None:
+    from overcooked_pz.scenarios.modules import ModuleConfigError, make_module
+
+    def factory(threshold: float = 0.5) -> object:
+        return object()
+
+    with pytest.raises(ModuleConfigError, match=re.escape("monitor.threshold: expected a number, got 'lots'")):
+        make_module("monitor", {"kind": "mine", "threshold": "lots"}, {"monitor": {"mine": factory}})
 
 
 def test_markdown_table_marks_slow_modules_and_shows_units():

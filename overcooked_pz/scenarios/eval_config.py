@@ -17,19 +17,21 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
+
+from pydantic import model_validator
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.scenarios.choices import TRIVIAL_KINDS
 from overcooked_pz.scenarios.closed_loop import STEP_SLACK
 from overcooked_pz.scenarios.frame import Frame, frame_from_dict, load_frames
 from overcooked_pz.scenarios.modules import ROLES, Monitor, PathAdapter, SubtaskAdapter, make_module
+from overcooked_pz.validation import NON_EMPTY, Int, Name, Number, Schema, Str, refuse, validate
 from overcooked_pz.yaml_io import read_yaml_mapping
 
 HELD_OUT_LAYOUTS = ("monta_18", "monta_24")
 """The seed-0 test layouts of ``scenarios generate`` (never used for examples, calibration or
 training); the default ``held_out_layouts``."""
-KEYS = ("sets", "models", "out", "held_out_layouts", "margin", "step_slack")
 
 
 class EvalConfigError(UserError):
@@ -62,66 +64,91 @@ class EvalConfig:
     step_slack: int = STEP_SLACK
 
 
-def _frame_set(spec: Any, base: Path, where: str) -> FrameSet:
-    if isinstance(spec, str):
-        spec = {"path": spec}
-    if not isinstance(spec, Mapping):
-        raise EvalConfigError(f"{where}: expected a path or a mapping, got {spec!r}")
-    limit = spec.get("limit")
-    if "generate" in spec:
-        frames = _generated(spec["generate"], f"{where}.generate")
-        name = str(spec.get("name", "generated"))
-    elif "path" in spec:
-        path = Path(spec["path"])
+MAX_FRAMES = 100_000
+FRAMES_WHY = "frames per generated set; labelling that many takes hours"
+
+
+class GenerateSpec(Schema):
+    """``generate: {n, seed, layouts?}``: a fresh set drawn by ``scenarios generate``."""
+
+    n: Annotated[int, Int(1, MAX_FRAMES, FRAMES_WHY)] = 70
+    seed: Annotated[int, Int(0)] = 0
+    layouts: list[Name] | None = None
+
+
+class FrameSetSpec(Schema):
+    """``PATH`` | ``{path, name?, limit?, layouts?}`` | ``{generate: {...}, name?, limit?}``."""
+
+    path: Name | None = None
+    generate: GenerateSpec | None = None
+    name: Name | None = None
+    limit: Annotated[int, Int(1)] | None = None
+    layouts: list[Name] | None = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _shape(cls, value: Any) -> Any:
+        return {"path": value} if isinstance(value, str) else value
+
+    @model_validator(mode="after")
+    def _one_source(self) -> FrameSetSpec:
+        if (self.path is None) == (self.generate is None):
+            refuse("needs exactly one of 'path' (frame files) or 'generate' ({n, seed})")
+        return self
+
+
+class ModelSpec(Schema):
+    """One row: a name and up to three modules, each ``{kind, ...keyword arguments}``."""
+
+    name: Name
+    monitor: dict[Str, Any] | None = None
+    subtask_adapter: dict[Str, Any] | None = None
+    path_adapter: dict[Str, Any] | None = None
+
+
+class EvalSchema(Schema):
+    """An evaluate-modules file as written (see the module docstring)."""
+
+    sets: Annotated[list[FrameSetSpec], NON_EMPTY]
+    models: Annotated[list[ModelSpec], NON_EMPTY]
+    out: Name | None = None
+    held_out_layouts: list[Name] = list(HELD_OUT_LAYOUTS)
+    margin: Annotated[float, Number(0)] = 0.0
+    step_slack: Annotated[int, Int(0, 100_000, "steps beyond the oracle's makespan")] = STEP_SLACK
+
+
+def _frame_set(spec: FrameSetSpec, base: Path, where: str) -> FrameSet:
+    if spec.generate is not None:
+        frames = _generated(spec.generate, f"{where}.generate")
+        name = spec.name or "generated"
+    else:
+        assert spec.path is not None  # the schema asks for one of the two
+        path = Path(spec.path)
         path = path if path.is_absolute() or path.exists() else base / path
         frames = load_frames(path)
-        name = str(spec.get("name", Path(spec["path"]).name))
-    else:
-        raise EvalConfigError(f"{where}: needs 'path' or 'generate'")
-    only = spec.get("layouts") if "path" in spec else None
-    if only is not None:
-        if not isinstance(only, list) or not all(isinstance(n, str) for n in only):
-            raise EvalConfigError(f"{where}.layouts: expected a list of layout names, got {only!r}")
-        frames = [f for f in frames if f.layout_name in only]
-    if limit is not None:
-        frames = frames[: int(limit)]
+        name = spec.name or Path(spec.path).name
+        if spec.layouts is not None:
+            frames = [f for f in frames if f.layout_name in spec.layouts]
+    if spec.limit is not None:
+        frames = frames[: spec.limit]
     return FrameSet(name, tuple(frames))
 
 
-def _generated(spec: Any, where: str) -> list[Frame]:
+def _generated(spec: GenerateSpec, where: str) -> list[Frame]:
     from overcooked_pz.scenarios.generate import GenerateConfig, generate
 
-    if not isinstance(spec, Mapping):
-        raise EvalConfigError(f"{where}: expected {{n, seed, layouts?}}, got {spec!r}")
-    layouts = tuple(spec.get("layouts") or ())
-    config = GenerateConfig(
-        n=int(spec.get("n", 70)), seed=int(spec.get("seed", 0)), split=(1.0, 0.0, 0.0), layouts=layouts
-    )
+    config = GenerateConfig(n=spec.n, seed=spec.seed, split=(1.0, 0.0, 0.0), layouts=tuple(spec.layouts or ()))
     data = generate(config).frames["train"]
     return [frame_from_dict(d, f"{where}[{d['id']}]") for d in data]
 
 
-def _model(spec: Any, where: str, registry: Mapping[str, Mapping[str, Callable[..., Any]]] | None) -> ModelEntry:
-    if not isinstance(spec, Mapping) or not isinstance(spec.get("name"), str):
-        raise EvalConfigError(f"{where}: expected {{name, monitor?, subtask_adapter?, path_adapter?}}, got {spec!r}")
-    unknown = set(spec) - {"name", *ROLES}
-    if unknown:
-        raise EvalConfigError(f"{where}: unknown key {sorted(unknown)[0]!r} (known: name, {', '.join(ROLES)})")
+def _model(spec: ModelSpec, where: str, registry: Mapping[str, Mapping[str, Callable[..., Any]]] | None) -> ModelEntry:
     kinds = {role: {**TRIVIAL_KINDS.get(role, {}), **(registry or {}).get(role, {})} for role in ROLES}
-    modules = {role: make_module(role, spec.get(role), kinds) for role in ROLES}
-    return ModelEntry(spec["name"], **modules)
-
-
-def _number(data: Mapping[str, Any], key: str, default: float, path: Path, kind: type) -> Any:
-    value = data.get(key, default)
-    if (
-        isinstance(value, bool)
-        or not isinstance(value, (int, float))
-        or value < 0
-        or (kind is int and value != int(value))
-    ):
-        raise EvalConfigError(f"{path}: {key}: expected a non-negative {kind.__name__}, got {value!r}")
-    return kind(value)
+    try:
+        modules = {role: make_module(role, getattr(spec, role), kinds) for role in ROLES}
+    except UserError as exc:
+        raise EvalConfigError(f"{where}.{exc}") from None
+    return ModelEntry(spec.name, **modules)
 
 
 def load_eval_config(
@@ -133,24 +160,12 @@ def load_eval_config(
     the working folder, then the config's folder."""
     path = Path(path)
     data = read_yaml_mapping(path, EvalConfigError, "sets and models")
-    unknown = set(data) - set(KEYS)
-    if unknown:
-        raise EvalConfigError(f"{path}: unknown key {sorted(unknown)[0]!r} (known: {', '.join(KEYS)})")
-    sets, models = data.get("sets"), data.get("models")
-    if not isinstance(sets, list) or not sets:
-        raise EvalConfigError(f"{path}: sets: expected a non-empty list")
-    if not isinstance(models, list) or not models:
-        raise EvalConfigError(f"{path}: models: expected a non-empty list")
-    held = data.get("held_out_layouts", list(HELD_OUT_LAYOUTS))
-    if not isinstance(held, list) or not all(isinstance(n, str) for n in held):
-        raise EvalConfigError(f"{path}: held_out_layouts: expected a list of layout names, got {held!r}")
+    raw = validate(EvalSchema, data, error=EvalConfigError, where=str(path))
     base = path.parent
-    frame_sets = tuple(_frame_set(s, base, f"{path}: sets[{k}]") for k, s in enumerate(sets))
-    entries = tuple(_model(m, f"{path}: models[{k}]", registry) for k, m in enumerate(models))
+    frame_sets = tuple(_frame_set(s, base, f"{path}: sets[{k}]") for k, s in enumerate(raw.sets))
+    entries = tuple(_model(m, f"{path}: models[{k}]", registry) for k, m in enumerate(raw.models))
     names = [e.name for e in entries]
     if len(set(names)) != len(names):
         raise EvalConfigError(f"{path}: models: duplicate names {names}")
-    target = Path(out or data.get("out") or f"runs/{path.stem}")
-    margin = _number(data, "margin", 0.0, path, float)
-    slack = _number(data, "step_slack", STEP_SLACK, path, int)
-    return EvalConfig(frame_sets, entries, target, tuple(held), margin, slack)
+    target = Path(out or raw.out or f"runs/{path.stem}")
+    return EvalConfig(frame_sets, entries, target, tuple(raw.held_out_layouts), raw.margin, raw.step_slack)

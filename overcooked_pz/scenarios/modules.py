@@ -27,6 +27,7 @@ from overcooked_pz.plugins import did_you_mean, module_kinds
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.tasks import Subtask
+from overcooked_pz.validation import check_parameters
 
 Level = Literal["subtask", "path"]
 ROLES = ("monitor", "subtask_adapter", "path_adapter")
@@ -191,6 +192,10 @@ def make_module(
         raise ModuleConfigError(str(exc)) from None
     if not callable(factory):
         raise ModuleConfigError(f"{role}.kind: {kind!r} is not callable")
+    try:
+        check_parameters(factory, params, role, build=False)  # types first: ``threshold: lots``
+    except UserError as exc:
+        raise ModuleConfigError(str(exc)) from None
     try:
         return factory(**params)
     except TypeError as exc:
