@@ -32,12 +32,13 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    config = load_eval_config(args.config, out=args.out)
+    config = load_eval_config(args.config, out=args.out, progress=sys.stderr)
     sizes = ", ".join(f"{s.name} ({len(s.frames)})" for s in config.sets)
     held = ", ".join(config.held_out_layouts)
     print(f"evaluating {len(config.models)} model(s) on {sizes}; headline: layouts {held}", file=sys.stderr)
     bar = Progress.on_stderr(len(config.models) * sum(len(s.frames) for s in config.sets), unit="frames")
-    results = run_evaluation(config, progress=bar.write, tick=bar.update)
+    bar.write("labelling the frames with the oracle ...")
+    results = run_evaluation(config, progress=bar.write, tick=bar.update, ready=bar.restart)
     bar.close()
     files = write_outputs(results, config.out)
     print(report_markdown(results))

@@ -94,7 +94,7 @@ def _generate(args: argparse.Namespace) -> int:
     if args.n < 1 or args.jobs < 1:
         raise GenerateError("--n and --jobs must be positive")
     config = GenerateConfig(args.n, args.seed, parse_split(args.split), _expand(args.layouts or ()), args.jobs)
-    result = generate(config, progress=lambda line: print(line, file=sys.stderr))
+    result = generate(config, progress=sys.stderr)
     root = write_set(result, args.out)
     m = result.manifest
     print(

@@ -17,11 +17,12 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, TextIO
 
 from pydantic import model_validator
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.progress import Progress
 from overcooked_pz.scenarios.choices import TRIVIAL_KINDS
 from overcooked_pz.scenarios.closed_loop import STEP_SLACK
 from overcooked_pz.scenarios.frame import Frame, frame_from_dict, load_frames
@@ -117,9 +118,9 @@ class EvalSchema(Schema):
     step_slack: Annotated[int, Int(0, 100_000, "steps beyond the oracle's makespan")] = STEP_SLACK
 
 
-def _frame_set(spec: FrameSetSpec, base: Path, where: str) -> FrameSet:
+def _frame_set(spec: FrameSetSpec, base: Path, where: str, progress: TextIO | None = None) -> FrameSet:
     if spec.generate is not None:
-        frames = _generated(spec.generate, f"{where}.generate")
+        frames = _generated(spec.generate, f"{where}.generate", progress)
         name = spec.name or "generated"
     else:
         assert spec.path is not None  # the schema asks for one of the two
@@ -134,11 +135,11 @@ def _frame_set(spec: FrameSetSpec, base: Path, where: str) -> FrameSet:
     return FrameSet(name, tuple(frames))
 
 
-def _generated(spec: GenerateSpec, where: str) -> list[Frame]:
+def _generated(spec: GenerateSpec, where: str, progress: TextIO | None = None) -> list[Frame]:
     from overcooked_pz.scenarios.generate import GenerateConfig, generate
 
     config = GenerateConfig(n=spec.n, seed=spec.seed, split=(1.0, 0.0, 0.0), layouts=tuple(spec.layouts or ()))
-    data = generate(config).frames["train"]
+    data = generate(config, progress).frames["train"]
     return [frame_from_dict(d, f"{where}[{d['id']}]") for d in data]
 
 
@@ -155,17 +156,25 @@ def load_eval_config(
     path: str | Path,
     out: str | Path | None = None,
     registry: Mapping[str, Mapping[str, Callable[..., Any]]] | None = None,
+    progress: TextIO | None = None,
 ) -> EvalConfig:
     """Read an evaluate-modules YAML (see the module docstring); relative paths are tried from
-    the working folder, then the config's folder."""
+    the working folder, then the config's folder. With a ``progress`` stream (stderr), the
+    project's progress display counts the models loaded (a language model takes a while)."""
     path = Path(path)
     data = read_yaml_mapping(path, EvalConfigError, "sets and models")
     raw = validate(EvalSchema, data, error=EvalConfigError, where=str(path))
     base = path.parent
-    frame_sets = tuple(_frame_set(s, base, f"{path}: sets[{k}]") for k, s in enumerate(raw.sets))
-    entries = tuple(_model(m, f"{path}: models[{k}]", registry) for k, m in enumerate(raw.models))
+    frame_sets = tuple(_frame_set(s, base, f"{path}: sets[{k}]", progress) for k, s in enumerate(raw.sets))
+    bar = Progress(len(raw.models), progress, unit="models loaded")
+    entries = []
+    for k, spec in enumerate(raw.models):
+        bar.update(0, postfix=f"loading {spec.name}")
+        entries.append(_model(spec, f"{path}: models[{k}]", registry))
+        bar.update(1, postfix=f"loaded {spec.name}")
+    bar.close()
     names = [e.name for e in entries]
     if len(set(names)) != len(names):
         raise EvalConfigError(f"{path}: models: duplicate names {names}")
     target = Path(out or raw.out or f"runs/{path.stem}")
-    return EvalConfig(frame_sets, entries, target, tuple(raw.held_out_layouts), raw.margin, raw.step_slack)
+    return EvalConfig(frame_sets, tuple(entries), target, tuple(raw.held_out_layouts), raw.margin, raw.step_slack)

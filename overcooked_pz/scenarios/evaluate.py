@@ -146,14 +146,18 @@ def run_evaluation(
     config: EvalConfig,
     progress: Callable[[str], None] | None = None,
     tick: Callable[[], None] | None = None,
+    ready: Callable[[], None] | None = None,
 ) -> dict[str, Any]:
     """Metrics per model: ``held_out`` (the headline), ``training_layouts`` (apart) and per set.
-    ``progress`` gets a line per model, ``tick`` is called after every frame of every model."""
+    ``progress`` gets a line per model, ``tick`` is called after every frame of every model,
+    ``ready`` once the labels and makespans are done (where a display starts its rate)."""
     labels = {fs.name: [oracle.label(f.situation, with_cbs=False) for f in fs.frames] for fs in config.sets}
     held = set(config.held_out_layouts)
     if progress:
         progress("labelling done; computing the oracle's makespans and chance levels per frame")
     prep = {fs.name: _prepare(fs, labels[fs.name], config) for fs in config.sets}
+    if ready:
+        ready()
     results: dict[str, Any] = {
         "settings": {
             "held_out_layouts": list(config.held_out_layouts),

@@ -21,17 +21,18 @@ import json
 import random
 import time
 from collections import Counter
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any
+from typing import Any, TextIO
 
 from overcooked_pz.analysis import benchmark_layout_names, teaming_fluency
 from overcooked_pz.constants import DIRECTIONS, DISH, MAX_INGREDIENTS, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.progress import Progress
 from overcooked_pz.recipes import Recipe
 from overcooked_pz.rules import initial_state
 from overcooked_pz.scenarios import oracle
@@ -269,8 +270,9 @@ class GeneratedSet:
     manifest: dict[str, Any]
 
 
-def generate(config: GenerateConfig, progress: Callable[[str], None] | None = None) -> GeneratedSet:
-    """Every split's frames (as frame dicts, ``expected`` filled) and the manifest."""
+def generate(config: GenerateConfig, progress: TextIO | None = None) -> GeneratedSet:
+    """Every split's frames (as frame dicts, ``expected`` filled) and the manifest; with a
+    ``progress`` stream (stderr) the project's progress display counts the frames kept."""
     if config.n < len(oracle.LABEL_TYPES):
         raise GenerateError(f"--n: {config.n} is too small to hold every one of {len(oracle.LABEL_TYPES)} label types")
     names = list(config.layouts) or low_fluency_layouts()
@@ -279,19 +281,21 @@ def generate(config: GenerateConfig, progress: Callable[[str], None] | None = No
     want = quotas(config.n, config.split)
     exclude = curated_keys() if config.exclude is None else config.exclude
     started = time.perf_counter()
+    bar = Progress(sum(sum(w.values()) for w in want.values()), progress, unit="frames")
     frames: dict[str, list[dict[str, Any]]] = {}
     tried: dict[str, int] = {}
     pool = ProcessPoolExecutor(config.jobs) if config.jobs > 1 else None
     try:
+        bar.write(f"measuring what {len(names)} layout(s) support ...")
         support = dict(zip(names, pool.map(layout_support, names) if pool else map(layout_support, names)))
         layouts = split_layouts(names, config.split, random.Random(config.seed), support)
-        if progress:
-            progress(f"layouts by split: {layouts}")
+        bar.write(f"layouts by split: {layouts}")
+        bar.restart()  # the layouts' support is computed once; the rate counts the frames
         for split in SPLITS:
-            frames[split], tried[split] = _fill(config, split, tuple(layouts[split]), want[split], pool, exclude)
-            if progress:
-                progress(f"{split}: {len(frames[split])} frames from {tried[split]} candidates")
+            frames[split], tried[split] = _fill(config, split, tuple(layouts[split]), want[split], pool, exclude, bar)
+            bar.write(f"{split}: {len(frames[split])} frames from {tried[split]} candidates")
     finally:
+        bar.close()
         if pool is not None:
             pool.shutdown()
     counts = {s: dict(Counter(f["expected"]["type"] for f in frames[s])) for s in SPLITS}
@@ -316,6 +320,7 @@ def _fill(
     want: dict[str, int],
     pool: ProcessPoolExecutor | None,
     exclude: frozenset[str] = frozenset(),
+    bar: Progress | None = None,
 ) -> tuple[list[dict[str, Any]], int]:
     """Label candidates in rounds until every type's quota of this split is met."""
     have: Counter[str] = Counter()
@@ -341,6 +346,8 @@ def _fill(
             if have[kind] < want[kind]:
                 have[kind] += 1
                 out.append(data)
+                if bar is not None:
+                    bar.update(1, postfix=f"{split}: {k + ROUND} candidates")
         k += ROUND
     return out, k
 
