@@ -20,7 +20,7 @@ import inspect
 from collections.abc import Callable, Iterator, Mapping
 from functools import cache
 from importlib.metadata import EntryPoint, entry_points
-from typing import Any
+from typing import Any, get_type_hints
 
 from overcooked_pz.errors import UserError
 
@@ -125,18 +125,28 @@ def policy_factory(name: str, where: str = "policy") -> Callable[..., Any]:
 
 def parameters_of(factory: Callable[..., Any]) -> list[str]:
     """The keyword parameters a factory accepts, following ``**kwargs`` up the class hierarchy."""
-    params: list[str] = []
+    return list(parameter_types(factory))
+
+
+def parameter_types(factory: Callable[..., Any]) -> dict[str, Any]:
+    """Keyword parameter -> annotated type (``Any`` where unannotated) of a factory, following
+    ``**kwargs`` up the class hierarchy: what config values are checked against."""
+    out: dict[str, Any] = {}
     for cls in inspect.getmro(factory) if inspect.isclass(factory) else [factory]:
         init = getattr(cls, "__init__", None) if inspect.isclass(factory) else cls
         if init is None or init is object.__init__:
             continue
+        try:
+            hints = get_type_hints(init)
+        except (NameError, TypeError, AttributeError):  # an annotation naming a type-checking import
+            hints = {}
         signature = inspect.signature(init).parameters.values()
         for p in signature:
-            if p.name != "self" and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY) and p.name not in params:
-                params.append(p.name)
+            if p.name != "self" and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY):
+                out.setdefault(p.name, hints.get(p.name, Any))
         if not any(p.kind == p.VAR_KEYWORD for p in signature):
             break
-    return params
+    return out
 
 
 def policy_parameters(name: str) -> list[str]:

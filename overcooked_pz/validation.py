@@ -17,7 +17,6 @@ time, not inside an episode.
 from __future__ import annotations
 
 import difflib
-import inspect
 import math
 import types
 import typing
@@ -29,6 +28,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Strict, TypeAdapter
 from pydantic_core import PydanticCustomError
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.plugins import parameter_types
 
 T = TypeVar("T")
 
@@ -237,27 +237,6 @@ _ADAPTERS: dict[Any, TypeAdapter[Any]] = {}
 
 
 # ----------------------------------------------------------------------------- parameters
-def parameter_types(factory: Callable[..., Any]) -> dict[str, Any]:
-    """Keyword parameter -> annotated type of a factory, following ``**kwargs`` up the class
-    hierarchy (as :func:`overcooked_pz.plugins.parameters_of` does); unannotated ones are ``Any``."""
-    out: dict[str, Any] = {}
-    for cls in inspect.getmro(factory) if inspect.isclass(factory) else [factory]:
-        init = getattr(cls, "__init__", None) if inspect.isclass(factory) else cls
-        if init is None or init is object.__init__:
-            continue
-        try:
-            hints = get_type_hints(init)
-        except (NameError, TypeError, AttributeError):  # an annotation naming a type-checking import
-            hints = {}
-        signature = inspect.signature(init).parameters.values()
-        for p in signature:
-            if p.name != "self" and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY):
-                out.setdefault(p.name, hints.get(p.name, Any))
-        if not any(p.kind == p.VAR_KEYWORD for p in signature):
-            break
-    return out
-
-
 _STRICT = ConfigDict(strict=True, arbitrary_types_allowed=True)
 
 
