@@ -29,7 +29,8 @@ from overcooked_pz.constants import (
     POT,
     Pos,
 )
-from overcooked_pz.layout import Layout
+from overcooked_pz.errors import StateError
+from overcooked_pz.layout import Layout, LayoutError
 from overcooked_pz.recipes import Recipe, RecipeBook
 from overcooked_pz.state import ITEMS, Item, Obj, OvercookedState, PlayerState, Soup
 
@@ -72,7 +73,10 @@ def initial_state(layout: Layout) -> OvercookedState:
     """The layout's start: its ``start_state`` if it has one, else players at their digits facing
     north, empty-handed, no objects, the layout's orders."""
     if layout.start_state is not None:
-        state = OvercookedState.from_dict(layout.start_state, layout.recipe_book.time)
+        try:  # checked against the kitchen: a start the rules could never reach is the file's error
+            state = OvercookedState.from_dict(layout.start_state, layout=layout)
+        except StateError as exc:
+            raise LayoutError(f"start_state.{exc}" if exc.field else f"start_state: {exc}", layout.source) from None
         if not layout.start_state.get("all_orders"):
             state = _with_orders(state, layout)
         return state

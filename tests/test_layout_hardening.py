@@ -42,7 +42,7 @@ def _layout(tmp_path: Path, extra: str, name: str = "k.layout") -> Path:
         ({"grid": ["XXPXX", 12345, "XDXSX"]}, "k.yaml: row 1: grid: a row is text like 'XXPXX', got 12345"),
         ({"grid": GRID, "start_state": "players"}, "k.yaml: start_state: expected a state mapping (players, objects), got 'players'"),
         ({"grid": GRID, "start_state": {"players": 3}}, "k.yaml: start_state.players: expected a list of players, got 3"),
-        ({"grid": GRID, "cook_times": ""}, "k.yaml: cook_times: expected an integer number of ticks in 0..2147483647, got ''"),
+        ({"grid": GRID, "cook_times": ""}, "k.yaml: cook_times: expected an integer number of ticks in 0..1000000, got ''"),
         ({"grid": GRID, "cook_times": 2.5}, "k.yaml: cook_times: expected an integer number of ticks"),
         ({"grid": GRID, "values": True}, "k.yaml: values: expected a number, got True"),
         ({"grid": GRID, "values": {"onion": float("nan")}}, "k.yaml: values.onion: expected a number, got nan"),
@@ -69,8 +69,9 @@ def test_malformed_yaml_fields_are_named(tmp_path: Path, data: Any, message: str
     ("extra", "message"),
     [
         ('"rew_shaping_params": [[1]]', "rew_shaping_params: expected a mapping of shaping names to numbers, got [[1]]"),
-        ('"cook_time": ""', "cook_time: expected an integer number of ticks in 0..2147483647, got ''"),
+        ('"cook_time": ""', "cook_time: expected an integer number of ticks in 0..1000000, got ''"),
         ('"delivery_reward": True', "delivery_reward: expected a number, got True"),
+        ('"order_bonus": None', "order_bonus: expected a number, got None"),
         ('"onion_value": "21"', "onion_value: expected a number, got '21'"),
         ('"start_state": [1]', "start_state: expected a state mapping (players, objects), got [1]"),
         ('"start_all_orders": [{"ingredients": ["onion"]}], "recipe_values": 5', "recipe_values: needs one entry per order"),
@@ -98,6 +99,17 @@ def test_malformed_layout_files_and_literals_are_named(tmp_path: Path, extra: st
     path = _layout(tmp_path, extra)
     with pytest.raises(LayoutError, match=re.escape(f"{path}: ") + r"(row \d+: )?" + re.escape(message)):
         read_layout_file(path)
+
+
+def test_an_impossible_start_state_is_a_layout_error_naming_the_field(tmp_path: Path) -> None:
+    soup_on_floor = {
+        "players": [{"position": [1, 1], "orientation": [0, -1]}, {"position": [3, 1], "orientation": [0, -1]}],
+        "objects": [{"name": "onion", "position": [2, 1]}],
+    }
+    path = _yaml(tmp_path, {"grid": "XXPXX\nO1 2O\nXDXSX", "start_state": soup_on_floor})
+    layout = read_layout_file(path)
+    with pytest.raises(LayoutError, match=re.escape(f"{path}: start_state.objects[0].position: onion at [2, 1] is not on a counter")):
+        KitchenEnv(layout)
 
 
 def test_a_layout_file_that_is_not_utf8_is_named(tmp_path: Path) -> None:
@@ -138,11 +150,12 @@ SHIPPED = sorted(shipped_layout_paths().items())
 
 
 def _loads_and_steps(path: Path) -> None:
+    """Loading (the file, then the kitchen's start state) raises LayoutError or nothing; a
+    kitchen that loads then steps without error."""
     try:
-        layout = read_layout_file(path)
+        env = KitchenEnv(read_layout_file(path), horizon=8)
     except LayoutError:
         return
-    env = KitchenEnv(layout, horizon=8)
     env.reset(seed=0)
     for tick in range(8):
         env.step({agent: (tick + i) % 6 for i, agent in enumerate(env.agents)})

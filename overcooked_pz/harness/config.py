@@ -38,6 +38,7 @@ from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
+from overcooked_pz.rules import initial_state
 from overcooked_pz.validation import NON_EMPTY, Bool, Int, Name, Schema, Str, check_parameters, refuse, shown, validate
 from overcooked_pz.yaml_io import read_yaml
 
@@ -379,6 +380,7 @@ def _layout_name(value: Any, where: str) -> str:
         raise UserError(f"{where}: {unknown_layout_message(value, names)}")
     try:
         layout = load_layout(value)
+        initial_state(layout)  # a start_state the kitchen cannot hold fails here, not in the episode
     except LayoutError as exc:
         raise UserError(f"{where}: {exc}") from None
     if layout.num_players != 2:

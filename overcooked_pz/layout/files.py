@@ -21,10 +21,11 @@ from overcooked_pz.constants import DEFAULT_SHAPING, INGREDIENTS, ONION, TOMATO
 from overcooked_pz.layout.model import Layout, LayoutError, parse_grid
 from overcooked_pz.plugins import did_you_mean
 from overcooked_pz.recipes import Recipe, RecipeBook
-from overcooked_pz.state import MAX_TICK
 from overcooked_pz.validation import shown
 
 LAYOUT_DIR = Path(__file__).parent.parent / "layouts"
+MAX_COOK_TIME = 1_000_000
+"""Cook times above this are refused: no episode is that long (sweeps cap the horizon there too)."""
 
 
 _CONSTANTS = (str, int, float, bool, type(None))
@@ -105,18 +106,20 @@ def _recipes(raw: Any, source: str, field_name: str) -> tuple[Recipe, ...]:
 
 
 def _number(data: Mapping[str, Any], key: str, source: str, *, time: bool = False, default: Any = None) -> Any:
-    """``data[key]`` if it is a number (a cook time: an integer in 0..MAX_TICK), else a
+    """``data[key]`` if it is a number (a cook time: an integer in 0..MAX_COOK_TIME), else a
     LayoutError naming the field; booleans are not numbers (``True`` would score 1)."""
     value = data.get(key, default)
     return _checked_number(value, key, source, time=time)
 
 
-def _checked_number(value: Any, key: str, source: str, *, time: bool = False, infinite: bool = False) -> Any:
-    if value is None:
+def _checked_number(
+    value: Any, key: str, source: str, *, time: bool = False, infinite: bool = False, required: bool = False
+) -> Any:
+    if value is None and not required:
         return None
     if time:
-        if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= MAX_TICK:
-            raise LayoutError(f"{key}: expected an integer number of ticks in 0..{MAX_TICK}, got {shown(value)}", source)
+        if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= MAX_COOK_TIME:
+            raise LayoutError(f"{key}: expected an integer number of ticks in 0..{MAX_COOK_TIME}, got {shown(value)}", source)
         return value
     if isinstance(value, bool) or not isinstance(value, (int, float)) or math.isnan(value):
         raise LayoutError(f"{key}: expected a number, got {shown(value)}", source)
@@ -167,7 +170,7 @@ def layout_from_overcooked_ai_dict(data: Mapping[str, Any], name: str, source: s
         recipe_times=recipe_times,
         onion_time=_number(data, "onion_time", src, time=True),
         tomato_time=_number(data, "tomato_time", src, time=True),
-        order_bonus=_checked_number(data.get("order_bonus", 2), "order_bonus", src, infinite=True),
+        order_bonus=_checked_number(data.get("order_bonus", 2), "order_bonus", src, infinite=True, required=True),
     )
     start_state = _start_state(data.get("start_state"), src)
     if not isinstance(data["grid"], str):
@@ -268,7 +271,7 @@ def layout_from_yaml_dict(data: Mapping[str, Any], source: str | None = None, de
         recipe_times=times.get("per_recipe", {}),
         onion_time=times.get(ONION),
         tomato_time=times.get(TOMATO),
-        order_bonus=_checked_number(data.get("order_bonus", 2), "order_bonus", src, infinite=True),
+        order_bonus=_checked_number(data.get("order_bonus", 2), "order_bonus", src, infinite=True, required=True),
     )
     return parse_grid(
         grid,

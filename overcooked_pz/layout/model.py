@@ -10,7 +10,7 @@ from functools import cached_property
 from typing import Any
 
 from overcooked_pz.constants import DEFAULT_SHAPING, DIRECTIONS, DISH_DISPENSER, FLOOR, ONION, POT, SERVING, TOMATO, Pos
-from overcooked_pz.errors import StateError, UserError
+from overcooked_pz.errors import UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe, RecipeBook
 from overcooked_pz.tiles import STANDARD_TILES, TileSet
 
@@ -223,20 +223,8 @@ def parse_grid(
         tiles=tiles,
     )
     _check_features(layout)
-    _check_start_state(layout)
     return layout
 
-
-def _check_start_state(layout: Layout) -> None:
-    """A ``start_state`` must be a state the kitchen allows (the one state check decides)."""
-    if layout.start_state is None:
-        return
-    from overcooked_pz.state import OvercookedState  # the state module reads layouts; import late
-
-    try:
-        OvercookedState.from_dict(layout.start_state, layout=layout)
-    except StateError as exc:
-        raise LayoutError(f"start_state.{exc}" if exc.field else f"start_state: {exc}", layout.source) from None
 
 
 def _known_symbols(tiles: TileSet) -> str:
