@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 
 from overcooked_pz.harness.replay import load_episode, write_replay
 
@@ -36,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
     trajectory, about = load_episode(args.source, args.episode)
     every = args.every or (25 if args.out.endswith(".png") else 1)
     path = write_replay(
-        trajectory, args.out, fps=args.fps, every=every, start=args.start, stop=args.stop, about=about
+        trajectory, args.out, fps=args.fps, every=every, start=args.start, stop=args.stop, about=about, progress=sys.stderr
     )
     ticks = len(trajectory["states"][args.start : args.stop : every])
     print(f"wrote {path} ({ticks} frames of {trajectory['layout']})")

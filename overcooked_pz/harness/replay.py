@@ -11,11 +11,12 @@ import gzip
 import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.results import load_records
 from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.progress import Progress
 from overcooked_pz.rules import step
 from overcooked_pz.state import OvercookedState, StateError
 
@@ -100,9 +101,10 @@ def frames(
     stop: int | None = None,
     every: int = 1,
     about: Mapping[str, Any] | None = None,
+    progress: TextIO | None = None,
 ) -> list[Any]:
     """Rendered RGB frames of ticks ``start:stop:every``, each captioned with the team, seed, clock
-    and score so far (the status bar shows the tick)."""
+    and score so far (the status bar shows the tick); a ``progress`` stream shows the count."""
     from overcooked_pz.render import Annotations, render_rgb
 
     layout = load_layout(trajectory["layout"])
@@ -112,10 +114,14 @@ def frames(
     scores: list[float | None] = list(scores_so_far(layout, states, actions)) if actions else []
     scores += [None] * (len(states) - len(scores))
     about = about or {}
-    return [
-        render_rgb(layout, state, horizon=horizon, annotations=Annotations(caption=caption(about, score)))
-        for state, score in list(zip(states, scores))[start:stop:every]
-    ]
+    picked = list(zip(states, scores))[start:stop:every]
+    bar = Progress(len(picked), progress, unit="frames drawn")
+    images = []
+    for state, score in picked:
+        images.append(render_rgb(layout, state, horizon=horizon, annotations=Annotations(caption=caption(about, score))))
+        bar.update()
+    bar.close()
+    return images
 
 
 def write_replay(
@@ -126,6 +132,7 @@ def write_replay(
     start: int = 0,
     stop: int | None = None,
     about: Mapping[str, Any] | None = None,
+    progress: TextIO | None = None,
 ) -> Path:
     """``.gif``: an animation; ``.png``: a contact strip (every ``every``-th tick); ``about`` (the
     record's team, seed, clock) goes into each frame's caption."""
@@ -136,7 +143,7 @@ def write_replay(
         raise UserError(f"--out: expected a .gif or .png path, got {str(out)!r}")
     if every < 1:
         raise UserError(f"--every: expected a positive integer, got {every}")
-    images = frames(trajectory, start, stop, every, about)
+    images = frames(trajectory, start, stop, every, about, progress)
     if not images:
         raise UserError(f"no ticks in {start}:{stop} of a {len(trajectory['states'])}-state trajectory")
     return save_gif(images, out, fps=fps) if out.suffix == ".gif" else save_strip(images, out)
