@@ -52,7 +52,8 @@ def _layout(tmp_path: Path, extra: str, name: str = "k.layout") -> Path:
         ({"grid": GRID, "rew_shaping": {"DISH_PICKUP_REWARD": "x"}}, "k.yaml: rew_shaping.DISH_PICKUP_REWARD: expected a number, got 'x'"),
         ({"grid": GRID, "orders": [3]}, "k.yaml: orders[0]: expected a list of ingredient names, got 3"),
         ({"grid": GRID, "name": ["a"]}, "k.yaml: name: expected a string, got ['a']"),
-        ({"grid": GRID, "gird": 1}, "k.yaml: gird: unknown field (known: bonus_orders, cook_times, grid, "),
+        ({"grid": GRID, "gird": 1}, "k.yaml: gird: unknown field; did you mean 'grid'?"),
+        ({"grid": GRID, "zzz": 1}, "k.yaml: zzz: unknown field (known: bonus_orders, cook_times, grid, "),
         ({"grid": GRID, 7: 1}, "k.yaml: 7: unknown field"),
         (
             {"grid": GRID, "start_state": {"players": [{"position": [1, 1]}, {"position": [9, 9]}]}},

@@ -272,16 +272,13 @@ def _list(value: Any, where: str) -> list[Any]:
 def parse_partner(data: Any, where: str, known: Sequence[str]) -> PartnerSpec:
     """One partner (``greedy`` or ``{name, params, deliberate}``): policy and parameters checked."""
     spec = data if isinstance(data, PartnerSchema) else validate(PartnerSchema, data, at=where)
-    name = spec.name
+    name, params = spec.name, dict(spec.params or {})
     if ":" in name:
-        import_policy_class(name, f"{where}.name")
-    elif name not in known:
-        POLICIES.load(name, f"{where}.name")  # raises: unknown (did you mean ...?) or nothing installed
-    params = dict(spec.params or {})
-    if ":" not in name:
-        _check_params(name, params, f"{where}.params")
-    else:
         check_parameters(import_policy_class(name, f"{where}.name"), params, f"{where}.params")
+    else:
+        if name not in known:
+            POLICIES.load(name, f"{where}.name")  # raises: unknown (did you mean ...?) or nothing installed
+        _check_params(name, params, f"{where}.params")
     deliberate = spec.deliberate
     return PartnerSpec(
         name, params, None if deliberate is None else parse_deliberate(deliberate.model_dump(), f"{where}.deliberate")

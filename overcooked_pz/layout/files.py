@@ -21,7 +21,7 @@ from overcooked_pz.constants import DEFAULT_SHAPING, INGREDIENTS, ONION, TOMATO
 from overcooked_pz.layout.model import Layout, LayoutError, parse_grid
 from overcooked_pz.plugins import did_you_mean
 from overcooked_pz.recipes import Recipe, RecipeBook
-from overcooked_pz.validation import shown
+from overcooked_pz.validation import shown, unknown_field
 
 LAYOUT_DIR = Path(__file__).parent.parent / "layouts"
 MAX_COOK_TIME = 1_000_000
@@ -248,10 +248,7 @@ def layout_from_yaml_dict(data: Mapping[str, Any], source: str | None = None, de
         raise LayoutError("a layout YAML file holds a mapping", src)
     unknown = sorted(map(str, set(data) - YAML_FIELDS))
     if unknown:
-        raise LayoutError(
-            f"{unknown[0]}: unknown field (known: {', '.join(sorted(YAML_FIELDS))}){did_you_mean(unknown[0], sorted(YAML_FIELDS))}",
-            src,
-        )
+        raise LayoutError(f"{unknown[0]}: {unknown_field(unknown[0], sorted(YAML_FIELDS))}", src)
     if "grid" not in data:
         raise LayoutError("missing field 'grid'", src)
     grid = data["grid"]
