@@ -18,6 +18,12 @@ A sweep is teams x layouts x seeds x clocks::
 A partner ``name`` is a registered policy (entry-point group ``overcooked_pz.policies``, see
 :mod:`overcooked_pz.plugins`) or ``module:Class`` for a
 :class:`~overcooked_pz.policy.Policy` of your own.
+
+The file's shape is declared in :class:`SweepSchema` and checked by the project's one validator
+(:mod:`overcooked_pz.validation`); the names (policies, layouts, clocks) are then resolved here.
+``horizon`` and ``seeds.n`` are bounded (:data:`MAX_HORIZON`, :data:`MAX_SEEDS`), and each
+partner's ``params`` are checked against its constructor's types, then the policy is built once,
+so a bad value fails while loading (and in ``--dry-run``), never inside an episode.
 """
 
 from __future__ import annotations
