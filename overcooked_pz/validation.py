@@ -104,14 +104,37 @@ def Number(lo: float | None = None, hi: float | None = None, why: str = "") -> B
 
 
 # ----------------------------------------------------------------------------- errors
+_TAGS = {"str", "int", "float", "bool", "list", "dict", "tuple", "none"}
+
+
+def _is_tag(part: Any) -> bool:
+    """Whether a location part names a union member or a wrapper (``dict[str,any]``), not a field."""
+    return isinstance(part, str) and ("[" in part or part in _TAGS)
+
+
 def _path(loc: tuple[Any, ...]) -> str:
     out = ""
     for part in loc:
         if isinstance(part, int):
             out += f"[{part}]"
-        elif isinstance(part, str) and not part.startswith(("function-", "json-or-python")):
-            out += f".{part}" if out else part
+        elif not _is_tag(part):
+            out += f".{part}" if out else str(part)
     return out
+
+
+def _union_error(errors: list[Any], err: Any) -> Any:
+    """For a value no member of a union accepts: one error saying every member's type."""
+    loc = tuple(err["loc"])
+    cut = next((i for i, part in enumerate(loc) if _is_tag(part)), None)
+    if cut is None:
+        return err
+    prefix = loc[:cut]
+    direct = [e for e in errors if tuple(e["loc"][:cut]) == prefix and len(e["loc"]) == cut + 1]
+    wanted = list(dict.fromkeys(_WANTED[e["type"]] for e in direct if e["type"] in _WANTED))
+    if len(wanted) < 2:
+        return err
+    text = f"expected {' or '.join(wanted)}, got {shown(err.get('input'))}"
+    return {"loc": prefix, "type": "user", "input": err.get("input"), "ctx": {"text": text}, "msg": text}
 
 
 def _strip(hint: Any) -> Any:
@@ -182,7 +205,7 @@ def one_line(exc: ValidationError, root: Any = None, at: str = "") -> str:
     ``at`` is the path of ``root`` itself in a larger document (``seeds``)."""
     errors = exc.errors(include_url=False)
     typos = [e for e in errors if e["type"] in ("extra_forbidden", "unexpected_keyword_argument")]
-    err = (typos or errors)[0]  # a misspelled field explains the "required" one beside it
+    err = _union_error(errors, (typos or errors)[0])  # a misspelled field explains the "required" beside it
     loc, kind, value, ctx = tuple(err["loc"]), err["type"], err.get("input"), err.get("ctx") or {}
     inner = _path(loc)
     where = at + ("." if at and inner and not inner.startswith("[") else "") + inner

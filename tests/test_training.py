@@ -55,6 +55,7 @@ def _base(**changes: object) -> dict:
         (_base(train={"epochs": 10**9}), "train.epochs: at most 10000 (more passes over the data only overfit)"),
         (_base(train={"epoch": 1}), "train.epoch: unknown field; did you mean 'epochs'?"),
         (_base(runtime={"threads": True}), "runtime.threads: expected a positive integer, got True"),
+        (_base(data={"frames": "f", "teacher": 5}), "data.teacher: expected a mapping or a string, got 5"),
         (_base(task="critic"), "task: 'critic' is not one of"),
         (_base(data={}), "give exactly one of 'frames'"),
         (_base(data={"frames": "f", "generate": {"n": 10}}), "give exactly one of 'frames'"),
