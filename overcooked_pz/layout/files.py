@@ -121,9 +121,9 @@ def _checked_number(
         if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= MAX_COOK_TIME:
             raise LayoutError(f"{key}: expected an integer number of ticks in 0..{MAX_COOK_TIME}, got {shown(value)}", source)
         return value
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or math.isnan(value):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or (isinstance(value, float) and math.isnan(value)):
         raise LayoutError(f"{key}: expected a number, got {shown(value)}", source)
-    if not infinite and (not math.isfinite(value) or abs(value) > 1e300):
+    if abs(value) > 1e300 and not (infinite and value == math.inf):  # an int that large overflows a float
         raise LayoutError(f"{key}: expected a finite number, got {shown(value)}", source)
     return value
 
