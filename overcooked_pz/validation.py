@@ -22,6 +22,7 @@ import types
 import typing
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from functools import cache
 from typing import Annotated, Any, TypeVar, Union, get_args, get_origin, get_type_hints
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Strict, TypeAdapter, ValidationError
@@ -249,14 +250,10 @@ def validate(
     raise error(f"{where}: {message}" if where else message) from None
 
 
+@cache
 def _adapter(schema: type[T]) -> TypeAdapter[T]:
-    cached = _ADAPTERS.get(schema)
-    if cached is None:
-        cached = _ADAPTERS[schema] = TypeAdapter(schema)
-    return cached
-
-
-_ADAPTERS: dict[Any, TypeAdapter[Any]] = {}
+    """One compiled validator per schema (building one costs milliseconds)."""
+    return TypeAdapter(schema)
 
 
 # ----------------------------------------------------------------------------- parameters
