@@ -53,7 +53,7 @@ def test_sweep_refuses_lora_adapter_trained_on_an_evaluated_layout(tmp_path: Pat
     with pytest.raises(HeldOutError, match=r"path_adapter\.adapter: trained on monta_27"):
         parse_config(
             {
-                "teams": [{"partners": [{"name": "monta", "params": {"path_adapter": {"kind": "lora", "adapter": str(adapter)}}}, "greedy"]}],
+                "teams": [{"partners": [{"name": "monta", "params": {"monitor": "oracle", "allow_oracle": True, "path_adapter": {"kind": "lora", "adapter": str(adapter)}}}, "greedy"]}],
                 "layouts": ["monta_27"],
             }
         )
