@@ -20,6 +20,7 @@ import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any, TextIO
 
@@ -265,12 +266,28 @@ def run_sweep(
     )
 
 
+@contextmanager
+def _signals_held() -> Iterator[None]:
+    """Hold Ctrl-C and SIGTERM for the duration of the block (delivered right after it)."""
+    mask = getattr(signal, "pthread_sigmask", None)
+    if mask is None or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    held = {signal.SIGINT, signal.SIGTERM}
+    previous = mask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        mask(signal.SIG_SETMASK, previous)
+
+
 def _drain(records: Iterable[dict[str, Any]], results: ResultsFile, bar: Progress, count: _Count) -> None:
     """Append each record as it arrives, counting in ``count`` (kept when interrupted)."""
     try:
         for record in records:
-            results.append(record)
-            count.n += 1
+            with _signals_held():  # a stop between the write and the count would under-report
+                results.append(record)
+                count.n += 1
             bar.update()
     finally:
         bar.close()
