@@ -14,6 +14,14 @@ while it thinks the robot keeps executing its greedy plan. Its proposal is then 
   committed route from there, sees no collision (or ``max_wait`` ticks), then resumes;
 * the human gives way: "Could you adapt to location [x, y]?" with ``{"action": "adapt_to"}``.
 
+With the oracle monitor (MonTA-oracle, the upper bound) the decision is counterfactual by default
+(``counterfactual``): every ``decide_every`` ticks, whatever the robot is doing (idle, waiting,
+mid-adaptation), :func:`~overcooked_pz.scenarios.counterfactual.counterfactual_label` simulates
+each candidate (keep working greedily, stay, park on a pocket cell, give way, change subtask,
+ask the human to wait or to give way) with the partner model and the robot plays the best one
+through the same :class:`~overcooked_pz.scenarios.counterfactual.CandidateController`, so it
+does at least as well as the trivial strategies over the simulated horizon.
+
 An adaptation is over when the monitor says no adaptation is needed (or its timeout passes);
 ``cooldown`` ticks later the next one may start. A model that fails or answers out of format
 is counted in ``stats.failures`` and the robot simply keeps its greedy plan.
@@ -26,6 +34,10 @@ from typing import Any
 
 from monta.handoff import Detour, Handoff, HandoffFallback, Override, give_way_cell, handoff_counter, partner_intent
 from monta.modules import make
+from overcooked_pz.policy import Message
+from overcooked_pz.scenarios.counterfactual import Candidate, CandidateController, CounterfactualConfig, counterfactual_label
+from overcooked_pz.scenarios.live import standin_goal
+from baselines.greedy import GreedyAgent
 from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
@@ -67,7 +79,12 @@ class MonTA(HandoffFallback):
     fallback counted in ``handoffs`` ("I will drop the onion onto the counter at (x, y)" then
     "Please pick up the item from the counter at (x, y)", or "Please drop ..." to the human; an
     empty-handed human is asked to adapt to a location; an idle robot on the human's path steps
-    off it, counted in ``make_way``). Other keywords go to :class:`~baselines.greedy.GreedyAgent`.
+    off it, counted in ``make_way``). ``counterfactual``: ``auto`` (on with the oracle monitor),
+    False, or ``{horizon: 40, partner: {name: instructable, params: {...}}}`` (the
+    :class:`~overcooked_pz.scenarios.counterfactual.CounterfactualConfig`; the partner model
+    defaults to ``instructable``, name ``greedy`` for a partner that ignores instructions);
+    ``decide_every``: ticks between counterfactual decisions. Other keywords go to
+    :class:`~baselines.greedy.GreedyAgent`.
     """
 
     name = "monta"
@@ -86,6 +103,8 @@ class MonTA(HandoffFallback):
         monitor_every: int = 1,
         handoff: bool = True,
         patience: int = 3,
+        counterfactual: Any = "auto",
+        decide_every: int = 8,
         **greedy: Any,
     ) -> None:
         super().__init__(**greedy)
@@ -106,6 +125,10 @@ class MonTA(HandoffFallback):
         self.monitor_every = monitor_every
         self.handoff = handoff
         self.patience = patience
+        if decide_every < 1:
+            raise UserError(f"monta.decide_every: expected a whole number >= 1, got {decide_every!r}")
+        self.decide_every = decide_every
+        self.counterfactual = _counterfactual_config(counterfactual, monitor, self.old_dynamics)
         self._modules: dict[str, Any] | None = None
         self._init_monta()
 
@@ -132,6 +155,10 @@ class MonTA(HandoffFallback):
         self._clock: Any = None
         self._handoff: Handoff | None = None
         self._blocked_ticks = 0
+        self._plan: CandidateController | None = None
+        self._pending: Message | None = None
+        self._cf_thought: Any = None
+        self._cf_last = -(10**9)
 
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         super().reset(layout, index, seed)
@@ -144,6 +171,7 @@ class MonTA(HandoffFallback):
             "instructions_sent",
             "notices_sent",
             "handoffs",
+            "counterfactual_decisions",
         ):
             self.stats.counters.setdefault(key, 0)
 
@@ -155,6 +183,9 @@ class MonTA(HandoffFallback):
 
     def act(self, state: OvercookedState, clock: Any = None) -> int:
         self._clock = clock
+        if self.counterfactual is not None:
+            self._counterfactual_step(state)
+            return GreedyAgent.act(self, state, clock)
         self._track_progress(state)
         self._end_stale(state)
         situation = self.situation(state)
@@ -171,12 +202,12 @@ class MonTA(HandoffFallback):
     def _monitor_due(self, state: OvercookedState) -> bool:
         return state.timestep - self._last_monitor >= self.monitor_every
 
-    def _think(self, module: str, fn: Any, *args: Any) -> Any:
+    def _think(self, module: str, fn: Any, *args: Any, **kwargs: Any) -> Any:
         if self._clock is None or not hasattr(self._clock, "think"):
             from overcooked_pz.clock import PausedClock
 
             self._clock = PausedClock(self.stats)
-        return self._clock.think(module, fn, *args)
+        return self._clock.think(module, fn, *args, **kwargs)
 
     def _result(self, thought: Any, module: str, state: OvercookedState) -> Any:
         """A landed thought's value, or None (a module that raised counts as a failure)."""
@@ -206,9 +237,12 @@ class MonTA(HandoffFallback):
         return greedy_subtask(self.layout, state, self.human)
 
     def situation(self, state: OvercookedState) -> Situation | None:
-        """What the modules see now (None when an agent has no goal to judge)."""
+        """What the modules see now. An agent without a goal (idle, waiting, holding something
+        useless) is judged by its stand-in goal (:func:`~overcooked_pz.scenarios.live.standin_goal`),
+        so the monitor is asked every tick; None only when an agent can do nothing at all."""
         assert self.layout is not None
-        mine, theirs = self.robot_goal(state), self.human_goal(state)
+        mine = self.robot_goal(state) or standin_goal(self.layout, state, self.index)
+        theirs = self.human_goal(state) or standin_goal(self.layout, state, self.human)
         if mine is None or theirs is None:
             return None
         goals = (mine, theirs) if self.index == 0 else (theirs, mine)
@@ -366,9 +400,65 @@ class MonTA(HandoffFallback):
         self.send(proposal.instruction, kind="notice", timestep=state.timestep, **intent)
         return True
 
+    # -------------------------------------------------------------- counterfactual decisions
+
+    def _counterfactual_step(self, state: OvercookedState) -> None:
+        """Every ``decide_every`` ticks ask the counterfactual oracle (through the clock, as the
+        monitor) and switch to its best candidate when it lands."""
+        assert self.layout is not None and self.counterfactual is not None
+        if self._pending is not None and state.timestep - self._pending.timestep > self.counterfactual.horizon:
+            self._pending = None
+        if self._cf_thought is None and state.timestep - self._cf_last >= self.decide_every:
+            self._cf_last = state.timestep
+            self._cf_thought = self._think(
+                "monitor",
+                counterfactual_label,
+                self.layout,
+                state,
+                self.index,
+                self.counterfactual,
+                pending=self._pending,
+                seed=state.timestep,
+            )
+        thought = self._cf_thought
+        if thought is None or not thought.ready:
+            return
+        self._cf_thought = None
+        label = self._result(thought, "monitor", state)
+        if label is not None:
+            self.stats.count("counterfactual_decisions")
+            self._adopt(state, label.best)
+
+    def _adopt(self, state: OvercookedState, best: Candidate) -> None:
+        """Play ``best`` from now: a robot candidate through its controller, a human one by an
+        instruction (a wait is renewed before it runs out)."""
+        assert self.counterfactual is not None
+        current = None if self._plan is None or self._plan.done else self._plan.candidate
+        if best.adapting != "robot":
+            self._plan = None
+        if best.adapting is None or best == current:
+            return
+        t = state.timestep
+        if best.adapting == "human":
+            pending = self._pending
+            fresh = pending is not None and pending.intent == dict(best.intent)
+            if fresh and t - pending.timestep < self.counterfactual.horizon - self.decide_every:
+                return
+            self._pending = self.send(best.instruction, kind="instruction", timestep=t, **dict(best.intent))
+        else:
+            self._plan = CandidateController(best, t)
+            self.send(best.instruction, kind="notice", timestep=t, **dict(best.intent))
+        self.stats.count("adaptations")
+        self.stats.count("subtask_adaptations" if best.kind == "robot_subtask" else "path_adaptations")
+
     # -------------------------------------------------------------- motion
 
     def _act(self, state: OvercookedState) -> int:
+        if self._plan is not None:
+            assert self.layout is not None
+            action = self._plan.action(self.layout, state, self.index)
+            if action is not None:
+                return action
         detour = self._detour
         if detour is not None:
             me = state.players[self.index].position
@@ -383,6 +473,20 @@ class MonTA(HandoffFallback):
             assert self.subtask.target is not None
             return self.action_towards(state, self.subtask.target)
         return super()._act(state)
+
+
+def _counterfactual_config(spec: Any, monitor: Any, old_dynamics: bool) -> CounterfactualConfig | None:
+    """The counterfactual oracle's settings: ``auto`` means on with the oracle monitor only."""
+    if spec is False or spec is None or (spec == "auto" and not _is_oracle(monitor)):
+        return None
+    if spec is True or spec == "auto":
+        spec = {}
+    if not isinstance(spec, Mapping):
+        raise UserError(f"monta.counterfactual: expected auto, true, false or a mapping, got {spec!r}")
+    if not _is_oracle(monitor):
+        raise UserError("monta.counterfactual: needs the oracle monitor (it is the planning-tool upper bound)")
+    spec = {"partner": "instructable", "old_dynamics": old_dynamics, **spec}
+    return CounterfactualConfig.parse(spec, "monta.counterfactual")
 
 
 def _moved(state: OvercookedState, agent: int, cell: Pos) -> tuple[Any, ...]:
