@@ -157,6 +157,7 @@ class MonTA(HandoffFallback):
         self._blocked_ticks = 0
         self._plan: CandidateController | None = None
         self._pending: Message | None = None
+        self._pending_candidate: Candidate | None = None
         self._cf_thought: Any = None
         self._cf_last = -(10**9)
 
@@ -418,6 +419,7 @@ class MonTA(HandoffFallback):
                 self.index,
                 self.counterfactual,
                 pending=self._pending,
+                prefer=self._incumbent(),
                 seed=state.timestep,
             )
         thought = self._cf_thought
@@ -428,6 +430,12 @@ class MonTA(HandoffFallback):
         if label is not None:
             self.stats.count("counterfactual_decisions")
             self._adopt(state, label.best)
+
+    def _incumbent(self) -> Candidate | None:
+        """The adaptation under way (the robot's plan, else the human's pending request)."""
+        if self._plan is not None and not self._plan.done:
+            return self._plan.candidate
+        return self._pending_candidate if self._pending is not None else None
 
     def _adopt(self, state: OvercookedState, best: Candidate) -> None:
         """Play ``best`` from now: a robot candidate through its controller, a human one by an
@@ -445,6 +453,7 @@ class MonTA(HandoffFallback):
             if fresh and t - pending.timestep < self.counterfactual.horizon - self.decide_every:
                 return
             self._pending = self.send(best.instruction, kind="instruction", timestep=t, **dict(best.intent))
+            self._pending_candidate = best
         else:
             self._plan = CandidateController(best, t)
             self.send(best.instruction, kind="notice", timestep=t, **dict(best.intent))

@@ -95,18 +95,24 @@ class CounterfactualConfig:
     horizon: int = 40
     partner: PartnerModel = field(default_factory=PartnerModel)
     old_dynamics: bool = False
+    margin: float = 10.0
+    """Ticks of estimated delivery time an adaptation must save over "nothing" at equal reward
+    (simulated partners differ from the real one in their random unsticking: noise)."""
 
     @classmethod
     def parse(cls, spec: Mapping[str, Any] | None, where: str = "counterfactual") -> CounterfactualConfig:
         spec = dict(spec or {})
-        unknown = set(spec) - {"horizon", "partner", "old_dynamics"}
+        unknown = set(spec) - {"horizon", "partner", "old_dynamics", "margin"}
         if unknown:
-            raise UserError(f"{where}: unknown field(s) {', '.join(sorted(unknown))} (known: horizon, partner)")
+            raise UserError(f"{where}: unknown field(s) {', '.join(sorted(unknown))} (known: horizon, partner, margin)")
+        margin = spec.get("margin", 10.0)
+        if not isinstance(margin, (int, float)) or isinstance(margin, bool) or margin < 0:
+            raise UserError(f"{where}.margin: expected a number >= 0, got {margin!r}")
         horizon = spec.get("horizon", 40)
         if not isinstance(horizon, int) or isinstance(horizon, bool) or horizon < 1:
             raise UserError(f"{where}.horizon: expected a whole number >= 1, got {horizon!r}")
         partner = PartnerModel.parse(spec.get("partner", "greedy"), f"{where}.partner")
-        return cls(horizon, partner, bool(spec.get("old_dynamics", False)))
+        return cls(horizon, partner, bool(spec.get("old_dynamics", False)), float(margin))
 
 
 @dataclass(frozen=True)
@@ -329,17 +335,27 @@ def counterfactual_label(
     *,
     pending: Message | None = None,
     only: Sequence[Candidate] | None = None,
+    prefer: Candidate | None = None,
     seed: int = 0,
 ) -> CounterfactualLabel:
-    """Who adapts and how, by simulation: the candidate with the best outcome (ties: the first in
-    :data:`CANDIDATE_KINDS` order). ``only``: simulate these candidates instead of :func:`candidates`."""
+    """Who adapts and how, by simulation: the candidate with the best outcome (ties: ``prefer``,
+    the adaptation already under way, then the first in :data:`CANDIDATE_KINDS` order, so a
+    receding-horizon player does not flip back on a tie); a new adaptation that earns no more
+    reward than "nothing" must save ``config.margin`` ticks of estimated delivery time. ``only``: simulate these candidates
+    instead of :func:`candidates`."""
     config = config or CounterfactualConfig()
     pool = list(only) if only is not None else candidates(layout, state, robot, config)
+    if prefer is not None:
+        pool = [prefer] + [c for c in pool if c != prefer]
     outcomes = tuple(simulate(layout, state, robot, c, config, pending, seed) for c in pool)
     best = outcomes[0]
     for o in outcomes[1:]:
         if o.key > best.key:
             best = o
+    nothing = next((o for o in outcomes if o.candidate.kind == "nothing"), None)
+    small = nothing is not None and best.reward == nothing.reward and nothing.remaining - best.remaining < config.margin
+    if small and best.candidate != prefer:
+        best = nothing  # a new adaptation must save at least ``margin`` ticks
     return CounterfactualLabel(best.candidate, outcomes)
 
 

@@ -1,0 +1,57 @@
+# The upper bound, checked: MonTA with the planning-tool oracle modules (MonTA-oracle, deciding by
+# counterfactual simulation: overcooked_pz/scenarios/counterfactual.py) against every trivial
+# team with the same partner, and the centralized joint planner (policy `joint` in both seats) as
+# each layout's ceiling, on the 22 benchmark kitchens and the 5 classic ones, 10 seeds, paused.
+#
+#   overcooked-pz sweep configs/upper_bounds.yaml --workers 2
+#   overcooked-pz report runs/upper_bounds/results.jsonl --ceiling joint
+#
+# The bound holds on a layout when MonTA-oracle+GA >= max(GA+GA, stay+GA) and MonTA-oracle+IG >=
+# max(GA+GA, stay+GA, GA+stay), each within 5% or 10 points. MonTA-oracle's simulation horizon is
+# 100 ticks, re-decided every 16 ticks; its partner model is the partner it plays with (greedy
+# ignores instructions, instructable follows them). Wall time here: about 25 minutes with
+# --workers 2 (MonTA-oracle episodes take 2-7 s, the others under 2 s).
+name: upper_bounds
+teams:
+  - name: GA+GA
+    partners: [{name: greedy}, {name: greedy}]
+  - name: stay+GA
+    partners: [{name: stay}, {name: greedy}]
+  - name: GA+stay
+    partners: [{name: greedy}, {name: stay}]
+  - name: GA+IG
+    partners: [{name: greedy}, {name: instructable}]
+  - name: stay+IG
+    partners: [{name: stay}, {name: instructable}]
+  - name: MonTA-oracle+GA
+    partners:
+      - name: monta
+        params:
+          monitor: oracle
+          subtask_adapter: oracle
+          path_adapter: oracle
+          allow_oracle: true
+          decide_every: 16
+          counterfactual: {horizon: 100, partner: greedy}
+      - {name: greedy}
+  - name: MonTA-oracle+IG
+    partners:
+      - name: monta
+        params:
+          monitor: oracle
+          subtask_adapter: oracle
+          path_adapter: oracle
+          allow_oracle: true
+          decide_every: 16
+          counterfactual: {horizon: 100, partner: instructable}
+      - {name: instructable}
+  - name: joint
+    partners: [{name: joint}, {name: joint}]
+layouts:
+  names: [cramped_room, asymmetric_advantages, coordination_ring, forced_coordination, counter_circuit_o_1order]
+  fluency: "0.0:1.0"
+seeds: {n: 10}
+clocks:
+  - {mode: paused}
+horizon: 400
+output: runs/upper_bounds/results.jsonl
