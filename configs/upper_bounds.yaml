@@ -55,3 +55,4 @@ clocks:
   - {mode: paused}
 horizon: 400
 output: runs/upper_bounds/results.jsonl
+report: {ceiling: joint}

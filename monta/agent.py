@@ -32,18 +32,22 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from baselines.greedy import GreedyAgent
 from monta.handoff import Detour, Handoff, HandoffFallback, Override, give_way_cell, handoff_counter, partner_intent
 from monta.modules import make
-from overcooked_pz.policy import Message
-from overcooked_pz.scenarios.counterfactual import Candidate, CandidateController, CounterfactualConfig, counterfactual_label
-from overcooked_pz.scenarios.live import standin_goal
-from baselines.greedy import GreedyAgent
 from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning import plan_to_cell
-from overcooked_pz.policy import partner_index
+from overcooked_pz.policy import Message, partner_index
+from overcooked_pz.scenarios.counterfactual import (
+    Candidate,
+    CandidateController,
+    CounterfactualConfig,
+    counterfactual_label,
+)
 from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.scenarios.live import standin_goal
 from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import (
@@ -56,6 +60,10 @@ from overcooked_pz.tasks import (
 
 ORACLE_KINDS = ("oracle",)
 HUMAN_MODELS = ("greedy", "instructed")
+LIVE_HORIZON = 100
+"""MonTA-oracle's default simulation horizon: 40 ticks (the labels' default) is too short to see a
+delivery in the tight kitchens, so the robot flips back to greedy work that deadlocks later
+(measured on monta_19 with a greedy partner, seeds 0-2: 0/40/80 at 40 ticks, 100/100/100 at 100)."""
 
 
 def _is_oracle(spec: Any) -> bool:
@@ -81,8 +89,9 @@ class MonTA(HandoffFallback):
     empty-handed human is asked to adapt to a location; an idle robot on the human's path steps
     off it, counted in ``make_way``). ``counterfactual``: ``auto`` (on with the oracle monitor),
     False, or ``{horizon: 40, partner: {name: instructable, params: {...}}}`` (the
-    :class:`~overcooked_pz.scenarios.counterfactual.CounterfactualConfig`; the partner model
-    defaults to ``instructable``, name ``greedy`` for a partner that ignores instructions);
+    :class:`~overcooked_pz.scenarios.counterfactual.CounterfactualConfig`; the horizon defaults to
+    :data:`LIVE_HORIZON`, the partner model to ``instructable``, name ``greedy`` for a partner
+    that ignores instructions);
     ``decide_every``: ticks between counterfactual decisions. Other keywords go to
     :class:`~baselines.greedy.GreedyAgent`.
     """
@@ -104,7 +113,7 @@ class MonTA(HandoffFallback):
         handoff: bool = True,
         patience: int = 3,
         counterfactual: Any = "auto",
-        decide_every: int = 8,
+        decide_every: int = 16,
         **greedy: Any,
     ) -> None:
         super().__init__(**greedy)
@@ -494,7 +503,7 @@ def _counterfactual_config(spec: Any, monitor: Any, old_dynamics: bool) -> Count
         raise UserError(f"monta.counterfactual: expected auto, true, false or a mapping, got {spec!r}")
     if not _is_oracle(monitor):
         raise UserError("monta.counterfactual: needs the oracle monitor (it is the planning-tool upper bound)")
-    spec = {"partner": "instructable", "old_dynamics": old_dynamics, **spec}
+    spec = {"horizon": LIVE_HORIZON, "partner": "instructable", "old_dynamics": old_dynamics, **spec}
     return CounterfactualConfig.parse(spec, "monta.counterfactual")
 
 

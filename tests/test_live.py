@@ -11,9 +11,7 @@ from overcooked_pz.state import Item, OvercookedState
 from overcooked_pz.tasks import DROP_ITEM, PICKUP_DISH, PICKUP_ONION, POT_INGREDIENT, Subtask
 
 # a one-wide row with a pocket under the robot (3, 2); the pot (3, 0) has one stand cell (3, 1)
-KITCHEN = layout_from_yaml_dict(
-    {"name": "live_row", "grid": "XXXPXXX\nX2 1  X\nXOX XDX\nXXXSXXX"}
-)
+KITCHEN = layout_from_yaml_dict({"name": "live_row", "grid": "XXXPXXX\nX2 1  X\nXOX XDX\nXXXSXXX"})
 POT = Subtask(POT_INGREDIENT, (3, 0))
 DISH = Subtask(PICKUP_DISH, (5, 2))
 ONION = Subtask(PICKUP_ONION, (1, 2))

@@ -57,8 +57,9 @@ def test_registry_knows_monta_and_saa() -> None:
 
 @pytest.mark.parametrize("layout", ["monta_20", "monta_22"])
 def test_oracle_monta_beats_greedy_pairs_where_they_get_stuck(layout: str) -> None:
+    """The planner-label path (counterfactual off): instructions the partner follows."""
     greedy = play(layout, [make_policy("greedy"), make_policy("greedy")])
-    monta = make_policy("monta", **ORACLE)
+    monta = make_policy("monta", **ORACLE, counterfactual=False)
     partner = make_policy("instructable")
     score = play(layout, [monta, partner])
     assert greedy == 0
@@ -67,6 +68,16 @@ def test_oracle_monta_beats_greedy_pairs_where_they_get_stuck(layout: str) -> No
     assert monta.stats.counters["instructions_sent"] > 0
     assert partner.stats.counters["instructions_followed"] > 0
     assert monta.stats.latencies["monitor"]
+
+
+@pytest.mark.parametrize("layout", ["monta_20", "monta_22"])
+def test_counterfactual_oracle_monta_beats_greedy_pairs_where_they_get_stuck(layout: str) -> None:
+    greedy = play(layout, [make_policy("greedy"), make_policy("greedy")])
+    monta = make_policy("monta", **ORACLE)
+    score = play(layout, [monta, make_policy("instructable")])
+    assert greedy == 0
+    assert score > greedy
+    assert monta.stats.counters["adaptations"] > 0
 
 
 def test_monta_in_simulated_real_time_keeps_playing_while_it_thinks() -> None:
@@ -164,3 +175,49 @@ def test_a_module_that_raises_is_a_failure_not_a_crash() -> None:
     assert score > 0
     assert monta.stats.failures
     assert "boom" in monta.stats.failures[0]["failure"]
+
+
+class _CountingMonitor:
+    """A monitor that never adapts and remembers what it was shown."""
+
+    def __init__(self) -> None:
+        self.seen: list[Any] = []
+
+    def assess(self, situation: Any) -> Any:
+        from overcooked_pz.scenarios.modules import MonitorDecision
+
+        self.seen.append(situation)
+        return MonitorDecision(False)
+
+
+def test_robot_without_a_subtask_still_consults_its_monitor() -> None:
+    from overcooked_pz.scenarios.live import standin_goal
+
+    class IdleMonTA(MonTA):
+        def choose_subtask(self, state: Any) -> Any:
+            return None
+
+    monitor = _CountingMonitor()
+    robot = IdleMonTA(monitor=monitor)
+    layout = load_layout("cramped_room")
+    robot.reset(layout, 0, seed=0)
+    state = initial_state(layout)
+    robot.act(state, PausedClock(robot.stats))
+    assert len(monitor.seen) == 1
+    assert monitor.seen[0].goals[0] == standin_goal(layout, state, 0)
+
+
+UPPER = {**ORACLE, "decide_every": 16}
+
+
+@pytest.mark.parametrize(
+    ("layout", "partner", "model"),
+    [("monta_27", "instructable", "instructable"), ("monta_19", "greedy", "greedy")],
+)
+def test_counterfactual_monta_oracle_beats_the_best_trivial_team(layout: str, partner: str, model: str) -> None:
+    trivial = [("greedy", "greedy"), ("stay", partner), ("greedy", "stay")]
+    best = max(play(layout, [make_policy(a), make_policy(b)]) for a, b in trivial)
+    monta = make_policy("monta", **UPPER, counterfactual={"horizon": 100, "partner": model})
+    score = play(layout, [monta, make_policy(partner)])
+    assert score >= best
+    assert monta.stats.counters["counterfactual_decisions"] > 0

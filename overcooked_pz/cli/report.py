@@ -26,6 +26,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--out", default=None, help="report folder (default: 'report' beside results.jsonl, else RESULTS_report)"
     )
+    parser.add_argument(
+        "--ceiling", default=None, metavar="TEAM", help="also report every score as a share of this team's (e.g. joint)"
+    )
     parser.set_defaults(func=run)
 
 
@@ -60,7 +63,8 @@ def run(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
     out = Path(args.out) if args.out else default_report_dir(path)
-    report = write_report(records, out, title=path.parent.name if path.stem == "results" else path.stem)
+    title = path.parent.name if path.stem == "results" else path.stem
+    report = write_report(records, out, title=title, ceiling=args.ceiling)
     print(report.table)
     print()
     print("wrote " + ", ".join(str(f) for f in report.files))

@@ -39,7 +39,7 @@ from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
 from overcooked_pz.yaml_io import read_yaml
 
-TOP_LEVEL = ("name", "teams", "layouts", "seeds", "clocks", "horizon", "old_dynamics", "record", "output", "ray")
+TOP_LEVEL = ("name", "teams", "layouts", "seeds", "clocks", "horizon", "old_dynamics", "record", "output", "ray", "report")
 
 
 # ----------------------------------------------------------------------------- policies
@@ -116,6 +116,8 @@ class SweepConfig:
     ray_address: str | None = None
     fluency: Mapping[str, float | None] = field(default_factory=dict)
     """Teaming fluency of each layout (``None`` where it cannot be computed)."""
+    ceiling: str | None = None
+    """``report: {ceiling: TEAM}``: the team every score is also reported as a share of."""
 
     def to_config(self) -> dict[str, Any]:
         """The resolved config as plain data (what the hash and ``--dry-run`` listings show)."""
@@ -194,7 +196,21 @@ def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
         output=_string(data.get("output", f"runs/{name}/results.jsonl"), "output"),
         ray_address=parse_ray(data.get("ray")),
         fluency={n: layout_fluency(n) for n in layouts},
+        ceiling=parse_report(data.get("report"), teams),
     )
+
+
+def parse_report(data: Any, teams: Sequence[TeamSpec]) -> str | None:
+    """``report: {ceiling: TEAM}`` (a team of the sweep), or nothing."""
+    if data is None:
+        return None
+    if not isinstance(data, Mapping) or set(data) - {"ceiling"}:
+        raise UserError(f"report: expected {{ceiling: TEAM}}, got {data!r}")
+    ceiling = data.get("ceiling")
+    names = [t.name for t in teams]
+    if ceiling is not None and ceiling not in names:
+        raise UserError(f"report.ceiling: {ceiling!r} is not a team of this sweep (teams: {', '.join(names)})")
+    return ceiling
 
 
 def _positive_int(value: Any, where: str) -> int:

@@ -292,6 +292,31 @@ def plot_latency_histograms(records: Sequence[Mapping[str, Any]], path: Path) ->
     return path
 
 
+def share_table(cells: Sequence[Cell], ceiling: str) -> str:
+    """Every team's mean score as a percentage of the ``ceiling`` team's on the same layout (and
+    clock), one row per layout, with each team's mean share over the layouts where the ceiling
+    scores; ``-`` where the ceiling scores 0."""
+    layouts = layout_order(cells)
+    rows = row_labels(cells)
+    if ceiling not in {t for t, _ in rows}:
+        raise UserError(f"ceiling: no team named {ceiling!r} in the results (teams: {', '.join(t for t, _ in rows)})")
+    several_clocks = len({c for _, c in rows}) > 1
+    by_key = {(c.team, c.clock, c.layout): c for c in cells}
+    shares: dict[tuple[str, str], list[float]] = defaultdict(list)
+
+    def value(team: str, clock: str, layout: str) -> str:
+        c, top = by_key.get((team, clock, layout)), by_key.get((ceiling, clock, layout))
+        if c is None or top is None or top.mean <= 0:
+            return "-"
+        shares[(team, clock)].append(100 * c.mean / top.mean)
+        return f"{100 * c.mean / top.mean:.0f}%"
+
+    header = ["layout", *(f"{t} [{c}]" if several_clocks else t for t, c in rows)]
+    body = [[n, *(value(t, c, n) for t, c in rows)] for n in layouts]
+    body.append(["mean share", *(f"{_mean(shares[r]):.0f}%" if shares[r] else "-" for r in rows)])
+    return markdown_table(header, body, [False] + [True] * len(rows))
+
+
 def default_report_dir(results: str | Path) -> Path:
     """``runs/NAME/results.jsonl`` -> ``runs/NAME/report``; ``x/foo.jsonl`` -> ``x/foo_report``."""
     results = Path(results)
@@ -306,8 +331,11 @@ class Report:
     files: tuple[Path, ...]
 
 
-def write_report(records: Sequence[Mapping[str, Any]], out_dir: str | Path, title: str = "Results") -> Report:
-    """report.md, summary.csv, score_vs_fluency.png and latency_hist.png (when there are latencies)."""
+def write_report(
+    records: Sequence[Mapping[str, Any]], out_dir: str | Path, title: str = "Results", ceiling: str | None = None
+) -> Report:
+    """report.md, summary.csv, score_vs_fluency.png and latency_hist.png (when there are latencies);
+    with ``ceiling`` (a team) also the "share of <ceiling>" table."""
     if not records:
         raise UserError("no records to report")
     out = Path(out_dir)
@@ -322,6 +350,9 @@ def write_report(records: Sequence[Mapping[str, Any]], out_dir: str | Path, titl
         "layouts by teaming fluency (in brackets), most fluent first."
     )
     table = f"{caption}\n\n{score_table(cells)}"
+    if ceiling is not None:
+        table += f"\n\nShare of {ceiling}: each team's mean score as a percentage of {ceiling}'s on the layout.\n\n"
+        table += share_table(cells, ceiling)
     files = [out / "report.md", write_csv(cells, out / "summary.csv")]
     plots = [
         plot_score_vs_fluency(cells, out / "score_vs_fluency.png"),

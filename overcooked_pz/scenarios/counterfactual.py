@@ -264,16 +264,26 @@ def candidates(
     human_route = _route(layout, state, human, config.old_dynamics)
     for kind in ("robot_park", "robot_give_way"):
         for cell in pocket_cells(layout, state, robot, human_route, POCKETS):
-            out.append(Candidate(kind, cell, None, oracle.path_instruction("robot", cell), oracle.path_intent("robot", cell)))
+            out.append(
+                Candidate(kind, cell, None, oracle.path_instruction("robot", cell), oracle.path_intent("robot", cell))
+            )
     if config.partner.follows_instructions:
         robot_route = _route(layout, state, robot, config.old_dynamics)
         for cell in pocket_cells(layout, state, human, robot_route, 1):
             out.append(
-                Candidate("human_give_way", cell, None, oracle.path_instruction("human", cell), oracle.path_intent("human", cell))
+                Candidate(
+                    "human_give_way",
+                    cell,
+                    None,
+                    oracle.path_instruction("human", cell),
+                    oracle.path_intent("human", cell),
+                )
             )
     mine = greedy_subtask(layout, state, robot, config.old_dynamics)
     me = state.players[robot]
-    others = [s for s in valid_subtasks(layout, state, robot, config.old_dynamics) if s != mine and s.target is not None]
+    others = [
+        s for s in valid_subtasks(layout, state, robot, config.old_dynamics) if s != mine and s.target is not None
+    ]
     others.sort(key=lambda s: (interact_cost(layout, me, s.target), s.sort_key))
     for s in others[:SUBTASKS]:
         text = oracle.subtask_instruction("robot", s, me.held)
@@ -359,7 +369,50 @@ def counterfactual_label(
     return CounterfactualLabel(best.candidate, outcomes)
 
 
+# ------------------------------------------------------------------ against the planner's label
+
+
+@dataclass(frozen=True)
+class Agreement:
+    """The planner oracle's label of a situation beside the counterfactual one. They agree when
+    the same side adapts (the planner's ``both`` agrees with either side) or neither adapts."""
+
+    planner: str
+    planner_who: str
+    counterfactual: CounterfactualLabel
+
+    @property
+    def agree(self) -> bool:
+        cf = self.counterfactual.who
+        if self.planner_who == "both":
+            return cf in ("self", "other")
+        return cf == self.planner_who
+
+    def to_dict(self) -> dict[str, Any]:
+        """The combined label: the planner's type where both agree, else the counterfactual's."""
+        best = self.counterfactual.best
+        return {
+            "type": self.planner if self.agree else f"counterfactual_{self.counterfactual.who}",
+            "agree": self.agree,
+            "planner_type": self.planner,
+            "counterfactual": str(best),
+            "who": self.planner_who if self.agree else self.counterfactual.who,
+            "instruction": best.instruction,
+            "intent": dict(best.intent),
+        }
+
+
+def compare_with_planner(situation: Any, config: CounterfactualConfig | None = None) -> Agreement:
+    """Label a :class:`~overcooked_pz.scenarios.frame.Situation` both ways (the label a harvested
+    live moment gets: keep the planner's where both agree)."""
+    planned = oracle.label(situation, with_cbs=False)
+    who = "none" if planned.conflict is None else (planned.who or "none")
+    cf = counterfactual_label(situation.layout, situation.state, situation.robot, config)
+    return Agreement(planned.type, who, cf)
+
+
 __all__ = [
+    "Agreement",
     "CANDIDATE_KINDS",
     "Candidate",
     "CandidateController",
@@ -368,6 +421,7 @@ __all__ = [
     "Outcome",
     "PartnerModel",
     "candidates",
+    "compare_with_planner",
     "counterfactual_label",
     "pocket_cells",
     "simulate",

@@ -65,7 +65,9 @@ def _who(agent: int, robot: int) -> str:
     return "robot" if agent == robot else "human"
 
 
-def _step_aside(layout: Layout, state: OvercookedState, kind: str, culprit: int, robot: int, avoid: frozenset[Pos]) -> LiveLabel | None:
+def _step_aside(
+    layout: Layout, state: OvercookedState, kind: str, culprit: int, robot: int, avoid: frozenset[Pos]
+) -> LiveLabel | None:
     cells = pocket_cells(layout, state, culprit, avoid, 1)
     if not cells:
         return None
@@ -73,7 +75,9 @@ def _step_aside(layout: Layout, state: OvercookedState, kind: str, culprit: int,
     return LiveLabel(kind, culprit, who, cells[0], None, oracle.path_instruction(who, cells[0]))  # type: ignore[arg-type]
 
 
-def _route(layout: Layout, state: OvercookedState, agent: int, goals: tuple[Subtask | None, Subtask | None]) -> frozenset[Pos]:
+def _route(
+    layout: Layout, state: OvercookedState, agent: int, goals: tuple[Subtask | None, Subtask | None]
+) -> frozenset[Pos]:
     goal = goals[agent]
     plan = None if goal is None else greedy_plan(layout, state, agent, goal)
     return frozenset(plan.cells) if plan is not None else frozenset({state.players[agent].position})
@@ -126,7 +130,9 @@ def live_situations(
     return out
 
 
-def _idle(layout: Layout, state: OvercookedState, robot: int, goals: tuple[Subtask | None, Subtask | None]) -> list[LiveLabel]:
+def _idle(
+    layout: Layout, state: OvercookedState, robot: int, goals: tuple[Subtask | None, Subtask | None]
+) -> list[LiveLabel]:
     """An idle robot: step into a pocket when it is on the human's way, else take its cheapest job."""
     route = _route(layout, state, 1 - robot, goals)
     if state.players[robot].position in route:
