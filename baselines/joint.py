@@ -13,6 +13,13 @@ player ever waits on the other by accident. Each tick it
 2. replans the two paths with CBS from where the players stand, and plays its own player's
    next step: a move, a wait, a turn towards the target, or the interact.
 
+With ``check_horizon`` (default 400, 0 = off), before the first move both seats play the whole
+team forward through the rules, :func:`~overcooked_pz.rules.step`, for that many ticks: the joint
+plan and the trivial teams (both greedy; one standing still while the other works greedily, each
+way round), the greedy seats seeded as the runner seeds players. The team then plays the
+strategy that scored most (ties keep the joint plan), so the ceiling is never below a trivial
+team on the same seed over the checked horizon.
+
 Both seats run this same deterministic computation on the same states, so they agree without
 talking (CBS is bounded by expanded nodes, never by wall time, for that reason). Use it in
 both seats: ``partners: [{name: joint}, {name: joint}]``.
@@ -20,18 +27,22 @@ both seats: ``partners: [{name: joint}, {name: joint}]``.
 
 from __future__ import annotations
 
+import json
 import math
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
-from baselines.greedy import waiting_cells
+from baselines.greedy import GreedyAgent, waiting_cells
+from baselines.simple import StayAgent
 from overcooked_pz.constants import ACTION_INTERACT, ACTION_STAY, DIRECTION_ACTION, DIRECTIONS, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import distances
 from overcooked_pz.planning.cbs import NoPlanError, cbs
 from overcooked_pz.policy import Policy
+from overcooked_pz.rules import step
 from overcooked_pz.state import OvercookedState, Soup
 from overcooked_pz.tasks import (
     DROP_ITEM,
@@ -259,20 +270,111 @@ def next_action(paths_of: PathCache, state: OvercookedState, plan: JointPlan, ag
     return DIRECTION_ACTION[facing]
 
 
+STRATEGIES: tuple[tuple[str, str], ...] = (
+    ("joint", "joint"),
+    ("greedy", "greedy"),
+    ("stay", "greedy"),
+    ("greedy", "stay"),
+)
+"""The team strategies the rollout check compares, in tie-break order (the joint plan first)."""
+
+
+@dataclass(frozen=True)
+class Rollout:
+    """A team strategy played forward: the states met and the joint actions taken, and the score."""
+
+    strategy: tuple[str, str]
+    states: tuple[OvercookedState, ...]
+    actions: tuple[tuple[int, ...], ...]
+    score: float
+
+
+def _seat(layout: Layout, name: str, index: int, base_seed: int, candidates: int, old_dynamics: bool) -> Policy:
+    if name == "joint":
+        policy: Policy = JointPlanner(candidates, old_dynamics, check_horizon=0)
+    elif name == "greedy":
+        policy = GreedyAgent(old_dynamics=old_dynamics)
+    else:
+        policy = StayAgent()
+    policy.reset(layout, index, base_seed + index)
+    return policy
+
+
+_ROLLOUTS: OrderedDict[tuple[Any, ...], tuple[Layout, Rollout]] = OrderedDict()
+"""The last few rollout checks, so the second seat reuses the first seat's (an episode cache)."""
+
+
+def _best_rollout(
+    layout: Layout,
+    key: str,
+    state: OvercookedState,
+    base_seed: int,
+    candidates: int,
+    old_dynamics: bool,
+    horizon: int,
+) -> Rollout:
+    """:func:`_rollouts`, shared by the two seats of one episode (keyed by layout and state)."""
+    cache_key = (id(layout), key, base_seed, candidates, old_dynamics, horizon)
+    hit = _ROLLOUTS.get(cache_key)
+    if hit is not None and hit[0] is layout:
+        return hit[1]
+    rollout = _rollouts(layout, state, base_seed, candidates, old_dynamics, horizon)
+    _ROLLOUTS[cache_key] = (layout, rollout)
+    while len(_ROLLOUTS) > 4:
+        _ROLLOUTS.popitem(last=False)
+    return rollout
+
+
+def _rollouts(
+    layout: Layout,
+    state: OvercookedState,
+    base_seed: int,
+    candidates: int,
+    old_dynamics: bool,
+    horizon: int,
+) -> Rollout:
+    """Every strategy of :data:`STRATEGIES` played ``horizon`` ticks from ``state``: the best
+    (ties: the earliest)."""
+    best: Rollout | None = None
+    for strategy in STRATEGIES:
+        seats = [_seat(layout, name, i, base_seed, candidates, old_dynamics) for i, name in enumerate(strategy)]
+        s, score = state, 0.0
+        states, actions = [], []
+        for _ in range(horizon):
+            joint = tuple(p.act(s, None) for p in seats)
+            states.append(s)
+            actions.append(joint)
+            s, info = step(layout, s, joint, old_dynamics=old_dynamics, with_events=False)
+            score += sum(info.sparse_by_agent)
+        if best is None or score > best.score:
+            best = Rollout(strategy, tuple(states), tuple(actions), score)
+    assert best is not None
+    return best
+
+
 class JointPlanner(Policy):
     """One seat of the centralized joint-planner team (put it in both seats).
 
     ``candidates``: how many feasible pairs of subtasks to compare by estimate plus joint delay.
+    ``check_horizon``: ticks of the rollout check against the trivial teams (0: off).
     """
 
     name = "joint"
 
-    def __init__(self, candidates: int = 6, old_dynamics: bool = False) -> None:
+    def __init__(self, candidates: int = 6, old_dynamics: bool = False, check_horizon: int = 400) -> None:
         super().__init__()
         if int(candidates) < 1:
             raise ValueError(f"joint: candidates must be at least 1, got {candidates!r}")
+        if int(check_horizon) < 0:
+            raise ValueError(f"joint: check_horizon must be >= 0, got {check_horizon!r}")
         self.candidates = int(candidates)
         self.old_dynamics = bool(old_dynamics)
+        self.check_horizon = int(check_horizon)
+        self.strategy: tuple[str, str] | None = None
+        self._delegate: Policy | None = None
+        self._rollout: Rollout | None = None
+        self._tick = 0
+        self._base_seed = 0
         self._plan: JointPlan | None = None
         self._signature: tuple[Any, ...] | None = None
         self._paths: PathCache | None = None
@@ -282,9 +384,24 @@ class JointPlanner(Policy):
         self._plan = None
         self._signature = None
         self._paths = PathCache(layout)
+        self.strategy = None
+        self._delegate = None
+        self._rollout = None
+        self._tick = 0
+        self._base_seed = 0 if seed is None else seed - index  # the runner seeds player i with base + i
 
     def act(self, state: OvercookedState, clock: Any) -> int:
         assert self.layout is not None and self._paths is not None
+        if self.strategy is None:
+            self.strategy = self._check(state) if self.check_horizon else STRATEGIES[0]
+            if self.strategy != STRATEGIES[0]:
+                self.stats.count("trivial_strategy")
+                self._delegate = self._seat(self.strategy[self.index], self.index)
+        replayed = self._replayed(state)
+        if replayed is not None:
+            return replayed
+        if self._delegate is not None:
+            return self._delegate.act(state, clock)
         signature = task_signature(state)
         if (
             self._plan is None
@@ -295,3 +412,28 @@ class JointPlanner(Policy):
             self._signature = signature
             self.stats.count("assignments")
         return next_action(self._paths, state, self._plan, self.index)
+
+    def _seat(self, name: str, index: int) -> Policy:
+        """A fresh player of a strategy's seat, seeded as the runner seeds that seat."""
+        assert self.layout is not None
+        return _seat(self.layout, name, index, self._base_seed, self.candidates, self.old_dynamics)
+
+    def _check(self, state: OvercookedState) -> tuple[str, str]:
+        """The strategy whose rollout from ``state`` scores most (ties: the earliest); its
+        rollout is kept and replayed while the game follows it (both seats share one rollout)."""
+        assert self.layout is not None
+        key = json.dumps(state.to_dict(), sort_keys=True, default=str)
+        rollout = _best_rollout(
+            self.layout, key, state, self._base_seed, self.candidates, self.old_dynamics, self.check_horizon
+        )
+        self._rollout, self._tick = rollout, 0
+        return rollout.strategy
+
+    def _replayed(self, state: OvercookedState) -> int | None:
+        """The rollout's action for this seat while the game is still on the rollout, else None."""
+        rollout = self._rollout
+        if rollout is None or self._tick >= len(rollout.actions) or rollout.states[self._tick] != state:
+            self._rollout = None
+            return None
+        self._tick += 1
+        return rollout.actions[self._tick - 1][self.index]

@@ -16,7 +16,7 @@ from pathlib import Path
 from overcooked_pz.errors import UserError
 from overcooked_pz.scenarios.counterfactual import CounterfactualConfig, compare_with_planner
 from overcooked_pz.scenarios.frame import load_frames
-from overcooked_pz.stats import wilson_interval
+from overcooked_pz.scenarios.metrics import wilson
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -36,7 +36,7 @@ def main(argv: list[str] | None = None) -> int:
                 rows.append((frame, compare_with_planner(frame.situation(), config)))
             print(file=sys.stderr)
             agree = sum(a.agree for _, a in rows)
-            low, high = wilson_interval(agree, len(rows))
+            low, high = wilson(agree, len(rows)) or (0.0, 0.0)
             print(
                 f"{path}: agree {agree}/{len(rows)} = {100 * agree / max(1, len(rows)):.0f}% [95% {100 * low:.0f}-{100 * high:.0f}]"
             )
