@@ -33,6 +33,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from baselines.greedy import GreedyAgent
+from baselines.joint import task_signature
 from monta.handoff import Detour, Handoff, HandoffFallback, Override, give_way_cell, handoff_counter, partner_intent
 from monta.modules import make
 from overcooked_pz.constants import ACTION_STAY, Pos
@@ -47,7 +48,7 @@ from overcooked_pz.scenarios.counterfactual import (
     counterfactual_label,
 )
 from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.live import standin_goal
+from overcooked_pz.scenarios.live import live_situations, standin_goal
 from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import (
@@ -169,6 +170,8 @@ class MonTA(HandoffFallback):
         self._pending_candidate: Candidate | None = None
         self._cf_thought: Any = None
         self._cf_last = -(10**9)
+        self._signature: Any = None
+        self._progress_tick = 0
 
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         super().reset(layout, index, seed)
@@ -418,7 +421,9 @@ class MonTA(HandoffFallback):
         assert self.layout is not None and self.counterfactual is not None
         if self._pending is not None and state.timestep - self._pending.timestep > self.counterfactual.horizon:
             self._pending = None
-        if self._cf_thought is None and state.timestep - self._cf_last >= self.decide_every:
+        self._track_stall(state)
+        due = state.timestep - self._cf_last >= self.decide_every
+        if self._cf_thought is None and due and self._in_trouble(state):
             self._cf_last = state.timestep
             self._cf_thought = self._think(
                 "monitor",
@@ -439,6 +444,22 @@ class MonTA(HandoffFallback):
         if label is not None:
             self.stats.count("counterfactual_decisions")
             self._adopt(state, label.best)
+
+    def _track_stall(self, state: OvercookedState) -> None:
+        signature = task_signature(state)
+        if signature != self._signature:
+            self._signature, self._progress_tick = signature, state.timestep
+
+    def _in_trouble(self, state: OvercookedState) -> bool:
+        """Whether a decision is worth its simulations: the first tick, an adaptation under way,
+        a live situation (:func:`~overcooked_pz.scenarios.live.live_situations`, the stall counted
+        from the last change of the task state) or an idle agent."""
+        assert self.layout is not None
+        if self._cf_last < 0 or self._incumbent() is not None:
+            return True
+        goals = [greedy_subtask(self.layout, state, i, self.old_dynamics) for i in range(2)]
+        stalled = state.timestep - self._progress_tick
+        return None in goals or bool(live_situations(self.layout, state, self.index, tuple(goals), stalled))
 
     def _incumbent(self) -> Candidate | None:
         """The adaptation under way (the robot's plan, else the human's pending request)."""

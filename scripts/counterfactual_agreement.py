@@ -33,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
             rows = []
             for i, frame in enumerate(frames, 1):
                 print(f"\\r{path}: {i}/{len(frames)} frames", end="", file=sys.stderr, flush=True)
-                rows.append((frame, compare_with_planner(frame.situation(), config)))
+                rows.append((frame, compare_with_planner(frame.situation, config)))
             print(file=sys.stderr)
             agree = sum(a.agree for _, a in rows)
             low, high = wilson(agree, len(rows)) or (0.0, 0.0)

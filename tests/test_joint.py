@@ -67,3 +67,21 @@ def test_parking_starts_at_the_players_own_cell_and_stays_in_its_region() -> Non
 def test_joint_planner_rejects_a_non_positive_candidate_count() -> None:
     with pytest.raises(ValueError, match="candidates must be at least 1"):
         JointPlanner(candidates=0)
+
+
+def test_rollout_check_keeps_the_ceiling_above_every_trivial_team() -> None:
+    """monta_22: the joint plan alone scored 0 where a robot standing still lets GA score 80."""
+    trivial = max(play("monta_22", pair)[0] for pair in (("greedy", "greedy"), ("stay", "greedy"), ("greedy", "stay")))
+    joint, _ = play("monta_22", ("joint", "joint"))
+    assert trivial == 80
+    assert joint >= trivial
+
+
+def test_without_the_check_the_joint_plan_plays_alone() -> None:
+    layout = overcooked_pz.load_layout("cramped_room")
+    seat = JointPlanner(check_horizon=0)
+    seat.reset(layout, 0, seed=0)
+    env = overcooked_pz.parallel_env(layout="cramped_room")
+    env.reset(seed=0)
+    seat.act(env.unwrapped.state, None)
+    assert seat.strategy == ("joint", "joint")
