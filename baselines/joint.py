@@ -304,47 +304,45 @@ _ROLLOUTS: OrderedDict[tuple[Any, ...], tuple[Layout, Rollout]] = OrderedDict()
 """The last few rollout checks, so the second seat reuses the first seat's (an episode cache)."""
 
 
-def _best_rollout(
-    layout: Layout,
-    key: str,
-    state: OvercookedState,
-    base_seed: int,
-    candidates: int,
-    old_dynamics: bool,
-    horizon: int,
-) -> Rollout:
+@dataclass(frozen=True)
+class CheckSpec:
+    """What a rollout check depends on besides the layout and state."""
+
+    base_seed: int
+    candidates: int
+    old_dynamics: bool
+    horizon: int
+
+
+def _best_rollout(layout: Layout, key: str, state: OvercookedState, spec: CheckSpec) -> Rollout:
     """:func:`_rollouts`, shared by the two seats of one episode (keyed by layout and state)."""
-    cache_key = (id(layout), key, base_seed, candidates, old_dynamics, horizon)
+    cache_key = (id(layout), key, spec)
     hit = _ROLLOUTS.get(cache_key)
     if hit is not None and hit[0] is layout:
         return hit[1]
-    rollout = _rollouts(layout, state, base_seed, candidates, old_dynamics, horizon)
+    rollout = _rollouts(layout, state, spec)
     _ROLLOUTS[cache_key] = (layout, rollout)
     while len(_ROLLOUTS) > 4:
         _ROLLOUTS.popitem(last=False)
     return rollout
 
 
-def _rollouts(
-    layout: Layout,
-    state: OvercookedState,
-    base_seed: int,
-    candidates: int,
-    old_dynamics: bool,
-    horizon: int,
-) -> Rollout:
+def _rollouts(layout: Layout, state: OvercookedState, spec: CheckSpec) -> Rollout:
     """Every strategy of :data:`STRATEGIES` played ``horizon`` ticks from ``state``: the best
     (ties: the earliest)."""
     best: Rollout | None = None
     for strategy in STRATEGIES:
-        seats = [_seat(layout, name, i, base_seed, candidates, old_dynamics) for i, name in enumerate(strategy)]
+        seats = [
+            _seat(layout, name, i, spec.base_seed, spec.candidates, spec.old_dynamics)
+            for i, name in enumerate(strategy)
+        ]
         s, score = state, 0.0
         states, actions = [], []
-        for _ in range(horizon):
+        for _ in range(spec.horizon):
             joint = tuple(p.act(s, None) for p in seats)
             states.append(s)
             actions.append(joint)
-            s, info = step(layout, s, joint, old_dynamics=old_dynamics, with_events=False)
+            s, info = step(layout, s, joint, old_dynamics=spec.old_dynamics, with_events=False)
             score += sum(info.sparse_by_agent)
         if best is None or score > best.score:
             best = Rollout(strategy, tuple(states), tuple(actions), score)
@@ -423,9 +421,8 @@ class JointPlanner(Policy):
         rollout is kept and replayed while the game follows it (both seats share one rollout)."""
         assert self.layout is not None
         key = json.dumps(state.to_dict(), sort_keys=True, default=str)
-        rollout = _best_rollout(
-            self.layout, key, state, self._base_seed, self.candidates, self.old_dynamics, self.check_horizon
-        )
+        spec = CheckSpec(self._base_seed, self.candidates, self.old_dynamics, self.check_horizon)
+        rollout = _best_rollout(self.layout, key, state, spec)
         self._rollout, self._tick = rollout, 0
         return rollout.strategy
 

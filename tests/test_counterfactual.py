@@ -46,7 +46,9 @@ def test_an_instructable_partner_can_be_asked_to_wait_or_give_way() -> None:
 
 def test_monta_27_asks_the_instructable_human_to_wait() -> None:
     layout = load_layout("monta_27")
-    label = counterfactual_label(layout, initial_state(layout), 0, CounterfactualConfig(100, PartnerModel("instructable")))
+    label = counterfactual_label(
+        layout, initial_state(layout), 0, CounterfactualConfig(100, PartnerModel("instructable"))
+    )
     assert label.best.kind == "human_wait"
     assert label.best.instruction == "Could you wait where you are for a moment?"
 

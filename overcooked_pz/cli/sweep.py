@@ -97,7 +97,8 @@ def run(args: argparse.Namespace) -> int:
         return 0
     keys = {spec.key for spec in episodes(config)}
     records = [r for r in load_records(output) if record_key(r) in keys]
-    report = write_report(records, args.report_dir or default_report_dir(output), title=config.name, ceiling=config.ceiling)
+    out_dir = args.report_dir or default_report_dir(output)
+    report = write_report(records, out_dir, title=config.name, ceiling=config.ceiling)
     print()
     print(report.table)
     print()

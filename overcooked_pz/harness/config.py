@@ -39,7 +39,8 @@ from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
 from overcooked_pz.yaml_io import read_yaml
 
-TOP_LEVEL = ("name", "teams", "layouts", "seeds", "clocks", "horizon", "old_dynamics", "record", "output", "ray", "report")
+TOP_LEVEL = ("name", "teams", "layouts", "seeds", "clocks", "horizon", "old_dynamics", "record", "output", "ray")
+TOP_LEVEL += ("report",)
 
 
 # ----------------------------------------------------------------------------- policies
