@@ -33,22 +33,16 @@ from collections.abc import Mapping
 from typing import Any
 
 from baselines.greedy import GreedyAgent
-from baselines.joint import task_signature
+from monta.counterfactual_play import LIVE_HORIZON, CounterfactualPlay, counterfactual_config
 from monta.handoff import Detour, Handoff, HandoffFallback, Override, give_way_cell, handoff_counter, partner_intent
 from monta.modules import make
 from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning import plan_to_cell
-from overcooked_pz.policy import Message, partner_index
-from overcooked_pz.scenarios.counterfactual import (
-    Candidate,
-    CandidateController,
-    CounterfactualConfig,
-    counterfactual_label,
-)
+from overcooked_pz.policy import partner_index
 from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.live import live_situations, standin_goal
+from overcooked_pz.scenarios.live import standin_goal
 from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import (
@@ -61,10 +55,6 @@ from overcooked_pz.tasks import (
 
 ORACLE_KINDS = ("oracle",)
 HUMAN_MODELS = ("greedy", "instructed")
-LIVE_HORIZON = 100
-"""MonTA-oracle's default simulation horizon: 40 ticks (the labels' default) is too short to see a
-delivery in the tight kitchens, so the robot flips back to greedy work that deadlocks later
-(measured on monta_19 with a greedy partner, seeds 0-2: 0/40/80 at 40 ticks, 100/100/100 at 100)."""
 
 
 def _is_oracle(spec: Any) -> bool:
@@ -72,7 +62,7 @@ def _is_oracle(spec: Any) -> bool:
     return isinstance(kind, str) and kind in ORACLE_KINDS
 
 
-class MonTA(HandoffFallback):
+class MonTA(CounterfactualPlay, HandoffFallback):
     """Monitor-then-Adapt (see the module docstring).
 
     ``monitor``, ``subtask_adapter``, ``path_adapter``: module config entries (e.g. ``{kind:
@@ -138,7 +128,7 @@ class MonTA(HandoffFallback):
         if decide_every < 1:
             raise UserError(f"monta.decide_every: expected a whole number >= 1, got {decide_every!r}")
         self.decide_every = decide_every
-        self.counterfactual = _counterfactual_config(counterfactual, monitor, self.old_dynamics)
+        self.counterfactual = counterfactual_config(counterfactual, _is_oracle(monitor), self.old_dynamics)
         self._modules: dict[str, Any] | None = None
         self._init_monta()
 
@@ -165,13 +155,7 @@ class MonTA(HandoffFallback):
         self._clock: Any = None
         self._handoff: Handoff | None = None
         self._blocked_ticks = 0
-        self._plan: CandidateController | None = None
-        self._pending: Message | None = None
-        self._pending_candidate: Candidate | None = None
-        self._cf_thought: Any = None
-        self._cf_last = -(10**9)
-        self._signature: Any = None
-        self._progress_tick = 0
+        self._init_counterfactual()
 
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         super().reset(layout, index, seed)
@@ -413,91 +397,12 @@ class MonTA(HandoffFallback):
         self.send(proposal.instruction, kind="notice", timestep=state.timestep, **intent)
         return True
 
-    # -------------------------------------------------------------- counterfactual decisions
-
-    def _counterfactual_step(self, state: OvercookedState) -> None:
-        """Every ``decide_every`` ticks ask the counterfactual oracle (through the clock, as the
-        monitor) and switch to its best candidate when it lands."""
-        assert self.layout is not None and self.counterfactual is not None
-        if self._pending is not None and state.timestep - self._pending.timestep > self.counterfactual.horizon:
-            self._pending = None
-        self._track_stall(state)
-        due = state.timestep - self._cf_last >= self.decide_every
-        if self._cf_thought is None and due and self._in_trouble(state):
-            self._cf_last = state.timestep
-            self._cf_thought = self._think(
-                "monitor",
-                counterfactual_label,
-                self.layout,
-                state,
-                self.index,
-                self.counterfactual,
-                pending=self._pending,
-                prefer=self._incumbent(),
-                seed=state.timestep,
-            )
-        thought = self._cf_thought
-        if thought is None or not thought.ready:
-            return
-        self._cf_thought = None
-        label = self._result(thought, "monitor", state)
-        if label is not None:
-            self.stats.count("counterfactual_decisions")
-            self._adopt(state, label.best)
-
-    def _track_stall(self, state: OvercookedState) -> None:
-        signature = task_signature(state)
-        if signature != self._signature:
-            self._signature, self._progress_tick = signature, state.timestep
-
-    def _in_trouble(self, state: OvercookedState) -> bool:
-        """Whether a decision is worth its simulations: the first tick, an adaptation under way,
-        a live situation (:func:`~overcooked_pz.scenarios.live.live_situations`, the stall counted
-        from the last change of the task state) or an idle agent."""
-        assert self.layout is not None
-        if self._cf_last < 0 or self._incumbent() is not None:
-            return True
-        goals = [greedy_subtask(self.layout, state, i, self.old_dynamics) for i in range(2)]
-        stalled = state.timestep - self._progress_tick
-        return None in goals or bool(live_situations(self.layout, state, self.index, tuple(goals), stalled))
-
-    def _incumbent(self) -> Candidate | None:
-        """The adaptation under way (the robot's plan, else the human's pending request)."""
-        if self._plan is not None and not self._plan.done:
-            return self._plan.candidate
-        return self._pending_candidate if self._pending is not None else None
-
-    def _adopt(self, state: OvercookedState, best: Candidate) -> None:
-        """Play ``best`` from now: a robot candidate through its controller, a human one by an
-        instruction (a wait is renewed before it runs out)."""
-        assert self.counterfactual is not None
-        current = None if self._plan is None or self._plan.done else self._plan.candidate
-        if best.adapting != "robot":
-            self._plan = None
-        if best.adapting is None or best == current:
-            return
-        t = state.timestep
-        if best.adapting == "human":
-            pending = self._pending
-            fresh = pending is not None and pending.intent == dict(best.intent)
-            if fresh and t - pending.timestep < self.counterfactual.horizon - self.decide_every:
-                return
-            self._pending = self.send(best.instruction, kind="instruction", timestep=t, **dict(best.intent))
-            self._pending_candidate = best
-        else:
-            self._plan = CandidateController(best, t)
-            self.send(best.instruction, kind="notice", timestep=t, **dict(best.intent))
-        self.stats.count("adaptations")
-        self.stats.count("subtask_adaptations" if best.kind == "robot_subtask" else "path_adaptations")
-
     # -------------------------------------------------------------- motion
 
     def _act(self, state: OvercookedState) -> int:
-        if self._plan is not None:
-            assert self.layout is not None
-            action = self._plan.action(self.layout, state, self.index)
-            if action is not None:
-                return action
+        action = self._planned_action(state)
+        if action is not None:
+            return action
         detour = self._detour
         if detour is not None:
             me = state.players[self.index].position
@@ -514,20 +419,6 @@ class MonTA(HandoffFallback):
         return super()._act(state)
 
 
-def _counterfactual_config(spec: Any, monitor: Any, old_dynamics: bool) -> CounterfactualConfig | None:
-    """The counterfactual oracle's settings: ``auto`` means on with the oracle monitor only."""
-    if spec is False or spec is None or (spec == "auto" and not _is_oracle(monitor)):
-        return None
-    if spec is True or spec == "auto":
-        spec = {}
-    if not isinstance(spec, Mapping):
-        raise UserError(f"monta.counterfactual: expected auto, true, false or a mapping, got {spec!r}")
-    if not _is_oracle(monitor):
-        raise UserError("monta.counterfactual: needs the oracle monitor (it is the planning-tool upper bound)")
-    spec = {"horizon": LIVE_HORIZON, "partner": "instructable", "old_dynamics": old_dynamics, **spec}
-    return CounterfactualConfig.parse(spec, "monta.counterfactual")
-
-
 def _moved(state: OvercookedState, agent: int, cell: Pos) -> tuple[Any, ...]:
     """The players with ``agent`` standing on ``cell`` (its route from there is planned)."""
     from dataclasses import replace
@@ -535,4 +426,13 @@ def _moved(state: OvercookedState, agent: int, cell: Pos) -> tuple[Any, ...]:
     return tuple(replace(p, position=cell) if i == agent else p for i, p in enumerate(state.players))
 
 
-__all__ = ["Detour", "Handoff", "MonTA", "Override", "give_way_cell", "handoff_counter", "partner_intent"]
+__all__ = [
+    "LIVE_HORIZON",
+    "Detour",
+    "Handoff",
+    "MonTA",
+    "Override",
+    "give_way_cell",
+    "handoff_counter",
+    "partner_intent",
+]

@@ -1,0 +1,156 @@
+"""MonTA-oracle's counterfactual play: decide by simulating candidates, play the best one.
+
+A mixin of :class:`monta.agent.MonTA`. Every ``decide_every`` ticks, when there is trouble (the
+first tick, an adaptation under way, a live situation of
+:func:`~overcooked_pz.scenarios.live.live_situations`, an idle agent),
+:func:`~overcooked_pz.scenarios.counterfactual.counterfactual_label` is asked through the clock
+(as the monitor) and its best candidate is played by the same
+:class:`~overcooked_pz.scenarios.counterfactual.CandidateController` the simulation used; a human
+candidate is sent as an instruction the instructable partner follows (a wait is renewed before it
+runs out).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from baselines.joint import task_signature
+from overcooked_pz.errors import UserError
+from overcooked_pz.layout import Layout
+from overcooked_pz.policy import Message
+from overcooked_pz.scenarios.counterfactual import (
+    Candidate,
+    CandidateController,
+    CounterfactualConfig,
+    counterfactual_label,
+)
+from overcooked_pz.scenarios.live import live_situations
+from overcooked_pz.state import OvercookedState
+from overcooked_pz.tasks import greedy_subtask
+
+LIVE_HORIZON = 100
+"""MonTA-oracle's default simulation horizon: 40 ticks (the labels' default) is too short to see a
+delivery in the tight kitchens, so the robot flips back to greedy work that deadlocks later
+(measured on monta_19 with a greedy partner, seeds 0-2: 0/40/80 at 40 ticks, 100/100/100 at 100)."""
+
+
+class CounterfactualPlay:
+    """The counterfactual decisions of :class:`monta.agent.MonTA` (see the module docstring).
+    MonTA provides ``_think`` (ask through the clock), ``_result`` (a landed thought's value) and
+    ``send`` (a message to the partner); it comes first in MonTA's bases, so it declares none."""
+
+    layout: Layout | None
+    index: int
+    stats: Any
+    old_dynamics: bool
+    decide_every: int
+    counterfactual: CounterfactualConfig | None
+
+    def _init_counterfactual(self) -> None:
+        self._plan: CandidateController | None = None
+        self._pending: Message | None = None
+        self._pending_candidate: Candidate | None = None
+        self._cf_thought: Any = None
+        self._cf_last = -(10**9)
+        self._signature: Any = None
+        self._progress_tick = 0
+
+    def _counterfactual_step(self, state: OvercookedState) -> None:
+        """Every ``decide_every`` ticks ask the counterfactual oracle (through the clock, as the
+        monitor) and switch to its best candidate when it lands."""
+        assert self.layout is not None and self.counterfactual is not None
+        if self._pending is not None and state.timestep - self._pending.timestep > self.counterfactual.horizon:
+            self._pending = None
+        self._track_stall(state)
+        due = state.timestep - self._cf_last >= self.decide_every
+        if self._cf_thought is None and due and self._in_trouble(state):
+            self._cf_last = state.timestep
+            self._cf_thought = self._think(
+                "monitor",
+                counterfactual_label,
+                self.layout,
+                state,
+                self.index,
+                self.counterfactual,
+                pending=self._pending,
+                prefer=self._incumbent(),
+                seed=state.timestep,
+            )
+        thought = self._cf_thought
+        if thought is None or not thought.ready:
+            return
+        self._cf_thought = None
+        label = self._result(thought, "monitor", state)
+        if label is not None:
+            self.stats.count("counterfactual_decisions")
+            self._adopt(state, label.best)
+
+    def _track_stall(self, state: OvercookedState) -> None:
+        signature = task_signature(state)
+        if signature != self._signature:
+            self._signature, self._progress_tick = signature, state.timestep
+
+    def _in_trouble(self, state: OvercookedState) -> bool:
+        """Whether a decision is worth its simulations: the first tick, an adaptation under way,
+        a live situation (:func:`~overcooked_pz.scenarios.live.live_situations`, the stall counted
+        from the last change of the task state) or an idle agent."""
+        assert self.layout is not None
+        if self._cf_last < 0 or self._incumbent() is not None:
+            return True
+        goals = [greedy_subtask(self.layout, state, i, self.old_dynamics) for i in range(2)]
+        stalled = state.timestep - self._progress_tick
+        return None in goals or bool(live_situations(self.layout, state, self.index, tuple(goals), stalled))
+
+    def _incumbent(self) -> Candidate | None:
+        """The adaptation under way (the robot's plan, else the human's pending request)."""
+        if self._plan is not None and not self._plan.done:
+            return self._plan.candidate
+        return self._pending_candidate if self._pending is not None else None
+
+    def _adopt(self, state: OvercookedState, best: Candidate) -> None:
+        """Play ``best`` from now: a robot candidate through its controller, a human one by an
+        instruction (a wait is renewed before it runs out)."""
+        assert self.counterfactual is not None
+        current = None if self._plan is None or self._plan.done else self._plan.candidate
+        if best.adapting != "robot":
+            self._plan = None
+        if best.adapting is None or best == current:
+            return
+        t = state.timestep
+        if best.adapting == "human":
+            pending = self._pending
+            fresh = pending is not None and pending.intent == dict(best.intent)
+            if fresh and t - pending.timestep < self.counterfactual.horizon - self.decide_every:
+                return
+            self._pending = self.send(best.instruction, kind="instruction", timestep=t, **dict(best.intent))
+            self._pending_candidate = best
+        else:
+            self._plan = CandidateController(best, t)
+            self.send(best.instruction, kind="notice", timestep=t, **dict(best.intent))
+        self.stats.count("adaptations")
+        self.stats.count("subtask_adaptations" if best.kind == "robot_subtask" else "path_adaptations")
+
+    def _planned_action(self, state: OvercookedState) -> int | None:
+        """The adopted robot candidate's action, None when the robot works greedily."""
+        if self._plan is None:
+            return None
+        assert self.layout is not None
+        return self._plan.action(self.layout, state, self.index)
+
+
+def counterfactual_config(spec: Any, oracle_monitor: bool, old_dynamics: bool) -> CounterfactualConfig | None:
+    """The counterfactual oracle's settings: ``auto`` means on with the oracle monitor only."""
+    if spec is False or spec is None or (spec == "auto" and not oracle_monitor):
+        return None
+    if spec is True or spec == "auto":
+        spec = {}
+    if not isinstance(spec, Mapping):
+        raise UserError(f"monta.counterfactual: expected auto, true, false or a mapping, got {spec!r}")
+    if not oracle_monitor:
+        raise UserError("monta.counterfactual: needs the oracle monitor (it is the planning-tool upper bound)")
+    spec = {"horizon": LIVE_HORIZON, "partner": "instructable", "old_dynamics": old_dynamics, **spec}
+    return CounterfactualConfig.parse(spec, "monta.counterfactual")
+
+
+__all__ = ["LIVE_HORIZON", "CounterfactualPlay", "counterfactual_config"]
