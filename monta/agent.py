@@ -15,8 +15,8 @@ while it thinks the robot keeps executing its greedy plan. Its proposal is then 
 * the human gives way: "Could you adapt to location [x, y]?" with ``{"action": "adapt_to"}``.
 
 With the oracle monitor (MonTA-oracle, the upper bound) the decision is counterfactual by default
-(``counterfactual``): every ``decide_every`` ticks, whatever the robot is doing (idle, waiting,
-mid-adaptation), :func:`~overcooked_pz.scenarios.counterfactual.counterfactual_label` simulates
+(``counterfactual``, :mod:`monta.counterfactual_play`): every ``decide_every`` ticks when there
+is trouble, whatever the robot is doing (idle, waiting, mid-adaptation), :func:`~overcooked_pz.scenarios.counterfactual.counterfactual_label` simulates
 each candidate (keep working greedily, stay, park on a pocket cell, give way, change subtask,
 ask the human to wait or to give way) with the partner model and the robot plays the best one
 through the same :class:`~overcooked_pz.scenarios.counterfactual.CandidateController`, so it

@@ -57,8 +57,9 @@ class CounterfactualPlay:
         self._progress_tick = 0
 
     def _counterfactual_step(self, state: OvercookedState) -> None:
-        """Every ``decide_every`` ticks ask the counterfactual oracle (through the clock, as the
-        monitor) and switch to its best candidate when it lands."""
+        """Every ``decide_every`` ticks, when there is trouble (:meth:`_in_trouble`), ask the
+        counterfactual oracle (through the clock, as the monitor) and switch to its best candidate
+        when it lands."""
         assert self.layout is not None and self.counterfactual is not None
         if self._pending is not None and state.timestep - self._pending.timestep > self.counterfactual.horizon:
             self._pending = None
