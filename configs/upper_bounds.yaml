@@ -8,9 +8,12 @@
 #
 # The bound holds on a layout when MonTA-oracle+GA >= max(GA+GA, stay+GA) and MonTA-oracle+IG >=
 # max(GA+GA, stay+GA, GA+stay), each within 5% or 10 points. MonTA-oracle's simulation horizon is
-# 100 ticks, re-decided every 16 ticks; its partner model is the partner it plays with (greedy
-# ignores instructions, instructable follows them). Wall time here: about 25 minutes with
-# --workers 2 (MonTA-oracle episodes take 2-7 s, the others under 2 s).
+# 100 ticks, re-decided every 16 ticks when there is trouble; its partner model is the partner it
+# plays with (greedy ignores instructions, instructable follows them). Wall time here (2 cores
+# shared with other jobs, --workers 2): trivial teams about 0.1 s an episode, joint 3-10 s,
+# MonTA-oracle 5-25 s; seeds 0-2 of MonTA-oracle and joint (243 episodes) took 23 minutes, so
+# the full 10 seeds take about 75 minutes here. Check the bound per layout with
+#   PYTHONPATH=. python scripts/upper_bound_check.py runs/upper_bounds/results.jsonl
 name: upper_bounds
 teams:
   - name: GA+GA

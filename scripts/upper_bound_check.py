@@ -39,6 +39,7 @@ def holds(score: float, best: float) -> bool:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results")
+    parser.add_argument("--seeds", type=int, default=None, help="only seeds below this (a paired comparison)")
     args = parser.parse_args(argv)
     try:
         records = load_records(args.results)
@@ -47,6 +48,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     scores: dict[tuple[str, str], list[float]] = defaultdict(list)
     for r in records:
+        if args.seeds is not None and int(r["seed"]) >= args.seeds:
+            continue
         scores[(r["layout"], r["team"])].append(float(r["score"]))
     layouts = sorted({layout for layout, _ in scores})
     teams = [t for t in TEAMS if any((lay, t) in scores for lay in layouts)]
