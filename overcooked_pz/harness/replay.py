@@ -15,7 +15,7 @@ from typing import Any, TextIO
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.results import load_records
-from overcooked_pz.layout import Layout, load_layout
+from overcooked_pz.layout import Layout, layout_from_yaml_dict, load_layout
 from overcooked_pz.progress import Progress
 from overcooked_pz.rules import step
 from overcooked_pz.state import OvercookedState, StateError
@@ -69,6 +69,15 @@ def recorded_episodes(records: Sequence[Mapping[str, Any]]) -> list[int]:
     return [i for i, r in enumerate(records) if "trajectory" in r or "trajectory_file" in r]
 
 
+def trajectory_layout(trajectory: Mapping[str, Any]) -> Layout:
+    """The recorded kitchen: embedded (a user's own file, so the record replays from any folder)
+    or a shipped layout by name."""
+    embedded = trajectory.get("layout_data")
+    if isinstance(embedded, Mapping):
+        return layout_from_yaml_dict(embedded, "trajectory: layout_data", default_name=str(trajectory["layout"]))
+    return load_layout(trajectory["layout"])
+
+
 def _states(trajectory: Mapping[str, Any], layout: Layout) -> list[OvercookedState]:
     states = []
     for k, raw in enumerate(trajectory["states"]):
@@ -107,7 +116,7 @@ def frames(
     and score so far (the status bar shows the tick); a ``progress`` stream shows the count."""
     from overcooked_pz.render import Annotations, render_rgb
 
-    layout = load_layout(trajectory["layout"])
+    layout = trajectory_layout(trajectory)
     horizon = trajectory.get("horizon")
     states = _states(trajectory, layout)
     actions = trajectory.get("actions") or []

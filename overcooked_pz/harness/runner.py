@@ -23,7 +23,7 @@ from overcooked_pz.deliberating import DeliberatingPolicy
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import PartnerSpec, SweepConfig, TeamSpec, import_policy_class, stable_hash
 from overcooked_pz.harness.keys import Settings, episode_key, identity
-from overcooked_pz.layout import Layout, load_layout, read_layout_file
+from overcooked_pz.layout import Layout, load_layout, read_layout_file, shipped_layout_paths
 from overcooked_pz.plugins import make_policy, policy_parameters
 from overcooked_pz.policy import Policy
 from overcooked_pz.rules import initial_state, is_collision, step
@@ -330,13 +330,16 @@ def _play(
             actions_log.append(actions)
     if states is None:
         return tally, None
-    return tally, {
+    trajectory = {
         "layout": spec.layout,
         "horizon": spec.horizon,
         "states": states,
         "actions": actions_log,
         "messages": messages,
     }
+    if spec.layout not in shipped_layout_paths():
+        trajectory["layout_data"] = layout.to_yaml_dict()  # a user's kitchen: replays anywhere
+    return tally, trajectory
 
 
 def _version() -> str:
