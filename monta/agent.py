@@ -14,6 +14,14 @@ while it thinks the robot keeps executing its greedy plan. Its proposal is then 
   committed route from there, sees no collision (or ``max_wait`` ticks), then resumes;
 * the human gives way: "Could you adapt to location [x, y]?" with ``{"action": "adapt_to"}``.
 
+With the oracle monitor (MonTA-oracle, the upper bound) the decision is counterfactual by default
+(``counterfactual``, :mod:`monta.counterfactual_play`): every ``decide_every`` ticks when there
+is trouble, whatever the robot is doing (idle, waiting, mid-adaptation), :func:`~overcooked_pz.scenarios.counterfactual.counterfactual_label` simulates
+each candidate (keep working greedily, stay, park on a pocket cell, give way, change subtask,
+ask the human to wait or to give way) with the partner model and the robot plays the best one
+through the same :class:`~overcooked_pz.scenarios.counterfactual.CandidateController`, so it
+does at least as well as the trivial strategies over the simulated horizon.
+
 An adaptation is over when the monitor says no adaptation is needed (or its timeout passes);
 ``cooldown`` ticks later the next one may start. A model that fails or answers out of format
 is counted in ``stats.failures`` and the robot simply keeps its greedy plan.
@@ -24,6 +32,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from baselines.greedy import GreedyAgent
+from monta.counterfactual_play import LIVE_HORIZON, CounterfactualPlay, counterfactual_config
 from monta.handoff import Detour, Handoff, HandoffFallback, Override, give_way_cell, handoff_counter, partner_intent
 from monta.modules import make
 from overcooked_pz.constants import ACTION_STAY, Pos
@@ -32,6 +42,7 @@ from overcooked_pz.layout import Layout
 from overcooked_pz.planning import plan_to_cell
 from overcooked_pz.policy import partner_index
 from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.scenarios.live import standin_goal
 from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import (
@@ -51,7 +62,7 @@ def _is_oracle(spec: Any) -> bool:
     return isinstance(kind, str) and kind in ORACLE_KINDS
 
 
-class MonTA(HandoffFallback):
+class MonTA(CounterfactualPlay, HandoffFallback):
     """Monitor-then-Adapt (see the module docstring).
 
     ``monitor``, ``subtask_adapter``, ``path_adapter``: module config entries (e.g. ``{kind:
@@ -67,7 +78,13 @@ class MonTA(HandoffFallback):
     fallback counted in ``handoffs`` ("I will drop the onion onto the counter at (x, y)" then
     "Please pick up the item from the counter at (x, y)", or "Please drop ..." to the human; an
     empty-handed human is asked to adapt to a location; an idle robot on the human's path steps
-    off it, counted in ``make_way``). Other keywords go to :class:`~baselines.greedy.GreedyAgent`.
+    off it, counted in ``make_way``). ``counterfactual``: ``auto`` (on with the oracle monitor),
+    False, or ``{horizon: 40, partner: {name: instructable, params: {...}}}`` (the
+    :class:`~overcooked_pz.scenarios.counterfactual.CounterfactualConfig`; the horizon defaults to
+    :data:`LIVE_HORIZON`, the partner model to ``instructable``, name ``greedy`` for a partner
+    that ignores instructions);
+    ``decide_every``: ticks between counterfactual decisions. Other keywords go to
+    :class:`~baselines.greedy.GreedyAgent`.
     """
 
     name = "monta"
@@ -86,6 +103,8 @@ class MonTA(HandoffFallback):
         monitor_every: int = 1,
         handoff: bool = True,
         patience: int = 3,
+        counterfactual: Any = "auto",
+        decide_every: int = 16,
         **greedy: Any,
     ) -> None:
         super().__init__(**greedy)
@@ -106,6 +125,10 @@ class MonTA(HandoffFallback):
         self.monitor_every = monitor_every
         self.handoff = handoff
         self.patience = patience
+        if decide_every < 1:
+            raise UserError(f"monta.decide_every: expected a whole number >= 1, got {decide_every!r}")
+        self.decide_every = decide_every
+        self.counterfactual = counterfactual_config(counterfactual, _is_oracle(monitor), self.old_dynamics)
         self._modules: dict[str, Any] | None = None
         self._init_monta()
 
@@ -132,6 +155,7 @@ class MonTA(HandoffFallback):
         self._clock: Any = None
         self._handoff: Handoff | None = None
         self._blocked_ticks = 0
+        self._init_counterfactual()
 
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         super().reset(layout, index, seed)
@@ -144,6 +168,7 @@ class MonTA(HandoffFallback):
             "instructions_sent",
             "notices_sent",
             "handoffs",
+            "counterfactual_decisions",
         ):
             self.stats.counters.setdefault(key, 0)
 
@@ -155,6 +180,9 @@ class MonTA(HandoffFallback):
 
     def act(self, state: OvercookedState, clock: Any = None) -> int:
         self._clock = clock
+        if self.counterfactual is not None:
+            self._counterfactual_step(state)
+            return GreedyAgent.act(self, state, clock)
         self._track_progress(state)
         self._end_stale(state)
         situation = self.situation(state)
@@ -171,12 +199,12 @@ class MonTA(HandoffFallback):
     def _monitor_due(self, state: OvercookedState) -> bool:
         return state.timestep - self._last_monitor >= self.monitor_every
 
-    def _think(self, module: str, fn: Any, *args: Any) -> Any:
+    def _think(self, module: str, fn: Any, *args: Any, **kwargs: Any) -> Any:
         if self._clock is None or not hasattr(self._clock, "think"):
             from overcooked_pz.clock import PausedClock
 
             self._clock = PausedClock(self.stats)
-        return self._clock.think(module, fn, *args)
+        return self._clock.think(module, fn, *args, **kwargs)
 
     def _result(self, thought: Any, module: str, state: OvercookedState) -> Any:
         """A landed thought's value, or None (a module that raised counts as a failure)."""
@@ -206,9 +234,12 @@ class MonTA(HandoffFallback):
         return greedy_subtask(self.layout, state, self.human)
 
     def situation(self, state: OvercookedState) -> Situation | None:
-        """What the modules see now (None when an agent has no goal to judge)."""
+        """What the modules see now. An agent without a goal (idle, waiting, holding something
+        useless) is judged by its stand-in goal (:func:`~overcooked_pz.scenarios.live.standin_goal`),
+        so the monitor is asked every tick; None only when an agent can do nothing at all."""
         assert self.layout is not None
-        mine, theirs = self.robot_goal(state), self.human_goal(state)
+        mine = self.robot_goal(state) or standin_goal(self.layout, state, self.index)
+        theirs = self.human_goal(state) or standin_goal(self.layout, state, self.human)
         if mine is None or theirs is None:
             return None
         goals = (mine, theirs) if self.index == 0 else (theirs, mine)
@@ -369,6 +400,9 @@ class MonTA(HandoffFallback):
     # -------------------------------------------------------------- motion
 
     def _act(self, state: OvercookedState) -> int:
+        action = self._planned_action(state)
+        if action is not None:
+            return action
         detour = self._detour
         if detour is not None:
             me = state.players[self.index].position
@@ -392,4 +426,13 @@ def _moved(state: OvercookedState, agent: int, cell: Pos) -> tuple[Any, ...]:
     return tuple(replace(p, position=cell) if i == agent else p for i, p in enumerate(state.players))
 
 
-__all__ = ["Detour", "Handoff", "MonTA", "Override", "give_way_cell", "handoff_counter", "partner_intent"]
+__all__ = [
+    "LIVE_HORIZON",
+    "Detour",
+    "Handoff",
+    "MonTA",
+    "Override",
+    "give_way_cell",
+    "handoff_counter",
+    "partner_intent",
+]

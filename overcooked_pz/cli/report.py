@@ -35,6 +35,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         help="team the significance marks compare against (default: GA+GA if present, else the first team)",
     )
     parser.add_argument("--seed", type=int, default=0, help="seed of the bootstrap and permutation resampling (default 0)")
+    parser.add_argument(
+        "--ceiling", default=None, metavar="TEAM", help="also report every score as a share of this team's (e.g. joint)"
+    )
     parser.set_defaults(func=run)
 
 
@@ -70,7 +73,7 @@ def run(args: argparse.Namespace) -> int:
         )
     out = Path(args.out) if args.out else default_report_dir(path)
     title = path.parent.name if path.stem == "results" else path.stem
-    report = write_report(records, out, title=title, baseline=args.baseline, seed=args.seed)
+    report = write_report(records, out, title=title, baseline=args.baseline, seed=args.seed, ceiling=args.ceiling)
     print(report.table)
     print()
     print("wrote " + ", ".join(str(f) for f in report.files))

@@ -131,6 +131,8 @@ class SweepConfig:
     ray_address: str | None = None
     fluency: Mapping[str, float | None] = field(default_factory=dict)
     """Teaming fluency of each layout (``None`` where it cannot be computed)."""
+    ceiling: str | None = None
+    """``report: {ceiling: TEAM}``: the team every score is also reported as a share of."""
 
     def to_config(self) -> dict[str, Any]:
         """The resolved config as plain data (what the hash and ``--dry-run`` listings show)."""
@@ -212,6 +214,11 @@ class RaySchema(Schema):
     """``auto`` or ``ray://host:10001``."""
 
 
+class ReportSchema(Schema):
+    ceiling: Name | None = None
+    """A team of the sweep whose score is every team's ceiling (a "share of" table)."""
+
+
 class SeedRangeSchema(Schema):
     """``seeds: {n: 3, start: 100}``: seeds 100..102, bounded before anything is allocated."""
 
@@ -235,6 +242,7 @@ class SweepSchema(Schema):
     record: Bool = False
     output: Name | None = None
     ray: RaySchema | None = None
+    report: ReportSchema | None = None
 
 
 # ----------------------------------------------------------------------------- parsing
@@ -268,7 +276,16 @@ def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
         output=raw.output or f"runs/{name}/results.jsonl",
         ray_address=raw.ray.address if raw.ray else None,
         fluency={n: layout_fluency(n) for n in layouts},
+        ceiling=parse_report(raw.report.ceiling if raw.report else None, teams),
     )
+
+
+def parse_report(ceiling: str | None, teams: Sequence[TeamSpec]) -> str | None:
+    """``report: {ceiling: TEAM}``: the ceiling must be a team of the sweep."""
+    names = [t.name for t in teams]
+    if ceiling is not None and ceiling not in names:
+        raise UserError(f"report.ceiling: {ceiling!r} is not a team of this sweep (teams: {', '.join(names)})")
+    return ceiling
 
 
 def _list(value: Any, where: str) -> list[Any]:
