@@ -12,19 +12,28 @@
 ``mode="generate"`` asks for a JSON answer and repairs it (served models, see
 :mod:`monta.parsing`). ``protocol="free_text"`` is the paper's own protocol: no list at all, the
 model writes who adapts and the cell (``human (3, 2)``) or the subtask (``you: pickup dish``)
-itself, greedily generated and read with :mod:`monta.parsing` (a subtask is matched to the
-nearest valid one of that agent; a cell is taken as written), then scored by the same rule as a
-listed choice. An answer that cannot be used is a proposal with ``failure`` set and the raw text
-kept; the adapters never raise on model output.
+itself. With ``mode="score"`` the writing is constrained decoding (:mod:`monta.free_text`: every
+well-formed answer scored as a continuation in one batched pass, so the answer is always
+well-formed); with ``mode="generate"`` it is greedily generated and read with :mod:`monta.parsing`
+(a subtask is matched to the nearest valid one of that agent; a cell is taken as written). Either
+way it is judged by the same rule as a listed choice. ``adapter=DIR`` runs a LoRA adapter trained
+by ``overcooked-pz train-monitor`` for this task and protocol (its metadata is checked). An
+answer that cannot be used is a proposal with ``failure`` set and the raw text kept; the adapters
+never raise on model output.
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 from monta.backends import ModelBackend
+from monta.backends.base import OptionScores
+from monta.free_text import TEMPLATE_IDS, CellAnswer, free_prompt
+from monta.monitors.adapter_format import AdapterError, load_adapter_backend, read_metadata
+from monta.monitors.choices import Prompted
 from monta.monitors.prompted import backend_from
 from monta.parsing import (
     Parsed,
@@ -87,6 +96,33 @@ def _since(start: float) -> float:
     return time.perf_counter() - start
 
 
+def _backend(
+    backend: ModelBackend | Mapping[str, Any] | str | None, adapter: str | Path | None, task: str, protocol: str
+) -> ModelBackend:
+    """The backend to ask: a LoRA adapter directory (checked for task and prompt), else ``backend``."""
+    if adapter is None:
+        return backend_from(backend, DEFAULT_BACKEND, f"{task}.backend")
+    meta = read_metadata(adapter)
+    expected = TEMPLATE_IDS[task] if protocol == "free_text" else None
+    if meta.get("task") != task:
+        raise AdapterError(f"{task}.adapter: {adapter} was trained for task {meta.get('task')!r}, not {task!r}")
+    if expected is not None and meta.get("template_id") != expected:
+        raise AdapterError(
+            f"{task}.adapter: {adapter} was trained with prompt {meta.get('template_id')!r}, not the free-text "
+            f"prompt {expected!r}; train it with protocol: free_text"
+        )
+    spec = backend if isinstance(backend, Mapping) else {}
+    return load_adapter_backend(
+        Path(adapter), meta, device=str(spec.get("device", "cpu")), threads=spec.get("threads", 1)
+    )
+
+
+def constrained(backend: ModelBackend, task: str, situation: Situation) -> tuple[Prompted, OptionScores]:
+    """The free-text prompt and every well-formed answer's score (constrained decoding)."""
+    prompted = free_prompt(task, situation)
+    return prompted, backend.score_options(prompted.prompt, prompted.options)
+
+
 def subtask_conflict_text(situation: Situation) -> str:
     """The recipe-DAG reason the goals conflict (the monitor's level says one is there)."""
     s = situation
@@ -137,10 +173,11 @@ class LLMSubtaskAdapter:
         max_new_tokens: int = 48,
         length_normalize: bool = False,
         protocol: str = "options",
+        adapter: str | Path | None = None,
     ) -> None:
-        self.backend = backend_from(backend, DEFAULT_BACKEND, "subtask_adapter.backend")
         self.mode = _check_mode(mode)
         self.protocol = _check_protocol(protocol).replace("_", " ")
+        self.backend = _backend(backend, adapter, "subtask_adapter", protocol)
         self.prompt = prompt
         self.max_new_tokens = max_new_tokens
         self.length_normalize = length_normalize
@@ -168,8 +205,14 @@ class LLMSubtaskAdapter:
         return subtask_proposal(situation, side, goal, latency_s=_since(start), raw_text=text.strip())
 
     def _free_text(self, situation: Situation, start: float) -> SubtaskProposal:
-        """No list: the model names the side and the subtask itself."""
+        """No list: the model names the side and the subtask itself (constrained, or generated)."""
         s = situation
+        if self.mode == "score":
+            prompted, scores = constrained(self.backend, "subtask_adapter", s)
+            if not prompted.choices:
+                return subtask_failure(s, "", "no other valid subtask for either agent", _since(start))
+            side, goal = prompted.choices[scores.best].value
+            return subtask_proposal(s, side, goal, latency_s=_since(start), raw_text=scores.best_option.strip())
         view = "\n".join(subtask_context(s))
         prompt = FREE_SUBTASK_PROMPT.format(conflict=subtask_conflict_text(s), view=view)
         reply = self.backend.generate(prompt, max_new_tokens=FREE_TEXT_TOKENS, stop=["\n"])
@@ -242,10 +285,11 @@ class LLMPathAdapter:
         per_agent: int = MAX_PATH_OPTIONS,
         max_new_tokens: int = 40,
         protocol: str = "options",
+        adapter: str | Path | None = None,
     ) -> None:
-        self.backend = backend_from(backend, DEFAULT_BACKEND, "path_adapter.backend")
         self.mode = _check_mode(mode)
         self.protocol = _check_protocol(protocol).replace("_", " ")
+        self.backend = _backend(backend, adapter, "path_adapter", protocol)
         self.prompt = prompt
         self.per_agent = per_agent
         self.max_new_tokens = max_new_tokens
@@ -276,9 +320,21 @@ class LLMPathAdapter:
         return path_proposal(parsed.value, latency_s=_since(start), raw_text=reply.text)
 
     def _free_text(self, situation: Situation, start: float) -> PathProposal:
-        """No list: the model names who gives way and the temporary cell itself."""
-        prompt = FREE_PATH_PROMPT.format(conflict=path_conflict_text(situation), view=monitor_view(situation))
+        """No list: the model names who gives way and the temporary cell itself (constrained, or generated)."""
         try:
+            if self.mode == "score":
+                prompted, scores = constrained(self.backend, "path_adapter", situation)
+                answer: CellAnswer = prompted.choices[scores.best].value
+                side, cell = answer.adapting, answer.temp_cell
+                return PathProposal(
+                    side,
+                    cell,
+                    oracle.path_instruction(side, cell),  # type: ignore[arg-type]
+                    oracle.path_intent(side, cell),  # type: ignore[arg-type]
+                    latency_s=_since(start),
+                    raw_text=scores.best_option.strip(),
+                )
+            prompt = FREE_PATH_PROMPT.format(conflict=path_conflict_text(situation), view=monitor_view(situation))
             reply = self.backend.generate(prompt, max_new_tokens=FREE_TEXT_TOKENS, stop=["\n"])
         except UserError as exc:
             return path_failure("", f"backend: {exc}", _since(start))
@@ -297,6 +353,7 @@ class LLMPathAdapter:
 
 __all__ = [
     "DEFAULT_BACKEND",
+    "constrained",
     "MODES",
     "PROTOCOLS",
     "LLMPathAdapter",

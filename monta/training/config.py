@@ -22,6 +22,8 @@ from overcooked_pz.yaml_io import read_yaml_mapping
 TASKS = ("monitor", "subtask_adapter", "path_adapter")
 """What the model learns to choose: the monitor's class, or an adapter's option."""
 DEFAULT_BASE = "smollm2-135m"
+PROTOCOLS = ("options", "free_text")
+"""How an adapter answers: a listed option's letter, or the free-text answer itself (see :mod:`monta.free_text`)."""
 
 
 class TrainConfigError(UserError):
@@ -49,6 +51,9 @@ class DataConfig:
     """Adapters: at most this many examples per split (adapters have no classes to balance)."""
     max_val: int | None = None
     max_test: int | None = None
+    heldout: str | None = None
+    """Adapters: an ``evaluate-modules`` config whose held-out frames become the test split and are
+    excluded (near keys) from the generated train/val frames (:mod:`monta.training.adapter_data`)."""
 
 
 @dataclass(frozen=True)
@@ -80,6 +85,9 @@ class OptimSettings:
     """Evaluate the best adapter on the test split (held-out layouts) at the end."""
     init_adapter: str | None = None
     """Start from an earlier adapter of this base and template (its metadata is checked)."""
+    max_options: int | None = None
+    """Train on the target plus at most ``max_options - 1`` seeded-random other answers per example
+    (a sampled ranking loss; the free-text protocol has dozens of answers); evaluation scores all."""
 
 
 @dataclass(frozen=True)
@@ -96,6 +104,8 @@ class TrainConfig:
 
     out: str
     task: str = "monitor"
+    protocol: str = "options"
+    """Adapters: ``options`` (the listed candidates) or ``free_text`` (the answer written, constrained)."""
     base_model: str = DEFAULT_BASE
     gguf_file: str | None = None
     seed: int = 0
@@ -189,6 +199,10 @@ def _section(cls: type, data: Any, where: str) -> Any:
 def _validate(config: TrainConfig) -> None:
     if config.task not in TASKS:
         raise TrainConfigError(f"task: {config.task!r} is not one of {', '.join(TASKS)}")
+    if config.protocol not in PROTOCOLS:
+        raise TrainConfigError(f"protocol: {config.protocol!r} is not one of {', '.join(PROTOCOLS)}")
+    if config.protocol != "options" and config.task == "monitor":
+        raise TrainConfigError("protocol: free_text is for the adapters; the monitor answers with its class")
     if not config.base_model:
         raise TrainConfigError(f"base_model: must name a model (default {DEFAULT_BASE!r})")
     d, lo, t = config.data, config.lora, config.train
@@ -202,6 +216,7 @@ def _validate(config: TrainConfig) -> None:
         "train.batch_size": t.batch_size,
         "train.save_every": t.save_every,
         "train.max_steps": t.max_steps,
+        "train.max_options": t.max_options,
         "runtime.threads": config.runtime.threads,
         **{f"data.{k}": getattr(d, k) for k in ("train_per_class", "val_per_class", "test_per_class")},
         **{f"data.{k}": getattr(d, k) for k in ("max_train", "max_val", "max_test")},

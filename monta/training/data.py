@@ -7,12 +7,14 @@ from __future__ import annotations
 
 import json
 import shutil
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from monta.monitors.adapter_format import check_metadata, read_metadata
 from overcooked_pz.scenarios.frame import FrameError
 
+from .adapter_data import check_disjoint, heldout_frames, sample_answers, template_for
 from .config import TrainConfig, TrainConfigError
 from .dataset import Dataset, build_dataset
 from .events import TrainEvents
@@ -20,14 +22,29 @@ from .events import TrainEvents
 
 def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, dict[str, Any]]:
     """The dataset (frames folder or freshly generated into OUT/data), with the teacher's labels if any."""
+    template = template_for(config.task, config.protocol)
+    test, exclude = None, None
+    if config.data.heldout is not None:
+        progress.message(f"loading the held-out evaluation frames of {config.data.heldout}")
+        test, exclude = heldout_frames(config.data.heldout)
+
+    def build(root: Path | str) -> Dataset:
+        return build_dataset(config.task, config.data, root, config.seed, template, test)
+
     if config.data.frames is not None:
-        dataset = build_dataset(config.task, config.data, config.data.frames, config.seed)
+        dataset = build(config.data.frames)
     else:
         try:
-            dataset = build_dataset(config.task, config.data, _generated(config, progress), config.seed)
+            dataset = build(_generated(config, progress, exclude=exclude))
         except FrameError as exc:  # frames of an older layout or generator: draw them again
             progress.message(f"regenerating the data ({exc})")
-            dataset = build_dataset(config.task, config.data, _generated(config, progress, fresh=True), config.seed)
+            dataset = build(_generated(config, progress, fresh=True, exclude=exclude))
+    if exclude is not None:
+        for split in ("train", "val"):
+            check_disjoint(dataset.splits[split], exclude, split)
+    if config.train.max_options is not None:
+        train = tuple(sample_answers(ex, config.train.max_options, config.seed) for ex in dataset.splits["train"])
+        dataset = replace(dataset, splits={**dataset.splits, "train": train})
     teacher_info: dict[str, Any] = {"teacher": "oracle"}
     if config.data.teacher is not None:
         from .distill import distill
@@ -36,7 +53,9 @@ def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, d
     return dataset, teacher_info
 
 
-def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = False) -> Path:
+def _generated(
+    config: TrainConfig, progress: TrainEvents, *, fresh: bool = False, exclude: frozenset[str] | None = None
+) -> Path:
     from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
 
     spec = dict(config.data.generate or {})
@@ -47,6 +66,8 @@ def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = Fals
         )
     target = Path(config.out) / "data"
     stamp = target / "generate.json"
+    if exclude is not None:
+        spec["heldout"] = config.data.heldout
     if stamp.is_file() and json.loads(stamp.read_text()) == spec and not fresh:
         return target
     shutil.rmtree(target, ignore_errors=True)
@@ -55,6 +76,7 @@ def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = Fals
         seed=int(spec.get("seed", config.seed)),
         layouts=tuple(spec.get("layouts") or ()),
         jobs=int(spec.get("jobs", 1)),
+        exclude=exclude,
         **({"split": tuple(spec["split"])} if "split" in spec else {}),
     )
     progress.message(f"generating {gen.n} frames (seed {gen.seed}) into {target}")

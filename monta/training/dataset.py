@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from monta.monitors.choices import MONITOR_CLASSES, TEMPLATES, Prompted
+from monta.monitors.choices import MONITOR_CLASSES, TEMPLATES, Prompted, Template
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Frame, Situation, load_frames
 
@@ -79,10 +79,10 @@ def oracle_target(task: str, situation: Situation, prompted: Prompted) -> int | 
     return None
 
 
-def make_example(task: str, frame: Frame) -> Example | None:
+def make_example(task: str, frame: Frame, template: Template | None = None) -> Example | None:
     """The frame's example with the oracle's target, or None when the task has nothing to ask of it."""
     situation = frame.situation
-    prompted = TEMPLATES[task].build(situation)
+    prompted = (template or TEMPLATES[task]).build(situation)
     if len(prompted.choices) < 2:
         return None
     target = oracle_target(task, situation, prompted)
@@ -128,8 +128,18 @@ def split_folders(root: str | Path) -> dict[str, Path]:
     return found
 
 
-def build_dataset(task: str, data: DataConfig, frames_root: str | Path, seed: int) -> Dataset:
+def build_dataset(
+    task: str,
+    data: DataConfig,
+    frames_root: str | Path,
+    seed: int,
+    template: Template | None = None,
+    test_frames: Sequence[Frame] | None = None,
+) -> Dataset:
     """Examples per split from a generated folder: oracle targets, monitor classes balanced, layouts disjoint.
+
+    ``template``: the prompt (default the task's options prompt); ``test_frames``: the test split's
+    frames instead of the folder's ``test/`` (the held-out evaluation frames).
 
     Raises :class:`TrainConfigError` for an empty split, a train split with a single label, or
     splits that share a layout (training on a test kitchen would inflate every metric).
@@ -139,10 +149,17 @@ def build_dataset(task: str, data: DataConfig, frames_root: str | Path, seed: in
     info: dict[str, Any] = {"skipped": {}, "counts": {}, "layouts": {}}
     caps = {"train": (data.train_per_class, data.max_train), "val": (data.val_per_class, data.max_val)}
     caps["test"] = (data.test_per_class, data.max_test)
-    for split, folder in split_folders(frames_root).items():
+    template = template or TEMPLATES[task]
+    folders = split_folders(frames_root)
+    if test_frames is not None:
+        folders.pop("test", None)
+    sources: dict[str, Sequence[Frame]] = {s: load_frames(f) for s, f in folders.items()}
+    if test_frames is not None:
+        sources["test"] = test_frames
+    for split, frames in sources.items():
         examples, skipped = [], 0
-        for frame in load_frames(folder):
-            ex = make_example(task, frame)
+        for frame in frames:
+            ex = make_example(task, frame, template)
             if ex is None:
                 skipped += 1
             else:
@@ -154,7 +171,7 @@ def build_dataset(task: str, data: DataConfig, frames_root: str | Path, seed: in
         info["counts"][split] = dict(sorted(Counter(ex.label for ex in chosen).items()))
         info["layouts"][split] = sorted({ex.frame.layout_name for ex in chosen})
     check_dataset(task, splits)
-    return Dataset(task, TEMPLATES[task].id, splits, info)
+    return Dataset(task, template.id, splits, info)
 
 
 def check_dataset(task: str, splits: Mapping[str, Sequence[Example]]) -> None:

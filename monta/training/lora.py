@@ -49,6 +49,7 @@ from monta.monitors.lora import LoRAMonitor, LoRAPathAdapter, LoRASubtaskAdapter
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.evaluate import evaluate_monitor, evaluate_path_adapter, evaluate_subtask_adapter
 
+from .adapter_data import evaluate_free_text
 from .checkpoint import CHECKPOINT, check_resumable, load_init, load_state, restore, save_checkpoint
 from .config import TrainConfig, TrainConfigError
 from .data import check_init_adapter, prepare_data
@@ -145,8 +146,12 @@ def batch_loss(model: Any, batch: Sequence[Encoded], device: str) -> tuple[torch
 # ------------------------------------------------------------------ evaluation
 
 
-def evaluate(task: str, backend: AdapterBackend, examples: Sequence[Example]) -> dict[str, Any]:
+def evaluate(
+    task: str, backend: AdapterBackend, examples: Sequence[Example], protocol: str = "options"
+) -> dict[str, Any]:
     """The evaluator's own metrics for the task on these examples' frames (per-frame rows dropped)."""
+    if protocol == "free_text":
+        return evaluate_free_text(task, backend, examples)
     module = MODULES[task](backend=backend)
     frames = [ex.frame for ex in examples]
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
@@ -169,13 +174,15 @@ def selection_key(metrics: Mapping[str, Any]) -> tuple[float, float]:
     return (metrics.get("SR") or 0.0, metrics.get("option_accuracy") or 0.0)
 
 
-def _evaluate_now(task: str, model: Any, backend: AdapterBackend, examples: Sequence[Example]) -> dict[str, Any]:
+def _evaluate_now(
+    task: str, model: Any, backend: AdapterBackend, examples: Sequence[Example], protocol: str = "options"
+) -> dict[str, Any]:
     import torch
 
     was_training = model.training
     model.eval()
     with torch.inference_mode():
-        metrics = evaluate(task, backend, examples)
+        metrics = evaluate(task, backend, examples, protocol)
     if was_training:
         model.train()
     return metrics
@@ -340,7 +347,9 @@ class _Run:
     def _epoch_end(self, epoch: int, running: tuple[float, float] | None) -> None:
         st = self.state
         began = time.perf_counter()
-        metrics = _evaluate_now(self.config.task, self.model, self.backend, self.dataset.splits["val"])
+        metrics = _evaluate_now(
+            self.config.task, self.model, self.backend, self.dataset.splits["val"], self.config.protocol
+        )
         st["eval_s"] += time.perf_counter() - began
         entry = {"epoch": epoch, "step": st["step"], "val": metrics}
         if running is not None:
@@ -365,9 +374,11 @@ class _Run:
         if self.config.train.test_after and examples and st["best"] is not None:
             began = time.perf_counter()
             with self.model.disable_adapter():
-                test["untuned"] = _evaluate_now(self.config.task, self.model, self.backend, examples)
+                test["untuned"] = _evaluate_now(
+                    self.config.task, self.model, self.backend, examples, self.config.protocol
+                )
             self._load_best()
-            test["tuned"] = _evaluate_now(self.config.task, self.model, self.backend, examples)
+            test["tuned"] = _evaluate_now(self.config.task, self.model, self.backend, examples, self.config.protocol)
             st["eval_s"] += time.perf_counter() - began
         meta = self._write_metadata(complete=True, test=test)
         shutil.rmtree(self.out / CHECKPOINT, ignore_errors=True)
@@ -388,6 +399,7 @@ class _Run:
         meta = {
             "format": FORMAT,
             "task": c.task,
+            "protocol": c.protocol,
             "base_model": c.base_model,
             "gguf_file": c.gguf_file,
             "template_id": ds.template_id,

@@ -1,0 +1,93 @@
+"""The adapters' training data: the prompt template of each protocol, the held-out test split, and
+the sampled answers of the ranking loss.
+
+* :func:`template_for`: the options protocol's lettered prompts (:data:`monta.monitors.choices.TEMPLATES`)
+  or the free-text protocol's (:mod:`monta.free_text`: no list, every well-formed answer scored).
+* :func:`heldout_frames`: the frames of an ``evaluate-modules`` config on its held-out layouts,
+  the test split (so the run's final figures are the module table's own frames) and the near keys
+  (:mod:`~overcooked_pz.scenarios.dedup`) that no generated train/val frame may have.
+* :func:`sample_answers`: the target plus a seeded sample of the other answers, so one example
+  of the free-text protocol (dozens of cells) stays cheap to train on; evaluation scores all.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from monta.free_text import PROMPTS, TEMPLATE_IDS
+from monta.monitors.choices import TEMPLATES, Template
+from overcooked_pz.errors import UserError
+from overcooked_pz.scenarios import oracle
+from overcooked_pz.scenarios.dedup import curated_keys, near_key
+from overcooked_pz.scenarios.frame import Frame
+from overcooked_pz.scenarios.metrics import evaluate_path_adapter, evaluate_subtask_adapter
+
+from .config import TrainConfigError
+from .dataset import Example
+
+
+def template_for(task: str, protocol: str = "options") -> Template:
+    """The versioned prompt an adapter of this task and protocol is trained and asked with."""
+    if protocol == "free_text":
+        if task not in PROMPTS:
+            raise TrainConfigError(f"protocol: free_text has no prompt for task {task!r}")
+        return Template(TEMPLATE_IDS[task], PROMPTS[task])
+    return TEMPLATES[task]
+
+
+def heldout_frames(config_path: str | Path) -> tuple[list[Frame], frozenset[str]]:
+    """(frames on the config's held-out layouts, near keys of EVERY frame it evaluates)."""
+    from overcooked_pz.scenarios.eval_config import HELD_OUT_LAYOUTS, EvalConfigError, _frame_set
+    from overcooked_pz.yaml_io import read_yaml_mapping
+
+    path = Path(config_path)
+    try:  # the frame sets only: the config's models are not loaded
+        data = read_yaml_mapping(path, EvalConfigError, "sets and models")
+        sets = [_frame_set(s, path.parent, f"{path}: sets[{k}]") for k, s in enumerate(data.get("sets") or [])]
+    except UserError as exc:
+        raise TrainConfigError(f"data.heldout: {exc}") from None
+    held = set(data.get("held_out_layouts") or HELD_OUT_LAYOUTS)
+    frames = [f for fs in sets for f in fs.frames]
+    test = [f for f in frames if f.layout_name in held]
+    if not test:
+        raise TrainConfigError(f"data.heldout: {config_path} has no frames on its held-out layouts {sorted(held)}")
+    return test, frozenset(near_key(f.situation) for f in frames) | curated_keys()
+
+
+def check_disjoint(examples: Sequence[Example], exclude: frozenset[str], split: str) -> None:
+    """Refuse a train/val example that is a near duplicate of an evaluation frame."""
+    for ex in examples:
+        if near_key(ex.frame.situation) in exclude:
+            raise TrainConfigError(f"data: {split} frame {ex.frame.id} is a near duplicate of an evaluation frame")
+
+
+def sample_answers(example: Example, limit: int | None, seed: int) -> Example:
+    """The example with the target and at most ``limit - 1`` other answers (seeded by the frame)."""
+    choices = example.prompted.choices
+    if limit is None or len(choices) <= limit:
+        return example
+    others = [k for k in range(len(choices)) if k != example.target]
+    keep = sorted(random.Random(f"{seed}:{example.frame.id}").sample(others, max(1, limit - 1)) + [example.target])
+    prompted = replace(example.prompted, choices=tuple(choices[k] for k in keep))
+    return Example(example.frame, prompted, keep.index(example.target))
+
+
+def evaluate_free_text(task: str, backend: Any, examples: Sequence[Example]) -> dict[str, Any]:
+    """SR_sa / SR_pa of the free-text protocol (constrained decoding) on these examples' frames,
+    by the metrics module's own functions (per-frame rows dropped)."""
+    from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
+
+    frames = [ex.frame for ex in examples]
+    labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
+    if task == "subtask_adapter":
+        metrics = evaluate_subtask_adapter(LLMSubtaskAdapter(backend, protocol="free_text"), frames, labels)
+    else:
+        metrics = evaluate_path_adapter(LLMPathAdapter(backend, protocol="free_text"), None, frames, labels)
+    return {k: v for k, v in metrics.items() if k != "frames"}
+
+
+__all__ = ["check_disjoint", "evaluate_free_text", "heldout_frames", "sample_answers", "template_for"]
