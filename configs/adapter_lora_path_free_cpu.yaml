@@ -1,7 +1,7 @@
 # LoRA-tune SmolLM2-135M as the PATH adapter in the free-text protocol, on a CPU (1 thread):
 # no option list; every well-formed answer (" you (3,2)", " human (4,1)": each agent and each cell it can walk to) is scored as a
 # continuation (constrained decoding, monta/free_text.py) and trained with cross-entropy over the
-# target and up to 7 sampled alternatives (a ranking loss). ~15 min on 2 shared cores.
+# target and up to 7 sampled alternatives (a ranking loss). ~20 min on 2 shared cores (load 10).
 #   overcooked-pz scenarios generate --n 700 --seed 0 --split 0.75:0.25:0 --out runs/adapter_frames \
 #     --layouts monta_15 monta_17 monta_20 monta_21 monta_22 monta_23 monta_25 monta_26
 #   overcooked-pz train-monitor configs/adapter_lora_path_free_cpu.yaml
@@ -16,8 +16,8 @@ seed: 0
 data:
   frames: runs/adapter_frames
   heldout: configs/modules_smollm2.yaml
-  max_train: 120
-  max_val: 16
+  max_train: 48
+  max_val: 12
 lora:
   r: 16
   alpha: 32

@@ -34,7 +34,7 @@ from .base import (
 )
 from .cache import ResultCache
 from .resolve import resolve_model_id
-from .scoring import OptionTree, score_option_trees
+from .scoring import MIN_PREFIX, OptionTree, PrefixCache, prefix_cache, score_option_trees, shared_prefix
 
 if TYPE_CHECKING:
     import torch
@@ -288,14 +288,37 @@ class LocalTransformersBackend(ModelBackend):
         reason = "stop" if stopped or ended or len(new) < max_new_tokens else "length"
         return Generation(text, 0.0, len(ids), len(new), reason)
 
+    reuse_prefix = True
+    """Keep the KV cache of the prompt prefix that consecutive calls share (fixed instructions)."""
+    _prefix: PrefixCache | None = None
+    _last_ids: tuple[int, ...] = ()
+
     def _score_options(self, prompt: NormalPrompt, options: tuple[str, ...]) -> OptionScores:
         torch = _require_torch()
         tree = OptionTree(tuple(self.prompt_ids(prompt)), tuple(tuple(o) for o in self.option_ids(options)))
         self._check_length(len(tree.prompt_ids) + max(len(o) for o in tree.option_ids))
         with self._loaded.lock, torch.inference_mode():
             apply_threads(self.threads)
-            sums = score_option_trees(self.model, [tree], self.device)[0].tolist()
+            prefix = self._reusable_prefix(tree.prompt_ids) if self.reuse_prefix else None
+            sums = score_option_trees(self.model, [tree], self.device, prefix)[0].tolist()
         return OptionScores.build(options, sums, [len(o) for o in tree.option_ids], method="continuation")
+
+    def _reusable_prefix(self, ids: tuple[int, ...]) -> PrefixCache | None:
+        """The cached prefix of ``ids``: kept while prompts start with it, else shortened to the part
+        they share with it, else made from the part the last two prompts shared (at least
+        :data:`MIN_PREFIX` tokens, one prompt token left over). So it settles on the fixed
+        instructions every prompt opens with, not on one kitchen's grid."""
+        cached = self._prefix
+        if cached is not None and cached.length < len(ids) and ids[: cached.length] == cached.ids:
+            return cached
+        shared = 0 if cached is None else min(shared_prefix(ids, cached.ids), len(ids) - 1)
+        if shared < MIN_PREFIX:
+            shared = min(shared_prefix(ids, self._last_ids), len(ids) - 1)
+        self._last_ids = ids
+        if shared < MIN_PREFIX:
+            return None
+        self._prefix = prefix_cache(self.model, ids[:shared], self.device)
+        return self._prefix
 
     def score_options_sequential(self, prompt: Prompt, options: Sequence[str]) -> list[float]:
         """The reference for ``score_options``: one plain forward pass per option (slow; for tests and benchmarks)."""

@@ -28,20 +28,62 @@ class OptionTree:
     option_ids: tuple[tuple[int, ...], ...]
 
 
-def score_option_trees(model: Any, trees: Sequence[OptionTree], device: str) -> torch.Tensor:
+MIN_PREFIX = 16
+"""Fewer shared prompt tokens than this are not worth a cached prefix."""
+
+
+@dataclass
+class PrefixCache:
+    """The key/value cache of a prompt prefix shared by many calls (a model's fixed instructions)."""
+
+    ids: tuple[int, ...]
+    cache: Any
+
+    @property
+    def length(self) -> int:
+        return len(self.ids)
+
+
+def prefix_cache(model: Any, ids: Sequence[int], device: str) -> PrefixCache:
+    """One forward pass over ``ids``, kept as a reusable KV cache (call under ``inference_mode``)."""
+    import torch
+
+    out = model(input_ids=torch.tensor([list(ids)], device=device), use_cache=True)
+    return PrefixCache(tuple(ids), out.past_key_values)
+
+
+def shared_prefix(a: Sequence[int], b: Sequence[int]) -> int:
+    """How many leading token ids two prompts share."""
+    n = 0
+    for x, y in zip(a, b):
+        if x != y:
+            break
+        n += 1
+    return n
+
+
+def score_option_trees(
+    model: Any, trees: Sequence[OptionTree], device: str, prefix: PrefixCache | None = None
+) -> torch.Tensor:
     """(B, K) summed log-probs of each tree's options (``-inf`` where a tree has fewer than K).
 
     Differentiable (no ``inference_mode`` here: callers that do not train enter it themselves).
+    ``prefix``: the KV cache of the prompts' first ``prefix.length`` tokens (one tree only), so
+    only the rest of the prompt and the options are computed; the cache is left as it was.
     """
     import torch
 
+    skip = 0 if prefix is None else prefix.length
+    if skip and len(trees) != 1:
+        raise ValueError("a cached prefix scores one tree at a time")
     layouts = []
     for tree in trees:
-        n, ids, pos, spans = len(tree.prompt_ids), list(tree.prompt_ids), list(range(len(tree.prompt_ids))), []
+        rest = tree.prompt_ids[skip:]
+        n, ids, pos, spans = len(rest), list(rest), list(range(skip, skip + len(rest))), []
         for o in tree.option_ids:
             spans.append((len(ids), len(o)))
             ids += o
-            pos += range(n, n + len(o))
+            pos += range(skip + n, skip + n + len(o))
         layouts.append((n, ids, pos, spans))
     total = max(len(ids) for _, ids, _, _ in layouts)
     n_opts = max(len(t.option_ids) for t in trees)
@@ -62,14 +104,20 @@ def score_option_trees(model: Any, trees: Sequence[OptionTree], device: str) -> 
     first = min(n for n, _, _, _ in layouts) - 1  # the earliest row that predicts a token: a prompt's last
     keep = total - first
     dtype = model.dtype
+    if skip:
+        allow = torch.cat([torch.ones(len(trees), total, skip, dtype=torch.bool), allow], dim=-1)
     mask = torch.zeros(allow.shape, dtype=dtype).masked_fill(~allow, torch.finfo(dtype).min)[:, None]
+    cached = {} if prefix is None else {"past_key_values": prefix.cache}
     out = model(
         input_ids=input_ids.to(device),
         attention_mask=mask.to(device),
         position_ids=positions.to(device),
         logits_to_keep=keep,
-        use_cache=False,
+        use_cache=prefix is not None,
+        **cached,
     )
+    if prefix is not None:
+        prefix.cache.crop(skip - prefix.cache.get_seq_length())  # drop what this call appended
     logprobs = torch.log_softmax(out.logits[:, -keep:].float(), dim=-1)
     missing = torch.tensor(-math.inf, device=logprobs.device)
     rows = []

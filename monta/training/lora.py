@@ -272,6 +272,7 @@ class _Run:
             threads=rt.threads,
             use_cache=False,
         )
+        self.backend.reuse_prefix = False  # the weights change every step: a cached prefix would be stale
         self.train_set = [encode(self.backend, ex) for ex in dataset.splits["train"]]
         t = config.train
         self.per_epoch = math.ceil(len(self.train_set) / t.batch_size)
