@@ -18,13 +18,18 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from monta.free_text import PROMPTS, TEMPLATE_IDS
+from monta.free_text import PROMPTS, TEMPLATE_IDS, free_prompt
 from monta.monitors.choices import TEMPLATES, Template
 from overcooked_pz.errors import UserError
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.dedup import curated_keys, near_key
-from overcooked_pz.scenarios.frame import Frame
-from overcooked_pz.scenarios.metrics import evaluate_path_adapter, evaluate_subtask_adapter
+from overcooked_pz.scenarios.frame import Frame, Situation
+from overcooked_pz.scenarios.metrics import (
+    evaluate_path_adapter,
+    evaluate_subtask_adapter,
+    path_judgement,
+    subtask_judgement,
+)
 
 from .config import TrainConfigError
 from .dataset import Example
@@ -76,9 +81,24 @@ def sample_answers(example: Example, limit: int | None, seed: int) -> Example:
     return Example(example.frame, prompted, keep.index(example.target))
 
 
+def free_text_chance(task: str, situation: Situation, label: oracle.Label, margin: float = 0.0) -> float:
+    """The success rate of a uniformly random well-formed free-text answer (the metrics module's
+    judgement of each; for paths the first give-way's side and cost, before any closed loop)."""
+    s = situation
+    verdicts = []
+    for answer in free_prompt(task, s).choices:
+        if task == "subtask_adapter":
+            side, goal = answer.value
+            robot, human = (goal, None) if side == "robot" else (None, goal)
+            verdicts.append(subtask_judgement(s, label, robot, human, margin)["ok"])
+        else:
+            verdicts.append(path_judgement(s, label, (answer.value.adapting, answer.value.temp_cell), margin)["ok"])
+    return sum(verdicts) / len(verdicts) if verdicts else 0.0
+
+
 def evaluate_free_text(task: str, backend: Any, examples: Sequence[Example]) -> dict[str, Any]:
     """SR_sa / SR_pa of the free-text protocol (constrained decoding) on these examples' frames,
-    by the metrics module's own functions (per-frame rows dropped)."""
+    by the metrics module's own functions (per-frame rows dropped), with the chance level."""
     from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
 
     frames = [ex.frame for ex in examples]
@@ -87,7 +107,21 @@ def evaluate_free_text(task: str, backend: Any, examples: Sequence[Example]) -> 
         metrics = evaluate_subtask_adapter(LLMSubtaskAdapter(backend, protocol="free_text"), frames, labels)
     else:
         metrics = evaluate_path_adapter(LLMPathAdapter(backend, protocol="free_text"), None, frames, labels)
+    kind = task.removesuffix("_adapter")
+    chance = [
+        free_text_chance(task, f.situation, lab)
+        for f, lab in zip(frames, labels)
+        if lab.conflict == kind and lab.resolvable
+    ]
+    metrics["chance"] = sum(chance) / len(chance) if chance else None
     return {k: v for k, v in metrics.items() if k != "frames"}
 
 
-__all__ = ["check_disjoint", "evaluate_free_text", "heldout_frames", "sample_answers", "template_for"]
+__all__ = [
+    "check_disjoint",
+    "evaluate_free_text",
+    "free_text_chance",
+    "heldout_frames",
+    "sample_answers",
+    "template_for",
+]
