@@ -165,3 +165,16 @@ def test_cached_prefix_scores_as_a_full_pass(tiny_model: Path) -> None:  # noqa:
         again = score_option_trees(model, [tree], "cpu", cached)  # the cache is left as it was
     assert torch.allclose(full, first, atol=1e-4)
     assert torch.allclose(full, again, atol=1e-4)
+
+
+def test_a_served_teacher_written_answer_is_matched_to_its_option() -> None:
+    from monta.training.distill import parse_written_answer
+
+    options = (" you (3,2)", " human (3,2)", " human (3,4)")
+    assert parse_written_answer("Human (3, 2) should wait there.", options) == 1
+
+
+def test_an_unreadable_teacher_answer_is_no_label() -> None:
+    from monta.training.distill import parse_written_answer
+
+    assert parse_written_answer("nobody moves", (" you (3,2)", " human (3,2)")) is None

@@ -42,14 +42,14 @@ def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, d
     if exclude is not None:
         for split in ("train", "val"):
             check_disjoint(dataset.splits[split], exclude, split)
-    if config.train.max_options is not None:
-        train = tuple(sample_answers(ex, config.train.max_options, config.seed) for ex in dataset.splits["train"])
-        dataset = replace(dataset, splits={**dataset.splits, "train": train})
     teacher_info: dict[str, Any] = {"teacher": "oracle"}
     if config.data.teacher is not None:
         from .distill import distill
 
         dataset, teacher_info = distill(dataset, config.data.teacher, progress.message)
+    if config.train.max_options is not None:  # after the teacher, which answers among all the answers
+        train = tuple(sample_answers(ex, config.train.max_options, config.seed) for ex in dataset.splits["train"])
+        dataset = replace(dataset, splits={**dataset.splits, "train": train})
     return dataset, teacher_info
 
 

@@ -19,7 +19,7 @@ from monta.monitors.choices import Prompted
 
 from .dataset import Dataset, Example, check_dataset, with_targets
 
-TEACHER_TOKENS = 8
+TEACHER_TOKENS = 16
 
 
 def parse_option_word(text: str, options: tuple[str, ...]) -> int | None:
@@ -31,15 +31,25 @@ def parse_option_word(text: str, options: tuple[str, ...]) -> int | None:
     return None
 
 
+def parse_written_answer(text: str, options: tuple[str, ...]) -> int | None:
+    """The longest option written out in ``text``, spaces and case ignored (free-text answers
+    such as ``human (3, 2)`` for the option ``" human (3,2)"``), else None."""
+    reply = re.sub(r"\s+", "", text).lower()
+    found = [(len(o), k) for k, o in enumerate(options) if re.sub(r"\s+", "", o).lower() in reply]
+    return max(found)[1] if found else None
+
+
 def teacher_choice(teacher: ModelBackend, prompted: Prompted) -> int | None:
-    """The teacher's answer index: scored when it can, else generated and parsed."""
+    """The teacher's answer index: scored when it can, else generated and parsed (an option's
+    word, as in the monitor's and the options protocol's prompts, else a written-out answer)."""
     try:
         return teacher.score_options(prompted.prompt, prompted.options).best
     except BackendError as exc:
         if "does not score" not in str(exc):
             raise
     reply = teacher.generate(prompted.prompt, max_new_tokens=TEACHER_TOKENS)
-    return parse_option_word(reply.text, prompted.options)
+    word = parse_option_word(reply.text, prompted.options)
+    return word if word is not None else parse_written_answer(reply.text, prompted.options)
 
 
 def distill(
