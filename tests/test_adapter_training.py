@@ -106,6 +106,14 @@ def test_near_duplicates_of_evaluation_frames_are_refused() -> None:
         check_disjoint([ex], frozenset({near_key(frame.situation)}), "train")
 
 
+def test_training_frames_on_a_held_out_layout_are_refused() -> None:
+    frame, _ = _labelled("path")[0]
+    ex = make_example("path_adapter", frame, template_for("path_adapter", "free_text"))
+    assert ex is not None
+    with pytest.raises(TrainConfigError, match="is on the held-out layout"):
+        check_disjoint([ex], frozenset(), "val", frozenset({frame.layout_name}))
+
+
 def test_heldout_frames_are_the_held_out_layouts_only(tmp_path: Path) -> None:
     config = tmp_path / "eval.yaml"
     sets = f"[{{name: p, path: {ROOT / 'scenarios' / 'path_adaptation'}}}]"
@@ -178,3 +186,16 @@ def test_an_unreadable_teacher_answer_is_no_label() -> None:
     from monta.training.distill import parse_written_answer
 
     assert parse_written_answer("nobody moves", (" you (3,2)", " human (3,2)")) is None
+
+
+def test_shipped_free_text_configs_hold_out_the_evaluation_kitchens() -> None:
+    from monta.training.config import load_config
+
+    for name, task in (("subtask", "subtask_adapter"), ("path", "path_adapter")):
+        config = load_config(ROOT / "configs" / f"adapter_lora_{name}_free_cpu.yaml")
+        assert (config.task, config.protocol, config.data.heldout) == (
+            task,
+            "free_text",
+            "configs/modules_smollm2.yaml",
+        )
+    assert load_config(ROOT / "configs" / "adapter_lora_free_gpu.yaml").runtime.device == "auto"

@@ -63,9 +63,15 @@ def heldout_frames(config_path: str | Path) -> tuple[list[Frame], frozenset[str]
     return test, frozenset(near_key(f.situation) for f in frames) | curated_keys()
 
 
-def check_disjoint(examples: Sequence[Example], exclude: frozenset[str], split: str) -> None:
-    """Refuse a train/val example that is a near duplicate of an evaluation frame."""
+def check_disjoint(
+    examples: Sequence[Example], exclude: frozenset[str], split: str, layouts: frozenset[str] = frozenset()
+) -> None:
+    """Refuse a train/val example on a held-out layout or a near duplicate of an evaluation frame."""
     for ex in examples:
+        if ex.frame.layout_name in layouts:
+            raise TrainConfigError(
+                f"data: {split} frame {ex.frame.id} is on the held-out layout {ex.frame.layout_name}"
+            )
         if near_key(ex.frame.situation) in exclude:
             raise TrainConfigError(f"data: {split} frame {ex.frame.id} is a near duplicate of an evaluation frame")
 

@@ -39,9 +39,10 @@ def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, d
         except FrameError as exc:  # frames of an older layout or generator: draw them again
             progress.message(f"regenerating the data ({exc})")
             dataset = build(_generated(config, progress, fresh=True, exclude=exclude))
-    if exclude is not None:
+    if exclude is not None and test is not None:
+        held = frozenset(f.layout_name for f in test)
         for split in ("train", "val"):
-            check_disjoint(dataset.splits[split], exclude, split)
+            check_disjoint(dataset.splits[split], exclude, split, held)
     teacher_info: dict[str, Any] = {"teacher": "oracle"}
     if config.data.teacher is not None:
         from .distill import distill
