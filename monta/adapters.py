@@ -102,11 +102,16 @@ def _backend(
     """The backend to ask: a LoRA adapter directory (checked for task and prompt), else ``backend``."""
     if adapter is None:
         return backend_from(backend, DEFAULT_BACKEND, f"{task}.backend")
+    if protocol != "free_text":
+        raise AdapterError(
+            f"{task}.adapter: an llm adapter runs a LoRA directory in the free-text protocol only; for one "
+            f"trained on listed options use kind: monta.monitors.lora:LoRA{'Subtask' if task.startswith('sub') else 'Path'}Adapter"
+        )
     meta = read_metadata(adapter)
-    expected = TEMPLATE_IDS[task] if protocol == "free_text" else None
+    expected = TEMPLATE_IDS[task]
     if meta.get("task") != task:
         raise AdapterError(f"{task}.adapter: {adapter} was trained for task {meta.get('task')!r}, not {task!r}")
-    if expected is not None and meta.get("template_id") != expected:
+    if meta.get("template_id") != expected:
         raise AdapterError(
             f"{task}.adapter: {adapter} was trained with prompt {meta.get('template_id')!r}, not the free-text "
             f"prompt {expected!r}; train it with protocol: free_text"

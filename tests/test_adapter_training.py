@@ -159,6 +159,11 @@ def test_options_adapters_refuse_a_free_text_adapter_dir(tmp_path: Path) -> None
         LLMPathAdapter(protocol="free_text", adapter=str(tmp_path))
 
 
+def test_an_options_llm_adapter_refuses_a_lora_directory(tmp_path: Path) -> None:
+    with pytest.raises(UserError, match="free-text protocol only"):
+        LLMSubtaskAdapter(adapter=str(tmp_path))
+
+
 def test_cached_prefix_scores_as_a_full_pass(tiny_model: Path) -> None:  # noqa: F811
     torch = pytest.importorskip("torch")
     transformers = pytest.importorskip("transformers")
