@@ -17,21 +17,25 @@ models:
     subtask_adapter:
       kind: llm
       protocol: free_text
+      mode: score
       adapter: runs/subtask_adapter_free_cpu
       backend: {threads: 1}
     path_adapter:
       kind: llm
       protocol: free_text
+      mode: score
       adapter: runs/path_adapter_free_cpu
       backend: {threads: 1}
   - name: smollm2-free-untuned
     subtask_adapter:
       kind: llm
       protocol: free_text
+      mode: score
       backend: {kind: local, model: smollm2-135m, threads: 1, use_cache: false}
     path_adapter:
       kind: llm
       protocol: free_text
+      mode: score
       backend: {kind: local, model: smollm2-135m, threads: 1, use_cache: false}
   - {name: oracle, subtask_adapter: {kind: oracle}, path_adapter: {kind: oracle}}
   - {name: first-listed, subtask_adapter: {kind: first}, path_adapter: {kind: first}}

@@ -12,7 +12,7 @@
 ``mode="generate"`` asks for a JSON answer and repairs it (served models, see
 :mod:`monta.parsing`). ``protocol="free_text"`` is the paper's own protocol: no list at all, the
 model writes who adapts and the cell (``human (3, 2)``) or the subtask (``you: pickup dish``)
-itself. With ``mode="score"`` the writing is constrained decoding (:mod:`monta.free_text`: every
+itself. With ``mode="score"`` (asked for; free text defaults to ``generate``) the writing is constrained decoding (:mod:`monta.free_text`: every
 well-formed answer scored as a continuation in one batched pass, so the answer is always
 well-formed); with ``mode="generate"`` it is greedily generated and read with :mod:`monta.parsing`
 (a subtask is matched to the nearest valid one of that agent; a cell is taken as written). Either
@@ -80,7 +80,11 @@ FREE_SUBTASK_PROMPT = (
 """The free-text prompts: the adapter views without any candidate list."""
 
 
-def _check_mode(mode: str) -> str:
+def _check_mode(mode: str | None, protocol: str) -> str:
+    """The mode asked for; by default ``score``, except free text, which is generated and parsed
+    unless ``mode: score`` asks for constrained decoding (the protocol's original interface)."""
+    if mode is None:
+        return "generate" if protocol == "free_text" else "score"
     if mode not in MODES:
         raise UserError(f"adapter.mode: expected one of {', '.join(MODES)}, got {mode!r}")
     return mode
@@ -173,15 +177,15 @@ class LLMSubtaskAdapter:
         self,
         backend: ModelBackend | Mapping[str, Any] | str | None = None,
         *,
-        mode: str = "score",
+        mode: str | None = None,
         prompt: str = "subtask_adapter_v1",
         max_new_tokens: int = 48,
         length_normalize: bool = False,
         protocol: str = "options",
         adapter: str | Path | None = None,
     ) -> None:
-        self.mode = _check_mode(mode)
         self.protocol = _check_protocol(protocol).replace("_", " ")
+        self.mode = _check_mode(mode, protocol)
         self.backend = _backend(backend, adapter, "subtask_adapter", protocol)
         self.prompt = prompt
         self.max_new_tokens = max_new_tokens
@@ -285,15 +289,15 @@ class LLMPathAdapter:
         self,
         backend: ModelBackend | Mapping[str, Any] | str | None = None,
         *,
-        mode: str = "score",
+        mode: str | None = None,
         prompt: str = "path_adapter_v1",
         per_agent: int = MAX_PATH_OPTIONS,
         max_new_tokens: int = 40,
         protocol: str = "options",
         adapter: str | Path | None = None,
     ) -> None:
-        self.mode = _check_mode(mode)
         self.protocol = _check_protocol(protocol).replace("_", " ")
+        self.mode = _check_mode(mode, protocol)
         self.backend = _backend(backend, adapter, "path_adapter", protocol)
         self.prompt = prompt
         self.per_agent = per_agent

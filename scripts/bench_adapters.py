@@ -60,12 +60,12 @@ def main() -> None:
         for reuse in (False, True):
             base.reuse_prefix = reuse
             name = f"{task}/base/{'prefix-cached' if reuse else 'full'}"
-            results[name] = _time(cls(base, protocol="free_text"), situations)
+            results[name] = _time(cls(base, protocol="free_text", mode="score"), situations)
             print(f"  {name}: {results[name]}", flush=True)
         tuned = getattr(args, task)
         if tuned:
             name = f"{task}/tuned/prefix-cached"
-            results[name] = _time(cls({"threads": 1}, protocol="free_text", adapter=tuned), situations)
+            results[name] = _time(cls({"threads": 1}, protocol="free_text", mode="score", adapter=tuned), situations)
             print(f"  {name}: {results[name]}", flush=True)
         full, cached = results[f"{task}/base/full"], results[f"{task}/base/prefix-cached"]
         print(f"  prefix cache speed-up (wall): {full['wall_s'] / cached['wall_s']:.2f}x", flush=True)

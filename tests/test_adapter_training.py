@@ -66,7 +66,7 @@ def test_constrained_path_adapter_answers_the_likeliest_cell() -> None:
     s = frame.situation
     cell = sorted(region(s.layout, s.state.players[s.human].position))[-1]
     text = f" human ({cell[0]},{cell[1]})"
-    adapter = LLMPathAdapter(FakeBackend(scores={text: 0.0}), protocol="free_text")
+    adapter = LLMPathAdapter(FakeBackend(scores={text: 0.0}), protocol="free_text", mode="score")
     proposal = adapter.propose(s)
     assert (proposal.adapting_agent, proposal.temp_cell) == ("human", cell)
 
@@ -75,7 +75,7 @@ def test_constrained_subtask_adapter_answers_the_likeliest_subtask() -> None:
     frame, _ = _labelled("subtask")[0]
     s = frame.situation
     choice = subtask_answers(s)[-1]
-    adapter = LLMSubtaskAdapter(FakeBackend(scores={choice.text: 0.0}), protocol="free_text")
+    adapter = LLMSubtaskAdapter(FakeBackend(scores={choice.text: 0.0}), protocol="free_text", mode="score")
     proposal = adapter.propose(s)
     side, goal = choice.value
     assert (proposal.human_subtask if side == "human" else proposal.robot_subtask) == goal
@@ -145,7 +145,7 @@ def test_free_text_adapter_trains_and_loads(tmp_path: Path, frames_dir: Path, ti
     config = replace(config, task="path_adapter", protocol="free_text", data=replace(config.data, **data))
     meta = train(config).metadata
     assert meta["template_id"] == "free_path_adapter_v1"
-    adapter = LLMPathAdapter(protocol="free_text", adapter=str(out), backend={"threads": 1})
+    adapter = LLMPathAdapter(protocol="free_text", mode="score", adapter=str(out), backend={"threads": 1})
     frame = next(f for f in load_frames(frames_dir / "test") if oracle.label(f.situation, with_cbs=False).conflict)
     proposal = adapter.propose(frame.situation)
     assert proposal.raw_text in {a.text.strip() for a in path_answers(frame.situation)}
@@ -156,7 +156,7 @@ def test_options_adapters_refuse_a_free_text_adapter_dir(tmp_path: Path) -> None
         '{"format": "monta-lora-adapter/1", "task": "path_adapter", "template_id": "lora_path_adapter_v1"}'
     )
     with pytest.raises(UserError, match="not the free-text prompt"):
-        LLMPathAdapter(protocol="free_text", adapter=str(tmp_path))
+        LLMPathAdapter(protocol="free_text", mode="score", adapter=str(tmp_path))
 
 
 def test_an_options_llm_adapter_refuses_a_lora_directory(tmp_path: Path) -> None:

@@ -125,13 +125,13 @@ def test_free_text_path_answer_is_read_and_scored_like_a_choice(labelled: list[A
     x, y = label.plan.temp_cell
     listed = {"Plans (": " robot (0, 0)", "Your subtasks": " robot (0, 0)"}  # what it says if shown a list
     backend = FakeBackend("free", replies=listed, default_reply=f" human ({x}, {y})")
-    adapter = LLMPathAdapter(backend, protocol="free_text")
+    adapter = LLMPathAdapter(backend, protocol="free_text", mode="generate")
     assert adapter.protocol == "free text"
     proposal = adapter.propose(s)
     assert (proposal.adapting_agent, proposal.temp_cell) == ("human", (x, y))
     assert proposal.instruction == f"Could you adapt to location [{x}, {y}]?"
     assert path_judgement(s, label, (proposal.adapting_agent, proposal.temp_cell))["ok"]
-    vague = LLMPathAdapter(FakeBackend("v", default_reply=" 1"), protocol="free_text").propose(s)
+    vague = LLMPathAdapter(FakeBackend("v", default_reply=" 1"), protocol="free_text", mode="generate").propose(s)
     assert vague.failure == "no side and cell (e.g. human (3, 2)) in the answer"
 
 
@@ -140,11 +140,11 @@ def test_free_text_subtask_answer_is_matched_to_a_valid_subtask(labelled: list[A
     label = oracle.label(s, with_cbs=False)
     goal = label.plan.goals[s.human]
     reply = FakeBackend("free", default_reply=f" human: {goal}")
-    proposal = LLMSubtaskAdapter(reply, protocol="free_text").propose(s)
+    proposal = LLMSubtaskAdapter(reply, protocol="free_text", mode="generate").propose(s)
     assert proposal.failure is None
     assert proposal.human_subtask == goal
     assert subtask_judgement(s, label, proposal.robot_subtask, proposal.human_subtask)["ok"]
-    nothing = LLMSubtaskAdapter(FakeBackend("n", default_reply=" human: change"), protocol="free_text").propose(s)
+    nothing = LLMSubtaskAdapter(FakeBackend("n", default_reply=" human: change"), protocol="free_text", mode="generate").propose(s)
     assert nothing.failure == "no subtask named in the output"
     with pytest.raises(UserError, match="adapter.protocol: expected one of options, free_text"):
         LLMPathAdapter(FakeBackend("x"), protocol="list")

@@ -110,9 +110,13 @@ def evaluate_free_text(task: str, backend: Any, examples: Sequence[Example]) -> 
     frames = [ex.frame for ex in examples]
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
     if task == "subtask_adapter":
-        metrics = evaluate_subtask_adapter(LLMSubtaskAdapter(backend, protocol="free_text"), frames, labels)
+        metrics = evaluate_subtask_adapter(
+            LLMSubtaskAdapter(backend, protocol="free_text", mode="score"), frames, labels
+        )
     else:
-        metrics = evaluate_path_adapter(LLMPathAdapter(backend, protocol="free_text"), None, frames, labels)
+        metrics = evaluate_path_adapter(
+            LLMPathAdapter(backend, protocol="free_text", mode="score"), None, frames, labels
+        )
     kind = task.removesuffix("_adapter")
     chance = [
         free_text_chance(task, f.situation, lab)
