@@ -121,9 +121,11 @@ def _backend(
             f"prompt {expected!r}; train it with protocol: free_text"
         )
     spec = backend if isinstance(backend, Mapping) else {}
-    return load_adapter_backend(
-        Path(adapter), meta, device=str(spec.get("device", "cpu")), threads=spec.get("threads", 1)
-    )
+    device, threads = str(spec.get("device", "cpu")), spec.get("threads", 1)
+    loaded = load_adapter_backend(Path(adapter), meta, device=device, threads=threads)
+    if spec.get("use_cache") is False:  # measure real work: no result cache (the prefix KV cache stays)
+        loaded._cache = None
+    return loaded
 
 
 def constrained(backend: ModelBackend, task: str, situation: Situation) -> tuple[Prompted, OptionScores]:
