@@ -24,6 +24,7 @@ never raise on model output.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -123,6 +124,8 @@ def _backend(
     spec = backend if isinstance(backend, Mapping) else {}
     device, threads = str(spec.get("device", "cpu")), spec.get("threads", 1)
     loaded = load_adapter_backend(Path(adapter), meta, device=device, threads=threads)
+    # the LoRA weights folded into the (private) base: no extra matmuls per call
+    loaded._loaded = dataclasses.replace(loaded._loaded, model=loaded.model.merge_and_unload())
     if spec.get("use_cache") is False:  # measure real work: no result cache (the prefix KV cache stays)
         loaded._cache = None
     return loaded
