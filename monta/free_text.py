@@ -11,7 +11,7 @@ answers are the same for training (:mod:`monta.training.adapter_data`) and infer
 
 The prompts are short (an untuned 135M model gets nothing from a long preamble, and every token
 costs latency on a CPU) and open with a fixed instruction, :data:`SUBTASK_PREFIX` /
-:data:`PATH_PREFIX`, which a backend may keep KV-cached between calls. Versioned: change the
+:data:`PATH_PREFIX`, which the local backend keeps KV-cached between calls. Versioned: change the
 wording only together with :data:`TEMPLATE_IDS`.
 """
 
@@ -72,10 +72,6 @@ def path_answers(situation: Situation) -> list[Choice]:
     return out
 
 
-def _grid(situation: Situation) -> list[str]:
-    return views.grid_lines(situation)
-
-
 def _agents(situation: Situation) -> list[str]:
     s = situation
     lines = []
@@ -90,7 +86,7 @@ def subtask_prompt(situation: Situation) -> Prompted:
     s = situation
     conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
     lines = [
-        *_grid(s),
+        *views.grid_lines(s),
         *_agents(s),
         *views.item_lines(s),
         f"Conflict: {conflict.reason if conflict else 'the goals may conflict'}.",
@@ -104,7 +100,7 @@ def path_prompt(situation: Situation) -> Prompted:
     hit = first_collision(*s.paths)
     where = "" if hit is None else f" at step {hit.time} ({hit.kind} at {_pos(hit.cells[0])}/{_pos(hit.cells[1])})"
     lines = [
-        *_grid(s),
+        *views.grid_lines(s),
         *_agents(s),
         "Paths, step: you, human",
         *step_lines(s),
@@ -119,7 +115,6 @@ def _pos(cell: Pos) -> str:
 
 
 PROMPTS = {"subtask_adapter": subtask_prompt, "path_adapter": path_prompt}
-PREFIXES = {"subtask_adapter": SUBTASK_PREFIX, "path_adapter": PATH_PREFIX}
 
 
 def free_prompt(task: str, situation: Situation) -> Prompted:
@@ -130,7 +125,6 @@ def free_prompt(task: str, situation: Situation) -> Prompted:
 __all__ = [
     "CellAnswer",
     "PATH_PREFIX",
-    "PREFIXES",
     "SUBTASK_PREFIX",
     "TEMPLATE_IDS",
     "free_prompt",
