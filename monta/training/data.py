@@ -89,5 +89,15 @@ def _generated(
 def check_init_adapter(config: TrainConfig) -> None:
     """Refuse ``train.init_adapter`` trained for another task, base or prompt template."""
     path = config.train.init_adapter
-    if path is not None:
-        check_metadata(read_metadata(path), task=config.task, base=config.base_model, where="train.init_adapter")
+    if path is None:
+        return
+    meta = read_metadata(path)
+    if config.protocol == "options":
+        check_metadata(meta, task=config.task, base=config.base_model, where="train.init_adapter")
+        return
+    expected = template_for(config.task, config.protocol).id
+    found = (meta.get("task"), meta.get("base_model"), meta.get("template_id"))
+    if found != (config.task, config.base_model, expected):
+        raise TrainConfigError(
+            f"train.init_adapter: {path} is (task, base, prompt) {found}, not {(config.task, config.base_model, expected)}"
+        )
