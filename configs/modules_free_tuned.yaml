@@ -19,13 +19,13 @@ models:
       protocol: free_text
       mode: score
       adapter: runs/subtask_adapter_free_cpu
-      backend: {threads: 1, use_cache: false}
+      backend: {kind: local, model: smollm2-135m, threads: 1, use_cache: false}
     path_adapter:
       kind: llm
       protocol: free_text
       mode: score
       adapter: runs/path_adapter_free_cpu
-      backend: {threads: 1, use_cache: false}
+      backend: {kind: local, model: smollm2-135m, threads: 1, use_cache: false}
   - name: smollm2-free-untuned
     subtask_adapter:
       kind: llm

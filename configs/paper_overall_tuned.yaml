@@ -15,8 +15,8 @@ teams:
         params:
           monitor: oracle
           allow_oracle: true
-          subtask_adapter: {kind: llm, protocol: free_text, mode: score, adapter: runs/subtask_adapter_free_cpu, backend: {threads: 1, use_cache: false}}
-          path_adapter: {kind: llm, protocol: free_text, mode: score, adapter: runs/path_adapter_free_cpu, backend: {threads: 1, use_cache: false}}
+          subtask_adapter: {kind: llm, protocol: free_text, mode: score, adapter: runs/subtask_adapter_free_cpu, backend: {kind: local, model: smollm2-135m, threads: 1, use_cache: false}}
+          path_adapter: {kind: llm, protocol: free_text, mode: score, adapter: runs/path_adapter_free_cpu, backend: {kind: local, model: smollm2-135m, threads: 1, use_cache: false}}
       - {name: instructable}
   - name: MonTA-untuned+IG
     partners:
@@ -24,8 +24,8 @@ teams:
         params:
           monitor: oracle
           allow_oracle: true
-          subtask_adapter: {kind: llm, protocol: free_text, mode: score, backend: {kind: local, model: smollm2-135m, threads: 1}}
-          path_adapter: {kind: llm, protocol: free_text, mode: score, backend: {kind: local, model: smollm2-135m, threads: 1}}
+          subtask_adapter: {kind: llm, protocol: free_text, mode: score, backend: {kind: local, model: smollm2-135m, threads: 1, use_cache: false}}
+          path_adapter: {kind: llm, protocol: free_text, mode: score, backend: {kind: local, model: smollm2-135m, threads: 1, use_cache: false}}
       - {name: instructable}
   - name: MonTA-oracle-adapters+IG
     partners:

@@ -121,7 +121,11 @@ def _backend(
             f"{task}.adapter: {adapter} was trained with prompt {meta.get('template_id')!r}, not the free-text "
             f"prompt {expected!r}; train it with protocol: free_text"
         )
-    spec = backend if isinstance(backend, Mapping) else {}
+    spec = backend if isinstance(backend, Mapping) else {}  # device, threads, use_cache; the base is the adapter's
+    if spec.get("model") not in (None, meta.get("base_model")):
+        raise AdapterError(
+            f"{task}.backend.model: {spec.get('model')!r}, but {adapter} was trained on {meta.get('base_model')!r}"
+        )
     device, threads = str(spec.get("device", "cpu")), spec.get("threads", 1)
     loaded = load_adapter_backend(Path(adapter), meta, device=device, threads=threads)
     # the LoRA weights folded into the (private) base: no extra matmuls per call
