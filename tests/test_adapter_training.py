@@ -128,7 +128,7 @@ def test_heldout_frames_are_the_held_out_layouts_only(tmp_path: Path) -> None:
     [
         ({"protocol": "essay"}, "protocol: 'essay' is not one of"),
         ({"protocol": "free_text", "task": "monitor"}, "free_text is for the adapters"),
-        ({"train": {"max_options": 0}}, "train.max_options: expected a number >= 1"),
+        ({"train": {"max_options": 0}}, "train.max_options: expected a positive integer, got 0"),
     ],
 )
 def test_protocol_fields_are_checked(changes: dict, message: str) -> None:

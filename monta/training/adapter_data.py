@@ -46,16 +46,18 @@ def template_for(task: str, protocol: str = "options") -> Template:
 
 def heldout_frames(config_path: str | Path) -> tuple[list[Frame], frozenset[str]]:
     """(frames on the config's held-out layouts, near keys of EVERY frame it evaluates)."""
-    from overcooked_pz.scenarios.eval_config import HELD_OUT_LAYOUTS, EvalConfigError, _frame_set
+    from overcooked_pz.scenarios.eval_config import EvalConfigError, EvalSchema, _frame_set
+    from overcooked_pz.validation import validate
     from overcooked_pz.yaml_io import read_yaml_mapping
 
     path = Path(config_path)
     try:  # the frame sets only: the config's models are not loaded
         data = read_yaml_mapping(path, EvalConfigError, "sets and models")
-        sets = [_frame_set(s, path.parent, f"{path}: sets[{k}]") for k, s in enumerate(data.get("sets") or [])]
+        raw = validate(EvalSchema, data, error=EvalConfigError, where=str(path))
+        sets = [_frame_set(s, path.parent, f"{path}: sets[{k}]") for k, s in enumerate(raw.sets)]
     except UserError as exc:
         raise TrainConfigError(f"data.heldout: {exc}") from None
-    held = set(data.get("held_out_layouts") or HELD_OUT_LAYOUTS)
+    held = set(raw.held_out_layouts)
     frames = [f for fs in sets for f in fs.frames]
     test = [f for f in frames if f.layout_name in held]
     if not test:

@@ -2,6 +2,7 @@
 ``.layout`` files or from our YAML format, and the registry of shipped layouts (:mod:`.files`)."""
 
 from overcooked_pz.layout.files import (
+    CLASSIC_LAYOUTS,
     LAYOUT_DIR,
     YAML_FIELDS,
     layout_from_overcooked_ai_dict,
@@ -16,6 +17,7 @@ from overcooked_pz.layout.files import (
 from overcooked_pz.layout.model import Layout, LayoutError, adjacent_floor, describe_terrain, flood, parse_grid
 
 __all__ = [
+    "CLASSIC_LAYOUTS",
     "LAYOUT_DIR",
     "YAML_FIELDS",
     "Layout",
