@@ -11,6 +11,7 @@ options protocol (a random LISTED candidate); this is the free-text one, far low
 
 from __future__ import annotations
 
+import argparse
 import sys
 from pathlib import Path
 
@@ -35,4 +36,6 @@ def main(config: str = "configs/modules_free_tuned.yaml") -> None:
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:2])
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("config", nargs="?", default="configs/modules_free_tuned.yaml", help="evaluate-modules config")
+    main(parser.parse_args().config)
