@@ -26,6 +26,8 @@ from overcooked_pz.yaml_io import read_yaml_mapping
 TASKS = ("monitor", "subtask_adapter", "path_adapter")
 """What the model learns to choose: the monitor's class, or an adapter's option."""
 DEFAULT_BASE = "smollm2-135m"
+PROTOCOLS = ("options", "free_text")
+"""How an adapter answers: a listed option's letter, or the free-text answer itself (see :mod:`monta.free_text`)."""
 
 Count = Annotated[int, Int(1)]
 """A count of examples, steps or layers (at least 1)."""
@@ -61,6 +63,9 @@ class DataConfig:
     """Adapters: at most this many examples per split (adapters have no classes to balance)."""
     max_val: Count | None = None
     max_test: Count | None = None
+    heldout: Name | None = None
+    """Adapters: an ``evaluate-modules`` config whose held-out frames become the test split and are
+    excluded (near keys) from the generated train/val frames (:mod:`monta.training.adapter_data`)."""
 
 
 @dataclass(frozen=True, config=CONFIG)
@@ -100,6 +105,9 @@ class OptimSettings:
     """Evaluate the best adapter on the test split (held-out layouts) at the end."""
     init_adapter: Name | None = None
     """Start from an earlier adapter of this base and template (its metadata is checked)."""
+    max_options: Count | None = None
+    """Train on the target plus at most ``max_options - 1`` seeded-random other answers per example
+    (a sampled ranking loss; the free-text protocol has dozens of answers); evaluation scores all."""
 
 
 @dataclass(frozen=True, config=CONFIG)
@@ -116,6 +124,8 @@ class TrainConfig:
 
     out: Name
     task: Str = "monitor"
+    protocol: Str = "options"
+    """Adapters: ``options`` (the listed candidates) or ``free_text`` (the answer written, constrained)."""
     base_model: Str = DEFAULT_BASE
     gguf_file: Name | None = None
     seed: Annotated[int, Int(0)] = 0
@@ -146,6 +156,10 @@ def _validate(config: TrainConfig) -> None:
     """The checks that span fields (the per-field ones are in the types)."""
     if config.task not in TASKS:
         raise TrainConfigError(f"task: {config.task!r} is not one of {', '.join(TASKS)}")
+    if config.protocol not in PROTOCOLS:
+        raise TrainConfigError(f"protocol: {config.protocol!r} is not one of {', '.join(PROTOCOLS)}")
+    if config.protocol != "options" and config.task == "monitor":
+        raise TrainConfigError("protocol: free_text is for the adapters; the monitor answers with its class")
     if not config.base_model:
         raise TrainConfigError(f"base_model: must name a model (default {DEFAULT_BASE!r})")
     d = config.data

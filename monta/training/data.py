@@ -7,12 +7,14 @@ from __future__ import annotations
 
 import json
 import shutil
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from monta.monitors.adapter_format import check_metadata, read_metadata
 from overcooked_pz.scenarios.frame import FrameError
 
+from .adapter_data import check_disjoint, heldout_frames, sample_answers, template_for
 from .config import TrainConfig, TrainConfigError
 from .dataset import Dataset, build_dataset
 from .events import TrainEvents
@@ -20,23 +22,41 @@ from .events import TrainEvents
 
 def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, dict[str, Any]]:
     """The dataset (frames folder or freshly generated into OUT/data), with the teacher's labels if any."""
+    template = template_for(config.task, config.protocol)
+    test, exclude = None, None
+    if config.data.heldout is not None:
+        progress.message(f"loading the held-out evaluation frames of {config.data.heldout}")
+        test, exclude = heldout_frames(config.data.heldout)
+
+    def build(root: Path | str) -> Dataset:
+        return build_dataset(config.task, config.data, root, config.seed, template, test)
+
     if config.data.frames is not None:
-        dataset = build_dataset(config.task, config.data, config.data.frames, config.seed)
+        dataset = build(config.data.frames)
     else:
         try:
-            dataset = build_dataset(config.task, config.data, _generated(config, progress), config.seed)
+            dataset = build(_generated(config, progress, exclude=exclude))
         except FrameError as exc:  # frames of an older layout or generator: draw them again
             progress.message(f"regenerating the data ({exc})")
-            dataset = build_dataset(config.task, config.data, _generated(config, progress, fresh=True), config.seed)
+            dataset = build(_generated(config, progress, fresh=True, exclude=exclude))
+    if exclude is not None and test is not None:
+        held = frozenset(f.layout_name for f in test)
+        for split in ("train", "val"):
+            check_disjoint(dataset.splits[split], exclude, split, held)
     teacher_info: dict[str, Any] = {"teacher": "oracle"}
     if config.data.teacher is not None:
         from .distill import distill
 
         dataset, teacher_info = distill(dataset, config.data.teacher, progress.message)
+    if config.train.max_options is not None:  # after the teacher, which answers among all the answers
+        train = tuple(sample_answers(ex, config.train.max_options, config.seed) for ex in dataset.splits["train"])
+        dataset = replace(dataset, splits={**dataset.splits, "train": train})
     return dataset, teacher_info
 
 
-def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = False) -> Path:
+def _generated(
+    config: TrainConfig, progress: TrainEvents, *, fresh: bool = False, exclude: frozenset[str] | None = None
+) -> Path:
     from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
 
     spec = dict(config.data.generate or {})
@@ -47,6 +67,8 @@ def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = Fals
         )
     target = Path(config.out) / "data"
     stamp = target / "generate.json"
+    if exclude is not None:
+        spec["heldout"] = config.data.heldout
     if stamp.is_file() and json.loads(stamp.read_text()) == spec and not fresh:
         return target
     shutil.rmtree(target, ignore_errors=True)
@@ -56,6 +78,7 @@ def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = Fals
         layouts=tuple(spec.get("layouts") or ()),
         jobs=int(spec.get("jobs", 1)),
         exclude_layouts=tuple(spec.get("exclude_layouts") or ()),
+        exclude=exclude,
         **({"split": tuple(spec["split"])} if "split" in spec else {}),
     )
     progress.message(f"generating {gen.n} frames (seed {gen.seed}) into {target}")
@@ -67,5 +90,15 @@ def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = Fals
 def check_init_adapter(config: TrainConfig) -> None:
     """Refuse ``train.init_adapter`` trained for another task, base or prompt template."""
     path = config.train.init_adapter
-    if path is not None:
-        check_metadata(read_metadata(path), task=config.task, base=config.base_model, where="train.init_adapter")
+    if path is None:
+        return
+    meta = read_metadata(path)
+    if config.protocol == "options":
+        check_metadata(meta, task=config.task, base=config.base_model, where="train.init_adapter")
+        return
+    expected = template_for(config.task, config.protocol).id
+    found = (meta.get("task"), meta.get("base_model"), meta.get("template_id"))
+    if found != (config.task, config.base_model, expected):
+        raise TrainConfigError(
+            f"train.init_adapter: {path} is (task, base, prompt) {found}, not {(config.task, config.base_model, expected)}"
+        )
