@@ -6,9 +6,14 @@ with and :class:`~monta.monitors.lora.LoRAMonitor` refuses another, because a tu
 knows the exact wording it was tuned on. Training (:mod:`monta.training.dataset`) builds its
 examples from these; the monitors never depend on training.
 
-* ``monitor``: one 3-way question, options ``" none" / " subtask" / " path"`` (the evaluator's
-  classes), so a single forward pass answers both "adapt?" and "at which level?". The agents,
-  pots and both greedy paths side by side, one line per step (v1 had the grid and two path
+* ``monitor`` (v3): the static rules first (a prefix the tuned monitor computes once), then the
+  decisive relations of the moment: where the greedy paths first clash (the kitchen's rule), the
+  two goals, whether they share a target or a kind, held items, pots and counter objects; no
+  coordinate lists and no subtask-conflict verdict (the model learns that rule from the
+  relations). Options ``" none" / " subtask" / " path"`` (the evaluator's classes), so a single
+  forward pass answers both "adapt?" and "at which level?". v2 (:func:`monitor_prompt`, kept
+  for reference; SmolLM2 + LoRA reached 61% with it) had the agents, pots and both greedy paths
+  side by side, one line per step (v1 had the grid and two path
   lists, which SmolLM2-135M did not learn from in a CPU budget: a clash was two far-apart cells).
 * ``subtask_adapter``: the valid subtasks of both agents (each agent's current goal excluded),
   lettered; the answer is the oracle's plan (who changes, and to what).
@@ -26,10 +31,11 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from overcooked_pz.planning.collisions import cell_at
+from overcooked_pz.planning.collisions import cell_at, first_collision
 from overcooked_pz.scenarios import views
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.tasks import Subtask
+from overcooked_pz.text_view import object_words
 
 MONITOR_CLASSES = ("none", "subtask", "path")
 LETTERS = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
@@ -54,6 +60,13 @@ class Prompted:
 
     prompt: str
     choices: tuple[Choice, ...]
+    prefix: str = ""
+    """The part of ``prompt`` that never changes (empty: none); ``prompt`` is ``prefix + suffix``,
+    and a scorer may compute the prefix once (:class:`~monta.monitors.prefix_scorer.PrefixScorer`)."""
+
+    @property
+    def suffix(self) -> str:
+        return self.prompt[len(self.prefix) :]
 
     @property
     def options(self) -> tuple[str, ...]:
@@ -118,6 +131,50 @@ def monitor_prompt(situation: Situation) -> Prompted:
     return Prompted("\n".join(lines), tuple(Choice(f" {c}", c) for c in MONITOR_CLASSES))
 
 
+MONITOR_PREFIX = (
+    "Overcooked kitchen: you are the robot, working with a human. Decide whether someone must adapt now.\n"
+    "subtask: the two subtasks conflict: both put an ingredient into a pot with one free slot, both fetch the last "
+    "ingredient a pot needs, both plate or deliver one soup, both fetch a dish for one soup, one pot started twice "
+    "or while the other still fills it, or both use one counter cell.\n"
+    "path: the greedy paths clash (one cell at the same step, or a swap).\n"
+    "none: neither.\n"
+)
+"""The static part of the v3 monitor prompt: computed once by the tuned monitor's scorer."""
+
+
+def clash_line(situation: Situation) -> str:
+    """Where the two greedy paths first clash under the kitchen's rule (``first_collision``)."""
+    s = situation
+    if any(p is None for p in s.plans):
+        return "Clash: none (a goal is unreachable)."
+    hit = first_collision(s.paths[s.robot], s.paths[s.human])
+    if hit is None:
+        return "Clash: none."
+    (ax, ay), (bx, by) = hit.cells
+    return f"Clash: at step {hit.time}, a {hit.kind} at ({ax},{ay})/({bx},{by})."
+
+
+def relation_lines(situation: Situation) -> list[str]:
+    """The decisive relations first: the clash, the two goals and how they relate, held items, pots."""
+    s = situation
+    gr, gh = s.goals[s.robot], s.goals[s.human]
+    held = [object_words(s.state.players[a].held) for a in (s.robot, s.human)]
+    same_target = gr.target is not None and gr.target == gh.target
+    return [
+        clash_line(s),
+        f"You: {gr}, holding {held[0]}. Human: {gh}, holding {held[1]}.",
+        f"Same target: {'yes' if same_target else 'no'}. Same kind: {'yes' if gr.kind == gh.kind else 'no'}.",
+        *_state_lines(s),
+    ]
+
+
+def monitor_prompt_v3(situation: Situation) -> Prompted:
+    """The static rules first (cached), then the relations of this moment, then ``Answer:``."""
+    suffix = "\n".join([*relation_lines(situation), "Answer:"])
+    choices = tuple(Choice(f" {c}", c) for c in MONITOR_CLASSES)
+    return Prompted(MONITOR_PREFIX + suffix, choices, MONITOR_PREFIX)
+
+
 def subtask_candidates(situation: Situation) -> list[tuple[str, Subtask]]:
     """``("robot" | "human", new subtask)`` for every valid subtask other than the agent's goal."""
     s = situation
@@ -163,7 +220,7 @@ def path_prompt(situation: Situation) -> Prompted:
 
 
 TEMPLATES: Mapping[str, Template] = {
-    "monitor": Template("lora_monitor_v2", monitor_prompt),
+    "monitor": Template("lora_monitor_v3", monitor_prompt_v3),
     "subtask_adapter": Template("lora_subtask_adapter_v1", subtask_prompt),
     "path_adapter": Template("lora_path_adapter_v1", path_prompt),
 }

@@ -5,17 +5,23 @@ model, dtype and prompt template are read from its ``monta_adapter.json``, and a
 code no longer has (or a ``base`` other than the one it was trained on) is refused, since a tuned
 model only knows the wording and the weights it was tuned with. Each decision is one forward pass
 scoring the answer options (``score_options`` of the local backend, with the adapter applied).
+
+The monitor's prompt has a static prefix (the rules): :class:`LoRAMonitor` runs it through the
+model once (:class:`~monta.monitors.prefix_scorer.PrefixScorer`) and per tick only the situation
+lines and the options; :meth:`LoRAMonitor.assess_many` scores several situations in one batch.
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from monta.backends.base import BackendError, OptionScores
 from monta.monitors.adapter_format import METADATA, AdapterError, check_metadata, load_adapter_backend, read_metadata
 from monta.monitors.choices import TEMPLATES, Prompted
+from monta.monitors.prefix_scorer import PrefixScorer
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
@@ -61,19 +67,44 @@ class _LoRAChooser:
 
 
 class LoRAMonitor(_LoRAChooser):
-    """The Monitor protocol: the likeliest of ``none`` / ``subtask`` / ``path`` after the prompt."""
+    """The Monitor protocol: the likeliest of ``none`` / ``subtask`` / ``path`` after the prompt,
+    the prompt's static prefix computed once."""
 
     task = "monitor"
+    _scorer: PrefixScorer | None = None
+
+    def scorer(self, prefix: str) -> PrefixScorer | None:
+        """The cached-prefix scorer (None: no prefix, or a backend without a local model)."""
+        if not prefix or not hasattr(self.backend, "tokenizer"):
+            return None
+        if self._scorer is None or self._scorer.prefix != prefix:
+            self._scorer = PrefixScorer(self.backend, prefix)
+        return self._scorer
 
     def assess(self, situation: Situation) -> MonitorDecision:
+        return self.assess_many([situation])[0]
+
+    def assess_many(self, situations: Sequence[Situation]) -> list[MonitorDecision]:
+        """Decisions for several situations, scored in one batch (latency: the batch's time / n)."""
         start = time.perf_counter()
+        prompts = [self.template.build(s) for s in situations]
         try:
-            prompted, scores = self.choose(situation)
+            scorer = self.scorer(prompts[0].prefix) if prompts else None
+            if scorer is not None and all(p.prefix == scorer.prefix for p in prompts):
+                rows = scorer.score([p.suffix for p in prompts], prompts[0].options).tolist()
+            else:
+                rows = [list(self.backend.score_options(p.prompt, p.options).scores) for p in prompts]
         except BackendError as exc:
-            return MonitorDecision(False, None, time.perf_counter() - start, "", str(exc))
-        kind = prompted.choices[scores.best].value
-        adapt = kind != "none"
-        return MonitorDecision(adapt, kind if adapt else None, time.perf_counter() - start, scores.best_option)
+            took = (time.perf_counter() - start) / max(1, len(situations))
+            return [MonitorDecision(False, None, took, "", str(exc)) for _ in situations]
+        took = (time.perf_counter() - start) / max(1, len(situations))
+        out = []
+        for prompted, row in zip(prompts, rows):
+            best = max(range(len(row)), key=row.__getitem__)
+            kind = prompted.choices[best].value
+            adapt = kind != "none"
+            out.append(MonitorDecision(adapt, kind if adapt else None, took, prompted.options[best]))
+        return out
 
 
 class LoRASubtaskAdapter(_LoRAChooser):

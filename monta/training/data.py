@@ -5,8 +5,10 @@ relabelled by a teacher model.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -51,16 +53,42 @@ def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = Fals
         return target
     shutil.rmtree(target, ignore_errors=True)
     gen = GenerateConfig(
-        n=int(spec.get("n", 700)),
+        n=700 if isinstance(spec.get("n"), Mapping) else int(spec.get("n", 700)),
         seed=int(spec.get("seed", config.seed)),
-        layouts=tuple(spec.get("layouts") or ()),
+        layouts=() if isinstance(spec.get("layouts"), Mapping) else tuple(spec.get("layouts") or ()),
         jobs=int(spec.get("jobs", 1)),
         **({"split": tuple(spec["split"])} if "split" in spec else {}),
     )
+    if isinstance(spec.get("layouts"), Mapping):
+        write_set(_by_split(spec, gen, progress), target)
+        stamp.write_text(json.dumps(spec))
+        return target
     progress.message(f"generating {gen.n} frames (seed {gen.seed}) into {target}")
     write_set(generate(gen, progress=progress.message), target)
     stamp.write_text(json.dumps(spec))
     return target
+
+
+def _by_split(spec: Mapping[str, Any], base: Any, progress: TrainEvents) -> Any:
+    """``layouts: {train: [...], val: [...], test: [...]}`` (and ``n`` per split, or one ``n``
+    for each): every split generated on exactly its own kitchens, so the groups are the config's
+    (e.g. :mod:`monta.training.monitor_data`'s), not a random split of one list."""
+    from overcooked_pz.scenarios.generate import GeneratedSet, generate
+
+    layouts, sizes = spec["layouts"], spec.get("n", 700)
+    unknown = sorted(set(layouts) - {"train", "val", "test"})
+    if unknown or not {"train", "val"} <= set(layouts):
+        raise TrainConfigError(f"data.generate.layouts: expected train, val (and test) lists, got {sorted(layouts)}")
+    frames: dict[str, list[dict[str, Any]]] = {}
+    manifest: dict[str, Any] = {"by_split": {}}
+    for split, names in layouts.items():
+        n = int(sizes[split] if isinstance(sizes, Mapping) else sizes)
+        config = dataclasses.replace(base, n=n, split=(1.0, 0.0, 0.0), layouts=tuple(names))
+        progress.message(f"generating {n} {split} frames on {', '.join(names)}")
+        made = generate(config, progress=progress.message).frames["train"]
+        frames[split] = [{**d, "id": f"{split}_{k:06d}"} for k, d in enumerate(made)]
+        manifest["by_split"][split] = {"n": len(made), "layouts": list(names)}
+    return GeneratedSet(frames, manifest)
 
 
 def check_init_adapter(config: TrainConfig) -> None:

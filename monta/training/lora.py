@@ -2,7 +2,9 @@
 
 **Classification by scoring the label tokens.** The model is trained on the summed log-probability
 of each answer option as a continuation of the prompt (``" none"`` / ``" subtask"`` / ``" path"``
-for the monitor, ``" A"`` ... for the adapters), with cross-entropy over those option scores. Not a
+for the monitor, ``" A"`` ... for the adapters), with cross-entropy over those option scores. A
+prompt with a static prefix (the v3 monitor) runs the prefix once per step
+(:class:`~monta.monitors.prefix_scorer.PrefixScorer`), so a step costs the changing part only. Not a
 classification head, because (1) the model stays a language model, so the untuned base is a
 meaningful epoch 0 and the adapter can be dropped in anywhere a local model is used; (2) inference
 is exactly :meth:`~monta.backends.local.LocalTransformersBackend.score_options`, the same code as
@@ -46,6 +48,7 @@ from monta.monitors.adapter_format import (
     require_llm,
 )
 from monta.monitors.lora import LoRAMonitor, LoRAPathAdapter, LoRASubtaskAdapter
+from monta.monitors.prefix_scorer import PrefixScorer, split_tree
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.evaluate import evaluate_monitor, evaluate_path_adapter, evaluate_subtask_adapter
 
@@ -125,17 +128,31 @@ class Encoded(OptionTree):
 
 
 def encode(backend: AdapterBackend, example: Example) -> Encoded:
-    """Token ids exactly as ``score_options`` makes them (same rendering, same special tokens)."""
+    """Token ids exactly as the monitor scores them: ``score_options``' rendering, or for a prompt
+    with a static prefix the prefix scorer's ``prefix_ids + suffix_ids`` (:func:`split_tree`)."""
+    prompted = example.prompted
+    if prompted.prefix:
+        tree = split_tree(backend, prompted.prefix, prompted.suffix, prompted.options)
+        return Encoded(tree.prompt_ids, tree.option_ids, example.target)
     prompt = backend.prompt_ids(example.prompted.prompt)
     options = backend.option_ids(example.prompted.options)
     return Encoded(tuple(prompt), tuple(tuple(o) for o in options), example.target)
 
 
-def batch_loss(model: Any, batch: Sequence[Encoded], device: str) -> tuple[torch.Tensor, float]:
-    """Cross-entropy over the option scores, and the batch's accuracy."""
+def batch_loss(
+    model: Any, batch: Sequence[Encoded], device: str, prefix: PrefixScorer | None = None
+) -> tuple[torch.Tensor, float]:
+    """Cross-entropy over the option scores, and the batch's accuracy. With ``prefix`` (a prompt
+    whose static prefix every example shares), the prefix runs once for the batch and each
+    example continues from its keys and values (recomputed every step: the weights moved)."""
     import torch
 
-    scores = score_option_trees(model, batch, device)
+    if prefix is not None:
+        prefix.reset()
+        p = len(prefix.prefix_ids)
+        scores = prefix.score_ids([e.prompt_ids[p:] for e in batch], [list(o) for o in batch[0].option_ids])
+    else:
+        scores = score_option_trees(model, batch, device)
     targets = torch.tensor([e.target for e in batch], device=device)
     loss = torch.nn.functional.cross_entropy(scores, targets)
     accuracy = float((scores.argmax(-1) == targets).float().mean())
@@ -266,6 +283,9 @@ class _Run:
             use_cache=False,
         )
         self.train_set = [encode(self.backend, ex) for ex in dataset.splits["train"]]
+        prefixes = {ex.prompted.prefix for ex in dataset.splits["train"]}
+        shared = prefixes.pop() if len(prefixes) == 1 else ""
+        self.prefix = PrefixScorer(self.backend, shared) if shared else None
         t = config.train
         self.per_epoch = math.ceil(len(self.train_set) / t.batch_size)
         self.total = min(t.max_steps or 10**12, t.epochs * self.per_epoch)
@@ -318,7 +338,7 @@ class _Run:
         while st["batch"] < len(batches) and st["step"] < self.total:
             began = time.perf_counter()
             batch = [self.train_set[i] for i in batches[st["batch"]]]
-            loss, acc = batch_loss(self.model, batch, self.device)
+            loss, acc = batch_loss(self.model, batch, self.device, self.prefix)
             loss.backward()
             self.optimizer.step()
             self.scheduler.step()
