@@ -18,8 +18,8 @@ data:
       train: [monta_15, monta_17, monta_21, monta_22, monta_23, monta_25]
       val: [monta_20, monta_26]
       test: [monta_18, monta_24]
-  train_per_class: 60           # none / subtask / path, balanced: 180 examples an epoch
-  val_per_class: 20             # evaluated after every epoch (the learning curve; picks the best)
+  train_per_class: 40           # none / subtask / path, balanced: 120 examples an epoch
+  val_per_class: 15             # evaluated every eval_every steps (the learning curve) and per epoch (picks the best)
   test_per_class: 40            # held-out layouts, evaluated once at the end
 lora:
   r: 16
@@ -27,11 +27,12 @@ lora:
   dropout: 0.05
   layers: null                  # every layer
 train:
-  epochs: 3
+  epochs: 2
   batch_size: 6
   lr: 1.0e-3
-  warmup_steps: 6
+  warmup_steps: 4
   save_every: 10
+  eval_every: 10                # a learning-curve point every 60 examples
 runtime:
   device: auto                  # a GPU when torch sees one
   dtype: auto                   # bf16 on AVX512/AMX CPUs and GPUs, else fp32

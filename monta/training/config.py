@@ -74,6 +74,9 @@ class OptimSettings:
     warmup_steps: int = 10
     max_steps: int | None = None
     save_every: int = 25
+    eval_every: int | None = None
+    """Also evaluate on the val split every this many steps (points of the learning curve:
+    examples seen vs val SR; the best adapter is still chosen at epoch ends)."""
     eval_before: bool = True
     """Evaluate the untuned model first (epoch 0), so the gain is measured, not assumed."""
     test_after: bool = True

@@ -352,6 +352,8 @@ class _Run:
             if st["step"] % t.save_every == 0:
                 self._checkpoint()
             self.progress.step(st["step"], losses[-1], acc)
+            if t.eval_every and st["step"] % t.eval_every == 0 and st["batch"] < len(batches):
+                self._curve_point()
         if st["batch"] >= len(batches):
             self._epoch_end(epoch, self._running)
             st["epoch"], st["batch"] = epoch + 1, 0
@@ -366,12 +368,21 @@ class _Run:
         if running is not None:
             entry["train_loss"], entry["train_accuracy"] = running
         st["history"].append(entry)
+        st.setdefault("curve", []).append(_curve_entry(st["step"], self.config.train.batch_size, metrics))
         self.progress.evaluated(epoch, metrics)
         key = list(selection_key(metrics))
         if epoch > 0 and (st["best"] is None or key > st["best"].get("key", [st["best"]["SR"], 0.0])):
             st["best"] = {"epoch": epoch, "step": st["step"], "SR": key[0], "key": key}
             self.model.save_pretrained(str(self.out), save_embedding_layers=False)
             self._write_metadata(complete=False)
+
+    def _curve_point(self) -> None:
+        """A learning-curve point mid-epoch (val SR after ``step * batch_size`` examples seen)."""
+        st = self.state
+        began = time.perf_counter()
+        metrics = _evaluate_now(self.config.task, self.model, self.backend, self.dataset.splits["val"])
+        st["eval_s"] += time.perf_counter() - began
+        st.setdefault("curve", []).append(_curve_entry(st["step"], self.config.train.batch_size, metrics))
 
     def _checkpoint(self) -> None:
         save_checkpoint(self.out, self.model, self.optimizer, self.scheduler, self.state)
@@ -424,6 +435,7 @@ class _Run:
             "best_step": best.get("step"),
             "best_val_SR": best.get("SR"),
             "epochs": st["history"],
+            "learning_curve": sorted(st.get("curve", []), key=lambda e: e["examples_seen"]),
             "test": dict(test or {}),
             "steps": st["step"],
             "train_time_s": round(st["train_s"], 1),
@@ -441,6 +453,12 @@ class _Run:
         }
         (self.out / METADATA).write_text(json.dumps(meta, indent=1, default=_json_default))
         return meta
+
+
+def _curve_entry(step: int, batch_size: int, metrics: Mapping[str, Any]) -> dict[str, Any]:
+    """One learning-curve point: examples seen (steps x batch size) and the val SR with n and interval."""
+    keys = ("SR", "SR_n", "SR_ci", "class_recall")
+    return {"step": step, "examples_seen": step * batch_size, **{k: metrics.get(k) for k in keys if k in metrics}}
 
 
 def _option_set(dataset: Dataset) -> list[str]:

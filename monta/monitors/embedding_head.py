@@ -1,0 +1,99 @@
+"""A small head on frozen sentence embeddings of the situation summary: kind ``embedding_head``.
+
+The text is the embedding monitor's (:func:`~monta.monitors.embedding.embedding_text`: the
+relations in words first, then agents, paths and grid), embedded by the frozen encoder (MiniLM by
+default); the head is a :class:`~monta.monitors.classifier.SoftmaxClassifier` over the three
+classes (``hidden: 64`` for a one-layer MLP, 0 for linear), fitted on generated frames of the
+training layouts and calibrated (per-class logit offsets) on the validation layouts only
+(:mod:`monta.training.monitor_data`). Unlike the nearest-example rule it does not depend on the
+compressed cosine similarities (median nearest-neighbour cosine 0.99 between any two frames): the
+head learns which directions of the embedding matter.
+
+``monitor: {kind: embedding_head, path: FILE.json, build: {n, val, seed}, hidden: 64}``: the file
+is loaded when it exists, else trained once and saved there (embedding ~1700 texts: a few minutes
+on one core).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from monta.backends import ModelBackend
+from monta.monitors.classifier import SoftmaxClassifier, fit_softmax
+from monta.monitors.embedding import VIEW_VERSION, _backend, _unit, embedding_text, truth_class
+from overcooked_pz.errors import UserError
+from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.scenarios.modules import MonitorDecision
+
+DEFAULT_BUILD: Mapping[str, Any] = {"n": 1400, "val": 300, "seed": 0}
+
+
+class EmbeddingHeadMonitor:
+    """The Monitor protocol: embed the situation text, apply the saved head."""
+
+    def __init__(
+        self,
+        backend: ModelBackend | Mapping[str, Any] | str | None = None,
+        *,
+        path: str | None = None,
+        build: Mapping[str, Any] | None = None,
+        hidden: int = 64,
+        model: SoftmaxClassifier | None = None,
+    ) -> None:
+        self.backend = _backend(backend)
+        if model is None:
+            if path is None and build is None:
+                raise UserError("monitor: the embedding_head kind needs 'path' (a saved head) or 'build' (or both)")
+            if path is not None and Path(path).exists():
+                model = SoftmaxClassifier.load(path)
+            else:
+                opts = {**DEFAULT_BUILD, **(build or {})}
+                unknown = sorted(set(opts) - set(DEFAULT_BUILD))
+                if unknown:
+                    raise UserError(f"monitor.build: unknown key(s) {unknown} (known: {', '.join(DEFAULT_BUILD)})")
+                model = self.train(int(opts["n"]), int(opts["val"]), int(opts["seed"]), hidden)
+                if path is not None:
+                    model.save(path)
+        for key, have in (("view_version", VIEW_VERSION), ("model", self.backend.backend_id)):
+            if model.meta.get(key) != have:
+                raise UserError(f"monitor.path: {path}: head trained with {key} {model.meta.get(key)!r}, not {have!r}")
+        self.model = model
+
+    def embed(self, situations: Sequence[Situation]) -> np.ndarray:
+        return _unit(self.backend.embed([embedding_text(s) for s in situations]))
+
+    def train(self, n: int, val: int, seed: int, hidden: int) -> SoftmaxClassifier:
+        """Fit on ``n`` training-layout frames, calibrate on ``val`` validation-layout frames."""
+        from monta.training.monitor_data import labelled_situations, split_layouts
+
+        train = [s for _, s in labelled_situations("train", n, seed)]
+        held = [s for _, s in labelled_situations("val", val, seed)]
+        meta = {
+            "view_version": VIEW_VERSION,
+            "model": self.backend.backend_id,
+            "train_layouts": list(split_layouts("train")),
+            "val_layouts": list(split_layouts("val")),
+            "seed": seed,
+        }
+        x = self.embed(train)
+        fitted = fit_softmax(x, [truth_class(s) for s in train], hidden=hidden, seed=seed, meta=meta)
+        return fitted.calibrated(self.embed(held), [truth_class(s) for s in held])
+
+    def assess(self, situation: Situation) -> MonitorDecision:
+        start = time.perf_counter()
+        try:
+            logits = self.model.logits(self.embed([situation]))[0]
+        except UserError as exc:
+            return MonitorDecision(False, None, time.perf_counter() - start, "", f"embedding failed: {exc}")
+        kind = self.model.classes[int(logits.argmax())]
+        adapt = kind != "none"
+        raw = " ".join(f"{c}={v:.2f}" for c, v in zip(self.model.classes, logits))
+        return MonitorDecision(adapt, kind if adapt else None, time.perf_counter() - start, raw)  # type: ignore[arg-type]
+
+
+__all__ = ["EmbeddingHeadMonitor"]
