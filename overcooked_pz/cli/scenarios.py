@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import argparse
+import glob
 import json
 import sys
 
@@ -38,7 +39,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         "--split", default="0.7:0.15:0.15", help="train:val:test ratios, split by layout (default 0.7:0.15:0.15)"
     )
     gen.add_argument(
-        "--layouts", nargs="*", default=None, help="layouts to use (default: benchmark layouts with fluency < 50%%)"
+        "--layouts",
+        nargs="*",
+        default=None,
+        help="layout names or files, patterns like 'my_layouts/*.yaml' allowed (default: benchmark layouts with "
+        "fluency < 50%%); frames on your own files embed the layout",
     )
     gen.add_argument(
         "--jobs", type=int, default=1, help="processes labelling candidates (default 1; output does not depend on it)"
@@ -88,7 +93,7 @@ def _generate(args: argparse.Namespace) -> int:
 
     if args.n < 1 or args.jobs < 1:
         raise GenerateError("--n and --jobs must be positive")
-    config = GenerateConfig(args.n, args.seed, parse_split(args.split), tuple(args.layouts or ()), args.jobs)
+    config = GenerateConfig(args.n, args.seed, parse_split(args.split), _expand(args.layouts or ()), args.jobs)
     result = generate(config, progress=lambda line: print(line, file=sys.stderr))
     root = write_set(result, args.out)
     m = result.manifest
@@ -103,6 +108,20 @@ def _generate(args: argparse.Namespace) -> int:
             + f"  layouts: {', '.join(m['layouts'][split])}"
         )
     return 0
+
+
+def _expand(patterns: list[str] | tuple[str, ...]) -> tuple[str, ...]:
+    """Layout names and files, with ``my_layouts/*.yaml`` patterns expanded here (no shell needed)."""
+    out: list[str] = []
+    for pattern in patterns:
+        if any(c in pattern for c in "*?["):
+            found = sorted(glob.glob(pattern))
+            if not found:
+                raise UserError(f"--layouts: no layout file matches {pattern!r}")
+            out += found
+        else:
+            out.append(pattern)
+    return tuple(out)
 
 
 def _show(args: argparse.Namespace) -> int:
