@@ -1,98 +1,216 @@
-"""How fast MonTA's modules are on this machine: monitor frequency and adapter latency.
+"""Every monitor kind side by side: SR_m (balanced, with n, 95% interval and per-class recall) and
+frequency, on kitchens no monitor learned from.
 
-Measures, on held-out generated frames (seed-0 test layouts) with 1 torch thread and no result
-cache (every call computes):
+Sets: ``synthetic`` (generated, oracle-balanced frames on the held-out layouts monta_18/24, the
+same generator and layouts as ``configs/modules_minilm.yaml``'s ``generated_test``, 420 frames by
+default for tighter intervals) and ``live`` (harvested frames
+under ``scenarios/live/`` on layouts outside every monitor's training and validation kitchens,
+when that folder exists). Truth is the oracle, recomputed per frame.
 
-* the MiniLM embedding monitor (examples from the saved monitor, or built from the seed-0 train
-  split on first use) in Hz, against the 7 Hz target;
-* the SmolLM2 prompted monitor (two scored yes/no prompts at most) in Hz;
-* the SmolLM2 subtask and path adapters' latency (s) on subtask- and path-conflict frames.
+Frequency is 1 / the median wall time of one ``assess`` call *including building its input from
+the state*: every call gets a fresh :class:`Situation` (its greedy plans not yet computed) and the
+planner's BFS caches are emptied first, so no call reuses another's work; 1 torch thread, model
+result caches off. Slow monitors (language models) run on a class-balanced subset of ``--slow-frames`` frames of
+each set, which their n shows.
 
-    python scripts/bench_monitor.py [--frames 20] [--threads 1] [--monitor-dir runs/monitors/minilm_n420_s0]
+    python scripts/bench_monitor.py [--kinds features,embedding_head,...] [--slow-frames 60] [--json runs/bench_monitor.json]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
+import sys
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.metrics import MONITOR_HZ
+from overcooked_pz.scenarios.frame import Frame, Situation, load_frames
+from overcooked_pz.scenarios.metrics import CLASSES, MONITOR_HZ, monitor_class, monitor_summary
+from overcooked_pz.scenarios.modules import make_module
 
-TARGET_MONITOR_HZ = MONITOR_HZ
+TARGET_HZ = 20.0
+"""The issue's frequency target for the default monitor (the paper's is 7 Hz: ``MONITOR_HZ``)."""
+MINILM = {"kind": "embedding", "model": "all-minilm-l6-v2", "threads": 1, "use_cache": False}
+SMOL = {"kind": "local", "model": "smollm2-135m", "threads": 1, "use_cache": False}
+LIVE = Path("scenarios/live")
+
+MONITORS: dict[str, tuple[dict[str, Any], bool]] = {
+    # name: (monitor spec, slow)
+    "oracle": ({"kind": "oracle"}, False),
+    "never": ({"kind": "never"}, False),
+    "features": (
+        {"kind": "monta.monitors.feature_monitor:FeatureMonitor", "path": "runs/monitors/features_n1400_s0.json",
+         "build": {"n": 1400, "val": 300, "seed": 0}},
+        False,
+    ),
+    "features-no-flags": (
+        {"kind": "monta.monitors.feature_monitor:FeatureMonitor", "path": "runs/monitors/features_noflags_n1400_s0.json",
+         "build": {"n": 1400, "val": 300, "seed": 0}, "exclude": ["conflict", "collision"]},
+        False,
+    ),
+    "minilm-nearest": (
+        {"kind": "embedding", "backend": MINILM, "path": "runs/monitors/minilm_n420_s0", "build": {"n": 420, "seed": 0}},
+        False,
+    ),
+    "minilm-logistic": (
+        {"kind": "embedding", "backend": MINILM, "path": "runs/monitors/minilm_logistic_n2000_s0",
+         "build": {"n": 2000, "seed": 0}, "classifier": "logistic"},
+        False,
+    ),
+    "minilm-head": (
+        {"kind": "monta.monitors.embedding_head:EmbeddingHeadMonitor", "backend": MINILM,
+         "path": "runs/monitors/minilm_head_n1400_s0.json", "build": {"n": 1400, "val": 300, "seed": 0}},
+        False,
+    ),
+    "smollm2-prompted": ({"kind": "prompted", "backend": SMOL}, True),
+    "smollm2-lora": ({"kind": "lora", "adapter": "runs/monitor_lora_cpu", "threads": 1}, True),
+}
+"""The kinds compared (the feature and head monitors train on first use and are saved)."""
 
 
-def held_out(n: int) -> list[Situation]:
-    from monta.monitors.embedding import generated_situations
-
-    return [s for _, s in generated_situations(140, 0, "test")][:n] + [
-        s for _, s in generated_situations(140, 1, "test")
-    ][: max(0, n - 21)]
+def fresh(situation: Situation) -> Situation:
+    """The same moment with nothing computed yet (its greedy plans are built inside the call)."""
+    s = situation
+    return Situation(s.layout, s.state, s.goals, s.robot)
 
 
-def timed(fn: Callable[[Situation], Any], items: Sequence[Situation]) -> list[float]:
-    out = []
-    for s in items:
+def cold_caches() -> None:
+    """Empty the planner's BFS and reachability caches, so a call does its own search."""
+    from overcooked_pz.planning import bfs
+    from overcooked_pz.tasks import reach
+
+    bfs.search.cache_clear()
+    reach._reach.cache_clear()
+
+
+def rows_for(monitor: Any, frames: Sequence[Frame]) -> list[dict[str, Any]]:
+    """Per frame: oracle class, predicted class, wall time of one cold ``assess`` call."""
+    rows = []
+    for frame in frames:
+        truth = oracle.assess(frame.situation) or "none"
+        situation = fresh(frame.situation)
+        cold_caches()
         start = time.perf_counter()
-        fn(s)
-        out.append(time.perf_counter() - start)
+        decision = monitor.assess(situation)
+        latency = time.perf_counter() - start
+        pred = monitor_class(decision)
+        rows.append(
+            {"id": frame.id, "layout": frame.layout_name, "truth": truth, "pred": pred, "ok": truth == pred,
+             "latency_s": latency}
+        )
+    return rows
+
+
+def balanced_subset(frames: Sequence[Frame], k: int) -> list[Frame]:
+    """At most ``k`` frames, as many of each oracle class as the set allows (first come first)."""
+    per = max(1, k // len(CLASSES))
+    counts: dict[str, int] = {}
+    out = []
+    for frame in frames:
+        c = oracle.assess(frame.situation) or "none"
+        if counts.get(c, 0) < per:
+            counts[c] = counts.get(c, 0) + 1
+            out.append(frame)
     return out
 
 
-def report(name: str, latencies: list[float], hz_target: float | None = None) -> None:
+def synthetic_set(n: int, seed: int) -> list[Frame]:
+    from overcooked_pz.scenarios.eval_config import HELD_OUT_LAYOUTS
+    from overcooked_pz.scenarios.frame import frame_from_dict
+    from overcooked_pz.scenarios.generate import GenerateConfig, generate
+
+    config = GenerateConfig(n=n, seed=seed, split=(1.0, 0.0, 0.0), layouts=HELD_OUT_LAYOUTS)
+    return [frame_from_dict(d, d["id"]) for d in generate(config).frames["train"]]
+
+
+def live_set(folder: Path) -> list[Frame]:
+    """Harvested frames on layouts no monitor trained or calibrated on (empty: no folder)."""
+    from monta.training.monitor_data import split_layouts
+
+    if not folder.is_dir():
+        return []
+    seen = {*split_layouts("train"), *split_layouts("val")}
+    return [f for f in load_frames(folder) if f.layout_name not in seen]
+
+
+def _pct(value: float | None) -> str:
+    return "   -" if value is None else f"{100 * value:4.0f}"
+
+
+def line(name: str, set_name: str, summary: Mapping[str, Any], latencies: Sequence[float]) -> str:
+    ci = summary.get("SR_ci") or (None, None)
+    recall = summary["class_recall"]
+    per_class = " ".join(f"{c}={_pct(recall[c]['rate'])}%/{recall[c]['n']:<3d}" for c in CLASSES)
     med = statistics.median(latencies)
-    mean = statistics.fmean(latencies)
-    p90 = sorted(latencies)[int(0.9 * (len(latencies) - 1))]
-    line = f"{name:34s} n={len(latencies):3d}  median {med * 1000:7.1f} ms  mean {mean * 1000:7.1f} ms  p90 {p90 * 1000:7.1f} ms"
-    line += f"  -> {1 / med:6.2f} Hz (median)"
-    if hz_target is not None:
-        line += f"  [{'meets' if 1 / med >= hz_target else 'below'} {hz_target:g} Hz]"
-    print(line, flush=True)
+    hz = 1 / med if med > 0 else float("inf")
+    return (
+        f"{name:18s} {set_name:9s} SR_m {_pct(summary['SR'])}% [{_pct(ci[0])},{_pct(ci[1])}] n={summary['SR_n']:<4d}"
+        f" {per_class}  {hz:8.1f} Hz  (median {med * 1000:7.2f} ms)"
+    )
 
 
-def main() -> None:
+def run(names: Sequence[str], sets: Mapping[str, list[Frame]], slow_frames: int, say: Callable[[str], None]) -> dict:
+    results: dict[str, Any] = {}
+    for name in names:
+        spec, slow = MONITORS[name]
+        started = time.perf_counter()
+        try:
+            monitor = make_module("monitor", spec)
+        except Exception as exc:  # a missing adapter or model: one line, the others still run
+            say(f"{name:18s} skipped: {exc}")
+            continue
+        say(f"{name:18s} ready in {time.perf_counter() - started:.1f} s")
+        for set_name, frames in sets.items():
+            chosen = balanced_subset(frames, slow_frames) if slow else frames
+            if not chosen:
+                continue
+            monitor.assess(fresh(chosen[0].situation))  # warm-up (lazy model loads), not timed
+            rows = rows_for(monitor, chosen)
+            summary = monitor_summary(rows)
+            latencies = [r["latency_s"] for r in rows]
+            say(line(name, set_name, summary, latencies))
+            keep = {k: v for k, v in summary.items() if k != "frames"}
+            keep["Hz_median"] = 1 / statistics.median(latencies)
+            results.setdefault(name, {})[set_name] = keep
+    return results
+
+
+def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--frames", type=int, default=20)
+    parser.add_argument("--kinds", default=",".join(MONITORS), help=f"comma list of {', '.join(MONITORS)}")
+    parser.add_argument("--n", type=int, default=420, help="synthetic held-out frames (balanced by label type)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--slow-frames", type=int, default=60, help="frames per set for language-model monitors")
+    parser.add_argument("--live", default=str(LIVE), help="harvested live frames folder")
     parser.add_argument("--threads", type=int, default=1)
-    parser.add_argument("--monitor-dir", default="runs/monitors/minilm_n420_s0")
-    parser.add_argument("--skip-smollm2", action="store_true")
-    args = parser.parse_args()
+    parser.add_argument("--json", default="runs/bench_monitor.json", help="where the numbers go")
+    args = parser.parse_args(argv)
+    names = [k.strip() for k in args.kinds.split(",") if k.strip()]
+    unknown = [k for k in names if k not in MONITORS]
+    if unknown:
+        print(f"--kinds: unknown {unknown} (known: {', '.join(MONITORS)})", file=sys.stderr)
+        return 2
+    import torch
 
-    from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
-    from monta.backends import make_backend
-    from monta.monitors.embedding import EmbeddingMonitor
-    from monta.monitors.prompted import PromptedMonitor
-
-    frames = held_out(args.frames)
-    labels = [oracle.label(s, with_cbs=False) for s in frames]
-    print(f"{len(frames)} held-out frames; torch threads {args.threads}; no result cache", flush=True)
-
-    start = time.perf_counter()
-    emb = make_backend({"kind": "embedding", "threads": args.threads, "use_cache": False})
-    monitor = EmbeddingMonitor(emb, path=args.monitor_dir, build={"n": 420, "seed": 0})
-    print(f"MiniLM monitor ready in {time.perf_counter() - start:.1f} s ({len(monitor.examples.classes)} examples)")
-    monitor.assess(frames[0])
-    report("embedding monitor (MiniLM)", timed(monitor.assess, frames), TARGET_MONITOR_HZ)
-    if args.skip_smollm2:
-        return
-
-    start = time.perf_counter()
-    smol = make_backend({"kind": "local", "model": "smollm2-135m", "threads": args.threads, "use_cache": False})
-    print(f"SmolLM2 loaded in {time.perf_counter() - start:.1f} s", flush=True)
-    prompted = PromptedMonitor(smol)
-    prompted.assess(frames[0])
-    report("prompted monitor (SmolLM2, 2 prompts)", timed(prompted.assess, frames), TARGET_MONITOR_HZ)
-    one = PromptedMonitor(smol, levels=("subtask",))
-    report("prompted monitor (SmolLM2, 1 prompt)", timed(one.assess, frames), TARGET_MONITOR_HZ)
-    sub = [s for s, lb in zip(frames, labels) if lb.conflict == "subtask"] or frames
-    path = [s for s, lb in zip(frames, labels) if lb.conflict == "path"] or frames
-    report("subtask adapter (SmolLM2)", timed(LLMSubtaskAdapter(smol).propose, sub), 0.5)
-    report("path adapter (SmolLM2)", timed(LLMPathAdapter(smol).propose, path), 0.5)
+    torch.set_num_threads(args.threads)
+    sets = {"synthetic": synthetic_set(args.n, args.seed), "live": live_set(Path(args.live))}
+    print(
+        f"sets: synthetic {len(sets['synthetic'])} frames (held-out layouts), live {len(sets['live'])} frames"
+        f"{'' if sets['live'] else f' (no {args.live} folder or no frame off the training layouts)'}; "
+        f"targets {TARGET_HZ:g} Hz (default monitor), {MONITOR_HZ:g} Hz (paper); chance SR_m 33%",
+        flush=True,
+    )
+    results = run(names, sets, args.slow_frames, lambda s: print(s, flush=True))
+    out = Path(args.json)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"sets": {k: len(v) for k, v in sets.items()}, "monitors": results}, indent=1))
+    print(f"wrote {out}")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

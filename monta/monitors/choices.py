@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from overcooked_pz.planning.collisions import cell_at, first_collision
-from overcooked_pz.scenarios import views
+from overcooked_pz.scenarios import oracle, views
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.tasks import Subtask
 from overcooked_pz.text_view import object_words
@@ -143,11 +143,13 @@ MONITOR_PREFIX = (
 
 
 def clash_line(situation: Situation) -> str:
-    """Where the two greedy paths first clash under the kitchen's rule (``first_collision``)."""
+    """Where the agents' expected paths (:func:`~overcooked_pz.scenarios.oracle.expected_paths`)
+    first clash under the kitchen's rule (``first_collision``)."""
     s = situation
     if any(p is None for p in s.plans):
         return "Clash: none (a goal is unreachable)."
-    hit = first_collision(s.paths[s.robot], s.paths[s.human])
+    paths = oracle.expected_paths(s)
+    hit = first_collision(paths[s.robot], paths[s.human])
     if hit is None:
         return "Clash: none."
     (ax, ay), (bx, by) = hit.cells

@@ -3,13 +3,13 @@
 The text is the embedding monitor's (:func:`~monta.monitors.embedding.embedding_text`: the
 relations in words first, then agents, paths and grid), embedded by the frozen encoder (MiniLM by
 default); the head is a :class:`~monta.monitors.classifier.SoftmaxClassifier` over the three
-classes (``hidden: 64`` for a one-layer MLP, 0 for linear), fitted on generated frames of the
+classes (``hidden: 64`` for a one-layer MLP, 0 for linear, ``auto``: the better on validation), fitted on generated frames of the
 training layouts and calibrated (per-class logit offsets) on the validation layouts only
 (:mod:`monta.training.monitor_data`). Unlike the nearest-example rule it does not depend on the
 compressed cosine similarities (median nearest-neighbour cosine 0.99 between any two frames): the
 head learns which directions of the embedding matter.
 
-``monitor: {kind: embedding_head, path: FILE.json, build: {n, val, seed}, hidden: 64}``: the file
+``monitor: {kind: embedding_head, path: FILE.json, build: {n, val, seed}}``: the file
 is loaded when it exists, else trained once and saved there (embedding ~1700 texts: a few minutes
 on one core).
 """
@@ -31,6 +31,8 @@ from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision
 
 DEFAULT_BUILD: Mapping[str, Any] = {"n": 1400, "val": 300, "seed": 0}
+HIDDEN_CHOICES = (0, 64)
+"""``hidden: auto`` tries these (0: linear) and keeps the best on the validation layouts."""
 
 
 class EmbeddingHeadMonitor:
@@ -42,7 +44,7 @@ class EmbeddingHeadMonitor:
         *,
         path: str | None = None,
         build: Mapping[str, Any] | None = None,
-        hidden: int = 64,
+        hidden: int | str = "auto",
         model: SoftmaxClassifier | None = None,
     ) -> None:
         self.backend = _backend(backend)
@@ -67,8 +69,10 @@ class EmbeddingHeadMonitor:
     def embed(self, situations: Sequence[Situation]) -> np.ndarray:
         return _unit(self.backend.embed([embedding_text(s) for s in situations]))
 
-    def train(self, n: int, val: int, seed: int, hidden: int) -> SoftmaxClassifier:
-        """Fit on ``n`` training-layout frames, calibrate on ``val`` validation-layout frames."""
+    def train(self, n: int, val: int, seed: int, hidden: int | str = "auto") -> SoftmaxClassifier:
+        """Fit on ``n`` training-layout frames, calibrate on ``val`` validation-layout frames;
+        ``hidden: auto`` keeps the better of a linear head and a 64-unit MLP on the validation
+        layouts (the embeddings are computed once for both)."""
         from monta.training.monitor_data import labelled_situations, split_layouts
 
         train = [s for _, s in labelled_situations("train", n, seed)]
@@ -80,9 +84,15 @@ class EmbeddingHeadMonitor:
             "val_layouts": list(split_layouts("val")),
             "seed": seed,
         }
-        x = self.embed(train)
-        fitted = fit_softmax(x, [truth_class(s) for s in train], hidden=hidden, seed=seed, meta=meta)
-        return fitted.calibrated(self.embed(held), [truth_class(s) for s in held])
+        if hidden != "auto" and (not isinstance(hidden, int) or hidden < 0):
+            raise UserError(f"monitor.hidden: expected 'auto' or an int >= 0, got {hidden!r}")
+        x, y = self.embed(train), [truth_class(s) for s in train]
+        xv, yv = self.embed(held), [truth_class(s) for s in held]
+        fits = [
+            fit_softmax(x, y, hidden=h, seed=seed, meta=meta).calibrated(xv, yv)
+            for h in (HIDDEN_CHOICES if hidden == "auto" else (hidden,))
+        ]
+        return max(fits, key=lambda m: m.meta["val_balanced_accuracy"])
 
     def assess(self, situation: Situation) -> MonitorDecision:
         start = time.perf_counter()

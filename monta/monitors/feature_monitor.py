@@ -27,7 +27,7 @@ from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision
 
-FEATURE_VERSION = "planner-signals:v1"
+FEATURE_VERSION = "planner-signals:v2"
 DEFAULT_BUILD: Mapping[str, Any] = {"n": 1400, "val": 300, "seed": 0}
 
 

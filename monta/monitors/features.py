@@ -1,7 +1,8 @@
 """The planner's own signals of a situation as a fixed-length vector: the feature monitor's input.
 
 Everything here is read from the task model and the planners that the oracle also uses (the
-recipe-DAG conflict rule, the greedy BFS paths, the kitchen's collision rule), never re-derived:
+recipe-DAG conflict rule, the greedy BFS paths as the agents will walk them
+(:func:`~overcooked_pz.scenarios.oracle.expected_paths`), the kitchen's collision rule), never re-derived:
 whether and when the greedy paths collide, path lengths and who is idle, distances, shared and
 same-kind targets, corridor widths at the agents and along their paths, pot states and held
 items. Features come in named groups (:data:`GROUPS`) so an ablation can leave some out
@@ -19,6 +20,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from overcooked_pz.planning import collisions
+from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.state import Soup
 from overcooked_pz.tasks import SUBTASK_KINDS, subtasks_conflict
@@ -50,7 +52,7 @@ def _conflict(s: Situation) -> list[float]:
 
 def _collision(s: Situation) -> list[float]:
     reachable = all(p is not None for p in s.plans)
-    hits = list(collisions(*s.paths)) if reachable else []
+    hits = list(collisions(*oracle.expected_paths(s))) if reachable else []
     first = hits[0] if hits else None
     return [
         float(first is not None),

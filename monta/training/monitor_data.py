@@ -16,9 +16,10 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+from overcooked_pz.scenarios.eval_config import HELD_OUT_LAYOUTS
 from overcooked_pz.scenarios.frame import Situation
 
-HELD_OUT = ("monta_18", "monta_24")
+HELD_OUT = HELD_OUT_LAYOUTS
 VALIDATION = ("monta_20", "monta_26")
 OVERALL_EVAL = ("monta_07", "monta_19", "monta_27")
 SPLITS = ("train", "val")
