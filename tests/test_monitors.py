@@ -156,3 +156,120 @@ def test_smollm2_prompted_monitor_answers(train: list[Any]) -> None:
     assert decision.failure is None
     assert decision.latency_s > 0
     assert "subtask=" in decision.raw_text
+
+
+# ------------------------------------------------------------------ feature monitor, classifier, layout groups
+
+
+@pytest.fixture(scope="module")
+def small_frames() -> list[Any]:
+    from monta.training.monitor_data import labelled_situations
+
+    return [s for _, s in labelled_situations("val", 70, 3)]
+
+
+def test_feature_flags_are_the_planners_answers(small_frames: list[Any]) -> None:
+    from monta.monitors.features import GROUPS, situation_features
+    from overcooked_pz.scenarios import oracle
+
+    width = len(GROUPS["conflict"](small_frames[0]))
+    for s in small_frames:
+        row = situation_features(s)
+        assert row[0] == float(oracle.subtask_conflict(s) is not None)
+        assert row[width] == float(oracle.paths_collide(s))
+
+
+def test_feature_groups_can_be_left_out_and_unknown_ones_are_refused(small_frames: list[Any]) -> None:
+    from monta.monitors.features import GROUPS, check_groups, situation_features
+
+    s = small_frames[0]
+    kept = check_groups(["conflict", "collision"])
+    dropped = len(GROUPS["conflict"](s)) + len(GROUPS["collision"](s))
+    assert len(situation_features(s, kept)) == len(situation_features(s)) - dropped
+    with pytest.raises(UserError, match="unknown feature group"):
+        check_groups(["colision"])
+
+
+def test_mlp_head_fits_what_a_linear_one_cannot() -> None:
+    from monta.monitors.classifier import balanced_accuracy, fit_softmax
+
+    rng = np.random.default_rng(0)
+    x = rng.uniform(-1, 1, (400, 2))
+    truth = ["path" if a * b > 0 else "none" for a, b in x]  # XOR of the signs
+    y = np.array([0 if t == "none" else 2 for t in truth])
+    linear = fit_softmax(x, truth, hidden=0)
+    mlp = fit_softmax(x, truth, hidden=16, steps=3000)
+    assert balanced_accuracy(y, linear.logits(x).argmax(1), 3) < 0.7
+    assert balanced_accuracy(y, mlp.logits(x).argmax(1), 3) > 0.9
+
+
+def test_calibration_offsets_recover_a_shifted_class() -> None:
+    from monta.monitors.classifier import CLASSES, balanced_accuracy, fit_softmax
+
+    rng = np.random.default_rng(1)
+    x = np.concatenate([rng.normal(0, 1, (200, 1)), rng.normal(2, 1, (200, 1))])
+    truth = ["none"] * 200 + ["subtask"] * 200
+    model = fit_softmax(x, truth)
+    shifted = x + 1.0  # validation kitchens where every input runs one unit higher
+    y = np.array([CLASSES.index(t) for t in truth])
+    before = balanced_accuracy(y, model.logits(shifted).argmax(1), 3)
+    calibrated = model.calibrated(shifted, truth)
+    assert calibrated.meta["val_balanced_accuracy"] > before + 0.05
+    assert calibrated.offsets[1] < 0  # subtask made harder to predict, as the shift requires
+
+
+def test_feature_monitor_is_right_on_held_out_kitchens_and_round_trips(tmp_path: Path) -> None:
+    from monta.monitors.feature_monitor import FeatureMonitor
+    from monta.training.monitor_data import labelled_situations
+
+    path = tmp_path / "features.json"
+    monitor = FeatureMonitor(path=str(path), build={"n": 140, "val": 70, "seed": 0})
+    assert isinstance(monitor, Monitor)
+    assert path.stat().st_size < 20_000  # a small file
+    held = [s for _, s in labelled_situations("test", 70, 0)]
+    truth = [truth_class(s) for s in held]
+    pred = [monitor.assess(s).kind or "none" for s in held]
+    recalls = [np.mean([p == c for p, t in zip(pred, truth) if t == c]) for c in ("none", "subtask", "path")]
+    assert min(recalls) >= 0.8
+    loaded = make_monitor({"kind": "monta.monitors.feature_monitor:FeatureMonitor", "path": str(path)})
+    assert [loaded.assess(s).kind or "none" for s in held] == pred
+    with pytest.raises(UserError, match="trained on groups"):
+        FeatureMonitor(path=str(path), exclude=["pots"])
+
+
+def test_monitor_layout_groups_are_disjoint_and_skip_the_overall_evaluation() -> None:
+    import yaml
+
+    from monta.training.monitor_data import HELD_OUT, OVERALL_EVAL, VALIDATION, train_layouts
+
+    groups = [set(train_layouts()), set(VALIDATION), set(HELD_OUT), set(OVERALL_EVAL)]
+    assert sum(len(g) for g in groups) == len(set().union(*groups))
+    overall = yaml.safe_load(Path("configs/paper_overall.yaml").read_text())["layouts"]
+    assert set(overall) == set(OVERALL_EVAL)
+    assert len(train_layouts()) >= 4
+
+
+def test_embedding_head_learns_from_a_fake_encoder(tmp_path: Path) -> None:
+    from monta.monitors.embedding_head import EmbeddingHeadMonitor
+
+    backend = FakeBackend("emb", dim=64, cache=ResultCache())
+    path = tmp_path / "head.json"
+    monitor = EmbeddingHeadMonitor(backend, path=str(path), build={"n": 70, "val": 35, "seed": 0}, hidden=0)
+    assert monitor.model.meta["model"] == backend.backend_id
+    again = EmbeddingHeadMonitor(backend, path=str(path))
+    assert np.allclose(again.model.layers[0][0], monitor.model.layers[0][0])
+    with pytest.raises(UserError, match="head trained with model"):
+        EmbeddingHeadMonitor(FakeBackend("other", dim=64), path=str(path))
+
+
+def test_lora_v3_prompt_puts_the_clash_first_after_a_static_prefix(small_frames: list[Any]) -> None:
+    from monta.monitors.choices import MONITOR_PREFIX, TEMPLATES
+    from overcooked_pz.scenarios import oracle
+
+    for s in small_frames[:20]:
+        prompted = TEMPLATES["monitor"].build(s)
+        assert prompted.prefix == MONITOR_PREFIX
+        assert prompted.prompt == prompted.prefix + prompted.suffix
+        first = prompted.suffix.splitlines()[0]
+        assert first.startswith("Clash: at step") == oracle.paths_collide(s), first
+        assert prompted.suffix.endswith("Answer:")
