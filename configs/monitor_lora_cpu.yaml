@@ -18,9 +18,9 @@ data:
       train: [monta_15, monta_17, monta_21, monta_22, monta_23, monta_25]
       val: [monta_20, monta_26]
       test: [monta_18, monta_24]
-  train_per_class: 40           # none / subtask / path, balanced: 120 examples an epoch
-  val_per_class: 15             # evaluated every eval_every steps (the learning curve) and per epoch (picks the best)
-  test_per_class: 40            # held-out layouts, evaluated once at the end
+  train_per_class: 30           # none / subtask / path, balanced: 90 examples an epoch
+  val_per_class: 10             # evaluated every eval_every steps (the learning curve) and per epoch (picks the best)
+  test_per_class: 20            # held-out layouts, evaluated once at the end (scripts/bench_monitor.py: more)
 lora:
   r: 16
   alpha: 32
@@ -31,8 +31,8 @@ train:
   batch_size: 6
   lr: 1.0e-3
   warmup_steps: 4
-  save_every: 10
-  eval_every: 10                # a learning-curve point every 60 examples
+  save_every: 5
+  eval_every: 5                 # a learning-curve point every 30 examples
 runtime:
   device: auto                  # a GPU when torch sees one
   dtype: auto                   # bf16 on AVX512/AMX CPUs and GPUs, else fp32

@@ -34,14 +34,9 @@ teams:
           path_adapter: oracle
           allow_oracle: true
       - {name: instructable}
-  - name: minilm-head
+  - name: never
     partners:
-      - name: monta
-        params:
-          monitor: {kind: monta.monitors.embedding_head:EmbeddingHeadMonitor, backend: {kind: embedding, model: all-minilm-l6-v2, threads: 1, use_cache: false}, path: runs/monitors/minilm_head_n1400_s0.json, build: {n: 1400, val: 300, seed: 0}}
-          subtask_adapter: oracle
-          path_adapter: oracle
-          allow_oracle: true
+      - {name: monta, params: {monitor: never, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true}}
       - {name: instructable}
   - name: minilm-nearest
     partners:
@@ -52,9 +47,14 @@ teams:
           path_adapter: oracle
           allow_oracle: true
       - {name: instructable}
-  - name: never
+  - name: minilm-head
     partners:
-      - {name: monta, params: {monitor: never, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true}}
+      - name: monta
+        params:
+          monitor: {kind: monta.monitors.embedding_head:EmbeddingHeadMonitor, backend: {kind: embedding, model: all-minilm-l6-v2, threads: 1, use_cache: false}, path: runs/monitors/minilm_head_n1400_s0.json, build: {n: 1400, val: 300, seed: 0}}
+          subtask_adapter: oracle
+          path_adapter: oracle
+          allow_oracle: true
       - {name: instructable}
   - name: smollm2-lora
     partners:

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from monta.backends import make_backend
 from monta.monitors.choices import MONITOR_CLASSES, TEMPLATES
 from monta.training.config import TrainConfigError, config_from_dict, load_config
 from monta.training.dataset import Example, build_dataset, check_dataset, make_example
@@ -225,7 +226,7 @@ def trained(tiny_model: Path, frames_dir: Path, tmp_path_factory: pytest.TempPat
     from monta.training.lora import CHECKPOINT, train
 
     out = tmp_path_factory.mktemp("adapter")
-    config = _tiny_config(tiny_model, frames_dir, out)
+    config = _tiny_config(tiny_model, frames_dir, out, eval_every=1)
     with pytest.raises(KeyboardInterrupt, match="test interrupt at step"):
         train(config, _Interrupt(2))
     state = json.loads((out / CHECKPOINT / "state.json").read_text())
@@ -249,9 +250,54 @@ def test_training_writes_adapter_and_metadata(trained: tuple[Path, dict]) -> Non
     assert saved["steps"] == 3  # 6 examples / batch 2
     assert [e["epoch"] for e in saved["epochs"]] == [0, 1]
     assert {"SR", "L", "accuracy"} <= set(saved["epochs"][1]["val"])
+    # a curve point before training, after step 1 (eval_every 1) and at the epoch's end (step 3);
+    # step 2's was cut by the interrupt
+    assert [p["examples_seen"] for p in saved["learning_curve"]] == [0, 2, 6]
+    assert saved["learning_curve"][-1]["SR"] == saved["epochs"][1]["val"]["SR"]
     assert set(saved["test"]) == {"untuned", "tuned"}
     for key in ("base_model", "data_hash", "seed", "train_time_s", "dtype"):
         assert saved[key] is not None, key
+
+
+def test_prefix_scorer_gives_the_full_prompts_scores(tiny_model: Path, frames_dir: Path) -> None:
+    """The cached prefix plus a batch of suffixes scores exactly what one pass over the whole
+    prompt does (fp32), in inference and with gradients (training's loss)."""
+    import torch
+
+    from monta.backends.scoring import score_option_trees
+    from monta.monitors.prefix_scorer import PrefixScorer, split_tree
+    from monta.training.lora import Encoded, batch_loss
+
+    backend = make_backend({"kind": "local", "model": str(tiny_model), "dtype": "float32", "use_cache": False})
+    prompts = [TEMPLATES["monitor"].build(f.situation) for f in load_frames(frames_dir / "val")[:3]]
+    assert len({len(p.suffix) for p in prompts}) > 1  # suffixes of different lengths pad in one batch
+    scorer = PrefixScorer(backend, prompts[0].prefix)
+    cached = scorer.score([p.suffix for p in prompts], prompts[0].options)
+    trees = [split_tree(backend, p.prefix, p.suffix, p.options) for p in prompts]
+    with torch.inference_mode():
+        full = score_option_trees(backend.model, trees, "cpu")
+    assert torch.allclose(cached, full, atol=1e-4)
+    batch = [Encoded(t.prompt_ids, t.option_ids, 1) for t in trees]
+    with_prefix, _ = batch_loss(backend.model, batch, "cpu", PrefixScorer(backend, prompts[0].prefix))
+    without, _ = batch_loss(backend.model, batch, "cpu")
+    assert with_prefix.requires_grad
+    assert with_prefix.item() == pytest.approx(without.item(), abs=1e-4)
+
+
+def test_generated_data_can_name_each_splits_layouts(tmp_path: Path) -> None:
+    from monta.training.data import prepare_data
+    from monta.training.events import SilentProgress
+
+    layouts = {"train": ["monta_15", "monta_17"], "val": ["monta_20", "monta_26"], "test": ["monta_18", "monta_24"]}
+    config = config_from_dict(
+        {"out": str(tmp_path), "data": {"generate": {"n": {"train": 14, "val": 7, "test": 7}, "layouts": layouts}}}
+    )
+    dataset, _ = prepare_data(config, SilentProgress())
+    for split, names in layouts.items():
+        assert {ex.frame.layout_name for ex in dataset.splits[split]} <= set(names)
+    bad = config_from_dict({"out": str(tmp_path / "b"), "data": {"generate": {"n": 7, "layouts": {"train": ["monta_15"]}}}})
+    with pytest.raises(TrainConfigError, match="data.generate.layouts"):
+        prepare_data(bad, SilentProgress())
 
 
 def test_adapter_config_names_the_model_id_not_the_files(tiny_model: Path, frames_dir: Path, tmp_path: Path) -> None:
