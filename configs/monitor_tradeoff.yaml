@@ -66,8 +66,8 @@ teams:
           allow_oracle: true
       - {name: instructable}
 layouts: [monta_18, monta_24]
-seeds: {n: 2}
+seeds: {n: 3}
 clocks:
   - {mode: realtime, tick_hz: 6.67, latency: measured}
-horizon: 200
+horizon: 400
 output: runs/monitor_tradeoff/results.jsonl
