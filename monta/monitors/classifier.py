@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import itertools
 import json
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -105,6 +106,29 @@ class SoftmaxClassifier:
         return cls.from_dict(data, str(path))
 
 
+BUILD_KEYS: Mapping[str, int] = MappingProxyType({"n": 1400, "val": 300, "seed": 0})
+"""A learned monitor's ``build`` settings: training frames, validation frames, seed."""
+
+
+def load_or_build(
+    kind: str, path: str | None, build: Mapping[str, Any] | None, fit: Callable[[int, int, int], SoftmaxClassifier]
+) -> SoftmaxClassifier:
+    """The classifier saved at ``path``, else ``fit(n, val, seed)`` with the ``build`` settings
+    (saved to ``path`` when given, so a sweep trains it once)."""
+    if path is None and build is None:
+        raise UserError(f"monitor: the {kind} kind needs 'path' (a saved model) or 'build' (or both)")
+    if path is not None and Path(path).exists():
+        return SoftmaxClassifier.load(path)
+    opts = {**BUILD_KEYS, **(build or {})}
+    unknown = sorted(set(opts) - set(BUILD_KEYS))
+    if unknown:
+        raise UserError(f"monitor.build: unknown key(s) {unknown} (known: {', '.join(BUILD_KEYS)})")
+    model = fit(int(opts["n"]), int(opts["val"]), int(opts["seed"]))
+    if path is not None:
+        model.save(path)
+    return model
+
+
 def balanced_accuracy(truth: np.ndarray, pred: np.ndarray, classes: int) -> float:
     """Mean recall over the classes present in ``truth`` (the SR_m rule)."""
     recalls = [float((pred[truth == c] == c).mean()) for c in range(classes) if (truth == c).any()]
@@ -157,4 +181,4 @@ def fit_softmax(
     return SoftmaxClassifier(mean.astype(np.float32), scale.astype(np.float32), layers, classes, meta=info)
 
 
-__all__ = ["CLASSES", "SoftmaxClassifier", "balanced_accuracy", "fit_softmax"]
+__all__ = ["BUILD_KEYS", "CLASSES", "SoftmaxClassifier", "balanced_accuracy", "fit_softmax", "load_or_build"]

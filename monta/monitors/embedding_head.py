@@ -18,19 +18,17 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping, Sequence
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from monta.backends import ModelBackend
-from monta.monitors.classifier import SoftmaxClassifier, fit_softmax
+from monta.monitors.classifier import SoftmaxClassifier, fit_softmax, load_or_build
 from monta.monitors.embedding import VIEW_VERSION, _backend, _unit, embedding_text, truth_class
 from overcooked_pz.errors import UserError
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision
 
-DEFAULT_BUILD: Mapping[str, Any] = {"n": 1400, "val": 300, "seed": 0}
 HIDDEN_CHOICES = (0, 64)
 """``hidden: auto`` tries these (0: linear) and keeps the best on the validation layouts."""
 
@@ -49,18 +47,7 @@ class EmbeddingHeadMonitor:
     ) -> None:
         self.backend = _backend(backend)
         if model is None:
-            if path is None and build is None:
-                raise UserError("monitor: the embedding_head kind needs 'path' (a saved head) or 'build' (or both)")
-            if path is not None and Path(path).exists():
-                model = SoftmaxClassifier.load(path)
-            else:
-                opts = {**DEFAULT_BUILD, **(build or {})}
-                unknown = sorted(set(opts) - set(DEFAULT_BUILD))
-                if unknown:
-                    raise UserError(f"monitor.build: unknown key(s) {unknown} (known: {', '.join(DEFAULT_BUILD)})")
-                model = self.train(int(opts["n"]), int(opts["val"]), int(opts["seed"]), hidden)
-                if path is not None:
-                    model.save(path)
+            model = load_or_build("embedding_head", path, build, lambda n, val, seed: self.train(n, val, seed, hidden))
         for key, have in (("view_version", VIEW_VERSION), ("model", self.backend.backend_id)):
             if model.meta.get(key) != have:
                 raise UserError(f"monitor.path: {path}: head trained with {key} {model.meta.get(key)!r}, not {have!r}")

@@ -17,10 +17,9 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping, Sequence
-from pathlib import Path
 from typing import Any
 
-from monta.monitors.classifier import SoftmaxClassifier, fit_softmax
+from monta.monitors.classifier import SoftmaxClassifier, fit_softmax, load_or_build
 from monta.monitors.features import check_groups, feature_matrix, situation_features
 from overcooked_pz.errors import UserError
 from overcooked_pz.scenarios import oracle
@@ -28,7 +27,6 @@ from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision
 
 FEATURE_VERSION = "planner-signals:v2"
-DEFAULT_BUILD: Mapping[str, Any] = {"n": 1400, "val": 300, "seed": 0}
 
 
 def truth_classes(situations: Sequence[Situation]) -> list[str]:
@@ -68,18 +66,9 @@ class FeatureMonitor:
         model: SoftmaxClassifier | None = None,
     ) -> None:
         if model is None:
-            if path is None and build is None:
-                raise UserError("monitor: the features kind needs 'path' (a saved model) or 'build' (or both)")
-            if path is not None and Path(path).exists():
-                model = SoftmaxClassifier.load(path)
-            else:
-                opts = {**DEFAULT_BUILD, **(build or {})}
-                unknown = sorted(set(opts) - set(DEFAULT_BUILD))
-                if unknown:
-                    raise UserError(f"monitor.build: unknown key(s) {unknown} (known: {', '.join(DEFAULT_BUILD)})")
-                model = train_feature_classifier(int(opts["n"]), int(opts["val"]), int(opts["seed"]), exclude, hidden)
-                if path is not None:
-                    model.save(path)
+            model = load_or_build(
+                "features", path, build, lambda n, val, seed: train_feature_classifier(n, val, seed, exclude, hidden)
+            )
         if model.meta.get("feature_version") != FEATURE_VERSION:
             raise UserError(
                 f"monitor.path: {path}: features {model.meta.get('feature_version')!r}, this code has {FEATURE_VERSION!r}"
