@@ -128,13 +128,18 @@ def synthetic_set(n: int, seed: int) -> list[Frame]:
 
 
 def live_set(folder: Path) -> list[Frame]:
-    """Harvested frames on layouts no monitor trained or calibrated on (empty: no folder)."""
-    from monta.training.monitor_data import split_layouts
+    """Harvested frames (every split of the folder) on the held-out layouts or on layouts outside
+    the low-fluency benchmark set, which is where every learned monitor here trains and
+    calibrates (the paper's embedding monitors on the seed-0 generator split, including
+    monta_19/27); empty when there is no folder."""
+    from overcooked_pz.scenarios.eval_config import HELD_OUT_LAYOUTS
+    from overcooked_pz.scenarios.generate import low_fluency_layouts
 
     if not folder.is_dir():
         return []
-    seen = {*split_layouts("train"), *split_layouts("val")}
-    return [f for f in load_frames(folder) if f.layout_name not in seen]
+    learned_on = set(low_fluency_layouts()) - set(HELD_OUT_LAYOUTS)
+    frames = [f for sub in sorted(p for p in folder.iterdir() if p.is_dir()) for f in load_frames(sub)]
+    return [f for f in frames if f.layout_name not in learned_on]
 
 
 def _pct(value: float | None) -> str:
@@ -187,6 +192,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--slow-frames", type=int, default=60, help="frames per set for language-model monitors")
     parser.add_argument("--live", default=str(LIVE), help="harvested live frames folder")
     parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--sets", default="synthetic,live", help="which sets: synthetic, live")
     parser.add_argument("--json", default="runs/bench_monitor.json", help="where the numbers go")
     args = parser.parse_args(argv)
     names = [k.strip() for k in args.kinds.split(",") if k.strip()]
@@ -197,7 +203,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     import torch
 
     torch.set_num_threads(args.threads)
-    sets = {"synthetic": synthetic_set(args.n, args.seed), "live": live_set(Path(args.live))}
+    wanted = {k.strip() for k in args.sets.split(",")}
+    sets = {
+        "synthetic": synthetic_set(args.n, args.seed) if "synthetic" in wanted else [],
+        "live": live_set(Path(args.live)) if "live" in wanted else [],
+    }
     print(
         f"sets: synthetic {len(sets['synthetic'])} frames (held-out layouts), live {len(sets['live'])} frames"
         f"{'' if sets['live'] else f' (no {args.live} folder or no frame off the training layouts)'}; "
