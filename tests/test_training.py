@@ -325,6 +325,9 @@ def test_lora_monitor_loads_and_answers(trained: tuple[Path, dict], frames_dir: 
     assert decision.failure is None
     assert decision.raw_text.strip() in MONITOR_CLASSES
     assert decision.adapt == (decision.raw_text.strip() != "none")
+    frames = load_frames(frames_dir / "test")[:3]
+    batched = monitor.assess_many([f.situation for f in frames])
+    assert [d.raw_text for d in batched] == [monitor.assess(f.situation).raw_text for f in frames]
 
 
 def test_mismatched_adapters_are_refused(
