@@ -173,6 +173,9 @@ def parse_grid(
     """Build and validate a :class:`Layout` from grid rows (digits mark player starts); ``tiles``
     says which symbols exist and what they do."""
     rows = grid.strip("\n").split("\n") if isinstance(grid, str) else list(grid)
+    for y, row in enumerate(rows):
+        if not isinstance(row, str):
+            raise LayoutError(f"grid: a row is text like 'XXPXX', got {row!r:.60}", source, y)
     rows = [r.rstrip("\r") for r in rows]
     if not rows or not rows[0]:
         raise LayoutError("the grid is empty", source)
@@ -223,6 +226,7 @@ def parse_grid(
     return layout
 
 
+
 def _known_symbols(tiles: TileSet) -> str:
     """``X counter, O onion, ..., S serving``: the non-floor symbols, each with its first word."""
     return ", ".join(f"{s} {t.name.split()[0]}" for s, t in tiles.tiles.items() if not t.walkable)
@@ -240,7 +244,20 @@ def _check_features(layout: Layout) -> None:
     dispensers = tiles.ingredient_dispensers
     starts = list(layout.start_positions)
     if layout.start_state is not None:
-        starts += [tuple(p["position"]) for p in layout.start_state.get("players", [])]
+        players = layout.start_state.get("players")
+        if not isinstance(players, list) or not players:
+            raise LayoutError(f"start_state.players: expected a list of players, got {players!r:.60}", layout.source)
+        for i, p in enumerate(players):
+            position = p.get("position") if isinstance(p, Mapping) else None
+            if (
+                not isinstance(position, (list, tuple))
+                or len(position) != 2
+                or not all(isinstance(v, int) and not isinstance(v, bool) for v in position)
+            ):
+                raise LayoutError(f"start_state.players[{i}].position: expected [x, y], got {position!r:.60}", layout.source)
+            if (position[0], position[1]) not in layout.floor:
+                raise LayoutError(f"start_state.players[{i}].position: {list(position)} is not a floor cell", layout.source)
+            starts.append((position[0], position[1]))
     reachable: set[Pos] = set()
     for start in starts:
         if start not in layout.floor:
