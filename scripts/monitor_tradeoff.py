@@ -103,7 +103,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     print("|---|---:|---:|---:|---:|")
     for r in rows:
         sr = "-" if r["SR"] is None else f"{100 * r['SR']:.0f}% [{100 * r['SR_ci'][0]:.0f}, {100 * r['SR_ci'][1]:.0f}]"
-        hz = "-" if r["Hz"] is None else f"{r['Hz']:.0f}"
+        hz = "-" if r["Hz"] is None else (f"{r['Hz']:.1f}" if r["Hz"] < 100 else f"{r['Hz']:,.0f}")
         loop = "-" if r["loop_ms"] is None else f"{r['loop_ms']:.2f} ms"
         print(f"| {r['monitor']} | {sr} | {hz} | {loop} | {r['score']:.1f} ± {r['sd']:.1f} ({r['n']}) |")
     print(f"wrote {plot(rows, Path(args.plot))}")
