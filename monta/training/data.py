@@ -64,7 +64,7 @@ def _generated(config: TrainConfig, progress: TrainEvents, *, fresh: bool = Fals
         stamp.write_text(json.dumps(spec))
         return target
     progress.message(f"generating {gen.n} frames (seed {gen.seed}) into {target}")
-    write_set(generate(gen, progress=progress.message), target)
+    write_set(generate(gen, progress=getattr(progress, "stream", None)), target)
     stamp.write_text(json.dumps(spec))
     return target
 
@@ -85,7 +85,7 @@ def _by_split(spec: Mapping[str, Any], base: Any, progress: TrainEvents) -> Any:
         n = int(sizes[split] if isinstance(sizes, Mapping) else sizes)
         config = dataclasses.replace(base, n=n, split=(1.0, 0.0, 0.0), layouts=tuple(names))
         progress.message(f"generating {n} {split} frames on {', '.join(names)}")
-        made = generate(config, progress=progress.message).frames["train"]
+        made = generate(config, progress=getattr(progress, "stream", None)).frames["train"]
         frames[split] = [{**d, "id": f"{split}_{k:06d}"} for k, d in enumerate(made)]
         manifest["by_split"][split] = {"n": len(made), "layouts": list(names)}
     return GeneratedSet(frames, manifest)
