@@ -89,21 +89,72 @@ def _backend(spec: ModelBackend | Mapping[str, Any] | str | None) -> ModelBacken
 
 
 @lru_cache(maxsize=8)
-def generated_situations(n: int, seed: int, split: str) -> tuple[tuple[str, Situation], ...]:
-    """Oracle-balanced generated frames of one split, as (id, situation); cached per process."""
+def generated_situations(
+    n: int, seed: int, split: str, exclude_layouts: tuple[str, ...] = (), layouts: tuple[str, ...] = ()
+) -> tuple[tuple[str, Situation], ...]:
+    """Oracle-balanced generated frames of one split, as (id, situation); cached per process.
+    ``layouts``: the kitchens drawn from (default: the low-fluency benchmark ones);
+    ``exclude_layouts``: kitchens never drawn from (the ones the monitor will be evaluated on)."""
     from overcooked_pz.scenarios.frame import frame_from_dict
     from overcooked_pz.scenarios.generate import GenerateConfig, generate
 
-    data = generate(GenerateConfig(n=n, seed=seed)).frames[split]
+    config = GenerateConfig(n=n, seed=seed, layouts=layouts, exclude_layouts=exclude_layouts)
+    data = generate(config).frames[split]
     return tuple((d["id"], frame_from_dict(d, d["id"]).situation) for d in data)
+
+
+def live_situations(folder: str, split: str) -> tuple[tuple[str, Situation], ...]:
+    """Harvested live frames of one split (``overcooked-pz scenarios harvest``), as (id, situation)."""
+    from overcooked_pz.scenarios.frame import load_frames
+
+    path = Path(folder) / split
+    if not Path(folder).is_dir():
+        raise UserError(f"monitor.build.live: {folder} is not a folder of harvested frames")
+    return tuple((f.id, f.situation) for f in load_frames(path)) if path.is_dir() else ()
+
+
+BUILD_FIELDS = ("n", "seed", "layouts", "exclude_layouts", "live")
+
+
+@dataclass(frozen=True)
+class BuildOptions:
+    """``build: {n, seed, layouts, exclude_layouts, live}``: what the examples are generated from."""
+
+    n: int = 420
+    seed: int = 0
+    layouts: tuple[str, ...] = ()
+    exclude_layouts: tuple[str, ...] = ()
+    live: str | None = None
+
+
+def _names(opts: Mapping[str, Any], key: str) -> tuple[str, ...]:
+    names = opts.get(key) or []
+    if isinstance(names, str) or not all(isinstance(x, str) for x in names):
+        raise UserError(f"monitor.build.{key}: expected a list of layout names, got {names!r}")
+    return tuple(names)
+
+
+def _build_options(build: Mapping[str, Any] | None) -> BuildOptions:
+    """The ``build`` mapping checked, every error naming the field."""
+    opts = dict(build or {})
+    for key in opts:
+        if key not in BUILD_FIELDS:
+            raise UserError(f"monitor.build.{key}: unknown field (known: {', '.join(BUILD_FIELDS)})")
+    live = opts.get("live")
+    if live is not None and (not isinstance(live, str) or not live):
+        raise UserError(f"monitor.build.live: expected a folder of harvested frames, got {live!r}")
+    return BuildOptions(
+        int(opts.get("n", 420)), int(opts.get("seed", 0)), _names(opts, "layouts"), _names(opts, "exclude_layouts"), live
+    )
 
 
 class EmbeddingMonitor:
     """Nearest labelled examples by cosine similarity (see the module docstring).
 
-    Build from a saved folder (``path``), from generated frames (``build: {n, seed}``: the train
-    split gives the examples, the val split calibrates the threshold unless ``threshold`` is
-    given) or from an :class:`ExampleSet`. With both ``path`` and ``build``, the folder is loaded
+    Build from a saved folder (``path``), from generated frames (``build: {n, seed,
+    exclude_layouts, live}``: the train split, plus the harvested live frames' train split when
+    ``live`` names a harvest folder, gives the examples, the val splits calibrate the threshold
+    unless ``threshold`` is given) or from an :class:`ExampleSet`. With both ``path`` and ``build``, the folder is loaded
     when it holds a saved monitor, else built once and saved there (so a sweep builds it once).
     """
 
@@ -129,15 +180,20 @@ class EmbeddingMonitor:
         self.model_id = self.backend.backend_id
         self.view_version = VIEW_VERSION
         val: tuple[tuple[str, Situation], ...] = ()
+        self.train_layouts: tuple[str, ...] | None = None
+        """The kitchens the examples (and the calibration frames) come from; None: not recorded."""
         if path is not None and (build is None or (Path(path) / "monitor.json").exists()):
             examples, stored, self.top_k, self.weights = _read(Path(path), self.model_id, top_k, classifier)
             threshold = stored if threshold is None else threshold
+            self.train_layouts = _stored_layouts(Path(path))
         elif examples is None:
-            opts = dict(build or {})
-            n, seed = int(opts.get("n", 420)), int(opts.get("seed", 0))
-            examples = self.embed_examples(generated_situations(n, seed, "train"))
+            b = _build_options(build)
+            extra = {s: live_situations(b.live, s) if b.live else () for s in ("train", "val")}
+            train = generated_situations(b.n, b.seed, "train", b.exclude_layouts, b.layouts) + extra["train"]
+            examples = self.embed_examples(train)
             if threshold is None and self.classifier == "nearest":
-                val = generated_situations(n, seed, "val")
+                val = generated_situations(b.n, b.seed, "val", b.exclude_layouts, b.layouts) + extra["val"]
+            self.train_layouts = tuple(sorted({s.layout.name for _, s in train + val}))
         self._set_examples(examples)
         self.threshold = 0.0 if threshold is None else float(threshold)
         if val:
@@ -214,6 +270,7 @@ class EmbeddingMonitor:
             "classes": list(self.examples.classes),
             "ids": list(self.examples.ids),
             "dim": int(self.examples.vectors.shape[1]),
+            "train_layouts": None if self.train_layouts is None else list(self.train_layouts),
         }
         (out / "monitor.json").write_text(json.dumps(meta, indent=1))
         return out
@@ -227,6 +284,11 @@ class EmbeddingMonitor:
         except (OSError, ValueError) as exc:
             raise UserError(f"monitor.path: {folder}: cannot read a saved embedding monitor ({exc})") from None
         return cls(backend, path=str(folder), classifier=classifier)
+
+
+def _stored_layouts(folder: Path) -> tuple[str, ...] | None:
+    layouts = json.loads((folder / "monitor.json").read_text()).get("train_layouts")
+    return None if layouts is None else tuple(layouts)
 
 
 def _top_mean(sims: np.ndarray, k: int) -> np.ndarray:

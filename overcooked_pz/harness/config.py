@@ -42,6 +42,7 @@ from pydantic import BeforeValidator, model_validator
 from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
+from overcooked_pz.harness.heldout import check_held_out
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
 from overcooked_pz.rules import initial_state
@@ -261,6 +262,7 @@ def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
     name = raw.name or default_name
     teams = parse_teams(raw.teams)
     layouts = parse_layouts(raw.layouts)
+    check_held_out(teams, layouts)
     _check_old_dynamics(layouts, raw.old_dynamics)
     return SweepConfig(
         name=name,

@@ -1,8 +1,9 @@
 """The ``evaluate-modules`` config: frame sets, models, and the scoring settings.
 
-``sets``: frame files/folders (``PATH`` or ``{path, name?, limit?, layouts?}``; ``layouts`` keeps
-only the frames on those kitchens) or generated sets
-(``{generate: {n, seed, layouts?}, name}``). ``models``: ``{name, monitor?, subtask_adapter?,
+``sets``: frame files/folders (``PATH`` or ``{path, name?, limit?, layouts?, kind?}``; ``layouts``
+keeps only the frames on those kitchens; ``kind: live`` marks frames harvested from games, reported
+apart from the synthetic ones, the default for a folder whose ``manifest.json`` says so) or
+generated sets (``{generate: {n, seed, layouts?}, name}``). ``models``: ``{name, monitor?, subtask_adapter?,
 path_adapter?}``, each module ``{kind, ...keyword arguments}`` (see
 :func:`~overcooked_pz.scenarios.modules.make_module`; the adapters' trivial choosers ``first``,
 ``last``, ``random``, ``nearest``, ``self``, ``other`` and ``never`` are kinds here too). ``held_out_layouts``: the kitchens never
@@ -14,6 +15,7 @@ above the oracle's best estimated cost a plan may be and still succeed; ``step_s
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -39,10 +41,31 @@ class EvalConfigError(UserError):
     """An evaluate-modules config that cannot be used."""
 
 
+SET_KINDS = ("synthetic", "live")
+"""Where a set's frames come from: drawn or curated moments, or moments harvested from games."""
+
+
 @dataclass(frozen=True)
 class FrameSet:
     name: str
     frames: tuple[Frame, ...]
+    kind: str = "synthetic"
+
+
+def _set_kind(kind: str | None, path: Path | None, where: str) -> str:
+    """The set's ``kind``: given, else ``live`` where a harvest manifest beside the frames says so."""
+    if kind is None and path is not None:
+        for manifest in (path / "manifest.json", path.parent / "manifest.json"):
+            if manifest.is_file():
+                try:
+                    kind = json.loads(manifest.read_text()).get("kind")
+                except (OSError, ValueError, AttributeError):
+                    kind = None
+                break
+    kind = kind or "synthetic"
+    if kind not in SET_KINDS:
+        raise EvalConfigError(f"{where}.kind: expected one of {', '.join(SET_KINDS)}, got {kind!r}")
+    return kind
 
 
 @dataclass(frozen=True)
@@ -85,6 +108,8 @@ class FrameSetSpec(Schema):
     name: Name | None = None
     limit: Annotated[int, Int(1)] | None = None
     layouts: list[Name] | None = None
+    kind: Name | None = None
+    """``synthetic`` or ``live`` (harvested from games); default from the folder's manifest."""
 
     @model_validator(mode="before")
     @classmethod
@@ -119,6 +144,7 @@ class EvalSchema(Schema):
 
 
 def _frame_set(spec: FrameSetSpec, base: Path, where: str, progress: TextIO | None = None) -> FrameSet:
+    path: Path | None = None
     if spec.generate is not None:
         frames = _generated(spec.generate, f"{where}.generate", progress)
         name = spec.name or "generated"
@@ -132,7 +158,7 @@ def _frame_set(spec: FrameSetSpec, base: Path, where: str, progress: TextIO | No
             frames = [f for f in frames if f.layout_name in spec.layouts]
     if spec.limit is not None:
         frames = frames[: spec.limit]
-    return FrameSet(name, tuple(frames))
+    return FrameSet(name, tuple(frames), _set_kind(spec.kind, path, where))
 
 
 def _generated(spec: GenerateSpec, where: str, progress: TextIO | None = None) -> list[Frame]:

@@ -65,6 +65,8 @@ class GenerateConfig:
     layouts: tuple[str, ...] = ()
     """Empty: the benchmark layouts with fluency below :data:`FLUENCY_LIMIT`."""
     jobs: int = 1
+    exclude_layouts: tuple[str, ...] = ()
+    """Layouts never drawn from (the evaluation kitchens of whatever learns from these frames)."""
     exclude: frozenset[str] | None = None
     """Near keys (:func:`~overcooked_pz.scenarios.dedup.near_key`) no frame may have; None: the
     curated evaluation frames (:func:`~overcooked_pz.scenarios.dedup.curated_keys`)."""
@@ -270,12 +272,27 @@ class GeneratedSet:
     manifest: dict[str, Any]
 
 
+def layout_pool(config: GenerateConfig) -> list[str]:
+    """The layouts a config draws from: its ``layouts`` (or the low-fluency ones) less the excluded."""
+    names = [n for n in (config.layouts or low_fluency_layouts()) if n not in config.exclude_layouts]
+    if not names:
+        raise GenerateError(f"exclude_layouts: {list(config.exclude_layouts)} leaves no layout to draw from")
+    return names
+
+
+def planned_layouts(config: GenerateConfig) -> dict[str, list[str]]:
+    """The layouts of each split :func:`generate` will use (the same seeded split, without drawing frames)."""
+    names = layout_pool(config)
+    support = {n: layout_support(n) for n in names}
+    return split_layouts(names, config.split, random.Random(config.seed), support)
+
+
 def generate(config: GenerateConfig, progress: TextIO | None = None) -> GeneratedSet:
     """Every split's frames (as frame dicts, ``expected`` filled) and the manifest; with a
     ``progress`` stream (stderr) the project's progress display counts the frames kept."""
     if config.n < len(oracle.LABEL_TYPES):
         raise GenerateError(f"--n: {config.n} is too small to hold every one of {len(oracle.LABEL_TYPES)} label types")
-    names = list(config.layouts) or low_fluency_layouts()
+    names = layout_pool(config)
     for name in names:
         load_layout(name)
     want = quotas(config.n, config.split)
@@ -304,6 +321,7 @@ def generate(config: GenerateConfig, progress: TextIO | None = None) -> Generate
         "n": config.n,
         "split": list(config.split),
         "layouts": layouts,
+        "exclude_layouts": list(config.exclude_layouts),
         "counts": {s: {t: counts[s].get(t, 0) for t in oracle.LABEL_TYPES} for s in SPLITS},
         "totals": {s: len(frames[s]) for s in SPLITS},
         "candidates": tried,
@@ -369,8 +387,10 @@ __all__ = [
     "GenerateError",
     "GeneratedSet",
     "generate",
+    "layout_pool",
     "low_fluency_layouts",
     "parse_split",
+    "planned_layouts",
     "quotas",
     "sample_situation",
     "sample_state",
