@@ -99,6 +99,9 @@ class OptimSettings:
     warmup_steps: Annotated[int, Int(0)] = 10
     max_steps: Count | None = None
     save_every: Count = 25
+    eval_every: Count | None = None
+    """Also evaluate on the val split every this many steps (points of the learning curve:
+    examples seen vs val SR; the best adapter is still chosen at epoch ends)."""
     eval_before: Bool = True
     """Evaluate the untuned model first (epoch 0), so the gain is measured, not assumed."""
     test_after: Bool = True
