@@ -131,7 +131,8 @@ def test_play_page_moves_the_player_shows_the_agent_and_its_instructions(tmp_pat
 
         instruction = page.locator(".msg.agent.instruction")
         instruction.wait_for()
-        assert INSTRUCTION in instruction.inner_text() and re.search(r"tick \d+", instruction.inner_text())
+        assert INSTRUCTION in instruction.inner_text()
+        assert re.search(r"tick \d+", instruction.inner_text())
         assert "adapt" in page.locator(".msg.agent.notice").inner_text()
 
         page.get_by_role("button", name="OK").click()
@@ -153,11 +154,13 @@ def test_play_page_moves_the_player_shows_the_agent_and_its_instructions(tmp_pat
 
     con = sqlite3.connect(db)
     games = con.execute("SELECT id, session, layout FROM games").fetchall()
-    assert len(games) == 1 and games[0][1:] == (session, "cramped_room")
+    assert len(games) == 1
+    assert games[0][1:] == (session, "cramped_room")
     texts = [r[0] for r in con.execute("SELECT text FROM messages WHERE role='human' ORDER BY id")]
     assert texts == ["OK", "I will get the dish"]
     moves = [r[0] for r in con.execute("SELECT actions FROM ticks WHERE actions IS NOT NULL")]
-    assert any(a.endswith(",3]") for a in moves) and any(a.endswith(",2]") for a in moves)  # west, east
+    assert any(a.endswith(",3]") for a in moves)  # west
+    assert any(a.endswith(",2]") for a in moves)  # east
 
 
 def test_study_page_stores_a_rating(tmp_path: Path, browser: Any) -> None:

@@ -57,7 +57,7 @@ def test_a_lock_file_removed_under_a_waiting_writer_is_not_trusted(tmp_path: Pat
     monkeypatch.setattr(Path, "open", open_stale_first)
     with results.lock():
         other = real_open(results.lock_path, "a")
-        with pytest.raises(BlockingIOError):  # the lock is held on the file the path names now
+        with pytest.raises(BlockingIOError, match=r"Errno"):  # the lock is held on the file the path names now
             fcntl.flock(other.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         other.close()
     assert opened == [1]

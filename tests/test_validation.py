@@ -35,7 +35,7 @@ class Outer(Schema):
     ],
 )
 def test_errors_are_one_line_with_file_field_and_value(data: dict, message: str) -> None:
-    with pytest.raises(UserError) as err:
+    with pytest.raises(UserError, match=r"^f\.yaml: ") as err:
         validate(Outer, data, where="f.yaml")
     assert str(err.value) == message
 
