@@ -11,6 +11,7 @@ An idle robot standing on the human's way steps off it on its own. It is a mixin
 from __future__ import annotations
 
 import math
+from abc import abstractmethod
 from dataclasses import dataclass
 from typing import Any
 
@@ -118,18 +119,23 @@ class HandoffFallback(GreedyAgent):
     _adapter_thought: Any
     _adapting_since: int | None
 
+    # The hooks MonTA implements (abstract: the mixin is never an agent on its own).
     @property
+    @abstractmethod
     def human(self) -> int:
-        raise NotImplementedError
+        """The partner's player index."""
 
+    @abstractmethod
     def robot_goal(self, state: OvercookedState) -> Subtask | None:
-        raise NotImplementedError
+        """The robot's current goal."""
 
+    @abstractmethod
     def human_goal(self, state: OvercookedState) -> Subtask | None:
-        raise NotImplementedError
+        """The partner's inferred goal."""
 
+    @abstractmethod
     def _finish_adaptation(self, tick: int) -> None:
-        raise NotImplementedError
+        """End the adaptation under way at ``tick``."""
 
     def choose_subtask(self, state: OvercookedState) -> Subtask | None:
         """The greedy choice, never taking back an item the robot just handed over."""
