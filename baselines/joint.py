@@ -6,10 +6,12 @@ player ever waits on the other by accident. Each tick it
 
 1. keeps the committed pair of subtasks until the kitchen's task state changes (something picked
    up, put down, cooked, delivered) or a committed subtask stops being valid, then re-assigns:
-   the pairs of :func:`~overcooked_pz.tasks.optimal_assignment` in order of estimated time to
-   the next delivery, each planned jointly with :func:`~overcooked_pz.planning.cbs` to the
-   subtasks' stand cells (a player without a subtask parks where it costs its partner least),
-   the first ``candidates`` pairs compared by estimate plus the delay the joint plan adds;
+   every non-conflicting pair of the players' greedy options (or parking; hand-offs over
+   counters only when nothing else is feasible), in order of estimated time to the next
+   delivery (:func:`~overcooked_pz.tasks.estimate_delivery_time`), each planned jointly with
+   :func:`~overcooked_pz.planning.cbs` to the subtasks' stand cells (a player without a subtask
+   parks where it costs its partner least), the first ``candidates`` feasible pairs compared by
+   estimate plus the delay the joint plan adds;
 2. replans the two paths with CBS from where the players stand, and plays its own player's
    next step: a move, a wait, a turn towards the target, or the interact.
 
