@@ -7,11 +7,16 @@ teams:
   - name: MonTA-oracle+GA
     partners:
       - name: monta
-        params: &oracle {monitor: oracle, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true}
+        params:
+          {monitor: oracle, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true,
+           counterfactual: {horizon: 100, partner: greedy}}
       - {name: greedy}
   - name: MonTA-oracle+IG
     partners:
-      - {name: monta, params: *oracle}
+      - name: monta
+        params:
+          {monitor: oracle, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true,
+           counterfactual: {horizon: 100, partner: instructable}}
       - {name: instructable}
   - name: MonTA+GA
     partners:

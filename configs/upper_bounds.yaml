@@ -1,7 +1,8 @@
 # The upper bound, checked: MonTA with the planning-tool oracle modules (MonTA-oracle, deciding by
-# counterfactual simulation: overcooked_pz/scenarios/counterfactual.py) against every trivial
-# team with the same partner, and the centralized joint planner (policy `joint` in both seats) as
-# each layout's ceiling, on the 22 benchmark kitchens and the 5 classic ones, 10 seeds, paused.
+# counterfactual simulation: overcooked_pz/scenarios/counterfactual.py, after a strategy check
+# that plays whole games forward: monta/strategy_check.py) against every trivial team with the
+# same partner, and the centralized joint planner (policy `joint` in both seats) as each layout's
+# ceiling, on the 22 benchmark kitchens and the 5 classic ones, 10 seeds, paused.
 #
 #   overcooked-pz sweep configs/upper_bounds.yaml --workers 2
 #   overcooked-pz report runs/upper_bounds/results.jsonl --ceiling joint
@@ -9,10 +10,10 @@
 # The bound holds on a layout when MonTA-oracle+GA >= max(GA+GA, stay+GA) and MonTA-oracle+IG >=
 # max(GA+GA, stay+GA, GA+stay), each within 5% or 10 points. MonTA-oracle's simulation horizon is
 # 100 ticks, re-decided every 16 ticks when there is trouble; its partner model is the partner it
-# plays with (greedy ignores instructions, instructable follows them). Wall time here (2 cores
-# shared with other jobs, --workers 2): trivial teams about 0.1 s an episode, joint 3-10 s,
-# MonTA-oracle 5-25 s; seeds 0-2 of MonTA-oracle and joint (243 episodes) took 23 minutes, so
-# the full 10 seeds take about 75 minutes here. Check the bound per layout with
+# plays with (greedy ignores instructions, instructable follows them). Wall time on 2 idle cores
+# with --workers 2: trivial teams about 0.1 s an episode, MonTA-oracle 3-10 s (the strategy check
+# plays 3 seeds of each strategy), joint 3-10 s; the 2160 episodes take about 35 minutes. Check the
+# bound per layout with
 #   PYTHONPATH=. python scripts/upper_bound_check.py runs/upper_bounds/results.jsonl
 name: upper_bounds
 teams:

@@ -20,7 +20,11 @@ is trouble, whatever the robot is doing (idle, waiting, mid-adaptation), :func:`
 each candidate (keep working greedily, stay, park on a pocket cell, give way, change subtask,
 ask the human to wait or to give way) with the partner model and the robot plays the best one
 through the same :class:`~overcooked_pz.scenarios.counterfactual.CandidateController`, so it
-does at least as well as the trivial strategies over the simulated horizon.
+does at least as well as the trivial strategies over the simulated horizon. Before its first
+move its strategy check (``strategy_check``, :mod:`monta.strategy_check`) plays whole games
+forward with the partner model: this adaptive play, never adapting, standing aside all game, and
+(with a partner that listens) asking the human to wait all game; it keeps the best, so the upper
+bound holds over a game, not only over the horizon.
 
 An adaptation is over when the monitor says no adaptation is needed (or its timeout passes);
 ``cooldown`` ticks later the next one may start. A model that fails or answers out of format
@@ -33,7 +37,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from baselines.greedy import GreedyAgent
-from monta.counterfactual_play import LIVE_HORIZON, CounterfactualPlay, counterfactual_config
+from monta.counterfactual_play import LIVE_HORIZON, CounterfactualPlay, counterfactual_config, strategy_check_config
 from monta.handoff import Detour, Handoff, HandoffFallback, Override, give_way_cell, handoff_counter, partner_intent
 from monta.modules import make
 from overcooked_pz.constants import ACTION_STAY, Pos
@@ -83,7 +87,9 @@ class MonTA(CounterfactualPlay, HandoffFallback):
     :class:`~overcooked_pz.scenarios.counterfactual.CounterfactualConfig`; the horizon defaults to
     :data:`LIVE_HORIZON`, the partner model to ``instructable``, name ``greedy`` for a partner
     that ignores instructions);
-    ``decide_every``: ticks between counterfactual decisions. Other keywords go to
+    ``decide_every``: ticks between counterfactual decisions. ``strategy_check``: ``auto`` (on
+    with the counterfactual decisions), False, or ``{horizon: 400, seeds: 3}`` (the
+    :class:`~monta.strategy_check.StrategyCheckConfig`). Other keywords go to
     :class:`~baselines.greedy.GreedyAgent`.
     """
 
@@ -105,9 +111,26 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         patience: int = 3,
         counterfactual: Any = "auto",
         decide_every: int = 16,
+        strategy_check: Any = "auto",
         **greedy: Any,
     ) -> None:
         super().__init__(**greedy)
+        self._arguments = {
+            "monitor": monitor,
+            "subtask_adapter": subtask_adapter,
+            "path_adapter": path_adapter,
+            "allow_oracle": allow_oracle,
+            "cooldown": cooldown,
+            "max_wait": max_wait,
+            "adapt_timeout": adapt_timeout,
+            "human_model": human_model,
+            "monitor_every": monitor_every,
+            "handoff": handoff,
+            "patience": patience,
+            "counterfactual": counterfactual,
+            "decide_every": decide_every,
+            **greedy,
+        }
         specs = {"monitor": monitor, "subtask_adapter": subtask_adapter, "path_adapter": path_adapter}
         if monitor is None:
             raise UserError("monta: monitor is required (e.g. {kind: embedding, path: DIR} or oracle)")
@@ -129,6 +152,7 @@ class MonTA(CounterfactualPlay, HandoffFallback):
             raise UserError(f"monta.decide_every: expected a whole number >= 1, got {decide_every!r}")
         self.decide_every = decide_every
         self.counterfactual = counterfactual_config(counterfactual, _is_oracle(monitor), self.old_dynamics)
+        self.strategy_check = strategy_check_config(strategy_check, self.counterfactual)
         self._modules: dict[str, Any] | None = None
         self._init_monta()
 
@@ -159,6 +183,7 @@ class MonTA(CounterfactualPlay, HandoffFallback):
 
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         super().reset(layout, index, seed)
+        self._seed = 0 if seed is None else seed
         self._init_monta()
         self.modules()
         for key in (
@@ -172,6 +197,11 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         ):
             self.stats.counters.setdefault(key, 0)
 
+    def _adaptive_copy(self) -> MonTA:
+        """A fresh MonTA with the same settings and the strategy check off (the check's
+        ``adaptive`` strategy)."""
+        return type(self)(**self._arguments, strategy_check=False)
+
     @property
     def human(self) -> int:
         return partner_index(self.index)
@@ -181,7 +211,11 @@ class MonTA(CounterfactualPlay, HandoffFallback):
     def act(self, state: OvercookedState, clock: Any = None) -> int:
         self._clock = clock
         if self.counterfactual is not None:
-            self._counterfactual_step(state)
+            self._strategy_step(state)
+            if self.strategy == "stay":
+                return ACTION_STAY
+            if self.adaptive:
+                self._counterfactual_step(state)
             return GreedyAgent.act(self, state, clock)
         self._track_progress(state)
         self._end_stale(state)

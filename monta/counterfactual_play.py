@@ -7,15 +7,17 @@ first tick, an adaptation under way, a live situation of
 (as the monitor) and its best candidate is played by the same
 :class:`~overcooked_pz.scenarios.counterfactual.CandidateController` the simulation used; a human
 candidate is sent as an instruction the instructable partner follows (a wait is renewed before it
-runs out).
+runs out). Before all that, on the first tick, the strategy check (:mod:`monta.strategy_check`)
+may choose a trivial strategy for the whole game instead.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from baselines.joint import task_signature
+from monta.strategy_check import StrategyCheckConfig, check_strategies, wait_message
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
 from overcooked_pz.policy import Message
@@ -46,8 +48,14 @@ class CounterfactualPlay:
     old_dynamics: bool
     decide_every: int
     counterfactual: CounterfactualConfig | None
+    strategy_check: StrategyCheckConfig | None
+    _seed: int
+    _adaptive_copy: Callable[[], Any]
 
     def _init_counterfactual(self) -> None:
+        self.strategy: str | None = None
+        self._strategy_thought: Any = None
+        self._wait_sent = -(10**9)
         self._plan: CandidateController | None = None
         self._pending: Message | None = None
         self._pending_candidate: Candidate | None = None
@@ -55,6 +63,45 @@ class CounterfactualPlay:
         self._cf_last = -(10**9)
         self._signature: Any = None
         self._progress_tick = 0
+
+    def _strategy_step(self, state: OvercookedState) -> None:
+        """The strategy check (:mod:`monta.strategy_check`), asked on the first tick through the
+        clock as module ``strategy_check`` (under a real-time clock its wall time costs ticks;
+        the robot plays adaptively meanwhile); under ``human_wait`` the request is renewed."""
+        if self.strategy_check is None:
+            return
+        if self.strategy is None and self._strategy_thought is None:
+            self._strategy_thought = self._think("strategy_check", self._check_strategies, state)
+        thought = self._strategy_thought
+        if thought is not None and thought.ready:
+            self._strategy_thought = None
+            scores = self._result(thought, "strategy_check", state)
+            self.strategy = "adaptive" if scores is None else scores.best
+            self.stats.count(f"strategy_{self.strategy}")
+            if self.strategy != "adaptive":
+                self._plan, self._pending, self._pending_candidate = None, None, None
+        if self.strategy == "human_wait" and state.timestep - self._wait_sent >= self.strategy_check.horizon:
+            self._wait_sent = state.timestep
+            message = wait_message(self.index, self.strategy_check.horizon, state.timestep)
+            self.send(message.text, kind="instruction", timestep=state.timestep, **message.intent)
+
+    @property
+    def adaptive(self) -> bool:
+        """Whether the robot plays adaptively now (the check chose it, is still running, or is off)."""
+        return self.strategy in (None, "adaptive")
+
+    def _check_strategies(self, state: OvercookedState) -> Any:
+        assert self.layout is not None and self.counterfactual is not None and self.strategy_check is not None
+        return check_strategies(
+            self.layout,
+            state,
+            self.index,
+            self.counterfactual.partner,
+            self.strategy_check,
+            self._adaptive_copy,
+            self._seed,
+            self.old_dynamics,
+        )
 
     def _counterfactual_step(self, state: OvercookedState) -> None:
         """Every ``decide_every`` ticks, when there is trouble (:meth:`_in_trouble`), ask the
@@ -154,4 +201,14 @@ def counterfactual_config(spec: Any, oracle_monitor: bool, old_dynamics: bool) -
     return CounterfactualConfig.parse(spec, "monta.counterfactual")
 
 
-__all__ = ["LIVE_HORIZON", "CounterfactualPlay", "counterfactual_config"]
+def strategy_check_config(spec: Any, counterfactual: CounterfactualConfig | None) -> StrategyCheckConfig | None:
+    """The strategy check's settings: ``auto`` means on with the counterfactual decisions only."""
+    if spec == "auto":
+        return StrategyCheckConfig() if counterfactual is not None else None
+    check = StrategyCheckConfig.parse(spec)
+    if check is not None and counterfactual is None:
+        raise UserError("monta.strategy_check: needs the counterfactual decisions (the oracle monitor)")
+    return check
+
+
+__all__ = ["LIVE_HORIZON", "CounterfactualPlay", "counterfactual_config", "strategy_check_config"]

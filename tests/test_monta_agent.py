@@ -92,7 +92,7 @@ def test_monta_in_simulated_real_time_keeps_playing_while_it_thinks() -> None:
             "latency",
         ),
     )
-    monta = make_policy("monta", **ORACLE)
+    monta = make_policy("monta", **ORACLE, strategy_check=False)  # adaptive play all game
     score = play("monta_07", [monta, make_policy("instructable")], horizon=200, clock=clock)
     assert score > 0
     assert monta.stats.counters["adaptations"] > 0
