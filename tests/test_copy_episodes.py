@@ -44,13 +44,18 @@ def _write(tmp_path: Path, name: str, text: str, out: Path) -> Path:
     return path
 
 
-def test_only_episodes_of_the_target_config_with_equal_settings_are_copied(tmp_path: Path) -> None:
+def _played_source_and_target(tmp_path: Path) -> tuple[Path, Path, Path]:
+    """The first sweep played into ``a.jsonl``; the second sweep's config and (empty) output."""
     source_out, target_out = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
     source = load_config(_write(tmp_path, "a.yaml", SOURCE, source_out))
     with source_out.open("w") as f:
         for spec in episodes(source):
             f.write(json.dumps(run_episode(spec)) + "\n")
-    target = _write(tmp_path, "b.yaml", TARGET, target_out)
+    return source_out, target_out, _write(tmp_path, "b.yaml", TARGET, target_out)
+
+
+def test_only_episodes_of_the_target_config_with_equal_settings_are_copied(tmp_path: Path) -> None:
+    source_out, target_out, target = _played_source_and_target(tmp_path)
     copied = copy_episodes.copy_episodes(str(source_out), str(target_out), str(target))
     # GA+GA seeds 0-1 match; stay+GA differs in its partner's params; seed 2 was never played
     assert sorted((r["team"], r["seed"]) for r in load_records(target_out)) == [("GA+GA", 0), ("GA+GA", 1)]
@@ -58,12 +63,7 @@ def test_only_episodes_of_the_target_config_with_equal_settings_are_copied(tmp_p
 
 
 def test_copying_twice_adds_nothing(tmp_path: Path) -> None:
-    source_out, target_out = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
-    source = load_config(_write(tmp_path, "a.yaml", SOURCE, source_out))
-    with source_out.open("w") as f:
-        for spec in episodes(source):
-            f.write(json.dumps(run_episode(spec)) + "\n")
-    target = _write(tmp_path, "b.yaml", TARGET, target_out)
+    source_out, target_out, target = _played_source_and_target(tmp_path)
     copy_episodes.copy_episodes(str(source_out), str(target_out), str(target))
     assert copy_episodes.copy_episodes(str(source_out), str(target_out), str(target)) == 0
 
