@@ -11,6 +11,7 @@ training (:mod:`monta.training.lora`, a batch of examples, with gradients) both 
 
 from __future__ import annotations
 
+import inspect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -44,12 +45,30 @@ class PrefixCache:
         return len(self.ids)
 
 
+def cache_keyword(model: Any) -> str:
+    """The forward keyword that passes a KV cache: ``cache`` on transformers releases that renamed
+    it (5.2x: the old name warns on every process), ``past_key_values`` before (a PEFT wrapper is
+    looked through to its base model)."""
+    base = model.get_base_model() if hasattr(model, "get_base_model") else model
+    try:
+        parameters = inspect.signature(base.forward).parameters
+    except (TypeError, ValueError, AttributeError):
+        return "past_key_values"
+    return "cache" if "cache" in parameters else "past_key_values"
+
+
+def output_cache(out: Any) -> Any:
+    """The KV cache a forward pass returned, under either transformers name."""
+    cache = out.get("cache") if hasattr(out, "get") else None
+    return cache if cache is not None else out.past_key_values
+
+
 def prefix_cache(model: Any, ids: Sequence[int], device: str) -> PrefixCache:
     """One forward pass over ``ids``, kept as a reusable KV cache (call under ``inference_mode``)."""
     import torch
 
     out = model(input_ids=torch.tensor([list(ids)], device=device), use_cache=True)
-    return PrefixCache(tuple(ids), out.past_key_values)
+    return PrefixCache(tuple(ids), output_cache(out))
 
 
 def shared_prefix(a: Sequence[int], b: Sequence[int]) -> int:
@@ -107,7 +126,7 @@ def score_option_trees(
     if skip:
         allow = torch.cat([torch.ones(len(trees), total, skip, dtype=torch.bool), allow], dim=-1)
     mask = torch.zeros(allow.shape, dtype=dtype).masked_fill(~allow, torch.finfo(dtype).min)[:, None]
-    cached = {} if prefix is None else {"past_key_values": prefix.cache}
+    cached = {} if prefix is None else {cache_keyword(model): prefix.cache}
     out = model(
         input_ids=input_ids.to(device),
         attention_mask=mask.to(device),

@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any
 
 from monta.backends.base import BackendError
 from monta.backends.local import apply_threads
-from monta.backends.scoring import OptionTree
+from monta.backends.scoring import OptionTree, cache_keyword, output_cache
 
 if TYPE_CHECKING:
     import torch
@@ -58,8 +58,9 @@ class PrefixScorer:
         if self._cache is None:
             ids = torch.tensor([self.prefix_ids], device=self.backend.device)
             with torch.no_grad():  # not inference_mode: training reuses it under autograd
-                out = self.backend.model(input_ids=ids, use_cache=True, past_key_values=DynamicCache())
-            self._cache = out.past_key_values
+                model = self.backend.model
+                out = model(input_ids=ids, use_cache=True, **{cache_keyword(model): DynamicCache()})
+            self._cache = output_cache(out)
         return self._cache
 
     def score(self, suffixes: Sequence[str], options: Sequence[str]) -> torch.Tensor:
@@ -117,8 +118,8 @@ class PrefixScorer:
             input_ids=input_ids.to(device),
             attention_mask=mask.to(device),
             position_ids=positions.to(device),
-            past_key_values=cache,
             use_cache=True,
+            **{cache_keyword(model): cache},
         )
         logprobs = torch.log_softmax(out.logits.float(), dim=-1)
         missing = torch.tensor(-math.inf, device=logprobs.device)
