@@ -11,15 +11,20 @@
 # logistic classifier, every tick, its examples generated on the low-fluency benchmark layouts
 # minus the evaluated ones, plus the train split of the harvested live frames scenarios/live,
 # whose evaluated kitchens are pinned to test; SmolLM2-135M subtask and path adapters, prompted, so they learn
-# nothing from any layout) and MonTA-oracle (planning-tool oracle modules: the reference).
+# nothing from any layout), MonTA-oracle (planning-tool oracle modules deciding by counterfactual
+# simulation after a whole-game strategy check: the upper bound) and MonTA-plan-oracle (the same
+# oracle modules in the architecture the learned ones fill: the monitor's verdict, then the
+# planner's proposal, then hand-offs; no simulation), which splits the gap between learned MonTA
+# and the upper bound into what the modules lose and what the architecture loses.
 # Teams are listed fastest first, so an interrupted run (rerun the command to resume) has every
 # cheap team complete. The monitor's examples (n=2000, seed 0, about 5 minutes on 2 cores) are
 # built on first use and saved under runs/monitors/; build them once before a parallel sweep:
 #   python -c "from monta.monitors.embedding import EmbeddingMonitor as M; M({'kind': 'embedding', 'model': 'all-minilm-l6-v2', 'threads': 1}, path='runs/monitors/minilm_logistic_n2000_s0_heldout_live', build={'n': 2000, 'seed': 0, 'exclude_layouts': ['monta_07', 'monta_19', 'monta_27'], 'live': 'scenarios/live'}, classifier='logistic')"
-# Size: 6 teams x 3 layouts x 10 seeds x 2 clocks = 360 episodes, 180 of them with models (40-90 s
-# each on 2 shared CPU cores, about 1.5-2 hours with --workers 2); GA and MonTA-oracle episodes
-# take about a second. configs/paper_overall_heldout_n3.yaml is the first three seeds of it (same
-# output and episode keys: running it first, then this file, runs nothing twice).
+# Size: 8 teams x 3 layouts x 10 seeds x 2 clocks = 480 episodes, 180 of them with models (20-80 s
+# each on 2 idle CPU cores, about 50 minutes with --workers 2); GA episodes take 0.1 s, the
+# oracle teams 2-7 s. configs/paper_overall_heldout_n3.yaml is the first three seeds of the
+# first six teams (same output and episode keys: running it first, then this file, runs nothing
+# twice).
 name: paper_overall_heldout
 teams:
   - name: GA+GA
@@ -37,6 +42,20 @@ teams:
         params:
           {monitor: oracle, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true,
            counterfactual: {horizon: 100, partner: instructable}}
+      - {name: instructable}
+  - name: MonTA-plan-oracle+GA
+    partners:
+      - name: monta
+        params:
+          {monitor: oracle, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true,
+           counterfactual: false}
+      - {name: greedy}
+  - name: MonTA-plan-oracle+IG
+    partners:
+      - name: monta
+        params:
+          {monitor: oracle, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true,
+           counterfactual: false}
       - {name: instructable}
   - name: MonTA+GA
     partners:

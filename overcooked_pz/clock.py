@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from overcooked_pz.errors import UserError
-from overcooked_pz.latency import LatencySpec, parse_latency
+from overcooked_pz.latency import LatencySpec, deciding, parse_latency
 from overcooked_pz.stats import PolicyStats
 
 CLOCK_MODES = ("paused", "realtime", "wallclock")
@@ -187,6 +187,12 @@ class Clock(ABC):
         """Stop background work (the wallclock's threads)."""
 
 
+def _measured(fn: Callable[..., Any], args: tuple, kwargs: dict) -> Any:
+    """``fn`` run as a measured decision (on a wall clock's worker thread): no cached answers."""
+    with deciding(cache=False):
+        return fn(*args, **kwargs)
+
+
 def _run_timed(fn: Callable[..., Any], args: tuple, kwargs: dict) -> tuple[Any, BaseException | None, float]:
     start = time.perf_counter()
     try:
@@ -203,9 +209,13 @@ class PausedClock(Clock):
 
     def think(self, module: str, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Thought:
         thought = Thought(self, module, self.tick)
-        thought._value, thought._error, thought.latency = _run_timed(fn, args, kwargs)
+        with deciding(cache=True) as decision:  # the game waits: caches may answer, off the record
+            thought._value, thought._error, thought.latency = _run_timed(fn, args, kwargs)
         thought.ready_tick = self.tick
-        self.stats.record_latency(module, thought.latency)
+        if decision.hits:
+            self.stats.count("cached_decisions")  # not real work: no latency sample
+        else:
+            self.stats.record_latency(module, thought.latency)
         return thought
 
 
@@ -232,8 +242,10 @@ class SimulatedRealtimeClock(Clock):
 
     def think(self, module: str, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Thought:
         thought = Thought(self, module, self.tick)
-        thought._value, thought._error, measured = _run_timed(fn, args, kwargs)
-        thought.latency = self.latency.model(module).sample(self.rng, measured)
+        model = self.latency.model(module)
+        with deciding(cache=model.kind != "measured"):  # a measured latency is real work, never a hit
+            thought._value, thought._error, measured = _run_timed(fn, args, kwargs)
+        thought.latency = model.sample(self.rng, measured)
         thought.ready_tick = self.tick + self.delay_ticks(thought.latency)
         self.stats.record_latency(module, thought.latency)
         return thought
@@ -262,7 +274,7 @@ class WallClock(Clock):
             with self._lock:
                 self.stats.record_latency(module, thought.latency)
 
-        thought._future = self._pool.submit(fn, *args, **kwargs)
+        thought._future = self._pool.submit(_measured, fn, args, kwargs)
         thought._future.add_done_callback(done)
         return thought
 

@@ -4,19 +4,68 @@
 and ``uniform`` draw it, seeded, so a sweep can show what latency costs in score without a
 model. A :class:`LatencySpec` holds one model per module (``monitor``, ``subtask_adapter``, ...)
 with a default; :mod:`overcooked_pz.clock` samples it.
+
+A latency is the wall time of real work, never a cache hit: a clock times each decision inside
+:func:`deciding`; where the latency costs ticks (``measured`` under a real-time clock, a wall
+clock) the model backends' result caches do not answer (:func:`cache_may_answer`), and under the
+paused clock a decision a cache answered (:func:`note_cache_hit`) is left out of the latency
+samples.
 """
 
 from __future__ import annotations
 
+import contextlib
 import math
 import random
-from collections.abc import Mapping
+import threading
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 from overcooked_pz.errors import UserError
 
 LATENCY_KINDS = ("measured", "fixed", "normal", "lognormal", "uniform")
+
+_LOCAL = threading.local()
+"""Per thread: the decision a clock is timing there (see :func:`deciding`)."""
+
+
+@dataclass
+class Decision:
+    """A decision a clock is timing: may result caches answer it, and how many did."""
+
+    cache: bool
+    hits: int = 0
+
+
+@contextlib.contextmanager
+def deciding(cache: bool) -> Iterator[Decision]:
+    """Time the work run inside as one decision. ``cache=False`` (a measured latency that costs
+    ticks): result caches stay silent, so the latency is real work, never a cache hit. With
+    ``cache=True`` they may answer, and ``hits`` counts how many did (such a decision's wall time
+    is no latency sample). Per thread, nestable."""
+    previous = getattr(_LOCAL, "decision", None)
+    decision = Decision(cache and (previous is None or previous.cache))
+    _LOCAL.decision = decision
+    try:
+        yield decision
+    finally:
+        _LOCAL.decision = previous
+        if previous is not None:
+            previous.hits += decision.hits
+
+
+def cache_may_answer() -> bool:
+    """What a result cache asks before answering: False inside ``deciding(cache=False)``."""
+    decision = getattr(_LOCAL, "decision", None)
+    return decision is None or decision.cache
+
+
+def note_cache_hit() -> None:
+    """A result cache answered: the decision being timed (if any) was not all real work."""
+    decision = getattr(_LOCAL, "decision", None)
+    if decision is not None:
+        decision.hits += 1
 
 
 @dataclass(frozen=True)

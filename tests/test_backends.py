@@ -30,7 +30,10 @@ from monta.backends import (
 )
 from monta.backends.cache import make_key
 from monta.backends.served import OpenAICompatibleBackend, api_root
+from overcooked_pz.clock import PausedClock, SimulatedRealtimeClock
 from overcooked_pz.errors import UserError
+from overcooked_pz.latency import parse_latency
+from overcooked_pz.stats import PolicyStats
 
 # -- a fake OpenAI-compatible server ---------------------------------------------------------------
 
@@ -494,3 +497,32 @@ def test_minilm_truncation_report(minilm: Any) -> None:
 def test_local_model_that_will_not_load_names_the_field(tmp_path: Any) -> None:
     with pytest.raises(UserError, match=r"backend\.model: could not load"):
         make_backend({"kind": "local", "model": str(tmp_path)})
+
+
+# -- a measured latency is real work, never a cache hit ----------------------------------------------
+
+
+def _repeat_under(clock) -> list[bool]:
+    """Ask one question twice through ``clock``; whether each answer came from the cache."""
+    from monta.backends import ResultCache
+
+    backend = FakeBackend("repeat", cache=ResultCache(), scores={" yes": -1.0})
+    for _ in range(2):
+        clock.think("monitor", backend.score_options, "Is it safe?", [" yes", " no"])
+    return [s.cached for s in backend.stats]
+
+
+def test_a_measured_realtime_decision_is_computed_again_not_read_from_the_cache() -> None:
+    assert _repeat_under(SimulatedRealtimeClock(PolicyStats())) == [False, False]
+
+
+def test_a_drawn_latency_lets_the_cache_answer() -> None:
+    clock = SimulatedRealtimeClock(PolicyStats(), latency=parse_latency({"fixed": 0.5}, "latency"))
+    assert _repeat_under(clock) == [False, True]
+
+
+def test_a_paused_decision_the_cache_answered_is_no_latency_sample() -> None:
+    stats = PolicyStats()
+    assert _repeat_under(PausedClock(stats)) == [False, True]
+    assert len(stats.latencies["monitor"]) == 1
+    assert stats.counters["cached_decisions"] == 1

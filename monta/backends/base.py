@@ -22,6 +22,7 @@ from typing import Any, ClassVar, TypeVar
 import numpy as np
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.latency import cache_may_answer, note_cache_hit
 
 from .cache import ResultCache, make_key, process_cache
 
@@ -307,10 +308,12 @@ class ModelBackend:
         start = time.perf_counter()
         rows: list[np.ndarray | None] = [None] * len(texts)
         keys = [make_key(self.cache_id, "embed", t) for t in texts]
-        if self._cache is not None:
+        if self._cache is not None and cache_may_answer():
             for i, key in enumerate(keys):
                 found, value = self._cache.get(key)
                 rows[i] = value if found else None
+                if found:
+                    note_cache_hit()
         missing = list(dict.fromkeys(t for t, row in zip(texts, rows) if row is None))
         if missing:
             computed = np.asarray(self._embed(missing), dtype=np.float32)
@@ -352,9 +355,10 @@ class ModelBackend:
     def _timed(self, method: str, inputs: dict[str, Any], compute: Callable[[], R], *, cacheable: bool) -> R:
         start = time.perf_counter()
         key = make_key(self.cache_id, method, inputs)
-        if cacheable and self._cache is not None:
+        if cacheable and self._cache is not None and cache_may_answer():  # a measured latency is never a hit
             found, value = self._cache.get(key)
             if found:
+                note_cache_hit()
                 result = replace(value, latency_s=time.perf_counter() - start, cached=True)
                 self._record(method, result)
                 return result
