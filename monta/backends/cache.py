@@ -1,8 +1,11 @@
 """A small per-process LRU cache of model results.
 
-A real-time agent asks its models the same question again and again (the Monitor re-scores the same
+An agent asks its models the same question again and again (the Monitor re-scores the same
 situation every tick while nothing changes), so an exact repeat is answered from memory in
-microseconds instead of a forward pass. Keys are ``(backend id, method, inputs)``; inputs are
+microseconds instead of a forward pass: evaluations and paused games run faster. Never where a
+latency is measured: inside a decision a real-time or wall clock times
+(:func:`overcooked_pz.latency.deciding`) the cache stays silent, and a paused decision it answered
+is left out of the latency samples. Keys are ``(backend id, method, inputs)``; inputs are
 serialised to canonical JSON so that equal prompts (str or message lists) give equal keys.
 """
 
