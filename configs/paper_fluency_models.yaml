@@ -5,9 +5,10 @@
 # Held out: no benchmark layout can be in the monitor's training set when all 22 are evaluated, so
 # its examples are generated on 12 other kitchens (none of the 22 benchmark or the 5 classic
 # evaluation layouts); the sweep refuses to load otherwise.
-# Size, honestly: 2 teams x 22 layouts x 2 seeds = 88 episodes of 40-90 s each on 2 shared cores,
-# about an hour with --workers 2 (plus about 4 minutes to build the monitor's examples on first
-# use): so 2 seeds here against 10 for the cheap teams; raise seeds.n when there is time.
+# Size: 2 teams x 22 layouts x 1 seed = 44 episodes of 10-80 s each on 2 idle cores, about 20
+# minutes with --workers 2 (plus about 5 minutes to build the monitor's examples on first use):
+# 1 seed here against 10 for the cheap teams (raise seeds.n when there is time: rerunning adds
+# only the new seeds).
 name: paper_fluency_models
 teams:
   - name: SAA+GA
@@ -33,7 +34,7 @@ teams:
           path_adapter: {kind: llm, backend: {kind: local, model: smollm2-135m, threads: 1}}
       - {name: greedy}
 layouts: {fluency: "0.0:1.0"}
-seeds: {n: 2}
+seeds: {n: 1}
 clocks: [{mode: paused}]
 horizon: 400
 output: runs/paper_fluency/results.jsonl

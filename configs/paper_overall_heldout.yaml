@@ -20,15 +20,21 @@
 # cheap team complete. The monitor's examples (n=2000, seed 0, about 5 minutes on 2 cores) are
 # built on first use and saved under runs/monitors/; build them once before a parallel sweep:
 #   python -c "from monta.monitors.embedding import EmbeddingMonitor as M; M({'kind': 'embedding', 'model': 'all-minilm-l6-v2', 'threads': 1}, path='runs/monitors/minilm_logistic_n2000_s0_heldout_live', build={'n': 2000, 'seed': 0, 'exclude_layouts': ['monta_07', 'monta_19', 'monta_27'], 'live': 'scenarios/live'}, classifier='logistic')"
-# Size: 8 teams x 3 layouts x 10 seeds x 2 clocks = 480 episodes, 180 of them with models (20-80 s
-# each on 2 idle CPU cores, about 50 minutes with --workers 2); GA episodes take 0.1 s, the
-# oracle teams 2-7 s. configs/paper_overall_heldout_n3.yaml is the first three seeds of the
-# first six teams (same output and episode keys: running it first, then this file, runs nothing
-# twice).
+# The trivial teams stay+GA (the robot stands aside all game) and GA+stay (the partner does: what
+# asking the instructable partner to wait amounts to) show what never adapting can reach.
+# Size: 10 teams x 3 layouts x 10 seeds x 2 clocks = 600 episodes, 180 of them with models (20-80 s
+# each on 2 idle CPU cores, about 50 minutes with --workers 2); the greedy and trivial teams take
+# 0.1 s an episode, the oracle teams 2-7 s. configs/paper_overall_heldout_n3.yaml is the first
+# three seeds of its GA+GA, MonTA-oracle, MonTA and SAA teams (same output and episode keys:
+# running it first, then this file, runs nothing twice).
 name: paper_overall_heldout
 teams:
   - name: GA+GA
     partners: [{name: greedy}, {name: greedy}]
+  - name: stay+GA
+    partners: [{name: stay}, {name: greedy}]
+  - name: GA+stay
+    partners: [{name: greedy}, {name: stay}]
   - name: MonTA-oracle+GA
     partners:
       - name: monta
