@@ -309,7 +309,7 @@ def _finish(fig: Any, axes: Any, ylabel: str, title: str, per_row: int, path: Pa
     fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), per_row), fontsize="small", frameon=False)
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.08 + 0.04 * ((len(labels) - 1) // per_row), 1, 1))
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")  # a legend wider than the panels is not cut
     _pyplot().close(fig)
     return path
 
