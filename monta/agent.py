@@ -114,23 +114,10 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         strategy_check: Any = "auto",
         **greedy: Any,
     ) -> None:
+        given = dict(locals())  # every argument, so _adaptive_copy rebuilds this MonTA without a list to keep
         super().__init__(**greedy)
-        self._arguments = {
-            "monitor": monitor,
-            "subtask_adapter": subtask_adapter,
-            "path_adapter": path_adapter,
-            "allow_oracle": allow_oracle,
-            "cooldown": cooldown,
-            "max_wait": max_wait,
-            "adapt_timeout": adapt_timeout,
-            "human_model": human_model,
-            "monitor_every": monitor_every,
-            "handoff": handoff,
-            "patience": patience,
-            "counterfactual": counterfactual,
-            "decide_every": decide_every,
-            **greedy,
-        }
+        skip = ("self", "greedy", "strategy_check", "__class__")
+        self._arguments = {**{k: v for k, v in given.items() if k not in skip}, **greedy}
         specs = {"monitor": monitor, "subtask_adapter": subtask_adapter, "path_adapter": path_adapter}
         if monitor is None:
             raise UserError("monta: monitor is required (e.g. {kind: embedding, path: DIR} or oracle)")

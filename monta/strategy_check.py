@@ -28,9 +28,9 @@ from typing import Any
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
 from overcooked_pz.plugins import make_policy
-from overcooked_pz.policy import Message, Policy
+from overcooked_pz.policy import Message, Policy, exchange_messages
 from overcooked_pz.rules import step
-from overcooked_pz.scenarios.counterfactual import WAIT_WORDS, PartnerModel
+from overcooked_pz.scenarios.counterfactual import WAIT_WORDS, PartnerModel, wait_intent
 from overcooked_pz.state import OvercookedState
 
 STRATEGIES = ("adaptive", "greedy", "stay", "human_wait")
@@ -76,7 +76,7 @@ class StrategyScores:
 
 def wait_message(robot: int, ticks: int, timestep: int) -> Message:
     """The request the ``human_wait`` strategy sends (and renews every ``ticks`` ticks)."""
-    return Message(robot, WAIT_WORDS, "instruction", {"action": "wait", "ticks": ticks, "agent": "human"}, timestep)
+    return Message(robot, WAIT_WORDS, "instruction", wait_intent(ticks), timestep)
 
 
 def strategies_for(partner: PartnerModel) -> tuple[str, ...]:
@@ -97,6 +97,7 @@ def play_forward(
     """The team's score over ``horizon`` ticks from ``state``, messages delivered each tick as the
     runner does; ``wait_every``: the robot asks the partner to wait that often (``human_wait``)."""
     human = 1 - robot_index
+    players = [robot, partner] if robot_index == 0 else [partner, robot]
     score, s = 0.0, state
     start = state.timestep
     for _ in range(horizon):
@@ -104,10 +105,7 @@ def play_forward(
             partner.receive(wait_message(robot_index, wait_every, s.timestep))
         actions = [0, 0]
         actions[robot_index], actions[human] = robot.act(s, None), partner.act(s, None)
-        for sender, receiver in ((robot, partner), (partner, robot)):
-            outbox, sender.outbox = sender.outbox, []
-            for message in outbox:
-                receiver.receive(message)
+        exchange_messages(players)
         s, info = step(layout, s, actions, old_dynamics=old_dynamics, with_events=False)
         score += sum(info.sparse_by_agent)
     return score

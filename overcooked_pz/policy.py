@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import random
 from abc import ABC, abstractmethod
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -77,6 +78,21 @@ class Policy(ABC):
 
     def close(self) -> None:
         """Release resources (model handles, threads)."""
+
+
+def exchange_messages(policies: Sequence[Policy]) -> list[tuple[int, Message]]:
+    """Empty every player's outbox into the others' :meth:`Policy.receive`: the one delivery
+    rule (the runner each tick, simulated games alike). Returns ``(sender index, message)`` in
+    delivery order."""
+    delivered = []
+    for i, policy in enumerate(policies):
+        outbox, policy.outbox = policy.outbox, []
+        for message in outbox:
+            for j, other in enumerate(policies):
+                if j != i:
+                    other.receive(message)
+            delivered.append((i, message))
+    return delivered
 
 
 def partner_index(index: int) -> int:

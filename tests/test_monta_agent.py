@@ -16,7 +16,7 @@ from overcooked_pz.clock import ClockSpec, PausedClock, make_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.latency import parse_latency
 from overcooked_pz.layout import load_layout
-from overcooked_pz.policy import Policy
+from overcooked_pz.policy import Policy, exchange_messages
 from overcooked_pz.rules import initial_state, step
 from overcooked_pz.tasks import Subtask, greedy_subtask
 
@@ -34,10 +34,7 @@ def play(layout_name: str, policies: list[Policy], horizon: int = 400, clock: Cl
     score = 0.0
     for _ in range(horizon):
         actions = [p.act(state, c) for p, c in zip(policies, clocks)]
-        for i, policy in enumerate(policies):
-            outbox, policy.outbox = policy.outbox, []
-            for message in outbox:
-                policies[1 - i].receive(message)
+        exchange_messages(policies)
         state, info = step(layout, state, actions)
         score += sum(info.sparse_by_agent)
         for c in clocks:

@@ -15,6 +15,7 @@ import inspect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
@@ -50,8 +51,14 @@ def cache_keyword(model: Any) -> str:
     it (5.2x: the old name warns on every process), ``past_key_values`` before (a PEFT wrapper is
     looked through to its base model)."""
     base = model.get_base_model() if hasattr(model, "get_base_model") else model
+    return _cache_keyword_of(type(base))
+
+
+@lru_cache(maxsize=32)
+def _cache_keyword_of(cls: type) -> str:
+    """:func:`cache_keyword` per model class (it runs on every scoring call)."""
     try:
-        parameters = inspect.signature(base.forward).parameters
+        parameters = inspect.signature(cls.forward).parameters
     except (TypeError, ValueError, AttributeError):
         return "past_key_values"
     return "cache" if "cache" in parameters else "past_key_values"

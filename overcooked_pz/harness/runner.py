@@ -25,7 +25,7 @@ from overcooked_pz.harness.config import PartnerSpec, SweepConfig, TeamSpec, imp
 from overcooked_pz.harness.keys import Settings, episode_key, identity
 from overcooked_pz.layout import Layout, load_layout, read_layout_file, shipped_layout_paths
 from overcooked_pz.plugins import make_policy, policy_parameters
-from overcooked_pz.policy import Policy
+from overcooked_pz.policy import Policy, exchange_messages
 from overcooked_pz.rules import initial_state, is_collision, step
 from overcooked_pz.state import OvercookedState
 
@@ -181,17 +181,12 @@ def _count_step(
 
 
 def _deliver(policies: Sequence[Policy], tally: _Tally, log: list[dict[str, Any]] | None, tick: int) -> None:
-    for i, policy in enumerate(policies):
-        outbox, policy.outbox = policy.outbox, []
-        for message in outbox:
-            tally.messages += 1
-            for j, other in enumerate(policies):
-                if j != i:
-                    other.receive(message)
-            if log is not None:
-                log.append(
-                    {"tick": tick, "sender": i, "kind": message.kind, "text": message.text, "intent": message.intent}
-                )
+    for sender, message in exchange_messages(policies):
+        tally.messages += 1
+        if log is not None:
+            log.append(
+                {"tick": tick, "sender": sender, "kind": message.kind, "text": message.text, "intent": message.intent}
+            )
 
 
 def _check_action(action: Any, index: int, name: str) -> int:

@@ -61,6 +61,11 @@ SUBTASKS = 2
 WAIT_WORDS = "Could you wait where you are for a moment?"
 
 
+def wait_intent(ticks: int) -> dict[str, Any]:
+    """What asking the human to wait ``ticks`` ticks means to an instructable partner."""
+    return {"action": "wait", "ticks": ticks, "agent": "human"}
+
+
 @dataclass(frozen=True)
 class PartnerModel:
     """The registry policy that stands for the human in the simulation (e.g. ``greedy``, or
@@ -258,8 +263,9 @@ def candidates(
     human = 1 - robot
     out = [Candidate("nothing")]
     if config.partner.follows_instructions:
-        intent = {"action": "wait", "ticks": config.horizon, "agent": "human"}
-        out.append(Candidate("human_wait", state.players[human].position, None, WAIT_WORDS, intent))
+        out.append(
+            Candidate("human_wait", state.players[human].position, None, WAIT_WORDS, wait_intent(config.horizon))
+        )
     out.append(Candidate("robot_stay", state.players[robot].position, None, "I will wait here", {"action": "wait"}))
     human_route = _route(layout, state, human, config.old_dynamics)
     for kind in ("robot_park", "robot_give_way"):
@@ -425,4 +431,5 @@ __all__ = [
     "counterfactual_label",
     "pocket_cells",
     "simulate",
+    "wait_intent",
 ]
