@@ -99,7 +99,10 @@ def test_every_command_and_sub_command_has_a_description() -> None:
     assert missing == []
 
 
-def test_report_of_a_config_is_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+def test_report_of_a_config_is_one_line(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)  # its output (relative) not played yet, whatever the checkout holds
     assert main(["report", str(REPO / "configs" / "quickstart.yaml")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1
