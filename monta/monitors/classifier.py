@@ -178,7 +178,8 @@ def fit_softmax(
             params[k] = [w - rate * gw, b - rate * gb]
     layers = tuple((w.astype(np.float32), b.astype(np.float32)) for w, b in params)
     info = {"train_n": len(y), "hidden": hidden, "l2": l2, "steps": steps, **(meta or {})}
-    return SoftmaxClassifier(mean.astype(np.float32), scale.astype(np.float32), layers, classes, meta=info)
+    offsets = np.zeros(len(classes), np.float32)
+    return SoftmaxClassifier(mean.astype(np.float32), scale.astype(np.float32), layers, classes, offsets, meta=info)
 
 
 __all__ = ["BUILD_KEYS", "CLASSES", "SoftmaxClassifier", "balanced_accuracy", "fit_softmax", "load_or_build"]
