@@ -63,6 +63,36 @@ teams:
           {monitor: oracle, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true,
            counterfactual: false}
       - {name: instructable}
+  - name: chooser-no-monitor+GA
+    partners:
+      - name: monta
+        params: &chooser_only
+          monitor: never
+          chooser: &chooser
+            kind: learned
+            path: runs/choosers/heldout_7_19_27
+            build: {exclude: [monta_07, monta_19, monta_27]}
+      - {name: greedy}
+  - name: chooser-no-monitor+IG
+    partners:
+      - {name: monta, params: *chooser_only}
+      - {name: instructable}
+  - name: MonTA-chooser+GA
+    partners:
+      - name: monta
+        params: &monta_chooser
+          monitor: &minilm
+            kind: embedding
+            backend: {kind: embedding, model: all-minilm-l6-v2, threads: 1}
+            path: runs/monitors/minilm_logistic_n2000_s0_heldout_live
+            build: {n: 2000, seed: 0, exclude_layouts: [monta_07, monta_19, monta_27], live: scenarios/live}
+            classifier: logistic
+          chooser: *chooser
+      - {name: greedy}
+  - name: MonTA-chooser+IG
+    partners:
+      - {name: monta, params: *monta_chooser}
+      - {name: instructable}
   - name: MonTA+GA
     partners:
       - name: monta

@@ -26,6 +26,12 @@ forward with the partner model: this adaptive play, never adapting, standing asi
 (with a partner that listens) asking the human to wait all game; it keeps the best, so the upper
 bound holds over a game, not only over the horizon.
 
+With a learned chooser (``chooser: {kind: learned, path: DIR}``, :mod:`monta.chooser`, trained by
+``overcooked-pz train-chooser`` on other kitchens) the same decision loop runs without simulating:
+the chooser scores the candidates from the planner's signals of the moment, its strategy model
+predicts the whole-game strategy from the start instead of playing it forward, and the monitor's
+"adapt" also calls for a decision.
+
 An adaptation is over when the monitor says no adaptation is needed (or its timeout passes);
 ``cooldown`` ticks later the next one may start. A model that fails or answers out of format
 is counted in ``stats.failures`` and the robot simply keeps its greedy plan.
@@ -37,9 +43,17 @@ from collections.abc import Mapping
 from typing import Any
 
 from baselines.greedy import GreedyAgent
-from monta.counterfactual_play import LIVE_HORIZON, CounterfactualPlay, counterfactual_config, strategy_check_config
+from monta.chooser import make_chooser
+from monta.counterfactual_play import (
+    LIVE_HORIZON,
+    CounterfactualPlay,
+    chooser_config,
+    counterfactual_config,
+    strategy_check_config,
+)
 from monta.handoff import Detour, Handoff, HandoffFallback, Override, give_way_cell, handoff_counter, partner_intent
 from monta.modules import make
+from monta.strategy_check import StrategyCheckConfig
 from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
@@ -89,7 +103,9 @@ class MonTA(CounterfactualPlay, HandoffFallback):
     that ignores instructions);
     ``decide_every``: ticks between counterfactual decisions. ``strategy_check``: ``auto`` (on
     with the counterfactual decisions), False, or ``{horizon: 400, seeds: 3}`` (the
-    :class:`~monta.strategy_check.StrategyCheckConfig`). Other keywords go to
+    :class:`~monta.strategy_check.StrategyCheckConfig`). ``chooser``: ``{kind: learned, path:
+    DIR}`` (:mod:`monta.chooser`) picks among the same candidates without simulating, for any
+    monitor (whose "adapt" then also calls for a decision). Other keywords go to
     :class:`~baselines.greedy.GreedyAgent`.
     """
 
@@ -112,6 +128,7 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         counterfactual: Any = "auto",
         decide_every: int = 16,
         strategy_check: Any = "auto",
+        chooser: Any = None,
         **greedy: Any,
     ) -> None:
         given = dict(locals())  # every argument, so _adaptive_copy rebuilds this MonTA without a list to keep
@@ -138,8 +155,14 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         if decide_every < 1:
             raise UserError(f"monta.decide_every: expected a whole number >= 1, got {decide_every!r}")
         self.decide_every = decide_every
-        self.counterfactual = counterfactual_config(counterfactual, _is_oracle(monitor), self.old_dynamics)
-        self.strategy_check = strategy_check_config(strategy_check, self.counterfactual)
+        self._chooser_spec = chooser
+        self._chooser = None  # loaded (or built) when an episode starts, as the modules are
+        candidates = chooser_config(chooser, counterfactual, strategy_check, self.old_dynamics)
+        if candidates is not None:
+            self.counterfactual, self.strategy_check = candidates, None
+        else:
+            self.counterfactual = counterfactual_config(counterfactual, _is_oracle(monitor), self.old_dynamics)
+            self.strategy_check = strategy_check_config(strategy_check, self.counterfactual)
         self._modules: dict[str, Any] | None = None
         self._init_monta()
 
@@ -173,6 +196,9 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         self._seed = 0 if seed is None else seed
         self._init_monta()
         self.modules()
+        if self._chooser_spec is not None:
+            self._chooser = make_chooser(self._chooser_spec, player=MonTA)
+            self.strategy_check = None if self._chooser.strategy is None else StrategyCheckConfig()
         for key in (
             "adaptations",
             "subtask_adaptations",
@@ -202,6 +228,8 @@ class MonTA(CounterfactualPlay, HandoffFallback):
             if self.strategy == "stay":
                 return ACTION_STAY
             if self.adaptive:
+                if self._chooser is not None:
+                    self._alarm_step(state)
                 self._counterfactual_step(state)
             return GreedyAgent.act(self, state, clock)
         self._track_progress(state)
@@ -216,6 +244,22 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         if self.handoff:
             self._handoff_step(state)
         return super().act(state, clock)
+
+    def _alarm_step(self, state: OvercookedState) -> None:
+        """With the learned chooser: the monitor is asked every ``monitor_every`` ticks, and its
+        latest verdict ("adapt" or not) is :attr:`alarm`, which calls for a chooser decision."""
+        thought = self._monitor_thought
+        if thought is None and self._monitor_due(state):
+            situation = self.situation(state)
+            if situation is not None:
+                thought = self._monitor_thought = self._think("monitor", self.modules()["monitor"].assess, situation)
+                self._last_monitor = state.timestep
+        if thought is None or not thought.ready:
+            return
+        self._monitor_thought = None
+        decision = self._result(thought, "monitor", state)
+        if isinstance(decision, MonitorDecision):
+            self.alarm = decision.adapt
 
     def _monitor_due(self, state: OvercookedState) -> bool:
         return state.timestep - self._last_monitor >= self.monitor_every

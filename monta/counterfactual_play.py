@@ -9,14 +9,23 @@ first tick, an adaptation under way, a live situation of
 candidate is sent as an instruction the instructable partner follows (a wait is renewed before it
 runs out). Before all that, on the first tick, the strategy check (:mod:`monta.strategy_check`)
 may choose a trivial strategy for the whole game instead.
+
+With a learned chooser (``chooser: {kind: learned, path: DIR}``, :mod:`monta.chooser`) the same
+loop runs without simulating: the chooser scores the candidates the simulation would try and the
+robot plays its pick; there is no strategy check, the learned monitor's "adapt" also calls for a
+decision, and the human is asked to wait only until it shows it does not listen (it moves within
+:data:`LISTEN_TICKS` ticks of a request).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from dataclasses import replace
 from typing import Any
 
 from baselines.joint import task_signature
+from monta.chooser import ChooserDecision, LearnedChooser, check_chooser_spec
+from monta.chooser_features import Context
 from monta.strategy_check import StrategyCheckConfig, check_strategies, wait_message
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
@@ -25,7 +34,10 @@ from overcooked_pz.scenarios.counterfactual import (
     Candidate,
     CandidateController,
     CounterfactualConfig,
+    PartnerModel,
+    candidates,
     counterfactual_label,
+    wait_intent,
 )
 from overcooked_pz.scenarios.live import live_situations
 from overcooked_pz.state import OvercookedState
@@ -35,6 +47,13 @@ LIVE_HORIZON = 100
 """MonTA-oracle's default simulation horizon: 40 ticks (the labels' default) is too short to see a
 delivery in the tight kitchens, so the robot flips back to greedy work that deadlocks later
 (measured on monta_19 with a greedy partner, seeds 0-2: 0/40/80 at 40 ticks, 100/100/100 at 100)."""
+
+
+LISTEN_TICKS = 4
+"""Ticks after a request to wait in which a partner that moves shows it does not listen."""
+RESUME_WORDS = "Thanks, you can carry on now."
+STRATEGY_STALL = 40
+"""Ticks without progress after which a predicted whole-game strategy gives way to adaptive play."""
 
 
 class CounterfactualPlay:
@@ -51,6 +70,7 @@ class CounterfactualPlay:
     strategy_check: StrategyCheckConfig | None
     _seed: int
     _adaptive_copy: Callable[[], Any]
+    _chooser: LearnedChooser | None
 
     def _init_counterfactual(self) -> None:
         self.strategy: str | None = None
@@ -63,6 +83,10 @@ class CounterfactualPlay:
         self._cf_last = -(10**9)
         self._signature: Any = None
         self._progress_tick = 0
+        self._timestep = 0
+        self._listens = True
+        self._wait_watch: tuple[int, Any] | None = None
+        self.alarm = False
 
     def _strategy_step(self, state: OvercookedState) -> None:
         """The strategy check (:mod:`monta.strategy_check`), asked on the first tick through the
@@ -80,10 +104,33 @@ class CounterfactualPlay:
             self.stats.count(f"strategy_{self.strategy}")
             if self.strategy != "adaptive":
                 self._plan, self._pending, self._pending_candidate = None, None, None
+        if self._chooser is not None and not self.adaptive:
+            self._check_prediction(state)
+            if self.adaptive:
+                return
         if self.strategy == "human_wait" and state.timestep - self._wait_sent >= self.strategy_check.horizon:
             self._wait_sent = state.timestep
             message = wait_message(self.index, self.strategy_check.horizon, state.timestep)
             self.send(message.text, kind="instruction", timestep=state.timestep, **message.intent)
+            if self._chooser is not None:
+                self._wait_watch = (state.timestep, None)
+
+    def _check_prediction(self, state: OvercookedState) -> None:
+        """A predicted (not played-forward) strategy is dropped when the game shows it wrong: a
+        partner asked to wait walks on (the prediction is made again for a partner that does not
+        listen), or the kitchen makes no progress for :data:`STRATEGY_STALL` ticks (adaptive play)."""
+        assert self.layout is not None and self._chooser is not None
+        self._track_stall(state)
+        if self.strategy == "human_wait":
+            self._watch_listener(state)
+            if not self._listens:
+                self.strategy = self._chooser.pick_strategy(self.layout, state, self.index, False).best
+                self.stats.count(f"strategy_{self.strategy}")
+        if not self.adaptive and self.stalled >= STRATEGY_STALL:
+            if self.strategy == "human_wait":  # the partner still waits: let it go
+                self.send(RESUME_WORDS, kind="instruction", timestep=state.timestep, **wait_intent(0))
+            self.strategy = "adaptive"
+            self.stats.count("strategy_stalled")
 
     @property
     def adaptive(self) -> bool:
@@ -92,6 +139,8 @@ class CounterfactualPlay:
 
     def _check_strategies(self, state: OvercookedState) -> Any:
         assert self.layout is not None and self.counterfactual is not None and self.strategy_check is not None
+        if self._chooser is not None:  # the learned strategy model predicts, nothing is played forward
+            return self._chooser.pick_strategy(self.layout, state, self.index, self._listens)
         return check_strategies(
             self.layout,
             state,
@@ -111,30 +160,81 @@ class CounterfactualPlay:
         if self._pending is not None and state.timestep - self._pending.timestep > self.counterfactual.horizon:
             self._pending = None
         self._track_stall(state)
+        self._watch_listener(state)
         due = state.timestep - self._cf_last >= self.decide_every
         if self._cf_thought is None and due and self._in_trouble(state):
             self._cf_last = state.timestep
-            self._cf_thought = self._think(
-                "monitor",
-                counterfactual_label,
-                self.layout,
-                state,
-                self.index,
-                self.counterfactual,
-                pending=self._pending,
-                prefer=self._incumbent(),
-                seed=state.timestep,
-            )
+            self._cf_thought = self._ask(state)
         thought = self._cf_thought
         if thought is None or not thought.ready:
             return
         self._cf_thought = None
-        label = self._result(thought, "monitor", state)
+        label = self._result(thought, self._decider, state)
         if label is not None:
             self.stats.count("counterfactual_decisions")
-            self._adopt(state, label.best)
+            self._landed(state, label)
+
+    @property
+    def _decider(self) -> str:
+        """The module the decisions are timed under: the simulation stands in for the monitor."""
+        return "monitor" if self._chooser is None else "chooser"
+
+    def _ask(self, state: OvercookedState) -> Any:
+        """Start a decision through the clock: the simulation of every candidate, or with a learned
+        chooser its scores (:meth:`_choose`)."""
+        if self._chooser is not None:
+            return self._think("chooser", self._choose, state)
+        return self._think(
+            "monitor",
+            counterfactual_label,
+            self.layout,
+            state,
+            self.index,
+            self.counterfactual,
+            pending=self._pending,
+            prefer=self._incumbent(),
+            seed=state.timestep,
+        )
+
+    def _choose(self, state: OvercookedState) -> ChooserDecision:
+        """The learned chooser's pick among the candidates the simulation would try (asking the
+        human only while the partner seems to listen)."""
+        assert self.layout is not None and self.counterfactual is not None and self._chooser is not None
+        config = self.counterfactual if self._listens else replace(self.counterfactual, partner=PartnerModel())
+        pool = candidates(self.layout, state, self.index, config)
+        incumbent = self._incumbent()
+        if incumbent is not None:
+            pool = [incumbent] + [c for c in pool if c != incumbent]
+        context = Context(self.stalled, self._listens, incumbent)
+        return self._chooser.choose(self.layout, state, self.index, pool, context)
+
+    def _watch_listener(self, state: OvercookedState) -> None:
+        """Whether the partner follows a request to wait: it must not move in the
+        :data:`LISTEN_TICKS` ticks after it heard one; once it does, the chooser stops asking."""
+        watch = self._wait_watch
+        if watch is None:
+            return
+        tick, cell = watch
+        here = state.players[1 - self.index].position
+        if cell is None:
+            self._wait_watch = (tick, here)
+        elif here != cell:
+            self._listens, self._wait_watch = False, None
+            self.stats.count("partner_ignored_wait")
+        elif state.timestep - tick > LISTEN_TICKS:
+            self._wait_watch = None
+
+    def _landed(self, state: OvercookedState, label: Any) -> None:
+        """A decision arrived (anything with ``best``): play its best candidate."""
+        self._adopt(state, label.best)
+
+    @property
+    def stalled(self) -> int:
+        """Ticks since the task state last changed (:func:`~baselines.joint.task_signature`)."""
+        return self._timestep - self._progress_tick
 
     def _track_stall(self, state: OvercookedState) -> None:
+        self._timestep = state.timestep
         signature = task_signature(state)
         if signature != self._signature:
             self._signature, self._progress_tick = signature, state.timestep
@@ -144,11 +244,10 @@ class CounterfactualPlay:
         a live situation (:func:`~overcooked_pz.scenarios.live.live_situations`, the stall counted
         from the last change of the task state) or an idle agent."""
         assert self.layout is not None
-        if self._cf_last < 0 or self._incumbent() is not None:
+        if self._cf_last < 0 or self._incumbent() is not None or self.alarm:
             return True
         goals = [greedy_subtask(self.layout, state, i, self.old_dynamics) for i in range(2)]
-        stalled = state.timestep - self._progress_tick
-        return None in goals or bool(live_situations(self.layout, state, self.index, tuple(goals), stalled))
+        return None in goals or bool(live_situations(self.layout, state, self.index, tuple(goals), self.stalled))
 
     def _incumbent(self) -> Candidate | None:
         """The adaptation under way (the robot's plan, else the human's pending request)."""
@@ -173,6 +272,8 @@ class CounterfactualPlay:
                 return
             self._pending = self.send(best.instruction, kind="instruction", timestep=t, **dict(best.intent))
             self._pending_candidate = best
+            if self._chooser is not None and best.kind == "human_wait" and self._listens:
+                self._wait_watch = (t, None)
         else:
             self._plan = CandidateController(best, t)
             self.send(best.instruction, kind="notice", timestep=t, **dict(best.intent))
@@ -201,6 +302,21 @@ def counterfactual_config(spec: Any, oracle_monitor: bool, old_dynamics: bool) -
     return CounterfactualConfig.parse(spec, "monta.counterfactual")
 
 
+def chooser_config(chooser: Any, counterfactual: Any, strategy_check: Any, old_dynamics: bool) -> CounterfactualConfig | None:
+    """With a learned chooser (``{kind: learned, path: DIR}``, loaded or built when the episode
+    starts): the candidate list's settings (the simulation's own, :data:`LIVE_HORIZON` for a wait,
+    the human candidates while the partner listens); it replaces the simulation, so neither it nor
+    the strategy check may be asked for. Without one: None."""
+    if chooser is None:
+        return None
+    check_chooser_spec(chooser)
+    for name, spec in (("counterfactual", counterfactual), ("strategy_check", strategy_check)):
+        if spec not in ("auto", False, None):
+            raise UserError(f"monta.{name}: the learned chooser replaces the simulation; leave {name} out")
+    spec = {"horizon": LIVE_HORIZON, "partner": "instructable", "old_dynamics": old_dynamics}
+    return CounterfactualConfig.parse(spec, "monta.chooser")
+
+
 def strategy_check_config(spec: Any, counterfactual: CounterfactualConfig | None) -> StrategyCheckConfig | None:
     """The strategy check's settings: ``auto`` means on with the counterfactual decisions only."""
     if spec == "auto":
@@ -211,4 +327,4 @@ def strategy_check_config(spec: Any, counterfactual: CounterfactualConfig | None
     return check
 
 
-__all__ = ["LIVE_HORIZON", "CounterfactualPlay", "counterfactual_config", "strategy_check_config"]
+__all__ = ["LIVE_HORIZON", "CounterfactualPlay", "chooser_config", "counterfactual_config", "strategy_check_config"]

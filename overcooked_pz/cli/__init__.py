@@ -29,6 +29,7 @@ COMMANDS = (
     "evaluate-modules",
     "train-monitor",
     "calibrate-monitor",
+    "train-chooser",
     "train-ppo",
 )
 """Sub-command modules, in the order ``--help`` lists them."""

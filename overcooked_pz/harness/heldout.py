@@ -2,7 +2,8 @@
 
 Anything learned (embedding-monitor examples and thresholds, a calibrated monitor, a LoRA monitor
 or adapter) records the layouts it was built on: ``train_layouts`` in an embedding monitor's
-``monitor.json``, ``data.layouts`` (train and val) in a LoRA adapter's ``monta_adapter.json``.
+``monitor.json``, ``data.layouts`` (train and val) in a LoRA adapter's ``monta_adapter.json``, ``train_layouts`` and
+``val_layouts`` in a learned chooser's ``chooser.json`` (``{kind: learned, path: DIR}``).
 A monitor that is built on first use (``build: {n, seed, exclude_layouts, live}``) is checked
 against the layouts its build will draw (the generator's seeded split, computed without drawing
 frames) and, with ``live``, the harvested set's train and val layouts (its manifest).
@@ -26,6 +27,7 @@ from overcooked_pz.errors import UserError
 
 ADAPTER_METADATA = "monta_adapter.json"
 MONITOR_METADATA = "monitor.json"
+CHOOSER_METADATA = "chooser.json"
 LEARNING_SPLITS = ("train", "val")
 """Splits a module learns from (val picks the threshold or the best checkpoint)."""
 
@@ -106,6 +108,57 @@ def _embedding_layouts(spec: Mapping[str, Any], where: str) -> tuple[str, ...]:
     return _planned(build if isinstance(build, Mapping) else {}, where)
 
 
+PAPER_HELD_OUT = ("monta_07", "monta_19", "monta_27")
+"""The kitchens ``paper_overall_heldout`` evaluates on: what a chooser build excludes by default."""
+
+
+def learning_layouts(layouts: Sequence[str] | None, exclude: Sequence[str], where: str) -> list[str]:
+    """The layouts a module learns from: ``layouts`` (default the 22 benchmark and 5 classic
+    kitchens) minus ``exclude``; an unknown name is refused."""
+    from overcooked_pz.analysis import benchmark_layout_names
+    from overcooked_pz.layout import layout_names
+    from overcooked_pz.layout.files import CLASSIC_LAYOUTS
+
+    known = set(layout_names())
+    for key, group in (("layouts", layouts or ()), ("exclude", exclude)):
+        if isinstance(group, str) or not isinstance(group, Sequence):
+            raise UserError(f"{where}.{key}: expected a list of layout names, got {group!r}")
+        for name in group:
+            if name not in known:
+                raise UserError(f"{where}.{key}: unknown layout {name!r}")
+    names = list(layouts) if layouts else [*benchmark_layout_names(), *CLASSIC_LAYOUTS]
+    picked = [n for n in names if n not in set(exclude)]
+    kept = {_kitchen_key(n): n for n in exclude}
+    for name in picked:
+        twin = kept.get(_kitchen_key(name))
+        if twin is not None:
+            raise UserError(f"{where}.layouts: {name} is the same kitchen as the excluded {twin} (up to mirroring)")
+    return picked
+
+
+def _kitchen_key(name: str) -> frozenset[tuple[str, ...]]:
+    """A kitchen's terrain up to left-right and up-down mirroring: two names with the same key
+    are the same kitchen, so learning from one is learning from the other."""
+    from overcooked_pz.layout import load_layout
+
+    rows = tuple(load_layout(name).terrain)
+    flips = (rows, rows[::-1], tuple(r[::-1] for r in rows), tuple(r[::-1] for r in rows[::-1]))
+    return frozenset(flips)
+
+
+def _chooser_layouts(spec: Mapping[str, Any], where: str) -> tuple[str, ...]:
+    """A learned chooser's train and val layouts: saved, or those its ``build`` will learn from
+    (nothing saved and no build: its loading refuses it with its own line)."""
+    folder = Path(spec["path"])
+    if (folder / CHOOSER_METADATA).is_file():
+        meta = _read_json(folder / CHOOSER_METADATA, where)
+        return tuple(sorted({*meta.get("train_layouts", ()), *meta.get("val_layouts", ())}))
+    build = spec.get("build")
+    if not isinstance(build, Mapping):
+        return ()
+    return tuple(learning_layouts(build.get("layouts"), build.get("exclude", PAPER_HELD_OUT), f"{where}.build"))
+
+
 def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tuple[str, ...]]]:
     """Every learned module inside a partner's ``params``: (its field, the layouts it learned from)."""
     found: list[tuple[str, tuple[str, ...]]] = []
@@ -115,7 +168,20 @@ def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tu
             found.append((f"{at}.adapter", _adapter_layouts(Path(adapter), f"{at}.adapter")))
         elif spec.get("kind") == "embedding" and "model" not in spec:  # a backend spec names a model
             found.append((at, _embedding_layouts(spec, at)))
+        elif spec.get("kind") == "learned" and isinstance(spec.get("path"), str):
+            found.append((f"{at}.path", _chooser_layouts(spec, f"{at}.path")))
     return found
+
+
+def _twins(learned: Sequence[str], evaluated: set[str]) -> list[str]:
+    """Evaluated layouts that are the same kitchen (up to mirroring) as a learned one."""
+    keys = {}
+    for name in learned:
+        try:
+            keys[_kitchen_key(name)] = name
+        except UserError:  # not a shipped name: nothing to compare
+            continue
+    return sorted(n for n in evaluated if _kitchen_key(n) in keys)
 
 
 def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
@@ -124,7 +190,7 @@ def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
     for i, team in enumerate(teams):
         for k, partner in enumerate(team.partners):
             for at, learned in learned_layouts(partner.params, f"teams[{i}].partners[{k}].params"):
-                overlap = sorted(evaluated & set(learned))
+                overlap = sorted(evaluated & set(learned)) or _twins(learned, evaluated)
                 if overlap:
                     raise HeldOutError(
                         f"{at}: trained on {', '.join(overlap)}, which this sweep evaluates "
@@ -132,4 +198,4 @@ def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
                     )
 
 
-__all__ = ["HeldOutError", "check_held_out", "learned_layouts"]
+__all__ = ["PAPER_HELD_OUT", "HeldOutError", "check_held_out", "learned_layouts", "learning_layouts"]

@@ -1,0 +1,197 @@
+"""The learned chooser's training moments: live decisions of MonTA-oracle games, labelled by simulation.
+
+:func:`harvest_moments` plays MonTA-oracle (counterfactual decisions, the strategy check off) with
+each partner model on each layout and seed. Every decision it takes is a moment: the candidate list
+it simulated, each candidate's feature row (:func:`~monta.chooser_features.feature_rows`, what the
+chooser will see: no look-ahead) and the simulation's verdict (the best candidate and every
+candidate's reward over the horizon). With probability ``explore`` the robot then plays a random
+candidate instead of the best, so the moments also cover the states a chooser that errs gets into
+(the chooser is evaluated in its own games, not the oracle's). Exact repeats (same layout, state,
+candidates) are kept once. Moments are only harvested on the layouts named, so a chooser trained on
+them records those layouts and :mod:`overcooked_pz.harness.heldout` refuses a sweep that evaluates
+it on any of them.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import random
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from monta.chooser_features import Context, feature_rows
+from overcooked_pz.layout import load_layout
+from overcooked_pz.plugins import make_policy
+from overcooked_pz.policy import exchange_messages
+from overcooked_pz.rules import initial_state, step
+from overcooked_pz.state import OvercookedState
+
+PARTNERS = ("greedy", "instructable")
+
+
+@dataclass(frozen=True)
+class Moment:
+    """One labelled decision: ``rows`` (one per candidate), the index of the simulated best, each
+    candidate's simulated reward and kind, and where it came from."""
+
+    layout: str
+    partner: str
+    seed: int
+    tick: int
+    rows: np.ndarray
+    best: int
+    rewards: tuple[float, ...]
+    kinds: tuple[str, ...]
+    key: str
+
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "layout": self.layout,
+            "partner": self.partner,
+            "seed": self.seed,
+            "tick": self.tick,
+            "rows": np.round(self.rows.astype(np.float64), 5).tolist(),
+            "best": self.best,
+            "rewards": list(self.rewards),
+            "kinds": list(self.kinds),
+            "key": self.key,
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Moment:
+        rows = np.asarray(data["rows"], np.float32)
+        return cls(
+            data["layout"],
+            data["partner"],
+            int(data["seed"]),
+            int(data["tick"]),
+            rows,
+            int(data["best"]),
+            tuple(data["rewards"]),
+            tuple(data["kinds"]),
+            data["key"],
+        )
+
+
+def save_moments(moments: Sequence[Moment], path: str | Path) -> None:
+    """Write moments as JSON lines (through a temporary file, so a crash leaves no half file)."""
+    path = Path(path)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text("".join(json.dumps(m.to_dict()) + "\n" for m in moments))
+    tmp.replace(path)
+
+
+def load_moments(path: str | Path) -> list[Moment]:
+    return [Moment.from_dict(json.loads(line)) for line in Path(path).read_text().splitlines() if line.strip()]
+
+
+def _recorder(
+    player: type, explore: float, seed: int, sink: list[Moment], meta: dict[str, Any], student: Any = None
+) -> Any:
+    """``player`` (:class:`monta.agent.MonTA`, passed in: this module sits below the agent) as a
+    MonTA-oracle that records each decision as a :class:`Moment` (and sometimes explores); with a
+    ``student`` chooser it plays the student's pick instead of the simulation's."""
+    rng = random.Random(seed)
+
+    class Recorder(player):  # type: ignore[misc,valid-type]
+        def _landed(self, state: OvercookedState, label: Any) -> None:
+            assert self.layout is not None and self.counterfactual is not None
+            pool = [o.candidate for o in label.outcomes]
+            listens = self.counterfactual.partner.follows_instructions
+            context = Context(self.stalled, listens, self._incumbent())
+            rows = feature_rows(self.layout, state, self.index, pool, context)
+            text = f"{meta['layout']}|{state.to_dict()}|{[str(c) for c in pool]}|{context.incumbent}"
+            key = hashlib.sha1(text.encode()).hexdigest()[:16]
+            sink.append(
+                Moment(
+                    meta["layout"],
+                    meta["partner"],
+                    meta["seed"],
+                    state.timestep,
+                    rows,
+                    pool.index(label.best),
+                    tuple(o.reward for o in label.outcomes),
+                    tuple(c.kind for c in pool),
+                    key,
+                )
+            )
+            chosen = label.best if student is None else pool[int(np.argmax(student.scores(rows)))]
+            chosen = rng.choice(pool) if rng.random() < explore else chosen
+            self._adopt(state, chosen)
+
+    return Recorder
+
+
+def play_and_record(
+    player: type,
+    layout_name: str,
+    partner: str,
+    seed: int,
+    *,
+    horizon: int = 400,
+    explore: float = 0.25,
+    cf_horizon: int = 100,
+    student: Any = None,
+) -> list[Moment]:
+    """The moments of one game of ``player`` (:class:`monta.agent.MonTA`) as MonTA-oracle (see the
+    module docstring); ``student``: a
+    :class:`~monta.chooser.LearnedChooser` whose picks are played (the states it gets into)."""
+    layout = load_layout(layout_name)
+    sink: list[Moment] = []
+    meta = {"layout": layout_name, "partner": partner, "seed": seed}
+    robot = _recorder(player, explore, seed, sink, meta, student)(
+        "oracle",
+        "oracle",
+        "oracle",
+        allow_oracle=True,
+        counterfactual={"horizon": cf_horizon, "partner": partner},
+        strategy_check=False,
+    )
+    human = make_policy(partner)
+    robot.reset(layout, 0, seed)
+    human.reset(layout, 1, seed * 1000 + 1)
+    state = initial_state(layout)
+    for _ in range(horizon):
+        actions = [robot.act(state, None), human.act(state, None)]
+        exchange_messages([robot, human])
+        state, _ = step(layout, state, actions, with_events=False)
+    return sink
+
+
+def harvest_moments(
+    player: type,
+    layouts: Sequence[str],
+    seeds: Sequence[int],
+    partners: Sequence[str] = PARTNERS,
+    *,
+    explore: float = 0.25,
+    horizon: int = 400,
+    student: Any = None,
+    on_game: Callable[[str, int], None] | None = None,
+) -> list[Moment]:
+    """Every distinct moment of the games on ``layouts`` x ``partners`` x ``seeds``; ``on_game``
+    is called after each game (layout, moments so far) for a progress display."""
+    seen: set[str] = set()
+    out: list[Moment] = []
+    for name in layouts:
+        for partner in partners:
+            for seed in seeds:
+                moments = play_and_record(
+                    player, name, partner, seed, horizon=horizon, explore=explore, student=student
+                )
+                for m in moments:
+                    if m.key not in seen:
+                        seen.add(m.key)
+                        out.append(m)
+                if on_game is not None:
+                    on_game(name, len(out))
+    return out
+
+
+__all__ = ["PARTNERS", "Moment", "harvest_moments", "load_moments", "play_and_record", "save_moments"]

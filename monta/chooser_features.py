@@ -1,0 +1,226 @@
+"""The learned chooser's input: one row of planner signals per (moment, candidate adaptation).
+
+The candidates are the counterfactual oracle's own list
+(:func:`~overcooked_pz.scenarios.counterfactual.candidates`: keep working, stay, park on a pocket
+cell, give way, change subtask, ask the human to wait or to give way). The chooser does not
+simulate them; it scores each from what the planning tools say about the moment without looking
+ahead: whether the kitchen is stalled and for how long, the live situations of
+:func:`~overcooked_pz.scenarios.live.live_situations` and who is the culprit, who is idle, whether
+each agent's greedy route crosses the other, how cramped the kitchen is, and of the candidate its
+kind, whether it is the adaptation under way, how far its cell is and whether it is on the human's
+route and whether it is a collision point (:func:`~overcooked_pz.analysis.collision_points`), and
+whether each agent could deliver alone with the other frozen where it stands. Everything is read
+from the task model, the one BFS and the layout analysis, never re-derived.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+
+from overcooked_pz.analysis import collision_points, region_can_finish, teaming_fluency
+from overcooked_pz.layout import Layout
+from overcooked_pz.layout.model import adjacent_floor, flood
+from overcooked_pz.planning.bfs import distances
+from overcooked_pz.scenarios.counterfactual import CANDIDATE_KINDS, Candidate
+from overcooked_pz.scenarios.live import DEADLOCK_TICKS, LIVE_KINDS, live_situations
+from overcooked_pz.state import OvercookedState
+from overcooked_pz.tasks import greedy_plan, greedy_subtask, interact_cost
+
+SCALE = 10.0
+"""Lengths are divided by this, so every feature is of order one."""
+FAR = 3.0
+"""A length that does not exist (no route, no cell), after scaling."""
+
+
+@dataclass(frozen=True)
+class Context:
+    """What the robot knows of a moment beyond the state: ticks since the task state last changed,
+    whether the partner follows instructions (as far as the robot can tell), the adaptation under
+    way."""
+
+    stalled: int = 0
+    listens: bool = True
+    incumbent: Candidate | None = None
+
+
+def _route(layout: Layout, state: OvercookedState, agent: int) -> tuple[frozenset, int | None, bool]:
+    """(cells of the agent's greedy route, its length, whether the partner blocks every route)."""
+    goal = greedy_subtask(layout, state, agent)
+    here = frozenset({state.players[agent].position})
+    if goal is None:
+        return here, None, False
+    plan = greedy_plan(layout, state, agent, goal)
+    if plan is None:
+        return here, None, False
+    blocked = greedy_plan(layout, state, agent, goal, avoid_partner=True) is None
+    return here | frozenset(plan.cells), len(plan.actions), blocked
+
+
+def _length(n: float | None) -> float:
+    return FAR if n is None else min(n / SCALE, FAR)
+
+
+class _Kitchen:
+    """A layout keyed by its terrain and orders (a Layout holds mappings, so it is not hashable):
+    what the per-kitchen signals below depend on, so they are computed once per kitchen."""
+
+    def __init__(self, layout: Layout) -> None:
+        self.layout = layout
+        self.key = (layout.terrain, layout.orders)
+
+    def __hash__(self) -> int:
+        return hash(self.key)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, _Kitchen) and self.key == other.key
+
+
+def _collision_cells(layout: Layout) -> frozenset:
+    """The kitchen's collision points (:func:`~overcooked_pz.analysis.collision_points`): cells
+    where a standing agent leaves its partner unable to deliver."""
+    return _collisions(_Kitchen(layout))
+
+
+@cache
+def _collisions(kitchen: _Kitchen) -> frozenset:
+    return frozenset(collision_points(kitchen.layout))
+
+
+def kitchen_features(layout: Layout) -> tuple[float, ...]:
+    """How cramped the kitchen is: floor size, share of corridor cells (at most two floor
+    neighbours), share of dead ends (one), pots, and the paper's teaming fluency (the share of
+    cells that are not collision points)."""
+    return _kitchen_features(_Kitchen(layout))
+
+
+@cache
+def _kitchen_features(kitchen: _Kitchen) -> tuple[float, ...]:
+    layout = kitchen.layout
+    floor = layout.floor
+    degrees = [len(adjacent_floor(layout, c)) for c in floor]
+    n = max(len(floor), 1)
+    return (
+        len(floor) / 50.0,
+        sum(d <= 2 for d in degrees) / n,
+        sum(d <= 1 for d in degrees) / n,
+        len(layout.pots) / 4.0,
+        float(teaming_fluency(layout).fluency),
+    )
+
+
+def can_finish_alone(layout: Layout, state: OvercookedState, agent: int) -> bool:
+    """Whether ``agent`` could deliver alone with its partner frozen where it stands."""
+    others = {p.position for i, p in enumerate(state.players) if i != agent}
+    return region_can_finish(layout, flood(layout.floor - others, state.players[agent].position))
+
+
+def moment_features(layout: Layout, state: OvercookedState, robot: int, context: Context) -> list[float]:
+    """The signals shared by every candidate of a moment."""
+    human = 1 - robot
+    goals = (greedy_subtask(layout, state, 0), greedy_subtask(layout, state, 1))
+    mine, theirs = _route(layout, state, robot), _route(layout, state, human)
+    me, them = state.players[robot], state.players[human]
+    found = live_situations(layout, state, robot, goals, context.stalled)
+    flags = [float(any(s.kind == k and s.culprit == who for s in found)) for k in LIVE_KINDS for who in (robot, human)]
+    gap = distances(layout, me.position).get(them.position)
+    return [
+        float(context.listens),
+        min(context.stalled / 40.0, 2.0),
+        float(context.stalled >= DEADLOCK_TICKS),
+        float(goals[robot] is None),
+        float(goals[human] is None),
+        float(me.held is not None),
+        float(them.held is not None),
+        float(me.position in theirs[0]),
+        float(them.position in mine[0]),
+        _length(mine[1]),
+        _length(theirs[1]),
+        float(mine[2]),
+        float(theirs[2]),
+        _length(gap),
+        float(context.incumbent is not None),
+        state.timestep / 400.0,
+        float(me.position in _collision_cells(layout)),
+        float(them.position in _collision_cells(layout)),
+        float(can_finish_alone(layout, state, robot)),
+        float(can_finish_alone(layout, state, human)),
+        *flags,
+        *kitchen_features(layout),
+    ]
+
+
+def candidate_features(
+    layout: Layout, state: OvercookedState, robot: int, candidate: Candidate, context: Context
+) -> list[float]:
+    """The signals of one candidate: its kind, whether it is under way, its cell or subtask."""
+    human = 1 - robot
+    kind = [float(candidate.kind == k) for k in CANDIDATE_KINDS]
+    who = robot if candidate.adapting != "human" else human
+    here = state.players[who].position
+    cell_dist: float | None = None
+    on_route = 0.0
+    openness = 0.0
+    blocking = 0.0
+    if candidate.cell is not None:
+        blocking = float(candidate.cell in _collision_cells(layout))
+        cell_dist = distances(layout, here).get(candidate.cell)
+        other_route = _route(layout, state, 1 - who)[0]
+        on_route = float(candidate.cell in other_route)
+        openness = len(adjacent_floor(layout, candidate.cell)) / 4.0
+    cost = None
+    if candidate.subtask is not None and candidate.subtask.target is not None:
+        cost = interact_cost(layout, state.players[robot], candidate.subtask.target)
+    return [
+        *kind,
+        float(candidate == context.incumbent),
+        _length(cell_dist),
+        on_route,
+        openness,
+        blocking,
+        _length(cost),
+    ]
+
+
+def start_features(layout: Layout, state: OvercookedState, robot: int, listens: bool) -> np.ndarray:
+    """The strategy model's input at the start of a game: how cramped the kitchen is, whether each
+    agent could deliver alone with the other frozen at its start (so standing aside, or asking the
+    human to wait, leaves a working kitchen), whether each start is a collision point, how far apart
+    the agents start, and whether the partner follows instructions."""
+    human = 1 - robot
+    me, them = state.players[robot], state.players[human]
+    gap = distances(layout, me.position).get(them.position)
+    cells = _collision_cells(layout)
+    row = [
+        float(listens),
+        *kitchen_features(layout),
+        float(can_finish_alone(layout, state, robot)),
+        float(can_finish_alone(layout, state, human)),
+        float(me.position in cells),
+        float(them.position in cells),
+        _length(gap),
+    ]
+    return np.asarray([row], np.float32)
+
+
+def feature_rows(
+    layout: Layout, state: OvercookedState, robot: int, pool: Sequence[Candidate], context: Context
+) -> np.ndarray:
+    """One row per candidate of ``pool``: the moment's signals, then the candidate's."""
+    shared = moment_features(layout, state, robot, context)
+    rows = [shared + candidate_features(layout, state, robot, c, context) for c in pool]
+    return np.asarray(rows, np.float32)
+
+
+__all__ = [
+    "Context",
+    "can_finish_alone",
+    "candidate_features",
+    "feature_rows",
+    "kitchen_features",
+    "moment_features",
+    "start_features",
+]

@@ -1,0 +1,169 @@
+"""The learned strategy model: MonTA-oracle's whole-game strategy check, predicted instead of played.
+
+MonTA-oracle plays whole games forward before its first move (:mod:`monta.strategy_check`) and
+keeps the best of adaptive play, never adapting, standing aside and asking the human to wait. The
+learned MonTA cannot simulate, so it predicts each strategy's score advantage over adaptive play
+from the start (:func:`~monta.chooser_features.start_features`: how cramped the kitchen is,
+whether each agent could deliver alone with the other standing at its start, the collision points,
+whether the partner listens) with one ridge regression per strategy, and plays the best predicted
+(adaptive wins ties). The examples are the learning layouts' strategy checks played forward with
+the learned chooser as the adaptive player (:func:`strategy_examples`); the ridge strength is picked
+by leave-one-layout-out regret, which the summary reports beside the trivial rules (always
+adaptive, always greedy, always stay).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from monta.chooser_features import start_features
+from monta.strategy_check import STRATEGIES, StrategyCheckConfig, StrategyScores, check_strategies
+from overcooked_pz.layout import Layout
+from overcooked_pz.scenarios.counterfactual import PartnerModel
+from overcooked_pz.state import OvercookedState
+
+RIDGE = (0.3, 1.0, 3.0, 10.0, 30.0)
+"""Ridge strengths tried (leave-one-layout-out regret picks)."""
+PARTNERS = ("greedy", "instructable")
+
+
+@dataclass(frozen=True)
+class StrategyModel:
+    """Standardise, then one linear map per strategy to its predicted advantage over adaptive."""
+
+    mean: np.ndarray
+    scale: np.ndarray
+    weights: np.ndarray  # (strategies, features + 1): the last column is the intercept
+    ridge: float
+
+    def advantages(self, row: np.ndarray) -> np.ndarray:
+        z = np.append((np.asarray(row, np.float64) - self.mean) / self.scale, 1.0)
+        out = self.weights @ z
+        out[STRATEGIES.index("adaptive")] = 0.0
+        return out
+
+    def pick(self, row: np.ndarray, listens: bool) -> StrategyScores:
+        """The strategy with the best predicted advantage (``human_wait`` only with a listener)."""
+        gains = self.advantages(row)
+        allowed = [i for i, name in enumerate(STRATEGIES) if name != "human_wait" or listens]
+        best = max(allowed, key=lambda i: (gains[i], -i))
+        return StrategyScores(STRATEGIES[best], {name: float(gains[i]) for i, name in enumerate(STRATEGIES)})
+
+    def predict(self, layout: Layout, state: OvercookedState, robot: int, listens: bool) -> StrategyScores:
+        return self.pick(start_features(layout, state, robot, listens)[0], listens)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "strategies": list(STRATEGIES),
+            "mean": self.mean.tolist(),
+            "scale": self.scale.tolist(),
+            "weights": self.weights.tolist(),
+            "ridge": self.ridge,
+        }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> StrategyModel:
+        return cls(
+            np.asarray(data["mean"], np.float64),
+            np.asarray(data["scale"], np.float64),
+            np.asarray(data["weights"], np.float64),
+            float(data["ridge"]),
+        )
+
+
+def strategy_examples(
+    adaptive: Callable[[], Any],
+    layouts: Sequence[str],
+    seeds: int = 3,
+    on_layout: Callable[[str], None] | None = None,
+) -> list[dict[str, Any]]:
+    """Each layout and partner model's strategy check, played forward as MonTA-oracle's is
+    (:func:`~monta.strategy_check.check_strategies`, the robot as player 0), with ``adaptive``
+    building the adaptive player (the learned chooser)."""
+    from overcooked_pz.layout import load_layout
+    from overcooked_pz.rules import initial_state
+
+    out = []
+    for name in layouts:
+        layout = load_layout(name)
+        state = initial_state(layout)
+        for partner in PARTNERS:
+            model = PartnerModel(partner)
+            scores = check_strategies(layout, state, 0, model, StrategyCheckConfig(seeds=seeds), adaptive, 0)
+            row = start_features(layout, state, 0, model.follows_instructions)[0].tolist()
+            out.append({"layout": name, "partner": partner, "scores": dict(scores.scores), "row": row})
+        if on_layout is not None:
+            on_layout(name)
+    return out
+
+
+def fit_strategy_model(examples: Sequence[Mapping[str, Any]], ridge: float) -> StrategyModel:
+    """One ridge regression per strategy of its score minus adaptive play's (a strategy not
+    checked for an example, asking a partner that does not listen, is left out of its fit)."""
+    x = np.asarray([e["row"] for e in examples], np.float64)
+    mean, scale = x.mean(axis=0), x.std(axis=0) + 1e-6
+    z = np.c_[(x - mean) / scale, np.ones(len(x))]
+    weights = []
+    for name in STRATEGIES:
+        y = np.asarray([e["scores"].get(name, np.nan) - e["scores"]["adaptive"] for e in examples])
+        ok = ~np.isnan(y)
+        penalty = ridge * np.eye(z.shape[1])
+        penalty[-1, -1] = 0.0  # the intercept is not shrunk
+        a = z[ok]
+        weights.append(np.linalg.solve(a.T @ a + penalty, a.T @ y[ok]) if ok.any() else np.zeros(z.shape[1]))
+    return StrategyModel(mean, scale, np.asarray(weights), ridge)
+
+
+def _regret(example: Mapping[str, Any], strategy: str) -> float:
+    return max(example["scores"].values()) - example["scores"][strategy]
+
+
+def rule_regret(examples: Sequence[Mapping[str, Any]], pick: Callable[[Mapping[str, Any]], str]) -> dict[str, Any]:
+    """A rule's mean regret (points per game below the best strategy) and how often it picks a
+    best one, over ``examples`` (n)."""
+    picks = [pick(e) for e in examples]
+    regrets = [_regret(e, p) for e, p in zip(examples, picks)]
+    best = sum(r == 0 for r in regrets)
+    return {"n": len(examples), "regret": float(np.mean(regrets)), "picks_a_best": best}
+
+
+def leave_one_layout_out(examples: Sequence[Mapping[str, Any]], ridge: float) -> dict[str, Any]:
+    """The model's regret when every layout is predicted by a model fitted without it."""
+    layouts = sorted({e["layout"] for e in examples})
+    picks: dict[int, str] = {}
+    for name in layouts:
+        model = fit_strategy_model([e for e in examples if e["layout"] != name], ridge)
+        for i, e in enumerate(examples):
+            if e["layout"] == name:
+                picks[i] = model.pick(np.asarray(e["row"]), e["partner"] == "instructable").best
+    return rule_regret(examples, lambda e: picks[examples.index(e)])
+
+
+def train_strategy_model(examples: Sequence[Mapping[str, Any]]) -> tuple[StrategyModel, dict[str, Any]]:
+    """Pick the ridge strength by leave-one-layout-out regret, fit on every example, and report the
+    held-out figures beside the trivial rules."""
+    trials = {str(r): leave_one_layout_out(examples, r) for r in RIDGE}
+    ridge = min(RIDGE, key=lambda r: (trials[str(r)]["regret"], -r))
+    summary = {
+        "examples": len(examples),
+        "ridge": ridge,
+        "leave_one_layout_out": trials,
+        "trivial": {
+            f"always_{name}": rule_regret(examples, lambda e, n=name: n) for name in ("adaptive", "greedy", "stay")
+        },
+    }
+    return fit_strategy_model(examples, ridge), summary
+
+
+__all__ = [
+    "StrategyModel",
+    "fit_strategy_model",
+    "leave_one_layout_out",
+    "rule_regret",
+    "strategy_examples",
+    "train_strategy_model",
+]

@@ -1,0 +1,93 @@
+"""``overcooked-pz train-chooser --out DIR``: train MonTA's learned chooser on layouts it is not evaluated on.
+
+Plays MonTA-oracle games on the learning layouts (the 22 benchmark and 5 classic kitchens minus
+``--exclude``), keeps every decision with the simulation's verdict, fits the chooser and writes
+``DIR/chooser.json`` (loadable as ``chooser: {kind: learned, path: DIR}`` on ``monta``). Each
+round's moments are saved as they finish (``DIR/moments_round{k}.jsonl``), so rerunning the
+command after an interruption resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from typing import Any
+
+from overcooked_pz.harness.heldout import PAPER_HELD_OUT
+from overcooked_pz.progress import Progress
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "train-chooser",
+        help="train MonTA's learned chooser (picks among the counterfactual candidates without simulating)",
+        description=(
+            "Harvest MonTA-oracle decisions on the learning layouts (labelled by simulating every candidate "
+            "adaptation), fit the chooser, pick its size on the val layouts and save it to OUT, loadable as "
+            "chooser: {kind: learned, path: OUT}. Rerun the same command to resume."
+        ),
+    )
+    parser.add_argument("--out", required=True, metavar="DIR", help="where the chooser and its moments go")
+    parser.add_argument(
+        "--layouts", nargs="+", default=None, help="learning layouts (default: the benchmark and classic ones)"
+    )
+    parser.add_argument(
+        "--exclude",
+        nargs="*",
+        default=list(PAPER_HELD_OUT),
+        help="layouts never learned from: the ones you evaluate on (default: %(default)s)",
+    )
+    parser.add_argument("--val", nargs="+", default=None, help="learning layouts that pick the model size")
+    parser.add_argument("--seeds", type=int, default=4, help="games per layout and partner model (default 4)")
+    parser.add_argument(
+        "--rounds", type=int, default=0, help="extra rounds played by the chooser itself, relabelled (default 0)"
+    )
+    parser.add_argument("--explore", type=float, default=0.25, help="share of random picks while harvesting")
+    parser.add_argument("--json", action="store_true", help="print the summary as JSON")
+    parser.set_defaults(func=run)
+
+
+def summary_lines(summary: dict[str, Any]) -> list[str]:
+    """The validation figures beside the trivial pickers, as a reader wants them."""
+    val = summary["val"][str(summary["hidden"])]
+    lines = [
+        f"moments: {summary['moments']['train']} train, {summary['moments']['val']} val; hidden layer {summary['hidden']}",
+        "val (picks the simulation's best candidate; regret = reward given up over the horizon):",
+    ]
+    rows = {"chooser": val, **summary["val_baselines"]}
+    for name, r in rows.items():
+        lo, hi = r["interval"] or (0.0, 0.0)
+        lines.append(f"  {name:<13} {r['agree']:.1%} [{lo:.1%}, {hi:.1%}] of n={r['n']}, regret {r['regret']:.2f}")
+    return lines
+
+
+def run(args: argparse.Namespace) -> int:
+    from monta.agent import MonTA
+    from monta.chooser import DEFAULT_VAL, build_chooser, learning_layouts
+
+    val = list(DEFAULT_VAL) if args.val is None else args.val
+    layouts = learning_layouts(args.layouts, args.exclude, val)
+    total = (args.rounds + 1) * len(layouts) * 2 * args.seeds + len(layouts)
+    bar = Progress.on_stderr(total, unit="games")
+    try:
+        chooser = build_chooser(
+            MonTA,
+            args.out,
+            layouts,
+            val,
+            seeds=args.seeds,
+            rounds=args.rounds,
+            explore=args.explore,
+            on_game=lambda name, n: bar.update(1),
+            on_skip=bar.update,
+            on_layout=lambda name: bar.update(1),
+        )
+    finally:
+        bar.close()
+    summary = dict(chooser.summary)
+    if args.json:
+        print(json.dumps(summary, indent=1))
+    else:
+        print(f"saved the chooser to {args.out} (learned from {len(layouts)} layouts; never from {', '.join(args.exclude)})")
+        print("\n".join(summary_lines(summary)))
+    return 0

@@ -1,0 +1,348 @@
+"""MonTA's learned chooser: its features, its training, its strategy model and how MonTA plays it."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from monta.agent import MonTA
+from monta.chooser import ChooserDecision, LearnedChooser, baselines, make_chooser, pick_rate, train_chooser
+from monta.chooser_data import Moment, load_moments, play_and_record, save_moments
+from monta.chooser_features import Context, can_finish_alone, feature_rows, start_features
+from monta.strategy_check import STRATEGIES, StrategyScores
+from monta.strategy_model import StrategyModel, fit_strategy_model, rule_regret, train_strategy_model
+from overcooked_pz.errors import UserError
+from overcooked_pz.harness.config import parse_config
+from overcooked_pz.harness.heldout import PAPER_HELD_OUT, HeldOutError, learning_layouts
+from overcooked_pz.layout import load_layout
+from overcooked_pz.layout.files import layout_from_yaml_dict
+from overcooked_pz.plugins import make_policy
+from overcooked_pz.policy import exchange_messages
+from overcooked_pz.rules import initial_state, step
+from overcooked_pz.scenarios.counterfactual import CANDIDATE_KINDS, CounterfactualConfig, candidates
+
+# a one-wide row: the robot (1) at (3, 1) stands between the human (2) and the pot, dish and serving
+ROW = layout_from_yaml_dict({"name": "chooser_row", "grid": "XXXPXXX\nXO2 1DX\nXXXXSXX"})
+LISTENING = CounterfactualConfig.parse({"partner": "instructable"})
+
+
+def _moment(layout: str, kinds: tuple[str, ...], best: int, rows: np.ndarray) -> Moment:
+    rewards = tuple(20.0 if i == best else 0.0 for i in range(len(kinds)))
+    return Moment(layout, "greedy", 0, 0, rows, best, rewards, kinds, f"{layout}{rows.sum()}{best}")
+
+
+def _kind_rows(kinds: tuple[str, ...], signal: float) -> np.ndarray:
+    """Rows whose kind columns are one-hot; the stay row's last column says whether staying helps."""
+    rows = np.zeros((len(kinds), len(CANDIDATE_KINDS) + 1), np.float32)
+    for i, k in enumerate(kinds):
+        rows[i, CANDIDATE_KINDS.index(k)] = 1.0
+        rows[i, -1] = signal if k == "robot_stay" else 0.0
+    return rows
+
+
+def _toy_moments(layouts: list[str], n: int = 30) -> list[Moment]:
+    """Stay is best when the signal is on, nothing otherwise."""
+    kinds = ("nothing", "robot_stay", "robot_park")
+    out = []
+    for layout in layouts:
+        for k in range(n):
+            signal = float(k % 2)
+            out.append(_moment(layout, kinds, 1 if signal else 0, _kind_rows(kinds, 2 * signal - 1 + 0.01 * k)))
+    return out
+
+
+@dataclass
+class Prefers:
+    """A stand-in chooser: always the first candidate of one kind (else the first); ``strategy``:
+    a strategy model asked with zero features."""
+
+    kind: str
+    strategy: StrategyModel | None = None
+
+    def choose(self, layout: Any, state: Any, robot: int, pool: list, context: Context) -> ChooserDecision:
+        pick = next((c for c in pool if c.kind == self.kind), pool[0])
+        return ChooserDecision(pick, tuple(float(c is pick) for c in pool), 0.0)
+
+    def pick_strategy(self, layout: Any, state: Any, robot: int, listens: bool) -> StrategyScores:
+        if self.strategy is None:
+            return StrategyScores("adaptive", {})
+        return self.strategy.pick(np.zeros(2), listens)
+
+
+def _play(robot, partner_name: str, layout, ticks: int) -> list:
+    partner = make_policy(partner_name)
+    robot.reset(layout, 0, 0)
+    partner.reset(layout, 1, 1)
+    state = initial_state(layout)
+    states = [state]
+    for _ in range(ticks):
+        actions = [robot.act(state, None), partner.act(state, None)]
+        exchange_messages([robot, partner])
+        state, _ = step(layout, state, actions, with_events=False)
+        states.append(state)
+    return states
+
+
+# ------------------------------------------------------------------ features
+
+
+def test_feature_rows_have_one_row_per_candidate_with_its_kind_marked() -> None:
+    state = initial_state(ROW)
+    pool = candidates(ROW, state, 0, LISTENING)
+    rows = feature_rows(ROW, state, 0, pool, Context())
+    kind_columns = rows[:, -(len(CANDIDATE_KINDS) + 6) : -6]
+    marked = [CANDIDATE_KINDS[int(np.argmax(r))] for r in kind_columns]
+    assert marked == [c.kind for c in pool]
+
+
+def test_the_incumbent_candidate_is_flagged_in_its_row_only() -> None:
+    state = initial_state(ROW)
+    pool = candidates(ROW, state, 0, LISTENING)
+    stay = next(c for c in pool if c.kind == "robot_stay")
+    rows = feature_rows(ROW, state, 0, pool, Context(incumbent=stay))
+    flag = rows[:, -6]
+    assert flag.tolist() == [float(c == stay) for c in pool]
+
+
+def test_an_agent_walled_off_by_its_partner_cannot_finish_alone() -> None:
+    state = initial_state(ROW)  # the human at (2, 1) has only the onion behind it; the robot is in the way
+    assert (can_finish_alone(ROW, state, 1), can_finish_alone(ROW, state, 0)) == (False, False)
+
+
+def test_start_features_say_whether_the_partner_listens() -> None:
+    state = initial_state(ROW)
+    listening, deaf = start_features(ROW, state, 0, True), start_features(ROW, state, 0, False)
+    assert (listening[0, 0], deaf[0, 0]) == (1.0, 0.0)
+
+
+# ------------------------------------------------------------------ training
+
+
+def test_trained_chooser_learns_a_rule_that_holds_on_other_layouts() -> None:
+    moments = _toy_moments(["monta_01", "monta_02", "monta_05"])
+    chooser = train_chooser(moments, ["monta_05"], hidden=(0,), refit=False)
+    val = chooser.summary["val"]["0"]
+    assert val["agree"] == 1.0
+
+
+def test_the_trivial_pickers_are_reported_beside_the_chooser() -> None:
+    moments = _toy_moments(["monta_05"])
+    rates = baselines(moments)
+    assert {k: round(v["agree"], 2) for k, v in rates.items() if k != "random"} == {
+        "never_adapt": 0.5,
+        "first_option": 0.5,
+    }
+
+
+def test_regret_is_the_reward_a_pick_gives_up() -> None:
+    moments = _toy_moments(["monta_05"], n=4)
+    assert pick_rate(moments, lambda m: 2)["regret"] == 20.0
+
+
+def test_a_chooser_refit_on_val_records_val_as_learned_from() -> None:
+    chooser = train_chooser(_toy_moments(["monta_01", "monta_05"]), ["monta_05"], hidden=(0,))
+    assert (chooser.train_layouts, chooser.val_layouts) == (("monta_01",), ("monta_05",))
+
+
+def test_saved_chooser_scores_as_before(tmp_path: Path) -> None:
+    chooser = train_chooser(_toy_moments(["monta_01", "monta_05"]), ["monta_05"], hidden=(0,))
+    chooser.save(tmp_path)
+    again = LearnedChooser.load(tmp_path)
+    rows = _toy_moments(["monta_01"], n=2)[1].rows
+    np.testing.assert_allclose(again.scores(rows), chooser.scores(rows), rtol=1e-5)
+
+
+def test_saved_moments_read_back_equal(tmp_path: Path) -> None:
+    moments = _toy_moments(["monta_01"], n=3)
+    save_moments(moments, tmp_path / "m.jsonl")
+    back = load_moments(tmp_path / "m.jsonl")
+    assert [(m.best, m.kinds, m.rows.tolist()) for m in back] == [(m.best, m.kinds, m.rows.tolist()) for m in moments]
+
+
+def test_a_harvested_moments_label_earns_the_most_reward() -> None:
+    moments = play_and_record(MonTA, "cramped_room", "greedy", 0, horizon=48, explore=0.0)
+    assert [m.rewards[m.best] for m in moments] == [max(m.rewards) for m in moments]
+
+
+def test_a_harvested_moment_has_a_row_per_candidate() -> None:
+    moments = play_and_record(MonTA, "cramped_room", "instructable", 0, horizon=32, explore=0.0)
+    assert [m.rows.shape[0] for m in moments] == [len(m.kinds) for m in moments]
+
+
+def test_chooser_folder_without_a_model_is_one_line(tmp_path: Path) -> None:
+    with pytest.raises(UserError, match=r"chooser\.path: .* holds no chooser\.json"):
+        make_chooser({"kind": "learned", "path": str(tmp_path)})
+
+
+def test_chooser_build_with_an_unknown_field_is_refused(tmp_path: Path) -> None:
+    with pytest.raises(UserError, match=r"chooser\.build: unknown field\(s\) epochs"):
+        make_chooser({"kind": "learned", "path": str(tmp_path), "build": {"epochs": 3}})
+
+
+def test_chooser_with_an_old_format_is_refused(tmp_path: Path) -> None:
+    (tmp_path / "chooser.json").write_text(json.dumps({"format": "chooser-signals:v0"}))
+    with pytest.raises(UserError, match="has format 'chooser-signals:v0'"):
+        LearnedChooser.load(tmp_path)
+
+
+# ------------------------------------------------------------------ the strategy model
+
+
+def _strategy_examples() -> list[dict]:
+    """Stay wins by 60 where the first feature is on, greedy ties adaptive elsewhere."""
+    out = []
+    for k in range(12):
+        cramped = k % 2 == 0
+        scores = {"adaptive": 100.0, "greedy": 100.0, "stay": 160.0 if cramped else 40.0}
+        out.append({"layout": f"l{k}", "partner": "greedy", "scores": scores, "row": [float(cramped), 0.1 * k]})
+    return out
+
+
+def test_strategy_model_stands_aside_where_standing_aside_wins() -> None:
+    model = fit_strategy_model(_strategy_examples(), ridge=1.0)
+    picks = [model.pick(np.array([c, 0.5]), listens=False).best for c in (1.0, 0.0)]
+    assert picks == ["stay", "adaptive"]
+
+
+def test_strategy_model_never_asks_a_partner_that_does_not_listen() -> None:
+    examples = [dict(e, scores={**e["scores"], "human_wait": 500.0}) for e in _strategy_examples()]
+    model = fit_strategy_model(examples, ridge=1.0)
+    assert model.pick(np.array([0.0, 0.5]), listens=False).best != "human_wait"
+
+
+def test_strategy_model_beats_always_adaptive_when_held_out() -> None:
+    model, summary = train_strategy_model(_strategy_examples())
+    held = summary["leave_one_layout_out"][str(summary["ridge"])]["regret"]
+    assert held < summary["trivial"]["always_adaptive"]["regret"]
+
+
+def test_rule_regret_counts_the_points_given_up() -> None:
+    assert rule_regret(_strategy_examples()[:2], lambda e: "adaptive")["regret"] == 30.0
+
+
+# ------------------------------------------------------------------ playing
+
+
+def test_monta_plays_the_choosers_pick() -> None:
+    layout = load_layout("cramped_room")
+    robot = MonTA("never", chooser=Prefers("robot_stay"))
+    states = _play(robot, "greedy", layout, 20)
+    assert {s.players[0].position for s in states} == {states[0].players[0].position}
+
+
+def test_monta_stops_asking_a_partner_that_walks_on_to_wait() -> None:
+    layout = load_layout("cramped_room")
+    robot = MonTA("never", chooser=Prefers("human_wait"))
+    _play(robot, "greedy", layout, 20)
+    assert robot.stats.counters.get("partner_ignored_wait") == 1
+
+
+def test_monta_keeps_asking_a_partner_that_waits() -> None:
+    layout = load_layout("cramped_room")
+    robot = MonTA("never", chooser=Prefers("human_wait"))
+    _play(robot, "instructable", layout, 20)
+    assert robot._listens is True
+
+
+def test_a_predicted_strategy_gives_way_to_adaptive_play_after_a_stall() -> None:
+    fitted = fit_strategy_model(_strategy_examples(), ridge=1.0)
+    weights = np.zeros_like(fitted.weights)
+    weights[STRATEGIES.index("stay"), -1] = 50.0  # standing aside predicted to win by 50 everywhere
+    robot = MonTA("never", chooser=Prefers("nothing", replace(fitted, weights=weights)))
+    _play(robot, "greedy", ROW, 80)  # the robot stands between the human and the pot: a stall
+    assert (robot.stats.counters.get("strategy_stay"), robot.strategy) == (1, "adaptive")
+
+
+def test_chooser_replaces_the_simulation_so_counterfactual_is_refused() -> None:
+    with pytest.raises(UserError, match="the learned chooser replaces the simulation; leave counterfactual out"):
+        MonTA("never", chooser=Prefers("nothing"), counterfactual={"horizon": 40})
+
+
+# ------------------------------------------------------------------ held out
+
+
+def test_a_chooser_build_learns_from_no_evaluated_kitchen_by_default() -> None:
+    names = learning_layouts(None, PAPER_HELD_OUT, "build")
+    assert sorted(set(names) & set(PAPER_HELD_OUT)) == []
+
+
+def test_sweep_refuses_a_chooser_trained_on_an_evaluated_layout(tmp_path: Path) -> None:
+    chooser = train_chooser(_toy_moments(["monta_19", "monta_05"]), ["monta_05"], hidden=(0,))
+    chooser.save(tmp_path)
+    config = {
+        "teams": [{"partners": [{"name": "monta", "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(tmp_path)}}}, "greedy"]}],
+        "layouts": ["monta_19"],
+    }
+    with pytest.raises(HeldOutError, match=r"params\.chooser\.path: trained on monta_19, which this sweep evaluates"):
+        parse_config(config)
+
+
+def test_sweep_refuses_a_chooser_build_that_would_learn_an_evaluated_layout(tmp_path: Path) -> None:
+    chooser = {"kind": "learned", "path": str(tmp_path / "c"), "build": {"exclude": ["monta_07"]}}
+    config = {
+        "teams": [{"partners": [{"name": "monta", "params": {"monitor": "never", "chooser": chooser}}, "greedy"]}],
+        "layouts": ["monta_27"],
+    }
+    with pytest.raises(HeldOutError, match="trained on monta_27"):
+        parse_config(config)
+
+
+# ------------------------------------------------------------------ the command
+
+
+def test_train_chooser_refuses_an_evaluated_layout_as_val(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from overcooked_pz.cli import main
+
+    code = main(["train-chooser", "--out", str(tmp_path / "c"), "--val", "monta_19"])
+    err = capsys.readouterr().err.strip()
+    assert (code, err) == (
+        2,
+        "overcooked-pz train-chooser: error: train-chooser.val: monta_19 is excluded (an evaluation layout)",
+    )
+
+
+TINY = ["--layouts", "monta_05", "cramped_room", "--val", "cramped_room", "--seeds", "1"]
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A chooser trained once on two layouts, one game per partner model."""
+    from overcooked_pz.cli import main
+
+    out = tmp_path_factory.mktemp("chooser") / "c"
+    assert main(["train-chooser", "--out", str(out), *TINY]) == 0
+    return out
+
+
+def test_train_chooser_rerun_reuses_its_games(trained: Path) -> None:
+    from overcooked_pz.cli import main
+
+    stamp = (trained / "moments_round0.jsonl").stat().st_mtime_ns
+    main(["train-chooser", "--out", str(trained), *TINY])
+    assert (trained / "moments_round0.jsonl").stat().st_mtime_ns == stamp
+
+
+def test_train_chooser_records_what_it_learned_from(trained: Path) -> None:
+    chooser = LearnedChooser.load(trained)
+    assert (chooser.train_layouts, chooser.val_layouts) == (("monta_05",), ("cramped_room",))
+
+
+def test_a_kitchen_identical_to_an_excluded_one_is_not_learned_from() -> None:
+    with pytest.raises(UserError, match="random0 is the same kitchen as the excluded forced_coordination"):
+        learning_layouts(["random0", "corridor"], ["forced_coordination"], "build")
+
+
+def test_sweep_refuses_a_chooser_trained_on_the_same_kitchen_under_another_name(tmp_path: Path) -> None:
+    chooser = train_chooser(_toy_moments(["random0", "monta_05"]), ["monta_05"], hidden=(0,))
+    chooser.save(tmp_path)
+    config = {
+        "teams": [{"partners": [{"name": "monta", "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(tmp_path)}}}, "greedy"]}],
+        "layouts": ["forced_coordination"],
+    }
+    with pytest.raises(HeldOutError, match="trained on forced_coordination, which this sweep evaluates"):
+        parse_config(config)
