@@ -169,7 +169,8 @@ def train_chooser(
     refit: bool = True,
 ) -> LearnedChooser:
     """Fit on the moments of the layouts not in ``val_layouts``, pick the hidden size on the val
-    layouts, then (``refit``) refit on all of them (every layout here is a learning layout)."""
+    layouts, then (``refit``) refit on all of them. Both are recorded as learned from: val picks
+    the size even without the refit."""
     val_set = set(val_layouts)
     train = [m for m in moments if m.layout not in val_set]
     val = [m for m in moments if m.layout in val_set]
@@ -189,8 +190,6 @@ def train_chooser(
         model = fit_softmax(x_all, truth_all, hidden=size, seed=seed, classes=CLASSES)
     else:
         model = fit_softmax(x, truth, hidden=size, seed=seed, classes=CLASSES)
-        moments = train
-    layouts = sorted({m.layout for m in moments})
     summary = {
         "moments": {"train": len(train), "val": len(val)},
         "hidden": size,
@@ -199,9 +198,8 @@ def train_chooser(
         "val_baselines": baselines(val, seed),
         "kinds_picked_by_simulation": _kind_counts(moments),
     }
-    return LearnedChooser(
-        model, tuple(n for n in layouts if n not in val_set), tuple(n for n in layouts if n in val_set), summary
-    )
+    layouts = (tuple(sorted({m.layout for m in train})), tuple(sorted({m.layout for m in val})))
+    return LearnedChooser(model, *layouts, summary)
 
 
 def _kind_counts(moments: Sequence[Moment]) -> dict[str, int]:

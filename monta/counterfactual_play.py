@@ -12,9 +12,10 @@ may choose a trivial strategy for the whole game instead.
 
 With a learned chooser (``chooser: {kind: learned, path: DIR}``, :mod:`monta.chooser`) the same
 loop runs without simulating: the chooser scores the candidates the simulation would try and the
-robot plays its pick; there is no strategy check, the learned monitor's "adapt" also calls for a
-decision, and the human is asked to wait only until it shows it does not listen (it moves within
-:data:`LISTEN_TICKS` ticks of a request).
+robot plays its pick; its strategy model predicts the strategy check's answer instead of playing
+games forward (dropped when the game shows it wrong, :meth:`CounterfactualPlay._check_prediction`),
+the learned monitor's "adapt" also calls for a decision, and the human is asked to wait only until
+it shows it does not listen (it moves within :data:`LISTEN_TICKS` ticks of a request).
 """
 
 from __future__ import annotations

@@ -9,7 +9,8 @@ whether the partner listens) with one ridge regression per strategy, and plays t
 (adaptive wins ties). The examples are the learning layouts' strategy checks played forward with
 the learned chooser as the adaptive player (:func:`strategy_examples`); the ridge strength is picked
 by leave-one-layout-out regret, which the summary reports beside the trivial rules (always
-adaptive, always greedy, always stay).
+adaptive, always greedy, always stay); a model that does not beat always-adaptive there is not
+kept.
 """
 
 from __future__ import annotations
@@ -143,20 +144,16 @@ def leave_one_layout_out(examples: Sequence[Mapping[str, Any]], ridge: float) ->
     return rule_regret(examples, lambda e: picks[examples.index(e)])
 
 
-def train_strategy_model(examples: Sequence[Mapping[str, Any]]) -> tuple[StrategyModel, dict[str, Any]]:
+def train_strategy_model(examples: Sequence[Mapping[str, Any]]) -> tuple[StrategyModel | None, dict[str, Any]]:
     """Pick the ridge strength by leave-one-layout-out regret, fit on every example, and report the
-    held-out figures beside the trivial rules."""
+    held-out figures beside the trivial rules. A model whose held-out regret is no better than
+    always playing adaptively is not kept (None: the chooser plays adaptively)."""
     trials = {str(r): leave_one_layout_out(examples, r) for r in RIDGE}
     ridge = min(RIDGE, key=lambda r: (trials[str(r)]["regret"], -r))
-    summary = {
-        "examples": len(examples),
-        "ridge": ridge,
-        "leave_one_layout_out": trials,
-        "trivial": {
-            f"always_{name}": rule_regret(examples, lambda e, n=name: n) for name in ("adaptive", "greedy", "stay")
-        },
-    }
-    return fit_strategy_model(examples, ridge), summary
+    trivial = {f"always_{n}": rule_regret(examples, lambda e, n=n: n) for n in ("adaptive", "greedy", "stay")}
+    kept = trials[str(ridge)]["regret"] < trivial["always_adaptive"]["regret"]
+    summary = {"examples": len(examples), "ridge": ridge, "leave_one_layout_out": trials, "trivial": trivial, "kept": kept}
+    return (fit_strategy_model(examples, ridge) if kept else None), summary
 
 
 __all__ = [

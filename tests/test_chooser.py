@@ -221,6 +221,12 @@ def test_strategy_model_beats_always_adaptive_when_held_out() -> None:
     assert held < summary["trivial"]["always_adaptive"]["regret"]
 
 
+def test_a_strategy_model_no_better_than_always_adaptive_is_not_kept() -> None:
+    examples = [dict(e, scores={"adaptive": 100.0, "greedy": 90.0, "stay": 40.0}) for e in _strategy_examples()]
+    model, summary = train_strategy_model(examples)
+    assert (model, summary["kept"]) == (None, False)
+
+
 def test_rule_regret_counts_the_points_given_up() -> None:
     assert rule_regret(_strategy_examples()[:2], lambda e: "adaptive")["regret"] == 30.0
 
