@@ -245,22 +245,6 @@ class MonTA(CounterfactualPlay, HandoffFallback):
             self._handoff_step(state)
         return super().act(state, clock)
 
-    def _alarm_step(self, state: OvercookedState) -> None:
-        """With the learned chooser: the monitor is asked every ``monitor_every`` ticks, and its
-        latest verdict ("adapt" or not) is :attr:`alarm`, which calls for a chooser decision."""
-        thought = self._monitor_thought
-        if thought is None and self._monitor_due(state):
-            situation = self.situation(state)
-            if situation is not None:
-                thought = self._monitor_thought = self._think("monitor", self.modules()["monitor"].assess, situation)
-                self._last_monitor = state.timestep
-        if thought is None or not thought.ready:
-            return
-        self._monitor_thought = None
-        decision = self._result(thought, "monitor", state)
-        if isinstance(decision, MonitorDecision):
-            self.alarm = decision.adapt
-
     def _monitor_due(self, state: OvercookedState) -> bool:
         return state.timestep - self._last_monitor >= self.monitor_every
 

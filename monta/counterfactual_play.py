@@ -41,6 +41,7 @@ from overcooked_pz.scenarios.counterfactual import (
     wait_intent,
 )
 from overcooked_pz.scenarios.live import live_situations
+from overcooked_pz.scenarios.modules import MonitorDecision
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import greedy_subtask
 
@@ -72,6 +73,11 @@ class CounterfactualPlay:
     _seed: int
     _adaptive_copy: Callable[[], Any]
     _chooser: LearnedChooser | None
+    _monitor_thought: Any
+    _last_monitor: int
+    _monitor_due: Callable[[OvercookedState], bool]
+    situation: Callable[[OvercookedState], Any]
+    modules: Callable[[], dict[str, Any]]
 
     def _init_counterfactual(self) -> None:
         self.strategy: str | None = None
@@ -208,6 +214,23 @@ class CounterfactualPlay:
             pool = [incumbent] + [c for c in pool if c != incumbent]
         context = Context(self.stalled, self._listens, incumbent)
         return self._chooser.choose(self.layout, state, self.index, pool, context)
+
+    def _alarm_step(self, state: OvercookedState) -> None:
+        """With the learned chooser: the monitor is asked every ``monitor_every`` ticks (MonTA's
+        own cadence), and its latest verdict ("adapt" or not) is :attr:`alarm`, which calls for a
+        chooser decision."""
+        thought = self._monitor_thought
+        if thought is None and self._monitor_due(state):
+            situation = self.situation(state)
+            if situation is not None:
+                thought = self._monitor_thought = self._think("monitor", self.modules()["monitor"].assess, situation)
+                self._last_monitor = state.timestep
+        if thought is None or not thought.ready:
+            return
+        self._monitor_thought = None
+        decision = self._result(thought, "monitor", state)
+        if isinstance(decision, MonitorDecision):
+            self.alarm = decision.adapt
 
     def _watch_listener(self, state: OvercookedState) -> None:
         """Whether the partner follows a request to wait: it must not move in the
