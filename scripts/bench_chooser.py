@@ -1,0 +1,78 @@
+"""Time one decision of the learned chooser against MonTA-oracle's simulation on the same moments.
+
+Plays two greedy agents on each layout and, every 16 ticks, times (a) the counterfactual
+simulation of every candidate (:func:`~overcooked_pz.scenarios.counterfactual.counterfactual_label`,
+horizon 100, instructable partner: what MonTA-oracle runs) and (b) the learned chooser scoring the
+same candidates (:meth:`~monta.chooser.LearnedChooser.choose`: features, then the classifier).
+Prints per layout the median and 90th percentile in milliseconds and the ratio of the medians,
+both measured in this run, on this machine.
+
+    python scripts/bench_chooser.py [--chooser runs/choosers/heldout_7_19_27] [--layouts monta_07 monta_19 monta_27]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+
+from monta.chooser import LearnedChooser
+from monta.chooser_features import Context
+from overcooked_pz.errors import UserError
+from overcooked_pz.layout import load_layout
+from overcooked_pz.plugins import make_policy
+from overcooked_pz.rules import initial_state, step
+from overcooked_pz.scenarios.counterfactual import CounterfactualConfig, candidates, counterfactual_label
+
+EVERY = 16
+
+
+def moments(layout_name: str, ticks: int) -> list:
+    """States of a GA+GA game, one every :data:`EVERY` ticks."""
+    layout = load_layout(layout_name)
+    players = [make_policy("greedy"), make_policy("greedy")]
+    for i, p in enumerate(players):
+        p.reset(layout, i, i)
+    state, out = initial_state(layout), []
+    for t in range(ticks):
+        if t % EVERY == 0:
+            out.append(state)
+        state, _ = step(layout, state, [p.act(state) for p in players], with_events=False)
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--chooser", default="runs/choosers/heldout_7_19_27", help="a train-chooser folder")
+    parser.add_argument("--layouts", nargs="+", default=["monta_07", "monta_19", "monta_27", "cramped_room"])
+    parser.add_argument("--ticks", type=int, default=400)
+    args = parser.parse_args(argv)
+    try:
+        chooser = LearnedChooser.load(args.chooser, "--chooser")
+        config = CounterfactualConfig.parse({"horizon": 100, "partner": "instructable"})
+        print("layout | n | simulation ms (median / p90) | chooser ms (median / p90) | ratio of medians")
+        for name in args.layouts:
+            layout = load_layout(name)
+            sim, learned = [], []
+            for state in moments(name, args.ticks):
+                start = time.perf_counter()
+                counterfactual_label(layout, state, 0, config)
+                sim.append((time.perf_counter() - start) * 1000)
+                start = time.perf_counter()
+                chooser.choose(layout, state, 0, candidates(layout, state, 0, config), Context())
+                learned.append((time.perf_counter() - start) * 1000)
+            p90 = [sorted(xs)[int(0.9 * (len(xs) - 1))] for xs in (sim, learned)]
+            med = [statistics.median(xs) for xs in (sim, learned)]
+            print(
+                f"{name} | {len(sim)} | {med[0]:.1f} / {p90[0]:.1f} | {med[1]:.2f} / {p90[1]:.2f} | "
+                f"{med[0] / max(med[1], 1e-9):.0f}x"
+            )
+    except UserError as exc:
+        print(f"bench_chooser: error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
