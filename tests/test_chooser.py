@@ -352,3 +352,14 @@ def test_sweep_refuses_a_chooser_trained_on_the_same_kitchen_under_another_name(
     }
     with pytest.raises(HeldOutError, match="trained on forced_coordination, which this sweep evaluates"):
         parse_config(config)
+
+
+def test_a_generated_layout_file_is_a_learning_layout(tmp_path: Path) -> None:
+    path = tmp_path / "gen.yaml"
+    path.write_text("name: gen\ngrid: |\n  XSXXXPX\n  X  XX X\n  X1 X 2X\n  XX   OX\n  XXXXDXX\n")
+    assert learning_layouts([str(path)], PAPER_HELD_OUT, "build") == [str(path)]
+
+
+def test_an_unknown_learning_layout_is_one_line() -> None:
+    with pytest.raises(UserError, match=r"build\.layouts: unknown layout 'no_such_kitchen' \(a shipped name or a layout file\)"):
+        learning_layouts(["no_such_kitchen"], PAPER_HELD_OUT, "build")

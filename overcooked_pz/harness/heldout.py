@@ -113,8 +113,9 @@ PAPER_HELD_OUT = ("monta_07", "monta_19", "monta_27")
 
 
 def learning_layouts(layouts: Sequence[str] | None, exclude: Sequence[str], where: str) -> list[str]:
-    """The layouts a module learns from: ``layouts`` (default the 22 benchmark and 5 classic
-    kitchens) minus ``exclude``; an unknown name is refused."""
+    """The layouts a module learns from: ``layouts`` (shipped names or layout files, such as
+    ``overcooked-pz layouts generate`` writes; default the 22 benchmark and 5 classic kitchens)
+    minus ``exclude``; an unknown name is refused, and so is a kitchen that is an excluded one."""
     from overcooked_pz.analysis import benchmark_layout_names
     from overcooked_pz.layout import layout_names
     from overcooked_pz.layout.files import CLASSIC_LAYOUTS
@@ -124,8 +125,8 @@ def learning_layouts(layouts: Sequence[str] | None, exclude: Sequence[str], wher
         if isinstance(group, str) or not isinstance(group, Sequence):
             raise UserError(f"{where}.{key}: expected a list of layout names, got {group!r}")
         for name in group:
-            if name not in known:
-                raise UserError(f"{where}.{key}: unknown layout {name!r}")
+            if name not in known and not Path(name).is_file():
+                raise UserError(f"{where}.{key}: unknown layout {name!r} (a shipped name or a layout file)")
     names = list(layouts) if layouts else [*benchmark_layout_names(), *CLASSIC_LAYOUTS]
     picked = [n for n in names if n not in set(exclude)]
     kept = {_kitchen_key(n): n for n in exclude}
