@@ -22,11 +22,17 @@
 #   python -c "from monta.monitors.embedding import EmbeddingMonitor as M; M({'kind': 'embedding', 'model': 'all-minilm-l6-v2', 'threads': 1}, path='runs/monitors/minilm_logistic_n2000_s0_heldout_live', build={'n': 2000, 'seed': 0, 'exclude_layouts': ['monta_07', 'monta_19', 'monta_27'], 'live': 'scenarios/live'}, classifier='logistic')"
 # The trivial teams stay+GA (the robot stands aside all game) and GA+stay (the partner does: what
 # asking the instructable partner to wait amounts to) show what never adapting can reach.
-# Size: 10 teams x 3 layouts x 10 seeds x 2 clocks = 600 episodes, 180 of them with models (20-80 s
-# each on 2 idle CPU cores, about 50 minutes with --workers 2); the greedy and trivial teams take
-# 0.1 s an episode, the oracle teams 2-7 s. configs/paper_overall_heldout_n3.yaml is the first
-# three seeds of its GA+GA, MonTA-oracle, MonTA and SAA teams (same output and episode keys:
-# running it first, then this file, runs nothing twice).
+# MonTA-chooser: the MiniLM monitor with the learned chooser in place of the SmolLM2 adapters
+# (monta/chooser.py; trained on first use, about 9 minutes, or beforehand with
+#   overcooked-pz train-chooser --out runs/choosers/heldout_7_19_27
+# ); MonTA-chooser-gen: the same, its chooser also trained on the 30 generated kitchens of
+# configs/generated_kitchens (a second measurement, made after the first); chooser-no-monitor and
+# chooser-gen-no-monitor: the choosers with no monitor (an ablation).
+# Size: 18 teams x 3 layouts x 10 seeds x 2 clocks = 1080 episodes, 420 of them with models (20-80 s
+# each on 2 idle CPU cores, about 90 minutes with --workers 2, plus about 20 minutes to train the two
+# choosers); the greedy, trivial and chooser-only teams take 0.1-1 s an episode, the oracle teams 2-7 s.
+# configs/paper_overall_heldout_n3.yaml is the first three seeds of its GA+GA, MonTA-oracle, MonTA
+# and SAA teams (same output and episode keys: running it first, then this file, runs nothing twice).
 name: paper_overall_heldout
 teams:
   - name: GA+GA
@@ -92,6 +98,51 @@ teams:
   - name: MonTA-chooser+IG
     partners:
       - {name: monta, params: *monta_chooser}
+      - {name: instructable}
+  - name: chooser-gen-no-monitor+GA
+    partners:
+      - name: monta
+        params: &chooser_gen_only
+          monitor: never
+          chooser: &chooser_gen
+            kind: learned
+            path: runs/choosers/heldout_7_19_27_gen
+            build:
+              layouts: [monta_01, monta_02, monta_05, monta_06, monta_08, monta_10, monta_11, monta_14,
+                        monta_15, monta_16, monta_17, monta_18, monta_20, monta_21, monta_22, monta_23,
+                        monta_24, monta_25, monta_26, cramped_room, asymmetric_advantages, coordination_ring,
+                        forced_coordination, counter_circuit_o_1order, configs/generated_kitchens/gen7x5_001.yaml,
+                        configs/generated_kitchens/gen7x5_002.yaml, configs/generated_kitchens/gen7x5_003.yaml,
+                        configs/generated_kitchens/gen7x5_004.yaml, configs/generated_kitchens/gen7x5_005.yaml,
+                        configs/generated_kitchens/gen7x5_006.yaml, configs/generated_kitchens/gen7x5_007.yaml,
+                        configs/generated_kitchens/gen7x5_008.yaml, configs/generated_kitchens/gen7x5_009.yaml,
+                        configs/generated_kitchens/gen7x5_010.yaml, configs/generated_kitchens/gen7x5_011.yaml,
+                        configs/generated_kitchens/gen7x5_012.yaml, configs/generated_kitchens/gen7x5_013.yaml,
+                        configs/generated_kitchens/gen7x5_014.yaml, configs/generated_kitchens/gen7x5_015.yaml,
+                        configs/generated_kitchens/gen8x6_001.yaml, configs/generated_kitchens/gen8x6_002.yaml,
+                        configs/generated_kitchens/gen8x6_003.yaml, configs/generated_kitchens/gen8x6_004.yaml,
+                        configs/generated_kitchens/gen8x6_005.yaml, configs/generated_kitchens/gen8x6_006.yaml,
+                        configs/generated_kitchens/gen8x6_007.yaml, configs/generated_kitchens/gen8x6_008.yaml,
+                        configs/generated_kitchens/gen8x6_009.yaml, configs/generated_kitchens/gen8x6_010.yaml,
+                        configs/generated_kitchens/gen8x6_011.yaml, configs/generated_kitchens/gen8x6_012.yaml,
+                        configs/generated_kitchens/gen8x6_013.yaml, configs/generated_kitchens/gen8x6_014.yaml,
+                        configs/generated_kitchens/gen8x6_015.yaml]
+              exclude: [monta_07, monta_19, monta_27]
+      - {name: greedy}
+  - name: chooser-gen-no-monitor+IG
+    partners:
+      - {name: monta, params: *chooser_gen_only}
+      - {name: instructable}
+  - name: MonTA-chooser-gen+GA
+    partners:
+      - name: monta
+        params: &monta_chooser_gen
+          monitor: *minilm
+          chooser: *chooser_gen
+      - {name: greedy}
+  - name: MonTA-chooser-gen+IG
+    partners:
+      - {name: monta, params: *monta_chooser_gen}
       - {name: instructable}
   - name: MonTA+GA
     partners:
