@@ -363,3 +363,13 @@ def test_a_generated_layout_file_is_a_learning_layout(tmp_path: Path) -> None:
 def test_an_unknown_learning_layout_is_one_line() -> None:
     with pytest.raises(UserError, match=r"build\.layouts: unknown layout 'no_such_kitchen' \(a shipped name or a layout file\)"):
         learning_layouts(["no_such_kitchen"], PAPER_HELD_OUT, "build")
+
+
+def test_train_chooser_refuses_an_explore_share_above_one(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from overcooked_pz.cli import main
+
+    code = main(["train-chooser", "--out", str(tmp_path / "c"), "--explore", "2"])
+    assert (code, capsys.readouterr().err.strip()) == (
+        2,
+        "overcooked-pz train-chooser: error: train-chooser --explore: expected a share in [0, 1], got 2.0",
+    )

@@ -13,6 +13,7 @@ import argparse
 import json
 from typing import Any
 
+from overcooked_pz.errors import UserError
 from overcooked_pz.harness.heldout import PAPER_HELD_OUT
 from overcooked_pz.progress import Progress
 
@@ -65,6 +66,10 @@ def run(args: argparse.Namespace) -> int:
     from monta.agent import MonTA
     from monta.chooser import DEFAULT_VAL, build_chooser, learning_layouts
 
+    if args.seeds < 1 or args.rounds < 0:
+        raise UserError(f"train-chooser: --seeds must be >= 1 and --rounds >= 0, got {args.seeds} and {args.rounds}")
+    if not 0.0 <= args.explore <= 1.0:
+        raise UserError(f"train-chooser --explore: expected a share in [0, 1], got {args.explore}")
     val = list(DEFAULT_VAL) if args.val is None else args.val
     layouts = learning_layouts(args.layouts, args.exclude, val)
     total = (args.rounds + 1) * len(layouts) * 2 * args.seeds + len(layouts)
