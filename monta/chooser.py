@@ -18,11 +18,13 @@ from __future__ import annotations
 import dataclasses
 import json
 import random
+import sys
 import time
+from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 
@@ -38,6 +40,7 @@ from overcooked_pz.progress import Progress
 from overcooked_pz.scenarios.counterfactual import Candidate
 from overcooked_pz.scenarios.metrics import wilson
 from overcooked_pz.state import OvercookedState
+from overcooked_pz.validation import Int, Number, Schema, Str, validate
 
 METADATA = "chooser.json"
 FEATURES = "chooser-signals:v2"
@@ -203,26 +206,10 @@ def train_chooser(
 
 
 def _kind_counts(moments: Sequence[Moment]) -> dict[str, int]:
-    counts: dict[str, int] = {}
-    for m in moments:
-        counts[m.kinds[m.best]] = counts.get(m.kinds[m.best], 0) + 1
-    return dict(sorted(counts.items()))
+    return dict(sorted(Counter(m.kinds[m.best] for m in moments).items()))
 
 
 # ------------------------------------------------------------------ the pipeline
-
-
-def learning_layouts(layouts: Sequence[str] | None, exclude: Sequence[str], val: Sequence[str]) -> list[str]:
-    """The layouts a chooser learns from (:func:`overcooked_pz.harness.heldout.learning_layouts`);
-    every val layout must be one of them."""
-    picked = heldout.learning_layouts(layouts, exclude, "train-chooser")
-    leaked = sorted(set(val) & set(exclude))
-    if leaked:
-        raise UserError(f"train-chooser.val: {', '.join(leaked)} is excluded (an evaluation layout)")
-    missing = sorted(set(val) - set(picked))
-    if missing:
-        raise UserError(f"train-chooser.val: {', '.join(missing)} is not a learning layout")
-    return picked
 
 
 def build_chooser(
@@ -273,79 +260,87 @@ def build_chooser(
 # ------------------------------------------------------------------ the module
 
 
-BUILD_KEYS = ("layouts", "exclude", "val", "seeds", "rounds")
+class ChooserBuild(Schema):
+    """How a chooser is trained: ``train-chooser``'s options and a config's ``chooser.build``
+    (``layouts``: shipped names or layout files, default the benchmark and classic kitchens;
+    ``exclude``: never learned from, default the evaluated monta_07/19/27; ``val``: learning
+    layouts that pick the network size; games per layout and partner; extra rounds; the share
+    of random picks while harvesting)."""
+
+    layouts: list[Str] | None = None
+    exclude: list[Str] = list(heldout.PAPER_HELD_OUT)
+    val: list[Str] = list(DEFAULT_VAL)
+    seeds: Annotated[int, Int(1)] = 4
+    rounds: Annotated[int, Int(0)] = 0
+    explore: Annotated[float, Number(0, 1)] = 0.25
+
+    def learning_layouts(self, where: str) -> list[str]:
+        """The layouts learned from (:func:`overcooked_pz.harness.heldout.learning_layouts`);
+        every val layout must be one of them."""
+        picked = heldout.learning_layouts(self.layouts, self.exclude, where)
+        leaked = sorted(set(self.val) & set(self.exclude))
+        if leaked:
+            raise UserError(f"{where}.val: {', '.join(leaked)} is excluded (an evaluation layout)")
+        missing = sorted(set(self.val) - set(picked))
+        if missing:
+            raise UserError(f"{where}.val: {', '.join(missing)} is not a learning layout")
+        return picked
+
+
+class ChooserSpec(Schema):
+    """A config's ``chooser: {kind: learned, path: DIR, build: {...}}``."""
+
+    kind: Literal["learned"] = "learned"
+    path: Str
+    build: ChooserBuild | None = None
+
+
+def train_with_progress(player: type, out: str | Path, build: ChooserBuild, where: str) -> LearnedChooser:
+    """:func:`build_chooser` with the project's progress line on stderr (games, then one
+    strategy check per layout): what ``train-chooser`` and a config's ``build`` both run."""
+    layouts = build.learning_layouts(where)
+    total = (build.rounds + 1) * len(layouts) * len(PARTNERS) * build.seeds + len(layouts)
+    bar = Progress.on_stderr(total, unit="games")
+    try:
+        return build_chooser(
+            player,
+            out,
+            layouts,
+            build.val,
+            seeds=build.seeds,
+            rounds=build.rounds,
+            explore=build.explore,
+            on_game=lambda name, n: bar.update(1),
+            on_skip=bar.update,
+            on_layout=lambda name: bar.update(1),
+        )
+    finally:
+        bar.close()
+
+
+def check_chooser_spec(spec: Any, where: str = "monta.chooser") -> ChooserSpec | None:
+    """A chooser entry checked (one line naming the field) without loading or building it; None
+    for a chooser object already built (anything with ``choose`` and ``pick_strategy``)."""
+    if hasattr(spec, "choose"):
+        return None
+    checked = validate(ChooserSpec, spec, at=where)
+    if checked.build is not None:
+        checked.build.learning_layouts(f"{where}.build")
+    return checked
 
 
 def make_chooser(spec: Any, where: str = "monta.chooser", player: type | None = None) -> LearnedChooser | None:
-    """The chooser of a config entry: None, a built chooser (anything with ``choose`` and
-    ``pick_strategy``, such as a :class:`LearnedChooser`), or ``{kind: learned,
-    path: DIR}``, with ``build: {exclude: [...], val: [...], layouts: [...], seeds: 4, rounds: 0}``
-    to train it there on first use when DIR holds none (as ``overcooked-pz train-chooser`` does),
-    playing ``player`` (:class:`monta.agent.MonTA`, which passes itself)."""
+    """The chooser of a config entry: None, a built chooser (returned as is), or ``{kind: learned,
+    path: DIR}``, with ``build`` (:class:`ChooserBuild`) to train it there on first use when DIR
+    holds none, playing ``player`` (:class:`monta.agent.MonTA`, which passes itself)."""
     if spec is None or hasattr(spec, "choose"):
         return spec
-    check_chooser_spec(spec, where)
-    path, build = spec["path"], spec.get("build")
-    if build is not None and player is not None and not (Path(path) / METADATA).is_file():
-        layouts, options = build_settings(build, f"{where}.build")
-        total = (options["rounds"] + 1) * len(layouts) * len(PARTNERS) * options["seeds"] + len(layouts)
-        bar = Progress.on_stderr(total, unit="games")
-        bar.write(f"{where}: training the chooser in {path} (once; later episodes load it)")
-        try:
-            return build_chooser(
-                player,
-                path,
-                layouts,
-                options.pop("val"),
-                **options,
-                on_game=lambda name, n: bar.update(1),
-                on_skip=bar.update,
-                on_layout=lambda name: bar.update(1),
-            )
-        finally:
-            bar.close()
-    return LearnedChooser.load(path, f"{where}.path")
-
-
-def check_chooser_spec(spec: Any, where: str = "monta.chooser") -> None:
-    """Refuse (one line) a chooser entry of the wrong shape, without loading or building it."""
-    if hasattr(spec, "choose"):
-        return
-    if not isinstance(spec, Mapping):
-        raise UserError(f"{where}: expected {{kind: learned, path: DIR}}, got {spec!r}")
-    unknown = set(spec) - {"kind", "path", "build"}
-    if unknown:
-        raise UserError(f"{where}: unknown field(s) {', '.join(sorted(unknown))} (known: kind, path, build)")
-    if spec.get("kind", "learned") != "learned":
-        raise UserError(f"{where}.kind: expected learned, got {spec.get('kind')!r}")
-    if not isinstance(spec.get("path"), str):
-        raise UserError(f"{where}.path: expected the folder train-chooser wrote, got {spec.get('path')!r}")
-    if spec.get("build") is not None:
-        build_settings(spec["build"], f"{where}.build")
-
-
-def build_settings(build: Any, where: str) -> tuple[list[str], dict[str, Any]]:
-    """A ``build`` entry's learning layouts and :func:`build_chooser` options (defaults: the
-    command's)."""
-    if not isinstance(build, Mapping):
-        raise UserError(f"{where}: expected a mapping with {', '.join(BUILD_KEYS)}, got {build!r}")
-    unknown = set(build) - set(BUILD_KEYS)
-    if unknown:
-        raise UserError(f"{where}: unknown field(s) {', '.join(sorted(unknown))} (known: {', '.join(BUILD_KEYS)})")
-    lists = {}
-    for key, default in (("layouts", None), ("exclude", heldout.PAPER_HELD_OUT), ("val", DEFAULT_VAL)):
-        value = build.get(key, default)
-        if value is not None and (isinstance(value, str) or not isinstance(value, Sequence)):
-            raise UserError(f"{where}.{key}: expected a list of layout names, got {value!r}")
-        lists[key] = None if value is None else list(value)
-    numbers = {}
-    for key, default in (("seeds", 4), ("rounds", 0)):
-        value = build.get(key, default)
-        if not isinstance(value, int) or isinstance(value, bool) or value < (1 if key == "seeds" else 0):
-            raise UserError(f"{where}.{key}: expected a whole number, got {value!r}")
-        numbers[key] = value
-    layouts = learning_layouts(lists["layouts"], lists["exclude"] or (), lists["val"] or ())
-    return layouts, {"val": lists["val"] or [], **numbers}
+    checked = check_chooser_spec(spec, where)
+    assert checked is not None
+    if checked.build is not None and player is not None and not (Path(checked.path) / METADATA).is_file():
+        print(f"{where}: training the chooser in {checked.path} (once; later episodes load it)", file=sys.stderr)
+        return train_with_progress(player, checked.path, checked.build, f"{where}.build")
+    return LearnedChooser.load(checked.path, f"{where}.path")
 
 
 __all__ = [
@@ -355,11 +350,12 @@ __all__ = [
     "ChooserDecision",
     "LearnedChooser",
     "baselines",
+    "ChooserBuild",
+    "ChooserSpec",
     "build_chooser",
-    "build_settings",
     "check_chooser_spec",
-    "learning_layouts",
     "make_chooser",
     "pick_rate",
     "train_chooser",
+    "train_with_progress",
 ]

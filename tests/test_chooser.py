@@ -180,8 +180,14 @@ def test_chooser_folder_without_a_model_is_one_line(tmp_path: Path) -> None:
 
 
 def test_chooser_build_with_an_unknown_field_is_refused(tmp_path: Path) -> None:
-    with pytest.raises(UserError, match=r"chooser\.build: unknown field\(s\) epochs"):
+    with pytest.raises(UserError, match=r"^monta\.chooser\.build\.epochs: unknown field \(known: layouts, exclude, val,"):
         make_chooser({"kind": "learned", "path": str(tmp_path), "build": {"epochs": 3}})
+
+
+def test_chooser_build_that_learns_an_excluded_val_layout_is_refused(tmp_path: Path) -> None:
+    spec = {"kind": "learned", "path": str(tmp_path), "build": {"val": ["monta_19"]}}
+    with pytest.raises(UserError, match=r"^monta\.chooser\.build\.val: monta_19 is excluded \(an evaluation layout\)$"):
+        make_chooser(spec)
 
 
 def test_chooser_with_an_old_format_is_refused(tmp_path: Path) -> None:
@@ -371,5 +377,5 @@ def test_train_chooser_refuses_an_explore_share_above_one(tmp_path: Path, capsys
     code = main(["train-chooser", "--out", str(tmp_path / "c"), "--explore", "2"])
     assert (code, capsys.readouterr().err.strip()) == (
         2,
-        "overcooked-pz train-chooser: error: train-chooser --explore: expected a share in [0, 1], got 2.0",
+        "overcooked-pz train-chooser: error: train-chooser: explore: at most 1, got 2.0",
     )

@@ -13,9 +13,7 @@ import argparse
 import json
 from typing import Any
 
-from overcooked_pz.errors import UserError
 from overcooked_pz.harness.heldout import PAPER_HELD_OUT
-from overcooked_pz.progress import Progress
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -35,15 +33,17 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--exclude",
         nargs="*",
-        default=list(PAPER_HELD_OUT),
-        help="layouts never learned from: the ones you evaluate on (default: %(default)s)",
+        default=None,
+        help=f"layouts never learned from: the ones you evaluate on (default: {' '.join(PAPER_HELD_OUT)})",
     )
     parser.add_argument("--val", nargs="+", default=None, help="learning layouts that pick the model size")
-    parser.add_argument("--seeds", type=int, default=4, help="games per layout and partner model (default 4)")
+    parser.add_argument("--seeds", type=int, default=None, help="games per layout and partner model (default 4)")
     parser.add_argument(
-        "--rounds", type=int, default=0, help="extra rounds played by the chooser itself, relabelled (default 0)"
+        "--rounds", type=int, default=None, help="extra rounds played by the chooser itself, relabelled (default 0)"
     )
-    parser.add_argument("--explore", type=float, default=0.25, help="share of random picks while harvesting")
+    parser.add_argument(
+        "--explore", type=float, default=None, help="share of random picks while harvesting (default 0.25)"
+    )
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.set_defaults(func=run)
 
@@ -64,35 +64,18 @@ def summary_lines(summary: dict[str, Any]) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     from monta.agent import MonTA
-    from monta.chooser import DEFAULT_VAL, build_chooser, learning_layouts
+    from monta.chooser import ChooserBuild, train_with_progress
+    from overcooked_pz.validation import validate
 
-    if args.seeds < 1 or args.rounds < 0:
-        raise UserError(f"train-chooser: --seeds must be >= 1 and --rounds >= 0, got {args.seeds} and {args.rounds}")
-    if not 0.0 <= args.explore <= 1.0:
-        raise UserError(f"train-chooser --explore: expected a share in [0, 1], got {args.explore}")
-    val = list(DEFAULT_VAL) if args.val is None else args.val
-    layouts = learning_layouts(args.layouts, args.exclude, val)
-    total = (args.rounds + 1) * len(layouts) * 2 * args.seeds + len(layouts)
-    bar = Progress.on_stderr(total, unit="games")
-    try:
-        chooser = build_chooser(
-            MonTA,
-            args.out,
-            layouts,
-            val,
-            seeds=args.seeds,
-            rounds=args.rounds,
-            explore=args.explore,
-            on_game=lambda name, n: bar.update(1),
-            on_skip=bar.update,
-            on_layout=lambda name: bar.update(1),
-        )
-    finally:
-        bar.close()
+    given = {"layouts": args.layouts, "exclude": args.exclude, "val": args.val, "seeds": args.seeds}
+    given.update(rounds=args.rounds, explore=args.explore)
+    build = validate(ChooserBuild, {k: v for k, v in given.items() if v is not None}, where="train-chooser")
+    chooser = train_with_progress(MonTA, args.out, build, "train-chooser")
     summary = dict(chooser.summary)
     if args.json:
         print(json.dumps(summary, indent=1))
     else:
-        print(f"saved the chooser to {args.out} (learned from {len(layouts)} layouts; never from {', '.join(args.exclude)})")
+        learned = len(chooser.train_layouts) + len(chooser.val_layouts)
+        print(f"saved the chooser to {args.out} (learned from {learned} layouts; never from {', '.join(build.exclude)})")
         print("\n".join(summary_lines(summary)))
     return 0
