@@ -28,7 +28,7 @@ from overcooked_pz.planning.bfs import distances
 from overcooked_pz.scenarios.counterfactual import CANDIDATE_KINDS, Candidate
 from overcooked_pz.scenarios.live import DEADLOCK_TICKS, LIVE_KINDS, live_situations
 from overcooked_pz.state import OvercookedState
-from overcooked_pz.tasks import greedy_plan, greedy_subtask, interact_cost
+from overcooked_pz.tasks import Subtask, greedy_plan, greedy_subtask, interact_cost
 
 SCALE = 10.0
 """Lengths are divided by this, so every feature is of order one."""
@@ -47,17 +47,42 @@ class Context:
     incumbent: Candidate | None = None
 
 
-def _route(layout: Layout, state: OvercookedState, agent: int) -> tuple[frozenset, int | None, bool]:
-    """(cells of the agent's greedy route, its length, whether the partner blocks every route)."""
-    goal = greedy_subtask(layout, state, agent)
+@dataclass(frozen=True)
+class Route:
+    """An agent's greedy route now: its cells (with where it stands), its length (None: no
+    route) and whether the partner blocks every route to the goal."""
+
+    cells: frozenset
+    length: int | None
+    blocked: bool
+
+
+@dataclass(frozen=True)
+class Planned:
+    """What the planners say of a moment, computed once for all its candidates: each player's
+    greedy subtask, route and BFS distances (indexed by player)."""
+
+    goals: tuple[Subtask | None, ...]
+    routes: tuple[Route, ...]
+    reach: tuple[dict, ...]
+
+
+def planned(layout: Layout, state: OvercookedState) -> Planned:
+    goals = tuple(greedy_subtask(layout, state, i) for i in range(len(state.players)))
+    routes = tuple(_route(layout, state, i, goal) for i, goal in enumerate(goals))
+    reach = tuple(distances(layout, p.position) for p in state.players)
+    return Planned(goals, routes, reach)
+
+
+def _route(layout: Layout, state: OvercookedState, agent: int, goal: Subtask | None) -> Route:
     here = frozenset({state.players[agent].position})
     if goal is None:
-        return here, None, False
+        return Route(here, None, False)
     plan = greedy_plan(layout, state, agent, goal)
     if plan is None:
-        return here, None, False
+        return Route(here, None, False)
     blocked = greedy_plan(layout, state, agent, goal, avoid_partner=True) is None
-    return here | frozenset(plan.cells), len(plan.actions), blocked
+    return Route(here | frozenset(plan.cells), len(plan.actions), blocked)
 
 
 def _length(n: float | None) -> float:
@@ -118,15 +143,17 @@ def can_finish_alone(layout: Layout, state: OvercookedState, agent: int) -> bool
     return region_can_finish(layout, flood(layout.floor - others, state.players[agent].position))
 
 
-def moment_features(layout: Layout, state: OvercookedState, robot: int, context: Context) -> list[float]:
+def moment_features(
+    layout: Layout, state: OvercookedState, robot: int, context: Context, seen: Planned
+) -> list[float]:
     """The signals shared by every candidate of a moment."""
     human = 1 - robot
-    goals = (greedy_subtask(layout, state, 0), greedy_subtask(layout, state, 1))
-    mine, theirs = _route(layout, state, robot), _route(layout, state, human)
+    goals = (seen.goals[0], seen.goals[1])
+    mine, theirs = seen.routes[robot], seen.routes[human]
     me, them = state.players[robot], state.players[human]
     found = live_situations(layout, state, robot, goals, context.stalled)
     flags = [float(any(s.kind == k and s.culprit == who for s in found)) for k in LIVE_KINDS for who in (robot, human)]
-    gap = distances(layout, me.position).get(them.position)
+    gap = seen.reach[robot].get(them.position)
     return [
         float(context.listens),
         min(context.stalled / 40.0, 2.0),
@@ -135,12 +162,12 @@ def moment_features(layout: Layout, state: OvercookedState, robot: int, context:
         float(goals[human] is None),
         float(me.held is not None),
         float(them.held is not None),
-        float(me.position in theirs[0]),
-        float(them.position in mine[0]),
-        _length(mine[1]),
-        _length(theirs[1]),
-        float(mine[2]),
-        float(theirs[2]),
+        float(me.position in theirs.cells),
+        float(them.position in mine.cells),
+        _length(mine.length),
+        _length(theirs.length),
+        float(mine.blocked),
+        float(theirs.blocked),
         _length(gap),
         float(context.incumbent is not None),
         state.timestep / 400.0,
@@ -154,22 +181,20 @@ def moment_features(layout: Layout, state: OvercookedState, robot: int, context:
 
 
 def candidate_features(
-    layout: Layout, state: OvercookedState, robot: int, candidate: Candidate, context: Context
+    layout: Layout, state: OvercookedState, robot: int, candidate: Candidate, context: Context, seen: Planned
 ) -> list[float]:
     """The signals of one candidate: its kind, whether it is under way, its cell or subtask."""
     human = 1 - robot
     kind = [float(candidate.kind == k) for k in CANDIDATE_KINDS]
     who = robot if candidate.adapting != "human" else human
-    here = state.players[who].position
     cell_dist: float | None = None
     on_route = 0.0
     openness = 0.0
     blocking = 0.0
     if candidate.cell is not None:
         blocking = float(candidate.cell in _collision_cells(layout))
-        cell_dist = distances(layout, here).get(candidate.cell)
-        other_route = _route(layout, state, 1 - who)[0]
-        on_route = float(candidate.cell in other_route)
+        cell_dist = seen.reach[who].get(candidate.cell)
+        on_route = float(candidate.cell in seen.routes[1 - who].cells)
         openness = len(adjacent_floor(layout, candidate.cell)) / 4.0
     cost = None
     if candidate.subtask is not None and candidate.subtask.target is not None:
@@ -210,17 +235,21 @@ def feature_rows(
     layout: Layout, state: OvercookedState, robot: int, pool: Sequence[Candidate], context: Context
 ) -> np.ndarray:
     """One row per candidate of ``pool``: the moment's signals, then the candidate's."""
-    shared = moment_features(layout, state, robot, context)
-    rows = [shared + candidate_features(layout, state, robot, c, context) for c in pool]
+    seen = planned(layout, state)
+    shared = moment_features(layout, state, robot, context, seen)
+    rows = [shared + candidate_features(layout, state, robot, c, context, seen) for c in pool]
     return np.asarray(rows, np.float32)
 
 
 __all__ = [
     "Context",
+    "Planned",
+    "Route",
     "can_finish_alone",
     "candidate_features",
     "feature_rows",
     "kitchen_features",
     "moment_features",
+    "planned",
     "start_features",
 ]
