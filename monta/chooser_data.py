@@ -25,10 +25,10 @@ from typing import Any
 import numpy as np
 
 from monta.chooser_features import Context, feature_rows
+from monta.strategy_check import play_forward
 from overcooked_pz.layout import load_layout
 from overcooked_pz.plugins import make_policy
-from overcooked_pz.policy import exchange_messages
-from overcooked_pz.rules import initial_state, step
+from overcooked_pz.rules import initial_state
 from overcooked_pz.state import OvercookedState
 
 PARTNERS = ("greedy", "instructable")
@@ -156,11 +156,7 @@ def play_and_record(
     human = make_policy(partner)
     robot.reset(layout, 0, seed)
     human.reset(layout, 1, seed * 1000 + 1)
-    state = initial_state(layout)
-    for _ in range(horizon):
-        actions = [robot.act(state, None), human.act(state, None)]
-        exchange_messages([robot, human])
-        state, _ = step(layout, state, actions, with_events=False)
+    play_forward(layout, initial_state(layout), robot, human, 0, horizon, old_dynamics=False)
     return sink
 
 

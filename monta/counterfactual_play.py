@@ -38,6 +38,7 @@ from overcooked_pz.scenarios.counterfactual import (
     PartnerModel,
     candidates,
     counterfactual_label,
+    preferred_first,
     wait_intent,
 )
 from overcooked_pz.scenarios.live import live_situations
@@ -208,10 +209,8 @@ class CounterfactualPlay:
         human only while the partner seems to listen)."""
         assert self.layout is not None and self.counterfactual is not None and self._chooser is not None
         config = self.counterfactual if self._listens else replace(self.counterfactual, partner=PartnerModel())
-        pool = candidates(self.layout, state, self.index, config)
         incumbent = self._incumbent()
-        if incumbent is not None:
-            pool = [incumbent] + [c for c in pool if c != incumbent]
+        pool = preferred_first(candidates(self.layout, state, self.index, config), incumbent)
         context = Context(self.stalled, self._listens, incumbent)
         return self._chooser.choose(self.layout, state, self.index, pool, context)
 

@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from monta.chooser_data import PARTNERS
 from monta.chooser_features import start_features
 from monta.strategy_check import STRATEGIES, StrategyCheckConfig, StrategyScores, check_strategies
 from overcooked_pz.layout import Layout
@@ -29,7 +30,6 @@ from overcooked_pz.state import OvercookedState
 
 RIDGE = (0.3, 1.0, 3.0, 10.0, 30.0)
 """Ridge strengths tried (leave-one-layout-out regret picks)."""
-PARTNERS = ("greedy", "instructable")
 
 
 @dataclass(frozen=True)

@@ -297,6 +297,14 @@ def candidates(
     return out
 
 
+def preferred_first(pool: Sequence[Candidate], prefer: Candidate | None) -> list[Candidate]:
+    """``pool`` with ``prefer`` (the adaptation under way) first, so ties keep it: the order the
+    simulation and the learned chooser both see."""
+    if prefer is None:
+        return list(pool)
+    return [prefer] + [c for c in pool if c != prefer]
+
+
 # ------------------------------------------------------------------ simulation
 
 
@@ -360,9 +368,7 @@ def counterfactual_label(
     reward than "nothing" must save ``config.margin`` ticks of estimated delivery time. ``only``: simulate these candidates
     instead of :func:`candidates`."""
     config = config or CounterfactualConfig()
-    pool = list(only) if only is not None else candidates(layout, state, robot, config)
-    if prefer is not None:
-        pool = [prefer] + [c for c in pool if c != prefer]
+    pool = preferred_first(list(only) if only is not None else candidates(layout, state, robot, config), prefer)
     outcomes = tuple(simulate(layout, state, robot, c, config, pending, seed) for c in pool)
     best = outcomes[0]
     for o in outcomes[1:]:
@@ -430,6 +436,7 @@ __all__ = [
     "compare_with_planner",
     "counterfactual_label",
     "pocket_cells",
+    "preferred_first",
     "simulate",
     "wait_intent",
 ]
