@@ -356,7 +356,7 @@ def test_sweep_refuses_a_chooser_trained_on_the_same_kitchen_under_another_name(
         "teams": [{"partners": [{"name": "monta", "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(tmp_path)}}}, "greedy"]}],
         "layouts": ["forced_coordination"],
     }
-    with pytest.raises(HeldOutError, match="trained on forced_coordination, which this sweep evaluates"):
+    with pytest.raises(HeldOutError, match=r"trained on random0 \(the kitchen of forced_coordination\), which this sweep evaluates"):
         parse_config(config)
 
 

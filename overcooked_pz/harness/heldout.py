@@ -175,14 +175,15 @@ def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tu
 
 
 def _twins(learned: Sequence[str], evaluated: set[str]) -> list[str]:
-    """Evaluated layouts that are the same kitchen (up to mirroring) as a learned one."""
+    """Each evaluated layout that is the same kitchen (up to mirroring) as a learned one, named
+    as ``LEARNED (the kitchen of EVALUATED)``."""
     keys = {}
     for name in learned:
         try:
             keys[_kitchen_key(name)] = name
         except UserError:  # not a shipped name: nothing to compare
             continue
-    return sorted(n for n in evaluated if _kitchen_key(n) in keys)
+    return sorted(f"{keys[key]} (the kitchen of {n})" for n in evaluated if (key := _kitchen_key(n)) in keys)
 
 
 def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
