@@ -28,7 +28,7 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 
-from monta.chooser_data import PARTNERS, Moment, harvest_moments, load_moments, save_moments
+from monta.chooser_data import PARTNERS, Moment, harvest_moments, load_moments, rule_figures, save_moments
 from monta.chooser_features import Context, feature_rows
 from monta.monitors.classifier import SoftmaxClassifier, fit_softmax
 from monta.strategy_check import StrategyScores
@@ -38,7 +38,6 @@ from overcooked_pz.harness import heldout
 from overcooked_pz.layout import Layout
 from overcooked_pz.progress import Progress
 from overcooked_pz.scenarios.counterfactual import Candidate
-from overcooked_pz.scenarios.metrics import wilson
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.validation import Int, Number, Schema, Str, validate
 
@@ -141,15 +140,8 @@ def pick_rate(moments: Sequence[Moment], pick: Callable[[Moment], int]) -> dict[
     """How a picking rule does on labelled moments: agreement with the simulation's pick (with its
     n and Wilson interval) and the mean reward it gives up over the horizon (regret)."""
     picks = [pick(m) for m in moments]
-    k = sum(p == m.best for p, m in zip(picks, moments))
-    regret = [m.rewards[m.best] - m.rewards[p] for p, m in zip(picks, moments)]
-    n = len(moments)
-    return {
-        "n": n,
-        "agree": k / n if n else 0.0,
-        "interval": wilson(k, n),
-        "regret": float(np.mean(regret)) if n else 0.0,
-    }
+    hits = [p == m.best for p, m in zip(picks, moments)]
+    return rule_figures(hits, [m.rewards[m.best] - m.rewards[p] for p, m in zip(picks, moments)])
 
 
 def baselines(moments: Sequence[Moment], seed: int = 0) -> dict[str, dict[str, Any]]:

@@ -29,6 +29,7 @@ from monta.strategy_check import play_forward
 from overcooked_pz.layout import load_layout
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.rules import initial_state
+from overcooked_pz.scenarios.metrics import wilson
 from overcooked_pz.state import OvercookedState
 
 PARTNERS = ("greedy", "instructable")
@@ -77,6 +78,13 @@ class Moment:
             tuple(data["kinds"]),
             data["key"],
         )
+
+
+def rule_figures(hits: Sequence[bool], regrets: Sequence[float]) -> dict[str, Any]:
+    """How a picking rule did on ``n`` labelled examples: how often it picked a best option (with
+    its Wilson 95% interval) and the mean it gave up against the best (regret)."""
+    n, k = len(hits), sum(bool(h) for h in hits)
+    return {"n": n, "agree": k / n if n else 0.0, "interval": wilson(k, n), "regret": float(np.mean(regrets)) if n else 0.0}
 
 
 def save_moments(moments: Sequence[Moment], path: str | Path) -> None:
@@ -190,4 +198,4 @@ def harvest_moments(
     return out
 
 
-__all__ = ["PARTNERS", "Moment", "harvest_moments", "load_moments", "play_and_record", "save_moments"]
+__all__ = ["PARTNERS", "Moment", "harvest_moments", "load_moments", "play_and_record", "rule_figures", "save_moments"]

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from monta.chooser_data import PARTNERS
+from monta.chooser_data import PARTNERS, rule_figures
 from monta.chooser_features import start_features
 from monta.strategy_check import STRATEGIES, StrategyCheckConfig, StrategyScores, check_strategies
 from overcooked_pz.layout import Layout
@@ -119,29 +119,22 @@ def fit_strategy_model(examples: Sequence[Mapping[str, Any]], ridge: float) -> S
     return StrategyModel(mean, scale, np.asarray(weights), ridge)
 
 
-def _regret(example: Mapping[str, Any], strategy: str) -> float:
-    return max(example["scores"].values()) - example["scores"][strategy]
-
-
-def rule_regret(examples: Sequence[Mapping[str, Any]], pick: Callable[[Mapping[str, Any]], str]) -> dict[str, Any]:
-    """A rule's mean regret (points per game below the best strategy) and how often it picks a
-    best one, over ``examples`` (n)."""
-    picks = [pick(e) for e in examples]
-    regrets = [_regret(e, p) for e, p in zip(examples, picks)]
-    best = sum(r == 0 for r in regrets)
-    return {"n": len(examples), "regret": float(np.mean(regrets)), "picks_a_best": best}
+def rule_regret(examples: Sequence[Mapping[str, Any]], picks: Sequence[str]) -> dict[str, Any]:
+    """How the strategies ``picks`` (one per example) did: how often one was a best strategy (n,
+    Wilson interval) and the mean points per game below the best (regret)."""
+    regrets = [max(e["scores"].values()) - e["scores"][p] for e, p in zip(examples, picks)]
+    return rule_figures([r == 0 for r in regrets], regrets)
 
 
 def leave_one_layout_out(examples: Sequence[Mapping[str, Any]], ridge: float) -> dict[str, Any]:
-    """The model's regret when every layout is predicted by a model fitted without it."""
-    layouts = sorted({e["layout"] for e in examples})
-    picks: dict[int, str] = {}
-    for name in layouts:
+    """The model's figures when every layout is predicted by a model fitted without it."""
+    picks = [""] * len(examples)
+    for name in sorted({e["layout"] for e in examples}):
         model = fit_strategy_model([e for e in examples if e["layout"] != name], ridge)
         for i, e in enumerate(examples):
             if e["layout"] == name:
                 picks[i] = model.pick(np.asarray(e["row"]), e["partner"] == "instructable").best
-    return rule_regret(examples, lambda e: picks[examples.index(e)])
+    return rule_regret(examples, picks)
 
 
 def train_strategy_model(examples: Sequence[Mapping[str, Any]]) -> tuple[StrategyModel | None, dict[str, Any]]:
@@ -150,7 +143,7 @@ def train_strategy_model(examples: Sequence[Mapping[str, Any]]) -> tuple[Strateg
     always playing adaptively is not kept (None: the chooser plays adaptively)."""
     trials = {str(r): leave_one_layout_out(examples, r) for r in RIDGE}
     ridge = min(RIDGE, key=lambda r: (trials[str(r)]["regret"], -r))
-    trivial = {f"always_{n}": rule_regret(examples, lambda e, n=n: n) for n in ("adaptive", "greedy", "stay")}
+    trivial = {f"always_{n}": rule_regret(examples, [n] * len(examples)) for n in ("adaptive", "greedy", "stay")}
     kept = trials[str(ridge)]["regret"] < trivial["always_adaptive"]["regret"]
     summary = {"examples": len(examples), "ridge": ridge, "leave_one_layout_out": trials, "trivial": trivial, "kept": kept}
     return (fit_strategy_model(examples, ridge) if kept else None), summary

@@ -234,7 +234,7 @@ def test_a_strategy_model_no_better_than_always_adaptive_is_not_kept() -> None:
 
 
 def test_rule_regret_counts_the_points_given_up() -> None:
-    assert rule_regret(_strategy_examples()[:2], lambda e: "adaptive")["regret"] == 30.0
+    assert rule_regret(_strategy_examples()[:2], ["adaptive", "adaptive"])["regret"] == 30.0
 
 
 # ------------------------------------------------------------------ playing
