@@ -21,10 +21,12 @@ from functools import cache
 
 import numpy as np
 
+from baselines.greedy import GreedyAgent
 from overcooked_pz.analysis import collision_points, region_can_finish, teaming_fluency
 from overcooked_pz.layout import Layout
 from overcooked_pz.layout.model import adjacent_floor, flood
 from overcooked_pz.planning.bfs import distances
+from overcooked_pz.rules import step
 from overcooked_pz.scenarios.counterfactual import CANDIDATE_KINDS, Candidate
 from overcooked_pz.scenarios.live import DEADLOCK_TICKS, LIVE_KINDS, live_situations
 from overcooked_pz.state import OvercookedState
@@ -143,9 +145,16 @@ def can_finish_alone(layout: Layout, state: OvercookedState, agent: int) -> bool
     return region_can_finish(layout, flood(layout.floor - others, state.players[agent].position))
 
 
-def moment_features(
-    layout: Layout, state: OvercookedState, robot: int, context: Context, seen: Planned
-) -> list[float]:
+def when_heard(layout: Layout, state: OvercookedState, old_dynamics: bool = False) -> OvercookedState:
+    """The state a message sent now takes effect in: messages are delivered after the tick's
+    moves, so a partner asked to wait stops where this tick's greedy moves leave both players."""
+    movers = [GreedyAgent(auto_unstuck=False, old_dynamics=old_dynamics) for _ in state.players]
+    for i, mover in enumerate(movers):
+        mover.reset(layout, i)
+    return step(layout, state, [m.act(state) for m in movers], old_dynamics=old_dynamics)[0]
+
+
+def moment_features(layout: Layout, state: OvercookedState, robot: int, context: Context, seen: Planned) -> list[float]:
     """The signals shared by every candidate of a moment."""
     human = 1 - robot
     goals = (seen.goals[0], seen.goals[1])

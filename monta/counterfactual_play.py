@@ -15,7 +15,10 @@ loop runs without simulating: the chooser scores the candidates the simulation w
 robot plays its pick; its strategy model predicts the strategy check's answer instead of playing
 games forward (dropped when the game shows it wrong, :meth:`CounterfactualPlay._check_prediction`),
 the learned monitor's "adapt" also calls for a decision, and the human is asked to wait only until
-it shows it does not listen (it moves within :data:`LISTEN_TICKS` ticks of a request).
+it shows it does not listen (it moves within :data:`LISTEN_TICKS` ticks of a request). A predicted
+wait for the whole game starts only once the partner would hear it somewhere that leaves the robot
+able to deliver alone (:meth:`CounterfactualPlay._hold_wait`): under a real-time clock the
+prediction lands a tick late, when the partner may already stand in the robot's one corridor.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ from typing import Any
 
 from baselines.joint import task_signature
 from monta.chooser import ChooserDecision, LearnedChooser, check_chooser_spec
-from monta.chooser_features import Context
+from monta.chooser_features import Context, can_finish_alone, when_heard
 from monta.strategy_check import StrategyCheckConfig, check_strategies, wait_message
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
@@ -94,6 +97,7 @@ class CounterfactualPlay:
         self._timestep = 0
         self._listens = True
         self._wait_watch: tuple[int, Any] | None = None
+        self._wait_held: int | None = None
         self.alarm = False
 
     def _strategy_step(self, state: OvercookedState) -> None:
@@ -117,11 +121,32 @@ class CounterfactualPlay:
             if self.adaptive:
                 return
         if self.strategy == "human_wait" and state.timestep - self._wait_sent >= self.strategy_check.horizon:
+            if self._chooser is not None and self._wait_sent < 0 and not self._hold_wait(state):
+                return
             self._wait_sent = state.timestep
             message = wait_message(self.index, self.strategy_check.horizon, state.timestep)
             self.send(message.text, kind="instruction", timestep=state.timestep, **message.intent)
             if self._chooser is not None:
                 self._wait_watch = (state.timestep, None)
+
+    def _hold_wait(self, state: OvercookedState) -> bool:
+        """Whether a predicted ``human_wait`` may start now: the partner, frozen where it will
+        hear the request (:func:`~monta.chooser_features.when_heard`), must leave the robot able
+        to deliver alone. Until then the robot plays adaptively; after :data:`STRATEGY_STALL`
+        ticks of holding, the prediction is dropped."""
+        assert self.layout is not None
+        if can_finish_alone(self.layout, when_heard(self.layout, state, self.old_dynamics), self.index):
+            if self._wait_held is not None:  # adaptive play stops here
+                self._plan, self._pending, self._pending_candidate = None, None, None
+            self._wait_held = None
+            return True
+        if self._wait_held is None:
+            self._wait_held = state.timestep
+            self.stats.count("strategy_wait_held")
+        elif state.timestep - self._wait_held >= STRATEGY_STALL:
+            self._wait_held, self.strategy = None, "adaptive"
+            self.stats.count("strategy_wait_dropped")
+        return False
 
     def _check_prediction(self, state: OvercookedState) -> None:
         """A predicted (not played-forward) strategy is dropped when the game shows it wrong: a
@@ -142,8 +167,9 @@ class CounterfactualPlay:
 
     @property
     def adaptive(self) -> bool:
-        """Whether the robot plays adaptively now (the check chose it, is still running, or is off)."""
-        return self.strategy in (None, "adaptive")
+        """Whether the robot plays adaptively now (the check chose it, is still running, or is off,
+        or a predicted wait is held back, :meth:`_hold_wait`)."""
+        return self.strategy in (None, "adaptive") or self._wait_held is not None
 
     def _check_strategies(self, state: OvercookedState) -> Any:
         assert self.layout is not None and self.counterfactual is not None and self.strategy_check is not None
@@ -325,7 +351,9 @@ def counterfactual_config(spec: Any, oracle_monitor: bool, old_dynamics: bool) -
     return CounterfactualConfig.parse(spec, "monta.counterfactual")
 
 
-def chooser_config(chooser: Any, counterfactual: Any, strategy_check: Any, old_dynamics: bool) -> CounterfactualConfig | None:
+def chooser_config(
+    chooser: Any, counterfactual: Any, strategy_check: Any, old_dynamics: bool
+) -> CounterfactualConfig | None:
     """With a learned chooser (``{kind: learned, path: DIR}``, loaded or built when the episode
     starts): the candidate list's settings (the simulation's own, :data:`LIVE_HORIZON` for a wait,
     the human candidates while the partner listens); it replaces the simulation, so neither it nor

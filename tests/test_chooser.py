@@ -13,7 +13,8 @@ import pytest
 from monta.agent import MonTA
 from monta.chooser import ChooserDecision, LearnedChooser, baselines, make_chooser, pick_rate, train_chooser
 from monta.chooser_data import Moment, load_moments, play_and_record, save_moments
-from monta.chooser_features import Context, can_finish_alone, feature_rows, start_features
+from monta.chooser_features import Context, can_finish_alone, feature_rows, start_features, when_heard
+from monta.counterfactual_play import STRATEGY_STALL
 from monta.strategy_check import STRATEGIES, StrategyScores
 from monta.strategy_model import StrategyModel, fit_strategy_model, rule_regret, train_strategy_model
 from overcooked_pz.errors import UserError
@@ -180,7 +181,9 @@ def test_chooser_folder_without_a_model_is_one_line(tmp_path: Path) -> None:
 
 
 def test_chooser_build_with_an_unknown_field_is_refused(tmp_path: Path) -> None:
-    with pytest.raises(UserError, match=r"^monta\.chooser\.build\.epochs: unknown field \(known: layouts, exclude, val,"):
+    with pytest.raises(
+        UserError, match=r"^monta\.chooser\.build\.epochs: unknown field \(known: layouts, exclude, val,"
+    ):
         make_chooser({"kind": "learned", "path": str(tmp_path), "build": {"epochs": 3}})
 
 
@@ -270,6 +273,57 @@ def test_a_predicted_strategy_gives_way_to_adaptive_play_after_a_stall() -> None
     assert (robot.stats.counters.get("strategy_stay"), robot.strategy) == (1, "adaptive")
 
 
+def _waiting_robot() -> MonTA:
+    """MonTA whose strategy model predicts asking the human to wait, everywhere."""
+    fitted = fit_strategy_model(_strategy_examples(), ridge=1.0)
+    weights = np.zeros_like(fitted.weights)
+    weights[STRATEGIES.index("human_wait"), -1] = 50.0
+    return MonTA("never", chooser=Prefers("nothing", replace(fitted, weights=weights)))
+
+
+def _first_requests(robot: MonTA, layout: Any, ticks: int) -> list[tuple[int, str]]:
+    """(tick, text) of each instruction the robot sends an instructable partner in ``ticks`` ticks."""
+    partner = make_policy("instructable")
+    robot.reset(layout, 0, 0)
+    partner.reset(layout, 1, 1)
+    state, sent = initial_state(layout), []
+    for t in range(ticks):
+        actions = [robot.act(state, None), partner.act(state, None)]
+        sent += [(t, m.text) for _, m in exchange_messages([robot, partner]) if m.kind == "instruction"]
+        state, _ = step(layout, state, actions, with_events=False)
+    return sent
+
+
+# the human (2) steps up to fetch an onion onto the one cell by the onion crate: frozen there, it
+# would shut the robot (1) off from every onion
+CRATE = layout_from_yaml_dict({"name": "chooser_crate", "grid": "XXXXXXXX\nXO    1X\nXX2XPDSX\nXXXXXXXX"})
+
+
+def test_the_partner_is_heard_where_this_ticks_moves_leave_it() -> None:
+    assert when_heard(CRATE, initial_state(CRATE)).players[1].position == (2, 1)
+
+
+def test_a_predicted_wait_is_held_while_the_partner_would_wait_in_the_robots_way() -> None:
+    robot = _waiting_robot()
+    _first_requests(robot, CRATE, 1)
+    assert (robot.stats.counters.get("strategy_wait_held"), robot.adaptive) == (1, True)
+
+
+def test_a_predicted_wait_is_sent_at_once_where_the_partner_blocks_nothing() -> None:
+    robot = _waiting_robot()
+    assert _first_requests(robot, load_layout("cramped_room"), 1) == [(0, "Could you wait where you are for a moment?")]
+
+
+def test_a_held_wait_is_dropped_after_a_stall() -> None:
+    robot = _waiting_robot()
+    robot.reset(CRATE, 0, 0)
+    state = initial_state(CRATE)
+    heard = state.with_players((state.players[0], replace(state.players[1], position=(2, 1))))
+    for t in range(STRATEGY_STALL + 2):  # the partner stays on the crate's cell: the wait never goes
+        robot.act(replace(heard, timestep=t), None)
+    assert (robot.stats.counters.get("strategy_wait_dropped"), robot.strategy) == (1, "adaptive")
+
+
 def test_chooser_replaces_the_simulation_so_counterfactual_is_refused() -> None:
     with pytest.raises(UserError, match="the learned chooser replaces the simulation; leave counterfactual out"):
         MonTA("never", chooser=Prefers("nothing"), counterfactual={"horizon": 40})
@@ -287,7 +341,17 @@ def test_sweep_refuses_a_chooser_trained_on_an_evaluated_layout(tmp_path: Path) 
     chooser = train_chooser(_toy_moments(["monta_19", "monta_05"]), ["monta_05"], hidden=(0,))
     chooser.save(tmp_path)
     config = {
-        "teams": [{"partners": [{"name": "monta", "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(tmp_path)}}}, "greedy"]}],
+        "teams": [
+            {
+                "partners": [
+                    {
+                        "name": "monta",
+                        "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(tmp_path)}},
+                    },
+                    "greedy",
+                ]
+            }
+        ],
         "layouts": ["monta_19"],
     }
     with pytest.raises(HeldOutError, match=r"params\.chooser\.path: trained on monta_19, which this sweep evaluates"):
@@ -353,10 +417,22 @@ def test_sweep_refuses_a_chooser_trained_on_the_same_kitchen_under_another_name(
     chooser = train_chooser(_toy_moments(["random0", "monta_05"]), ["monta_05"], hidden=(0,))
     chooser.save(tmp_path)
     config = {
-        "teams": [{"partners": [{"name": "monta", "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(tmp_path)}}}, "greedy"]}],
+        "teams": [
+            {
+                "partners": [
+                    {
+                        "name": "monta",
+                        "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(tmp_path)}},
+                    },
+                    "greedy",
+                ]
+            }
+        ],
         "layouts": ["forced_coordination"],
     }
-    with pytest.raises(HeldOutError, match=r"trained on random0 \(the kitchen of forced_coordination\), which this sweep evaluates"):
+    with pytest.raises(
+        HeldOutError, match=r"trained on random0 \(the kitchen of forced_coordination\), which this sweep evaluates"
+    ):
         parse_config(config)
 
 
@@ -367,7 +443,9 @@ def test_a_generated_layout_file_is_a_learning_layout(tmp_path: Path) -> None:
 
 
 def test_an_unknown_learning_layout_is_one_line() -> None:
-    with pytest.raises(UserError, match=r"build\.layouts: unknown layout 'no_such_kitchen' \(a shipped name or a layout file\)"):
+    with pytest.raises(
+        UserError, match=r"build\.layouts: unknown layout 'no_such_kitchen' \(a shipped name or a layout file\)"
+    ):
         learning_layouts(["no_such_kitchen"], PAPER_HELD_OUT, "build")
 
 
