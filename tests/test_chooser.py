@@ -442,9 +442,25 @@ def test_a_generated_layout_file_is_a_learning_layout(tmp_path: Path) -> None:
     assert learning_layouts([str(path)], PAPER_HELD_OUT, "build") == [str(path)]
 
 
+def test_a_folder_of_layout_files_is_each_of_its_kitchens(tmp_path: Path) -> None:
+    grid = "grid: |\n  XSXXXPX\n  X  XX X\n  X1 X 2X\n  XX   OX\n  XXXXDXX\n"
+    for name in ("b", "a"):
+        (tmp_path / f"{name}.yaml").write_text(f"name: {name}\n{grid}")
+    assert learning_layouts([str(tmp_path)], PAPER_HELD_OUT, "build") == [
+        str(tmp_path / "a.yaml"),
+        str(tmp_path / "b.yaml"),
+    ]
+
+
+def test_a_folder_without_layout_files_is_one_line(tmp_path: Path) -> None:
+    with pytest.raises(UserError, match=r"^build\.layouts: folder '.*' holds no layout files \(\*\.yaml\)$"):
+        learning_layouts([str(tmp_path)], PAPER_HELD_OUT, "build")
+
+
 def test_an_unknown_learning_layout_is_one_line() -> None:
     with pytest.raises(
-        UserError, match=r"build\.layouts: unknown layout 'no_such_kitchen' \(a shipped name or a layout file\)"
+        UserError,
+        match=r"build\.layouts: unknown layout 'no_such_kitchen' \(a shipped name, a layout file or a folder of them\)",
     ):
         learning_layouts(["no_such_kitchen"], PAPER_HELD_OUT, "build")
 

@@ -28,7 +28,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--out", required=True, metavar="DIR", help="where the chooser and its moments go")
     parser.add_argument(
-        "--layouts", nargs="+", default=None, help="learning layouts (default: the benchmark and classic ones)"
+        "--layouts",
+        nargs="+",
+        default=None,
+        help="learning layouts: names, layout files or folders of them (default: the benchmark and classic ones)",
     )
     parser.add_argument(
         "--exclude",
@@ -76,6 +79,8 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(summary, indent=1))
     else:
         learned = len(chooser.train_layouts) + len(chooser.val_layouts)
-        print(f"saved the chooser to {args.out} (learned from {learned} layouts; never from {', '.join(build.exclude)})")
+        print(
+            f"saved the chooser to {args.out} (learned from {learned} layouts; never from {', '.join(build.exclude)})"
+        )
         print("\n".join(summary_lines(summary)))
     return 0

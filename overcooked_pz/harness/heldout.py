@@ -113,20 +113,21 @@ PAPER_HELD_OUT = ("monta_07", "monta_19", "monta_27")
 
 
 def learning_layouts(layouts: Sequence[str] | None, exclude: Sequence[str], where: str) -> list[str]:
-    """The layouts a module learns from: ``layouts`` (shipped names or layout files, such as
-    ``overcooked-pz layouts generate`` writes; default the 22 benchmark and 5 classic kitchens)
-    minus ``exclude``; an unknown name is refused, and so is a kitchen that is an excluded one."""
+    """The layouts a module learns from: ``layouts`` (shipped names, layout files such as
+    ``overcooked-pz layouts generate`` writes, or folders of them; default the 22 benchmark and 5
+    classic kitchens) minus ``exclude``; an unknown name is refused, and so is a kitchen that is
+    an excluded one."""
     from overcooked_pz.analysis import benchmark_layout_names
     from overcooked_pz.layout import layout_names
     from overcooked_pz.layout.files import CLASSIC_LAYOUTS
 
     known = set(layout_names())
+    groups: dict[str, list[str]] = {}
     for key, group in (("layouts", layouts or ()), ("exclude", exclude)):
         if isinstance(group, str) or not isinstance(group, Sequence):
             raise UserError(f"{where}.{key}: expected a list of layout names, got {group!r}")
-        for name in group:
-            if name not in known and not Path(name).is_file():
-                raise UserError(f"{where}.{key}: unknown layout {name!r} (a shipped name or a layout file)")
+        groups[key] = [n for name in group for n in _layout_entry(name, known, f"{where}.{key}")]
+    layouts, exclude = groups["layouts"] or None, groups["exclude"]
     names = list(layouts) if layouts else [*benchmark_layout_names(), *CLASSIC_LAYOUTS]
     picked = [n for n in names if n not in set(exclude)]
     kept = {_kitchen_key(n): n for n in exclude}
@@ -135,6 +136,19 @@ def learning_layouts(layouts: Sequence[str] | None, exclude: Sequence[str], wher
         if twin is not None:
             raise UserError(f"{where}.layouts: {name} is the same kitchen as the excluded {twin} (up to mirroring)")
     return picked
+
+
+def _layout_entry(name: Any, known: set[str], where: str) -> list[str]:
+    """One entry of a learning-layout list: a shipped name, a layout file, or a folder (each of
+    its ``*.yaml`` files, sorted)."""
+    if name in known or Path(name).is_file():
+        return [name]
+    if Path(name).is_dir():
+        files = sorted(str(f) for f in Path(name).glob("*.yaml"))
+        if not files:
+            raise UserError(f"{where}: folder {name!r} holds no layout files (*.yaml)")
+        return files
+    raise UserError(f"{where}: unknown layout {name!r} (a shipped name, a layout file or a folder of them)")
 
 
 def _kitchen_key(name: str) -> frozenset[tuple[str, ...]]:
