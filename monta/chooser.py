@@ -162,10 +162,13 @@ def train_chooser(
     hidden: Sequence[int] = HIDDEN,
     seed: int = 0,
     refit: bool = True,
+    on_fit: Callable[[str], None] | None = None,
 ) -> LearnedChooser:
     """Fit on the moments of the layouts not in ``val_layouts``, pick the hidden size on the val
     layouts, then (``refit``) refit on all of them. Both are recorded as learned from: val picks
-    the size even without the refit."""
+    the size even without the refit. ``on_fit`` hears a line before each fit (minutes on tens of
+    thousands of moments)."""
+    say = on_fit or (lambda line: None)
     val_set = set(val_layouts)
     train = [m for m in moments if m.layout not in val_set]
     val = [m for m in moments if m.layout in val_set]
@@ -176,10 +179,12 @@ def train_chooser(
     x, truth = _split(train)
     trials = {}
     for size in hidden:
+        say(f"fitting the chooser: hidden layer {size}, {len(train)} moments (val picks the size)")
         model = fit_softmax(x, truth, hidden=size, seed=seed, classes=CLASSES)
         chooser = LearnedChooser(model, (), (), {})
         trials[size] = pick_rate(val, lambda m, c=chooser: int(np.argmax(c.scores(m.rows))))
     size = min(trials, key=lambda h: (trials[h]["regret"], -trials[h]["agree"], h))
+    say(f"fitting the chooser: hidden layer {size}, {len(moments) if refit else len(train)} moments")
     if refit:
         x_all, truth_all = _split(moments)
         model = fit_softmax(x_all, truth_all, hidden=size, seed=seed, classes=CLASSES)
@@ -216,6 +221,7 @@ def build_chooser(
     on_game: Callable[[str, int], None] | None = None,
     on_skip: Callable[[int], None] | None = None,
     on_layout: Callable[[str], None] | None = None,
+    on_fit: Callable[[str], None] | None = None,
 ) -> LearnedChooser:
     """Harvest, fit and save a chooser in ``out`` (see :mod:`overcooked_pz.cli.train_chooser`).
     Round 0 is MonTA-oracle's play; each further round is played by the chooser fitted so far
@@ -240,8 +246,8 @@ def build_chooser(
         seen = {m.key for m in moments}
         moments += [m for m in got if m.key not in seen]
         if k < rounds:
-            student = train_chooser(moments, val_layouts, refit=False)
-    chooser = train_chooser(moments, val_layouts)
+            student = train_chooser(moments, val_layouts, refit=False, on_fit=on_fit)
+    chooser = train_chooser(moments, val_layouts, on_fit=on_fit)
     examples = strategy_examples(lambda: player("never", chooser=chooser), layouts, on_layout=on_layout)
     strategy, figures = train_strategy_model(examples)
     chooser = dataclasses.replace(chooser, strategy=strategy, summary={**chooser.summary, "strategy": figures})
@@ -305,6 +311,7 @@ def train_with_progress(player: type, out: str | Path, build: ChooserBuild, wher
             on_game=lambda name, n: bar.update(1),
             on_skip=bar.update,
             on_layout=lambda name: bar.update(1),
+            on_fit=bar.write,
         )
     finally:
         bar.close()

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from monta.agent import MonTA
-from monta.chooser import ChooserDecision, LearnedChooser, baselines, make_chooser, pick_rate, train_chooser
+from monta.chooser import HIDDEN, ChooserDecision, LearnedChooser, baselines, make_chooser, pick_rate, train_chooser
 from monta.chooser_data import Moment, load_moments, play_and_record, save_moments
 from monta.chooser_features import Context, can_finish_alone, feature_rows, start_features, when_heard
 from monta.counterfactual_play import STRATEGY_STALL
@@ -401,6 +401,14 @@ def test_train_chooser_rerun_reuses_its_games(trained: Path) -> None:
     stamp = (trained / "moments_round0.jsonl").stat().st_mtime_ns
     main(["train-chooser", "--out", str(trained), *TINY])
     assert (trained / "moments_round0.jsonl").stat().st_mtime_ns == stamp
+
+
+def test_train_chooser_says_before_each_fit(trained: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from overcooked_pz.cli import main
+
+    main(["train-chooser", "--out", str(trained), *TINY])  # the games are read back: only the fits run
+    fits = [line for line in capsys.readouterr().err.splitlines() if line.startswith("fitting the chooser")]
+    assert len(fits) == len(HIDDEN) + 1
 
 
 def test_train_chooser_records_what_it_learned_from(trained: Path) -> None:
