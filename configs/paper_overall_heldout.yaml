@@ -27,9 +27,11 @@
 #   overcooked-pz train-chooser --out runs/choosers/heldout_7_19_27
 # ); MonTA-chooser-gen: the same, its chooser also trained on the 30 generated kitchens of
 # configs/generated_kitchens (a second measurement, made after the first); chooser-no-monitor and
-# chooser-gen-no-monitor: the choosers with no monitor (an ablation).
-# Size: 18 teams x 3 layouts x 10 seeds x 2 clocks = 1080 episodes, 420 of them with models (20-80 s
-# each on 2 idle CPU cores, about 90 minutes with --workers 2, plus about 20 minutes to train the two
+# chooser-gen-no-monitor: the choosers with no monitor (an ablation); MonTA-chooser-gen90: the MiniLM
+# monitor with the chooser of configs/paper_fluency_chooser_gen90.yaml, learned only on the 90
+# generated kitchens (no benchmark kitchen at all; about 25 minutes to train on first use).
+# Size: 20 teams x 3 layouts x 10 seeds x 2 clocks = 1200 episodes, 540 of them with models (5-80 s
+# each on 2 idle CPU cores, about 100 minutes with --workers 2, plus about 45 minutes to train the three
 # choosers); the greedy, trivial and chooser-only teams take 0.1-1 s an episode, the oracle teams 2-7 s.
 # configs/paper_overall_heldout_n3.yaml is the first three seeds of its GA+GA, MonTA-oracle, MonTA
 # and SAA teams (same output and episode keys: running it first, then this file, runs nothing twice).
@@ -143,6 +145,30 @@ teams:
   - name: MonTA-chooser-gen+IG
     partners:
       - {name: monta, params: *monta_chooser_gen}
+      - {name: instructable}
+  - name: MonTA-chooser-gen90+GA
+    partners:
+      - name: monta
+        params: &monta_chooser_gen90
+          monitor: *minilm
+          chooser:
+            kind: learned
+            path: runs/choosers/gen90
+            build:
+              layouts: [configs/generated_kitchens]
+              exclude: [monta_01, monta_02, monta_05, monta_06, monta_07, monta_08, monta_10, monta_11, monta_14,
+                monta_15, monta_16, monta_17, monta_18, monta_19, monta_20, monta_21, monta_22, monta_23, monta_24,
+                monta_25, monta_26, monta_27, cramped_room, asymmetric_advantages, coordination_ring,
+                forced_coordination, counter_circuit_o_1order]
+              val: [configs/generated_kitchens/gen7x5_003.yaml, configs/generated_kitchens/gen7x5_009.yaml,
+                configs/generated_kitchens/gen8x6_004.yaml, configs/generated_kitchens/gen8x6_011.yaml,
+                configs/generated_kitchens/gen8x6_015.yaml, configs/generated_kitchens/gen9x5_003.yaml,
+                configs/generated_kitchens/gen9x7_004.yaml, configs/generated_kitchens/gen6x6_005.yaml,
+                configs/generated_kitchens/gen7x7_006.yaml]
+      - {name: greedy}
+  - name: MonTA-chooser-gen90+IG
+    partners:
+      - {name: monta, params: *monta_chooser_gen90}
       - {name: instructable}
   - name: MonTA+GA
     partners:
