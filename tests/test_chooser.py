@@ -27,6 +27,8 @@ from overcooked_pz.policy import exchange_messages
 from overcooked_pz.rules import initial_state, step
 from overcooked_pz.scenarios.counterfactual import CANDIDATE_KINDS, CounterfactualConfig, candidates
 
+ROOT = Path(__file__).resolve().parents[1]
+
 # a one-wide row: the robot (1) at (3, 1) stands between the human (2) and the pot, dish and serving
 ROW = layout_from_yaml_dict({"name": "chooser_row", "grid": "XXXPXXX\nXO2 1DX\nXXXXSXX"})
 LISTENING = CounterfactualConfig.parse({"partner": "instructable"})
@@ -458,6 +460,14 @@ def test_a_folder_of_layout_files_is_each_of_its_kitchens(tmp_path: Path) -> Non
         str(tmp_path / "a.yaml"),
         str(tmp_path / "b.yaml"),
     ]
+
+
+def test_no_shipped_generated_kitchen_is_a_benchmark_or_classic_kitchen() -> None:
+    from overcooked_pz.analysis import benchmark_layout_names
+    from overcooked_pz.layout.files import CLASSIC_LAYOUTS
+
+    every = [*benchmark_layout_names(), *CLASSIC_LAYOUTS]
+    assert len(learning_layouts([str(ROOT / "configs" / "generated_kitchens")], every, "build")) == 90
 
 
 def test_a_folder_without_layout_files_is_one_line(tmp_path: Path) -> None:
