@@ -339,23 +339,16 @@ def test_a_chooser_build_learns_from_no_evaluated_kitchen_by_default() -> None:
     assert sorted(set(names) & set(PAPER_HELD_OUT)) == []
 
 
+def _chooser_sweep(path: Path, layout: str) -> dict[str, Any]:
+    """A sweep of the chooser saved at ``path`` with a greedy partner on ``layout``."""
+    monta = {"name": "monta", "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(path)}}}
+    return {"teams": [{"partners": [monta, "greedy"]}], "layouts": [layout]}
+
+
 def test_sweep_refuses_a_chooser_trained_on_an_evaluated_layout(tmp_path: Path) -> None:
     chooser = train_chooser(_toy_moments(["monta_19", "monta_05"]), ["monta_05"], hidden=(0,))
     chooser.save(tmp_path)
-    config = {
-        "teams": [
-            {
-                "partners": [
-                    {
-                        "name": "monta",
-                        "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(tmp_path)}},
-                    },
-                    "greedy",
-                ]
-            }
-        ],
-        "layouts": ["monta_19"],
-    }
+    config = _chooser_sweep(tmp_path, "monta_19")
     with pytest.raises(HeldOutError, match=r"params\.chooser\.path: trained on monta_19, which this sweep evaluates"):
         parse_config(config)
 
@@ -426,20 +419,7 @@ def test_a_kitchen_identical_to_an_excluded_one_is_not_learned_from() -> None:
 def test_sweep_refuses_a_chooser_trained_on_the_same_kitchen_under_another_name(tmp_path: Path) -> None:
     chooser = train_chooser(_toy_moments(["random0", "monta_05"]), ["monta_05"], hidden=(0,))
     chooser.save(tmp_path)
-    config = {
-        "teams": [
-            {
-                "partners": [
-                    {
-                        "name": "monta",
-                        "params": {"monitor": "never", "chooser": {"kind": "learned", "path": str(tmp_path)}},
-                    },
-                    "greedy",
-                ]
-            }
-        ],
-        "layouts": ["forced_coordination"],
-    }
+    config = _chooser_sweep(tmp_path, "forced_coordination")
     with pytest.raises(
         HeldOutError, match=r"trained on random0 \(the kitchen of forced_coordination\), which this sweep evaluates"
     ):
