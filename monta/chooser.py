@@ -28,7 +28,7 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 
-from monta.chooser_data import PARTNERS, Moment, harvest_moments, load_moments, rule_figures, save_moments
+from monta.chooser_data import PARTNERS, Moment, harvest_moments, load_moments, rule_figures, save_moments, write_whole
 from monta.chooser_features import Context, feature_rows
 from monta.monitors.classifier import SoftmaxClassifier, fit_softmax
 from monta.strategy_check import StrategyScores
@@ -103,9 +103,7 @@ class LearnedChooser:
             "strategy": None if self.strategy is None else self.strategy.to_dict(),
         }
         path = folder / METADATA
-        tmp = path.with_suffix(".tmp")
-        tmp.write_text(json.dumps(data, indent=1))
-        tmp.replace(path)
+        write_whole(path, json.dumps(data, indent=1))
         return path
 
     @classmethod
@@ -260,7 +258,7 @@ def build_chooser(
 
 class ChooserBuild(Schema):
     """How a chooser is trained: ``train-chooser``'s options and a config's ``chooser.build``
-    (``layouts``: shipped names or layout files, default the benchmark and classic kitchens;
+    (``layouts``: shipped names, layout files or folders of them, default the benchmark and classic kitchens;
     ``exclude``: never learned from, default the evaluated monta_07/19/27; ``val``: learning
     layouts that pick the network size; games per layout and partner; extra rounds; the share
     of random picks while harvesting)."""

@@ -50,7 +50,6 @@ class Moment:
     kinds: tuple[str, ...]
     key: str
 
-
     def to_dict(self) -> dict[str, Any]:
         return {
             "layout": self.layout,
@@ -84,15 +83,25 @@ def rule_figures(hits: Sequence[bool], regrets: Sequence[float]) -> dict[str, An
     """How a picking rule did on ``n`` labelled examples: how often it picked a best option (with
     its Wilson 95% interval) and the mean it gave up against the best (regret)."""
     n, k = len(hits), sum(bool(h) for h in hits)
-    return {"n": n, "agree": k / n if n else 0.0, "interval": wilson(k, n), "regret": float(np.mean(regrets)) if n else 0.0}
+    return {
+        "n": n,
+        "agree": k / n if n else 0.0,
+        "interval": wilson(k, n),
+        "regret": float(np.mean(regrets)) if n else 0.0,
+    }
+
+
+def write_whole(path: str | Path, text: str) -> None:
+    """Write ``text`` through a temporary file and a rename, so a crash leaves no half file."""
+    path = Path(path)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
 
 
 def save_moments(moments: Sequence[Moment], path: str | Path) -> None:
-    """Write moments as JSON lines (through a temporary file, so a crash leaves no half file)."""
-    path = Path(path)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text("".join(json.dumps(m.to_dict()) + "\n" for m in moments))
-    tmp.replace(path)
+    """Write moments as JSON lines (:func:`write_whole`)."""
+    write_whole(path, "".join(json.dumps(m.to_dict()) + "\n" for m in moments))
 
 
 def load_moments(path: str | Path) -> list[Moment]:
@@ -198,4 +207,13 @@ def harvest_moments(
     return out
 
 
-__all__ = ["PARTNERS", "Moment", "harvest_moments", "load_moments", "play_and_record", "rule_figures", "save_moments"]
+__all__ = [
+    "PARTNERS",
+    "Moment",
+    "harvest_moments",
+    "load_moments",
+    "play_and_record",
+    "rule_figures",
+    "save_moments",
+    "write_whole",
+]

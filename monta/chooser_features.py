@@ -261,4 +261,5 @@ __all__ = [
     "moment_features",
     "planned",
     "start_features",
+    "when_heard",
 ]

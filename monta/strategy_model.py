@@ -133,7 +133,7 @@ def leave_one_layout_out(examples: Sequence[Mapping[str, Any]], ridge: float) ->
         model = fit_strategy_model([e for e in examples if e["layout"] != name], ridge)
         for i, e in enumerate(examples):
             if e["layout"] == name:
-                picks[i] = model.pick(np.asarray(e["row"]), e["partner"] == "instructable").best
+                picks[i] = model.pick(np.asarray(e["row"]), PartnerModel(e["partner"]).follows_instructions).best
     return rule_regret(examples, picks)
 
 
@@ -145,7 +145,13 @@ def train_strategy_model(examples: Sequence[Mapping[str, Any]]) -> tuple[Strateg
     ridge = min(RIDGE, key=lambda r: (trials[str(r)]["regret"], -r))
     trivial = {f"always_{n}": rule_regret(examples, [n] * len(examples)) for n in ("adaptive", "greedy", "stay")}
     kept = trials[str(ridge)]["regret"] < trivial["always_adaptive"]["regret"]
-    summary = {"examples": len(examples), "ridge": ridge, "leave_one_layout_out": trials, "trivial": trivial, "kept": kept}
+    summary = {
+        "examples": len(examples),
+        "ridge": ridge,
+        "leave_one_layout_out": trials,
+        "trivial": trivial,
+        "kept": kept,
+    }
     return (fit_strategy_model(examples, ridge) if kept else None), summary
 
 
