@@ -406,6 +406,15 @@ def test_train_chooser_says_before_each_fit(trained: Path, capsys: pytest.Captur
     assert len(fits) == len(HIDDEN) + 1
 
 
+def test_train_chooser_shows_the_strategy_model_beside_the_trivial_rules(trained: Path) -> None:
+    from overcooked_pz.cli.train_chooser import summary_lines
+
+    lines = summary_lines(json.loads((trained / "chooser.json").read_text())["summary"])
+    header = next(i for i, line in enumerate(lines) if line.startswith("strategy model"))
+    names = [line.split()[0] for line in lines[header + 1 :]]
+    assert names == ["model", "always_adaptive", "always_greedy", "always_stay"]
+
+
 def test_train_chooser_records_what_it_learned_from(trained: Path) -> None:
     chooser = LearnedChooser.load(trained)
     assert (chooser.train_layouts, chooser.val_layouts) == (("monta_05",), ("cramped_room",))

@@ -59,10 +59,22 @@ def summary_lines(summary: dict[str, Any]) -> list[str]:
         "val (picks the simulation's best candidate; regret = reward given up over the horizon):",
     ]
     rows = {"chooser": val, **summary["val_baselines"]}
-    for name, r in rows.items():
-        lo, hi = r["interval"] or (0.0, 0.0)
-        lines.append(f"  {name:<13} {r['agree']:.1%} [{lo:.1%}, {hi:.1%}] of n={r['n']}, regret {r['regret']:.2f}")
+    lines += [_figure_line(name, r) for name, r in rows.items()]
+    strategy = summary.get("strategy")
+    if strategy:
+        verdict = "kept" if strategy["kept"] else "not kept: no better than always adaptive"
+        lines.append(
+            f"strategy model, each kitchen predicted by a model fitted without it (regret = points a game; {verdict}):"
+        )
+        rules = {"model": strategy["leave_one_layout_out"][str(strategy["ridge"])], **strategy["trivial"]}
+        lines += [_figure_line(name, r) for name, r in rules.items()]
     return lines
+
+
+def _figure_line(name: str, r: dict[str, Any]) -> str:
+    """A rule's agreement with the best pick (interval, n) and its regret, on one line."""
+    lo, hi = r["interval"] or (0.0, 0.0)
+    return f"  {name:<15} {r['agree']:.1%} [{lo:.1%}, {hi:.1%}] of n={r['n']}, regret {r['regret']:.2f}"
 
 
 def run(args: argparse.Namespace) -> int:
