@@ -17,8 +17,8 @@ player ever waits on the other by accident. Each tick it
 
 With ``check_horizon`` (default 400, 0 = off), before the first move both seats play the whole
 team forward through the rules, :func:`~overcooked_pz.rules.step`, for that many ticks: the joint
-plan and the trivial teams (both greedy; one standing still while the other works greedily, each
-way round), the greedy seats seeded as the runner seeds players. The team then plays the
+plan and the trivial teams (both greedy; one standing still, or parked out of the other's work
+routes, while the other works greedily, each way round), the greedy seats seeded as the runner seeds players. The team then plays the
 strategy that scored most (ties keep the joint plan), so the ceiling is never below a trivial
 team on the same seed over the checked horizon.
 
@@ -38,7 +38,7 @@ from functools import lru_cache
 from typing import Any
 
 from baselines.greedy import GreedyAgent, waiting_cells
-from baselines.simple import StayAgent
+from baselines.simple import ParkAgent, StayAgent
 from overcooked_pz.constants import ACTION_INTERACT, ACTION_STAY, DIRECTION_ACTION, DIRECTIONS, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import distances
@@ -54,6 +54,7 @@ from overcooked_pz.tasks import (
     greedy_choices,
     interact_cost,
     region,
+    stand_cells,
     subtasks_conflict,
     valid_subtasks,
 )
@@ -93,11 +94,6 @@ def task_signature(state: OvercookedState) -> tuple[Any, ...]:
     return held, tuple(objects)
 
 
-def stand_cells(layout: Layout, target: Pos, reach: frozenset[Pos]) -> list[Pos]:
-    """Floor cells next to ``target`` that the player can reach (where it stands to interact)."""
-    return [c for dx, dy in DIRECTIONS if (c := (target[0] + dx, target[1] + dy)) in reach]
-
-
 def parking_cells(layout: Layout, position: Pos) -> list[Pos]:
     """The player's own cell, then the nearest quiet cells of its region; in corridors with no
     quiet cell, the nearest cells of any kind (a dead end or a bend out of the partner's way)."""
@@ -134,7 +130,7 @@ def _goal_options(layout: Layout, state: OvercookedState, agent: int, subtask: S
     position = state.players[agent].position
     if subtask is None or subtask.target is None:
         return parking_cells(layout, position)
-    return stand_cells(layout, subtask.target, region(layout, position))
+    return list(stand_cells(layout, subtask.target, region(layout, position)))
 
 
 def plan_pair(
@@ -277,6 +273,8 @@ STRATEGIES: tuple[tuple[str, str], ...] = (
     ("greedy", "greedy"),
     ("stay", "greedy"),
     ("greedy", "stay"),
+    ("park", "greedy"),
+    ("greedy", "park"),
 )
 """The team strategies the rollout check compares, in tie-break order (the joint plan first)."""
 
@@ -296,6 +294,8 @@ def _seat(layout: Layout, name: str, index: int, base_seed: int, candidates: int
         policy: Policy = JointPlanner(candidates, old_dynamics, check_horizon=0)
     elif name == "greedy":
         policy = GreedyAgent(old_dynamics=old_dynamics)
+    elif name == "park":
+        policy = ParkAgent()
     else:
         policy = StayAgent()
     policy.reset(layout, index, base_seed + index)

@@ -1,12 +1,16 @@
-"""Trivial partners: uniformly random actions, and standing still (lower bounds in every table)."""
+"""Trivial partners: uniformly random actions, standing still, and parking out of the partner's way
+(lower bounds in every table)."""
 
 from __future__ import annotations
 
 from typing import Any
 
-from overcooked_pz.constants import ACTION_STAY, NUM_ACTIONS
+from overcooked_pz.constants import ACTION_STAY, NUM_ACTIONS, Pos
+from overcooked_pz.layout import Layout
+from overcooked_pz.planning.bfs import plan_to_cell
 from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState
+from overcooked_pz.tasks.parking import park_cell
 
 
 class RandomAgent(Policy):
@@ -29,3 +33,30 @@ class StayAgent(Policy):
 
     def act(self, state: OvercookedState, clock: Any = None) -> int:
         return ACTION_STAY
+
+
+def park_action(layout: Layout, state: OvercookedState, agent: int, cell: Pos) -> int:
+    """One tick of parking on ``cell``: a step towards it around the partner (waiting while the
+    partner blocks every way: walking into it deadlocks a greedy partner in a corridor), then
+    standing."""
+    me = state.players[agent]
+    others = tuple(p.position for i, p in enumerate(state.players) if i != agent)
+    plan = plan_to_cell(layout, me.position, me.orientation, cell, others)
+    return plan.actions[0] if plan is not None and plan.actions else ACTION_STAY
+
+
+class ParkAgent(Policy):
+    """Walks to the cell out of its partner's work routes (:func:`~overcooked_pz.tasks.park_cell`,
+    chosen from the first state it sees) and stands there all game: the partner works alone."""
+
+    name = "park"
+
+    def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
+        super().reset(layout, index, seed)
+        self.cell: Pos | None = None
+
+    def act(self, state: OvercookedState, clock: Any = None) -> int:
+        assert self.layout is not None
+        if self.cell is None:
+            self.cell = park_cell(self.layout, state, self.index)
+        return park_action(self.layout, state, self.index, self.cell)

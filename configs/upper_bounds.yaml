@@ -7,8 +7,9 @@
 #   overcooked-pz sweep configs/upper_bounds.yaml --workers 2
 #   overcooked-pz report runs/upper_bounds/results.jsonl --ceiling joint
 #
-# The bound holds on a layout when MonTA-oracle+GA >= max(GA+GA, stay+GA) and MonTA-oracle+IG >=
-# max(GA+GA, stay+GA, GA+stay), each within 5% or 10 points. MonTA-oracle's simulation horizon is
+# The bound holds on a layout when MonTA-oracle+GA >= max(GA+GA, stay+GA, park+GA) and
+# MonTA-oracle+IG >= max(GA+GA, stay+GA, park+GA, GA+stay), each within 5% or 10 points (park: the
+# robot walks out of the partner's work routes and stands there all game). MonTA-oracle's simulation horizon is
 # 100 ticks, re-decided every 16 ticks when there is trouble; its partner model is the partner it
 # plays with (greedy ignores instructions, instructable follows them). Wall time on 2 idle cores
 # with --workers 2: trivial teams about 0.1 s an episode, MonTA-oracle 3-10 s (the strategy check
@@ -27,6 +28,10 @@ teams:
     partners: [{name: greedy}, {name: instructable}]
   - name: stay+IG
     partners: [{name: stay}, {name: instructable}]
+  - name: park+GA
+    partners: [{name: park}, {name: greedy}]
+  - name: park+IG
+    partners: [{name: park}, {name: instructable}]
   - name: MonTA-oracle+GA
     partners:
       - name: monta

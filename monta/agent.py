@@ -227,6 +227,8 @@ class MonTA(CounterfactualPlay, HandoffFallback):
             self._strategy_step(state)
             if self.strategy == "stay":
                 return ACTION_STAY
+            if self.strategy == "park":
+                return self.park_action(state)
             if self.adaptive:
                 if self._chooser is not None:
                     self._alarm_step(state)

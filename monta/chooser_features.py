@@ -23,6 +23,7 @@ import numpy as np
 
 from baselines.greedy import GreedyAgent
 from overcooked_pz.analysis import collision_points, region_can_finish, teaming_fluency
+from overcooked_pz.constants import Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.layout.model import adjacent_floor, flood
 from overcooked_pz.planning.bfs import distances
@@ -30,7 +31,7 @@ from overcooked_pz.rules import step
 from overcooked_pz.scenarios.counterfactual import CANDIDATE_KINDS, Candidate
 from overcooked_pz.scenarios.live import DEADLOCK_TICKS, LIVE_KINDS, live_situations
 from overcooked_pz.state import OvercookedState
-from overcooked_pz.tasks import Subtask, greedy_plan, greedy_subtask, interact_cost
+from overcooked_pz.tasks import Subtask, greedy_plan, greedy_subtask, interact_cost, park_cell
 
 SCALE = 10.0
 """Lengths are divided by this, so every feature is of order one."""
@@ -139,9 +140,12 @@ def _kitchen_features(kitchen: _Kitchen) -> tuple[float, ...]:
     )
 
 
-def can_finish_alone(layout: Layout, state: OvercookedState, agent: int) -> bool:
-    """Whether ``agent`` could deliver alone with its partner frozen where it stands."""
+def can_finish_alone(layout: Layout, state: OvercookedState, agent: int, partner_at: Pos | None = None) -> bool:
+    """Whether ``agent`` could deliver alone with its partner frozen where it stands (or on
+    ``partner_at``)."""
     others = {p.position for i, p in enumerate(state.players) if i != agent}
+    if partner_at is not None:
+        others = {partner_at}
     return region_can_finish(layout, flood(layout.floor - others, state.players[agent].position))
 
 
@@ -223,7 +227,9 @@ def start_features(layout: Layout, state: OvercookedState, robot: int, listens: 
     """The strategy model's input at the start of a game: how cramped the kitchen is, whether each
     agent could deliver alone with the other frozen at its start (so standing aside, or asking the
     human to wait, leaves a working kitchen), whether each start is a collision point, how far apart
-    the agents start, and whether the partner follows instructions."""
+    the agents start, whether the partner follows instructions, and (last, so that a model fitted
+    before it was added reads the row's first features) whether the partner could deliver alone
+    with the agent parked on :func:`~overcooked_pz.tasks.park_cell`."""
     human = 1 - robot
     me, them = state.players[robot], state.players[human]
     gap = distances(layout, me.position).get(them.position)
@@ -236,6 +242,7 @@ def start_features(layout: Layout, state: OvercookedState, robot: int, listens: 
         float(me.position in cells),
         float(them.position in cells),
         _length(gap),
+        float(can_finish_alone(layout, state, human, park_cell(layout, state, robot))),
     ]
     return np.asarray([row], np.float32)
 

@@ -28,9 +28,11 @@ from dataclasses import replace
 from typing import Any
 
 from baselines.joint import task_signature
+from baselines.simple import park_action
 from monta.chooser import ChooserDecision, LearnedChooser, check_chooser_spec
 from monta.chooser_features import Context, can_finish_alone, when_heard
 from monta.strategy_check import StrategyCheckConfig, check_strategies, wait_message
+from overcooked_pz.constants import Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
 from overcooked_pz.policy import Message
@@ -47,7 +49,7 @@ from overcooked_pz.scenarios.counterfactual import (
 from overcooked_pz.scenarios.live import live_situations
 from overcooked_pz.scenarios.modules import MonitorDecision
 from overcooked_pz.state import OvercookedState
-from overcooked_pz.tasks import greedy_subtask
+from overcooked_pz.tasks import greedy_subtask, park_cell
 
 LIVE_HORIZON = 100
 """MonTA-oracle's default simulation horizon: 40 ticks (the labels' default) is too short to see a
@@ -86,6 +88,8 @@ class CounterfactualPlay:
     def _init_counterfactual(self) -> None:
         self.strategy: str | None = None
         self._strategy_thought: Any = None
+        self._strategy_asked: OvercookedState | None = None
+        self._park: Pos | None = None
         self._wait_sent = -(10**9)
         self._plan: CandidateController | None = None
         self._pending: Message | None = None
@@ -107,13 +111,13 @@ class CounterfactualPlay:
         if self.strategy_check is None:
             return
         if self.strategy is None and self._strategy_thought is None:
+            self._strategy_asked = state
             self._strategy_thought = self._think("strategy_check", self._check_strategies, state)
         thought = self._strategy_thought
         if thought is not None and thought.ready:
             self._strategy_thought = None
             scores = self._result(thought, "strategy_check", state)
-            self.strategy = "adaptive" if scores is None else scores.best
-            self.stats.count(f"strategy_{self.strategy}")
+            self._adopt_strategy("adaptive" if scores is None else scores.best, self._strategy_asked or state)
             if self.strategy != "adaptive":
                 self._plan, self._pending, self._pending_candidate = None, None, None
         if self._chooser is not None and not self.adaptive:
@@ -128,6 +132,20 @@ class CounterfactualPlay:
             self.send(message.text, kind="instruction", timestep=state.timestep, **message.intent)
             if self._chooser is not None:
                 self._wait_watch = (state.timestep, None)
+
+    def _adopt_strategy(self, strategy: str, decided: OvercookedState) -> None:
+        """Play ``strategy`` from now; ``park`` parks on the cell of the state it was decided for,
+        as the strategy check played it forward."""
+        assert self.layout is not None
+        self.strategy = strategy
+        self.stats.count(f"strategy_{strategy}")
+        if strategy == "park":
+            self._park = park_cell(self.layout, decided, self.index)
+
+    def park_action(self, state: OvercookedState) -> int:
+        """This tick's move under the ``park`` strategy."""
+        assert self.layout is not None and self._park is not None
+        return park_action(self.layout, state, self.index, self._park)
 
     def _hold_wait(self, state: OvercookedState) -> bool:
         """Whether a predicted ``human_wait`` may start now: the partner, frozen where it will
@@ -157,8 +175,7 @@ class CounterfactualPlay:
         if self.strategy == "human_wait":
             self._watch_listener(state)
             if not self._listens:
-                self.strategy = self._chooser.pick_strategy(self.layout, state, self.index, False).best
-                self.stats.count(f"strategy_{self.strategy}")
+                self._adopt_strategy(self._chooser.pick_strategy(self.layout, state, self.index, False).best, state)
         if not self.adaptive and self.stalled >= STRATEGY_STALL:
             if self.strategy == "human_wait":  # the partner still waits: let it go
                 self.send(RESUME_WORDS, kind="instruction", timestep=state.timestep, **wait_intent(0))

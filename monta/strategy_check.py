@@ -9,6 +9,9 @@ know the partner's model, also checks the strategies the trivial teams play:
 * ``adaptive``: MonTA-oracle itself (counterfactual decisions, the check off);
 * ``greedy``: the robot works greedily and never adapts (the GA+GA team);
 * ``stay``: the robot stands aside all game (stay+GA);
+* ``park``: the robot walks out of the partner's work routes and stands there all game
+  (park+GA; :func:`~overcooked_pz.tasks.park_cell`: on monta_27 the start cell is the
+  partner's chokepoint, so standing there scores 0 and parking 180);
 * ``human_wait``: the robot works greedily and asks the human to wait all game (GA+stay), only
   with a partner model that follows instructions.
 
@@ -33,7 +36,7 @@ from overcooked_pz.rules import step
 from overcooked_pz.scenarios.counterfactual import WAIT_WORDS, PartnerModel, wait_intent
 from overcooked_pz.state import OvercookedState
 
-STRATEGIES = ("adaptive", "greedy", "stay", "human_wait")
+STRATEGIES = ("adaptive", "greedy", "stay", "park", "human_wait")
 """The strategies the check compares, in tie-break order (adaptive play first)."""
 
 
@@ -129,8 +132,8 @@ def check_strategies(
         for k in range(config.seeds):
             if name == "adaptive":
                 robot = adaptive()
-            elif name == "stay":
-                robot = make_policy("stay")
+            elif name in ("stay", "park"):
+                robot = make_policy(name)
             else:
                 robot = make_policy("greedy", old_dynamics=old_dynamics)
             robot.reset(layout, robot_index, robot_seed)

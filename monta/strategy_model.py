@@ -1,15 +1,16 @@
 """The learned strategy model: MonTA-oracle's whole-game strategy check, predicted instead of played.
 
 MonTA-oracle plays whole games forward before its first move (:mod:`monta.strategy_check`) and
-keeps the best of adaptive play, never adapting, standing aside and asking the human to wait. The
+keeps the best of adaptive play, never adapting, standing aside, parking out of the partner's way
+and asking the human to wait. The
 learned MonTA cannot simulate, so it predicts each strategy's score advantage over adaptive play
 from the start (:func:`~monta.chooser_features.start_features`: how cramped the kitchen is,
-whether each agent could deliver alone with the other standing at its start, the collision points,
-whether the partner listens) with one ridge regression per strategy, and plays the best predicted
+whether each agent could deliver alone with the other standing at its start or the robot parked,
+the collision points, whether the partner listens) with one ridge regression per strategy, and plays the best predicted
 (adaptive wins ties). The examples are the learning layouts' strategy checks played forward with
 the learned chooser as the adaptive player (:func:`strategy_examples`); the ridge strength is picked
 by leave-one-layout-out regret, which the summary reports beside the trivial rules (always
-adaptive, always greedy, always stay); a model that does not beat always-adaptive there is not
+adaptive, greedy, stay or park); a model that does not beat always-adaptive there is not
 kept.
 """
 
@@ -34,32 +35,38 @@ RIDGE = (0.3, 1.0, 3.0, 10.0, 30.0)
 
 @dataclass(frozen=True)
 class StrategyModel:
-    """Standardise, then one linear map per strategy to its predicted advantage over adaptive."""
+    """Standardise, then one linear map per strategy to its predicted advantage over adaptive.
+
+    ``strategies`` names the rows of ``weights``: a model saved before a strategy was added never
+    picks it, and one fitted before a start feature was appended reads the row's first features
+    (:func:`~monta.chooser_features.start_features` only ever appends), so old choosers keep
+    playing as they were measured."""
 
     mean: np.ndarray
     scale: np.ndarray
     weights: np.ndarray  # (strategies, features + 1): the last column is the intercept
     ridge: float
+    strategies: tuple[str, ...] = STRATEGIES
 
-    def advantages(self, row: np.ndarray) -> np.ndarray:
-        z = np.append((np.asarray(row, np.float64) - self.mean) / self.scale, 1.0)
-        out = self.weights @ z
-        out[STRATEGIES.index("adaptive")] = 0.0
-        return out
+    def advantages(self, row: np.ndarray) -> dict[str, float]:
+        x = np.asarray(row, np.float64)[: len(self.mean)]
+        out = self.weights @ np.append((x - self.mean) / self.scale, 1.0)
+        return {name: 0.0 if name == "adaptive" else float(out[i]) for i, name in enumerate(self.strategies)}
 
     def pick(self, row: np.ndarray, listens: bool) -> StrategyScores:
-        """The strategy with the best predicted advantage (``human_wait`` only with a listener)."""
+        """The strategy with the best predicted advantage (``human_wait`` only with a listener;
+        ties keep the earlier strategy of :data:`~monta.strategy_check.STRATEGIES`)."""
         gains = self.advantages(row)
-        allowed = [i for i, name in enumerate(STRATEGIES) if name != "human_wait" or listens]
-        best = max(allowed, key=lambda i: (gains[i], -i))
-        return StrategyScores(STRATEGIES[best], {name: float(gains[i]) for i, name in enumerate(STRATEGIES)})
+        allowed = [name for name in STRATEGIES if name in gains and (name != "human_wait" or listens)]
+        best = max(allowed, key=lambda name: (gains[name], -STRATEGIES.index(name)))
+        return StrategyScores(best, gains)
 
     def predict(self, layout: Layout, state: OvercookedState, robot: int, listens: bool) -> StrategyScores:
         return self.pick(start_features(layout, state, robot, listens)[0], listens)
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "strategies": list(STRATEGIES),
+            "strategies": list(self.strategies),
             "mean": self.mean.tolist(),
             "scale": self.scale.tolist(),
             "weights": self.weights.tolist(),
@@ -73,6 +80,7 @@ class StrategyModel:
             np.asarray(data["scale"], np.float64),
             np.asarray(data["weights"], np.float64),
             float(data["ridge"]),
+            tuple(data["strategies"]),
         )
 
 
@@ -143,7 +151,8 @@ def train_strategy_model(examples: Sequence[Mapping[str, Any]]) -> tuple[Strateg
     always playing adaptively is not kept (None: the chooser plays adaptively)."""
     trials = {str(r): leave_one_layout_out(examples, r) for r in RIDGE}
     ridge = min(RIDGE, key=lambda r: (trials[str(r)]["regret"], -r))
-    trivial = {f"always_{n}": rule_regret(examples, [n] * len(examples)) for n in ("adaptive", "greedy", "stay")}
+    rules = [n for n in ("adaptive", "greedy", "stay", "park") if all(n in e["scores"] for e in examples)]
+    trivial = {f"always_{n}": rule_regret(examples, [n] * len(examples)) for n in rules}
     kept = trials[str(ridge)]["regret"] < trivial["always_adaptive"]["regret"]
     summary = {
         "examples": len(examples),

@@ -3,8 +3,8 @@
     PYTHONPATH=. python scripts/upper_bound_check.py runs/upper_bounds/results.jsonl
 
 Per layout: each team's mean score, 95% percentile-bootstrap interval of the mean (seeded, 2000
-resamples) and n; then whether MonTA-oracle+GA >= max(GA+GA, stay+GA) and MonTA-oracle+IG >=
-max(GA+GA, stay+GA, GA+stay), each within 5% or 10 points, and the count of layouts where both
+resamples) and n; then whether MonTA-oracle+GA >= max(GA+GA, stay+GA, park+GA) and MonTA-oracle+IG >=
+max(GA+GA, stay+GA, park+GA, GA+stay), each within 5% or 10 points, and the count of layouts where both
 hold (the issue's criterion; the teams' names are those of configs/upper_bounds.yaml).
 """
 
@@ -19,8 +19,22 @@ from collections.abc import Sequence
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.results import load_records
 
-TEAMS = ("GA+GA", "stay+GA", "GA+stay", "GA+IG", "stay+IG", "MonTA-oracle+GA", "MonTA-oracle+IG", "joint")
-BOUNDS = {"MonTA-oracle+GA": ("GA+GA", "stay+GA"), "MonTA-oracle+IG": ("GA+GA", "stay+GA", "GA+stay")}
+TEAMS = (
+    "GA+GA",
+    "stay+GA",
+    "park+GA",
+    "GA+stay",
+    "GA+IG",
+    "stay+IG",
+    "park+IG",
+    "MonTA-oracle+GA",
+    "MonTA-oracle+IG",
+    "joint",
+)
+BOUNDS = {
+    "MonTA-oracle+GA": ("GA+GA", "stay+GA", "park+GA"),
+    "MonTA-oracle+IG": ("GA+GA", "stay+GA", "park+GA", "GA+stay"),
+}
 
 
 def interval(xs: Sequence[float], seed: int = 0, resamples: int = 2000) -> tuple[float, float]:

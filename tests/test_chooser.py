@@ -412,7 +412,7 @@ def test_train_chooser_shows_the_strategy_model_beside_the_trivial_rules(trained
     lines = summary_lines(json.loads((trained / "chooser.json").read_text())["summary"])
     header = next(i for i, line in enumerate(lines) if line.startswith("strategy model"))
     names = [line.split()[0] for line in lines[header + 1 :]]
-    assert names == ["model", "always_adaptive", "always_greedy", "always_stay"]
+    assert names == ["model", "always_adaptive", "always_greedy", "always_stay", "always_park"]
 
 
 def test_train_chooser_records_what_it_learned_from(trained: Path) -> None:

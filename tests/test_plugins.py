@@ -39,7 +39,7 @@ def test_load_object_errors_name_the_field_and_spec(spec: str, match: str) -> No
 
 
 def test_entry_points_register_the_policies_of_baselines_and_monta() -> None:
-    assert list(POLICIES) == ["greedy", "instructable", "joint", "monta", "ppo", "random", "saa", "stay"]
+    assert list(POLICIES) == ["greedy", "instructable", "joint", "monta", "park", "ppo", "random", "saa", "stay"]
     from baselines.instructable import InstructableGreedy
     from monta.saa import SAA
 

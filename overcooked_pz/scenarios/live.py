@@ -15,12 +15,20 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from overcooked_pz.constants import DIRECTIONS, Pos
+from overcooked_pz.constants import Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.counterfactual import pocket_cells
 from overcooked_pz.state import OvercookedState
-from overcooked_pz.tasks import Subtask, greedy_plan, greedy_subtask, interact_cost, resolve_target, valid_subtasks
+from overcooked_pz.tasks import (
+    Subtask,
+    greedy_plan,
+    greedy_subtask,
+    interact_cost,
+    resolve_target,
+    stand_cells,
+    valid_subtasks,
+)
 
 LIVE_KINDS = ("blocks_stand", "corridor", "interact_blocked", "deadlock", "idle_robot")
 DEADLOCK_TICKS = 8
@@ -49,11 +57,6 @@ def standin_goal(layout: Layout, state: OvercookedState, agent: int) -> Subtask 
     if not options:
         return None
     return min(options, key=lambda s: (interact_cost(layout, me, s.target), s.sort_key))
-
-
-def stand_cells(layout: Layout, target: Pos) -> tuple[Pos, ...]:
-    """The floor cells an agent can interact with ``target`` from."""
-    return tuple(sorted(c for dx, dy in DIRECTIONS if (c := (target[0] + dx, target[1] + dy)) in layout.floor))
 
 
 def _target(layout: Layout, state: OvercookedState, agent: int, goal: Subtask | None) -> Pos | None:
@@ -145,4 +148,4 @@ def _idle(
     return [LiveLabel("idle_robot", robot, "robot", None, job, text)]
 
 
-__all__ = ["DEADLOCK_TICKS", "LIVE_KINDS", "LiveLabel", "live_situations", "stand_cells", "standin_goal"]
+__all__ = ["DEADLOCK_TICKS", "LIVE_KINDS", "LiveLabel", "live_situations", "standin_goal"]

@@ -26,8 +26,9 @@ from overcooked_pz.tasks.needs import (
     soup_at,
     target_recipe,
 )
+from overcooked_pz.tasks.parking import park_cell
 from overcooked_pz.tasks.progress import resolve_target, subtask_done
-from overcooked_pz.tasks.reach import front, reachable, region
+from overcooked_pz.tasks.reach import front, reachable, region, stand_cells
 from overcooked_pz.tasks.subtasks import (
     DELIVER_SOUP,
     DROP_ITEM,
@@ -78,6 +79,7 @@ __all__ = [
     "is_optimal_addition",
     "missing_ingredients",
     "optimal_assignment",
+    "park_cell",
     "reachable",
     "reachable_value",
     "recipe_dag",
@@ -86,6 +88,7 @@ __all__ = [
     "resolve_target",
     "should_start",
     "soup_at",
+    "stand_cells",
     "state_soup_recipe",
     "subtask_done",
     "subtasks_conflict",

@@ -38,6 +38,13 @@ def reachable(layout: Layout, pos: Pos) -> frozenset[Pos]:
     return _reach(layout.terrain, layout.floor, pos)[1]
 
 
+def stand_cells(layout: Layout, target: Pos, reach: frozenset[Pos] | None = None) -> tuple[Pos, ...]:
+    """The floor cells (of ``reach``, when given) an agent can interact with ``target`` from, in
+    :data:`~overcooked_pz.constants.DIRECTIONS` order."""
+    cells = layout.floor if reach is None else reach
+    return tuple(c for dx, dy in DIRECTIONS if (c := (target[0] + dx, target[1] + dy)) in cells)
+
+
 def stand_after(layout: Layout, player: PlayerState, target: Pos) -> PlayerState:
     """Where a player ends after interacting with ``target`` (the nearest stand cell, facing it)."""
     dist = search(layout.floor, player.position, player.orientation, frozenset()).dist

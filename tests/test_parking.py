@@ -1,0 +1,119 @@
+"""Parking out of the partner's way for a whole game: the cell, the trivial team, and the strategy
+MonTA-oracle's check, its learned strategy model and the joint planner's check compare."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from baselines.joint import STRATEGIES as TEAM_STRATEGIES
+from monta.chooser_features import start_features
+from monta.strategy_check import StrategyCheckConfig, check_strategies, play_forward
+from monta.strategy_model import StrategyModel
+from overcooked_pz.layout import load_layout
+from overcooked_pz.layout.files import layout_from_yaml_dict
+from overcooked_pz.plugins import make_policy
+from overcooked_pz.policy import Policy
+from overcooked_pz.rules import initial_state, step
+from overcooked_pz.scenarios.counterfactual import PartnerModel
+from overcooked_pz.tasks import park_cell
+
+# the robot (1) starts on the cell between the pot stub and the dish, the human (2) in a side
+# corridor that no work needs: standing still shuts the human off, parking in that corridor does not
+SIDE = layout_from_yaml_dict({"name": "park_side", "grid": "XXXXXXX\nX  2  X\nXXX XXX\nD 1  OX\nXXXSPXX"})
+
+
+def _score(robot: str, partner: str, layout, seed: int = 0) -> float:
+    r, h = make_policy(robot), make_policy(partner)
+    r.reset(layout, 0, seed)
+    h.reset(layout, 1, 7919 + seed)
+    return play_forward(layout, initial_state(layout), r, h, 0, 400, False)
+
+
+def test_the_park_cell_is_off_every_work_route_of_the_partner() -> None:
+    # the upper corridor's cells off the doorway column (x = 3) are on no route to the dish,
+    # onions, pot or serving cell; the nearest to the robot at (2, 3) via the doorway is (2, 1)
+    assert park_cell(SIDE, initial_state(SIDE), 0) == (2, 1)
+
+
+def test_the_park_cell_on_monta_27_is_in_the_upper_corridor() -> None:
+    layout = load_layout("monta_27")
+    assert park_cell(layout, initial_state(layout), 0)[1] == 1
+
+
+def test_parking_beats_standing_still_where_the_start_is_a_chokepoint() -> None:
+    layout = load_layout("monta_27")
+    assert (_score("stay", "greedy", layout), _score("park", "greedy", layout)) == (0.0, 180.0)
+
+
+def test_a_parked_robot_ends_on_its_park_cell() -> None:
+    robot, human = make_policy("park"), make_policy("greedy")
+    robot.reset(SIDE, 0, 0)
+    human.reset(SIDE, 1, 1)
+    state = initial_state(SIDE)
+    for _ in range(30):
+        state, _ = step(SIDE, state, [robot.act(state, None), human.act(state, None)], with_events=False)
+    assert state.players[0].position == (2, 1)
+
+
+def test_the_strategy_check_parks_on_monta_27_with_a_greedy_partner() -> None:
+    layout = load_layout("monta_27")
+
+    def adaptive() -> Policy:  # a cheap stand-in for adaptive play: parking must beat it and the trivial ones
+        return make_policy("greedy")
+
+    config = StrategyCheckConfig(seeds=1)
+    scores = check_strategies(layout, initial_state(layout), 0, PartnerModel("greedy"), config, adaptive, 0)
+    assert scores.best == "park"
+
+
+def test_monta_oracle_parks_on_monta_27_and_scores_what_the_check_played() -> None:
+    layout = load_layout("monta_27")
+    robot = make_policy(
+        "monta",
+        monitor="oracle",
+        subtask_adapter="oracle",
+        path_adapter="oracle",
+        allow_oracle=True,
+        decide_every=16,
+        counterfactual={"horizon": 100, "partner": "greedy"},
+    )
+    assert _score_policy(robot, layout) == 180.0
+
+
+def _score_policy(robot, layout) -> float:
+    human = make_policy("greedy")
+    robot.reset(layout, 0, 0)
+    human.reset(layout, 1, 1)
+    return play_forward(layout, initial_state(layout), robot, human, 0, 400, False)
+
+
+def test_the_joint_planners_check_compares_parking_either_way_round() -> None:
+    assert {("park", "greedy"), ("greedy", "park")} <= set(TEAM_STRATEGIES)
+
+
+def test_a_strategy_model_saved_before_parking_never_parks() -> None:
+    layout = load_layout("monta_27")
+    row = start_features(layout, initial_state(layout), 0, False)[0]
+    n = len(row) - 1  # the park feature is the one appended last
+    saved = {
+        "strategies": ["adaptive", "greedy", "stay", "human_wait"],
+        "mean": [0.0] * n,
+        "scale": [1.0] * n,
+        "weights": [[0.0] * (n + 1), [0.0] * n + [-5.0], [0.0] * n + [-5.0], [0.0] * n + [50.0]],
+        "ridge": 1.0,
+    }
+    picks = StrategyModel.from_dict(saved).pick(row, listens=False)
+    assert (picks.best, sorted(picks.scores)) == ("adaptive", ["adaptive", "greedy", "human_wait", "stay"])
+
+
+def test_the_start_features_say_whether_the_partner_finishes_alone_with_the_robot_parked() -> None:
+    layout = load_layout("monta_27")
+    row = start_features(layout, initial_state(layout), 0, False)[0]
+    frozen_at_start, parked = row[-5], row[-1]  # the human alone with the robot at its start / parked
+    assert (float(frozen_at_start), float(parked)) == (0.0, 1.0)
+
+
+def test_parking_scores_as_the_trivial_team_plays_it() -> None:
+    layout = load_layout("monta_27")
+    scores = [_score("park", "greedy", layout, seed) for seed in range(2)]
+    assert np.mean(scores) == 180.0
