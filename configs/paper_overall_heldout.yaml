@@ -20,8 +20,9 @@
 # cheap team complete. The monitor's examples (n=2000, seed 0, about 5 minutes on 2 cores) are
 # built on first use and saved under runs/monitors/; build them once before a parallel sweep:
 #   python -c "from monta.monitors.embedding import EmbeddingMonitor as M; M({'kind': 'embedding', 'model': 'all-minilm-l6-v2', 'threads': 1}, path='runs/monitors/minilm_logistic_n2000_s0_heldout_live', build={'n': 2000, 'seed': 0, 'exclude_layouts': ['monta_07', 'monta_19', 'monta_27'], 'live': 'scenarios/live'}, classifier='logistic')"
-# The trivial teams stay+GA (the robot stands aside all game) and GA+stay (the partner does: what
-# asking the instructable partner to wait amounts to) show what never adapting can reach.
+# The trivial teams stay+GA (the robot stands aside all game), park+GA and park+IG (it walks out of
+# the partner's work routes and stands there all game) and GA+stay (the partner does: what asking
+# the instructable partner to wait amounts to) show what never adapting can reach.
 # MonTA-chooser: the MiniLM monitor with the learned chooser in place of the SmolLM2 adapters
 # (monta/chooser.py; trained on first use, about 9 minutes, or beforehand with
 #   overcooked-pz train-chooser --out runs/choosers/heldout_7_19_27
@@ -30,7 +31,7 @@
 # chooser-gen-no-monitor: the choosers with no monitor (an ablation); MonTA-chooser-gen90: the MiniLM
 # monitor with the chooser of configs/paper_fluency_chooser_gen90.yaml, learned only on the 90
 # generated kitchens (no benchmark kitchen at all; about 25 minutes to train on first use).
-# Size: 20 teams x 3 layouts x 10 seeds x 2 clocks = 1200 episodes, 540 of them with models (5-80 s
+# Size: 22 teams x 3 layouts x 10 seeds x 2 clocks = 1320 episodes, 540 of them with models (5-80 s
 # each on 2 idle CPU cores, about 100 minutes with --workers 2, plus about 45 minutes to train the three
 # choosers); the greedy, trivial and chooser-only teams take 0.1-1 s an episode, the oracle teams 2-7 s.
 # configs/paper_overall_heldout_n3.yaml is the first three seeds of its GA+GA, MonTA-oracle, MonTA
@@ -43,6 +44,10 @@ teams:
     partners: [{name: stay}, {name: greedy}]
   - name: GA+stay
     partners: [{name: greedy}, {name: stay}]
+  - name: park+GA
+    partners: [{name: park}, {name: greedy}]
+  - name: park+IG
+    partners: [{name: park}, {name: instructable}]
   - name: MonTA-oracle+GA
     partners:
       - name: monta

@@ -42,6 +42,9 @@ from overcooked_pz.state import OvercookedState
 from overcooked_pz.validation import Int, Number, Schema, Str, validate
 
 METADATA = "chooser.json"
+STRATEGY_EXAMPLES = "strategy_examples.json"
+"""The strategy model's examples, saved beside the chooser (each learning kitchen and partner's
+strategy scores and start features), so its fit can be studied or redone without replaying."""
 FEATURES = "chooser-signals:v2"
 CLASSES = ("rest", "best")
 DEFAULT_VAL = ("monta_05", "monta_08", "monta_17", "monta_22", "monta_25", "cramped_room")
@@ -247,6 +250,7 @@ def build_chooser(
             student = train_chooser(moments, val_layouts, refit=False, on_fit=on_fit)
     chooser = train_chooser(moments, val_layouts, on_fit=on_fit)
     examples = strategy_examples(lambda: player("never", chooser=chooser), layouts, on_layout=on_layout)
+    write_whole(folder / STRATEGY_EXAMPLES, json.dumps(examples))
     strategy, figures = train_strategy_model(examples)
     chooser = dataclasses.replace(chooser, strategy=strategy, summary={**chooser.summary, "strategy": figures})
     chooser.save(folder)
@@ -344,6 +348,7 @@ __all__ = [
     "CLASSES",
     "DEFAULT_VAL",
     "METADATA",
+    "STRATEGY_EXAMPLES",
     "ChooserDecision",
     "LearnedChooser",
     "baselines",

@@ -415,6 +415,12 @@ def test_train_chooser_shows_the_strategy_model_beside_the_trivial_rules(trained
     assert names == ["model", "always_adaptive", "always_greedy", "always_stay", "always_park"]
 
 
+def test_train_chooser_saves_the_strategy_examples_its_model_was_fitted_on(trained: Path) -> None:
+    examples = json.loads((trained / "strategy_examples.json").read_text())
+    summary = json.loads((trained / "chooser.json").read_text())["summary"]["strategy"]
+    assert json.loads(json.dumps(train_strategy_model(examples)[1])) == summary
+
+
 def test_train_chooser_records_what_it_learned_from(trained: Path) -> None:
     chooser = LearnedChooser.load(trained)
     assert (chooser.train_layouts, chooser.val_layouts) == (("monta_05",), ("cramped_room",))

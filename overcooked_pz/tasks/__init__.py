@@ -6,7 +6,8 @@ and the analysis. A :class:`Subtask` is one interaction with one target cell (ex
 vocabulary so that language-model outputs can be parsed back with :meth:`Subtask.parse`.
 
 Modules: :mod:`.subtasks` (kinds, the item <-> pickup table, :class:`Subtask`), :mod:`.reach`
-(where a player can go), :mod:`.needs` (recipe values and what the pots still need), :mod:`.dag`
+(where a player can go and stand), :mod:`.parking` (where it parks out of its partner's work),
+:mod:`.needs` (recipe values and what the pots still need), :mod:`.dag`
 (the recipe DAG), :mod:`.valid` (valid subtasks), :mod:`.conflicts`, :mod:`.progress` (completion
 and target resolution), :mod:`.greedy` (the greedy rules) and :mod:`.assignment` (the optimal pair).
 """
