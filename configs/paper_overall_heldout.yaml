@@ -31,7 +31,10 @@
 # chooser-gen-no-monitor: the choosers with no monitor (an ablation); MonTA-chooser-gen90: the MiniLM
 # monitor with the chooser of configs/paper_fluency_chooser_gen90.yaml, learned only on the 90
 # generated kitchens (no benchmark kitchen at all; about 25 minutes to train on first use).
-# Size: 22 teams x 3 layouts x 10 seeds x 2 clocks = 1320 episodes, 540 of them with models (5-80 s
+# MonTA+strategy: learned MonTA (the MiniLM monitor and the SmolLM2 adapters) with that chooser's
+# strategy model alone predicting the whole-game strategy on the first tick (strategy_model:
+# adaptive play stays the adapters').
+# Size: 24 teams x 3 layouts x 10 seeds x 2 clocks = 1440 episodes, 540 of them with models (5-80 s
 # each on 2 idle CPU cores, about 100 minutes with --workers 2, plus about 45 minutes to train the three
 # choosers); the greedy, trivial and chooser-only teams take 0.1-1 s an episode, the oracle teams 2-7 s.
 # configs/paper_overall_heldout_n3.yaml is the first three seeds of its GA+GA, MonTA-oracle, MonTA
@@ -156,7 +159,7 @@ teams:
       - name: monta
         params: &monta_chooser_gen90
           monitor: *minilm
-          chooser:
+          chooser: &chooser_gen90
             kind: learned
             path: runs/choosers/gen90
             build:
@@ -191,6 +194,19 @@ teams:
   - name: MonTA+IG
     partners:
       - {name: monta, params: *monta}
+      - {name: instructable}
+  - name: MonTA+strategy+GA
+    partners:
+      - name: monta
+        params: &monta_strategy
+          monitor: *minilm
+          subtask_adapter: {kind: llm, backend: {kind: local, model: smollm2-135m, threads: 1}}
+          path_adapter: {kind: llm, backend: {kind: local, model: smollm2-135m, threads: 1}}
+          strategy_model: *chooser_gen90
+      - {name: greedy}
+  - name: MonTA+strategy+IG
+    partners:
+      - {name: monta, params: *monta_strategy}
       - {name: instructable}
   - name: SAA+GA
     partners:

@@ -43,7 +43,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from baselines.greedy import GreedyAgent
-from monta.chooser import make_chooser
+from monta.chooser import check_chooser_spec, make_chooser
 from monta.counterfactual_play import (
     LIVE_HORIZON,
     CounterfactualPlay,
@@ -105,8 +105,10 @@ class MonTA(CounterfactualPlay, HandoffFallback):
     with the counterfactual decisions), False, or ``{horizon: 400, seeds: 3}`` (the
     :class:`~monta.strategy_check.StrategyCheckConfig`). ``chooser``: ``{kind: learned, path:
     DIR}`` (:mod:`monta.chooser`) picks among the same candidates without simulating, for any
-    monitor (whose "adapt" then also calls for a decision). Other keywords go to
-    :class:`~baselines.greedy.GreedyAgent`.
+    monitor (whose "adapt" then also calls for a decision). ``strategy_model``: the same kind of
+    entry, whose strategy model alone predicts the whole-game strategy on the first tick for the
+    monitor-and-adapters path (adaptive play is then the adapters'; a chooser has its own, the
+    oracle plays the strategies forward). Other keywords go to :class:`~baselines.greedy.GreedyAgent`.
     """
 
     name = "monta"
@@ -129,6 +131,7 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         decide_every: int = 16,
         strategy_check: Any = "auto",
         chooser: Any = None,
+        strategy_model: Any = None,
         **greedy: Any,
     ) -> None:
         given = dict(locals())  # every argument, so _adaptive_copy rebuilds this MonTA without a list to keep
@@ -157,12 +160,21 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         self.decide_every = decide_every
         self._chooser_spec = chooser
         self._chooser = None  # loaded (or built) when an episode starts, as the modules are
+        self._strategy_spec = strategy_model
+        self._strategy_source = None
         candidates = chooser_config(chooser, counterfactual, strategy_check, self.old_dynamics)
         if candidates is not None:
             self.counterfactual, self.strategy_check = candidates, None
         else:
             self.counterfactual = counterfactual_config(counterfactual, _is_oracle(monitor), self.old_dynamics)
             self.strategy_check = strategy_check_config(strategy_check, self.counterfactual)
+        if strategy_model is not None:
+            check_chooser_spec(strategy_model, "monta.strategy_model")
+            if self.counterfactual is not None:
+                raise UserError(
+                    "monta.strategy_model: only for the monitor-and-adapters path (a chooser has its own, "
+                    "MonTA-oracle plays the strategies forward)"
+                )
         self._modules: dict[str, Any] | None = None
         self._init_monta()
 
@@ -199,6 +211,9 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         if self._chooser_spec is not None:
             self._chooser = make_chooser(self._chooser_spec, player=MonTA)
             self.strategy_check = None if self._chooser.strategy is None else StrategyCheckConfig()
+        if self._strategy_spec is not None:
+            self._strategy_source = make_chooser(self._strategy_spec, "monta.strategy_model", player=MonTA)
+            self.strategy_check = None if self._strategy_source.strategy is None else StrategyCheckConfig()
         for key in (
             "adaptations",
             "subtask_adaptations",
@@ -234,6 +249,14 @@ class MonTA(CounterfactualPlay, HandoffFallback):
                     self._alarm_step(state)
                 self._counterfactual_step(state)
             return GreedyAgent.act(self, state, clock)
+        if self.strategy_check is not None:  # a predicted whole-game strategy (strategy_model)
+            self._strategy_step(state)
+            if self.strategy == "stay":
+                return ACTION_STAY
+            if self.strategy == "park":
+                return self.park_action(state)
+            if not self.adaptive:  # never adapt, or work while the human is asked to wait
+                return GreedyAgent.act(self, state, clock)
         self._track_progress(state)
         self._end_stale(state)
         situation = self.situation(state)

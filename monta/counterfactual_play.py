@@ -79,11 +79,18 @@ class CounterfactualPlay:
     _seed: int
     _adaptive_copy: Callable[[], Any]
     _chooser: LearnedChooser | None
+    _strategy_source: LearnedChooser | None
     _monitor_thought: Any
     _last_monitor: int
     _monitor_due: Callable[[OvercookedState], bool]
     situation: Callable[[OvercookedState], Any]
     modules: Callable[[], dict[str, Any]]
+
+    @property
+    def _predictor(self) -> LearnedChooser | None:
+        """What predicts the whole-game strategy instead of playing it forward: the chooser, or
+        a strategy model alone (``strategy_model``, beside the adapters); None for MonTA-oracle."""
+        return self._chooser if self._chooser is not None else self._strategy_source
 
     def _init_counterfactual(self) -> None:
         self.strategy: str | None = None
@@ -120,17 +127,17 @@ class CounterfactualPlay:
             self._adopt_strategy("adaptive" if scores is None else scores.best, self._strategy_asked or state)
             if self.strategy != "adaptive":
                 self._plan, self._pending, self._pending_candidate = None, None, None
-        if self._chooser is not None and not self.adaptive:
+        if self._predictor is not None and not self.adaptive:
             self._check_prediction(state)
             if self.adaptive:
                 return
         if self.strategy == "human_wait" and state.timestep - self._wait_sent >= self.strategy_check.horizon:
-            if self._chooser is not None and self._wait_sent < 0 and not self._hold_wait(state):
+            if self._predictor is not None and self._wait_sent < 0 and not self._hold_wait(state):
                 return
             self._wait_sent = state.timestep
             message = wait_message(self.index, self.strategy_check.horizon, state.timestep)
             self.send(message.text, kind="instruction", timestep=state.timestep, **message.intent)
-            if self._chooser is not None:
+            if self._predictor is not None:
                 self._wait_watch = (state.timestep, None)
 
     def _adopt_strategy(self, strategy: str, decided: OvercookedState) -> None:
@@ -170,12 +177,12 @@ class CounterfactualPlay:
         """A predicted (not played-forward) strategy is dropped when the game shows it wrong: a
         partner asked to wait walks on (the prediction is made again for a partner that does not
         listen), or the kitchen makes no progress for :data:`STRATEGY_STALL` ticks (adaptive play)."""
-        assert self.layout is not None and self._chooser is not None
+        assert self.layout is not None and self._predictor is not None
         self._track_stall(state)
         if self.strategy == "human_wait":
             self._watch_listener(state)
             if not self._listens:
-                self._adopt_strategy(self._chooser.pick_strategy(self.layout, state, self.index, False).best, state)
+                self._adopt_strategy(self._predictor.pick_strategy(self.layout, state, self.index, False).best, state)
         if not self.adaptive and self.stalled >= STRATEGY_STALL:
             if self.strategy == "human_wait":  # the partner still waits: let it go
                 self.send(RESUME_WORDS, kind="instruction", timestep=state.timestep, **wait_intent(0))
@@ -189,9 +196,10 @@ class CounterfactualPlay:
         return self.strategy in (None, "adaptive") or self._wait_held is not None
 
     def _check_strategies(self, state: OvercookedState) -> Any:
-        assert self.layout is not None and self.counterfactual is not None and self.strategy_check is not None
-        if self._chooser is not None:  # the learned strategy model predicts, nothing is played forward
-            return self._chooser.pick_strategy(self.layout, state, self.index, self._listens)
+        assert self.layout is not None and self.strategy_check is not None
+        if self._predictor is not None:  # the learned strategy model predicts, nothing is played forward
+            return self._predictor.pick_strategy(self.layout, state, self.index, self._listens)
+        assert self.counterfactual is not None
         return check_strategies(
             self.layout,
             state,

@@ -3,12 +3,16 @@ MonTA-oracle's check, its learned strategy model and the joint planner's check c
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+import pytest
 
 from baselines.joint import STRATEGIES as TEAM_STRATEGIES
 from monta.chooser_features import start_features
-from monta.strategy_check import StrategyCheckConfig, check_strategies, play_forward
+from monta.strategy_check import STRATEGIES, StrategyCheckConfig, check_strategies, play_forward
 from monta.strategy_model import StrategyModel
+from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
 from overcooked_pz.layout.files import layout_from_yaml_dict
 from overcooked_pz.plugins import make_policy
@@ -16,6 +20,7 @@ from overcooked_pz.policy import Policy
 from overcooked_pz.rules import initial_state, step
 from overcooked_pz.scenarios.counterfactual import PartnerModel
 from overcooked_pz.tasks import park_cell
+from tests.test_chooser import Prefers
 
 # the robot (1) starts on the cell between the pot stub and the dish, the human (2) in a side
 # corridor that no work needs: standing still shuts the human off, parking in that corridor does not
@@ -117,3 +122,28 @@ def test_parking_scores_as_the_trivial_team_plays_it() -> None:
     layout = load_layout("monta_27")
     scores = [_score("park", "greedy", layout, seed) for seed in range(2)]
     assert np.mean(scores) == 180.0
+
+
+def _predicting(strategy: str) -> Any:
+    """A stand-in chooser whose strategy model predicts ``strategy`` everywhere (and no features)."""
+    weights = np.zeros((len(STRATEGIES), 3))
+    weights[STRATEGIES.index(strategy), -1] = 50.0
+    return Prefers("nothing", StrategyModel(np.zeros(2), np.ones(2), weights, 1.0))
+
+
+def test_a_strategy_model_beside_the_adapters_parks_the_robot() -> None:
+    layout = load_layout("monta_27")
+    robot = make_policy("monta", monitor="never", strategy_model=_predicting("park"))
+    assert (_score_policy(robot, layout), robot.strategy) == (180.0, "park")
+
+
+def test_a_strategy_model_predicting_adaptive_play_leaves_the_adapters_path_alone() -> None:
+    layout = load_layout("monta_27")
+    robot = make_policy("monta", monitor="never", strategy_model=_predicting("adaptive"))
+    plain = make_policy("monta", monitor="never")
+    assert _score_policy(robot, layout) == _score_policy(plain, layout)
+
+
+def test_a_strategy_model_is_refused_beside_the_oracles_own_check() -> None:
+    with pytest.raises(UserError, match="monta.strategy_model: only for the monitor-and-adapters path"):
+        make_policy("monta", monitor="oracle", allow_oracle=True, strategy_model=_predicting("park"))
