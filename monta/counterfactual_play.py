@@ -35,6 +35,7 @@ from monta.strategy_check import StrategyCheckConfig, check_strategies, wait_mes
 from overcooked_pz.constants import Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
+from overcooked_pz.planning.bfs import plan_to_cell
 from overcooked_pz.policy import Message
 from overcooked_pz.scenarios.counterfactual import (
     Candidate,
@@ -43,6 +44,8 @@ from overcooked_pz.scenarios.counterfactual import (
     PartnerModel,
     candidates,
     counterfactual_label,
+    greedy_route,
+    pocket_cells,
     preferred_first,
     wait_intent,
 )
@@ -150,9 +153,33 @@ class CounterfactualPlay:
             self._park = park_cell(self.layout, decided, self.index)
 
     def park_action(self, state: OvercookedState) -> int:
-        """This tick's move under the ``park`` strategy."""
+        """This tick's move under the ``park`` strategy. A predicted park starts a tick late
+        (every real-time decision costs one), when the robot may already stand in the partner's
+        way with no route around it: it then first steps to the nearest cell off the partner's
+        greedy route (:meth:`_clear_way`), else the two wait on each other until the stall drops
+        the strategy."""
         assert self.layout is not None and self._park is not None
+        if self._predictor is not None and (step := self._clear_way(state)) is not None:
+            return step
         return park_action(self.layout, state, self.index, self._park)
+
+    def _clear_way(self, state: OvercookedState) -> int | None:
+        """A step off the partner's greedy route when the park cell cannot be reached around the
+        partner and the robot stands on that route; None otherwise."""
+        assert self.layout is not None and self._park is not None
+        me = state.players[self.index]
+        partner = state.players[1 - self.index].position
+        if plan_to_cell(self.layout, me.position, me.orientation, self._park, (partner,)) is not None:
+            return None
+        route = greedy_route(self.layout, state, 1 - self.index, self.old_dynamics)
+        if me.position not in route:
+            return None
+        pockets = pocket_cells(self.layout, state, self.index, route, 1)
+        plan = plan_to_cell(self.layout, me.position, me.orientation, pockets[0], (partner,)) if pockets else None
+        if plan is None or not plan.actions:
+            return None
+        self.stats.count("park_cleared_way")
+        return plan.actions[0]
 
     def _hold_wait(self, state: OvercookedState) -> bool:
         """Whether a predicted ``human_wait`` may start now: the partner, frozen where it will

@@ -3,6 +3,7 @@ MonTA-oracle's check, its learned strategy model and the joint planner's check c
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -12,6 +13,7 @@ from baselines.joint import STRATEGIES as TEAM_STRATEGIES
 from monta.chooser_features import start_features
 from monta.strategy_check import STRATEGIES, StrategyCheckConfig, check_strategies, play_forward
 from monta.strategy_model import StrategyModel
+from overcooked_pz.constants import DIRECTION_ACTION
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
 from overcooked_pz.layout.files import layout_from_yaml_dict
@@ -147,3 +149,22 @@ def test_a_strategy_model_predicting_adaptive_play_leaves_the_adapters_path_alon
 def test_a_strategy_model_is_refused_beside_the_oracles_own_check() -> None:
     with pytest.raises(UserError, match="monta.strategy_model: only for the monitor-and-adapters path"):
         make_policy("monta", monitor="oracle", allow_oracle=True, strategy_model=_predicting("park"))
+
+
+def test_a_late_predicted_park_first_steps_off_the_partners_route() -> None:
+    # one tick in, the robot stands under monta_27's doorway with the human in it: no way round
+    layout = load_layout("monta_27")
+    start = initial_state(layout)
+    robot_at, human_at = (replace(start.players[0], position=(4, 3)), replace(start.players[1], position=(4, 2)))
+    state = start.with_players((robot_at, human_at))
+    robot = make_policy("monta", monitor="never", strategy_model=_predicting("park"))
+    robot.reset(layout, 0, 0)
+    assert (robot.act(state, None), robot.stats.counters.get("park_cleared_way")) == (DIRECTION_ACTION[(-1, 0)], 1)
+
+
+def test_a_predicted_park_with_a_free_way_walks_to_its_cell() -> None:
+    layout = load_layout("monta_27")
+    robot = make_policy("monta", monitor="never", strategy_model=_predicting("park"))
+    robot.reset(layout, 0, 0)
+    robot.act(initial_state(layout), None)
+    assert robot.stats.counters.get("park_cleared_way") is None

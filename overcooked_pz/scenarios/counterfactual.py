@@ -246,7 +246,9 @@ def pocket_cells(layout: Layout, state: OvercookedState, agent: int, avoid: froz
     return [c for _, c in options[:n]]
 
 
-def _route(layout: Layout, state: OvercookedState, agent: int, old_dynamics: bool) -> frozenset[Pos]:
+def greedy_route(layout: Layout, state: OvercookedState, agent: int, old_dynamics: bool = False) -> frozenset[Pos]:
+    """The cells of ``agent``'s greedy plan now, with where it stands (its way: what a pocket cell
+    keeps off)."""
     goal = greedy_subtask(layout, state, agent, old_dynamics)
     plan = None if goal is None else greedy_plan(layout, state, agent, goal)
     cells = {state.players[agent].position}
@@ -267,14 +269,14 @@ def candidates(
             Candidate("human_wait", state.players[human].position, None, WAIT_WORDS, wait_intent(config.horizon))
         )
     out.append(Candidate("robot_stay", state.players[robot].position, None, "I will wait here", {"action": "wait"}))
-    human_route = _route(layout, state, human, config.old_dynamics)
+    human_route = greedy_route(layout, state, human, config.old_dynamics)
     for kind in ("robot_park", "robot_give_way"):
         for cell in pocket_cells(layout, state, robot, human_route, POCKETS):
             out.append(
                 Candidate(kind, cell, None, oracle.path_instruction("robot", cell), oracle.path_intent("robot", cell))
             )
     if config.partner.follows_instructions:
-        robot_route = _route(layout, state, robot, config.old_dynamics)
+        robot_route = greedy_route(layout, state, robot, config.old_dynamics)
         for cell in pocket_cells(layout, state, human, robot_route, 1):
             out.append(
                 Candidate(
@@ -435,6 +437,7 @@ __all__ = [
     "candidates",
     "compare_with_planner",
     "counterfactual_label",
+    "greedy_route",
     "pocket_cells",
     "preferred_first",
     "simulate",
