@@ -86,3 +86,10 @@ def test_fluency_plot_models_config_evaluates_all_benchmark_layouts_held_out() -
     from overcooked_pz.harness.config import load_config
 
     assert set(load_config(CONFIGS / "paper_fluency_models.yaml").layouts) == set(benchmark_layout_names())
+
+
+def test_a_refusal_over_many_layouts_names_a_few_and_counts_the_rest(tmp_path: Path) -> None:
+    names = [f"monta_{n:02d}" for n in (1, 2, 5, 6, 8, 10)]
+    folder = _saved_monitor(tmp_path / "m", names)
+    with pytest.raises(HeldOutError, match=r"trained on monta_01, monta_02, monta_05 and 3 more, which .*\(6 of them\)$"):
+        parse_config(_sweep({"kind": "embedding", "path": folder}, names))

@@ -200,6 +200,17 @@ def _twins(learned: Sequence[str], evaluated: set[str]) -> list[str]:
     return sorted(f"{keys[key]} (the kitchen of {n})" for n in evaluated if (key := _kitchen_key(n)) in keys)
 
 
+SHOWN = 4
+"""Layouts a refusal names before it counts the rest (a sweep over a folder evaluates dozens)."""
+
+
+def _some(names: Sequence[str]) -> str:
+    """``a, b, c`` or, past :data:`SHOWN`, the first ones and how many more."""
+    if len(names) <= SHOWN:
+        return ", ".join(names)
+    return f"{', '.join(names[: SHOWN - 1])} and {len(names) - SHOWN + 1} more"
+
+
 def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
     """Refuse (one line) a sweep that evaluates a learned module on a layout it was trained on."""
     evaluated = set(layouts)
@@ -209,8 +220,9 @@ def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
                 overlap = sorted(evaluated & set(learned)) or _twins(learned, evaluated)
                 if overlap:
                     raise HeldOutError(
-                        f"{at}: trained on {', '.join(overlap)}, which this sweep evaluates "
-                        f"(team {team.name!r}); build it with exclude_layouts: {sorted(evaluated)}"
+                        f"{at}: trained on {_some(overlap)}, which this sweep evaluates "
+                        f"(team {team.name!r}); build it with exclude_layouts: the evaluated layouts"
+                        + (f" {sorted(evaluated)}" if len(evaluated) <= SHOWN else f" ({len(evaluated)} of them)")
                     )
 
 
