@@ -18,8 +18,8 @@ player ever waits on the other by accident. Each tick it
 With ``check_horizon`` (default 400, 0 = off), before the first move both seats play the whole
 team forward through the rules, :func:`~overcooked_pz.rules.step`, for that many ticks: the joint
 plan and the trivial teams (both greedy; one standing still, or parked out of the other's work
-routes, while the other works greedily, each way round), the greedy seats seeded as the runner seeds players. The team then plays the
-strategy that scored most (ties keep the joint plan), so the ceiling is never below a trivial
+routes, while the other works greedily, each way round), the greedy seats seeded as the runner
+seeds players. The team then plays the strategy that scored most (ties keep the joint plan), so the ceiling is never below a trivial
 team on the same seed over the checked horizon.
 
 Both seats run this same deterministic computation on the same states, so they agree without

@@ -2,12 +2,11 @@
 
 MonTA-oracle plays whole games forward before its first move (:mod:`monta.strategy_check`) and
 keeps the best of adaptive play, never adapting, standing aside, parking out of the partner's way
-and asking the human to wait. The
-learned MonTA cannot simulate, so it predicts each strategy's score advantage over adaptive play
-from the start (:func:`~monta.chooser_features.start_features`: how cramped the kitchen is,
-whether each agent could deliver alone with the other standing at its start or the robot parked,
-the collision points, whether the partner listens) with one ridge regression per strategy, and plays the best predicted
-(adaptive wins ties). The examples are the learning layouts' strategy checks played forward with
+and asking the human to wait. The learned MonTA cannot simulate, so it predicts each strategy's
+score advantage over adaptive play from the start (:func:`~monta.chooser_features.start_features`:
+how cramped the kitchen is, whether each agent could deliver alone with the other standing at its
+start or the robot parked, the collision points, whether the partner listens) with one ridge
+regression per strategy, and plays the best predicted (adaptive wins ties). The examples are the learning layouts' strategy checks played forward with
 the learned chooser as the adaptive player (:func:`strategy_examples`); the ridge strength is picked
 by leave-one-layout-out regret, which the summary reports beside the trivial rules (always
 adaptive, greedy, stay or park); a model that does not beat always-adaptive there is not
