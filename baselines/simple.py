@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from overcooked_pz.constants import ACTION_STAY, NUM_ACTIONS, Pos
@@ -35,13 +36,21 @@ class StayAgent(Policy):
         return ACTION_STAY
 
 
-def park_action(layout: Layout, state: OvercookedState, agent: int, cell: Pos) -> int:
-    """One tick of parking on ``cell``: a step towards it around the partner (waiting while the
-    partner blocks every way: walking into it deadlocks a greedy partner in a corridor), then
-    standing."""
+def park_action(
+    layout: Layout,
+    state: OvercookedState,
+    agent: int,
+    cell: Pos,
+    when_blocked: Callable[[], int | None] | None = None,
+) -> int:
+    """One tick of parking on ``cell``: a step towards it around the partner, then standing.
+    While the partner blocks every way it waits (walking into it deadlocks a greedy partner in a
+    corridor), unless ``when_blocked`` gives another action."""
     me = state.players[agent]
     others = tuple(p.position for i, p in enumerate(state.players) if i != agent)
     plan = plan_to_cell(layout, me.position, me.orientation, cell, others)
+    if plan is None and when_blocked is not None and (action := when_blocked()) is not None:
+        return action
     return plan.actions[0] if plan is not None and plan.actions else ACTION_STAY
 
 

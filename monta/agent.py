@@ -240,10 +240,8 @@ class MonTA(CounterfactualPlay, HandoffFallback):
         self._clock = clock
         if self.counterfactual is not None:
             self._strategy_step(state)
-            if self.strategy == "stay":
-                return ACTION_STAY
-            if self.strategy == "park":
-                return self.park_action(state)
+            if (action := self.whole_game_action(state)) is not None:
+                return action
             if self.adaptive:
                 if self._chooser is not None:
                     self._alarm_step(state)
@@ -251,10 +249,8 @@ class MonTA(CounterfactualPlay, HandoffFallback):
             return GreedyAgent.act(self, state, clock)
         if self.strategy_check is not None:  # a predicted whole-game strategy (strategy_model)
             self._strategy_step(state)
-            if self.strategy == "stay":
-                return ACTION_STAY
-            if self.strategy == "park":
-                return self.park_action(state)
+            if (action := self.whole_game_action(state)) is not None:
+                return action
             if not self.adaptive:  # never adapt, or work while the human is asked to wait
                 return GreedyAgent.act(self, state, clock)
         self._track_progress(state)

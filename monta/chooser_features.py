@@ -143,9 +143,7 @@ def _kitchen_features(kitchen: _Kitchen) -> tuple[float, ...]:
 def can_finish_alone(layout: Layout, state: OvercookedState, agent: int, partner_at: Pos | None = None) -> bool:
     """Whether ``agent`` could deliver alone with its partner frozen where it stands (or on
     ``partner_at``)."""
-    others = {p.position for i, p in enumerate(state.players) if i != agent}
-    if partner_at is not None:
-        others = {partner_at}
+    others = {partner_at} if partner_at is not None else {p.position for i, p in enumerate(state.players) if i != agent}
     return region_can_finish(layout, flood(layout.floor - others, state.players[agent].position))
 
 

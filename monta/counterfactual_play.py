@@ -32,7 +32,7 @@ from baselines.simple import park_action
 from monta.chooser import ChooserDecision, LearnedChooser, check_chooser_spec
 from monta.chooser_features import Context, can_finish_alone, when_heard
 from monta.strategy_check import StrategyCheckConfig, check_strategies, wait_message
-from overcooked_pz.constants import Pos
+from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import plan_to_cell
@@ -152,6 +152,13 @@ class CounterfactualPlay:
         if strategy == "park":
             self._park = park_cell(self.layout, decided, self.index)
 
+    def whole_game_action(self, state: OvercookedState) -> int | None:
+        """The move of a whole-game strategy that replaces play (stand aside, park); None for the
+        others (adaptive play, or greedy work with or without asking the human to wait)."""
+        if self.strategy == "stay":
+            return ACTION_STAY
+        return self.park_action(state) if self.strategy == "park" else None
+
     def park_action(self, state: OvercookedState) -> int:
         """This tick's move under the ``park`` strategy. A predicted park starts a tick late
         (every real-time decision costs one), when the robot may already stand in the partner's
@@ -159,18 +166,15 @@ class CounterfactualPlay:
         greedy route (:meth:`_clear_way`), else the two wait on each other until the stall drops
         the strategy."""
         assert self.layout is not None and self._park is not None
-        if self._predictor is not None and (step := self._clear_way(state)) is not None:
-            return step
-        return park_action(self.layout, state, self.index, self._park)
+        blocked = (lambda: self._clear_way(state)) if self._predictor is not None else None
+        return park_action(self.layout, state, self.index, self._park, blocked)
 
     def _clear_way(self, state: OvercookedState) -> int | None:
-        """A step off the partner's greedy route when the park cell cannot be reached around the
-        partner and the robot stands on that route; None otherwise."""
-        assert self.layout is not None and self._park is not None
+        """With the park cell out of reach around the partner: a step off the partner's greedy
+        route when the robot stands on it; None otherwise."""
+        assert self.layout is not None
         me = state.players[self.index]
         partner = state.players[1 - self.index].position
-        if plan_to_cell(self.layout, me.position, me.orientation, self._park, (partner,)) is not None:
-            return None
         route = greedy_route(self.layout, state, 1 - self.index, self.old_dynamics)
         if me.position not in route:
             return None
