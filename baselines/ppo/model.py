@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import pickle
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -67,9 +68,25 @@ def load_policy(folder: str | Path, device: str = "cpu") -> tuple[ActorCritic, d
         raise UserError(f"{folder / META_FILE}: invalid JSON: {exc}") from None
     try:
         model = ActorCritic(int(meta["obs_size"]), [int(h) for h in meta["hidden"]])
-        state = torch.load(folder / POLICY_FILE, map_location=device, weights_only=True)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise UserError(f"{folder / META_FILE}: obs_size and hidden: expected integers ({exc!r})") from None
+    try:
+        state = torch.load(folder / POLICY_FILE, map_location=device, weights_only=True)  # never unpickles code
+    except (pickle.UnpicklingError, RuntimeError, EOFError, ValueError, TypeError) as exc:
+        raise UserError(f"{folder / POLICY_FILE}: refused: not a file of tensors ({_first_line(exc)})") from None
+    except OSError as exc:
+        raise UserError(f"{folder / POLICY_FILE}: cannot read: {exc.strerror or exc}") from None
+    try:
         model.load_state_dict(state)
-    except (KeyError, OSError, RuntimeError) as exc:
-        raise UserError(f"{folder}: cannot load the policy: {exc}") from None
+    except (KeyError, TypeError, RuntimeError) as exc:
+        raise UserError(
+            f"{folder / POLICY_FILE}: weights do not fit meta.json's network ({_first_line(exc)})"
+        ) from None
     model.to(device).eval()
     return model, meta
+
+
+def _first_line(exc: BaseException) -> str:
+    """An exception's first line, short (torch's messages run to a screen)."""
+    text = str(exc).strip()
+    return text.splitlines()[0][:160] if text else type(exc).__name__

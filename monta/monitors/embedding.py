@@ -300,8 +300,10 @@ def _top_mean(sims: np.ndarray, k: int) -> np.ndarray:
 def _read(folder: Path, model_id: str, top_k: int, classifier: str) -> tuple[ExampleSet, float, int, np.ndarray | None]:
     try:
         meta = json.loads((folder / "monitor.json").read_text())
-        vectors = np.load(folder / "examples.npy")
-        weights = np.load(folder / "classifier.npy") if meta.get("classifier") == "logistic" else None
+        vectors = np.load(folder / "examples.npy", allow_pickle=False)  # never unpickle a user file
+        weights = (
+            np.load(folder / "classifier.npy", allow_pickle=False) if meta.get("classifier") == "logistic" else None
+        )
     except (OSError, ValueError) as exc:
         raise UserError(f"monitor.path: {folder}: cannot read a saved embedding monitor ({exc})") from None
     if meta.get("classifier", "nearest") != classifier:

@@ -4,6 +4,10 @@
 (:data:`OPTIMIZER`) and the progress (:data:`STATE`); it is written to a temporary folder and
 swapped in, so a kill mid-write leaves the previous checkpoint. A checkpoint continues only the
 config (fingerprint) and data (hash) it was made with.
+
+Nothing in a checkpoint runs code when read: the optimizer, schedule and random state are tensors
+and plain values, read back with ``torch.load(..., weights_only=True)``; anything else (a planted
+pickle) is refused with one line.
 """
 
 from __future__ import annotations
@@ -64,15 +68,36 @@ def check_resumable(out: Path, state: Mapping[str, Any], dataset: Dataset) -> No
         )
 
 
+def read_training_state(path: Path) -> dict[str, Any]:
+    """``optimizer.pt`` as tensors and plain values only (never unpickles code); one line otherwise."""
+    import pickle
+
+    import torch
+
+    try:
+        saved = torch.load(path, map_location="cpu", weights_only=True)
+    except (pickle.UnpicklingError, RuntimeError, EOFError, ValueError, TypeError) as exc:
+        first = str(exc).strip().splitlines()[0][:160] if str(exc).strip() else type(exc).__name__
+        raise TrainConfigError(
+            f"{path}: refused: not a checkpoint of tensors and plain values ({first}); rerun with --restart"
+        ) from None
+    except OSError as exc:
+        raise TrainConfigError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    if not isinstance(saved, dict) or not {"optimizer", "scheduler", "rng"} <= set(saved):
+        raise TrainConfigError(f"{path}: expected optimizer, scheduler and rng entries; rerun with --restart")
+    return saved
+
+
 def restore(out: Path, model: Any, optimizer: Any, scheduler: Any) -> None:
-    """The checkpoint's adapter weights, optimizer, schedule and random state, back in place."""
+    """The checkpoint's adapter weights, optimizer, schedule and random state, back in place
+    (the state file is checked before anything is changed)."""
     import torch
     from peft import set_peft_model_state_dict
     from safetensors.torch import load_file
 
     folder = out / CHECKPOINT
+    saved = read_training_state(folder / OPTIMIZER)
     set_peft_model_state_dict(model, load_file(str(folder / "adapter_model.safetensors")))
-    saved = torch.load(folder / OPTIMIZER, weights_only=False)
     optimizer.load_state_dict(saved["optimizer"])
     scheduler.load_state_dict(saved["scheduler"])
     torch.set_rng_state(saved["rng"])

@@ -1,0 +1,155 @@
+"""Hostile files: a planted pickle that would run a command when unpickled is refused in one
+line by every loader (the LoRA checkpoint, the PPO policy, a saved embedding monitor), and the
+command never runs (its marker file is not created)."""
+
+from __future__ import annotations
+
+import json
+import os
+import pickle
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from overcooked_pz.errors import UserError
+
+
+class _Plant:
+    """Unpickling this runs ``touch MARKER`` (what an attacker's checkpoint would do)."""
+
+    def __init__(self, marker: Path) -> None:
+        self.marker = marker
+
+    def __reduce__(self) -> tuple[Any, tuple[str]]:
+        return os.system, (f"touch {self.marker}",)
+
+
+def plant_torch_file(path: Path, marker: Path) -> Path:
+    """A torch checkpoint (zip format) whose unpickling runs a command."""
+    torch = pytest.importorskip("torch")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    torch.save({"optimizer": _Plant(marker), "scheduler": {}, "rng": torch.zeros(1)}, path)
+    return path
+
+
+def plant_pickle_file(path: Path, marker: Path) -> Path:
+    """A plain pickle (what ``np.load(allow_pickle=True)`` would execute)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(pickle.dumps(_Plant(marker)))
+    return path
+
+
+def test_the_plant_really_runs_a_command_when_unpickled(tmp_path: Path) -> None:
+    """The fixture is dangerous for real, so the refusals below mean something."""
+    marker = tmp_path / "ran"
+    pickle.loads(plant_pickle_file(tmp_path / "p.pkl", marker).read_bytes())  # noqa: S301 - the point
+    assert marker.exists()
+
+
+def test_lora_checkpoint_with_a_planted_pickle_is_refused_in_one_line(tmp_path: Path) -> None:
+    pytest.importorskip("peft")
+    from monta.training.checkpoint import CHECKPOINT, OPTIMIZER, restore
+    from monta.training.config import TrainConfigError
+
+    marker = tmp_path / "ran"
+    plant_torch_file(tmp_path / CHECKPOINT / OPTIMIZER, marker)
+    with pytest.raises(TrainConfigError, match=r"optimizer\.pt: refused: not a checkpoint of tensors") as info:
+        restore(tmp_path, model=None, optimizer=None, scheduler=None)  # refused before any part is touched
+    assert "\n" not in str(info.value)
+    assert not marker.exists()
+
+
+def test_lora_checkpoint_of_tensors_and_plain_values_still_reads(tmp_path: Path) -> None:
+    """Resume keeps working: AdamW's and LambdaLR's state and the RNG state load with weights_only."""
+    torch = pytest.importorskip("torch")
+    from monta.training.checkpoint import read_training_state
+
+    params = [torch.nn.Parameter(torch.ones(3))]
+    optimizer = torch.optim.AdamW(params, lr=0.1)
+    scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, lambda s: 0.5)
+    params[0].sum().backward()
+    optimizer.step()
+    scheduler.step()
+    path = tmp_path / "optimizer.pt"
+    torch.save(
+        {"optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict(), "rng": torch.get_rng_state()}, path
+    )
+    saved = read_training_state(path)
+    fresh = torch.optim.AdamW([torch.nn.Parameter(torch.ones(3))], lr=0.1)
+    fresh.load_state_dict(saved["optimizer"])
+    assert fresh.state_dict()["state"][0]["step"] == optimizer.state_dict()["state"][0]["step"]
+
+
+def test_ppo_policy_with_a_planted_pickle_is_refused_in_one_line(tmp_path: Path) -> None:
+    pytest.importorskip("torch")
+    from baselines.ppo.model import META_FILE, POLICY_FILE, load_policy
+
+    marker = tmp_path / "ran"
+    (tmp_path / META_FILE).write_text(json.dumps({"obs_size": 4, "hidden": [8]}))
+    plant_torch_file(tmp_path / POLICY_FILE, marker)
+    with pytest.raises(UserError, match=r"policy\.pt: refused: not a file of tensors") as info:
+        load_policy(tmp_path)
+    assert "\n" not in str(info.value)
+    assert not marker.exists()
+
+
+def test_ppo_policy_that_is_a_plain_pickle_is_refused_in_one_line(tmp_path: Path) -> None:
+    pytest.importorskip("torch")
+    from baselines.ppo.model import META_FILE, POLICY_FILE, load_policy
+
+    marker = tmp_path / "ran"
+    (tmp_path / META_FILE).write_text(json.dumps({"obs_size": 4, "hidden": [8]}))
+    plant_pickle_file(tmp_path / POLICY_FILE, marker)  # protocol 4: torch warns, then refuses
+    with pytest.raises(UserError, match=r"policy\.pt: refused") as info:
+        load_policy(tmp_path)
+    assert "\n" not in str(info.value)
+    assert not marker.exists()
+
+
+def test_ppo_cli_prints_one_line_for_a_planted_policy(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    pytest.importorskip("torch")
+    from baselines.ppo.model import META_FILE, POLICY_FILE
+    from overcooked_pz.cli import main
+
+    marker = tmp_path / "ran"
+    (tmp_path / META_FILE).write_text(json.dumps({"obs_size": 4, "hidden": [8]}))
+    plant_torch_file(tmp_path / POLICY_FILE, marker)
+    config = tmp_path / "sweep.yaml"
+    config.write_text(
+        "name: hostile\nlayouts: [cramped_room]\nteams:\n  - name: GA+ppo\n    partners: [{name: greedy}, "
+        + "{name: ppo, params: {checkpoint: "
+        + json.dumps(str(tmp_path))
+        + "}}]\nhorizon: 5\n"
+    )
+    code = main(["sweep", str(config), "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err.strip()
+    assert code == 2
+    assert "policy.pt: refused" in err
+    assert "Traceback" not in err
+    assert not marker.exists()
+
+
+def test_embedding_monitor_with_pickled_examples_is_refused(tmp_path: Path) -> None:
+    from monta.backends import FakeBackend, ResultCache
+    from monta.monitors.embedding import EmbeddingMonitor
+
+    marker = tmp_path / "ran"
+    (tmp_path / "monitor.json").write_text(json.dumps({"classifier": "nearest", "classes": ["none"]}))
+    plant_pickle_file(tmp_path / "examples.npy", marker)
+    with pytest.raises(UserError, match=r"cannot read a saved embedding monitor .This file contains pickled"):
+        EmbeddingMonitor(FakeBackend("emb", dim=8, cache=ResultCache()), path=str(tmp_path))
+    assert not marker.exists()
+
+
+def test_embedding_monitor_with_an_object_array_is_refused(tmp_path: Path) -> None:
+    from monta.backends import FakeBackend, ResultCache
+    from monta.monitors.embedding import EmbeddingMonitor
+
+    marker = tmp_path / "ran"
+    (tmp_path / "monitor.json").write_text(json.dumps({"classifier": "nearest", "classes": ["none"]}))
+    np.save(tmp_path / "examples.npy", np.array([_Plant(marker)], dtype=object), allow_pickle=True)
+    with pytest.raises(UserError, match=r"Object arrays cannot be loaded when allow_pickle=False"):
+        EmbeddingMonitor(FakeBackend("emb", dim=8, cache=ResultCache()), path=str(tmp_path))
+    assert not marker.exists()
