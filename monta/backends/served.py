@@ -1,13 +1,26 @@
 """A model behind an OpenAI-compatible HTTP API (OpenAI, vLLM, llama.cpp server, Ollama, ...).
 
-Standard library only (urllib). ``base_url`` is the API root, e.g. ``http://127.0.0.1:8000/v1``;
-``/v1`` is appended when the URL has no ``/v1`` segment. The API key is read from the environment
-variable named by ``api_key_env`` at each request and is never logged or put in an error.
+HTTP through ``httpx`` (the ``llm`` or ``served`` extra), one client per backend, so calls reuse
+their connection instead of a handshake per monitor tick. ``base_url`` is the API root, e.g.
+``http://127.0.0.1:8000/v1``; ``/v1`` is appended when the URL has no ``/v1`` segment. The API key
+is read from the environment variable named by ``api_key_env`` at each request and is never logged
+or put in an error.
+
+What a hostile or broken server cannot do (see docs/security.md):
+
+- **take the key elsewhere**: redirects are never followed (a 3xx is an error naming its target),
+  so the key goes to ``base_url``'s host only;
+- **hold a call open**: ``timeout`` is the wall time of one attempt from connect to the last byte
+  (not per read: a server dripping one byte a second is cut off), and ``deadline`` (default
+  ``timeout * (retries + 1)``) bounds the whole call, retries and waits included;
+- **flood memory**: a reply is read in chunks and refused past ``max_reply_bytes``;
+- **stall with Retry-After**: a wait is at most 30 s and never past the call's deadline (the call
+  fails at once instead, naming the wait asked for).
 
 Requests that fail with 408/409/429/5xx, a timeout or a dropped connection are retried ``retries``
 times with exponential back-off (``backoff * 2**attempt`` seconds, or the server's Retry-After when
-longer, capped at 30 s); then, or at once for other statuses or a malformed body, a
-:class:`BackendError` names the URL and the status.
+longer); then, or at once for other statuses or a malformed body, a :class:`BackendError` names the
+URL and the status.
 
 ``score_options`` asks the model which numbered option is best (``max_tokens=1``,
 ``logprobs=true``, ``top_logprobs=20``) and reads the log-probability of each option's number from
@@ -20,17 +33,17 @@ model *choosing* an option, not of the option's text as a continuation.
 
 from __future__ import annotations
 
-import http.client
+import asyncio
 import json
 import logging
 import math
 import os
 import re
+import threading
 import time
-import urllib.error
 import urllib.parse
-import urllib.request
-from collections.abc import Mapping
+from collections.abc import Coroutine, Mapping
+from concurrent.futures import Future
 from typing import Any
 
 import numpy as np
@@ -45,6 +58,8 @@ log = logging.getLogger(__name__)
 RETRY_STATUSES = frozenset({408, 409, 429, 500, 502, 503, 504})
 MAX_SLEEP_S = 30.0
 TOP_LOGPROBS = 20
+MAX_REPLY_BYTES = 32 * 1024 * 1024
+"""Default cap on one reply's body (a batch of 420 1536-d embeddings is about 13 MB)."""
 
 
 def api_root(base_url: str) -> str:
@@ -54,6 +69,51 @@ def api_root(base_url: str) -> str:
         raise BackendError(f"base_url: expected an http(s) URL, got {base_url!r}")
     root = base_url.rstrip("/")
     return root if "v1" in parsed.path.strip("/").split("/") else root + "/v1"
+
+
+class _Transport:
+    """One ``httpx.AsyncClient`` on its own event-loop thread, per backend and process.
+
+    Why async under a sync API: cancelling the coroutine at the deadline stops a call wherever it
+    waits (connect, headers dripping in, body), which per-read socket timeouts cannot do; one
+    loop keeps the client's connection pool alive between calls, from any calling thread.
+    """
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._client: Any = None
+        self._pid = -1
+
+    def ready(self) -> tuple[asyncio.AbstractEventLoop, Any]:
+        with self._lock:
+            if self._loop is None or self._pid != os.getpid():  # a forked worker starts its own
+                import httpx
+
+                loop = asyncio.new_event_loop()
+                threading.Thread(target=loop.run_forever, name="served-backend", daemon=True).start()
+                self._loop, self._pid = loop, os.getpid()
+                self._client = httpx.AsyncClient(follow_redirects=False, timeout=None, trust_env=True)
+            return self._loop, self._client
+
+    def run(self, make: Any, seconds: float) -> Any:
+        """``make(client)``'s coroutine run to completion or cancelled after ``seconds``."""
+        loop, client = self.ready()
+
+        async def bounded() -> Any:
+            return await asyncio.wait_for(make(client), seconds)
+
+        future: Future[Any] = asyncio.run_coroutine_threadsafe(bounded(), loop)
+        return future.result(seconds + 5.0)  # the coroutine is bounded itself; this is a backstop
+
+    def close(self) -> None:
+        with self._lock:
+            loop, client, self._loop = self._loop, self._client, None
+        if loop is None or self._pid != os.getpid():
+            return
+        done: Coroutine[Any, Any, None] = client.aclose()
+        asyncio.run_coroutine_threadsafe(done, loop).result(5.0)
+        loop.call_soon_threadsafe(loop.stop)
 
 
 class _Retryable(Exception):
@@ -88,70 +148,117 @@ class OpenAICompatibleBackend(ModelBackend):
         timeout: float = 30.0,
         retries: int = 3,
         backoff: float = 0.5,
+        deadline: float | None = None,
+        max_reply_bytes: int = MAX_REPLY_BYTES,
         cache: ResultCache | None = None,
         use_cache: bool = True,
     ) -> None:
         if not isinstance(model, str) or not model:
             raise BackendError(f"model: expected a model name, got {model!r}")
-        if not isinstance(timeout, (int, float)) or timeout <= 0:
+        if not _positive(timeout):
             raise BackendError(f"timeout: expected seconds > 0, got {timeout!r}")
         if not isinstance(retries, int) or isinstance(retries, bool) or retries < 0:
             raise BackendError(f"retries: expected an int >= 0, got {retries!r}")
-        if not isinstance(backoff, (int, float)) or backoff < 0:
+        if not isinstance(backoff, (int, float)) or isinstance(backoff, bool) or not 0 <= backoff < math.inf:
             raise BackendError(f"backoff: expected seconds >= 0, got {backoff!r}")
+        if deadline is not None and not _positive(deadline):
+            raise BackendError(f"deadline: expected seconds > 0, got {deadline!r}")
+        if not isinstance(max_reply_bytes, int) or isinstance(max_reply_bytes, bool) or max_reply_bytes < 1024:
+            raise BackendError(f"max_reply_bytes: expected an int >= 1024, got {max_reply_bytes!r}")
+        try:
+            import httpx  # noqa: F401 - checked here so a missing extra is one line at build time
+        except ImportError:
+            raise BackendError("kind 'openai' needs httpx: pip install 'overcooked-pz[served]'") from None
         self.root = api_root(base_url)
         self.model = model
         self.api_key_env = api_key_env
         self.timeout = float(timeout)
         self.retries = retries
         self.backoff = float(backoff)
+        self.deadline = float(deadline) if deadline is not None else self.timeout * (retries + 1)
+        self.max_reply_bytes = max_reply_bytes
+        self._transport = _Transport()
         super().__init__(f"openai:{self.root}:{model}", cache=cache, use_cache=use_cache)
+
+    def __getstate__(self) -> dict[str, Any]:
+        """Picklable (to a worker process): the connection is not sent, the copy opens its own."""
+        state = dict(self.__dict__)
+        state["_transport"] = None
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update(state)
+        self._transport = _Transport()
+
+    def close(self) -> None:
+        """Close the connection (a later call opens a new one)."""
+        self._transport.close()
 
     # -- HTTP -------------------------------------------------------------------------------------
 
     def _headers(self) -> dict[str, str]:
-        headers = {"Content-Type": "application/json", "Accept": "application/json"}
+        headers = {"Content-Type": "application/json", "Accept": "application/json", "Accept-Encoding": "identity"}
         key = os.environ.get(self.api_key_env) if self.api_key_env else None
         if key:
             headers["Authorization"] = f"Bearer {key}"
         return headers
 
     def post(self, path: str, body: Mapping[str, Any]) -> dict[str, Any]:
-        """POST JSON to ``root + path`` with retries; the decoded JSON object, or BackendError."""
+        """POST JSON to ``root + path`` with retries, all within ``deadline``; the decoded JSON
+        object, or BackendError."""
         url = self.root + path
         data = json.dumps(body).encode()
+        self._transport.ready()  # the first call's set-up (thread, client, TLS context) is not the server's time
+        until = time.monotonic() + self.deadline
         last = ""
         for attempt in range(self.retries + 1):
             if attempt:
                 log.debug("retrying %s (attempt %d) after: %s", url, attempt + 1, last)
+            left = until - time.monotonic()
+            if left <= 0:
+                raise BackendError(f"POST {url} failed: the call's deadline ({self.deadline:g} s) passed; last: {last}")
             try:
-                return self._post_once(url, data)
+                return self._post_once(url, data, min(self.timeout, left))
             except _Retryable as error:
-                last, wait = str(error), error.retry_after
-                if attempt < self.retries:
-                    time.sleep(min(MAX_SLEEP_S, max(self.backoff * 2**attempt, wait)))
+                last = str(error)
+                if attempt == self.retries:
+                    break
+                wait = min(MAX_SLEEP_S, max(self.backoff * 2**attempt, error.retry_after))
+                if wait >= until - time.monotonic():
+                    raise BackendError(
+                        f"POST {url} failed: {last}; the next try (in {wait:g} s) would pass the call's deadline"
+                        f" ({self.deadline:g} s)"
+                    ) from None
+                time.sleep(wait)
         raise BackendError(f"POST {url} failed after {self.retries + 1} attempts: {last}")
 
-    def _post_once(self, url: str, data: bytes) -> dict[str, Any]:
-        request = urllib.request.Request(url, data=data, headers=self._headers(), method="POST")
+    def _post_once(self, url: str, data: bytes, seconds: float) -> dict[str, Any]:
+        import httpx
+
+        headers = self._headers()
         try:
-            with urllib.request.urlopen(request, timeout=self.timeout) as response:
-                raw = response.read()
-        except urllib.error.HTTPError as error:
-            detail = error.read()[:200].decode(errors="replace")
-            message = f"HTTP {error.code} {error.reason}: {detail}"
-            if error.code in RETRY_STATUSES:
-                raise _Retryable(message, _retry_after(error.headers.get("Retry-After"))) from error
-            raise BackendError(f"POST {url} failed: {message}") from error
-        except TimeoutError as error:
-            raise _Retryable(f"timed out after {self.timeout:g} s") from error
-        except urllib.error.URLError as error:
-            raise _Retryable(f"connection failed ({error.reason})") from error
-        except (ConnectionError, http.client.HTTPException) as error:
-            raise _Retryable(f"connection failed ({error!r})") from error
+            status, reason, raw, retry_after, location = self._transport.run(
+                lambda client: _exchange(client, url, data, headers, self.max_reply_bytes), seconds
+            )
+        except (asyncio.TimeoutError, TimeoutError):
+            raise _Retryable(f"timed out after {seconds:.3g} s (the whole reply, not one read)") from None
+        except _TooLarge as error:
+            raise BackendError(f"POST {url}: {error}") from None
+        except httpx.TransportError as error:
+            raise _Retryable(f"connection failed ({type(error).__name__}: {str(error)[:120]})") from None
+        if 300 <= status < 400:
+            raise BackendError(
+                f"POST {url}: HTTP {status} redirect to {location[:120]!r} not followed (the API key goes to"
+                " base_url's host only); set base_url to the final address"
+            )
+        if status >= 400:
+            message = f"HTTP {status} {reason}: {_redact(raw[:200].decode(errors='replace'), headers)}"
+            if status in RETRY_STATUSES:
+                raise _Retryable(message, retry_after)
+            raise BackendError(f"POST {url} failed: {message}")
         try:
             decoded = json.loads(raw)
-        except ValueError as error:
+        except (ValueError, RecursionError) as error:
             raise BackendError(f"POST {url}: the body is not JSON: {raw[:200]!r}") from error
         if not isinstance(decoded, dict):
             raise BackendError(f"POST {url}: expected a JSON object, got {raw[:200]!r}")
@@ -240,8 +347,47 @@ class OpenAICompatibleBackend(ModelBackend):
         return out
 
 
+class _TooLarge(Exception):
+    """A reply past the size cap (not retried: the same request would get the same reply)."""
+
+
+async def _exchange(
+    client: Any, url: str, data: bytes, headers: Mapping[str, str], cap: int
+) -> tuple[int, str, bytes, float, str]:
+    """One POST: status, reason, body (read in chunks, refused past ``cap`` bytes), Retry-After
+    and Location."""
+    async with client.stream("POST", url, content=data, headers=dict(headers)) as response:
+        declared = response.headers.get("Content-Length", "")
+        if declared.isdigit() and int(declared) > cap:
+            raise _TooLarge(f"the reply declares {int(declared)} bytes, over max_reply_bytes={cap}")
+        body = bytearray()
+        async for chunk in response.aiter_bytes():
+            body += chunk
+            if len(body) > cap:
+                raise _TooLarge(f"the reply passed max_reply_bytes={cap}; stopped reading")
+        retry_after = _retry_after(response.headers.get("Retry-After"))
+        return (
+            response.status_code,
+            response.reason_phrase,
+            bytes(body),
+            retry_after,
+            response.headers.get("Location", ""),
+        )
+
+
+def _redact(text: str, headers: Mapping[str, str]) -> str:
+    """``text`` without the API key (a server may echo the request's headers in its error)."""
+    key = headers.get("Authorization", "").removeprefix("Bearer ")
+    return text.replace(key, "***") if key else text
+
+
+def _positive(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and 0 < value < math.inf
+
+
 def _retry_after(value: str | None) -> float:
     try:
-        return max(0.0, float(value)) if value else 0.0
+        seconds = float(value) if value else 0.0
     except ValueError:
         return 0.0
+    return seconds if 0.0 <= seconds < math.inf else 0.0
