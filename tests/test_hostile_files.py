@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import os
 import pickle
+import re
 from pathlib import Path
 from typing import Any
 
@@ -153,3 +154,115 @@ def test_embedding_monitor_with_an_object_array_is_refused(tmp_path: Path) -> No
     with pytest.raises(UserError, match=r"Object arrays cannot be loaded when allow_pickle=False"):
         EmbeddingMonitor(FakeBackend("emb", dim=8, cache=ResultCache()), path=str(tmp_path))
     assert not marker.exists()
+
+
+# -- replay: bounded reads, paths kept inside the results folder, one line for bad trajectories --
+
+
+def _replay(args: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str]:
+    from overcooked_pz.cli import main
+
+    code = main(["replay", *args])
+    return code, capsys.readouterr().err.strip()
+
+
+def _results_with(tmp_path: Path, record: dict[str, Any]) -> Path:
+    path = tmp_path / "run" / "results.jsonl"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"team": "GA+GA", "seed": 0, **record}) + "\n")
+    return path
+
+
+def _short_trajectory() -> dict[str, Any]:
+    from overcooked_pz.layout import load_layout
+    from overcooked_pz.rules import initial_state
+
+    state = initial_state(load_layout("cramped_room")).to_dict()
+    return {"layout": "cramped_room", "horizon": 2, "states": [state, state], "actions": [[4, 4]]}
+
+
+def test_replay_refuses_a_gzip_bomb_without_expanding_it(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A 3 MB .json.gz that would expand to about 3 GB stops at the cap, read in chunks."""
+    import gzip
+
+    from overcooked_pz.harness import replay
+
+    member = gzip.compress(b" " * (10 * 1024 * 1024), compresslevel=9)  # 10 MB of JSON whitespace
+    bomb = tmp_path / "bomb.json.gz"
+    bomb.write_bytes(member * (3 * 1024 * 1024 // len(member)))  # ~3 MB of members, ~3 GB inflated
+    monkeypatch.setattr(replay, "MAX_JSON_BYTES", 16 * 1024 * 1024)
+    code, err = _replay([str(bomb), "--out", str(tmp_path / "x.gif")], capsys)
+    assert code == 2
+    assert err.endswith(
+        f"bomb.json.gz: decompresses to more than {16 * 1024 * 1024} bytes; refused (the limit for one trajectory)"
+    )
+    assert "\n" not in err
+
+
+@pytest.mark.parametrize(
+    ("name", "match"),
+    [
+        ("/etc/hostname", r"trajectory_file: '/etc/hostname' leaves the results folder; refused"),
+        ("../outside.json.gz", r"trajectory_file: '../outside.json.gz' leaves the results folder; refused"),
+        ("trajectories/../../outside.json.gz", r"leaves the results folder"),
+        (5, r"trajectory_file: expected a relative file path, got 5"),
+    ],
+)
+def test_replay_keeps_trajectory_file_inside_the_results_folder(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], name: Any, match: str
+) -> None:
+    (tmp_path / "outside.json.gz").write_bytes(b"")  # would be read if the path escaped
+    results = _results_with(tmp_path, {"trajectory_file": name})
+    code, err = _replay([str(results), "--out", str(tmp_path / "x.gif")], capsys)
+    assert code == 2
+    assert re.search(match, err), err
+    assert "\n" not in err
+
+
+def test_replay_reads_a_trajectory_file_inside_the_results_folder(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import gzip
+
+    results = _results_with(tmp_path, {"trajectory_file": "trajectories/ep.json.gz"})
+    (results.parent / "trajectories").mkdir()
+    (results.parent / "trajectories" / "ep.json.gz").write_bytes(
+        gzip.compress(json.dumps(_short_trajectory()).encode())
+    )
+    code, _ = _replay([str(results), "--out", str(tmp_path / "x.png"), "--every", "1"], capsys)
+    assert code == 0
+    assert (tmp_path / "x.png").stat().st_size > 0
+
+
+@pytest.mark.parametrize(
+    ("change", "match"),
+    [
+        ({"actions": [[7, 4]]}, r"trajectory\.actions\[0\]: player 0: action 7 out of range 0\.\.5"),
+        ({"actions": [["north", 4]]}, r"trajectory\.actions\[0\]: player 0: action must be an integer"),
+        ({"actions": [4]}, r"trajectory\.actions\[0\]: expected a list of actions, got 4"),
+        ({"actions": [[4, 4]] * 5}, r"trajectory\.actions: expected at most 2 joint actions, got 5"),
+        ({"states": "many"}, r"trajectory\.states: expected a non-empty list of states"),
+        ({"states": [5, 5]}, r"trajectory state 0: "),
+        ({"layout": 5}, r"trajectory\.layout: expected a layout name, got 5"),
+        ({"horizon": "long"}, r"trajectory\.horizon: expected a tick count >= 0, got 'long'"),
+    ],
+)
+def test_replay_bad_trajectory_is_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], change: dict[str, Any], match: str
+) -> None:
+    path = tmp_path / "episode.json"
+    path.write_text(json.dumps({**_short_trajectory(), **change}))
+    code, err = _replay([str(path), "--out", str(tmp_path / "x.gif")], capsys)
+    assert code == 2
+    assert re.search(match, err), err
+    assert "Traceback" not in err
+
+
+def test_replay_deeply_nested_json_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "deep.json"
+    path.write_text("[" * 100_000 + "]" * 100_000)
+    code, err = _replay([str(path), "--out", str(tmp_path / "x.gif")], capsys)
+    assert code == 2
+    assert err.endswith("deep.json: invalid JSON: nested too deeply")

@@ -3,23 +3,31 @@
 Episodes keep their trajectory (Overcooked-AI state JSON per tick, and the joint actions) when the
 sweep sets ``record: true``. The source is a results file (``--episode K`` picks its K-th record,
 counting from 0) or a JSON file (``.json`` / ``.json.gz``) holding one record or one trajectory.
+
+Every read is bounded: a file (or what a ``.gz`` decompresses to, read in chunks) past
+:data:`MAX_JSON_BYTES` is refused, and a record's ``trajectory_file`` must name a file inside the
+results folder (no absolute path, no ``..``), so a results file cannot make ``replay`` read
+anything else on the machine.
 """
 
 from __future__ import annotations
 
 import gzip
 import json
+import zlib
 from collections.abc import Mapping, Sequence
-from pathlib import Path
+from pathlib import Path, PurePosixPath, PureWindowsPath
 from typing import Any, TextIO
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.results import load_records
 from overcooked_pz.layout import Layout, layout_from_yaml_dict, load_layout
 from overcooked_pz.progress import Progress
-from overcooked_pz.rules import step
+from overcooked_pz.rules import check_joint_action, step
 from overcooked_pz.state import OvercookedState, StateError
 
+MAX_JSON_BYTES = 256 * 1024 * 1024
+"""The most a trajectory file may hold, decompressed (a 100,000-tick game is about 200 MB)."""
 CAPTION_FIELDS = ("team", "seed", "clock")
 """Record fields each replay frame names (with the score so far; the bar shows the tick)."""
 
@@ -44,24 +52,76 @@ def load_episode(source: str | Path, episode: int = 0) -> tuple[dict[str, Any], 
     return _trajectory_of(data, where, path.parent), about
 
 
-def _read_json(path: Path) -> Any:
+def _read_json(path: Path, limit: int | None = None) -> Any:
+    """A JSON (or gzipped JSON) file, read at most ``limit`` bytes (decompressed) far."""
+    limit = MAX_JSON_BYTES if limit is None else limit
     try:
-        raw = path.read_bytes()
-        return json.loads(gzip.decompress(raw) if path.suffix == ".gz" else raw)
-    except OSError as exc:
+        if path.suffix == ".gz":
+            with gzip.open(path, "rb") as f:
+                raw = f.read(limit + 1)  # decompresses in chunks, never past limit + 1
+        else:
+            with path.open("rb") as f:
+                raw = f.read(limit + 1)
+    except OSError as exc:  # gzip.BadGzipFile is an OSError
         raise UserError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    except (EOFError, zlib.error) as exc:
+        raise UserError(f"{path}: not a readable gzip file ({exc})") from None
+    if len(raw) > limit:
+        what = "decompresses to" if path.suffix == ".gz" else "holds"
+        raise UserError(f"{path}: {what} more than {limit} bytes; refused (the limit for one trajectory)")
+    try:
+        return json.loads(raw)
     except ValueError as exc:
         raise UserError(f"{path}: invalid JSON: {exc}") from None
+    except RecursionError:
+        raise UserError(f"{path}: invalid JSON: nested too deeply") from None
+
+
+def trajectory_path(base: Path, name: Any, where: str) -> Path:
+    """``base / name`` for a record's ``trajectory_file``: a relative path inside the results folder."""
+    if not isinstance(name, str) or not name.strip():
+        raise UserError(f"{where}: trajectory_file: expected a relative file path, got {name!r:.80}")
+    posix, windows = PurePosixPath(name), PureWindowsPath(name)
+    if posix.is_absolute() or windows.is_absolute() or windows.drive or ".." in windows.parts:
+        raise UserError(
+            f"{where}: trajectory_file: {name[:120]!r} leaves the results folder; refused (it must be relative,"
+            " without '..')"
+        )
+    return base / name
 
 
 def _trajectory_of(data: Any, where: str, base: Path) -> dict[str, Any]:
     if isinstance(data, Mapping) and "trajectory_file" in data:
-        data = _read_json(base / data["trajectory_file"])
+        data = _read_json(trajectory_path(base, data["trajectory_file"], where))
     if isinstance(data, Mapping) and "trajectory" in data:
         data = data["trajectory"]
     if not isinstance(data, Mapping) or "states" not in data or "layout" not in data:
         raise UserError(f"{where}: no trajectory recorded (set 'record: true' in the sweep config and rerun)")
-    return dict(data)
+    return _checked(dict(data), where)
+
+
+def _checked(trajectory: dict[str, Any], where: str) -> dict[str, Any]:
+    """The trajectory's shape: a layout name, a list of states, joint actions of two valid ints."""
+    layout, states = trajectory["layout"], trajectory["states"]
+    if not isinstance(layout, str) or not layout:
+        raise UserError(f"{where}: trajectory.layout: expected a layout name, got {layout!r:.80}")
+    if not isinstance(states, list) or not states:
+        raise UserError(f"{where}: trajectory.states: expected a non-empty list of states, got {states!r:.80}")
+    actions = trajectory.get("actions") or []
+    if not isinstance(actions, list) or len(actions) > len(states):
+        shown = len(actions) if isinstance(actions, list) else repr(actions)[:60]
+        raise UserError(f"{where}: trajectory.actions: expected at most {len(states)} joint actions, got {shown}")
+    for k, joint in enumerate(actions):
+        if not isinstance(joint, list):
+            raise UserError(f"{where}: trajectory.actions[{k}]: expected a list of actions, got {joint!r:.60}")
+        try:
+            check_joint_action(joint, 2)
+        except ValueError as exc:
+            raise UserError(f"{where}: trajectory.actions[{k}]: {exc}") from None
+    horizon = trajectory.get("horizon")
+    if horizon is not None and (isinstance(horizon, bool) or not isinstance(horizon, int) or horizon < 0):
+        raise UserError(f"{where}: trajectory.horizon: expected a tick count >= 0, got {horizon!r:.40}")
+    return trajectory
 
 
 def recorded_episodes(records: Sequence[Mapping[str, Any]]) -> list[int]:
@@ -85,6 +145,8 @@ def _states(trajectory: Mapping[str, Any], layout: Layout) -> list[OvercookedSta
             states.append(OvercookedState.from_dict(raw, layout=layout))
         except StateError as exc:
             raise UserError(f"trajectory state {k}: {exc}") from None
+        except (TypeError, KeyError, ValueError, AttributeError, IndexError) as exc:
+            raise UserError(f"trajectory state {k}: not a recorded state ({type(exc).__name__}: {exc})") from None
     return states
 
 
