@@ -176,8 +176,9 @@ def test_study_page_stores_a_rating(tmp_path: Path, browser: Any) -> None:
     with ServerThread(lambda: make_study_app(config)) as server:
         page = browser.new_page()
         page.set_default_timeout(10_000)
-        page.goto(server.url + "/study?participant=tester1")
+        page.goto(server.url + "/study?participant=tester1")  # made up: the server issues its own instead
         page.locator("#instruction", has_text=INSTRUCTION).wait_for()
+        issued = page.url.split("participant=")[1].split("&")[0]
         page.wait_for_function("document.getElementById('frame').naturalWidth > 0")
         page.locator("#reasonability input[value='4']").check()
         page.locator("#consistency input[value='5']").check()
@@ -185,4 +186,5 @@ def test_study_page_stores_a_rating(tmp_path: Path, browser: Any) -> None:
         page.locator("#done").wait_for()
         page.close()
     rows = sqlite3.connect(db).execute("SELECT participant, item, reasonability, consistency FROM ratings").fetchall()
-    assert rows == [("tester1", "start", 4, 5)]
+    assert issued != "tester1"
+    assert rows == [(issued, "start", 4, 5)]

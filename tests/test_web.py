@@ -17,6 +17,7 @@ pytest.importorskip("aiohttp")
 
 from aiohttp import WSMsgType  # noqa: E402
 from aiohttp.test_utils import TestClient, TestServer  # noqa: E402
+from yarl import URL  # noqa: E402
 
 from baselines import StayAgent  # noqa: E402
 from overcooked_pz.cli import main  # noqa: E402
@@ -30,7 +31,7 @@ from overcooked_pz.policy import Message, Policy  # noqa: E402
 from overcooked_pz.state import OvercookedState  # noqa: E402
 from overcooked_pz.web.games import MAX_CHAT_CHARS, Game, GameConfig  # noqa: E402
 from overcooked_pz.web.recording import export_jsonl  # noqa: E402
-from overcooked_pz.web.server import MAX_FRAME_BYTES, ServerConfig, make_app  # noqa: E402
+from overcooked_pz.web.server import HUB_KEY, MAX_FRAME_BYTES, ServerConfig, make_app  # noqa: E402
 
 HUMAN = 1  # the person is green, player 1; the agent is blue, player 0
 
@@ -89,8 +90,13 @@ async def frame(ws: Any, kind: str, timeout: float = 5.0) -> dict[str, Any]:
             return data
 
 
+def issued(client: TestClient, label: str) -> str:
+    """The session id the server would issue for ``label`` (ids are signed by the server)."""
+    return client.server.app[HUB_KEY].ids.sign(label)
+
+
 async def join(client: TestClient, session: str, **extra: Any) -> tuple[Any, dict[str, Any]]:
-    ws = await client.ws_connect(f"/ws?session={session}")
+    ws = await client.ws_connect(f"/ws?session={issued(client, session)}")
     await ws.send_json({"type": "join", **extra})
     return ws, await frame(ws, "hello")
 
@@ -169,7 +175,7 @@ def test_garbage_gets_error_frames_and_the_server_survives(tmp_path: Path) -> No
 
     async def go() -> None:
         async with serve(tmp_path) as client:
-            fresh = await client.ws_connect("/ws?session=not-joined-yet")
+            fresh = await client.ws_connect(f"/ws?session={issued(client, 'not-joined-yet')}")
             await fresh.send_json({"type": "action", "action": "north"})
             assert "join" in (await frame(fresh, "error"))["error"]
             await fresh.send_bytes(b"\x00\x01binary")
@@ -211,7 +217,7 @@ def test_oversize_frames_are_rejected(tmp_path: Path) -> None:
 def test_unknown_layout_is_rejected_and_known_one_used(tmp_path: Path) -> None:
     async def go() -> None:
         async with serve(tmp_path) as client:
-            ws = await client.ws_connect("/ws?session=session-layout")
+            ws = await client.ws_connect(f"/ws?session={issued(client, 'session-layout')}")
             await ws.send_json({"type": "join", "layout": "no_such_kitchen"})
             assert "unknown layout" in (await frame(ws, "error"))["error"]
             await ws.send_json({"type": "join", "layout": "/etc/passwd"})
@@ -449,9 +455,11 @@ def test_study_ratings_are_stored_and_reported(tmp_path: Path, capsys: pytest.Ca
         async with TestClient(TestServer(app)) as client:
             r = await client.get("/study", allow_redirects=False)
             assert r.status == 302
-            assert "participant=" in r.headers["Location"]
-            assert (await client.get("/study?participant=p1")).status == 200
-            data = await (await client.get("/api/study/items?participant=p1")).json()
+            p1 = str(URL(r.headers["Location"]).query["participant"])
+            p2 = str(URL((await client.get("/study", allow_redirects=False)).headers["Location"]).query["participant"])
+            assert p1 != p2
+            assert (await client.get(f"/study?participant={p1}")).status == 200
+            data = await (await client.get(f"/api/study/items?participant={p1}")).json()
             assert [i["id"] for i in data["items"]] == ids
             assert data["rated"] == []
             assert data["items"][0]["instruction"] == "Instruction 0"
@@ -460,16 +468,16 @@ def test_study_ratings_are_stored_and_reported(tmp_path: Path, capsys: pytest.Ca
             assert (await png.read())[:4] == b"\x89PNG"
             assert (await client.get("/study/frames/../../etc/passwd.png")).status == 404
             assert (await client.get("/study/frames/nope.png")).status == 404
-            ratings = [("p1", ids[0], 5, 4), ("p2", ids[0], 3, 4), ("p1", ids[1], 2, 1), ("p2", ids[1], 4, 5)]
-            for participant, item, reas, cons in [("p1", ids[0], 1, 1), *ratings]:
+            ratings = [(p1, ids[0], 5, 4), (p2, ids[0], 3, 4), (p1, ids[1], 2, 1), (p2, ids[1], 4, 5)]
+            for participant, item, reas, cons in [(p1, ids[0], 1, 1), *ratings]:
                 body = {"participant": participant, "item": item, "reasonability": reas, "consistency": cons}
                 r = await client.post("/api/study/ratings", json=body)
                 assert r.status == 200
                 assert (await r.json())["ok"]
             for bad in (
-                {"participant": "p1", "item": ids[0], "reasonability": 6, "consistency": 1},
-                {"participant": "p1", "item": ids[0], "reasonability": True, "consistency": 1},
-                {"participant": "p1", "item": "other", "reasonability": 3, "consistency": 1},
+                {"participant": p1, "item": ids[0], "reasonability": 6, "consistency": 1},
+                {"participant": p1, "item": ids[0], "reasonability": True, "consistency": 1},
+                {"participant": p1, "item": "other", "reasonability": 3, "consistency": 1},
                 {"participant": "../p", "item": ids[0], "reasonability": 3, "consistency": 1},
                 [1, 2],
             ):
@@ -483,7 +491,7 @@ def test_study_ratings_are_stored_and_reported(tmp_path: Path, capsys: pytest.Ca
             assert r.status == 400
             r = await client.post("/api/study/ratings", data=b"x" * 10_000, headers=json_type)
             assert r.status in (400, 413)
-            data = await (await client.get("/api/study/items?participant=p1")).json()
+            data = await (await client.get(f"/api/study/items?participant={p1}")).json()
             assert sorted(data["rated"]) == sorted(ids)
 
     run(go())

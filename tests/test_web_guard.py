@@ -17,6 +17,7 @@ pytest.importorskip("aiohttp")
 
 from aiohttp import WSMsgType, WSServerHandshakeError  # noqa: E402
 from aiohttp.test_utils import TestClient, TestServer  # noqa: E402
+from yarl import URL  # noqa: E402
 
 from baselines import StayAgent  # noqa: E402
 from overcooked_pz.cli import main  # noqa: E402
@@ -37,6 +38,17 @@ def app(tmp_path: Path, **config: Any) -> Any:
     return make_app(ServerConfig(game, db_path=str(tmp_path / "games.sqlite"), **config), StayAgent)
 
 
+def issued(client: TestClient, label: str) -> str:
+    """The session id the server would issue for ``label`` (ids are signed by the server)."""
+    return client.server.app[HUB_KEY].ids.sign(label)
+
+
+async def issued_participant(client: TestClient) -> str:
+    """A participant id as a person gets one: ``/study`` redirects to it."""
+    r = await client.get("/study", allow_redirects=False)
+    return str(URL(r.headers["Location"]).query["participant"])
+
+
 async def next_frame(ws: Any, kind: str) -> dict[str, Any]:
     while True:
         msg = await ws.receive(timeout=5)
@@ -50,9 +62,9 @@ def test_a_foreign_page_cannot_open_a_game_socket(tmp_path: Path) -> None:
     async def go() -> None:
         async with TestClient(TestServer(app(tmp_path))) as client:
             with pytest.raises(WSServerHandshakeError, match="403"):
-                await client.ws_connect("/ws?session=session-evil1", headers={"Origin": EVIL})
+                await client.ws_connect(f"/ws?session={issued(client, 'session-evil1')}", headers={"Origin": EVIL})
             own = f"http://{client.host}:{client.port}"
-            ws = await client.ws_connect("/ws?session=session-own01", headers={"Origin": own})
+            ws = await client.ws_connect(f"/ws?session={issued(client, 'session-own01')}", headers={"Origin": own})
             await ws.send_json({"type": "join"})
             assert (await next_frame(ws, "hello"))["type"] == "hello"
 
@@ -62,7 +74,7 @@ def test_a_foreign_page_cannot_open_a_game_socket(tmp_path: Path) -> None:
 def test_allow_origin_widens_the_check(tmp_path: Path) -> None:
     async def go() -> None:
         async with TestClient(TestServer(app(tmp_path, access=Access(frozenset({EVIL}))))) as client:
-            ws = await client.ws_connect("/ws?session=session-lab01", headers={"Origin": EVIL})
+            ws = await client.ws_connect(f"/ws?session={issued(client, 'session-lab01')}", headers={"Origin": EVIL})
             await ws.send_json({"type": "ping"})
             assert (await next_frame(ws, "pong"))["type"] == "pong"
 
@@ -73,11 +85,12 @@ def test_study_posts_need_the_same_origin_and_json(tmp_path: Path) -> None:
     from overcooked_pz.web.study import StudyConfig, StudyItem, make_study_app
 
     items = [StudyItem("frame-0", b"\x89PNG", "Bring a dish.", "a kitchen")]
-    body = json.dumps({"participant": "p1", "item": "frame-0", "reasonability": 5, "consistency": 5})
 
     async def go() -> None:
         study = make_study_app(StudyConfig("unused", str(tmp_path / "study.sqlite")), items)
         async with TestClient(TestServer(study)) as client:
+            me = await issued_participant(client)
+            body = json.dumps({"participant": me, "item": "frame-0", "reasonability": 5, "consistency": 5})
             cross = await client.post(
                 "/api/study/ratings", data=body, headers={"Origin": EVIL, "Content-Type": "text/plain"}
             )
@@ -95,13 +108,13 @@ def test_sockets_that_never_join_are_closed_within_seconds(tmp_path: Path) -> No
     async def go() -> None:
         server = app(tmp_path, join_timeout_s=0.3, max_sessions=3)
         async with TestClient(TestServer(server)) as client:
-            idle = [await client.ws_connect(f"/ws?session=session-idle{k}") for k in range(3)]
+            idle = [await client.ws_connect(f"/ws?session={issued(client, f'session-idle{k}')}") for k in range(3)]
             assert len(server[HUB_KEY].sessions) == 3
             error = await next_frame(idle[0], "error")
             assert error["error"] == "no join frame in time: connection closed (reload the page)"
             await asyncio.sleep(0.5)
             assert server[HUB_KEY].sessions == {}
-            ws = await client.ws_connect("/ws?session=session-visitor")  # not locked out
+            ws = await client.ws_connect(f"/ws?session={issued(client, 'session-visitor')}")  # not locked out
             await ws.send_json({"type": "join"})
             assert (await next_frame(ws, "hello"))["type"] == "hello"
 
@@ -112,10 +125,10 @@ def test_one_client_cannot_hold_every_session(tmp_path: Path) -> None:
     async def go() -> None:
         async with TestClient(TestServer(app(tmp_path, max_sessions_per_client=2))) as client:
             for k in range(2):
-                ws = await client.ws_connect(f"/ws?session=session-tab{k}")
+                ws = await client.ws_connect(f"/ws?session={issued(client, f'session-tab{k}')}")
                 await ws.send_json({"type": "join"})
                 await next_frame(ws, "hello")
-            third = await client.ws_connect("/ws?session=session-tab2")
+            third = await client.ws_connect(f"/ws?session={issued(client, 'session-tab2')}")
             error = await next_frame(third, "error")
             assert error["error"] == "too many sessions from your address (at most 2); close a tab"
 
@@ -127,7 +140,7 @@ def test_deeply_nested_frame_is_answered_like_any_malformed_frame(
 ) -> None:
     async def go() -> None:
         async with TestClient(TestServer(app(tmp_path))) as client:
-            ws = await client.ws_connect("/ws?session=session-deep1")
+            ws = await client.ws_connect(f"/ws?session={issued(client, 'session-deep1')}")
             await ws.send_json({"type": "join"})
             await next_frame(ws, "hello")
             await ws.send_str("[" * 3000 + "]" * 1000)
@@ -156,7 +169,7 @@ def test_beyond_loopback_the_token_is_required(tmp_path: Path) -> None:
         async with TestClient(TestServer(app(tmp_path, access=access))) as client:
             assert (await client.get("/", allow_redirects=False)).status == 403
             with pytest.raises(WSServerHandshakeError, match="403"):
-                await client.ws_connect("/ws?session=session-notok")
+                await client.ws_connect(f"/ws?session={issued(client, 'session-notok')}")
             wrong = await client.get("/?token=guess", allow_redirects=False)
             assert wrong.status == 403
             redirect = await client.get(f"/?token={access.token}", allow_redirects=False)
@@ -165,7 +178,9 @@ def test_beyond_loopback_the_token_is_required(tmp_path: Path) -> None:
             page = await client.get(redirect.headers["Location"])
             assert page.status == 200
             assert page.cookies["opz_token"].value == access.token
-            ws = await client.ws_connect("/ws?session=session-token")  # the page's cookie carries the token
+            ws = await client.ws_connect(
+                f"/ws?session={issued(client, 'session-token')}"
+            )  # the page's cookie carries the token
             await ws.send_json({"type": "ping"})
             assert (await next_frame(ws, "pong"))["type"] == "pong"
 
@@ -177,7 +192,7 @@ def test_games_cut_off_by_a_crash_are_aborted_and_exported_on_request(
 ) -> None:
     async def go() -> None:
         async with TestClient(TestServer(app(tmp_path))) as client:
-            ws = await client.ws_connect("/ws?session=session-crash")
+            ws = await client.ws_connect(f"/ws?session={issued(client, 'session-crash')}")
             await ws.send_json({"type": "join"})
             for _ in range(3):
                 await next_frame(ws, "tick")

@@ -99,15 +99,16 @@ def parse_params(pairs: list[str]) -> dict[str, Any]:
 
 def run(args: argparse.Namespace) -> int:
     try:
-        from aiohttp import web
+        import aiohttp  # noqa: F401 - the server's dependency, checked before anything starts
     except ImportError:
         raise UserError("the play server needs aiohttp: pip install 'overcooked-pz[web]'") from None
     from overcooked_pz.web.games import GameConfig
     from overcooked_pz.web.guard import Access, banner_url
     from overcooked_pz.web.server import ServerConfig, make_app
+    from overcooked_pz.web.serving import serve
 
     game = GameConfig(args.layout, args.partner, parse_params(args.partner_param), args.tick_hz, args.horizon)
-    access = Access.for_host(args.host, args.allow_origin, args.token)
+    access = Access.for_host(args.host, args.allow_origin, args.token, args.allow_host)
     config = ServerConfig(
         game,
         args.db,
@@ -120,18 +121,44 @@ def run(args: argparse.Namespace) -> int:
     url, warning = banner_url(args.host, args.port, "/", access)
     if warning:
         print(f"overcooked-pz play: {warning}")
-    print(f"overcooked-pz play: open {url} (layout {args.layout}, partner {args.partner}; games go to {args.db})")
-    web.run_app(app, host=args.host, port=args.port, print=None)
+    print(
+        f"overcooked-pz play: open {url} (layout {args.layout}, partner {args.partner}; games go to {args.db});"
+        " Ctrl+C stops",
+        flush=True,
+    )
+    stopped_by = serve(app, args.host, args.port)
+    print(f"overcooked-pz play: stopped on {stopped_by}; {_games_note(args.db)}", flush=True)
     return 0
+
+
+def _games_note(db: str) -> str:
+    """What the database holds now, e.g. ``3 game(s) in games.sqlite (2 finished, 1 interrupted)``."""
+    from overcooked_pz.web.recording import count_games
+
+    try:
+        counts = count_games(db)
+    except UserError:
+        return f"no games recorded in {db}"
+    parts = ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))
+    return f"{sum(counts.values())} game(s) in {db}" + (f" ({parts})" if parts else "")
 
 
 def run_export(args: argparse.Namespace) -> int:
+    import sys
+
     from overcooked_pz.web.recording import count_games, export_jsonl
 
     statuses = tuple(args.status or ("finished",)) + (("aborted",) if args.include_aborted else ())
-    n = export_jsonl(args.db, args.out, statuses)
+    skipped: list[str] = []
+    n = export_jsonl(args.db, args.out, statuses, skipped=skipped)
+    for line in skipped:
+        print(f"overcooked-pz play export: skipped {line}", file=sys.stderr)
     left = {k: v for k, v in sorted(count_games(args.db).items()) if k not in statuses}
-    note = f" ({', '.join(f'{v} {k}' for k, v in left.items())} not exported; see --status, --include-aborted)" if left else ""
-    print(f"wrote {n} game(s) to {args.out}{note}")
+    note = (
+        f" ({', '.join(f'{v} {k}' for k, v in left.items())} not exported; see --status, --include-aborted)"
+        if left
+        else ""
+    )
+    bad = f"; {len(skipped)} unreadable game(s) skipped" if skipped else ""
+    print(f"wrote {n} game(s) to {args.out}{note}{bad}")
     return 0
-

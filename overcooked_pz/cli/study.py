@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from overcooked_pz.errors import UserError
@@ -52,19 +53,21 @@ def run(args: argparse.Namespace) -> int:
     if not args.frames:
         raise UserError("--frames: give a frame file or folder (or use 'study report')")
     try:
-        from aiohttp import web
+        import aiohttp  # noqa: F401 - the server's dependency, checked before anything starts
     except ImportError:
         raise UserError("the study server needs aiohttp: pip install 'overcooked-pz[web]'") from None
     from overcooked_pz.web.guard import Access, banner_url
+    from overcooked_pz.web.serving import serve
     from overcooked_pz.web.study import StudyConfig, make_study_app
 
-    access = Access.for_host(args.host, args.allow_origin, args.token)
+    access = Access.for_host(args.host, args.allow_origin, args.token, args.allow_host)
     app = make_study_app(StudyConfig(args.frames, args.db, args.instructions), access=access)
     url, warning = banner_url(args.host, args.port, "/study", access)
     if warning:
         print(f"overcooked-pz study: {warning}")
-    print(f"overcooked-pz study: open {url} (ratings go to {args.db})")
-    web.run_app(app, host=args.host, port=args.port, print=None)
+    print(f"overcooked-pz study: open {url} (ratings go to {args.db}); Ctrl+C stops", flush=True)
+    stopped_by = serve(app, args.host, args.port)
+    print(f"overcooked-pz study: stopped on {stopped_by}; ratings are in {args.db}", flush=True)
     return 0
 
 
@@ -74,7 +77,10 @@ def run_report(args: argparse.Namespace) -> int:
     db = Path(args.report_db or args.db)  # 'study --db X report' means X too
     if not db.is_file():
         raise UserError(f"{db}: no such database (looked in {db.resolve().parent}; give --db PATH)")
-    rows = summarize_ratings(db)
+    skipped: list[str] = []
+    rows = summarize_ratings(db, skipped=skipped)
+    for line in skipped:
+        print(f"overcooked-pz study report: skipped {line}", file=sys.stderr)
     if not rows:
         raise UserError(f"{db}: no ratings yet")
     table = ratings_table(rows)

@@ -92,8 +92,12 @@ def connect(path: str | Path) -> sqlite3.Connection:
         db = sqlite3.connect(str(path), check_same_thread=False, isolation_level=None, timeout=10)
     except (OSError, sqlite3.Error) as exc:
         raise UserError(f"{path}: cannot open database: {exc}") from None
-    db.execute("PRAGMA journal_mode=WAL")
-    db.execute("PRAGMA synchronous=NORMAL")
+    try:
+        db.execute("PRAGMA journal_mode=WAL")  # the first read of the file: a non-SQLite file fails here
+        db.execute("PRAGMA synchronous=NORMAL")
+    except sqlite3.DatabaseError as exc:
+        db.close()
+        raise UserError(f"{path}: not a SQLite database ({exc})") from None
     db.row_factory = sqlite3.Row
     return db
 
@@ -220,7 +224,11 @@ def open_existing(path: str | Path) -> sqlite3.Connection:
     if not path.is_file():
         raise UserError(f"{path}: no such database")
     db = connect(path)
-    tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    try:
+        tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    except sqlite3.DatabaseError as exc:
+        db.close()
+        raise UserError(f"{path}: not a SQLite database ({exc})") from None
     if "games" not in tables:
         db.close()
         raise UserError(f"{path}: not a games database (no 'games' table)")
@@ -329,15 +337,29 @@ def game_ids(db: sqlite3.Connection, statuses: Sequence[str] = ("finished",)) ->
     ]
 
 
-def iter_records(path: str | Path, statuses: Sequence[str] = ("finished",)) -> Iterator[dict[str, Any]]:
-    """Results records of the games with one of ``statuses``, in game order."""
+def iter_records(
+    path: str | Path, statuses: Sequence[str] = ("finished",), skipped: list[str] | None = None
+) -> Iterator[dict[str, Any]]:
+    """Results records of the games with one of ``statuses``, in game order. A game whose rows
+    cannot be read (bad JSON, a wrong type) is left out and named in ``skipped``; the others go on."""
     unknown = sorted(set(statuses) - set(GAME_STATUSES))
     if unknown:
         raise UserError(f"unknown game status {unknown[0]!r} (known: {', '.join(GAME_STATUSES)})")
     db = open_existing(path)
     try:
-        for game_id in game_ids(db, statuses):
-            yield game_record(db, game_id)
+        try:
+            ids = game_ids(db, statuses)
+        except sqlite3.DatabaseError as exc:
+            raise UserError(f"{path}: not a games database ({exc})") from None
+        for game_id in ids:
+            try:
+                record = game_record(db, game_id)
+            except (ValueError, TypeError, KeyError, IndexError, sqlite3.DatabaseError) as exc:
+                if skipped is None:
+                    raise UserError(f"{path}: game {game_id}: unreadable ({type(exc).__name__}: {exc})") from None
+                skipped.append(f"game {game_id} of {path}: unreadable ({type(exc).__name__}: {str(exc)[:120]})")
+                continue
+            yield record
     finally:
         db.close()
 
@@ -347,19 +369,25 @@ def count_games(db_path: str | Path) -> dict[str, int]:
     db = open_existing(db_path)
     try:
         return {str(r[0]): int(r[1]) for r in db.execute("SELECT status, COUNT(*) FROM games GROUP BY status")}
+    except sqlite3.DatabaseError as exc:
+        raise UserError(f"{db_path}: not a games database ({exc})") from None
     finally:
         db.close()
 
 
-def export_jsonl(db_path: str | Path, out: str | Path, statuses: Sequence[str] = ("finished",)) -> int:
-    """Write the games as a fresh results file (one record per game); returns how many."""
+def export_jsonl(
+    db_path: str | Path, out: str | Path, statuses: Sequence[str] = ("finished",), skipped: list[str] | None = None
+) -> int:
+    """Write the games as a fresh results file (one record per game); returns how many. Unreadable
+    games are named in ``skipped`` (when given) and the rest exported."""
+    open_existing(db_path).close()  # a missing or non-SQLite file is refused before ``out`` is touched
     out = Path(out)
     if out.exists():
         out.unlink()
     results = ResultsFile(out)
     results.prepare()
     n = 0
-    for record in iter_records(db_path, statuses):
+    for record in iter_records(db_path, statuses, skipped):
         results.append(record)
         n += 1
     return n

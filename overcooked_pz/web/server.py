@@ -12,10 +12,13 @@ Socket protocol (JSON text frames, at most :data:`MAX_FRAME_BYTES` each). From t
 ``message`` (a panel line), ``over``, ``pong`` and ``error`` (``{"type": "error", "error":
 "..."}``, the answer to anything malformed, however deeply nested; the connection stays open).
 
-Safety (:mod:`overcooked_pz.web.guard`): same-origin pages only (``--allow-origin`` widens it),
-an access token when bound beyond loopback, at most ``max_sessions_per_client`` sessions per
-client address, and a socket that never joins is closed after ``join_timeout_s`` seconds, so
-nobody can fill the server with idle sockets.
+Safety (:mod:`overcooked_pz.web.guard`): requests for this server's own host names only (DNS
+rebinding), same-origin pages only (``--allow-origin`` widens it), an access token when bound
+beyond loopback, session ids issued (signed) by the server, never adopted from a client, at most
+``max_sessions_per_client`` sessions per client address, and a socket that never joins is closed
+after ``join_timeout_s`` seconds, so nobody can fill the server with idle sockets. Slow or too many
+connections are handled below the application (:mod:`overcooked_pz.web.serving`). The whole
+protocol: docs/web-protocol.md.
 """
 
 from __future__ import annotations
@@ -25,7 +28,6 @@ import contextlib
 import json
 import logging
 import re
-import secrets
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,7 +38,7 @@ from aiohttp import WSMsgType, web
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout, layout_names, load_layout
 from overcooked_pz.web.games import Game, GameConfig, PolicyFactory
-from overcooked_pz.web.guard import Access, guard
+from overcooked_pz.web.guard import Access, IdIssuer, guard
 from overcooked_pz.web.recording import Recorder
 
 log = logging.getLogger(__name__)
@@ -67,12 +69,9 @@ class ServerConfig:
     access: Access = field(default_factory=Access)
 
 
-def new_session_id() -> str:
-    return secrets.token_urlsafe(12)
-
-
-def valid_session(value: Any) -> bool:
-    return isinstance(value, str) and bool(SESSION_RE.match(value))
+def valid_session(value: Any, ids: IdIssuer) -> bool:
+    """A well-formed session id this server issued (a made-up or edited one is not)."""
+    return isinstance(value, str) and bool(SESSION_RE.match(value)) and ids.valid(value)
 
 
 def default_policy_factory(config: GameConfig) -> PolicyFactory:
@@ -119,6 +118,8 @@ class GameHub:
                 self.recorder.aborted,
             )
         self.sessions: dict[str, Session] = {}
+        self.ids = IdIssuer()
+        """Signs the session ids this server hands out (a fresh secret per server run)."""
         self.allowed_layouts = frozenset(config.layouts or layout_names())
         self._layouts: dict[str, Layout] = {}
         self._seed = 0
@@ -309,8 +310,8 @@ async def websocket(request: web.Request) -> web.WebSocketResponse:
     ws = web.WebSocketResponse(max_msg_size=HARD_FRAME_BYTES, heartbeat=20)
     await ws.prepare(request)
     session_id = request.query.get("session")
-    if not valid_session(session_id):
-        await _send_error(ws, "missing or malformed session id")
+    if not valid_session(session_id, hub.ids):
+        await _send_error(ws, "missing, malformed or unknown session id (reload the page: the server issues ids)")
         await ws.close()
         return ws
     try:
@@ -343,11 +344,13 @@ async def websocket(request: web.Request) -> web.WebSocketResponse:
 
 
 def _with_session(request: web.Request, page: str) -> web.StreamResponse:
-    """The page, once its URL carries a session id (taken from the cookie or made here)."""
+    """The page, once its URL carries a session id this server issued (from the cookie or made
+    here; a client's own id is replaced, never adopted)."""
+    ids = request.app[HUB_KEY].ids
     sid = request.query.get("session")
-    if not valid_session(sid):
+    if not valid_session(sid, ids):
         cookie = request.cookies.get(SESSION_COOKIE)
-        sid = cookie if valid_session(cookie) else new_session_id()
+        sid = cookie if valid_session(cookie, ids) else ids.issue()
         query = dict(request.query)
         query["session"] = str(sid)
         raise web.HTTPFound(request.rel_url.with_query(query))

@@ -6,10 +6,15 @@ function :func:`frame_to_item` turns a frame into what the page shows, so a diff
 instructions (a MonTA run's outputs, via ``--instructions``) changes nothing else. Ratings live in
 SQLite (table ``ratings``, one row per participant and item, a re-rating replaces the old one)
 with the items shown (table ``items``), so the report needs only the database.
+
+Participant ids are issued by the server (``/study`` redirects to one, signed with a secret kept in
+the database, so ids survive a restart); a rating from an id the server did not issue is refused,
+and one participant may post at most :data:`POSTS_PER_ITEM` ratings per item.
 """
 
 from __future__ import annotations
 
+import asyncio
 import io
 import json
 import math
@@ -43,6 +48,10 @@ QUESTIONS: Mapping[str, str] = {
 PARTICIPANT_RE = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
 ITEM_ID_RE = re.compile(r"^[A-Za-z0-9_.:-]{1,120}$")
 MAX_BODY_BYTES = 4096
+BODY_TIMEOUT_S = 5.0
+"""A rating's body must arrive within this long (a trickled body cannot hold a connection)."""
+POSTS_PER_ITEM = 3
+"""Ratings one participant may post per item in one server run (re-rating is allowed, a flood not)."""
 
 STUDY_SCHEMA = """
 CREATE TABLE IF NOT EXISTS items (
@@ -58,6 +67,10 @@ CREATE TABLE IF NOT EXISTS ratings (
     consistency INTEGER NOT NULL CHECK (consistency BETWEEN 1 AND 5),
     wall_time REAL NOT NULL,
     PRIMARY KEY (participant, item)
+);
+CREATE TABLE IF NOT EXISTS meta (
+    key TEXT PRIMARY KEY,
+    value TEXT NOT NULL
 );
 """
 
@@ -158,6 +171,15 @@ class StudyStore:
         with self._lock:
             self._db.executescript(STUDY_SCHEMA)
 
+    def secret(self) -> bytes:
+        """The key participant ids are signed with, made once per database."""
+        with self._lock:
+            self._db.execute(
+                "INSERT OR IGNORE INTO meta (key, value) VALUES ('participant_secret', ?)", (secrets.token_hex(32),)
+            )
+            row = self._db.execute("SELECT value FROM meta WHERE key='participant_secret'").fetchone()
+        return bytes.fromhex(row[0])
+
     def save_items(self, items: Sequence[StudyItem]) -> None:
         """Keep what each item showed, so the report can name it without the frame files."""
         with self._lock:
@@ -228,28 +250,36 @@ def _mean_sd(xs: Sequence[float]) -> tuple[float, float]:
     return m, sd
 
 
-def summarize_ratings(db_path: str | Path) -> list[ItemSummary]:
-    """Per item (in study order, then any rated item no longer listed), with an ``All`` row last."""
+def summarize_ratings(db_path: str | Path, skipped: list[str] | None = None) -> list[ItemSummary]:
+    """Per item (in study order, then any rated item no longer listed), with an ``All`` row last.
+    A rating row whose scores are not integers 1..5 is left out and named in ``skipped``."""
     path = Path(db_path)
     if not path.is_file():
         raise UserError(f"{path}: no such database")
     db = connect(path)
     try:
-        return _summarize(db)
-    except sqlite3.OperationalError as exc:
+        return _summarize(db, skipped if skipped is not None else [])
+    except (sqlite3.DatabaseError, TypeError, IndexError) as exc:
         raise UserError(f"{path}: not a study database ({exc})") from None
     finally:
         db.close()
 
 
-def _summarize(db: sqlite3.Connection) -> list[ItemSummary]:
+def _summarize(db: sqlite3.Connection, skipped: list[str]) -> list[ItemSummary]:
     order = {r["id"]: (r["position"], r["instruction"]) for r in db.execute("SELECT * FROM items")}
     by_item: dict[str, list[tuple[int, int]]] = {}
-    for r in db.execute("SELECT item, reasonability, consistency FROM ratings"):
-        by_item.setdefault(r["item"], []).append((r["reasonability"], r["consistency"]))
+    for r in db.execute("SELECT participant, item, reasonability, consistency FROM ratings"):
+        scores = (r["reasonability"], r["consistency"])
+        if not all(isinstance(x, int) and 1 <= x <= 5 for x in scores) or not isinstance(r["item"], str):
+            skipped.append(
+                f"rating of item {str(r['item'])[:40]!r} by {str(r['participant'])[:40]!r}: scores"
+                f" {scores[0]!r:.20}, {scores[1]!r:.20} are not integers 1..5"
+            )
+            continue
+        by_item.setdefault(r["item"], []).append(scores)
     rows = []
     for item in sorted(by_item, key=lambda i: (order.get(i, (math.inf, ""))[0], i)):
-        rows.append(_row(item, order.get(item, (0, ""))[1], by_item[item]))
+        rows.append(_row(item, str(order.get(item, (0, ""))[1]), by_item[item]))
     every = [x for xs in by_item.values() for x in xs]
     if every:
         rows.append(_row("All", "", every))
@@ -331,16 +361,16 @@ class StudyConfig:
 def make_study_app(config: StudyConfig, items: Sequence[StudyItem] | None = None, access: Any = None) -> Any:
     """The study application: ``/study`` (the page), its item list, PNGs and ratings, behind the
     same origin and token checks as the play server (:mod:`overcooked_pz.web.guard`)."""
-    from overcooked_pz.web.guard import Access, guard
+    from overcooked_pz.web.guard import Access, IdIssuer, guard
     from overcooked_pz.web.server import STATIC_DIR
 
     items = list(items) if items is not None else load_items(config.frames, read_instructions(config.instructions))
     store = StudyStore(config.db_path)
     store.save_items(items)
-    state = _StudyState(items, store)
+    state = _StudyState(items, store, IdIssuer(store.secret()))
     app = web.Application(client_max_size=MAX_BODY_BYTES, middlewares=[guard(access or Access())])
     app.router.add_get("/", _to_study)
-    app.router.add_get("/study", _study_page(STATIC_DIR))
+    app.router.add_get("/study", state.page(STATIC_DIR))
     app.router.add_get("/api/study/items", state.list_items)
     app.router.add_get("/study/frames/{name}", state.image)
     app.router.add_post("/api/study/ratings", state.post_rating)
@@ -357,28 +387,32 @@ async def _to_study(request: Any) -> Any:
     raise web.HTTPFound(request.rel_url.with_path("/study"))  # the query (an access token) goes along
 
 
-def _study_page(static: Path) -> Callable[[Any], Any]:
-    async def page(request: Any) -> Any:
-        participant = request.query.get("participant")
-        if not isinstance(participant, str) or not PARTICIPANT_RE.match(participant):
-            raise web.HTTPFound(request.rel_url.update_query({"participant": "p" + secrets.token_hex(4)}))
-        return web.FileResponse(static / "study.html", headers={"Cache-Control": "no-store"})
-
-    return page
-
-
 class _StudyState:
     """The study server's state (lives on the app)."""
 
-    def __init__(self, items: Sequence[StudyItem], store: StudyStore) -> None:
+    def __init__(self, items: Sequence[StudyItem], store: StudyStore, ids: Any) -> None:
         self.items = list(items)
         self.by_id = {i.id: i for i in self.items}
         self.known = frozenset(self.by_id)
         self.store = store
+        self.ids = ids
+        self.posts: dict[str, int] = {}
+        """Ratings each participant posted in this server run."""
+
+    def issued(self, participant: Any) -> bool:
+        return isinstance(participant, str) and bool(PARTICIPANT_RE.match(participant)) and self.ids.valid(participant)
+
+    def page(self, static: Path) -> Callable[[Any], Any]:
+        async def page(request: Any) -> Any:
+            if not self.issued(request.query.get("participant")):  # a made-up id is replaced, not adopted
+                raise web.HTTPFound(request.rel_url.update_query({"participant": self.ids.issue("p")}))
+            return web.FileResponse(static / "study.html", headers={"Cache-Control": "no-store"})
+
+        return page
 
     async def list_items(self, request: Any) -> Any:
         participant = request.query.get("participant", "")
-        done = self.store.rated(participant) if PARTICIPANT_RE.match(participant) else []
+        done = self.store.rated(participant) if self.issued(participant) else []
         return web.json_response(
             {"items": [i.to_json() for i in self.items], "rated": done, "questions": dict(QUESTIONS)}
         )
@@ -392,7 +426,7 @@ class _StudyState:
 
     async def post_rating(self, request: Any) -> Any:
         try:
-            raw = await request.read()
+            raw = await asyncio.wait_for(request.read(), BODY_TIMEOUT_S)
             if len(raw) > MAX_BODY_BYTES:
                 raise UserError("request too large")
             try:
@@ -404,5 +438,15 @@ class _StudyState:
             return web.json_response({"ok": False, "error": str(exc)}, status=400)
         except web.HTTPRequestEntityTooLarge:
             return web.json_response({"ok": False, "error": "request too large"}, status=413)
+        except asyncio.TimeoutError:
+            return web.json_response({"ok": False, "error": f"body not sent within {BODY_TIMEOUT_S:g} s"}, status=408)
+        if not self.issued(participant):
+            error = "participant: not an id this server issued (open /study to get one)"
+            return web.json_response({"ok": False, "error": error}, status=403)
+        limit = POSTS_PER_ITEM * len(self.items)
+        if self.posts.get(participant, 0) >= limit:
+            error = f"participant: at most {limit} ratings per participant ({POSTS_PER_ITEM} per item)"
+            return web.json_response({"ok": False, "error": error}, status=429)
+        self.posts[participant] = self.posts.get(participant, 0) + 1
         self.store.rate(participant, item, reasonability, consistency)
         return web.json_response({"ok": True, "rated": self.store.rated(participant)})
