@@ -243,7 +243,7 @@ async def start(app: web.Application, host: str, port: int, limits: ServeLimits 
 def serve(app: web.Application, host: str, port: int, limits: ServeLimits | None = None) -> str:
     """Serve until SIGINT or SIGTERM; returns the signal's name once the server has stopped."""
     limits = limits or ServeLimits()
-    loggers = ("asyncio", "aiohttp.server", "aiohttp.access", "aiohttp.web", __name__)
+    loggers = ("asyncio", "aiohttp.server", "aiohttp.web", __name__)  # not the access log (-v): each line differs
     with rate_limited(loggers, limits.log_every_s):
         return asyncio.run(_serve(app, host, port, limits))
 
