@@ -253,6 +253,33 @@ def test_each_request_gets_its_own_connection(tmp_path: Path) -> None:
     run(go())
 
 
+def test_a_game_plays_over_the_watched_connection(tmp_path: Path) -> None:
+    """The connection watch stays out of a websocket's way once its handshake is in."""
+    limits = ServeLimits(header_timeout_s=0.3)
+
+    async def go() -> None:
+        app = play_app(tmp_path)
+        running = await start(app, "127.0.0.1", 0, limits)
+        try:
+            async with ClientSession() as session:
+                page = await session.get(f"http://127.0.0.1:{running.port}/", allow_redirects=False)
+                sid = URL(page.headers["Location"]).query["session"]
+                ws = await session.ws_connect(f"http://127.0.0.1:{running.port}/ws?session={sid}")
+                await ws.send_json({"type": "join"})
+                kinds = set()
+                while "tick" not in kinds:
+                    kinds.add(json.loads((await ws.receive(timeout=5)).data)["type"])
+                await asyncio.sleep(0.5)  # past the header deadline: the socket is not cut
+                await ws.send_json({"type": "ping"})
+                while json.loads((await ws.receive(timeout=5)).data)["type"] != "pong":
+                    pass
+                await ws.close()
+        finally:
+            await running.close()
+
+    run(go())
+
+
 def test_repeated_warnings_are_rate_limited() -> None:
     now = [0.0]
     flt = RateLimitedFilter(10.0, clock=lambda: now[0])
