@@ -266,3 +266,38 @@ def test_replay_deeply_nested_json_is_one_line(tmp_path: Path, capsys: pytest.Ca
     code, err = _replay([str(path), "--out", str(tmp_path / "x.gif")], capsys)
     assert code == 2
     assert err.endswith("deep.json: invalid JSON: nested too deeply")
+
+
+def test_lora_adapter_with_a_planted_pickle_is_refused_in_one_line(tmp_path: Path) -> None:
+    """A LoRA monitor folder whose weights are a pickle (``adapter_model.bin``) is refused; peft
+    reads it with ``weights_only=True`` and the loader says so in one line."""
+    pytest.importorskip("torch")
+    pytest.importorskip("peft")
+    transformers = pytest.importorskip("transformers")
+    from monta.monitors.adapter_format import load_adapter_backend
+
+    base = tmp_path / "base"
+    config = transformers.LlamaConfig(
+        vocab_size=32, hidden_size=16, intermediate_size=32, num_hidden_layers=1, num_attention_heads=2
+    )
+    transformers.LlamaForCausalLM(config).save_pretrained(base)
+    from tokenizers import Tokenizer, models
+
+    vocab = {"<unk>": 0, "<pad>": 1, "</s>": 2, "a": 3}
+    tokenizer = Tokenizer(models.WordLevel(vocab, unk_token="<unk>"))
+    transformers.PreTrainedTokenizerFast(
+        tokenizer_object=tokenizer, unk_token="<unk>", pad_token="<pad>", eos_token="</s>"
+    ).save_pretrained(base)
+    adapter = tmp_path / "adapter"
+    adapter.mkdir()
+    (adapter / "adapter_config.json").write_text(
+        json.dumps({"peft_type": "LORA", "task_type": "CAUSAL_LM", "r": 2, "target_modules": ["q_proj"]})
+    )
+    marker = tmp_path / "ran"
+    plant_torch_file(adapter / "adapter_model.bin", marker)
+    with pytest.raises(
+        UserError, match=r"adapter: refused: not a LoRA adapter of tensors \(Weights only load failed"
+    ) as info:
+        load_adapter_backend(adapter, {"base_model": str(base)})
+    assert "\n" not in str(info.value)
+    assert not marker.exists()

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import pickle
 from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -140,7 +141,11 @@ def load_adapter_backend(
     where = resolve_device(device)
     chosen = resolve_dtype(dtype or meta.get("dtype", "auto"), where)
     loaded = load_fresh(source, chosen, where)
-    with quiet_libraries(f"loading the adapter {adapter}"):  # peft: "Could not find a config file"
-        model = PeftModel.from_pretrained(loaded.model, str(adapter)).to(where).eval()
+    try:
+        with quiet_libraries(f"loading the adapter {adapter}"):  # peft: "Could not find a config file"
+            model = PeftModel.from_pretrained(loaded.model, str(adapter)).to(where).eval()
+    except (pickle.UnpicklingError, RuntimeError, ValueError, OSError, EOFError) as exc:  # peft reads weights_only
+        first = str(exc).strip().splitlines()[0][:160] if str(exc).strip() else type(exc).__name__
+        raise UserError(f"{adapter}: refused: not a LoRA adapter of tensors ({first})") from None
     name = f"{adapter.resolve()}@{meta.get('data_hash', '')}:{meta.get('best_epoch', '')}"
     return AdapterBackend(dataclasses.replace(loaded, model=model), name=name, device=where, threads=threads)
