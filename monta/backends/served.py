@@ -33,7 +33,7 @@ model *choosing* an option, not of the option's text as a continuation.
 
 from __future__ import annotations
 
-import asyncio
+import contextvars
 import json
 import logging
 import math
@@ -42,8 +42,7 @@ import re
 import threading
 import time
 import urllib.parse
-from collections.abc import Coroutine, Mapping
-from concurrent.futures import Future
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -71,49 +70,119 @@ def api_root(base_url: str) -> str:
     return root if "v1" in parsed.path.strip("/").split("/") else root + "/v1"
 
 
-class _Transport:
-    """One ``httpx.AsyncClient`` on its own event-loop thread, per backend and process.
+_CALL_ENDS: contextvars.ContextVar[float | None] = contextvars.ContextVar("served_call_ends", default=None)
+"""When the current attempt must be over (``time.monotonic()``); None outside a call. Read by the
+network backend below at every connect, read and write, in the calling thread."""
 
-    Why async under a sync API: cancelling the coroutine at the deadline stops a call wherever it
-    waits (connect, headers dripping in, body), which per-read socket timeouts cannot do; one
-    loop keeps the client's connection pool alive between calls, from any calling thread.
-    """
+
+def _bounded(timeout: float | None) -> float | None:
+    """A socket operation's timeout, never past the current attempt's end (then: timed out)."""
+    ends = _CALL_ENDS.get()
+    if ends is None:
+        return timeout
+    left = ends - time.monotonic()
+    if left <= 0:
+        import httpcore
+
+        raise httpcore.ReadTimeout("the attempt's deadline passed")
+    return left if timeout is None else min(timeout, left)
+
+
+def _deadline_backend() -> Any:
+    """httpcore's sync network backend with every operation bounded by :func:`_bounded`.
+
+    Why: a socket timeout is per read, so a server dripping one byte a second (in the headers or
+    the body) would hold a call open for ever; bounding each read by what is left of the attempt
+    makes the timeout a total one, in the calling thread (no extra thread or event loop)."""
+    import httpcore
+
+    class Stream(httpcore.NetworkStream):
+        def __init__(self, inner: Any) -> None:
+            self.inner = inner
+
+        def read(self, max_bytes: int, timeout: float | None = None) -> bytes:
+            return bytes(self.inner.read(max_bytes, _bounded(timeout)))
+
+        def write(self, buffer: bytes, timeout: float | None = None) -> None:
+            self.inner.write(buffer, _bounded(timeout))
+
+        def close(self) -> None:
+            self.inner.close()
+
+        def start_tls(self, ssl_context: Any, server_hostname: str | None = None, timeout: float | None = None) -> Any:
+            return Stream(self.inner.start_tls(ssl_context, server_hostname, _bounded(timeout)))
+
+        def get_extra_info(self, info: str) -> Any:
+            return self.inner.get_extra_info(info)
+
+    class Backend(httpcore.NetworkBackend):
+        def __init__(self) -> None:
+            self.inner = httpcore.SyncBackend()
+
+        def connect_tcp(
+            self,
+            host: str,
+            port: int,
+            timeout: float | None = None,
+            local_address: str | None = None,
+            socket_options: Any = None,
+        ) -> Any:
+            return Stream(self.inner.connect_tcp(host, port, _bounded(timeout), local_address, socket_options))
+
+        def connect_unix_socket(self, path: str, timeout: float | None = None, socket_options: Any = None) -> Any:
+            return Stream(self.inner.connect_unix_socket(path, _bounded(timeout), socket_options))
+
+        def sleep(self, seconds: float) -> None:
+            self.inner.sleep(seconds)
+
+    return Backend()
+
+
+def _client() -> Any:
+    """One ``httpx.Client`` for a backend: its connection is reused between calls; redirects are
+    not followed; environment proxies are not used (a proxy hop would sit outside the deadline)."""
+    import httpcore
+    import httpx
+
+    transport = httpx.HTTPTransport()
+    transport._pool = httpcore.ConnectionPool(  # noqa: SLF001 - the same pool httpx builds, with our backend
+        ssl_context=httpx.create_ssl_context(),
+        max_connections=8,
+        max_keepalive_connections=4,
+        keepalive_expiry=30.0,
+        network_backend=_deadline_backend(),
+    )
+    return httpx.Client(transport=transport, follow_redirects=False, timeout=None, trust_env=False)
+
+
+class _Transport:
+    """The backend's client, made on first use and again in a forked worker process."""
 
     def __init__(self) -> None:
         self._lock = threading.Lock()
-        self._loop: asyncio.AbstractEventLoop | None = None
         self._client: Any = None
         self._pid = -1
 
-    def ready(self) -> tuple[asyncio.AbstractEventLoop, Any]:
+    def ready(self) -> Any:
         with self._lock:
-            if self._loop is None or self._pid != os.getpid():  # a forked worker starts its own
-                import httpx
-
-                loop = asyncio.new_event_loop()
-                threading.Thread(target=loop.run_forever, name="served-backend", daemon=True).start()
-                self._loop, self._pid = loop, os.getpid()
-                self._client = httpx.AsyncClient(follow_redirects=False, timeout=None, trust_env=True)
-            return self._loop, self._client
+            if self._client is None or self._pid != os.getpid():
+                self._client, self._pid = _client(), os.getpid()
+            return self._client
 
     def run(self, make: Any, seconds: float) -> Any:
-        """``make(client)``'s coroutine run to completion or cancelled after ``seconds``."""
-        loop, client = self.ready()
-
-        async def bounded() -> Any:
-            return await asyncio.wait_for(make(client), seconds)
-
-        future: Future[Any] = asyncio.run_coroutine_threadsafe(bounded(), loop)
-        return future.result(seconds + 5.0)  # the coroutine is bounded itself; this is a backstop
+        """``make(client)`` with every socket operation ending within ``seconds`` from now."""
+        client = self.ready()
+        token = _CALL_ENDS.set(time.monotonic() + seconds)
+        try:
+            return make(client)
+        finally:
+            _CALL_ENDS.reset(token)
 
     def close(self) -> None:
         with self._lock:
-            loop, client, self._loop = self._loop, self._client, None
-        if loop is None or self._pid != os.getpid():
-            return
-        done: Coroutine[Any, Any, None] = client.aclose()
-        asyncio.run_coroutine_threadsafe(done, loop).result(5.0)
-        loop.call_soon_threadsafe(loop.stop)
+            client, self._client = self._client, None
+        if client is not None and self._pid == os.getpid():
+            client.close()
 
 
 class _Retryable(Exception):
@@ -208,7 +277,7 @@ class OpenAICompatibleBackend(ModelBackend):
         object, or BackendError."""
         url = self.root + path
         data = json.dumps(body).encode()
-        self._transport.ready()  # the first call's set-up (thread, client, TLS context) is not the server's time
+        self._transport.ready()  # the first call's set-up (client, TLS context) is not the server's time
         until = time.monotonic() + self.deadline
         last = ""
         for attempt in range(self.retries + 1):
@@ -240,7 +309,7 @@ class OpenAICompatibleBackend(ModelBackend):
             status, reason, raw, retry_after, location = self._transport.run(
                 lambda client: _exchange(client, url, data, headers, self.max_reply_bytes), seconds
             )
-        except (asyncio.TimeoutError, TimeoutError):
+        except httpx.TimeoutException:
             raise _Retryable(f"timed out after {seconds:.3g} s (the whole reply, not one read)") from None
         except _TooLarge as error:
             raise BackendError(f"POST {url}: {error}") from None
@@ -351,17 +420,17 @@ class _TooLarge(Exception):
     """A reply past the size cap (not retried: the same request would get the same reply)."""
 
 
-async def _exchange(
+def _exchange(
     client: Any, url: str, data: bytes, headers: Mapping[str, str], cap: int
 ) -> tuple[int, str, bytes, float, str]:
     """One POST: status, reason, body (read in chunks, refused past ``cap`` bytes), Retry-After
     and Location."""
-    async with client.stream("POST", url, content=data, headers=dict(headers)) as response:
+    with client.stream("POST", url, content=data, headers=dict(headers)) as response:
         declared = response.headers.get("Content-Length", "")
         if declared.isdigit() and int(declared) > cap:
             raise _TooLarge(f"the reply declares {int(declared)} bytes, over max_reply_bytes={cap}")
         body = bytearray()
-        async for chunk in response.aiter_bytes():
+        for chunk in response.iter_bytes():
             body += chunk
             if len(body) > cap:
                 raise _TooLarge(f"the reply passed max_reply_bytes={cap}; stopped reading")
