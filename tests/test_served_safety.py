@@ -279,3 +279,79 @@ def test_the_key_never_appears_in_an_error(hostile: HostileServer, monkeypatch: 
 def test_bad_limits_are_one_line(field: str, value: Any, match: str) -> None:
     with pytest.raises(BackendError, match=match):
         OpenAICompatibleBackend("http://127.0.0.1:9/v1", "m", **{field: value})
+
+
+def test_any_reply_is_a_result_or_one_backend_error(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Fuzz: whatever status, headers and body the server sends, a call returns a Generation or
+    raises BackendError (never another exception), and never waits past its deadline."""
+    hypothesis = pytest.importorskip("hypothesis")
+    st = hypothesis.strategies
+    server = HostileServer()
+    served = backend(server, monkeypatch, timeout=1.0, max_reply_bytes=4096)
+    values = st.recursive(
+        st.none() | st.booleans() | st.integers() | st.floats() | st.text(max_size=20),
+        lambda inner: st.lists(inner, max_size=3) | st.dictionaries(st.text(max_size=8), inner, max_size=3),
+        max_leaves=12,
+    )
+    replies = st.fixed_dictionaries(
+        {
+            "choices": st.lists(
+                st.fixed_dictionaries({"message": st.fixed_dictionaries({"content": values})}), max_size=2
+            )
+        },
+        optional={"usage": values | st.dictionaries(st.sampled_from(["prompt_tokens", "completion_tokens"]), values)},
+    )
+    bodies = st.one_of(st.binary(max_size=300), replies.map(lambda reply: json.dumps(reply).encode()))
+
+    @hypothesis.settings(max_examples=120, deadline=None)
+    @hypothesis.given(
+        status=st.sampled_from([200, 200, 201, 204, 301, 400, 404, 429, 500, 503]),
+        body=bodies,
+        declared=st.sampled_from(["exact", "none", "short", "long"]),
+        retry_after=st.sampled_from(["", "0", "-5", "abc", "1e309", "nan"]),
+    )
+    def one(status: int, body: bytes, declared: str, retry_after: str) -> None:
+        def reply(handler: BaseHTTPRequestHandler) -> None:
+            handler.send_response(status)
+            if retry_after:
+                handler.send_header("Retry-After", retry_after)
+            length = {"exact": len(body), "short": max(0, len(body) - 3), "long": len(body) + 3}.get(declared)
+            if length is None:
+                handler.send_header("Connection", "close")
+            else:
+                handler.send_header("Content-Length", str(length))
+            handler.end_headers()
+            handler.wfile.write(body[:length] if declared == "short" else body)
+            handler.close_connection = True
+
+        server.behaviour = reply
+        start = time.monotonic()
+        try:
+            served.generate("hi", max_new_tokens=2, temperature=0.5)
+        except BackendError:
+            pass
+        assert time.monotonic() - start < 2.5
+
+    try:
+        one()
+    finally:
+        server.close()
+
+
+@pytest.mark.parametrize(
+    "usage", ["abc", [1, 2], {"prompt_tokens": "many"}, {"prompt_tokens": -3}, {"prompt_tokens": True}]
+)
+def test_a_malformed_usage_counts_as_absent(
+    hostile: HostileServer, monkeypatch: pytest.MonkeyPatch, usage: Any
+) -> None:
+    body = json.dumps({"choices": [{"message": {"content": "Paris."}}], "usage": usage}).encode()
+
+    def reply(handler: BaseHTTPRequestHandler) -> None:
+        handler.send_response(200)
+        handler.send_header("Content-Length", str(len(body)))
+        handler.end_headers()
+        handler.wfile.write(body)
+
+    hostile.behaviour = reply
+    result = backend(hostile, monkeypatch).generate("hi", max_new_tokens=2)
+    assert (result.text, result.prompt_tokens, result.completion_tokens) == ("Paris.", 0, 0)

@@ -357,12 +357,13 @@ class OpenAICompatibleBackend(ModelBackend):
             params["stop"] = list(stop)
         choice, response = self._chat(_messages(prompt), **params)
         text, _ = truncate_at_stop(choice["message"]["content"] or "", stop)
-        usage = response.get("usage") or {}
+        usage = response.get("usage")
+        usage = usage if isinstance(usage, dict) else {}  # optional in the API: a malformed one counts as absent
         return Generation(
             text,
             0.0,
-            int(usage.get("prompt_tokens") or 0),
-            int(usage.get("completion_tokens") or 0),
+            _count(usage.get("prompt_tokens")),
+            _count(usage.get("completion_tokens")),
             str(choice.get("finish_reason") or ""),
         )
 
@@ -442,6 +443,13 @@ def _exchange(
             retry_after,
             response.headers.get("Location", ""),
         )
+
+
+def _count(value: Any) -> int:
+    """A token count from the reply, 0 when it is missing or not a count."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < 2**53:
+        return 0
+    return int(value)
 
 
 def _redact(text: str, headers: Mapping[str, str]) -> str:
