@@ -15,7 +15,7 @@ and ``events``: the Overcooked-AI events this agent fired this step, as ``{name:
 the game never terminates by itself.
 
 ``reset(options={"state": <Overcooked-AI state dict>})`` starts from any state, and
-``env.unwrapped.state.to_dict()`` returns the Overcooked-AI state JSON.
+``env.unwrapped.game_state.to_dict()`` returns the Overcooked-AI state JSON.
 
 Version history: v0, first release.
 """
@@ -91,7 +91,7 @@ class KitchenEnv(ParallelEnv, EzPickle):
         n = self.layout.num_players
         self._observation_space = self._encoder.space(self.layout, n)
         self._action_space = spaces.Discrete(NUM_ACTIONS)
-        self.state: OvercookedState = initial_state(self.layout)
+        self.game_state: OvercookedState = initial_state(self.layout)
         self.last_info: StepInfo | None = None
         self._renderer = None
         self._window = None
@@ -112,9 +112,9 @@ class KitchenEnv(ParallelEnv, EzPickle):
             self._action_space.seed(seed)
         start = (options or {}).get("state")
         if start is None:
-            self.state = initial_state(self.layout)
+            self.game_state = initial_state(self.layout)
         else:
-            self.state = (
+            self.game_state = (
                 check_state(start, self.layout)
                 if isinstance(start, OvercookedState)
                 else OvercookedState.from_dict(start, layout=self.layout)
@@ -130,7 +130,7 @@ class KitchenEnv(ParallelEnv, EzPickle):
         if len(actions) != len(agents) or any(a not in actions for a in agents):
             self._check_action_keys(actions)
         joint = [self._action(agent, actions[agent]) for agent in agents]
-        self.state, info = step(self.layout, self.state, joint, old_dynamics=self.old_dynamics)
+        self.game_state, info = step(self.layout, self.game_state, joint, old_dynamics=self.old_dynamics)
         self.last_info = info
         rewards = self._rewards(info)
         if info.fired:
@@ -144,7 +144,7 @@ class KitchenEnv(ParallelEnv, EzPickle):
             agent: {"sparse_reward": sparse[i], "shaped_reward": shaped[i], "events": fired[i]}
             for i, agent in enumerate(agents)
         }
-        done = self.state.timestep >= self.horizon
+        done = self.game_state.timestep >= self.horizon
         terminations = dict.fromkeys(agents, False)
         truncations = dict.fromkeys(agents, done)
         observations = self._observations()
@@ -181,7 +181,7 @@ class KitchenEnv(ParallelEnv, EzPickle):
         return {a: float(info.sparse_by_agent[i] + coef * info.shaped_by_agent[i]) for i, a in enumerate(self.agents)}
 
     def _observations(self) -> dict[str, Any]:
-        return dict(zip(self.possible_agents, self._encoder.encode_all(self.layout, self.state, self.horizon)))
+        return dict(zip(self.possible_agents, self._encoder.encode_all(self.layout, self.game_state, self.horizon)))
 
     def render(self):
         if self.render_mode is None:
@@ -189,10 +189,10 @@ class KitchenEnv(ParallelEnv, EzPickle):
         if self.render_mode == "ansi":
             from overcooked_pz.render import render_ansi
 
-            return render_ansi(self.layout, self.state)
+            return render_ansi(self.layout, self.game_state)
         from overcooked_pz.render import render_rgb
 
-        frame = render_rgb(self.layout, self.state, horizon=self.horizon)
+        frame = render_rgb(self.layout, self.game_state, horizon=self.horizon)
         if self.render_mode == "rgb_array":
             return frame
         self._show(frame)
@@ -218,7 +218,7 @@ class KitchenEnv(ParallelEnv, EzPickle):
             self._window = None
 
     def state_dict(self) -> dict[str, Any]:
-        return self.state.to_dict()
+        return self.game_state.to_dict()
 
 
 def parallel_env(**kwargs: Any) -> KitchenEnv:

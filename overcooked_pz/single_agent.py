@@ -100,7 +100,7 @@ class SingleAgentKitchen(gymnasium.Env):
             raise RuntimeError("step() called before reset()")
         if isinstance(action, np.ndarray) and action.shape == ():
             action = action.item()
-        partner_action = int(self.partner.act(self.kitchen.state, self._clock))
+        partner_action = int(self.partner.act(self.kitchen.game_state, self._clock))
         messages = [m.text for m in self.partner.outbox]
         self.partner.outbox = []
         actions = {self._agent: action, self.kitchen.possible_agents[self.partner_index]: partner_action}

@@ -61,7 +61,7 @@ def test_multi_step_seed_determinism() -> None:
         states = []
         while env.agents:
             env.step({a: env.action_space(a).sample() for a in env.agents})
-            states.append(env.state.to_dict())
+            states.append(env.game_state.to_dict())
         return states
 
     assert rollout(3) == rollout(3)
@@ -73,12 +73,12 @@ def test_reset_from_state_dict_and_back() -> None:
     env.reset()
     for a in [0, 3, 5, 2, 0, 5]:  # agent 0 walks to the onion, takes it, goes to the pot, pots it
         env.step({"agent_0": a, "agent_1": 4})
-    saved = env.unwrapped.state.to_dict()
+    saved = env.unwrapped.game_state.to_dict()
     assert saved["objects"]
     assert saved["objects"][0]["name"] == "soup"
     other = overcooked_pz.parallel_env(layout="cramped_room")
     other.reset(options={"state": saved})
-    assert other.state.to_dict() == saved
+    assert other.game_state.to_dict() == saved
     assert overcooked_pz.OvercookedState.from_dict(saved).to_dict() == saved
 
 
@@ -147,7 +147,7 @@ def test_numpy_actions_are_accepted() -> None:
     env = overcooked_pz.parallel_env(layout="cramped_room")
     env.reset()
     env.step({"agent_0": np.int64(1), "agent_1": np.array(2)})
-    assert env.state.players[0].orientation == (0, 1)
+    assert env.game_state.players[0].orientation == (0, 1)
 
 
 def test_spaces_are_the_same_objects_every_call_and_env_pickles() -> None:

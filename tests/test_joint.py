@@ -15,7 +15,7 @@ def play(layout_name: str, names: tuple[str, str], ticks: int = 400) -> tuple[in
     layout = overcooked_pz.load_layout(layout_name)
     env = overcooked_pz.parallel_env(layout=layout_name)
     env.reset(seed=0)
-    state = env.unwrapped.state
+    state = env.unwrapped.game_state
     policies = [make_policy(name) for name in names]
     for i, policy in enumerate(policies):
         policy.reset(layout, i, seed=i)
@@ -51,7 +51,7 @@ def test_candidate_pairs_never_conflict_on_the_recipe_dag() -> None:
     layout = overcooked_pz.load_layout("cramped_room")
     env = overcooked_pz.parallel_env(layout="cramped_room")
     env.reset(seed=0)
-    state = env.unwrapped.state
+    state = env.unwrapped.game_state
     pairs = candidate_pairs(layout, state, handoffs=True)
     conflicting = [pair for pair, _ in pairs if subtasks_conflict(layout, state, *pair) is not None]
     assert conflicting == []
@@ -83,5 +83,5 @@ def test_without_the_check_the_joint_plan_plays_alone() -> None:
     seat.reset(layout, 0, seed=0)
     env = overcooked_pz.parallel_env(layout="cramped_room")
     env.reset(seed=0)
-    seat.act(env.unwrapped.state, None)
+    seat.act(env.unwrapped.game_state, None)
     assert seat.strategy == ("joint", "joint")

@@ -263,10 +263,10 @@ def test_env_render_modes_match_renderers():
     env = overcooked_pz.parallel_env(render_mode="rgb_array", horizon=30)
     env.reset()
     frame = env.render()
-    assert np.array_equal(frame, render_rgb(env.layout, env.state, horizon=30))
+    assert np.array_equal(frame, render_rgb(env.layout, env.game_state, horizon=30))
     env = overcooked_pz.parallel_env(render_mode="ansi")
     env.reset()
-    assert env.render() == render_ansi(env.layout, env.state)
+    assert env.render() == render_ansi(env.layout, env.game_state)
 
 
 # ---------------------------------------------------------------- CLI

@@ -40,7 +40,7 @@ def _reset(data: dict[str, Any]) -> None:
 def test_the_base_state_is_possible() -> None:
     env = overcooked_pz.parallel_env(layout=LAYOUT)
     env.reset(options={"state": _state()})
-    assert len(env.state.objects) == 2
+    assert len(env.game_state.objects) == 2
 
 
 IMPOSSIBLE = {
@@ -122,7 +122,7 @@ def test_player_holding_a_ready_soup_is_possible() -> None:
     data["players"][0]["held_object"] = soup
     env = overcooked_pz.parallel_env(layout=LAYOUT)
     env.reset(options={"state": data})
-    assert env.state.players[0].held.is_ready
+    assert env.game_state.players[0].held.is_ready
 
 
 def test_player_off_the_floor_is_refused() -> None:
@@ -233,6 +233,6 @@ def test_mutated_state_loads_or_raises_state_error(seed: int, count: int, cookin
     except StateError as exc:
         assert not str(exc).startswith("malformed state"), "the refusal names the field, not a Python error"
         return
-    check_state(env.state, env.layout)  # what loaded is possible, so the engine can use it
+    check_state(env.game_state, env.layout)  # what loaded is possible, so the engine can use it
     observations, *_ = env.step({a: 5 for a in env.agents})
     assert set(observations) == set(env.possible_agents)

@@ -117,7 +117,7 @@ def test_pure_function(layout, busy):
 def test_env_text_observation(layout):
     env = overcooked_pz.parallel_env(obs_type="text", horizon=40)
     obs, _ = env.reset()
-    assert obs["agent_0"] == describe_state(env.layout, env.state, agent=0, horizon=40)
+    assert obs["agent_0"] == describe_state(env.layout, env.game_state, agent=0, horizon=40)
     assert obs["agent_1"].count("You (agent_1") == 1
     assert env.observation_space("agent_0").contains(obs["agent_0"])
 

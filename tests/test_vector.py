@@ -207,7 +207,7 @@ def test_vector_env_team_reward_matches_kitchen_env() -> None:
     pz.reset()
     choose = greedy_actions(layout, 1, False, seed=5)
     for t in range(150):
-        joint = choose(t, [pz.state])[0]
+        joint = choose(t, [pz.game_state])[0]
         _, rewards, _, _, _ = envs.step(joint)
         _, pz_rewards, _, _, _ = pz.step({"agent_0": int(joint[0]), "agent_1": int(joint[1])})
         assert list(rewards) == [pz_rewards["agent_0"], pz_rewards["agent_1"]]

@@ -63,7 +63,7 @@ def _frame(env: overcooked_pz.KitchenEnv, tile: int) -> np.ndarray:
     """The environment's own frame at the default tile size, else the same drawing at ``tile``."""
     if tile == 40:
         return env.render()
-    return render_rgb(env.layout, env.state, horizon=env.horizon, tile=tile)
+    return render_rgb(env.layout, env.game_state, horizon=env.horizon, tile=tile)
 
 
 def pick(frames: list[np.ndarray], count: int) -> list[np.ndarray]:
