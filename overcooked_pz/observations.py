@@ -307,3 +307,32 @@ ENCODERS: dict[str, Encoder] = {
     "dict": Encoder("dict", _dict_space, _dict_encode_all),
     "text": Encoder("text", _text_space, _text_encode_all),
 }
+
+
+# ---------------------------------------------------------------- the centralized state
+def state_dtype(layout: Layout, horizon: int) -> np.dtype:
+    """The grid's dtype, widened so the time channel holds every tick up to ``horizon``."""
+    return np.result_type(grid_dtype(layout), np.min_scalar_type(horizon))
+
+
+def state_space(layout: Layout, n: int, horizon: int) -> spaces.Box:
+    """The space of :func:`central_state`: the lossless grid's bounds, then the clock's (0..horizon)."""
+    grid = grid_high(layout, n)
+    high = np.empty((*grid.shape[:2], grid.shape[2] + 1), dtype=state_dtype(layout, horizon))
+    high[:, :, :-1] = grid
+    high[:, :, -1] = horizon
+    return spaces.Box(np.zeros_like(high), high, high.shape, high.dtype)
+
+
+def central_state(layout: Layout, state: OvercookedState, horizon: int) -> np.ndarray:
+    """The whole kitchen for a centralized critic (PettingZoo's ``state()``), shape ``(W, H, 5n + 17)``.
+
+    Channels ``0 .. 5n + 15`` are the lossless grid in player order (``agent_0``'s observation, so a
+    critic can share the actors' encoder); the last holds the timestep in every cell, which the
+    grid alone gives only as the urgency flag. Players, objects, soups and clock can all be read
+    back from it; the orders, fixed for the whole game, are not in it."""
+    grid = lossless_grids(layout, state, horizon)[0]
+    out = np.empty((*grid.shape[:2], grid.shape[2] + 1), dtype=state_dtype(layout, horizon))
+    out[:, :, :-1] = grid
+    out[:, :, -1] = state.timestep
+    return out

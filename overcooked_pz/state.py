@@ -165,15 +165,23 @@ MAX_TICK = 2**31 - 1
 keep ticks in fixed-size integer arrays."""
 
 
-def check_state(state: OvercookedState, layout: Layout) -> OvercookedState:
+def check_state(state: OvercookedState, layout: Layout, horizon: int | None = None) -> OvercookedState:
     """``state`` if it is possible in ``layout``, else :class:`StateError` naming the field.
 
     The one check of a state against a kitchen, used by ``env.reset(options={"state": ...})``, by
-    frames and replays (through ``from_dict(..., layout=...)``): what the rules could never produce
-    would crash or silently wrap later (numpy reads ``(-3, 0)`` as a cell from the far edge).
+    the batched kitchen's ``set_state``, by frames and replays (through ``from_dict(...,
+    layout=...)``): what the rules could never produce would crash or silently wrap later (numpy
+    reads ``(-3, 0)`` as a cell from the far edge). With ``horizon``, a game that would already be
+    over (``timestep >= horizon``) is refused too, instead of truncating on its first step unseen.
     """
     if not 0 <= state.timestep <= MAX_TICK:
         raise StateError(f"{state.timestep} is not in 0..{MAX_TICK}", "timestep")
+    if horizon is not None and state.timestep >= horizon:
+        raise StateError(
+            f"{state.timestep} is at or past the horizon {horizon} (the game would be over before its first step; "
+            "make the environment with a longer horizon)",
+            "timestep",
+        )
     if len(state.players) != layout.num_players:
         raise StateError(
             f"the state has {len(state.players)}, layout {layout.name} has {layout.num_players}", "players"

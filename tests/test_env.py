@@ -4,16 +4,19 @@ from __future__ import annotations
 
 import os
 import pickle
+import warnings
+from dataclasses import replace
 from functools import partial
 from types import SimpleNamespace
 
 import numpy as np
 import pettingzoo
 import pytest
-from pettingzoo.test import api_test, max_cycles_test, parallel_api_test, render_test
+from pettingzoo.test import api_test, max_cycles_test, parallel_api_test, parallel_seed_test, render_test, state_test
 
 import overcooked_pz
 from overcooked_pz import layout_names, load_layout
+from overcooked_pz.errors import StateError
 from overcooked_pz.rules import initial_state, step
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
@@ -50,6 +53,101 @@ def test_render_and_max_cycles_on_every_shipped_layout(name: str) -> None:
             parallel_env=partial(overcooked_pz.parallel_env, layout=name), env=partial(overcooked_pz.env, layout=name)
         )
     )
+
+
+@pytest.mark.parametrize("name", ALL_LAYOUTS)
+def test_seed_and_state_tests_on_every_shipped_layout(name: str) -> None:
+    """PettingZoo's seed and state checkers, their warnings raised as errors (a state outside its
+    space, all zeros, of another shape or dtype than before would only warn)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        parallel_seed_test(partial(overcooked_pz.parallel_env, layout=name, horizon=30), num_cycles=30)
+        state_test(
+            overcooked_pz.env(layout=name, horizon=20),
+            overcooked_pz.parallel_env(layout=name, horizon=20),
+            num_cycles=10,
+        )
+
+
+def test_state_is_agent_0s_grid_plus_the_timestep() -> None:
+    env = overcooked_pz.parallel_env(layout="cramped_room", horizon=400)
+    env.reset()
+    for a in [0, 3, 5, 2, 0, 5]:  # agent 0 pots an onion: the state changes beyond positions
+        obs, *_ = env.step({"agent_0": a, "agent_1": 4})
+    state = env.state()
+    assert state.shape == (5, 4, 27)
+    np.testing.assert_array_equal(state[:, :, :-1], obs["agent_0"])
+    np.testing.assert_array_equal(state[:, :, -1], np.full((5, 4), 6))
+
+
+def test_state_tells_apart_times_the_grid_observation_cannot() -> None:
+    """Far from the horizon the grid shows no clock; the state does, so a critic sees time."""
+    env = overcooked_pz.parallel_env(layout="cramped_room", horizon=400)
+    start = initial_state(env.layout)
+    early_obs, _ = env.reset(options={"state": replace(start, timestep=10)})
+    early = env.state()
+    late_obs, _ = env.reset(options={"state": replace(start, timestep=300)})
+    np.testing.assert_array_equal(early_obs["agent_0"], late_obs["agent_0"])
+    assert not np.array_equal(early, env.state())
+
+
+def test_state_space_is_built_once_holds_the_last_tick_and_is_shared_by_the_aec_env() -> None:
+    env = overcooked_pz.parallel_env(layout="cramped_room", horizon=3)
+    env.reset()
+    for _ in range(3):
+        env.step({"agent_0": 4, "agent_1": 4})
+    assert env.state_space.contains(env.state())  # the clock at the horizon itself
+    assert env.state_space is env.state_space
+    aec = overcooked_pz.env(layout="cramped_room", horizon=3)
+    aec.reset()
+    assert aec.state_space is aec.unwrapped.state_space
+    np.testing.assert_array_equal(aec.state(), aec.unwrapped.state())
+
+
+@pytest.mark.parametrize(
+    ("action", "message"),
+    [
+        (7, "agent_0: action 7 out of range 0..5"),
+        (-1, "agent_0: action -1 out of range 0..5"),
+        ("up", "agent_0: action must be an integer 0..5, got 'up'"),
+        (None, "agent_0: action must be an integer 0..5, got None"),
+    ],
+)
+def test_aec_refuses_a_bad_action_at_its_own_call_and_stays_usable(action: object, message: str) -> None:
+    """The converter used to store the bad action: the next agent's call raised, and every call
+    after it, until reset."""
+    env = overcooked_pz.env(layout="cramped_room")
+    env.reset()
+    with pytest.raises(ValueError, match=message):
+        env.step(action)
+    assert env.agent_selection == "agent_0"
+    env.step(1)  # south: agent 0 at (1, 2) only turns
+    env.step(4)
+    env.step(4)
+    env.step(4)
+    assert env.unwrapped.game_state.timestep == 2
+    assert env.unwrapped.game_state.players[0].orientation == (0, 1)
+
+
+@pytest.mark.parametrize("timestep", [400, 900])
+def test_reset_refuses_a_start_at_or_past_the_horizon(timestep: int) -> None:
+    env = overcooked_pz.parallel_env(layout="cramped_room", horizon=400)
+    late = replace(initial_state(env.layout), timestep=timestep)
+    with pytest.raises(StateError, match=rf"^timestep: {timestep} is at or past the horizon 400 \("):
+        env.reset(options={"state": late.to_dict()})
+
+
+def test_reset_at_the_last_tick_plays_one_step() -> None:
+    env = overcooked_pz.parallel_env(layout="cramped_room", horizon=400)
+    env.reset(options={"state": replace(initial_state(env.layout), timestep=399)})
+    _, _, _, truncations, _ = env.step({"agent_0": 4, "agent_1": 4})
+    assert truncations == {"agent_0": True, "agent_1": True}
+
+
+@pytest.mark.parametrize("horizon", [True, 0, 2.5])
+def test_horizon_must_be_a_positive_integer_not_a_bool(horizon: object) -> None:
+    with pytest.raises(ValueError, match=rf"horizon must be a positive integer, got {horizon!r}"):
+        overcooked_pz.parallel_env(layout="cramped_room", horizon=horizon)
 
 
 def test_multi_step_seed_determinism() -> None:

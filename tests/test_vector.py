@@ -5,15 +5,19 @@ from __future__ import annotations
 
 import datetime
 import os
+from dataclasses import replace
+from types import MappingProxyType
 
 import gymnasium
 import numpy as np
 import pytest
 
-import overcooked_pz  # noqa: F401  (registers the ids)
+import overcooked_pz  # also registers the ids
 from baselines.batch import greedy_joint_actions
+from overcooked_pz.errors import StateError
 from overcooked_pz.layout import CLASSIC_LAYOUTS, layout_names, load_layout
 from overcooked_pz.rules import initial_state, step
+from overcooked_pz.state import ITEMS, OvercookedState
 from overcooked_pz.vector import BatchedKitchen, VectorKitchen
 from overcooked_pz.vector.differential import Mismatch, random_actions, run_differential
 from overcooked_pz.vector.gym_env import KitchenVectorEnv
@@ -221,3 +225,61 @@ def test_vector_entry_point_refuses_partner_arguments() -> None:
 def test_vector_env_needs_whole_teams() -> None:
     with pytest.raises(ValueError, match="multiple of 2"):
         KitchenVectorEnv(3, layout="cramped_room")
+
+
+# ---------------------------------------------------------------- one validation with env.reset
+def _onion_on_the_floor(layout) -> OvercookedState:
+    start = initial_state(layout)
+    return replace(start, objects=MappingProxyType({(1, 1): ITEMS["onion"]}))
+
+
+@pytest.mark.parametrize(
+    ("make", "message"),
+    [
+        (_onion_on_the_floor, r"^objects\[0\]\.position: onion at \[1, 1\] is not on a counter or pot \(floor\)$"),
+        (lambda layout: replace(initial_state(layout), timestep=-5), r"^timestep: -5 is not in 0\.\."),
+        (lambda layout: replace(initial_state(layout), timestep=900), r"^timestep: 900 is at or past the horizon 400"),
+    ],
+)
+def test_set_state_refuses_what_reset_refuses_with_the_same_line(make, message: str) -> None:
+    layout = load_layout("cramped_room")
+    bad = make(layout)
+    with pytest.raises(StateError, match=message):
+        overcooked_pz.parallel_env(layout=layout, horizon=400).reset(options={"state": bad})
+    kitchens = BatchedKitchen(layout, 2, horizon=400)
+    with pytest.raises(StateError, match=message):
+        kitchens.set_state(1, bad)
+    with pytest.raises(StateError, match=message):
+        kitchens.set_state(1, bad.to_dict())
+    assert kitchens.kitchen.get_state(1) == initial_state(layout)  # nothing half-written
+
+
+def test_batched_set_state_takes_a_state_json_and_plays_on_from_it() -> None:
+    layout = load_layout("cramped_room")
+    kitchens = BatchedKitchen(layout, 2, horizon=400, obs_type="none")
+    late = replace(initial_state(layout), timestep=399)
+    kitchens.set_state(0, late.to_dict())
+    out = kitchens.step(np.full((2, 2), 4))
+    assert out.done.tolist() == [True, False]
+
+
+@pytest.mark.parametrize("index", [2, -1, True, 0.0])
+def test_set_state_refuses_an_index_outside_the_batch(index: object) -> None:
+    """numpy would read -1 as the last kitchen and True as the second."""
+    kitchen = VectorKitchen("cramped_room", 2)
+    with pytest.raises(ValueError, match=rf"index must be an integer in 0\.\.1, got {index!r}"):
+        kitchen.set_state(index, initial_state(kitchen.layout))
+
+
+@pytest.mark.parametrize("make", [VectorKitchen, BatchedKitchen])
+@pytest.mark.parametrize("num_envs", [True, False, 0, 2.0])
+def test_num_envs_must_be_a_positive_integer_not_a_bool(make, num_envs: object) -> None:
+    with pytest.raises(ValueError, match=rf"num_envs must be a positive integer, got {num_envs!r}"):
+        make("cramped_room", num_envs)
+
+
+def test_vector_env_refuses_a_bool_num_envs() -> None:
+    with pytest.raises(
+        ValueError, match=r"num_envs must be a positive multiple of 2 \(the layout's players\), got True"
+    ):
+        KitchenVectorEnv(True)

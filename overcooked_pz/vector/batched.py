@@ -8,16 +8,20 @@
 
 A kitchen whose clock reaches ``horizon`` is reset in the same step (``done`` marks it, and
 ``out.obs`` is its new first observation; ``final_obs=True`` keeps the last one too). Every
-kitchen starts at the layout's start, so all of them finish together unless states are set.
+kitchen starts at the layout's start, so all of them finish together unless states are set
+(:meth:`BatchedKitchen.set_state`, which refuses what ``env.reset(options={"state": ...})`` refuses).
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from overcooked_pz.layout import Layout
+from overcooked_pz.state import OvercookedState, check_state
 from overcooked_pz.vector.kitchen import VectorKitchen
 from overcooked_pz.vector.observe import BatchObserver
 
@@ -48,7 +52,7 @@ class BatchedKitchen:
         old_dynamics: bool = False,
         obs_type: str = "grid",
     ) -> None:
-        if not isinstance(horizon, (int, np.integer)) or horizon < 1:
+        if isinstance(horizon, (bool, np.bool_)) or not isinstance(horizon, (int, np.integer)) or horizon < 1:
             raise ValueError(f"horizon must be a positive integer, got {horizon!r}")
         if obs_type not in OBS_TYPES:
             raise ValueError(f"obs_type {obs_type!r} is not one of {list(OBS_TYPES)}")
@@ -82,6 +86,13 @@ class BatchedKitchen:
     def reset(self) -> object:
         self.kitchen.reset()
         return self.observe()
+
+    def set_state(self, index: int, state: OvercookedState | Mapping[str, Any]) -> None:
+        """Overwrite kitchen ``index`` with ``state`` (an :class:`OvercookedState` or its JSON), checked
+        as ``env.reset(options={"state": ...})`` checks it, horizon included; the batch's orders too."""
+        if not isinstance(state, OvercookedState):
+            state = OvercookedState.from_dict(state, recipe_time=self.layout.recipe_book.time)
+        self.kitchen.set_state(index, check_state(state, self.layout, self.horizon))
 
     def step(self, actions: np.ndarray, *, final_obs: bool = False) -> BatchStep:
         sparse, shaped = self.kitchen.transition(actions)

@@ -28,6 +28,7 @@ from overcooked_pz.constants import NUM_ACTIONS
 from overcooked_pz.layout import Layout
 from overcooked_pz.observations import ENCODERS
 from overcooked_pz.vector.batched import BatchedKitchen
+from overcooked_pz.vector.kitchen import check_num_envs
 
 SINGLE_AGENT_ONLY = ("partner", "partner_params", "agent_index", "partner_clock")
 
@@ -54,10 +55,7 @@ class KitchenVectorEnv(gymnasium.vector.VectorEnv):
             raise ValueError(f"reward must be 'team' or 'individual', got {reward!r}")
         probe = BatchedKitchen(layout, 1, horizon=horizon, old_dynamics=old_dynamics, obs_type="none")
         players = probe.num_players
-        if not isinstance(num_envs, (int, np.integer)) or num_envs < players or num_envs % players:
-            raise ValueError(
-                f"num_envs must be a positive multiple of {players} (the layout's players), got {num_envs!r}"
-            )
+        check_num_envs(num_envs, players)
         self.kitchens = BatchedKitchen(
             probe.layout, num_envs // players, horizon=horizon, old_dynamics=old_dynamics, obs_type=obs_type
         )

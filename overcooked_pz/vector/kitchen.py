@@ -19,7 +19,7 @@ import numpy as np
 
 from overcooked_pz.constants import ACTION_INTERACT, DIRECTIONS, NUM_ACTIONS
 from overcooked_pz.layout import Layout, load_layout
-from overcooked_pz.state import ITEMS, Obj, OvercookedState, PlayerState, Soup
+from overcooked_pz.state import ITEMS, Obj, OvercookedState, PlayerState, Soup, check_state
 from overcooked_pz.vector.tables import (
     DISH_CODE,
     ITEM_NAMES,
@@ -54,8 +54,7 @@ class VectorKitchen:
     """
 
     def __init__(self, layout: str | Layout, num_envs: int, *, old_dynamics: bool = False) -> None:
-        if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
-            raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
+        check_num_envs(num_envs)
         self.layout = load_layout(layout)
         if old_dynamics:
             bad = [str(r) for r in self.layout.orders if len(r.ingredients) != 3]
@@ -89,12 +88,10 @@ class VectorKitchen:
     )  # fmt: skip
 
     def _arrays_of(self, state: OvercookedState) -> dict[str, np.ndarray]:
-        """One kitchen's arrays for ``state`` (checked against the layout and the batch's orders)."""
+        """One kitchen's arrays for ``state``, checked as ``env.reset`` checks it
+        (:func:`~overcooked_pz.state.check_state`) and against the batch's orders."""
         t = self.tables
-        if len(state.players) != self.num_players:
-            raise ValueError(
-                f"the state has {len(state.players)} players, layout {self.layout.name} has {self.num_players}"
-            )
+        check_state(state, self.layout)
         start = t.start
         if state.all_orders != start.all_orders or state.bonus_orders != start.bonus_orders:
             raise ValueError("the state's orders differ from the layout's: a batch shares one set of orders")
@@ -112,20 +109,12 @@ class VectorKitchen:
             "timestep": np.array(state.timestep, np.int64),
         }
         for i, player in enumerate(state.players):
-            if player.position not in self.layout.floor:
-                raise ValueError(
-                    f"players[{i}].position {list(player.position)} is not a floor cell of {self.layout.name}"
-                )
             out["pos"][i] = t.cell(player.position)
             out["ori"][i] = DIRECTIONS.index(player.orientation)
             if player.held is not None:
                 _encode_object(player.held, i, out["held"], out["held_code"], out["held_tick"], out["held_time"])
         for pos, obj in state.objects.items():
-            if pos not in self.layout.terrain_by_pos:
-                raise ValueError(f"an object at {list(pos)} lies outside {self.layout.name}")
             cell = t.cell(pos)
-            if t.is_pot[cell] and not isinstance(obj, Soup):
-                raise ValueError(f"a {obj.name} in the pot at {list(pos)}: pots hold soups")
             _encode_object(obj, cell, out["obj"], out["soup_code"], out["soup_tick"], out["soup_time"])
         return out
 
@@ -168,7 +157,10 @@ class VectorKitchen:
         )
 
     def set_state(self, index: int, state: OvercookedState) -> None:
-        """Overwrite batch entry ``index`` with ``state`` (same layout, players and orders)."""
+        """Overwrite batch entry ``index`` with ``state`` (same layout, players and orders); a state
+        ``env.reset`` would refuse raises the same :class:`~overcooked_pz.errors.StateError`."""
+        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) or not 0 <= index < self.num_envs:
+            raise ValueError(f"index must be an integer in 0..{self.num_envs - 1}, got {index!r}")
         for name, value in self._arrays_of(state).items():
             getattr(self, name)[index] = value
 
@@ -340,6 +332,18 @@ class VectorKitchen:
                 self.soup_time[:, pots] = time
         advance = soup & (tick >= 0) & (tick < time)
         self.soup_tick[:, pots] = tick + advance
+
+
+def check_num_envs(num_envs: object, multiple_of: int = 1) -> int:
+    """``num_envs`` as an int, or ValueError: a positive integer (a multiple of ``multiple_of``),
+    never a bool (``True`` would count as one kitchen)."""
+    is_count = isinstance(num_envs, (int, np.integer)) and not isinstance(num_envs, bool)
+    if not is_count or num_envs < multiple_of or num_envs % multiple_of:
+        what = (
+            "a positive integer" if multiple_of == 1 else f"a positive multiple of {multiple_of} (the layout's players)"
+        )
+        raise ValueError(f"num_envs must be {what}, got {num_envs!r}")
+    return int(num_envs)
 
 
 def _encode_object(obj: Obj, k: int, kind: np.ndarray, code: np.ndarray, tick: np.ndarray, time: np.ndarray) -> None:
