@@ -152,7 +152,7 @@ class KitchenEnv(ParallelEnv, EzPickle):
         """The centralized observation of the whole kitchen, for centralized critics (MAPPO):
         the lossless grid in player order plus a timestep channel (see
         :func:`overcooked_pz.observations.central_state`). The game state object is ``game_state``."""
-        return central_state(self.layout, self.game_state, self.horizon)
+        return central_state(self.layout, self.game_state, self.horizon, self.state_space.dtype)
 
     def reset(self, seed: int | None = None, options: Mapping[str, Any] | None = None):
         """Start a game; ``options={"state": dict}`` starts from an Overcooked-AI state (an

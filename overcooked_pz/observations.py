@@ -324,15 +324,16 @@ def state_space(layout: Layout, n: int, horizon: int) -> spaces.Box:
     return spaces.Box(np.zeros_like(high), high, high.shape, high.dtype)
 
 
-def central_state(layout: Layout, state: OvercookedState, horizon: int) -> np.ndarray:
+def central_state(layout: Layout, state: OvercookedState, horizon: int, dtype: np.dtype | None = None) -> np.ndarray:
     """The whole kitchen for a centralized critic (PettingZoo's ``state()``), shape ``(W, H, 5n + 17)``.
 
     Channels ``0 .. 5n + 15`` are the lossless grid in player order (``agent_0``'s observation, so a
     critic can share the actors' encoder); the last holds the timestep in every cell, which the
     grid alone gives only as the urgency flag. Players, objects, soups and clock can all be read
-    back from it; the orders, fixed for the whole game, are not in it."""
+    back from it; the orders, fixed for the whole game, are not in it. ``dtype`` (the space's, which
+    the env keeps) saves working it out again."""
     grid = lossless_grids(layout, state, horizon)[0]
-    out = np.empty((*grid.shape[:2], grid.shape[2] + 1), dtype=state_dtype(layout, horizon))
+    out = np.empty((*grid.shape[:2], grid.shape[2] + 1), dtype=state_dtype(layout, horizon) if dtype is None else dtype)
     out[:, :, :-1] = grid
     out[:, :, -1] = state.timestep
     return out
