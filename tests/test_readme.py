@@ -1,10 +1,14 @@
-"""Every README snippet runs as written.
+"""Every code block of the README and of the docs site runs as written.
 
-Python blocks are executed; YAML layout blocks are loaded; every ``overcooked-pz`` command is
-parsed by the real CLI parser, the files it names must exist, and the quick ones are run for real,
-in README order, in a scratch folder that sees the repository's ``configs/`` and ``scenarios/``.
-Commands that start a server, train, need the offline models or take minutes are checked
-without running them (sweeps through ``--dry-run``, benchmark scripts through ``--help``).
+Pages: ``README.md``, then the pages of ``mkdocs.yml``'s nav in nav order, then any other page
+under ``docs/``. Python blocks are executed; YAML layout blocks are loaded; every line of a bash
+block must be a kind this module checks: ``overcooked-pz`` commands are parsed by the real CLI
+parser, the repository files they name must exist, and the quick ones are run for real, in page
+order, in one scratch folder that sees the repository's ``configs/``, ``scenarios/`` and
+``experiments/`` (so a page's ``report`` reads the ``sweep`` above it); sweeps that take minutes
+go through ``--dry-run``; ``python scripts/...`` must answer ``--help``; ``pip install`` may only
+name extras that exist. A block that cannot run here is skipped only by an explicit marker on the
+line before its fence, ``<!-- skip-test: why -->``, and only a few may be.
 """
 
 from __future__ import annotations
@@ -14,43 +18,139 @@ import re
 import shlex
 import subprocess
 import sys
+from dataclasses import dataclass
 from importlib.metadata import metadata
 from pathlib import Path
 
 import pytest
+import yaml
 
 from overcooked_pz.cli import build_parser
 from overcooked_pz.layout import load_layout
 
 ROOT = Path(__file__).resolve().parents[1]
-README = (ROOT / "README.md").read_text(encoding="utf-8")
-SHARED_FOLDERS = ("configs", "scenarios")
+DOCS = ROOT / "docs"
+REPO_FOLDERS = ("configs", "scenarios", "experiments")
+SKIP_MARKER = re.compile(r"^<!--\s*skip-test:\s*(?P<reason>.*?)\s*-->$")
+FENCE = re.compile(r"^```(?P<lang>[\w-]*)\s*$")
+MAX_SKIPPED = 3  # blocks in all pages together; each needs a reason
 
 
-def blocks(lang: str) -> list[str]:
-    return re.findall(rf"```{lang}\n(.*?)```", README, re.S)
+@dataclass(frozen=True)
+class Block:
+    """One fenced code block: where it is, its language and text, and why it is skipped (if it is)."""
+
+    page: str
+    line: int
+    lang: str
+    code: str
+    skip: str | None
+
+    @property
+    def where(self) -> str:
+        return f"{self.page}:{self.line}"
 
 
-def commands() -> list[str]:
-    """Every shell line of the README's bash blocks, comments stripped."""
-    found = []
-    for block in blocks("bash"):
-        for line in block.splitlines():
-            line = re.sub(r"\s+#.*$", "", line).strip()
-            if line and not line.startswith("#"):
-                found.append(line)
+def _nav_pages(nav: object) -> list[str]:
+    if isinstance(nav, str):
+        return [nav]
+    if isinstance(nav, dict):
+        return [page for value in nav.values() for page in _nav_pages(value)]
+    if isinstance(nav, list):
+        return [page for item in nav for page in _nav_pages(item)]
+    return []
+
+
+def pages() -> list[Path]:
+    """The README, the nav's pages in order (those present), then the other docs pages."""
+    config = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))
+    in_nav = [DOCS / page for page in _nav_pages(config.get("nav", [])) if page.endswith(".md")]
+    ordered = [ROOT / "README.md", *(page for page in in_nav if page.is_file())]
+    rest = sorted(page for page in DOCS.rglob("*.md") if page not in ordered)
+    return ordered + rest
+
+
+def parse_blocks(path: Path) -> list[Block]:
+    """The fenced blocks of one page, each with the skip reason written on the line before it."""
+    return _parse(path, ROOT)
+
+
+def _parse(path: Path, root: Path) -> list[Block]:
+    page = path.relative_to(root).as_posix()
+    lines = path.read_text(encoding="utf-8").splitlines()
+    found, i = [], 0
+    while i < len(lines):
+        opening = FENCE.match(lines[i])
+        if not opening or not opening.group("lang"):
+            i += 1
+            continue
+        end = next((j for j in range(i + 1, len(lines)) if lines[j].startswith("```")), len(lines))
+        before = next((lines[j].strip() for j in range(i - 1, -1, -1) if lines[j].strip()), "")
+        marker = SKIP_MARKER.match(before)
+        code = "\n".join(lines[i + 1 : end]) + "\n"
+        found.append(Block(page, i + 1, opening.group("lang"), code, marker.group("reason") if marker else None))
+        i = end + 1
     return found
 
 
-def cli_commands() -> list[list[str]]:
-    """The ``overcooked-pz`` invocations, split into argv (chained ``&&`` parts included)."""
+BLOCKS = [block for path in pages() for block in parse_blocks(path)]
+README_BLOCKS = [block for block in BLOCKS if block.page == "README.md"]
+
+
+def blocks_in(lang: str) -> list[Block]:
+    return [block for block in BLOCKS if block.lang == lang and block.skip is None]
+
+
+@dataclass(frozen=True)
+class Command:
+    """One ``&&`` part of a bash line, with the page line it came from."""
+
+    where: str
+    argv: tuple[str, ...]
+
+    @property
+    def text(self) -> str:
+        return " ".join(self.argv)
+
+
+def shell_lines(block: Block) -> list[tuple[int, str]]:
     found = []
-    for line in commands():
-        for part in line.split("&&"):
-            argv = shlex.split(part)
-            if argv and argv[0] == "overcooked-pz":
-                found.append(argv[1:])
+    for offset, line in enumerate(block.code.splitlines(), start=1):
+        line = re.sub(r"\s+#.*$", "", line).strip()
+        if line and not line.startswith("#"):
+            found.append((block.line + offset, line))
     return found
+
+
+def commands() -> list[Command]:
+    """Every command of every tested bash block, environment assignments (``PYTHONPATH=.``) dropped."""
+    found = []
+    for block in blocks_in("bash"):
+        for number, line in shell_lines(block):
+            for part in line.split("&&"):
+                argv = shlex.split(part)
+                while argv and re.fullmatch(r"[A-Z_][A-Z0-9_]*=\S*", argv[0]):
+                    argv = argv[1:]
+                if argv:
+                    found.append(Command(f"{block.page}:{number}", tuple(argv)))
+    return found
+
+
+def kind(argv: tuple[str, ...]) -> str | None:
+    """Which check covers a command; None for a command no check here covers."""
+    if argv[0] == "overcooked-pz":
+        return "cli"
+    if argv[:2] == ("pip", "install"):
+        return "pip"
+    if argv[:3] == ("python", "-m", "pytest"):
+        return "pytest"  # the suite itself
+    if argv[0] == "python" and len(argv) > 1 and argv[1].startswith("scripts/") and argv[1].endswith(".py"):
+        return "script"
+    return None
+
+
+def cli_commands() -> list[Command]:
+    return [Command(c.where, c.argv[1:]) for c in commands() if kind(c.argv) == "cli"]
 
 
 # Commands run for real (quick, no model, no server). Everything else is checked statically.
@@ -71,77 +171,134 @@ RUN_FOR_REAL = {
 }
 
 
-def runs_for_real(argv: list[str]) -> bool:
+def runs_for_real(argv: tuple[str, ...]) -> bool:
     return any(tuple(argv[: len(key)]) == key for key in RUN_FOR_REAL)
 
 
+def setup_lines() -> list[str]:
+    """The README's first bash block: the main job, then the test command (``.ci/run`` reads line 2)."""
+    bash = [block for block in README_BLOCKS if block.lang == "bash"]
+    return [line for line in bash[0].code.splitlines() if line.strip()]
+
+
+def not_yet_moved(path: str) -> bool:
+    """A path under ``experiments/`` before that folder exists in this tree (issue 25 moves the
+    experiment records there); once it exists, such paths are checked like any other."""
+    return path.startswith("experiments/") and not (ROOT / "experiments").is_dir()
+
+
 def test_readme_starts_with_exactly_two_setup_commands() -> None:
-    first = [line for line in blocks("bash")[0].splitlines() if line.strip()]
-    assert len(first) == 2, first
+    first_fence = next(block for block in README_BLOCKS)
+    assert first_fence.lang == "bash", f"the README's first code block is {first_fence.lang}, not the setup commands"
+    assert len(setup_lines()) == 2, setup_lines()
 
 
 def test_main_job_command_installs_the_core_and_runs_the_quickstart() -> None:
-    first = [line for line in blocks("bash")[0].splitlines() if line.strip()][0]
-    assert first == "pip install -e . && overcooked-pz sweep configs/quickstart.yaml"
+    assert setup_lines()[0] == "pip install -e . && overcooked-pz sweep configs/quickstart.yaml"
 
 
 def test_test_command_pins_torch_before_any_extra_that_needs_it() -> None:
     """Unpinned, an extra's torch requirement resolves a multi-GB CUDA build: the pin comes first."""
-    test_command = [line for line in blocks("bash")[0].splitlines() if line.strip()][1]
-    steps = [step.strip() for step in test_command.split("&&")]
+    steps = [step.strip() for step in setup_lines()[1].split("&&")]
     assert re.fullmatch(r"pip install torch==[\d.]+", steps[0]), steps[0]
 
 
-def test_test_command_installs_extras_that_exist() -> None:
+def test_readme_stays_a_landing_page() -> None:
+    """The depth lives on the docs site; the README is its first screen and links."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert len(text.splitlines()) <= 150, f"README.md has {len(text.splitlines())} lines, the limit is 150"
+
+
+def test_readme_picture_exists_and_is_small() -> None:
+    pictures = re.findall(r"!\[[^\]]*\]\(([^)]+\.gif)\)", (ROOT / "README.md").read_text(encoding="utf-8"))
+    assert pictures, "README.md shows no GIF"
+    size = (ROOT / pictures[0]).stat().st_size
+    assert size < 1_000_000, f"{pictures[0]} is {size} bytes; keep the README's picture under 1 MB"
+
+
+def test_every_bash_command_is_a_kind_this_test_checks() -> None:
+    unchecked = [f"{c.where}: {c.text}" for c in commands() if kind(c.argv) is None]
+    assert not unchecked, "commands no check covers (make them checkable, or mark the block skip-test):\n" + "\n".join(
+        unchecked
+    )
+
+
+def test_few_blocks_are_skipped_and_each_says_why() -> None:
+    skipped = [block for block in BLOCKS if block.skip is not None and block.lang in ("python", "bash")]
+    unexplained = [block.where for block in skipped if len(block.skip or "") < 10]
+    assert not unexplained, f"skip-test markers without a reason: {unexplained}"
+    assert len(skipped) <= MAX_SKIPPED, f"{len(skipped)} blocks skipped: {[b.where for b in skipped]}"
+
+
+def test_skip_markers_stand_before_a_code_block() -> None:
+    """A marker anywhere else skips nothing: it is a typo or a leftover."""
+    misplaced = []
+    for path in pages():
+        lines = path.read_text(encoding="utf-8").splitlines()
+        for i, line in enumerate(lines):
+            if SKIP_MARKER.match(line.strip()):
+                after = next((lines[j] for j in range(i + 1, len(lines)) if lines[j].strip()), "")
+                if not FENCE.match(after):
+                    misplaced.append(f"{path.relative_to(ROOT).as_posix()}:{i + 1}")
+    assert not misplaced, f"skip-test markers not followed by a code block: {misplaced}"
+
+
+def test_pip_commands_install_extras_that_exist() -> None:
     extras = set(metadata("overcooked-pz").get_all("Provides-Extra") or ())
-    for line in commands():
-        for match in re.finditer(r'-e "?\.\[([^\]]+)\]', line):
-            unknown = set(match.group(1).split(",")) - set(extras)
-            assert not unknown, f"{line}: unknown extras {sorted(unknown)}"
+    for command in commands():
+        for arg in command.argv:
+            match = re.fullmatch(r"\.\[([^\]]+)\]", arg)
+            unknown = set(match.group(1).split(",")) - extras if match else set()
+            assert not unknown, f"{command.where}: {command.text}: unknown extras {sorted(unknown)}"
 
 
-@pytest.mark.parametrize("index", range(len(blocks("python"))))
-def test_python_snippet_runs(index: int, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.mark.parametrize("block", blocks_in("python"), ids=lambda block: block.where)
+def test_python_snippet_runs(block: Block, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(tmp_path)
-    code = blocks("python")[index]
-    exec(compile(code, f"README.md python block {index}", "exec"), {"__name__": "__readme__"})
+    exec(compile(block.code, block.where, "exec"), {"__name__": "__docs__"})
 
 
-@pytest.mark.parametrize("index", [i for i, b in enumerate(blocks("yaml")) if b.lstrip().startswith("name:")])
-def test_yaml_layout_snippet_loads(index: int, tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    "block", [b for b in blocks_in("yaml") if b.code.lstrip().startswith("name:")], ids=lambda block: block.where
+)
+def test_yaml_layout_snippet_loads(block: Block, tmp_path: Path) -> None:
     path = tmp_path / "my_kitchen.yaml"
-    path.write_text(blocks("yaml")[index])
+    path.write_text(block.code)
     assert load_layout(path).name == "my_kitchen"
 
 
-@pytest.mark.parametrize("argv", cli_commands(), ids=lambda argv: " ".join(argv)[:60])
-def test_cli_command_parses_and_names_existing_files(argv: list[str]) -> None:
+@pytest.mark.parametrize("command", cli_commands(), ids=lambda c: f"{c.where} {c.text}"[:80])
+def test_cli_command_parses_and_names_existing_files(command: Command) -> None:
     """The sub-command and its flags exist; the repository files it names (configs, frames) exist."""
     try:
-        build_parser().parse_args(argv)
+        build_parser().parse_args(list(command.argv))
     except SystemExit as exc:  # argparse's way of refusing
-        pytest.fail(f"overcooked-pz {' '.join(argv)}: the CLI refuses it (exit {exc.code})")
-    for arg in argv:
-        if arg.startswith(SHARED_FOLDERS) and "/" in arg:
-            assert (ROOT / arg).exists(), f"overcooked-pz {' '.join(argv)}: {arg} does not exist"
+        pytest.fail(f"{command.where}: overcooked-pz {command.text}: the CLI refuses it (exit {exc.code})")
+    named = [arg for arg in command.argv if arg.startswith(REPO_FOLDERS) and "/" in arg]
+    missing = [arg for arg in named if not (ROOT / arg).exists()]
+    pending = [arg for arg in missing if not_yet_moved(arg)]
+    assert missing == pending, (
+        f"{command.where}: overcooked-pz {command.text}: {sorted(set(missing) - set(pending))} missing"
+    )
+    if pending:
+        pytest.skip(f"{pending}: experiments/ is not in this tree yet")
 
 
 @pytest.mark.parametrize(
-    "argv",
-    [a for a in cli_commands() if a[0] == "sweep" and not runs_for_real(a) and (ROOT / a[1]).exists()],
-    ids=lambda argv: " ".join(argv)[:60],
+    "command",
+    [c for c in cli_commands() if c.argv[0] == "sweep" and not runs_for_real(c.argv) and (ROOT / c.argv[1]).exists()],
+    ids=lambda c: f"{c.where} {c.text}"[:80],
 )
-def test_sweep_config_validates(argv: list[str], tmp_path: Path) -> None:
+def test_sweep_config_validates(command: Command, tmp_path: Path) -> None:
     """Sweeps that take minutes are validated through ``--dry-run`` (every episode resolved)."""
-    config = ROOT / argv[1]
+    config = ROOT / command.argv[1]
     result = run_cli(["sweep", str(config), "--dry-run", "--output", str(tmp_path / "results.jsonl")], ROOT)
-    assert result.returncode == 0, result.stderr[-2000:]
+    assert result.returncode == 0, f"{command.where}: {result.stderr[-2000:]}"
 
 
-@pytest.mark.parametrize(
-    "script", sorted({m for line in commands() for m in re.findall(r"python (scripts/\S+\.py)", line)})
-)
-def test_benchmark_script_exists_and_has_help(script: str) -> None:
+@pytest.mark.parametrize("script", sorted({c.argv[1] for c in commands() if kind(c.argv) == "script"}))
+def test_script_exists_and_has_help(script: str) -> None:
+    assert (ROOT / script).is_file(), f"{script} does not exist"
     result = subprocess.run([sys.executable, script, "--help"], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr[-2000:]
 
@@ -153,15 +310,27 @@ def run_cli(argv: list[str], cwd: Path) -> subprocess.CompletedProcess[str]:
     )
 
 
-def test_quick_cli_commands_run_in_readme_order(tmp_path: Path) -> None:
-    """The quick commands, exactly as written, one after the other (report reads the sweep's output)."""
-    for folder in SHARED_FOLDERS:
-        (tmp_path / folder).symlink_to(ROOT / folder)
+def test_quick_cli_commands_run_in_page_order(tmp_path: Path) -> None:
+    """The quick commands, exactly as written, one after the other (a report reads its sweep's output)."""
+    for folder in REPO_FOLDERS:
+        if (ROOT / folder).is_dir():
+            (tmp_path / folder).symlink_to(ROOT / folder)
     ran = []
-    for argv in cli_commands():
-        if not runs_for_real(argv):
+    for command in cli_commands():
+        if not runs_for_real(command.argv):
             continue
-        result = run_cli(argv, tmp_path)
-        assert result.returncode == 0, f"overcooked-pz {' '.join(argv)}:\n{result.stderr[-3000:]}"
-        ran.append(argv)
-    assert len(ran) >= 8, f"only {len(ran)} README commands ran for real"
+        result = run_cli(list(command.argv), tmp_path)
+        assert result.returncode == 0, f"{command.where}: overcooked-pz {command.text}:\n{result.stderr[-3000:]}"
+        ran.append(command)
+    assert len(ran) >= 8, f"only {len(ran)} documented commands ran for real"
+
+
+def test_skip_marker_is_read_from_the_line_before_the_fence(tmp_path: Path) -> None:
+    """Only the block right after a marker is skipped, with the marker's reason."""
+    page = tmp_path / "page.md"
+    page.write_text(
+        "# Page\n\n<!-- skip-test: needs a GPU and a served model -->\n\n```python\nboom()\n```\n\n"
+        "```python\nprint('runs')\n```\n"
+    )
+    first, second = _parse(page, tmp_path)
+    assert (first.skip, second.skip) == ("needs a GPU and a served model", None)
