@@ -138,7 +138,7 @@ def commands() -> list[Command]:
 
 def kind(argv: tuple[str, ...]) -> str | None:
     """Which check covers a command; None for a command no check here covers."""
-    if argv[0] == "overcooked-pz":
+    if argv[0] == "overcooked-pz" or argv[:3] == ("python", "-m", "overcooked_pz"):
         return "cli"
     if argv[:2] == ("pip", "install"):
         return "pip"
@@ -150,7 +150,11 @@ def kind(argv: tuple[str, ...]) -> str | None:
 
 
 def cli_commands() -> list[Command]:
-    return [Command(c.where, c.argv[1:]) for c in commands() if kind(c.argv) == "cli"]
+    return [
+        Command(c.where, c.argv[1 if c.argv[0] == "overcooked-pz" else 3 :])
+        for c in commands()
+        if kind(c.argv) == "cli"
+    ]
 
 
 # Commands run for real (quick, no model, no server). Everything else is checked statically.
