@@ -1,7 +1,7 @@
 """Copy finished episodes from one results file into another sweep's, so shared teams run once.
 
     python scripts/copy_episodes.py runs/upper_bounds/results.jsonl runs/paper_fluency/results.jsonl \\
-        --config configs/paper_fluency.yaml
+        --config experiments/paper_fluency/config.yaml
 
 A record is copied only when its key (team, layout, seed, clock and the hash of every setting
 that changes its results: :mod:`overcooked_pz.harness.keys`) is an episode of ``--config`` and is

@@ -1,7 +1,7 @@
 """Write the cross-fitted chooser sweeps: every benchmark layout evaluated by a chooser that never saw it.
 
     python scripts/crossfit_configs.py --folds 4 --out configs
-    for k in 0 1 2 3; do overcooked-pz sweep configs/paper_fluency_chooser_fold$k.yaml; done
+    for k in 0 1 2 3; do overcooked-pz sweep experiments/paper_fluency_chooser/folds/fold$k.yaml; done
 
 The 22 benchmark layouts, sorted by teaming fluency, are dealt round-robin into ``--folds`` folds
 (so every fold spans the fluency range). Fold k's sweep evaluates the team ``chooser-xfit+GA`` (the

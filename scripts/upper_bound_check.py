@@ -5,7 +5,7 @@
 Per layout: each team's mean score, 95% percentile-bootstrap interval of the mean (seeded, 2000
 resamples) and n; then whether MonTA-oracle+GA >= max(GA+GA, stay+GA, park+GA) and MonTA-oracle+IG >=
 max(GA+GA, stay+GA, park+GA, GA+stay), each within 5% or 10 points, and the count of layouts where both
-hold (the issue's criterion; the teams' names are those of configs/upper_bounds.yaml).
+hold (the issue's criterion; the teams' names are those of experiments/upper_bounds/config.yaml).
 """
 
 from __future__ import annotations

@@ -454,7 +454,7 @@ def test_quickstart_config_is_valid_and_small() -> None:
 
 
 def test_paper_overall_config() -> None:
-    path = REPO / "configs" / "paper_overall.yaml"
+    path = REPO / "experiments" / "paper_overall" / "config.yaml"
     if not {"monta_07", "monta_19", "monta_27"} <= set(benchmark_layout_names()):
         with pytest.raises(UserError, match=r"layouts\[0\]: unknown layout 'monta_07'"):
             load_config(path)

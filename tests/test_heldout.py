@@ -10,7 +10,7 @@ import pytest
 from overcooked_pz.harness.config import parse_config
 from overcooked_pz.harness.heldout import HeldOutError, learned_layouts
 
-CONFIGS = Path(__file__).resolve().parents[1] / "configs"
+EXPERIMENTS = Path(__file__).resolve().parents[1] / "experiments"
 
 
 def _sweep(monitor: dict, layouts: list[str]) -> dict:
@@ -78,14 +78,14 @@ def test_shipped_paper_overall_configs_pass_the_check() -> None:
     from overcooked_pz.harness.config import load_config
 
     for name in ("paper_overall", "paper_overall_heldout", "paper_overall_heldout_n3"):
-        assert load_config(CONFIGS / f"{name}.yaml").layouts == ("monta_07", "monta_19", "monta_27")
+        assert load_config(EXPERIMENTS / name / "config.yaml").layouts == ("monta_07", "monta_19", "monta_27")
 
 
 def test_fluency_plot_models_config_evaluates_all_benchmark_layouts_held_out() -> None:
     from overcooked_pz.analysis import benchmark_layout_names
     from overcooked_pz.harness.config import load_config
 
-    assert set(load_config(CONFIGS / "paper_fluency_models.yaml").layouts) == set(benchmark_layout_names())
+    assert set(load_config(EXPERIMENTS / "paper_fluency_models" / "config.yaml").layouts) == set(benchmark_layout_names())
 
 
 def test_a_refusal_over_many_layouts_names_a_few_and_counts_the_rest(tmp_path: Path) -> None:

@@ -246,7 +246,7 @@ def test_monitor_layout_groups_are_disjoint_and_skip_the_overall_evaluation() ->
 
     groups = [set(train_layouts()), set(VALIDATION), set(HELD_OUT), set(OVERALL_EVAL)]
     assert sum(len(g) for g in groups) == len(set().union(*groups))
-    overall = yaml.safe_load(Path("configs/paper_overall.yaml").read_text())["layouts"]
+    overall = yaml.safe_load(Path("experiments/paper_overall/config.yaml").read_text())["layouts"]
     assert set(overall) == set(OVERALL_EVAL)
     assert len(train_layouts()) >= 4
 

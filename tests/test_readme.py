@@ -2,7 +2,7 @@
 
 Python blocks are executed; YAML layout blocks are loaded; every ``overcooked-pz`` command is
 parsed by the real CLI parser, the files it names must exist, and the quick ones are run for real,
-in README order, in a scratch folder that sees the repository's ``configs/`` and ``scenarios/``.
+in README order, in a scratch folder that sees the repository's ``configs/``, ``experiments/`` and ``scenarios/``.
 Commands that start a server, train, need the offline models or take minutes are checked
 without running them (sweeps through ``--dry-run``, benchmark scripts through ``--help``).
 """
@@ -24,7 +24,7 @@ from overcooked_pz.layout import load_layout
 
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text(encoding="utf-8")
-SHARED_FOLDERS = ("configs", "scenarios")
+SHARED_FOLDERS = ("configs", "experiments", "scenarios")
 
 
 def blocks(lang: str) -> list[str]:

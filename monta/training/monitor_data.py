@@ -5,7 +5,7 @@ Three disjoint groups of the low-fluency benchmark layouts:
 * **held out** (:data:`HELD_OUT`, the metrics' default ``held_out_layouts``): evaluation only;
 * **validation** (:data:`VALIDATION`): calibration (thresholds, logit offsets) and model choice;
 * **training**: every other low-fluency layout except the overall evaluation's kitchens
-  (:data:`OVERALL_EVAL`, ``configs/paper_overall.yaml``), so neither the module benchmark nor the
+  (:data:`OVERALL_EVAL`, ``experiments/paper_overall/config.yaml``), so neither the module benchmark nor the
   closed-loop score is measured on a kitchen a monitor has seen.
 
 Frames are generated (oracle-labelled, balanced by label type, near duplicates of the curated

@@ -109,7 +109,8 @@ def _embedding_layouts(spec: Mapping[str, Any], where: str) -> tuple[str, ...]:
 
 
 PAPER_HELD_OUT = ("monta_07", "monta_19", "monta_27")
-"""The kitchens ``paper_overall_heldout`` evaluates on: what a chooser build excludes by default."""
+"""The kitchens ``experiments/paper_overall_heldout/config.yaml`` evaluates on: what a chooser build
+excludes by default."""
 
 
 def learning_layouts(layouts: Sequence[str] | None, exclude: Sequence[str], where: str) -> list[str]:

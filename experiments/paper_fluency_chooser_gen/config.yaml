@@ -2,8 +2,8 @@
 #   overcooked-pz layouts generate --fluency 0:0.5 --size 7x5 --n 15 --seed 0 --prefix gen7x5 --out configs/generated_kitchens
 #   overcooked-pz layouts generate --fluency 0:0.5 --size 8x6 --n 15 --seed 1 --prefix gen8x6 --out configs/generated_kitchens
 # ), so every benchmark and classic kitchen is held out (train-chooser refuses a generated kitchen
-# that is one of them, mirrored or not). Same output as configs/paper_fluency.yaml.
-#   overcooked-pz sweep configs/paper_fluency_chooser_gen.yaml
+# that is one of them, mirrored or not). Same output as experiments/paper_fluency/config.yaml.
+#   overcooked-pz sweep experiments/paper_fluency_chooser_gen/config.yaml
 # The chooser is trained on first use (about 9 minutes on one core), then 220 episodes of about 1 s.
 name: paper_fluency_chooser_gen
 teams:

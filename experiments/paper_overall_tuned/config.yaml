@@ -4,7 +4,7 @@
 # trained on), in real time (each adapter decision lands after the wall time it really took).
 #   overcooked-pz train-monitor configs/adapter_lora_subtask_free_cpu.yaml   # the two adapters first
 #   overcooked-pz train-monitor configs/adapter_lora_path_free_cpu.yaml
-#   overcooked-pz sweep configs/paper_overall_tuned.yaml --workers 1
+#   overcooked-pz sweep experiments/paper_overall_tuned/config.yaml --workers 1
 # Sized small for 2 shared CPU cores: 3 teams x 2 layouts x 2 seeds, horizon 200 (the two LLM
 # teams load SmolLM2 once per worker, ~1-3 s per adapter call on a loaded machine).
 name: paper_overall_tuned

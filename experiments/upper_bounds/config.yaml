@@ -4,7 +4,7 @@
 # same partner, and the centralized joint planner (policy `joint` in both seats) as each layout's
 # ceiling, on the 22 benchmark kitchens and the 5 classic ones, 10 seeds, paused.
 #
-#   overcooked-pz sweep configs/upper_bounds.yaml --workers 2
+#   overcooked-pz sweep experiments/upper_bounds/config.yaml --workers 2
 #   overcooked-pz report runs/upper_bounds/results.jsonl --ceiling joint
 #
 # The bound holds on a layout when MonTA-oracle+GA >= max(GA+GA, stay+GA, park+GA) and

@@ -1,4 +1,4 @@
-# The first three seeds of configs/paper_overall_heldout.yaml (same teams, output and episode
+# The first three seeds of experiments/paper_overall_heldout/config.yaml (same teams, output and episode
 # keys), for a run that must fit in about half an hour with --workers 2; see that file.
 name: paper_overall_heldout_n3
 teams:

@@ -2,7 +2,7 @@
 # partner on three benchmark kitchens of falling teaming fluency, five trials each, with the game
 # paused for every decision and in real time (decisions land after the time they really took).
 #
-#   overcooked-pz sweep configs/paper_overall.yaml --workers 2
+#   overcooked-pz sweep experiments/paper_overall/config.yaml --workers 2
 #
 # Agents: GA (greedy), SAA (SmolLM2 picks each next subtask), MonTA (MiniLM embedding monitor with
 # the logistic classifier every tick + SmolLM2 subtask and path adapters), MonTA with an instruction-following greedy

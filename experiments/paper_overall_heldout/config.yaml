@@ -3,7 +3,7 @@
 # otherwise (overcooked_pz/harness/heldout.py). Ten seeds, paused and real time (each decision
 # lands after the wall time it really took: measured latencies).
 #
-#   overcooked-pz sweep configs/paper_overall_heldout.yaml --workers 2
+#   overcooked-pz sweep experiments/paper_overall_heldout/config.yaml --workers 2
 #   overcooked-pz report runs/paper_overall_heldout/results.jsonl --baseline GA+GA
 #
 # Agents (player 0) with a greedy partner (GA) or the instruction-following greedy partner (IG):
@@ -29,7 +29,7 @@
 # ); MonTA-chooser-gen: the same, its chooser also trained on the 30 generated kitchens of
 # configs/generated_kitchens (a second measurement, made after the first); chooser-no-monitor and
 # chooser-gen-no-monitor: the choosers with no monitor (an ablation); MonTA-chooser-gen90: the MiniLM
-# monitor with the chooser of configs/paper_fluency_chooser_gen90.yaml, learned only on the 90
+# monitor with the chooser of experiments/paper_fluency_chooser_gen90/config.yaml, learned only on the 90
 # generated kitchens (no benchmark kitchen at all; about 25 minutes to train on first use).
 # MonTA+strategy: learned MonTA (the MiniLM monitor and the SmolLM2 adapters) with that chooser's
 # strategy model alone predicting the whole-game strategy on the first tick (strategy_model:
@@ -37,7 +37,7 @@
 # Size: 24 teams x 3 layouts x 10 seeds x 2 clocks = 1440 episodes, 540 of them with models (5-80 s
 # each on 2 idle CPU cores, about 100 minutes with --workers 2, plus about 45 minutes to train the three
 # choosers); the greedy, trivial and chooser-only teams take 0.1-1 s an episode, the oracle teams 2-7 s.
-# configs/paper_overall_heldout_n3.yaml is the first three seeds of its GA+GA, MonTA-oracle, MonTA
+# experiments/paper_overall_heldout_n3/config.yaml is the first three seeds of its GA+GA, MonTA-oracle, MonTA
 # and SAA teams (same output and episode keys: running it first, then this file, runs nothing twice).
 name: paper_overall_heldout
 teams:

@@ -1,9 +1,9 @@
-# The model teams of the score-against-fluency plot (configs/paper_fluency.yaml, same output):
+# The model teams of the score-against-fluency plot (experiments/paper_fluency/config.yaml, same output):
 # SAA (SmolLM2-135M picks each subtask) and learned MonTA (MiniLM monitor + SmolLM2 adapters), each
 # with a greedy partner, on all 22 benchmark layouts, paused; MonTA+strategy is learned MonTA with
-# the strategy model of configs/paper_fluency_chooser_gen90.yaml (learned on generated kitchens
+# the strategy model of experiments/paper_fluency_chooser_gen90/config.yaml (learned on generated kitchens
 # only) predicting the whole-game strategy on the first tick.
-#   overcooked-pz sweep configs/paper_fluency_models.yaml --workers 2
+#   overcooked-pz sweep experiments/paper_fluency_models/config.yaml --workers 2
 # Held out: no benchmark layout can be in the monitor's training set when all 22 are evaluated, so
 # its examples are generated on 12 other kitchens (none of the 22 benchmark or the 5 classic
 # evaluation layouts); the sweep refuses to load otherwise.

@@ -1,8 +1,8 @@
 # The learned chooser across all 22 benchmark layouts (the score-against-fluency plot of
-# configs/paper_fluency.yaml, same output), held out: the chooser and its strategy model learn from
+# experiments/paper_fluency/config.yaml, same output), held out: the chooser and its strategy model learn from
 # 32 kitchens outside the benchmark and the classic five (none of them the same kitchen as an
 # evaluated one, mirrored or not: train-chooser refuses that), so no evaluated layout was seen.
-#   overcooked-pz sweep configs/paper_fluency_chooser.yaml --workers 2
+#   overcooked-pz sweep experiments/paper_fluency_chooser/config.yaml --workers 2
 # The chooser is trained on first use (about 15 minutes on one core: run the sweep once with
 # --workers 1 --limit 1 before a parallel sweep, or train-chooser with the same lists). Teams: the chooser with no monitor (its decisions
 # every 16 ticks when there is trouble) and with a greedy partner.

@@ -1,11 +1,11 @@
 # The learned chooser trained only on the 90 generated kitchens of configs/generated_kitchens: the
-# 30 of configs/paper_fluency_chooser_gen.yaml and 60 more written by
+# 30 of experiments/paper_fluency_chooser_gen/config.yaml and 60 more written by
 #   overcooked-pz layouts generate --fluency 0:0.5 --size 9x5 --n 15 --seed 2 --prefix gen9x5 --out configs/generated_kitchens
 #   overcooked-pz layouts generate --fluency 0:0.5 --size 9x7 --n 15 --seed 3 --prefix gen9x7 --out configs/generated_kitchens
 #   overcooked-pz layouts generate --fluency 0:0.5 --size 6x6 --n 15 --seed 4 --prefix gen6x6 --out configs/generated_kitchens
 #   overcooked-pz layouts generate --fluency 0:0.5 --size 7x7 --n 15 --seed 5 --prefix gen7x7 --out configs/generated_kitchens
-# so every benchmark and classic kitchen is held out. Same output as configs/paper_fluency.yaml.
-#   overcooked-pz sweep configs/paper_fluency_chooser_gen90.yaml
+# so every benchmark and classic kitchen is held out. Same output as experiments/paper_fluency/config.yaml.
+#   overcooked-pz sweep experiments/paper_fluency_chooser_gen90/config.yaml
 # The chooser is trained on first use (about 20 minutes on one core), then 220 episodes of about 1 s.
 name: paper_fluency_chooser_gen90
 teams:
