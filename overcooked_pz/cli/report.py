@@ -5,8 +5,11 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import Any
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.harness.bounds import UPPER_BOUNDS, bound_report, parse_bound
+from overcooked_pz.harness.comparisons import paired_over_layouts_text, share_of_table
 from overcooked_pz.harness.config import load_config
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
@@ -38,7 +41,73 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--ceiling", default=None, metavar="TEAM", help="also report every score as a share of this team's (e.g. joint)"
     )
+    compare = parser.add_argument_group("comparisons (each adds a section to the table and report.md)")
+    compare.add_argument(
+        "--share-of",
+        default=None,
+        metavar="TEAM",
+        help="every team's score as a share of TEAM's: ratio of means, 95%% paired bootstrap over seeds, per "
+        "layout and over all layouts (e.g. MonTA-oracle+GA)",
+    )
+    compare.add_argument(
+        "--paired-over-layouts",
+        nargs=2,
+        action="append",
+        default=[],
+        metavar=("TEAM", "OTHER"),
+        help="TEAM minus OTHER paired over the layouts both played (95%% bootstrap over layouts), and TEAM as a "
+        "share of OTHER; repeatable",
+    )
+    compare.add_argument(
+        "--bound",
+        action="append",
+        default=[],
+        metavar="TEAM>=RIVAL,...",
+        help="check that TEAM scores at least the best RIVAL on every layout (within 5%% or 10 points); repeatable",
+    )
+    compare.add_argument(
+        "--upper-bounds",
+        action="store_true",
+        help="the bounds experiments/upper_bounds checks: "
+        + "; ".join(str(b) for b in UPPER_BOUNDS),
+    )
+    select = parser.add_argument_group("which episodes")
+    select.add_argument(
+        "--first-seeds", type=int, default=None, metavar="N", help="only seeds below N (compare sweeps on their common seeds)"
+    )
+    select.add_argument(
+        "--without-layouts", nargs="+", default=[], metavar="LAYOUT", help="leave these layouts out of every table"
+    )
     parser.set_defaults(func=run)
+
+
+def select_records(records: list[dict[str, Any]], first_seeds: int | None, without: list[str]) -> list[dict[str, Any]]:
+    """The episodes the options keep; one line when none is left (a typo in a layout name, say)."""
+    if first_seeds is not None and first_seeds < 1:
+        raise UserError(f"--first-seeds: expected a positive number of seeds, got {first_seeds}")
+    layouts = {str(r["layout"]) for r in records}
+    unknown = [name for name in without if name not in layouts]
+    if unknown:
+        raise UserError(f"--without-layouts: no layout {unknown[0]!r} in the results")
+    kept = [
+        r for r in records if (first_seeds is None or int(r["seed"]) < first_seeds) and str(r["layout"]) not in without
+    ]
+    if not kept:
+        raise UserError("no episodes left after --first-seeds/--without-layouts")
+    return kept
+
+
+def comparison_sections(records: list[dict[str, Any]], args: argparse.Namespace) -> list[str]:
+    """The Markdown sections the comparison options ask for, in the options' order."""
+    sections = []
+    if args.share_of:
+        sections.append(share_of_table(records, args.share_of, seed=args.seed))
+    sections += [paired_over_layouts_text(records, a, b, seed=args.seed) for a, b in args.paired_over_layouts]
+    bounds = [*(UPPER_BOUNDS if args.upper_bounds else ()), *(parse_bound(spec) for spec in args.bound)]
+    if bounds:
+        option = "--upper-bounds" if args.upper_bounds and not args.bound else "--bound"
+        sections.append(bound_report(records, bounds, seed=args.seed, option=option))
+    return sections
 
 
 def check_results_path(path: Path) -> None:
@@ -63,7 +132,8 @@ def check_results_path(path: Path) -> None:
 def run(args: argparse.Namespace) -> int:
     path = Path(args.results)
     check_results_path(path)
-    records = load_records(path)
+    records = select_records(load_records(path), args.first_seeds, args.without_layouts)
+    sections = comparison_sections(records, args)
     hashes = sorted({str(r.get("config_hash")) for r in records})
     if len(hashes) > 1:
         print(
@@ -73,7 +143,7 @@ def run(args: argparse.Namespace) -> int:
         )
     out = Path(args.out) if args.out else default_report_dir(path)
     title = path.parent.name if path.stem == "results" else path.stem
-    report = write_report(records, out, title=title, baseline=args.baseline, seed=args.seed, ceiling=args.ceiling)
+    report = write_report(records, out, title=title, baseline=args.baseline, seed=args.seed, ceiling=args.ceiling, sections=sections)
     print(report.table)
     print()
     print("wrote " + ", ".join(str(f) for f in report.files))

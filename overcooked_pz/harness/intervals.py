@@ -1,7 +1,8 @@
-"""Uncertainty of per-seed scores: seeded bootstrap intervals of a mean and a permutation test
-of a difference, so a report can say which differences between teams are more than seed noise.
+"""Uncertainty of per-seed scores: seeded bootstrap intervals of a mean and of a ratio of means
+(paired), and a permutation test of a difference, so a report can say which differences between
+teams are more than seed noise.
 
-Both are exact functions of their inputs and a seed (``random.Random(seed)``), so a report
+All are exact functions of their inputs and a seed (``random.Random(seed)``), so a report
 written twice from the same results is the same. The permutation test pairs the two teams' scores
 by seed when they share seeds (every sweep team plays the same seeds: the seed fixes the
 partner's randomness, so pairing removes that variance) and enumerates all sign flips when there
@@ -33,11 +34,42 @@ def bootstrap_interval(
     if min(xs) == max(xs):  # one value, or all the same: no spread to resample
         return xs[0], xs[0]
     rng = random.Random(seed)
-    means = sorted(sum(rng.choices(xs, k=n)) / n for _ in range(resamples))
+    return _percentiles(sorted(sum(rng.choices(xs, k=n)) / n for _ in range(resamples)), level)
+
+
+def _percentiles(stats: Sequence[float], level: float) -> tuple[float, float]:
+    """The two tails of sorted bootstrap statistics (the same rule for every interval here)."""
     tail = (1.0 - level) / 2
-    lo = means[int(tail * (resamples - 1))]
-    hi = means[int(round((1.0 - tail) * (resamples - 1)))]
-    return lo, hi
+    last = len(stats) - 1
+    return stats[int(tail * last)], stats[int(round((1.0 - tail) * last))]
+
+
+def ratio_interval(
+    numerator: Sequence[float],
+    denominator: Sequence[float],
+    seed: int = 0,
+    level: float = 0.95,
+    resamples: int = RESAMPLES,
+) -> tuple[float, float] | None:
+    """The paired percentile bootstrap interval of ``mean(numerator) / mean(denominator)``: the
+    pairs (one seed's scores of two teams, or one layout's means) are resampled together, so the
+    variance they share cancels. ``None`` when the denominator's mean is 0 (no ratio to give);
+    resamples whose denominator sums to 0 are dropped."""
+    if len(numerator) != len(denominator) or not numerator:
+        raise ValueError("ratio_interval needs two non-empty sequences of equal length (pairs)")
+    pairs = [(float(a), float(b)) for a, b in zip(numerator, denominator)]
+    if sum(b for _, b in pairs) == 0:
+        return None
+    if len(set(pairs)) == 1:  # one pair, or all the same: no spread to resample
+        return pairs[0][0] / pairs[0][1], pairs[0][0] / pairs[0][1]
+    rng = random.Random(seed)
+    ratios = []
+    for _ in range(resamples):
+        sample = rng.choices(pairs, k=len(pairs))
+        bottom = sum(b for _, b in sample)
+        if bottom != 0:
+            ratios.append(sum(a for a, _ in sample) / bottom)
+    return _percentiles(sorted(ratios), level)
 
 
 def _paired_p(diffs: Sequence[float], seed: int, resamples: int) -> float:
@@ -104,4 +136,4 @@ def compare(
     return Comparison(difference, _unpaired_p(a, b, seed, resamples), False, min(len(a), len(b)))
 
 
-__all__ = ["ALPHA", "Comparison", "bootstrap_interval", "compare"]
+__all__ = ["ALPHA", "Comparison", "bootstrap_interval", "compare", "ratio_interval"]

@@ -429,11 +429,13 @@ def write_report(
     baseline: str | None = None,
     seed: int = 0,
     ceiling: str | None = None,
+    sections: Sequence[str] = (),
 ) -> Report:
     """report.md (the score table, then the bootstrap-interval table with significance marks
     against ``baseline``), summary.csv, score_vs_fluency.png, score_against_fluency.png (4+
     layouts) and latency_hist.png (when there are latencies); with ``ceiling`` (a team) also the
-    "share of <ceiling>" table."""
+    "share of <ceiling>" table; ``sections`` (Markdown, e.g. :mod:`overcooked_pz.harness.comparisons`)
+    follow the tables."""
     if not records:
         raise UserError("no records to report")
     out = Path(out_dir)
@@ -451,6 +453,8 @@ def write_report(
     if ceiling is not None:
         table += f"\n\nShare of {ceiling}: each team's mean score as a percentage of {ceiling}'s on the layout.\n\n"
         table += share_table(cells, ceiling)
+    for section in sections:
+        table += f"\n\n{section}"
     files = [out / "report.md", write_csv(cells, out / "summary.csv")]
     plots = [
         plot_score_vs_fluency(cells, out / "score_vs_fluency.png"),
