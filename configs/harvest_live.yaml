@@ -3,7 +3,7 @@
 # the paper's evaluation kitchens (monta_07, monta_19, monta_27) and evaluate-modules' held-out
 # ones (monta_18, monta_24) pinned to test, so that a monitor learning from the train and val
 # splits stays held out from paper_overall and from the module benchmark's headline.
-#   python scripts/make_live_scenarios.py        # (re)writes scenarios/live/ from this file
+#   overcooked-pz scenarios harvest configs/harvest_live.yaml --replace   # (re)writes scenarios/live/ from this file
 #   overcooked-pz scenarios harvest configs/harvest_live.yaml --out runs/live_full   # the same, uncurated
 # Teams: the greedy pair, a noisy greedy partner (it wanders into the robot's way) and the robot
 # standing aside; 3 seeds, 200 ticks, on the 12 low-fluency benchmark layouts and monta_07.

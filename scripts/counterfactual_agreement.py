@@ -1,6 +1,6 @@
 """How often the planner oracle and the counterfactual oracle agree on who adapts, on frame sets.
 
-    PYTHONPATH=. python scripts/counterfactual_agreement.py scenarios/path_adaptation scenarios/subtask_adaptation \\
+    python scripts/counterfactual_agreement.py scenarios/path_adaptation scenarios/subtask_adaptation \\
         --horizon 40 --partner instructable
 
 Prints one line per frame set (agreements / frames with a 95% Wilson interval) and the frames

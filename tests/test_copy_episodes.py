@@ -1,20 +1,18 @@
-"""scripts/copy_episodes.py: episodes shared by two sweeps are played once and copied, so the
-second sweep skips them (keys, settings included, decide what counts as the same episode)."""
+"""``overcooked-pz copy-episodes``: episodes shared by two sweeps are played once and copied, so
+the second sweep skips them (keys, settings included, decide what counts as the same episode)."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
+import pytest
+
+from overcooked_pz.cli import main
+from overcooked_pz.cli.copy_episodes import copy_episodes
 from overcooked_pz.harness.config import load_config
 from overcooked_pz.harness.results import load_records
 from overcooked_pz.harness.runner import episodes, run_episode
-
-SPEC = importlib.util.spec_from_file_location("copy_episodes", Path(__file__).parents[1] / "scripts/copy_episodes.py")
-assert SPEC is not None and SPEC.loader is not None
-copy_episodes = importlib.util.module_from_spec(SPEC)
-SPEC.loader.exec_module(copy_episodes)
 
 SOURCE = """
 name: first
@@ -56,7 +54,7 @@ def _played_source_and_target(tmp_path: Path) -> tuple[Path, Path, Path]:
 
 def test_only_episodes_of_the_target_config_with_equal_settings_are_copied(tmp_path: Path) -> None:
     source_out, target_out, target = _played_source_and_target(tmp_path)
-    copied = copy_episodes.copy_episodes(str(source_out), str(target_out), str(target))
+    copied = copy_episodes(source_out, target)
     # GA+GA seeds 0-1 match; stay+GA differs in its partner's params; seed 2 was never played
     assert sorted((r["team"], r["seed"]) for r in load_records(target_out)) == [("GA+GA", 0), ("GA+GA", 1)]
     assert copied == 2
@@ -64,11 +62,22 @@ def test_only_episodes_of_the_target_config_with_equal_settings_are_copied(tmp_p
 
 def test_copying_twice_adds_nothing(tmp_path: Path) -> None:
     source_out, target_out, target = _played_source_and_target(tmp_path)
-    copy_episodes.copy_episodes(str(source_out), str(target_out), str(target))
-    assert copy_episodes.copy_episodes(str(source_out), str(target_out), str(target)) == 0
+    copy_episodes(source_out, target)
+    assert copy_episodes(source_out, target) == 0
 
 
-def test_a_missing_source_is_one_line(tmp_path: Path, capsys) -> None:
+def test_into_copies_into_another_file_than_the_configs_output(tmp_path: Path) -> None:
+    source_out, target_out, target = _played_source_and_target(tmp_path)
+    elsewhere = tmp_path / "elsewhere" / "results.jsonl"
+    assert main(["copy-episodes", str(source_out), "--config", str(target), "--into", str(elsewhere)]) == 0
+    assert (len(load_records(elsewhere)), target_out.exists()) == (2, False)
+
+
+def test_a_missing_source_is_one_line_and_touches_no_target(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     target = _write(tmp_path, "b.yaml", TARGET, tmp_path / "b.jsonl")
-    assert copy_episodes.main([str(tmp_path / "none.jsonl"), str(tmp_path / "b.jsonl"), "--config", str(target)]) == 2
-    assert capsys.readouterr().err.strip() == f"error: {tmp_path / 'none.jsonl'}: no such results file"
+    assert main(["copy-episodes", str(tmp_path / "none.jsonl"), "--config", str(target)]) == 2
+    error = capsys.readouterr().err.strip()
+    assert (error, (tmp_path / "b.jsonl").exists()) == (
+        f"overcooked-pz copy-episodes: error: {tmp_path / 'none.jsonl'}: no such results file",
+        False,
+    )

@@ -139,6 +139,20 @@ def test_cli_harvest_writes_the_set(tmp_path: Path, capsys: pytest.CaptureFixtur
     assert "live frames" in capsys.readouterr().out
 
 
+@pytest.mark.parametrize(("replace", "kept"), [(True, False), (False, True)])
+def test_cli_harvest_replace_removes_the_old_sets_frames_only(tmp_path: Path, replace: bool, kept: bool) -> None:
+    from overcooked_pz.cli import main
+
+    out = tmp_path / "out"
+    (out / "train").mkdir(parents=True)
+    (out / "train" / "stale.json").write_text("{}")
+    (out / "notes.txt").write_text("mine")
+    path = tmp_path / "tiny.yaml"
+    path.write_text(TINY.replace("OUT", str(out)).replace("horizon: 100", "horizon: 40"))
+    assert main(["scenarios", "harvest", str(path), "--quiet", *(["--replace"] if replace else [])]) == 0
+    assert ((out / "train" / "stale.json").exists(), (out / "notes.txt").exists()) == (kept, True)
+
+
 LIVE = Path(__file__).resolve().parents[1] / "scenarios" / "live"
 
 

@@ -9,7 +9,7 @@
 # These five teams have exactly the settings of the same teams in experiments/upper_bounds/config.yaml, so
 # their episodes are the same episodes (the harness keys a record by team, layout, seed, clock and
 # settings): after an upper_bounds sweep, copy them instead of playing them again with
-#   python scripts/copy_episodes.py runs/upper_bounds/results.jsonl runs/paper_fluency/results.jsonl --config experiments/paper_fluency/config.yaml
+#   overcooked-pz copy-episodes runs/upper_bounds/results.jsonl --config experiments/paper_fluency/config.yaml
 # Size: 5 teams x 22 layouts x 10 seeds = 1100 episodes: GA, stay and park about 0.1 s each, MonTA-oracle 2-8 s
 # (its strategy check plays whole games forward), joint 3-10 s; about 40 minutes with --workers 2
 # on 2 idle cores.

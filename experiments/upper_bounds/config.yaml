@@ -15,7 +15,7 @@
 # with --workers 2: trivial teams about 0.1 s an episode, MonTA-oracle 3-10 s (the strategy check
 # plays 3 seeds of each strategy), joint 3-10 s; the 2160 episodes take about 35 minutes. Check the
 # bound per layout with
-#   PYTHONPATH=. python scripts/upper_bound_check.py runs/upper_bounds/results.jsonl
+#   overcooked-pz report runs/upper_bounds/results.jsonl --upper-bounds
 name: upper_bounds
 teams:
   - name: GA+GA

@@ -21,6 +21,7 @@ COMMANDS = (
     "render",
     "sweep",
     "report",
+    "copy-episodes",
     "replay",
     "layouts",
     "play",
@@ -30,6 +31,7 @@ COMMANDS = (
     "train-monitor",
     "calibrate-monitor",
     "train-chooser",
+    "crossfit-chooser",
     "train-ppo",
 )
 """Sub-command modules, in the order ``--help`` lists them."""

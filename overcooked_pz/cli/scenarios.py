@@ -2,7 +2,8 @@
 
 ``generate`` writes a balanced, layout-split set; ``show`` draws a frame like the paper's figure;
 ``label`` prints the oracle's label; ``list`` tabulates a folder of frames; ``harvest`` keeps the
-conflict and deadlock moments of played games (:mod:`overcooked_pz.scenarios.harvest`).
+conflict and deadlock moments of played games (:mod:`overcooked_pz.scenarios.harvest`);
+``curate`` rebuilds the curated sets (:mod:`overcooked_pz.scenarios.curated`).
 """
 
 from __future__ import annotations
@@ -83,7 +84,28 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     har.add_argument("config", metavar="CONFIG", help="harvest YAML (e.g. configs/harvest_live.yaml)")
     har.add_argument("--out", default=None, help="output folder (default: the config's harvest.out)")
     har.add_argument("--quiet", action="store_true", help="no progress bar")
+    har.add_argument(
+        "--replace",
+        action="store_true",
+        help="delete OUT's old frame set (OUT/{train,val,test}/*.json, manifest.json) once the new one is "
+        "harvested, so no stale frame stays (rebuild a committed set: "
+        "overcooked-pz scenarios harvest configs/harvest_live.yaml --replace)",
+    )
     har.set_defaults(func=_harvest)
+
+    cur = sub.add_parser(
+        "curate",
+        help="rebuild the curated path and subtask frame sets (scenarios/path_adaptation, subtask_adaptation)",
+        description=(
+            "Search the seeded draws of the frame sampler for the curated sets' frames (the paper's mix of "
+            "other-adapt, self-adapt and both-ok conflicts) and write ROOT/path_adaptation and "
+            "ROOT/subtask_adaptation; or, with --relabel, rewrite every frame's expected label from the oracle."
+        ),
+    )
+    cur.add_argument("--root", default="scenarios", help="where path_adaptation/ and subtask_adaptation/ go")
+    cur.add_argument("--only", nargs="+", default=(), metavar="ID", help="frame ids to rebuild, e.g. path_00 (default: all)")
+    cur.add_argument("--relabel", action="store_true", help="only rewrite every frame's expected label from the oracle")
+    cur.set_defaults(func=_curate)
 
     lst = sub.add_parser("list", help="table of the frames in a folder or file")
     lst.add_argument("path", metavar="DIR", help="a frame folder or file")
@@ -143,6 +165,8 @@ def _harvest(args: argparse.Namespace) -> int:
     finally:
         if progress is not None:
             progress.close()
+    if args.replace:
+        _remove_set(config.settings.out)
     root = write_set(result, config.settings.out)
     m = result.manifest
     print(
@@ -152,6 +176,35 @@ def _harvest(args: argparse.Namespace) -> int:
     )
     for split, counts in m["counts"].items():
         print(f"  {split:<5} " + "  ".join(f"{t}={c}" for t, c in counts.items() if c) + f"  layouts: {', '.join(m['layouts'][split])}")
+    return 0
+
+
+def _remove_set(out: str) -> None:
+    """The files a frame set consists of, and nothing else a user keeps in that folder."""
+    from pathlib import Path
+
+    root = Path(out)
+    for path in [*(p for split in ("train", "val", "test") for p in (root / split).glob("*.json")), root / "manifest.json"]:
+        path.unlink(missing_ok=True)
+
+
+def _curate(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from overcooked_pz.scenarios.curated import build, relabel
+
+    root = Path(args.root)
+    if args.relabel and args.only:
+        raise UserError("--relabel rewrites every frame's label; leave out --only")
+    lines = relabel(root) if args.relabel else build(root, frozenset(args.only))
+    written = 0
+    for line in lines:  # each line as its frame is written: a full rebuild takes minutes
+        print(line, flush=True)
+        written += 1
+    if args.relabel:
+        print(f"relabelled every frame under {root}: {written} changed type")
+    else:
+        print(f"wrote {written} frame(s) under {root}")
     return 0
 
 

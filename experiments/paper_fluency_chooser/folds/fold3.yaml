@@ -1,4 +1,4 @@
-# Cross-fitted chooser, fold 3 of 4 (written by scripts/crossfit_configs.py; rerun it rather than edit):
+# Cross-fitted chooser, fold 3 of 4 (written by overcooked-pz crossfit-chooser; rerun it rather than edit):
 # the learned chooser evaluated on this fold's benchmark layouts, built on every other benchmark
 # layout and the 5 classic ones. About 8 minutes to build the chooser on first use, then 1 s an episode.
 name: paper_fluency_chooser_fold3

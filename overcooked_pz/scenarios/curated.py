@@ -1,24 +1,22 @@
-"""One-off: write the curated frame sets under scenarios/ (committed; rerun to rebuild them).
+"""The curated frame sets under ``scenarios/`` (committed; ``overcooked-pz scenarios curate``
+rebuilds them).
 
-``scenarios/path_adaptation/``: 21 frames (ids 0-20) with the paper's mix of 4 other-adapt, 4
-self-adapt and 13 both-ok path conflicts; ``scenarios/subtask_adaptation/``: 20 subtask conflicts
-(7 other-adapt, 7 self-adapt, 6 both-ok; frame 0 other-adapt, 2 self-adapt, 3 both-ok as in the
-paper). Every frame is a seeded draw of the generator's sampler on a low-fluency benchmark layout,
-searched until the oracle gives the wanted type (and, where possible, the wanted goal kind)
-and the frame is well posed; ``expected`` is the oracle's label, copied in for readers.
-``--only ID...`` rebuilds just those frames (e.g. after an oracle fix made them another type);
-``--relabel`` rewrites every frame's ``expected`` from the current oracle and prints the changes.
-Usage:
-
-    python scripts/make_curated_scenarios.py [--root scenarios] [--only path_00 subtask_07] [--relabel]
+``path_adaptation/``: 21 frames (ids 0-20) with the paper's mix of 4 other-adapt, 4 self-adapt and
+13 both-ok path conflicts; ``subtask_adaptation/``: 20 subtask conflicts (7 other-adapt, 7
+self-adapt, 6 both-ok; frame 0 other-adapt, 2 self-adapt, 3 both-ok as in the paper). Every frame
+is a seeded draw of the generator's sampler on a low-fluency benchmark layout, searched until the
+oracle gives the wanted type (and, where possible, the wanted goal kind) and the frame is well
+posed; ``expected`` is the oracle's label, copied in for readers. Deterministic: rebuilding gives
+the same files while the sampler and the oracle are unchanged.
 """
 
 from __future__ import annotations
 
-import argparse
 import random
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
+from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation, describe_goals, load_frame, make_frame, save_frame
@@ -78,7 +76,9 @@ STRICT = 15_000
 """Attempts that must also match the preferred goal kinds before the preference is dropped."""
 
 
-def _search(set_name: str, slot: int, want: str, layouts: tuple[str, ...], accept) -> tuple[Situation, oracle.Label]:
+def _search(
+    set_name: str, slot: int, want: str, layouts: tuple[str, ...], accept: Callable[[Situation], bool]
+) -> tuple[Situation, oracle.Label]:
     for attempt in range(TRIES):
         layout = load_layout(layouts[(slot + attempt) % len(layouts)])
         situation = sample_situation(layout, random.Random(f"curated:{set_name}:{slot}:{attempt}"))
@@ -92,10 +92,20 @@ def _search(set_name: str, slot: int, want: str, layouts: tuple[str, ...], accep
         label = oracle.label(situation)
         if label.type == want and not oracle.ill_posed(situation):
             return situation, label
-    raise SystemExit(f"{set_name} slot {slot}: no {want} frame in {TRIES} attempts")
+    raise UserError(f"{set_name} slot {slot}: no {want} frame in {TRIES} attempts (did the sampler or oracle change?)")
 
 
-def build(root: Path, only: frozenset[str] = frozenset()) -> None:
+FRAME_IDS = frozenset(
+    [f"path_{k:02d}" for k in range(len(PATH_TYPES))] + [f"subtask_{k:02d}" for k in range(len(SUBTASK_TYPES))]
+)
+"""Every curated frame's id (what ``--only`` accepts)."""
+
+
+def build(root: Path, only: frozenset[str] = frozenset()) -> Iterator[str]:
+    """Search and write the frames (all, or those of ``only``), yielding one line per frame written."""
+    unknown = sorted(only - FRAME_IDS)
+    if unknown:
+        raise UserError(f"--only: no curated frame {unknown[0]!r} (ids path_00-path_20, subtask_00-subtask_19)")
     for k, who in enumerate(PATH_TYPES):
         if only and f"path_{k:02d}" not in only:
             continue
@@ -104,7 +114,7 @@ def build(root: Path, only: frozenset[str] = frozenset()) -> None:
             return all(g.kind in PLAIN_PATH_KINDS for g in s.goals)
 
         situation, label = _search("path", k, f"path_{who}", PATH_LAYOUTS, plain)
-        _write(root / "path_adaptation", f"path_{k:02d}", situation, label)
+        yield _write(root / "path_adaptation", f"path_{k:02d}", situation, label)
     for k, who in enumerate(SUBTASK_TYPES):
         if only and f"subtask_{k:02d}" not in only:
             continue
@@ -115,41 +125,26 @@ def build(root: Path, only: frozenset[str] = frozenset()) -> None:
             return s.goals[s.robot].kind == robot and human in (None, s.goals[1 - s.robot].kind)
 
         situation, label = _search("subtask", k, f"subtask_{who}", SUBTASK_LAYOUTS, kinded)
-        _write(root / "subtask_adaptation", f"subtask_{k:02d}", situation, label)
+        yield _write(root / "subtask_adaptation", f"subtask_{k:02d}", situation, label)
 
 
-def _write(folder: Path, frame_id: str, situation: Situation, label: oracle.Label) -> None:
+def _write(folder: Path, frame_id: str, situation: Situation, label: oracle.Label) -> str:
     description = f"{describe_goals(situation.goals, situation.robot)} ({situation.layout.name})"
     frame = make_frame(
         frame_id, situation.layout, situation.state, situation.goals, situation.robot, description, label.summary()
     )
     path = save_frame(frame, folder / f"{frame_id}.yaml")
-    print(f"{path}: {label.type:<14} {description}: {label.instruction}")
+    return f"{path}: {label.type:<14} {description}: {label.instruction}"
 
 
-def relabel(root: Path) -> None:
-    """Rewrite each curated frame's ``expected`` (and description) from the current oracle."""
+def relabel(root: Path) -> Iterator[str]:
+    """Rewrite each curated frame's ``expected`` (and description) from the current oracle,
+    yielding a line per frame whose type changed."""
     for folder in ("path_adaptation", "subtask_adaptation"):
         for path in sorted((root / folder).glob("*.yaml")):
             frame = load_frame(path)
             label = oracle.label(frame.situation)
             if dict(frame.expected or {}) != label.summary():
-                print(f"{path}: {(frame.expected or {}).get('type')} -> {label.type}")
+                yield f"{path}: {(frame.expected or {}).get('type')} -> {label.type}"
             s = frame.situation
             _write(root / folder, frame.id, Situation(s.layout, s.state, s.goals, s.robot), label)
-
-
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--root", default="scenarios", help="where path_adaptation/ and subtask_adaptation/ go")
-    parser.add_argument("--only", nargs="*", default=(), help="frame ids to rebuild (default: all)")
-    parser.add_argument("--relabel", action="store_true", help="only rewrite every frame's expected label")
-    args = parser.parse_args()
-    if args.relabel:
-        relabel(Path(args.root))
-    else:
-        build(Path(args.root), frozenset(args.only))
-
-
-if __name__ == "__main__":
-    main()

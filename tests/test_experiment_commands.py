@@ -1,0 +1,47 @@
+"""The commands that rebuild committed experiment files: ``crossfit-chooser`` writes the chooser
+folds of ``experiments/paper_fluency_chooser/folds`` and ``scenarios curate`` the curated frames
+of ``scenarios/``, byte for byte (so the committed files are what the code makes)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from overcooked_pz.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+FOLDS = ROOT / "experiments" / "paper_fluency_chooser" / "folds"
+
+
+def test_crossfit_chooser_writes_the_committed_fold_files(tmp_path: Path) -> None:
+    assert main(["crossfit-chooser", "--out", str(tmp_path)]) == 0
+    written = {p.name: p.read_text() for p in sorted(tmp_path.glob("*.yaml"))}
+    assert written == {p.name: p.read_text() for p in sorted(FOLDS.glob("*.yaml"))}
+
+
+def test_crossfit_folds_cover_every_benchmark_layout_once(tmp_path: Path) -> None:
+    from overcooked_pz.analysis import benchmark_layout_names
+    from overcooked_pz.harness.config import load_config
+
+    assert main(["crossfit-chooser", "--folds", "3", "--out", str(tmp_path)]) == 0
+    layouts = [name for path in sorted(tmp_path.glob("fold*.yaml")) for name in load_config(path).layouts]
+    assert sorted(layouts) == sorted(benchmark_layout_names())
+
+
+def test_crossfit_chooser_refuses_one_fold(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["crossfit-chooser", "--folds", "1", "--out", str(tmp_path)]) == 2
+    assert capsys.readouterr().err.strip() == "overcooked-pz crossfit-chooser: error: --folds: expected at least 2, got 1"
+
+
+def test_scenarios_curate_rebuilds_committed_frames_byte_for_byte(tmp_path: Path) -> None:
+    assert main(["scenarios", "curate", "--root", str(tmp_path), "--only", "path_00", "subtask_03"]) == 0
+    for name in ("path_adaptation/path_00.yaml", "subtask_adaptation/subtask_03.yaml"):
+        assert (tmp_path / name).read_bytes() == (ROOT / "scenarios" / name).read_bytes(), name
+
+
+def test_scenarios_curate_names_an_unknown_frame_id(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["scenarios", "curate", "--root", str(tmp_path), "--only", "path_99"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "overcooked-pz scenarios: error: --only: no curated frame 'path_99' (ids path_00-path_20, subtask_00-subtask_19)"
+    )
