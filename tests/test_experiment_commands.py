@@ -45,3 +45,42 @@ def test_scenarios_curate_names_an_unknown_frame_id(tmp_path: Path, capsys: pyte
     assert capsys.readouterr().err.strip() == (
         "overcooked-pz scenarios: error: --only: no curated frame 'path_99' (ids path_00-path_20, subtask_00-subtask_19)"
     )
+
+
+SWEEP = """
+name: two_teams
+teams:
+  - {name: GA+GA, partners: [greedy, greedy]}
+  - {name: stay+GA, partners: [stay, greedy]}
+layouts: [cramped_room]
+seeds: [0, 1]
+horizon: 20
+output: OUT
+report: {ceiling: GA+GA}
+"""
+
+
+def _sweep_config(tmp_path: Path) -> Path:
+    path = tmp_path / "two.yaml"
+    path.write_text(SWEEP.replace("OUT", str(tmp_path / "results.jsonl")))
+    return path
+
+
+def test_sweep_teams_runs_only_those_teams_and_the_full_sweep_skips_them(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from overcooked_pz.harness.results import load_records
+
+    config = _sweep_config(tmp_path)
+    assert main(["sweep", str(config), "--teams", "stay+GA", "--quiet"]) == 0
+    assert sorted({r["team"] for r in load_records(tmp_path / "results.jsonl")}) == ["stay+GA"]
+    capsys.readouterr()
+    assert main(["sweep", str(config), "--quiet", "--no-report"]) == 0
+    assert "ran 2 episodes" in capsys.readouterr().out
+
+
+def test_sweep_teams_names_an_unknown_team(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["sweep", str(_sweep_config(tmp_path)), "--teams", "MonTA+GA"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "overcooked-pz sweep: error: --teams: no team 'MonTA+GA' in two_teams (teams: GA+GA, stay+GA)"
+    )

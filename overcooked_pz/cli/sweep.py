@@ -7,11 +7,12 @@ import signal
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
+from dataclasses import replace
 from pathlib import Path
 from types import FrameType
 
 from overcooked_pz.errors import UserError
-from overcooked_pz.harness.config import load_config
+from overcooked_pz.harness.config import SweepConfig, load_config
 from overcooked_pz.harness.executors import EXECUTORS, SweepInterrupted, run_sweep
 from overcooked_pz.harness.keys import record_key
 from overcooked_pz.harness.report import default_report_dir, write_report
@@ -55,6 +56,14 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--output", default=None, help="results file (default: the config's output)")
     parser.add_argument("--limit", type=_positive, default=None, help="run at most N unfinished episodes")
     parser.add_argument(
+        "--teams",
+        nargs="+",
+        default=None,
+        metavar="TEAM",
+        help="run (and report) only these teams of the config; their episodes are the full sweep's, so "
+        "the full sweep later skips them",
+    )
+    parser.add_argument(
         "--report-dir",
         default=None,
         help="where the report goes (default: 'report' beside results.jsonl, else RESULTS_report)",
@@ -66,7 +75,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    config = load_config(args.config)
+    config = select_teams(load_config(args.config), args.teams)
     executor = args.executor or ("process" if args.workers > 1 else "serial")
     if executor == "serial" and args.workers > 1:
         raise UserError("--workers: needs --executor process or ray (serial runs one episode at a time)")
@@ -104,6 +113,18 @@ def run(args: argparse.Namespace) -> int:
     print()
     print("wrote " + ", ".join(str(f) for f in report.files))
     return 0
+
+
+def select_teams(config: SweepConfig, names: list[str] | None) -> SweepConfig:
+    """The config with only the named teams (episode keys do not depend on the other teams)."""
+    if not names:
+        return config
+    known = [team.name for team in config.teams]
+    unknown = [name for name in names if name not in known]
+    if unknown:
+        raise UserError(f"--teams: no team {unknown[0]!r} in {config.name} (teams: {', '.join(known)})")
+    ceiling = config.ceiling if config.ceiling in names else None  # its share table needs the ceiling team
+    return replace(config, teams=tuple(team for team in config.teams if team.name in names), ceiling=ceiling)
 
 
 @contextmanager
