@@ -195,3 +195,17 @@ def test_report_upper_bounds_on_results_without_those_teams_names_the_option(
 ) -> None:
     assert main(["report", str(_results(tmp_path)), "--upper-bounds"]) == 2
     assert capsys.readouterr().err.startswith("overcooked-pz report: error: --upper-bounds: no team 'MonTA-oracle+GA'")
+
+
+def test_report_fluency_band_keeps_only_those_layouts(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # layout a has fluency 0.5, layout b 0.2: the band 0:0.3 keeps b alone
+    assert main(["report", str(_results(tmp_path)), "--fluency", "0:0.3", "--paired-over-layouts", "robot", "oracle"]) == 0
+    line = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("- paused"))
+    assert line.startswith("- paused, n=1 layouts: +0.0 [+0.0, +0.0]")
+
+
+def test_report_bad_fluency_band_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["report", str(_results(tmp_path)), "--fluency", "0.5"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "overcooked-pz report: error: --fluency: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got '0.5'"
+    )

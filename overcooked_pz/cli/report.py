@@ -10,7 +10,7 @@ from typing import Any
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.bounds import UPPER_BOUNDS, bound_report, parse_bound
 from overcooked_pz.harness.comparisons import paired_over_layouts_text, share_of_table
-from overcooked_pz.harness.config import load_config
+from overcooked_pz.harness.config import load_config, parse_fluency_range
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
 
@@ -78,10 +78,18 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     select.add_argument(
         "--without-layouts", nargs="+", default=[], metavar="LAYOUT", help="leave these layouts out of every table"
     )
+    select.add_argument(
+        "--fluency",
+        default=None,
+        metavar="LO:HI",
+        help="only layouts whose teaming fluency lies in LO:HI (as a sweep's layouts: {fluency: LO:HI})",
+    )
     parser.set_defaults(func=run)
 
 
-def select_records(records: list[dict[str, Any]], first_seeds: int | None, without: list[str]) -> list[dict[str, Any]]:
+def select_records(
+    records: list[dict[str, Any]], first_seeds: int | None, without: list[str], fluency: str | None = None
+) -> list[dict[str, Any]]:
     """The episodes the options keep; one line when none is left (a typo in a layout name, say)."""
     if first_seeds is not None and first_seeds < 1:
         raise UserError(f"--first-seeds: expected a positive number of seeds, got {first_seeds}")
@@ -89,11 +97,19 @@ def select_records(records: list[dict[str, Any]], first_seeds: int | None, witho
     unknown = [name for name in without if name not in layouts]
     if unknown:
         raise UserError(f"--without-layouts: no layout {unknown[0]!r} in the results")
+    band = parse_fluency_range(fluency, "--fluency") if fluency is not None else None
+
+    def in_band(record: dict[str, Any]) -> bool:
+        value = record.get("fluency")
+        return band is None or (value is not None and band[0] - 1e-9 <= float(value) <= band[1] + 1e-9)
+
     kept = [
-        r for r in records if (first_seeds is None or int(r["seed"]) < first_seeds) and str(r["layout"]) not in without
+        r
+        for r in records
+        if (first_seeds is None or int(r["seed"]) < first_seeds) and str(r["layout"]) not in without and in_band(r)
     ]
     if not kept:
-        raise UserError("no episodes left after --first-seeds/--without-layouts")
+        raise UserError("no episodes left after --first-seeds, --without-layouts and --fluency")
     return kept
 
 
@@ -132,7 +148,7 @@ def check_results_path(path: Path) -> None:
 def run(args: argparse.Namespace) -> int:
     path = Path(args.results)
     check_results_path(path)
-    records = select_records(load_records(path), args.first_seeds, args.without_layouts)
+    records = select_records(load_records(path), args.first_seeds, args.without_layouts, args.fluency)
     sections = comparison_sections(records, args)
     hashes = sorted({str(r.get("config_hash")) for r in records})
     if len(hashes) > 1:
