@@ -13,7 +13,7 @@
 # 100 ticks, re-decided every 16 ticks when there is trouble; its partner model is the partner it
 # plays with (greedy ignores instructions, instructable follows them). Wall time on 2 idle cores
 # with --workers 2: trivial teams about 0.1 s an episode, MonTA-oracle 3-10 s (the strategy check
-# plays 3 seeds of each strategy), joint 3-10 s; the 2160 episodes take about 35 minutes. Check the
+# plays 3 seeds of each strategy), joint 3-10 s; the 2700 episodes take about 35 minutes. Check the
 # bound per layout with
 #   overcooked-pz report runs/upper_bounds/results.jsonl --upper-bounds
 name: upper_bounds
