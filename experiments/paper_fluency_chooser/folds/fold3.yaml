@@ -1,7 +1,7 @@
-# Cross-fitted chooser, fold 0 of 4 (written by scripts/crossfit_configs.py; rerun it rather than edit):
+# Cross-fitted chooser, fold 3 of 4 (written by overcooked-pz crossfit-chooser; rerun it rather than edit):
 # the learned chooser evaluated on this fold's benchmark layouts, built on every other benchmark
 # layout and the 5 classic ones. About 8 minutes to build the chooser on first use, then 1 s an episode.
-name: paper_fluency_chooser_fold0
+name: paper_fluency_chooser_fold3
 teams:
 - name: chooser-xfit+GA
   partners:
@@ -10,28 +10,27 @@ teams:
       monitor: never
       chooser:
         kind: learned
-        path: runs/choosers/xfit4_fold0
+        path: runs/choosers/xfit4_fold3
         build:
           exclude:
-          - monta_22
-          - monta_15
-          - monta_19
-          - monta_10
-          - monta_08
-          - monta_06
+          - monta_20
+          - monta_17
+          - monta_24
+          - monta_16
+          - monta_02
           val:
           - monta_05
-          - monta_17
+          - monta_08
+          - monta_22
           - monta_25
           - cramped_room
   - name: greedy
 layouts:
-- monta_22
-- monta_15
-- monta_19
-- monta_10
-- monta_08
-- monta_06
+- monta_20
+- monta_17
+- monta_24
+- monta_16
+- monta_02
 seeds:
   n: 10
 clocks:

@@ -1,7 +1,7 @@
-# Cross-fitted chooser, fold 3 of 4 (written by scripts/crossfit_configs.py; rerun it rather than edit):
+# Cross-fitted chooser, fold 1 of 4 (written by overcooked-pz crossfit-chooser; rerun it rather than edit):
 # the learned chooser evaluated on this fold's benchmark layouts, built on every other benchmark
 # layout and the 5 classic ones. About 8 minutes to build the chooser on first use, then 1 s an episode.
-name: paper_fluency_chooser_fold3
+name: paper_fluency_chooser_fold1
 teams:
 - name: chooser-xfit+GA
   partners:
@@ -10,27 +10,28 @@ teams:
       monitor: never
       chooser:
         kind: learned
-        path: runs/choosers/xfit4_fold3
+        path: runs/choosers/xfit4_fold1
         build:
           exclude:
-          - monta_20
-          - monta_17
-          - monta_24
-          - monta_16
-          - monta_02
-          val:
-          - monta_05
-          - monta_08
-          - monta_22
+          - monta_26
           - monta_25
+          - monta_23
+          - monta_14
+          - monta_05
+          - monta_01
+          val:
+          - monta_08
+          - monta_17
+          - monta_22
           - cramped_room
   - name: greedy
 layouts:
-- monta_20
-- monta_17
-- monta_24
-- monta_16
-- monta_02
+- monta_26
+- monta_25
+- monta_23
+- monta_14
+- monta_05
+- monta_01
 seeds:
   n: 10
 clocks:

@@ -1,7 +1,7 @@
-# Cross-fitted chooser, fold 1 of 4 (written by scripts/crossfit_configs.py; rerun it rather than edit):
+# Cross-fitted chooser, fold 2 of 4 (written by overcooked-pz crossfit-chooser; rerun it rather than edit):
 # the learned chooser evaluated on this fold's benchmark layouts, built on every other benchmark
 # layout and the 5 classic ones. About 8 minutes to build the chooser on first use, then 1 s an episode.
-name: paper_fluency_chooser_fold1
+name: paper_fluency_chooser_fold2
 teams:
 - name: chooser-xfit+GA
   partners:
@@ -10,28 +10,28 @@ teams:
       monitor: never
       chooser:
         kind: learned
-        path: runs/choosers/xfit4_fold1
+        path: runs/choosers/xfit4_fold2
         build:
           exclude:
-          - monta_26
-          - monta_25
-          - monta_23
-          - monta_14
-          - monta_05
-          - monta_01
+          - monta_27
+          - monta_21
+          - monta_18
+          - monta_11
+          - monta_07
           val:
+          - monta_05
           - monta_08
           - monta_17
           - monta_22
+          - monta_25
           - cramped_room
   - name: greedy
 layouts:
-- monta_26
-- monta_25
-- monta_23
-- monta_14
-- monta_05
-- monta_01
+- monta_27
+- monta_21
+- monta_18
+- monta_11
+- monta_07
 seeds:
   n: 10
 clocks:

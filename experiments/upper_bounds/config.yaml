@@ -4,7 +4,7 @@
 # same partner, and the centralized joint planner (policy `joint` in both seats) as each layout's
 # ceiling, on the 22 benchmark kitchens and the 5 classic ones, 10 seeds, paused.
 #
-#   overcooked-pz sweep configs/upper_bounds.yaml --workers 2
+#   overcooked-pz sweep experiments/upper_bounds/config.yaml --workers 2
 #   overcooked-pz report runs/upper_bounds/results.jsonl --ceiling joint
 #
 # The bound holds on a layout when MonTA-oracle+GA >= max(GA+GA, stay+GA, park+GA) and
@@ -13,9 +13,9 @@
 # 100 ticks, re-decided every 16 ticks when there is trouble; its partner model is the partner it
 # plays with (greedy ignores instructions, instructable follows them). Wall time on 2 idle cores
 # with --workers 2: trivial teams about 0.1 s an episode, MonTA-oracle 3-10 s (the strategy check
-# plays 3 seeds of each strategy), joint 3-10 s; the 2160 episodes take about 35 minutes. Check the
+# plays 3 seeds of each strategy), joint 3-10 s; the 2700 episodes take about 35 minutes. Check the
 # bound per layout with
-#   PYTHONPATH=. python scripts/upper_bound_check.py runs/upper_bounds/results.jsonl
+#   overcooked-pz report runs/upper_bounds/results.jsonl --upper-bounds
 name: upper_bounds
 teams:
   - name: GA+GA
