@@ -35,7 +35,15 @@ nav:
   - Evaluation:
       - Partners and the harness: harness.md
       - Adaptation scenarios and module evaluation: adaptation.md
-      - Results: results/index.md
+      - Results:
+          - results/index.md
+          - Quickstart: results/quickstart.md
+          - Held-out kitchens (paper's overall result): results/paper_overall_heldout.md
+          - Teaming fluency: results/paper_fluency.md
+          - Upper bounds: results/upper_bounds.md
+          - Monitors on unseen kitchens: results/monitors.md
+          - Free-text adapters: results/free_text_adapters.md
+          - PPO partners: results/ppo.md
       - Benchmarks: benchmarks.md
   - Agents:
       - MonTA, SAA and language models: agents.md
