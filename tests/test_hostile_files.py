@@ -50,7 +50,6 @@ def test_the_plant_really_runs_a_command_when_unpickled(tmp_path: Path) -> None:
 
 
 def test_lora_checkpoint_with_a_planted_pickle_is_refused_in_one_line(tmp_path: Path) -> None:
-    pytest.importorskip("peft")
     from monta.training.checkpoint import CHECKPOINT, OPTIMIZER, restore
     from monta.training.config import TrainConfigError
 

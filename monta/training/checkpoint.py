@@ -92,11 +92,12 @@ def restore(out: Path, model: Any, optimizer: Any, scheduler: Any) -> None:
     """The checkpoint's adapter weights, optimizer, schedule and random state, back in place
     (the state file is checked before anything is changed)."""
     import torch
-    from peft import set_peft_model_state_dict
-    from safetensors.torch import load_file
 
     folder = out / CHECKPOINT
     saved = read_training_state(folder / OPTIMIZER)
+    from peft import set_peft_model_state_dict
+    from safetensors.torch import load_file
+
     set_peft_model_state_dict(model, load_file(str(folder / "adapter_model.safetensors")))
     optimizer.load_state_dict(saved["optimizer"])
     scheduler.load_state_dict(saved["scheduler"])
