@@ -31,6 +31,7 @@ COMMANDS = (
     "calibrate-monitor",
     "train-chooser",
     "train-ppo",
+    "human-data",
 )
 """Sub-command modules, in the order ``--help`` lists them."""
 
