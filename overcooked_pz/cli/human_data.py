@@ -2,7 +2,8 @@
 
 ``import`` converts the trials of the ``overcooked-ai`` package (or a folder) into our format,
 refusing any game the kitchen does not replay exactly; ``info`` tabulates a dataset (games,
-ticks, stay share, scores with 95% intervals) and, with ``--check``, replays every game.
+ticks, stay share, scores with 95% intervals) and, with ``--check``, replays every game;
+``frames`` harvests their blocked-move and stall moments as a ``human`` frame set.
 """
 
 from __future__ import annotations
@@ -50,6 +51,23 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         "--check", action="store_true", help="also replay every game (old dynamics) and say if any differs"
     )
     info.set_defaults(func=_info)
+    frames = sub.add_parser(
+        "frames",
+        help="harvest the blocked-move and stall moments of the human games as a 'human' frame set",
+        description=(
+            "Find the ticks where a person's move is blocked by the partner or both people stall, infer each "
+            "person's goal (the subtask they completed next), de-duplicate, label with the planning oracle, and "
+            "write OUT/<id>.json and OUT/manifest.json (kind: human; evaluate-modules reports it apart)."
+        ),
+    )
+    frames.add_argument("--out", default="scenarios/human", help="output folder (default scenarios/human)")
+    frames.add_argument("--data", default=None, help="a dataset folder (default: the shipped one)")
+    frames.add_argument("--layouts", nargs="*", default=None, help="layouts (default: all five)")
+    frames.add_argument("--split", choices=("train", "test"), default=None, help="one split only (default: both)")
+    frames.add_argument(
+        "--stall-ticks", type=int, default=8, help="ticks without progress that make a stall (default 8)"
+    )
+    frames.set_defaults(func=_frames)
 
 
 def _import(args: argparse.Namespace) -> int:
@@ -99,4 +117,18 @@ def _info(args: argparse.Namespace) -> int:
         if bad:
             raise UserError(f"{len(bad)} of {len(games)} games do not replay (old dynamics)")
         print(f"all {len(games)} games replay exactly (old dynamics)")
+    return 0
+
+
+def _frames(args: argparse.Namespace) -> int:
+    from overcooked_pz.human_data import load_games
+    from overcooked_pz.scenarios.human import harvest_human, write_human_set
+
+    if args.stall_ticks < 1:
+        raise UserError(f"--stall-ticks: expected a positive number of ticks, got {args.stall_ticks}")
+    games = load_games(args.layouts, args.split, folder=args.data)
+    frames, manifest = harvest_human(games, stall_ticks=args.stall_ticks, progress=sys.stderr)
+    out = write_human_set(frames, manifest, args.out)
+    types = ", ".join(f"{k} {v}" for k, v in sorted(manifest["types"].items()))
+    print(f"wrote {len(frames)} frames from {len(games)} games to {out} ({types})")
     return 0

@@ -68,10 +68,11 @@ def read_trials(path: Path) -> list[dict[str, Any]]:
 
 
 def group_games(rows: list[dict[str, Any]]) -> dict[tuple, list[dict[str, Any]]]:
+    """The rows of each game, games in order of layout, run and worker."""
     games: dict[tuple, list[dict[str, Any]]] = {}
     for row in rows:
         games.setdefault(tuple(row[k] for k in GAME_KEY), []).append(row)
-    return dict(sorted(games.items(), key=lambda kv: tuple(str(k) for k in kv[0])))
+    return dict(sorted(games.items(), key=lambda kv: (str(kv[0][0]), str(kv[0][2]), int(kv[0][1]))))
 
 
 def import_trials(
