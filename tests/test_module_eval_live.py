@@ -46,5 +46,5 @@ def test_report_has_a_live_table(results) -> None:
 def test_unknown_set_kind_is_named(tmp_path: Path) -> None:
     path = tmp_path / "eval.yaml"
     path.write_text(CONFIG.replace("limit: 8}", "limit: 8, kind: replayed}"))
-    with pytest.raises(EvalConfigError, match=r"sets\[1\]\.kind: expected one of synthetic, live, got 'replayed'"):
+    with pytest.raises(EvalConfigError, match=r"sets\[1\]\.kind: expected one of synthetic, live, human, got 'replayed'"):
         load_eval_config(path)

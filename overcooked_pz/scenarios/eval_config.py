@@ -1,8 +1,9 @@
 """The ``evaluate-modules`` config: frame sets, models, and the scoring settings.
 
 ``sets``: frame files/folders (``PATH`` or ``{path, name?, limit?, layouts?, kind?}``; ``layouts``
-keeps only the frames on those kitchens; ``kind: live`` marks frames harvested from games, reported
-apart from the synthetic ones, the default for a folder whose ``manifest.json`` says so) or
+keeps only the frames on those kitchens; ``kind: live`` marks frames harvested from games, ``kind: human``
+moments of the 2019 human games, each reported apart from the synthetic ones; the default for a
+folder whose ``manifest.json`` says so) or
 generated sets (``{generate: {n, seed, layouts?}, name}``). ``models``: ``{name, monitor?, subtask_adapter?,
 path_adapter?}``, each module ``{kind, ...keyword arguments}`` (see
 :func:`~overcooked_pz.scenarios.modules.make_module`; the adapters' trivial choosers ``first``,
@@ -41,8 +42,9 @@ class EvalConfigError(UserError):
     """An evaluate-modules config that cannot be used."""
 
 
-SET_KINDS = ("synthetic", "live")
-"""Where a set's frames come from: drawn or curated moments, or moments harvested from games."""
+SET_KINDS = ("synthetic", "live", "human")
+"""Where a set's frames come from: drawn or curated moments, moments harvested from scripted games,
+or moments of the 2019 human games (:mod:`overcooked_pz.scenarios.human`)."""
 
 
 @dataclass(frozen=True)
@@ -109,7 +111,8 @@ class FrameSetSpec(Schema):
     limit: Annotated[int, Int(1)] | None = None
     layouts: list[Name] | None = None
     kind: Name | None = None
-    """``synthetic`` or ``live`` (harvested from games); default from the folder's manifest."""
+    """``synthetic``, ``live`` (harvested from games) or ``human`` (the 2019 human games); default from
+    the folder's manifest."""
 
     @model_validator(mode="before")
     @classmethod

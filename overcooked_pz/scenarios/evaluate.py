@@ -48,10 +48,14 @@ from overcooked_pz.scenarios.report import headline, markdown_table, radar_plot,
 PARTS = ("held_out", "training_layouts")
 LIVE_PARTS = ("live_held_out", "live_training_layouts")
 """The same two parts over the live (harvested) sets, reported apart from the synthetic ones."""
+HUMAN_PART = "human"
+"""The moments of the 2019 human games: one part of their own (classic layouts, never trained on)."""
 
 
 def part_of(kind: str, held_out: bool) -> str:
-    """The report part of a row: synthetic sets make the headline, live sets their own parts."""
+    """The report part of a row: synthetic sets make the headline, live and human sets their own parts."""
+    if kind == "human":
+        return HUMAN_PART
     return (PARTS if kind != "live" else LIVE_PARTS)[0 if held_out else 1]
 
 
@@ -157,7 +161,8 @@ def run_evaluation(
     ready: Callable[[], None] | None = None,
 ) -> dict[str, Any]:
     """Metrics per model: ``held_out`` (the headline), ``training_layouts`` (apart), the same two
-    over live sets (``live_held_out``, ``live_training_layouts``, when there are any) and per set.
+    over live sets (``live_held_out``, ``live_training_layouts``, when there are any), ``human``
+    over the human-game sets (when there are any), and per set.
     ``progress`` gets a line per model, ``tick`` is called after every frame of every model,
     ``ready`` once the labels and makespans are done (where a display starts its rate)."""
     labels = {fs.name: [oracle.label(f.situation, with_cbs=False) for f in fs.frames] for fs in config.sets}
@@ -196,7 +201,9 @@ def run_evaluation(
                 rows[role] += got[role]
         entry = {"protocol": protocol(model), "sets": per_set}
         live = any(fs.kind == "live" for fs in config.sets)
-        entry.update({part: summarize(model, _split(rows, part)) for part in PARTS + (LIVE_PARTS if live else ())})
+        human = any(fs.kind == "human" for fs in config.sets)
+        parts = PARTS + (LIVE_PARTS if live else ()) + ((HUMAN_PART,) if human else ())
+        entry.update({part: summarize(model, _split(rows, part)) for part in parts})
         results["models"][model.name] = entry
         if progress:
             progress(f"{model.name}: " + ", ".join(f"{k}={_short(v)}" for k, v in headline(entry["held_out"]).items()))

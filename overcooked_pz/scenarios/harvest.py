@@ -65,7 +65,7 @@ def _pots(layout: Layout, state: OvercookedState) -> tuple[Any, ...]:
     return tuple(state.objects.get(p) for p in layout.pots)
 
 
-def _stalled(layout: Layout, window: Sequence[OvercookedState]) -> bool:
+def stalled(layout: Layout, window: Sequence[OvercookedState]) -> bool:
     """Neither player got anywhere over ``window``: each stayed within two cells with the same
     held item, and the pots did not change."""
     pots = {repr(_pots(layout, s)) for s in window}
@@ -121,12 +121,12 @@ def find_moments(
             yield Moment(tick, "conflict", situation)
         conflict_before = conflict
         window = states[max(0, tick - deadlock_ticks) : tick + 1]
-        stalled = len(window) > deadlock_ticks and _stalled(layout, window)
-        if stalled and not stalled_before:
+        now_stalled = len(window) > deadlock_ticks and stalled(layout, window)
+        if now_stalled and not stalled_before:
             yield Moment(tick, "deadlock", situation)
-        elif calm_every and not (conflict or stalled) and tick % calm_every == 0:
+        elif calm_every and not (conflict or now_stalled) and tick % calm_every == 0:
             yield Moment(tick, "calm", situation)
-        stalled_before = stalled
+        stalled_before = now_stalled
 
 
 # ----------------------------------------------------------------------------- de-duplication
@@ -349,4 +349,5 @@ __all__ = [
     "oracle_labeller",
     "parse_settings",
     "split_by_layout",
+    "stalled",
 ]

@@ -25,6 +25,7 @@ PART_TITLES = {
     "training_layouts": "frames on training layouts (shown apart; not the headline)",
     "live_held_out": "live frames (harvested from games) on held-out layouts",
     "live_training_layouts": "live frames (harvested from games) on training layouts",
+    "human": "human frames (moments of the 2019 human-human games; never trained on)",
 }
 
 
@@ -177,9 +178,9 @@ def markdown_table(results: Mapping[str, Any], part: str = "held_out") -> str:
 
 def report_markdown(results: Mapping[str, Any]) -> str:
     """The held-out headline first, the training-layout frames apart, then the live sets' two
-    parts (synthetic and live frames are never pooled)."""
+    parts and the human frames (synthetic, live and human frames are never pooled)."""
     parts = [markdown_table(results, "held_out")]
-    for part in ("training_layouts", "live_held_out", "live_training_layouts"):
+    for part in ("training_layouts", "live_held_out", "live_training_layouts", "human"):
         if any(_has_frames(e.get(part) or {}) for e in results["models"].values()):
             parts.append(markdown_table(results, part))
     return "\n".join(parts)
