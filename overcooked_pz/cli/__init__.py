@@ -32,6 +32,7 @@ COMMANDS = (
     "train-chooser",
     "train-ppo",
     "human-data",
+    "train-bc",
 )
 """Sub-command modules, in the order ``--help`` lists them."""
 

@@ -10,6 +10,12 @@ frames) and, with ``live``, the harvested set's train and val layouts (its manif
 The split is a config field: ``exclude_layouts`` in a monitor's ``build`` and in a training
 config's ``data.generate``.
 
+Behaviour-cloned people (the ``bc`` and ``human_proxy`` partners, a checkpoint whose
+``meta.json`` has format ``overcooked_pz.bc``) are the exception by design: each is built for the
+layout it learned, so a sweep may evaluate it there; what must stay held out are the human
+*games* it learned from (``trained_on.games``: the train games for bc, the test games for the
+proxy), checked by :func:`check_human_games_held_out` wherever models are scored on human games.
+
 The check walks every partner's parameters (any nesting), so it knows modules by their shape,
 not by the package that implements them: a mapping with ``adapter: DIR`` is a LoRA module, one
 with ``kind: embedding`` an embedding monitor. Prompted models (``kind: llm``), oracles and plain
@@ -19,7 +25,7 @@ policies learn nothing and pass.
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -174,10 +180,39 @@ def _chooser_layouts(spec: Mapping[str, Any], where: str) -> tuple[str, ...]:
     return tuple(learning_layouts(build.get("layouts"), build.get("exclude", PAPER_HELD_OUT), f"{where}.build"))
 
 
+BC_FORMAT = "overcooked_pz.bc"
+"""The ``meta.json`` format of a behaviour-cloned model (:mod:`baselines.bc.model`)."""
+
+
+def is_human_model(spec: Mapping[str, Any]) -> bool:
+    """Whether ``spec`` names a behaviour-cloned model's checkpoint (``checkpoint: DIR`` with a
+    ``meta.json`` of format ``overcooked_pz.bc``): learned on its own layout by design."""
+    checkpoint = spec.get("checkpoint")
+    if not isinstance(checkpoint, str) or not (Path(checkpoint) / "meta.json").is_file():
+        return False
+    try:
+        return json.loads((Path(checkpoint) / "meta.json").read_text()).get("format") == BC_FORMAT
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
+def check_human_games_held_out(trained: Iterable[str], evaluated: Iterable[str], where: str) -> None:
+    """Refuse (one line) scoring a model on human games it learned from: a bc model is scored on
+    the test games, a human proxy on the train games, never the other way round."""
+    overlap = sorted(set(trained) & set(evaluated))
+    if overlap:
+        raise HeldOutError(
+            f"{where}: trained on {len(overlap)} of the human games this scores it on ({_some(overlap)}); "
+            "score a bc model on the test games and a human proxy on the train games"
+        )
+
+
 def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tuple[str, ...]]]:
     """Every learned module inside a partner's ``params``: (its field, the layouts it learned from)."""
     found: list[tuple[str, tuple[str, ...]]] = []
     for at, spec in _walk(params, where):
+        if is_human_model(spec):  # built for its layout; its games are checked apart
+            continue
         adapter = spec.get("adapter")
         if isinstance(adapter, str) and (Path(adapter) / ADAPTER_METADATA).is_file():
             found.append((f"{at}.adapter", _adapter_layouts(Path(adapter), f"{at}.adapter")))
@@ -226,4 +261,13 @@ def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
                     )
 
 
-__all__ = ["PAPER_HELD_OUT", "HeldOutError", "check_held_out", "learned_layouts", "learning_layouts"]
+__all__ = [
+    "BC_FORMAT",
+    "PAPER_HELD_OUT",
+    "HeldOutError",
+    "check_held_out",
+    "check_human_games_held_out",
+    "is_human_model",
+    "learned_layouts",
+    "learning_layouts",
+]
