@@ -211,3 +211,20 @@ def test_the_import_command_without_the_trials_says_so_in_one_line(tmp_path):
         f"overcooked-pz human-data: error: --from: {tmp_path} lacks {tmp_path / 'clean_train_trials.pickle'}, "
         f"{tmp_path / 'clean_test_trials.pickle'}"
     ]
+
+
+def test_info_tabulates_a_dataset_and_checks_every_game(tmp_path, capsys):
+    from overcooked_pz.cli import main
+
+    source = tmp_path / "trials"
+    source.mkdir()
+    for name in ("clean_train_trials.pickle", "clean_test_trials.pickle"):
+        (source / name).write_bytes(b"")
+    import_trials(source, tmp_path / "out", read=lambda path: _delivery_rows())
+    assert main(["human-data", "info", "--data", str(tmp_path / "out"), "--check"]) == 0  # seat 1 stays: 50%
+    out = capsys.readouterr().out.splitlines()
+    assert [line for line in out if line.startswith("| cramped_room")] + out[-1:] == [
+        "| cramped_room | train | 1 | 5 | 50% | 20 [20, 20] | 20 |",
+        "| cramped_room | test | 1 | 5 | 50% | 20 [20, 20] | 20 |",
+        "all 2 games replay exactly (old dynamics)",
+    ]
