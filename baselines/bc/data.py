@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from overcooked_pz.constants import ACTION_INTERACT, NUM_ACTIONS
+from overcooked_pz.constants import ACTION_STAY, NUM_ACTIONS
 from overcooked_pz.harness.intervals import bootstrap_interval
 from overcooked_pz.human_data import HumanGame
 from overcooked_pz.observations import feature_vectors
@@ -69,17 +69,16 @@ def score_games(
         nll.append(float(-np.log(p[np.arange(len(y)), y]).mean()))
         guess = p.argmax(axis=1)
         acc.append(float((guess == y).mean()))
-        moved = y < ACTION_INTERACT - 1  # the four moves
+        moved = y < ACTION_STAY  # the four moves
         move.append(float((guess[moved] == y[moved]).mean()) if moved.any() else 0.0)
-    mean = lambda v: float(np.mean(v))  # noqa: E731
     return HeldOutScore(
         len(games),
         n,
-        mean(nll),
+        float(np.mean(nll)),
         bootstrap_interval(nll),
-        mean(acc),
+        float(np.mean(acc)),
         bootstrap_interval(acc),
-        mean(move),
+        float(np.mean(move)),
         bootstrap_interval(move),
     )
 

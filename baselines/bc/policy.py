@@ -24,6 +24,7 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
 from overcooked_pz.observations import feature_vector
 from overcooked_pz.policy import Policy
+from overcooked_pz.rules import initial_state
 from overcooked_pz.state import OvercookedState
 
 CHECKPOINTS = Path(__file__).parent / "checkpoints"
@@ -77,8 +78,6 @@ class BCPolicy(Policy):
             raise UserError(
                 f"{self.name}: learned from two-player games; layout {layout.name} has {layout.num_players}"
             )
-        from overcooked_pz.rules import initial_state
-
         size = feature_vector(layout, initial_state(layout), index, 400).shape[0]
         if size != self.model.obs_size:
             raise UserError(

@@ -73,7 +73,7 @@ def fit(
     gen = torch.Generator().manual_seed(settings.seed)
     best, best_state, since = float("inf"), None, 0
     loss_fn = nn.CrossEntropyLoss()
-    for _epoch in range(settings.epochs):
+    for epoch in range(settings.epochs):
         net.train()
         order = torch.randperm(len(tx), generator=gen)
         for start in range(0, len(order), settings.batch):
@@ -92,7 +92,7 @@ def fit(
         else:
             since += 1
             if since >= settings.patience:
-                bar.update(settings.epochs - _epoch - 1)
+                bar.update(settings.epochs - epoch - 1)  # the bar ends full
                 break
     assert best_state is not None
     net.load_state_dict(best_state)
