@@ -33,6 +33,8 @@ COMMANDS = (
     "train-chooser",
     "crossfit-chooser",
     "train-ppo",
+    "human-data",
+    "train-bc",
 )
 """Sub-command modules, in the order ``--help`` lists them."""
 
