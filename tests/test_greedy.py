@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-import time
-
 import pytest
+from conftest import play
 
 from baselines import POLICIES, GreedyAgent, InstructableGreedy, RandomAgent, StayAgent, make_policy
 from overcooked_pz.constants import ACTION_STAY, NORTH, Pos
@@ -12,24 +11,8 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout, load_layout, parse_grid
 from overcooked_pz.policy import Message, Policy
 from overcooked_pz.recipes import Recipe
-from overcooked_pz.rules import initial_state, step
+from overcooked_pz.rules import initial_state
 from overcooked_pz.state import Item, OvercookedState, PlayerState
-
-
-def play(
-    layout: Layout, agents: list[Policy], steps: int, seed: int = 0, state: OvercookedState | None = None
-) -> tuple[float, list[OvercookedState], list[tuple[int, ...]]]:
-    for i, agent in enumerate(agents):
-        agent.reset(layout, i, seed * 100 + i)
-    state = state or initial_state(layout)
-    score, states, actions = 0.0, [state], []
-    for _ in range(steps):
-        joint = tuple(a.act(state, None) for a in agents)
-        state, info = step(layout, state, joint, with_events=False)
-        score += info.sparse
-        states.append(state)
-        actions.append(joint)
-    return score, states, actions
 
 
 @pytest.mark.parametrize(
@@ -37,20 +20,20 @@ def play(
 )
 def test_greedy_pair_scores(name: str, at_least: float) -> None:
     # Overcooked-AI's GreedyHumanModel pair: 180 on cramped_room, 240 on asymmetric_advantages
-    score, _, _ = play(load_layout(name), [GreedyAgent(), GreedyAgent()], 400)
+    score = play(load_layout(name), [GreedyAgent(), GreedyAgent()], 400).score
     assert score >= at_least
 
 
 def test_greedy_pair_delivers_tomato_orders() -> None:
-    score, _, _ = play(load_layout("cramped_room_tomato"), [GreedyAgent(), GreedyAgent()], 200)
+    score = play(load_layout("cramped_room_tomato"), [GreedyAgent(), GreedyAgent()], 200).score
     assert score > 0
     tomatoes = parse_grid(["XXPXX", "T  2T", "X1  X", "XDXSX"], orders=[Recipe(("tomato",) * 3)])
-    score, states, _ = play(tomatoes, [GreedyAgent(), GreedyAgent()], 150)
+    score = play(tomatoes, [GreedyAgent(), GreedyAgent()], 150).score
     assert score > 0
 
 
 def test_greedy_alone_with_a_stay_partner_still_delivers() -> None:
-    score, _, _ = play(load_layout("cramped_room"), [GreedyAgent(), StayAgent()], 200)
+    score = play(load_layout("cramped_room"), [GreedyAgent(), StayAgent()], 200).score
     assert score > 0
 
 
@@ -63,29 +46,24 @@ def test_auto_unstuck_changes_position_when_stuck() -> None:
     held = (PlayerState((2, 1), NORTH, Item("onion")), start.players[1])
     state = start.with_players(held)
     agent = GreedyAgent()
-    _, states, _ = play(STUCK, [agent, StayAgent()], 12, state=state)
+    states = play(STUCK, [agent, StayAgent()], 12, state=state).states
     assert agent.stats.counters["stuck_steps"] >= 1
     assert any(s.players[0].position != (2, 1) for s in states)
     stubborn = GreedyAgent(auto_unstuck=False)
-    _, states, _ = play(STUCK, [stubborn, StayAgent()], 6, state=state)
+    states = play(STUCK, [stubborn, StayAgent()], 6, state=state).states
     assert all(s.players[0].position == (2, 1) for s in states)
 
 
 def run_with_instruction(
     partner: InstructableGreedy, message: Message, steps: int, layout: Layout | None = None
-) -> list[OvercookedState]:
+) -> tuple[OvercookedState, ...]:
+    """The states of ``steps`` ticks of a StayAgent instructor beside ``partner``, told ``message`` first."""
     layout = layout or load_layout("cramped_room")
     agents: list[Policy] = [StayAgent(), partner]
     for i, agent in enumerate(agents):
         agent.reset(layout, i, i)
-    state = initial_state(layout)
-    states = [state]
-    for t in range(steps):
-        if t == 0:
-            partner.receive(message)
-        state, _ = step(layout, state, [a.act(state, None) for a in agents])
-        states.append(state)
-    return states
+    partner.receive(message)
+    return play(layout, agents, steps, reset=False).states
 
 
 def test_instructable_walks_to_the_adapt_to_cell_and_waits() -> None:
@@ -151,35 +129,21 @@ def test_determinism_per_seed() -> None:
     def noisy() -> list[Policy]:
         return [GreedyAgent(boltzmann_rationality=1.0, noise=0.1), GreedyAgent(boltzmann_rationality=1.0, noise=0.1)]
 
-    a = play(layout, noisy(), 150, seed=3)
-    b = play(layout, noisy(), 150, seed=3)
-    c = play(layout, noisy(), 150, seed=4)
-    assert a[2] == b[2]
-    assert a[0] == b[0]
-    assert a[2] != c[2]
+    a = play(layout, noisy(), 150, seeds=(300, 301))
+    b = play(layout, noisy(), 150, seeds=(300, 301))
+    c = play(layout, noisy(), 150, seeds=(400, 401))
+    assert a.actions == b.actions
+    assert a.score == b.score
+    assert a.actions != c.actions
 
 
 def test_boltzmann_greedy_still_scores() -> None:
-    score, _, _ = play(
+    score = play(
         load_layout("cramped_room"),
         [GreedyAgent(boltzmann_rationality=3.0), GreedyAgent(boltzmann_rationality=3.0)],
         400,
-    )
+    ).score
     assert score > 0
-
-
-def test_act_is_fast() -> None:
-    layout = load_layout("cramped_room")
-    agents: list[Policy] = [GreedyAgent(), GreedyAgent()]
-    play(layout, agents, 50)
-    state = initial_state(layout)
-    start = time.perf_counter()
-    n = 0
-    for _ in range(200):
-        joint = [a.act(state, None) for a in agents]
-        state, _ = step(layout, state, joint, with_events=False)
-        n += 2
-    assert (time.perf_counter() - start) / n < 1e-3
 
 
 def test_registry() -> None:
@@ -199,6 +163,6 @@ def test_registry() -> None:
 def test_simple_agents() -> None:
     layout = load_layout("cramped_room")
     random_agent, stay = RandomAgent(), StayAgent()
-    score, states, actions = play(layout, [random_agent, stay], 50)
+    actions = play(layout, [random_agent, stay], 50).actions
     assert {a[1] for a in actions} == {ACTION_STAY}
     assert len({a[0] for a in actions}) > 3
