@@ -3,47 +3,42 @@
 from __future__ import annotations
 
 import pytest
+from conftest import play
 
 import overcooked_pz
 from baselines import make_policy
 from baselines.joint import JointPlanner, candidate_pairs, parking_cells
-from overcooked_pz.rules import step
 from overcooked_pz.tasks import subtasks_conflict
 
 
-def play(layout_name: str, names: tuple[str, str], ticks: int = 400) -> tuple[int, list[tuple]]:
-    layout = overcooked_pz.load_layout(layout_name)
-    env = overcooked_pz.parallel_env(layout=layout_name)
-    env.reset(seed=0)
-    state = env.unwrapped.state
+def play_team(layout_name: str, names: tuple[str, str], ticks: int = 400) -> tuple[float, list[tuple]]:
+    """The team's score and, each tick, both seats' plans (``_plan``: None for a seat without one)."""
     policies = [make_policy(name) for name in names]
-    for i, policy in enumerate(policies):
-        policy.reset(layout, i, seed=i)
-    score, plans = 0, []
-    for _ in range(ticks):
-        actions = tuple(p.act(state, None) for p in policies)
+    plans: list[tuple] = []
+
+    def record(t: int, state: object, actions: tuple[int, ...]) -> None:
         plans.append(tuple(getattr(p, "_plan", None) for p in policies))
-        state, info = step(layout, state, actions)
-        score += int(sum(info.sparse_by_agent))
+
+    score = play(overcooked_pz.load_layout(layout_name), policies, ticks, on_tick=record).score
     return score, plans
 
 
 def test_both_seats_commit_to_the_same_plan_every_tick() -> None:
-    _, plans = play("monta_19", ("joint", "joint"), ticks=150)
+    _, plans = play_team("monta_19", ("joint", "joint"), ticks=150)
     disagreements = [t for t, (a, b) in enumerate(plans) if a != b]
     assert disagreements == []
 
 
 def test_joint_team_delivers_where_two_greedy_agents_deadlock() -> None:
-    greedy, _ = play("monta_27", ("greedy", "greedy"))
-    joint, _ = play("monta_27", ("joint", "joint"))
+    greedy, _ = play_team("monta_27", ("greedy", "greedy"))
+    joint, _ = play_team("monta_27", ("joint", "joint"))
     assert greedy == 0
     assert joint >= 100
 
 
 def test_joint_team_matches_greedy_pair_on_an_open_kitchen() -> None:
-    greedy, _ = play("cramped_room", ("greedy", "greedy"))
-    joint, _ = play("cramped_room", ("joint", "joint"))
+    greedy, _ = play_team("cramped_room", ("greedy", "greedy"))
+    joint, _ = play_team("cramped_room", ("joint", "joint"))
     assert joint >= greedy
 
 
@@ -71,8 +66,9 @@ def test_joint_planner_rejects_a_non_positive_candidate_count() -> None:
 
 def test_rollout_check_keeps_the_ceiling_above_every_trivial_team() -> None:
     """monta_22: the joint plan alone scored 0 where a robot standing still lets GA score 80."""
-    trivial = max(play("monta_22", pair)[0] for pair in (("greedy", "greedy"), ("stay", "greedy"), ("greedy", "stay")))
-    joint, _ = play("monta_22", ("joint", "joint"))
+    pairs = (("greedy", "greedy"), ("stay", "greedy"), ("greedy", "stay"))
+    trivial = max(play_team("monta_22", pair)[0] for pair in pairs)
+    joint, _ = play_team("monta_22", ("joint", "joint"))
     assert trivial == 80
     assert joint >= trivial
 
