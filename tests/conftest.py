@@ -5,6 +5,7 @@ puts this folder on ``sys.path``); no test module imports another."""
 from __future__ import annotations
 
 import os
+import string
 import subprocess
 import sys
 from collections.abc import Callable, Sequence
@@ -13,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pytest
 
 from overcooked_pz.clock import ClockSpec, PausedClock, make_clock
 from overcooked_pz.layout import Layout
@@ -133,3 +135,81 @@ class Prefers:
         if self.strategy is None:
             return StrategyScores("adaptive", {})
         return self.strategy.pick(np.zeros(2), listens)
+
+
+# ------------------------------------------------------------------ a trained chooser
+
+CHOOSER_ARGS = ("--layouts", "monta_05", "cramped_room", "--val", "cramped_room", "--seeds", "1")
+"""``train-chooser`` options for the smallest real build: two layouts, one game per partner model."""
+
+
+@pytest.fixture(scope="session")
+def trained_chooser(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A chooser folder built once per session with :data:`CHOOSER_ARGS`. Read it only: a test that
+    reruns the command on it works on a copy (``shutil.copytree``)."""
+    from overcooked_pz.cli import main
+
+    out = tmp_path_factory.mktemp("chooser") / "c"
+    assert main(["train-chooser", "--out", str(out), *CHOOSER_ARGS]) == 0
+    return out
+
+
+# ------------------------------------------------------------------ a tiny language model and its data
+
+TRAINING_LAYOUTS = ("monta_15", "monta_17", "monta_18", "monta_19", "monta_20", "monta_26")
+
+
+@pytest.fixture(scope="session")
+def frames_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A small generated set (train/val/test on disjoint layouts)."""
+    root = tmp_path_factory.mktemp("frames")
+    from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
+
+    write_set(generate(GenerateConfig(n=42, seed=1, layouts=TRAINING_LAYOUTS)), root)
+    return root
+
+
+@pytest.fixture(scope="session")
+def tiny_model(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A random 2-layer Llama with a character-level tokenizer, as a Hugging Face folder."""
+    torch = pytest.importorskip("torch")
+    pytest.importorskip("peft")
+    transformers = pytest.importorskip("transformers")
+    from tokenizers import Regex, Tokenizer, models, pre_tokenizers
+
+    folder = tmp_path_factory.mktemp("tiny_llama")
+    vocab = {"<unk>": 0, "<pad>": 1, "</s>": 2, **{c: k + 3 for k, c in enumerate(sorted(set(string.printable)))}}
+    tok = Tokenizer(models.WordLevel(vocab, unk_token="<unk>"))
+    tok.pre_tokenizer = pre_tokenizers.Split(Regex(r"[\s\S]"), behavior="isolated")
+    fast = transformers.PreTrainedTokenizerFast(
+        tokenizer_object=tok, unk_token="<unk>", pad_token="<pad>", eos_token="</s>"
+    )
+    torch.manual_seed(0)
+    config = transformers.LlamaConfig(
+        vocab_size=len(vocab),
+        hidden_size=32,
+        intermediate_size=64,
+        num_hidden_layers=2,
+        num_attention_heads=2,
+        num_key_value_heads=2,
+        max_position_embeddings=4096,
+    )
+    transformers.LlamaForCausalLM(config).save_pretrained(folder)
+    fast.save_pretrained(folder)
+    return folder
+
+
+def tiny_train_config(tiny_model: Path, frames_dir: Path, out: Path, **train: object) -> object:
+    """The smallest real LoRA run: :func:`tiny_model` on a few frames of :func:`frames_dir`."""
+    from monta.training.config import config_from_dict
+
+    return config_from_dict(
+        {
+            "out": str(out),
+            "base_model": str(tiny_model),
+            "data": {"frames": str(frames_dir), "train_per_class": 2, "val_per_class": 1, "test_per_class": 1},
+            "lora": {"r": 4, "alpha": 8, "target_modules": ["q_proj", "v_proj"], "layers": 1},
+            "train": {"epochs": 1, "batch_size": 2, "save_every": 1, "lr": 1e-2, **train},
+            "runtime": {"device": "cpu", "dtype": "float32", "threads": 1},
+        }
+    )

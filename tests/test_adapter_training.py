@@ -8,7 +8,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
-from test_training import _tiny_config, frames_dir, tiny_model  # noqa: F401  (fixtures)
+from conftest import tiny_train_config
 
 from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
 from monta.backends.base import FakeBackend
@@ -136,11 +136,11 @@ def test_protocol_fields_are_checked(changes: dict, message: str) -> None:
         config_from_dict({"out": "x", "data": {"frames": "f"}, **changes})
 
 
-def test_free_text_adapter_trains_and_loads(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:  # noqa: F811
+def test_free_text_adapter_trains_and_loads(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
     from monta.training.lora import train
 
     out = tmp_path / "path"
-    config = _tiny_config(tiny_model, frames_dir, out, eval_before=False, test_after=False, max_options=3)
+    config = tiny_train_config(tiny_model, frames_dir, out, eval_before=False, test_after=False, max_options=3)
     data = {"frames": str(frames_dir), "max_train": 4, "max_val": 1}
     config = replace(config, task="path_adapter", protocol="free_text", data=replace(config.data, **data))
     meta = train(config).metadata
@@ -164,7 +164,7 @@ def test_an_options_llm_adapter_refuses_a_lora_directory(tmp_path: Path) -> None
         LLMSubtaskAdapter(adapter=str(tmp_path))
 
 
-def test_cached_prefix_scores_as_a_full_pass(tiny_model: Path) -> None:  # noqa: F811
+def test_cached_prefix_scores_as_a_full_pass(tiny_model: Path) -> None:
     torch = pytest.importorskip("torch")
     transformers = pytest.importorskip("transformers")
     from monta.backends.scoring import OptionTree, prefix_cache, score_option_trees

@@ -8,7 +8,6 @@ import dataclasses
 import random
 import subprocess
 import sys
-import time
 from collections.abc import Sequence
 
 import pytest
@@ -260,14 +259,6 @@ def test_linear_pass_handles_a_30x30_kitchen_like_the_reference() -> None:
     found = collision_points(layout)
     assert found == _collision_points_reference(layout)
     assert len(found) > 20  # the pocketed floor makes many cells collision points: the case is not trivial
-
-
-def test_all_shipped_layouts_are_fast() -> None:
-    layouts = [load_layout(n) for n in shipped_layout_paths()]
-    start = time.perf_counter()
-    for layout in layouts:
-        teaming_fluency(layout)
-    assert time.perf_counter() - start < 1.0
 
 
 # ------------------------------------------------------------ solvable, in the engine

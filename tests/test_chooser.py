@@ -2,29 +2,32 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
+import shutil
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+from conftest import CHOOSER_ARGS, Prefers, play
 
 from monta.agent import MonTA
-from monta.chooser import HIDDEN, ChooserDecision, LearnedChooser, baselines, make_chooser, pick_rate, train_chooser
+from monta.chooser import HIDDEN, LearnedChooser, baselines, make_chooser, pick_rate, train_chooser
 from monta.chooser_data import Moment, load_moments, play_and_record, save_moments
 from monta.chooser_features import Context, can_finish_alone, feature_rows, start_features, when_heard
 from monta.counterfactual_play import STRATEGY_STALL
-from monta.strategy_check import STRATEGIES, StrategyScores
-from monta.strategy_model import StrategyModel, fit_strategy_model, rule_regret, train_strategy_model
+from monta.strategy_check import STRATEGIES
+from monta.strategy_model import fit_strategy_model, rule_regret, train_strategy_model
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import parse_config
 from overcooked_pz.harness.heldout import PAPER_HELD_OUT, HeldOutError, learning_layouts
 from overcooked_pz.layout import load_layout
 from overcooked_pz.layout.files import layout_from_yaml_dict
 from overcooked_pz.plugins import make_policy
-from overcooked_pz.policy import exchange_messages
-from overcooked_pz.rules import initial_state, step
+from overcooked_pz.rules import initial_state
 from overcooked_pz.scenarios.counterfactual import CANDIDATE_KINDS, CounterfactualConfig, candidates
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -59,36 +62,9 @@ def _toy_moments(layouts: list[str], n: int = 30) -> list[Moment]:
     return out
 
 
-@dataclass
-class Prefers:
-    """A stand-in chooser: always the first candidate of one kind (else the first); ``strategy``:
-    a strategy model asked with zero features."""
-
-    kind: str
-    strategy: StrategyModel | None = None
-
-    def choose(self, layout: Any, state: Any, robot: int, pool: list, context: Context) -> ChooserDecision:
-        pick = next((c for c in pool if c.kind == self.kind), pool[0])
-        return ChooserDecision(pick, tuple(float(c is pick) for c in pool), 0.0)
-
-    def pick_strategy(self, layout: Any, state: Any, robot: int, listens: bool) -> StrategyScores:
-        if self.strategy is None:
-            return StrategyScores("adaptive", {})
-        return self.strategy.pick(np.zeros(2), listens)
-
-
-def _play(robot, partner_name: str, layout, ticks: int) -> list:
-    partner = make_policy(partner_name)
-    robot.reset(layout, 0, 0)
-    partner.reset(layout, 1, 1)
-    state = initial_state(layout)
-    states = [state]
-    for _ in range(ticks):
-        actions = [robot.act(state, None), partner.act(state, None)]
-        exchange_messages([robot, partner])
-        state, _ = step(layout, state, actions, with_events=False)
-        states.append(state)
-    return states
+def _play(robot: MonTA, partner_name: str, layout: Any, ticks: int) -> tuple:
+    """The states of ``ticks`` ticks of ``robot`` (seat 0) beside a fresh ``partner_name``."""
+    return play(layout, [robot, make_policy(partner_name)], ticks).states
 
 
 # ------------------------------------------------------------------ features
@@ -261,9 +237,18 @@ def test_monta_stops_asking_a_partner_that_walks_on_to_wait() -> None:
 
 def test_monta_keeps_asking_a_partner_that_waits() -> None:
     layout = load_layout("cramped_room")
-    robot = MonTA("never", chooser=Prefers("human_wait"))
-    _play(robot, "instructable", layout, 20)
-    assert robot._listens is True
+    chooser = Prefers("human_wait", contexts=[])
+    robot = MonTA("never", chooser=chooser)
+    _play(robot, "instructable", layout, 40)
+    assert [c.listens for c in chooser.contexts] == [True, True, True]
+
+
+def test_monta_tells_its_chooser_once_a_partner_walks_on_from_a_wait() -> None:
+    layout = load_layout("cramped_room")
+    chooser = Prefers("human_wait", contexts=[])
+    robot = MonTA("never", chooser=chooser)
+    _play(robot, "greedy", layout, 40)
+    assert [c.listens for c in chooser.contexts] == [True, False, False]
 
 
 def test_a_predicted_strategy_gives_way_to_adaptive_play_after_a_stall() -> None:
@@ -285,15 +270,8 @@ def _waiting_robot() -> MonTA:
 
 def _first_requests(robot: MonTA, layout: Any, ticks: int) -> list[tuple[int, str]]:
     """(tick, text) of each instruction the robot sends an instructable partner in ``ticks`` ticks."""
-    partner = make_policy("instructable")
-    robot.reset(layout, 0, 0)
-    partner.reset(layout, 1, 1)
-    state, sent = initial_state(layout), []
-    for t in range(ticks):
-        actions = [robot.act(state, None), partner.act(state, None)]
-        sent += [(t, m.text) for _, m in exchange_messages([robot, partner]) if m.kind == "instruction"]
-        state, _ = step(layout, state, actions, with_events=False)
-    return sent
+    episode = play(layout, [robot, make_policy("instructable")], ticks)
+    return [(t, m.text) for t, _, m in episode.messages if m.kind == "instruction"]
 
 
 # the human (2) steps up to fetch an onion onto the one cell by the onion crate: frozen there, it
@@ -377,52 +355,69 @@ def test_train_chooser_refuses_an_evaluated_layout_as_val(tmp_path: Path, capsys
     )
 
 
-TINY = ["--layouts", "monta_05", "cramped_room", "--val", "cramped_room", "--seeds", "1"]
+def _copy(trained: Path, tmp_path: Path) -> Path:
+    """A copy of the session's chooser to rerun the command on (the fixture itself stays as built)."""
+    return Path(shutil.copytree(trained, tmp_path / "c"))
+
+
+@dataclass(frozen=True)
+class Rerun:
+    """``train-chooser`` run again on a copy of the session's chooser: the games file's
+    modification time before and after, and what the command said on stderr."""
+
+    stamp_before: int
+    stamp_after: int
+    err: str
 
 
 @pytest.fixture(scope="module")
-def trained(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A chooser trained once on two layouts, one game per partner model."""
+def rerun(trained_chooser: Path, tmp_path_factory: pytest.TempPathFactory) -> Rerun:
     from overcooked_pz.cli import main
 
-    out = tmp_path_factory.mktemp("chooser") / "c"
-    assert main(["train-chooser", "--out", str(out), *TINY]) == 0
-    return out
+    out = Path(shutil.copytree(trained_chooser, tmp_path_factory.mktemp("rerun") / "c"))
+    before = (out / "moments_round0.jsonl").stat().st_mtime_ns
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        main(["train-chooser", "--out", str(out), *CHOOSER_ARGS])
+    return Rerun(before, (out / "moments_round0.jsonl").stat().st_mtime_ns, err.getvalue())
 
 
-def test_train_chooser_rerun_reuses_its_games(trained: Path) -> None:
-    from overcooked_pz.cli import main
-
-    stamp = (trained / "moments_round0.jsonl").stat().st_mtime_ns
-    main(["train-chooser", "--out", str(trained), *TINY])
-    assert (trained / "moments_round0.jsonl").stat().st_mtime_ns == stamp
+@pytest.mark.slow
+def test_train_chooser_rerun_reuses_its_games(rerun: Rerun) -> None:
+    assert rerun.stamp_after == rerun.stamp_before
 
 
-def test_train_chooser_says_before_each_fit(trained: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    from overcooked_pz.cli import main
-
-    main(["train-chooser", "--out", str(trained), *TINY])  # the games are read back: only the fits run
-    fits = [line for line in capsys.readouterr().err.splitlines() if line.startswith("fitting the chooser")]
-    assert len(fits) == len(HIDDEN) + 1
+@pytest.mark.slow
+def test_train_chooser_says_before_each_fit(rerun: Rerun) -> None:
+    fits = [line for line in rerun.err.splitlines() if line.startswith("fitting the chooser")]
+    assert len(fits) == len(HIDDEN) + 1  # the games are read back: only the fits run
 
 
-def test_train_chooser_shows_the_strategy_model_beside_the_trivial_rules(trained: Path) -> None:
+@pytest.mark.slow
+def test_train_chooser_shows_the_strategy_model_beside_the_trivial_rules(trained_chooser: Path) -> None:
     from overcooked_pz.cli.train_chooser import summary_lines
 
-    lines = summary_lines(json.loads((trained / "chooser.json").read_text())["summary"])
+    lines = summary_lines(json.loads((trained_chooser / "chooser.json").read_text())["summary"])
     header = next(i for i, line in enumerate(lines) if line.startswith("strategy model"))
     names = [line.split()[0] for line in lines[header + 1 :]]
     assert names == ["model", "always_adaptive", "always_greedy", "always_stay", "always_park"]
 
 
-def test_train_chooser_saves_the_strategy_examples_its_model_was_fitted_on(trained: Path) -> None:
-    examples = json.loads((trained / "strategy_examples.json").read_text())
-    summary = json.loads((trained / "chooser.json").read_text())["summary"]["strategy"]
-    assert json.loads(json.dumps(train_strategy_model(examples)[1])) == summary
+@pytest.mark.slow
+def test_train_chooser_saves_the_strategy_examples_its_model_was_fitted_on(trained_chooser: Path) -> None:
+    examples = json.loads((trained_chooser / "strategy_examples.json").read_text())
+    summary = json.loads((trained_chooser / "chooser.json").read_text())["summary"]["strategy"]
+    # always adaptive's regret worked out by hand from the saved games: the points below each game's best
+    by_hand = float(np.mean([max(e["scores"].values()) - e["scores"]["adaptive"] for e in examples]))
+    assert (summary["examples"], summary["trivial"]["always_adaptive"]["regret"]) == (
+        len(examples),
+        pytest.approx(by_hand),
+    )
 
 
-def test_train_chooser_records_what_it_learned_from(trained: Path) -> None:
-    chooser = LearnedChooser.load(trained)
+@pytest.mark.slow
+def test_train_chooser_records_what_it_learned_from(trained_chooser: Path) -> None:
+    chooser = LearnedChooser.load(trained_chooser)
     assert (chooser.train_layouts, chooser.val_layouts) == (("monta_05",), ("cramped_room",))
 
 

@@ -4,6 +4,8 @@ deciding which candidates exist, the planner comparison, and the config's one-li
 from __future__ import annotations
 
 import pytest
+from conftest import LIVE_ROW as KITCHEN
+from conftest import live_row_state as state_with
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
@@ -16,7 +18,6 @@ from overcooked_pz.scenarios.counterfactual import (
     counterfactual_label,
     simulate,
 )
-from tests.test_live import KITCHEN, state_with
 
 GREEDY = CounterfactualConfig(40, PartnerModel("greedy"))
 INSTRUCTABLE = CounterfactualConfig(40, PartnerModel("instructable"))

@@ -2,26 +2,18 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
+from conftest import LIVE_ROW, live_row_state
 
-from overcooked_pz.layout.files import layout_from_yaml_dict
-from overcooked_pz.rules import initial_state
 from overcooked_pz.scenarios.live import live_situations, standin_goal
-from overcooked_pz.state import Item, OvercookedState
 from overcooked_pz.tasks import DROP_ITEM, PICKUP_DISH, PICKUP_ONION, POT_INGREDIENT, Subtask
 
-# a one-wide row with a pocket under the robot (3, 2); the pot (3, 0) has one stand cell (3, 1)
-KITCHEN = layout_from_yaml_dict({"name": "live_row", "grid": "XXXPXXX\nX2 1  X\nXOX XDX\nXXXSXXX"})
+KITCHEN = LIVE_ROW
 POT = Subtask(POT_INGREDIENT, (3, 0))
 DISH = Subtask(PICKUP_DISH, (5, 2))
 ONION = Subtask(PICKUP_ONION, (1, 2))
 
 
-def state_with(robot: tuple[int, int], human: tuple[int, int], human_held: str | None = None) -> OvercookedState:
-    s = initial_state(KITCHEN)
-    held = None if human_held is None else Item(human_held)
-    players = (replace(s.players[0], position=robot), replace(s.players[1], position=human, held=held))
-    return s.with_players(players)
+state_with = live_row_state
 
 
 def kinds(labels: list) -> list[str]:

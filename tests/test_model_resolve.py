@@ -1,9 +1,8 @@
-"""Model ids resolve offline: a typo is one line with "did you mean", fast and without the network."""
+"""Model ids resolve offline: a typo is one line with "did you mean", without the network."""
 
 from __future__ import annotations
 
 import socket
-import time
 
 import pytest
 
@@ -25,10 +24,9 @@ def no_network(monkeypatch: pytest.MonkeyPatch) -> None:
 
 @pytest.mark.parametrize(("kind", "typo", "meant"), [("local", "smolm2-135m", "smollm2-135m"), ("embedding", "all-minilm-l6", "all-minilm-l6-v2")])
 def test_misspelled_model_id_fails_fast_with_did_you_mean(no_network: None, kind: str, typo: str, meant: str) -> None:
-    began = time.perf_counter()
+    # how fast: python -m benchmarks resolve
     with pytest.raises(BackendError, match=rf"^monitor\.backend\.model: unknown model '{typo}' .*did you mean '{meant}'\?$"):
         make_backend({"kind": kind, "model": typo}, where="monitor.backend")
-    assert time.perf_counter() - began < 1.0
 
 
 def test_uncached_hub_id_is_refused_offline_unless_allowed(no_network: None) -> None:

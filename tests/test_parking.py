@@ -3,15 +3,18 @@ MonTA-oracle's check, its learned strategy model and the joint planner's check c
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import replace
 from typing import Any
 
 import numpy as np
 import pytest
+from conftest import Prefers, play
 
+from baselines import joint
 from baselines.joint import STRATEGIES as TEAM_STRATEGIES
 from monta.chooser_features import start_features
-from monta.strategy_check import STRATEGIES, StrategyCheckConfig, check_strategies, play_forward
+from monta.strategy_check import STRATEGIES, StrategyCheckConfig, check_strategies
 from monta.strategy_model import StrategyModel
 from overcooked_pz.constants import DIRECTION_ACTION
 from overcooked_pz.errors import UserError
@@ -19,10 +22,9 @@ from overcooked_pz.layout import load_layout
 from overcooked_pz.layout.files import layout_from_yaml_dict
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Policy
-from overcooked_pz.rules import initial_state, step
+from overcooked_pz.rules import initial_state
 from overcooked_pz.scenarios.counterfactual import PartnerModel
 from overcooked_pz.tasks import park_cell
-from tests.test_chooser import Prefers
 
 # the robot (1) starts on the cell between the pot stub and the dish, the human (2) in a side
 # corridor that no work needs: standing still shuts the human off, parking in that corridor does not
@@ -30,10 +32,7 @@ SIDE = layout_from_yaml_dict({"name": "park_side", "grid": "XXXXXXX\nX  2  X\nXX
 
 
 def _score(robot: str, partner: str, layout, seed: int = 0) -> float:
-    r, h = make_policy(robot), make_policy(partner)
-    r.reset(layout, 0, seed)
-    h.reset(layout, 1, 7919 + seed)
-    return play_forward(layout, initial_state(layout), r, h, 0, 400, False)
+    return play(layout, [make_policy(robot), make_policy(partner)], 400, seeds=(seed, 7919 + seed)).score
 
 
 def test_the_park_cell_is_off_every_work_route_of_the_partner() -> None:
@@ -53,13 +52,8 @@ def test_parking_beats_standing_still_where_the_start_is_a_chokepoint() -> None:
 
 
 def test_a_parked_robot_ends_on_its_park_cell() -> None:
-    robot, human = make_policy("park"), make_policy("greedy")
-    robot.reset(SIDE, 0, 0)
-    human.reset(SIDE, 1, 1)
-    state = initial_state(SIDE)
-    for _ in range(30):
-        state, _ = step(SIDE, state, [robot.act(state, None), human.act(state, None)], with_events=False)
-    assert state.players[0].position == (2, 1)
+    episode = play(SIDE, [make_policy("park"), make_policy("greedy")], 30)
+    assert episode.states[-1].players[0].position == (2, 1)
 
 
 def test_the_strategy_check_parks_on_monta_27_with_a_greedy_partner() -> None:
@@ -88,14 +82,23 @@ def test_monta_oracle_parks_on_monta_27_and_scores_what_the_check_played() -> No
 
 
 def _score_policy(robot, layout) -> float:
-    human = make_policy("greedy")
-    robot.reset(layout, 0, 0)
-    human.reset(layout, 1, 1)
-    return play_forward(layout, initial_state(layout), robot, human, 0, 400, False)
+    return play(layout, [robot, make_policy("greedy")], 400).score
 
 
-def test_the_joint_planners_check_compares_parking_either_way_round() -> None:
-    assert {("park", "greedy"), ("greedy", "park")} <= set(TEAM_STRATEGIES)
+@pytest.mark.parametrize("parked", [0, 1])
+def test_the_joint_planners_check_plays_parking_in_either_seat(monkeypatch: pytest.MonkeyPatch, parked: int) -> None:
+    # the check offered only the joint plan (160 on monta_27) and the shipped parking strategy for
+    # one seat (180): the team takes the parking strategy, and the parked seat ends on its park cell
+    strategy = ("park", "greedy") if parked == 0 else ("greedy", "park")
+    offered = tuple(s for s in TEAM_STRATEGIES if s in {("joint", "joint"), strategy})
+    monkeypatch.setattr(joint, "STRATEGIES", offered)
+    monkeypatch.setattr(joint, "_ROLLOUTS", OrderedDict())  # no rollout cached by an earlier test
+    layout = load_layout("monta_27")
+    seats = [make_policy("joint"), make_policy("joint")]
+    episode = play(layout, seats, 400)
+    cell = park_cell(layout, initial_state(layout), parked)
+    assert (seats[0].strategy, episode.score) == (strategy, 180.0)
+    assert cell in {s.players[parked].position for s in episode.states}
 
 
 def test_a_strategy_model_saved_before_parking_never_parks() -> None:

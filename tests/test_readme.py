@@ -4,7 +4,7 @@ Python blocks are executed; YAML layout blocks are loaded; every ``overcooked-pz
 parsed by the real CLI parser, the files it names must exist, and the quick ones are run for real,
 in README order, in a scratch folder that sees the repository's ``configs/`` and ``scenarios/``.
 Commands that start a server, train, need the offline models or take minutes are checked
-without running them (sweeps through ``--dry-run``, benchmark scripts through ``--help``).
+without running them (sweeps through ``--dry-run``, benchmark scripts and ``python -m benchmarks NAME`` through ``--help``).
 """
 
 from __future__ import annotations
@@ -138,12 +138,20 @@ def test_sweep_config_validates(argv: list[str], tmp_path: Path) -> None:
     assert result.returncode == 0, result.stderr[-2000:]
 
 
+BENCHMARK_COMMAND = r"python (scripts/\S+\.py|-m benchmarks(?: [a-z_]+)+)"
+"""A script the README runs, or the benchmark runner with the benchmarks it names."""
+
+
 @pytest.mark.parametrize(
-    "script", sorted({m for line in commands() for m in re.findall(r"python (scripts/\S+\.py)", line)})
+    "command", sorted({m for line in commands() for m in re.findall(BENCHMARK_COMMAND, line)})
 )
-def test_benchmark_script_exists_and_has_help(script: str) -> None:
-    result = subprocess.run([sys.executable, script, "--help"], cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert result.returncode == 0, result.stderr[-2000:]
+def test_benchmark_command_exists_and_has_help(command: str) -> None:
+    argv = command.split()
+    for target in [argv] if argv[0] != "-m" else [argv[:2] + [name] for name in argv[2:]]:
+        result = subprocess.run(
+            [sys.executable, *target, "--help"], cwd=ROOT, capture_output=True, text=True, timeout=120
+        )
+        assert result.returncode == 0, result.stderr[-2000:]
 
 
 def run_cli(argv: list[str], cwd: Path) -> subprocess.CompletedProcess[str]:

@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import json
 import re
-import string
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import tiny_train_config
 
 from monta.backends import make_backend
 from monta.monitors.choices import MONITOR_CLASSES, TEMPLATES
@@ -26,14 +26,6 @@ from overcooked_pz.scenarios.frame import load_frames
 from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
 
 LAYOUTS = ("monta_15", "monta_17", "monta_18", "monta_19", "monta_20", "monta_26")
-
-
-@pytest.fixture(scope="module")
-def frames_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A small generated set (train/val/test on disjoint layouts)."""
-    root = tmp_path_factory.mktemp("frames")
-    write_set(generate(GenerateConfig(n=42, seed=1, layouts=LAYOUTS)), root)
-    return root
 
 
 # ------------------------------------------------------------------ config
@@ -162,49 +154,6 @@ def test_teacher_labels_replace_the_train_split(frames_dir: Path) -> None:
 # ------------------------------------------------------------------ a tiny training run
 
 
-@pytest.fixture(scope="module")
-def tiny_model(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A random 2-layer Llama with a character-level tokenizer, as a Hugging Face folder."""
-    torch = pytest.importorskip("torch")
-    pytest.importorskip("peft")
-    transformers = pytest.importorskip("transformers")
-    from tokenizers import Regex, Tokenizer, models, pre_tokenizers
-
-    folder = tmp_path_factory.mktemp("tiny_llama")
-    vocab = {"<unk>": 0, "<pad>": 1, "</s>": 2, **{c: k + 3 for k, c in enumerate(sorted(set(string.printable)))}}
-    tok = Tokenizer(models.WordLevel(vocab, unk_token="<unk>"))
-    tok.pre_tokenizer = pre_tokenizers.Split(Regex(r"[\s\S]"), behavior="isolated")
-    fast = transformers.PreTrainedTokenizerFast(
-        tokenizer_object=tok, unk_token="<unk>", pad_token="<pad>", eos_token="</s>"
-    )
-    torch.manual_seed(0)
-    config = transformers.LlamaConfig(
-        vocab_size=len(vocab),
-        hidden_size=32,
-        intermediate_size=64,
-        num_hidden_layers=2,
-        num_attention_heads=2,
-        num_key_value_heads=2,
-        max_position_embeddings=4096,
-    )
-    transformers.LlamaForCausalLM(config).save_pretrained(folder)
-    fast.save_pretrained(folder)
-    return folder
-
-
-def _tiny_config(tiny_model: Path, frames_dir: Path, out: Path, **train: object) -> object:
-    return config_from_dict(
-        {
-            "out": str(out),
-            "base_model": str(tiny_model),
-            "data": {"frames": str(frames_dir), "train_per_class": 2, "val_per_class": 1, "test_per_class": 1},
-            "lora": {"r": 4, "alpha": 8, "target_modules": ["q_proj", "v_proj"], "layers": 1},
-            "train": {"epochs": 1, "batch_size": 2, "save_every": 1, "lr": 1e-2, **train},
-            "runtime": {"device": "cpu", "dtype": "float32", "threads": 1},
-        }
-    )
-
-
 class _Interrupt:
     """Progress that presses Ctrl-C after ``at`` steps."""
 
@@ -232,7 +181,7 @@ def trained(tiny_model: Path, frames_dir: Path, tmp_path_factory: pytest.TempPat
     from monta.training.lora import CHECKPOINT, train
 
     out = tmp_path_factory.mktemp("adapter")
-    config = _tiny_config(tiny_model, frames_dir, out, eval_every=1)
+    config = tiny_train_config(tiny_model, frames_dir, out, eval_every=1)
     with pytest.raises(KeyboardInterrupt, match="test interrupt at step"):
         train(config, _Interrupt(2))
     state = json.loads((out / CHECKPOINT / "state.json").read_text())
@@ -311,7 +260,7 @@ def test_adapter_config_names_the_model_id_not_the_files(tiny_model: Path, frame
 
     from monta.training.lora import _lora_model
 
-    config = replace(_tiny_config(tiny_model, frames_dir, tmp_path), base_model="smollm2-135m")
+    config = replace(tiny_train_config(tiny_model, frames_dir, tmp_path), base_model="smollm2-135m")
     model = _lora_model(transformers.AutoModelForCausalLM.from_pretrained(tiny_model), config)
     model.save_pretrained(str(tmp_path / "adapter"), save_embedding_layers=False)
     saved = json.loads((tmp_path / "adapter" / "adapter_config.json").read_text())
@@ -355,7 +304,7 @@ def test_mismatched_adapters_are_refused(
     (stale / "monta_adapter.json").write_text(json.dumps({**meta, "template_id": "lora_monitor_v0"}))
     with pytest.raises(UserError, match="prompt template 'lora_monitor_v0'"):
         LoRAMonitor(adapter=str(stale))
-    config = _tiny_config(tiny_model, frames_dir, tmp_path / "next", init_adapter=str(stale))
+    config = tiny_train_config(tiny_model, frames_dir, tmp_path / "next", init_adapter=str(stale))
     with pytest.raises(UserError, match="train.init_adapter"):
         train(config)
     assert not (tmp_path / "next").exists()  # refused before anything was written
@@ -369,7 +318,7 @@ def test_adapters_train_and_propose(tmp_path: Path, frames_dir: Path, tiny_model
     modules = {"path_adapter": LoRAPathAdapter, "subtask_adapter": LoRASubtaskAdapter}
     for task, module in modules.items():
         out = tmp_path / task
-        config = _tiny_config(tiny_model, frames_dir, out, eval_before=False, test_after=False)
+        config = tiny_train_config(tiny_model, frames_dir, out, eval_before=False, test_after=False)
         data = {"frames": str(frames_dir), "max_train": 4, "max_val": 1}
         config = replace(config, task=task, data=replace(config.data, **data))
         meta = train(config).metadata
@@ -398,7 +347,7 @@ def test_adapters_train_and_propose(tmp_path: Path, frames_dir: Path, tiny_model
 def test_missing_base_model_stops_before_training(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
     from monta.training.lora import train
 
-    config = _tiny_config(tiny_model, frames_dir, tmp_path / "out")
+    config = tiny_train_config(tiny_model, frames_dir, tmp_path / "out")
     with pytest.raises(TrainConfigError, match="base_model"):
         train(replace(config, base_model=str(tmp_path / "no_such_model")))
     assert not (tmp_path / "out").exists()
@@ -409,9 +358,9 @@ def test_changed_config_does_not_resume_a_checkpoint(tmp_path: Path, frames_dir:
 
     out = tmp_path / "out"
     with pytest.raises(KeyboardInterrupt, match="test interrupt at step"):
-        train(_tiny_config(tiny_model, frames_dir, out, eval_before=False), _Interrupt(1))
+        train(tiny_train_config(tiny_model, frames_dir, out, eval_before=False), _Interrupt(1))
     with pytest.raises(TrainConfigError, match="checkpoint of a different config"):
-        train(_tiny_config(tiny_model, frames_dir, out, eval_before=False, lr=1e-3))
+        train(tiny_train_config(tiny_model, frames_dir, out, eval_before=False, lr=1e-3))
 
 
 def test_changed_data_does_not_resume_a_checkpoint(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
@@ -421,7 +370,7 @@ def test_changed_data_does_not_resume_a_checkpoint(tmp_path: Path, frames_dir: P
 
     frames, out = tmp_path / "frames", tmp_path / "out"
     shutil.copytree(frames_dir, frames)
-    config = _tiny_config(tiny_model, frames, out, eval_before=False)
+    config = tiny_train_config(tiny_model, frames, out, eval_before=False)
     with pytest.raises(KeyboardInterrupt, match="test interrupt at step"):
         train(config, _Interrupt(1))
     shutil.rmtree(frames)

@@ -7,7 +7,7 @@ adapters given with ``--subtask``/``--path`` (directories written by ``train-mon
 the median wall time and the median CPU time of the calling thread: on a machine whose cores
 other jobs share, the wall time includes waiting for a core, the CPU time is the work itself.
 
-    python scripts/bench_adapters.py [--frames 12] [--subtask DIR] [--path DIR] [--json out.json]
+    python -m benchmarks adapters [--frames 12] [--subtask DIR] [--path DIR] [--json out.json]
 """
 
 from __future__ import annotations
@@ -41,14 +41,14 @@ def _time(adapter: Any, situations: list[Any]) -> dict[str, float]:
     return {"wall_s": statistics.median(walls), "cpu_s": statistics.median(cpus), "n": len(walls)}
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--config", default="configs/modules_free_tuned.yaml", help="eval config (held-out frames)")
     parser.add_argument("--frames", type=int, default=12, help="frames per task")
     parser.add_argument("--subtask", help="a tuned free-text subtask adapter directory")
     parser.add_argument("--path", help="a tuned free-text path adapter directory")
     parser.add_argument("--json", help="write the results here")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     frames, _ = heldout_frames(args.config)
     base = make_backend({"kind": "local", "model": "smollm2-135m", "threads": 1, "use_cache": False})
     results: dict[str, Any] = {}

@@ -2,9 +2,12 @@
 
 Prefers the ``monta_*`` benchmark layouts, else a set of classic Overcooked-AI ones. Prints, per
 layout, the median / 90th / 99th percentile and max in milliseconds of CBS, of one BFS plan
-(cold: search cache cleared; cached: the same query again) and of ``best_adaptation``.
+(cold: search cache cleared; cached: the same query again) and of ``best_adaptation``, and the
+ratio of CBS's median to the cold BFS plan's (a joint search against one agent's plan, same
+pairs, same run). Last, how long CBS with a 1 ms ``time_limit`` takes to give up on corridor's
+hard pair beside the unbounded search (a test budget of 500 ms, now here).
 
-    python scripts/bench_planning.py [--pairs 200] [--seed 0] [--layouts a b ...]
+    python -m benchmarks planning [--pairs 200] [--seed 0] [--layouts a b ...]
 """
 
 from __future__ import annotations
@@ -91,7 +94,37 @@ def bench_layout(name: str, count: int, rng: random.Random) -> list[str]:
         f"  BFS cold   ms  {percentiles(bfs_cold)}",
         f"  BFS cached ms  {percentiles(bfs_warm)}",
         f"  adaptation ms  {percentiles(adapt_ms)}   (best_adaptation on the two greedy paths, BFS cached)",
+        f"  CBS / BFS cold median  {ratio(cbs_ms, bfs_cold)}",
     ]
+
+
+def ratio(ms: Sequence[float], baseline: Sequence[float]) -> str:
+    if not ms or not baseline:
+        return "n/a"
+    return f"{statistics.median(ms) / statistics.median(baseline):.1f}x"
+
+
+HARD = ("corridor", ((5, 7), (12, 2)), ((8, 6), (6, 4)))
+"""A corridor pair whose joint search takes long enough for a time limit to bind."""
+
+
+def time_limit_row(limit: float = 0.001, budget_ms: float = 500.0) -> str:
+    """Wall time of a time-limited CBS giving up, beside the unbounded search, same pair."""
+    name, starts, goals = HARD
+    layout = load_layout(name)
+    full = timed(lambda: cbs(layout, starts, goals))
+    began = time.perf_counter()
+    try:
+        cbs(layout, starts, goals, time_limit=limit)
+        outcome = "found a plan within the limit"
+    except NoPlanError:
+        outcome = "gave up"
+    stopped = (time.perf_counter() - began) * 1000
+    verdict = "ok" if stopped < budget_ms else "OVER"
+    return (
+        f"CBS time_limit={limit * 1e3:g} ms on {name} {starts}->{goals}: {outcome} after {stopped:.1f} ms "
+        f"({stopped / full:.2f}x the unbounded search's {full:.1f} ms; budget {budget_ms:g} ms: {verdict})"
+    )
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -102,7 +135,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     rng = random.Random(args.seed)
     for name in args.layouts or default_layouts():
-        print("\n".join(bench_layout(name, args.pairs, rng)))
+        print("\n".join(bench_layout(name, args.pairs, rng)), flush=True)
+    print(time_limit_row())
     return 0
 
 

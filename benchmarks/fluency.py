@@ -1,7 +1,7 @@
 """Time teaming fluency: every shipped layout, then square kitchens of growing size, each beside
 today's one-flood-per-cell implementation (the reference) measured in the same run.
 
-Usage: ``python scripts/bench_fluency.py [--repeat N] [--sizes 25 50 100 200] [--reference-up-to 50]``.
+Usage: ``python -m benchmarks fluency [--repeat N] [--sizes 25 50 100 200] [--reference-up-to 50]``.
 Layout loading is not timed. The reference is quadratic in the free cells (about 4 s at 50x50,
 100 s at 100x100), so it is run only up to ``--reference-up-to`` and the bigger rows say "-".
 """
@@ -46,6 +46,10 @@ def square_kitchen(size: int, seed: int = 0, pillars: float = 0.25) -> Layout:
     return parse_grid(["".join(r) for r in rows], name=f"square_{size}", orders=orders)
 
 
+SHIPPED_BUDGET_S = 1.0
+"""One pass over every shipped layout (a test budget once, now here)."""
+
+
 def shipped(repeat: int) -> None:
     layouts = [load_layout(name) for name in sorted(shipped_layout_paths())]
     start = time.perf_counter()
@@ -62,7 +66,8 @@ def shipped(repeat: int) -> None:
         )
     per_layout = sum(seconds for _, seconds, _ in rows)
     print(f"(10 slowest of {len(layouts)} shown)")
-    print(f"{len(layouts)} layouts: one pass {1e3 * total:.1f} ms; sum of per-layout bests {1e3 * per_layout:.1f} ms")
+    verdict = "ok" if total < SHIPPED_BUDGET_S else "OVER"
+    print(f"{len(layouts)} layouts: one pass {1e3 * total:.1f} ms (budget {SHIPPED_BUDGET_S:g} s: {verdict}); sum of per-layout bests {1e3 * per_layout:.1f} ms")
     print(f"mean {1e3 * per_layout / len(layouts):.3f} ms per layout; slowest {1e3 * max(r[1] for r in rows):.3f} ms")
 
 
@@ -84,12 +89,12 @@ def series(sizes: list[int], reference_up_to: int, repeat: int) -> None:
     print(f"(reference run only up to {reference_up_to}x{reference_up_to}: it is quadratic in the free cells)")
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5, help="runs per layout (default 5)")
     parser.add_argument("--sizes", type=int, nargs="+", default=[25, 50, 100, 200], help="kitchen sides")
     parser.add_argument("--reference-up-to", type=int, default=50, help="largest side timed with the reference")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     shipped(args.repeat)
     series(args.sizes, args.reference_up_to, max(1, min(args.repeat, 3)))
     return 0

@@ -7,7 +7,7 @@ same candidates (:meth:`~monta.chooser.LearnedChooser.choose`: features, then th
 Prints per layout the median and 90th percentile in milliseconds and the ratio of the medians,
 both measured in this run, on this machine.
 
-    python scripts/bench_chooser.py [--chooser runs/choosers/heldout_7_19_27] [--layouts monta_07 monta_19 monta_27]
+    python -m benchmarks chooser [--chooser runs/choosers/heldout_7_19_27] [--layouts monta_07 monta_19 monta_27]
 """
 
 from __future__ import annotations

@@ -11,7 +11,7 @@ in turn (the machine is shared).
 Targets: ours >= JaxMARL at 4,096 kitchens on every classic layout (aim 2x), and ours at 1,024
 >= 20x our single ``env.step``.
 
-    python scripts/bench_vector.py [--sizes 1 64 1024 4096] [--json out.json]
+    python -m benchmarks vector [--sizes 1 64 1024 4096] [--json out.json]
 """
 
 from __future__ import annotations
@@ -143,7 +143,7 @@ def bench_jax(python: str, layouts: list[str], sizes: list[int], repeats: int, b
     return rates, note
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[1, 64, 1024, 4096])
     parser.add_argument("--layouts", nargs="+", default=list(CLASSIC), choices=list(CLASSIC))
@@ -151,7 +151,7 @@ def main() -> int:
     parser.add_argument("--budget", type=int, default=200_000, help="kitchen-steps per timing (at most 2,000 steps)")
     parser.add_argument("--jax-python", default="/opt/venv-jax/bin/python")
     parser.add_argument("--json", default=None, help="also write the figures here")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     print(f"load average before: {os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs", file=sys.stderr)
     rows, note = [], ""
     for layout in args.layouts:  # JaxMARL and ours back to back per layout: under the same load

@@ -1,17 +1,17 @@
 """Time the model-output parsers on long hostile outputs: linear in the input up to the cap.
 
-Usage: ``python scripts/bench_parsing.py``. Each row is the best of 3 runs of every parser on one
+Usage: ``python -m benchmarks parsing``. Each row is the best of 3 runs of every parser on one
 input; ``per kB`` should stay flat as the size grows (it did not: the old bare-key regex took
 seconds on a key followed by a long run of spaces: 0.4 s at 20 kB, growing with the square). The old regex is timed beside the new one-pass repair in the same run.
 """
 
 from __future__ import annotations
 
+import argparse
 import re
 from collections.abc import Callable
 
-from bench_fluency import time_one  # run as a script: scripts/ is on the path
-
+from benchmarks.fluency import time_one
 from monta.parsing import MAX_OUTPUT_CHARS, _repair_json, extract_json, parse_choice, parse_subtask_answer
 from overcooked_pz.tasks import Subtask
 
@@ -29,7 +29,8 @@ def all_parsers(text: str) -> None:
     parse_subtask_answer(text, OPTIONS, OPTIONS)
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args(argv)
     print(f"cap: parsers read the first {MAX_OUTPUT_CHARS} characters")
     print(
         f"{'input':<14} {'kB':>5}  {'parsers ms':>10}  {'per kB':>7}  {'repair ms':>9}  {'old regex ms':>12}  {'ratio':>6}"

@@ -13,7 +13,7 @@ planner's BFS caches are emptied first, so no call reuses another's work; 1 torc
 result caches off. Slow monitors (language models) run on a class-balanced subset of ``--slow-frames`` frames of
 each set, which their n shows.
 
-    python scripts/bench_monitor.py [--kinds features,embedding_head,...] [--slow-frames 60] [--json runs/bench_monitor.json]
+    python -m benchmarks monitor [--kinds features,embedding_head,...] [--slow-frames 60] [--json runs/bench_monitor.json]
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Episodes per minute of the sweep harness with greedy teams (400 steps): serial vs a pool.
 
-    python scripts/bench_harness.py [--episodes 48] [--workers 2] [--layouts cramped_room ...]
+    python -m benchmarks harness [--episodes 48] [--workers 2] [--layouts cramped_room ...]
 
 Prints both rates and their ratio (the pool's speed-up). Worker start-up is included, as a user
 would see it; on 2 cores expect a ratio a little under 2.

@@ -5,7 +5,7 @@ Overcooked-AI is timed when ``overcooked_ai_py`` is importable here, or in anoth
 given with ``--reference-python`` (e.g. a venv with ``pip install overcooked-ai scipy 'numpy<2'``).
 Targets: >= 10x the reference's transition rate and >= 5x its env step.
 
-    python scripts/bench_env.py [--steps 20000] [--reference-python /tmp/ocai/bin/python]
+    python -m benchmarks env [--steps 20000] [--reference-python /tmp/ocai/bin/python]
 """
 
 from __future__ import annotations
@@ -106,13 +106,13 @@ def reference(python: str | None, layouts: tuple[str, ...], steps: int, seed: in
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--steps", type=int, default=20000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--layouts", nargs="*", default=list(LAYOUTS))
     parser.add_argument("--reference-python", default=None, help="interpreter with overcooked_ai_py installed")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     layouts = tuple(args.layouts)
     ref = reference(args.reference_python, layouts, args.steps, args.seed)
     mine = ours(layouts, args.steps, args.seed)
