@@ -12,7 +12,8 @@ from overcooked_pz.harness.results import load_records
 from overcooked_pz.harness.runner import episodes, run_episode
 
 SPEC = importlib.util.spec_from_file_location("copy_episodes", Path(__file__).parents[1] / "scripts/copy_episodes.py")
-assert SPEC is not None and SPEC.loader is not None
+assert SPEC is not None
+assert SPEC.loader is not None
 copy_episodes = importlib.util.module_from_spec(SPEC)
 SPEC.loader.exec_module(copy_episodes)
 

@@ -89,7 +89,8 @@ def test_free_cells_and_orders_are_honoured() -> None:
 def test_carved_floor_is_connected_and_inside_the_border() -> None:
     floor = carve_floor(random.Random(0), 9, 7, 25, openness=0.1)
     assert len(floor) == 25
-    assert all(0 < x < 8 and 0 < y < 6 for x, y in floor)
+    assert {x for x, _ in floor} <= set(range(1, 8))
+    assert {y for _, y in floor} <= set(range(1, 6))
     assert flood(frozenset(floor), min(floor)) == floor
 
 

@@ -115,11 +115,11 @@ def test_instructable_picks_up_and_drops_on_request() -> None:
     states = run_with_instruction(
         picker, Message(0, "dish", intent={"action": "pickup", "item": "dish"}), 10, open_room
     )
-    assert any(s.players[1].held is not None and s.players[1].held.name == "dish" for s in states)
+    assert "dish" in {getattr(s.players[1].held, "name", None) for s in states}
     doer = InstructableGreedy()
     message = Message(0, "do it", intent={"action": "subtask", "subtask": "pickup dish from (1, 3)"})
     states = run_with_instruction(doer, message, 10, open_room)
-    assert any(s.players[1].held is not None and s.players[1].held.name == "dish" for s in states)
+    assert "dish" in {getattr(s.players[1].held, "name", None) for s in states}
     assert doer.stats.counters["instructions_completed"] == 1
 
 

@@ -484,7 +484,8 @@ def test_trajectories_live_beside_the_results(tmp_path: Path) -> None:
     config = parse_config(tiny_config(tmp_path, record=True, horizon=6, seeds=[0], clocks=["paused"]))
     run_sweep(config)
     records = load_records(config.output)
-    assert all("trajectory" not in r and r["trajectory_file"].startswith("results.trajectories/") for r in records)
+    assert [r for r in records if "trajectory" in r] == []
+    assert all(r["trajectory_file"].startswith("results.trajectories/") for r in records)
     files = sorted((tmp_path / "results.trajectories").iterdir())
     assert len(files) == 4
     assert all(f.name.endswith(".json.gz") for f in files)

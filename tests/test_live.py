@@ -68,4 +68,4 @@ def test_idle_robot_off_the_way_takes_its_cheapest_job() -> None:
 def test_standin_goal_of_a_player_holding_an_item_is_a_real_subtask() -> None:
     s = state_with((4, 1), (1, 1), "onion")
     goal = standin_goal(KITCHEN, s, 1)
-    assert goal is not None and goal.kind in {POT_INGREDIENT, DROP_ITEM}  # noqa: PT018
+    assert getattr(goal, "kind", None) in {POT_INGREDIENT, DROP_ITEM}

@@ -99,7 +99,8 @@ def test_path_labels_agree_with_best_adaptation_and_cbs(path_frames):
         who = {s.robot: "self", s.human: "other", "both": "both"}[best.agent]
         assert label.who == who, frame.id
         assert label.plan.cost == min(c for c in best.team_costs if c is not None)
-        assert label.cbs_cost is not None and label.cbs_cost <= label.plan.cost
+        assert label.cbs_cost is not None, frame.id
+        assert label.cbs_cost <= label.plan.cost, frame.id
         assert all(not o.cells or o.cost >= label.plan.cost for o in label.alternatives)
 
 

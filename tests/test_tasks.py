@@ -133,7 +133,9 @@ def test_valid_respects_reach_in_split_kitchens() -> None:
 
 def conflict_kind(state: OvercookedState, a: Subtask, b: Subtask) -> str | None:
     c = subtasks_conflict(KITCHEN, state, a, b)
-    assert c is None or (c.reason and c.goals == (a, b))
+    if c is not None:
+        assert c.reason
+        assert c.goals == (a, b)
     return None if c is None else c.kind
 
 

@@ -178,7 +178,8 @@ def test_garbage_gets_error_frames_and_the_server_survives(tmp_path: Path) -> No
             for text in garbage:
                 await ws.send_str(text)
                 error = await frame(ws, "error")
-                assert "Traceback" not in error["error"] and error["error"], text
+                assert error["error"], text
+                assert "Traceback" not in error["error"], text
             await ws.send_json({"type": "ping"})
             assert (await frame(ws, "pong"))["type"] == "pong"
             await move_until(ws, "west")
