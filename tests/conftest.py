@@ -25,6 +25,26 @@ from overcooked_pz.state import Item, OvercookedState
 
 REPO = Path(__file__).resolve().parents[1]
 TESTS = REPO / "tests"
+SLOW_S = 10.0
+"""A test whose call takes longer than this on a loaded 2-core machine carries ``@pytest.mark.slow``."""
+
+
+def pytest_terminal_summary(terminalreporter: Any, exitstatus: int, config: Any) -> None:
+    """Name the tests that ran past :data:`SLOW_S` without the ``slow`` marker, so the fast
+    selection stays fast (a note, not a failure: timings vary with the machine's load)."""
+    reports = [r for key in ("passed", "failed") for r in terminalreporter.stats.get(key, [])]
+    over = sorted(
+        {
+            (r.duration, r.nodeid)
+            for r in reports
+            if r.when == "call" and r.duration > SLOW_S and "slow" not in r.keywords
+        },
+        reverse=True,
+    )
+    if over:
+        terminalreporter.write_sep("-", f"{len(over)} test(s) over {SLOW_S:g} s without @pytest.mark.slow")
+        for duration, nodeid in over:
+            terminalreporter.write_line(f"{duration:7.1f}s  {nodeid}")
 
 
 # ------------------------------------------------------------------ the play loop

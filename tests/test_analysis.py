@@ -6,11 +6,10 @@ from __future__ import annotations
 
 import dataclasses
 import random
-import subprocess
-import sys
 from collections.abc import Sequence
 
 import pytest
+from conftest import run_cli
 
 from overcooked_pz.analysis import (
     BENCHMARK_IDS,
@@ -330,14 +329,8 @@ def test_benchmark_layout_delivers_in_the_engine(name: str) -> None:
 # ------------------------------------------------------------ CLI
 
 
-def _cli(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "overcooked_pz", "layouts", *args], capture_output=True, text=True, timeout=60
-    )
-
-
 def test_cli_analyze_smoke() -> None:
-    out = _cli("analyze", "monta_07")
+    out = run_cli("layouts", "analyze", "monta_07")
     assert out.returncode == 0, out.stderr
     assert "monta_07" in out.stdout
     assert "9x6" in out.stdout
@@ -345,7 +338,7 @@ def test_cli_analyze_smoke() -> None:
 
 
 def test_cli_analyze_default_is_the_benchmark_sorted_by_fluency(tmp_path) -> None:
-    out = _cli("analyze", "--png-dir", str(tmp_path))
+    out = run_cli("layouts", "analyze", "--png-dir", str(tmp_path))
     assert out.returncode == 0, out.stderr
     rows = [line.split()[0] for line in out.stdout.splitlines()[1:] if line.startswith("monta_")]
     assert rows[0] == "monta_01"
@@ -355,14 +348,14 @@ def test_cli_analyze_default_is_the_benchmark_sorted_by_fluency(tmp_path) -> Non
 
 
 def test_cli_analyze_unknown_layout_is_a_user_error() -> None:
-    out = _cli("analyze", "no_such_kitchen")
+    out = run_cli("layouts", "analyze", "no_such_kitchen")
     assert out.returncode == 2
     assert "no_such_kitchen" in out.stderr
     assert "Traceback" not in out.stderr
 
 
 def test_cli_list_names_sources() -> None:
-    out = _cli("list")
+    out = run_cli("layouts", "list")
     assert out.returncode == 0
     lines = dict(line.split() for line in out.stdout.splitlines())
     assert lines["monta_19"] == "benchmark"

@@ -4,11 +4,10 @@ round-trips; and the ``layouts generate`` command with its argument errors."""
 from __future__ import annotations
 
 import random
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from conftest import run_cli
 
 from overcooked_pz.analysis import solo_solvable, teaming_fluency
 from overcooked_pz.cli.layouts import LayoutsArgumentError, parse_orders, parse_size
@@ -166,14 +165,9 @@ def test_bad_orders(text: str) -> None:
         parse_orders(text)
 
 
-def _cli(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "overcooked_pz", "layouts", *args], capture_output=True, text=True, timeout=60
-    )
-
-
 def test_cli_generate_writes_loadable_yaml(tmp_path: Path) -> None:
-    out = _cli("generate", "--fluency", "0.1:0.3", "--size", "9x7", "--n", "4", "--seed", "0", "--out", str(tmp_path))
+    options = ["--fluency", "0.1:0.3", "--size", "9x7", "--n", "4", "--seed", "0", "--out", str(tmp_path)]
+    out = run_cli("layouts", "generate", *options)
     assert out.returncode == 0, out.stderr
     files = sorted(tmp_path.glob("*.yaml"))
     assert len(files) == 4
@@ -185,7 +179,7 @@ def test_cli_generate_writes_loadable_yaml(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("option", "value"), [("--fluency", "0.3"), ("--size", "9by7")])
 def test_cli_generate_bad_option_is_a_user_error(option: str, value: str) -> None:
-    out = _cli("generate", option, value)
+    out = run_cli("layouts", "generate", option, value)
     assert out.returncode == 2
     assert option in out.stderr
     assert value in out.stderr

@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from conftest import run_cli
 
 from overcooked_pz.constants import ACTION_STAY
 from overcooked_pz.errors import UserError
@@ -389,31 +390,24 @@ def test_replay_without_trajectory_says_how_to_record(tmp_path: Path) -> None:
 
 
 # ----------------------------------------------------------------------------- CLI
-def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO), str(TESTS)])}
-    return subprocess.run(
-        [sys.executable, "-m", "overcooked_pz", *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=120
-    )
-
-
 def test_sweep_report_replay_cli(tmp_path: Path) -> None:
     config = tmp_path / "tiny.yaml"
     import yaml
 
     config.write_text(yaml.safe_dump(tiny_config(tmp_path, record=True, horizon=20, seeds=[0])))
-    done = _cli("sweep", str(config), "--workers", "2", cwd=tmp_path)
+    done = run_cli("sweep", str(config), "--workers", "2", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert "tiny: ran 8 episodes" in done.stdout
     assert "| team | clock | cramped_room (0.50) |" in done.stdout
     assert "8/8 episodes" in done.stderr
     assert (tmp_path / "report" / "score_vs_fluency.png").exists()
-    again = _cli("sweep", str(config), "--no-report", cwd=tmp_path)
+    again = run_cli("sweep", str(config), "--no-report", cwd=tmp_path)
     assert "ran 0 episodes" in again.stdout
     assert "8 already finished" in again.stdout
-    report = _cli("report", str(tmp_path / "results.jsonl"), "--out", str(tmp_path / "rep"), cwd=tmp_path)
+    report = run_cli("report", str(tmp_path / "results.jsonl"), "--out", str(tmp_path / "rep"), cwd=tmp_path)
     assert report.returncode == 0
     assert (tmp_path / "rep" / "report.md").exists()
-    replay = _cli(
+    replay = run_cli(
         "replay", str(tmp_path / "results.jsonl"), "--episode", "2", "--out", str(tmp_path / "ep.gif"), cwd=tmp_path
     )
     assert replay.returncode == 0, replay.stderr
@@ -423,11 +417,11 @@ def test_sweep_report_replay_cli(tmp_path: Path) -> None:
 def test_cli_errors_are_one_line(tmp_path: Path) -> None:
     config = tmp_path / "bad.yaml"
     config.write_text("teams: [{name: t, partners: [greedy, gredy]}]\n")
-    done = _cli("sweep", str(config), cwd=tmp_path)
+    done = run_cli("sweep", str(config), cwd=tmp_path)
     assert done.returncode == 2
     assert done.stderr.strip().count("\n") == 0
     assert "teams[0].partners[1].name: unknown policy 'gredy'" in done.stderr
-    missing = _cli("report", str(tmp_path / "nope.jsonl"), cwd=tmp_path)
+    missing = run_cli("report", str(tmp_path / "nope.jsonl"), cwd=tmp_path)
     assert missing.returncode == 2
     assert "no such results file" in missing.stderr
 
@@ -472,7 +466,7 @@ def test_dry_run_lists_pending_episodes(tmp_path: Path) -> None:
 
     config = tmp_path / "tiny.yaml"
     config.write_text(yaml.safe_dump(tiny_config(tmp_path)))
-    done = _cli("sweep", str(config), "--dry-run", "--limit", "3", cwd=tmp_path)
+    done = run_cli("sweep", str(config), "--dry-run", "--limit", "3", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert "16 episodes (2 teams x 2 layouts x 2 clocks x 2 seeds)" in done.stdout
     assert "0 already in" in done.stdout
@@ -567,7 +561,6 @@ def test_config_files_that_are_not_utf8_or_nest_too_deeply_get_one_line(tmp_path
 
 
 def test_bad_policy_parameters_are_refused_by_dry_run_not_inside_the_episode(tmp_path: Path) -> None:
-    import subprocess
     import sys
 
     import yaml

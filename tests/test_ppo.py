@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import play
 
 pytest.importorskip("torch")
 
@@ -19,7 +20,7 @@ from baselines.ppo.policy import SHIPPED  # noqa: E402
 from overcooked_pz.cli import main  # noqa: E402
 from overcooked_pz.errors import UserError  # noqa: E402
 from overcooked_pz.layout import load_layout  # noqa: E402
-from overcooked_pz.rules import initial_state, step  # noqa: E402
+from overcooked_pz.rules import initial_state  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 PPO = "baselines.ppo.policy:PPOPolicy"
@@ -120,13 +121,7 @@ def test_shipped_policy_scores_in_self_play_through_the_scalar_game() -> None:
     batched one it trained on), delivers soups: a stay pair scores 0, a random pair ~0."""
     layout = load_layout("cramped_room")
     agents = [make_policy(PPO, checkpoint=str(SHIPPED)) for _ in range(2)]
-    for i, agent in enumerate(agents):
-        agent.reset(layout, i, seed=i)
-    state, score = initial_state(layout), 0.0
-    for _ in range(400):
-        state, info = step(layout, state, [a.act(state, None) for a in agents], with_events=False)
-        score += info.sparse
-    assert score >= 100
+    assert play(layout, agents, 400).score >= 100
 
 
 def test_cli_reports_a_bad_config_in_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
 from pathlib import Path
 from types import MappingProxyType
 
 import numpy as np
 import pytest
+from conftest import run_cli
 from PIL import Image
 
 import overcooked_pz
@@ -272,16 +270,9 @@ def test_env_render_modes_match_renderers():
 # ---------------------------------------------------------------- CLI
 
 
-def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
-    env = {**os.environ, "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")}
-    return subprocess.run(
-        [sys.executable, "-m", "overcooked_pz", *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=60
-    )
-
-
 def test_cli_render_writes_png(tmp_path):
     out = tmp_path / "kitchen.png"
-    result = _cli("render", "cramped_room", "--out", str(out), "--tile", "30", "--ansi", cwd=tmp_path)
+    result = run_cli("render", "cramped_room", "--out", str(out), "--tile", "30", "--ansi", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert "XXPXX" in result.stdout.replace(" ", "")
     assert out.stat().st_size > 0
@@ -291,7 +282,7 @@ def test_cli_render_writes_png(tmp_path):
 
 
 def test_cli_render_unknown_layout(tmp_path):
-    result = _cli("render", "no_such_kitchen", "--out", str(tmp_path / "k.png"), cwd=tmp_path)
+    result = run_cli("render", "no_such_kitchen", "--out", str(tmp_path / "k.png"), cwd=tmp_path)
     assert result.returncode == 2
     assert "unknown layout 'no_such_kitchen'" in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
@@ -300,7 +291,7 @@ def test_cli_render_unknown_layout(tmp_path):
 
 def test_cli_demo_writes_strip_and_gif(tmp_path):
     out, gif = tmp_path / "demo.png", tmp_path / "demo.gif"
-    result = _cli("demo", "--steps", "12", "--seed", "3", "--out", str(out), "--gif", str(gif), cwd=tmp_path)
+    result = run_cli("demo", "--steps", "12", "--seed", "3", "--out", str(out), "--gif", str(gif), cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert "score" in result.stdout
     assert out.stat().st_size > 0
@@ -313,7 +304,7 @@ def test_cli_demo_writes_strip_and_gif(tmp_path):
 
 
 def test_cli_demo_bad_steps(tmp_path):
-    result = _cli("demo", "--steps", "0", cwd=tmp_path)
+    result = run_cli("demo", "--steps", "0", cwd=tmp_path)
     assert result.returncode == 2
     assert "--steps" in result.stderr
 
