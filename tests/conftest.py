@@ -100,11 +100,14 @@ def play(
 # ------------------------------------------------------------------ the command line
 
 
-def run_cli(*args: str, cwd: Path | None = None, timeout: float = 120) -> subprocess.CompletedProcess[str]:
+def run_cli(
+    *args: str, cwd: Path | None = None, timeout: float = 120, test_plugins: bool = True
+) -> subprocess.CompletedProcess[str]:
     """``python -m overcooked_pz ARGS`` in a subprocess (the repository and this folder importable,
-    for the test plugins)."""
-    path = [str(REPO), str(TESTS), *filter(None, [os.environ.get("PYTHONPATH")])]
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(path)}
+    for the test plugins unless ``test_plugins=False``, as a user's shell has it); no window, no plot
+    backend."""
+    path = [str(REPO), *([str(TESTS)] if test_plugins else []), *filter(None, [os.environ.get("PYTHONPATH")])]
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(path), "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy"}
     return subprocess.run(
         [sys.executable, "-m", "overcooked_pz", *args],
         cwd=cwd,

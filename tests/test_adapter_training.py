@@ -98,6 +98,7 @@ def test_sampled_answers_keep_the_target_and_the_cap() -> None:
     assert small.prompted.choices[small.target] == ex.prompted.choices[ex.target]
 
 
+@pytest.mark.slow
 def test_near_duplicates_of_evaluation_frames_are_refused() -> None:
     frame, _ = _labelled("path")[0]
     ex = make_example("path_adapter", frame, template_for("path_adapter", "free_text"))
@@ -106,6 +107,7 @@ def test_near_duplicates_of_evaluation_frames_are_refused() -> None:
         check_disjoint([ex], frozenset({near_key(frame.situation)}), "train")
 
 
+@pytest.mark.slow
 def test_training_frames_on_a_held_out_layout_are_refused() -> None:
     frame, _ = _labelled("path")[0]
     ex = make_example("path_adapter", frame, template_for("path_adapter", "free_text"))
@@ -114,6 +116,7 @@ def test_training_frames_on_a_held_out_layout_are_refused() -> None:
         check_disjoint([ex], frozenset(), "val", frozenset({frame.layout_name}))
 
 
+@pytest.mark.slow
 def test_heldout_frames_are_the_held_out_layouts_only(tmp_path: Path) -> None:
     config = tmp_path / "eval.yaml"
     sets = f"[{{name: p, path: {ROOT / 'scenarios' / 'path_adaptation'}}}]"
@@ -136,6 +139,7 @@ def test_protocol_fields_are_checked(changes: dict, message: str) -> None:
         config_from_dict({"out": "x", "data": {"frames": "f"}, **changes})
 
 
+@pytest.mark.slow
 def test_free_text_adapter_trains_and_loads(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
     from monta.training.lora import train
 

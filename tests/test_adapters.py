@@ -157,6 +157,7 @@ def test_monta_kinds_plug_into_the_scenario_registry() -> None:
     assert make("monitor", None) is None
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(bool(SMOL_MISSING), reason=f"SmolLM2 not installed: {SMOL_MISSING}")
 def test_smollm2_adapters_answer_in_range(labelled: list[Any]) -> None:
     backend = {"kind": "local", "model": "smollm2-135m", "threads": 1}

@@ -433,6 +433,7 @@ def minilm() -> Any:
     return make_backend({"kind": "embedding", "model": "all-minilm-l6-v2", "threads": 1}, cache=ResultCache())
 
 
+@pytest.mark.slow
 def test_smollm2_ranks_the_obvious_option_first(smol: Any) -> None:
     scores = smol.score_options("The capital of France is", [" a banana", " Paris"])
     assert scores.best == 1
@@ -442,6 +443,7 @@ def test_smollm2_ranks_the_obvious_option_first(smol: Any) -> None:
     assert scores.latency_s > 0
 
 
+@pytest.mark.slow
 def test_smollm2_one_pass_scoring_equals_per_option_scoring(smol: Any) -> None:
     import torch
 
@@ -455,6 +457,7 @@ def test_smollm2_one_pass_scoring_equals_per_option_scoring(smol: Any) -> None:
     assert np.allclose(one_pass, sequential, atol=tolerance), (one_pass, sequential)
 
 
+@pytest.mark.slow
 def test_smollm2_generates_text_with_token_counts(smol: Any) -> None:
     chat = smol.generate([{"role": "user", "content": "Name a vegetable."}], max_new_tokens=8)
     assert chat.text.strip()
@@ -466,11 +469,13 @@ def test_smollm2_generates_text_with_token_counts(smol: Any) -> None:
     assert smol.generate("1, 2, 3, 4,", max_new_tokens=12, stop=[" 7"]).cached
 
 
+@pytest.mark.slow
 def test_registry_reuses_the_loaded_model(smol: Any) -> None:
     again = make_backend({"kind": "local", "dtype": str(smol.dtype).removeprefix("torch."), "threads": 1})
     assert again.model is smol.model
 
 
+@pytest.mark.slow
 def test_minilm_embeddings_shape_and_similarity(minilm: Any) -> None:
     texts = ["The chef puts an onion in the pot.", "An onion goes into the cooking pot.", "Stock prices fell sharply."]
     vectors = minilm.embed(texts)
@@ -480,6 +485,7 @@ def test_minilm_embeddings_shape_and_similarity(minilm: Any) -> None:
     assert vectors[0] @ vectors[1] > vectors[0] @ vectors[2] + 0.2
 
 
+@pytest.mark.slow
 def test_minilm_truncation_report(minilm: Any) -> None:
     assert minilm.max_tokens == 256
     long = "onion " * 300 + "THE END"

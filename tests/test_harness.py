@@ -311,6 +311,7 @@ def test_limit_and_growing_a_sweep(tmp_path: Path) -> None:
     assert run_sweep(grown).ran == 8
 
 
+@pytest.mark.slow
 def test_two_workers_give_the_same_records_as_serial(tmp_path: Path) -> None:
     config = parse_config(tiny_config(tmp_path))
     run_sweep(config, output=str(tmp_path / "serial.jsonl"))
@@ -321,6 +322,7 @@ def test_two_workers_give_the_same_records_as_serial(tmp_path: Path) -> None:
     assert pool == serial
 
 
+@pytest.mark.slow
 def test_ray_executor_runs_a_two_episode_sweep(tmp_path: Path) -> None:
     ray = pytest.importorskip("ray")
     config = parse_config(
@@ -414,6 +416,7 @@ def test_sweep_report_replay_cli(tmp_path: Path) -> None:
     assert (tmp_path / "ep.gif").read_bytes()[:3] == b"GIF"
 
 
+@pytest.mark.slow
 def test_cli_errors_are_one_line(tmp_path: Path) -> None:
     config = tmp_path / "bad.yaml"
     config.write_text("teams: [{name: t, partners: [greedy, gredy]}]\n")
@@ -447,6 +450,7 @@ def test_quickstart_config_is_valid_and_small() -> None:
     assert slow.deliberate == {"module": "decide", "while_thinking": "stay"}
 
 
+@pytest.mark.slow
 def test_paper_overall_config() -> None:
     path = REPO / "configs" / "paper_overall.yaml"
     if not {"monta_07", "monta_19", "monta_27"} <= set(benchmark_layout_names()):

@@ -74,6 +74,7 @@ def test_build_on_first_use_is_checked_against_its_planned_split() -> None:
     assert parse_config(_sweep(held_out, ["monta_19", "monta_27"])).layouts == ("monta_19", "monta_27")
 
 
+@pytest.mark.slow
 def test_shipped_paper_overall_configs_pass_the_check() -> None:
     from overcooked_pz.harness.config import load_config
 

@@ -165,6 +165,7 @@ def _loads_and_steps(path: Path) -> None:
         env.step({agent: (tick + i) % 6 for i, agent in enumerate(env.agents)})
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(
     pick=st.integers(0, len(SHIPPED) - 1),

@@ -137,6 +137,7 @@ def test_registry_builds_monitors_lazily() -> None:
         make_monitor({"kind": "psychic"})
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(bool(MINILM_MISSING), reason=f"MiniLM not installed: {MINILM_MISSING}")
 def test_minilm_embedding_monitor_beats_chance_on_held_out_frames(tmp_path: Path) -> None:
     backend = make_backend({"kind": "embedding", "threads": 1}, cache=ResultCache())
@@ -151,6 +152,7 @@ def test_minilm_embedding_monitor_beats_chance_on_held_out_frames(tmp_path: Path
     assert again.threshold == pytest.approx(monitor.threshold)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(bool(SMOL_MISSING), reason=f"SmolLM2 not installed: {SMOL_MISSING}")
 def test_smollm2_prompted_monitor_answers(train: list[Any]) -> None:
     monitor = PromptedMonitor({"kind": "local", "model": "smollm2-135m", "threads": 1})
@@ -220,6 +222,7 @@ def test_calibration_offsets_recover_a_shifted_class() -> None:
     assert calibrated.offsets[1] < 0  # subtask made harder to predict, as the shift requires
 
 
+@pytest.mark.slow
 def test_feature_monitor_is_right_on_held_out_kitchens_and_round_trips(tmp_path: Path) -> None:
     from monta.monitors.feature_monitor import FeatureMonitor
     from monta.training.monitor_data import labelled_situations
@@ -251,6 +254,7 @@ def test_monitor_layout_groups_are_disjoint_and_skip_the_overall_evaluation() ->
     assert len(train_layouts()) >= 4
 
 
+@pytest.mark.slow
 def test_embedding_head_learns_from_a_fake_encoder(tmp_path: Path) -> None:
     from monta.monitors.embedding_head import EmbeddingHeadMonitor
 

@@ -67,6 +67,7 @@ def test_oracle_monta_beats_greedy_pairs_where_they_get_stuck(layout: str) -> No
     assert monta.stats.latencies["monitor"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("layout", ["monta_20", "monta_22"])
 def test_counterfactual_oracle_monta_beats_greedy_pairs_where_they_get_stuck(layout: str) -> None:
     greedy = play(layout, [make_policy("greedy"), make_policy("greedy")])
@@ -77,6 +78,7 @@ def test_counterfactual_oracle_monta_beats_greedy_pairs_where_they_get_stuck(lay
     assert monta.stats.counters["adaptations"] > 0
 
 
+@pytest.mark.slow
 def test_monta_in_simulated_real_time_keeps_playing_while_it_thinks() -> None:
     clock = ClockSpec(
         "realtime",
@@ -207,6 +209,7 @@ def test_robot_without_a_subtask_still_consults_its_monitor() -> None:
 UPPER = {**ORACLE, "decide_every": 16}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("layout", "partner", "model"),
     [("monta_27", "instructable", "instructable"), ("monta_19", "greedy", "greedy")],

@@ -67,6 +67,7 @@ def test_the_strategy_check_parks_on_monta_27_with_a_greedy_partner() -> None:
     assert scores.best == "park"
 
 
+@pytest.mark.slow
 def test_monta_oracle_parks_on_monta_27_and_scores_what_the_check_played() -> None:
     layout = load_layout("monta_27")
     robot = make_policy(

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections import Counter
 
+import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
@@ -51,6 +52,7 @@ def inventory(state: OvercookedState) -> Counter:
     return things
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
 @given(layout=kitchens(), actions=st.lists(st.tuples(st.integers(0, 5), st.integers(0, 5)), min_size=50, max_size=300))
 def test_invariants_hold_for_random_play(layout: Layout, actions: list[tuple[int, int]]) -> None:

@@ -35,6 +35,7 @@ def test_quiet_libraries_folds_bars_and_warnings_and_passes_other_text(capsys: p
     assert warnings.filters == filters_before
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(bool(SMOL_MISSING), reason=f"SmolLM2 not installed: {SMOL_MISSING}")
 def test_loading_smollm2_draws_no_foreign_progress_bar(capfd: pytest.CaptureFixture[str]) -> None:
     import torch

@@ -9,7 +9,6 @@ without running them (sweeps through ``--dry-run``, benchmark scripts and ``pyth
 
 from __future__ import annotations
 
-import os
 import re
 import shlex
 import subprocess
@@ -18,6 +17,7 @@ from importlib.metadata import metadata
 from pathlib import Path
 
 import pytest
+from conftest import run_cli
 
 from overcooked_pz.cli import build_parser
 from overcooked_pz.layout import load_layout
@@ -126,6 +126,7 @@ def test_cli_command_parses_and_names_existing_files(argv: list[str]) -> None:
             assert (ROOT / arg).exists(), f"overcooked-pz {' '.join(argv)}: {arg} does not exist"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "argv",
     [a for a in cli_commands() if a[0] == "sweep" and not runs_for_real(a) and (ROOT / a[1]).exists()],
@@ -134,7 +135,7 @@ def test_cli_command_parses_and_names_existing_files(argv: list[str]) -> None:
 def test_sweep_config_validates(argv: list[str], tmp_path: Path) -> None:
     """Sweeps that take minutes are validated through ``--dry-run`` (every episode resolved)."""
     config = ROOT / argv[1]
-    result = run_cli(["sweep", str(config), "--dry-run", "--output", str(tmp_path / "results.jsonl")], ROOT)
+    result = run_cli("sweep", str(config), "--dry-run", "--output", str(tmp_path / "results.jsonl"), cwd=ROOT, timeout=600, test_plugins=False)
     assert result.returncode == 0, result.stderr[-2000:]
 
 
@@ -142,6 +143,7 @@ BENCHMARK_COMMAND = r"python (scripts/\S+\.py|-m benchmarks(?: [a-z_]+)+)"
 """A script the README runs, or the benchmark runner with the benchmarks it names."""
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "command", sorted({m for line in commands() for m in re.findall(BENCHMARK_COMMAND, line)})
 )
@@ -154,13 +156,7 @@ def test_benchmark_command_exists_and_has_help(command: str) -> None:
         assert result.returncode == 0, result.stderr[-2000:]
 
 
-def run_cli(argv: list[str], cwd: Path) -> subprocess.CompletedProcess[str]:
-    env = {**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy", "PYTHONPATH": str(ROOT)}
-    return subprocess.run(
-        [sys.executable, "-m", "overcooked_pz", *argv], cwd=cwd, env=env, capture_output=True, text=True, timeout=600
-    )
-
-
+@pytest.mark.slow
 def test_quick_cli_commands_run_in_readme_order(tmp_path: Path) -> None:
     """The quick commands, exactly as written, one after the other (report reads the sweep's output)."""
     for folder in SHARED_FOLDERS:
@@ -169,7 +165,7 @@ def test_quick_cli_commands_run_in_readme_order(tmp_path: Path) -> None:
     for argv in cli_commands():
         if not runs_for_real(argv):
             continue
-        result = run_cli(argv, tmp_path)
+        result = run_cli(*argv, cwd=tmp_path, timeout=600, test_plugins=False)
         assert result.returncode == 0, f"overcooked-pz {' '.join(argv)}:\n{result.stderr[-3000:]}"
         ran.append(argv)
     assert len(ran) >= 8, f"only {len(ran)} README commands ran for real"

@@ -209,6 +209,7 @@ def test_situation_from_game_infers_goals():
 # ------------------------------------------------------------------ generator
 
 
+@pytest.mark.slow
 def test_generator_is_seeded_balanced_and_split_by_layout(small_set):
     again = generate(GenerateConfig(n=42, seed=5, split=(0.5, 0.25, 0.25), layouts=SMALL_LAYOUTS))
     assert again.frames == small_set.frames
@@ -227,6 +228,7 @@ def test_generator_is_seeded_balanced_and_split_by_layout(small_set):
     assert other.frames != small_set.frames
 
 
+@pytest.mark.slow
 def test_generator_rejects_ill_posed_frames_and_evaluation_duplicates(small_set):
     for frames in small_set.frames.values():
         for data in frames:

@@ -22,6 +22,7 @@ def adaptive_factory():
     return lambda: make_policy("monta", **ORACLE, counterfactual=GREEDY_MODEL, strategy_check=False)
 
 
+@pytest.mark.slow
 def test_the_check_keeps_greedy_work_where_adaptations_lose_over_a_game() -> None:
     """monta_01: two greedy players score 184 on average, adaptive MonTA-oracle about 150."""
     layout = load_layout("monta_01")
@@ -56,6 +57,7 @@ def test_the_wait_strategy_keeps_an_instructable_partner_in_place_all_game() -> 
     assert score == 180.0  # GA+stay's score on monta_27: the robot works alone
 
 
+@pytest.mark.slow
 def test_monta_oracle_plays_the_strategy_its_check_chose() -> None:
     layout = load_layout("monta_24")
     monta = make_policy("monta", **ORACLE, counterfactual=GREEDY_MODEL)

@@ -191,6 +191,7 @@ def trained(tiny_model: Path, frames_dir: Path, tmp_path_factory: pytest.TempPat
     return out, dict(result.metadata)
 
 
+@pytest.mark.slow
 def test_training_writes_adapter_and_metadata(trained: tuple[Path, dict]) -> None:
     out, meta = trained
     assert (out / "adapter_config.json").is_file()
@@ -239,6 +240,7 @@ def test_prefix_scorer_gives_the_full_prompts_scores(tiny_model: Path, frames_di
     assert with_prefix.item() == pytest.approx(without.item(), abs=1e-4)
 
 
+@pytest.mark.slow
 def test_generated_data_can_name_each_splits_layouts(tmp_path: Path) -> None:
     from monta.training.data import prepare_data
     from monta.training.events import SilentProgress
@@ -267,6 +269,7 @@ def test_adapter_config_names_the_model_id_not_the_files(tiny_model: Path, frame
     assert saved["base_model_name_or_path"] == "smollm2-135m"
 
 
+@pytest.mark.slow
 def test_lora_monitor_loads_and_answers(trained: tuple[Path, dict], frames_dir: Path) -> None:
     from monta.monitors.lora import LoRAMonitor
     from overcooked_pz.scenarios.modules import Monitor, MonitorDecision
@@ -310,6 +313,7 @@ def test_mismatched_adapters_are_refused(
     assert not (tmp_path / "next").exists()  # refused before anything was written
 
 
+@pytest.mark.slow
 def test_adapters_train_and_propose(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
     from monta.monitors.lora import LoRAPathAdapter, LoRASubtaskAdapter
     from monta.training.lora import train
@@ -363,6 +367,7 @@ def test_changed_config_does_not_resume_a_checkpoint(tmp_path: Path, frames_dir:
         train(tiny_train_config(tiny_model, frames_dir, out, eval_before=False, lr=1e-3))
 
 
+@pytest.mark.slow
 def test_changed_data_does_not_resume_a_checkpoint(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
     import shutil
 
