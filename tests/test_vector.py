@@ -24,14 +24,18 @@ from overcooked_pz.vector.gym_env import KitchenVectorEnv
 from overcooked_pz.vector.tables import DISH_CODE, SOUP_CODE, T_DISH, T_ONION, T_SERVING, T_TOMATO
 
 
-def _rotation() -> list[tuple[int, str]]:
-    """The classic layouts every run, and a third of the others, rotating by day (or by
-    ``OVERCOOKED_PZ_VECTOR_ROTATION``=0/1/2): three runs cover every shipped layout, and
+def _rotation() -> list[tuple[int, str] | object]:
+    """The classic layouts every run, and a third of the others (marked slow), rotating by day (or
+    by ``OVERCOOKED_PZ_VECTOR_ROTATION``=0/1/2): three full runs cover every shipped layout, and
     ``scripts/check_vector.py`` covers them all at 256 kitchens x 400 steps."""
     shift = os.environ.get("OVERCOOKED_PZ_VECTOR_ROTATION")
     turn = int(shift) if shift is not None else datetime.date.today().toordinal() % 3
     names = layout_names()
-    return [(i, n) for i, n in enumerate(names) if n in CLASSIC_LAYOUTS or i % 3 == turn]
+    return [
+        (i, n) if n in CLASSIC_LAYOUTS else pytest.param(i, n, marks=pytest.mark.slow)
+        for i, n in enumerate(names)
+        if n in CLASSIC_LAYOUTS or i % 3 == turn
+    ]
 
 
 LAYOUTS = _rotation()
