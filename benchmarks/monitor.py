@@ -184,6 +184,24 @@ def run(names: Sequence[str], sets: Mapping[str, list[Frame]], slow_frames: int,
     return results
 
 
+def ratio_lines(results: Mapping[str, Any], baseline: str = "features") -> list[str]:
+    """Each monitor's SR_m and frequency beside the feature monitor's, measured in this run (the
+    first monitor run stands in when the feature monitor did not run)."""
+    if not results:
+        return []
+    base = baseline if baseline in results else next(iter(results))
+    lines = [f"beside {base} (same run): SR_m difference in points, frequency ratio"]
+    for set_name, ref in results[base].items():
+        for name, by_set in results.items():
+            row = by_set.get(set_name)
+            if name != base and row is not None and row["SR"] is not None and ref["SR"] is not None:
+                lines.append(
+                    f"  {name:18s} {set_name:9s} SR_m {100 * (row['SR'] - ref['SR']):+5.1f}"
+                    f"  {row['Hz_median'] / ref['Hz_median']:8.3f}x Hz"
+                )
+    return lines
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--kinds", default=",".join(MONITORS), help=f"comma list of {', '.join(MONITORS)}")
@@ -215,6 +233,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         flush=True,
     )
     results = run(names, sets, args.slow_frames, lambda s: print(s, flush=True))
+    print("\n".join(ratio_lines(results)))
     out = Path(args.json)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"sets": {k: len(v) for k, v in sets.items()}, "monitors": results}, indent=1))
