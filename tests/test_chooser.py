@@ -355,11 +355,6 @@ def test_train_chooser_refuses_an_evaluated_layout_as_val(tmp_path: Path, capsys
     )
 
 
-def _copy(trained: Path, tmp_path: Path) -> Path:
-    """A copy of the session's chooser to rerun the command on (the fixture itself stays as built)."""
-    return Path(shutil.copytree(trained, tmp_path / "c"))
-
-
 @dataclass(frozen=True)
 class Rerun:
     """``train-chooser`` run again on a copy of the session's chooser: the games file's
