@@ -67,6 +67,7 @@ def test_lora_adapter_test_split_layouts_do_not_count(tmp_path: Path) -> None:
     assert found == [("p.path_adapter.adapter", ("monta_21",))]
 
 
+@pytest.mark.slow
 def test_build_on_first_use_is_checked_against_its_planned_split() -> None:
     with pytest.raises(HeldOutError, match="build it with exclude_layouts"):
         parse_config(_sweep({"kind": "embedding", "build": {"n": 420, "seed": 0}}, ["monta_19", "monta_27"]))
@@ -82,6 +83,7 @@ def test_shipped_paper_overall_configs_pass_the_check() -> None:
         assert load_config(EXPERIMENTS / name / "config.yaml").layouts == ("monta_07", "monta_19", "monta_27")
 
 
+@pytest.mark.slow
 def test_fluency_plot_models_config_evaluates_all_benchmark_layouts_held_out() -> None:
     from overcooked_pz.analysis import benchmark_layout_names
     from overcooked_pz.harness.config import load_config
