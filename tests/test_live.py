@@ -2,26 +2,18 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
+from conftest import LIVE_ROW, live_row_state
 
-from overcooked_pz.layout.files import layout_from_yaml_dict
-from overcooked_pz.rules import initial_state
 from overcooked_pz.scenarios.live import live_situations, standin_goal
-from overcooked_pz.state import Item, OvercookedState
 from overcooked_pz.tasks import DROP_ITEM, PICKUP_DISH, PICKUP_ONION, POT_INGREDIENT, Subtask
 
-# a one-wide row with a pocket under the robot (3, 2); the pot (3, 0) has one stand cell (3, 1)
-KITCHEN = layout_from_yaml_dict({"name": "live_row", "grid": "XXXPXXX\nX2 1  X\nXOX XDX\nXXXSXXX"})
+KITCHEN = LIVE_ROW
 POT = Subtask(POT_INGREDIENT, (3, 0))
 DISH = Subtask(PICKUP_DISH, (5, 2))
 ONION = Subtask(PICKUP_ONION, (1, 2))
 
 
-def state_with(robot: tuple[int, int], human: tuple[int, int], human_held: str | None = None) -> OvercookedState:
-    s = initial_state(KITCHEN)
-    held = None if human_held is None else Item(human_held)
-    players = (replace(s.players[0], position=robot), replace(s.players[1], position=human, held=held))
-    return s.with_players(players)
+state_with = live_row_state
 
 
 def kinds(labels: list) -> list[str]:
@@ -76,4 +68,4 @@ def test_idle_robot_off_the_way_takes_its_cheapest_job() -> None:
 def test_standin_goal_of_a_player_holding_an_item_is_a_real_subtask() -> None:
     s = state_with((4, 1), (1, 1), "onion")
     goal = standin_goal(KITCHEN, s, 1)
-    assert goal is not None and goal.kind in {POT_INGREDIENT, DROP_ITEM}  # noqa: PT018
+    assert getattr(goal, "kind", None) in {POT_INGREDIENT, DROP_ITEM}

@@ -99,7 +99,8 @@ def test_path_labels_agree_with_best_adaptation_and_cbs(path_frames):
         who = {s.robot: "self", s.human: "other", "both": "both"}[best.agent]
         assert label.who == who, frame.id
         assert label.plan.cost == min(c for c in best.team_costs if c is not None)
-        assert label.cbs_cost is not None and label.cbs_cost <= label.plan.cost
+        assert label.cbs_cost is not None, frame.id
+        assert label.cbs_cost <= label.plan.cost, frame.id
         assert all(not o.cells or o.cost >= label.plan.cost for o in label.alternatives)
 
 
@@ -208,6 +209,7 @@ def test_situation_from_game_infers_goals():
 # ------------------------------------------------------------------ generator
 
 
+@pytest.mark.slow
 def test_generator_is_seeded_balanced_and_split_by_layout(small_set):
     again = generate(GenerateConfig(n=42, seed=5, split=(0.5, 0.25, 0.25), layouts=SMALL_LAYOUTS))
     assert again.frames == small_set.frames
@@ -226,6 +228,7 @@ def test_generator_is_seeded_balanced_and_split_by_layout(small_set):
     assert other.frames != small_set.frames
 
 
+@pytest.mark.slow
 def test_generator_rejects_ill_posed_frames_and_evaluation_duplicates(small_set):
     for frames in small_set.frames.values():
         for data in frames:
