@@ -123,6 +123,8 @@ def without_wall_time(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
         ({"horizon": 1.5}, "horizon: expected a positive integer, got 1.5"),
         ({"seeds": {"n": 10**12}}, "seeds.n: at most 100000 (seeds per team"),
         ({"seeds": {"n": 2, "begin": 1}}, "seeds.begin: unknown field (known: n, start)"),
+        ({"seeds": 0}, "seeds: a bare integer counts seeds (seeds: 3 runs 0, 1, 2): expected 1 to 100000, got 0"),
+        ({"seeds": 10**6}, "seeds: a bare integer counts seeds (seeds: 3 runs 0, 1, 2): expected 1 to 100000, got 1000000"),
         ({"teams": []}, "teams: expected a non-empty list, got []"),
         ({"record": "yes"}, "record: expected true or false, got 'yes'"),
         ({"name": ""}, "name: expected a non-empty string, got ''"),
@@ -451,6 +453,11 @@ def test_quickstart_config_is_valid_and_small() -> None:
     assert config.num_episodes <= 150
     slow = config.teams[1].partners[0]
     assert slow.deliberate == {"module": "decide", "while_thinking": "stay"}
+
+
+@pytest.mark.parametrize(("seeds", "expected"), [(3, (0, 1, 2)), ([3], (3,)), ({"n": 2, "start": 5}, (5, 6))])
+def test_bare_seed_count_means_that_many_seeds(tmp_path: Path, seeds: Any, expected: tuple[int, ...]) -> None:
+    assert parse_config(tiny_config(tmp_path, seeds=seeds)).seeds == expected
 
 
 def test_paper_overall_config() -> None:

@@ -7,7 +7,7 @@ A sweep is teams x layouts x seeds x clocks::
       - name: GA+GA
         partners: [{name: greedy}, {name: greedy, params: {noise: 0.1}}]
     layouts: [cramped_room, monta_07]      # or {fluency: "0.0:0.5"} or {names: [...]}
-    seeds: {n: 3}                           # or [0, 1, 2]
+    seeds: {n: 3}                           # or 3 (seeds 0..2), or [0, 1, 2]
     clocks: [{mode: paused}, {mode: realtime, tick_hz: 6.67, latency: {fixed: 0.5}}]
     horizon: 400
     old_dynamics: false
@@ -430,12 +430,19 @@ def _check_old_dynamics(layouts: Sequence[str], old_dynamics: bool) -> None:
 
 
 def parse_seeds(data: Any) -> tuple[int, ...]:
-    """``[0, 1, 2]`` or ``{n: 3}`` (seeds 0..n-1) or ``{n: 3, start: 100}``."""
+    """``[0, 1, 2]`` or ``{n: 3}`` (seeds 0..n-1) or ``{n: 3, start: 100}``.
+
+    A bare integer is a count, as ``seeds: 3`` is everywhere else in the project (the strategy
+    check, the chooser): ``seeds: 3`` is ``{n: 3}``; one seed numbered 3 is ``[3]``."""
+    if isinstance(data, int) and not isinstance(data, bool):
+        if not 1 <= data <= MAX_SEEDS:
+            raise UserError(
+                f"seeds: a bare integer counts seeds (seeds: 3 runs 0, 1, 2): expected 1 to {MAX_SEEDS}, got {data}"
+            )
+        data = {"n": data}
     if isinstance(data, Mapping):
         seed_range = validate(SeedRangeSchema, data, at="seeds")
         return tuple(range(seed_range.start, seed_range.start + seed_range.n))
-    if isinstance(data, int) and not isinstance(data, bool):
-        data = [data]
     seeds = validate(SeedList, data, at="seeds")  # type: ignore[arg-type]
     if len(seeds) > MAX_SEEDS:
         raise UserError(f"seeds: at most {MAX_SEEDS} ({SEEDS_WHY}), got {len(seeds)}")
