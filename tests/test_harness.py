@@ -124,7 +124,10 @@ def without_wall_time(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
         ({"seeds": {"n": 10**12}}, "seeds.n: at most 100000 (seeds per team"),
         ({"seeds": {"n": 2, "begin": 1}}, "seeds.begin: unknown field (known: n, start)"),
         ({"seeds": 0}, "seeds: a bare integer counts seeds (seeds: 3 runs 0, 1, 2): expected 1 to 100000, got 0"),
-        ({"seeds": 10**6}, "seeds: a bare integer counts seeds (seeds: 3 runs 0, 1, 2): expected 1 to 100000, got 1000000"),
+        (
+            {"seeds": 10**6},
+            "seeds: a bare integer counts seeds (seeds: 3 runs 0, 1, 2): expected 1 to 100000, got 1000000",
+        ),
         ({"teams": []}, "teams: expected a non-empty list, got []"),
         ({"record": "yes"}, "record: expected true or false, got 'yes'"),
         ({"name": ""}, "name: expected a non-empty string, got ''"),
