@@ -24,7 +24,7 @@ never touches the rules.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -44,9 +44,9 @@ from overcooked_pz.constants import (
     SERVING,
     TOMATO,
     URGENCY_STEPS,
+    Pos,
 )
 from overcooked_pz.layout import Layout
-from overcooked_pz.recipes import ALL_RECIPES
 from overcooked_pz.state import OvercookedState, Soup
 from overcooked_pz.tiles import STANDARD_TILES
 
@@ -67,14 +67,17 @@ def lossless_grid(layout: Layout, state: OvercookedState, agent: int, horizon: i
 
 
 def max_cook_time(layout: Layout) -> int:
-    """The longest cook time of any recipe in the layout's book: the bound of the time-left channel."""
-    book = layout.recipe_book
-    return max(book.time(r) for r in ALL_RECIPES)
+    """The longest cook time of any recipe in the layout's book: the bound of the time-left channel
+    (computed once per book, :attr:`~overcooked_pz.recipes.RecipeBook.max_time`)."""
+    return layout.recipe_book.max_time
+
+
+_UINT8, _INT32 = np.dtype(np.uint8), np.dtype(np.int32)
 
 
 def grid_dtype(layout: Layout) -> np.dtype:
     """``uint8`` unless the layout cooks for more than 255 ticks (then ``int32``)."""
-    return np.dtype(np.uint8 if max_cook_time(layout) <= np.iinfo(np.uint8).max else np.int32)
+    return _UINT8 if layout.recipe_book.max_time <= 255 else _INT32
 
 
 def grid_high(layout: Layout, n: int) -> np.ndarray:
@@ -86,66 +89,89 @@ def grid_high(layout: Layout, n: int) -> np.ndarray:
     return np.broadcast_to(high, (layout.width, layout.height, 5 * n + 16)).astype(grid_dtype(layout))
 
 
-def lossless_grids(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
-    """The lossless encoding for every agent: the shared layers are built once."""
-    n = len(state.players)
-    shared = np.zeros((layout.width, layout.height, 5 * n + 16), dtype=grid_dtype(layout))
+@dataclass(frozen=True)
+class _GridTemplate:
+    """The lossless grid's per-layout constants, built once (:meth:`Layout.derived`): the terrain
+    layers already in place, the flat offset of each cell, and the dtype."""
+
+    shape: tuple[int, int, int]
+    dtype: np.dtype
+    calm: bytearray | np.ndarray
+    """Flat zeros with the terrain layers set (``bytearray`` for ``uint8``, else a numpy array)."""
+    urgent: bytearray | np.ndarray
+    """The same with the urgency layer all ones (the last 40 steps)."""
+    cell: Mapping[Pos, int]
+    """``(x, y) -> `` the flat index of channel 0 of that cell."""
+    pots: frozenset[Pos]
+
+
+def _grid_template(layout: Layout, n: int) -> _GridTemplate:
+    shape = (layout.width, layout.height, 5 * n + 16)
+    dtype = grid_dtype(layout)
+    grid = np.zeros(shape, dtype=dtype)
     base = 5 * n
-    shared[:, :, base : base + 6] = _static_layers(layout)
-    _object_layers(layout, state, shared, base + 6)
-    if horizon - state.timestep < URGENCY_STEPS:
-        shared[:, :, base + 15] = 1
+    for k, symbol in enumerate(MAP_SYMBOLS):
+        for x, y in layout.locations(symbol):
+            grid[x, y, base + k] = 1
+    urgent = grid.copy()
+    urgent[:, :, base + 15] = 1
+    cell = {(x, y): (x * shape[1] + y) * shape[2] for x in range(shape[0]) for y in range(shape[1])}
+    flat = (bytearray(grid.tobytes()), bytearray(urgent.tobytes())) if dtype == _UINT8 else (grid.ravel(), urgent.ravel())
+    return _GridTemplate(shape, dtype, flat[0], flat[1], cell, frozenset(layout.pots))
+
+
+def lossless_grids(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
+    """The lossless encoding for every agent: the shared layers are built once, in a flat buffer
+    (a ``bytearray`` for ``uint8``: item writes there cost a tenth of numpy's)."""
+    players = state.players
+    n = len(players)
+    t = layout.derived(("lossless_grid", n), lambda lay: _grid_template(lay, n))
+    source = t.urgent if horizon - state.timestep < URGENCY_STEPS else t.calm
+    uint8 = t.dtype == _UINT8
+    shared = bytearray(source) if uint8 else source.copy()
+    _object_layers(t, state, shared, 5 * n + 6)
+    cell = t.cell
     out = []
     for agent in range(n):
-        grid = shared.copy() if agent < n - 1 else shared
+        grid = (bytearray(shared) if uint8 else shared.copy()) if agent < n - 1 else shared
         for slot, i in enumerate(ego_order(n, agent)):
-            x, y = state.players[i].position
-            grid[x, y, slot] = 1
-            grid[x, y, n + 4 * slot + DIRECTIONS.index(state.players[i].orientation)] = 1
-        out.append(grid)
+            p = players[i]
+            at = cell[p.position]
+            grid[at + slot] = 1
+            grid[at + n + 4 * slot + _FACING_INDEX[p.orientation]] = 1
+        out.append((np.frombuffer(grid, dtype=_UINT8) if uint8 else grid).reshape(t.shape))
     return out
 
 
-def _object_layers(layout: Layout, state: OvercookedState, out: np.ndarray, var: int) -> None:
-    pots = layout.pots
+def _object_layers(t: _GridTemplate, state: OvercookedState, out: bytearray | np.ndarray, var: int) -> None:
+    pots, cell = t.pots, t.cell
     placed = [(pos, obj, pos in pots) for pos, obj in state.objects.items()]
     held = [(p.position, p.held, False) for p in state.players if p.held is not None]
-    for (x, y), obj, in_pot in placed + held:
+    for pos, obj, in_pot in placed + held:
+        at = cell[pos] + var
         if isinstance(obj, Soup):
             onions, tomatoes = obj.ingredients.count(ONION), obj.ingredients.count(TOMATO)
             if in_pot and obj.is_idle:
-                out[x, y, var + 0] += onions
-                out[x, y, var + 1] += tomatoes
+                out[at + 0] += onions
+                out[at + 1] += tomatoes
             elif in_pot:
-                out[x, y, var + 2] += onions
-                out[x, y, var + 3] += tomatoes
-                out[x, y, var + 4] += obj.cook_time - obj.cooking_tick
-                out[x, y, var + 5] += int(obj.is_ready)
+                out[at + 2] += onions
+                out[at + 3] += tomatoes
+                out[at + 4] += obj.cook_time - obj.cooking_tick
+                out[at + 5] += int(obj.is_ready)
             else:  # a plated soup counts as cooked, with no time left
-                out[x, y, var + 2] += onions
-                out[x, y, var + 3] += tomatoes
-                out[x, y, var + 5] += 1
+                out[at + 2] += onions
+                out[at + 3] += tomatoes
+                out[at + 5] += 1
         elif obj.name == DISH:
-            out[x, y, var + 6] += 1
+            out[at + 6] += 1
         elif obj.name == ONION:
-            out[x, y, var + 7] += 1
+            out[at + 7] += 1
         elif obj.name == TOMATO:
-            out[x, y, var + 8] += 1
+            out[at + 8] += 1
 
 
-_STATIC_CACHE: dict[int, np.ndarray] = {}
-
-
-def _static_layers(layout: Layout) -> np.ndarray:
-    key = id(layout)
-    cached = _STATIC_CACHE.get(key)
-    if cached is None or cached.shape[:2] != (layout.width, layout.height):
-        cached = np.zeros((layout.width, layout.height, 6), dtype=np.uint8)
-        for k, symbol in enumerate(MAP_SYMBOLS):
-            for x, y in layout.locations(symbol):
-                cached[x, y, k] = 1
-        _STATIC_CACHE[key] = cached
-    return cached
+_FACING_INDEX = {d: k for k, d in enumerate(DIRECTIONS)}
 
 
 def feature_vector(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> np.ndarray:

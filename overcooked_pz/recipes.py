@@ -116,6 +116,12 @@ class RecipeBook:
     def _times(self) -> dict[Recipe, int]:
         return {r: self._compute_time(r) for r in ALL_RECIPES}
 
+    @cached_property
+    def max_time(self) -> int:
+        """The longest cook time of any recipe: computed once, as the lossless grid bounds a channel
+        by it on every step (recomputing it cost a quarter of ``env.step`` on cramped_room)."""
+        return max(self._times.values())
+
     def _compute_value(self, recipe: Recipe) -> float:
         if self.delivery_reward is not None:
             return self.delivery_reward

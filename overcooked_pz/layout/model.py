@@ -4,15 +4,17 @@
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Hashable, Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import Any, TypeVar
 
 from overcooked_pz.constants import DEFAULT_SHAPING, DIRECTIONS, DISH_DISPENSER, FLOOR, ONION, POT, SERVING, TOMATO, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe, RecipeBook
 from overcooked_pz.tiles import STANDARD_TILES, TileSet
+
+T = TypeVar("T")
 
 
 class LayoutError(UserError):
@@ -72,6 +74,15 @@ class Layout:
 
     def locations(self, symbol: str) -> tuple[Pos, ...]:
         return self._locations.get(symbol, ())
+
+    def derived(self, key: Hashable, build: Callable[[Layout], T]) -> T:
+        """``build(self)``, computed once per layout and kept on it (like a ``cached_property``):
+        for per-layout constants of other modules (the lossless grid's template), so a step never
+        recomputes them and no module keeps a cache keyed by ``id(layout)``."""
+        store = self.__dict__.setdefault("_derived", {})
+        if key not in store:
+            store[key] = build(self)
+        return store[key]
 
     @cached_property
     def _locations(self) -> dict[str, tuple[Pos, ...]]:
