@@ -24,7 +24,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
             "policies recorded latencies, latency_hist.png."
         ),
     )
-    parser.add_argument("results", metavar="RESULTS", help="a results .jsonl file written by 'overcooked-pz sweep'")
+    parser.add_argument(
+        "results",
+        metavar="RESULTS",
+        help="a results .jsonl file written by 'overcooked-pz sweep', or its folder (reads FOLDER/results.jsonl)",
+    )
     parser.add_argument(
         "--out", default=None, help="report folder (default: 'report' beside results.jsonl, else RESULTS_report)"
     )
@@ -39,6 +43,24 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         "--ceiling", default=None, metavar="TEAM", help="also report every score as a share of this team's (e.g. joint)"
     )
     parser.set_defaults(func=run)
+
+
+def results_in(path: Path) -> Path:
+    """``FOLDER`` -> ``FOLDER/results.jsonl`` (what a sweep writes), or one line saying exactly
+    what the folder lacks and which results files it does hold."""
+    if not path.is_dir():
+        return path
+    inside = path / "results.jsonl"
+    if inside.is_file():
+        return inside
+    found = sorted(p.name for p in path.glob("*.jsonl") if p.is_file())
+    hint = (
+        f"it holds {', '.join(found[:4])}{f' and {len(found) - 4} more' if len(found) > 4 else ''}: "
+        f"give one, e.g. overcooked-pz report {path / found[0]}"
+        if found
+        else "it holds no .jsonl file; run 'overcooked-pz sweep CONFIG' first"
+    )
+    raise UserError(f"{path}: a folder without results.jsonl; {hint}")
 
 
 def check_results_path(path: Path) -> None:
@@ -61,7 +83,7 @@ def check_results_path(path: Path) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    path = Path(args.results)
+    path = results_in(Path(args.results))
     check_results_path(path)
     records = load_records(path)
     hashes = sorted({str(r.get("config_hash")) for r in records})

@@ -82,6 +82,34 @@ def summarize_scores(records: Sequence[Mapping[str, Any]]) -> list[Cell]:
     return cells
 
 
+def layout_display_name(value: str, recorded: str | None = None) -> str:
+    """What a layout is called in tables and plots: its ``name`` (recorded by the sweep, else read
+    from the file a config named), never a file path; a file that is gone shows its stem."""
+    if recorded:
+        return recorded
+    path = Path(value)
+    if not path.suffix:
+        return value  # a shipped layout's name
+    from overcooked_pz.layout import LayoutError, load_layout
+
+    try:
+        return load_layout(value).name or path.stem
+    except (LayoutError, OSError):
+        return path.stem
+
+
+def named_layouts(records: Sequence[Mapping[str, Any]]) -> list[Mapping[str, Any]]:
+    """The records with ``layout`` shown by name (:func:`layout_display_name`); two files of one
+    name keep their paths, so their episodes never pool."""
+    shown: dict[str, str] = {}
+    for rec in records:
+        if rec["layout"] not in shown:
+            shown[rec["layout"]] = layout_display_name(rec["layout"], rec.get("layout_name"))
+    clash = {name for name in shown.values() if list(shown.values()).count(name) > 1}
+    rename = {v: n for v, n in shown.items() if n != v and n not in clash}
+    return [{**rec, "layout": rename[rec["layout"]]} if rec["layout"] in rename else rec for rec in records]
+
+
 def layout_order(cells: Sequence[Cell]) -> list[str]:
     """Layouts by fluency, descending; layouts without a fluency last, by name."""
     fluency: dict[str, float | None] = {}
@@ -436,6 +464,7 @@ def write_report(
     "share of <ceiling>" table."""
     if not records:
         raise UserError("no records to report")
+    records = named_layouts(records)
     out = Path(out_dir)
     try:
         out.mkdir(parents=True, exist_ok=True)

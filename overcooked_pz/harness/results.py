@@ -30,13 +30,85 @@ import logging
 import os
 import re
 from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
+
+from pydantic import BaseModel, ConfigDict
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.keys import record_key
+from overcooked_pz.validation import Int, Name, Number, validate
 
 log = logging.getLogger(__name__)
+
+MAX_LINE_BYTES = 16 * 2**20
+"""The longest results line read (16 MiB): a record is a few KB (latency samples and failures are
+capped), so a longer line is no record, and reading it whole could exhaust memory."""
+MAX_SCORE = 1e9
+SCORE_WHY = "no game scores that much; squaring it for a spread would overflow"
+_COUNT = Annotated[float, Number(0, MAX_SCORE, SCORE_WHY)]
+
+
+class RecordSchema(BaseModel):
+    """The fields of a record that ``report`` and resuming read (others pass through unchecked):
+    a hand-edited ``score: "abc"``, ``NaN``, ``1e308`` or a missing ``team`` is named in one line."""
+
+    model_config = ConfigDict(extra="allow", frozen=True)
+
+    team: Name
+    layout: Name
+    seed: Annotated[int, Int(0)]
+    clock: Name
+    score: Annotated[float, Number(-MAX_SCORE, MAX_SCORE, SCORE_WHY)]
+    config_hash: Name | None = None
+    layout_name: Name | None = None
+    fluency: Annotated[float, Number(0, 1)] | None = None
+    deliveries: _COUNT | None = None
+    collisions: _COUNT | None = None
+    blocked_steps: _COUNT | None = None
+    stuck_steps: _COUNT | None = None
+    adaptations: _COUNT | None = None
+    instructions: _COUNT | None = None
+    latency_samples: dict[str, list[Annotated[float, Number(0)]]] | None = None
+
+
+def check_record(rec: Any, where: str) -> dict[str, Any]:
+    """``rec`` if it is a usable record, else a UserError: ``where: field: expected ..., got VALUE``."""
+    if not isinstance(rec, dict):
+        raise UserError(f"{where}: expected a JSON object (one episode), got {type(rec).__name__}")
+    validate(RecordSchema, rec, where=where)
+    return rec
+
+
+@dataclass(frozen=True)
+class _Line:
+    number: int
+    start: int
+    size: int
+    raw: bytes | None
+    """The line's bytes, or ``None`` for a line longer than :data:`MAX_LINE_BYTES` (not held)."""
+
+    @property
+    def complete(self) -> bool:
+        return self.raw is None or self.raw.endswith(b"\n")
+
+
+def _lines(f: Any) -> Iterator[_Line]:
+    """Every line of a binary file, reading at most :data:`MAX_LINE_BYTES` + 1 bytes at a time:
+    the rest of an over-long line is skipped in chunks, never held."""
+    number = start = 0
+    while raw := f.readline(MAX_LINE_BYTES + 1):
+        number += 1
+        size = len(raw)
+        if size > MAX_LINE_BYTES and not raw.endswith(b"\n"):
+            while raw and not raw.endswith(b"\n"):
+                raw = f.readline(MAX_LINE_BYTES)
+                size += len(raw)
+            yield _Line(number, start, size, None)
+        else:
+            yield _Line(number, start, size, raw)
+        start += size
 
 
 class ResultsFile:
@@ -45,31 +117,43 @@ class ResultsFile:
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
 
-    def records(self) -> list[dict[str, Any]]:
-        """Every complete record, in file order (a torn last line is left out)."""
-        return [rec for _, rec in self._scan()]
+    def records(self, strict: bool = False) -> list[dict[str, Any]]:
+        """Every complete record, in file order (a torn last line is left out); ``strict``
+        refuses a bad line instead of skipping it (see :meth:`_scan`)."""
+        return [rec for _, rec in self._scan(strict)]
 
     def finished_keys(self) -> set[str]:
         return {record_key(rec) for rec in self.records()}
 
-    def _scan(self) -> Iterator[tuple[int, dict[str, Any]]]:
-        """(end offset, record) of each good line; malformed complete lines are logged and skipped."""
+    def _scan(self, strict: bool = False) -> Iterator[tuple[int, dict[str, Any]]]:
+        """(end offset, record) of each good line; malformed complete lines are logged and skipped,
+        or, with ``strict`` (``report``), refused in one line naming the line, field and value."""
         if not self.path.exists():
             return
-        offset = 0
         with self.path.open("rb") as f:
-            for number, raw in enumerate(f, 1):
-                offset += len(raw)
-                if not raw.endswith(b"\n"):
-                    log.warning("%s: line %d is torn (no newline; killed mid-write?): ignored", self.path, number)
+            for line in _lines(f):
+                where = f"{self.path}: line {line.number}"
+                if not line.complete:
+                    log.warning("%s is torn (no newline; killed mid-write?): ignored", where)
                     return
-                try:
-                    rec = json.loads(raw)
-                except (ValueError, RecursionError):
-                    log.warning("%s: line %d is not valid JSON: skipped", self.path, number)
+                if line.raw is None:
+                    if strict:
+                        raise UserError(f"{where}: longer than {MAX_LINE_BYTES >> 20} MiB, not a record")
+                    log.warning("%s: longer than %d MiB, not a record: skipped", where, MAX_LINE_BYTES >> 20)
                     continue
-                if isinstance(rec, dict):
-                    yield offset, rec
+                try:
+                    rec = json.loads(line.raw)
+                except (ValueError, RecursionError):
+                    if strict:
+                        raise UserError(f"{where}: not valid JSON") from None
+                    log.warning("%s is not valid JSON: skipped", where)
+                    continue
+                if strict:
+                    yield line.start + line.size, check_record(rec, where)
+                elif _valid(rec):
+                    yield line.start + line.size, rec
+                elif isinstance(rec, dict):
+                    log.warning("%s: not a usable record (%s): skipped", where, _problem(rec))
 
     def repair(self) -> int:
         """Cut a torn last line off the file and move invalid complete lines to
@@ -77,18 +161,17 @@ class ResultsFile:
         if not self.path.exists():
             return 0
         size = self.path.stat().st_size
-        good, bad, rejected = 0, [], []
+        good, bad = 0, []
         with self.path.open("rb") as f:
-            for number, raw in enumerate(f, 1):
-                if not raw.endswith(b"\n"):
+            for line in _lines(f):
+                if not line.complete:
                     break
-                if _is_record(raw):
-                    good += len(raw)
+                if line.raw is not None and _is_record(line.raw):
+                    good += line.size
                 else:
-                    bad.append(number)
-                    rejected.append(raw)
-        if rejected:
-            self._move_aside(bad, rejected)
+                    bad.append(line)
+        if bad:
+            self._move_aside(bad)
         elif good < size:
             with self.path.open("r+b") as f:
                 f.truncate(good)
@@ -102,19 +185,27 @@ class ResultsFile:
         """Where invalid lines go: ``NAME.jsonl.rejected`` beside the file."""
         return self.path.with_name(self.path.name + ".rejected")
 
-    def _move_aside(self, numbers: list[int], lines: list[bytes]) -> None:
-        """Append the invalid lines to the ``.rejected`` file, then rewrite the results without
-        them (and without a torn tail) through a temporary file and an atomic rename."""
-        with self.rejected_path.open("ab") as f:
-            f.writelines(line if line.endswith(b"\n") else line + b"\n" for line in lines)
+    def _move_aside(self, bad: list[_Line]) -> None:
+        """Append the invalid lines to the ``.rejected`` file (copied in chunks: a line may be
+        huge), then rewrite the results without them (and without a torn tail) through a
+        temporary file and an atomic rename."""
+        with self.path.open("rb") as src, self.rejected_path.open("ab") as f:
+            for line in bad:
+                src.seek(line.start)
+                _copy_bytes(src, f, line.size)
+                if line.raw is not None and not line.raw.endswith(b"\n"):
+                    f.write(b"\n")
             f.flush()
             os.fsync(f.fileno())
         tmp = self.path.with_name(self.path.name + ".tmp")
         with self.path.open("rb") as src, tmp.open("wb") as dst:
-            dst.writelines(raw for raw in src if raw.endswith(b"\n") and _is_record(raw))
+            dst.writelines(
+                line.raw for line in _lines(src) if line.raw is not None and line.complete and _is_record(line.raw)
+            )
             dst.flush()
             os.fsync(dst.fileno())
         os.replace(tmp, self.path)
+        numbers = [line.number for line in bad]
         shown = ", ".join(map(str, numbers[:5])) + (", ..." if len(numbers) > 5 else "")
         log.warning(
             "%s: moved %d invalid line(s) (line %s) to %s; the finished records are kept",
@@ -144,14 +235,16 @@ class ResultsFile:
     def append(self, record: Mapping[str, Any]) -> None:
         """Write one record as one line, durably (flush + fsync) before returning. A recorded
         trajectory goes to its own file first, so the line is never written without it."""
-        if "trajectory" in record:
-            record = dict(record)
-            record["trajectory_file"] = self.write_trajectory(record, record.pop("trajectory"))
-        line = json.dumps(record, separators=(",", ":"), allow_nan=False) + "\n"
-        with self.path.open("a", encoding="utf-8") as f:
-            f.write(line)
-            f.flush()
-            os.fsync(f.fileno())
+        try:
+            if "trajectory" in record:
+                record = dict(record)
+                record["trajectory_file"] = self.write_trajectory(record, record.pop("trajectory"))
+            _append_durably(self.path, (json.dumps(record, separators=(",", ":"), allow_nan=False) + "\n").encode())
+        except OSError as exc:
+            raise UserError(
+                f"{self.path}: cannot write an episode's record: {exc.strerror or exc}; the records already "
+                "in the file are kept (free space or fix the folder, then rerun to resume)"
+            ) from None
 
     @property
     def lock_path(self) -> Path:
@@ -202,11 +295,49 @@ class ResultsFile:
 
 
 def _is_record(raw: bytes) -> bool:
-    """Whether a complete line holds a JSON object (what :meth:`ResultsFile.records` keeps)."""
+    """Whether a complete line holds a usable record (what :meth:`ResultsFile.records` keeps)."""
     try:
-        return isinstance(json.loads(raw), dict)
+        return _valid(json.loads(raw))
     except (ValueError, RecursionError):
         return False
+
+
+def _problem(rec: Any) -> str | None:
+    """Why ``rec`` is no usable record (one line), or ``None``."""
+    try:
+        check_record(rec, "record")
+    except UserError as exc:
+        return str(exc).removeprefix("record: ")
+    return None
+
+
+def _valid(rec: Any) -> bool:
+    return _problem(rec) is None
+
+
+def _append_durably(path: Path, data: bytes) -> None:
+    """Append ``data`` and fsync; on a failed write (disk full) cut the file back to its old
+    length, so no torn line is left for the next run to repair."""
+    fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    try:
+        before = os.fstat(fd).st_size
+        try:
+            view = memoryview(data)
+            while view:
+                view = view[os.write(fd, view) :]
+            os.fsync(fd)
+        except OSError:
+            with contextlib.suppress(OSError):
+                os.ftruncate(fd, before)
+            raise
+    finally:
+        os.close(fd)
+
+
+def _copy_bytes(src: Any, dst: Any, size: int, chunk: int = 2**20) -> None:
+    while size > 0 and (data := src.read(min(chunk, size))):
+        dst.write(data)
+        size -= len(data)
 
 
 def load_records(path: str | Path) -> list[dict[str, Any]]:
@@ -214,7 +345,7 @@ def load_records(path: str | Path) -> list[dict[str, Any]]:
     path = Path(path)
     if not path.is_file():
         raise UserError(f"{path}: no such results file")
-    records = ResultsFile(path).records()
+    records = ResultsFile(path).records(strict=True)
     if not records:
         raise UserError(f"{path}: no finished episodes in this file")
     return records

@@ -277,6 +277,7 @@ def _run_episode(spec: EpisodeSpec) -> dict[str, Any]:
         "team": spec.team.name,
         "partners": [p.to_config() for p in spec.team.partners],
         "layout": spec.layout,
+        "layout_name": layout.name,
         "fluency": spec.fluency,
         "seed": spec.seed,
         "clock": spec.clock.label,
