@@ -3,8 +3,9 @@ Overcooked-AI on the same joint-action streams, measured in one run.
 
 Overcooked-AI is timed when ``overcooked_ai_py`` is importable here, or in another interpreter
 given with ``--reference-python`` (e.g. a venv with ``pip install overcooked-ai scipy 'numpy<2'``).
-Each rate is the best of ``--repeats`` timed loops (a shared, loaded machine slows some loops
-by 2x; the best is the least disturbed), so the ratios of one run compare like with like.
+Rates are steps per second of this process's CPU time (``time.process_time``), the best of
+``--repeats`` loops: on a shared, loaded machine wall-clock rates of the reference and ours,
+timed minutes apart, swing 2-3x with the other processes, CPU time far less.
 Targets: >= 10x the reference's transition rate, >= 10x its env step with the lossless grid
 (``env.step`` then ``lossless_state_encoding``, what its gym wrapper does per step, against our
 ``env.step`` with ``obs_type="grid"``), and >= 5x its bare env step (ours with ``vector``).
@@ -43,9 +44,9 @@ layouts, steps, seed, repeats = json.loads(sys.argv[1])
 def best(loop, n):
     rates = []
     for _ in range(repeats):
-        t = time.perf_counter()
+        t = time.process_time()
         loop()
-        rates.append(n / (time.perf_counter() - t))
+        rates.append(n / (time.process_time() - t))
     return max(rates)
 
 
@@ -102,9 +103,9 @@ def best_rate(loop: Callable[..., None], args: tuple, n: int, repeats: int) -> f
     """Steps per second of the least disturbed of ``repeats`` timed runs of ``loop(*args)``."""
     rates = []
     for _ in range(repeats):
-        t = time.perf_counter()
+        t = time.process_time()
         loop(*args)
-        rates.append(n / (time.perf_counter() - t))
+        rates.append(n / (time.process_time() - t))
     return max(rates)
 
 

@@ -44,6 +44,7 @@ from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.heldout import check_held_out
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
+from overcooked_pz.paths import find_input, resolve_input
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
 from overcooked_pz.rules import initial_state
 from overcooked_pz.validation import NON_EMPTY, Bool, Int, Name, Schema, Str, check_parameters, refuse, shown, validate
@@ -251,17 +252,18 @@ def load_config(path: str | Path) -> SweepConfig:
     path = Path(path)
     data = read_yaml(path)
     try:
-        return parse_config(data, default_name=path.stem)
+        return parse_config(data, default_name=path.stem, config_file=path)
     except UserError as exc:
         raise UserError(f"{path}: {exc}") from None
 
 
-def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
-    """Validate plain data (a parsed YAML document) into a :class:`SweepConfig`."""
+def parse_config(data: Any, default_name: str = "sweep", config_file: str | Path | None = None) -> SweepConfig:
+    """Validate plain data (a parsed YAML document) into a :class:`SweepConfig`; layout files
+    are looked for beside ``config_file`` first (:mod:`overcooked_pz.paths`)."""
     raw = validate(SweepSchema, data)
     name = raw.name or default_name
     teams = parse_teams(raw.teams)
-    layouts = parse_layouts(raw.layouts)
+    layouts = parse_layouts(raw.layouts, config_file)
     check_held_out(teams, layouts)
     _check_old_dynamics(layouts, raw.old_dynamics)
     return SweepConfig(
@@ -361,8 +363,10 @@ def parse_fluency_range(value: Any, where: str, error: type[UserError] = UserErr
     return lo, hi
 
 
-def parse_layouts(data: Any) -> tuple[str, ...]:
-    """A list of names, ``{names: [...]}``, ``{fluency: "lo:hi"}`` (benchmark layouts), or both."""
+def parse_layouts(data: Any, config_file: str | Path | None = None) -> tuple[str, ...]:
+    """A list of names or files, ``{names: [...]}``, ``{fluency: "lo:hi"}`` (benchmark layouts),
+    or both; a relative file is looked for beside ``config_file``, then in the working folder,
+    then in the project root (:mod:`overcooked_pz.paths`)."""
     if isinstance(data, str):
         data = [data]
     if isinstance(data, Mapping):
@@ -372,7 +376,10 @@ def parse_layouts(data: Any) -> tuple[str, ...]:
                 f"layouts.{extra[0] if extra else ''}: expected a list of names, {{names: [...]}} or {{fluency: 'lo:hi'}}"
             )
         names = (
-            [_layout_name(n, f"layouts.names[{i}]") for i, n in enumerate(_list(data["names"], "layouts.names"))]
+            [
+                _layout_name(n, f"layouts.names[{i}]", config_file)
+                for i, n in enumerate(_list(data["names"], "layouts.names"))
+            ]
             if "names" in data
             else []
         )
@@ -387,19 +394,26 @@ def parse_layouts(data: Any) -> tuple[str, ...]:
                 raise UserError(f"layouts.fluency: no shipped benchmark layout has fluency in {lo:g}:{hi:g}")
             names += [n for n in picked if n not in names]
         return tuple(names)
-    names = [_layout_name(n, f"layouts[{i}]") for i, n in enumerate(_list(data, "layouts"))]
+    names = [_layout_name(n, f"layouts[{i}]", config_file) for i, n in enumerate(_list(data, "layouts"))]
     dupes = sorted({n for n in names if names.count(n) > 1})
     if dupes:
         raise UserError(f"layouts: {dupes[0]!r} is listed twice")
     return tuple(names)
 
 
-def _layout_name(value: Any, where: str) -> str:
+def _layout_name(value: Any, where: str, config_file: str | Path | None = None) -> str:
+    """A shipped name as is; a file as written when found from the working folder (so the
+    episodes' keys stay those of earlier runs), else the path where it was found."""
     if not isinstance(value, str) or not value:
         raise UserError(f"{where}: expected a layout name or path, got {value!r}")
     names = layout_names()
-    if value not in names and not Path(value).suffix and not Path(value).exists():
-        raise UserError(f"{where}: {unknown_layout_message(value, names)}")
+    if value not in names:
+        found = find_input(value, config_file)
+        if found is None and not Path(value).suffix:
+            raise UserError(f"{where}: {unknown_layout_message(value, names)}")
+        found = resolve_input(value, config_file, where)
+        if not (Path(value).exists() and Path(value).resolve() == found.resolve()):
+            value = str(found)
     try:
         layout = load_layout(value)
         initial_state(layout)  # a start_state the kitchen cannot hold fails here, not in the episode

@@ -24,6 +24,7 @@ from typing import Annotated, Any, TextIO
 from pydantic import model_validator
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.paths import resolve_input
 from overcooked_pz.progress import Progress
 from overcooked_pz.scenarios.choices import TRIVIAL_KINDS
 from overcooked_pz.scenarios.closed_loop import STEP_SLACK
@@ -143,15 +144,14 @@ class EvalSchema(Schema):
     step_slack: Annotated[int, Int(0, 100_000, "steps beyond the oracle's makespan")] = STEP_SLACK
 
 
-def _frame_set(spec: FrameSetSpec, base: Path, where: str, progress: TextIO | None = None) -> FrameSet:
+def _frame_set(spec: FrameSetSpec, config_file: Path, where: str, progress: TextIO | None = None) -> FrameSet:
     path: Path | None = None
     if spec.generate is not None:
         frames = _generated(spec.generate, f"{where}.generate", progress)
         name = spec.name or "generated"
     else:
         assert spec.path is not None  # the schema asks for one of the two
-        path = Path(spec.path)
-        path = path if path.is_absolute() or path.exists() else base / path
+        path = resolve_input(spec.path, config_file, f"{where}.path", EvalConfigError)
         frames = load_frames(path)
         name = spec.name or Path(spec.path).name
         if spec.layouts is not None:
@@ -184,14 +184,14 @@ def load_eval_config(
     registry: Mapping[str, Mapping[str, Callable[..., Any]]] | None = None,
     progress: TextIO | None = None,
 ) -> EvalConfig:
-    """Read an evaluate-modules YAML (see the module docstring); relative paths are tried from
-    the working folder, then the config's folder. With a ``progress`` stream (stderr), the
+    """Read an evaluate-modules YAML (see the module docstring); a set's relative ``path`` is
+    looked for beside the config, then in the working folder, then in the project root
+    (:mod:`overcooked_pz.paths`); ``out`` is relative to the working folder. With a ``progress`` stream (stderr), the
     project's progress display counts the models loaded (a language model takes a while)."""
     path = Path(path)
     data = read_yaml_mapping(path, EvalConfigError, "sets and models")
     raw = validate(EvalSchema, data, error=EvalConfigError, where=str(path))
-    base = path.parent
-    frame_sets = tuple(_frame_set(s, base, f"{path}: sets[{k}]", progress) for k, s in enumerate(raw.sets))
+    frame_sets = tuple(_frame_set(s, path, f"{path}: sets[{k}]", progress) for k, s in enumerate(raw.sets))
     bar = Progress(len(raw.models), progress, unit="models loaded")
     entries = []
     for k, spec in enumerate(raw.models):

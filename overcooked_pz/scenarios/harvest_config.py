@@ -154,7 +154,7 @@ def load_harvest_config(path: str | Path) -> HarvestConfig:
         raise HarvestError(f"{path}: expected a mapping at the top level")
     rest = {k: v for k, v in data.items() if k != "harvest"}
     try:
-        return HarvestConfig(parse_config(rest, default_name=path.stem), parse_settings(data.get("harvest")))
+        return HarvestConfig(parse_config(rest, default_name=path.stem, config_file=path), parse_settings(data.get("harvest")))
     except UserError as exc:
         raise HarvestError(f"{path}: {exc}") from None
 
