@@ -17,9 +17,29 @@ import sys
 import time
 import warnings
 from collections.abc import Iterator
+from contextvars import ContextVar
 from typing import TextIO
 
 log = logging.getLogger(__name__)
+
+_AMBIENT: ContextVar[TextIO | None] = ContextVar("overcooked_pz_progress_stream", default=None)
+
+
+@contextlib.contextmanager
+def progress_to(stream: TextIO | None) -> Iterator[None]:
+    """Within the block, :func:`ambient_stream` is ``stream``: a long build deep inside an object a
+    command constructs from a config (a monitor generating and embedding its examples) shows the
+    display on the command's stream without every constructor taking one. Restored on exit."""
+    token = _AMBIENT.set(stream)
+    try:
+        yield
+    finally:
+        _AMBIENT.reset(token)
+
+
+def ambient_stream() -> TextIO | None:
+    """The stream set by the innermost :func:`progress_to` (``None``: draw nothing)."""
+    return _AMBIENT.get()
 
 
 class Progress:

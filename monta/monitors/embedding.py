@@ -32,6 +32,7 @@ import numpy as np
 
 from monta.backends import ModelBackend, make_backend
 from overcooked_pz.errors import UserError
+from overcooked_pz.progress import Progress, ambient_stream
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.scenarios.modules import MonitorDecision
@@ -88,19 +89,53 @@ def _backend(spec: ModelBackend | Mapping[str, Any] | str | None) -> ModelBacken
     return make_backend(dict(DEFAULT_BACKEND) if spec is None else spec, where="monitor.backend")
 
 
-@lru_cache(maxsize=8)
 def generated_situations(
     n: int, seed: int, split: str, exclude_layouts: tuple[str, ...] = (), layouts: tuple[str, ...] = ()
 ) -> tuple[tuple[str, Situation], ...]:
     """Oracle-balanced generated frames of one split, as (id, situation); cached per process.
     ``layouts``: the kitchens drawn from (default: the low-fluency benchmark ones);
     ``exclude_layouts``: kitchens never drawn from (the ones the monitor will be evaluated on)."""
+    return _generated_splits(n, seed, tuple(exclude_layouts), tuple(layouts))[split]
+
+
+@lru_cache(maxsize=8)
+def _generated_splits(
+    n: int, seed: int, exclude_layouts: tuple[str, ...], layouts: tuple[str, ...]
+) -> dict[str, tuple[tuple[str, Situation], ...]]:
+    """Every split of one generated set, drawn once (the train and val splits of a build used to
+    generate the whole set twice); the frames are counted on :func:`ambient_stream`."""
     from overcooked_pz.scenarios.frame import frame_from_dict
     from overcooked_pz.scenarios.generate import GenerateConfig, generate
 
+    stream = ambient_stream()
+    if stream is not None:
+        stream.write(f"generating the monitor's {n} oracle-labelled examples (seed {seed}; once per process) ...\n")
     config = GenerateConfig(n=n, seed=seed, layouts=layouts, exclude_layouts=exclude_layouts)
-    data = generate(config).frames[split]
-    return tuple((d["id"], frame_from_dict(d, d["id"]).situation) for d in data)
+    frames = generate(config, stream).frames
+    return {
+        split: tuple((d["id"], frame_from_dict(d, d["id"]).situation) for d in data) for split, data in frames.items()
+    }
+
+
+EMBED_CHUNK = 64
+"""Texts per embedding call while building: the display counts each chunk."""
+
+
+def embed_counted(backend: ModelBackend, texts: Sequence[str], what: str) -> np.ndarray:
+    """``backend.embed(texts)`` in chunks, counted on :func:`ambient_stream` (a few thousand
+    texts take minutes on one CPU thread); one call when no display is shown."""
+    stream = ambient_stream()
+    if stream is None or len(texts) <= EMBED_CHUNK:
+        return backend.embed(list(texts))
+    bar = Progress(len(texts), stream, unit=what)
+    parts = []
+    try:
+        for i in range(0, len(texts), EMBED_CHUNK):
+            parts.append(backend.embed(list(texts[i : i + EMBED_CHUNK])))
+            bar.update(len(parts[-1]))
+    finally:
+        bar.close()
+    return np.concatenate(parts, axis=0)
 
 
 def live_situations(folder: str, split: str) -> tuple[tuple[str, Situation], ...]:
@@ -212,7 +247,7 @@ class EmbeddingMonitor:
     def embed_examples(self, items: Sequence[tuple[str, Situation]]) -> ExampleSet:
         """Embed labelled situations (labels from the oracle) as an example set."""
         texts = [embedding_text(s) for _, s in items]
-        vectors = _unit(self.backend.embed(texts)) if texts else np.zeros((0, 1), np.float32)
+        vectors = _unit(embed_counted(self.backend, texts, "examples embedded")) if texts else np.zeros((0, 1), np.float32)
         return ExampleSet(
             vectors.astype(np.float32), tuple(truth_class(s) for _, s in items), tuple(i for i, _ in items)
         )
@@ -223,7 +258,7 @@ class EmbeddingMonitor:
         """Per situation: the margin (adapt minus no-adapt similarity) and the nearest adapt class."""
         if not situations:
             return np.zeros(0), []
-        query = _unit(self.backend.embed([embedding_text(s) for s in situations]))
+        query = _unit(embed_counted(self.backend, [embedding_text(s) for s in situations], "frames embedded"))
         sims = query @ self.examples.vectors.T
         nearest = np.where(self._adapt, sims, -np.inf).argmax(axis=1)
         kinds = [self.examples.classes[k] for k in nearest]

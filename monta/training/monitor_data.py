@@ -49,11 +49,12 @@ def split_layouts(split: str) -> tuple[str, ...]:
 @lru_cache(maxsize=8)
 def labelled_situations(split: str, n: int, seed: int = 0) -> tuple[tuple[str, Situation], ...]:
     """``n`` balanced generated frames on one group's layouts, as (id, situation); cached per process."""
+    from overcooked_pz.progress import ambient_stream
     from overcooked_pz.scenarios.frame import frame_from_dict
     from overcooked_pz.scenarios.generate import GenerateConfig, generate
 
     config = GenerateConfig(n=n, seed=seed, split=(1.0, 0.0, 0.0), layouts=split_layouts(split))
-    data = generate(config).frames["train"]
+    data = generate(config, ambient_stream()).frames["train"]  # counted on a command's stream
     return tuple((f"{split}:{d['id']}", frame_from_dict(d, d["id"]).situation) for d in data)
 
 

@@ -25,7 +25,7 @@ from pydantic import model_validator
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.paths import resolve_input
-from overcooked_pz.progress import Progress
+from overcooked_pz.progress import Progress, progress_to
 from overcooked_pz.scenarios.choices import TRIVIAL_KINDS
 from overcooked_pz.scenarios.closed_loop import STEP_SLACK
 from overcooked_pz.scenarios.frame import Frame, frame_from_dict, load_frames
@@ -196,7 +196,8 @@ def load_eval_config(
     entries = []
     for k, spec in enumerate(raw.models):
         bar.update(0, postfix=f"loading {spec.name}")
-        entries.append(_model(spec, f"{path}: models[{k}]", registry))
+        with progress_to(progress):  # a monitor building its examples counts them on this stream
+            entries.append(_model(spec, f"{path}: models[{k}]", registry))
         bar.update(1, postfix=f"loaded {spec.name}")
     bar.close()
     names = [e.name for e in entries]
