@@ -236,9 +236,10 @@ def test_make_module_registry_trivial_kinds_and_dotted_hook():
         TrivialPathAdapter("best")
 
 
-def test_radar_values_normalise_to_thresholds():
-    values = radar_values({"SR_m": 0.5, "SR_sa": None, "SR_pa": 1.0, "f_m": 3.5, "f_sa": 1.0, "f_pa": 0.25})
-    assert values == [0.5, 0.0, 1.0, 0.5, 1.0, 0.5]
+def test_radar_values_put_frequencies_on_a_log_scale_around_the_target():
+    # targets 7 Hz (monitor) and 0.5 Hz (adapters): a tenth at the centre, the target at 0.25, 1000x at the rim
+    values = radar_values({"SR_m": 0.5, "SR_sa": None, "SR_pa": 1.0, "f_m": 70.0, "f_sa": 0.05, "f_pa": 5e6})
+    assert values == [0.5, 0.0, 1.0, pytest.approx(0.5), pytest.approx(0.0), 1.0]
 
 
 def test_evaluate_modules_writes_held_out_table_with_chance_and_intervals(tmp_path, capsys):

@@ -324,10 +324,26 @@ def plot_score_vs_fluency(cells: Sequence[Cell], path: Path) -> Path | None:
             [f"{n}\n{fluency[n]:.2f}" for n in layouts], fontsize="small", rotation=30 if len(layouts) > 6 else 0
         )
         ax.set_xlim(-0.5, len(layouts) - 0.5)
+        _from_zero(ax, [c.mean - c.std for c in plotted])
         ax.set_title(f"clock: {clock}", fontsize="medium")
         ax.set_xlabel("layout and teaming fluency (most fluent left)")
         ax.grid(alpha=0.3, axis="y")
     return _finish(fig, axes, "score (mean ± std over seeds)", "Score per layout, layouts by teaming fluency", 4, path)
+
+
+def _from_zero(ax: Any, lows: Sequence[float]) -> None:
+    """A score axis starts at 0 (at the lowest value when a score is negative): a bar of spread
+    read against an axis cut at 80 exaggerates every difference."""
+    ax.set_ylim(bottom=min(0.0, *lows) if lows else 0.0)
+    ax.set_ylim(top=max(ax.get_ylim()[1], 1.0))
+
+
+def dodge(teams: Sequence[str], span: float, share: float = 0.08) -> dict[str, float]:
+    """Each team's x offset on a continuous axis: side by side within ``share`` of the axis
+    ``span``, so two teams with equal scores (a paused clock makes slowGA+GA play GA+GA's games)
+    never hide one another."""
+    width = share * (span or 1.0) / max(len(teams), 1)
+    return {t: (i - (len(teams) - 1) / 2) * width for i, t in enumerate(teams)}
 
 
 def _finish(fig: Any, axes: Any, ylabel: str, title: str, per_row: int, path: Path) -> Path:
@@ -343,9 +359,10 @@ def _finish(fig: Any, axes: Any, ylabel: str, title: str, per_row: int, path: Pa
 
 
 def plot_score_against_fluency(records: Sequence[Mapping[str, Any]], path: Path, seed: int = 0) -> Path | None:
-    """Mean score against the layout's teaming fluency (x is the fluency itself), a panel per clock,
-    one marker per team and layout with its 95% bootstrap interval: does a team keep its score as
-    the kitchen gets tighter? Written when at least 4 layouts have a fluency."""
+    """Mean score against the layout's teaming fluency (x is the fluency itself, teams dodged
+    side by side by at most 4% of its range: :func:`dodge`), a panel per clock, one marker per
+    team and layout with its 95% bootstrap interval: does a team keep its score as the kitchen
+    gets tighter? Written when at least 4 layouts have a fluency."""
     cells = [c for c in summarize_scores(records) if c.fluency is not None]
     if len({c.layout for c in cells}) < 4:
         return None
@@ -353,6 +370,9 @@ def plot_score_against_fluency(records: Sequence[Mapping[str, Any]], path: Path,
     plt = _pyplot()
     clocks = list(dict.fromkeys(c.clock for c in cells))
     teams = list(dict.fromkeys(c.team for c in cells))
+    fluencies = [c.fluency or 0.0 for c in cells]
+    offset = dodge(teams, max(fluencies) - min(fluencies))
+    lows: list[float] = []
     fig, axes = plt.subplots(1, len(clocks), figsize=(6.5 * len(clocks), 4.8), sharey=True, squeeze=False)
     for ax, clock in zip(axes[0], clocks):
         for i, team in enumerate(teams):
@@ -360,8 +380,9 @@ def plot_score_against_fluency(records: Sequence[Mapping[str, Any]], path: Path,
             if not mine:
                 continue
             bounds = [bootstrap_interval(list(scores[(team, clock, c.layout)].values()), seed=seed) for c in mine]
+            lows += [lo for lo, _ in bounds]
             ax.errorbar(
-                [c.fluency for c in mine],
+                [(c.fluency or 0.0) + offset[team] for c in mine],
                 [c.mean for c in mine],
                 yerr=[[c.mean - lo for c, (lo, _) in zip(mine, bounds)], [hi - c.mean for c, (_, hi) in zip(mine, bounds)]],
                 fmt=MARKERS[i % len(MARKERS)],
@@ -374,6 +395,8 @@ def plot_score_against_fluency(records: Sequence[Mapping[str, Any]], path: Path,
         ax.set_title(f"clock: {clock}", fontsize="medium")
         ax.set_xlabel("teaming fluency of the layout")
         ax.grid(alpha=0.3)
+    for ax in axes[0]:
+        _from_zero(ax, lows)
     return _finish(fig, axes, "score (mean, 95% bootstrap interval over seeds)", "Score against teaming fluency", 3, path)
 
 

@@ -190,45 +190,112 @@ def _has_frames(metrics: Mapping[str, Any]) -> bool:
 
 
 RADAR_AXES = ("SR_m", "SR_sa", "SR_pa", "f_m", "f_sa", "f_pa")
+RADAR_DECADES = (-1, 3)
+"""The frequency axes' log10 range relative to the target: a tenth of it at the centre, a thousand
+times it at the rim (a ratio cap at 1.0 put every model's frequencies on the rim)."""
+REFERENCE_MODEL = "oracle"
+
+
+def _target(axis: str) -> float:
+    return MONITOR_HZ if axis == "f_m" else ADAPTER_HZ
+
+
+def frequency_radius(value: float, target: float) -> float:
+    """Where a frequency sits on its radar axis: log10(value / target) mapped from
+    :data:`RADAR_DECADES` onto 0..1 (the target at 0.25), clipped."""
+    lo, hi = RADAR_DECADES
+    if value <= 0:
+        return 0.0
+    if math.isinf(value):
+        return 1.0
+    return min(1.0, max(0.0, (math.log10(value / target) - lo) / (hi - lo)))
 
 
 def radar_values(head: Mapping[str, float | None]) -> list[float]:
-    """Success rates as they are, frequencies divided by their target and capped at 1."""
+    """Success rates as they are; frequencies on a log scale around their target
+    (:func:`frequency_radius`); a missing module at 0."""
     out = []
     for axis in RADAR_AXES:
         value = head.get(axis)
         if value is None:
             out.append(0.0)
         elif axis.startswith("f_"):
-            out.append(min(1.0, value / (MONITOR_HZ if axis == "f_m" else ADAPTER_HZ)))
+            out.append(frequency_radius(float(value), _target(axis)))
         else:
             out.append(float(value))
     return out
 
 
+def _area(values: list[float]) -> float:
+    return sum(a * b for a, b in zip(values, values[1:] + values[:1]))
+
+
 def radar_plot(results: Mapping[str, Any], path: str | Path) -> Path:
-    """One polygon per model over :data:`RADAR_AXES`, held-out frames (matplotlib, Agg)."""
+    """One polygon per model over :data:`RADAR_AXES`, held-out frames (matplotlib, Agg). The
+    oracle is a dashed, unfilled reference drawn on top, so a model on its line shows through;
+    the larger polygons are drawn first and every vertex is marked; the legend sits outside the
+    axes, so it covers no label."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     angles = [2 * math.pi * k / len(RADAR_AXES) for k in range(len(RADAR_AXES))]
-    fig = plt.figure(figsize=(5, 5))
+    closed = angles + angles[:1]
+    fig = plt.figure(figsize=(7.6, 5.2))
     ax = fig.add_subplot(111, polar=True)
-    for name, model in results["models"].items():
-        values = radar_values(headline(model["held_out"]))
-        ax.plot(angles + angles[:1], values + values[:1], label=name)
-        ax.fill(angles + angles[:1], values + values[:1], alpha=0.15)
-    labels = [a if a.startswith("SR") else f"{a}/{MONITOR_HZ if a == 'f_m' else ADAPTER_HZ:g}Hz" for a in RADAR_AXES]
+    values = {name: radar_values(headline(model["held_out"])) for name, model in results["models"].items()}
+    colours = {name: f"C{i % 10}" for i, name in enumerate(values)}
+    markers = ("o", "s", "^", "D", "v", "P", "X", "<", ">", "*")
+    order = sorted((n for n in values if n != REFERENCE_MODEL), key=lambda n: -_area(values[n]))
+    for rank, name in enumerate(order):
+        v = values[name] + values[name][:1]
+        ax.plot(
+            closed,
+            v,
+            color=colours[name],
+            marker=markers[rank % len(markers)],
+            markersize=5,
+            linewidth=1.6,
+            label=name,
+            zorder=2 + rank,
+        )
+        ax.fill(closed, v, color=colours[name], alpha=0.07, zorder=1)
+    if REFERENCE_MODEL in values:
+        v = values[REFERENCE_MODEL] + values[REFERENCE_MODEL][:1]
+        ax.plot(
+            closed,
+            v,
+            color="black",
+            linestyle=(0, (4, 3)),
+            linewidth=1.2,
+            label=f"{REFERENCE_MODEL} (reference)",
+            zorder=50,
+        )
+    target = frequency_radius(1.0, 1.0)
+    for angle, axis in zip(angles, RADAR_AXES):
+        if axis.startswith("f_"):
+            ax.plot([angle], [target], marker="o", markersize=10, markerfacecolor="none", color="0.3", zorder=60)
+    labels = [a if a.startswith("SR") else f"{a}\n(target {_target(a):g} Hz)" for a in RADAR_AXES]
     ax.set_xticks(angles)
-    ax.set_xticklabels(labels)
+    ax.set_xticklabels(labels, fontsize="small")
+    ax.tick_params(axis="x", pad=16)
     ax.set_ylim(0, 1)
-    ax.legend(loc="lower right", bbox_to_anchor=(1.25, -0.1), fontsize="small")
-    fig.tight_layout()
+    ax.set_yticks([0.25, 0.5, 0.75, 1.0])
+    ax.set_yticklabels(["", "0.5", "", "1"], fontsize="x-small", color="0.4")
+    ax.legend(loc="center left", bbox_to_anchor=(1.18, 0.5), fontsize="small", frameon=False)
+    lo, hi = RADAR_DECADES
+    fig.text(
+        0.02,
+        0.02,
+        f"SR axes: success rate 0..1. f axes: decisions per second on a log scale, {10.0**lo:g}x the target at the "
+        f"centre to {10.0**hi:g}x at the rim;\nthe grey ring marks the target. Held-out frames only.",
+        fontsize="x-small",
+        color="0.3",
+    )
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=100)
+    fig.savefig(path, dpi=100, bbox_inches="tight")
     plt.close(fig)
     return path
 
