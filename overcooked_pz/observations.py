@@ -139,36 +139,56 @@ def lossless_grids(layout: Layout, state: OvercookedState, horizon: int) -> list
             at = cell[p.position]
             grid[at + slot] = 1
             grid[at + n + 4 * slot + _FACING_INDEX[p.orientation]] = 1
-        out.append((np.frombuffer(grid, dtype=_UINT8) if uint8 else grid).reshape(t.shape))
+        out.append(np.ndarray(t.shape, _UINT8, grid) if uint8 else grid.reshape(t.shape))
     return out
 
 
 def _object_layers(t: _GridTemplate, state: OvercookedState, out: bytearray | np.ndarray, var: int) -> None:
-    pots, cell = t.pots, t.cell
-    placed = [(pos, obj, pos in pots) for pos, obj in state.objects.items()]
-    held = [(p.position, p.held, False) for p in state.players if p.held is not None]
-    for pos, obj, in_pot in placed + held:
+    """The object channels, from ``var``: a write per nonzero count, items by a table lookup (the
+    step's hottest loop: a kitchen in play holds 5-8 objects)."""
+    pots, cell, items = t.pots, t.cell, _ITEM_CHANNEL
+    for pos, obj in state.objects.items():
         at = cell[pos] + var
-        if isinstance(obj, Soup):
-            onions, tomatoes = obj.ingredients.count(ONION), obj.ingredients.count(TOMATO)
-            if in_pot and obj.is_idle:
-                out[at + 0] += onions
-                out[at + 1] += tomatoes
-            elif in_pot:
-                out[at + 2] += onions
-                out[at + 3] += tomatoes
-                out[at + 4] += obj.cook_time - obj.cooking_tick
-                out[at + 5] += int(obj.is_ready)
-            else:  # a plated soup counts as cooked, with no time left
-                out[at + 2] += onions
-                out[at + 3] += tomatoes
-                out[at + 5] += 1
-        elif obj.name == DISH:
-            out[at + 6] += 1
-        elif obj.name == ONION:
-            out[at + 7] += 1
-        elif obj.name == TOMATO:
-            out[at + 8] += 1
+        if type(obj) is Soup:
+            _soup_layers(obj, pos in pots, out, at)
+        elif (k := items.get(obj.name)) is not None:
+            out[at + k] += 1
+    for p in state.players:
+        held = p.held
+        if held is None:
+            continue
+        at = cell[p.position] + var
+        if type(held) is Soup:
+            _soup_layers(held, False, out, at)
+        elif (k := items.get(held.name)) is not None:
+            out[at + k] += 1
+
+
+def _soup_layers(soup: Soup, in_pot: bool, out: bytearray | np.ndarray, at: int) -> None:
+    onions, tomatoes = _ingredient_counts(soup.ingredients)
+    tick = soup.cooking_tick
+    if in_pot and tick < 0:  # an idle pot
+        out[at + 0] += onions
+        out[at + 1] += tomatoes
+        return
+    out[at + 2] += onions
+    if tomatoes:
+        out[at + 3] += tomatoes
+    if in_pot:  # cooking or ready
+        out[at + 4] += soup.cook_time - tick
+        if tick >= soup.cook_time:
+            out[at + 5] += 1
+    else:  # a plated soup counts as cooked, with no time left
+        out[at + 5] += 1
+
+
+@lru_cache(maxsize=256)
+def _ingredient_counts(ingredients: tuple[str, ...]) -> tuple[int, int]:
+    return ingredients.count(ONION), ingredients.count(TOMATO)
+
+
+_ITEM_CHANNEL = {DISH: 6, ONION: 7, TOMATO: 8}
+"""A loose item's channel, after the six soup channels."""
 
 
 _FACING_INDEX = {d: k for k, d in enumerate(DIRECTIONS)}

@@ -32,7 +32,7 @@ from overcooked_pz.constants import (
 from overcooked_pz.errors import StateError
 from overcooked_pz.layout import Layout, LayoutError
 from overcooked_pz.recipes import Recipe, RecipeBook
-from overcooked_pz.state import ITEMS, Item, Obj, OvercookedState, PlayerState, Soup
+from overcooked_pz.state import ITEMS, Item, Obj, OvercookedState, PlayerState, Soup, make_player
 
 Objects = Mapping[Pos, Obj]
 """Objects by cell (read-only)."""
@@ -80,7 +80,7 @@ def initial_state(layout: Layout) -> OvercookedState:
         if not layout.start_state.get("all_orders"):
             state = _with_orders(state, layout)
         return state
-    players = tuple(PlayerState(p, (0, -1)) for p in layout.start_positions)
+    players = tuple(make_player(p, (0, -1)) for p in layout.start_positions)
     return OvercookedState(players, MappingProxyType({}), 0, layout.orders, layout.bonus_orders)
 
 
@@ -121,9 +121,9 @@ def move_players(
         if is_collision((o0, o1), (t0, t1)):
             t0, t1 = o0, o1
         if a0 < ACTION_STAY and (t0 != o0 or DIRECTIONS[a0] != p0.orientation):
-            p0 = PlayerState(t0, DIRECTIONS[a0], p0.held)
+            p0 = make_player(t0, DIRECTIONS[a0], p0.held)
         if a1 < ACTION_STAY and (t1 != o1 or DIRECTIONS[a1] != p1.orientation):
-            p1 = PlayerState(t1, DIRECTIONS[a1], p1.held)
+            p1 = make_player(t1, DIRECTIONS[a1], p1.held)
         return (p0, p1)
     old = [p.position for p in players]
     targets = list(old)
@@ -141,7 +141,7 @@ def move_players(
         if a < ACTION_STAY:
             facing = DIRECTIONS[a]
             if t != p.position or facing != p.orientation:
-                p = PlayerState(t, facing, p.held)
+                p = make_player(t, facing, p.held)
         out.append(p)
     return tuple(out)
 
@@ -178,7 +178,7 @@ def step(
     players = move_players(layout, players, joint_action)
     if objects:
         objects = _cook(layout, objects, old_dynamics)
-    return OvercookedState(players, objects, state.timestep + 1, state.all_orders, state.bonus_orders), info
+    return state.next_tick(players, objects), info
 
 
 _QUIET = {n: StepInfo((0.0,) * n, (0.0,) * n) for n in range(1, 10)}
@@ -248,7 +248,7 @@ def _resolve_interacts(
 ) -> tuple[tuple[PlayerState, ...], Objects, StepInfo]:
     """Every interact, in player order, from the positions before the move; what each tile does
     comes from the layout's tile table (:mod:`overcooked_pz.tiles`)."""
-    pots = pot_states(layout, state.objects)
+    pots: PotStates | None = None  # read from the objects before the interacts, when first needed (rarely)
     players = list(state.players)
     objects = dict(state.objects)
     n = len(players)
@@ -273,21 +273,24 @@ def _resolve_interacts(
         if tile.holds_object:
             if held is not None and here is None:
                 if with_events:
+                    pots = pots or pot_states(layout, state.objects)
                     events = _drop_events(held.name, i, players, pots, num_pots, tiles.ingredient_names)
                 objects[target] = held
-                players[i] = PlayerState(player.position, player.orientation, None)
+                players[i] = make_player(player.position, player.orientation, None)
             elif held is None and here is not None:
                 if with_events:
+                    pots = pots or pot_states(layout, state.objects)
                     events = _pickup_events(here.name, i, players, objects, pots, num_pots, tiles.ingredient_names)
                 del objects[target]
-                players[i] = PlayerState(player.position, player.orientation, here)
+                players[i] = make_player(player.position, player.orientation, here)
         elif tile.dispenses is not None and held is None:
             name = tile.dispenses
+            pots = pots or pot_states(layout, state.objects)
             if with_events:
                 events = _pickup_events(name, i, players, objects, pots, num_pots, tiles.ingredient_names)
             if name == DISH and is_dish_pickup_useful(players, objects, pots):
                 shaped[i] += shaping["DISH_PICKUP_REWARD"]
-            players[i] = PlayerState(player.position, player.orientation, ITEMS.get(name) or Item(name))
+            players[i] = make_player(player.position, player.orientation, ITEMS.get(name) or Item(name))
         elif terrain == POT and held is None:
             if not old_dynamics and here is not None and here.is_idle and here.ingredients:
                 objects[target] = Soup(here.ingredients, 0, book.time(Recipe(here.ingredients)))
@@ -295,20 +298,20 @@ def _resolve_interacts(
             if held.name == DISH and here is not None and here.is_ready:
                 events = ("soup_pickup",)
                 del objects[target]
-                players[i] = PlayerState(player.position, player.orientation, here)
+                players[i] = make_player(player.position, player.orientation, here)
                 shaped[i] += shaping["SOUP_PICKUP_REWARD"]
             elif held.name != DISH:
                 soup = _EMPTY_SOUP if here is None else here
                 if not soup.is_full:
                     new_soup = Soup(soup.ingredients + (held.name,), -1, -1)
                     objects[target] = new_soup
-                    players[i] = PlayerState(player.position, player.orientation, None)
+                    players[i] = make_player(player.position, player.orientation, None)
                     shaped[i] += shaping["PLACEMENT_IN_POT_REW"]
                     if with_events:
                         events = _potting_events(state, book, soup, new_soup, held.name, tiles.ingredient_names)
         elif held is not None and held.name in tile.accepts:  # the serving cell takes a soup
             sparse[i] += book.order_value(held.recipe, state.all_orders, state.bonus_orders)
-            players[i] = PlayerState(player.position, player.orientation, None)
+            players[i] = make_player(player.position, player.orientation, None)
             events = ("soup_delivery",)
         if with_events:
             fired += [(e, i) for e in events]

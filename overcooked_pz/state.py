@@ -84,6 +84,22 @@ class PlayerState:
     held: Obj | None = None
 
 
+_new = object.__new__
+_SET_PLAYER = tuple(PlayerState.__dict__[k].__set__ for k in ("position", "orientation", "held"))
+
+
+def make_player(position: Pos, orientation: Pos, held: Obj | None = None) -> PlayerState:
+    """``PlayerState(position, orientation, held)``, equal in every respect, built through its
+    slots instead of the frozen dataclass's guarded ``__init__`` (half the cost: the step builds
+    one for every player that moves or interacts)."""
+    player = _new(PlayerState)
+    set_position, set_orientation, set_held = _SET_PLAYER
+    set_position(player, position)
+    set_orientation(player, orientation)
+    set_held(player, held)
+    return player
+
+
 @dataclass(frozen=True)
 class OvercookedState:
     """Everything that changes during a game. Treat ``objects`` as read-only."""
@@ -99,6 +115,19 @@ class OvercookedState:
 
     def with_players(self, players: tuple[PlayerState, ...]) -> OvercookedState:
         return replace(self, players=players)
+
+    def next_tick(self, players: tuple[PlayerState, ...], objects: Mapping[Pos, Obj]) -> OvercookedState:
+        """The state one tick later with ``players`` and ``objects`` (orders unchanged), equal to
+        ``OvercookedState(players, objects, timestep + 1, ...)`` but built without the frozen
+        dataclass's five guarded ``setattr`` calls: they were half the cost of a quiet step."""
+        state = _new(OvercookedState)
+        fields = state.__dict__
+        fields["players"] = players
+        fields["objects"] = objects
+        fields["timestep"] = self.timestep + 1
+        fields["all_orders"] = self.all_orders
+        fields["bonus_orders"] = self.bonus_orders
+        return state
 
     # ------------------------------------------------------------------ JSON
     def to_dict(self) -> dict[str, Any]:
