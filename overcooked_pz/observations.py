@@ -103,6 +103,8 @@ class _GridTemplate:
     cell: Mapping[Pos, int]
     """``(x, y) -> `` the flat index of channel 0 of that cell."""
     pots: frozenset[Pos]
+    ego: tuple[tuple[int, ...], ...]
+    """Each agent's player order (:func:`ego_order`)."""
 
 
 def _grid_template(layout: Layout, n: int) -> _GridTemplate:
@@ -117,7 +119,8 @@ def _grid_template(layout: Layout, n: int) -> _GridTemplate:
     urgent[:, :, base + 15] = 1
     cell = {(x, y): (x * shape[1] + y) * shape[2] for x in range(shape[0]) for y in range(shape[1])}
     flat = (bytearray(grid.tobytes()), bytearray(urgent.tobytes())) if dtype == _UINT8 else (grid.ravel(), urgent.ravel())
-    return _GridTemplate(shape, dtype, flat[0], flat[1], cell, frozenset(layout.pots))
+    ego = tuple(tuple(ego_order(n, agent)) for agent in range(n))
+    return _GridTemplate(shape, dtype, flat[0], flat[1], cell, frozenset(layout.pots), ego)
 
 
 def lossless_grids(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
@@ -131,14 +134,15 @@ def lossless_grids(layout: Layout, state: OvercookedState, horizon: int) -> list
     shared = bytearray(source) if uint8 else source.copy()
     _object_layers(t, state, shared, 5 * n + 6)
     cell = t.cell
+    at = [cell[p.position] for p in players]
+    facing = [n + _FACING_INDEX[p.orientation] for p in players]
     out = []
-    for agent in range(n):
-        grid = (bytearray(shared) if uint8 else shared.copy()) if agent < n - 1 else shared
-        for slot, i in enumerate(ego_order(n, agent)):
-            p = players[i]
-            at = cell[p.position]
-            grid[at + slot] = 1
-            grid[at + n + 4 * slot + _FACING_INDEX[p.orientation]] = 1
+    last = n - 1
+    for agent, order in enumerate(t.ego):
+        grid = (bytearray(shared) if uint8 else shared.copy()) if agent < last else shared
+        for slot, i in enumerate(order):
+            grid[at[i] + slot] = 1
+            grid[at[i] + facing[i] + 4 * slot] = 1
         out.append(np.ndarray(t.shape, _UINT8, grid) if uint8 else grid.reshape(t.shape))
     return out
 
