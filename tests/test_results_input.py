@@ -191,3 +191,33 @@ def test_any_results_file_is_reported_or_refused_in_one_line(tmp_path: Path, rec
     cells = summarize_scores(named_layouts(loaded))
     assert all(math.isfinite(c.mean) and math.isfinite(c.std) for c in cells)
     assert "nan" not in score_table(cells) + interval_table(loaded, None, 0)
+
+
+def test_a_sweep_on_a_full_disk_stops_in_one_line_and_keeps_its_finished_episodes(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import yaml
+
+    output = tmp_path / "results.jsonl"
+    config = {
+        "teams": [{"name": "GA+GA", "partners": ["greedy", "greedy"]}],
+        "layouts": ["cramped_room"],
+        "seeds": 3,
+        "horizon": 5,
+        "output": str(output),
+    }
+    (tmp_path / "tiny.yaml").write_text(yaml.safe_dump(config))
+    real = results_module._append_durably
+    calls: list[bytes] = []
+
+    def full_after_one(path: Path, data: bytes) -> None:
+        calls.append(data)
+        if len(calls) > 1:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        real(path, data)
+
+    monkeypatch.setattr(results_module, "_append_durably", full_after_one)
+    assert main(["sweep", str(tmp_path / "tiny.yaml"), "--quiet", "--no-report"]) == 2
+    line = only_error_line(capsys)
+    assert line.startswith(f"overcooked-pz sweep: error: {output}: cannot write an episode's record: No space left")
+    assert len(ResultsFile(output).records()) == 1
