@@ -110,21 +110,22 @@ def move_players(
 
     A direction action always turns the player; it moves only onto floor, and if any two
     players would end on one cell or swap cells, every player stays where it was."""
-    moves = layout.action_moves
     if len(players) == 2:  # the common case, without the lists
         (p0, p1), (a0, a1) = players, joint_action
         if a0 >= ACTION_STAY and a1 >= ACTION_STAY:
             return tuple(players)
+        by_cell = layout.moves_by_cell
         o0, o1 = p0.position, p1.position
-        t0 = moves[(o0, a0)] if a0 < ACTION_STAY else o0
-        t1 = moves[(o1, a1)] if a1 < ACTION_STAY else o1
-        if is_collision((o0, o1), (t0, t1)):
+        t0 = by_cell[o0][a0] if a0 < ACTION_STAY else o0
+        t1 = by_cell[o1][a1] if a1 < ACTION_STAY else o1
+        if t0 == t1 or (t0 == o1 and t1 == o0):  # is_collision for two players, inlined
             t0, t1 = o0, o1
         if a0 < ACTION_STAY and (t0 != o0 or DIRECTIONS[a0] != p0.orientation):
             p0 = make_player(t0, DIRECTIONS[a0], p0.held)
         if a1 < ACTION_STAY and (t1 != o1 or DIRECTIONS[a1] != p1.orientation):
             p1 = make_player(t1, DIRECTIONS[a1], p1.held)
         return (p0, p1)
+    moves = layout.action_moves
     old = [p.position for p in players]
     targets = list(old)
     moved = False

@@ -117,6 +117,12 @@ class Layout:
         return table
 
     @cached_property
+    def moves_by_cell(self) -> dict[Pos, tuple[Pos, ...]]:
+        """``cell -> `` the cells after actions 0..3 (:attr:`action_moves` by cell): the step looks
+        a move up with one hash of the cell instead of one of a ``((x, y), action)`` key."""
+        return {pos: tuple(self.moves[(pos, d)] for d in DIRECTIONS) for pos in self.floor}
+
+    @cached_property
     def action_moves(self) -> dict[tuple[Pos, int], Pos]:
         """``(cell, action index 0..3) -> cell``: :attr:`moves` keyed by action, for the step."""
         return {(pos, a): self.moves[(pos, d)] for (pos, d) in self.moves for a in (DIRECTIONS.index(d),)}
