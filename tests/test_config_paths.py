@@ -96,3 +96,27 @@ def test_a_missing_sweep_layout_file_names_every_place_tried(tmp_path: Path, mon
     with pytest.raises(UserError, match=r"layouts\[0\]: gone.yaml: no such file or folder; tried ") as err:
         load_config(config)
     assert str(PROJECT_ROOT / "gone.yaml") in str(err.value)
+
+
+def test_a_training_configs_frames_beside_it_are_found_from_another_folder(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from monta.training.config import load_config as load_train_config
+
+    (tmp_path / "cfg" / "frames").mkdir(parents=True)
+    (tmp_path / "cfg" / "train.yaml").write_text(yaml.safe_dump({"out": "x", "data": {"frames": "frames"}}))
+    (tmp_path / "elsewhere").mkdir()
+    monkeypatch.chdir(tmp_path / "elsewhere")
+    assert load_train_config(tmp_path / "cfg" / "train.yaml").data.frames == str(tmp_path / "cfg" / "frames")
+
+
+def test_a_training_configs_frames_in_the_working_folder_keep_their_written_name(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from monta.training.config import load_config as load_train_config
+
+    (tmp_path / "runs" / "frames").mkdir(parents=True)
+    (tmp_path / "cfg").mkdir()
+    (tmp_path / "cfg" / "train.yaml").write_text(yaml.safe_dump({"out": "x", "data": {"frames": "runs/frames"}}))
+    monkeypatch.chdir(tmp_path)
+    assert load_train_config(tmp_path / "cfg" / "train.yaml").data.frames == "runs/frames"  # the run's hash unchanged

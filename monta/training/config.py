@@ -20,6 +20,7 @@ from pydantic import BeforeValidator
 from pydantic.dataclasses import dataclass
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.paths import find_input
 from overcooked_pz.validation import CONFIG, NON_EMPTY, Bool, Int, Name, Number, Str, validate
 from overcooked_pz.yaml_io import read_yaml_mapping
 
@@ -187,13 +188,24 @@ def config_from_dict(data: Any, where: str = "config") -> TrainConfig:
 def load_config(path: str | Path, overrides: Mapping[str, Any] | None = None) -> TrainConfig:
     """Read a YAML config; ``overrides`` (e.g. ``{"out": ...}`` from the command line) win.
 
-    A relative ``data.frames`` is tried from the working folder, then from the config's folder.
+    A relative ``data.frames`` or ``data.heldout`` is looked for beside the config, then in the
+    working folder, then in the project root (:mod:`overcooked_pz.paths`); one found nowhere is
+    left as written (and refused where it is read).
     """
     path = Path(path)
     data = read_yaml_mapping(path, TrainConfigError)
     data = {**data, **(overrides or {})}
     config = config_from_dict(data, str(path))
-    frames = config.data.frames
-    if frames is not None and not Path(frames).exists() and (path.parent / frames).exists():
-        config = dataclasses.replace(config, data=dataclasses.replace(config.data, frames=str(path.parent / frames)))
+    found = {
+        key: find_input(value, path)
+        for key in ("frames", "heldout")
+        if isinstance(value := getattr(config.data, key), str)
+    }
+    changes = {  # found from the working folder: kept as written (the run's hash stays that of earlier runs)
+        key: str(place)
+        for key, place in found.items()
+        if place is not None and not (Path(getattr(config.data, key)).exists() and place.samefile(getattr(config.data, key)))
+    }
+    if changes:
+        config = dataclasses.replace(config, data=dataclasses.replace(config.data, **changes))
     return config

@@ -21,6 +21,9 @@ A partner ``name`` is a registered policy (entry-point group ``overcooked_pz.pol
 
 The file's shape is declared in :class:`SweepSchema` and checked by the project's one validator
 (:mod:`overcooked_pz.validation`); the names (policies, layouts, clocks) are then resolved here.
+A layout file named by a relative path is looked for beside the config, then in the working
+folder, then in the project root (:mod:`overcooked_pz.paths`); ``seeds: 3`` is three seeds (0, 1,
+2), ``seeds: [3]`` the one seed 3.
 ``horizon`` and ``seeds.n`` are bounded (:data:`MAX_HORIZON`, :data:`MAX_SEEDS`), and each
 partner's ``params`` are checked against its constructor's types, then the policy is built once,
 so a bad value fails while loading (and in ``--dry-run``), never inside an episode.
