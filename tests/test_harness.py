@@ -464,7 +464,7 @@ def test_bare_seed_count_means_that_many_seeds(tmp_path: Path, seeds: Any, expec
 
 
 def test_paper_overall_config() -> None:
-    path = REPO / "configs" / "paper_overall.yaml"
+    path = REPO / "experiments" / "paper_overall" / "config.yaml"
     if not {"monta_07", "monta_19", "monta_27"} <= set(benchmark_layout_names()):
         with pytest.raises(UserError, match=r"layouts\[0\]: unknown layout 'monta_07'"):
             load_config(path)
