@@ -4,15 +4,17 @@
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Hashable, Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import Any, TypeVar
 
 from overcooked_pz.constants import DEFAULT_SHAPING, DIRECTIONS, DISH_DISPENSER, FLOOR, ONION, POT, SERVING, TOMATO, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.recipes import ALL_RECIPES, Recipe, RecipeBook
 from overcooked_pz.tiles import STANDARD_TILES, TileSet
+
+T = TypeVar("T")
 
 
 class LayoutError(UserError):
@@ -73,6 +75,15 @@ class Layout:
     def locations(self, symbol: str) -> tuple[Pos, ...]:
         return self._locations.get(symbol, ())
 
+    def derived(self, key: Hashable, build: Callable[[Layout], T]) -> T:
+        """``build(self)``, computed once per layout and kept on it (like a ``cached_property``):
+        for per-layout constants of other modules (the lossless grid's template), so a step never
+        recomputes them and no module keeps a cache keyed by ``id(layout)``."""
+        store = self.__dict__.setdefault("_derived", {})
+        if key not in store:
+            store[key] = build(self)
+        return store[key]
+
     @cached_property
     def _locations(self) -> dict[str, tuple[Pos, ...]]:
         out: dict[str, list[Pos]] = {}
@@ -104,6 +115,12 @@ class Layout:
                 nxt = (pos[0] + d[0], pos[1] + d[1])
                 table[(pos, d)] = nxt if nxt in self.floor else pos
         return table
+
+    @cached_property
+    def moves_by_cell(self) -> dict[Pos, tuple[Pos, ...]]:
+        """``cell -> `` the cells after actions 0..3 (:attr:`action_moves` by cell): the step looks
+        a move up with one hash of the cell instead of one of a ``((x, y), action)`` key."""
+        return {pos: tuple(self.moves[(pos, d)] for d in DIRECTIONS) for pos in self.floor}
 
     @cached_property
     def action_moves(self) -> dict[tuple[Pos, int], Pos]:
