@@ -118,7 +118,7 @@ def move_players(
         o0, o1 = p0.position, p1.position
         t0 = by_cell[o0][a0] if a0 < ACTION_STAY else o0
         t1 = by_cell[o1][a1] if a1 < ACTION_STAY else o1
-        if t0 == t1 or (t0 == o1 and t1 == o0):  # is_collision for two players, inlined
+        if is_collision((o0, o1), (t0, t1)):
             t0, t1 = o0, o1
         if a0 < ACTION_STAY and (t0 != o0 or DIRECTIONS[a0] != p0.orientation):
             p0 = make_player(t0, DIRECTIONS[a0], p0.held)
