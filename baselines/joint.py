@@ -31,7 +31,6 @@ from __future__ import annotations
 
 import json
 import math
-from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -44,7 +43,8 @@ from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import distances
 from overcooked_pz.planning.cbs import NoPlanError, cbs
 from overcooked_pz.policy import Policy
-from overcooked_pz.rules import step
+from overcooked_pz.rollout import Rollout as Played
+from overcooked_pz.rollout import Team, best_strategy
 from overcooked_pz.state import OvercookedState, Soup
 from overcooked_pz.tasks import (
     DROP_ITEM,
@@ -281,12 +281,10 @@ STRATEGIES: tuple[tuple[str, str], ...] = (
 
 @dataclass(frozen=True)
 class Rollout:
-    """A team strategy played forward: the states met and the joint actions taken, and the score."""
+    """The checked team strategy and its game played forward (states met, joint actions, score)."""
 
     strategy: tuple[str, str]
-    states: tuple[OvercookedState, ...]
-    actions: tuple[tuple[int, ...], ...]
-    score: float
+    played: Played
 
 
 def _seat(layout: Layout, name: str, index: int, base_seed: int, candidates: int, old_dynamics: bool) -> Policy:
@@ -302,10 +300,6 @@ def _seat(layout: Layout, name: str, index: int, base_seed: int, candidates: int
     return policy
 
 
-_ROLLOUTS: OrderedDict[tuple[Any, ...], tuple[Layout, Rollout]] = OrderedDict()
-"""The last few rollout checks, so the second seat reuses the first seat's (an episode cache)."""
-
-
 @dataclass(frozen=True)
 class CheckSpec:
     """What a rollout check depends on besides the layout and state."""
@@ -316,40 +310,47 @@ class CheckSpec:
     horizon: int
 
 
-def _best_rollout(layout: Layout, key: str, state: OvercookedState, spec: CheckSpec) -> Rollout:
-    """:func:`_rollouts`, shared by the two seats of one episode (keyed by layout and state)."""
-    cache_key = (id(layout), key, spec)
-    hit = _ROLLOUTS.get(cache_key)
-    if hit is not None and hit[0] is layout:
-        return hit[1]
-    rollout = _rollouts(layout, state, spec)
-    _ROLLOUTS[cache_key] = (layout, rollout)
-    while len(_ROLLOUTS) > 4:
-        _ROLLOUTS.popitem(last=False)
-    return rollout
+def check_rollouts(layout: Layout, state: OvercookedState, spec: CheckSpec) -> Rollout:
+    """Every strategy of :data:`STRATEGIES` played ``horizon`` ticks from ``state``
+    (:func:`~overcooked_pz.rollout.best_strategy`): the best (ties: the earliest), recorded."""
+
+    def team(strategy: tuple[str, str], k: int) -> Team:
+        return Team(
+            [
+                _seat(layout, name, i, spec.base_seed, spec.candidates, spec.old_dynamics)
+                for i, name in enumerate(strategy)
+            ]
+        )
+
+    checked = best_strategy(
+        layout, state, STRATEGIES, team, spec.horizon, old_dynamics=spec.old_dynamics, deliver=None, record=True
+    )
+    assert checked.rollout is not None
+    return Rollout(checked.best, checked.rollout)
 
 
-def _rollouts(layout: Layout, state: OvercookedState, spec: CheckSpec) -> Rollout:
-    """Every strategy of :data:`STRATEGIES` played ``horizon`` ticks from ``state``: the best
-    (ties: the earliest)."""
-    best: Rollout | None = None
-    for strategy in STRATEGIES:
-        seats = [
-            _seat(layout, name, i, spec.base_seed, spec.candidates, spec.old_dynamics)
-            for i, name in enumerate(strategy)
-        ]
-        s, score = state, 0.0
-        states, actions = [], []
-        for _ in range(spec.horizon):
-            joint = tuple(p.act(s, None) for p in seats)
-            states.append(s)
-            actions.append(joint)
-            s, info = step(layout, s, joint, old_dynamics=spec.old_dynamics, with_events=False)
-            score += sum(info.sparse_by_agent)
-        if best is None or score > best.score:
-            best = Rollout(strategy, tuple(states), tuple(actions), score)
-    assert best is not None
-    return best
+@dataclass(frozen=True, eq=False)
+class _Check:
+    """One rollout check's inputs, compared by value: ``key`` is the layout's definition and the
+    state as JSON, so the two seats of a team (and two equal kitchens) ask the same check."""
+
+    layout: Layout
+    state: OvercookedState
+    spec: CheckSpec
+    key: str
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, _Check) and (other.key, other.spec) == (self.key, self.spec)
+
+    def __hash__(self) -> int:
+        return hash((self.key, self.spec))
+
+
+@lru_cache(maxsize=4)
+def _checked(check: _Check) -> Rollout:
+    """:func:`check_rollouts`, memoised by value (a pure function of its inputs): the second seat
+    of a joint team replays the first seat's check instead of playing it again."""
+    return check_rollouts(check.layout, check.state, check.spec)
 
 
 class JointPlanner(Policy):
@@ -422,17 +423,18 @@ class JointPlanner(Policy):
         """The strategy whose rollout from ``state`` scores most (ties: the earliest); its
         rollout is kept and replayed while the game follows it (both seats share one rollout)."""
         assert self.layout is not None
-        key = json.dumps(state.to_dict(), sort_keys=True, default=str)
         spec = CheckSpec(self._base_seed, self.candidates, self.old_dynamics, self.check_horizon)
-        rollout = _best_rollout(self.layout, key, state, spec)
+        key = json.dumps([self.layout.to_yaml_dict(), state.to_dict()], sort_keys=True, default=str)
+        rollout = _checked(_Check(self.layout, state, spec, key))
         self._rollout, self._tick = rollout, 0
         return rollout.strategy
 
     def _replayed(self, state: OvercookedState) -> int | None:
         """The rollout's action for this seat while the game is still on the rollout, else None."""
         rollout = self._rollout
-        if rollout is None or self._tick >= len(rollout.actions) or rollout.states[self._tick] != state:
+        played = None if rollout is None else rollout.played
+        if played is None or self._tick >= len(played.actions) or played.states[self._tick] != state:
             self._rollout = None
             return None
         self._tick += 1
-        return rollout.actions[self._tick - 1][self.index]
+        return played.actions[self._tick - 1][self.index]

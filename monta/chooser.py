@@ -31,7 +31,7 @@ import numpy as np
 from monta.chooser_data import PARTNERS, Moment, harvest_moments, load_moments, rule_figures, save_moments, write_whole
 from monta.chooser_features import Context, feature_rows
 from monta.monitors.classifier import SoftmaxClassifier, fit_softmax
-from monta.strategy_check import StrategyScores
+from monta.strategy.simulate import StrategyScores
 from monta.strategy_model import StrategyModel, strategy_examples, train_strategy_model
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness import heldout

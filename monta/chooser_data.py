@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from monta.chooser_features import Context, feature_rows
-from monta.strategy_check import play_forward
+from monta.strategy.simulate import play_forward
 from overcooked_pz.layout import load_layout
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.rules import initial_state
@@ -108,41 +108,37 @@ def load_moments(path: str | Path) -> list[Moment]:
     return [Moment.from_dict(json.loads(line)) for line in Path(path).read_text().splitlines() if line.strip()]
 
 
-def _recorder(
-    player: type, explore: float, seed: int, sink: list[Moment], meta: dict[str, Any], student: Any = None
-) -> Any:
-    """``player`` (:class:`monta.agent.MonTA`, passed in: this module sits below the agent) as a
-    MonTA-oracle that records each decision as a :class:`Moment` (and sometimes explores); with a
+def _recorder(explore: float, seed: int, sink: list[Moment], meta: dict[str, Any], student: Any = None) -> Any:
+    """What a MonTA-oracle plays of each landed decision (:attr:`monta.decide.simulate.SimulateDecider.pick`)
+    while it records the decision as a :class:`Moment` (and sometimes explores); with a
     ``student`` chooser it plays the student's pick instead of the simulation's."""
     rng = random.Random(seed)
 
-    class Recorder(player):  # type: ignore[misc,valid-type]
-        def _landed(self, state: OvercookedState, label: Any) -> None:
-            assert self.layout is not None and self.counterfactual is not None
-            pool = [o.candidate for o in label.outcomes]
-            listens = self.counterfactual.partner.follows_instructions
-            context = Context(self.stalled, listens, self._incumbent())
-            rows = feature_rows(self.layout, state, self.index, pool, context)
-            text = f"{meta['layout']}|{state.to_dict()}|{[str(c) for c in pool]}|{context.incumbent}"
-            key = hashlib.sha1(text.encode()).hexdigest()[:16]
-            sink.append(
-                Moment(
-                    meta["layout"],
-                    meta["partner"],
-                    meta["seed"],
-                    state.timestep,
-                    rows,
-                    pool.index(label.best),
-                    tuple(o.reward for o in label.outcomes),
-                    tuple(c.kind for c in pool),
-                    key,
-                )
+    def pick(decider: Any, state: OvercookedState, label: Any) -> Any:
+        seat, memory = decider.seat, decider.memory
+        pool = [o.candidate for o in label.outcomes]
+        listens = decider.config.partner.follows_instructions
+        context = Context(memory.stalled, listens, memory.incumbent())
+        rows = feature_rows(seat.layout, state, seat.index, pool, context)
+        text = f"{meta['layout']}|{state.to_dict()}|{[str(c) for c in pool]}|{context.incumbent}"
+        key = hashlib.sha1(text.encode()).hexdigest()[:16]
+        sink.append(
+            Moment(
+                meta["layout"],
+                meta["partner"],
+                meta["seed"],
+                state.timestep,
+                rows,
+                pool.index(label.best),
+                tuple(o.reward for o in label.outcomes),
+                tuple(c.kind for c in pool),
+                key,
             )
-            chosen = label.best if student is None else pool[int(np.argmax(student.scores(rows)))]
-            chosen = rng.choice(pool) if rng.random() < explore else chosen
-            self._adopt(state, chosen)
+        )
+        chosen = label.best if student is None else pool[int(np.argmax(student.scores(rows)))]
+        return rng.choice(pool) if rng.random() < explore else chosen
 
-    return Recorder
+    return pick
 
 
 def play_and_record(
@@ -162,14 +158,8 @@ def play_and_record(
     layout = load_layout(layout_name)
     sink: list[Moment] = []
     meta = {"layout": layout_name, "partner": partner, "seed": seed}
-    robot = _recorder(player, explore, seed, sink, meta, student)(
-        "oracle",
-        "oracle",
-        "oracle",
-        allow_oracle=True,
-        counterfactual={"horizon": cf_horizon, "partner": partner},
-        strategy_check=False,
-    )
+    robot = player(decide="simulate", strategy="none", allow_oracle=True, horizon=cf_horizon, partner=partner)
+    robot.decide.pick = _recorder(explore, seed, sink, meta, student)
     human = make_policy(partner)
     robot.reset(layout, 0, seed)
     human.reset(layout, 1, seed * 1000 + 1)

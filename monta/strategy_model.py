@@ -1,6 +1,6 @@
 """The learned strategy model: MonTA-oracle's whole-game strategy check, predicted instead of played.
 
-MonTA-oracle plays whole games forward before its first move (:mod:`monta.strategy_check`) and
+MonTA-oracle plays whole games forward before its first move (:mod:`monta.strategy.simulate`) and
 keeps the best of adaptive play, never adapting, standing aside, parking out of the partner's way
 and asking the human to wait. The learned MonTA cannot simulate, so it predicts each strategy's
 score advantage over adaptive play from the start (:func:`~monta.chooser_features.start_features`:
@@ -23,7 +23,7 @@ import numpy as np
 
 from monta.chooser_data import PARTNERS, rule_figures
 from monta.chooser_features import start_features
-from monta.strategy_check import STRATEGIES, StrategyCheckConfig, StrategyScores, check_strategies
+from monta.strategy.simulate import STRATEGIES, StrategyCheckConfig, StrategyScores, check_strategies
 from overcooked_pz.layout import Layout
 from overcooked_pz.scenarios.counterfactual import PartnerModel
 from overcooked_pz.state import OvercookedState
@@ -54,7 +54,7 @@ class StrategyModel:
 
     def pick(self, row: np.ndarray, listens: bool) -> StrategyScores:
         """The strategy with the best predicted advantage (``human_wait`` only with a listener;
-        ties keep the earlier strategy of :data:`~monta.strategy_check.STRATEGIES`)."""
+        ties keep the earlier strategy of :data:`~monta.strategy.simulate.STRATEGIES`)."""
         gains = self.advantages(row)
         allowed = [name for name in STRATEGIES if name in gains and (name != "human_wait" or listens)]
         best = max(allowed, key=lambda name: (gains[name], -STRATEGIES.index(name)))
@@ -90,7 +90,7 @@ def strategy_examples(
     on_layout: Callable[[str], None] | None = None,
 ) -> list[dict[str, Any]]:
     """Each layout and partner model's strategy check, played forward as MonTA-oracle's is
-    (:func:`~monta.strategy_check.check_strategies`, the robot as player 0), with ``adaptive``
+    (:func:`~monta.strategy.simulate.check_strategies`, the robot as player 0), with ``adaptive``
     building the adaptive player (the learned chooser)."""
     from overcooked_pz.layout import load_layout
     from overcooked_pz.rules import initial_state

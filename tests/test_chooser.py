@@ -14,8 +14,8 @@ from monta.agent import MonTA
 from monta.chooser import HIDDEN, ChooserDecision, LearnedChooser, baselines, make_chooser, pick_rate, train_chooser
 from monta.chooser_data import Moment, load_moments, play_and_record, save_moments
 from monta.chooser_features import Context, can_finish_alone, feature_rows, start_features, when_heard
-from monta.counterfactual_play import STRATEGY_STALL
-from monta.strategy_check import STRATEGIES, StrategyScores
+from monta.strategy.play import STRATEGY_STALL
+from monta.strategy.simulate import STRATEGIES, StrategyScores
 from monta.strategy_model import StrategyModel, fit_strategy_model, rule_regret, train_strategy_model
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import parse_config

@@ -48,8 +48,8 @@ def test_registry_knows_monta_and_saa() -> None:
     assert isinstance(make_policy("monta", **ORACLE), MonTA)
     with pytest.raises(UserError, match="allow_oracle"):
         make_policy("monta", monitor="oracle")
-    with pytest.raises(UserError, match="monitor is required"):
-        make_policy("monta")
+    with pytest.raises(UserError, match=r"monta\.monitor: decide: adapters needs a monitor"):
+        make_policy("monta", subtask_adapter="oracle", allow_oracle=True)
 
 
 @pytest.mark.parametrize("layout", ["monta_20", "monta_22"])
@@ -190,12 +190,9 @@ class _CountingMonitor:
 def test_robot_without_a_subtask_still_consults_its_monitor() -> None:
     from overcooked_pz.scenarios.live import standin_goal
 
-    class IdleMonTA(MonTA):
-        def choose_subtask(self, state: Any) -> Any:
-            return None
-
     monitor = _CountingMonitor()
-    robot = IdleMonTA(monitor=monitor)
+    robot = MonTA(monitor=monitor)
+    robot.executor.choose_subtask = lambda state: None  # an idle robot: no greedy subtask
     layout = load_layout("cramped_room")
     robot.reset(layout, 0, seed=0)
     state = initial_state(layout)

@@ -11,7 +11,7 @@ import pytest
 
 from baselines.joint import STRATEGIES as TEAM_STRATEGIES
 from monta.chooser_features import start_features
-from monta.strategy_check import STRATEGIES, StrategyCheckConfig, check_strategies, play_forward
+from monta.strategy.simulate import STRATEGIES, StrategyCheckConfig, check_strategies, play_forward
 from monta.strategy_model import StrategyModel
 from overcooked_pz.constants import DIRECTION_ACTION
 from overcooked_pz.errors import UserError

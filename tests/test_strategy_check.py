@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from baselines import make_policy
-from monta.strategy_check import StrategyCheckConfig, check_strategies, play_forward, strategies_for
+from monta.strategy.simulate import StrategyCheckConfig, check_strategies, play_forward, strategies_for
 from overcooked_pz.clock import ClockSpec, PausedClock, make_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.latency import parse_latency
@@ -65,8 +65,8 @@ def test_monta_oracle_plays_the_strategy_its_check_chose() -> None:
     state = initial_state(layout)
     clock = PausedClock(monta.stats)
     monta.act(state, clock)
-    assert monta.strategy in ("stay", "greedy")  # stay+GA and GA+stay both score 160, adaptive less
-    assert monta.stats.counters[f"strategy_{monta.strategy}"] == 1
+    assert monta.strategy.chosen in ("stay", "greedy")  # stay+GA and GA+stay both score 160, adaptive less
+    assert monta.stats.counters[f"strategy_{monta.strategy.chosen}"] == 1
 
 
 def test_the_check_costs_ticks_under_a_real_time_clock() -> None:
@@ -78,7 +78,7 @@ def test_the_check_costs_ticks_under_a_real_time_clock() -> None:
     clock = make_clock(spec, monta.stats, seed=0)
     monta.act(initial_state(layout), clock)
     assert monta.stats.latencies["strategy_check"] == [2.0]
-    assert monta.strategy is None  # lands 14 ticks later
+    assert monta.strategy.chosen is None  # lands 14 ticks later
 
 
 def test_strategy_check_settings_are_validated() -> None:

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from overcooked_pz.clock import Clock, ClockSpec, make_clock
-from overcooked_pz.constants import ACTION_DIRECTION, NUM_ACTIONS
+from overcooked_pz.constants import ACTION_DIRECTION
 from overcooked_pz.deliberating import DeliberatingPolicy
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import PartnerSpec, SweepConfig, TeamSpec, import_policy_class, stable_hash
@@ -26,7 +26,8 @@ from overcooked_pz.harness.keys import Settings, episode_key, identity
 from overcooked_pz.layout import Layout, load_layout, read_layout_file, shipped_layout_paths
 from overcooked_pz.plugins import make_policy, policy_parameters
 from overcooked_pz.policy import Policy, exchange_messages
-from overcooked_pz.rules import initial_state, is_collision, step
+from overcooked_pz.rollout import rollout
+from overcooked_pz.rules import initial_state, is_collision
 from overcooked_pz.state import OvercookedState
 
 RECORD_VERSION = 2
@@ -189,14 +190,6 @@ def _deliver(policies: Sequence[Policy], tally: _Tally, log: list[dict[str, Any]
             )
 
 
-def _check_action(action: Any, index: int, name: str) -> int:
-    if isinstance(action, bool) or not hasattr(action, "__index__") or not 0 <= int(action) < NUM_ACTIONS:
-        raise RuntimeError(
-            f"player {index} ({name}) returned action {action!r}; expected an integer 0..{NUM_ACTIONS - 1}"
-        )
-    return int(action)
-
-
 # ----------------------------------------------------------------------------- statistics
 def latency_stats(samples: Sequence[float]) -> dict[str, float | int]:
     """n, mean, p50, p95 and max of a module's latencies in seconds."""
@@ -312,17 +305,24 @@ def _play(
     states: list[dict[str, Any]] | None = [state.to_dict()] if spec.record else None
     actions_log: list[list[int]] = []
     messages: list[dict[str, Any]] | None = [] if spec.record else None
-    for tick in range(spec.horizon):
-        actions = [_check_action(p.act(state, c), i, p.name) for i, (p, c) in enumerate(zip(policies, clocks))]
-        _deliver(policies, tally, messages, tick)
-        new_state, info = step(layout, state, actions, old_dynamics=spec.old_dynamics)
-        _count_step(tally, layout, state, new_state, actions, info)
-        for clock in clocks:
-            clock.advance()
-        state = new_state
+
+    def counted(old: OvercookedState, actions: list[int], new: OvercookedState, info: Any) -> None:
+        _count_step(tally, layout, old, new, actions, info)
         if states is not None:
-            states.append(state.to_dict())
+            states.append(new.to_dict())
             actions_log.append(actions)
+
+    rollout(
+        layout,
+        state,
+        policies,
+        spec.horizon,
+        old_dynamics=spec.old_dynamics,
+        clocks=clocks,
+        deliver=lambda players, tick: _deliver(players, tally, messages, tick),
+        on_step=counted,
+        with_events=True,
+    )
     if states is None:
         return tally, None
     trajectory = {

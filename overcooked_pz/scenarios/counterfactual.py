@@ -3,7 +3,7 @@
 For a moment of play (layout, state, which player is the robot) each :class:`Candidate` (the
 robot keeps working greedily, stays, parks on a pocket cell, gives way to a cell, changes its
 subtask; the human is asked to wait or to give way to a cell) is played for ``horizon`` ticks
-through the pure :func:`overcooked_pz.rules.step`, the robot by :class:`CandidateController`
+through the one rollout (:func:`overcooked_pz.rollout.rollout`), the robot by :class:`CandidateController`
 (then greedy), the human by the *actual* partner model (a registry policy such as ``greedy`` or
 ``instructable`` with its compliance) that receives the candidate's message. Team progress is
 compared as (reward earned in the horizon, minus the estimated ticks to the next delivery at its
@@ -27,7 +27,7 @@ from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import distances, plan_to_cell
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Message, Policy
-from overcooked_pz.rules import step
+from overcooked_pz.rollout import rollout
 from overcooked_pz.scenarios import oracle
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import (
@@ -331,20 +331,26 @@ def simulate(
         partner.receive(Message(robot, candidate.instruction, "instruction", dict(candidate.intent), state.timestep))
     elif pending is not None:
         partner.receive(pending)
-    controller = CandidateController(candidate, state.timestep)
-    reward = 0.0
-    s = state
-    for _ in range(config.horizon):
-        mine = controller.action(layout, s, robot)
-        if mine is None:
-            mine = greedy.act(s)
-        actions = [0, 0]
-        actions[robot], actions[human] = mine, partner.act(s)
-        s, info = step(layout, s, actions, old_dynamics=config.old_dynamics, with_events=False)
-        reward += sum(info.sparse_by_agent)
+    player = _CandidatePlayer(layout, robot, CandidateController(candidate, state.timestep), greedy)
+    players = [player, partner] if robot == 0 else [partner, player]
+    played = rollout(layout, state, players, config.horizon, old_dynamics=config.old_dynamics, deliver=None)
+    reward, s = played.score, played.final
     goals = [greedy_subtask(layout, s, i, config.old_dynamics) for i in range(2)]
     remaining = estimate_delivery_time(layout, s, goals, config.old_dynamics)
     return Outcome(candidate, reward, remaining)
+
+
+class _CandidatePlayer:
+    """The simulated robot: the candidate's controller while it lasts, then greedy work."""
+
+    name = "candidate"
+
+    def __init__(self, layout: Layout, robot: int, controller: CandidateController, greedy: Policy) -> None:
+        self.layout, self.robot, self.controller, self.greedy = layout, robot, controller, greedy
+
+    def act(self, state: OvercookedState, clock: Any = None) -> int:
+        mine = self.controller.action(self.layout, state, self.robot)
+        return self.greedy.act(state, None) if mine is None else mine
 
 
 def _partner(model: PartnerModel, layout: Layout, index: int, seed: int) -> Policy:

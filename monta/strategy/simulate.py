@@ -1,0 +1,149 @@
+"""``strategy: simulate``: MonTA-oracle's strategy check, whole games played forward before the first move.
+
+Why: the counterfactual decisions (:mod:`monta.decide.simulate`) look ``horizon`` ticks ahead
+(100 by default), and a string of adaptations that each win over 100 ticks can lose over a game
+(measured on monta_01 with a greedy partner, seeds 0-2: 140/160/140 against 184 for two greedy
+players). An upper bound must never fall below a trivial strategy, so MonTA-oracle, whose modules
+know the partner's model, also checks the strategies the trivial teams play:
+
+* ``adaptive``: this MonTA itself, with the strategy off;
+* ``greedy``: the robot works greedily and never adapts (the GA+GA team);
+* ``stay``: the robot stands aside all game (stay+GA);
+* ``park``: the robot walks out of the partner's work routes and stands there all game
+  (park+GA; :func:`~overcooked_pz.tasks.park_cell`: on monta_27 the start cell is the
+  partner's chokepoint, so standing there scores 0 and parking 180);
+* ``human_wait``: the robot works greedily and asks the human to wait all game (GA+stay), only
+  with a partner model that follows instructions.
+
+Each strategy plays ``horizon`` ticks (:func:`overcooked_pz.rollout.best_strategy`, the check the
+joint planner runs too) against the partner model, once per partner seed (``seeds`` of them, drawn
+from the robot's own seed: the robot knows the partner's policy, not its random draws), and the
+robot plays the one with the best mean score (ties keep the earlier strategy in
+:data:`STRATEGIES` order, so adaptive play wins a tie). Asked through the clock as module
+``strategy_check``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from overcooked_pz.layout import Layout
+from overcooked_pz.plugins import make_policy
+from overcooked_pz.policy import Message, Policy
+from overcooked_pz.rollout import StrategyScores, Team, best_strategy, rollout
+from overcooked_pz.scenarios.counterfactual import WAIT_WORDS, PartnerModel, wait_intent
+from overcooked_pz.state import OvercookedState
+
+STRATEGIES = ("adaptive", "greedy", "stay", "park", "human_wait")
+"""The strategies the check compares, in tie-break order (adaptive play first)."""
+
+
+@dataclass(frozen=True)
+class StrategyCheckConfig:
+    """``horizon``: ticks each strategy is played forward (a game's length); ``seeds``: partner
+    seeds each strategy is played with (the score is their mean)."""
+
+    horizon: int = 400
+    seeds: int = 3
+
+
+def wait_message(robot: int, ticks: int, timestep: int) -> Message:
+    """The request the ``human_wait`` strategy sends (and renews every ``ticks`` ticks)."""
+    return Message(robot, WAIT_WORDS, "instruction", wait_intent(ticks), timestep)
+
+
+def strategies_for(partner: PartnerModel) -> tuple[str, ...]:
+    """The strategies worth checking against ``partner`` (asking to wait needs a listener)."""
+    return tuple(s for s in STRATEGIES if s != "human_wait" or partner.follows_instructions)
+
+
+def _asks_to_wait(partner: Policy, robot_index: int, every: int, start: int) -> Callable[[OvercookedState], None]:
+    def before(s: OvercookedState) -> None:
+        if (s.timestep - start) % every == 0:
+            partner.receive(wait_message(robot_index, every, s.timestep))
+
+    return before
+
+
+def play_forward(
+    layout: Layout,
+    state: OvercookedState,
+    robot: Policy,
+    partner: Policy,
+    robot_index: int,
+    horizon: int,
+    old_dynamics: bool,
+    wait_every: int | None = None,
+) -> float:
+    """The team's score over ``horizon`` ticks from ``state``, messages delivered each tick as the
+    runner does; ``wait_every``: the robot asks the partner to wait that often (``human_wait``)."""
+    players = [robot, partner] if robot_index == 0 else [partner, robot]
+    before = None if wait_every is None else _asks_to_wait(partner, robot_index, wait_every, state.timestep)
+    return rollout(layout, state, players, horizon, old_dynamics=old_dynamics, before=before).score
+
+
+def check_strategies(
+    layout: Layout,
+    state: OvercookedState,
+    robot_index: int,
+    partner: PartnerModel,
+    config: StrategyCheckConfig,
+    adaptive: Callable[[], Policy],
+    robot_seed: int,
+    old_dynamics: bool = False,
+) -> StrategyScores:
+    """Play every strategy of :func:`strategies_for` forward (see the module docstring).
+    ``adaptive`` builds a fresh adaptive robot (this MonTA with the strategy off)."""
+
+    def team(name: str, k: int) -> Team:
+        if name == "adaptive":
+            robot = adaptive()
+        elif name in ("stay", "park"):
+            robot = make_policy(name)
+        else:
+            robot = make_policy("greedy", old_dynamics=old_dynamics)
+        robot.reset(layout, robot_index, robot_seed)
+        human = make_policy(partner.name, **dict(partner.params))
+        human.reset(layout, 1 - robot_index, 7919 * (robot_seed + 1) + k)
+        players = [robot, human] if robot_index == 0 else [human, robot]
+        before = _asks_to_wait(human, robot_index, config.horizon, state.timestep) if name == "human_wait" else None
+        return Team(players, before)
+
+    return best_strategy(
+        layout, state, strategies_for(partner), team, config.horizon, seeds=config.seeds, old_dynamics=old_dynamics
+    )
+
+
+class SimulatedStrategy:
+    """Checks by playing forward (see the module docstring): ``adaptive`` builds this MonTA with
+    the strategy off; ``seed``: the robot's own (set when the episode starts)."""
+
+    module = "strategy_check"
+    predicted = False
+
+    def __init__(
+        self, partner: PartnerModel, config: StrategyCheckConfig, adaptive: Callable[[], Policy], old_dynamics: bool
+    ) -> None:
+        self.partner = partner
+        self.config = config
+        self.adaptive = adaptive
+        self.old_dynamics = old_dynamics
+        self.seed = 0
+
+    def pick(self, layout: Layout, state: OvercookedState, robot: int, listens: bool) -> StrategyScores:
+        return check_strategies(
+            layout, state, robot, self.partner, self.config, self.adaptive, self.seed, self.old_dynamics
+        )
+
+
+__all__ = [
+    "STRATEGIES",
+    "SimulatedStrategy",
+    "StrategyCheckConfig",
+    "StrategyScores",
+    "check_strategies",
+    "play_forward",
+    "strategies_for",
+    "wait_message",
+]
