@@ -24,6 +24,9 @@ from overcooked_pz.state import OvercookedState
 from overcooked_pz.stats import PolicyStats
 from overcooked_pz.tasks import Subtask
 
+LISTEN_TICKS = 4
+"""Ticks after a request to wait in which a partner that moves shows it does not listen."""
+
 
 @dataclass(frozen=True)
 class Detour:
@@ -148,4 +151,21 @@ class Memory:
             self._signature, self._progress_tick = signature, state.timestep
 
 
-__all__ = ["Detour", "Handoff", "Memory", "Override", "Seat"]
+def watch_listener(memory: Memory, seat: Seat, state: OvercookedState) -> None:
+    """Whether the partner follows a request to wait: it must not move in the
+    :data:`LISTEN_TICKS` ticks after it heard one; once it does, the robot stops asking."""
+    watch = memory.wait_watch
+    if watch is None:
+        return
+    tick, cell = watch
+    here = state.players[seat.human].position
+    if cell is None:
+        memory.wait_watch = (tick, here)
+    elif here != cell:
+        memory.listens, memory.wait_watch = False, None
+        seat.stats.count("partner_ignored_wait")
+    elif state.timestep - tick > LISTEN_TICKS:
+        memory.wait_watch = None
+
+
+__all__ = ["LISTEN_TICKS", "Detour", "Handoff", "Memory", "Override", "Seat", "watch_listener"]

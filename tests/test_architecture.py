@@ -89,3 +89,92 @@ def test_baselines_never_import_monta() -> None:
 def test_no_import_cycles_between_modules() -> None:
     cycles = [sorted(c) for c in nx.strongly_connected_components(GRAPH) if len(c) > 1]
     assert cycles == []
+
+
+# ----------------------------------------------------------------------------- the agent layer
+
+MONTA_PARTS = (
+    "monta.decide",
+    "monta.strategy",
+    "monta.monitoring",
+    "monta.monitors",
+    "monta.memory",
+    "monta.execute",
+    "monta.fallback",
+    "monta.goals",
+    "monta.config",
+)
+"""MonTA's parts: :mod:`monta.agent` composes them, so none of them may import it."""
+
+
+def test_monta_parts_never_import_the_agent_that_composes_them() -> None:
+    bad = [(a, b) for part in MONTA_PARTS for a, b in _edges_from(part) if b == "monta.agent"]
+    assert bad == []
+
+
+def test_the_decide_and_strategy_parts_never_import_each_other() -> None:
+    crossing = [(a, b) for a, b in _edges_from("monta.decide") if b.startswith("monta.strategy")]
+    crossing += [(a, b) for a, b in _edges_from("monta.strategy") if b.startswith("monta.decide")]
+    assert crossing == []
+
+
+POLICY_TREES = ("baselines", "monta")
+NOT_POLICIES = ("monta/backends/", "monta/training/")
+"""Model loaders (one model per process, by design) and training code are not policies."""
+MUTATORS = frozenset({"append", "extend", "update", "setdefault", "pop", "popitem", "clear", "add", "insert", "remove"})
+
+
+def _module_state_writes(tree: ast.Module) -> list[str]:
+    """Module-level names a function writes to: ``global NAME``, ``NAME[k] = v``, ``del NAME[k]``
+    or a mutating method call on a module-level name (the shape of a cache or registry)."""
+    names = {
+        t.id
+        for node in tree.body
+        if isinstance(node, (ast.Assign, ast.AnnAssign))
+        for t in (node.targets if isinstance(node, ast.Assign) else [node.target])
+        if isinstance(t, ast.Name)
+    }
+    found = []
+    for fn in (n for n in ast.walk(tree) if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef))):
+        for node in ast.walk(fn):
+            if isinstance(node, ast.Global):
+                found += node.names
+            elif isinstance(node, ast.Subscript) and isinstance(node.ctx, (ast.Store, ast.Del)):
+                if isinstance(node.value, ast.Name) and node.value.id in names:
+                    found.append(node.value.id)
+            elif isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and node.func.attr in MUTATORS:
+                if isinstance(node.func.value, ast.Name) and node.func.value.id in names:
+                    found.append(node.func.value.id)
+    return found
+
+
+def test_policies_keep_no_module_global_mutable_state() -> None:
+    """A policy's state lives on the policy (reset each episode); a module-level cache keyed by
+    ``id()`` outlives its objects and couples episodes (pure-function memos via functools are fine)."""
+    offenders = {}
+    for pkg in POLICY_TREES:
+        for path in sorted((ROOT / pkg).rglob("*.py")):
+            rel = path.relative_to(ROOT).as_posix()
+            if rel.startswith(NOT_POLICIES):
+                continue
+            writes = _module_state_writes(ast.parse(path.read_text(), rel))
+            if writes:
+                offenders[rel] = sorted(set(writes))
+    assert offenders == {}
+
+
+def test_the_module_state_check_sees_a_cache() -> None:
+    source = "CACHE = {}\n\ndef get(k):\n    CACHE[k] = 1\n    return CACHE[k]\n"
+    assert _module_state_writes(ast.parse(source)) == ["CACHE"]
+
+
+def test_one_rollout_loop_plays_the_games() -> None:
+    """The runner, both whole-game checks and the counterfactual simulation go through it."""
+    users = {a for a, b in GRAPH.edges if b == "overcooked_pz.rollout"}
+    expected = {
+        "overcooked_pz.harness.runner",
+        "overcooked_pz.scenarios.counterfactual",
+        "baselines.joint",
+        "monta.strategy.simulate",
+    }
+    assert expected <= users

@@ -263,7 +263,7 @@ def test_monta_keeps_asking_a_partner_that_waits() -> None:
     layout = load_layout("cramped_room")
     robot = MonTA("never", chooser=Prefers("human_wait"))
     _play(robot, "instructable", layout, 20)
-    assert robot._listens is True
+    assert robot.memory.listens is True
 
 
 def test_a_predicted_strategy_gives_way_to_adaptive_play_after_a_stall() -> None:
@@ -272,7 +272,7 @@ def test_a_predicted_strategy_gives_way_to_adaptive_play_after_a_stall() -> None
     weights[STRATEGIES.index("stay"), -1] = 50.0  # standing aside predicted to win by 50 everywhere
     robot = MonTA("never", chooser=Prefers("nothing", replace(fitted, weights=weights)))
     _play(robot, "greedy", ROW, 80)  # the robot stands between the human and the pot: a stall
-    assert (robot.stats.counters.get("strategy_stay"), robot.strategy) == (1, "adaptive")
+    assert (robot.stats.counters.get("strategy_stay"), robot.strategy.chosen) == (1, "adaptive")
 
 
 def _waiting_robot() -> MonTA:
@@ -308,7 +308,7 @@ def test_the_partner_is_heard_where_this_ticks_moves_leave_it() -> None:
 def test_a_predicted_wait_is_held_while_the_partner_would_wait_in_the_robots_way() -> None:
     robot = _waiting_robot()
     _first_requests(robot, CRATE, 1)
-    assert (robot.stats.counters.get("strategy_wait_held"), robot.adaptive) == (1, True)
+    assert (robot.stats.counters.get("strategy_wait_held"), robot.strategy.adaptive) == (1, True)
 
 
 def test_a_predicted_wait_is_sent_at_once_where_the_partner_blocks_nothing() -> None:
@@ -323,7 +323,7 @@ def test_a_held_wait_is_dropped_after_a_stall() -> None:
     heard = state.with_players((state.players[0], replace(state.players[1], position=(2, 1))))
     for t in range(STRATEGY_STALL + 2):  # the partner stays on the crate's cell: the wait never goes
         robot.act(replace(heard, timestep=t), None)
-    assert (robot.stats.counters.get("strategy_wait_dropped"), robot.strategy) == (1, "adaptive")
+    assert (robot.stats.counters.get("strategy_wait_dropped"), robot.strategy.chosen) == (1, "adaptive")
 
 
 def test_chooser_replaces_the_simulation_so_counterfactual_is_refused() -> None:

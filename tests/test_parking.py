@@ -136,7 +136,7 @@ def _predicting(strategy: str) -> Any:
 def test_a_strategy_model_beside_the_adapters_parks_the_robot() -> None:
     layout = load_layout("monta_27")
     robot = make_policy("monta", monitor="never", strategy_model=_predicting("park"))
-    assert (_score_policy(robot, layout), robot.strategy) == (180.0, "park")
+    assert (_score_policy(robot, layout), robot.strategy.chosen) == (180.0, "park")
 
 
 def test_a_strategy_model_predicting_adaptive_play_leaves_the_adapters_path_alone() -> None:

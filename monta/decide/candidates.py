@@ -15,32 +15,13 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from typing import Any
 
-from monta.memory import Memory, Seat
+from monta.memory import Memory, Seat, watch_listener
 from overcooked_pz.scenarios.counterfactual import Candidate, CandidateController, CounterfactualConfig
 from overcooked_pz.scenarios.live import live_situations
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import greedy_subtask
 
-LISTEN_TICKS = 4
-"""Ticks after a request to wait in which a partner that moves shows it does not listen."""
 NEVER = -(10**9)
-
-
-def watch_listener(memory: Memory, seat: Seat, state: OvercookedState) -> None:
-    """Whether the partner follows a request to wait: it must not move in the
-    :data:`LISTEN_TICKS` ticks after it heard one; once it does, the robot stops asking."""
-    watch = memory.wait_watch
-    if watch is None:
-        return
-    tick, cell = watch
-    here = state.players[seat.human].position
-    if cell is None:
-        memory.wait_watch = (tick, here)
-    elif here != cell:
-        memory.listens, memory.wait_watch = False, None
-        seat.stats.count("partner_ignored_wait")
-    elif state.timestep - tick > LISTEN_TICKS:
-        memory.wait_watch = None
 
 
 class CandidateDecider(ABC):
@@ -135,4 +116,4 @@ class CandidateDecider(ABC):
         seat.stats.count("subtask_adaptations" if best.kind == "robot_subtask" else "path_adaptations")
 
 
-__all__ = ["LISTEN_TICKS", "CandidateDecider", "watch_listener"]
+__all__ = ["CandidateDecider"]

@@ -5,7 +5,7 @@ scores the candidates the simulation would try from the planner's signals of the
 (:mod:`monta.chooser_features`); it is asked through the clock as module ``chooser``. The monitor
 is asked every ``monitor_every`` ticks beside it, and its "adapt" also calls for a decision. The
 human is asked to wait only until it shows it does not listen (it moves within
-:data:`~monta.decide.candidates.LISTEN_TICKS` ticks of a request).
+:data:`~monta.memory.LISTEN_TICKS` ticks of a request).
 """
 
 from __future__ import annotations

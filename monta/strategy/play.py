@@ -20,8 +20,7 @@ from typing import Any, Protocol
 
 from baselines.simple import park_action
 from monta.chooser_features import can_finish_alone, when_heard
-from monta.decide.candidates import watch_listener
-from monta.memory import Memory, Seat
+from monta.memory import Memory, Seat, watch_listener
 from monta.strategy.simulate import wait_message
 from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.layout import Layout
