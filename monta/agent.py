@@ -17,6 +17,7 @@ setting and its cost.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 from monta.chooser import LearnedChooser, check_chooser_spec, make_chooser
@@ -52,7 +53,7 @@ COUNTERS = (
 
 class MonTA(Policy):
     """Monitor-then-Adapt (see the module docstring); keywords: :class:`~monta.config.MonTAConfig`'s
-    fields (``monitor`` may be given first), or ``config=`` a built one."""
+    fields (``monitor`` may be given first), or ``config=`` a built one (or its fields as a mapping)."""
 
     name = "monta"
 
@@ -62,7 +63,7 @@ class MonTA(Policy):
         subtask_adapter: Any = None,
         path_adapter: Any = None,
         *,
-        config: MonTAConfig | None = None,
+        config: MonTAConfig | Mapping[str, Any] | None = None,
         decide: str | None = None,
         strategy: str | None = None,
         allow_oracle: bool = False,
@@ -91,6 +92,8 @@ class MonTA(Policy):
         old_dynamics: bool = False,
     ) -> None:
         super().__init__()
+        if isinstance(config, Mapping):
+            config = MonTAConfig.from_params(config)
         if config is None:
             given = {k: v for k, v in locals().items() if k not in ("self", "config", "__class__")}
             given = {

@@ -6,8 +6,8 @@ the settings of each part, checked by the project's validator (one line per bad 
 learned chooser). ``strategy``: ``none``, ``simulate`` (whole games played forward) or
 ``learned`` (the strategy model). ``partner`` is the one model of the human: what it does next
 (``greedy``: its greedy subtask; ``instructable``: also what it was last asked to do) and, for
-the simulations, the policy that plays it. With none of ``monitor``, ``subtask_adapter`` and
-``path_adapter`` given, MonTA runs the default trio (:data:`DEFAULT_MONITOR`,
+the simulations, the policy that plays it. With ``decide: adapters`` and none of ``monitor``,
+``subtask_adapter`` and ``path_adapter`` given, MonTA runs the default trio (:data:`DEFAULT_MONITOR`,
 :data:`DEFAULT_ADAPTER`); with any given, a missing adapter is off. See docs/monta.md for every
 field and its cost.
 
@@ -120,11 +120,6 @@ def _is_oracle(spec: Any) -> bool:
 
 def _translate(p: dict[str, Any]) -> dict[str, Any]:
     """Older keys onto the new ones (see the module docstring)."""
-    roles = ("monitor", "subtask_adapter", "path_adapter")
-    if all(p.get(r) is None for r in roles):  # none given: the default trio
-        p.update(
-            monitor=dict(DEFAULT_MONITOR), subtask_adapter=dict(DEFAULT_ADAPTER), path_adapter=dict(DEFAULT_ADAPTER)
-        )
     counterfactual = p.pop("counterfactual", "auto")
     strategy_check = p.pop("strategy_check", "auto")
     human_model = p.pop("human_model", None)
@@ -134,6 +129,11 @@ def _translate(p: dict[str, Any]) -> dict[str, Any]:
         p.setdefault("partner", HUMAN_MODELS[human_model])
     if "decide" not in p:
         p["decide"] = _legacy_decide(p, counterfactual)
+    roles = ("monitor", "subtask_adapter", "path_adapter")
+    if p["decide"] == "adapters" and all(p.get(r) is None for r in roles):  # none given: the default trio
+        p.update(
+            monitor=dict(DEFAULT_MONITOR), subtask_adapter=dict(DEFAULT_ADAPTER), path_adapter=dict(DEFAULT_ADAPTER)
+        )
     if counterfactual not in ("auto", True, False, None):
         if not isinstance(counterfactual, Mapping):
             raise UserError(

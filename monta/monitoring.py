@@ -38,7 +38,8 @@ class Monitor:
         return self._thought is None
 
     def due(self, state: OvercookedState) -> bool:
-        return state.timestep - self._last >= self.every
+        """Time to ask again (never without a module: ``decide: learned`` may run without one)."""
+        return self.module is not None and state.timestep - self._last >= self.every
 
     def ask(self, state: OvercookedState, situation: Situation) -> None:
         assert self.seat is not None
