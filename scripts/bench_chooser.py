@@ -22,7 +22,8 @@ from monta.chooser_features import Context
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
 from overcooked_pz.plugins import make_policy
-from overcooked_pz.rules import initial_state, step
+from overcooked_pz.rollout import rollout
+from overcooked_pz.rules import initial_state
 from overcooked_pz.scenarios.counterfactual import CounterfactualConfig, candidates, counterfactual_label
 
 EVERY = 16
@@ -34,12 +35,8 @@ def moments(layout_name: str, ticks: int) -> list:
     players = [make_policy("greedy"), make_policy("greedy")]
     for i, p in enumerate(players):
         p.reset(layout, i, i)
-    state, out = initial_state(layout), []
-    for t in range(ticks):
-        if t % EVERY == 0:
-            out.append(state)
-        state, _ = step(layout, state, [p.act(state) for p in players], with_events=False)
-    return out
+    game = rollout(layout, initial_state(layout), players, ticks, deliver=None, record=True)
+    return list(game.states[::EVERY])
 
 
 def main(argv: list[str] | None = None) -> int:
