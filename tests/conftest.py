@@ -153,7 +153,7 @@ class Prefers:
         return ChooserDecision(pick, tuple(float(c is pick) for c in pool), 0.0)
 
     def pick_strategy(self, layout: Any, state: Any, robot: int, listens: bool) -> Any:
-        from monta.strategy_check import StrategyScores
+        from monta.strategy.simulate import StrategyScores
 
         if self.strategy is None:
             return StrategyScores("adaptive", {})

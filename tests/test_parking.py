@@ -14,7 +14,7 @@ from conftest import Prefers, play
 from baselines import joint
 from baselines.joint import STRATEGIES as TEAM_STRATEGIES
 from monta.chooser_features import start_features
-from monta.strategy_check import STRATEGIES, StrategyCheckConfig, check_strategies
+from monta.strategy.simulate import STRATEGIES, StrategyCheckConfig, check_strategies
 from monta.strategy_model import StrategyModel
 from overcooked_pz.constants import DIRECTION_ACTION
 from overcooked_pz.errors import UserError
@@ -140,7 +140,7 @@ def _predicting(strategy: str) -> Any:
 def test_a_strategy_model_beside_the_adapters_parks_the_robot() -> None:
     layout = load_layout("monta_27")
     robot = make_policy("monta", monitor="never", strategy_model=_predicting("park"))
-    assert (_score_policy(robot, layout), robot.strategy) == (180.0, "park")
+    assert (_score_policy(robot, layout), robot.strategy.chosen) == (180.0, "park")
 
 
 def test_a_strategy_model_predicting_adaptive_play_leaves_the_adapters_path_alone() -> None:
