@@ -3,7 +3,6 @@ MonTA-oracle's check, its learned strategy model and the joint planner's check c
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from dataclasses import replace
 from typing import Any
 
@@ -93,10 +92,13 @@ def test_the_joint_planners_check_plays_parking_in_either_seat(monkeypatch: pyte
     strategy = ("park", "greedy") if parked == 0 else ("greedy", "park")
     offered = tuple(s for s in TEAM_STRATEGIES if s in {("joint", "joint"), strategy})
     monkeypatch.setattr(joint, "STRATEGIES", offered)
-    monkeypatch.setattr(joint, "_ROLLOUTS", OrderedDict())  # no rollout cached by an earlier test
+    joint._checked.cache_clear()  # no check cached by an earlier test with every strategy offered
     layout = load_layout("monta_27")
     seats = [make_policy("joint"), make_policy("joint")]
-    episode = play(layout, seats, 400)
+    try:
+        episode = play(layout, seats, 400)
+    finally:
+        joint._checked.cache_clear()  # nor one with two strategies left for a later test
     cell = park_cell(layout, initial_state(layout), parked)
     assert (seats[0].strategy, episode.score) == (strategy, 180.0)
     assert cell in {s.players[parked].position for s in episode.states}

@@ -39,7 +39,19 @@ def test_load_object_errors_name_the_field_and_spec(spec: str, match: str) -> No
 
 
 def test_entry_points_register_the_policies_of_baselines_and_monta() -> None:
-    assert list(POLICIES) == ["greedy", "instructable", "joint", "monta", "park", "ppo", "random", "saa", "stay"]
+    assert list(POLICIES) == [
+        "bc",
+        "greedy",
+        "human_proxy",
+        "instructable",
+        "joint",
+        "monta",
+        "park",
+        "ppo",
+        "random",
+        "saa",
+        "stay",
+    ]
     from baselines.instructable import InstructableGreedy
     from monta.saa import SAA
 
@@ -58,7 +70,7 @@ def test_entry_points_register_monta_module_kinds_by_role() -> None:
 
 
 def test_an_unknown_policy_gives_a_did_you_mean_error() -> None:
-    with pytest.raises(UserError, match=r"unknown policy 'gredy' \(known: greedy, .*\); did you mean 'greedy'\?"):
+    with pytest.raises(UserError, match=r"unknown policy 'gredy' \(known: bc, greedy, .*\); did you mean 'greedy'\?"):
         make_policy("gredy")
     with pytest.raises(UserError, match=r"unknown parameter\(s\) nosie .*; did you mean 'noise'\?"):
         make_policy("greedy", nosie=0.1)
