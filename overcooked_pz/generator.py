@@ -6,6 +6,14 @@ would have: low openness grows 1-wide corridors and dead ends (low fluency), hig
 rooms with pillars (high fluency). Pots, dishes, serving cells and dispensers go on counters next to
 the floor, then two starts on distinct free cells.
 
+``need_both`` kinds (:func:`need_both_layout`) are kitchens no player can serve alone: a wall of
+counters splits the floor into two regions, one player in each, the stations are shared out so
+that neither region can finish an order, and items go over the wall's *hand-over counters* (cells
+that touch both regions), as in forced_coordination. ``handover``: ingredients and dishes on one
+side, pots and serving on the other; ``split``: the stations shared out at random, each side
+missing one; ``two_pots``: a pot on each side at the far ends, ingredients on one side and
+serving on the other. Standing aside or parking then scores 0 by construction.
+
 Filters, in order: the grid parses (:func:`parse_grid`); it is *solvable* by the rule of
 :func:`overcooked_pz.analysis.solo_solvable`: some player (each player with ``every_solo``), with
 its partner standing still on its start, reaches a pot, dishes, a serving cell and the dispensers of
@@ -25,7 +33,7 @@ from typing import Any
 
 import yaml
 
-from overcooked_pz.analysis import solo_solvable, teaming_fluency
+from overcooked_pz.analysis import region_can_finish, solo_solvable, teaming_fluency
 from overcooked_pz.constants import COUNTER, DIRECTIONS, DISH_DISPENSER, FLOOR, ONION, POT, SERVING, Pos
 from overcooked_pz.layout import Layout, LayoutError, flood, parse_grid
 from overcooked_pz.progress import Progress
@@ -46,12 +54,14 @@ def _floor_neighbours(cell: Pos, floor: set[Pos]) -> int:
     return sum((cell[0] + dx, cell[1] + dy) in floor for dx, dy in DIRECTIONS)
 
 
-def carve_floor(rng: random.Random, width: int, height: int, num_free: int, openness: float) -> set[Pos]:
-    """Grow a connected floor of ``num_free`` interior cells from a random seed cell.
+def carve_floor(
+    rng: random.Random, width: int, height: int, num_free: int, openness: float, cells: Iterable[Pos] | None = None
+) -> set[Pos]:
+    """Grow a connected floor of ``num_free`` interior cells (of ``cells`` when given) from a random seed cell.
 
     A candidate with ``k`` floor neighbours has weight ``openness ** (k - 1)``.
     """
-    interior = set(_interior(width, height))
+    interior = set(_interior(width, height) if cells is None else cells)
     floor = {rng.choice(sorted(interior))}
     while len(floor) < min(num_free, len(interior)):
         frontier = sorted(c for c in interior - floor if _floor_neighbours(c, floor))
@@ -157,6 +167,122 @@ def random_layout(
     return None
 
 
+NEED_BOTH_KINDS = ("handover", "split", "two_pots")
+"""The kitchens that need both players (see the module docstring)."""
+
+
+def _sides(rng: random.Random, width: int, height: int) -> tuple[list[Pos], list[Pos]]:
+    """The interior cells on either side of a wall of counters (a column, or a row on tall grids)
+    near the middle, the wall itself left out."""
+    vertical = width >= height or height < 7
+    if vertical:
+        wall = rng.choice([width // 2 - (width % 2 == 0), width // 2])
+        cells = _interior(width, height)
+        return [c for c in cells if c[0] < wall], [c for c in cells if c[0] > wall]
+    wall = rng.choice([height // 2 - (height % 2 == 0), height // 2])
+    cells = _interior(width, height)
+    return [c for c in cells if c[1] < wall], [c for c in cells if c[1] > wall]
+
+
+def handover_counters(width: int, height: int, regions: Sequence[set[Pos]]) -> list[Pos]:
+    """Counter cells that touch a floor cell of every region: where an item goes over the wall."""
+    floor = set().union(*regions)
+    return sorted(
+        (x, y)
+        for y in range(height)
+        for x in range(width)
+        if (x, y) not in floor and all(_floor_neighbours((x, y), r) for r in regions)
+    )
+
+
+def _stations(rng: random.Random, kind: str, orders: Sequence[Recipe]) -> tuple[list[str], list[str]]:
+    """The symbols of each side (the first side holds the ingredients where a kind says so)."""
+    dispensers = [STANDARD_TILES.dispenser_of[i] for i in sorted({i for r in orders for i in r.ingredients})]
+    if kind == "handover":
+        return dispensers + [DISH_DISPENSER], [POT, SERVING]
+    if kind == "two_pots":
+        dishes = rng.randrange(2)
+        return dispensers + [POT] + [DISH_DISPENSER] * (1 - dishes), [POT, SERVING] + [DISH_DISPENSER] * dishes
+    while True:  # split: every station on a random side, neither side complete
+        sides: tuple[list[str], list[str]] = ([], [])
+        for symbol in [POT, DISH_DISPENSER, SERVING, *dispensers]:
+            sides[rng.randrange(2)].append(symbol)
+        if all(sides):
+            return sides
+
+
+def _far_first(cells: list[Pos], symbols: list[str], wall: list[Pos]) -> list[Pos]:
+    """The cells for ``symbols`` with the pots put as far from the wall as the side allows."""
+    far = sorted(cells, key=lambda c: -min(abs(c[0] - w[0]) + abs(c[1] - w[1]) for w in wall))
+    pots = [k for k, s in enumerate(symbols) if s == POT]
+    rest = [c for c in cells if c not in far[: len(pots)]]
+    out: list[Pos] = []
+    for k in range(len(symbols)):
+        out.append(far[pots.index(k)] if k in pots else rest.pop(0))
+    return out
+
+
+def need_both_layout(
+    rng: random.Random,
+    *,
+    kind: str,
+    size: tuple[int, int],
+    orders: Sequence[Recipe],
+    name: str,
+    openness: float | None = None,
+) -> Layout | None:
+    """One kitchen of ``kind`` (:data:`NEED_BOTH_KINDS`) that needs both players, or ``None``
+    when this draw leaves no hand-over counter or no room for the stations.
+
+    Checked by construction: neither region can finish an order alone
+    (:func:`~overcooked_pz.analysis.region_can_finish`), both together can, and at least one
+    hand-over counter touches both regions. ``layout.notes`` names the kind.
+    """
+    width, height = size
+    lo, hi = OPENNESS_RANGE
+    weight = openness if openness is not None else math.exp(rng.uniform(math.log(lo), math.log(hi)))
+    sides = _sides(rng, width, height)
+    regions = []
+    for cells in sides:
+        count = rng.randint(max(3, round(0.4 * len(cells))), max(3, round(0.85 * len(cells))))
+        regions.append(carve_floor(rng, width, height, min(count, len(cells)), weight, cells))
+    shared = handover_counters(width, height, regions)
+    if not shared:
+        return None
+    floor = regions[0] | regions[1]
+    symbols = _stations(rng, kind, orders)
+    if rng.random() < 0.5:
+        symbols = (symbols[1], symbols[0])
+    features: dict[Pos, str] = {}
+    for own, other, mine in ((regions[0], regions[1], symbols[0]), (regions[1], regions[0], symbols[1])):
+        spots = sorted(
+            (x, y)
+            for y in range(height)
+            for x in range(width)
+            if (x, y) not in floor
+            and (x, y) not in features
+            and _floor_neighbours((x, y), own)
+            and not _floor_neighbours((x, y), other)
+        )
+        if len(spots) < len(mine):
+            return None
+        picked = rng.sample(spots, len(mine))
+        if kind == "two_pots":
+            picked = _far_first(spots, mine, shared)
+        features.update(zip(picked, mine))
+    if not handover_counters(width, height, regions):
+        return None
+    starts = [rng.choice(sorted(r)) for r in regions]
+    rng.shuffle(starts)
+    try:
+        layout = parse_grid(grid_rows(width, height, floor, features, starts), name=name, orders=orders)
+    except LayoutError:
+        return None
+    if any(region_can_finish(layout, r) for r in regions) or not region_can_finish(layout, floor):
+        return None
+    return dataclasses.replace(layout, notes=kind)
+
+
 class _BlockDumper(yaml.SafeDumper):
     """Writes multi-line strings (the grid) as ``|`` blocks, as in the shipped YAML layouts."""
 
@@ -192,6 +318,7 @@ def generate_layouts(
     name_prefix: str = "generated",
     every_solo: bool = False,
     progress: Progress | None = None,
+    need_both: Sequence[str] = (),
 ) -> list[Layout]:
     """Up to ``n`` distinct solvable kitchens of ``size`` (width, height) with fluency in ``fluency``.
 
@@ -199,8 +326,15 @@ def generate_layouts(
     ``max_tries`` candidates, so fewer than ``n`` come back when the range is hard to hit.
     ``every_solo`` asks that each player, not just one, can deliver while the other stands still.
     ``progress`` (the project's display, counting kitchens found) shows the candidates tried.
+    ``need_both``: draw kitchens of these :data:`NEED_BOTH_KINDS` instead (``free_cells`` and
+    ``every_solo`` do not apply; split floors have fluency 0 by the solo definition).
     """
     width, height = size
+    unknown = sorted(set(need_both) - set(NEED_BOTH_KINDS))
+    if unknown:
+        raise ValueError(f"need_both: unknown kind {unknown[0]!r} (one of {', '.join(NEED_BOTH_KINDS)})")
+    if need_both and (width < 7 or height < 5):
+        raise ValueError(f"need_both kitchens need a grid of at least 7x5, got {width}x{height}")
     if width < 4 or height < 4:
         raise ValueError(f"size must be at least 4x4, got {width}x{height}")
     if n < 0 or max_tries < 0:
@@ -225,14 +359,18 @@ def generate_layouts(
             progress.update(0, postfix=f"{tries} of at most {max_tries} candidates tried")
         name = f"{name_prefix}_{len(out) + 1:03d}"
         num_free = rng.randint(free_lo, free_hi)
-        layout = random_layout(rng, size=size, num_free=num_free, orders=recipes, name=name, every_solo=every_solo)
+        if need_both:
+            layout = need_both_layout(rng, kind=rng.choice(list(need_both)), size=size, orders=recipes, name=name)
+        else:
+            layout = random_layout(rng, size=size, num_free=num_free, orders=recipes, name=name, every_solo=every_solo)
         if layout is None:
             continue
         value = teaming_fluency(layout).fluency
         key = canonical_terrain(layout)
         if lo - 1e-9 <= value <= hi + 1e-9 and key not in seen:
             seen.add(key)
-            notes = f"generated (seed {seed}, {width}x{height}): fluency {value:.2%}"
+            kind = f", needs both players ({layout.notes})" if need_both else ""
+            notes = f"generated (seed {seed}, {width}x{height}{kind}): fluency {value:.2%}"
             out.append(dataclasses.replace(layout, notes=notes))
             if progress is not None:
                 progress.update(1, postfix=f"{tries + 1} of at most {max_tries} candidates tried")

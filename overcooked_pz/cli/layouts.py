@@ -13,7 +13,7 @@ from pathlib import Path
 
 from overcooked_pz.analysis import FluencyReport, benchmark_layout_names, teaming_fluency
 from overcooked_pz.errors import UserError
-from overcooked_pz.generator import generate_layouts, layout_yaml
+from overcooked_pz.generator import NEED_BOTH_KINDS, generate_layouts, layout_yaml
 from overcooked_pz.harness.config import parse_fluency_range
 from overcooked_pz.layout import LAYOUT_DIR, Layout, load_layout, shipped_layout_paths
 from overcooked_pz.progress import Progress
@@ -95,6 +95,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     generate.add_argument("--max-tries", type=int, default=20_000, help="candidates to draw at most (default 20000)")
     generate.add_argument("--prefix", default="generated", help="layout name prefix (default generated)")
     generate.add_argument("--every-solo", action="store_true", help="each player can deliver while the other idles")
+    generate.add_argument(
+        "--need-both",
+        default=None,
+        metavar="KINDS",
+        help=f"kitchens no player can serve alone, of these comma-separated kinds ({','.join(NEED_BOTH_KINDS)})",
+    )
     generate.add_argument("--out", default=None, help="folder for the YAML files (default: print the table only)")
     generate.set_defaults(func=run)
 
@@ -152,12 +158,28 @@ def run_analyze(args: argparse.Namespace) -> int:
     return 0
 
 
+def parse_need_both(text: str | None) -> tuple[str, ...]:
+    """``--need-both KINDS``: comma-separated kinds of :data:`NEED_BOTH_KINDS` (``all``: every kind)."""
+    if text is None:
+        return ()
+    kinds = NEED_BOTH_KINDS if text.strip() == "all" else tuple(k.strip() for k in text.split(",") if k.strip())
+    bad = [k for k in kinds if k not in NEED_BOTH_KINDS]
+    if bad or not kinds:
+        raise LayoutsArgumentError(
+            f"--need-both: unknown kind {bad[0] if bad else text!r}; use {','.join(NEED_BOTH_KINDS)} or all"
+        )
+    return kinds
+
+
 def run_generate(args: argparse.Namespace) -> int:
     fluency = parse_fluency_range(args.fluency, "--fluency", LayoutsArgumentError)
     size = parse_size(args.size)
     orders = parse_orders(args.orders)
     if args.n < 1 or args.max_tries < 1:
         raise LayoutsArgumentError(f"--n and --max-tries: must be at least 1, got {args.n} and {args.max_tries}")
+    need_both = parse_need_both(args.need_both)
+    if need_both and (size[0] < 7 or size[1] < 5):
+        raise LayoutsArgumentError(f"--size: --need-both kitchens need at least 7x5, got {args.size}")
     bar = Progress.on_stderr(args.n, unit="layouts")
     try:
         layouts = generate_layouts(
@@ -170,6 +192,7 @@ def run_generate(args: argparse.Namespace) -> int:
             name_prefix=args.prefix,
             every_solo=args.every_solo,
             progress=bar,
+            need_both=need_both,
         )
     finally:
         bar.close()
