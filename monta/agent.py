@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from baselines.joint import JointPlanner
 from monta.chooser import LearnedChooser, check_chooser_spec, make_chooser
 from monta.config import MonTAConfig
 from monta.decide.adapters import AdapterDecider
@@ -159,7 +160,10 @@ class MonTA(Policy):
         config = self.config
         if config.strategy == "simulate":
             check = StrategyCheckConfig(config.strategy_horizon, config.strategy_seeds)
-            source: Any = SimulatedStrategy(config.partner_model, check, self._adaptive_copy, config.old_dynamics)
+            delegates = {"plan_oracle": self._plan_oracle_copy, "joint": self._joint_seat}
+            source: Any = SimulatedStrategy(
+                config.partner_model, check, self._adaptive_copy, config.old_dynamics, delegates
+            )
             source.seed = seed
             return StrategyPlay(source, self.memory, config.strategy_horizon)
         if config.strategy == "learned":
@@ -179,6 +183,16 @@ class MonTA(Policy):
     def _adaptive_copy(self) -> MonTA:
         """A fresh MonTA with the same settings and the strategy off (the check's ``adaptive``)."""
         return type(self)(config=self.config.model_copy(update={"strategy": "none"}))
+
+    def _plan_oracle_copy(self) -> MonTA:
+        """MonTA-plan-oracle beside this MonTA-oracle: the same modules in the monitor-and-adapters
+        architecture, no simulation, no strategy (the check's ``plan_oracle``)."""
+        return type(self)(config=self.config.model_copy(update={"strategy": "none", "decide": "adapters"}))
+
+    def _joint_seat(self) -> Policy:
+        """The joint planner's player for this seat, its own rollout check off (the strategy check
+        compares the trivial strategies already): the check's ``joint``."""
+        return JointPlanner(old_dynamics=self.config.old_dynamics, check_horizon=0)
 
     # -------------------------------------------------------------- episode
 

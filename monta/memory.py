@@ -114,6 +114,8 @@ class Memory:
         self.pending_candidate: Candidate | None = None
         # how the game goes
         self.listens = True
+        self.heard_wait = False
+        """Whether the partner has shown it listens (stood still through a request to wait)."""
         self.wait_watch: tuple[int, Any] | None = None
         self._signature: Any = None
         self._progress_tick = 0
@@ -138,6 +140,12 @@ class Memory:
         if self.plan is not None and not self.plan.done:
             return self.plan.candidate
         return self.pending_candidate if self.pending is not None else None
+
+    @property
+    def shown_listening(self) -> bool:
+        """Whether the partner listens as far as the game has shown: never before it has stood
+        still through a request to wait (the first-tick strategy assumes no listener)."""
+        return self.listens and self.heard_wait
 
     @property
     def stalled(self) -> int:
@@ -165,7 +173,7 @@ def watch_listener(memory: Memory, seat: Seat, state: OvercookedState) -> None:
         memory.listens, memory.wait_watch = False, None
         seat.stats.count("partner_ignored_wait")
     elif state.timestep - tick > LISTEN_TICKS:
-        memory.wait_watch = None
+        memory.wait_watch, memory.heard_wait = None, True
 
 
 __all__ = ["LISTEN_TICKS", "Detour", "Handoff", "Memory", "Override", "Seat", "watch_listener"]

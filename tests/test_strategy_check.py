@@ -3,14 +3,26 @@ bound keeps the trivial strategy where adaptive play loses over a game."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+from types import SimpleNamespace
+
 import pytest
 
 from baselines import make_policy
-from monta.strategy.simulate import StrategyCheckConfig, check_strategies, play_forward, strategies_for
+from baselines.joint import JointPlanner
+from monta.memory import LISTEN_TICKS, Memory, watch_listener
+from monta.strategy.simulate import (
+    ORACLE_STRATEGIES,
+    StrategyCheckConfig,
+    check_strategies,
+    play_forward,
+    strategies_for,
+)
 from overcooked_pz.clock import ClockSpec, PausedClock, make_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.latency import parse_latency
 from overcooked_pz.layout import load_layout
+from overcooked_pz.rollout import StrategyScores, rollout
 from overcooked_pz.rules import initial_state
 from overcooked_pz.scenarios.counterfactual import PartnerModel
 
@@ -90,3 +102,62 @@ def test_strategy_check_settings_are_validated() -> None:
         make_policy("monta", **ORACLE, strategy_check={"seeds": 0})
     with pytest.raises(UserError, match=r"monta\.strategy_check: unknown field\(s\) horizn"):
         make_policy("monta", **ORACLE, strategy_check={"horizn": 10})
+
+
+class _Chosen:
+    """A strategy source that always picks ``best`` and records what it was told about listening."""
+
+    module = "strategy_check"
+    predicted = False
+
+    def __init__(self, best: str, delegates: dict | None = None) -> None:
+        self.best, self.delegates, self.seed, self.told = best, delegates or {}, 0, []
+
+    def pick(self, layout, state, robot, listens):
+        self.told.append(listens)
+        return StrategyScores(self.best, {self.best: 0.0})
+
+
+def _played(layout, robot, ticks: int):
+    partner = make_policy("greedy")
+    partner.reset(layout, 1, 1)
+    return rollout(layout, initial_state(layout), [robot, partner], ticks, record=True).actions
+
+
+@pytest.mark.slow
+def test_monta_oracles_check_also_plays_the_plan_oracle_and_the_joint_planner() -> None:
+    layout = load_layout("monta_24")
+    monta = make_policy("monta", **ORACLE, counterfactual=GREEDY_MODEL, strategy_check={"horizon": 40, "seeds": 1})
+    monta.reset(layout, 0, 0)
+    scores = monta.strategy.source.pick(layout, initial_state(layout), 0, False)
+    assert set(ORACLE_STRATEGIES) <= set(scores.scores)
+
+
+def test_a_delegate_strategy_plays_the_player_the_check_played() -> None:
+    layout = load_layout("monta_24")
+    monta = make_policy("monta", **ORACLE, counterfactual=GREEDY_MODEL)
+    monta.reset(layout, 0, 0)
+    monta.strategy.source = _Chosen("joint", {"joint": lambda: JointPlanner(check_horizon=0)})
+    joint = JointPlanner(check_horizon=0)
+    joint.reset(layout, 0, 0)
+    assert _played(layout, monta, 60) == _played(layout, joint, 60)
+
+
+def test_the_first_tick_strategy_assumes_no_listening_partner() -> None:
+    layout = load_layout("monta_24")
+    monta = make_policy("monta", **ORACLE, counterfactual={"horizon": 100, "partner": "instructable"})
+    monta.reset(layout, 0, 0)
+    source = _Chosen("greedy")
+    monta.strategy.source = source
+    monta.act(initial_state(layout), PausedClock(monta.stats))
+    assert source.told == [False]
+
+
+def test_a_partner_shows_it_listens_by_standing_through_a_request() -> None:
+    memory = Memory()
+    seat = SimpleNamespace(human=1, stats=SimpleNamespace(count=lambda key: None))
+    state = initial_state(load_layout("monta_24"))
+    memory.wait_watch = (0, None)
+    for tick in range(LISTEN_TICKS + 3):
+        watch_listener(memory, seat, replace(state, timestep=tick))
+    assert memory.shown_listening

@@ -1,9 +1,14 @@
 """Playing the whole-game strategy that :mod:`monta.strategy.simulate` or :mod:`monta.strategy.learned` picked.
 
 On the first tick the source is asked through the clock (the robot plays adaptively while it
-thinks); ``stay`` and ``park`` then replace play (:meth:`StrategyPlay.move`), ``greedy`` and
+thinks); ``stay``, ``park`` and MonTA-oracle's delegates (``plan_oracle``, ``joint``: the player
+the check played, seeded as it was) then replace play (:meth:`StrategyPlay.move`), ``greedy`` and
 ``human_wait`` hand the robot to its executor without adaptations, ``adaptive`` to the ``decide``
 part; under ``human_wait`` the request is renewed every ``wait_every`` ticks.
+
+The source is told the partner listens only once the partner has shown it: it stood still through
+a request to wait (:attr:`~monta.memory.Memory.heard_wait`), never on the first tick, so a predicted
+strategy never starts by asking a partner that may not listen to wait.
 
 A predicted (not played-forward) strategy is checked against the game: it is dropped for
 adaptive play when the kitchen makes no progress for :data:`STRATEGY_STALL` ticks, a partner
@@ -25,6 +30,7 @@ from monta.strategy.simulate import wait_message
 from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import plan_to_cell
+from overcooked_pz.policy import Policy
 from overcooked_pz.rollout import StrategyScores
 from overcooked_pz.scenarios.counterfactual import greedy_route, pocket_cells, wait_intent
 from overcooked_pz.state import OvercookedState
@@ -61,10 +67,11 @@ class StrategyPlay:
         self._park: Pos | None = None
         self._wait_sent = NEVER
         self._wait_held: int | None = None
+        self._delegate: Policy | None = None
 
     def reset(self, seat: Seat) -> None:
         self.seat, self.chosen, self._thought, self._asked, self._park = seat, None, None, None, None
-        self._wait_sent, self._wait_held = NEVER, None
+        self._wait_sent, self._wait_held, self._delegate = NEVER, None, None
 
     @property
     def predicted(self) -> bool:
@@ -104,7 +111,10 @@ class StrategyPlay:
                 memory.wait_watch = (state.timestep, None)
 
     def move(self, state: OvercookedState) -> int | None:
-        """The move of a strategy that replaces play (stand aside, park); None for the others."""
+        """The move of a strategy that replaces play (stand aside, park, a delegate); None for the others."""
+        if self._delegate is not None:
+            assert self.seat is not None
+            return self._delegate.act(state, self.seat.clock)
         if self.chosen == "stay":
             return ACTION_STAY
         return self._park_action(state) if self.chosen == "park" else None
@@ -112,7 +122,7 @@ class StrategyPlay:
     def _pick(self, state: OvercookedState) -> StrategyScores:
         seat = self.seat
         assert seat is not None
-        return self.source.pick(seat.layout, state, seat.index, self.memory.listens)
+        return self.source.pick(seat.layout, state, seat.index, self.memory.shown_listening)
 
     def _adopt(self, strategy: str, decided: OvercookedState) -> None:
         """Play ``strategy`` from now; ``park`` parks on the cell of the state it was decided for,
@@ -123,6 +133,10 @@ class StrategyPlay:
         seat.stats.count(f"strategy_{strategy}")
         if strategy == "park":
             self._park = park_cell(seat.layout, decided, seat.index)
+        build = getattr(self.source, "delegates", {}).get(strategy)
+        self._delegate = None if build is None else build()
+        if self._delegate is not None:
+            self._delegate.reset(seat.layout, seat.index, getattr(self.source, "seed", 0))
 
     def _park_action(self, state: OvercookedState) -> int:
         """This tick's move under ``park``; a predicted park may first have to clear the way."""

@@ -13,7 +13,11 @@ know the partner's model, also checks the strategies the trivial teams play:
   (park+GA; :func:`~overcooked_pz.tasks.park_cell`: on monta_27 the start cell is the
   partner's chokepoint, so standing there scores 0 and parking 180);
 * ``human_wait``: the robot works greedily and asks the human to wait all game (GA+stay), only
-  with a partner model that follows instructions.
+  with a partner model that follows instructions;
+* ``plan_oracle`` and ``joint`` (MonTA-oracle's own check only, :data:`ORACLE_STRATEGIES`): the
+  robot plays what MonTA-plan-oracle (the same oracle modules, no simulation) or the joint planner
+  (:class:`~baselines.joint.JointPlanner`, its joint assignment for this seat) would play all game,
+  so the ceiling is never below the plan-oracle nor below the joint planner's moves for its seat.
 
 Each strategy plays ``horizon`` ticks (:func:`overcooked_pz.rollout.best_strategy`, the check the
 joint planner runs too) against the partner model, once per partner seed (``seeds`` of them, drawn
@@ -25,7 +29,7 @@ robot plays the one with the best mean score (ties keep the earlier strategy in
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from overcooked_pz.layout import Layout
@@ -36,7 +40,15 @@ from overcooked_pz.scenarios.counterfactual import WAIT_WORDS, PartnerModel, wai
 from overcooked_pz.state import OvercookedState
 
 STRATEGIES = ("adaptive", "greedy", "stay", "park", "human_wait")
-"""The strategies the check compares, in tie-break order (adaptive play first)."""
+"""The strategies the check compares, in tie-break order (adaptive play first); the learned
+strategy models are trained on these."""
+
+ORACLE_STRATEGIES = ("plan_oracle", "joint")
+"""Whole-game delegates MonTA-oracle's check compares too (after :data:`STRATEGIES` in tie-break
+order): the robot hands every move to that player (see the module docstring)."""
+
+Delegates = Mapping[str, Callable[[], Policy]]
+"""Builders of a fresh robot player per delegate strategy (``plan_oracle``, ``joint``)."""
 
 
 @dataclass(frozen=True)
@@ -92,12 +104,16 @@ def check_strategies(
     adaptive: Callable[[], Policy],
     robot_seed: int,
     old_dynamics: bool = False,
+    delegates: Delegates | None = None,
 ) -> StrategyScores:
-    """Play every strategy of :func:`strategies_for` forward (see the module docstring).
-    ``adaptive`` builds a fresh adaptive robot (this MonTA with the strategy off)."""
+    """Play every strategy of :func:`strategies_for` forward, then each of ``delegates`` (see the
+    module docstring). ``adaptive`` builds a fresh adaptive robot (this MonTA with the strategy off)."""
+    delegates = delegates or {}
 
     def team(name: str, k: int) -> Team:
-        if name == "adaptive":
+        if name in delegates:
+            robot = delegates[name]()
+        elif name == "adaptive":
             robot = adaptive()
         elif name in ("stay", "park"):
             robot = make_policy(name)
@@ -110,35 +126,44 @@ def check_strategies(
         before = _asks_to_wait(human, robot_index, config.horizon, state.timestep) if name == "human_wait" else None
         return Team(players, before)
 
-    return best_strategy(
-        layout, state, strategies_for(partner), team, config.horizon, seeds=config.seeds, old_dynamics=old_dynamics
-    )
+    names = strategies_for(partner) + tuple(delegates)
+    return best_strategy(layout, state, names, team, config.horizon, seeds=config.seeds, old_dynamics=old_dynamics)
 
 
 class SimulatedStrategy:
     """Checks by playing forward (see the module docstring): ``adaptive`` builds this MonTA with
-    the strategy off; ``seed``: the robot's own (set when the episode starts)."""
+    the strategy off; ``delegates`` the whole-game players of :data:`ORACLE_STRATEGIES` (the
+    strategy part plays the one picked, seeded with ``seed``, the robot's own, as the check did).
+    ``listens`` is not used: the oracle knows its partner model."""
 
     module = "strategy_check"
     predicted = False
 
     def __init__(
-        self, partner: PartnerModel, config: StrategyCheckConfig, adaptive: Callable[[], Policy], old_dynamics: bool
+        self,
+        partner: PartnerModel,
+        config: StrategyCheckConfig,
+        adaptive: Callable[[], Policy],
+        old_dynamics: bool,
+        delegates: Delegates | None = None,
     ) -> None:
         self.partner = partner
         self.config = config
         self.adaptive = adaptive
         self.old_dynamics = old_dynamics
+        self.delegates: Delegates = dict(delegates or {})
         self.seed = 0
 
     def pick(self, layout: Layout, state: OvercookedState, robot: int, listens: bool) -> StrategyScores:
         return check_strategies(
-            layout, state, robot, self.partner, self.config, self.adaptive, self.seed, self.old_dynamics
+            layout, state, robot, self.partner, self.config, self.adaptive, self.seed, self.old_dynamics, self.delegates
         )
 
 
 __all__ = [
+    "ORACLE_STRATEGIES",
     "STRATEGIES",
+    "Delegates",
     "SimulatedStrategy",
     "StrategyCheckConfig",
     "StrategyScores",
