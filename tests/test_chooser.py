@@ -283,20 +283,37 @@ def test_the_partner_is_heard_where_this_ticks_moves_leave_it() -> None:
     assert when_heard(CRATE, initial_state(CRATE)).players[1].position == (2, 1)
 
 
-def test_a_predicted_wait_is_held_while_the_partner_would_wait_in_the_robots_way() -> None:
+def _heard_robot(layout: Any) -> MonTA:
+    """The waiting robot beside a partner that has shown it listens (so a wait may be predicted)."""
     robot = _waiting_robot()
-    _first_requests(robot, CRATE, 1)
+    robot.reset(layout, 0, 0)
+    robot.memory.heard_wait = True
+    return robot
+
+
+def test_a_predicted_wait_is_never_the_first_tick_strategy() -> None:
+    robot = _waiting_robot()
+    assert _first_requests(robot, load_layout("cramped_room"), 1) == []
+    assert robot.strategy.chosen != "human_wait"
+
+
+def test_a_predicted_wait_is_held_while_the_partner_would_wait_in_the_robots_way() -> None:
+    robot = _heard_robot(CRATE)
+    robot.act(initial_state(CRATE), None)
     assert (robot.stats.counters.get("strategy_wait_held"), robot.strategy.adaptive) == (1, True)
 
 
 def test_a_predicted_wait_is_sent_at_once_where_the_partner_blocks_nothing() -> None:
-    robot = _waiting_robot()
-    assert _first_requests(robot, load_layout("cramped_room"), 1) == [(0, "Could you wait where you are for a moment?")]
+    layout = load_layout("cramped_room")
+    robot = _heard_robot(layout)
+    sent = []
+    robot.seat.send = lambda text, **kw: sent.append((kw.get("timestep"), text))
+    robot.act(initial_state(layout), None)
+    assert sent == [(0, "Could you wait where you are for a moment?")]
 
 
 def test_a_held_wait_is_dropped_after_a_stall() -> None:
-    robot = _waiting_robot()
-    robot.reset(CRATE, 0, 0)
+    robot = _heard_robot(CRATE)
     state = initial_state(CRATE)
     heard = state.with_players((state.players[0], replace(state.players[1], position=(2, 1))))
     for t in range(STRATEGY_STALL + 2):  # the partner stays on the crate's cell: the wait never goes
