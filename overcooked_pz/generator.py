@@ -36,6 +36,8 @@ DEFAULT_ORDERS: tuple[tuple[str, ...], ...] = ((ONION, ONION, ONION),)
 OPENNESS_RANGE = (0.03, 30.0)
 """Log-uniform range of the openness weight; see the module docstring."""
 START_TRIES = 20
+MAX_SIDE = 20
+"""Largest generated grid side: beyond it the generator gets slow and pictures unwieldy."""
 
 
 def _interior(width: int, height: int) -> list[Pos]:

@@ -13,15 +13,12 @@ from pathlib import Path
 
 from overcooked_pz.analysis import FluencyReport, benchmark_layout_names, teaming_fluency
 from overcooked_pz.errors import UserError
-from overcooked_pz.generator import generate_layouts, layout_yaml
+from overcooked_pz.generator import MAX_SIDE, generate_layouts, layout_yaml
 from overcooked_pz.harness.config import parse_fluency_range
 from overcooked_pz.layout import LAYOUT_DIR, Layout, load_layout, shipped_layout_paths
 from overcooked_pz.progress import Progress
 from overcooked_pz.render import Annotations, render_rgb, save_png
 from overcooked_pz.rules import initial_state
-
-MAX_SIDE = 20
-"""Largest generated grid side: beyond it the generator gets slow and pictures unwieldy."""
 
 
 class LayoutsArgumentError(UserError):

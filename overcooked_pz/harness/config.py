@@ -7,6 +7,7 @@ A sweep is teams x layouts x seeds x clocks::
       - name: GA+GA
         partners: [{name: greedy}, {name: greedy, params: {noise: 0.1}}]
     layouts: [cramped_room, monta_07]      # or {fluency: "0.0:0.5"} or {names: [...]}
+                                            # or {generate: [{seed, count, fluency, size, prefix}]}
     seeds: {n: 3}                           # or [0, 1, 2]
     clocks: [{mode: paused}, {mode: realtime, tick_hz: 6.67, latency: {fixed: 0.5}}]
     horizon: 400
@@ -42,6 +43,7 @@ from pydantic import BeforeValidator, model_validator
 from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
+from overcooked_pz.harness.fresh import GeneratedKitchen, generate_kitchens
 from overcooked_pz.harness.heldout import check_held_out
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
@@ -133,6 +135,8 @@ class SweepConfig:
     """Teaming fluency of each layout (``None`` where it cannot be computed)."""
     ceiling: str | None = None
     """``report: {ceiling: TEAM}``: the team every score is also reported as a share of."""
+    kitchens: tuple[GeneratedKitchen, ...] = ()
+    """The layouts ``layouts: {generate: ...}`` drew for this sweep (see :mod:`overcooked_pz.harness.fresh`)."""
 
     def to_config(self) -> dict[str, Any]:
         """The resolved config as plain data (what the hash and ``--dry-run`` listings show)."""
@@ -261,7 +265,11 @@ def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
     raw = validate(SweepSchema, data)
     name = raw.name or default_name
     teams = parse_teams(raw.teams)
-    layouts = parse_layouts(raw.layouts)
+    output = raw.output or f"runs/{name}/results.jsonl"
+    named, generate = _split_generate(raw.layouts)
+    layouts = parse_layouts(named) if named is not None else ()
+    kitchens = generate_kitchens(generate, output, teams) if generate is not None else ()
+    layouts += tuple(k.path for k in kitchens)
     check_held_out(teams, layouts)
     _check_old_dynamics(layouts, raw.old_dynamics)
     return SweepConfig(
@@ -273,11 +281,20 @@ def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
         horizon=raw.horizon,
         old_dynamics=raw.old_dynamics,
         record=raw.record,
-        output=raw.output or f"runs/{name}/results.jsonl",
+        output=output,
         ray_address=raw.ray.address if raw.ray else None,
         fluency={n: layout_fluency(n) for n in layouts},
         ceiling=parse_report(raw.report.ceiling if raw.report else None, teams),
+        kitchens=kitchens,
     )
+
+
+def _split_generate(data: Any) -> tuple[Any, Any]:
+    """``layouts`` as (the named part or ``None``, the ``generate`` groups or ``None``)."""
+    if not isinstance(data, Mapping) or "generate" not in data:
+        return data, None
+    rest = {k: v for k, v in data.items() if k != "generate"}
+    return rest or None, data["generate"]
 
 
 def parse_report(ceiling: str | None, teams: Sequence[TeamSpec]) -> str | None:
@@ -369,7 +386,8 @@ def parse_layouts(data: Any) -> tuple[str, ...]:
         extra = sorted(set(data) - {"names", "fluency"})
         if extra or not data:
             raise UserError(
-                f"layouts.{extra[0] if extra else ''}: expected a list of names, {{names: [...]}} or {{fluency: 'lo:hi'}}"
+                f"layouts.{extra[0] if extra else ''}: expected a list of names, {{names: [...]}}, "
+                "{fluency: 'lo:hi'} or {generate: [...]}"
             )
         names = (
             [_layout_name(n, f"layouts.names[{i}]") for i, n in enumerate(_list(data["names"], "layouts.names"))]

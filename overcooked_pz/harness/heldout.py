@@ -159,11 +159,16 @@ def _layout_entry(name: Any, known: set[str], where: str) -> list[str]:
 
 
 def _kitchen_key(name: str) -> frozenset[tuple[str, ...]]:
-    """A kitchen's terrain up to left-right and up-down mirroring: two names with the same key
-    are the same kitchen, so learning from one is learning from the other."""
+    """:func:`kitchen_key` of a layout name or file."""
     from overcooked_pz.layout import load_layout
 
-    rows = tuple(load_layout(name).terrain)
+    return kitchen_key(load_layout(name).terrain)
+
+
+def kitchen_key(terrain: Sequence[str]) -> frozenset[tuple[str, ...]]:
+    """A kitchen's terrain up to left-right and up-down mirroring: two kitchens with the same key
+    are twins (the same kitchen), so learning from one is learning from the other."""
+    rows = tuple(terrain)
     flips = (rows, rows[::-1], tuple(r[::-1] for r in rows), tuple(r[::-1] for r in rows[::-1]))
     return frozenset(flips)
 
@@ -269,6 +274,7 @@ __all__ = [
     "check_held_out",
     "check_human_games_held_out",
     "is_human_model",
+    "kitchen_key",
     "learned_layouts",
     "learning_layouts",
 ]
