@@ -11,6 +11,7 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.harness.bounds import UPPER_BOUNDS, bound_report, parse_bound
 from overcooked_pz.harness.comparisons import paired_over_layouts_text, share_of_table
 from overcooked_pz.harness.config import load_config, parse_fluency_range
+from overcooked_pz.harness.gain import GainSettings, gain_section
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
 
@@ -71,6 +72,19 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         help="the bounds experiments/upper_bounds checks: "
         + "; ".join(str(b) for b in UPPER_BOUNDS),
     )
+    compare.add_argument(
+        "--gain",
+        action="store_true",
+        help="the adaptation-gain section: beside every non-trivial team the fluency rule, the best trivial team "
+        "per layout in hindsight and, with --ablation, the gain over its strategy-only ablation (paired intervals)",
+    )
+    compare.add_argument(
+        "--ablation",
+        action="append",
+        default=[],
+        metavar="TEAM=ABLATION",
+        help="with --gain: ABLATION is TEAM with the same whole-game pick and adapters off; repeatable",
+    )
     select = parser.add_argument_group("which episodes")
     select.add_argument(
         "--first-seeds", type=int, default=None, metavar="N", help="only seeds below N (compare sweeps on their common seeds)"
@@ -123,7 +137,26 @@ def comparison_sections(records: list[dict[str, Any]], args: argparse.Namespace)
     if bounds:
         option = "--upper-bounds" if args.upper_bounds and not args.bound else "--bound"
         sections.append(bound_report(records, bounds, seed=args.seed, option=option))
+    if args.gain or args.ablation:
+        sections.append(gain_section(records, gain_settings(records, args.ablation), seed=args.seed))
     return sections
+
+
+def gain_settings(records: list[dict[str, Any]], specs: list[str]) -> GainSettings:
+    """``--ablation TEAM=ABLATION`` options -> settings (the default fluency rule), teams checked."""
+    ablations = {}
+    for spec in specs:
+        team, sep, ablation = spec.partition("=")
+        if not sep or not team or not ablation:
+            raise UserError(f"--ablation: expected TEAM=ABLATION, got {spec!r}")
+        ablations[team] = ablation
+    settings = GainSettings(ablations=ablations)
+    teams = list(dict.fromkeys(str(r["team"]) for r in records))
+    for team, ablation in ablations.items():
+        for name in (team, ablation):
+            if name not in teams:
+                raise UserError(f"--ablation: no team {name!r} in the results (teams: {', '.join(teams)})")
+    return settings
 
 
 def check_results_path(path: Path) -> None:

@@ -14,6 +14,8 @@ from types import FrameType
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import SweepConfig, load_config
 from overcooked_pz.harness.executors import EXECUTORS, SweepInterrupted, run_sweep
+from overcooked_pz.harness.fresh import kitchens_table
+from overcooked_pz.harness.gain import gain_section
 from overcooked_pz.harness.keys import record_key
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
@@ -107,12 +109,20 @@ def run(args: argparse.Namespace) -> int:
     keys = {spec.key for spec in episodes(config)}
     records = [r for r in load_records(output) if record_key(r) in keys]
     out_dir = args.report_dir or default_report_dir(output)
-    report = write_report(records, out_dir, title=config.name, ceiling=config.ceiling)
+    report = write_report(records, out_dir, title=config.name, ceiling=config.ceiling, sections=sweep_sections(config, records))
     print()
     print(report.table)
     print()
     print("wrote " + ", ".join(str(f) for f in report.files))
     return 0
+
+
+def sweep_sections(config: SweepConfig, records: list[dict]) -> list[str]:
+    """The report sections a config asks for: its generated kitchens and the adaptation gain."""
+    sections = [kitchens_table(config.kitchens)] if config.kitchens else []
+    if config.gain is not None:
+        sections.append(gain_section(records, config.gain))
+    return sections
 
 
 def select_teams(config: SweepConfig, names: list[str] | None) -> SweepConfig:

@@ -44,11 +44,24 @@ from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.fresh import GeneratedKitchen, generate_kitchens
+from overcooked_pz.harness.gain import FluencyRule, GainSettings, check_settings
 from overcooked_pz.harness.heldout import check_held_out
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
 from overcooked_pz.rules import initial_state
-from overcooked_pz.validation import NON_EMPTY, Bool, Int, Name, Schema, Str, check_parameters, refuse, shown, validate
+from overcooked_pz.validation import (
+    NON_EMPTY,
+    Bool,
+    Int,
+    Name,
+    Number,
+    Schema,
+    Str,
+    check_parameters,
+    refuse,
+    shown,
+    validate,
+)
 from overcooked_pz.yaml_io import read_yaml
 
 MAX_HORIZON = 1_000_000
@@ -137,6 +150,8 @@ class SweepConfig:
     """``report: {ceiling: TEAM}``: the team every score is also reported as a share of."""
     kitchens: tuple[GeneratedKitchen, ...] = ()
     """The layouts ``layouts: {generate: ...}`` drew for this sweep (see :mod:`overcooked_pz.harness.fresh`)."""
+    gain: GainSettings | None = None
+    """``report: {gain: {...}}``: the adaptation-gain section's rule and ablations (:mod:`overcooked_pz.harness.gain`)."""
 
     def to_config(self) -> dict[str, Any]:
         """The resolved config as plain data (what the hash and ``--dry-run`` listings show)."""
@@ -218,9 +233,26 @@ class RaySchema(Schema):
     """``auto`` or ``ray://host:10001``."""
 
 
+class FluencyRuleSchema(Schema):
+    """``{below: park+GA, otherwise: GA+GA, threshold: 0.45}``: teams of the sweep."""
+
+    below: Name = FluencyRule.below
+    otherwise: Name = FluencyRule.otherwise
+    threshold: Annotated[float, Number(0, 1)] = FluencyRule.threshold
+
+
+class GainSchema(Schema):
+    """The adaptation-gain section: the fluency rule and each team's strategy-only ablation."""
+
+    fluency_rule: FluencyRuleSchema | None = None
+    ablations: dict[Name, Name] | None = None
+    """``{TEAM: ABLATION}``: the same whole-game pick with the monitor and adapters off."""
+
+
 class ReportSchema(Schema):
     ceiling: Name | None = None
     """A team of the sweep whose score is every team's ceiling (a "share of" table)."""
+    gain: GainSchema | None = None
 
 
 class SeedRangeSchema(Schema):
@@ -286,7 +318,18 @@ def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
         fluency={n: layout_fluency(n) for n in layouts},
         ceiling=parse_report(raw.report.ceiling if raw.report else None, teams),
         kitchens=kitchens,
+        gain=parse_gain(raw.report.gain if raw.report else None, teams),
     )
+
+
+def parse_gain(data: GainSchema | None, teams: Sequence[TeamSpec]) -> GainSettings | None:
+    """``report: {gain: ...}`` -> settings, every team it names a team of the sweep."""
+    if data is None:
+        return None
+    rule = FluencyRule(**data.fluency_rule.model_dump()) if data.fluency_rule else FluencyRule()
+    settings = GainSettings(rule, dict(data.ablations or {}))
+    check_settings(settings, [t.name for t in teams], "report.gain")
+    return settings
 
 
 def _split_generate(data: Any) -> tuple[Any, Any]:

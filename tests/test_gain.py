@@ -1,0 +1,104 @@
+"""The adaptation-gain section: fluency rule, best trivial team in hindsight, paired gain, module activity."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from overcooked_pz.errors import UserError
+from overcooked_pz.harness.config import parse_config
+from overcooked_pz.harness.gain import (
+    FluencyRule,
+    GainSettings,
+    activity,
+    best_trivial,
+    episode_scores,
+    gain_section,
+    paired,
+    rule_scores,
+)
+
+FLUENCY = {"low": 0.3, "high": 0.6}
+POLICIES = {"GA+GA": ["greedy", "greedy"], "park+GA": ["park", "greedy"], "M+GA": ["monta", "greedy"], "S+GA": ["monta", "greedy"]}
+
+
+def _record(team: str, layout: str, seed: int, score: float, **extra: Any) -> dict[str, Any]:
+    params = extra.pop("params", {})
+    partners = [{"name": POLICIES[team][0], "params": params}, {"name": POLICIES[team][1], "params": {}}]
+    return {"team": team, "clock": "paused", "layout": layout, "seed": seed, "score": score,
+            "fluency": FLUENCY[layout], "partners": partners, **extra}
+
+
+def _records() -> list[dict[str, Any]]:
+    table = {  # team -> layout -> scores of seeds 0 and 1
+        "GA+GA": {"low": (40, 60), "high": (200, 220)},
+        "park+GA": {"low": (100, 120), "high": (60, 80)},
+        "M+GA": {"low": (130, 110), "high": (240, 200)},
+        "S+GA": {"low": (100, 100), "high": (200, 200)},
+    }
+    return [_record(t, lay, s, v) for t, by in table.items() for lay, xs in by.items() for s, v in enumerate(xs)]
+
+
+def test_fluency_rule_parks_below_the_threshold_and_works_above() -> None:
+    rule = rule_scores(episode_scores(_records()), FluencyRule(), "paused", FLUENCY)
+    assert rule == {("low", 0): 100, ("low", 1): 120, ("high", 0): 200, ("high", 1): 220}
+
+
+def test_best_trivial_team_is_picked_per_kitchen_by_its_mean() -> None:
+    _, picked = best_trivial(episode_scores(_records()), ["GA+GA", "park+GA"], "paused")
+    assert picked == {"low": "park+GA", "high": "GA+GA"}
+
+
+def test_adaptation_gain_is_the_mean_over_kitchens_of_per_seed_differences() -> None:
+    scores = episode_scores(_records())
+    gain = paired(scores[("M+GA", "paused")], scores[("S+GA", "paused")])
+    assert (gain.difference, gain.kitchens, gain.episodes) == (pytest.approx((20 + 20) / 2), 2, 4)
+
+
+def test_paired_interval_spans_the_per_kitchen_differences() -> None:
+    scores = episode_scores(_records())
+    gain = paired(scores[("M+GA", "paused")], scores[("GA+GA", "paused")])
+    assert gain.interval == (pytest.approx(10.0), pytest.approx(70.0))  # kitchens: low +70, high +10
+
+
+def test_a_never_monitor_makes_no_calls_though_its_latency_counts_some() -> None:
+    rec = _record("M+GA", "low", 0, 1, params={"monitor": "never"}, latency={"p0.monitor": {"n": 400}}, adaptations=0)
+    assert activity([rec]).monitor_calls == 0
+
+
+def test_activity_counts_episodes_where_adapters_adapted() -> None:
+    recs = [
+        _record("M+GA", "low", 0, 1, params={"monitor": "oracle"}, latency={"p0.monitor": {"n": 7}}, adaptations=3),
+        _record("M+GA", "low", 1, 1, params={"monitor": "oracle"}, latency={"p0.monitor": {"n": 5}}, adaptations=0),
+    ]
+    act = activity(recs)
+    assert (act.monitored, act.monitor_calls, act.adapted, act.adaptations) == (2, 12, 1, 3)
+
+
+def _rows() -> dict[str, str]:
+    text = gain_section(_records(), GainSettings(ablations={"M+GA": "S+GA"}))
+    return {line.split("|")[1].strip(): line for line in text.splitlines() if line.startswith("| ")}
+
+
+def test_section_shows_the_adaptation_gain_beside_the_team() -> None:
+    assert "+20.0 [+20.0, +20.0] (2 kitchens, 4 pairs)" in _rows()["M+GA"]
+
+
+def test_section_has_no_row_for_a_trivial_team() -> None:
+    assert "GA+GA" not in _rows()
+
+
+def test_section_shows_the_fluency_rule_mean_over_kitchens() -> None:
+    rule = next(line for name, line in _rows().items() if name.startswith("fluency rule"))
+    assert "| 160.0 [110.0, 210.0] (2 x 2) |" in rule
+
+
+def test_config_refuses_an_ablation_that_is_not_a_team(tmp_path: Any) -> None:
+    data = {
+        "teams": [{"name": "GA+GA", "partners": ["greedy", "greedy"]}, {"name": "park+GA", "partners": ["park", "greedy"]}],
+        "layouts": ["cramped_room"],
+        "report": {"gain": {"ablations": {"GA+GA": "nope"}}},
+    }
+    with pytest.raises(UserError, match=r"^report\.gain\.ablations\.GA\+GA: 'nope' is not a team of this sweep"):
+        parse_config(data)
