@@ -94,3 +94,36 @@ def test_a_group_short_of_its_count_is_refused_in_one_line(tmp_path: Path) -> No
 def test_a_bad_size_names_the_field(tmp_path: Path) -> None:
     with pytest.raises(UserError, match=r"layouts\.generate\[0\]\.size"):
         parse_config(_sweep(tmp_path, group={**GROUP, "size": "nine"}))
+
+
+def test_kitchen_seeds_from_the_command_line_redraw_the_kitchens_elsewhere(tmp_path: Path) -> None:
+    from overcooked_pz.harness.fresh import with_kitchen_seeds
+
+    config = parse_config(with_kitchen_seeds(_sweep(tmp_path), [77]))
+    expected = generate_layouts(2, size=(9, 7), fluency=(0.2, 0.4), seed=77, name_prefix="fresh_low")
+    assert [load_layout(p).terrain for p in config.layouts] == [k.terrain for k in expected]
+
+
+def test_kitchen_seeds_results_go_to_their_own_folder(tmp_path: Path) -> None:
+    from overcooked_pz.harness.fresh import with_kitchen_seeds
+
+    config = parse_config(with_kitchen_seeds(_sweep(tmp_path), [77]))
+    assert Path(config.output) == tmp_path / "run" / "kitchen_seeds_77" / "results.jsonl"
+
+
+def test_sweep_refuses_kitchen_seeds_for_a_config_without_generated_kitchens(tmp_path: Path, capsys) -> None:
+    from overcooked_pz.cli import main
+
+    config = tmp_path / "c.yaml"
+    config.write_text("teams: [{partners: [greedy, greedy]}]\nlayouts: [cramped_room]\n")
+    main(["sweep", str(config), "--kitchen-seeds", "3", "--dry-run"])
+    assert capsys.readouterr().err.strip() == (
+        "overcooked-pz sweep: error: --kitchen-seeds: the config generates no kitchens (layouts: {generate: [...]})"
+    )
+
+
+def test_kitchens_table_lists_every_generated_kitchen_with_its_seed(tmp_path: Path) -> None:
+    from overcooked_pz.harness.fresh import kitchens_table
+
+    rows = [line for line in kitchens_table(parse_config(_sweep(tmp_path)).kitchens).splitlines() if "| fresh_low" in line]
+    assert [r.split("|")[1:3] for r in rows] == [[" fresh_low_001 ", " 2026 "], [" fresh_low_002 ", " 2026 "]]

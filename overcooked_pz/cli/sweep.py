@@ -55,6 +55,15 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         default=None,
         help="serial (default), process, or ray (address from the config or RAY_ADDRESS)",
     )
+    parser.add_argument(
+        "--kitchen-seeds",
+        nargs="+",
+        type=int,
+        default=None,
+        metavar="SEED",
+        help="draw the config's generated kitchens (layouts: {generate: ...}) from these seeds instead, one per "
+        "group; results go to kitchen_seeds_S1_S2/ under the config's output folder",
+    )
     parser.add_argument("--output", default=None, help="results file (default: the config's output)")
     parser.add_argument("--limit", type=_positive, default=None, help="run at most N unfinished episodes")
     parser.add_argument(
@@ -77,7 +86,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    config = select_teams(load_config(args.config), args.teams)
+    config = select_teams(load_config(args.config, args.kitchen_seeds), args.teams)
     executor = args.executor or ("process" if args.workers > 1 else "serial")
     if executor == "serial" and args.workers > 1:
         raise UserError("--workers: needs --executor process or ray (serial runs one episode at a time)")

@@ -43,7 +43,7 @@ from pydantic import BeforeValidator, model_validator
 from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
-from overcooked_pz.harness.fresh import GeneratedKitchen, generate_kitchens
+from overcooked_pz.harness.fresh import GeneratedKitchen, generate_kitchens, with_kitchen_seeds
 from overcooked_pz.harness.gain import FluencyRule, GainSettings, check_settings
 from overcooked_pz.harness.heldout import check_held_out
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
@@ -282,10 +282,13 @@ class SweepSchema(Schema):
 
 
 # ----------------------------------------------------------------------------- parsing
-def load_config(path: str | Path) -> SweepConfig:
-    """Read and validate a sweep YAML file."""
+def load_config(path: str | Path, kitchen_seeds: Sequence[int] | None = None) -> SweepConfig:
+    """Read and validate a sweep YAML file (``kitchen_seeds``: other seeds for its generated
+    kitchens, :func:`~overcooked_pz.harness.fresh.with_kitchen_seeds`)."""
     path = Path(path)
     data = read_yaml(path)
+    if kitchen_seeds:
+        data = with_kitchen_seeds(data, kitchen_seeds)
     try:
         return parse_config(data, default_name=path.stem)
     except UserError as exc:

@@ -93,6 +93,25 @@ class GeneratedKitchen:
     fluency: float
 
 
+def with_kitchen_seeds(data: Any, seeds: Sequence[int], where: str = "--kitchen-seeds") -> Any:
+    """A sweep document with its generate groups' seeds replaced, one seed per group in order,
+    and its output moved to ``.../kitchen_seeds_S1_S2/results.jsonl`` under the config's own
+    folder, so kitchens drawn from other seeds never meet the files of the config's own."""
+    layouts = data.get("layouts") if isinstance(data, Mapping) else None
+    groups = layouts.get("generate") if isinstance(layouts, Mapping) else None
+    groups = [groups] if isinstance(groups, Mapping) else groups
+    if not isinstance(groups, list) or not groups:
+        raise UserError(f"{where}: the config generates no kitchens (layouts: {{generate: [...]}})")
+    if len(seeds) != len(groups):
+        raise UserError(f"{where}: expected {len(groups)} seed(s), one per layouts.generate group, got {len(seeds)}")
+    if any(s < 0 for s in seeds):
+        raise UserError(f"{where}: seeds are integers >= 0, got {list(seeds)}")
+    new_groups = [{**g, "seed": s} if isinstance(g, Mapping) else g for g, s in zip(groups, seeds)]
+    output = Path(str(data.get("output") or f"runs/{data.get('name') or 'sweep'}/results.jsonl"))
+    moved = output.parent / ("kitchen_seeds_" + "_".join(str(s) for s in seeds)) / output.name
+    return {**data, "layouts": {**layouts, "generate": new_groups}, "output": str(moved)}
+
+
 def kitchen_folder(output: str | Path) -> Path:
     """``runs/NAME/results.jsonl`` -> ``runs/NAME/kitchens``."""
     return Path(output).parent / KITCHEN_FOLDER
@@ -219,4 +238,5 @@ __all__ = [
     "generate_kitchens",
     "kitchen_folder",
     "kitchens_table",
+    "with_kitchen_seeds",
 ]
