@@ -85,8 +85,8 @@ def test_section_shows_the_adaptation_gain_beside_the_team() -> None:
     assert "+20.0 [+20.0, +20.0] (2 kitchens, 4 pairs)" in _rows()["M+GA"]
 
 
-def test_section_has_no_row_for_a_trivial_team() -> None:
-    assert "GA+GA" not in _rows()
+def test_section_shows_no_gain_beside_a_trivial_team() -> None:
+    assert _rows()["GA+GA"].endswith("|  |  |  |  |  |  |")
 
 
 def test_section_shows_the_fluency_rule_mean_over_kitchens() -> None:

@@ -9,8 +9,13 @@
 #
 #   nice -n 10 overcooked-pz sweep experiments/fresh_kitchens/config.yaml
 #
-# Add a learned team and its strategy-only ablation under report.gain.ablations (TEAM: ABLATION)
-# to see its adaptation gain; the sweep then refuses any generated kitchen its modules learned from.
+#   nice -n 10 overcooked-pz sweep experiments/fresh_kitchens/config.yaml --kitchen-seeds 31 32   # other kitchens
+#
+# About 3 minutes on a shared 2-core machine (the trivial teams 0.1 s an episode, joint 5-15 s).
+# MonTA-oracle+GA (the team of experiments/upper_bounds/config.yaml) is left out: about 40 s an
+# episode here, 15 minutes for 24. Add a learned team and its strategy-only ablation under
+# report.gain.ablations (TEAM: ABLATION) to see its adaptation gain; the sweep then refuses any
+# generated kitchen its modules learned from.
 name: fresh_kitchens
 teams:
   - name: GA+GA
@@ -19,17 +24,6 @@ teams:
     partners: [{name: stay}, {name: greedy}]
   - name: park+GA
     partners: [{name: park}, {name: greedy}]
-  - name: MonTA-oracle+GA
-    partners:
-      - name: monta
-        params:
-          monitor: oracle
-          subtask_adapter: oracle
-          path_adapter: oracle
-          allow_oracle: true
-          decide_every: 16
-          counterfactual: {horizon: 100, partner: greedy}
-      - {name: greedy}
   - name: joint
     partners: [{name: joint}, {name: joint}]
 layouts:

@@ -186,7 +186,8 @@ def check_settings(settings: GainSettings, teams: Sequence[str], where: str) -> 
 
 
 def gain_section(records: Sequence[Mapping[str, Any]], settings: GainSettings | None = None, seed: int = 0) -> str:
-    """The adaptation-gain table (Markdown, with its caption), one row per non-trivial team and clock."""
+    """The adaptation-gain table (Markdown, with its caption): per clock the rule, the hindsight pick and
+    each trivial team's score, then every other team with its differences and module activity."""
     settings = settings or GainSettings()
     if not records:
         raise UserError("no records to report")
@@ -206,7 +207,10 @@ def gain_section(records: Sequence[Mapping[str, Any]], settings: GainSettings | 
         body.append(["best trivial team per kitchen (hindsight)", clock, _mean_cell(best, seed), "", "", "", "", "", ""])
         for team in teams:
             mine = scores.get((team, clock))
-            if team in trivial or not mine:
+            if not mine:
+                continue
+            if team in trivial:  # context: what the rule and the hindsight pick choose from
+                body.append([team, clock, _mean_cell(mine, seed), "", "", "", "", "", ""])
                 continue
             ablation = settings.ablations.get(team)
             gain = paired(mine, scores.get((ablation, clock), {}), seed) if ablation else None
