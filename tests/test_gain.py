@@ -102,3 +102,26 @@ def test_config_refuses_an_ablation_that_is_not_a_team(tmp_path: Any) -> None:
     }
     with pytest.raises(UserError, match=r"^report\.gain\.ablations\.GA\+GA: 'nope' is not a team of this sweep"):
         parse_config(data)
+
+
+def _results_file(tmp_path: Any) -> str:
+    import json
+
+    path = tmp_path / "results.jsonl"
+    path.write_text("".join(json.dumps({**r, "config_hash": "h"}) + "\n" for r in _records()))
+    return str(path)
+
+
+def test_report_cli_refuses_an_ablation_without_its_team(tmp_path: Any, capsys: Any) -> None:
+    from overcooked_pz.cli import main
+
+    main(["report", _results_file(tmp_path), "--ablation", "M+GA"])
+    assert capsys.readouterr().err.strip() == "overcooked-pz report: error: --ablation: expected TEAM=ABLATION, got 'M+GA'"
+
+
+def test_report_cli_prints_the_gain_over_the_named_ablation(tmp_path: Any, capsys: Any) -> None:
+    from overcooked_pz.cli import main
+
+    main(["report", _results_file(tmp_path), "--gain", "--ablation", "M+GA=S+GA", "--out", str(tmp_path / "r")])
+    row = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("| M+GA | paused | 170.0"))
+    assert "| S+GA | +20.0 [+20.0, +20.0] (2 kitchens, 4 pairs) |" in row
