@@ -201,7 +201,8 @@ def _write(layout: Layout, folder: Path, group: int, seed: int) -> GeneratedKitc
     text = layout_yaml(layout)
     try:
         if path.is_file():
-            if path.read_text(encoding="utf-8") != text:
+            data = text.encode("utf-8")  # a file of another size differs: it is never read whole
+            if path.stat().st_size != len(data) or path.read_bytes() != data:
                 raise UserError(
                     f"{path}: holds another kitchen than seed {seed} draws now; earlier records were played on it, "
                     "so move it (or the whole folder) away, or give the sweep another output"
