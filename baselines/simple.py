@@ -24,7 +24,10 @@ class RandomAgent(Policy):
         self.allow_interact = allow_interact
 
     def act(self, state: OvercookedState, clock: Any = None) -> int:
-        return self.rng.randrange(NUM_ACTIONS if self.allow_interact else NUM_ACTIONS - 1)
+        n = NUM_ACTIONS if self.allow_interact else NUM_ACTIONS - 1
+        self.last_probs = tuple(1.0 / n if a < n else 0.0 for a in range(NUM_ACTIONS))
+        """The distribution the action was drawn from (read by :mod:`overcooked_pz.likeness`)."""
+        return self.rng.randrange(n)
 
 
 class StayAgent(Policy):

@@ -32,6 +32,7 @@ COMMANDS = (
     "train-chooser",
     "train-ppo",
     "human-data",
+    "partners",
 )
 """Sub-command modules, in the order ``--help`` lists them."""
 

@@ -43,6 +43,7 @@ from overcooked_pz.analysis import benchmark_layout_names
 from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.heldout import check_held_out
+from overcooked_pz.harness.population import expand_populations
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
 from overcooked_pz.rules import initial_state
@@ -258,7 +259,7 @@ def load_config(path: str | Path) -> SweepConfig:
 
 def parse_config(data: Any, default_name: str = "sweep") -> SweepConfig:
     """Validate plain data (a parsed YAML document) into a :class:`SweepConfig`."""
-    raw = validate(SweepSchema, data)
+    raw = validate(SweepSchema, expand_populations(data))  # {population: NAME} -> one team a member
     name = raw.name or default_name
     teams = parse_teams(raw.teams)
     layouts = parse_layouts(raw.layouts)

@@ -16,6 +16,7 @@ from typing import Any
 
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.intervals import ALPHA, bootstrap_interval, compare
+from overcooked_pz.harness.population import population_table
 from overcooked_pz.tables import markdown_table
 
 
@@ -448,6 +449,9 @@ def write_report(
         "layouts by teaming fluency (in brackets), most fluent first."
     )
     table = f"{caption}\n\n{score_table(cells)}\n\n{interval_table(records, baseline, seed)}"
+    populations = population_table(records, seed)
+    if populations is not None:
+        table += f"\n\n{populations}"
     if ceiling is not None:
         table += f"\n\nShare of {ceiling}: each team's mean score as a percentage of {ceiling}'s on the layout.\n\n"
         table += share_table(cells, ceiling)
