@@ -106,8 +106,8 @@ def plot(rows: Sequence[LikenessRow], path: Path) -> Path | None:
                     continue
                 xs.append(layouts.index(r.layout) + (i - (len(labels) - 1) / 2) * width)
                 ys.append(e.mean)
-                err[0].append(e.mean - e.lo)
-                err[1].append(e.hi - e.mean)
+                err[0].append(max(0.0, e.mean - e.lo))  # a rounding ulp below zero is no error bar
+                err[1].append(max(0.0, e.hi - e.mean))
             if xs:
                 ax.errorbar(xs, ys, yerr=err, fmt="os^Dv<>P*Xh"[i % 11], color=f"C{i % 10}", markersize=4,
                             capsize=2, label=label)

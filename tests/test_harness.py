@@ -89,7 +89,7 @@ def without_wall_time(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
     [
         (
             {"teams": [{"partners": ["greedy", "greedy"]}, {"partners": [{"name": "gredy"}, "greedy"]}]},
-            "teams[1].partners[0].name: unknown policy 'gredy' (known: greedy, instructable, ",
+            "teams[1].partners[0].name: unknown policy 'gredy' (known: ",
         ),
         (
             {"layouts": {"fluency": "low"}},

@@ -61,7 +61,7 @@ def test_entry_points_register_monta_module_kinds_by_role() -> None:
 
 
 def test_an_unknown_policy_gives_a_did_you_mean_error() -> None:
-    with pytest.raises(UserError, match=r"unknown policy 'gredy' \(known: greedy, .*\); did you mean 'greedy'\?"):
+    with pytest.raises(UserError, match=r"unknown policy 'gredy' \(known: (.*, )?greedy, .*\); did you mean 'greedy'\?"):
         make_policy("gredy")
     with pytest.raises(UserError, match=r"unknown parameter\(s\) nosie .*; did you mean 'noise'\?"):
         make_policy("greedy", nosie=0.1)
