@@ -6,7 +6,8 @@ recorded states in order) is asked for its action in the state the person acted 
 with the person's action. What is compared is the policy's *distribution* over the six actions:
 
 - a policy that sets ``last_probs`` (six probabilities) in :meth:`~overcooked_pz.policy.Policy.act`
-  is scored on it (``random``, ``humanlike``, the BC models);
+  (``random``, ``humanlike``), or has ``probabilities(state)`` giving the distribution its next
+  act draws from without acting (the BC models, :mod:`baselines.bc`), is scored on it;
 - any other policy is taken as deterministic: its action gets ``1 - epsilon`` plus ``epsilon / 6``
   spread over all six (:data:`EPSILON`, stated in every table), so one miss is not ``-inf``.
 
@@ -31,6 +32,7 @@ from dataclasses import dataclass, field
 
 from overcooked_pz.clock import ClockSpec, make_clock
 from overcooked_pz.constants import ACTION_INTERACT, ACTION_STAY, DIRECTIONS, NUM_ACTIONS
+from overcooked_pz.errors import UserError
 from overcooked_pz.harness.intervals import bootstrap_interval
 from overcooked_pz.human_data import HumanGame
 from overcooked_pz.layout import Layout
@@ -193,17 +195,22 @@ def _units(
         unit = _Unit(scored=predictor.kind != "human")
         policy = None
         clock = None
+        before = None
         if predictor.kind == "policy":
             assert predictor.make is not None
             policy = predictor.make()
             policy.reset(game.kitchen, seat, seed=_game_seed(game, seat, seed))
+            if game.game_id in getattr(policy, "trained_games", ()):
+                raise UserError(f"{predictor.label}: learned from {game.game_id}; score it on the other split")
             clock = make_clock(ClockSpec(), policy.stats)
+            before = getattr(policy, "probabilities", None)
         previous = ACTION_STAY
         for t, state in enumerate(game.states[: game.ticks]):
             human = game.actions[t][seat]
             if policy is not None:
+                ahead = tuple(float(p) for p in before(state)) if callable(before) else None
                 action = int(policy.act(state, clock))
-                given = getattr(policy, "last_probs", None)
+                given = getattr(policy, "last_probs", None) or ahead
                 probs, does = (given, given) if given else (smoothed(action, epsilon), one_hot(action))
                 policy.outbox = []  # nobody reads messages in a recorded game
                 assert clock is not None

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 
@@ -10,6 +11,7 @@ import pytest
 from overcooked_pz import human_data
 from overcooked_pz.cli import main
 from overcooked_pz.constants import ACTION_STAY, ACTION_WEST, EAST, NORTH, WEST
+from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
 from overcooked_pz.likeness import EPSILON, Predictor, score_row, smoothed, state_facts
 from overcooked_pz.plugins import make_policy
@@ -111,3 +113,22 @@ def test_likeness_command_refuses_an_unknown_policy_in_one_line(capsys) -> None:
     assert code == 2
     assert "nosuchpolicy" in capsys.readouterr().err
 
+
+
+def test_a_model_is_never_scored_on_the_games_it_learned_from() -> None:
+    proxy = make_policy("human_proxy")
+    proxy.reset(CRAMPED, 0, seed=0)
+    learned = [g for g in human_data.load_games("cramped_room", "test") if g.game_id in proxy.trained_games][:1]
+    with pytest.raises(UserError, match="human_proxy: learned from test/cramped_room/"):
+        score_row(Predictor("human_proxy", lambda: make_policy("human_proxy")), learned, "test", play=False)
+
+
+def test_a_model_with_probabilities_is_scored_on_its_distribution(game: human_data.HumanGame) -> None:
+    short = dataclasses.replace(game, actions=game.actions[:50], rewards=game.rewards[:50])
+    row = score_row(Predictor("bc", lambda: make_policy("bc", unstuck_ticks=0)), [short], "test", play=False)
+    bc = make_policy("bc", unstuck_ticks=0)
+    expected = []
+    for seat in (0, 1):
+        bc.reset(game.kitchen, seat, seed=0)
+        expected.append(sum(math.log(bc.probabilities(s)[a[seat]]) for s, a in zip(game.states, short.actions)) / 50)
+    assert row.metrics["ll"].mean == pytest.approx(sum(expected) / 2, rel=1e-9)

@@ -82,10 +82,16 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     fit.set_defaults(func=_fit)
 
 
-def _factory(name: str) -> Callable[[], object]:
+def _factory(name: str, scoring: bool = False) -> Callable[[], object]:
+    """A policy maker with the 2019 rules; ``scoring`` (the tick-by-tick part) also turns off an
+    unstuck rule (``unstuck_ticks: 0``): it forbids repeating actions while the pose repeats, which
+    in recorded states where a person stands still gives their stay probability 0."""
     from overcooked_pz.plugins import make_policy, policy_parameters
 
-    params = {"old_dynamics": True} if "old_dynamics" in policy_parameters(name) else {}
+    accepted = policy_parameters(name)
+    params: dict[str, object] = {"old_dynamics": True} if "old_dynamics" in accepted else {}
+    if scoring and "unstuck_ticks" in accepted:
+        params["unstuck_ticks"] = 0
     make_policy(name, **params)  # unknown names and bad defaults fail here, once
 
     def make() -> object:
@@ -131,7 +137,8 @@ def _likeness(args: argparse.Namespace) -> int:
                 a, b = name.split("+", 1)
                 predictors.append((Predictor(name, kind="pair", pair=(_factory(a), _factory(b))), split))
             else:
-                predictors.append((Predictor(name if split == "test" else f"{name}@train", _factory(name)), split))
+                label = name if split == "test" else f"{name}@train"
+                predictors.append((Predictor(label, _factory(name, scoring=True), pair=(_factory(name),) * 2), split))
         except UserError as exc:
             if explicit:
                 raise UserError(f"--rows: {name}: {exc}") from None
