@@ -17,8 +17,8 @@ wrap the greedy rules (:class:`~baselines.greedy.GreedyAgent`, unchanged) with:
   that changes behaviour mid-game).
 
 Parameters left at ``None`` come from the fit to the *train* games of the layout played
-(``humanlike_fit.json``, made by ``overcooked-pz partners fit-humanlike``; the global fit on
-other layouts). Each act sets ``last_probs``, the six probabilities the action was drawn from,
+(``humanlike_fit.json``, made by ``overcooked-pz partners fit-humanlike``: the likeliest pace
+whose pair scores like the people; the ``global`` entry on other layouts). Each act sets ``last_probs``, the six probabilities the action was drawn from,
 which :mod:`overcooked_pz.likeness` scores.
 """
 

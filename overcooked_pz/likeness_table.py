@@ -109,7 +109,7 @@ def plot(rows: Sequence[LikenessRow], path: Path) -> Path | None:
                 err[0].append(max(0.0, e.mean - e.lo))  # a rounding ulp below zero is no error bar
                 err[1].append(max(0.0, e.hi - e.mean))
             if xs:
-                ax.errorbar(xs, ys, yerr=err, fmt="os^Dv<>P*Xh"[i % 11], color=f"C{i % 10}", markersize=4,
+                ax.errorbar(xs, ys, yerr=err, fmt="os^Dv<>P*Xh"[i % 11], color=plt.get_cmap("tab20")(i % 20), markersize=4,
                             capsize=2, label=label)
         ax.set_xticks(range(len(layouts)))
         ax.set_xticklabels([n.replace("_", "\n", 1) for n in layouts], fontsize="small")
@@ -117,7 +117,12 @@ def plot(rows: Sequence[LikenessRow], path: Path) -> Path | None:
         ax.grid(alpha=0.3, axis="y")
         for b in range(1, len(layouts)):
             ax.axvline(b - 0.5, color="0.85", linewidth=0.8)
-    handles, names = axes[0][0].get_legend_handles_labels()
+    legend: dict[str, Any] = {}
+    for ax in axes.flat:  # the people have no likelihood: gather the legend from every panel
+        for handle, name in zip(*ax.get_legend_handles_labels()):
+            legend.setdefault(name, handle)
+    names = [n for n in labels if n in legend]
+    handles = [legend[n] for n in names]
     fig.legend(handles, names, loc="lower center", ncol=min(6, len(names)), fontsize="small", frameon=False)
     fig.suptitle("Human-likeness on held-out 2019 games (mean, 95% interval)")
     fig.tight_layout(rect=(0, 0.1, 1, 1))
@@ -128,6 +133,19 @@ def plot(rows: Sequence[LikenessRow], path: Path) -> Path | None:
     finally:
         plt.close(fig)
     return path
+
+
+def rows_from_json(data: Sequence[dict[str, Any]]) -> list[LikenessRow]:
+    """The rows :func:`to_json` wrote (to redraw a plot or a table without scoring again)."""
+    return [
+        LikenessRow(
+            r["partner"], r["layout"], r["split"],
+            {m: None if v is None else Estimate(float(v[0]), float(v[1]), float(v[2]), int(v[3]))
+             for m, v in r["metrics"].items()},
+            int(r.get("ticks", 0)), str(r.get("note", "")),
+        )
+        for r in data
+    ]
 
 
 def write_all(rows: Sequence[LikenessRow], out: Path, epsilon: float = EPSILON) -> list[Path]:
@@ -147,4 +165,4 @@ def write_all(rows: Sequence[LikenessRow], out: Path, epsilon: float = EPSILON) 
     return files
 
 
-__all__ = ["caption", "markdown", "plot", "to_json", "write_all", "write_csv"]
+__all__ = ["caption", "markdown", "plot", "rows_from_json", "to_json", "write_all", "write_csv"]

@@ -74,8 +74,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         "fit-humanlike",
         help="fit the human-paced greedy partner to the train games (grid search by log-likelihood)",
         description=(
-            "Per layout (and a global fit), pick reaction delay, subtask preference, stay probabilities and "
-            "noise maximising the log-likelihood of the people's actions in the TRAIN games; write a JSON fit file."
+            "Per layout, pick reaction delay, subtask preference, stay probabilities and noise maximising the "
+            "log-likelihood of the people's actions in the TRAIN games among paces whose pair scores at least the "
+            "lower end of the people's 95% interval in 400 ticks (global: the layouts' choices averaged); write a "
+            "JSON fit file."
         ),
     )
     fit.add_argument("--out", default=None, help="fit file to write (default: the shipped baselines/humanlike_fit.json)")
