@@ -14,7 +14,8 @@ wrap the greedy rules (:class:`~baselines.greedy.GreedyAgent`, unchanged) with:
 - ``prefer``: among subtasks of equal cost, ``first`` (greedy's fixed order) or ``random``
   (drawn, kept while the choices stay the same);
 - ``switch_at`` / ``then``: from that tick on, the parameters in ``then`` replace these (a partner
-  that changes behaviour mid-game).
+  that changes behaviour mid-game);
+- ``fit``: the fit file to read (default: the shipped one).
 
 Parameters left at ``None`` come from the fit to the *train* games of the layout played
 (``humanlike_fit.json``, made by ``overcooked-pz partners fit-humanlike``: the likeliest pace
@@ -100,8 +101,12 @@ class _Paced:
     _last_action: int
     _options_key: tuple[Subtask, ...]
 
-    def _init_pace(self, given: dict[str, Any], switch_at: int | None, then: dict[str, Any] | None) -> None:
+    def _init_pace(
+        self, given: dict[str, Any], switch_at: int | None, then: dict[str, Any] | None, fit: str | None = None
+    ) -> None:
         check_pace(given)
+        self.fit_file = str(fit) if fit is not None else str(FIT_FILE)
+        fitted_parameters(self.fit_file)  # a bad fit file fails here, in one line
         then = dict(then or {})
         unknown = sorted(set(then) - set(PACE_KEYS))
         if unknown:
@@ -115,7 +120,7 @@ class _Paced:
         self.last_probs: tuple[float, ...] | None = None
 
     def _start_pace(self, layout: Layout) -> None:
-        fits = fitted_parameters()
+        fits = fitted_parameters(self.fit_file)
         self.base_pace = {**DEFAULTS, **fits.get("global", {}), **fits.get(layout.name, {}), **self.given}
         self.pace = dict(self.base_pace)
         self._seen: deque[OvercookedState] = deque(maxlen=int(self.pace["reaction_delay"]) + 1)
@@ -186,12 +191,13 @@ class HumanPacedGreedy(_Paced, GreedyAgent):
         prefer: str | None = None,
         switch_at: int | None = None,
         then: dict[str, Any] | None = None,
+        fit: str | None = None,
         old_dynamics: bool = False,
         block_partner: str = "always",
     ) -> None:
         GreedyAgent.__init__(self, old_dynamics=old_dynamics, block_partner=block_partner)
         given = dict(stay_moving=stay_moving, stay_still=stay_still, tempo=tempo, noise=noise)
-        self._init_pace({**given, "reaction_delay": reaction_delay, "prefer": prefer}, switch_at, then)
+        self._init_pace({**given, "reaction_delay": reaction_delay, "prefer": prefer}, switch_at, then, fit)
 
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         GreedyAgent.reset(self, layout, index, seed)
@@ -215,6 +221,7 @@ class HumanPacedInstructable(_Paced, InstructableGreedy):
         prefer: str | None = None,
         switch_at: int | None = None,
         then: dict[str, Any] | None = None,
+        fit: str | None = None,
         old_dynamics: bool = False,
         block_partner: str = "always",
     ) -> None:
@@ -222,7 +229,7 @@ class HumanPacedInstructable(_Paced, InstructableGreedy):
             self, compliance, instruction_delay, old_dynamics=old_dynamics, block_partner=block_partner
         )
         given = dict(stay_moving=stay_moving, stay_still=stay_still, tempo=tempo, noise=noise)
-        self._init_pace({**given, "reaction_delay": reaction_delay, "prefer": prefer}, switch_at, then)
+        self._init_pace({**given, "reaction_delay": reaction_delay, "prefer": prefer}, switch_at, then, fit)
 
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         InstructableGreedy.reset(self, layout, index, seed)

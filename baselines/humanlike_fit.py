@@ -23,6 +23,7 @@ from typing import Any
 from baselines.humanlike import FIT_FILE, PREFERENCES, HumanPacedGreedy
 from overcooked_pz import human_data
 from overcooked_pz.constants import ACTION_STAY, NUM_ACTIONS
+from overcooked_pz.errors import UserError
 from overcooked_pz.harness.intervals import bootstrap_interval
 from overcooked_pz.human_data import HumanGame
 from overcooked_pz.likeness import SCORE_TICKS, play_from_start
@@ -152,7 +153,10 @@ def fit(
 
 
 def write_fit(result: dict[str, Any], path: Path = FIT_FILE) -> Path:
-    path.write_text(json.dumps(result, indent=1, sort_keys=True) + "\n")
+    try:
+        path.write_text(json.dumps(result, indent=1, sort_keys=True) + "\n")
+    except OSError as exc:
+        raise UserError(f"{path}: cannot write the fit: {exc.strerror or exc}; pass --out FILE") from None
     return path
 
 

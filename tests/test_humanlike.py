@@ -146,3 +146,19 @@ def test_population_table_reports_the_mean_over_members() -> None:
     ]
     table = population_table(records)
     assert "60.0 [30.0, 90.0] (2)" in table  # members' means 30 and 90
+
+
+def test_a_fit_file_of_your_own_sets_the_unset_parameters(states, tmp_path) -> None:
+    layout, _ = states
+    fit = tmp_path / "fit.json"
+    fit.write_text('{"layouts": {"global": {"stay_still": 0.25}}}')
+    paced = HumanPacedGreedy(fit=str(fit))
+    paced.reset(layout, 0, seed=0)
+    assert paced.pace["stay_still"] == 0.25
+
+
+def test_a_fit_file_that_is_not_json_is_refused_in_one_line(tmp_path) -> None:
+    fit = tmp_path / "fit.json"
+    fit.write_text("stay_still = 0.25")
+    with pytest.raises(UserError, match="fit.json: not JSON"):
+        HumanPacedGreedy(fit=str(fit))

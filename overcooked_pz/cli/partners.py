@@ -80,7 +80,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
             "JSON fit file."
         ),
     )
-    fit.add_argument("--out", default=None, help="fit file to write (default: the shipped baselines/humanlike_fit.json)")
+    fit.add_argument(
+        "--out",
+        default=None,
+        help="fit file to write (default: the shipped baselines/humanlike_fit.json; use another with params: {fit: FILE})",
+    )
     fit.set_defaults(func=_fit)
 
 
