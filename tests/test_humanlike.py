@@ -162,3 +162,16 @@ def test_a_fit_file_that_is_not_json_is_refused_in_one_line(tmp_path) -> None:
     fit.write_text("stay_still = 0.25")
     with pytest.raises(UserError, match="fit.json: not JSON"):
         HumanPacedGreedy(fit=str(fit))
+
+
+def test_the_report_carries_the_population_table(tmp_path) -> None:
+    from overcooked_pz.harness.report import write_report
+
+    records = [
+        {"team": f"GA@humanlike.{m}", "layout": "cramped_room", "clock": "paused", "score": s, "seed": 0,
+         "fluency": None, "deliveries": 0, "collisions": 0, "blocked_steps": 0, "stuck_steps": 0, "adaptations": 0,
+         "instructions": 0, "partners": []}
+        for m, s in (("slow", 20.0), ("fast", 60.0))
+    ]
+    report = write_report(records, tmp_path / "report")
+    assert "| GA | cramped_room | 20.0 (1) | 60.0 (1) | 40.0 [20.0, 60.0] (2) |" in report.table
