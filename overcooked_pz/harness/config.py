@@ -49,6 +49,7 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.harness.fresh import GeneratedKitchen, generate_kitchens, with_kitchen_seeds
 from overcooked_pz.harness.gain import FluencyRule, GainSettings, check_settings
 from overcooked_pz.harness.heldout import check_held_out
+from overcooked_pz.harness.population import expand_populations
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.paths import find_input, resolve_input
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
@@ -302,7 +303,7 @@ def load_config(path: str | Path, kitchen_seeds: Sequence[int] | None = None) ->
 def parse_config(data: Any, default_name: str = "sweep", config_file: str | Path | None = None) -> SweepConfig:
     """Validate plain data (a parsed YAML document) into a :class:`SweepConfig`; layout files
     are looked for beside ``config_file`` first (:mod:`overcooked_pz.paths`)."""
-    raw = validate(SweepSchema, data)
+    raw = validate(SweepSchema, expand_populations(data))  # {population: NAME} -> one team a member
     name = raw.name or default_name
     teams = parse_teams(raw.teams)
     output = raw.output or f"runs/{name}/results.jsonl"
