@@ -44,6 +44,8 @@ nav:
           - Monitors on unseen kitchens: results/monitors.md
           - Free-text adapters: results/free_text_adapters.md
           - PPO partners: results/ppo.md
+          - Fresh kitchens: results/fresh_kitchens.md
+          - Human-likeness of partners: results/likeness.md
       - Benchmarks: benchmarks.md
   - Agents:
       - MonTA, SAA and language models: agents.md
@@ -53,6 +55,7 @@ nav:
       - Browser play and studies: browser.md
       - WebSocket protocol: web-protocol.md
       - Human data: human-data.md
+      - Human-like partners: partners.md
   - Reference:
       - Commands: cli.md
       - Repository layout: repository.md
