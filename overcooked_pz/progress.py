@@ -26,7 +26,8 @@ class Progress:
     """Count, rate and ETA of ``total`` units of work; ``stream=None`` draws nothing.
 
     ``done`` starts the count where a resumed run left off (the rate and ETA count only the
-    work done since this display started).
+    work done since this display started). ``limit_s``: a time limit that stops the work that many
+    seconds after the display starts; when it comes first, the ETA is the time left to it.
     """
 
     def __init__(
@@ -38,8 +39,10 @@ class Progress:
         *,
         unit: str = "episodes",
         done: int = 0,
+        limit_s: float | None = None,
     ) -> None:
         self.total, self.stream, self.every_s, self.width, self.unit = total, stream, every_s, width, unit
+        self.limit_s = limit_s
         self.done = self.initial = done
         self.postfix = ""
         self.start = time.perf_counter()
@@ -64,7 +67,11 @@ class Progress:
         new = self.done - self.initial
         rate = new / elapsed * 60 if elapsed > 0 else 0.0
         eta = (self.total - self.done) / (new / elapsed) if new and elapsed > 0 else None
-        eta_text = f" eta {eta:.0f}s" if eta is not None and self.done < self.total else ""
+        capped = self.limit_s is not None and (eta is None or self.limit_s - elapsed < eta)
+        if capped:
+            eta = max(0.0, self.limit_s - elapsed)
+        limit = " (time limit)" if capped else ""
+        eta_text = f" eta {eta:.0f}s{limit}" if eta is not None and self.done < self.total else ""
         postfix = f" {self.postfix}" if self.postfix else ""
         bar = f"[{'#' * filled}{'.' * (self.width - filled)}]"
         return f"{bar} {self.done}/{self.total} {self.unit} {elapsed:.0f}s {rate:.1f}/min{eta_text}{postfix}"

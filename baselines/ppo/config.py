@@ -23,7 +23,8 @@ Fraction = Annotated[float, Number(0, 1)]
 
 @dataclass(frozen=True, config=CONFIG)
 class PPOConfig:
-    """Self-play PPO on the batched kitchen (every field is a YAML key of the same name)."""
+    """PPO on the batched kitchen, in self-play or beside a partner (every field is a YAML key of
+    the same name)."""
 
     layout: Name = "cramped_room"
     out: Name = "runs/ppo"
@@ -37,6 +38,12 @@ class PPOConfig:
     horizon: Annotated[int, Int(1, 1_000_000, "ticks per episode, as in sweeps")] = 400
     old_dynamics: Bool = False
     obs: Literal["grid", "vector"] = "grid"
+    partner: Name = "self"
+    """``self`` (self-play), ``bc`` (a BC model: ``partner_checkpoint``, default the layout's
+    shipped ``baselines/bc/checkpoints/<layout>/bc``) or a registered policy's name (``greedy``)."""
+    partner_checkpoint: Name | None = None
+    partner_seat: Literal["alternate", "random"] = "alternate"
+    """The partner's seat: kitchen i's is i % 2, or drawn at every episode start."""
     hidden: Annotated[tuple[Positive, ...], NON_EMPTY] = (64, 64)
     lr: NonNegative = 2.5e-4
     anneal_lr: Bool = True
@@ -94,7 +101,15 @@ def parse_config(data: Mapping[str, Any]) -> PPOConfig:
     except LayoutError as exc:
         raise UserError(f"layout: {exc}") from None
     if layout.num_players != 2:
-        raise UserError(f"layout: self-play PPO needs a two-player layout; {config.layout!r} has {layout.num_players}")
+        raise UserError(f"layout: PPO here needs a two-player layout; {config.layout!r} has {layout.num_players}")
+    if config.partner not in ("self", "bc"):
+        from overcooked_pz.plugins import POLICIES
+
+        if config.partner not in POLICIES:
+            names = ", ".join(["self", "bc", *sorted(POLICIES)])
+            raise UserError(f"partner: {config.partner!r} is not self, bc or a policy; one of {names}")
+    if config.partner_checkpoint is not None and config.partner != "bc":
+        raise UserError(f"partner_checkpoint: only the bc partner reads one (partner is {config.partner!r})")
     if config.batch_size % config.minibatches:
         raise UserError(
             f"minibatches: {config.minibatches} does not divide num_envs x rollout_steps = {config.batch_size}"

@@ -1,17 +1,20 @@
-"""Self-play PPO on the batched kitchen (torch): both players share one network, every player of
-every kitchen is an actor. Shaped rewards are annealed away linearly, as in the Overcooked
+"""PPO on the batched kitchen (torch). In self-play both players share one network and every
+player of every kitchen is an actor; beside a partner (:mod:`baselines.ppo.partners`: a BC human
+model, the greedy agent, any policy) the learner holds the other seat of each kitchen. Shaped rewards are annealed away linearly, as in the Overcooked
 literature (Carroll et al. 2019; JaxMARL's IPPO), so the policy ends up optimising the sparse
 delivery reward.
 
 The output folder holds ``policy.pt`` + ``meta.json`` (what the ``ppo`` partner loads),
 ``checkpoint.pt`` (everything needed to resume: weights, optimiser, counters, random states and
-the kitchens), ``curve.jsonl`` (one line per update) and ``curve.png`` (the learning curve).
+the kitchens, all tensors or plain data, read with ``weights_only=True``), ``curve.jsonl`` (one
+line per update: returns and CleanRL's diagnostics) and ``curve.png`` (the learning curve).
 """
 
 from __future__ import annotations
 
 import json
 import math
+import pickle
 import sys
 import time
 from dataclasses import dataclass
@@ -23,14 +26,18 @@ import torch
 from torch.distributions import Categorical
 
 from baselines.ppo.config import PPOConfig
+from baselines.ppo.evaluate import evaluate, mean_ci
 from baselines.ppo.model import ActorCritic, save_policy
+from baselines.ppo.partners import joint_actions, learner_slots, make_partner, obs_type, split_obs, vector_size
 from overcooked_pz.errors import UserError
 from overcooked_pz.progress import Progress
 from overcooked_pz.vector import BatchedKitchen
 
 CHECKPOINT = "checkpoint.pt"
 CURVE = "curve.jsonl"
-COMPATIBLE = ("layout", "obs", "hidden", "num_envs", "horizon", "old_dynamics")
+COMPATIBLE = (
+    "layout", "obs", "hidden", "num_envs", "horizon", "old_dynamics", "partner", "partner_checkpoint", "partner_seat"
+)  # fmt: skip
 """Fields a resumed run must share with the checkpoint."""
 
 
@@ -43,21 +50,6 @@ class TrainResult:
     evaluation: dict[str, Any]
 
 
-def mean_ci(values: list[float] | np.ndarray) -> tuple[float, float]:
-    """Mean and the half-width of its normal-approximation 95% interval."""
-    x = np.asarray(values, dtype=np.float64)
-    if x.size == 0:
-        return float("nan"), float("nan")
-    half = 1.96 * x.std(ddof=1) / math.sqrt(x.size) if x.size > 1 else float("nan")
-    return float(x.mean()), float(half)
-
-
-def flat_obs(obs: np.ndarray, device: str) -> torch.Tensor:
-    """``[N, players, ...]`` observations as ``[N * players, features]`` float32."""
-    n, p = obs.shape[:2]
-    return torch.from_numpy(obs.reshape(n * p, -1)).to(device=device, dtype=torch.float32)
-
-
 class _Trainer:
     def __init__(self, config: PPOConfig, stream: TextIO | None) -> None:
         self.config = config
@@ -66,15 +58,19 @@ class _Trainer:
         torch.set_num_threads(config.threads)
         torch.manual_seed(config.seed)
         self.rng = np.random.default_rng(config.seed)
+        self.partner = make_partner(
+            config.partner, config.partner_checkpoint, config.partner_seat, config.layout, config.num_envs,
+            config.seed, vector_size(config.layout, config.horizon),
+        )  # fmt: skip
         self.kitchens = BatchedKitchen(
             config.layout,
             config.num_envs,
             horizon=config.horizon,
             old_dynamics=config.old_dynamics,
-            obs_type=config.obs,
+            obs_type=obs_type(config.obs, self.partner),
         )
         self.obs = self.kitchens.reset()
-        self.obs_size = int(np.prod(self.obs.shape[2:]))
+        self.obs_size = int(np.prod(split_obs(self.obs, config.obs)[0].shape[2:]))
         self.device = config.device
         try:
             self.model = ActorCritic(self.obs_size, config.hidden).to(self.device)
@@ -92,6 +88,7 @@ class _Trainer:
         self.out.mkdir(parents=True, exist_ok=True)
         k = self.kitchens.kitchen
         state = {
+            "format": "overcooked_pz.ppo.checkpoint/2",
             "model": self.model.state_dict(),
             "optimizer": self.optimizer.state_dict(),
             "update": self.update,
@@ -100,9 +97,10 @@ class _Trainer:
             "config": self.config.to_dict(),
             "numpy_rng": self.rng.bit_generator.state,
             "torch_rng": torch.get_rng_state(),
-            "kitchens": {name: getattr(k, name).copy() for name in k._FIELDS},
-            "episode_sparse": self.episode_sparse.copy(),
-            "episode_shaped": self.episode_shaped.copy(),
+            "kitchens": {name: torch.from_numpy(getattr(k, name).copy()) for name in k._FIELDS},
+            "episode_sparse": torch.from_numpy(self.episode_sparse.copy()),
+            "episode_shaped": torch.from_numpy(self.episode_shaped.copy()),
+            "partner": None if self.partner is None else self.partner.state(),
         }
         torch.save(state, self.out / (CHECKPOINT + ".tmp"))
         (self.out / (CHECKPOINT + ".tmp")).replace(self.out / CHECKPOINT)
@@ -111,14 +109,17 @@ class _Trainer:
     def meta(self, evaluation: dict[str, Any] | None = None) -> dict[str, Any]:
         c = self.config
         return {
-            "kind": "overcooked_pz ppo self-play",
+            "kind": "overcooked_pz ppo self-play" if c.partner == "self" else f"overcooked_pz ppo with {c.partner}",
             "layout": c.layout,
             "obs": c.obs,
-            "obs_shape": list(self.obs.shape[2:]),
+            "obs_shape": list(split_obs(self.obs, c.obs)[0].shape[2:]),
             "obs_size": self.obs_size,
             "hidden": list(c.hidden),
             "horizon": c.horizon,
             "old_dynamics": c.old_dynamics,
+            "partner": c.partner,
+            "partner_checkpoint": c.partner_checkpoint,
+            "partner_seat": c.partner_seat,
             "updates": self.update,
             "env_steps": self.env_steps,
             "wall_s": round(self.wall_s, 1),
@@ -131,9 +132,19 @@ class _Trainer:
         if not path.exists():
             return False
         try:
-            state = torch.load(path, map_location=self.device, weights_only=False)
+            state = torch.load(path, map_location=self.device, weights_only=True)
+        except pickle.UnpicklingError as exc:
+            first = str(exc).strip().splitlines()[-1][:160] if str(exc).strip() else type(exc).__name__
+            raise UserError(
+                f"{path}: refused: it holds more than tensors and plain data ({first}); "
+                "not loaded, rerun with --restart (an old-format checkpoint too)"
+            ) from None
         except (OSError, RuntimeError, EOFError) as exc:
-            raise UserError(f"{path}: cannot read the checkpoint ({exc}); rerun with --restart") from None
+            raise UserError(
+                f"{path}: cannot read the checkpoint ({str(exc).splitlines()[0]}); rerun with --restart"
+            ) from None
+        if not isinstance(state, dict) or state.get("format") != "overcooked_pz.ppo.checkpoint/2":
+            raise UserError(f"{path}: not a checkpoint of this release (format field); rerun with --restart")
         saved = state["config"]
         for key in COMPATIBLE:
             mine = self.config.to_dict()[key]
@@ -149,8 +160,11 @@ class _Trainer:
         torch.set_rng_state(state["torch_rng"])
         k = self.kitchens.kitchen
         for name, value in state["kitchens"].items():
-            getattr(k, name)[...] = value
-        self.episode_sparse, self.episode_shaped = state["episode_sparse"], state["episode_shaped"]
+            getattr(k, name)[...] = value.numpy()
+        self.episode_sparse = state["episode_sparse"].numpy().copy()
+        self.episode_shaped = state["episode_shaped"].numpy().copy()
+        if self.partner is not None:
+            self.partner.load_state(state["partner"])
         self.obs = self.kitchens.observe()
         return True
 
@@ -161,8 +175,8 @@ class _Trainer:
 
     def rollout(self) -> dict[str, Any]:
         c = self.config
-        n, p = c.num_envs, 2
-        actors = n * p
+        n = c.num_envs
+        actors = n * 2 if self.partner is None else n
         T = c.rollout_steps
         obs_buf = torch.zeros((T, actors, self.obs_size), dtype=torch.float32, device=self.device)
         act_buf = torch.zeros((T, actors), dtype=torch.long, device=self.device)
@@ -174,7 +188,9 @@ class _Trainer:
         finished_shaped: list[float] = []
         coef = self.shaped_coef()
         for t in range(T):
-            x = flat_obs(self.obs, self.device)
+            slots = learner_slots(n, self.partner)
+            mine, vector = split_obs(self.obs, c.obs)
+            x = torch.from_numpy(mine[slots].reshape(actors, -1)).to(device=self.device, dtype=torch.float32)
             with torch.no_grad():
                 logits, value = self.model(x)
                 dist = Categorical(logits=logits)
@@ -183,21 +199,26 @@ class _Trainer:
             act_buf[t] = action
             logp_buf[t] = dist.log_prob(action)
             val_buf[t] = value
-            out = self.kitchens.step(action.cpu().numpy().reshape(n, p))
+            out = self.kitchens.step(joint_actions(self.kitchens, self.partner, action.cpu().numpy(), slots, vector))
             team = out.sparse.sum(axis=1)
-            reward = np.repeat(team, p).astype(np.float32) + coef * out.shaped.reshape(-1)
-            rew_buf[t] = torch.from_numpy(reward).to(self.device)
-            done_buf[t] = torch.from_numpy(np.repeat(out.done, p).astype(np.float32)).to(self.device)
+            own_shaped = out.shaped[slots]
+            reward = team[slots[0]].astype(np.float32) + coef * own_shaped
+            rew_buf[t] = torch.from_numpy(reward.astype(np.float32)).to(self.device)
+            done_buf[t] = torch.from_numpy(out.done[slots[0]].astype(np.float32)).to(self.device)
             self.episode_sparse += team
-            self.episode_shaped += out.shaped.sum(axis=1)
+            self.episode_shaped += np.bincount(slots[0], own_shaped, minlength=n)
             if out.done.any():
                 finished_sparse += self.episode_sparse[out.done].tolist()
                 finished_shaped += self.episode_shaped[out.done].tolist()
                 self.episode_sparse[out.done] = 0
                 self.episode_shaped[out.done] = 0
+                if self.partner is not None:
+                    self.partner.episode_start(out.done, self.kitchens)
             self.obs = out.obs
+        slots = learner_slots(n, self.partner)
+        last_x = split_obs(self.obs, c.obs)[0][slots].reshape(actors, -1)
         with torch.no_grad():
-            _, last_value = self.model(flat_obs(self.obs, self.device))
+            _, last_value = self.model(torch.from_numpy(last_x).to(device=self.device, dtype=torch.float32))
         adv = torch.zeros_like(rew_buf)
         gae = torch.zeros(actors, device=self.device)
         for t in reversed(range(T)):
@@ -226,7 +247,7 @@ class _Trainer:
                 group["lr"] = c.lr * max(0.0, 1.0 - self.update / c.num_updates)
         size = batch["obs"].shape[0]
         mb = size // c.minibatches
-        stats = {"policy_loss": 0.0, "value_loss": 0.0, "entropy": 0.0}
+        stats = {"policy_loss": 0.0, "value_loss": 0.0, "entropy": 0.0, "approx_kl": 0.0, "clipfrac": 0.0}
         count = 0
         for _ in range(c.epochs):
             order = torch.from_numpy(self.rng.permutation(size)).to(self.device)
@@ -237,7 +258,8 @@ class _Trainer:
                 logp = dist.log_prob(batch["actions"][idx])
                 adv = batch["advantages"][idx]
                 adv = (adv - adv.mean()) / (adv.std() + 1e-8)
-                ratio = torch.exp(logp - batch["logp"][idx])
+                log_ratio = logp - batch["logp"][idx]
+                ratio = torch.exp(log_ratio)
                 policy_loss = -torch.min(ratio * adv, ratio.clamp(1 - c.clip, 1 + c.clip) * adv).mean()
                 old_v, ret = batch["values"][idx], batch["returns"][idx]
                 clipped_v = old_v + (value - old_v).clamp(-c.clip, c.clip)
@@ -251,9 +273,15 @@ class _Trainer:
                 stats["policy_loss"] += policy_loss.item()
                 stats["value_loss"] += value_loss.item()
                 stats["entropy"] += entropy.item()
+                with torch.no_grad():  # CleanRL's diagnostics: how far the update moved the policy
+                    stats["approx_kl"] += ((ratio - 1) - log_ratio).mean().item()
+                    stats["clipfrac"] += ((ratio - 1.0).abs() > c.clip).float().mean().item()
                 count += 1
         self.update += 1
-        return {k: v / max(count, 1) for k, v in stats.items()}
+        out = {k: v / max(count, 1) for k, v in stats.items()}
+        out["explained_variance"] = explained_variance(batch["values"], batch["returns"])
+        out["lr"] = self.optimizer.param_groups[0]["lr"]
+        return out
 
     def log(self, batch: dict[str, Any], stats: dict[str, float], elapsed: float) -> dict[str, Any]:
         sparse, half = mean_ci(batch["finished_sparse"])
@@ -268,42 +296,36 @@ class _Trainer:
             "sparse_ci95": None if math.isnan(half) else round(half, 3),
             "shaped_mean": None if math.isnan(shaped) else round(shaped, 3),
             "steps_per_s": round(self.config.batch_size / elapsed, 1) if elapsed > 0 else None,
-            **{k: round(v, 5) for k, v in stats.items()},
+            **{k: None if math.isnan(v) else round(v, 5) for k, v in stats.items()},
         }
         with (self.out / CURVE).open("a") as fh:
             fh.write(json.dumps(line) + "\n")
         return line
 
 
-def evaluate(model: ActorCritic, config: PPOConfig, episodes: int, seed: int = 12345) -> dict[str, Any]:
-    """Self-play of the trained policy (sampled actions) for ``episodes`` full games: the team's
-    sparse reward per episode, mean and 95% interval."""
-    kitchens = BatchedKitchen(
-        config.layout, episodes, horizon=config.horizon, old_dynamics=config.old_dynamics, obs_type=config.obs
-    )
-    obs = kitchens.reset()
-    generator = torch.Generator(device="cpu").manual_seed(seed)
-    totals = np.zeros(episodes)
-    for _ in range(config.horizon):
-        with torch.no_grad():
-            logits, _ = model(flat_obs(obs, config.device))
-            probs = torch.softmax(logits.cpu(), dim=-1)
-            action = torch.multinomial(probs, 1, generator=generator).squeeze(-1)
-        out = kitchens.step(action.numpy().reshape(episodes, 2))
-        totals += out.sparse.sum(axis=1)
-        obs = out.obs
-    mean, half = mean_ci(totals)
-    return {
-        "episodes": episodes,
-        "sparse_mean": round(mean, 2),
-        "sparse_ci95": round(half, 2),
-        "soups_mean": round(mean / 20, 2),
-    }
+def explained_variance(values: torch.Tensor, returns: torch.Tensor) -> float:
+    """1 - Var(returns - values) / Var(returns): how much of the return the critic predicts
+    (1 perfect, 0 no better than a constant, NaN when the returns do not vary)."""
+    var = returns.var().item()
+    return float("nan") if var == 0 else 1.0 - (returns - values).var().item() / var
 
 
-def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool = False) -> TrainResult:
-    """Train (or resume) as the config says; writes the folder described in the module doc."""
+def _tensorboard(out: Path) -> Any:
+    """A TensorBoard writer into ``out/tensorboard`` (one line if the package is missing)."""
+    try:
+        from torch.utils.tensorboard import SummaryWriter
+    except ImportError as exc:
+        raise UserError(f"--tensorboard: needs the tensorboard package ({exc}); pip install tensorboard") from None
+    return SummaryWriter(str(out / "tensorboard"))
+
+
+def train(
+    config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool = False, tensorboard: bool = False
+) -> TrainResult:
+    """Train (or resume) as the config says; writes the folder described in the module doc
+    (``tensorboard``: also TensorBoard event files in ``out/tensorboard``)."""
     out = Path(config.out)
+    writer = _tensorboard(out) if tensorboard else None
     if restart and out.exists():
         for name in (CHECKPOINT, CURVE, "policy.pt", "meta.json", "curve.png"):
             (out / name).unlink(missing_ok=True)
@@ -312,12 +334,22 @@ def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool =
     out.mkdir(parents=True, exist_ok=True)
     if not resumed:
         (out / CURVE).unlink(missing_ok=True)
-    total_episodes = config.num_updates * config.batch_size // config.horizon
-    progress = Progress(total_episodes, stream, unit="episodes", done=trainer.env_steps // config.horizon)
-    _say(stream, f"{'resuming at update ' + str(trainer.update) if resumed else 'training'}: {config.layout}, "
-         f"{config.num_envs} kitchens x 2 players, {config.num_updates} updates of {config.batch_size} kitchen-steps, "
-         f"torch threads {config.threads}, device {config.device}")  # fmt: skip
     limit = None if config.time_limit_min is None else config.time_limit_min * 60
+    total_episodes = config.num_updates * config.batch_size // config.horizon
+    progress = Progress(
+        total_episodes, stream, unit="episodes", done=trainer.env_steps // config.horizon,
+        limit_s=None if limit is None else max(0.0, limit - trainer.wall_s),
+    )  # fmt: skip
+    partner = "self-play" if config.partner == "self" else f"partner {config.partner} ({config.partner_seat} seats)"
+    _say(stream, f"{'resuming at update ' + str(trainer.update) if resumed else 'training'}: {config.layout}, "
+         f"{config.num_envs} kitchens, {partner}, {config.num_updates} updates of {config.batch_size} kitchen-steps, "
+         f"torch threads {config.threads}, device {config.device}")  # fmt: skip
+    if resumed and trainer.update >= config.num_updates:
+        _say(stream, f"nothing to train: the checkpoint has all {config.num_updates} updates of total_env_steps "
+             f"{config.total_env_steps:,}; raise it to train on, or --restart")  # fmt: skip
+    elif resumed and limit is not None and trainer.wall_s >= limit:
+        _say(stream, f"nothing to train: the checkpoint has used its time limit ({trainer.wall_s / 60:.1f} of "
+             f"time_limit_min {config.time_limit_min:g}); raise it to train on, or --restart")  # fmt: skip
     last_line, last_sparse = 0.0, "-"
     try:
         while trainer.update < config.num_updates and (limit is None or trainer.wall_s < limit):
@@ -327,14 +359,20 @@ def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool =
             elapsed = time.perf_counter() - t0
             trainer.wall_s += elapsed
             line = trainer.log(batch, stats, elapsed)
+            if writer is not None:
+                for key, value in line.items():
+                    if key not in ("update", "env_steps") and isinstance(value, (int, float)):
+                        writer.add_scalar(key, value, line["env_steps"])
             if line["episodes"]:
-                last_sparse = f"{line['sparse_mean']:.1f} ± {line['sparse_ci95'] or 0.0:.1f} (n {line['episodes']})"
-            progress.update(line["episodes"], postfix=f"sparse/episode {last_sparse}")
+                last_sparse = (f"sparse {line['sparse_mean']:.1f} ± {line['sparse_ci95'] or 0.0:.1f}, "
+                               f"shaped {line['shaped_mean']:.1f} (n {line['episodes']})")  # fmt: skip
+            progress.update(line["episodes"], postfix=f"per episode: {last_sparse}")
             if time.perf_counter() - last_line > 30 or trainer.update == config.num_updates:
                 last_line = time.perf_counter()
                 _say(stream, f"update {trainer.update}/{config.num_updates}: {trainer.env_steps:,} steps, "
-                     f"sparse/episode {last_sparse}, "
-                     f"shaped coef {line['shaped_coef']:.2f}, {line['steps_per_s']} steps/s, {trainer.wall_s / 60:.1f} min")  # fmt: skip
+                     f"per episode: {last_sparse}, shaped coef {line['shaped_coef']:.2f}, "
+                     f"approx_kl {line['approx_kl']:.4f}, explained variance {line['explained_variance']}, "
+                     f"{line['steps_per_s']} steps/s, {trainer.wall_s / 60:.1f} min")  # fmt: skip
             if trainer.update % config.checkpoint_every == 0:
                 trainer.save()
     except KeyboardInterrupt:
@@ -342,7 +380,13 @@ def train(config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool =
         progress.close()
         _say(stream, f"interrupted: checkpoint saved at update {trainer.update} in {out}; rerun to resume")
         raise
+    finally:
+        if writer is not None:
+            writer.close()
     progress.close()
+    if limit is not None and trainer.wall_s >= limit and trainer.update < config.num_updates:
+        _say(stream, f"time limit: stopped at update {trainer.update}/{config.num_updates} after "
+             f"{trainer.wall_s / 60:.1f} min (time_limit_min {config.time_limit_min:g})")  # fmt: skip
     trainer.save()
     evaluation = evaluate(trainer.model, config, config.eval_episodes)
     save_policy(out, trainer.model, trainer.meta(evaluation))

@@ -22,6 +22,9 @@ from overcooked_pz.vector.batched import BatchedKitchen
 
 ActionSource = Callable[[int, Sequence[OvercookedState]], np.ndarray]
 """``(step, scalar states) -> [N, players]`` joint actions for the next step."""
+BatchActionSource = Callable[[int, dict[str, np.ndarray]], np.ndarray]
+"""``(step, the batched kitchen's observations {"grid", "vector"}) -> [N, players]`` joint actions:
+a policy stepping inside the batched kitchen, as a training partner does."""
 
 
 class Mismatch(AssertionError):
@@ -57,13 +60,17 @@ def run_differential(
     layout: str | Layout,
     num_envs: int,
     steps: int,
-    actions: ActionSource,
+    actions: ActionSource | None,
     *,
     old_dynamics: bool = False,
     horizon: int = 400,
     check_obs: bool = True,
+    batch_actions: BatchActionSource | None = None,
 ) -> DifferentialResult:
-    """Step both kitchens ``steps`` times; raise :class:`Mismatch` at the first difference."""
+    """Step both kitchens ``steps`` times; raise :class:`Mismatch` at the first difference.
+    ``batch_actions`` (instead of ``actions``) chooses from the batched kitchen's observations."""
+    if (actions is None) == (batch_actions is None):
+        raise ValueError("give exactly one of actions and batch_actions")
     layout = load_layout(layout)
     batch = BatchedKitchen(layout, num_envs, horizon=horizon, old_dynamics=old_dynamics, obs_type="both")
     obs = batch.reset()
@@ -71,7 +78,7 @@ def run_differential(
     _compare_all(batch, states, obs, None, None, None, horizon, -1, check_obs)
     deliveries = resets = 0
     for t in range(steps):
-        joint = np.asarray(actions(t, states))
+        joint = np.asarray(actions(t, states) if actions is not None else batch_actions(t, obs))
         out = batch.step(joint)
         infos, dones = [], []
         for e in range(num_envs):
@@ -85,6 +92,7 @@ def run_differential(
             infos.append(info)
             dones.append(done)
         _compare_all(batch, states, out.obs, out, infos, dones, horizon, t, check_obs)
+        obs = out.obs
     return DifferentialResult(layout.name, old_dynamics, num_envs, steps, num_envs * steps, deliveries, resets)
 
 
