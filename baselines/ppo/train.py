@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import math
 import pickle
+import re
 import sys
 import time
 from dataclasses import dataclass
@@ -134,7 +135,8 @@ class _Trainer:
         try:
             state = torch.load(path, map_location=self.device, weights_only=True)
         except pickle.UnpicklingError as exc:
-            first = str(exc).strip().splitlines()[-1][:160] if str(exc).strip() else type(exc).__name__
+            lines = [ln.strip() for ln in str(exc).splitlines() if "GLOBAL" in ln or "Unsupported" in ln]
+            first = re.sub(r"^.*?(Unsupported global: GLOBAL \S+).*$", r"\1", lines[0]) if lines else type(exc).__name__
             raise UserError(
                 f"{path}: refused: it holds more than tensors and plain data ({first}); "
                 "not loaded, rerun with --restart (an old-format checkpoint too)"
