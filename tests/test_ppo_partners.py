@@ -50,6 +50,34 @@ def test_bc_partner_samples_the_models_softmax_from_its_own_seat(bc: Path) -> No
     assert got.tolist() == sample(model.probabilities(own_seat), np.random.default_rng(7)).tolist()
 
 
+def test_batched_bc_partner_has_the_scalar_policys_distribution_unstuck_included() -> None:
+    """The shipped cramped_room BC model, batched, gives each kitchen the distribution the scalar
+    ``bc`` policy gives that kitchen's state, through the stuck moments its unstuck rule handles."""
+    from baselines.bc.policy import BCPolicy, _key, default_checkpoint
+
+    folder = default_checkpoint("cramped_room", "bc")
+    n = 16
+    kitchens = BatchedKitchen("cramped_room", n, obs_type="vector", old_dynamics=True)
+    vector = kitchens.reset()
+    from baselines.bc.model import load_model
+
+    partner = BCPartner(load_model(folder), n, "alternate", np.random.default_rng(0))
+    scalar = [BCPolicy(checkpoint=str(folder)) for _ in range(n)]
+    for i, policy in enumerate(scalar):
+        policy.reset(kitchens.layout, i % 2, seed=i)
+    for _ in range(120):
+        states = [kitchens.kitchen.get_state(i) for i in range(n)]
+        want = np.stack([policy.probabilities(state) for policy, state in zip(scalar, states)])
+        np.testing.assert_allclose(partner.probabilities(kitchens, vector), want, atol=1e-6)
+        actions = partner.act(kitchens, vector)
+        for policy, state, action in zip(scalar, states, actions):
+            policy._history.append((_key(state), int(action)))  # the scalar policy records what was played
+        joint = np.full((n, 2), 4)
+        joint[np.arange(n), partner.seats] = actions
+        vector = kitchens.step(joint).obs
+    assert sum(policy.stats.counters.get("unstuck", 0) for policy in scalar) > 0
+
+
 def test_sample_follows_the_probabilities() -> None:
     probs = np.tile([0.0, 0.25, 0.0, 0.75, 0.0, 0.0], (20_000, 1))
     counts = np.bincount(sample(probs, np.random.default_rng(0)), minlength=6)
@@ -196,9 +224,11 @@ def test_tensorboard_missing_is_one_line(tmp_path: Path, monkeypatch: pytest.Mon
 
 
 def test_config_names_an_unknown_partner_and_a_misplaced_checkpoint() -> None:
-    with pytest.raises(UserError, match=r"partner: 'bx' is not self, bc or a policy; one of self, bc, .*greedy"):
+    with pytest.raises(
+        UserError, match=r"partner: 'bx' is not self or a policy; one of self, bc, greedy, human_proxy, "
+    ):
         parse_config({"partner": "bx"})
-    with pytest.raises(UserError, match="partner_checkpoint: only the bc partner reads one"):
+    with pytest.raises(UserError, match="partner_checkpoint: only a bc partner reads one"):
         parse_config({"partner": "greedy", "partner_checkpoint": "x"})
 
 

@@ -39,8 +39,9 @@ class PPOConfig:
     old_dynamics: Bool = False
     obs: Literal["grid", "vector"] = "grid"
     partner: Name = "self"
-    """``self`` (self-play), ``bc`` (a BC model: ``partner_checkpoint``, default the layout's
-    shipped ``baselines/bc/checkpoints/<layout>/bc``) or a registered policy's name (``greedy``)."""
+    """``self`` (self-play), ``bc`` (a BC model, batched: ``partner_checkpoint``, default the layout's
+    shipped ``baselines/bc/checkpoints/<layout>/bc``; ``human_proxy`` likewise, the held-out one) or
+    a registered policy's name, run per kitchen (``greedy``)."""
     partner_checkpoint: Name | None = None
     partner_seat: Literal["alternate", "random"] = "alternate"
     """The partner's seat: kitchen i's is i % 2, or drawn at every episode start."""
@@ -102,14 +103,14 @@ def parse_config(data: Mapping[str, Any]) -> PPOConfig:
         raise UserError(f"layout: {exc}") from None
     if layout.num_players != 2:
         raise UserError(f"layout: PPO here needs a two-player layout; {config.layout!r} has {layout.num_players}")
-    if config.partner not in ("self", "bc"):
+    if config.partner not in ("self", "bc", "human_proxy"):
         from overcooked_pz.plugins import POLICIES
 
         if config.partner not in POLICIES:
-            names = ", ".join(["self", "bc", *sorted(POLICIES)])
-            raise UserError(f"partner: {config.partner!r} is not self, bc or a policy; one of {names}")
-    if config.partner_checkpoint is not None and config.partner != "bc":
-        raise UserError(f"partner_checkpoint: only the bc partner reads one (partner is {config.partner!r})")
+            names = ", ".join(["self", *sorted({*POLICIES, "bc", "human_proxy"})])
+            raise UserError(f"partner: {config.partner!r} is not self or a policy; one of {names}")
+    if config.partner_checkpoint is not None and config.partner not in ("bc", "human_proxy"):
+        raise UserError(f"partner_checkpoint: only a bc partner reads one (partner is {config.partner!r})")
     if config.batch_size % config.minibatches:
         raise UserError(
             f"minibatches: {config.minibatches} does not divide num_envs x rollout_steps = {config.batch_size}"

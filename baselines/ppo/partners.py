@@ -1,9 +1,10 @@
 """The partner a PPO learner trains (or is evaluated) beside in the batched kitchen.
 
 * ``self``: self-play, no partner (both seats are the learner);
-* ``bc``: a behaviour-cloned human model (:class:`baselines.bc.model.BCModel`, numpy), batched:
-  one forward pass over every kitchen's partner observation (the ``vector`` encoding from the
-  partner's own seat), actions sampled from the softmax with the partner's seeded generator;
+* ``bc`` / ``human_proxy``: a behaviour-cloned human model (:class:`baselines.bc.model.BCModel`,
+  numpy; the layout's shipped one or ``partner_checkpoint``), batched: one forward pass over every
+  kitchen's partner observation (the ``vector`` encoding from the partner's own seat), actions
+  sampled from the softmax with the partner's seeded generator, unstuck as the scalar policy is;
 * any registered policy by name (``greedy``, ``random``, ...): one scalar policy per kitchen, run
   alongside the batch on each kitchen's :class:`~overcooked_pz.state.OvercookedState` (the batched
   kitchen's states are the scalar ones, so the rules are the same; ~0.6 ms a kitchen-step for GA).
@@ -25,8 +26,6 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.policy import Policy
 from overcooked_pz.vector import BatchedKitchen
 
-BC_ROOT = Path(__file__).resolve().parents[1] / "bc" / "checkpoints"
-"""Where the shipped BC models live: ``BC_ROOT/<layout>/{bc,human_proxy}/``."""
 SEATINGS = ("alternate", "random")
 
 
@@ -79,21 +78,63 @@ class _Seating:
 
 
 class BCPartner(_Seating):
-    """A BC model stepping in every kitchen at once (see the module docstring)."""
+    """A BC model stepping in every kitchen at once (see the module docstring), unstuck as the
+    scalar ``bc`` policy is (:mod:`baselines.bc.policy`): when a kitchen's players (cell, facing,
+    held item) have not changed for ``unstuck_ticks`` ticks, the partner's actions of those ticks
+    are ruled out for this one."""
 
     needs_vector = True
 
-    def __init__(self, model: Any, num_envs: int, seating: str, rng: np.random.Generator) -> None:
+    def __init__(
+        self, model: Any, num_envs: int, seating: str, rng: np.random.Generator, unstuck_ticks: int | None = None
+    ) -> None:
         super().__init__(num_envs, seating, rng)
         self.model = model
+        self.k = int(model.meta.get("unstuck_ticks", 3)) if unstuck_ticks is None else unstuck_ticks
+        self._keys = np.zeros((num_envs, max(self.k, 1), 6), dtype=np.int64)
+        self._acts = np.zeros((num_envs, max(self.k, 1)), dtype=np.int64)
+        self._count = np.zeros(num_envs, dtype=np.int64)
+
+    @staticmethod
+    def _key(kitchens: BatchedKitchen) -> np.ndarray:
+        k = kitchens.kitchen
+        return np.concatenate([k.pos, k.ori, k.held.astype(np.int64)], axis=1).astype(np.int64)
+
+    def probabilities(self, kitchens: BatchedKitchen, vector: np.ndarray) -> np.ndarray:
+        """``[N, 6]`` this tick's distribution per kitchen, the unstuck rule applied."""
+        probs = self.model.probabilities(vector[np.arange(self.num_envs), self.seats]).astype(np.float64)
+        if self.k > 0:
+            stuck = (self._count == self.k) & (self._keys == self._key(kitchens)[:, None]).all(axis=(1, 2))
+            rows = np.flatnonzero(stuck)
+            if rows.size:
+                allowed = probs[rows].copy()
+                allowed[np.arange(rows.size)[:, None], self._acts[rows]] = 0.0
+                keep = allowed.sum(axis=1) > 0
+                probs[rows[keep]] = allowed[keep]
+        return probs / probs.sum(axis=1, keepdims=True)
 
     def act(self, kitchens: BatchedKitchen, vector: np.ndarray | None) -> np.ndarray:
         assert vector is not None, "the BC partner reads vector observations"
-        obs = vector[np.arange(self.num_envs), self.seats]
-        return sample(self.model.probabilities(obs), self.rng)
+        actions = sample(self.probabilities(kitchens, vector), self.rng)
+        if self.k > 0:
+            self._keys[:, :-1], self._acts[:, :-1] = self._keys[:, 1:].copy(), self._acts[:, 1:].copy()
+            self._keys[:, -1], self._acts[:, -1] = self._key(kitchens), actions
+            self._count = np.minimum(self._count + 1, self.k)
+        return actions
 
     def episode_start(self, mask: np.ndarray, kitchens: BatchedKitchen) -> None:
         self.redraw(mask)
+        self._count[mask] = 0
+
+    def state(self) -> dict[str, Any]:
+        return {**super().state(), "keys": self._keys.tolist(), "acts": self._acts.tolist(),
+                "count": self._count.tolist()}  # fmt: skip
+
+    def load_state(self, state: dict[str, Any]) -> None:
+        super().load_state(state)
+        self._keys = np.asarray(state["keys"], dtype=np.int64).reshape(self._keys.shape)
+        self._acts = np.asarray(state["acts"], dtype=np.int64).reshape(self._acts.shape)
+        self._count = np.asarray(state["count"], dtype=np.int64)
 
 
 class PolicyPartner(_Seating):
@@ -131,9 +172,17 @@ class PolicyPartner(_Seating):
         self._fresh[:] = True
 
 
+BATCHED_BC = ("bc", "human_proxy")
+"""Partner names stepped as a batched BC model (default model: the layout's shipped one of that role)."""
+
+
 def bc_folder(partner: str, checkpoint: str | None, layout: str) -> Path:
-    """The BC checkpoint folder a config names (default: the shipped ``bc`` model of the layout)."""
-    return Path(checkpoint) if checkpoint else BC_ROOT / layout / partner
+    """The BC checkpoint folder a config names (default: the layout's shipped model of that role)."""
+    if checkpoint:
+        return Path(checkpoint)
+    from baselines.bc.policy import default_checkpoint
+
+    return default_checkpoint(layout, partner)
 
 
 def load_bc(folder: Path, layout: str, obs_size: int) -> Any:
@@ -164,7 +213,7 @@ def make_partner(
     if partner == "self":
         return None
     rng = np.random.default_rng([seed, 0x9A27])
-    if partner == "bc":
+    if partner in BATCHED_BC:
         return BCPartner(load_bc(bc_folder(partner, checkpoint, layout), layout, vector_size), num_envs, seating, rng)
     return PolicyPartner(partner, num_envs, seating, rng)
 
