@@ -271,3 +271,34 @@ def test_batched_kitchen_equals_scalar_with_the_bc_partner_stepping_in_it(bc: Pa
     )
     assert result.transitions == n * 400
     assert result.resets == n * 2
+
+
+@pytest.mark.parametrize("path", sorted((Path(__file__).resolve().parents[1] / "configs").glob("ppo_bc_*.yaml")))
+def test_ppo_bc_configs_train_beside_the_layouts_bc_model_under_old_dynamics(path: Path) -> None:
+    from baselines.ppo.config import load_config
+
+    config = load_config(path)
+    assert (config.layout, config.partner, config.old_dynamics) == (path.stem.removeprefix("ppo_bc_"), "bc", True)
+
+
+def test_ppo_bc_configs_cover_the_five_classic_layouts() -> None:
+    names = {p.stem for p in (Path(__file__).resolve().parents[1] / "configs").glob("ppo_bc_*.yaml")}
+    classic = (
+        "cramped_room",
+        "asymmetric_advantages",
+        "coordination_ring",
+        "forced_coordination",
+        "counter_circuit_o_1order",
+    )
+    assert names == {f"ppo_bc_{layout}" for layout in classic}
+
+
+@pytest.mark.slow
+def test_evaluate_folder_reports_seeds_and_both_seats_beside_a_partner() -> None:
+    from baselines.ppo.evaluate import evaluate_folder
+    from baselines.ppo.policy import SHIPPED
+
+    result = evaluate_folder(SHIPPED, "stay", seeds=2, episodes=2, old_dynamics=False)
+    assert len(result["all"]["per_seed"]) == 2
+    assert result["all"]["sparse_mean"] == pytest.approx(np.mean(result["all"]["per_seed"]), abs=0.01)
+    assert [len(result[f"learner_seat{s}"]["per_seed"]) for s in (0, 1)] == [2, 2]

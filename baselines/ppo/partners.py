@@ -143,10 +143,13 @@ class PolicyPartner(_Seating):
 
     needs_vector = False
 
-    def __init__(self, name: str, num_envs: int, seating: str, rng: np.random.Generator, **params: Any) -> None:
-        from overcooked_pz.plugins import make_policy
+    def __init__(
+        self, name: str, num_envs: int, seating: str, rng: np.random.Generator, old_dynamics: bool = False
+    ) -> None:
+        from overcooked_pz.plugins import make_policy, policy_parameters
 
         super().__init__(num_envs, seating, rng)
+        params = {"old_dynamics": old_dynamics} if "old_dynamics" in policy_parameters(name) else {}
         self.name = name
         self.policies: list[Policy] = [make_policy(name, **params) for _ in range(num_envs)]
         self._fresh = np.ones(num_envs, dtype=bool)
@@ -207,15 +210,17 @@ def load_bc(folder: Path, layout: str, obs_size: int) -> Any:
 
 
 def make_partner(
-    partner: str, checkpoint: str | None, seating: str, layout: str, num_envs: int, seed: int, vector_size: int
-) -> Partner | None:
-    """The partner a config names (None for self-play); ``vector_size``: the layout's vector observation's."""
+    partner: str, checkpoint: str | None, seating: str, layout: str, num_envs: int, seed: int, vector_size: int,
+    old_dynamics: bool = False,
+) -> Partner | None:  # fmt: skip
+    """The partner a config names (None for self-play); ``vector_size``: the layout's vector
+    observation's; ``old_dynamics`` goes to a policy that plans with the rules (GA)."""
     if partner == "self":
         return None
     rng = np.random.default_rng([seed, 0x9A27])
     if partner in BATCHED_BC:
         return BCPartner(load_bc(bc_folder(partner, checkpoint, layout), layout, vector_size), num_envs, seating, rng)
-    return PolicyPartner(partner, num_envs, seating, rng)
+    return PolicyPartner(partner, num_envs, seating, rng, old_dynamics)
 
 
 def vector_size(layout: str, horizon: int) -> int:

@@ -61,7 +61,7 @@ class _Trainer:
         self.rng = np.random.default_rng(config.seed)
         self.partner = make_partner(
             config.partner, config.partner_checkpoint, config.partner_seat, config.layout, config.num_envs,
-            config.seed, vector_size(config.layout, config.horizon),
+            config.seed, vector_size(config.layout, config.horizon), config.old_dynamics,
         )  # fmt: skip
         self.kitchens = BatchedKitchen(
             config.layout,
