@@ -423,24 +423,29 @@ def plot_curve(out: str | Path) -> Path | None:
     x = np.array([r["env_steps"] for r in rows]) / 1e6
     y = np.array([r["sparse_mean"] for r in rows])
     h = np.array([r["sparse_ci95"] or 0.0 for r in rows])
-    fig, ax = plt.subplots(figsize=(6, 3.6))
-    ax.plot(x, y, color="tab:blue", label="sparse reward / episode (self-play)")
+    meta_path = Path(out) / "meta.json"
+    meta = json.loads(meta_path.read_text()) if meta_path.exists() else {}
+    partner = meta.get("partner", "self")
+    who = "self-play" if partner == "self" else f"with {partner}"
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(x, y, color="tab:blue", label=f"sparse reward / episode ({who})")
     ax.fill_between(x, y - h, y + h, color="tab:blue", alpha=0.2)
-    ax.axhline(150, color="grey", ls="--", lw=0.8, label="target 150")
+    if partner == "self":
+        ax.axhline(150, color="grey", ls="--", lw=0.8, label="target 150")
+    ax.set_ylim(bottom=0)
     ax.set_xlabel("kitchen-steps (millions)")
     ax.set_ylabel("sparse reward per 400-step episode")
     ax2 = ax.twinx()
     ax2.plot(x, [r["shaped_coef"] for r in rows], color="tab:orange", lw=0.8, label="shaped-reward weight")
     ax2.set_ylabel("shaped-reward weight")
     ax2.set_ylim(0, 1.05)
-    ax.legend(loc="upper left", fontsize=8)
-    ax2.legend(loc="lower right", fontsize=8)
-    meta_path = Path(out) / "meta.json"
-    layout = json.loads(meta_path.read_text()).get("layout", "?") if meta_path.exists() else "?"
+    handles = ax.get_legend_handles_labels()[0] + ax2.get_legend_handles_labels()[0]
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
     ax.set_title(
-        f"PPO self-play on {layout}: {x[-1]:.1f}M kitchen-steps in {rows[-1]['wall_s'] / 60:.1f} min", fontsize=10
+        f"PPO {who} on {meta.get('layout', '?')}: {x[-1]:.1f}M kitchen-steps in {rows[-1]['wall_s'] / 60:.1f} min",
+        fontsize=10,
     )
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.06, 1, 1))  # the legend sits below the axes, covering no line
     path = Path(out) / "curve.png"
     fig.savefig(path, dpi=110)
     plt.close(fig)
