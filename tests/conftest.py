@@ -23,6 +23,6 @@ def bc_stand_in(folder: Path, layout: str = "cramped_room", *, seed: int = 0, fa
         tuple(np.asarray(w, dtype=np.float32) for w in weights),
         np.zeros(size, dtype=np.float32),
         np.ones(size, dtype=np.float32),
-        {"layout": layout, "kind": "test stand-in"},
+        {"layout": layout, "kind": "test stand-in", "old_dynamics": True},
     )
     return save_model(model, folder)

@@ -129,6 +129,17 @@ def test_bc_training_records_partner_and_old_dynamics(bc: Path, tmp_path: Path) 
     assert [result.evaluation[f"learner_seat{s}"]["episodes"] for s in (0, 1)] == [1, 1]
 
 
+def test_training_notes_a_bc_partner_learned_under_other_rules(bc: Path, tmp_path: Path) -> None:
+    from baselines.ppo.train import train
+
+    stream = io.StringIO()
+    config = {**TINY, "out": str(tmp_path), "total_env_steps": STEPS, "partner": "bc", "partner_checkpoint": str(bc)}
+    train(parse_config(config), stream, restart=True)
+    assert (
+        "note: the bc partner learned under old_dynamics True; the config has old_dynamics False" in stream.getvalue()
+    )
+
+
 def test_resume_with_a_partner_continues_exactly(bc: Path, tmp_path: Path) -> None:
     """Two updates, then a resumed third, log what three straight updates log (partner RNG,
     seats, kitchens and counters all come back from the weights_only checkpoint; lr constant,

@@ -26,8 +26,6 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.policy import Policy
 from overcooked_pz.vector import BatchedKitchen
 
-SEATINGS = ("alternate", "random")
-
 
 class Partner(Protocol):
     """What the trainer asks of a partner."""

@@ -346,6 +346,10 @@ def train(
     _say(stream, f"{'resuming at update ' + str(trainer.update) if resumed else 'training'}: {config.layout}, "
          f"{config.num_envs} kitchens, {partner}, {config.num_updates} updates of {config.batch_size} kitchen-steps, "
          f"torch threads {config.threads}, device {config.device}")  # fmt: skip
+    learned_under = getattr(getattr(trainer.partner, "model", None), "meta", {}).get("old_dynamics")
+    if learned_under is not None and learned_under != config.old_dynamics:
+        _say(stream, f"note: the {config.partner} partner learned under old_dynamics {learned_under}; "
+             f"the config has old_dynamics {config.old_dynamics}")  # fmt: skip
     if resumed and trainer.update >= config.num_updates:
         _say(stream, f"nothing to train: the checkpoint has all {config.num_updates} updates of total_env_steps "
              f"{config.total_env_steps:,}; raise it to train on, or --restart")  # fmt: skip
