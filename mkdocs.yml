@@ -32,6 +32,7 @@ nav:
       - Layouts and fluency: layouts.md
       - Planning and the task model: planning.md
       - Batched kitchen and PPO: vector.md
+      - PPO with a partner: ppo.md
   - Evaluation:
       - Partners and the harness: harness.md
       - Adaptation scenarios and module evaluation: adaptation.md
