@@ -168,7 +168,8 @@ def _replay(args: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, s
 def _results_with(tmp_path: Path, record: dict[str, Any]) -> Path:
     path = tmp_path / "run" / "results.jsonl"
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps({"team": "GA+GA", "seed": 0, **record}) + "\n")
+    base = {"team": "GA+GA", "layout": "cramped_room", "seed": 0, "clock": "paused", "score": 0.0}
+    path.write_text(json.dumps({**base, **record}) + "\n")
     return path
 
 
