@@ -35,6 +35,7 @@ COMMANDS = (
     "train-ppo",
     "human-data",
     "train-bc",
+    "partners",
 )
 """Sub-command modules, in the order ``--help`` lists them."""
 
