@@ -155,3 +155,117 @@ def score_option_trees(
             sums.append(logprobs[b, [p - first for p in predicting], list(o)].sum())
         rows.append(torch.stack(sums + [missing] * (n_opts - len(sums))))
     return torch.stack(rows)
+
+
+# ------------------------------------------------------------------ the trie scorer (inference)
+
+
+@dataclass(frozen=True)
+class OptionTrie:
+    """The options' token prefixes, each computed once: node ``i`` is the token ``tokens[i]`` at
+    ``depths[i]`` tokens after the prompt, below node ``parents[i]`` (-1: the prompt itself).
+
+    Only tokens that predict another are nodes (an option's last token is never an input), so
+    ``" you (1,2)"`` and ``" you (1,3)"`` share the nodes of ``" you (1,"`` and add one each.
+    ``predictors[k]``: the nodes whose outputs predict option ``k``'s tokens 1.. (token 0 is
+    predicted by the prompt's last token).
+    """
+
+    tokens: tuple[int, ...]
+    depths: tuple[int, ...]
+    parents: tuple[int, ...]
+    predictors: tuple[tuple[int, ...], ...]
+
+    @classmethod
+    def build(cls, option_ids: Sequence[Sequence[int]]) -> OptionTrie:
+        index: dict[tuple[int, ...], int] = {}
+        tokens: list[int] = []
+        depths: list[int] = []
+        parents: list[int] = []
+        predictors = []
+        for option in option_ids:
+            o = tuple(option)
+            for j in range(len(o) - 1):
+                key = o[: j + 1]
+                if key not in index:
+                    index[key] = len(tokens)
+                    tokens.append(o[j])
+                    depths.append(j)
+                    parents.append(index[o[:j]] if j else -1)
+            predictors.append(tuple(index[o[: j + 1]] for j in range(len(o) - 1)))
+        return cls(tuple(tokens), tuple(depths), tuple(parents), tuple(predictors))
+
+    def ancestors(self, node: int) -> list[int]:
+        """``node`` and every node above it (the tokens it attends to after the prompt)."""
+        out = []
+        while node >= 0:
+            out.append(node)
+            node = self.parents[node]
+        return out
+
+
+def score_option_trie(model: Any, tree: OptionTree, device: str, prefix: PrefixCache | None = None) -> torch.Tensor:
+    """(K,) summed log-probs of one tree's options, equal to :func:`score_option_trees` (within float
+    tolerance) at a fraction of the tokens: the prompt (after ``prefix``'s cached tokens), then the
+    options' shared prefixes once each (:class:`OptionTrie`), in one forward pass. Each node sees the
+    prompt, its ancestors and itself at the position it has in its options, so its output is the one
+    every option through it would get alone. For inference (callers enter ``inference_mode``);
+    ``prefix`` is left as it was."""
+    import torch
+
+    if any(not o for o in tree.option_ids):
+        raise ValueError("an option has no tokens")
+    skip = 0 if prefix is None else prefix.length
+    rest = tree.prompt_ids[skip:]
+    if not rest:
+        raise ValueError("the cached prefix must leave at least one prompt token")
+    trie = OptionTrie.build(tree.option_ids)
+    n, m = len(rest), len(trie.tokens)
+    total = n + m
+    allow = torch.zeros(total, skip + total, dtype=torch.bool)
+    allow[:, :skip] = True
+    allow[:n, skip : skip + n] = torch.ones(n, n, dtype=torch.bool).tril()
+    allow[n:, skip : skip + n] = True
+    rows = [n + i for i in range(m) for _ in trie.ancestors(i)]
+    cols = [skip + n + a for i in range(m) for a in trie.ancestors(i)]
+    allow[rows, cols] = True
+    input_ids = torch.tensor([list(rest) + list(trie.tokens)])
+    positions = torch.tensor([list(range(skip, skip + n)) + [skip + n + d for d in trie.depths]])
+    dtype = model.dtype
+    mask = torch.zeros(allow.shape, dtype=dtype).masked_fill(~allow, torch.finfo(dtype).min)[None, None]
+    cached = {} if prefix is None else {cache_keyword(model): prefix.cache}
+    out = model(
+        input_ids=input_ids.to(device),
+        attention_mask=mask.to(device),
+        position_ids=positions.to(device),
+        logits_to_keep=m + 1,
+        use_cache=prefix is not None,
+        **cached,
+    )
+    if prefix is not None:
+        prefix.cache.crop(skip - prefix.cache.get_seq_length())  # drop what this call appended
+    logprobs = torch.log_softmax(out.logits[0, -(m + 1) :].float(), dim=-1)  # row 0: the prompt's last token
+    owner, at, token = [], [], []
+    for k, (option, nodes) in enumerate(zip(tree.option_ids, trie.predictors)):
+        owner += [k] * len(option)
+        at += [0] + [1 + node for node in nodes]
+        token += list(option)
+    picked = logprobs[at, token]
+    return torch.zeros(len(tree.option_ids), dtype=picked.dtype, device=picked.device).index_add_(
+        0, torch.tensor(owner, device=picked.device), picked
+    )
+
+
+def extend_prefix(model: Any, prefix: PrefixCache, ids: Sequence[int], device: str) -> PrefixCache:
+    """``prefix`` grown by ``ids`` (its cache extended in place by one forward pass over them only;
+    call under ``inference_mode``)."""
+    import torch
+
+    start = prefix.length
+    model(
+        input_ids=torch.tensor([list(ids)], device=device),
+        position_ids=torch.arange(start, start + len(ids), device=device)[None],
+        use_cache=True,
+        **{cache_keyword(model): prefix.cache},
+    )
+    return PrefixCache(prefix.ids + tuple(ids), prefix.cache)
