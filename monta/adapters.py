@@ -32,7 +32,7 @@ from typing import Any
 
 from monta.backends import ModelBackend
 from monta.backends.base import OptionScores
-from monta.free_text import TEMPLATE_IDS, CellAnswer, free_prompt
+from monta.free_text import TEMPLATE_IDS, CellAnswer, check_prompt_id, free_prompt
 from monta.monitors.adapter_format import AdapterError, load_adapter_backend, read_metadata
 from monta.monitors.choices import Prompted
 from monta.monitors.prompted import backend_from
@@ -101,8 +101,20 @@ def _since(start: float) -> float:
     return time.perf_counter() - start
 
 
+def _free_prompt_id(task: str, protocol: str, prompt: str) -> str | None:
+    """The free-text prompt asked for (``prompt`` when it names one, ``free_<task>_v2``; else v1),
+    None in the options protocol."""
+    if protocol != "free_text":
+        return None
+    return check_prompt_id(task, prompt) if prompt.startswith("free_") else TEMPLATE_IDS[task]
+
+
 def _backend(
-    backend: ModelBackend | Mapping[str, Any] | str | None, adapter: str | Path | None, task: str, protocol: str
+    backend: ModelBackend | Mapping[str, Any] | str | None,
+    adapter: str | Path | None,
+    task: str,
+    protocol: str,
+    free_id: str | None = None,
 ) -> ModelBackend:
     """The backend to ask: a LoRA adapter directory (checked for task and prompt), else ``backend``."""
     if adapter is None:
@@ -113,7 +125,7 @@ def _backend(
             f"trained on listed options use kind: monta.monitors.lora:LoRA{'Subtask' if task.startswith('sub') else 'Path'}Adapter"
         )
     meta = read_metadata(adapter)
-    expected = TEMPLATE_IDS[task]
+    expected = free_id or TEMPLATE_IDS[task]
     if meta.get("task") != task:
         raise AdapterError(f"{task}.adapter: {adapter} was trained for task {meta.get('task')!r}, not {task!r}")
     if meta.get("template_id") != expected:
@@ -135,9 +147,11 @@ def _backend(
     return loaded
 
 
-def constrained(backend: ModelBackend, task: str, situation: Situation) -> tuple[Prompted, OptionScores]:
-    """The free-text prompt and every well-formed answer's score (constrained decoding)."""
-    prompted = free_prompt(task, situation)
+def constrained(
+    backend: ModelBackend, task: str, situation: Situation, prompt_id: str | None = None
+) -> tuple[Prompted, OptionScores]:
+    """The free-text prompt (``prompt_id``, default v1) and every well-formed answer's score (constrained decoding)."""
+    prompted = free_prompt(task, situation, prompt_id)
     return prompted, backend.score_options(prompted.prompt, prompted.options)
 
 
@@ -195,11 +209,13 @@ class LLMSubtaskAdapter:
     ) -> None:
         self.protocol = _check_protocol(protocol).replace("_", " ")
         self.mode = _check_mode(mode, protocol)
-        self.backend = _backend(backend, adapter, "subtask_adapter", protocol)
+        self.free_prompt = _free_prompt_id("subtask_adapter", protocol, prompt)
+        self.backend = _backend(backend, adapter, "subtask_adapter", protocol, self.free_prompt)
         self.prompt = prompt
         self.max_new_tokens = max_new_tokens
         self.length_normalize = length_normalize
-        load_template(*parse_template_id(prompt))
+        if self.free_prompt is None or not prompt.startswith("free_"):
+            load_template(*parse_template_id(prompt))
 
     def propose(self, situation: Situation) -> SubtaskProposal:
         start = time.perf_counter()
@@ -226,7 +242,7 @@ class LLMSubtaskAdapter:
         """No list: the model names the side and the subtask itself (constrained, or generated)."""
         s = situation
         if self.mode == "score":
-            prompted, scores = constrained(self.backend, "subtask_adapter", s)
+            prompted, scores = constrained(self.backend, "subtask_adapter", s, self.free_prompt)
             if not prompted.choices:
                 return subtask_failure(s, "", "no other valid subtask for either agent", _since(start))
             side, goal = prompted.choices[scores.best].value
@@ -307,11 +323,13 @@ class LLMPathAdapter:
     ) -> None:
         self.protocol = _check_protocol(protocol).replace("_", " ")
         self.mode = _check_mode(mode, protocol)
-        self.backend = _backend(backend, adapter, "path_adapter", protocol)
+        self.free_prompt = _free_prompt_id("path_adapter", protocol, prompt)
+        self.backend = _backend(backend, adapter, "path_adapter", protocol, self.free_prompt)
         self.prompt = prompt
         self.per_agent = per_agent
         self.max_new_tokens = max_new_tokens
-        load_template(*parse_template_id(prompt))
+        if self.free_prompt is None or not prompt.startswith("free_"):
+            load_template(*parse_template_id(prompt))
 
     def propose(self, situation: Situation) -> PathProposal:
         start = time.perf_counter()
@@ -341,7 +359,7 @@ class LLMPathAdapter:
         """No list: the model names who gives way and the temporary cell itself (constrained, or generated)."""
         try:
             if self.mode == "score":
-                prompted, scores = constrained(self.backend, "path_adapter", situation)
+                prompted, scores = constrained(self.backend, "path_adapter", situation, self.free_prompt)
                 answer: CellAnswer = prompted.choices[scores.best].value
                 side, cell = answer.adapting, answer.temp_cell
                 return PathProposal(

@@ -13,20 +13,31 @@ The prompts are short (an untuned 135M model gets nothing from a long preamble, 
 costs latency on a CPU) and open with a fixed instruction, :data:`SUBTASK_PREFIX` /
 :data:`PATH_PREFIX`, which the local backend keeps KV-cached between calls. Versioned: change the
 wording only together with :data:`TEMPLATE_IDS`.
+
+Version 2 (``free_subtask_adapter_v2`` / ``free_path_adapter_v2``, template files in
+:mod:`monta.prompts`) is the shorter prompt of the latency work: after the instruction comes the
+kitchen without agents (the same every call in one kitchen, so the backend's kept KV cache covers
+it too), then the decisive relations first (the conflict or the collision), the agents, and only
+what changes: the pots and counters, or both paths in the steps just before the collision. v1 stays the default
+(the measured results and the tuned adapters use it); :func:`free_prompt` takes the id.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from monta.monitors.choices import Choice, Prompted, step_lines
-from overcooked_pz.constants import Pos
+from monta.prompts import load_template
+from overcooked_pz.constants import FLOOR, Pos
+from overcooked_pz.errors import UserError
 from overcooked_pz.planning import first_collision
 from overcooked_pz.scenarios import views
 from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.tasks import region, subtasks_conflict
 
 TEMPLATE_IDS = {"subtask_adapter": "free_subtask_adapter_v1", "path_adapter": "free_path_adapter_v1"}
+"""Each task's default free-text prompt (v1, built in code here)."""
 SUBTASK_PREFIX = (
     "Overcooked. You are the robot (a), the human is (b). Your subtasks conflict: one of you changes to "
     "another subtask so the team delivers soonest. Write who and the new subtask, like: human: pickup dish\n"
@@ -114,12 +125,87 @@ def _pos(cell: Pos) -> str:
     return f"({cell[0]},{cell[1]})"
 
 
+NEAR_STEPS = 3
+"""v2 shows both paths from this many steps before the collision to the collision step."""
+
+
+def kitchen_lines(situation: Situation) -> list[str]:
+    """The grid of :func:`~overcooked_pz.scenarios.views.grid_lines` without agents or targets: the
+    same in every call on one kitchen (a prefix the backend keeps cached)."""
+    layout = situation.layout
+    width = len(str(layout.height - 1))
+    lines = [f"{'x':>{width + 2}} " + "".join(str(x % 10) for x in range(layout.width))]
+    for y, row in enumerate(layout.terrain):
+        lines.append(f"y={y:<{width}} " + "".join("." if c == FLOOR else "X" for c in row))
+    return lines
+
+
+def _render_v2(name: str, static: dict[str, str], moment: dict[str, str]) -> tuple[str, str]:
+    """(prompt, its static prefix): the template filled, and the part before the first moment field."""
+    template = load_template(name, 2)
+    prompt = template.render(**static, **moment)
+    first = min(template.text.index("{" + field + "}") for field in moment)
+    return prompt, template.text[:first].format(**static)
+
+
+def subtask_prompt_v2(situation: Situation) -> Prompted:
+    s = situation
+    conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
+    *items, fixtures = views.item_lines(s)  # the last line: dispensers and serving (fixed per kitchen)
+    prompt, prefix = _render_v2(
+        "free_subtask_adapter",
+        {"kitchen": "\n".join(kitchen_lines(s)), "fixtures": fixtures},
+        {
+            "conflict": conflict.reason if conflict else "the goals may conflict",
+            "agents": "\n".join(_agents(s)),
+            "items": "\n".join(items),
+        },
+    )
+    return Prompted(prompt, tuple(subtask_answers(s)), prefix)
+
+
+def path_prompt_v2(situation: Situation) -> Prompted:
+    s = situation
+    hit = first_collision(*s.paths)
+    where = "" if hit is None else f" at step {hit.time} ({hit.kind} at {_pos(hit.cells[0])}/{_pos(hit.cells[1])})"
+    steps = step_lines(s)
+    prompt, prefix = _render_v2(
+        "free_path_adapter",
+        {"kitchen": "\n".join(kitchen_lines(s))},
+        {
+            "where": where,
+            "agents": "\n".join(_agents(s)),
+            "steps": "\n".join(steps if hit is None else steps[max(0, hit.time - NEAR_STEPS) : hit.time + 1]),
+        },
+    )
+    return Prompted(prompt, tuple(path_answers(s)), prefix)
+
+
 PROMPTS = {"subtask_adapter": subtask_prompt, "path_adapter": path_prompt}
+"""The v1 builders (training's :func:`~monta.training.adapter_data.template_for` uses these)."""
+VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
+    "free_subtask_adapter_v1": subtask_prompt,
+    "free_path_adapter_v1": path_prompt,
+    "free_subtask_adapter_v2": subtask_prompt_v2,
+    "free_path_adapter_v2": path_prompt_v2,
+}
+"""Every free-text prompt by id."""
 
 
-def free_prompt(task: str, situation: Situation) -> Prompted:
-    """The free-text prompt of an adapter task and its well-formed answers."""
-    return PROMPTS[task](situation)
+def free_prompt(task: str, situation: Situation, prompt_id: str | None = None) -> Prompted:
+    """The free-text prompt of an adapter task (``prompt_id``: a :data:`VERSIONS` id, default
+    :data:`TEMPLATE_IDS`) and its well-formed answers."""
+    if prompt_id is None:
+        return PROMPTS[task](situation)
+    return VERSIONS[check_prompt_id(task, prompt_id)](situation)
+
+
+def check_prompt_id(task: str, prompt_id: str) -> str:
+    """``prompt_id`` if it is a free-text prompt of ``task``, else a UserError naming it."""
+    ok = [k for k in VERSIONS if k.startswith(f"free_{task}_v")]
+    if prompt_id not in ok:
+        raise UserError(f"{task}.prompt: free-text prompts are {', '.join(ok)}, got {prompt_id!r}")
+    return prompt_id
 
 
 __all__ = [
@@ -127,7 +213,10 @@ __all__ = [
     "PATH_PREFIX",
     "SUBTASK_PREFIX",
     "TEMPLATE_IDS",
+    "VERSIONS",
+    "check_prompt_id",
     "free_prompt",
+    "kitchen_lines",
     "path_answers",
     "path_prompt",
     "subtask_answers",

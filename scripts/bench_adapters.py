@@ -1,19 +1,28 @@
 """Latency of the free-text adapters (constrained decoding): L_sa and L_pa per call, real work.
 
 Each call scores every well-formed answer of one held-out frame (:mod:`monta.free_text`) with the
-result cache off; the variants are the base model without and with the reused KV cache of the
-fixed instructions (the baseline and the ratio are measured in the same run), and the LoRA
-adapters given with ``--subtask``/``--path`` (directories written by ``train-monitor``). Prints
-the median wall time and the median CPU time of the calling thread: on a machine whose cores
-other jobs share, the wall time includes waiting for a core, the CPU time is the work itself.
+result cache off. The variants, measured in the same run on the same frames (so the ratios hold
+under any load):
 
-    python scripts/bench_adapters.py [--frames 12] [--subtask DIR] [--path DIR] [--json out.json]
+* ``plain``: every answer laid out in full after the prompt, no KV cache kept between calls;
+* ``cached``: the same, with the kept KV cache of the prompt prefix calls share (until the trie, the default);
+* ``trie+cached``: the answers' shared token prefixes once each (the default now);
+* ``trie+cached/v2``: the same with the shorter prompt ``free_*_adapter_v2`` (the kitchen cached too);
+* ``tuned/...``: the LoRA adapters given with ``--subtask``/``--path`` (directories from ``train-monitor``).
+
+The frames are taken kitchen by kitchen (as a game asks them). Prints each variant's median wall time
+and median CPU time (``time.process_time``: the work itself, where the wall time on a shared machine
+also counts waiting for a core), the load average before and after, and checks that ``trie+cached``
+chose the same answer as ``plain`` on every frame (with the largest log-prob difference).
+
+    python scripts/bench_adapters.py [--frames 24] [--threads 1] [--subtask DIR] [--path DIR] [--json out.json]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import sys
 import time
@@ -22,53 +31,103 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter  # noqa: E402
+from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter, constrained  # noqa: E402
 from monta.backends import make_backend  # noqa: E402
 from monta.training.adapter_data import heldout_frames  # noqa: E402
 from overcooked_pz.scenarios import oracle  # noqa: E402
 
 ADAPTERS = {"subtask": LLMSubtaskAdapter, "path": LLMPathAdapter}
+VARIANTS = {  # name: (option trie, kept prefix cache, free-text prompt version)
+    "plain": (False, False, 1),
+    "cached": (False, True, 1),
+    "trie+cached": (True, True, 1),
+    "trie+cached/v2": (True, True, 2),
+}
 
 
 def _time(adapter: Any, situations: list[Any]) -> dict[str, float]:
     walls, cpus = [], []
     adapter.propose(situations[0])  # warm-up (the first call also makes the prefix cache)
     for s in situations:
-        wall, cpu = time.perf_counter(), time.thread_time()
+        wall, cpu = time.perf_counter(), time.process_time()
         adapter.propose(s)
         walls.append(time.perf_counter() - wall)
-        cpus.append(time.thread_time() - cpu)
-    return {"wall_s": statistics.median(walls), "cpu_s": statistics.median(cpus), "n": len(walls)}
+        cpus.append(time.process_time() - cpu)
+    return {
+        "wall_s": statistics.median(walls),
+        "cpu_s": statistics.median(cpus),
+        "wall_max_s": max(walls),
+        "n": len(walls),
+    }
+
+
+def _agreement(base: Any, task: str, situations: list[Any]) -> dict[str, float]:
+    """Same chosen answer and largest |log-prob difference|, plain vs trie+cached (v1 prompt)."""
+    same, worst = 0, 0.0
+    for s in situations:
+        base.option_trie, base.reuse_prefix = False, False
+        _, plain = constrained(base, f"{task}_adapter", s)
+        base.option_trie, base.reuse_prefix = True, True
+        _, fast = constrained(base, f"{task}_adapter", s)
+        same += plain.best == fast.best
+        worst = max(worst, max(abs(a - b) for a, b in zip(plain.logprobs, fast.logprobs)))
+    return {"same_choice": same, "n": len(situations), "max_abs_logprob_diff": worst}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--config", default="configs/modules_free_tuned.yaml", help="eval config (held-out frames)")
-    parser.add_argument("--frames", type=int, default=12, help="frames per task")
+    parser.add_argument("--frames", type=int, default=24, help="frames (calls) per task and variant")
+    parser.add_argument(
+        "--threads", type=int, default=1, help="torch threads (1 beat 2 by 4-5x on a loaded 2-core box)"
+    )
+    parser.add_argument("--variants", default=",".join(VARIANTS), help="comma-separated subset of the variants")
     parser.add_argument("--subtask", help="a tuned free-text subtask adapter directory")
     parser.add_argument("--path", help="a tuned free-text path adapter directory")
     parser.add_argument("--json", help="write the results here")
     args = parser.parse_args()
+    unknown = sorted(set(args.variants.split(",")) - set(VARIANTS))
+    if unknown:
+        parser.error(f"--variants: unknown {', '.join(unknown)} (known: {', '.join(VARIANTS)})")
     frames, _ = heldout_frames(args.config)
-    base = make_backend({"kind": "local", "model": "smollm2-135m", "threads": 1, "use_cache": False})
-    results: dict[str, Any] = {}
+    spec = {"kind": "local", "model": "smollm2-135m", "threads": args.threads, "use_cache": False}
+    base = make_backend(spec)
+    results: dict[str, Any] = {"load_average_before": os.getloadavg(), "threads": args.threads}
     for task, cls in ADAPTERS.items():
-        situations = [f.situation for f in frames if oracle.label(f.situation, with_cbs=False).conflict == task][
-            : args.frames
-        ]
+        ordered = sorted(
+            (f for f in frames if oracle.label(f.situation, with_cbs=False).conflict == task),
+            key=lambda f: f.layout_name,
+        )
+        situations = [f.situation for f in ordered][: args.frames]
         print(f"{task}: {len(situations)} held-out frames", flush=True)
-        for reuse in (False, True):
-            base.reuse_prefix = reuse
-            name = f"{task}/base/{'prefix-cached' if reuse else 'full'}"
-            results[name] = _time(cls(base, protocol="free_text", mode="score"), situations)
-            print(f"  {name}: {results[name]}", flush=True)
+        for name in args.variants.split(","):
+            trie, reuse, version = VARIANTS[name]
+            base.option_trie, base.reuse_prefix, base._prefix = trie, reuse, None
+            adapter = cls(base, protocol="free_text", mode="score", prompt=f"free_{task}_adapter_v{version}")
+            results[f"{task}/{name}"] = _time(adapter, situations)
+            print(f"  {task}/{name}: {results[f'{task}/{name}']}", flush=True)
         tuned = getattr(args, task)
         if tuned:
-            name = f"{task}/tuned/prefix-cached"
-            results[name] = _time(cls({"threads": 1}, protocol="free_text", mode="score", adapter=tuned), situations)
+            name = f"{task}/tuned/trie+cached"
+            results[name] = _time(
+                cls({"threads": args.threads}, protocol="free_text", mode="score", adapter=tuned), situations
+            )
             print(f"  {name}: {results[name]}", flush=True)
-        full, cached = results[f"{task}/base/full"], results[f"{task}/base/prefix-cached"]
-        print(f"  prefix cache speed-up (wall): {full['wall_s'] / cached['wall_s']:.2f}x", flush=True)
+        if f"{task}/plain" in results:
+            plain = results[f"{task}/plain"]
+            for name in args.variants.split(","):
+                mine = results[f"{task}/{name}"]
+                print(
+                    f"  {name} speed-up over plain: {plain['wall_s'] / mine['wall_s']:.2f}x wall, "
+                    f"{plain['cpu_s'] / mine['cpu_s']:.2f}x cpu",
+                    flush=True,
+                )
+        results[f"{task}/agreement"] = _agreement(base, task, situations)
+        print(f"  plain vs trie+cached (v1): {results[f'{task}/agreement']}", flush=True)
+    results["load_average_after"] = os.getloadavg()
+    print(
+        f"load average (1, 5, 15 min): before {results['load_average_before']}, after {results['load_average_after']}"
+    )
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1))
 
