@@ -15,7 +15,7 @@ and median CPU time (``time.process_time``: the work itself, where the wall time
 also counts waiting for a core), the load average before and after, and checks that ``trie+cached``
 chose the same answer as ``plain`` on every frame (with the largest log-prob difference).
 
-    python scripts/bench_adapters.py [--frames 24] [--threads 1] [--subtask DIR] [--path DIR] [--json out.json]
+    python scripts/bench_adapters.py [--frames 24] [--agree N] [--threads 1] [--subtask DIR] [--path DIR] [--json out.json]
 """
 
 from __future__ import annotations
@@ -81,6 +81,7 @@ def main() -> None:
     parser.add_argument(
         "--threads", type=int, default=1, help="torch threads (1 beat 2 by 4-5x on a loaded 2-core box)"
     )
+    parser.add_argument("--agree", type=int, help="frames per task for the plain vs trie+cached check (default: all)")
     parser.add_argument("--variants", default=",".join(VARIANTS), help="comma-separated subset of the variants")
     parser.add_argument("--subtask", help="a tuned free-text subtask adapter directory")
     parser.add_argument("--path", help="a tuned free-text path adapter directory")
@@ -122,7 +123,7 @@ def main() -> None:
                     f"{plain['cpu_s'] / mine['cpu_s']:.2f}x cpu",
                     flush=True,
                 )
-        results[f"{task}/agreement"] = _agreement(base, task, situations)
+        results[f"{task}/agreement"] = _agreement(base, task, situations[: args.agree])
         print(f"  plain vs trie+cached (v1): {results[f'{task}/agreement']}", flush=True)
     results["load_average_after"] = os.getloadavg()
     print(
