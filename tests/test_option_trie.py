@@ -181,3 +181,10 @@ def test_smollm2_trie_and_kept_cache_score_as_the_plain_layout() -> None:
         fast = backend.score_options(prompted.prompt, prompted.options)
         assert fast.best == plain.best, (task, version)
         assert np.allclose(fast.logprobs, plain.logprobs, atol=tolerance), (task, version)
+
+
+def test_option_trie_setting_must_be_a_bool() -> None:
+    from monta.backends import make_backend
+
+    with pytest.raises(UserError, match=r"adapter.backend.option_trie: expected true or false, got 'yes'"):
+        make_backend({"kind": "local", "model": "smollm2-135m", "option_trie": "yes"}, where="adapter.backend")
