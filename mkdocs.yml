@@ -53,6 +53,7 @@ nav:
       - MonTA, SAA and language models: agents.md
       - MonTA parameters: monta.md
       - Training monitors and adapters: training.md
+      - Adapter latency: adapter-latency.md
   - People:
       - Browser play and studies: browser.md
       - WebSocket protocol: web-protocol.md
