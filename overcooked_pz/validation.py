@@ -315,3 +315,17 @@ Name = Annotated[str, BeforeValidator(_non_empty)]
 """A non-empty string (a name, a path)."""
 NON_EMPTY = BeforeValidator(_non_empty_list)
 """Metadata for a list field that must hold something: ``Annotated[list[X], NON_EMPTY]``."""
+
+
+def parse_fluency_range(value: Any, where: str, error: type[UserError] = UserError) -> tuple[float, float]:
+    """A teaming-fluency band ``"LO:HI"`` (or ``[LO, HI]``) with ``0 <= LO <= HI <= 1``: the one
+    parser of configs and the CLI (``error`` is the caller's error class)."""
+    text = f"{value[0]}:{value[1]}" if isinstance(value, (list, tuple)) and len(value) == 2 else value
+    parts = text.split(":") if isinstance(text, str) else []
+    try:
+        lo, hi = (float(p) for p in parts) if len(parts) == 2 else (math.nan, math.nan)
+    except ValueError:
+        lo, hi = math.nan, math.nan
+    if not 0.0 <= lo <= hi <= 1.0:  # false for nan too
+        raise error(f"{where}: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got {text!r}")
+    return lo, hi

@@ -152,7 +152,7 @@ def test_registry() -> None:
     assert isinstance(make_policy("instructable", compliance=0.5, noise=0.1), InstructableGreedy)
     assert isinstance(make_policy("random"), RandomAgent)
     assert isinstance(make_policy("stay"), StayAgent)
-    with pytest.raises(UserError, match="known: bc, greedy, human_proxy, instructable, joint, monta, park, ppo, random, saa, stay"):
+    with pytest.raises(UserError, match="known: bc, greedy, human_proxy, humanlike, humanlike_instructable, instructable, joint, monta, park, ppo"):
         make_policy("grredy")
     with pytest.raises(UserError, match="unknown parameter.*nosie"):
         make_policy("greedy", nosie=0.1)

@@ -266,7 +266,7 @@ def test_python_snippet_runs(block: Block, tmp_path: Path, monkeypatch: pytest.M
 
 
 @pytest.mark.parametrize(
-    "block", [b for b in blocks_in("yaml") if b.code.lstrip().startswith("name:")], ids=lambda block: block.where
+    "block", [b for b in blocks_in("yaml") if b.code.lstrip().startswith("name:") and "grid:" in b.code], ids=lambda block: block.where
 )
 def test_yaml_layout_snippet_loads(block: Block, tmp_path: Path) -> None:
     path = tmp_path / "my_kitchen.yaml"

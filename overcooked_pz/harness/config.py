@@ -34,7 +34,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cache
@@ -63,6 +62,7 @@ from overcooked_pz.validation import (
     Schema,
     Str,
     check_parameters,
+    parse_fluency_range,
     refuse,
     shown,
     validate,
@@ -414,20 +414,6 @@ def parse_teams(data: Any) -> tuple[TeamSpec, ...]:
         names.add(name)
         teams.append(TeamSpec(name, partners))
     return tuple(teams)
-
-
-def parse_fluency_range(value: Any, where: str, error: type[UserError] = UserError) -> tuple[float, float]:
-    """A teaming-fluency band ``"LO:HI"`` (or ``[LO, HI]``) with ``0 <= LO <= HI <= 1``: the one
-    parser of configs and the CLI (``error`` is the caller's error class)."""
-    text = f"{value[0]}:{value[1]}" if isinstance(value, (list, tuple)) and len(value) == 2 else value
-    parts = text.split(":") if isinstance(text, str) else []
-    try:
-        lo, hi = (float(p) for p in parts) if len(parts) == 2 else (math.nan, math.nan)
-    except ValueError:
-        lo, hi = math.nan, math.nan
-    if not 0.0 <= lo <= hi <= 1.0:  # false for nan too
-        raise error(f"{where}: expected LO:HI with 0 <= LO <= HI <= 1 (e.g. 0.1:0.3), got {text!r}")
-    return lo, hi
 
 
 def parse_layouts(data: Any, config_file: str | Path | None = None) -> tuple[str, ...]:

@@ -37,7 +37,7 @@ from overcooked_pz.generator import DEFAULT_ORDERS, MAX_SIDE, generate_layouts, 
 from overcooked_pz.harness.heldout import HeldOutError, kitchen_key, learned_layouts
 from overcooked_pz.layout import Layout, LayoutError, load_layout, shipped_layout_paths
 from overcooked_pz.tables import markdown_table
-from overcooked_pz.validation import Bool, Int, Name, Schema, Str, refuse, shown, validate
+from overcooked_pz.validation import Bool, Int, Name, Schema, Str, parse_fluency_range, refuse, shown, validate
 
 logger = logging.getLogger(__name__)
 
@@ -140,8 +140,6 @@ def _forbidden(teams: Sequence[Any]) -> dict[frozenset[tuple[str, ...]], str]:
 
 
 def _draw(group: GenerateSchema, where: str) -> list[Layout]:
-    from overcooked_pz.harness.config import parse_fluency_range
-
     band = parse_fluency_range(group.fluency, f"{where}.fluency")
     try:
         layouts = generate_layouts(

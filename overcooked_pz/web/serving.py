@@ -249,12 +249,12 @@ def serve(app: web.Application, host: str, port: int, limits: ServeLimits | None
 
 
 async def _serve(app: web.Application, host: str, port: int, limits: ServeLimits) -> str:
-    running = await start(app, host, port, limits)
     loop = asyncio.get_running_loop()
     stop: asyncio.Future[str] = loop.create_future()
-    for sig in (signal.SIGINT, signal.SIGTERM):
+    for sig in (signal.SIGINT, signal.SIGTERM):  # before listening: a signal as soon as it listens stops it cleanly
         with contextlib.suppress(NotImplementedError, RuntimeError):  # Windows: Ctrl+C raises instead
             loop.add_signal_handler(sig, lambda s=sig: stop.done() or stop.set_result(s.name))
+    running = await start(app, host, port, limits)
     try:
         return await stop
     except (KeyboardInterrupt, asyncio.CancelledError):
