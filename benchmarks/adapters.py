@@ -1,6 +1,6 @@
 """Latency of the free-text adapters (constrained decoding): L_sa and L_pa per call, real work.
 
-Each call scores every well-formed answer of one held-out frame (:mod:`monta.free_text`) with the
+Each call scores every well-formed answer of one held-out frame (:mod:`monta.prompts.free_text`) with the
 result cache off; the variants are the base model without and with the reused KV cache of the
 fixed instructions (the baseline and the ratio are measured in the same run), and the LoRA
 adapters given with ``--subtask``/``--path`` (directories written by ``train-monitor``). Prints
@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter  # noqa: E402
 from monta.backends import make_backend  # noqa: E402
 from monta.training.adapter_data import heldout_frames  # noqa: E402
-from overcooked_pz.scenarios import oracle  # noqa: E402
+from overcooked_pz.adaptation.labels import oracle  # noqa: E402
 
 ADAPTERS = {"subtask": LLMSubtaskAdapter, "path": LLMPathAdapter}
 

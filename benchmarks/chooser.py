@@ -1,9 +1,9 @@
 """Time one decision of the learned chooser against MonTA-oracle's simulation on the same moments.
 
 Plays two greedy agents on each layout and, every 16 ticks, times (a) the counterfactual
-simulation of every candidate (:func:`~overcooked_pz.scenarios.counterfactual.counterfactual_label`,
+simulation of every candidate (:func:`~overcooked_pz.adaptation.labels.counterfactual.counterfactual_label`,
 horizon 100, instructable partner: what MonTA-oracle runs) and (b) the learned chooser scoring the
-same candidates (:meth:`~monta.chooser.LearnedChooser.choose`: features, then the classifier).
+same candidates (:meth:`~monta.training.chooser.LearnedChooser.choose`: features, then the classifier).
 Prints per layout the median and 90th percentile in milliseconds and the ratio of the medians,
 both measured in this run, on this machine.
 
@@ -17,14 +17,15 @@ import statistics
 import sys
 import time
 
-from monta.chooser import LearnedChooser
-from monta.chooser_features import Context
+from monta.features.candidate_rows import Context
+from monta.training.chooser import LearnedChooser
+from overcooked_pz.adaptation.candidates import CounterfactualConfig, candidates
+from overcooked_pz.adaptation.labels.counterfactual import counterfactual_label
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.rollout import rollout
 from overcooked_pz.rules import initial_state
-from overcooked_pz.scenarios.counterfactual import CounterfactualConfig, candidates, counterfactual_label
 
 EVERY = 16
 

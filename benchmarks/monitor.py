@@ -27,10 +27,10 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Frame, Situation, load_frames
-from overcooked_pz.scenarios.metrics import CLASSES, MONITOR_HZ, monitor_class, monitor_summary
-from overcooked_pz.scenarios.modules import make_module
+from overcooked_pz.adaptation.evaluate.metrics import CLASSES, MONITOR_HZ, monitor_class, monitor_summary
+from overcooked_pz.adaptation.frame import Frame, Situation, load_frames
+from overcooked_pz.adaptation.interfaces import make_module
+from overcooked_pz.adaptation.labels import oracle
 
 TARGET_HZ = 20.0
 """The issue's frequency target for the default monitor (the paper's is 7 Hz: ``MONITOR_HZ``)."""
@@ -119,9 +119,9 @@ def balanced_subset(frames: Sequence[Frame], k: int) -> list[Frame]:
 
 
 def synthetic_set(n: int, seed: int) -> list[Frame]:
-    from overcooked_pz.scenarios.eval_config import HELD_OUT_LAYOUTS
-    from overcooked_pz.scenarios.frame import frame_from_dict
-    from overcooked_pz.scenarios.generate import GenerateConfig, generate
+    from overcooked_pz.adaptation.evaluate.config import HELD_OUT_LAYOUTS
+    from overcooked_pz.adaptation.frame import frame_from_dict
+    from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate
 
     config = GenerateConfig(n=n, seed=seed, split=(1.0, 0.0, 0.0), layouts=HELD_OUT_LAYOUTS)
     return [frame_from_dict(d, d["id"]) for d in generate(config).frames["train"]]
@@ -132,8 +132,8 @@ def live_set(folder: Path) -> list[Frame]:
     the low-fluency benchmark set, which is where every learned monitor here trains and
     calibrates (the paper's embedding monitors on the seed-0 generator split, including
     monta_19/27); empty when there is no folder."""
-    from overcooked_pz.scenarios.eval_config import HELD_OUT_LAYOUTS
-    from overcooked_pz.scenarios.generate import low_fluency_layouts
+    from overcooked_pz.adaptation.evaluate.config import HELD_OUT_LAYOUTS
+    from overcooked_pz.adaptation.sets.generate import low_fluency_layouts
 
     if not folder.is_dir():
         return []

@@ -1,6 +1,6 @@
 # LoRA-tune SmolLM2-135M as the PATH adapter in the free-text protocol, on a CPU (1 thread):
 # no option list; every well-formed answer (" you (3,2)", " human (4,1)": each agent and each cell it can walk to) is scored as a
-# continuation (constrained decoding, monta/free_text.py) and trained with cross-entropy over the
+# continuation (constrained decoding, monta/prompts/free_text.py) and trained with cross-entropy over the
 # target and up to 7 sampled alternatives (a ranking loss). ~20 min on 2 shared cores (load 10).
 #   overcooked-pz scenarios generate --n 700 --seed 0 --split 0.75:0.25:0 --out runs/adapter_frames \
 #     --layouts monta_15 monta_17 monta_20 monta_21 monta_22 monta_23 monta_25 monta_26

@@ -1,7 +1,7 @@
 # overcooked-pz evaluate-modules configs/modules_free_tuned.yaml
 # The LoRA-tuned SmolLM2-135M adapters (configs/adapter_lora_{subtask,path}_free_cpu.yaml, trained
 # on other kitchens) against the untuned base, both in the free-text protocol with constrained
-# decoding (no list: every well-formed answer scored, monta/free_text.py), the oracle and the
+# decoding (no list: every well-formed answer scored, monta/prompts/free_text.py), the oracle and the
 # trivial choosers, on the held-out kitchens only (monta_18/24: the curated frames there and a
 # generated set, the test split the training run held out). Latency is real work: no result
 # cache (use_cache: false); only the fixed instructions' KV cache is reused between calls.

@@ -1,18 +1,18 @@
 """MonTA's System-2 adapters: a language model picks among options the planning tools list.
 
 * :class:`LLMSubtaskAdapter`: given both agents' numbered valid subtasks
-  (:func:`~overcooked_pz.scenarios.views.subtask_options`), says who changes and to which one:
+  (:func:`~overcooked_pz.adaptation.views.subtask_options`), says who changes and to which one:
   itself ("I will pick up the dish") or the human ("Please drop the onion onto the counter at
   (x, y)", with the machine-readable intent a simulated partner follows).
 * :class:`LLMPathAdapter`: given both greedy paths and the candidate give-way plans with their
-  team costs (:func:`~overcooked_pz.scenarios.views.path_candidates`), says who adapts and
+  team costs (:func:`~overcooked_pz.adaptation.views.path_candidates`), says who adapts and
   where: "I will adapt to location [x, y]" or "Could you adapt to location [x, y]?".
 
 ``mode="score"`` scores the option labels as continuations in one forward pass (local models);
 ``mode="generate"`` asks for a JSON answer and repairs it (served models, see
 :mod:`monta.parsing`). ``protocol="free_text"`` is the paper's own protocol: no list at all, the
 model writes who adapts and the cell (``human (3, 2)``) or the subtask (``you: pickup dish``)
-itself. With ``mode="score"`` (asked for; free text defaults to ``generate``) the writing is constrained decoding (:mod:`monta.free_text`: every
+itself. With ``mode="score"`` (asked for; free text defaults to ``generate``) the writing is constrained decoding (:mod:`monta.prompts.free_text`: every
 well-formed answer scored as a continuation in one batched pass, so the answer is always
 well-formed); with ``mode="generate"`` it is greedily generated and read with :mod:`monta.parsing`
 (a subtask is matched to the nearest valid one of that agent; a cell is taken as written). Either
@@ -32,9 +32,7 @@ from typing import Any
 
 from monta.backends import ModelBackend
 from monta.backends.base import OptionScores
-from monta.free_text import TEMPLATE_IDS, CellAnswer, free_prompt
 from monta.monitors.adapter_format import AdapterError, load_adapter_backend, read_metadata
-from monta.monitors.choices import Prompted
 from monta.monitors.prompted import backend_from
 from monta.parsing import (
     Parsed,
@@ -46,13 +44,13 @@ from monta.parsing import (
     parse_subtask_answer,
 )
 from monta.prompts import JSON_HINTS, load_template, parse_template_id
-from overcooked_pz.errors import UserError
-from overcooked_pz.planning import first_collision
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.choices import path_proposal, subtask_proposal
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.modules import PathProposal, SubtaskProposal
-from overcooked_pz.scenarios.views import (
+from monta.prompts.choice import Prompted
+from monta.prompts.free_text import TEMPLATE_IDS, CellAnswer, free_prompt
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.interfaces import PathProposal, SubtaskProposal
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.proposals import path_proposal, subtask_proposal
+from overcooked_pz.adaptation.views import (
     MAX_PATH_OPTIONS,
     monitor_view,
     path_candidates,
@@ -61,6 +59,8 @@ from overcooked_pz.scenarios.views import (
     subtask_options,
     subtask_view,
 )
+from overcooked_pz.errors import UserError
+from overcooked_pz.planning import first_collision
 from overcooked_pz.tasks import Subtask, subtasks_conflict, valid_subtasks
 
 DEFAULT_BACKEND: Mapping[str, Any] = {"kind": "local", "model": "smollm2-135m", "threads": 1}

@@ -20,7 +20,6 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from monta.chooser import LearnedChooser, check_chooser_spec, make_chooser
 from monta.config import MonTAConfig
 from monta.decide.adapters import AdapterDecider
 from monta.decide.learned import LearnedDecider
@@ -34,9 +33,10 @@ from monta.monitoring import Monitor
 from monta.strategy.learned import LearnedStrategy
 from monta.strategy.play import StrategyPlay
 from monta.strategy.simulate import SimulatedStrategy, StrategyCheckConfig
+from monta.training.chooser import LearnedChooser, check_chooser_spec, make_chooser
+from overcooked_pz.adaptation.candidates import CounterfactualConfig
 from overcooked_pz.layout import Layout
 from overcooked_pz.policy import Policy
-from overcooked_pz.scenarios.counterfactual import CounterfactualConfig
 from overcooked_pz.state import OvercookedState
 
 COUNTERS = (

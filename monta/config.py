@@ -22,8 +22,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Annotated, Any, Literal
 
+from overcooked_pz.adaptation.candidates import PartnerModel
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios.counterfactual import PartnerModel
 from overcooked_pz.validation import Bool, Int, Number, Schema, Str, shown, validate
 
 DEFAULT_MONITOR: Mapping[str, Any] = {

@@ -1,7 +1,7 @@
 """MonTA's executor: carries out what was decided, with the greedy agent's motion.
 
 Each tick it plays, in this order, the first commitment of :class:`~monta.memory.Memory` that
-applies: an adopted candidate (its :class:`~overcooked_pz.scenarios.counterfactual.CandidateController`),
+applies: an adopted candidate (its :class:`~overcooked_pz.adaptation.candidates.CandidateController`),
 a detour (walk to the temporary cell, wait there), an adapted robot subtask, else the greedy
 subtask (never taking back an item the robot just handed over). The greedy agent's unsticking and
 noise apply to all of them, as for :class:`~baselines.greedy.GreedyAgent`.

@@ -15,10 +15,10 @@ from typing import Any
 
 from monta.goals import Goals
 from monta.memory import Detour, Handoff, Memory, Override, Seat
+from overcooked_pz.adaptation.labels import oracle
 from overcooked_pz.constants import Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning import distances
-from overcooked_pz.scenarios import oracle
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import (
     DROP_ITEM,

@@ -1,5 +1,5 @@
 """What MonTA's modules see: both agents' goals and the robot's committed route, as a
-:class:`~overcooked_pz.scenarios.frame.Situation`.
+:class:`~overcooked_pz.adaptation.frame.Situation`.
 
 The robot's goal is its executor's (an adapted subtask, else the greedy choice); the human's is
 what a greedy partner would do next or, for a partner that follows instructions
@@ -13,10 +13,10 @@ from typing import Any
 
 from monta.execute import Executor
 from monta.memory import Memory
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.labels.live import standin_goal
 from overcooked_pz.constants import Pos
 from overcooked_pz.planning import plan_to_cell
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.live import standin_goal
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import Subtask, greedy_plan, greedy_subtask
 
@@ -42,7 +42,7 @@ class Goals:
 
     def situation(self, state: OvercookedState) -> Situation | None:
         """What the modules see now. An agent without a goal (idle, waiting, holding something
-        useless) is judged by its stand-in goal (:func:`~overcooked_pz.scenarios.live.standin_goal`),
+        useless) is judged by its stand-in goal (:func:`~overcooked_pz.adaptation.labels.live.standin_goal`),
         so the monitor is asked every tick; None only when an agent can do nothing at all."""
         layout, index = self.executor.layout, self.executor.index
         assert layout is not None

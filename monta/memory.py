@@ -15,11 +15,11 @@ from dataclasses import dataclass
 from typing import Any
 
 from baselines.joint import task_signature
+from overcooked_pz.adaptation.candidates import Candidate, CandidateController
 from overcooked_pz.clock import PausedClock
 from overcooked_pz.constants import Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.policy import Message
-from overcooked_pz.scenarios.counterfactual import Candidate, CandidateController
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.stats import PolicyStats
 from overcooked_pz.tasks import Subtask

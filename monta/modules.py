@@ -2,7 +2,7 @@
 
 MonTA's kinds (monitor: ``embedding``, ``prompted``, ``lora``; subtask_adapter / path_adapter:
 ``llm``) register through the entry-point group ``overcooked_pz.modules`` in ``pyproject.toml``,
-so :func:`overcooked_pz.scenarios.modules.make_module` (and ``overcooked-pz evaluate-modules``)
+so :func:`overcooked_pz.adaptation.interfaces.make_module` (and ``overcooked-pz evaluate-modules``)
 finds them next to the built-in ``oracle`` and ``never`` without importing this package.
 """
 
@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from overcooked_pz.scenarios.modules import make_module
+from overcooked_pz.adaptation.interfaces import make_module
 
 
 def make(role: str, spec: Mapping[str, Any] | str | Any | None) -> Any:

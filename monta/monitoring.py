@@ -1,7 +1,7 @@
 """MonTA's monitor part: the fast module asked every ``monitor_every`` ticks whether to adapt.
 
 The module (``monitor: {kind: embedding, path: DIR}``, ``oracle``, ``never``, ...) is asked
-through the clock as module ``monitor`` with the :class:`~overcooked_pz.scenarios.frame.Situation`
+through the clock as module ``monitor`` with the :class:`~overcooked_pz.adaptation.frame.Situation`
 of the tick, so under a real-time clock its latency costs ticks and its verdict is about a
 slightly old state. A module that fails or answers out of format is counted in
 ``stats.failures``; its verdict is then ignored.
@@ -12,8 +12,8 @@ from __future__ import annotations
 from typing import Any
 
 from monta.memory import Seat
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.modules import MonitorDecision
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.interfaces import MonitorDecision
 from overcooked_pz.state import OvercookedState
 
 NEVER = -(10**9)

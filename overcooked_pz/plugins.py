@@ -6,7 +6,7 @@ they add through entry points in their ``pyproject.toml``, read here with :mod:`
 * ``overcooked_pz.policies``: ``name = "pkg.mod:Class"`` (a :class:`~overcooked_pz.policy.Policy`
   class whose constructor keywords are its parameters; ``greedy``, ``saa``, ...);
 * ``overcooked_pz.modules``: ``"role.kind" = "pkg.mod:factory"`` (a MonTA module for a role of
-  :data:`overcooked_pz.scenarios.modules.ROLES`, e.g. ``"monitor.embedding"``).
+  :data:`overcooked_pz.adaptation.interfaces.ROLES`, e.g. ``"monitor.embedding"``).
 
 Entries load on first use, so listing a registry imports no model code. Anywhere a registered
 name is accepted, a ``"pkg.mod:Name"`` spec is too (:func:`load_object`).

@@ -4,7 +4,7 @@ Every game the project plays goes through :func:`rollout`: the harness's episode
 (:mod:`overcooked_pz.harness.runner`, with clocks, events and a per-step tally), the whole-game
 strategy checks (:func:`best_strategy`, used by MonTA and by the joint planner), the
 counterfactual simulation of a candidate adaptation
-(:func:`~overcooked_pz.scenarios.counterfactual.simulate`) and the tests. One tick is
+(:func:`~overcooked_pz.adaptation.labels.counterfactual.simulate`) and the tests. One tick is
 
 1. each player's action, in seat order (``player.act(state, clock)``), checked to be an action;
 2. ``deliver(players, tick)``: by default every outbox emptied into the partners' inboxes

@@ -13,10 +13,11 @@ import argparse
 import sys
 from pathlib import Path
 
+from overcooked_pz.adaptation.candidates import CounterfactualConfig
+from overcooked_pz.adaptation.evaluate.metrics import wilson
+from overcooked_pz.adaptation.frame import load_frames
+from overcooked_pz.adaptation.labels.counterfactual import compare_with_planner
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios.counterfactual import CounterfactualConfig, compare_with_planner
-from overcooked_pz.scenarios.frame import load_frames
-from overcooked_pz.scenarios.metrics import wilson
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,7 +1,7 @@
 """Chance levels of the free-text protocol: a uniformly random well-formed answer, on held-out frames.
 
 For each frame on an ``evaluate-modules`` config's held-out layouts, the share of the well-formed
-answers (:mod:`monta.free_text`: each agent's valid subtasks, or each cell it can walk to) that the
+answers (:mod:`monta.prompts.free_text`: each agent's valid subtasks, or each cell it can walk to) that the
 metrics module's rule accepts (right side, cost within the margin; for paths the first give-way,
 before the closed loop), averaged over the frames. ``evaluate-modules`` shows the chance of the
 options protocol (a random LISTED candidate); this is the free-text one, far lower.
@@ -18,7 +18,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from monta.training.adapter_data import free_text_chance, heldout_frames  # noqa: E402
-from overcooked_pz.scenarios import oracle  # noqa: E402
+from overcooked_pz.adaptation.labels import oracle  # noqa: E402
 
 
 def main(config: str = "configs/modules_free_tuned.yaml") -> None:

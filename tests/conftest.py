@@ -145,7 +145,7 @@ class Prefers:
     contexts: list[Any] | None = None
 
     def choose(self, layout: Any, state: Any, robot: int, pool: list, context: Any) -> Any:
-        from monta.chooser import ChooserDecision
+        from monta.training.chooser import ChooserDecision
 
         if self.contexts is not None:
             self.contexts.append(context)
@@ -186,7 +186,7 @@ TRAINING_LAYOUTS = ("monta_15", "monta_17", "monta_18", "monta_19", "monta_20", 
 def frames_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A small generated set (train/val/test on disjoint layouts)."""
     root = tmp_path_factory.mktemp("frames")
-    from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
+    from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate, write_set
 
     write_set(generate(GenerateConfig(n=42, seed=1, layouts=TRAINING_LAYOUTS)), root)
     return root

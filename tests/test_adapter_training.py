@@ -12,14 +12,14 @@ from conftest import tiny_train_config
 
 from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
 from monta.backends.base import FakeBackend
-from monta.free_text import CellAnswer, free_prompt, path_answers, subtask_answers
+from monta.prompts.free_text import CellAnswer, free_prompt, path_answers, subtask_answers
 from monta.training.adapter_data import check_disjoint, heldout_frames, sample_answers, template_for
 from monta.training.config import TrainConfigError, config_from_dict
 from monta.training.dataset import make_example
+from overcooked_pz.adaptation.frame import Frame, load_frames
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.sets.dedup import near_key
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.dedup import near_key
-from overcooked_pz.scenarios.frame import Frame, load_frames
 from overcooked_pz.tasks import region
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -173,7 +173,7 @@ def test_one_rollout_loop_plays_the_games() -> None:
     users = {a for a, b in GRAPH.edges if b == "overcooked_pz.rollout"}
     expected = {
         "overcooked_pz.harness.runner",
-        "overcooked_pz.scenarios.counterfactual",
+        "overcooked_pz.adaptation.labels.counterfactual",
         "baselines.joint",
         "monta.strategy.simulate",
     }

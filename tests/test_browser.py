@@ -164,8 +164,8 @@ def test_play_page_moves_the_player_shows_the_agent_and_its_instructions(tmp_pat
 
 
 def test_study_page_stores_a_rating(tmp_path: Path, browser: Any) -> None:
+    from overcooked_pz.adaptation.frame import Situation, make_frame, save_frame
     from overcooked_pz.rules import initial_state
-    from overcooked_pz.scenarios.frame import Situation, make_frame, save_frame
 
     layout = load_layout("cramped_room")
     situation = Situation.from_game(layout, initial_state(layout))

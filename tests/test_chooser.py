@@ -15,20 +15,26 @@ import pytest
 from conftest import CHOOSER_ARGS, Prefers, play
 
 from monta.agent import MonTA
-from monta.chooser import HIDDEN, LearnedChooser, baselines, make_chooser, pick_rate, train_chooser
-from monta.chooser_data import Moment, load_moments, play_and_record, save_moments
-from monta.chooser_features import Context, can_finish_alone, feature_rows, start_features, when_heard
+from monta.features.candidate_rows import Context, can_finish_alone, feature_rows, start_features, when_heard
 from monta.strategy.play import STRATEGY_STALL
 from monta.strategy.simulate import STRATEGIES
-from monta.strategy_model import fit_strategy_model, rule_regret, train_strategy_model
+from monta.training.chooser import HIDDEN, LearnedChooser, baselines, make_chooser, pick_rate, train_chooser
+from monta.training.moments import Moment, load_moments, play_and_record, save_moments
+from monta.training.strategy_model import fit_strategy_model, rule_regret, train_strategy_model
+from overcooked_pz.adaptation.candidates import CANDIDATE_KINDS, CounterfactualConfig, candidates
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import parse_config
-from overcooked_pz.harness.heldout import PAPER_HELD_OUT, HeldOutError, learning_layouts
+from overcooked_pz.harness.heldout import (
+    PAPER_HELD_OUT,
+    HeldOutError,
+    learned_layouts,
+    learning_layouts,
+    read_provenance,
+)
 from overcooked_pz.layout import load_layout
 from overcooked_pz.layout.files import layout_from_yaml_dict
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.rules import initial_state
-from overcooked_pz.scenarios.counterfactual import CANDIDATE_KINDS, CounterfactualConfig, candidates
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -134,6 +140,20 @@ def test_saved_chooser_scores_as_before(tmp_path: Path) -> None:
     again = LearnedChooser.load(tmp_path)
     rows = _toy_moments(["monta_01"], n=2)[1].rows
     np.testing.assert_allclose(again.scores(rows), chooser.scores(rows), rtol=1e-5)
+
+
+def test_a_saved_chooser_writes_its_provenance(tmp_path: Path) -> None:
+    chooser = train_chooser(_toy_moments(["monta_01", "monta_05"]), ["monta_05"], hidden=(0,))
+    chooser.save(tmp_path)
+    assert read_provenance(tmp_path, "chooser").layouts == {"train": ("monta_01",), "val": ("monta_05",)}
+
+
+def test_a_chooser_saved_before_provenance_files_is_still_checked(tmp_path: Path) -> None:
+    chooser = train_chooser(_toy_moments(["monta_01", "monta_05"]), ["monta_05"], hidden=(0,))
+    chooser.save(tmp_path)
+    (tmp_path / "provenance.json").unlink()  # what an older build left: chooser.json only
+    found = learned_layouts({"chooser": {"kind": "learned", "path": str(tmp_path)}}, "params")
+    assert found == [("params.chooser.path", ("monta_01", "monta_05"))]
 
 
 def test_saved_moments_read_back_equal(tmp_path: Path) -> None:

@@ -9,10 +9,10 @@ from pathlib import Path
 import pytest
 import yaml
 
+from overcooked_pz.adaptation.evaluate.config import EvalConfigError, load_eval_config
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.config import load_config
 from overcooked_pz.paths import PROJECT_ROOT, resolve_input
-from overcooked_pz.scenarios.eval_config import EvalConfigError, load_eval_config
 
 FRAME = PROJECT_ROOT / "scenarios" / "path_adaptation" / "path_00.yaml"
 NEVER = {"name": "never", "monitor": {"kind": "never"}}

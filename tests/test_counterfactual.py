@@ -7,17 +7,11 @@ import pytest
 from conftest import LIVE_ROW as KITCHEN
 from conftest import live_row_state as state_with
 
+from overcooked_pz.adaptation.candidates import Candidate, CounterfactualConfig, PartnerModel, candidates
+from overcooked_pz.adaptation.labels.counterfactual import counterfactual_label, simulate
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
 from overcooked_pz.rules import initial_state
-from overcooked_pz.scenarios.counterfactual import (
-    Candidate,
-    CounterfactualConfig,
-    PartnerModel,
-    candidates,
-    counterfactual_label,
-    simulate,
-)
 
 GREEDY = CounterfactualConfig(40, PartnerModel("greedy"))
 INSTRUCTABLE = CounterfactualConfig(40, PartnerModel("instructable"))
@@ -82,8 +76,8 @@ def test_config_errors_name_the_field() -> None:
 def test_a_parked_robot_the_path_planner_misses_is_labelled_by_the_simulation() -> None:
     """The robot stands on the only stand cell of the human's pot: the path planner sees no
     collision of the two greedy paths (no_adapt), the simulation sees the robot must give way."""
-    from overcooked_pz.scenarios.counterfactual import compare_with_planner
-    from overcooked_pz.scenarios.frame import Situation
+    from overcooked_pz.adaptation.frame import Situation
+    from overcooked_pz.adaptation.labels.counterfactual import compare_with_planner
     from overcooked_pz.tasks import PICKUP_DISH, POT_INGREDIENT, Subtask
 
     s = state_with((3, 1), (1, 1), "onion")

@@ -8,11 +8,9 @@ from pathlib import Path
 
 import pytest
 
-from overcooked_pz.layout import load_layout
-from overcooked_pz.rules import initial_state
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import frame_from_dict
-from overcooked_pz.scenarios.harvest import (
+from overcooked_pz.adaptation.frame import frame_from_dict
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.sets.harvest import (
     Deduplicator,
     HarvestError,
     exact_key,
@@ -23,6 +21,8 @@ from overcooked_pz.scenarios.harvest import (
     split_by_layout,
     swapped_seats,
 )
+from overcooked_pz.layout import load_layout
+from overcooked_pz.rules import initial_state
 from overcooked_pz.state import PlayerState
 
 TINY = """
@@ -157,7 +157,7 @@ LIVE = Path(__file__).resolve().parents[1] / "scenarios" / "live"
 
 
 def test_shipped_live_set_labels_are_the_oracles() -> None:
-    from overcooked_pz.scenarios.frame import load_frames
+    from overcooked_pz.adaptation.frame import load_frames
 
     frames = load_frames(LIVE / "train") + load_frames(LIVE / "val") + load_frames(LIVE / "test")
     wrong = [f.id for f in frames if (f.expected or {}).get("type") != oracle.label(f.situation, with_cbs=False).type]
@@ -176,7 +176,7 @@ def test_shipped_live_set_is_balanced_over_types() -> None:
 
 
 def test_balance_takes_layouts_in_turn() -> None:
-    from overcooked_pz.scenarios.harvest import balance
+    from overcooked_pz.adaptation.sets.harvest import balance
 
     frames = [{"layout": name, "expected": {"type": "path_self"}, "k": k} for k, name in enumerate("AAAB")]
     assert [f["k"] for f in balance(frames, 2)] == [0, 3]

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from overcooked_pz.harness.config import parse_config
-from overcooked_pz.harness.heldout import HeldOutError, learned_layouts
+from overcooked_pz.harness.heldout import HeldOutError, Provenance, learned_layouts, read_provenance, write_provenance
 
 EXPERIMENTS = Path(__file__).resolve().parents[1] / "experiments"
 
@@ -96,3 +96,31 @@ def test_a_refusal_over_many_layouts_names_a_few_and_counts_the_rest(tmp_path: P
     folder = _saved_monitor(tmp_path / "m", names)
     with pytest.raises(HeldOutError, match=r"trained on monta_01, monta_02, monta_05 and 3 more, which .*\(6 of them\)$"):
         parse_config(_sweep({"kind": "embedding", "path": folder}, names))
+
+
+def test_provenance_file_decides_over_a_legacy_file(tmp_path: Path) -> None:
+    # the legacy monitor.json says monta_21, the provenance file says monta_19: the check reads provenance
+    path = _saved_monitor(tmp_path / "m", ["monta_21"])
+    write_provenance(path, Provenance({"train": ("monta_19",)}))
+    with pytest.raises(HeldOutError, match=r"trained on monta_19, which this sweep evaluates"):
+        parse_config(_sweep({"kind": "embedding", "path": path}, ["monta_07", "monta_19"]))
+
+
+def test_provenance_names_the_layouts_of_any_learned_folder(tmp_path: Path) -> None:
+    # a folder with only provenance.json: no trainer-specific file is needed
+    adapter = tmp_path / "a"
+    write_provenance(adapter, Provenance({"train": ("monta_21",), "val": ("monta_22",), "test": ("monta_07",)}))
+    found = learned_layouts({"monitor": {"kind": "lora", "adapter": str(adapter)}}, "params")
+    assert found == [("params.monitor.adapter", ("monta_21", "monta_22"))]
+
+
+def test_provenance_round_trips_games_and_frames(tmp_path: Path) -> None:
+    record = Provenance({"train": ("monta_21",)}, games=("g1",), frames=("path_00", "path_01"))
+    write_provenance(tmp_path, record)
+    assert read_provenance(tmp_path, "x") == record
+
+
+def test_a_bad_provenance_field_is_one_line_naming_it(tmp_path: Path) -> None:
+    (tmp_path / "provenance.json").write_text(json.dumps({"format": "overcooked_pz.provenance", "layouts": {"train": "monta_21"}}))
+    with pytest.raises(HeldOutError, match=r"provenance.json field layouts.train: expected a list of names, got 'monta_21'"):
+        read_provenance(tmp_path, "params.monitor.path")

@@ -10,13 +10,12 @@ from types import MappingProxyType
 import pytest
 
 from overcooked_pz import human_data
-from overcooked_pz.layout import load_layout
-from overcooked_pz.rules import step
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.eval_config import load_eval_config
-from overcooked_pz.scenarios.evaluate import run_evaluation
-from overcooked_pz.scenarios.frame import load_frames
-from overcooked_pz.scenarios.human import (
+from overcooked_pz.adaptation.evaluate.config import load_eval_config
+from overcooked_pz.adaptation.evaluate.report import report_markdown
+from overcooked_pz.adaptation.evaluate.run import run_evaluation
+from overcooked_pz.adaptation.frame import load_frames
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.sets.human import (
     blocked_players,
     completed_subtask,
     find_human_moments,
@@ -24,7 +23,8 @@ from overcooked_pz.scenarios.human import (
     hindsight_goal,
     write_human_set,
 )
-from overcooked_pz.scenarios.report import report_markdown
+from overcooked_pz.layout import load_layout
+from overcooked_pz.rules import step
 from overcooked_pz.state import OvercookedState, PlayerState
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from conftest import LIVE_ROW, live_row_state
 
-from overcooked_pz.scenarios.live import live_situations, standin_goal
+from overcooked_pz.adaptation.labels.live import live_situations, standin_goal
 from overcooked_pz.tasks import DROP_ITEM, PICKUP_DISH, PICKUP_ONION, POT_INGREDIENT, Subtask
 
 KITCHEN = LIVE_ROW

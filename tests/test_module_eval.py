@@ -10,15 +10,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from overcooked_pz.cli import main
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.choices import RULES, TRIVIAL_KINDS, TrivialPathAdapter, TrivialSubtaskAdapter
-from overcooked_pz.scenarios.closed_loop import ADAPTER_EVERY, MONITOR_HZ, closed_loop, reference_steps
-from overcooked_pz.scenarios.eval_config import EvalConfigError, load_eval_config
-from overcooked_pz.scenarios.evaluate import run_evaluation
-from overcooked_pz.scenarios.frame import frame_from_dict, load_frames
-from overcooked_pz.scenarios.generate import GenerateConfig, generate
-from overcooked_pz.scenarios.metrics import (
+from overcooked_pz.adaptation.evaluate.closed_loop import ADAPTER_EVERY, MONITOR_HZ, closed_loop, reference_steps
+from overcooked_pz.adaptation.evaluate.config import EvalConfigError, load_eval_config
+from overcooked_pz.adaptation.evaluate.metrics import (
     adapter_summary,
     evaluate_monitor,
     evaluate_path_adapter,
@@ -32,7 +26,10 @@ from overcooked_pz.scenarios.metrics import (
     subtask_success,
     wilson,
 )
-from overcooked_pz.scenarios.modules import (
+from overcooked_pz.adaptation.evaluate.report import markdown_table, radar_values, report_markdown
+from overcooked_pz.adaptation.evaluate.run import run_evaluation
+from overcooked_pz.adaptation.frame import frame_from_dict, load_frames
+from overcooked_pz.adaptation.interfaces import (
     ModuleConfigError,
     Monitor,
     MonitorDecision,
@@ -45,8 +42,11 @@ from overcooked_pz.scenarios.modules import (
     SubtaskAdapter,
     make_module,
 )
-from overcooked_pz.scenarios.report import markdown_table, radar_values, report_markdown
-from overcooked_pz.scenarios.views import path_candidates
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.proposals import RULES, TRIVIAL_KINDS, TrivialPathAdapter, TrivialSubtaskAdapter
+from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate
+from overcooked_pz.adaptation.views import path_candidates
+from overcooked_pz.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
 SETS = (ROOT / "scenarios" / "path_adaptation", ROOT / "scenarios" / "subtask_adaptation")
@@ -220,7 +220,7 @@ def test_every_frame_is_called_once_per_model_no_cached_second_pass(tmp_path):
 
 def test_make_module_registry_trivial_kinds_and_dotted_hook():
     assert isinstance(make_module("monitor", {"kind": "never"}), NeverAdaptMonitor)
-    hooked = make_module("path_adapter", {"kind": "overcooked_pz.scenarios.modules:OraclePathAdapter"})
+    hooked = make_module("path_adapter", {"kind": "overcooked_pz.adaptation.interfaces:OraclePathAdapter"})
     assert isinstance(hooked, OraclePathAdapter)
     for rule in RULES:
         assert make_module("path_adapter", {"kind": rule}, TRIVIAL_KINDS).rule == rule
@@ -324,7 +324,7 @@ def test_eval_config_errors_are_one_line_naming_the_field(tmp_path: Path, data: 
 
 
 def test_module_parameters_are_checked_against_the_constructor_types() -> None:
-    from overcooked_pz.scenarios.modules import ModuleConfigError, make_module
+    from overcooked_pz.adaptation.interfaces import ModuleConfigError, make_module
 
     def factory(threshold: float = 0.5) -> object:
         return object()

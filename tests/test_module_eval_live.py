@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from overcooked_pz.scenarios.eval_config import EvalConfigError, load_eval_config
-from overcooked_pz.scenarios.evaluate import run_evaluation
-from overcooked_pz.scenarios.report import report_markdown
+from overcooked_pz.adaptation.evaluate.config import EvalConfigError, load_eval_config
+from overcooked_pz.adaptation.evaluate.report import report_markdown
+from overcooked_pz.adaptation.evaluate.run import run_evaluation
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = f"""

@@ -9,8 +9,8 @@ import pytest
 
 import monta.monitors.embedding as embedding
 from monta.backends import FakeBackend, ResultCache
+from overcooked_pz.adaptation.frame import load_frames
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios.frame import load_frames
 
 LIVE = Path(__file__).resolve().parents[1] / "scenarios" / "live"
 

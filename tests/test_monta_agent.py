@@ -183,14 +183,14 @@ class _CountingMonitor:
         self.seen: list[Any] = []
 
     def assess(self, situation: Any) -> Any:
-        from overcooked_pz.scenarios.modules import MonitorDecision
+        from overcooked_pz.adaptation.interfaces import MonitorDecision
 
         self.seen.append(situation)
         return MonitorDecision(False)
 
 
 def test_robot_without_a_subtask_still_consults_its_monitor() -> None:
-    from overcooked_pz.scenarios.live import standin_goal
+    from overcooked_pz.adaptation.labels.live import standin_goal
 
     monitor = _CountingMonitor()
     robot = MonTA(monitor=monitor)

@@ -12,9 +12,10 @@ from conftest import Prefers, play
 
 from baselines import joint
 from baselines.joint import STRATEGIES as TEAM_STRATEGIES
-from monta.chooser_features import start_features
+from monta.features.candidate_rows import start_features
 from monta.strategy.simulate import STRATEGIES, StrategyCheckConfig, check_strategies
-from monta.strategy_model import StrategyModel
+from monta.training.strategy_model import StrategyModel
+from overcooked_pz.adaptation.candidates import PartnerModel
 from overcooked_pz.constants import DIRECTION_ACTION
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
@@ -22,7 +23,6 @@ from overcooked_pz.layout.files import layout_from_yaml_dict
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Policy
 from overcooked_pz.rules import initial_state
-from overcooked_pz.scenarios.counterfactual import PartnerModel
 from overcooked_pz.tasks import park_cell
 
 # the robot (1) starts on the cell between the pot stub and the dish, the human (2) in a side

@@ -9,8 +9,8 @@ from typing import Any
 
 import pytest
 
+from overcooked_pz.adaptation.evaluate.report import frequency_radius, radar_plot
 from overcooked_pz.harness.report import Cell, plot_score_against_fluency, plot_score_vs_fluency
-from overcooked_pz.scenarios.report import frequency_radius, radar_plot
 
 
 @pytest.fixture

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pytest
 
+from overcooked_pz.adaptation.interfaces import ModuleConfigError, NeverAdaptMonitor, known_kinds, make_module
 from overcooked_pz.errors import UserError
 from overcooked_pz.plugins import (
     MODULE_GROUP,
@@ -16,11 +17,10 @@ from overcooked_pz.plugins import (
     module_kinds,
     policy_parameters,
 )
-from overcooked_pz.scenarios.modules import ModuleConfigError, NeverAdaptMonitor, known_kinds, make_module
 
 
 def test_load_object_imports_a_dotted_name() -> None:
-    assert load_object("overcooked_pz.scenarios.modules:NeverAdaptMonitor") is NeverAdaptMonitor
+    assert load_object("overcooked_pz.adaptation.interfaces:NeverAdaptMonitor") is NeverAdaptMonitor
     assert load_object("overcooked_pz.plugins:Registry.load") is Registry.load
 
 

@@ -15,8 +15,8 @@ from monta.parsing import (
     parse_yes_no,
 )
 from monta.prompts import TEMPLATE_NAMES, available, load_template, parse_template_id, template_id
+from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios.frame import Situation
 from overcooked_pz.tasks import Subtask
 
 TOKEN_BUDGET = 1200

@@ -12,14 +12,15 @@ from pathlib import Path
 import pytest
 import yaml
 
+from overcooked_pz.adaptation import views
+from overcooked_pz.adaptation.frame import FrameError, Situation, frame_from_dict, load_frame, load_frames, save_frame
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.sets.dedup import curated_keys, near_key
+from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate, quotas, split_layouts, write_set
 from overcooked_pz.cli import main
 from overcooked_pz.layout import load_layout
 from overcooked_pz.planning import best_adaptation, first_collision
 from overcooked_pz.rules import initial_state
-from overcooked_pz.scenarios import oracle, views
-from overcooked_pz.scenarios.dedup import curated_keys, near_key
-from overcooked_pz.scenarios.frame import FrameError, Situation, frame_from_dict, load_frame, load_frames, save_frame
-from overcooked_pz.scenarios.generate import GenerateConfig, generate, quotas, split_layouts, write_set
 from overcooked_pz.tasks import Subtask
 
 ROOT = Path(__file__).resolve().parents[1]

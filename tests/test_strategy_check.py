@@ -7,12 +7,12 @@ import pytest
 
 from baselines import make_policy
 from monta.strategy.simulate import StrategyCheckConfig, check_strategies, play_forward, strategies_for
+from overcooked_pz.adaptation.candidates import PartnerModel
 from overcooked_pz.clock import ClockSpec, PausedClock, make_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.latency import parse_latency
 from overcooked_pz.layout import load_layout
 from overcooked_pz.rules import initial_state
-from overcooked_pz.scenarios.counterfactual import PartnerModel
 
 ORACLE = {"monitor": "oracle", "subtask_adapter": "oracle", "path_adapter": "oracle", "allow_oracle": True}
 GREEDY_MODEL = {"horizon": 100, "partner": "greedy"}

@@ -17,13 +17,13 @@ import pytest
 from conftest import tiny_train_config
 
 from monta.backends import make_backend
-from monta.monitors.choices import MONITOR_CLASSES, TEMPLATES
+from monta.prompts.choice import MONITOR_CLASSES, TEMPLATES
 from monta.training.config import TrainConfigError, config_from_dict, load_config
 from monta.training.dataset import Example, build_dataset, check_dataset, make_example
+from overcooked_pz.adaptation.frame import load_frames
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate, write_set
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import load_frames
-from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
 
 LAYOUTS = ("monta_15", "monta_17", "monta_18", "monta_19", "monta_20", "monta_26")
 
@@ -272,7 +272,7 @@ def test_adapter_config_names_the_model_id_not_the_files(tiny_model: Path, frame
 @pytest.mark.slow
 def test_lora_monitor_loads_and_answers(trained: tuple[Path, dict], frames_dir: Path) -> None:
     from monta.monitors.lora import LoRAMonitor
-    from overcooked_pz.scenarios.modules import Monitor, MonitorDecision
+    from overcooked_pz.adaptation.interfaces import Monitor, MonitorDecision
 
     out, _ = trained
     monitor = LoRAMonitor(adapter=str(out), device="cpu", threads=1)
@@ -317,7 +317,7 @@ def test_mismatched_adapters_are_refused(
 def test_adapters_train_and_propose(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
     from monta.monitors.lora import LoRAPathAdapter, LoRASubtaskAdapter
     from monta.training.lora import train
-    from overcooked_pz.scenarios.evaluate import subtask_success
+    from overcooked_pz.adaptation.evaluate.run import subtask_success
 
     modules = {"path_adapter": LoRAPathAdapter, "subtask_adapter": LoRASubtaskAdapter}
     for task, module in modules.items():

@@ -21,7 +21,7 @@ from overcooked_pz.state import ITEMS, OvercookedState
 from overcooked_pz.vector import BatchedKitchen, VectorKitchen
 from overcooked_pz.vector.differential import Mismatch, random_actions, run_differential
 from overcooked_pz.vector.gym_env import KitchenVectorEnv
-from overcooked_pz.vector.tables import DISH_CODE, SOUP_CODE, T_DISH, T_ONION, T_SERVING, T_TOMATO
+from overcooked_pz.vector.lookup import DISH_CODE, SOUP_CODE, T_DISH, T_ONION, T_SERVING, T_TOMATO
 
 
 def _rotation() -> list[tuple[int, str] | object]:

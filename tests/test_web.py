@@ -427,8 +427,8 @@ def test_game_rules_without_a_server() -> None:
 
 def make_frames(folder: Path) -> list[str]:
     """Two frames from the start of two kitchens, with instructions stored as the label."""
+    from overcooked_pz.adaptation.frame import Situation, make_frame, save_frame
     from overcooked_pz.rules import initial_state
-    from overcooked_pz.scenarios.frame import Situation, make_frame, save_frame
 
     ids = []
     for k, name in enumerate(("cramped_room", "coordination_ring")):

@@ -24,7 +24,7 @@
 # the partner's work routes and stands there all game) and GA+stay (the partner does: what asking
 # the instructable partner to wait amounts to) show what never adapting can reach.
 # MonTA-chooser: the MiniLM monitor with the learned chooser in place of the SmolLM2 adapters
-# (monta/chooser.py; trained on first use, about 9 minutes, or beforehand with
+# (monta/training/chooser.py; trained on first use, about 9 minutes, or beforehand with
 #   overcooked-pz train-chooser --out runs/choosers/heldout_7_19_27
 # ); MonTA-chooser-gen: the same, its chooser also trained on the 30 generated kitchens of
 # configs/generated_kitchens (a second measurement, made after the first); chooser-no-monitor and

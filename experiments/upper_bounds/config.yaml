@@ -1,5 +1,5 @@
 # The upper bound, checked: MonTA with the planning-tool oracle modules (MonTA-oracle, deciding by
-# counterfactual simulation: overcooked_pz/scenarios/counterfactual.py, after a strategy check
+# counterfactual simulation: overcooked_pz/adaptation/labels/counterfactual.py, after a strategy check
 # that plays whole games forward: monta/strategy/simulate.py) against every trivial team with the
 # same partner, and the centralized joint planner (policy `joint` in both seats) as each layout's
 # ceiling, on the 22 benchmark kitchens and the 5 classic ones, 10 seeds, paused.

@@ -6,5 +6,5 @@
 | ``simulate`` | :mod:`monta.decide.simulate` | counterfactual play: every candidate simulated with the partner model (MonTA-oracle) |
 | ``learned`` | :mod:`monta.decide.learned` | the learned chooser scores the same candidates without simulating |
 
-``simulate`` and ``learned`` share the candidate loop of :mod:`monta.decide.candidates`.
+``simulate`` and ``learned`` share the candidate loop of :mod:`monta.decide.loop`.
 """

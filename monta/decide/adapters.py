@@ -23,9 +23,9 @@ from monta.fallback import partner_intent
 from monta.goals import Goals
 from monta.memory import Detour, Memory, Override, Seat
 from monta.monitoring import Monitor
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.interfaces import MonitorDecision, PathProposal, SubtaskProposal
 from overcooked_pz.planning import plan_to_cell
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import subtask_done, valid_subtasks
 

@@ -1,8 +1,8 @@
 """``decide: learned``: the learned chooser picks among the counterfactual candidates without simulating.
 
-The chooser (:mod:`monta.chooser`, trained by ``overcooked-pz train-chooser`` on other kitchens)
+The chooser (:mod:`monta.training.chooser`, trained by ``overcooked-pz train-chooser`` on other kitchens)
 scores the candidates the simulation would try from the planner's signals of the moment
-(:mod:`monta.chooser_features`); it is asked through the clock as module ``chooser``. The monitor
+(:mod:`monta.features.candidate_rows`); it is asked through the clock as module ``chooser``. The monitor
 is asked every ``monitor_every`` ticks beside it, and its "adapt" also calls for a decision. The
 human is asked to wait only until it shows it does not listen (it moves within
 :data:`~monta.memory.LISTEN_TICKS` ticks of a request).
@@ -13,13 +13,13 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
-from monta.chooser import ChooserDecision, LearnedChooser
-from monta.chooser_features import Context
-from monta.decide.candidates import CandidateDecider
+from monta.decide.loop import CandidateDecider
+from monta.features.candidate_rows import Context
 from monta.goals import Goals
 from monta.memory import Memory
 from monta.monitoring import Monitor
-from overcooked_pz.scenarios.counterfactual import CounterfactualConfig, PartnerModel, candidates, preferred_first
+from monta.training.chooser import ChooserDecision, LearnedChooser
+from overcooked_pz.adaptation.candidates import CounterfactualConfig, PartnerModel, candidates, preferred_first
 from overcooked_pz.state import OvercookedState
 
 

@@ -1,6 +1,6 @@
 """``decide: simulate``: counterfactual play, MonTA-oracle's decision (the planning-tool upper bound).
 
-Each decision is :func:`~overcooked_pz.scenarios.counterfactual.counterfactual_label`: every
+Each decision is :func:`~overcooked_pz.adaptation.labels.counterfactual.counterfactual_label`: every
 candidate (keep working greedily, stay, park on a pocket cell, give way, change subtask, ask the
 human to wait or to give way) is played ``horizon`` ticks against the partner model, and the best
 is adopted, so the robot does at least as well as the trivial strategies over the simulated
@@ -13,9 +13,10 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from monta.decide.candidates import CandidateDecider
+from monta.decide.loop import CandidateDecider
 from monta.memory import Memory
-from overcooked_pz.scenarios.counterfactual import Candidate, CounterfactualConfig, counterfactual_label
+from overcooked_pz.adaptation.candidates import Candidate, CounterfactualConfig
+from overcooked_pz.adaptation.labels.counterfactual import counterfactual_label
 from overcooked_pz.state import OvercookedState
 
 LIVE_HORIZON = 100

@@ -1,4 +1,4 @@
-"""MonTA's System-1 monitors, all behind the scenario :class:`~overcooked_pz.scenarios.modules.Monitor`
+"""MonTA's System-1 monitors, all behind the scenario :class:`~overcooked_pz.adaptation.interfaces.Monitor`
 protocol: ``assess(situation) -> MonitorDecision``.
 
 Kinds (config ``monitor: {kind: ..., ...}``): ``embedding`` (:class:`EmbeddingMonitor`, nearest
@@ -14,8 +14,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
+from overcooked_pz.adaptation.interfaces import make_module
 from overcooked_pz.plugins import load_object
-from overcooked_pz.scenarios.modules import make_module
 
 if TYPE_CHECKING:
     from monta.monitors.embedding import EmbeddingMonitor
@@ -24,7 +24,7 @@ if TYPE_CHECKING:
 
 def make_monitor(spec: Mapping[str, Any] | str | Any) -> Any:
     """A monitor from ``{kind: embedding, path: DIR}``, ``"oracle"``, or an object already built
-    (:func:`~overcooked_pz.scenarios.modules.make_module` for the ``monitor`` role)."""
+    (:func:`~overcooked_pz.adaptation.interfaces.make_module` for the ``monitor`` role)."""
     if hasattr(spec, "assess"):
         return spec
     return make_module("monitor", {"kind": spec} if isinstance(spec, str) else spec)

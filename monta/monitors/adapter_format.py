@@ -4,7 +4,7 @@ base model with the adapter's weights.
 
 A directory holds the peft adapter weights plus ``monta_adapter.json`` (:data:`METADATA`), with
 ``format`` :data:`FORMAT`, the ``task``, the ``base_model`` (and ``gguf_file``, ``dtype``) and
-the prompt ``template_id`` (:data:`monta.monitors.choices.TEMPLATES`). Training imports this
+the prompt ``template_id`` (:data:`monta.prompts.choice.TEMPLATES`). Training imports this
 module; nothing here imports training.
 """
 
@@ -28,7 +28,7 @@ from monta.backends.local import (
     resolve_dtype,
     resolve_model,
 )
-from monta.monitors.choices import TEMPLATES
+from monta.prompts.choice import TEMPLATES
 from overcooked_pz.errors import UserError
 from overcooked_pz.progress import quiet_libraries
 

@@ -10,7 +10,7 @@ on the same embeddings (our addition: the "embedding classifier" of the brief).
 
 Measured (``configs/modules_minilm.yaml``: curated 41 frames + 70 held-out generated frames, 2
 CPU cores): with the paper's text (the monitor view alone) the nearest rule reached SR_m 45%;
-spelling the relations out first (:func:`~overcooked_pz.scenarios.views.situation_summary`)
+spelling the relations out first (:func:`~overcooked_pz.adaptation.views.situation_summary`)
 lifted it to 60%, and the logistic classifier on n=2000 generated frames to 81.5%, at 9-18 Hz.
 
 MiniLM reads only the first 256 tokens, so the embedded text puts the summary, the agents, their
@@ -31,12 +31,13 @@ from typing import Any
 import numpy as np
 
 from monta.backends import ModelBackend, make_backend
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.interfaces import MonitorDecision
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.views import COORDINATES, LEGEND, monitor_view, situation_summary
 from overcooked_pz.errors import UserError
+from overcooked_pz.harness.heldout import Provenance, write_provenance
 from overcooked_pz.progress import Progress, ambient_stream
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.modules import MonitorDecision
-from overcooked_pz.scenarios.views import COORDINATES, LEGEND, monitor_view, situation_summary
 
 VIEW_VERSION = "summary+monitor_view:agents-first:v2"
 DEFAULT_BACKEND: Mapping[str, Any] = {"kind": "embedding", "threads": 1}
@@ -104,8 +105,8 @@ def _generated_splits(
 ) -> dict[str, tuple[tuple[str, Situation], ...]]:
     """Every split of one generated set, drawn once (the train and val splits of a build used to
     generate the whole set twice); the frames are counted on :func:`ambient_stream`."""
-    from overcooked_pz.scenarios.frame import frame_from_dict
-    from overcooked_pz.scenarios.generate import GenerateConfig, generate
+    from overcooked_pz.adaptation.frame import frame_from_dict
+    from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate
 
     stream = ambient_stream()
     if stream is not None:
@@ -140,7 +141,7 @@ def embed_counted(backend: ModelBackend, texts: Sequence[str], what: str) -> np.
 
 def live_situations(folder: str, split: str) -> tuple[tuple[str, Situation], ...]:
     """Harvested live frames of one split (``overcooked-pz scenarios harvest``), as (id, situation)."""
-    from overcooked_pz.scenarios.frame import load_frames
+    from overcooked_pz.adaptation.frame import load_frames
 
     path = Path(folder) / split
     if not Path(folder).is_dir():
@@ -308,6 +309,8 @@ class EmbeddingMonitor:
             "train_layouts": None if self.train_layouts is None else list(self.train_layouts),
         }
         (out / "monitor.json").write_text(json.dumps(meta, indent=1))
+        if self.train_layouts is not None:
+            write_provenance(out, Provenance({"train": tuple(self.train_layouts)}, frames=tuple(self.examples.ids)))
         return out
 
     @classmethod

@@ -25,9 +25,9 @@ import numpy as np
 from monta.backends import ModelBackend
 from monta.monitors.classifier import SoftmaxClassifier, fit_softmax, load_or_build
 from monta.monitors.embedding import VIEW_VERSION, _backend, _unit, embedding_text, truth_class
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.interfaces import MonitorDecision
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.modules import MonitorDecision
 
 HIDDEN_CHOICES = (0, 64)
 """``hidden: auto`` tries these (0: linear) and keeps the best on the validation layouts."""

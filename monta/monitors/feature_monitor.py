@@ -1,7 +1,7 @@
 """The feature monitor: the planner's own signals into a small classifier, no language model.
 
 Kind ``features`` (``monitor: {kind: features, path: FILE, build: {n, seed}}``). The input is
-:func:`~monta.monitors.features.situation_features` (greedy-path collision and its time, path
+:func:`~monta.features.situation.situation_features` (greedy-path collision and its time, path
 lengths, idle agents, distances, shared targets, corridor widths, pot states, held items, the
 recipe-DAG conflict flags); the model a :class:`~monta.monitors.classifier.SoftmaxClassifier`
 fitted on generated frames of the training layouts only and calibrated on the validation layouts
@@ -19,12 +19,12 @@ import time
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from monta.features.situation import check_groups, feature_matrix, situation_features
 from monta.monitors.classifier import SoftmaxClassifier, fit_softmax, load_or_build
-from monta.monitors.features import check_groups, feature_matrix, situation_features
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.interfaces import MonitorDecision
+from overcooked_pz.adaptation.labels import oracle
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.modules import MonitorDecision
 
 FEATURE_VERSION = "planner-signals:v2"
 

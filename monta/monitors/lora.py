@@ -20,11 +20,11 @@ from typing import Any
 
 from monta.backends.base import BackendError, OptionScores
 from monta.monitors.adapter_format import METADATA, AdapterError, check_metadata, load_adapter_backend, read_metadata
-from monta.monitors.choices import TEMPLATES, Prompted
 from monta.monitors.prefix_scorer import PrefixScorer
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.modules import MonitorDecision, PathProposal, SubtaskProposal
+from monta.prompts.choice import TEMPLATES, Prompted
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.interfaces import MonitorDecision, PathProposal, SubtaskProposal
+from overcooked_pz.adaptation.labels import oracle
 
 __all__ = [
     "METADATA",

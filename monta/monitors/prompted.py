@@ -15,11 +15,11 @@ from typing import Any
 
 from monta.backends import ModelBackend, make_backend
 from monta.prompts import load_template, parse_template_id
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.interfaces import MonitorDecision
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.views import monitor_view
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.modules import MonitorDecision
-from overcooked_pz.scenarios.views import monitor_view
 
 DEFAULT_BACKEND: Mapping[str, Any] = {"kind": "local", "model": "smollm2-135m", "threads": 1}
 ANSWERS = (" yes", " no")

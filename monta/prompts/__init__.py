@@ -1,7 +1,7 @@
 """Versioned prompt templates of MonTA's language-model modules (the paper's appendix prompts).
 
 Each template is a ``<name>_v<N>.txt`` file next to this module, filled with ``str.format`` from
-the scenario text views (:mod:`overcooked_pz.scenarios.views`). Its id (``subtask_adapter_v1``)
+the scenario text views (:mod:`overcooked_pz.adaptation.views`). Its id (``subtask_adapter_v1``)
 goes into results and saved monitors, so a changed prompt is a new version, never a silent edit.
 The templates end in ``Answer:`` so an option scored as a continuation (``" yes"``, ``" you 2"``)
 reads as the model's answer.

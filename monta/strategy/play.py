@@ -19,14 +19,14 @@ from __future__ import annotations
 from typing import Any, Protocol
 
 from baselines.simple import park_action
-from monta.chooser_features import can_finish_alone, when_heard
+from monta.features.candidate_rows import can_finish_alone, when_heard
 from monta.memory import Memory, Seat, watch_listener
 from monta.strategy.simulate import wait_message
+from overcooked_pz.adaptation.candidates import greedy_route, pocket_cells, wait_intent
 from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import plan_to_cell
 from overcooked_pz.rollout import StrategyScores
-from overcooked_pz.scenarios.counterfactual import greedy_route, pocket_cells, wait_intent
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import park_cell
 
@@ -150,7 +150,7 @@ class StrategyPlay:
 
     def _hold_wait(self, state: OvercookedState) -> bool:
         """Whether a predicted ``human_wait`` may start now: the partner, frozen where it will
-        hear the request (:func:`~monta.chooser_features.when_heard`), must leave the robot able
+        hear the request (:func:`~monta.features.candidate_rows.when_heard`), must leave the robot able
         to deliver alone. Until then the robot plays adaptively; after :data:`STRATEGY_STALL`
         ticks of holding, the prediction is dropped."""
         seat = self.seat

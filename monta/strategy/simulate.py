@@ -28,11 +28,11 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from overcooked_pz.adaptation.candidates import WAIT_WORDS, PartnerModel, wait_intent
 from overcooked_pz.layout import Layout
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Message, Policy
 from overcooked_pz.rollout import StrategyScores, Team, best_strategy, rollout
-from overcooked_pz.scenarios.counterfactual import WAIT_WORDS, PartnerModel, wait_intent
 from overcooked_pz.state import OvercookedState
 
 STRATEGIES = ("adaptive", "greedy", "stay", "park", "human_wait")

@@ -1,11 +1,11 @@
 """The adapters' training data: the prompt template of each protocol, the held-out test split, and
 the sampled answers of the ranking loss.
 
-* :func:`template_for`: the options protocol's lettered prompts (:data:`monta.monitors.choices.TEMPLATES`)
-  or the free-text protocol's (:mod:`monta.free_text`: no list, every well-formed answer scored).
+* :func:`template_for`: the options protocol's lettered prompts (:data:`monta.prompts.choice.TEMPLATES`)
+  or the free-text protocol's (:mod:`monta.prompts.free_text`: no list, every well-formed answer scored).
 * :func:`heldout_frames`: the frames of an ``evaluate-modules`` config on its held-out layouts,
   the test split (so the run's final figures are the module table's own frames) and the near keys
-  (:mod:`~overcooked_pz.scenarios.dedup`) that no generated train/val frame may have.
+  (:mod:`~overcooked_pz.adaptation.sets.dedup`) that no generated train/val frame may have.
 * :func:`sample_answers`: the target plus a seeded sample of the other answers, so one example
   of the free-text protocol (dozens of cells) stays cheap to train on; evaluation scores all.
 """
@@ -18,18 +18,18 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from monta.free_text import PROMPTS, TEMPLATE_IDS, free_prompt
-from monta.monitors.choices import TEMPLATES, Template
-from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.dedup import curated_keys, near_key
-from overcooked_pz.scenarios.frame import Frame, Situation
-from overcooked_pz.scenarios.metrics import (
+from monta.prompts.choice import TEMPLATES, Template
+from monta.prompts.free_text import PROMPTS, TEMPLATE_IDS, free_prompt
+from overcooked_pz.adaptation.evaluate.metrics import (
     evaluate_path_adapter,
     evaluate_subtask_adapter,
     path_judgement,
     subtask_judgement,
 )
+from overcooked_pz.adaptation.frame import Frame, Situation
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.sets.dedup import curated_keys, near_key
+from overcooked_pz.errors import UserError
 
 from .config import TrainConfigError
 from .dataset import Example
@@ -46,7 +46,7 @@ def template_for(task: str, protocol: str = "options") -> Template:
 
 def heldout_frames(config_path: str | Path) -> tuple[list[Frame], frozenset[str]]:
     """(frames on the config's held-out layouts, near keys of EVERY frame it evaluates)."""
-    from overcooked_pz.scenarios.eval_config import EvalConfigError, EvalSchema, _frame_set
+    from overcooked_pz.adaptation.evaluate.config import EvalConfigError, EvalSchema, _frame_set
     from overcooked_pz.validation import validate
     from overcooked_pz.yaml_io import read_yaml_mapping
 

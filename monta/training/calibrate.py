@@ -15,9 +15,9 @@ from typing import Any
 
 import numpy as np
 
+from overcooked_pz.adaptation.frame import Frame, load_frames
+from overcooked_pz.adaptation.labels import oracle
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Frame, load_frames
 
 
 @dataclass(frozen=True)

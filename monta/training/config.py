@@ -28,7 +28,7 @@ TASKS = ("monitor", "subtask_adapter", "path_adapter")
 """What the model learns to choose: the monitor's class, or an adapter's option."""
 DEFAULT_BASE = "smollm2-135m"
 PROTOCOLS = ("options", "free_text")
-"""How an adapter answers: a listed option's letter, or the free-text answer itself (see :mod:`monta.free_text`)."""
+"""How an adapter answers: a listed option's letter, or the free-text answer itself (see :mod:`monta.prompts.free_text`)."""
 
 Count = Annotated[int, Int(1)]
 """A count of examples, steps or layers (at least 1)."""

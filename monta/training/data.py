@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from monta.monitors.adapter_format import check_metadata, read_metadata
-from overcooked_pz.scenarios.frame import FrameError
+from overcooked_pz.adaptation.frame import FrameError
 
 from .adapter_data import check_disjoint, heldout_frames, sample_answers, template_for
 from .config import TrainConfig, TrainConfigError
@@ -59,7 +59,7 @@ def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, d
 def _generated(
     config: TrainConfig, progress: TrainEvents, *, fresh: bool = False, exclude: frozenset[str] | None = None
 ) -> Path:
-    from overcooked_pz.scenarios.generate import GenerateConfig, generate, write_set
+    from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate, write_set
 
     spec = dict(config.data.generate or {})
     unknown = set(spec) - {"n", "seed", "layouts", "jobs", "split", "exclude_layouts"}
@@ -97,7 +97,7 @@ def _by_split(spec: Mapping[str, Any], base: Any, progress: TrainEvents) -> Any:
     """``layouts: {train: [...], val: [...], test: [...]}`` (and ``n`` per split, or one ``n``
     for each): every split generated on exactly its own kitchens, so the groups are the config's
     (e.g. :mod:`monta.training.monitor_data`'s), not a random split of one list."""
-    from overcooked_pz.scenarios.generate import GeneratedSet, generate
+    from overcooked_pz.adaptation.sets.generate import GeneratedSet, generate
 
     layouts, sizes = spec["layouts"], spec.get("n", 700)
     unknown = sorted(set(layouts) - {"train", "val", "test"})

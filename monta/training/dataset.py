@@ -1,6 +1,6 @@
 """Labelled examples for fine-tuning: a prompt, the answer options, and which option is right.
 
-The prompts themselves are the monitors' (:mod:`monta.monitors.choices`, versioned there in
+The prompts themselves are the monitors' (:mod:`monta.prompts.choice`, versioned there in
 :data:`TEMPLATES`), so training depends on the monitors and never the reverse.
 
 Splits come from the generator, which splits BY LAYOUT, so val/test kitchens are never trained on.
@@ -17,9 +17,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from monta.monitors.choices import MONITOR_CLASSES, TEMPLATES, Prompted, Template
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Frame, Situation, load_frames
+from monta.prompts.choice import MONITOR_CLASSES, TEMPLATES, Prompted, Template
+from overcooked_pz.adaptation.frame import Frame, Situation, load_frames
+from overcooked_pz.adaptation.labels import oracle
 
 from .config import DataConfig, TrainConfigError
 

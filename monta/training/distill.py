@@ -15,7 +15,7 @@ from dataclasses import replace
 from typing import Any
 
 from monta.backends import BackendError, ModelBackend, make_backend
-from monta.monitors.choices import Prompted
+from monta.prompts.choice import Prompted
 
 from .dataset import Dataset, Example, check_dataset, with_targets
 

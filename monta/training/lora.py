@@ -49,8 +49,9 @@ from monta.monitors.adapter_format import (
 )
 from monta.monitors.lora import LoRAMonitor, LoRAPathAdapter, LoRASubtaskAdapter
 from monta.monitors.prefix_scorer import PrefixScorer, split_tree
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.evaluate import evaluate_monitor, evaluate_path_adapter, evaluate_subtask_adapter
+from overcooked_pz.adaptation.evaluate.run import evaluate_monitor, evaluate_path_adapter, evaluate_subtask_adapter
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.harness.heldout import Provenance, write_provenance
 
 from .adapter_data import evaluate_free_text
 from .checkpoint import CHECKPOINT, check_resumable, load_init, load_state, restore, save_checkpoint
@@ -465,6 +466,8 @@ class _Run:
             },
         }
         (self.out / METADATA).write_text(json.dumps(meta, indent=1, default=_json_default))
+        layouts = ds.info.get("layouts", {})
+        write_provenance(self.out, Provenance({s: tuple(v) for s, v in layouts.items()}))
         return meta
 
 

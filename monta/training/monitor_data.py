@@ -16,8 +16,8 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from overcooked_pz.scenarios.eval_config import HELD_OUT_LAYOUTS
-from overcooked_pz.scenarios.frame import Situation
+from overcooked_pz.adaptation.evaluate.config import HELD_OUT_LAYOUTS
+from overcooked_pz.adaptation.frame import Situation
 
 HELD_OUT = HELD_OUT_LAYOUTS
 VALIDATION = ("monta_20", "monta_26")
@@ -28,7 +28,7 @@ SPLITS = ("train", "val")
 @lru_cache(maxsize=1)
 def train_layouts() -> tuple[str, ...]:
     """Low-fluency layouts outside the held-out, validation and overall-evaluation groups."""
-    from overcooked_pz.scenarios.generate import low_fluency_layouts
+    from overcooked_pz.adaptation.sets.generate import low_fluency_layouts
 
     banned = {*HELD_OUT, *VALIDATION, *OVERALL_EVAL}
     return tuple(n for n in low_fluency_layouts() if n not in banned)
@@ -49,9 +49,9 @@ def split_layouts(split: str) -> tuple[str, ...]:
 @lru_cache(maxsize=8)
 def labelled_situations(split: str, n: int, seed: int = 0) -> tuple[tuple[str, Situation], ...]:
     """``n`` balanced generated frames on one group's layouts, as (id, situation); cached per process."""
+    from overcooked_pz.adaptation.frame import frame_from_dict
+    from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate
     from overcooked_pz.progress import ambient_stream
-    from overcooked_pz.scenarios.frame import frame_from_dict
-    from overcooked_pz.scenarios.generate import GenerateConfig, generate
 
     config = GenerateConfig(n=n, seed=seed, split=(1.0, 0.0, 0.0), layouts=split_layouts(split))
     data = generate(config, ambient_stream()).frames["train"]  # counted on a command's stream

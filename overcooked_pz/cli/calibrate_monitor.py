@@ -72,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
     from monta.backends import make_backend
     from monta.monitors.embedding import DEFAULT_BACKEND
     from monta.training.calibrate import calibrate_monitor
-    from overcooked_pz.scenarios.frame import load_frames
+    from overcooked_pz.adaptation.frame import load_frames
 
     total = sum(len(load_frames(folder)[: args.limit]) for folder in (args.examples, args.frames))
     bar = Progress.on_stderr(total, unit="frames embedded")

@@ -53,7 +53,7 @@ def folds(n: int) -> list[list[str]]:
 
 def fold_config(k: int, n: int, layouts: list[str], seeds: int) -> dict[str, Any]:
     """Fold ``k`` of ``n``'s sweep: the chooser built on everything but ``layouts``."""
-    from monta.chooser import DEFAULT_VAL
+    from monta.training.chooser import DEFAULT_VAL
 
     val = [name for name in DEFAULT_VAL if name not in layouts]
     chooser = {

@@ -11,9 +11,9 @@ from __future__ import annotations
 import argparse
 import sys
 
+from overcooked_pz.adaptation.evaluate.report import report_markdown, write_outputs
+from overcooked_pz.adaptation.evaluate.run import load_eval_config, run_evaluation
 from overcooked_pz.progress import Progress
-from overcooked_pz.scenarios.evaluate import load_eval_config, run_evaluation
-from overcooked_pz.scenarios.report import report_markdown, write_outputs
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:

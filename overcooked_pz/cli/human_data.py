@@ -121,8 +121,8 @@ def _info(args: argparse.Namespace) -> int:
 
 
 def _frames(args: argparse.Namespace) -> int:
+    from overcooked_pz.adaptation.sets.human import harvest_human, write_human_set
     from overcooked_pz.human_data import load_games
-    from overcooked_pz.scenarios.human import harvest_human, write_human_set
 
     if args.stall_ticks < 1:
         raise UserError(f"--stall-ticks: expected a positive number of ticks, got {args.stall_ticks}")

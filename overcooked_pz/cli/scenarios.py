@@ -2,8 +2,8 @@
 
 ``generate`` writes a balanced, layout-split set; ``show`` draws a frame like the paper's figure;
 ``label`` prints the oracle's label; ``list`` tabulates a folder of frames; ``harvest`` keeps the
-conflict and deadlock moments of played games (:mod:`overcooked_pz.scenarios.harvest`);
-``curate`` rebuilds the curated sets (:mod:`overcooked_pz.scenarios.curated`).
+conflict and deadlock moments of played games (:mod:`overcooked_pz.adaptation.sets.harvest`);
+``curate`` rebuilds the curated sets (:mod:`overcooked_pz.adaptation.sets.curated`).
 """
 
 from __future__ import annotations
@@ -13,9 +13,9 @@ import glob
 import json
 import sys
 
+from overcooked_pz.adaptation.frame import Frame, load_frames
+from overcooked_pz.adaptation.labels import oracle
 from overcooked_pz.errors import UserError
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.frame import Frame, load_frames
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -126,7 +126,7 @@ def _pick(path: str, frame_id: str | None) -> Frame:
 
 
 def _generate(args: argparse.Namespace) -> int:
-    from overcooked_pz.scenarios.generate import GenerateConfig, GenerateError, generate, parse_split, write_set
+    from overcooked_pz.adaptation.sets.generate import GenerateConfig, GenerateError, generate, parse_split, write_set
 
     if args.n < 1 or args.jobs < 1:
         raise GenerateError("--n and --jobs must be positive")
@@ -150,10 +150,10 @@ def _generate(args: argparse.Namespace) -> int:
 def _harvest(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
+    from overcooked_pz.adaptation.sets.generate import write_set
+    from overcooked_pz.adaptation.sets.harvest import harvest, load_harvest_config
     from overcooked_pz.harness.runner import episodes
     from overcooked_pz.progress import Progress
-    from overcooked_pz.scenarios.generate import write_set
-    from overcooked_pz.scenarios.harvest import harvest, load_harvest_config
 
     config = load_harvest_config(args.config)
     if args.out:
@@ -191,7 +191,7 @@ def _remove_set(out: str) -> None:
 def _curate(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from overcooked_pz.scenarios.curated import build, relabel
+    from overcooked_pz.adaptation.sets.curated import build, relabel
 
     root = Path(args.root)
     if args.relabel and args.only:
@@ -223,8 +223,8 @@ def _expand(patterns: list[str] | tuple[str, ...]) -> tuple[str, ...]:
 
 
 def _show(args: argparse.Namespace) -> int:
+    from overcooked_pz.adaptation.draw import draw_situation
     from overcooked_pz.render import save_png
-    from overcooked_pz.scenarios.draw import draw_situation
 
     if not 8 <= args.tile <= 400:
         raise UserError(f"--tile: {args.tile} is out of range (8 to 400 pixels)")

@@ -79,7 +79,7 @@ def _figure_line(name: str, r: dict[str, Any]) -> str:
 
 def run(args: argparse.Namespace) -> int:
     from monta.agent import MonTA
-    from monta.chooser import ChooserBuild, train_with_progress
+    from monta.training.chooser import ChooserBuild, train_with_progress
     from overcooked_pz.validation import validate
 
     given = {"layouts": args.layouts, "exclude": args.exclude, "val": args.val, "seeds": args.seeds}

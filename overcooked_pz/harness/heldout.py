@@ -1,9 +1,18 @@
 """Held-out evaluation kitchens: a sweep may not evaluate a learned module on a layout it learned from.
 
-Anything learned (embedding-monitor examples and thresholds, a calibrated monitor, a LoRA monitor
-or adapter) records the layouts it was built on: ``train_layouts`` in an embedding monitor's
-``monitor.json``, ``data.layouts`` (train and val) in a LoRA adapter's ``monta_adapter.json``, ``train_layouts`` and
-``val_layouts`` in a learned chooser's ``chooser.json`` (``{kind: learned, path: DIR}``).
+Anything learned writes one generic record beside its files, ``provenance.json``
+(:data:`PROVENANCE`, :func:`write_provenance`): the layouts it was built on per split (``train``,
+``val``, ...), and where known the games and frames it learned from. The check reads that file, so
+it knows no trainer's file names: a partner's parameters name a learned folder (``adapter: DIR``,
+or ``path: DIR`` of a ``kind: embedding`` or ``kind: learned`` module), and that folder's
+``provenance.json`` says what it learned from.
+
+Artifacts saved before provenance files existed stay readable: without ``provenance.json`` the
+check falls back to the files their trainers wrote then (``train_layouts`` in an embedding
+monitor's ``monitor.json``, ``data.layouts`` in a LoRA adapter's ``monta_adapter.json``,
+``train_layouts`` and ``val_layouts`` in a learned chooser's ``chooser.json``); saving such an
+artifact again writes its provenance file.
+
 A monitor that is built on first use (``build: {n, seed, exclude_layouts, live}``) is checked
 against the layouts its build will draw (the generator's seeded split, computed without drawing
 frames) and, with ``live``, the harvested set's train and val layouts (its manifest).
@@ -26,14 +35,21 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from overcooked_pz.errors import UserError
 
-ADAPTER_METADATA = "monta_adapter.json"
-MONITOR_METADATA = "monitor.json"
-CHOOSER_METADATA = "chooser.json"
+PROVENANCE = "provenance.json"
+"""The one provenance file every learned artifact writes beside its own files."""
+PROVENANCE_FORMAT = "overcooked_pz.provenance"
+MAX_JSON_BYTES = 64 * 2**20
+"""Largest metadata file read (a provenance file is a few KB; a chooser's JSON holds its weights)."""
+LEGACY_ADAPTER_FILE = "monta_adapter.json"
+LEGACY_MONITOR_FILE = "monitor.json"
+LEGACY_CHOOSER_FILE = "chooser.json"
+"""Files of artifacts saved before ``provenance.json``: read only when it is missing."""
 LEARNING_SPLITS = ("train", "val")
 """Splits a module learns from (val picks the threshold or the best checkpoint)."""
 
@@ -54,6 +70,9 @@ def _walk(value: Any, where: str) -> Iterator[tuple[str, Mapping[str, Any]]]:
 
 def _read_json(path: Path, where: str) -> dict[str, Any]:
     try:
+        size = path.stat().st_size
+        if size > MAX_JSON_BYTES:
+            raise HeldOutError(f"{where}: {path} is {size} bytes, more than the {MAX_JSON_BYTES} a metadata file may be")
         data = json.loads(path.read_text())
     except (OSError, ValueError) as exc:
         raise HeldOutError(f"{where}: cannot read {path} ({exc})") from None
@@ -62,8 +81,65 @@ def _read_json(path: Path, where: str) -> dict[str, Any]:
     return data
 
 
+@dataclass(frozen=True)
+class Provenance:
+    """What a learned artifact was built from: ``layouts`` per split, and the ``games`` and
+    ``frames`` (ids or set paths) where its trainer knows them."""
+
+    layouts: Mapping[str, tuple[str, ...]]
+    games: tuple[str, ...] = ()
+    frames: tuple[str, ...] = ()
+
+    def learned_layouts(self) -> tuple[str, ...]:
+        """The layouts of the splits it learns from (:data:`LEARNING_SPLITS`), sorted."""
+        return tuple(sorted({n for s in LEARNING_SPLITS for n in self.layouts.get(s, ())}))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "format": PROVENANCE_FORMAT,
+            "version": 1,
+            "layouts": {split: list(names) for split, names in self.layouts.items()},
+            "games": list(self.games),
+            "frames": list(self.frames),
+        }
+
+
+def write_provenance(folder: str | Path, provenance: Provenance) -> Path:
+    """Write ``folder/provenance.json`` (whole: a reader never sees half a file)."""
+    path = Path(folder) / PROVENANCE
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(json.dumps(provenance.to_dict(), indent=1))
+    partial.replace(path)
+    return path
+
+
+def _names(value: Any, where: str) -> tuple[str, ...]:
+    if isinstance(value, str) or not isinstance(value, Sequence) or not all(isinstance(v, str) for v in value):
+        raise HeldOutError(f"{where}: expected a list of names, got {value!r}")
+    return tuple(value)
+
+
+def read_provenance(folder: str | Path, where: str) -> Provenance | None:
+    """``folder/provenance.json`` checked field by field, or None when the folder has none."""
+    path = Path(folder) / PROVENANCE
+    if not path.is_file():
+        return None
+    data = _read_json(path, where)
+    if data.get("format") != PROVENANCE_FORMAT:
+        raise HeldOutError(f"{where}: {path} field format: expected {PROVENANCE_FORMAT!r}, got {data.get('format')!r}")
+    layouts = data.get("layouts")
+    if not isinstance(layouts, Mapping):
+        raise HeldOutError(f"{where}: {path} field layouts: expected a mapping split -> names, got {layouts!r}")
+    return Provenance(
+        {str(s): _names(v, f"{where}: {path} field layouts.{s}") for s, v in layouts.items()},
+        _names(data.get("games", []), f"{where}: {path} field games"),
+        _names(data.get("frames", []), f"{where}: {path} field frames"),
+    )
+
+
 def _adapter_layouts(folder: Path, where: str) -> tuple[str, ...]:
-    meta = _read_json(folder / ADAPTER_METADATA, where)
+    meta = _read_json(folder / LEGACY_ADAPTER_FILE, where)
     by_split = (meta.get("data") or {}).get("layouts")
     if not isinstance(by_split, Mapping):
         raise HeldOutError(f"{where}: {folder} records no training layouts (data.layouts); retrain it")
@@ -71,7 +147,7 @@ def _adapter_layouts(folder: Path, where: str) -> tuple[str, ...]:
 
 
 def _planned(build: Mapping[str, Any], where: str) -> tuple[str, ...]:
-    from overcooked_pz.scenarios.generate import GenerateConfig, planned_layouts
+    from overcooked_pz.adaptation.sets.generate import GenerateConfig, planned_layouts
 
     names = {}
     for key in ("layouts", "exclude_layouts"):
@@ -102,8 +178,11 @@ def _harvest_layouts(folder: Path, where: str) -> set[str]:
 
 def _embedding_layouts(spec: Mapping[str, Any], where: str) -> tuple[str, ...]:
     path, build = spec.get("path"), spec.get("build")
-    if isinstance(path, str) and (Path(path) / MONITOR_METADATA).is_file():
-        stored = _read_json(Path(path) / MONITOR_METADATA, where).get("train_layouts")
+    saved = read_provenance(path, where) if isinstance(path, str) else None
+    if saved is not None:
+        return saved.learned_layouts()
+    if isinstance(path, str) and (Path(path) / LEGACY_MONITOR_FILE).is_file():
+        stored = _read_json(Path(path) / LEGACY_MONITOR_FILE, where).get("train_layouts")
         if stored is None:
             raise HeldOutError(
                 f"{where}.path: {path} records no training layouts (built before they were recorded); delete it to rebuild"
@@ -172,8 +251,11 @@ def _chooser_layouts(spec: Mapping[str, Any], where: str) -> tuple[str, ...]:
     """A learned chooser's train and val layouts: saved, or those its ``build`` will learn from
     (nothing saved and no build: its loading refuses it with its own line)."""
     folder = Path(spec["path"])
-    if (folder / CHOOSER_METADATA).is_file():
-        meta = _read_json(folder / CHOOSER_METADATA, where)
+    saved = read_provenance(folder, where)
+    if saved is not None:
+        return saved.learned_layouts()
+    if (folder / LEGACY_CHOOSER_FILE).is_file():
+        meta = _read_json(folder / LEGACY_CHOOSER_FILE, where)
         return tuple(sorted({*meta.get("train_layouts", ()), *meta.get("val_layouts", ())}))
     build = spec.get("build")
     if not isinstance(build, Mapping):
@@ -215,7 +297,10 @@ def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tu
         if is_human_model(spec):  # built for its layout; its games are checked apart
             continue
         adapter = spec.get("adapter")
-        if isinstance(adapter, str) and (Path(adapter) / ADAPTER_METADATA).is_file():
+        saved = read_provenance(adapter, f"{at}.adapter") if isinstance(adapter, str) else None
+        if saved is not None:
+            found.append((f"{at}.adapter", saved.learned_layouts()))
+        elif isinstance(adapter, str) and (Path(adapter) / LEGACY_ADAPTER_FILE).is_file():
             found.append((f"{at}.adapter", _adapter_layouts(Path(adapter), f"{at}.adapter")))
         elif spec.get("kind") == "embedding" and "model" not in spec:  # a backend spec names a model
             found.append((at, _embedding_layouts(spec, at)))
@@ -265,10 +350,14 @@ def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
 __all__ = [
     "BC_FORMAT",
     "PAPER_HELD_OUT",
+    "PROVENANCE",
     "HeldOutError",
+    "Provenance",
     "check_held_out",
     "check_human_games_held_out",
     "is_human_model",
     "learned_layouts",
     "learning_layouts",
+    "read_provenance",
+    "write_provenance",
 ]

@@ -14,6 +14,7 @@ and target resolution), :mod:`.greedy` (the greedy rules) and :mod:`.assignment`
 
 from overcooked_pz.planning.bfs import interact_cost
 from overcooked_pz.tasks.assignment import Assignment, estimate_delivery_time, optimal_assignment
+from overcooked_pz.tasks.completion import resolve_target, subtask_done
 from overcooked_pz.tasks.conflicts import Conflict, subtasks_conflict
 from overcooked_pz.tasks.dag import dag_frontier, recipe_dag, state_soup_recipe
 from overcooked_pz.tasks.greedy import greedy_choices, greedy_plan, greedy_subtask
@@ -28,7 +29,6 @@ from overcooked_pz.tasks.needs import (
     target_recipe,
 )
 from overcooked_pz.tasks.parking import park_cell
-from overcooked_pz.tasks.progress import resolve_target, subtask_done
 from overcooked_pz.tasks.reach import front, reachable, region, stand_cells
 from overcooked_pz.tasks.subtasks import (
     DELIVER_SOUP,

@@ -12,11 +12,11 @@ from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import interact_cost
 from overcooked_pz.recipes import Recipe
 from overcooked_pz.state import ITEMS, Obj, OvercookedState, PlayerState, Soup
+from overcooked_pz.tasks.completion import resolve_target
 from overcooked_pz.tasks.conflicts import subtasks_conflict
 from overcooked_pz.tasks.dag import dag_frontier, recipe_dag
 from overcooked_pz.tasks.greedy import greedy_subtask
 from overcooked_pz.tasks.needs import soup_at
-from overcooked_pz.tasks.progress import resolve_target
 from overcooked_pz.tasks.reach import stand_after
 from overcooked_pz.tasks.subtasks import (
     DELIVER_SOUP,

@@ -10,6 +10,7 @@ from overcooked_pz.constants import DISH, DISH_DISPENSER, INGREDIENTS, SERVING, 
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import Plan, interact_cost, plan_to_interact
 from overcooked_pz.state import OvercookedState, PlayerState, Soup
+from overcooked_pz.tasks.completion import resolve_target
 from overcooked_pz.tasks.needs import (
     counter_items,
     held_name,
@@ -21,7 +22,6 @@ from overcooked_pz.tasks.needs import (
     soon_soups,
     soup_at,
 )
-from overcooked_pz.tasks.progress import resolve_target
 from overcooked_pz.tasks.reach import reachable, region, stand_after
 from overcooked_pz.tasks.subtasks import (
     DELIVER_SOUP,

@@ -20,7 +20,7 @@ import numpy as np
 from overcooked_pz.constants import ACTION_INTERACT, DIRECTIONS, NUM_ACTIONS
 from overcooked_pz.layout import Layout, load_layout
 from overcooked_pz.state import ITEMS, Obj, OvercookedState, PlayerState, Soup, check_state
-from overcooked_pz.vector.tables import (
+from overcooked_pz.vector.lookup import (
     DISH_CODE,
     ITEM_NAMES,
     NOTHING,

@@ -15,7 +15,7 @@ import numpy as np
 from overcooked_pz.constants import URGENCY_STEPS
 from overcooked_pz.observations import HELD_NAMES, MAP_SYMBOLS, _ego_permutations, ego_order, grid_dtype
 from overcooked_pz.vector.kitchen import VectorKitchen
-from overcooked_pz.vector.tables import DISH_CODE, ONION_CODE, SOUP_CODE, TOMATO_CODE
+from overcooked_pz.vector.lookup import DISH_CODE, ONION_CODE, SOUP_CODE, TOMATO_CODE
 
 _PLAYER_BLOCK = 10
 _POT_BLOCK = 6

@@ -1,0 +1,135 @@
+"""The free-text protocol's prompts and its constrained decoding: the model writes the answer itself.
+
+No candidate list is shown (the paper's own protocol): the model reads the kitchen and writes who
+adapts and the subtask (``" human: pickup dish"``) or the temporary cell (``" human (3, 2)"``).
+Decoding is *constrained*: every well-formed answer (each agent's valid subtasks, or each cell
+the agent can walk to) is scored as a continuation of the prompt by the one batched option scorer
+(:func:`~monta.backends.scoring.score_option_trees`, through ``score_options``), and the likeliest
+is the answer, so the output is always well-formed and greedy decoding's " 1" never happens. The
+answers are the same for training (:mod:`monta.training.adapter_data`) and inference
+(:class:`monta.adapters.LLMSubtaskAdapter` / :class:`~monta.adapters.LLMPathAdapter`).
+
+The prompts are short (an untuned 135M model gets nothing from a long preamble, and every token
+costs latency on a CPU) and open with a fixed instruction, :data:`SUBTASK_PREFIX` /
+:data:`PATH_PREFIX`, which the local backend keeps KV-cached between calls. Versioned: change the
+wording only together with :data:`TEMPLATE_IDS`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from monta.prompts.choice import Choice, Prompted, step_lines
+from overcooked_pz.adaptation import views
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.constants import Pos
+from overcooked_pz.planning import first_collision
+from overcooked_pz.tasks import region, subtasks_conflict
+
+TEMPLATE_IDS = {"subtask_adapter": "free_subtask_adapter_v1", "path_adapter": "free_path_adapter_v1"}
+SUBTASK_PREFIX = (
+    "Overcooked. You are the robot (a), the human is (b). Your subtasks conflict: one of you changes to "
+    "another subtask so the team delivers soonest. Write who and the new subtask, like: human: pickup dish\n"
+)
+PATH_PREFIX = (
+    "Overcooked. You are the robot (a), the human is (b). Your paths collide: one of you walks to a cell, "
+    "waits for the other to pass, then goes on, in the fewest team steps. Write who and the cell, like: "
+    "human (3,2)\n"
+)
+
+
+@dataclass(frozen=True)
+class CellAnswer:
+    """A written give-way answer: who adapts and the temporary cell (named as the oracle's options)."""
+
+    adapting: str
+    temp_cell: Pos
+
+
+def _who(side: str) -> str:
+    return "you" if side == "robot" else "human"
+
+
+def subtask_answers(situation: Situation) -> list[Choice]:
+    """Every well-formed answer: each agent's valid subtasks but its current goal (drops on its
+    nearest counters only, as :func:`~overcooked_pz.adaptation.views.agent_subtasks` keeps them)."""
+    s = situation
+    out = []
+    for side, agent in (("robot", s.robot), ("human", s.human)):
+        for goal in views.agent_subtasks(s, agent):
+            if goal != s.goals[agent]:
+                out.append(Choice(f" {_who(side)}: {goal}", (side, goal)))
+    return out
+
+
+def path_answers(situation: Situation) -> list[Choice]:
+    """Every well-formed answer: each agent and each floor cell it can walk to (its own included)."""
+    s = situation
+    out = []
+    for side, agent in (("robot", s.robot), ("human", s.human)):
+        for cell in sorted(region(s.layout, s.state.players[agent].position)):
+            out.append(Choice(f" {_who(side)} {_pos(cell)}", CellAnswer(side, cell)))
+    return out
+
+
+def _agents(situation: Situation) -> list[str]:
+    s = situation
+    lines = []
+    for agent, who in ((s.robot, "You (a)"), (s.human, "Human (b)")):
+        p = s.state.players[agent]
+        held = p.held.name if p.held else "nothing"
+        lines.append(f"{who} at {_pos(p.position)} holding {held}, goal: {s.goals[agent]}.")
+    return lines
+
+
+def subtask_prompt(situation: Situation) -> Prompted:
+    s = situation
+    conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
+    lines = [
+        *views.grid_lines(s),
+        *_agents(s),
+        *views.item_lines(s),
+        f"Conflict: {conflict.reason if conflict else 'the goals may conflict'}.",
+        "Answer:",
+    ]
+    return Prompted(SUBTASK_PREFIX + "\n".join(lines), tuple(subtask_answers(s)))
+
+
+def path_prompt(situation: Situation) -> Prompted:
+    s = situation
+    hit = first_collision(*s.paths)
+    where = "" if hit is None else f" at step {hit.time} ({hit.kind} at {_pos(hit.cells[0])}/{_pos(hit.cells[1])})"
+    lines = [
+        *views.grid_lines(s),
+        *_agents(s),
+        "Paths, step: you, human",
+        *step_lines(s),
+        f"Collision{where}.",
+        "Answer:",
+    ]
+    return Prompted(PATH_PREFIX + "\n".join(lines), tuple(path_answers(s)))
+
+
+def _pos(cell: Pos) -> str:
+    return f"({cell[0]},{cell[1]})"
+
+
+PROMPTS = {"subtask_adapter": subtask_prompt, "path_adapter": path_prompt}
+
+
+def free_prompt(task: str, situation: Situation) -> Prompted:
+    """The free-text prompt of an adapter task and its well-formed answers."""
+    return PROMPTS[task](situation)
+
+
+__all__ = [
+    "CellAnswer",
+    "PATH_PREFIX",
+    "SUBTASK_PREFIX",
+    "TEMPLATE_IDS",
+    "free_prompt",
+    "path_answers",
+    "path_prompt",
+    "subtask_answers",
+    "subtask_prompt",
+]
