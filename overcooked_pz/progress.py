@@ -10,9 +10,10 @@ for results. :func:`quiet_libraries` keeps the libraries' own bars and warnings 
 from __future__ import annotations
 
 import contextlib
-import io
+import functools
+import importlib
+import importlib.util
 import logging
-import re
 import sys
 import time
 import warnings
@@ -121,33 +122,66 @@ class Progress:
 
 
 # ----------------------------------------------------------------------------- foreign output
-_BAR = re.compile(r"[^\r\n]*\d+%\|[^\r\n]*(?:\r|\n|$)|[^\r\n]*\|\s*\d+/\d+ \[[^\r\n]*(?:\r|\n|$)")
-"""A tqdm-style progress bar line (``desc:  42%|####   | 5/12 [00:01<00:02, 4.2it/s]``)."""
 LIBRARY_LOGGERS = ("transformers", "peft", "sentence_transformers", "huggingface_hub", "accelerate", "gguf")
+GGUF_LOADER = "transformers.modeling_gguf_pytorch_utils"
+"""transformers' GGUF loader: it draws its "de-quantizing" bar with plain ``tqdm.auto.tqdm``,
+which no transformers or hub switch reaches (tqdm reads ``TQDM_DISABLE`` once, at its import)."""
 
 
-def strip_bars(text: str) -> str:
-    """``text`` without tqdm-style progress bars (what a library draws while it loads)."""
-    return _BAR.sub("", text)
+def _installed(name: str) -> bool:
+    try:
+        return importlib.util.find_spec(name) is not None
+    except (ImportError, ValueError):
+        return False
+
+
+@contextlib.contextmanager
+def library_bars_off() -> Iterator[None]:
+    """Within the block, the libraries' progress bars are off through their own switches:
+    ``huggingface_hub.utils.disable_progress_bars`` (downloads; what ``HF_HUB_DISABLE_PROGRESS_BARS``
+    sets), ``transformers.utils.logging.disable_progress_bar`` (its "Loading weights" bar) and,
+    for the GGUF loader's plain tqdm, ``tqdm(disable=True)``. Each switch is set back on exit to
+    what it was, so a library used elsewhere is unaffected; a library that is not installed is
+    skipped. (sentence-transformers' ``encode`` takes ``show_progress_bar=False`` at its call.)"""
+    with contextlib.ExitStack() as undo:
+        if _installed("huggingface_hub"):
+            from huggingface_hub import utils as hub
+
+            if not hub.are_progress_bars_disabled():
+                hub.disable_progress_bars()
+                undo.callback(hub.enable_progress_bars)
+        if _installed("transformers"):
+            from transformers.utils import logging as hf_logging
+
+            if hf_logging.is_progress_bar_enabled():
+                hf_logging.disable_progress_bar()
+                undo.callback(hf_logging.enable_progress_bar)
+            if _installed("gguf"):
+                loader = importlib.import_module(GGUF_LOADER)
+                bar = getattr(loader, "tqdm", None)
+                if bar is not None:
+                    loader.tqdm = functools.partial(bar, disable=True)
+                    undo.callback(setattr, loader, "tqdm", bar)
+        yield
 
 
 @contextlib.contextmanager
 def quiet_libraries(what: str, loggers: tuple[str, ...] = LIBRARY_LOGGERS) -> Iterator[list[str]]:
-    """Run a model load without the libraries' own progress bars and warnings: they are folded
-    into one debug line of ours (``what``: N warnings hidden), and any other text written to
-    stderr meanwhile is passed on afterwards, so nothing but the bars is lost.
+    """Run a model load without the libraries' own progress bars and warnings: the bars are
+    switched off (:func:`library_bars_off`), the warnings folded into one debug line of ours
+    (``what``: N warnings hidden). Nothing written to stderr is captured or filtered: a library's
+    error still reaches the user as it happens.
 
-    Temporary by design: the libraries' loggers, the warning filters and ``sys.stderr`` are
-    restored on exit, so importing or using a library elsewhere is unaffected. The yielded list
-    collects the hidden warning messages.
+    Temporary by design: the libraries' switches and loggers and the warning filters are restored
+    on exit, so importing or using a library elsewhere is unaffected. The yielded list collects the
+    hidden warning messages.
     """
     hidden: list[str] = []
     levels = {name: logging.getLogger(name).level for name in loggers}
-    captured = io.StringIO()
     try:
         for name in loggers:
             logging.getLogger(name).setLevel(logging.ERROR)
-        with warnings.catch_warnings(record=True) as caught, contextlib.redirect_stderr(captured):
+        with library_bars_off(), warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             try:
                 yield hidden
@@ -156,8 +190,5 @@ def quiet_libraries(what: str, loggers: tuple[str, ...] = LIBRARY_LOGGERS) -> It
     finally:
         for name, level in levels.items():
             logging.getLogger(name).setLevel(level)
-        rest = strip_bars(captured.getvalue()).strip()
-        if rest:
-            sys.stderr.write(rest + "\n")
         if hidden:
             log.debug("%s: %d library warning(s) hidden: %s", what, len(hidden), "; ".join(dict.fromkeys(hidden)))
