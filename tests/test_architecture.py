@@ -103,6 +103,7 @@ MONTA_PARTS = (
     "monta.fallback",
     "monta.goals",
     "monta.config",
+    "monta.features",
 )
 """MonTA's parts: :mod:`monta.agent` composes them, so none of them may import it."""
 
@@ -116,6 +117,23 @@ def test_the_decide_and_strategy_parts_never_import_each_other() -> None:
     crossing = [(a, b) for a, b in _edges_from("monta.decide") if b.startswith("monta.strategy")]
     crossing += [(a, b) for a, b in _edges_from("monta.strategy") if b.startswith("monta.decide")]
     assert crossing == []
+
+
+def test_the_shared_features_import_neither_decide_nor_strategy() -> None:
+    # both parts read monta.features; it importing either would make them import each other
+    upward = [(a, b) for a, b in _edges_from("monta.features") if b.startswith(("monta.decide", "monta.strategy"))]
+    assert upward == []
+
+
+def test_the_held_out_check_names_monta_files_only_in_its_legacy_fallback() -> None:
+    source = (ROOT / "overcooked_pz" / "harness" / "heldout.py").read_text()
+    monta_files = ('"monta_adapter.json"', '"monitor.json"', '"chooser.json"')
+    named = [line for line in source.splitlines() if any(f in line for f in monta_files)]
+    assert named == [
+        'LEGACY_ADAPTER_FILE = "monta_adapter.json"',
+        'LEGACY_MONITOR_FILE = "monitor.json"',
+        'LEGACY_CHOOSER_FILE = "chooser.json"',
+    ]
 
 
 POLICY_TREES = ("baselines", "monta")
