@@ -43,6 +43,8 @@ def test_entry_points_register_the_policies_of_baselines_and_monta() -> None:
         "bc",
         "greedy",
         "human_proxy",
+        "humanlike",
+        "humanlike_instructable",
         "instructable",
         "joint",
         "monta",
@@ -70,7 +72,9 @@ def test_entry_points_register_monta_module_kinds_by_role() -> None:
 
 
 def test_an_unknown_policy_gives_a_did_you_mean_error() -> None:
-    with pytest.raises(UserError, match=r"unknown policy 'gredy' \(known: bc, greedy, .*\); did you mean 'greedy'\?"):
+    with pytest.raises(
+        UserError, match=r"unknown policy 'gredy' \(known: (.*, )?greedy, .*\); did you mean 'greedy'\?"
+    ):
         make_policy("gredy")
     with pytest.raises(UserError, match=r"unknown parameter\(s\) nosie .*; did you mean 'noise'\?"):
         make_policy("greedy", nosie=0.1)
