@@ -1,6 +1,6 @@
 """Latency of the free-text adapters (constrained decoding): L_sa and L_pa per call, real work.
 
-Each call scores every well-formed answer of one held-out frame (:mod:`monta.free_text`) with the
+Each call scores every well-formed answer of one held-out frame (:mod:`monta.prompts.free_text`) with the
 result cache off. The variants, measured in the same run on the same frames (so the ratios hold
 under any load):
 
@@ -34,7 +34,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter, constrained  # noqa: E402
 from monta.backends import make_backend  # noqa: E402
 from monta.training.adapter_data import heldout_frames  # noqa: E402
-from overcooked_pz.scenarios import oracle  # noqa: E402
+from overcooked_pz.adaptation.labels import oracle  # noqa: E402
 
 ADAPTERS = {"subtask": LLMSubtaskAdapter, "path": LLMPathAdapter}
 VARIANTS = {  # name: (option trie, kept prefix cache, free-text prompt version)

@@ -1,7 +1,7 @@
 """The instruction-rating study: each frame's picture and the agent's instruction, rated 1-5 for
 reasonability and consistency by each participant, and the paper's table of the ratings.
 
-Frames come from the scenario module (:func:`overcooked_pz.scenarios.frame.load_frames`); the one
+Frames come from the scenario module (:func:`overcooked_pz.adaptation.frame.load_frames`); the one
 function :func:`frame_to_item` turns a frame into what the page shows, so a different source of
 instructions (a MonTA run's outputs, via ``--instructions``) changes nothing else. Ratings live in
 SQLite (table ``ratings``, one row per participant and item, a re-rating replaces the old one)
@@ -110,7 +110,7 @@ def frame_instruction(frame: Any) -> str:
     expected = getattr(frame, "expected", None) or {}
     if isinstance(expected, Mapping) and expected.get("instruction"):
         return str(expected["instruction"])
-    from overcooked_pz.scenarios.oracle import label
+    from overcooked_pz.adaptation.labels.oracle import label
 
     return label(frame.situation, with_cbs=False).instruction
 
@@ -146,7 +146,7 @@ def read_instructions(path: str | Path | None) -> dict[str, str]:
 
 def load_items(frames: str | Path, instructions: Mapping[str, str] | None = None) -> list[StudyItem]:
     """Every frame under ``frames`` as a study item, in file order; ids must be unique."""
-    from overcooked_pz.scenarios.frame import load_frames
+    from overcooked_pz.adaptation.frame import load_frames
 
     instructions = instructions or {}
     items = [frame_to_item(f, instructions.get(str(f.id))) for f in load_frames(frames)]

@@ -1,0 +1,222 @@
+"""The free-text protocol's prompts and its constrained decoding: the model writes the answer itself.
+
+No candidate list is shown (the paper's own protocol): the model reads the kitchen and writes who
+adapts and the subtask (``" human: pickup dish"``) or the temporary cell (``" human (3, 2)"``).
+Decoding is *constrained*: every well-formed answer (each agent's valid subtasks, or each cell
+the agent can walk to) is scored as a continuation of the prompt by the one batched option scorer
+(:func:`~monta.backends.scoring.score_option_trees`, through ``score_options``), and the likeliest
+is the answer, so the output is always well-formed and greedy decoding's " 1" never happens. The
+answers are the same for training (:mod:`monta.training.adapter_data`) and inference
+(:class:`monta.adapters.LLMSubtaskAdapter` / :class:`~monta.adapters.LLMPathAdapter`).
+
+The prompts are short (an untuned 135M model gets nothing from a long preamble, and every token
+costs latency on a CPU) and open with a fixed instruction, :data:`SUBTASK_PREFIX` /
+:data:`PATH_PREFIX`, which the local backend keeps KV-cached between calls. Versioned: change the
+wording only together with :data:`TEMPLATE_IDS`.
+
+Version 2 (``free_subtask_adapter_v2`` / ``free_path_adapter_v2``, template files in
+:mod:`monta.prompts`) is the shorter prompt of the latency work: after the instruction comes the
+kitchen without agents (the same every call in one kitchen, so the backend's kept KV cache covers
+it too), then the decisive relations first (the conflict or the collision), the agents, and only
+what changes: the pots and counters, or both paths in the steps just before the collision. v1 stays the default
+(the measured results and the tuned adapters use it); :func:`free_prompt` takes the id.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from monta.prompts.choice import Choice, Prompted, step_lines
+from monta.prompts import load_template
+from overcooked_pz.constants import FLOOR, Pos
+from overcooked_pz.errors import UserError
+from overcooked_pz.planning import first_collision
+from overcooked_pz.tasks import region, subtasks_conflict
+
+TEMPLATE_IDS = {"subtask_adapter": "free_subtask_adapter_v1", "path_adapter": "free_path_adapter_v1"}
+"""Each task's default free-text prompt (v1, built in code here)."""
+SUBTASK_PREFIX = (
+    "Overcooked. You are the robot (a), the human is (b). Your subtasks conflict: one of you changes to "
+    "another subtask so the team delivers soonest. Write who and the new subtask, like: human: pickup dish\n"
+)
+PATH_PREFIX = (
+    "Overcooked. You are the robot (a), the human is (b). Your paths collide: one of you walks to a cell, "
+    "waits for the other to pass, then goes on, in the fewest team steps. Write who and the cell, like: "
+    "human (3,2)\n"
+)
+
+
+@dataclass(frozen=True)
+class CellAnswer:
+    """A written give-way answer: who adapts and the temporary cell (named as the oracle's options)."""
+
+    adapting: str
+    temp_cell: Pos
+
+
+def _who(side: str) -> str:
+    return "you" if side == "robot" else "human"
+
+
+def subtask_answers(situation: Situation) -> list[Choice]:
+    """Every well-formed answer: each agent's valid subtasks but its current goal (drops on its
+    nearest counters only, as :func:`~overcooked_pz.adaptation.views.agent_subtasks` keeps them)."""
+    s = situation
+    out = []
+    for side, agent in (("robot", s.robot), ("human", s.human)):
+        for goal in views.agent_subtasks(s, agent):
+            if goal != s.goals[agent]:
+                out.append(Choice(f" {_who(side)}: {goal}", (side, goal)))
+    return out
+
+
+def path_answers(situation: Situation) -> list[Choice]:
+    """Every well-formed answer: each agent and each floor cell it can walk to (its own included)."""
+    s = situation
+    out = []
+    for side, agent in (("robot", s.robot), ("human", s.human)):
+        for cell in sorted(region(s.layout, s.state.players[agent].position)):
+            out.append(Choice(f" {_who(side)} {_pos(cell)}", CellAnswer(side, cell)))
+    return out
+
+
+def _agents(situation: Situation) -> list[str]:
+    s = situation
+    lines = []
+    for agent, who in ((s.robot, "You (a)"), (s.human, "Human (b)")):
+        p = s.state.players[agent]
+        held = p.held.name if p.held else "nothing"
+        lines.append(f"{who} at {_pos(p.position)} holding {held}, goal: {s.goals[agent]}.")
+    return lines
+
+
+def subtask_prompt(situation: Situation) -> Prompted:
+    s = situation
+    conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
+    lines = [
+        *views.grid_lines(s),
+        *_agents(s),
+        *views.item_lines(s),
+        f"Conflict: {conflict.reason if conflict else 'the goals may conflict'}.",
+        "Answer:",
+    ]
+    return Prompted(SUBTASK_PREFIX + "\n".join(lines), tuple(subtask_answers(s)))
+
+
+def path_prompt(situation: Situation) -> Prompted:
+    s = situation
+    hit = first_collision(*s.paths)
+    where = "" if hit is None else f" at step {hit.time} ({hit.kind} at {_pos(hit.cells[0])}/{_pos(hit.cells[1])})"
+    lines = [
+        *views.grid_lines(s),
+        *_agents(s),
+        "Paths, step: you, human",
+        *step_lines(s),
+        f"Collision{where}.",
+        "Answer:",
+    ]
+    return Prompted(PATH_PREFIX + "\n".join(lines), tuple(path_answers(s)))
+
+
+def _pos(cell: Pos) -> str:
+    return f"({cell[0]},{cell[1]})"
+
+
+NEAR_STEPS = 3
+"""v2 shows both paths from this many steps before the collision to the collision step."""
+
+
+def kitchen_lines(situation: Situation) -> list[str]:
+    """The grid of :func:`~overcooked_pz.adaptation.views.grid_lines` without agents or targets: the
+    same in every call on one kitchen (a prefix the backend keeps cached)."""
+    layout = situation.layout
+    width = len(str(layout.height - 1))
+    lines = [f"{'x':>{width + 2}} " + "".join(str(x % 10) for x in range(layout.width))]
+    for y, row in enumerate(layout.terrain):
+        lines.append(f"y={y:<{width}} " + "".join("." if c == FLOOR else "X" for c in row))
+    return lines
+
+
+def _render_v2(name: str, static: dict[str, str], moment: dict[str, str]) -> tuple[str, str]:
+    """(prompt, its static prefix): the template filled, and the part before the first moment field."""
+    template = load_template(name, 2)
+    prompt = template.render(**static, **moment)
+    first = min(template.text.index("{" + field + "}") for field in moment)
+    return prompt, template.text[:first].format(**static)
+
+
+def subtask_prompt_v2(situation: Situation) -> Prompted:
+    s = situation
+    conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
+    *items, fixtures = views.item_lines(s)  # the last line: dispensers and serving (fixed per kitchen)
+    prompt, prefix = _render_v2(
+        "free_subtask_adapter",
+        {"kitchen": "\n".join(kitchen_lines(s)), "fixtures": fixtures},
+        {
+            "conflict": conflict.reason if conflict else "the goals may conflict",
+            "agents": "\n".join(_agents(s)),
+            "items": "\n".join(items),
+        },
+    )
+    return Prompted(prompt, tuple(subtask_answers(s)), prefix)
+
+
+def path_prompt_v2(situation: Situation) -> Prompted:
+    s = situation
+    hit = first_collision(*s.paths)
+    where = "" if hit is None else f" at step {hit.time} ({hit.kind} at {_pos(hit.cells[0])}/{_pos(hit.cells[1])})"
+    steps = step_lines(s)
+    prompt, prefix = _render_v2(
+        "free_path_adapter",
+        {"kitchen": "\n".join(kitchen_lines(s))},
+        {
+            "where": where,
+            "agents": "\n".join(_agents(s)),
+            "steps": "\n".join(steps if hit is None else steps[max(0, hit.time - NEAR_STEPS) : hit.time + 1]),
+        },
+    )
+    return Prompted(prompt, tuple(path_answers(s)), prefix)
+
+
+PROMPTS = {"subtask_adapter": subtask_prompt, "path_adapter": path_prompt}
+"""The v1 builders (training's :func:`~monta.training.adapter_data.template_for` uses these)."""
+VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
+    "free_subtask_adapter_v1": subtask_prompt,
+    "free_path_adapter_v1": path_prompt,
+    "free_subtask_adapter_v2": subtask_prompt_v2,
+    "free_path_adapter_v2": path_prompt_v2,
+}
+"""Every free-text prompt by id."""
+
+
+def free_prompt(task: str, situation: Situation, prompt_id: str | None = None) -> Prompted:
+    """The free-text prompt of an adapter task (``prompt_id``: a :data:`VERSIONS` id, default
+    :data:`TEMPLATE_IDS`) and its well-formed answers."""
+    if prompt_id is None:
+        return PROMPTS[task](situation)
+    return VERSIONS[check_prompt_id(task, prompt_id)](situation)
+
+
+def check_prompt_id(task: str, prompt_id: str) -> str:
+    """``prompt_id`` if it is a free-text prompt of ``task``, else a UserError naming it."""
+    ok = [k for k in VERSIONS if k.startswith(f"free_{task}_v")]
+    if prompt_id not in ok:
+        raise UserError(f"{task}.prompt: free-text prompts are {', '.join(ok)}, got {prompt_id!r}")
+    return prompt_id
+
+
+__all__ = [
+    "CellAnswer",
+    "PATH_PREFIX",
+    "SUBTASK_PREFIX",
+    "TEMPLATE_IDS",
+    "VERSIONS",
+    "check_prompt_id",
+    "free_prompt",
+    "kitchen_lines",
+    "path_answers",
+    "path_prompt",
+    "subtask_answers",
+    "subtask_prompt",
+]
