@@ -32,7 +32,6 @@ from typing import Any
 
 from monta.backends import ModelBackend
 from monta.backends.base import OptionScores
-from monta.prompts.free_text import TEMPLATE_IDS, CellAnswer, check_prompt_id, free_prompt
 from monta.monitors.adapter_format import AdapterError, load_adapter_backend, read_metadata
 from monta.monitors.prompted import backend_from
 from monta.parsing import (
@@ -46,7 +45,7 @@ from monta.parsing import (
 )
 from monta.prompts import JSON_HINTS, load_template, parse_template_id
 from monta.prompts.choice import Prompted
-from monta.prompts.free_text import TEMPLATE_IDS, CellAnswer, free_prompt
+from monta.prompts.free_text import TEMPLATE_IDS, CellAnswer, check_prompt_id, free_prompt
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.adaptation.interfaces import PathProposal, SubtaskProposal
 from overcooked_pz.adaptation.labels import oracle

@@ -27,8 +27,10 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from monta.prompts.choice import Choice, Prompted, step_lines
 from monta.prompts import load_template
+from monta.prompts.choice import Choice, Prompted, step_lines
+from overcooked_pz.adaptation import views
+from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import FLOOR, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.planning import first_collision
