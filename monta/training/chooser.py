@@ -330,7 +330,7 @@ def train_with_progress(player: type, out: str | Path, build: ChooserBuild, wher
         bar.close()
 
 
-def check_chooser_spec(spec: Any, where: str = "monta.training.chooser") -> ChooserSpec | None:
+def check_chooser_spec(spec: Any, where: str = "monta.chooser") -> ChooserSpec | None:
     """A chooser entry checked (one line naming the field) without loading or building it; None
     for a chooser object already built (anything with ``choose`` and ``pick_strategy``)."""
     if hasattr(spec, "choose"):
@@ -341,7 +341,7 @@ def check_chooser_spec(spec: Any, where: str = "monta.training.chooser") -> Choo
     return checked
 
 
-def make_chooser(spec: Any, where: str = "monta.training.chooser", player: type | None = None) -> LearnedChooser | None:
+def make_chooser(spec: Any, where: str = "monta.chooser", player: type | None = None) -> LearnedChooser | None:
     """The chooser of a config entry: None, a built chooser (returned as is), or ``{kind: learned,
     path: DIR}``, with ``build`` (:class:`ChooserBuild`) to train it there on first use when DIR
     holds none, playing ``player`` (:class:`monta.agent.MonTA`, which passes itself)."""
