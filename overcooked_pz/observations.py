@@ -17,6 +17,17 @@ never touches the rules.
   "present" flag, then the 6 pot values; absent pots are all zeros), then the 5 tail values; size
   ``10n + 61`` (81 for two players), bounds 0 to 255. Layouts with more than 8 pots, a side over
   255 or a cook time over 255 are refused when the environment is made.
+* ``featurized``: Carroll et al.'s ``featurize_state`` (Overcooked-AI's ``human_aware_rl``), the
+  encoding its behaviour-cloned people learn from, with path costs from the project's BFS. Per
+  player (ego first, then the others from their own cells): facing one-hot (4), held one-hot
+  (onion, tomato, dish, soup); for each kind (onion source = dispenser or loose onion, tomato
+  source, dish source, loose soup, serving spot, empty counter) the ``(dx, dy)`` to the nearest
+  one by :func:`~overcooked_pz.planning.bfs.interact_cost` (other players ignored), a found flag
+  and that cost (all 0 when none is reachable); the two nearest pots (reachable ones first, by
+  cost, then unreachable ones in layout order), each: present, reachable, empty, full, cooking,
+  ready, onions, tomatoes, cook time left, dx, dy; non-floor flags in the four directions (N S E
+  W), and another-player flags there. Then each other player's ``(dx, dy)`` from the ego and the
+  ego's ``(x, y)``. Size ``64n`` (128 for two players); no clock.
 * ``dict``: ``{"observation": grid, "vector": vector, "action_mask": ones(6)}``, so generic
   testers sample legal actions (every action is always legal in Overcooked).
 * ``text``: :func:`overcooked_pz.text_view.describe_state`, for language models.
@@ -24,6 +35,7 @@ never touches the rules.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
@@ -36,18 +48,24 @@ from overcooked_pz.constants import (
     DIRECTIONS,
     DISH,
     DISH_DISPENSER,
+    FLOOR,
     MAX_INGREDIENTS,
     NUM_ACTIONS,
     OBJECT_NAMES,
     ONION,
+    ONION_DISPENSER,
     POT,
     SERVING,
+    SOUP,
     TOMATO,
+    TOMATO_DISPENSER,
     URGENCY_STEPS,
+    Pos,
 )
 from overcooked_pz.layout import Layout
+from overcooked_pz.planning.bfs import interact_cost
 from overcooked_pz.recipes import ALL_RECIPES
-from overcooked_pz.state import OvercookedState, Soup
+from overcooked_pz.state import Item, OvercookedState, PlayerState, Soup
 from overcooked_pz.tiles import STANDARD_TILES
 
 HELD_NAMES = OBJECT_NAMES
@@ -267,6 +285,105 @@ def padded_vectors(layout: Layout, state: OvercookedState, horizon: int) -> list
     return out
 
 
+# ---------------------------------------------------------------- featurized (Carroll et al.)
+FEATURE_KINDS = ("onion", "tomato", "dish", "soup", "serving", "empty_counter")
+"""The kinds whose nearest instance ``featurized`` locates, in order."""
+FEATURIZED_POTS = 2
+_KIND_VALUES = 4  # dx, dy, found, cost
+_POT_VALUES = 11
+FEATURIZED_PLAYER_BLOCK = 4 + len(HELD_NAMES) + _KIND_VALUES * len(FEATURE_KINDS) + FEATURIZED_POTS * _POT_VALUES + 8
+_NO_POT_SLOT = (0.0,) * _POT_VALUES
+
+
+def featurized_size(n: int) -> int:
+    """``featurized``'s length for ``n`` players (128 for two)."""
+    return n * FEATURIZED_PLAYER_BLOCK + 2 * (n - 1) + 2
+
+
+def _kind_cells(layout: Layout, state: OvercookedState) -> list[list[Pos]]:
+    """The cells of every :data:`FEATURE_KINDS` entry in this state."""
+    loose: dict[str, list[Pos]] = {name: [] for name in HELD_NAMES}
+    pots = set(layout.pots)
+    for pos, obj in state.objects.items():
+        if pos not in pots:
+            loose[obj.name].append(pos)
+    return [
+        [*layout.locations(ONION_DISPENSER), *loose[ONION]],
+        [*layout.locations(TOMATO_DISPENSER), *loose[TOMATO]],
+        [*layout.locations(DISH_DISPENSER), *loose[DISH]],
+        loose[SOUP],
+        list(layout.locations(SERVING)),
+        [c for c in layout.counters if c not in state.objects],
+    ]
+
+
+def _pot_values(soup: Item | Soup | None) -> tuple[float, ...]:
+    """present, reachable (filled in by the caller), empty, full, cooking, ready, onions, tomatoes, time left."""
+    if not isinstance(soup, Soup) or not soup.ingredients:
+        return (1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    return (
+        1.0,
+        0.0,
+        0.0,
+        float(soup.is_full),
+        float(soup.is_cooking),
+        float(soup.is_ready),
+        float(soup.ingredients.count(ONION)),
+        float(soup.ingredients.count(TOMATO)),
+        float(max(soup.cook_time_remaining, 0)),
+    )
+
+
+def _player_block(layout: Layout, state: OvercookedState, i: int, kinds: list[list[Pos]]) -> list[float]:
+    """One player's ``featurized`` block (see the module docstring)."""
+    p: PlayerState = state.players[i]
+    (x, y) = p.position
+    values: list[float] = [*_FACING[p.orientation], *_HELD[None if p.held is None else p.held.name]]
+    for cells in kinds:
+        best = min(((interact_cost(layout, p, c), c) for c in cells), default=(math.inf, p.position))
+        if math.isfinite(best[0]):
+            values += (best[1][0] - x, best[1][1] - y, 1.0, best[0])
+        else:
+            values += (0.0, 0.0, 0.0, 0.0)
+    costs = [(interact_cost(layout, p, pot), k, pot) for k, pot in enumerate(layout.pots)]
+    costs.sort(key=lambda t: (not math.isfinite(t[0]), t[0] if math.isfinite(t[0]) else 0, t[1]))
+    for slot in range(FEATURIZED_POTS):
+        if slot < len(costs):
+            cost, _, pot = costs[slot]
+            pot_values = list(_pot_values(state.objects.get(pot)))
+            pot_values[1] = float(math.isfinite(cost))
+            values += (*pot_values, pot[0] - x, pot[1] - y)
+        else:
+            values += _NO_POT_SLOT
+    others = {q.position for j, q in enumerate(state.players) if j != i}
+    around = [(x + dx, y + dy) for dx, dy in DIRECTIONS]
+    values += [float(layout.terrain_by_pos.get(c, COUNTER) != FLOOR) for c in around]
+    values += [float(c in others) for c in around]
+    return values
+
+
+def featurized_observations(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
+    """The ``featurized`` observation of every agent (each player's block is built once)."""
+    kinds = _kind_cells(layout, state)
+    n = len(state.players)
+    blocks = [_player_block(layout, state, i, kinds) for i in range(n)]
+    out = []
+    for agent in range(n):
+        ax, ay = state.players[agent].position
+        values = [v for i in ego_order(n, agent) for v in blocks[i]]
+        for i in ego_order(n, agent)[1:]:
+            values += (state.players[i].position[0] - ax, state.players[i].position[1] - ay)
+        values += (ax, ay)
+        out.append(np.array(values, dtype=np.float32))
+    return out
+
+
+def _featurized_space(layout: Layout, n: int) -> spaces.Space:
+    side = float(max(layout.width, layout.height))
+    high = float(max(side, 4 * len(layout.floor) + 1, max_cook_time(layout)))
+    return spaces.Box(-side, high, (featurized_size(n),), np.float32)
+
+
 def _dict_space(layout: Layout, n: int) -> spaces.Space:
     return spaces.Dict(
         {
@@ -304,6 +421,7 @@ ENCODERS: dict[str, Encoder] = {
     "grid": Encoder("grid", _grid_space, lossless_grids),
     "vector": Encoder("vector", _vector_space, feature_vectors),
     "vector_padded": Encoder("vector_padded", _padded_space, padded_vectors),
+    "featurized": Encoder("featurized", _featurized_space, featurized_observations),
     "dict": Encoder("dict", _dict_space, _dict_encode_all),
     "text": Encoder("text", _text_space, _text_encode_all),
 }

@@ -81,3 +81,63 @@ def test_gymnasium_episode_ends_at_the_horizon_without_a_registry_limit() -> Non
     env.reset(seed=0)
     truncated_at = next(t for t in range(1, 50) if env.step(4)[3])
     assert (truncated_at, env.spec.max_episode_steps) == (7, None)
+
+
+# ---------------------------------------------------------------- featurized (Carroll et al.)
+def _tiny_featurized() -> list[np.ndarray]:
+    """A 5x3 kitchen: pot (1,0), onions (0,1), dishes (4,1), serving (2,2), a dish on the counter (3,0)."""
+    from overcooked_pz.layout import parse_grid
+    from overcooked_pz.observations import featurized_observations
+    from overcooked_pz.state import DISH_ITEM, ONION_ITEM, PlayerState, Soup
+
+    layout = parse_grid(["XPXXX", "O12 D", "XXSXX"])
+    players = (PlayerState((1, 1), (0, -1), ONION_ITEM), PlayerState((2, 1), (1, 0), None))
+    state = OvercookedState(players, {(1, 0): Soup(("onion",)), (3, 0): DISH_ITEM})
+    return featurized_observations(layout, state, 400)
+
+
+_POT_ONE_ONION = [1, 1, 0, 0, 0, 0, 1, 0, 0]  # present, reachable, empty, full, cooking, ready, onions, tomatoes, left
+_BLOCK_0 = (
+    [1, 0, 0, 0]  # facing north
+    + [1, 0, 0, 0]  # holding an onion
+    + [-1, 0, 1, 2]  # onion dispenser: turn west, interact
+    + [0, 0, 0, 0]  # no tomato source
+    + [3, 0, 1, 3]  # dish dispenser (4,1) beats the dish on (3,0): east, east, interact
+    + [0, 0, 0, 0]  # no loose soup
+    + [1, 1, 1, 3]  # serving (2,2): east, turn south, interact
+    + [0, 1, 1, 2]  # empty counter (1,2): turn south, interact ((0,0) and (4,0) are unreachable)
+    + _POT_ONE_ONION  # the pot, already faced: interact
+    + [0, -1]
+    + [0] * 11  # no second pot
+    + [1, 1, 0, 1]  # non-floor north, south and west
+    + [0, 0, 1, 0]  # the partner east
+)
+_BLOCK_1 = (
+    [0, 0, 1, 0]  # facing east
+    + [0, 0, 0, 0]  # empty-handed
+    + [-2, 0, 1, 2]  # onion dispenser: west (onto the ego's cell: players ignored), interact
+    + [0, 0, 0, 0]
+    + [2, 0, 1, 2]  # dish dispenser: east, interact
+    + [0, 0, 0, 0]
+    + [0, 1, 1, 2]  # serving: turn south, interact
+    + [0, -1, 1, 2]  # empty counter (2,0): turn north, interact
+    + _POT_ONE_ONION  # west, turn north, interact
+    + [-1, -1]
+    + [0] * 11
+    + [1, 1, 0, 0]
+    + [0, 0, 0, 1]  # the ego west
+)
+
+
+def test_featurized_gives_carroll_style_nearest_features_from_the_ego_seat() -> None:
+    np.testing.assert_array_equal(_tiny_featurized()[0], np.array(_BLOCK_0 + _BLOCK_1 + [1, 0] + [1, 1], np.float32))
+
+
+def test_featurized_puts_the_partners_block_first_in_the_partners_view() -> None:
+    np.testing.assert_array_equal(_tiny_featurized()[1], np.array(_BLOCK_1 + _BLOCK_0 + [-1, 0] + [2, 1], np.float32))
+
+
+@pytest.mark.parametrize("layout", ["cramped_room", "forced_coordination", "counter_circuit_o_1order"])
+def test_featurized_observations_stay_inside_the_space(layout: str) -> None:
+    observations, space = _rollout(layout, "featurized", steps=40)
+    assert all(space.contains(o[a]) for o in observations for a in o)

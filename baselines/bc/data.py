@@ -1,7 +1,8 @@
 """Training pairs and held-out scores of behaviour cloning, in numpy (no torch).
 
-A pair is one person's observation (the ``vector`` encoding from their seat) and the action they
-took; both seats of every tick of the chosen games. :func:`score_games` measures a model on games
+A pair is one person's observation (an encoding of :mod:`overcooked_pz.observations` from their
+seat: ``featurized`` or ``vector``) and the action they took; both seats of every tick of the
+chosen games. :func:`score_games` measures a model on games
 it never saw: per game, the mean log-likelihood of the people's actions and the accuracy (overall
 and on the ticks where the person moved), so intervals are bootstrapped over games.
 """
@@ -16,7 +17,7 @@ import numpy as np
 from overcooked_pz.constants import ACTION_STAY, NUM_ACTIONS
 from overcooked_pz.harness.intervals import bootstrap_interval
 from overcooked_pz.human_data import HumanGame
-from overcooked_pz.observations import feature_vectors
+from overcooked_pz.observations import ENCODERS
 
 HORIZON = 400
 """The horizon the observations are encoded with (its remaining-time value is ignored by the model)."""
@@ -25,17 +26,20 @@ ROLE_SPLITS = {"bc": "train", "human_proxy": "test"}
 from the test games (the partner to evaluate with)."""
 
 
-def game_pairs(game: HumanGame, horizon: int = HORIZON) -> tuple[np.ndarray, np.ndarray]:
+def game_pairs(game: HumanGame, horizon: int = HORIZON, obs_type: str = "vector") -> tuple[np.ndarray, np.ndarray]:
     """``(observations, actions)`` of both seats over every tick of ``game`` (seat 0's ticks, then seat 1's)."""
     layout = game.kitchen
-    obs = [feature_vectors(layout, s, horizon) for s in game.states[:-1]]
+    encode = ENCODERS[obs_type].encode_all
+    obs = [encode(layout, s, horizon) for s in game.states[:-1]]
     x = np.stack([np.stack([o[seat] for o in obs]) for seat in range(2)]).reshape(-1, len(obs[0][0]))
     y = np.array([[joint[seat] for joint in game.actions] for seat in range(2)], dtype=np.int64).reshape(-1)
     return x.astype(np.float32), y
 
 
-def pairs(games: Sequence[HumanGame], horizon: int = HORIZON) -> tuple[np.ndarray, np.ndarray]:
-    parts = [game_pairs(g, horizon) for g in games]
+def pairs(
+    games: Sequence[HumanGame], horizon: int = HORIZON, obs_type: str = "vector"
+) -> tuple[np.ndarray, np.ndarray]:
+    parts = [game_pairs(g, horizon, obs_type) for g in games]
     return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
 
 
@@ -57,13 +61,18 @@ class HeldOutScore:
 
 
 def score_games(
-    predict: Callable[[np.ndarray], np.ndarray], games: Sequence[HumanGame], horizon: int = HORIZON
+    predict: Callable[[np.ndarray], np.ndarray],
+    games: Sequence[HumanGame],
+    horizon: int = HORIZON,
+    obs_type: str = "vector",
+    encoded: Callable[[HumanGame], tuple[np.ndarray, np.ndarray]] | None = None,
 ) -> HeldOutScore:
-    """Score ``predict`` (observations -> action probabilities) on ``games`` it never learned from."""
+    """Score ``predict`` (observations -> action probabilities) on ``games`` it never learned from
+    (``encoded``: a game's pairs, when the caller already has them)."""
     nll, acc, move = [], [], []
     n = 0
     for game in games:
-        x, y = game_pairs(game, horizon)
+        x, y = encoded(game) if encoded is not None else game_pairs(game, horizon, obs_type)
         p = np.clip(predict(x), 1e-12, 1.0)
         n += len(y)
         nll.append(float(-np.log(p[np.arange(len(y)), y]).mean()))

@@ -3,16 +3,19 @@
 Saved as ``weights.npz`` (plain arrays, read with ``allow_pickle=False``) and ``meta.json``, so the
 core install plays it without torch (training, :mod:`baselines.bc.train`, needs torch).
 
-The observation is the ``vector`` encoding of :mod:`overcooked_pz.observations` from the model's
-own seat (``feature_vector(layout, state, seat, horizon)``, or the ``vector`` observation of the
-environment and of the batched kitchen), ``meta["obs_size"]`` numbers; the model standardises it
-with the saved ``mean`` and ``scale`` (a feature with scale 0 is ignored: the remaining-time value,
-since the recorded games run 1,200 ticks past any training horizon).
+The observation is the encoding of :mod:`overcooked_pz.observations` named by ``meta["obs_type"]``
+(``featurized``, Carroll et al.'s ``featurize_state``, for the shipped models; ``vector`` for
+models without the field, which older releases wrote as ``meta["obs"]``) from the model's own
+seat, ``meta["obs_size"]`` numbers: :meth:`BCModel.observe` and :meth:`BCModel.observations`
+build it. The model standardises it with the saved ``mean`` and ``scale`` (a feature with scale 0
+is ignored, e.g. ``vector``'s remaining-time value, since the recorded games run 1,200 ticks past
+any training horizon).
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -21,6 +24,9 @@ import numpy as np
 
 from overcooked_pz.constants import NUM_ACTIONS
 from overcooked_pz.errors import UserError
+from overcooked_pz.layout import Layout
+from overcooked_pz.observations import ENCODERS
+from overcooked_pz.state import OvercookedState
 
 WEIGHTS_FILE = "weights.npz"
 META_FILE = "meta.json"
@@ -28,6 +34,30 @@ FORMAT = "overcooked_pz.bc"
 VERSION = 1
 MAX_WEIGHTS_BYTES = 64 * 2**20
 """A checkpoint's largest weights file (a 64x64 model is about 30 kB)."""
+OBS_TYPES = ("featurized", "vector")
+"""The observations a BC model may learn from (flat float vectors of :mod:`overcooked_pz.observations`)."""
+DEFAULT_HORIZON = 400
+
+
+def obs_type_of(meta: dict[str, Any]) -> str:
+    """The observation a model's metadata names: ``obs_type``, else the older ``obs``, else ``vector``."""
+    return str(meta.get("obs_type", meta.get("obs", "vector")))
+
+
+def observation_batch(
+    obs_type: str, items: Sequence[tuple[Layout, OvercookedState, int]], horizon: int = DEFAULT_HORIZON
+) -> np.ndarray:
+    """The ``obs_type`` observations of ``(layout, state, seat)`` items, shape ``(len(items), size)``
+    (float32), for :meth:`BCModel.logits`; both seats of one state object are encoded once."""
+    encode = ENCODERS[obs_type].encode_all
+    done: dict[tuple[int, int], list] = {}
+    rows = []
+    for layout, state, seat in items:
+        key = (id(layout), id(state))
+        if key not in done:
+            done[key] = encode(layout, state, horizon)
+        rows.append(done[key][seat])
+    return np.asarray(rows, dtype=np.float32)
 
 
 @dataclass(frozen=True)
@@ -43,6 +73,23 @@ class BCModel:
     @property
     def obs_size(self) -> int:
         return int(self.mean.shape[0])
+
+    @property
+    def obs_type(self) -> str:
+        """The observation the model learned from (``featurized`` or ``vector``)."""
+        return obs_type_of(self.meta)
+
+    @property
+    def horizon(self) -> int:
+        return int(self.meta.get("horizon", DEFAULT_HORIZON))
+
+    def observe(self, layout: Layout, state: OvercookedState, seat: int) -> np.ndarray:
+        """The model's observation of ``state`` from ``seat``, shape ``(obs_size,)``."""
+        return ENCODERS[self.obs_type].encode_all(layout, state, self.horizon)[seat]
+
+    def observations(self, items: Sequence[tuple[Layout, OvercookedState, int]]) -> np.ndarray:
+        """The batch of observations of ``(layout, state, seat)`` items for :meth:`logits`."""
+        return observation_batch(self.obs_type, items, self.horizon)
 
     def logits(self, obs_batch: np.ndarray) -> np.ndarray:
         """Action logits, shape (batch, 6), for a batch of observations, shape (batch, obs_size)
@@ -94,6 +141,8 @@ def read_meta(folder: str | Path) -> dict[str, Any]:
         raise UserError(f"{path}: format: expected {FORMAT!r} (a BC checkpoint)")
     if meta.get("version") != VERSION:
         raise UserError(f"{path}: version: this release reads version {VERSION}, got {meta.get('version')!r:.20}")
+    if obs_type_of(meta) not in OBS_TYPES:
+        raise UserError(f"{path}: obs_type: expected one of {', '.join(OBS_TYPES)}, got {obs_type_of(meta)!r:.40}")
     return meta
 
 

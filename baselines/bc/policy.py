@@ -4,7 +4,8 @@
     {name: human_proxy}                     # the layout's human proxy (learned from the test games)
     {name: bc, params: {checkpoint: DIR}}   # a model of your own (overcooked-pz train-bc)
 
-Both sample their action from the network's softmax with the policy's seeded generator, and
+Both sample their action from the network's softmax (of the logits over ``temperature``, 1 unless
+given or set in the model's ``meta.json``) with the policy's seeded generator, and
 are unstuck as in Carroll et al.: when the state (every player's cell, facing and held item) has
 not changed for ``unstuck_ticks`` ticks, the actions taken in those ticks are ruled out for this
 one. The models were trained on games played under the 2019 rules: play them with
@@ -22,7 +23,6 @@ import numpy as np
 from baselines.bc.model import BCModel, load_model
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
-from overcooked_pz.observations import feature_vector
 from overcooked_pz.policy import Policy
 from overcooked_pz.rules import initial_state
 from overcooked_pz.state import OvercookedState
@@ -53,11 +53,20 @@ class BCPolicy(Policy):
     name = "bc"
     role = "bc"
 
-    def __init__(self, checkpoint: str | None = None, sample: bool = True, unstuck_ticks: int | None = None) -> None:
+    def __init__(
+        self,
+        checkpoint: str | None = None,
+        sample: bool = True,
+        unstuck_ticks: int | None = None,
+        temperature: float | None = None,
+    ) -> None:
         super().__init__()
+        if temperature is not None and not temperature > 0:
+            raise UserError(f"{self.name}: temperature: expected a positive number, got {temperature!r:.20}")
         self.checkpoint = checkpoint
         self.sample = sample
         self.unstuck_ticks = unstuck_ticks
+        self.temperature = temperature
         self.model: BCModel | None = None
         if checkpoint is not None:
             self.model = load_model(checkpoint)
@@ -78,7 +87,7 @@ class BCPolicy(Policy):
             raise UserError(
                 f"{self.name}: learned from two-player games; layout {layout.name} has {layout.num_players}"
             )
-        size = feature_vector(layout, initial_state(layout), index, 400).shape[0]
+        size = self.model.observe(layout, initial_state(layout), index).shape[0]
         if size != self.model.obs_size:
             raise UserError(
                 f"{self.name}: the model learned on {self.model.meta.get('layout')} ({self.model.obs_size} inputs); "
@@ -91,8 +100,10 @@ class BCPolicy(Policy):
     def probabilities(self, state: OvercookedState) -> np.ndarray:
         """This tick's action distribution, the unstuck rule applied (does not record the tick)."""
         assert self.layout is not None and self.model is not None, "reset() first"
-        obs = feature_vector(self.layout, state, self.index, int(self.model.meta.get("horizon", 400)))
-        probs = self.model.probabilities(obs).astype(np.float64)
+        obs = self.model.observe(self.layout, state, self.index)
+        t = self.temperature if self.temperature is not None else float(self.model.meta.get("temperature", 1.0))
+        z = self.model.logits(obs).astype(np.float64) / t
+        probs = np.exp(z - z.max())
         key = _key(state)
         if self._k > 0 and len(self._history) == self._k and all(h == key for h, _ in self._history):
             allowed = probs.copy()

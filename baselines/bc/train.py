@@ -1,7 +1,8 @@
 """Behaviour cloning on the human games (torch): ``overcooked-pz train-bc``.
 
 Per layout and role (``bc``: the train games; ``human_proxy``: the test games), a small ReLU MLP
-learns the people's actions from their ``vector`` observations by cross-entropy (Adam), stopping
+learns the people's actions from their ``featurized`` (or ``vector``) observations by
+cross-entropy (Adam), stopping
 at the best log-likelihood on one game of the same split kept out of the fit; the weights are
 saved for numpy inference (:mod:`baselines.bc.model`) with what the model was built on: layout,
 role, split, every game id it learned from, old dynamics, and its held-out scores.
@@ -10,17 +11,18 @@ role, split, every game id it learned from, old dynamics, and its held-out score
 from __future__ import annotations
 
 import logging
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
 import numpy as np
 
-from baselines.bc.data import HORIZON, ROLE_SPLITS, marginal, pairs, score_games
-from baselines.bc.model import BCModel, save_model
+from baselines.bc.data import HORIZON, ROLE_SPLITS, game_pairs, marginal, score_games
+from baselines.bc.model import OBS_TYPES, BCModel, save_model
+from overcooked_pz.constants import ACTION_STAY
 from overcooked_pz.errors import UserError
-from overcooked_pz.human_data import load_games
+from overcooked_pz.human_data import HumanGame, load_games
 from overcooked_pz.progress import Progress
 
 log = logging.getLogger(__name__)
@@ -37,14 +39,42 @@ class TrainSettings:
     weight_decay: float = 1e-4
     seed: int = 0
     unstuck_ticks: int = 3
+    obs_type: str = "featurized"
+    """The observation (:data:`~baselines.bc.model.OBS_TYPES`)."""
+    ticks: str = "all"
+    """``all``: learn from every tick; ``moves``: only the ticks where the person did not stay."""
 
 
-def _standardiser(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+TICKS = ("all", "moves")
+Encoded = Callable[[HumanGame], tuple[np.ndarray, np.ndarray]]
+
+
+def _standardiser(x: np.ndarray, obs_type: str) -> tuple[np.ndarray, np.ndarray]:
     mean = x.mean(axis=0)
     std = x.std(axis=0)
     scale = np.where(std > 1e-6, 1.0 / np.maximum(std, 1e-6), 0.0)
-    scale[-1] = 0.0  # the remaining-time value: the games run far past any training horizon
+    if obs_type == "vector":
+        scale[-1] = 0.0  # the remaining-time value: the games run far past any training horizon
     return mean.astype(np.float32), scale.astype(np.float32)
+
+
+def encoder(obs_type: str) -> Encoded:
+    """``game -> (observations, actions)``, each game encoded once however often it is asked for."""
+    done: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+
+    def encoded(game: HumanGame) -> tuple[np.ndarray, np.ndarray]:
+        if game.game_id not in done:
+            done[game.game_id] = game_pairs(game, HORIZON, obs_type)
+        return done[game.game_id]
+
+    return encoded
+
+
+def _stack(games: Sequence[HumanGame], encoded: Encoded, ticks: str) -> tuple[np.ndarray, np.ndarray]:
+    parts = [encoded(g) for g in games]
+    x, y = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+    keep = y != ACTION_STAY if ticks == "moves" else np.ones(len(y), dtype=bool)
+    return x[keep], y[keep]
 
 
 def fit(
@@ -58,7 +88,7 @@ def fit(
         raise UserError('train-bc needs torch: pip install "overcooked-pz[llm]" (or torch alone)') from None
     torch.manual_seed(settings.seed)
     torch.set_num_threads(settings.threads)  # a small MLP: more threads only contend
-    mean, scale = _standardiser(x)
+    mean, scale = _standardiser(x, settings.obs_type)
     sizes = [x.shape[1], *settings.hidden]
     layers: list[nn.Module] = []
     for a, b in zip(sizes[:-1], sizes[1:]):
@@ -111,10 +141,17 @@ def train_bc(
     settings: TrainSettings = TrainSettings(),
     data: str | Path | None = None,
     progress: TextIO | None = None,
+    encoded: Encoded | None = None,
 ) -> dict[str, Any]:
-    """Train, score on the other split's games, save to ``out``; returns the saved metadata."""
+    """Train, score on the other split's games, save to ``out``; returns the saved metadata
+    (``encoded``: a shared :func:`encoder` of ``settings.obs_type``, so games are encoded once)."""
     if role not in ROLE_SPLITS:
         raise UserError(f"--role: expected one of {', '.join(ROLE_SPLITS)}, got {role!r}")
+    if settings.obs_type not in OBS_TYPES:
+        raise UserError(f"--obs: expected one of {', '.join(OBS_TYPES)}, got {settings.obs_type!r}")
+    if settings.ticks not in TICKS:
+        raise UserError(f"--ticks: expected one of {', '.join(TICKS)}, got {settings.ticks!r}")
+    encoded = encoded or encoder(settings.obs_type)
     split = ROLE_SPLITS[role]
     other = next(s for s in ROLE_SPLITS.values() if s != split)
     games = load_games(layout, split, folder=data)
@@ -122,8 +159,8 @@ def train_bc(
     if len(games) < 2:
         raise UserError(f"{layout}: {len(games)} {split} game(s); behaviour cloning needs at least 2 (one validates)")
     fit_games, val_games = games[:-1], games[-1:]
-    x, y = pairs(fit_games)
-    x_val, y_val = pairs(val_games)
+    x, y = _stack(fit_games, encoded, settings.ticks)
+    x_val, y_val = _stack(val_games, encoded, settings.ticks)
     bar = Progress(settings.epochs, progress, unit="epochs")
     model = fit(x, y, x_val, y_val, settings, bar)
     bar.close()
@@ -131,7 +168,8 @@ def train_bc(
     meta = {
         "kind": role,
         "layout": games[0].layout,
-        "obs": "vector",
+        "obs_type": settings.obs_type,
+        "ticks": settings.ticks,
         "horizon": HORIZON,
         "old_dynamics": True,
         "hidden": list(settings.hidden),
@@ -149,9 +187,9 @@ def train_bc(
         "held_out": {
             "split": other,
             "model": score_games(
-                lambda o: BCModel(model.weights, model.mean, model.scale).probabilities(o), held
+                lambda o: BCModel(model.weights, model.mean, model.scale).probabilities(o), held, encoded=encoded
             ).to_dict(),
-            "always_stay": score_games(lambda o: np.tile(base, (len(o), 1)), held).to_dict(),
+            "always_stay": score_games(lambda o: np.tile(base, (len(o), 1)), held, encoded=encoded).to_dict(),
         },
     }
     saved = BCModel(model.weights, model.mean, model.scale, meta)
@@ -162,9 +200,10 @@ def train_bc(
 def train_all(
     layouts: Sequence[str], roles: Sequence[str], out: str | Path, settings: TrainSettings, progress: TextIO | None
 ) -> list[dict[str, Any]]:
-    """Every (layout, role) model into ``out/<layout>/<role>/``."""
+    """Every (layout, role) model into ``out/<layout>/<role>/`` (each game encoded once)."""
+    encoded = encoder(settings.obs_type)
     return [
-        train_bc(layout, role, Path(out) / layout / role, settings=settings, progress=progress)
+        train_bc(layout, role, Path(out) / layout / role, settings=settings, progress=progress, encoded=encoded)
         for layout in layouts
         for role in roles
     ]

@@ -30,11 +30,20 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--hidden", type=int, nargs="+", default=[64, 64], help="hidden layer sizes (default 64 64)")
     parser.add_argument("--epochs", type=int, default=40, help="most epochs (default 40; stops early)")
     parser.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    parser.add_argument(
+        "--obs",
+        choices=("featurized", "vector"),
+        default="featurized",
+        help="observation: featurized (Carroll et al.'s featurize_state, default) or vector",
+    )
+    parser.add_argument(
+        "--ticks", choices=("all", "moves"), default="all", help="learn from all ticks (default) or only moves"
+    )
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from baselines.bc.train import TrainSettings, train_bc
+    from baselines.bc.train import TrainSettings, encoder, train_bc
     from overcooked_pz.errors import UserError
     from overcooked_pz.human_data import LAYOUTS, load_games
 
@@ -43,11 +52,14 @@ def run(args: argparse.Namespace) -> int:
     layouts = args.layouts or list(LAYOUTS)
     for name in layouts:  # an unknown layout is refused before any training
         load_games(name, folder=args.data)
-    settings = TrainSettings(hidden=tuple(args.hidden), epochs=args.epochs, seed=args.seed)
+    settings = TrainSettings(
+        hidden=tuple(args.hidden), epochs=args.epochs, seed=args.seed, obs_type=args.obs, ticks=args.ticks
+    )
+    encoded = encoder(settings.obs_type)  # each game encoded once, for both roles
     for layout in layouts:
         for role in args.roles:
             out = f"{args.out}/{layout}/{role}"
-            meta = train_bc(layout, role, out, settings=settings, data=args.data, progress=sys.stderr)
+            meta = train_bc(layout, role, out, settings=settings, data=args.data, progress=sys.stderr, encoded=encoded)
             model, stay = meta["held_out"]["model"], meta["held_out"]["always_stay"]
             print(
                 f"{layout} {role}: held-out {meta['held_out']['split']} games (n={model['games']}, "
