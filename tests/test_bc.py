@@ -9,28 +9,28 @@ import sys
 import numpy as np
 import pytest
 
-from baselines.bc.model import BCModel, load_model, save_model
+from baselines.bc.model import BCModel, load_model, observation_batch, save_model
 from baselines.bc.policy import CHECKPOINTS, BCPolicy, HumanProxyPolicy
 from overcooked_pz import human_data
 from overcooked_pz.constants import ACTION_STAY
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.heldout import HeldOutError, check_human_games_held_out, learned_layouts
 from overcooked_pz.layout import load_layout
-from overcooked_pz.observations import feature_vectors
+from overcooked_pz.observations import ENCODERS, feature_vectors
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.rules import initial_state
 
 SHIPPED = [(layout, role) for layout in human_data.LAYOUTS for role in ("bc", "human_proxy")]
 
 
-def _obs(layout: str) -> np.ndarray:
+def _obs(model: BCModel, layout: str) -> np.ndarray:
     game = human_data.load_games(layout, "test")[0]
-    return np.stack([feature_vectors(game.kitchen, s, 400)[0] for s in game.states[:50]])
+    return model.observations([(game.kitchen, s, 0) for s in game.states[:50]])
 
 
 def test_a_batch_of_logits_is_the_logits_of_each_observation():
     model = load_model(CHECKPOINTS / "cramped_room" / "bc")
-    obs = _obs("cramped_room")
+    obs = _obs(model, "cramped_room")
     np.testing.assert_allclose(model.logits(obs), np.stack([model.logits(o) for o in obs]), rtol=1e-5, atol=1e-5)
 
 
@@ -66,19 +66,60 @@ def test_a_weights_file_holding_pickled_objects_is_refused(tmp_path):
         load_model(tmp_path)
 
 
-def _stay_model(obs_size: int) -> BCModel:
+def _stay_model(obs_size: int, meta: dict) -> BCModel:
     """A model that (almost) always stays: zero weights, a large stay bias."""
     bias = np.zeros(6, dtype=np.float32)
     bias[ACTION_STAY] = 20.0
     weights = (np.zeros((obs_size, 6), dtype=np.float32), bias)
-    return BCModel(weights, np.zeros(obs_size, np.float32), np.ones(obs_size, np.float32), {"unstuck_ticks": 3})
+    return BCModel(weights, np.zeros(obs_size, np.float32), np.ones(obs_size, np.float32), meta)
+
+
+def test_the_shipped_models_declare_the_featurized_observation():
+    assert {load_model(CHECKPOINTS / la / r).meta["obs_type"] for la, r in SHIPPED} == {"featurized"}
+
+
+def test_a_model_saved_before_obs_type_existed_loads_and_sees_the_vector_observation(tmp_path):
+    layout = load_layout("cramped_room")
+    state = initial_state(layout)
+    old_meta = {"kind": "bc", "layout": "cramped_room", "obs": "vector", "horizon": 400, "unstuck_ticks": 3}
+    save_model(_stay_model(len(feature_vectors(layout, state, 400)[0]), old_meta), tmp_path)
+    policy = BCPolicy(checkpoint=str(tmp_path))
+    policy.reset(layout, 1, seed=0)
+    np.testing.assert_array_equal(policy.model.observe(layout, state, 1), feature_vectors(layout, state, 400)[1])
+
+
+def test_a_model_naming_an_unknown_observation_is_refused_in_one_line(tmp_path):
+    save_model(_stay_model(4, {"obs_type": "grid"}), tmp_path)
+    with pytest.raises(UserError, match="meta.json: obs_type: expected one of featurized, vector, got 'grid'"):
+        load_model(tmp_path)
+
+
+def test_the_observation_batch_of_states_and_seats_is_each_items_observation():
+    games = human_data.load_games("forced_coordination", "test")[:2]
+    items = [(g.kitchen, g.states[t], seat) for g in games for t in (0, 90) for seat in (1, 0)]
+    expected = np.stack([ENCODERS["featurized"].encode(layout, s, seat, 400) for layout, s, seat in items])
+    np.testing.assert_array_equal(observation_batch("featurized", items), expected)
+
+
+def test_a_temperature_divides_the_logits_before_the_softmax():
+    layout = load_layout("cramped_room")
+    policy = BCPolicy(temperature=10.0)
+    policy.reset(layout, 0, seed=0)
+    policy.model = _stay_model(policy.model.obs_size, {"unstuck_ticks": 3, "obs_type": policy.model.obs_type})
+    stay = policy.probabilities(initial_state(layout))[ACTION_STAY]
+    assert stay == pytest.approx(np.exp(2.0) / (np.exp(2.0) + 5))
+
+
+def test_a_temperature_that_is_not_positive_is_refused_in_one_line():
+    with pytest.raises(UserError, match="bc: temperature: expected a positive number, got 0"):
+        BCPolicy(temperature=0)
 
 
 def test_the_unstuck_rule_rules_out_the_repeated_action_once_the_state_has_repeated():
     layout = load_layout("cramped_room")
     policy = BCPolicy(unstuck_ticks=3)
     policy.reset(layout, 0, seed=0)
-    policy.model = _stay_model(policy.model.obs_size)
+    policy.model = _stay_model(policy.model.obs_size, {"unstuck_ticks": 3, "obs_type": policy.model.obs_type})
     state = initial_state(layout)
     first = [policy.act(state, None) for _ in range(3)]
     assert (first, policy.probabilities(state)[ACTION_STAY]) == ([ACTION_STAY] * 3, 0.0)

@@ -9,7 +9,8 @@ models without the field, which older releases wrote as ``meta["obs"]``) from th
 seat, ``meta["obs_size"]`` numbers: :meth:`BCModel.observe` and :meth:`BCModel.observations`
 build it. The model standardises it with the saved ``mean`` and ``scale`` (a feature with scale 0
 is ignored, e.g. ``vector``'s remaining-time value, since the recorded games run 1,200 ticks past
-any training horizon).
+any training horizon), then clips the standardised values to ``meta["clip"]`` when the model
+names one (a feature rare in training, such as a soup left on a counter, stays in range).
 """
 
 from __future__ import annotations
@@ -100,6 +101,9 @@ class BCModel:
         if x.ndim != 2 or x.shape[1] != self.obs_size:
             raise ValueError(f"expected observations of {self.obs_size} numbers, got shape {np.shape(obs_batch)}")
         h = (x - self.mean) * self.scale
+        clip = self.meta.get("clip")
+        if clip is not None:  # models without it (older ones) see the values unclipped
+            np.clip(h, -float(clip), float(clip), out=h)
         layers = len(self.weights) // 2
         for k in range(layers):
             h = h @ self.weights[2 * k] + self.weights[2 * k + 1]

@@ -41,18 +41,24 @@ class TrainSettings:
     unstuck_ticks: int = 3
     obs_type: str = "featurized"
     """The observation (:data:`~baselines.bc.model.OBS_TYPES`)."""
+    clip: float = 3.0
+    """Standardised inputs are clipped to ``[-clip, clip]`` (in training and, via ``meta``, in play)."""
     ticks: str = "all"
     """``all``: learn from every tick; ``moves``: only the ticks where the person did not stay."""
 
 
 TICKS = ("all", "moves")
+MIN_STD = 0.25
+"""The smallest spread a feature is standardised by: a rare flag (a soup on a counter, seen a few
+times in training) would otherwise be scaled by 1/std to values of 30 to 70 on held-out games,
+where the network's answer is arbitrary (measured: held-out NLL 1.34 instead of 1.08)."""
 Encoded = Callable[[HumanGame], tuple[np.ndarray, np.ndarray]]
 
 
 def _standardiser(x: np.ndarray, obs_type: str) -> tuple[np.ndarray, np.ndarray]:
     mean = x.mean(axis=0)
     std = x.std(axis=0)
-    scale = np.where(std > 1e-6, 1.0 / np.maximum(std, 1e-6), 0.0)
+    scale = np.where(std > 1e-6, 1.0 / np.maximum(std, MIN_STD), 0.0)
     if obs_type == "vector":
         scale[-1] = 0.0  # the remaining-time value: the games run far past any training horizon
     return mean.astype(np.float32), scale.astype(np.float32)
@@ -96,9 +102,9 @@ def fit(
     layers.append(nn.Linear(sizes[-1], 6))
     net = nn.Sequential(*layers)
     opt = torch.optim.Adam(net.parameters(), lr=settings.lr, weight_decay=settings.weight_decay)
-    tx = torch.as_tensor((x - mean) * scale)
+    tx = torch.as_tensor(np.clip((x - mean) * scale, -settings.clip, settings.clip))
     ty = torch.as_tensor(y)
-    vx = torch.as_tensor((x_val - mean) * scale)
+    vx = torch.as_tensor(np.clip((x_val - mean) * scale, -settings.clip, settings.clip))
     vy = torch.as_tensor(y_val)
     gen = torch.Generator().manual_seed(settings.seed)
     best, best_state, since = float("inf"), None, 0
@@ -130,7 +136,7 @@ def fit(
     weights: list[np.ndarray] = []
     for m in linears:
         weights += [m.weight.detach().numpy().T.copy(), m.bias.detach().numpy().copy()]
-    return BCModel(tuple(weights), mean, scale, {"validation_nll": best})
+    return BCModel(tuple(weights), mean, scale, {"validation_nll": best, "clip": settings.clip})
 
 
 def train_bc(
@@ -173,6 +179,7 @@ def train_bc(
         "horizon": HORIZON,
         "old_dynamics": True,
         "hidden": list(settings.hidden),
+        "clip": settings.clip,
         "sample": True,
         "unstuck_ticks": settings.unstuck_ticks,
         "trained_on": {
@@ -187,7 +194,9 @@ def train_bc(
         "held_out": {
             "split": other,
             "model": score_games(
-                lambda o: BCModel(model.weights, model.mean, model.scale).probabilities(o), held, encoded=encoded
+                lambda o: BCModel(model.weights, model.mean, model.scale, {"clip": settings.clip}).probabilities(o),
+                held,
+                encoded=encoded,
             ).to_dict(),
             "always_stay": score_games(lambda o: np.tile(base, (len(o), 1)), held, encoded=encoded).to_dict(),
         },
