@@ -180,3 +180,17 @@ def test_train_bc_writes_a_model_the_partner_loads(tmp_path):
     policy = HumanProxyPolicy(checkpoint=str(tmp_path))
     policy.reset(load_layout("forced_coordination"), 0, seed=0)
     assert policy.trained_games == frozenset(meta["trained_on"]["games"])
+
+
+def test_a_stay_weight_scales_the_stay_actions_weight_before_normalising():
+    layout = load_layout("cramped_room")
+    policy = BCPolicy(stay_weight=0.5)
+    policy.reset(layout, 0, seed=0)
+    policy.model = _stay_model(policy.model.obs_size, {"unstuck_ticks": 3, "obs_type": policy.model.obs_type})
+    stay = policy.probabilities(initial_state(layout))[ACTION_STAY]
+    assert stay == pytest.approx(0.5 * np.exp(20.0) / (0.5 * np.exp(20.0) + 5))
+
+
+def test_a_stay_weight_outside_zero_to_one_is_refused_in_one_line():
+    with pytest.raises(UserError, match="human_proxy: stay_weight: expected a number from 0 to 1, got 2"):
+        HumanProxyPolicy(stay_weight=2)

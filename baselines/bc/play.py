@@ -2,7 +2,7 @@
 beside the people's own first 400 ticks, from the recorded start and under the 2019 rules.
 
     python -m baselines.bc.play [--seeds 10] [--layouts ...] [--checkpoints DIR]
-                                [--temperature T] [--unstuck-ticks K]
+                                [--temperature T] [--unstuck-ticks K] [--stay-weight W]
 
 prints one table (scores with 95% bootstrap intervals, n episodes or games) and the held-out fit
 of every model (mean log-likelihood and accuracy over the other split's games, beside "always
@@ -141,10 +141,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--checkpoints", default=None, help="DIR/<layout>/<role>/ models (default: the shipped ones)")
     parser.add_argument("--temperature", type=float, default=None, help="softmax temperature (default: the model's)")
     parser.add_argument("--unstuck-ticks", type=int, default=None, help="unstuck window (default: the model's)")
+    parser.add_argument("--stay-weight", type=float, default=None, help="stay's weight, 0 to 1 (default: the model's)")
     args = parser.parse_args(argv)
-    params = {
-        k: v for k, v in (("temperature", args.temperature), ("unstuck_ticks", args.unstuck_ticks)) if v is not None
-    }
+    given = (
+        ("temperature", args.temperature),
+        ("unstuck_ticks", args.unstuck_ticks),
+        ("stay_weight", args.stay_weight),
+    )
+    params = {k: v for k, v in given if v is not None}
     print(fit_table(args.layouts, args.checkpoints))
     print()
     print(score_table(args.layouts, args.seeds, args.checkpoints, **params))

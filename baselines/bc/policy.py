@@ -5,7 +5,8 @@
     {name: bc, params: {checkpoint: DIR}}   # a model of your own (overcooked-pz train-bc)
 
 Both sample their action from the network's softmax (of the logits over ``temperature``, 1 unless
-given or set in the model's ``meta.json``) with the policy's seeded generator, and
+given or set in the model's ``meta.json``; the stay action's weight multiplied by ``stay_weight``,
+1 unless given or set there) with the policy's seeded generator, and
 are unstuck as in Carroll et al.: when the state (every player's cell, facing and held item) has
 not changed for ``unstuck_ticks`` ticks, the actions taken in those ticks are ruled out for this
 one. The models were trained on games played under the 2019 rules: play them with
@@ -21,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from baselines.bc.model import BCModel, load_model
+from overcooked_pz.constants import ACTION_STAY
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
 from overcooked_pz.policy import Policy
@@ -59,10 +61,14 @@ class BCPolicy(Policy):
         sample: bool = True,
         unstuck_ticks: int | None = None,
         temperature: float | None = None,
+        stay_weight: float | None = None,
     ) -> None:
         super().__init__()
         if temperature is not None and not temperature > 0:
             raise UserError(f"{self.name}: temperature: expected a positive number, got {temperature!r:.20}")
+        if stay_weight is not None and not 0 <= stay_weight <= 1:
+            raise UserError(f"{self.name}: stay_weight: expected a number from 0 to 1, got {stay_weight!r:.20}")
+        self.stay_weight = stay_weight
         self.checkpoint = checkpoint
         self.sample = sample
         self.unstuck_ticks = unstuck_ticks
@@ -104,6 +110,9 @@ class BCPolicy(Policy):
         t = self.temperature if self.temperature is not None else float(self.model.meta.get("temperature", 1.0))
         z = self.model.logits(obs).astype(np.float64) / t
         probs = np.exp(z - z.max())
+        w = self.stay_weight if self.stay_weight is not None else float(self.model.meta.get("stay_weight", 1.0))
+        if w < 1.0 and probs.sum() > probs[ACTION_STAY]:
+            probs[ACTION_STAY] *= w
         key = _key(state)
         if self._k > 0 and len(self._history) == self._k and all(h == key for h, _ in self._history):
             allowed = probs.copy()
