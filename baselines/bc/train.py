@@ -51,7 +51,8 @@ TICKS = ("all", "moves")
 MIN_STD = 0.25
 """The smallest spread a feature is standardised by: a rare flag (a soup on a counter, seen a few
 times in training) would otherwise be scaled by 1/std to values of 30 to 70 on held-out games,
-where the network's answer is arbitrary (measured: held-out NLL 1.34 instead of 1.08)."""
+where the network's answer is arbitrary (measured on asymmetric_advantages' human proxy: held-out
+NLL 1.34 without the floor, 1.13 with it, 1.03 with the floor and the clip)."""
 Encoded = Callable[[HumanGame], tuple[np.ndarray, np.ndarray]]
 
 
