@@ -36,7 +36,7 @@ never touches the rules.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -64,7 +64,6 @@ from overcooked_pz.constants import (
 )
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import interact_cost
-from overcooked_pz.recipes import ALL_RECIPES
 from overcooked_pz.state import Item, OvercookedState, PlayerState, Soup
 from overcooked_pz.tiles import STANDARD_TILES
 
@@ -85,14 +84,17 @@ def lossless_grid(layout: Layout, state: OvercookedState, agent: int, horizon: i
 
 
 def max_cook_time(layout: Layout) -> int:
-    """The longest cook time of any recipe in the layout's book: the bound of the time-left channel."""
-    book = layout.recipe_book
-    return max(book.time(r) for r in ALL_RECIPES)
+    """The longest cook time of any recipe in the layout's book: the bound of the time-left channel
+    (computed once per book, :attr:`~overcooked_pz.recipes.RecipeBook.max_time`)."""
+    return layout.recipe_book.max_time
+
+
+_UINT8, _INT32 = np.dtype(np.uint8), np.dtype(np.int32)
 
 
 def grid_dtype(layout: Layout) -> np.dtype:
     """``uint8`` unless the layout cooks for more than 255 ticks (then ``int32``)."""
-    return np.dtype(np.uint8 if max_cook_time(layout) <= np.iinfo(np.uint8).max else np.int32)
+    return _UINT8 if layout.recipe_book.max_time <= 255 else _INT32
 
 
 def grid_high(layout: Layout, n: int) -> np.ndarray:
@@ -104,66 +106,113 @@ def grid_high(layout: Layout, n: int) -> np.ndarray:
     return np.broadcast_to(high, (layout.width, layout.height, 5 * n + 16)).astype(grid_dtype(layout))
 
 
-def lossless_grids(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
-    """The lossless encoding for every agent: the shared layers are built once."""
-    n = len(state.players)
-    shared = np.zeros((layout.width, layout.height, 5 * n + 16), dtype=grid_dtype(layout))
+@dataclass(frozen=True)
+class _GridTemplate:
+    """The lossless grid's per-layout constants, built once (:meth:`Layout.derived`): the terrain
+    layers already in place, the flat offset of each cell, and the dtype."""
+
+    shape: tuple[int, int, int]
+    dtype: np.dtype
+    calm: bytearray | np.ndarray
+    """Flat zeros with the terrain layers set (``bytearray`` for ``uint8``, else a numpy array)."""
+    urgent: bytearray | np.ndarray
+    """The same with the urgency layer all ones (the last 40 steps)."""
+    cell: Mapping[Pos, int]
+    """``(x, y) -> `` the flat index of channel 0 of that cell."""
+    pots: frozenset[Pos]
+    ego: tuple[tuple[int, ...], ...]
+    """Each agent's player order (:func:`ego_order`)."""
+
+
+def _grid_template(layout: Layout, n: int) -> _GridTemplate:
+    shape = (layout.width, layout.height, 5 * n + 16)
+    dtype = grid_dtype(layout)
+    grid = np.zeros(shape, dtype=dtype)
     base = 5 * n
-    shared[:, :, base : base + 6] = _static_layers(layout)
-    _object_layers(layout, state, shared, base + 6)
-    if horizon - state.timestep < URGENCY_STEPS:
-        shared[:, :, base + 15] = 1
+    for k, symbol in enumerate(MAP_SYMBOLS):
+        for x, y in layout.locations(symbol):
+            grid[x, y, base + k] = 1
+    urgent = grid.copy()
+    urgent[:, :, base + 15] = 1
+    cell = {(x, y): (x * shape[1] + y) * shape[2] for x in range(shape[0]) for y in range(shape[1])}
+    flat = (bytearray(grid.tobytes()), bytearray(urgent.tobytes())) if dtype == _UINT8 else (grid.ravel(), urgent.ravel())
+    ego = tuple(tuple(ego_order(n, agent)) for agent in range(n))
+    return _GridTemplate(shape, dtype, flat[0], flat[1], cell, frozenset(layout.pots), ego)
+
+
+def lossless_grids(layout: Layout, state: OvercookedState, horizon: int) -> list[np.ndarray]:
+    """The lossless encoding for every agent: the shared layers are built once, in a flat buffer
+    (a ``bytearray`` for ``uint8``: item writes there cost a tenth of numpy's)."""
+    players = state.players
+    n = len(players)
+    t = layout.derived(("lossless_grid", n), lambda lay: _grid_template(lay, n))
+    source = t.urgent if horizon - state.timestep < URGENCY_STEPS else t.calm
+    uint8 = t.dtype == _UINT8
+    shared = bytearray(source) if uint8 else source.copy()
+    _object_layers(t, state, shared, 5 * n + 6)
+    cell = t.cell
+    at = [cell[p.position] for p in players]
+    facing = [n + _FACING_INDEX[p.orientation] for p in players]
     out = []
-    for agent in range(n):
-        grid = shared.copy() if agent < n - 1 else shared
-        for slot, i in enumerate(ego_order(n, agent)):
-            x, y = state.players[i].position
-            grid[x, y, slot] = 1
-            grid[x, y, n + 4 * slot + DIRECTIONS.index(state.players[i].orientation)] = 1
-        out.append(grid)
+    last = n - 1
+    for agent, order in enumerate(t.ego):
+        grid = (bytearray(shared) if uint8 else shared.copy()) if agent < last else shared
+        for slot, i in enumerate(order):
+            grid[at[i] + slot] = 1
+            grid[at[i] + facing[i] + 4 * slot] = 1
+        out.append(np.ndarray(t.shape, _UINT8, grid) if uint8 else grid.reshape(t.shape))
     return out
 
 
-def _object_layers(layout: Layout, state: OvercookedState, out: np.ndarray, var: int) -> None:
-    pots = layout.pots
-    placed = [(pos, obj, pos in pots) for pos, obj in state.objects.items()]
-    held = [(p.position, p.held, False) for p in state.players if p.held is not None]
-    for (x, y), obj, in_pot in placed + held:
-        if isinstance(obj, Soup):
-            onions, tomatoes = obj.ingredients.count(ONION), obj.ingredients.count(TOMATO)
-            if in_pot and obj.is_idle:
-                out[x, y, var + 0] += onions
-                out[x, y, var + 1] += tomatoes
-            elif in_pot:
-                out[x, y, var + 2] += onions
-                out[x, y, var + 3] += tomatoes
-                out[x, y, var + 4] += obj.cook_time - obj.cooking_tick
-                out[x, y, var + 5] += int(obj.is_ready)
-            else:  # a plated soup counts as cooked, with no time left
-                out[x, y, var + 2] += onions
-                out[x, y, var + 3] += tomatoes
-                out[x, y, var + 5] += 1
-        elif obj.name == DISH:
-            out[x, y, var + 6] += 1
-        elif obj.name == ONION:
-            out[x, y, var + 7] += 1
-        elif obj.name == TOMATO:
-            out[x, y, var + 8] += 1
+def _object_layers(t: _GridTemplate, state: OvercookedState, out: bytearray | np.ndarray, var: int) -> None:
+    """The object channels, from ``var``: a write per nonzero count, items by a table lookup (the
+    step's hottest loop: a kitchen in play holds 5-8 objects)."""
+    pots, cell, items = t.pots, t.cell, _ITEM_CHANNEL
+    for pos, obj in state.objects.items():
+        at = cell[pos] + var
+        if type(obj) is Soup:
+            _soup_layers(obj, pos in pots, out, at)
+        elif (k := items.get(obj.name)) is not None:
+            out[at + k] += 1
+    for p in state.players:
+        held = p.held
+        if held is None:
+            continue
+        at = cell[p.position] + var
+        if type(held) is Soup:
+            _soup_layers(held, False, out, at)
+        elif (k := items.get(held.name)) is not None:
+            out[at + k] += 1
 
 
-_STATIC_CACHE: dict[int, np.ndarray] = {}
+def _soup_layers(soup: Soup, in_pot: bool, out: bytearray | np.ndarray, at: int) -> None:
+    onions, tomatoes = _ingredient_counts(soup.ingredients)
+    tick = soup.cooking_tick
+    if in_pot and tick < 0:  # an idle pot
+        out[at + 0] += onions
+        out[at + 1] += tomatoes
+        return
+    out[at + 2] += onions
+    if tomatoes:
+        out[at + 3] += tomatoes
+    if in_pot:  # cooking or ready
+        out[at + 4] += soup.cook_time - tick
+        if tick >= soup.cook_time:
+            out[at + 5] += 1
+    else:  # a plated soup counts as cooked, with no time left
+        out[at + 5] += 1
 
 
-def _static_layers(layout: Layout) -> np.ndarray:
-    key = id(layout)
-    cached = _STATIC_CACHE.get(key)
-    if cached is None or cached.shape[:2] != (layout.width, layout.height):
-        cached = np.zeros((layout.width, layout.height, 6), dtype=np.uint8)
-        for k, symbol in enumerate(MAP_SYMBOLS):
-            for x, y in layout.locations(symbol):
-                cached[x, y, k] = 1
-        _STATIC_CACHE[key] = cached
-    return cached
+@lru_cache(maxsize=256)
+def _ingredient_counts(ingredients: tuple[str, ...]) -> tuple[int, int]:
+    return ingredients.count(ONION), ingredients.count(TOMATO)
+
+
+_ITEM_CHANNEL = {DISH: 6, ONION: 7, TOMATO: 8}
+"""A loose item's channel, after the six soup channels."""
+
+
+_FACING_INDEX = {d: k for k, d in enumerate(DIRECTIONS)}
 
 
 def feature_vector(layout: Layout, state: OvercookedState, agent: int, horizon: int) -> np.ndarray:

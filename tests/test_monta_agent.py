@@ -48,8 +48,8 @@ def test_registry_knows_monta_and_saa() -> None:
     assert isinstance(make_policy("monta", **ORACLE), MonTA)
     with pytest.raises(UserError, match="allow_oracle"):
         make_policy("monta", monitor="oracle")
-    with pytest.raises(UserError, match="monitor is required"):
-        make_policy("monta")
+    with pytest.raises(UserError, match=r"monta\.monitor: decide: adapters needs a monitor"):
+        make_policy("monta", subtask_adapter="oracle", allow_oracle=True)
 
 
 @pytest.mark.parametrize("layout", ["monta_20", "monta_22"])
@@ -67,6 +67,7 @@ def test_oracle_monta_beats_greedy_pairs_where_they_get_stuck(layout: str) -> No
     assert monta.stats.latencies["monitor"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("layout", ["monta_20", "monta_22"])
 def test_counterfactual_oracle_monta_beats_greedy_pairs_where_they_get_stuck(layout: str) -> None:
     greedy = play(layout, [make_policy("greedy"), make_policy("greedy")])
@@ -77,6 +78,7 @@ def test_counterfactual_oracle_monta_beats_greedy_pairs_where_they_get_stuck(lay
     assert monta.stats.counters["adaptations"] > 0
 
 
+@pytest.mark.slow
 def test_monta_in_simulated_real_time_keeps_playing_while_it_thinks() -> None:
     clock = ClockSpec(
         "realtime",
@@ -190,12 +192,9 @@ class _CountingMonitor:
 def test_robot_without_a_subtask_still_consults_its_monitor() -> None:
     from overcooked_pz.scenarios.live import standin_goal
 
-    class IdleMonTA(MonTA):
-        def choose_subtask(self, state: Any) -> Any:
-            return None
-
     monitor = _CountingMonitor()
-    robot = IdleMonTA(monitor=monitor)
+    robot = MonTA(monitor=monitor)
+    robot.executor.choose_subtask = lambda state: None  # an idle robot: no greedy subtask
     layout = load_layout("cramped_room")
     robot.reset(layout, 0, seed=0)
     state = initial_state(layout)
@@ -207,6 +206,7 @@ def test_robot_without_a_subtask_still_consults_its_monitor() -> None:
 UPPER = {**ORACLE, "decide_every": 16}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("layout", "partner", "model"),
     [("monta_27", "instructable", "instructable"), ("monta_19", "greedy", "greedy")],

@@ -6,14 +6,14 @@ block must be a kind this module checks: ``overcooked-pz`` commands are parsed b
 parser, the repository files they name must exist, and the quick ones are run for real, in page
 order, in one scratch folder that sees the repository's ``configs/``, ``scenarios/`` and
 ``experiments/`` (so a page's ``report`` reads the ``sweep`` above it); sweeps that take minutes
-go through ``--dry-run``; ``python scripts/...`` must answer ``--help``; ``pip install`` may only
+go through ``--dry-run``; ``python scripts/...`` must answer ``--help``, and so must every
+benchmark a ``python -m benchmarks NAME ...`` line names; ``pip install`` may only
 name extras that exist. A block that cannot run here is skipped only by an explicit marker on the
 line before its fence, ``<!-- skip-test: why -->``, and only a few may be.
 """
 
 from __future__ import annotations
 
-import os
 import re
 import shlex
 import subprocess
@@ -24,6 +24,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from conftest import run_cli
 
 from overcooked_pz.cli import build_parser
 from overcooked_pz.layout import load_layout
@@ -146,6 +147,8 @@ def kind(argv: tuple[str, ...]) -> str | None:
         return "pytest"  # the suite itself
     if argv[0] == "python" and len(argv) > 1 and argv[1].startswith("scripts/") and argv[1].endswith(".py"):
         return "script"
+    if argv[:3] == ("python", "-m", "benchmarks"):
+        return "benchmark"
     return None
 
 
@@ -288,6 +291,7 @@ def test_cli_command_parses_and_names_existing_files(command: Command) -> None:
         pytest.skip(f"{pending}: experiments/ is not in this tree yet")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "command",
     [c for c in cli_commands() if c.argv[0] == "sweep" and not runs_for_real(c.argv) and (ROOT / c.argv[1]).exists()],
@@ -296,10 +300,12 @@ def test_cli_command_parses_and_names_existing_files(command: Command) -> None:
 def test_sweep_config_validates(command: Command, tmp_path: Path) -> None:
     """Sweeps that take minutes are validated through ``--dry-run`` (every episode resolved)."""
     config = ROOT / command.argv[1]
-    result = run_cli(["sweep", str(config), "--dry-run", "--output", str(tmp_path / "results.jsonl")], ROOT)
+    output = str(tmp_path / "results.jsonl")
+    result = run_cli("sweep", str(config), "--dry-run", "--output", output, cwd=ROOT, timeout=600, test_plugins=False)
     assert result.returncode == 0, f"{command.where}: {result.stderr[-2000:]}"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("script", sorted({c.argv[1] for c in commands() if kind(c.argv) == "script"}))
 def test_script_exists_and_has_help(script: str) -> None:
     assert (ROOT / script).is_file(), f"{script} does not exist"
@@ -307,13 +313,25 @@ def test_script_exists_and_has_help(script: str) -> None:
     assert result.returncode == 0, result.stderr[-2000:]
 
 
-def run_cli(argv: list[str], cwd: Path) -> subprocess.CompletedProcess[str]:
-    env = {**os.environ, "MPLBACKEND": "Agg", "SDL_VIDEODRIVER": "dummy", "PYTHONPATH": str(ROOT)}
-    return subprocess.run(
-        [sys.executable, "-m", "overcooked_pz", *argv], cwd=cwd, env=env, capture_output=True, text=True, timeout=600
-    )
+def benchmark_names_run() -> list[str]:
+    """Every benchmark a page runs through ``python -m benchmarks NAME [NAME ...] [--options]``."""
+    named = set()
+    for c in commands():
+        if kind(c.argv) == "benchmark":
+            names = c.argv[3:]
+            named |= set(names[: next((i for i, a in enumerate(names) if a.startswith("-")), len(names))])
+    return sorted(named)
 
 
+@pytest.mark.parametrize("name", benchmark_names_run())
+def test_benchmark_exists_and_has_help(name: str, capsys: pytest.CaptureFixture[str]) -> None:
+    from benchmarks.__main__ import main as benchmarks
+
+    assert benchmarks([name, "--help"]) == 0, capsys.readouterr().err
+    assert f"usage: python -m benchmarks {name}" in capsys.readouterr().out
+
+
+@pytest.mark.slow
 def test_quick_cli_commands_run_in_page_order(tmp_path: Path) -> None:
     """The quick commands, exactly as written, one after the other (a report reads its sweep's output)."""
     for folder in REPO_FOLDERS:
@@ -323,7 +341,7 @@ def test_quick_cli_commands_run_in_page_order(tmp_path: Path) -> None:
     for command in cli_commands():
         if not runs_for_real(command.argv):
             continue
-        result = run_cli(list(command.argv), tmp_path)
+        result = run_cli(*command.argv, cwd=tmp_path, timeout=600, test_plugins=False)
         assert result.returncode == 0, f"{command.where}: overcooked-pz {command.text}:\n{result.stderr[-3000:]}"
         ran.append(command)
     assert len(ran) >= 8, f"only {len(ran)} documented commands ran for real"
