@@ -1,18 +1,18 @@
 """MonTA's System-2 adapters: a language model picks among options the planning tools list.
 
 * :class:`LLMSubtaskAdapter`: given both agents' numbered valid subtasks
-  (:func:`~overcooked_pz.scenarios.views.subtask_options`), says who changes and to which one:
+  (:func:`~overcooked_pz.adaptation.views.subtask_options`), says who changes and to which one:
   itself ("I will pick up the dish") or the human ("Please drop the onion onto the counter at
   (x, y)", with the machine-readable intent a simulated partner follows).
 * :class:`LLMPathAdapter`: given both greedy paths and the candidate give-way plans with their
-  team costs (:func:`~overcooked_pz.scenarios.views.path_candidates`), says who adapts and
+  team costs (:func:`~overcooked_pz.adaptation.views.path_candidates`), says who adapts and
   where: "I will adapt to location [x, y]" or "Could you adapt to location [x, y]?".
 
 ``mode="score"`` scores the option labels as continuations in one forward pass (local models);
 ``mode="generate"`` asks for a JSON answer and repairs it (served models, see
 :mod:`monta.parsing`). ``protocol="free_text"`` is the paper's own protocol: no list at all, the
 model writes who adapts and the cell (``human (3, 2)``) or the subtask (``you: pickup dish``)
-itself. With ``mode="score"`` (asked for; free text defaults to ``generate``) the writing is constrained decoding (:mod:`monta.free_text`: every
+itself. With ``mode="score"`` (asked for; free text defaults to ``generate``) the writing is constrained decoding (:mod:`monta.prompts.free_text`: every
 well-formed answer scored as a continuation in one batched pass, so the answer is always
 well-formed); with ``mode="generate"`` it is greedily generated and read with :mod:`monta.parsing`
 (a subtask is matched to the nearest valid one of that agent; a cell is taken as written). Either
@@ -32,9 +32,7 @@ from typing import Any
 
 from monta.backends import ModelBackend
 from monta.backends.base import OptionScores
-from monta.free_text import TEMPLATE_IDS, CellAnswer, free_prompt
 from monta.monitors.adapter_format import AdapterError, load_adapter_backend, read_metadata
-from monta.monitors.choices import Prompted
 from monta.monitors.prompted import backend_from
 from monta.parsing import (
     Parsed,
@@ -46,13 +44,13 @@ from monta.parsing import (
     parse_subtask_answer,
 )
 from monta.prompts import JSON_HINTS, load_template, parse_template_id
-from overcooked_pz.errors import UserError
-from overcooked_pz.planning import first_collision
-from overcooked_pz.scenarios import oracle
-from overcooked_pz.scenarios.choices import path_proposal, subtask_proposal
-from overcooked_pz.scenarios.frame import Situation
-from overcooked_pz.scenarios.modules import PathProposal, SubtaskProposal
-from overcooked_pz.scenarios.views import (
+from monta.prompts.choice import Prompted
+from monta.prompts.free_text import TEMPLATE_IDS, CellAnswer, check_prompt_id, free_prompt
+from overcooked_pz.adaptation.frame import Situation
+from overcooked_pz.adaptation.interfaces import PathProposal, SubtaskProposal
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.adaptation.proposals import path_proposal, subtask_proposal
+from overcooked_pz.adaptation.views import (
     MAX_PATH_OPTIONS,
     monitor_view,
     path_candidates,
@@ -61,6 +59,8 @@ from overcooked_pz.scenarios.views import (
     subtask_options,
     subtask_view,
 )
+from overcooked_pz.errors import UserError
+from overcooked_pz.planning import first_collision
 from overcooked_pz.tasks import Subtask, subtasks_conflict, valid_subtasks
 
 DEFAULT_BACKEND: Mapping[str, Any] = {"kind": "local", "model": "smollm2-135m", "threads": 1}
@@ -101,8 +101,20 @@ def _since(start: float) -> float:
     return time.perf_counter() - start
 
 
+def _free_prompt_id(task: str, protocol: str, prompt: str) -> str | None:
+    """The free-text prompt asked for (``prompt`` when it names one, ``free_<task>_v2``; else v1),
+    None in the options protocol."""
+    if protocol != "free_text":
+        return None
+    return check_prompt_id(task, prompt) if prompt.startswith("free_") else TEMPLATE_IDS[task]
+
+
 def _backend(
-    backend: ModelBackend | Mapping[str, Any] | str | None, adapter: str | Path | None, task: str, protocol: str
+    backend: ModelBackend | Mapping[str, Any] | str | None,
+    adapter: str | Path | None,
+    task: str,
+    protocol: str,
+    free_id: str | None = None,
 ) -> ModelBackend:
     """The backend to ask: a LoRA adapter directory (checked for task and prompt), else ``backend``."""
     if adapter is None:
@@ -113,7 +125,7 @@ def _backend(
             f"trained on listed options use kind: monta.monitors.lora:LoRA{'Subtask' if task.startswith('sub') else 'Path'}Adapter"
         )
     meta = read_metadata(adapter)
-    expected = TEMPLATE_IDS[task]
+    expected = free_id or TEMPLATE_IDS[task]
     if meta.get("task") != task:
         raise AdapterError(f"{task}.adapter: {adapter} was trained for task {meta.get('task')!r}, not {task!r}")
     if meta.get("template_id") != expected:
@@ -135,9 +147,11 @@ def _backend(
     return loaded
 
 
-def constrained(backend: ModelBackend, task: str, situation: Situation) -> tuple[Prompted, OptionScores]:
-    """The free-text prompt and every well-formed answer's score (constrained decoding)."""
-    prompted = free_prompt(task, situation)
+def constrained(
+    backend: ModelBackend, task: str, situation: Situation, prompt_id: str | None = None
+) -> tuple[Prompted, OptionScores]:
+    """The free-text prompt (``prompt_id``, default v1) and every well-formed answer's score (constrained decoding)."""
+    prompted = free_prompt(task, situation, prompt_id)
     return prompted, backend.score_options(prompted.prompt, prompted.options)
 
 
@@ -195,11 +209,13 @@ class LLMSubtaskAdapter:
     ) -> None:
         self.protocol = _check_protocol(protocol).replace("_", " ")
         self.mode = _check_mode(mode, protocol)
-        self.backend = _backend(backend, adapter, "subtask_adapter", protocol)
+        self.free_prompt = _free_prompt_id("subtask_adapter", protocol, prompt)
+        self.backend = _backend(backend, adapter, "subtask_adapter", protocol, self.free_prompt)
         self.prompt = prompt
         self.max_new_tokens = max_new_tokens
         self.length_normalize = length_normalize
-        load_template(*parse_template_id(prompt))
+        if self.free_prompt is None or not prompt.startswith("free_"):
+            load_template(*parse_template_id(prompt))
 
     def propose(self, situation: Situation) -> SubtaskProposal:
         start = time.perf_counter()
@@ -226,7 +242,7 @@ class LLMSubtaskAdapter:
         """No list: the model names the side and the subtask itself (constrained, or generated)."""
         s = situation
         if self.mode == "score":
-            prompted, scores = constrained(self.backend, "subtask_adapter", s)
+            prompted, scores = constrained(self.backend, "subtask_adapter", s, self.free_prompt)
             if not prompted.choices:
                 return subtask_failure(s, "", "no other valid subtask for either agent", _since(start))
             side, goal = prompted.choices[scores.best].value
@@ -307,11 +323,13 @@ class LLMPathAdapter:
     ) -> None:
         self.protocol = _check_protocol(protocol).replace("_", " ")
         self.mode = _check_mode(mode, protocol)
-        self.backend = _backend(backend, adapter, "path_adapter", protocol)
+        self.free_prompt = _free_prompt_id("path_adapter", protocol, prompt)
+        self.backend = _backend(backend, adapter, "path_adapter", protocol, self.free_prompt)
         self.prompt = prompt
         self.per_agent = per_agent
         self.max_new_tokens = max_new_tokens
-        load_template(*parse_template_id(prompt))
+        if self.free_prompt is None or not prompt.startswith("free_"):
+            load_template(*parse_template_id(prompt))
 
     def propose(self, situation: Situation) -> PathProposal:
         start = time.perf_counter()
@@ -341,7 +359,7 @@ class LLMPathAdapter:
         """No list: the model names who gives way and the temporary cell itself (constrained, or generated)."""
         try:
             if self.mode == "score":
-                prompted, scores = constrained(self.backend, "path_adapter", situation)
+                prompted, scores = constrained(self.backend, "path_adapter", situation, self.free_prompt)
                 answer: CellAnswer = prompted.choices[scores.best].value
                 side, cell = answer.adapting, answer.temp_cell
                 return PathProposal(
