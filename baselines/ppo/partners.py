@@ -100,7 +100,12 @@ class BCPartner(_Seating):
 
     def probabilities(self, kitchens: BatchedKitchen, vector: np.ndarray) -> np.ndarray:
         """``[N, 6]`` this tick's distribution per kitchen, the unstuck rule applied."""
-        probs = self.model.probabilities(vector[np.arange(self.num_envs), self.seats]).astype(np.float64)
+        if getattr(self.model, "obs_type", "vector") == "vector":
+            obs = vector[np.arange(self.num_envs), self.seats]
+        else:  # e.g. featurized: built per kitchen from its state (baselines.bc.model.observation_batch)
+            k = kitchens.kitchen
+            obs = self.model.observations([(kitchens.layout, k.get_state(i), int(s)) for i, s in enumerate(self.seats)])
+        probs = self.model.probabilities(obs).astype(np.float64)
         if self.k > 0:
             stuck = (self._count == self.k) & (self._keys == self._key(kitchens)[:, None]).all(axis=(1, 2))
             rows = np.flatnonzero(stuck)
@@ -187,7 +192,8 @@ def bc_folder(partner: str, checkpoint: str | None, layout: str) -> Path:
 
 
 def load_bc(folder: Path, layout: str, obs_size: int) -> Any:
-    """A BC model checked to fit ``layout``'s vector observation (one line naming the folder if not)."""
+    """A BC model checked to fit ``layout`` (a ``vector`` model: its vector observation; one line
+    naming the folder if not)."""
     try:
         from baselines.bc.model import load_model
     except ImportError as exc:
@@ -200,7 +206,7 @@ def load_bc(folder: Path, layout: str, obs_size: int) -> Any:
         raise UserError(
             f"partner_checkpoint: {folder}: a BC model of {trained_on!r}, the config's layout is {layout!r}"
         )
-    if model.obs_size != obs_size:
+    if getattr(model, "obs_type", "vector") == "vector" and model.obs_size != obs_size:
         raise UserError(
             f"partner_checkpoint: {folder}: the model reads {model.obs_size} numbers, {layout}'s vector has {obs_size}"
         )
