@@ -25,6 +25,7 @@ import numpy as np
 
 from overcooked_pz.constants import NUM_ACTIONS
 from overcooked_pz.errors import UserError
+from overcooked_pz.json_io import read_json
 from overcooked_pz.layout import Layout
 from overcooked_pz.observations import ENCODERS
 from overcooked_pz.state import OvercookedState
@@ -133,14 +134,7 @@ def save_model(model: BCModel, folder: str | Path) -> Path:
 def read_meta(folder: str | Path) -> dict[str, Any]:
     """A checkpoint's ``meta.json``, checked to be a BC model's (one line naming the file if not)."""
     path = Path(folder) / META_FILE
-    try:
-        if path.stat().st_size > 2**20:
-            raise UserError(f"{path}: larger than 1 MB, not a BC model's metadata")
-        meta = json.loads(path.read_text())
-    except OSError as exc:
-        raise UserError(f"{path}: cannot read: {exc.strerror or exc} (train one with overcooked-pz train-bc)") from None
-    except (ValueError, RecursionError) as exc:
-        raise UserError(f"{path}: invalid JSON: {exc}") from None
+    meta = read_json(path, "a BC model's metadata", "train one with overcooked-pz train-bc")
     if not isinstance(meta, dict) or meta.get("format") != FORMAT:
         raise UserError(f"{path}: format: expected {FORMAT!r} (a BC checkpoint)")
     if meta.get("version") != VERSION:

@@ -32,6 +32,7 @@ from typing import Any
 
 from overcooked_pz.constants import NUM_ACTIONS
 from overcooked_pz.errors import UserError
+from overcooked_pz.json_io import read_json
 from overcooked_pz.layout import Layout, load_layout
 from overcooked_pz.rules import step
 from overcooked_pz.state import OvercookedState, Soup
@@ -200,14 +201,7 @@ def write_manifest(folder: Path, files: Mapping[str, Mapping[str, Any]], about: 
 
 def read_manifest(folder: Path) -> dict[str, Any]:
     path = folder / "manifest.json"
-    try:
-        if path.stat().st_size > 2**20:
-            raise UserError(f"{path}: larger than 1 MB, not a manifest")
-        data = json.loads(path.read_text())
-    except OSError as exc:
-        raise UserError(f"{path}: cannot read: {exc.strerror or exc} (run 'overcooked-pz human-data import')") from None
-    except (ValueError, RecursionError) as exc:
-        raise UserError(f"{path}: invalid JSON: {exc}") from None
+    data = read_json(path, "a manifest", "run 'overcooked-pz human-data import'")
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise UserError(
             f"{path}: format: expected {FORMAT!r}, got {data.get('format') if isinstance(data, dict) else data!r:.40}"
