@@ -27,6 +27,7 @@ import yaml
 from conftest import run_cli
 
 from overcooked_pz.cli import build_parser
+from overcooked_pz.harness.config import parse_config
 from overcooked_pz.layout import load_layout
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -263,6 +264,15 @@ def test_pip_commands_install_extras_that_exist() -> None:
 def test_python_snippet_runs(block: Block, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(tmp_path)
     exec(compile(block.code, block.where, "exec"), {"__name__": "__docs__"})
+
+
+@pytest.mark.parametrize("block", [b for b in blocks_in("yaml") if "teams:" in b.code], ids=lambda block: block.where)
+def test_sweep_yaml_snippet_is_a_valid_sweep(block: Block) -> None:
+    """A page's sweep config (its teams, with cramped_room where it names no layouts) passes the
+    sweep validator: every policy, parameter and checkpoint it names exists."""
+    data = yaml.safe_load(block.code)
+    assert isinstance(data, dict), f"{block.where}: a sweep config is a mapping"
+    parse_config({"layouts": ["cramped_room"], **data})
 
 
 @pytest.mark.parametrize(
