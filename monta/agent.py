@@ -81,6 +81,7 @@ class MonTA(Policy):
         chooser: Any = None,
         strategy_horizon: int = 400,
         strategy_seeds: int = 3,
+        strategy_partner_draws: str | None = None,
         strategy_model: Any = None,
         counterfactual: Any = "auto",
         strategy_check: Any = "auto",
@@ -159,7 +160,7 @@ class MonTA(Policy):
         strategy model (then the robot always plays adaptively)."""
         config = self.config
         if config.strategy == "simulate":
-            check = StrategyCheckConfig(config.strategy_horizon, config.strategy_seeds)
+            check = StrategyCheckConfig(config.strategy_horizon, config.strategy_seeds, config.strategy_partner_draws)
             delegates = {"plan_oracle": self._plan_oracle_copy, "joint": self._joint_seat}
             source: Any = SimulatedStrategy(
                 config.partner_model, check, self._adaptive_copy, config.old_dynamics, delegates

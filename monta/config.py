@@ -12,7 +12,7 @@ the simulations, the policy that plays it. With ``decide: adapters`` and none of
 field and its cost.
 
 Keys of older configs still load: ``counterfactual: {horizon, partner, margin}`` (``auto``/true:
-``decide: simulate`` with the oracle monitor), ``strategy_check: {horizon, seeds}``,
+``decide: simulate`` with the oracle monitor), ``strategy_check: {horizon, seeds, partner_draws}``,
 ``human_model: greedy | instructed``; a MonTA without ``decide`` picks it as they did (a chooser:
 ``learned``; the oracle monitor: ``simulate``; else ``adapters``).
 """
@@ -64,6 +64,7 @@ class MonTAConfig(Schema):
     chooser: Any = None
     strategy_horizon: Annotated[int, Int(1)] = 400
     strategy_seeds: Annotated[int, Int(1)] = 3
+    strategy_partner_draws: Literal["unknown", "known"] = "unknown"
     strategy_model: Any = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -158,13 +159,19 @@ def _translate(p: dict[str, Any]) -> dict[str, Any]:
     if isinstance(strategy_check, Mapping):
         if p["strategy"] != "simulate":
             raise UserError("monta.strategy_check: only with strategy: simulate (whole games played forward)")
-        _known(strategy_check, ("horizon", "seeds"), "monta.strategy_check")
+        _known(strategy_check, ("horizon", "seeds", "partner_draws"), "monta.strategy_check")
         for key in ("horizon", "seeds"):
             if key in strategy_check:
                 p[f"strategy_{key}"] = _whole(strategy_check[key], f"monta.strategy_check.{key}")
+        if "partner_draws" in strategy_check:
+            draws = strategy_check["partner_draws"]
+            if draws not in ("unknown", "known"):
+                raise UserError(f"monta.strategy_check.partner_draws: expected unknown or known, got {shown(draws)}")
+            p["strategy_partner_draws"] = draws
     elif strategy_check not in ("auto", True, False, None):
         raise UserError(
-            f"monta.strategy_check: expected auto, true, false or {{horizon, seeds}}, got {shown(strategy_check)}"
+            f"monta.strategy_check: expected auto, true, false or {{horizon, seeds, partner_draws}}, "
+            f"got {shown(strategy_check)}"
         )
     return p
 

@@ -53,6 +53,7 @@ def test_entry_points_register_the_policies_of_baselines_and_monta() -> None:
         "random",
         "saa",
         "stay",
+        "switching",
     ]
     from baselines.instructable import InstructableGreedy
     from monta.saa import SAA

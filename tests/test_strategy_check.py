@@ -161,3 +161,62 @@ def test_a_partner_shows_it_listens_by_standing_through_a_request() -> None:
     for tick in range(LISTEN_TICKS + 3):
         watch_listener(memory, seat, replace(state, timestep=tick))
     assert memory.shown_listening
+
+
+# ----------------------------------------------------------------------------- known partner draws
+def test_known_partner_draws_seed_the_partner_as_the_runner_seeds_it() -> None:
+    from overcooked_pz.harness.runner import player_seed
+
+    config = StrategyCheckConfig(partner_draws="known")
+    seeds = [config.partner_seed(player_seed(7, robot), robot, 0) for robot in (0, 1)]
+    assert seeds == [player_seed(7, 1), player_seed(7, 0)]
+
+
+def test_known_partner_draws_play_each_strategy_once() -> None:
+    assert StrategyCheckConfig(seeds=3, partner_draws="known").games == 1
+
+
+def test_a_bad_partner_draws_value_is_named_in_one_line() -> None:
+    params = {**ORACLE, "counterfactual": GREEDY_MODEL, "strategy_check": {"partner_draws": "sometimes"}}
+    with pytest.raises(UserError, match="monta.strategy_check.partner_draws: expected unknown or known, got 'sometimes'"):
+        make_policy("monta", **params)
+
+
+ORACLE_KNOWN = {**ORACLE, "counterfactual": GREEDY_MODEL, "strategy_check": {"partner_draws": "known"}}
+CANDIDATE_TEAMS = {
+    "GA+GA": [{"name": "greedy"}, {"name": "greedy"}],
+    "stay+GA": [{"name": "stay"}, {"name": "greedy"}],
+    "park+GA": [{"name": "park"}, {"name": "greedy"}],
+    "plan-oracle+GA": [{"name": "monta", "params": {**ORACLE, "counterfactual": False}}, {"name": "greedy"}],
+    "oracle+GA": [{"name": "monta", "params": ORACLE_KNOWN}, {"name": "greedy"}],
+}
+
+
+@pytest.fixture(scope="module")
+def known_draws_records() -> dict[str, dict]:
+    """One paused episode of each team on a generated 9x7 kitchen of the ceiling experiment, seed 1."""
+    from conftest import REPO
+
+    from overcooked_pz.harness.config import parse_config
+    from overcooked_pz.harness.runner import episodes, run_episode
+
+    kitchen = str(REPO / "experiments/ceiling/kitchens/ceiling_low_004.yaml")
+    data = {
+        "teams": [{"name": name, "partners": partners} for name, partners in CANDIDATE_TEAMS.items()],
+        "layouts": [kitchen],
+        "seeds": [1],
+        "horizon": 400,
+    }
+    return {spec.team.name: run_episode(spec) for spec in episodes(parse_config(data))}
+
+
+@pytest.mark.slow
+def test_with_known_partner_draws_the_oracle_plays_the_game_its_check_played(known_draws_records) -> None:
+    oracle = known_draws_records["oracle+GA"]
+    assert oracle["score"] == oracle["counters"][0]["strategy_check_score"]
+
+
+@pytest.mark.slow
+def test_with_known_partner_draws_the_oracle_scores_at_least_every_candidate_team(known_draws_records) -> None:
+    best_rival = max(r["score"] for name, r in known_draws_records.items() if name != "oracle+GA")
+    assert known_draws_records["oracle+GA"]["score"] >= best_rival

@@ -3,7 +3,8 @@
 # and 2 of 0.50-0.67, 8x6, from
 #   overcooked-pz layouts generate --fluency 0.50:0.67 --size 8x6 --n 2 --seed 2812 --prefix ceiling_high
 # none a twin of a shipped or generated kitchen): MonTA-oracle (decide: simulate, strategy: simulate,
-# whose strategy check now also plays MonTA-plan-oracle's and the joint planner's moves for its seat)
+# whose strategy check also plays MonTA-plan-oracle's and the joint planner's moves for its seat, and
+# knows the partner's random draws: strategy_check: {partner_draws: known})
 # against every trivial team, MonTA-plan-oracle and the joint planner; greedy partner, paused,
 # 400 ticks, 2 seeds. The fluency rule is park+GA below fluency 0.45, else GA+GA.
 #   nice -n 10 overcooked-pz sweep experiments/ceiling/config.yaml
@@ -29,7 +30,7 @@ teams:
       - name: monta
         params:
           {monitor: oracle, subtask_adapter: oracle, path_adapter: oracle, allow_oracle: true,
-           counterfactual: {horizon: 100, partner: greedy}}
+           counterfactual: {horizon: 100, partner: greedy}, strategy_check: {partner_draws: known}}
       - {name: greedy}
 layouts:
   - experiments/ceiling/kitchens/ceiling_high_001.yaml

@@ -3,7 +3,9 @@
 Per kitchen: each team's mean [95% bootstrap interval over seeds] (n), the fluency rule (park+GA
 below fluency 0.45, else GA+GA), the best rival in hindsight (trivial teams, the rule and
 MonTA-plan-oracle), and whether MonTA-oracle holds the ceiling (within 5% or 10 points); then the
-mean over kitchens with a 95% bootstrap interval over kitchens.
+mean over kitchens with a 95% bootstrap interval over kitchens. One table per partner (the
+greedy one, then each population member: teams named ``BASE@POPULATION.MEMBER``) and clock; the
+columns are the teams present.
 
     python experiments/ceiling/table.py runs/ceiling/results.jsonl
 """
@@ -17,6 +19,7 @@ from pathlib import Path
 
 from overcooked_pz.harness.bounds import holds
 from overcooked_pz.harness.intervals import bootstrap_interval
+from overcooked_pz.harness.population import population_of
 
 ORACLE = "MonTA-oracle+GA"
 TRIVIAL = ("GA+GA", "stay+GA", "park+GA")
@@ -30,45 +33,64 @@ def _cell(values: list[float]) -> str:
     return f"{sum(values) / len(values):.1f} [{lo:.0f}, {hi:.0f}] ({len(values)})"
 
 
-def table(path: Path) -> str:
-    scores: dict[tuple[str, str], list[float]] = defaultdict(list)
-    fluency: dict[str, float] = {}
-    for line in path.read_text(encoding="utf-8").splitlines():
-        record = json.loads(line)
-        scores[record["layout_name"], record["team"]].append(float(record["score"]))
-        fluency[record["layout_name"]] = float(record["fluency"])
+def _condition(team: str) -> tuple[str, str]:
+    """``(base team, partner)``: a population member's team names its member, any other team
+    plays the greedy partner."""
+    parsed = population_of(team)
+    return (team, "greedy") if parsed is None else (parsed[0], f"{parsed[1]}.{parsed[2]}")
+
+
+def _one_table(scores: dict[tuple[str, str], list[float]], fluency: dict[str, float]) -> str:
     kitchens = sorted(fluency, key=lambda k: (fluency[k], k))
     for k in kitchens:
         scores[k, "rule"] = scores[k, "park+GA" if fluency[k] < RULE_FLUENCY else "GA+GA"]
+    columns = [c for c in COLUMNS if any(scores[k, c] for k in kitchens)]
+    oracle = ORACLE in columns
     rows = [
-        "| kitchen (fluency) | " + " | ".join(COLUMNS) + " | best rival | holds |",
-        "|---" * (len(COLUMNS) + 3) + "|",
+        "| kitchen (fluency) | " + " | ".join(columns) + (" | best rival | holds |" if oracle else " |"),
+        "|---" * (len(columns) + 1 + 2 * oracle) + "|",
     ]
     held = 0
     means: dict[str, list[float]] = defaultdict(list)
     for k in kitchens:
-        if not scores[k, ORACLE]:
+        if oracle and not scores[k, ORACLE]:
             continue
-        mean = {c: sum(scores[k, c]) / len(scores[k, c]) for c in COLUMNS if scores[k, c]}
-        best = max(RIVALS, key=lambda c: mean.get(c, float("-inf")))
-        ok = holds(mean[ORACLE], mean[best])
-        held += ok
+        mean = {c: sum(scores[k, c]) / len(scores[k, c]) for c in columns if scores[k, c]}
         for c in mean:
             means[c].append(mean[c])
-        cells = [_cell(scores[k, c]) if scores[k, c] else "-" for c in COLUMNS]
-        rows.append(
-            f"| {k} ({fluency[k]:.2f}) | "
-            + " | ".join(cells)
-            + f" | {best} {mean[best]:.1f} | {'yes' if ok else 'NO'} |"
-        )
-    n = len(means[ORACLE])
+        cells = [_cell(scores[k, c]) if scores[k, c] else "-" for c in columns]
+        tail = ""
+        if oracle:
+            best = max(RIVALS, key=lambda c: mean.get(c, float("-inf")))
+            ok = holds(mean[ORACLE], mean[best])
+            held += ok
+            tail = f" | {best} {mean[best]:.1f} | {'yes' if ok else 'NO'}"
+        rows.append(f"| {k} ({fluency[k]:.2f}) | " + " | ".join(cells) + tail + " |")
+    n = max(len(v) for v in means.values())
     rows.append(
-        f"| mean over {n} kitchens | " + " | ".join(_cell(means[c]) if means[c] else "-" for c in COLUMNS) + " | | |"
+        f"| mean over {n} kitchens | "
+        + " | ".join(_cell(means[c]) if means[c] else "-" for c in columns)
+        + (" | | |" if oracle else " |")
     )
-    return (
-        "\n".join(rows)
-        + f"\n\nThe ceiling holds on {held} of {n} kitchens (within 5% or 10 points of the best rival).\n"
-    )
+    text = "\n".join(rows) + "\n"
+    if oracle:
+        text += f"\nThe ceiling holds on {held} of {n} kitchens (within 5% or 10 points of the best rival).\n"
+    return text
+
+
+def table(path: Path) -> str:
+    """One table per partner and clock (the greedy partner's first)."""
+    scores: dict[tuple[str, str], dict[tuple[str, str], list[float]]] = defaultdict(lambda: defaultdict(list))
+    fluency: dict[str, float] = {}
+    for line in path.read_text(encoding="utf-8").splitlines():
+        record = json.loads(line)
+        base, partner = _condition(str(record["team"]))
+        scores[partner, str(record.get("clock", "paused"))][record["layout_name"], base].append(float(record["score"]))
+        fluency[record["layout_name"]] = float(record["fluency"])
+    parts = []
+    for partner, clock in sorted(scores, key=lambda c: (c[0] != "greedy", c)):
+        parts.append(f"Partner {partner}, clock {clock}:\n\n" + _one_table(scores[partner, clock], fluency))
+    return "\n".join(parts)
 
 
 def main() -> None:

@@ -94,6 +94,8 @@ class StrategyPlay:
         if thought is not None and thought.ready:
             self._thought = None
             scores = seat.result(thought, self.source.module, state)
+            if scores is not None and not self.predicted:  # the check's own game of its pick
+                seat.stats.counters["strategy_check_score"] = round(scores.scores[scores.best])
             self._adopt("adaptive" if scores is None else scores.best, self._asked or state)
             if self.chosen != "adaptive":
                 memory.drop_plan()

@@ -20,11 +20,20 @@ know the partner's model, also checks the strategies the trivial teams play:
   so the ceiling is never below the plan-oracle nor below the joint planner's moves for its seat.
 
 Each strategy plays ``horizon`` ticks (:func:`overcooked_pz.rollout.best_strategy`, the check the
-joint planner runs too) against the partner model, once per partner seed (``seeds`` of them, drawn
-from the robot's own seed: the robot knows the partner's policy, not its random draws), and the
-robot plays the one with the best mean score (ties keep the earlier strategy in
-:data:`STRATEGIES` order, so adaptive play wins a tie). Asked through the clock as module
-``strategy_check``.
+joint planner runs too) against the partner model, once per partner seed, and the robot plays the
+one with the best mean score (ties keep the earlier strategy in :data:`STRATEGIES` order, so
+adaptive play wins a tie). Asked through the clock as module ``strategy_check``. Whose seeds:
+
+* ``partner_draws: unknown`` (the default): ``seeds`` of them, drawn from the robot's own seed;
+  the robot knows the partner's policy, not its random draws, so on a given seed a strategy the
+  check ranked second can still score more (ceiling_low_004: adaptive play 186.7 over 3 check
+  seeds, 180 on the evaluated ones, where the plan-oracle scored 200);
+* ``partner_draws: known``: one game, the partner seeded as the runner seeds it
+  (:func:`~overcooked_pz.harness.runner.teammate_seed`). Under a paused clock the game the check
+  plays for the chosen strategy is then the game the robot plays, so the robot scores the best of
+  its strategies on every seed: at least each trivial team's, the plan-oracle's and the joint
+  planner's moves for its seat. This is the ceiling (a clairvoyant partner model), and it costs
+  one game a strategy instead of ``seeds``.
 """
 
 from __future__ import annotations
@@ -33,6 +42,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from overcooked_pz.adaptation.candidates import WAIT_WORDS, PartnerModel, wait_intent
+from overcooked_pz.harness.runner import teammate_seed
 from overcooked_pz.layout import Layout
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Message, Policy
@@ -51,13 +61,30 @@ Delegates = Mapping[str, Callable[[], Policy]]
 """Builders of a fresh robot player per delegate strategy (``plan_oracle``, ``joint``)."""
 
 
+PARTNER_DRAWS = ("unknown", "known")
+"""Whether the check knows the partner's random draws (see the module docstring)."""
+
+
 @dataclass(frozen=True)
 class StrategyCheckConfig:
     """``horizon``: ticks each strategy is played forward (a game's length); ``seeds``: partner
-    seeds each strategy is played with (the score is their mean)."""
+    seeds each strategy is played with (the score is their mean); ``partner_draws``: ``known``
+    plays the partner once with its real seed instead (``seeds`` is then not used)."""
 
     horizon: int = 400
     seeds: int = 3
+    partner_draws: str = "unknown"
+
+    @property
+    def games(self) -> int:
+        """Games each strategy is played."""
+        return 1 if self.partner_draws == "known" else self.seeds
+
+    def partner_seed(self, robot_seed: int, robot_index: int, k: int) -> int:
+        """The partner's seed in the check's ``k``-th game of a strategy."""
+        if self.partner_draws == "known":
+            return teammate_seed(robot_seed, robot_index)
+        return 7919 * (robot_seed + 1) + k
 
 
 def wait_message(robot: int, ticks: int, timestep: int) -> Message:
@@ -121,13 +148,13 @@ def check_strategies(
             robot = make_policy("greedy", old_dynamics=old_dynamics)
         robot.reset(layout, robot_index, robot_seed)
         human = make_policy(partner.name, **dict(partner.params))
-        human.reset(layout, 1 - robot_index, 7919 * (robot_seed + 1) + k)
+        human.reset(layout, 1 - robot_index, config.partner_seed(robot_seed, robot_index, k))
         players = [robot, human] if robot_index == 0 else [human, robot]
         before = _asks_to_wait(human, robot_index, config.horizon, state.timestep) if name == "human_wait" else None
         return Team(players, before)
 
     names = strategies_for(partner) + tuple(delegates)
-    return best_strategy(layout, state, names, team, config.horizon, seeds=config.seeds, old_dynamics=old_dynamics)
+    return best_strategy(layout, state, names, team, config.horizon, seeds=config.games, old_dynamics=old_dynamics)
 
 
 class SimulatedStrategy:
@@ -162,6 +189,7 @@ class SimulatedStrategy:
 
 __all__ = [
     "ORACLE_STRATEGIES",
+    "PARTNER_DRAWS",
     "STRATEGIES",
     "Delegates",
     "SimulatedStrategy",

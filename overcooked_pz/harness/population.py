@@ -42,11 +42,25 @@ POPULATIONS: Mapping[str, Mapping[str, Mapping[str, Any]]] = {
         "instructable": {"name": "instructable"},
         "half_compliant": {"name": "instructable", "params": {"compliance": 0.5, "reaction_delay": 3}},
     },
+    "switching": {
+        "greedy_then_idle": {"name": "switching", "params": {"before": "greedy", "after": "stay", "at": 200}},
+        "idle_then_greedy": {"name": "switching", "params": {"before": "stay", "after": "greedy", "at": 200}},
+        "listening_then_stubborn": {
+            "name": "switching",
+            "params": {"before": "instructable", "after": {"name": "instructable", "params": {"compliance": 0.0}},
+                       "at": 200},
+        },
+        "slow_then_fast": {"name": "humanlike", "params": {"tempo": 0.5, "switch_at": 200,
+                                                           "then": {"tempo": 2.0, "prefer": "random"}}},
+    },
 }
 """Population name -> member name -> partner spec. ``humanlike``: the human-paced greedy at its
 fitted pace, at half and double tempo, noisy, ignoring or following instructions, and one that
 turns from slow to fast (and random among equal subtasks) at tick 200. ``scripted``: the greedy
-agents the benchmark used so far."""
+agents the benchmark used so far. ``switching``: partners that change behaviour at tick 200
+(:mod:`baselines.switching`): greedy work that stops, idling that turns into greedy work, a
+listener that stops following instructions, and the humanlike switcher; there no whole-game
+strategy picked at the first tick is right for both halves."""
 SEPARATOR = "@"
 _NAME = re.compile(r"^(?P<base>.+)@(?P<population>[A-Za-z0-9_-]+)\.(?P<member>[A-Za-z0-9_-]+)$")
 

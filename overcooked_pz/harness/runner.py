@@ -135,6 +135,12 @@ def player_seed(seed: int, index: int) -> int:
     return seed * 1000 + index
 
 
+def teammate_seed(own_seed: int, index: int) -> int:
+    """The seed :func:`player_seed` gives the other player of a two-player game, from a player's
+    own seed and seat (what an oracle that knows its partner's random draws plays it with)."""
+    return own_seed - index + (1 - index)
+
+
 # ----------------------------------------------------------------------------- counting
 @dataclass
 class _Tally:
