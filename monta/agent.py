@@ -187,8 +187,12 @@ class MonTA(Policy):
 
     def _plan_oracle_copy(self) -> MonTA:
         """MonTA-plan-oracle beside this MonTA-oracle: the same modules in the monitor-and-adapters
-        architecture, no simulation, no strategy (the check's ``plan_oracle``)."""
-        return type(self)(config=self.config.model_copy(update={"strategy": "none", "decide": "adapters"}))
+        architecture, no simulation, no strategy, and the partner model MonTA-plan-oracle's team
+        has (the default: this oracle's ``partner`` is its simulations' model), so the check plays
+        exactly what that team plays (the check's ``plan_oracle``)."""
+        default_partner = MonTAConfig.model_fields["partner"].default
+        update = {"strategy": "none", "decide": "adapters", "partner": default_partner}
+        return type(self)(config=self.config.model_copy(update=update))
 
     def _joint_seat(self) -> Policy:
         """The joint planner's player for this seat, its own rollout check off (the strategy check

@@ -113,6 +113,8 @@ class Team:
 
     players: Sequence[Player]
     before: Callable[[OvercookedState], None] | None = None
+    robot: Any = None
+    """The checked player (a policy with ``stats``), when its counters should be kept."""
 
 
 @dataclass(frozen=True)
@@ -123,6 +125,8 @@ class StrategyScores:
     best: Any
     scores: Mapping[Any, float]
     rollout: Rollout | None = None
+    counters: Mapping[str, int] | None = None
+    """The chosen strategy's robot's counters in that rollout (when the check keeps them)."""
 
 
 def best_strategy(
@@ -141,10 +145,11 @@ def best_strategy(
     builds its players), scored by the mean; the best wins, ties to the earlier strategy."""
     scores: dict[Any, float] = {}
     played: dict[Any, Rollout] = {}
+    teams: dict[Any, Team] = {}
     for strategy in strategies:
         total = 0.0
         for k in range(seeds):
-            seat = team(strategy, k)
+            seat = teams[strategy] = team(strategy, k)
             game = rollout(
                 layout,
                 state,
@@ -160,7 +165,9 @@ def best_strategy(
         scores[strategy] = total / seeds
     order = {s: i for i, s in enumerate(strategies)}
     best = max(scores, key=lambda s: (scores[s], -order[s]))
-    return StrategyScores(best, scores, played[best])
+    robot = teams[best].robot
+    counters = None if robot is None else dict(robot.stats.counters)
+    return StrategyScores(best, scores, played[best], counters)
 
 
 __all__ = ["Player", "Rollout", "StrategyScores", "Team", "best_strategy", "checked_action", "exchange", "rollout"]

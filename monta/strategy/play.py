@@ -6,6 +6,11 @@ the check played, seeded as it was) then replace play (:meth:`StrategyPlay.move`
 ``human_wait`` hand the robot to its executor without adaptations, ``adaptive`` to the ``decide``
 part; under ``human_wait`` the request is renewed every ``wait_every`` ticks.
 
+When the check knows the partner's random draws, the game it played for its pick is the game
+about to be played: the robot replays it move for move (:meth:`StrategyPlay._scripted`), and plays
+the strategy live from the first state that differs (a real-time clock lands the pick late; a
+partner that follows the robot's messages, which are not replayed).
+
 The source is told the partner listens only once the partner has shown it: it stood still through
 a request to wait (:attr:`~monta.memory.Memory.heard_wait`), never on the first tick, so a predicted
 strategy never starts by asking a partner that may not listen to wait.
@@ -32,7 +37,7 @@ from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import plan_to_cell
 from overcooked_pz.policy import Policy
-from overcooked_pz.rollout import StrategyScores
+from overcooked_pz.rollout import Rollout, StrategyScores
 from overcooked_pz.state import OvercookedState
 from overcooked_pz.tasks import park_cell
 
@@ -68,10 +73,11 @@ class StrategyPlay:
         self._wait_sent = NEVER
         self._wait_held: int | None = None
         self._delegate: Policy | None = None
+        self._script: Rollout | None = None
 
     def reset(self, seat: Seat) -> None:
         self.seat, self.chosen, self._thought, self._asked, self._park = seat, None, None, None, None
-        self._wait_sent, self._wait_held, self._delegate = NEVER, None, None
+        self._wait_sent, self._wait_held, self._delegate, self._script = NEVER, None, None, None
 
     @property
     def predicted(self) -> bool:
@@ -97,6 +103,8 @@ class StrategyPlay:
             if scores is not None and not self.predicted:  # the check's own game of its pick
                 seat.stats.counters["strategy_check_score"] = round(scores.scores[scores.best])
             self._adopt("adaptive" if scores is None else scores.best, self._asked or state)
+            if scores is not None and not self.predicted and scores.rollout is not None and scores.rollout.states:
+                self._replay(scores)
             if self.chosen != "adaptive":
                 memory.drop_plan()
         if self.predicted and not self.adaptive:
@@ -113,13 +121,42 @@ class StrategyPlay:
                 memory.wait_watch = (state.timestep, None)
 
     def move(self, state: OvercookedState) -> int | None:
-        """The move of a strategy that replaces play (stand aside, park, a delegate); None for the others."""
+        """The move of a replayed game, or of a strategy that replaces play (stand aside, park, a
+        delegate); None for the others."""
+        if self._script is not None:
+            move = self._scripted(state)
+            if move is not None:
+                return move
         if self._delegate is not None:
             assert self.seat is not None
             return self._delegate.act(state, self.seat.clock)
         if self.chosen == "stay":
             return ACTION_STAY
         return self._park_action(state) if self.chosen == "park" else None
+
+    def _replay(self, scores: StrategyScores) -> None:
+        """Replay the check's game of its pick (recorded only when that game is the one about to
+        be played: known partner draws): its modules' counts become this robot's, as they were
+        made for these moves."""
+        seat = self.seat
+        assert seat is not None and scores.rollout is not None
+        self._script = scores.rollout
+        for key, n in (scores.counters or {}).items():
+            seat.stats.count(key, n)
+        seat.stats.count("strategy_replayed")
+
+    def _scripted(self, state: OvercookedState) -> int | None:
+        """The replayed game's move at this state; on the first state that differs from that game
+        the replay ends (counted) and the strategy plays live from there."""
+        seat, script = self.seat, self._script
+        assert seat is not None and script is not None
+        i = state.timestep - script.states[0].timestep
+        if 0 <= i < len(script.states) and script.states[i] == state:
+            return script.actions[i][seat.index]
+        self._script = None
+        if i < len(script.states):
+            seat.stats.count("strategy_replay_diverged")
+        return None
 
     def _pick(self, state: OvercookedState) -> StrategyScores:
         seat = self.seat

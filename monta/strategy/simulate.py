@@ -33,7 +33,9 @@ adaptive play wins a tie). Asked through the clock as module ``strategy_check``.
   plays for the chosen strategy is then the game the robot plays, so the robot scores the best of
   its strategies on every seed: at least each trivial team's, the plan-oracle's and the joint
   planner's moves for its seat. This is the ceiling (a clairvoyant partner model), and it costs
-  one game a strategy instead of ``seeds``.
+  one game a strategy instead of ``seeds``; the robot then replays the check's game of its pick
+  move for move (:class:`~monta.strategy.play.StrategyPlay`) instead of computing it again, and
+  plays live from the first tick the kitchen differs from that game (a real-time clock, say).
 """
 
 from __future__ import annotations
@@ -74,6 +76,12 @@ class StrategyCheckConfig:
     horizon: int = 400
     seeds: int = 3
     partner_draws: str = "unknown"
+
+    @property
+    def replays(self) -> bool:
+        """Whether the robot replays the game the check played for its pick (known draws: that
+        game is the one the robot is about to play, so playing it again would only cost time)."""
+        return self.partner_draws == "known"
 
     @property
     def games(self) -> int:
@@ -151,10 +159,12 @@ def check_strategies(
         human.reset(layout, 1 - robot_index, config.partner_seed(robot_seed, robot_index, k))
         players = [robot, human] if robot_index == 0 else [human, robot]
         before = _asks_to_wait(human, robot_index, config.horizon, state.timestep) if name == "human_wait" else None
-        return Team(players, before)
+        return Team(players, before, robot)
 
     names = strategies_for(partner) + tuple(delegates)
-    return best_strategy(layout, state, names, team, config.horizon, seeds=config.games, old_dynamics=old_dynamics)
+    return best_strategy(
+        layout, state, names, team, config.horizon, seeds=config.games, old_dynamics=old_dynamics, record=config.replays
+    )
 
 
 class SimulatedStrategy:
