@@ -220,3 +220,66 @@ def test_with_known_partner_draws_the_oracle_plays_the_game_its_check_played(kno
 def test_with_known_partner_draws_the_oracle_scores_at_least_every_candidate_team(known_draws_records) -> None:
     best_rival = max(r["score"] for name, r in known_draws_records.items() if name != "oracle+GA")
     assert known_draws_records["oracle+GA"]["score"] >= best_rival
+
+
+class _StubSource:
+    """A played-forward source whose pick is fixed (the replay is what is tested)."""
+
+    module = "strategy_check"
+    predicted = False
+
+    def __init__(self, scores: StrategyScores) -> None:
+        self.scores = scores
+
+    def pick(self, layout, state, robot, listens) -> StrategyScores:
+        return self.scores
+
+
+def _greedy_game(layout, ticks: int):
+    players = [make_policy("greedy"), make_policy("greedy")]
+    for i, player in enumerate(players):
+        player.reset(layout, i, i)
+    return rollout(layout, initial_state(layout), players, ticks, record=True)
+
+
+def _replaying_play(layout, states, actions):
+    from monta.memory import Seat
+    from monta.strategy.play import StrategyPlay
+    from overcooked_pz.rollout import Rollout
+    from overcooked_pz.stats import PolicyStats
+
+    game = Rollout(0.0, states[-1], tuple(states), tuple(actions))
+    play = StrategyPlay(_StubSource(StrategyScores("greedy", {"greedy": 0.0}, game, {"adaptations": 3})), Memory(), 400)
+    seat = Seat(layout, 0, PolicyStats(), lambda *a, **k: None, False)
+    play.reset(seat)
+    return play, seat
+
+
+def test_the_robot_replays_the_checked_game_move_for_move() -> None:
+    layout = load_layout("cramped_room")
+    game = _greedy_game(layout, 5)
+    play, _ = _replaying_play(layout, game.states, game.actions)
+    moves = []
+    for state in game.states:
+        play.step(state)
+        moves.append(play.move(state))
+    assert moves == [a[0] for a in game.actions]
+
+
+def test_the_replay_counts_the_checked_games_module_calls() -> None:
+    layout = load_layout("cramped_room")
+    game = _greedy_game(layout, 3)
+    play, seat = _replaying_play(layout, game.states, game.actions)
+    play.step(game.states[0])
+    assert seat.stats.counters["adaptations"] == 3
+
+
+def test_the_replay_ends_on_the_first_state_the_check_did_not_play() -> None:
+    layout = load_layout("cramped_room")
+    game = _greedy_game(layout, 5)
+    play, seat = _replaying_play(layout, game.states, game.actions)
+    play.step(game.states[0])
+    play.move(game.states[0])
+    other = replace(game.states[1], players=(game.states[1].players[1], game.states[1].players[0]))
+    play.move(other)
+    assert seat.stats.counters["strategy_replay_diverged"] == 1
