@@ -5,9 +5,11 @@ below fluency 0.45, else GA+GA), the best rival in hindsight (trivial teams, the
 MonTA-plan-oracle), and whether MonTA-oracle holds the ceiling (within 5% or 10 points); then the
 mean over kitchens with a 95% bootstrap interval over kitchens. One table per partner (the
 greedy one, then each population member: teams named ``BASE@POPULATION.MEMBER``) and clock; the
-columns are the teams present.
+columns are the teams present. With MonTA-oracle in a table every team is shown on the seeds
+MonTA-oracle played on that kitchen (paired); ``--without MonTA-oracle+GA`` shows every seed.
 
     python experiments/ceiling/table.py runs/ceiling/results.jsonl
+    python experiments/ceiling/table.py runs/fresh_ceiling/results.jsonl --without MonTA-oracle+GA
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ def _condition(team: str) -> tuple[str, str]:
     return (team, "greedy") if parsed is None else (parsed[0], f"{parsed[1]}.{parsed[2]}")
 
 
-def _one_table(scores: dict[tuple[str, str], list[float]], fluency: dict[str, float]) -> str:
+def _one_table(scores: dict[tuple[str, str], dict[int, float]], fluency: dict[str, float]) -> str:
     kitchens = sorted(fluency, key=lambda k: (fluency[k], k))
     for k in kitchens:
         scores[k, "rule"] = scores[k, "park+GA" if fluency[k] < RULE_FLUENCY else "GA+GA"]
@@ -55,10 +57,12 @@ def _one_table(scores: dict[tuple[str, str], list[float]], fluency: dict[str, fl
     for k in kitchens:
         if oracle and not scores[k, ORACLE]:
             continue
-        mean = {c: sum(scores[k, c]) / len(scores[k, c]) for c in columns if scores[k, c]}
+        seeds = set(scores[k, ORACLE]) if oracle else None  # paired: the seeds the oracle played
+        values = {c: [v for s, v in sorted(scores[k, c].items()) if seeds is None or s in seeds] for c in columns}
+        mean = {c: sum(v) / len(v) for c, v in values.items() if v}
         for c in mean:
             means[c].append(mean[c])
-        cells = [_cell(scores[k, c]) if scores[k, c] else "-" for c in columns]
+        cells = [_cell(values[c]) if values[c] else "-" for c in columns]
         tail = ""
         if oracle:
             best = max(RIVALS, key=lambda c: mean.get(c, float("-inf")))
@@ -78,14 +82,20 @@ def _one_table(scores: dict[tuple[str, str], list[float]], fluency: dict[str, fl
     return text
 
 
-def table(path: Path) -> str:
-    """One table per partner and clock (the greedy partner's first)."""
-    scores: dict[tuple[str, str], dict[tuple[str, str], list[float]]] = defaultdict(lambda: defaultdict(list))
+def table(path: Path, without: tuple[str, ...] = ()) -> str:
+    """One table per partner and clock (the greedy partner's first); with MonTA-oracle, every team
+    on the seeds it played (paired), else every seed; ``without``: base teams left out."""
+    scores: dict[tuple[str, str], dict[tuple[str, str], dict[int, float]]] = defaultdict(
+        lambda: defaultdict(dict)
+    )
     fluency: dict[str, float] = {}
     for line in path.read_text(encoding="utf-8").splitlines():
         record = json.loads(line)
         base, partner = _condition(str(record["team"]))
-        scores[partner, str(record.get("clock", "paused"))][record["layout_name"], base].append(float(record["score"]))
+        if base in without:
+            continue
+        cell = scores[partner, str(record.get("clock", "paused"))][record["layout_name"], base]
+        cell[int(record["seed"])] = float(record["score"])
         fluency[record["layout_name"]] = float(record["fluency"])
     parts = []
     for partner, clock in sorted(scores, key=lambda c: (c[0] != "greedy", c)):
@@ -96,7 +106,9 @@ def table(path: Path) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results", type=Path)
-    print(table(parser.parse_args().results), end="")
+    parser.add_argument("--without", nargs="*", default=[], metavar="TEAM", help="base teams to leave out")
+    args = parser.parse_args()
+    print(table(args.results, tuple(args.without)), end="")
 
 
 if __name__ == "__main__":
