@@ -81,6 +81,7 @@ class MonTA(Policy):
         chooser: Any = None,
         strategy_horizon: int = 400,
         strategy_seeds: int = 3,
+        strategy_partner_draws: str | None = None,
         strategy_model: Any = None,
         counterfactual: Any = "auto",
         strategy_check: Any = "auto",
@@ -159,7 +160,7 @@ class MonTA(Policy):
         strategy model (then the robot always plays adaptively)."""
         config = self.config
         if config.strategy == "simulate":
-            check = StrategyCheckConfig(config.strategy_horizon, config.strategy_seeds)
+            check = StrategyCheckConfig(config.strategy_horizon, config.strategy_seeds, config.strategy_partner_draws)
             delegates = {"plan_oracle": self._plan_oracle_copy, "joint": self._joint_seat}
             source: Any = SimulatedStrategy(
                 config.partner_model, check, self._adaptive_copy, config.old_dynamics, delegates
@@ -186,8 +187,12 @@ class MonTA(Policy):
 
     def _plan_oracle_copy(self) -> MonTA:
         """MonTA-plan-oracle beside this MonTA-oracle: the same modules in the monitor-and-adapters
-        architecture, no simulation, no strategy (the check's ``plan_oracle``)."""
-        return type(self)(config=self.config.model_copy(update={"strategy": "none", "decide": "adapters"}))
+        architecture, no simulation, no strategy, and the partner model MonTA-plan-oracle's team
+        has (the default: this oracle's ``partner`` is its simulations' model), so the check plays
+        exactly what that team plays (the check's ``plan_oracle``)."""
+        default_partner = MonTAConfig.model_fields["partner"].default
+        update = {"strategy": "none", "decide": "adapters", "partner": default_partner}
+        return type(self)(config=self.config.model_copy(update=update))
 
     def _joint_seat(self) -> Policy:
         """The joint planner's player for this seat, its own rollout check off (the strategy check

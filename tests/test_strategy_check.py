@@ -161,3 +161,125 @@ def test_a_partner_shows_it_listens_by_standing_through_a_request() -> None:
     for tick in range(LISTEN_TICKS + 3):
         watch_listener(memory, seat, replace(state, timestep=tick))
     assert memory.shown_listening
+
+
+# ----------------------------------------------------------------------------- known partner draws
+def test_known_partner_draws_seed_the_partner_as_the_runner_seeds_it() -> None:
+    from overcooked_pz.harness.runner import player_seed
+
+    config = StrategyCheckConfig(partner_draws="known")
+    seeds = [config.partner_seed(player_seed(7, robot), robot, 0) for robot in (0, 1)]
+    assert seeds == [player_seed(7, 1), player_seed(7, 0)]
+
+
+def test_known_partner_draws_play_each_strategy_once() -> None:
+    assert StrategyCheckConfig(seeds=3, partner_draws="known").games == 1
+
+
+def test_a_bad_partner_draws_value_is_named_in_one_line() -> None:
+    params = {**ORACLE, "counterfactual": GREEDY_MODEL, "strategy_check": {"partner_draws": "sometimes"}}
+    with pytest.raises(UserError, match="monta.strategy_check.partner_draws: expected unknown or known, got 'sometimes'"):
+        make_policy("monta", **params)
+
+
+ORACLE_KNOWN = {**ORACLE, "counterfactual": GREEDY_MODEL, "strategy_check": {"partner_draws": "known"}}
+CANDIDATE_TEAMS = {
+    "GA+GA": [{"name": "greedy"}, {"name": "greedy"}],
+    "stay+GA": [{"name": "stay"}, {"name": "greedy"}],
+    "park+GA": [{"name": "park"}, {"name": "greedy"}],
+    "plan-oracle+GA": [{"name": "monta", "params": {**ORACLE, "counterfactual": False}}, {"name": "greedy"}],
+    "oracle+GA": [{"name": "monta", "params": ORACLE_KNOWN}, {"name": "greedy"}],
+}
+
+
+@pytest.fixture(scope="module")
+def known_draws_records() -> dict[str, dict]:
+    """One paused episode of each team on a generated 9x7 kitchen of the ceiling experiment, seed 1."""
+    from conftest import REPO
+
+    from overcooked_pz.harness.config import parse_config
+    from overcooked_pz.harness.runner import episodes, run_episode
+
+    kitchen = str(REPO / "experiments/ceiling/kitchens/ceiling_low_004.yaml")
+    data = {
+        "teams": [{"name": name, "partners": partners} for name, partners in CANDIDATE_TEAMS.items()],
+        "layouts": [kitchen],
+        "seeds": [1],
+        "horizon": 400,
+    }
+    return {spec.team.name: run_episode(spec) for spec in episodes(parse_config(data))}
+
+
+@pytest.mark.slow
+def test_with_known_partner_draws_the_oracle_plays_the_game_its_check_played(known_draws_records) -> None:
+    oracle = known_draws_records["oracle+GA"]
+    assert oracle["score"] == oracle["counters"][0]["strategy_check_score"]
+
+
+@pytest.mark.slow
+def test_with_known_partner_draws_the_oracle_scores_at_least_every_candidate_team(known_draws_records) -> None:
+    best_rival = max(r["score"] for name, r in known_draws_records.items() if name != "oracle+GA")
+    assert known_draws_records["oracle+GA"]["score"] >= best_rival
+
+
+class _StubSource:
+    """A played-forward source whose pick is fixed (the replay is what is tested)."""
+
+    module = "strategy_check"
+    predicted = False
+
+    def __init__(self, scores: StrategyScores) -> None:
+        self.scores = scores
+
+    def pick(self, layout, state, robot, listens) -> StrategyScores:
+        return self.scores
+
+
+def _greedy_game(layout, ticks: int):
+    players = [make_policy("greedy"), make_policy("greedy")]
+    for i, player in enumerate(players):
+        player.reset(layout, i, i)
+    return rollout(layout, initial_state(layout), players, ticks, record=True)
+
+
+def _replaying_play(layout, states, actions):
+    from monta.memory import Seat
+    from monta.strategy.play import StrategyPlay
+    from overcooked_pz.rollout import Rollout
+    from overcooked_pz.stats import PolicyStats
+
+    game = Rollout(0.0, states[-1], tuple(states), tuple(actions))
+    play = StrategyPlay(_StubSource(StrategyScores("greedy", {"greedy": 0.0}, game, {"adaptations": 3})), Memory(), 400)
+    seat = Seat(layout, 0, PolicyStats(), lambda *a, **k: None, False)
+    play.reset(seat)
+    return play, seat
+
+
+def test_the_robot_replays_the_checked_game_move_for_move() -> None:
+    layout = load_layout("cramped_room")
+    game = _greedy_game(layout, 5)
+    play, _ = _replaying_play(layout, game.states, game.actions)
+    moves = []
+    for state in game.states:
+        play.step(state)
+        moves.append(play.move(state))
+    assert moves == [a[0] for a in game.actions]
+
+
+def test_the_replay_counts_the_checked_games_module_calls() -> None:
+    layout = load_layout("cramped_room")
+    game = _greedy_game(layout, 3)
+    play, seat = _replaying_play(layout, game.states, game.actions)
+    play.step(game.states[0])
+    assert seat.stats.counters["adaptations"] == 3
+
+
+def test_the_replay_ends_on_the_first_state_the_check_did_not_play() -> None:
+    layout = load_layout("cramped_room")
+    game = _greedy_game(layout, 5)
+    play, seat = _replaying_play(layout, game.states, game.actions)
+    play.step(game.states[0])
+    play.move(game.states[0])
+    other = replace(game.states[1], players=(game.states[1].players[1], game.states[1].players[0]))
+    play.move(other)
+    assert seat.stats.counters["strategy_replay_diverged"] == 1
