@@ -5,6 +5,7 @@
 | strategy (:mod:`monta.strategy`) | on the first tick, picks how to play the whole game | ``strategy_check`` / ``strategy_model`` |
 | monitor (:mod:`monta.monitoring`) | asks the fast module every ``monitor_every`` ticks whether to adapt | ``monitor`` |
 | decide (:mod:`monta.decide`) | decides an adaptation: adapters, simulation or learned chooser | ``subtask_adapter``, ``path_adapter`` / ``simulate`` / ``chooser`` |
+| mode switch (:mod:`monta.switching`) | with ``strategy: modes``, switches live between working and parking | ``monitor``, ``mode_model`` |
 | fallback (:mod:`monta.fallback`) | hands items over a counter when nobody can give way | - |
 | executor (:mod:`monta.execute`) | carries out what was decided with the greedy agent's motion | - |
 
@@ -21,7 +22,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from baselines.joint import JointPlanner
-from monta.config import MonTAConfig
+from monta.config import MonTAConfig, mode_model_path
 from monta.decide.adapters import AdapterDecider
 from monta.decide.learned import LearnedDecider
 from monta.decide.simulate import LIVE_HORIZON, SimulateDecider
@@ -32,9 +33,12 @@ from monta.memory import Detour, Handoff, Memory, Override, Seat
 from monta.modules import make
 from monta.monitoring import Monitor
 from monta.strategy.learned import LearnedStrategy
+from monta.strategy.modes import ModeStrategy
 from monta.strategy.play import StrategyPlay
 from monta.strategy.simulate import SimulatedStrategy, StrategyCheckConfig
+from monta.switching import ModeSwitch
 from monta.training.chooser import LearnedChooser, check_chooser_spec, make_chooser
+from monta.training.modes import ModeModel, load_mode_model
 from overcooked_pz.adaptation.candidates import CounterfactualConfig
 from overcooked_pz.layout import Layout
 from overcooked_pz.policy import Policy
@@ -91,6 +95,11 @@ class MonTA(Policy):
         block_partner: str = "always",
         handoffs: bool = True,
         old_dynamics: bool = False,
+        mode_model: Any = None,
+        mode_switch: bool | None = None,
+        switch_every: int | None = None,
+        switch_cooldown: int | None = None,
+        max_switches: int | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):
@@ -123,6 +132,15 @@ class MonTA(Policy):
             if spec is not None:
                 check_chooser_spec(spec, where)
         self._modules: dict[str, Any] | None = None
+        self.mode_model: ModeModel | None = None
+        path = mode_model_path(config.mode_model) if config.strategy == "modes" else None
+        if path is not None:
+            self.mode_model = load_mode_model(path)
+        self.switch = (
+            ModeSwitch(self.mode_model, config.switch_every, config.switch_cooldown, config.max_switches)
+            if self.mode_model is not None and config.mode_switch
+            else None
+        )
 
     # -------------------------------------------------------------- the parts
 
@@ -166,6 +184,9 @@ class MonTA(Policy):
             )
             source.seed = seed
             return StrategyPlay(source, self.memory, config.strategy_horizon)
+        if config.strategy == "modes":
+            assert self.mode_model is not None
+            return StrategyPlay(ModeStrategy(self.mode_model), self.memory, config.strategy_horizon)
         if config.strategy == "learned":
             model = self._strategy_source()
             if model is None or model.strategy is None:
@@ -217,6 +238,8 @@ class MonTA(Policy):
         self.strategy = self._strategy_part(0 if seed is None else seed)
         if self.strategy is not None:
             self.strategy.reset(self.seat)
+        if self.switch is not None:
+            self.switch.reset(self.seat)
         if self.fallback is not None:
             self.fallback.reset(self.seat)
         for key in COUNTERS:
@@ -227,12 +250,14 @@ class MonTA(Policy):
     def act(self, state: OvercookedState, clock: Any = None) -> int:
         """One tick. The whole-game strategy is asked on the first tick; standing aside or parking
         replaces play, and greedy work (with or without asking the human to wait) skips the
-        adaptations. Otherwise the decide part hears the monitor and decides an adaptation (or
+        adaptations; the mode switch may then change the strategy in play (work or park). Otherwise the decide part hears the monitor and decides an adaptation (or
         collects one decided on an earlier tick), the fallback hands an item over when nobody can
         give way, and the executor carries out whatever is committed."""
         self.seat.clock = clock
         if self.strategy is not None:
             self.strategy.step(state)
+            if self.switch is not None:
+                self.switch.step(state, self.strategy)
             move = self.strategy.move(state)
             if move is not None:
                 return move

@@ -4,7 +4,9 @@ the settings of each part, checked by the project's validator (one line per bad 
 ``decide``: ``adapters`` (the paper: the monitor, then a language-model or oracle adapter),
 ``simulate`` (counterfactual play with the partner model: MonTA-oracle) or ``learned`` (the
 learned chooser). ``strategy``: ``none``, ``simulate`` (whole games played forward) or
-``learned`` (the strategy model). ``partner`` is the one model of the human: what it does next
+``learned`` (the strategy model) or ``modes`` (work or park, from the mode model
+``mode_model: {kind: modes, path: DIR}``, then switched live by the mode switch unless
+``mode_switch: false``, the strategy-only ablation). ``partner`` is the one model of the human: what it does next
 (``greedy``: its greedy subtask; ``instructable``: also what it was last asked to do) and, for
 the simulations, the policy that plays it. With ``decide: adapters`` and none of ``monitor``,
 ``subtask_adapter`` and ``path_adapter`` given, MonTA runs the default trio (:data:`DEFAULT_MONITOR`,
@@ -46,7 +48,7 @@ class MonTAConfig(Schema):
     """Every MonTA setting (see the module docstring and docs/monta.md)."""
 
     decide: Literal["adapters", "simulate", "learned"] = "adapters"
-    strategy: Literal["none", "simulate", "learned"] = "none"
+    strategy: Literal["none", "simulate", "learned", "modes"] = "none"
     monitor: Any = None
     subtask_adapter: Any = None
     path_adapter: Any = None
@@ -65,6 +67,11 @@ class MonTAConfig(Schema):
     strategy_horizon: Annotated[int, Int(1)] = 400
     strategy_seeds: Annotated[int, Int(1)] = 3
     strategy_model: Any = None
+    mode_model: Any = None
+    mode_switch: Bool = True
+    switch_every: Annotated[int, Int(1)] = 20
+    switch_cooldown: Annotated[int, Int(0)] = 40
+    max_switches: Annotated[int, Int(0)] = 1
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
     noise: Annotated[float, Number(0, 1)] = 0.0
@@ -101,6 +108,11 @@ class MonTAConfig(Schema):
             raise UserError(
                 "monta.strategy_model: strategy: learned needs a strategy_model or a chooser ({kind: learned, path: DIR})"
             )
+        if self.strategy == "modes" and mode_model_path(self.mode_model) is None:
+            raise UserError(
+                f"monta.mode_model: strategy: modes needs {{kind: modes, path: DIR}} (overcooked-pz train-modes), "
+                f"got {shown(self.mode_model)}"
+            )
         if self.decide == "adapters" and self.monitor is None:
             raise UserError(
                 "monta.monitor: decide: adapters needs a monitor (e.g. prompted, {kind: embedding, path: DIR})"
@@ -111,6 +123,13 @@ class MonTAConfig(Schema):
     def from_params(cls, params: Mapping[str, Any]) -> MonTAConfig:
         """A config entry's params (new keys, or the older ones of the module docstring) validated."""
         return validate(cls, _translate(dict(params)), at="monta").check()
+
+
+def mode_model_path(spec: Any) -> str | None:
+    """The folder of a ``{kind: modes, path: DIR}`` spec, None for anything else."""
+    if isinstance(spec, Mapping) and spec.get("kind") == "modes" and isinstance(spec.get("path"), str):
+        return str(spec["path"])
+    return None
 
 
 def _is_oracle(spec: Any) -> bool:
@@ -130,6 +149,8 @@ def _translate(p: dict[str, Any]) -> dict[str, Any]:
     if "decide" not in p:
         p["decide"] = _legacy_decide(p, counterfactual)
     roles = ("monitor", "subtask_adapter", "path_adapter")
+    if p.get("strategy") == "modes" and all(p.get(r) is None for r in roles):  # the mode switch adapts
+        p["monitor"] = "never"
     if p["decide"] == "adapters" and all(p.get(r) is None for r in roles):  # none given: the default trio
         p.update(
             monitor=dict(DEFAULT_MONITOR), subtask_adapter=dict(DEFAULT_ADAPTER), path_adapter=dict(DEFAULT_ADAPTER)
@@ -217,4 +238,4 @@ def _legacy_strategy(p: Mapping[str, Any], strategy_check: Any) -> str:
     return "learned" if p.get("strategy_model") is not None else "none"
 
 
-__all__ = ["DEFAULT_ADAPTER", "DEFAULT_MONITOR", "MonTAConfig"]
+__all__ = ["DEFAULT_ADAPTER", "DEFAULT_MONITOR", "MonTAConfig", "mode_model_path"]

@@ -119,6 +119,12 @@ class StrategyPlay:
             return ACTION_STAY
         return self._park_action(state) if self.chosen == "park" else None
 
+    def switch(self, strategy: str, state: OvercookedState) -> None:
+        """Play ``strategy`` from now: a live switch of the whole-game strategy (the mode switch's
+        adaptation, :mod:`monta.switching`); ``park`` parks on a cell picked from ``state``."""
+        self._adopt(strategy, state)
+        self.memory.drop_plan()
+
     def _pick(self, state: OvercookedState) -> StrategyScores:
         seat = self.seat
         assert seat is not None

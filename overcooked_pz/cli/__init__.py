@@ -31,6 +31,7 @@ COMMANDS = (
     "train-monitor",
     "calibrate-monitor",
     "train-chooser",
+    "train-modes",
     "crossfit-chooser",
     "train-ppo",
     "human-data",

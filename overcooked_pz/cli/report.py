@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -11,7 +12,8 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.harness.bounds import UPPER_BOUNDS, bound_report, parse_bound
 from overcooked_pz.harness.comparisons import paired_over_layouts_text, share_of_table
 from overcooked_pz.harness.config import load_config, parse_fluency_range
-from overcooked_pz.harness.gain import GainSettings, gain_section
+from overcooked_pz.harness.gain import FluencyRule, GainSettings, gain_section
+from overcooked_pz.harness.population import pooled_records
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
 
@@ -89,6 +91,17 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         metavar="TEAM=ABLATION",
         help="with --gain: ABLATION is TEAM with the same whole-game pick and adapters off; repeatable",
     )
+    compare.add_argument(
+        "--pool-population",
+        action="store_true",
+        help="with --gain: each population team as one team (its base name), the members pooled per kitchen",
+    )
+    compare.add_argument(
+        "--fluency-rule",
+        default=None,
+        metavar="BELOW,OTHERWISE",
+        help="with --gain: the rule's teams (default park+GA,GA+GA; the threshold stays 0.45)",
+    )
     select = parser.add_argument_group("which episodes")
     select.add_argument(
         "--first-seeds", type=int, default=None, metavar="N", help="only seeds below N (compare sweeps on their common seeds)"
@@ -160,12 +173,14 @@ def comparison_sections(records: list[dict[str, Any]], args: argparse.Namespace)
         option = "--upper-bounds" if args.upper_bounds and not args.bound else "--bound"
         sections.append(bound_report(records, bounds, seed=args.seed, option=option))
     if args.gain or args.ablation:
-        sections.append(gain_section(records, gain_settings(records, args.ablation), seed=args.seed))
+        gained = pooled_records(records) if args.pool_population else records
+        settings = gain_settings(gained, args.ablation, args.fluency_rule)
+        sections.append(gain_section(gained, settings, seed=args.seed))
     return sections
 
 
-def gain_settings(records: list[dict[str, Any]], specs: list[str]) -> GainSettings:
-    """``--ablation TEAM=ABLATION`` options -> settings (the default fluency rule), teams checked."""
+def gain_settings(records: list[dict[str, Any]], specs: list[str], rule: str | None = None) -> GainSettings:
+    """``--ablation TEAM=ABLATION`` options and ``--fluency-rule BELOW,OTHERWISE`` -> settings, teams checked."""
     ablations = {}
     for spec in specs:
         team, sep, ablation = spec.partition("=")
@@ -173,6 +188,11 @@ def gain_settings(records: list[dict[str, Any]], specs: list[str]) -> GainSettin
             raise UserError(f"--ablation: expected TEAM=ABLATION, got {spec!r}")
         ablations[team] = ablation
     settings = GainSettings(ablations=ablations)
+    if rule is not None:
+        below, sep, otherwise = rule.partition(",")
+        if not sep or not below or not otherwise:
+            raise UserError(f"--fluency-rule: expected BELOW,OTHERWISE (two team names), got {rule!r}")
+        settings = replace(settings, rule=FluencyRule(below, otherwise))
     teams = list(dict.fromkeys(str(r["team"]) for r in records))
     for team, ablation in ablations.items():
         for name in (team, ablation):

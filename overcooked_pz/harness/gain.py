@@ -34,8 +34,9 @@ from overcooked_pz.tables import markdown_table
 TRIVIAL_POLICIES = ("greedy", "stay", "park")
 """Fixed scripts: a team of only these learns, plans and adapts nothing."""
 MONITOR_MODULES = ("monitor",)
-ADAPTER_MODULES = ("subtask_adapter", "path_adapter", "chooser")
-"""Modules that decide an adaptation (the chooser is the counterfactual path's decider)."""
+ADAPTER_MODULES = ("subtask_adapter", "path_adapter", "chooser", "mode_model")
+"""Modules that decide an adaptation (the chooser is the counterfactual path's decider, the mode
+model the mode switch's)."""
 OFF = ("never", "off", "none")
 """A module spec that makes no calls."""
 

@@ -311,7 +311,18 @@ def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tu
             found.append((at, _embedding_layouts(spec, at)))
         elif spec.get("kind") == "learned" and isinstance(spec.get("path"), str):
             found.append((f"{at}.path", _chooser_layouts(spec, f"{at}.path")))
+        elif spec.get("kind") == "modes" and isinstance(spec.get("path"), str):
+            found.append((f"{at}.path", _saved_layouts(Path(spec["path"]), f"{at}.path")))
     return found
+
+
+def _saved_layouts(folder: Path, where: str) -> tuple[str, ...]:
+    """A model folder's learned layouts from its provenance, files named relative to the folder
+    resolved (a mode model ships its training kitchens beside it); none saved is refused."""
+    saved = read_provenance(folder, where)
+    if saved is None:
+        raise HeldOutError(f"{where}: {folder} has no {PROVENANCE}, so nothing says what it learned from; retrain it")
+    return tuple(str(folder / n) if (folder / n).is_file() else n for n in saved.learned_layouts())
 
 
 def _twins(learned: Sequence[str], evaluated: set[str]) -> list[str]:

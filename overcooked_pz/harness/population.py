@@ -151,4 +151,25 @@ def population_table(records: Sequence[Mapping[str, Any]], seed: int = 0) -> str
     return "\n\n".join(tables)
 
 
-__all__ = ["POPULATIONS", "expand_populations", "member_team_name", "population_of", "population_table"]
+POOLED_SEED = 10_000
+"""A pooled record's seed is ``member index * POOLED_SEED + seed``: one episode key per member and seed."""
+
+
+def pooled_records(records: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """The records with every population member's team renamed to its base team, and its seed made
+    one per member and seed (:data:`POOLED_SEED`), so per-kitchen means pool the members and an
+    interval over kitchens stays one over kitchens (the members of a kitchen are not independent).
+    Records of other teams pass unchanged."""
+    out = []
+    for rec in records:
+        parsed = population_of(str(rec.get("team", "")))
+        if parsed is None:
+            out.append(dict(rec))
+            continue
+        base, population, member = parsed
+        index = list(POPULATIONS[population]).index(member)
+        out.append({**rec, "team": base, "seed": index * POOLED_SEED + int(rec["seed"])})
+    return out
+
+
+__all__ = ["POPULATIONS", "expand_populations", "pooled_records", "member_team_name", "population_of", "population_table"]

@@ -1,0 +1,39 @@
+# Adaptation gain of learned MonTA (the mode switch) on the same 12 fresh kitchens as config.yaml,
+# with the humanlike partner population (7 members, one of which, `switching`, turns from slow to
+# fast and random among equal subtasks at tick 200). Each team expands into one team per member
+# (TEAM@humanlike.MEMBER); the gain section pairs each member's MonTA with its ablation, and
+# `overcooked-pz report --gain --pool-population` pools the members (kitchen x member as the unit).
+#
+#   nice -n 10 overcooked-pz sweep experiments/fresh_gain/population.yaml
+#   overcooked-pz report runs/fresh_gain_population/results.jsonl --gain --pool-population \
+#     --fluency-rule park+HL,GA+HL --ablation MonTA-modes+HL=MonTA-modes-pick+HL
+name: fresh_gain_population
+teams:
+  - name: GA+HL
+    partners: [{name: greedy}, {population: humanlike}]
+  - name: stay+HL
+    partners: [{name: stay}, {population: humanlike}]
+  - name: park+HL
+    partners: [{name: park}, {population: humanlike}]
+  - name: MonTA-modes+HL
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}}
+      - {population: humanlike}
+  - name: MonTA-modes-pick+HL
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false}
+      - {population: humanlike}
+layouts:
+  generate:
+    - {seed: 28201, count: 8, fluency: "0.23:0.40", size: [9, 7], prefix: gain_low}
+    - {seed: 28202, count: 4, fluency: "0.50:0.67", size: [8, 6], prefix: gain_high}
+seeds: {n: 3}
+clocks:
+  - {mode: paused}
+horizon: 400
+output: runs/fresh_gain_population/results.jsonl
+report:
+  gain:
+    fluency_rule: {below: park+HL@humanlike.paced, otherwise: GA+HL@humanlike.paced, threshold: 0.45}

@@ -1,0 +1,38 @@
+"""``strategy: modes``: the first tick's pick between working and parking, from the mode model.
+
+The mode model (:mod:`monta.training.modes`, trained on generated kitchens by ``overcooked-pz
+train-modes``) predicts the points parking wins over working for the rest of the game; on the
+first tick it sees the kitchen and no partner history yet (the training partners' mix is its
+prior), and the robot parks when parking is predicted to win. Later ticks belong to the mode
+switch (:mod:`monta.switching`); with it off this pick is played all game: the strategy-only
+ablation. Asked through the clock as module ``strategy_model``.
+"""
+
+from __future__ import annotations
+
+from monta.features.modes import Kitchen, mode_features
+from monta.training.modes import ModeModel
+from overcooked_pz.layout import Layout
+from overcooked_pz.rollout import StrategyScores
+from overcooked_pz.state import OvercookedState
+
+PLAYED = {"work": "greedy", "park": "park"}
+"""A mode -> the whole-game strategy :class:`~monta.strategy.play.StrategyPlay` plays for it."""
+
+
+class ModeStrategy:
+    """Work (``greedy``) or park, whichever the model predicts scores more from the start."""
+
+    module = "strategy_model"
+    predicted = False  # the mode switch, not the prediction check, corrects it
+
+    def __init__(self, model: ModeModel) -> None:
+        self.model = model
+
+    def pick(self, layout: Layout, state: OvercookedState, robot: int, listens: bool) -> StrategyScores:
+        park_gain = float(self.model.predict(mode_features(layout, Kitchen.of(layout), [state], robot))[0])
+        best = PLAYED["park"] if park_gain > 0 else PLAYED["work"]
+        return StrategyScores(best, {PLAYED["work"]: 0.0, PLAYED["park"]: park_gain})
+
+
+__all__ = ["PLAYED", "ModeStrategy"]

@@ -1,0 +1,106 @@
+"""The mode switch: MonTA's live adaptation between working and parking, learned and gated.
+
+Every ``every`` ticks, once a whole window of the partner's play is seen, the **monitor** reads the partner's last ticks (how it
+moves, stands, handles items, whether the robot stands on its route: the online inference of the
+partner's type, :func:`~monta.features.modes.mode_features`), and the **mode model** (the
+adapter, :class:`~monta.training.modes.ModeModel`) predicts the points the other mode would win
+over the one played for the rest of the game. The robot switches only when that gain passes the
+model's gate (``margin``, picked on the training run's val kitchens, where its switches won the
+most points; a model whose switches won nothing there has no margin and never switches: an
+adapter that loses points is gated off), not within ``cooldown`` ticks of its last switch, and at
+most ``max_switches`` times a game (switching back and forth cost 180 points in one val game:
+the first switch carries what the partner showed, later ones mostly the noise of the model).
+Both are asked through the clock (modules ``monitor`` and ``mode_model``), so under a real-time
+clock the switch lands later, while the robot keeps playing its mode.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from typing import Any
+
+import numpy as np
+
+from monta.features.modes import WINDOW, Kitchen, mode_features
+from monta.memory import Seat
+from monta.strategy.modes import PLAYED
+from monta.strategy.play import StrategyPlay
+from monta.training.modes import ModeModel
+from overcooked_pz.state import OvercookedState
+
+NEVER = -(10**9)
+
+
+class ModeSwitch:
+    """The part (see the module docstring)."""
+
+    def __init__(self, model: ModeModel, every: int = 20, cooldown: int = 40, max_switches: int = 1) -> None:
+        self.model = model
+        self.every = every
+        self.cooldown = cooldown
+        self.max_switches = max_switches
+        self.seat: Seat | None = None
+        self._recent: deque[OvercookedState] = deque(maxlen=WINDOW + 1)
+        self._kitchen: Kitchen | None = None
+        self._thought: Any = None
+        self._module = "monitor"
+        self._last_switch = NEVER
+        self._switches = 0
+
+    def reset(self, seat: Seat) -> None:
+        self.seat, self._kitchen, self._thought, self._module = seat, Kitchen.of(seat.layout), None, "monitor"
+        self._recent.clear()
+        self._last_switch, self._switches = NEVER, 0
+
+    @property
+    def gated_off(self) -> bool:
+        """Whether the model's switches lost points on its val kitchens (it never switches)."""
+        return self.model.margin is None
+
+    def step(self, state: OvercookedState, play: StrategyPlay) -> None:
+        """Remember the state; on a due tick ask the monitor, then the model; switch when both land
+        and the predicted gain passes the gate."""
+        seat = self.seat
+        assert seat is not None
+        self._recent.append(state)
+        if self.gated_off or play.chosen not in PLAYED.values() or self._switches >= self.max_switches:
+            return
+        t = state.timestep
+        due = t >= WINDOW and t % self.every == 0 and t - self._last_switch >= self.cooldown
+        if self._thought is None and due:
+            self._module = "monitor"
+            self._thought = seat.think("monitor", self._observe, tuple(self._recent))
+        while self._thought is not None and self._thought.ready:
+            thought, self._thought = self._thought, None
+            value = seat.result(thought, self._module, state)
+            if value is None:
+                return
+            if self._module == "monitor":  # the partner read: ask the model what the other mode wins
+                self._module = "mode_model"
+                self._thought = seat.think("mode_model", self._gain, value, play.chosen)
+            else:
+                self._decide(state, play, float(value))
+
+    def _observe(self, recent: tuple[OvercookedState, ...]) -> np.ndarray:
+        assert self.seat is not None and self._kitchen is not None
+        return mode_features(self.seat.layout, self._kitchen, recent, self.seat.index, self.seat.old_dynamics)
+
+    def _gain(self, features: np.ndarray, playing: str) -> float:
+        """Predicted points the other mode wins over ``playing`` for the rest of the game."""
+        park_gain = float(self.model.predict(features)[0])
+        return park_gain if playing == PLAYED["work"] else -park_gain
+
+    def _decide(self, state: OvercookedState, play: StrategyPlay, gain: float) -> None:
+        seat = self.seat
+        assert seat is not None and self.model.margin is not None
+        if gain <= self.model.margin or play.chosen not in PLAYED.values():
+            return
+        other = PLAYED["park"] if play.chosen == PLAYED["work"] else PLAYED["work"]
+        play.switch(other, state)
+        self._last_switch = state.timestep
+        self._switches += 1
+        seat.stats.count("adaptations")
+        seat.stats.count("mode_switches")
+
+
+__all__ = ["ModeSwitch"]

@@ -1,0 +1,229 @@
+"""The mode model: how many points parking wins over working for the rest of the game, learned.
+
+``overcooked-pz train-modes --out DIR`` generates its training kitchens from its own generator
+seeds (:data:`TRAIN_GROUPS`, never the evaluation ones), writes them to ``DIR/kitchens/``,
+harvests counterfactual forks on them (:mod:`monta.training.mode_data`; ``DIR/forks.jsonl``,
+appended game by game, so a rerun resumes), fits a ridge regression on structured terms
+(:data:`~monta.features.modes.DESIGN`; a small network overfitted the few kitchens: its val
+error was above a constant's) and picks on the val kitchens the gate of the switch: the margin
+the predicted gain of switching must pass, the one whose switches won the most points on the val
+forks (no margin wins any: the switch is gated off). ``DIR/mode_model.json`` holds the weights
+and the gate, ``DIR/provenance.json`` the kitchen files learned from, so a sweep refuses any
+fresh kitchen that is a twin of one (:func:`overcooked_pz.harness.fresh.generate_kitchens`).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from monta.features.modes import DESIGN, FEATURES, design
+from monta.training.mode_data import TRAIN_PARTNERS, Fork, as_arrays, data_game
+from overcooked_pz.errors import UserError
+from overcooked_pz.generator import generate_layouts, layout_yaml
+from overcooked_pz.harness.heldout import Provenance, kitchen_key, write_provenance
+from overcooked_pz.json_io import read_json
+from overcooked_pz.layout import load_layout, shipped_layout_paths
+from overcooked_pz.progress import Progress
+
+logger = logging.getLogger(__name__)
+
+MODEL_FILE = "mode_model.json"
+FORKS_FILE = "forks.jsonl"
+FORMAT = "monta.mode_model"
+TRAIN_GROUPS: tuple[Mapping[str, Any], ...] = (
+    {"seed": 28901, "count": 16, "fluency": (0.23, 0.40), "size": (9, 7), "prefix": "modes_low"},
+    {"seed": 28902, "count": 6, "fluency": (0.40, 0.50), "size": (9, 7), "prefix": "modes_mid"},
+    {"seed": 28903, "count": 8, "fluency": (0.50, 0.67), "size": (8, 6), "prefix": "modes_high"},
+)
+"""The training kitchens' generator groups (seeds no evaluation config uses)."""
+VAL_EVERY = 4
+"""Every 4th kitchen of each group is a val kitchen (picks the gate, never fitted on)."""
+MARGINS = (0.0, 5.0, 10.0, 15.0, 20.0, 30.0, 40.0)
+"""The gate margins (points) tried on the val forks."""
+
+
+@dataclass(frozen=True)
+class ModeModel:
+    """A ridge regression predicting ``park - work`` (points over the rest of the game) from the
+    :data:`~monta.features.modes.DESIGN` terms, and the switch's gate (``margin``: None when no
+    margin won points on the val kitchens)."""
+
+    beta: np.ndarray
+    margin: float | None
+    summary: Mapping[str, Any] = field(default_factory=dict)
+
+    def predict(self, x: np.ndarray) -> np.ndarray:
+        """Predicted points parking wins over working, per feature row of ``x`` (or for one vector)."""
+        return design(x) @ self.beta
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"format": FORMAT, "features": list(FEATURES), "design": list(DESIGN), "beta": self.beta.tolist(),
+                "margin": self.margin, "summary": dict(self.summary)}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], where: str) -> ModeModel:
+        if not isinstance(data, Mapping) or data.get("format") != FORMAT:
+            got = data.get("format") if isinstance(data, Mapping) else type(data).__name__
+            raise UserError(f"{where}: field format: expected {FORMAT!r}, got {got!r}")
+        for key, names in (("features", FEATURES), ("design", DESIGN)):
+            if list(data.get(key) or []) != list(names):
+                raise UserError(f"{where}: field {key}: trained on other terms than this version's; retrain it")
+        try:
+            beta = np.asarray(data["beta"], dtype=np.float64)
+            margin = data.get("margin")
+            margin = None if margin is None else float(margin)
+        except (KeyError, TypeError, ValueError) as exc:
+            raise UserError(f"{where}: field beta: not a list of numbers ({type(exc).__name__}: {exc})") from None
+        if beta.shape != (len(DESIGN),) or not np.isfinite(beta).all():
+            raise UserError(f"{where}: field beta: expected {len(DESIGN)} finite numbers, got shape {beta.shape}")
+        return cls(beta, margin, dict(data.get("summary") or {}))
+
+
+def load_mode_model(folder: str | Path, where: str = "monta.mode_model.path") -> ModeModel:
+    """The model saved in ``folder`` (one line when it is missing or not one)."""
+    path = Path(folder) / MODEL_FILE
+    if not path.is_file():
+        raise UserError(f"{where}: {path} does not exist; train it with overcooked-pz train-modes --out {folder}")
+    return ModeModel.from_dict(read_json(path, "a mode model (overcooked-pz train-modes)"), f"{where}: {path}")
+
+
+RIDGE = 1.0
+"""The ridge penalty (relative to the mean sample weight)."""
+
+
+def fit(x: np.ndarray, y: np.ndarray, weights: np.ndarray | None = None, ridge: float = RIDGE) -> ModeModel:
+    """Weighted ridge regression of ``y`` on the design terms of ``x`` (no intercept: nothing is
+    won with no game left)."""
+    w = np.ones(len(y)) if weights is None else np.asarray(weights, dtype=np.float64)
+    terms = design(x)
+    gram = terms.T @ (w[:, None] * terms) + ridge * float(w.mean()) * np.eye(terms.shape[1])
+    return ModeModel(np.linalg.solve(gram, terms.T @ (w * y)), None)
+
+
+SCRIPTED = ("greedy",)
+"""Training partners that are scripts; the rest are humanlike. Each kind weighs half in the fit,
+so the first tick's pick (made before the partner has shown which it is) is not the mix's
+majority by construction (5 humanlike members against 1 script)."""
+
+
+def partner_weights(forks: Sequence[Fork]) -> np.ndarray:
+    """Per fork: half the total weight to the scripted partners' forks, half to the humanlike ones'."""
+    scripted = np.asarray([f.partner in SCRIPTED for f in forks])
+    n_scripted, n_human = max(1, int(scripted.sum())), max(1, int((~scripted).sum()))
+    return np.where(scripted, 0.5 / n_scripted, 0.5 / n_human)
+
+
+def switch_gain(model: ModeModel, forks: Sequence[Fork], margin: float) -> float:
+    """Points won per fork (after tick 0; scripted and humanlike partners weighing half each) by
+    switching wherever the predicted gain of the other mode passes ``margin``: the true
+    rest-of-game difference of each switch made."""
+    later = [f for f in forks if f.timestep > 0]
+    if not later:
+        return 0.0
+    x, y = as_arrays(later)
+    sign = np.asarray([1.0 if f.mode == "work" else -1.0 for f in later])  # gain of the other mode
+    switch = sign * model.predict(x) > margin
+    return float((partner_weights(later) * sign * y * switch).sum())
+
+
+def choose_margin(model: ModeModel, val: Sequence[Fork]) -> tuple[float | None, dict[str, float]]:
+    """The margin whose switches win the most on ``val``; None (gated off) when none wins points."""
+    gains = {f"{m:g}": switch_gain(model, val, m) for m in MARGINS}
+    best = max(MARGINS, key=lambda m: gains[f"{m:g}"])
+    return (best if gains[f"{best:g}"] > 0 else None), gains
+
+
+# ---------------------------------------------------------------- the training run
+
+
+def training_kitchens(out: Path) -> tuple[list[str], list[str]]:
+    """Draw :data:`TRAIN_GROUPS`, refuse a twin of a shipped kitchen, write them to ``out/kitchens``;
+    (train files, val files)."""
+    shipped = {kitchen_key(load_layout(p).terrain): n for n, p in shipped_layout_paths().items()}
+    folder = out / "kitchens"
+    folder.mkdir(parents=True, exist_ok=True)
+    train: list[str] = []
+    val: list[str] = []
+    for group in TRAIN_GROUPS:
+        layouts = generate_layouts(group["count"], size=group["size"], fluency=group["fluency"], seed=group["seed"],
+                                   name_prefix=group["prefix"])
+        for k, layout in enumerate(layouts):
+            twin = shipped.get(kitchen_key(layout.terrain))
+            if twin is not None:
+                raise UserError(f"train-modes: {layout.name} is the shipped kitchen {twin}; change the seed")
+            path = folder / f"{layout.name}.yaml"
+            path.write_text(layout_yaml(layout), encoding="utf-8")
+            (val if k % VAL_EVERY == VAL_EVERY - 1 else train).append(str(path))
+    return train, val
+
+
+def harvest(out: Path, files: Sequence[str], seeds: int, progress: Progress | None = None) -> list[Fork]:
+    """Every data game's forks, read from ``out/forks.jsonl`` where already played (resume)."""
+    path = out / FORKS_FILE
+    done: dict[tuple[str, str, int], list[Fork]] = {}
+    if path.is_file():
+        for line in path.read_text(encoding="utf-8").splitlines():
+            row = json.loads(line)
+            seed = int(row.pop("seed", 0))
+            fork = Fork(**{**row, "features": tuple(row["features"]), "scores": tuple(row["scores"])})
+            done.setdefault((fork.layout, fork.partner, seed), []).append(fork)
+    forks: list[Fork] = []
+    with path.open("a", encoding="utf-8") as sink:
+        for file in files:
+            layout = load_layout(file)
+            for partner in TRAIN_PARTNERS:
+                for seed in range(seeds):
+                    key = (layout.name, partner, seed)
+                    if key not in done:
+                        done[key] = list(data_game(layout, partner, seed))
+                        sink.write("".join(json.dumps({**f.to_dict(), "seed": seed}) + "\n" for f in done[key]))
+                        sink.flush()
+                    forks.extend(done[key])
+                    if progress is not None:
+                        progress.update()
+    return forks
+
+
+def train_modes(out: str | Path, seeds: int = 1, progress: bool = True) -> ModeModel:
+    """The whole run (see the module docstring); the model saved in ``out``."""
+    out = Path(out)
+    train_files, val_files = training_kitchens(out)
+    games = (len(train_files) + len(val_files)) * len(TRAIN_PARTNERS) * seeds
+    bar = Progress.on_stderr(games, unit="games") if progress else None
+    train = harvest(out, train_files, seeds, bar)
+    val = harvest(out, val_files, seeds, bar)
+    if bar is not None:
+        bar.close()
+    x, y = as_arrays(train)
+    model = fit(x, y, weights=partner_weights(train))
+    margin, gains = choose_margin(model, val)
+    vx, vy = as_arrays(val)
+    pred = model.predict(vx)
+    summary = {
+        "forks": {"train": len(train), "val": len(val)},
+        "val_mae": float(np.abs(pred - vy).mean()),
+        "val_mae_constant": float(np.abs(np.average(y, weights=partner_weights(train)) - vy).mean()),
+        "val_sign_agreement": float(((pred > 0) == (vy > 0)).mean()),
+        "ridge": RIDGE,
+        "val_switch_gain_by_margin": gains,
+        "partners": list(TRAIN_PARTNERS),
+        "groups": [{**g, "fluency": list(g["fluency"]), "size": list(g["size"])} for g in TRAIN_GROUPS],
+    }
+    model = ModeModel(model.beta, margin, summary)
+    (out / MODEL_FILE).write_text(json.dumps(model.to_dict()), encoding="utf-8")
+    names = {"train": tuple(Path(f).relative_to(out).as_posix() for f in train_files),
+             "val": tuple(Path(f).relative_to(out).as_posix() for f in val_files)}
+    write_provenance(out, Provenance(layouts=names))
+    logger.info("mode model saved to %s (margin %s)", out, margin)
+    return model
+
+
+__all__ = ["FORMAT", "MODEL_FILE", "TRAIN_GROUPS", "ModeModel", "choose_margin", "fit", "load_mode_model",
+           "switch_gain", "train_modes"]
