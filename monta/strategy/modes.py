@@ -3,7 +3,9 @@
 The mode model (:mod:`monta.training.modes`, trained on generated kitchens by ``overcooked-pz
 train-modes``) predicts the points parking wins over working for the rest of the game; on the
 first tick it sees the kitchen and no partner history yet (the training partners' mix is its
-prior), and the robot parks when parking is predicted to win. Later ticks belong to the mode
+prior), and the robot parks when parking first is predicted to win, a mistaken park counted at
+the small share of the game the switch takes to correct it
+(:data:`~monta.training.modes.CORRECTED_SHARE`). Later ticks belong to the mode
 switch (:mod:`monta.switching`); with it off this pick is played all game: the strategy-only
 ablation. Asked through the clock as module ``strategy_model``.
 """
@@ -30,7 +32,7 @@ class ModeStrategy:
         self.model = model
 
     def pick(self, layout: Layout, state: OvercookedState, robot: int, listens: bool) -> StrategyScores:
-        park_gain = float(self.model.predict(mode_features(layout, Kitchen.of(layout), [state], robot))[0])
+        park_gain = self.model.first_value(mode_features(layout, Kitchen.of(layout), [state], robot))
         best = PLAYED["park"] if park_gain > 0 else PLAYED["work"]
         return StrategyScores(best, {PLAYED["work"]: 0.0, PLAYED["park"]: park_gain})
 

@@ -58,14 +58,22 @@ class ModeModel:
     beta: np.ndarray
     margin: float | None
     summary: Mapping[str, Any] = field(default_factory=dict)
+    first_beta: np.ndarray | None = None
+    """The first tick's terms (:func:`first_pick_labels`); None: :attr:`beta`'s."""
 
     def predict(self, x: np.ndarray) -> np.ndarray:
         """Predicted points parking wins over working, per feature row of ``x`` (or for one vector)."""
         return design(x) @ self.beta
 
+    def first_value(self, x: np.ndarray) -> float:
+        """The first tick's value of parking first over working first, for the start features ``x``."""
+        beta = self.beta if self.first_beta is None else self.first_beta
+        return float((design(x) @ beta)[0])
+
     def to_dict(self) -> dict[str, Any]:
+        first = None if self.first_beta is None else self.first_beta.tolist()
         return {"format": FORMAT, "features": list(FEATURES), "design": list(DESIGN), "beta": self.beta.tolist(),
-                "margin": self.margin, "summary": dict(self.summary)}
+                "first_beta": first, "margin": self.margin, "summary": dict(self.summary)}
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], where: str) -> ModeModel:
@@ -75,15 +83,22 @@ class ModeModel:
         for key, names in (("features", FEATURES), ("design", DESIGN)):
             if list(data.get(key) or []) != list(names):
                 raise UserError(f"{where}: field {key}: trained on other terms than this version's; retrain it")
-        try:
-            beta = np.asarray(data["beta"], dtype=np.float64)
-            margin = data.get("margin")
-            margin = None if margin is None else float(margin)
-        except (KeyError, TypeError, ValueError) as exc:
-            raise UserError(f"{where}: field beta: not a list of numbers ({type(exc).__name__}: {exc})") from None
-        if beta.shape != (len(DESIGN),) or not np.isfinite(beta).all():
-            raise UserError(f"{where}: field beta: expected {len(DESIGN)} finite numbers, got shape {beta.shape}")
-        return cls(beta, margin, dict(data.get("summary") or {}))
+        vectors = {}
+        for key in ("beta", "first_beta"):
+            if key == "first_beta" and data.get(key) is None:
+                vectors[key] = None
+                continue
+            try:
+                vectors[key] = np.asarray(data[key], dtype=np.float64)
+            except (KeyError, TypeError, ValueError) as exc:
+                raise UserError(f"{where}: field {key}: not a list of numbers ({type(exc).__name__}: {exc})") from None
+            if vectors[key].shape != (len(DESIGN),) or not np.isfinite(vectors[key]).all():
+                raise UserError(f"{where}: field {key}: expected {len(DESIGN)} finite numbers, got shape {vectors[key].shape}")
+        margin = data.get("margin")
+        if margin is not None and (isinstance(margin, bool) or not isinstance(margin, (int, float))):
+            raise UserError(f"{where}: field margin: expected a number of points or null, got {margin!r}")
+        return cls(vectors["beta"], None if margin is None else float(margin), dict(data.get("summary") or {}),
+                   vectors["first_beta"])
 
 
 def load_mode_model(folder: str | Path, where: str = "monta.mode_model.path") -> ModeModel:
@@ -105,6 +120,18 @@ def fit(x: np.ndarray, y: np.ndarray, weights: np.ndarray | None = None, ridge: 
     terms = design(x)
     gram = terms.T @ (w[:, None] * terms) + ridge * float(w.mean()) * np.eye(terms.shape[1])
     return ModeModel(np.linalg.solve(gram, terms.T @ (w * y)), None)
+
+
+CORRECTED_SHARE = 0.1
+"""Share of a mistaken park's cost the first pick counts: the switch corrects it after one window
+(40 of 400 ticks). A mistaken first work costs all of it: the training forks show switching to
+park mid-game rarely pays (the partner has settled into its routes, the robot holds items)."""
+
+
+def first_pick_labels(forks: Sequence[Fork]) -> np.ndarray:
+    """The first tick's labels: what parking first wins, a loss counted at :data:`CORRECTED_SHARE`."""
+    y = np.asarray([f.label for f in forks], dtype=np.float64)
+    return np.where(y > 0, y, CORRECTED_SHARE * y)
 
 
 SCRIPTED = ("greedy",)
@@ -203,6 +230,8 @@ def train_modes(out: str | Path, seeds: int = 1, progress: bool = True) -> ModeM
         bar.close()
     x, y = as_arrays(train)
     model = fit(x, y, weights=partner_weights(train))
+    starts = [f for f in train if f.timestep == 0]
+    first = fit(as_arrays(starts)[0], first_pick_labels(starts), weights=partner_weights(starts))
     margin, gains = choose_margin(model, val)
     vx, vy = as_arrays(val)
     pred = model.predict(vx)
@@ -216,7 +245,15 @@ def train_modes(out: str | Path, seeds: int = 1, progress: bool = True) -> ModeM
         "partners": list(TRAIN_PARTNERS),
         "groups": [{**g, "fluency": list(g["fluency"]), "size": list(g["size"])} for g in TRAIN_GROUPS],
     }
-    model = ModeModel(model.beta, margin, summary)
+    val_starts = [f for f in val if f.timestep == 0]
+    picks = np.asarray([first.first_value(np.asarray(f.features)) > 0 for f in val_starts])
+    labels = np.asarray([f.label for f in val_starts])
+    summary["val_first_pick_points"] = {  # mean points of the first pick over working first, per partner kind
+        kind: float(np.mean(np.where(picks, labels, 0.0)[mask])) if mask.any() else 0.0
+        for kind, mask in (("scripted", np.asarray([f.partner in SCRIPTED for f in val_starts])),
+                           ("humanlike", np.asarray([f.partner not in SCRIPTED for f in val_starts])))
+    }
+    model = ModeModel(model.beta, margin, summary, first.beta)
     (out / MODEL_FILE).write_text(json.dumps(model.to_dict()), encoding="utf-8")
     names = {"train": tuple(Path(f).relative_to(out).as_posix() for f in train_files),
              "val": tuple(Path(f).relative_to(out).as_posix() for f in val_files)}
