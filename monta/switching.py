@@ -17,18 +17,24 @@ clock the switch lands later, while the robot keeps playing its mode.
 from __future__ import annotations
 
 from collections import deque
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
-from monta.features.modes import WINDOW, Kitchen, mode_features
+from monta.features.modes import PLAYED, WINDOW, Kitchen, mode_features
 from monta.memory import Seat
-from monta.strategy.modes import PLAYED
-from monta.strategy.play import StrategyPlay
 from monta.training.modes import ModeModel
 from overcooked_pz.state import OvercookedState
 
 NEVER = -(10**9)
+
+
+class StrategyPlay(Protocol):
+    """What the switch changes: the strategy part's strategy in play (:class:`monta.strategy.play.StrategyPlay`)."""
+
+    chosen: str | None
+
+    def switch(self, strategy: str, state: OvercookedState) -> None: ...
 
 
 class ModeSwitch:

@@ -104,6 +104,7 @@ MONTA_PARTS = (
     "monta.goals",
     "monta.config",
     "monta.features",
+    "monta.switching",
 )
 """MonTA's parts: :mod:`monta.agent` composes them, so none of them may import it."""
 

@@ -25,7 +25,7 @@ teams:
       - {name: human_proxy}
 layouts:
   names: [cramped_room, asymmetric_advantages, coordination_ring, forced_coordination, counter_circuit_o_1order]
-seeds: {n: 10}
+seeds: {n: 6}
 clocks:
   - {mode: paused}
 horizon: 400

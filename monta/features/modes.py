@@ -22,6 +22,8 @@ from overcooked_pz.analysis import teaming_fluency
 from overcooked_pz.layout import Layout
 from overcooked_pz.state import OvercookedState
 
+PLAYED = {"work": "greedy", "park": "park"}
+"""A mode -> the whole-game strategy that plays it (:class:`~monta.strategy.play.StrategyPlay`'s names)."""
 WINDOW = 40
 """Ticks of history the partner's type is read from."""
 HORIZON = 400
@@ -153,4 +155,4 @@ def design(x: np.ndarray) -> np.ndarray:
     return np.stack(terms, axis=1)
 
 
-__all__ = ["DESIGN", "FEATURES", "HORIZON", "WINDOW", "Kitchen", "design", "mode_features"]
+__all__ = ["DESIGN", "FEATURES", "HORIZON", "PLAYED", "WINDOW", "Kitchen", "design", "mode_features"]

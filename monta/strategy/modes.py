@@ -12,14 +12,11 @@ ablation. Asked through the clock as module ``strategy_model``.
 
 from __future__ import annotations
 
-from monta.features.modes import Kitchen, mode_features
+from monta.features.modes import PLAYED, Kitchen, mode_features
 from monta.training.modes import ModeModel
 from overcooked_pz.layout import Layout
 from overcooked_pz.rollout import StrategyScores
 from overcooked_pz.state import OvercookedState
-
-PLAYED = {"work": "greedy", "park": "park"}
-"""A mode -> the whole-game strategy :class:`~monta.strategy.play.StrategyPlay` plays for it."""
 
 
 class ModeStrategy:
