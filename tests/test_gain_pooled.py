@@ -4,6 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
+import pytest
+
+from overcooked_pz.cli.report import gain_settings
+from overcooked_pz.errors import UserError
 from overcooked_pz.harness.gain import episode_scores, paired
 from overcooked_pz.harness.population import POOLED_SEED, pooled_records
 
@@ -41,3 +45,13 @@ def test_the_pooled_gain_is_the_mean_over_members_per_kitchen() -> None:
 def test_records_of_other_teams_pass_unchanged() -> None:
     plain = _record("GA+GA", "a", 3, 50.0)
     assert pooled_records([plain]) == [plain]
+
+
+def test_a_fluency_rule_without_two_teams_is_one_line() -> None:
+    with pytest.raises(UserError, match=r"--fluency-rule: expected BELOW,OTHERWISE \(two team names\), got 'park'"):
+        gain_settings(_records(), [], "park")
+
+
+def test_the_fluency_rule_option_names_the_rules_teams() -> None:
+    rule = gain_settings(_records(), [], "park+HL,GA+HL").rule
+    assert (rule.below, rule.otherwise) == ("park+HL", "GA+HL")
