@@ -11,7 +11,9 @@
 # monitor reads the partner's last 40 ticks and the mode model predicts what the other mode would
 # win for the rest of the game; it switches when that passes the gate learned on val kitchens.
 # MonTA-modes-pick+GA: its strategy-only ablation (the same first-tick pick, mode_switch: false).
-# Paused clock and a simulated real-time clock (the switch lands late); 400 ticks, 5 seeds.
+# Paused clock, 400 ticks, 5 seeds: 300 episodes, about 7 minutes on a shared 2-core machine. A
+# real-time clock ({mode: realtime, tick_hz: 6.67, latency: measured}) was not run: the monitor and
+# the mode model take about 0.2 ms a call, well inside a tick.
 name: fresh_gain
 teams:
   - name: GA+GA

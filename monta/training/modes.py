@@ -196,8 +196,12 @@ def harvest(out: Path, files: Sequence[str], seeds: int, progress: Progress | No
     path = out / FORKS_FILE
     done: dict[tuple[str, str, int], list[Fork]] = {}
     if path.is_file():
-        for line in path.read_text(encoding="utf-8").splitlines():
-            row = json.loads(line)
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            try:
+                row = json.loads(line)
+            except ValueError:  # a run stopped mid-line: that game is played again
+                logger.warning("%s line %d: unreadable (an interrupted run), ignored", path, number)
+                continue
             seed = int(row.pop("seed", 0))
             fork = Fork(**{**row, "features": tuple(row["features"]), "scores": tuple(row["scores"])})
             done.setdefault((fork.layout, fork.partner, seed), []).append(fork)
