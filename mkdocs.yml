@@ -46,6 +46,7 @@ nav:
           - Free-text adapters: results/free_text_adapters.md
           - PPO partners: results/ppo.md
           - Fresh kitchens: results/fresh_kitchens.md
+          - Adaptation gain of learned MonTA: results/adaptation_gain.md
           - Kitchens that need both players, and the ceiling: results/needboth.md
           - Human-likeness of partners: results/likeness.md
       - Benchmarks: benchmarks.md
