@@ -135,3 +135,12 @@ def test_fresh_kitchens_refuse_a_twin_of_a_mode_model_training_kitchen(tmp_path:
     }
     with pytest.raises(HeldOutError, match=r"again_001 \(seed 28901\) is the kitchen .*modes_low_001\.yaml that .*mode_model\.path"):
         parse_config(data)
+
+
+def test_train_modes_refuses_zero_seeds_in_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from overcooked_pz.cli import main
+
+    assert main(["train-modes", "--out", str(tmp_path / "m"), "--seeds", "0"]) == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1].endswith(
+        "train-modes --seeds: expected a whole number >= 1, got 0"
+    )
