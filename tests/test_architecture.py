@@ -104,6 +104,7 @@ MONTA_PARTS = (
     "monta.goals",
     "monta.config",
     "monta.features",
+    "monta.mode_switch",
 )
 """MonTA's parts: :mod:`monta.agent` composes them, so none of them may import it."""
 

@@ -158,6 +158,13 @@ class StrategyPlay:
             seat.stats.count("strategy_replay_diverged")
         return None
 
+    def switch(self, strategy: str, state: OvercookedState) -> None:
+        """Play ``strategy`` from now: a live switch of the whole-game strategy (the mode switch's
+        adaptation, :mod:`monta.mode_switch`); ``park`` parks on a cell picked from ``state``."""
+        self._script = None  # a replayed check game no longer describes what follows
+        self._adopt(strategy, state)
+        self.memory.drop_plan()
+
     def _pick(self, state: OvercookedState) -> StrategyScores:
         seat = self.seat
         assert seat is not None
