@@ -30,13 +30,13 @@ from monta.execute import Executor
 from monta.fallback import Fallback, give_way_cell, handoff_counter, partner_intent
 from monta.goals import Goals
 from monta.memory import Detour, Handoff, Memory, Override, Seat
+from monta.mode_switch import ModeSwitch
 from monta.modules import make
 from monta.monitoring import Monitor
 from monta.strategy.learned import LearnedStrategy
 from monta.strategy.modes import ModeStrategy
 from monta.strategy.play import StrategyPlay
 from monta.strategy.simulate import SimulatedStrategy, StrategyCheckConfig
-from monta.mode_switch import ModeSwitch
 from monta.training.chooser import LearnedChooser, check_chooser_spec, make_chooser
 from monta.training.modes import ModeModel, load_mode_model
 from overcooked_pz.adaptation.candidates import CounterfactualConfig
