@@ -125,3 +125,26 @@ def test_report_cli_prints_the_gain_over_the_named_ablation(tmp_path: Any, capsy
     main(["report", _results_file(tmp_path), "--gain", "--ablation", "M+GA=S+GA", "--out", str(tmp_path / "r")])
     row = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("| M+GA | paused | 170.0"))
     assert "| S+GA | +20.0 [+20.0, +20.0] (2 kitchens, 4 pairs) |" in row
+
+
+def _proxy_records() -> list[dict[str, Any]]:
+    """The greedy teams above plus teams beside a human proxy, where parking always wins."""
+    def beside_proxy(team: str, robot: str, layout: str, seed: int, score: float) -> dict[str, Any]:
+        partners = [{"name": robot, "params": {}}, {"name": "human_proxy", "params": {}}]
+        return {"team": team, "clock": "paused", "layout": layout, "seed": seed, "score": score,
+                "fluency": FLUENCY[layout], "partners": partners}
+    table = {"GA+HP": ("greedy", 10), "park+HP": ("park", 30), "M+HP": ("monta", 20)}
+    extra = [beside_proxy(t, robot, lay, s, v) for t, (robot, v) in table.items() for lay in FLUENCY for s in (0, 1)]
+    return _records() + extra
+
+
+def test_best_trivial_beside_a_proxy_is_picked_among_teams_beside_that_proxy() -> None:
+    section = gain_section(_proxy_records())
+    row = next(line for line in section.splitlines() if line.startswith("| M+HP"))
+    assert row.split("|")[5].strip() == "-10.0 [-10.0, -10.0]"
+
+
+def test_the_hindsight_row_is_given_once_per_partner() -> None:
+    section = gain_section(_proxy_records())
+    labels = [line.split("|")[1].strip() for line in section.splitlines() if "best trivial team per kitchen" in line]
+    assert labels == ["best trivial team per kitchen (hindsight): GA+GA, park+GA", "best trivial team per kitchen (hindsight): GA+HP, park+HP"]

@@ -1,13 +1,17 @@
 """Adaptation gain: does a learned or oracle team beat what needs no adaptation at all?
 
-Beside every team that is not trivial (a trivial team's players are all fixed scripts:
-:data:`TRIVIAL_POLICIES`), the section shows
+Beside every team that is not trivial (a trivial team's robot is a fixed script,
+:data:`TRIVIAL_POLICIES`, beside any partner; by the sweep's ``ROBOT+PARTNER`` convention the
+partner is the last player), the section shows
 
 - the **fluency rule**, a policy that needs only the kitchen's teaming fluency, known before play:
   the ``below`` team (park+GA) where fluency < ``threshold`` (0.45), else the ``otherwise`` team
   (GA+GA); its score on a kitchen and seed is that team's episode there;
 - the **best trivial team per kitchen in hindsight**: on each kitchen the trivial team with the
-  highest mean score there (chosen after seeing the results, so an upper bound on picking one);
+  highest mean score there (chosen after seeing the results, so an upper bound on picking one),
+  among the trivial teams that played beside the same partner on the same episodes (a human proxy,
+  each member of a pooled population); a team with no such trivial team (the joint planner plays
+  both seats) is compared with the all-script teams;
 - the team's **strategy-only ablation** when the config names one (``report: {gain: {ablations:
   {TEAM: ABLATION}}}``: the same whole-game pick with the monitor and adapters off), and the
   **adaptation gain**, team minus ablation;
@@ -22,6 +26,7 @@ seeded), so the interval is about new kitchens, not only new seeds.
 
 from __future__ import annotations
 
+import json
 from collections import defaultdict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -91,8 +96,33 @@ class Activity:
 
 
 def is_trivial(record: Mapping[str, Any]) -> bool:
-    """Whether every player of the record's team is a fixed script."""
+    """Whether the record's robot is a fixed script: every player but the last (the partner), or
+    every player of a one-player team."""
+    players = record.get("partners") or [{}]
+    return all(str(p.get("name")) in TRIVIAL_POLICIES for p in players[:-1] or players)
+
+
+def is_all_script(record: Mapping[str, Any]) -> bool:
+    """Whether every player of the record's team, the partner too, is a fixed script."""
     return all(str(p.get("name")) in TRIVIAL_POLICIES for p in record.get("partners") or [{}])
+
+
+Partners = dict[tuple[str, int], str]
+"""The partner (the last player's spec, as JSON) by (kitchen, seed)."""
+
+
+def episode_partners(records: Sequence[Mapping[str, Any]]) -> dict[tuple[str, str], Partners]:
+    """(team, clock) -> the partner it played beside, by (kitchen, seed)."""
+    out: dict[tuple[str, str], Partners] = defaultdict(dict)
+    for rec in records:
+        last = (rec.get("partners") or [{}])[-1]
+        out[(str(rec["team"]), str(rec["clock"]))][(str(rec["layout"]), int(rec["seed"]))] = json.dumps(last, sort_keys=True)
+    return dict(out)
+
+
+def beside_same_partner(team: Partners, trivial: Mapping[str, Partners]) -> list[str]:
+    """The trivial teams that played beside the same partner as ``team`` on every one of its episodes."""
+    return [name for name, theirs in trivial.items() if all(theirs.get(key) == p for key, p in team.items())]
 
 
 def episode_scores(records: Sequence[Mapping[str, Any]]) -> dict[tuple[str, str], Scores]:
@@ -165,6 +195,14 @@ def activity(records: Sequence[Mapping[str, Any]]) -> Activity:
     )
 
 
+def _partner_groups(trivial: Mapping[str, Partners]) -> list[list[str]]:
+    """The trivial teams grouped by the partner they played beside, episode by episode."""
+    groups: dict[str, list[str]] = {}
+    for name, theirs in trivial.items():
+        groups.setdefault(json.dumps(sorted(theirs.items())), []).append(name)
+    return list(groups.values())
+
+
 def _mean_cell(scores: Scores, seed: int) -> str:
     if not scores:
         return "-"
@@ -195,6 +233,8 @@ def gain_section(records: Sequence[Mapping[str, Any]], settings: GainSettings | 
     scores = episode_scores(records)
     teams = list(dict.fromkeys(str(r["team"]) for r in records))
     trivial = [t for t in teams if all(is_trivial(r) for r in records if r["team"] == t)]
+    all_script = [t for t in trivial if all(is_all_script(r) for r in records if r["team"] == t)]
+    partners = episode_partners(records)
     fluency = {str(r["layout"]): float(r["fluency"]) for r in records if r.get("fluency") is not None}
     rule_ok = all((t in teams) for t in (settings.rule.below, settings.rule.otherwise))
     clocks = list(dict.fromkeys(str(r["clock"]) for r in records))
@@ -203,9 +243,12 @@ def gain_section(records: Sequence[Mapping[str, Any]], settings: GainSettings | 
     body: list[list[str]] = []
     for clock in clocks:
         rule = rule_scores(scores, settings.rule, clock, fluency) if rule_ok else {}
-        best, _ = best_trivial(scores, trivial, clock)
+        mine_trivial = {t: partners.get((t, clock), {}) for t in trivial if (t, clock) in scores}
         body.append([f"fluency rule ({settings.rule})", clock, _mean_cell(rule, seed), "", "", "", "", "", ""])
-        body.append(["best trivial team per kitchen (hindsight)", clock, _mean_cell(best, seed), "", "", "", "", "", ""])
+        for group in _partner_groups(mine_trivial):
+            best, _ = best_trivial(scores, group, clock)
+            label = "best trivial team per kitchen (hindsight)" + (f": {', '.join(group)}" if len(mine_trivial) > len(group) else "")
+            body.append([label, clock, _mean_cell(best, seed), "", "", "", "", "", ""])
         for team in teams:
             mine = scores.get((team, clock))
             if not mine:
@@ -213,6 +256,8 @@ def gain_section(records: Sequence[Mapping[str, Any]], settings: GainSettings | 
             if team in trivial:  # context: what the rule and the hindsight pick choose from
                 body.append([team, clock, _mean_cell(mine, seed), "", "", "", "", "", ""])
                 continue
+            pool = beside_same_partner(partners.get((team, clock), {}), mine_trivial) or [t for t in all_script if t in mine_trivial]
+            best, _ = best_trivial(scores, pool, clock)
             ablation = settings.ablations.get(team)
             gain = paired(mine, scores.get((ablation, clock), {}), seed) if ablation else None
             act = activity([r for r in records if r["team"] == team and r["clock"] == clock])
@@ -231,7 +276,8 @@ def gain_section(records: Sequence[Mapping[str, Any]], settings: GainSettings | 
         "Adaptation gain. score: mean over kitchens [95% bootstrap over kitchens] (kitchens x seeds). "
         f"Fluency rule: a policy needing only the kitchen's fluency ({settings.rule}), scored on those teams' "
         "episodes" + ("" if rule_ok else " (not in this sweep: -)") + "; best trivial team: per kitchen, the "
-        f"trivial team ({', '.join(trivial) or 'none here'}) with the highest mean there, picked in hindsight. "
+        f"trivial team ({', '.join(trivial) or 'none here'}) with the highest mean there, picked in hindsight, among "
+        "those that played beside the team's partner on its episodes (else the all-script teams). "
         "Differences are paired by kitchen and seed: per-kitchen mean of the per-seed differences, 95% bootstrap "
         f"over kitchens (seed {seed}). Adaptation gain: team minus its strategy-only ablation (same whole-game "
         "pick, monitor and adapters off). Monitor called / adapters adapted: episodes with at least one monitor "
@@ -248,9 +294,12 @@ __all__ = [
     "Paired",
     "TRIVIAL_POLICIES",
     "activity",
+    "beside_same_partner",
     "best_trivial",
     "check_settings",
     "gain_section",
+    "episode_partners",
+    "is_all_script",
     "is_trivial",
     "paired",
     "rule_scores",
