@@ -63,6 +63,9 @@ class PPOConfig:
     threads: Annotated[int, Int(1, 1024, "more threads than cores only slow torch down")] = 1
     checkpoint_every: Positive = 10
     """Updates between checkpoints (a checkpoint is also written at the end and on Ctrl-C)."""
+    snapshot_every: Positive | None = None
+    """Updates between kept copies of the policy (``out/snapshots/update_NNNNN``), e.g. to evaluate
+    the learning curve with another partner afterwards; none by default."""
     eval_episodes: Positive = 64
 
     @property

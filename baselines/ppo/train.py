@@ -36,6 +36,7 @@ from overcooked_pz.vector import BatchedKitchen
 
 CHECKPOINT = "checkpoint.pt"
 CURVE = "curve.jsonl"
+SNAPSHOTS = "snapshots"
 COMPATIBLE = (
     "layout", "obs", "hidden", "num_envs", "horizon", "old_dynamics", "partner", "partner_checkpoint", "partner_seat"
 )  # fmt: skip
@@ -331,6 +332,10 @@ def train(
     if restart and out.exists():
         for name in (CHECKPOINT, CURVE, "policy.pt", "meta.json", "curve.png"):
             (out / name).unlink(missing_ok=True)
+        for snapshot in sorted((out / SNAPSHOTS).glob("update_*")):
+            for name in ("policy.pt", "meta.json"):
+                (snapshot / name).unlink(missing_ok=True)
+            snapshot.rmdir()
     trainer = _Trainer(config, stream)
     resumed = trainer.load()
     out.mkdir(parents=True, exist_ok=True)
@@ -381,6 +386,8 @@ def train(
                      f"{line['steps_per_s']} steps/s, {trainer.wall_s / 60:.1f} min")  # fmt: skip
             if trainer.update % config.checkpoint_every == 0:
                 trainer.save()
+            if config.snapshot_every and trainer.update % config.snapshot_every == 0:
+                save_policy(out / SNAPSHOTS / f"update_{trainer.update:05d}", trainer.model, trainer.meta())
     except KeyboardInterrupt:
         trainer.save()
         progress.close()
