@@ -63,7 +63,7 @@ from overcooked_pz.constants import (
     Pos,
 )
 from overcooked_pz.layout import Layout
-from overcooked_pz.planning.bfs import interact_cost
+from overcooked_pz.planning.bfs import interact_costs
 from overcooked_pz.state import Item, OvercookedState, PlayerState, Soup
 from overcooked_pz.tiles import STANDARD_TILES
 
@@ -388,13 +388,14 @@ def _player_block(layout: Layout, state: OvercookedState, i: int, kinds: list[li
     p: PlayerState = state.players[i]
     (x, y) = p.position
     values: list[float] = [*_FACING[p.orientation], *_HELD[None if p.held is None else p.held.name]]
+    table = interact_costs(layout.floor, p.position, p.orientation)
     for cells in kinds:
-        best = min(((interact_cost(layout, p, c), c) for c in cells), default=(math.inf, p.position))
+        best = min(((table.get(c, math.inf), c) for c in cells), default=(math.inf, p.position))
         if math.isfinite(best[0]):
             values += (best[1][0] - x, best[1][1] - y, 1.0, best[0])
         else:
             values += (0.0, 0.0, 0.0, 0.0)
-    costs = [(interact_cost(layout, p, pot), k, pot) for k, pot in enumerate(layout.pots)]
+    costs = [(table.get(pot, math.inf), k, pot) for k, pot in enumerate(layout.pots)]
     costs.sort(key=lambda t: (not math.isfinite(t[0]), t[0] if math.isfinite(t[0]) else 0, t[1]))
     for slot in range(FEATURIZED_POTS):
         if slot < len(costs):

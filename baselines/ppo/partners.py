@@ -147,12 +147,13 @@ class PolicyPartner(_Seating):
     needs_vector = False
 
     def __init__(
-        self, name: str, num_envs: int, seating: str, rng: np.random.Generator, old_dynamics: bool = False
-    ) -> None:
+        self, name: str, num_envs: int, seating: str, rng: np.random.Generator, old_dynamics: bool = False,
+        params: dict[str, Any] | None = None,
+    ) -> None:  # fmt: skip
         from overcooked_pz.plugins import make_policy, policy_parameters
 
         super().__init__(num_envs, seating, rng)
-        params = {"old_dynamics": old_dynamics} if "old_dynamics" in policy_parameters(name) else {}
+        params = {**({"old_dynamics": old_dynamics} if "old_dynamics" in policy_parameters(name) else {}), **(params or {})}
         self.name = name
         self.policies: list[Policy] = [make_policy(name, **params) for _ in range(num_envs)]
         self._fresh = np.ones(num_envs, dtype=bool)

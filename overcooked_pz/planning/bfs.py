@@ -131,6 +131,19 @@ def distances(layout: Layout, position: Pos, blocked: Iterable[Pos] = ()) -> dic
     return out
 
 
+@lru_cache(maxsize=4096)
+def interact_costs(floor: frozenset[Pos], position: Pos, orientation: Pos) -> dict[Pos, float]:
+    """:func:`interact_cost` (nothing blocked) of every cell a player at ``(position,
+    orientation)`` can interact with, from one BFS tree (cached: a featurized observation asks
+    for dozens of targets per player and tick); a cell missing is unreachable (``math.inf``)."""
+    costs: dict[Pos, float] = {}
+    for ((x, y), (dx, dy)), d in search(floor, position, orientation).dist.items():
+        target = (x + dx, y + dy)
+        if d + 1 < costs.get(target, math.inf):
+            costs[target] = d + 1
+    return costs
+
+
 def interact_cost(
     layout: Layout, player: PlayerState, target: Pos, blocked: Iterable[Pos] = frozenset()
 ) -> float:
