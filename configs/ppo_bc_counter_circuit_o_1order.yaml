@@ -30,4 +30,4 @@ device: cpu
 threads: 1
 checkpoint_every: 10       # updates
 snapshot_every: 30         # updates: kept policies, evaluated with the human proxy for the learning curve
-eval_episodes: 64          # with the training partner, half in each seat
+eval_episodes: 16          # with the training partner, half in each seat (the proxy evaluation is separate)

@@ -2,6 +2,12 @@
 :class:`~overcooked_pz.policy.Policy` (so sweeps pair it with MonTA, SAA, GA like any partner).
 
     {name: ppo, params: {checkpoint: runs/ppo_cramped}}
+    {name: ppo, params: {checkpoint: forced_coordination_bc}}   # a shipped policy, by name
+
+The shipped policies (``baselines/ppo/checkpoints``): ``cramped_room`` (self-play, new dynamics,
+``configs/ppo_cramped.yaml``) and, for Carroll et al.'s reproduction (old dynamics;
+docs/results/carroll.md), ``<layout>_sp`` (self-play) and ``<layout>_bc`` (trained beside the
+layout's BC model) for the five classic layouts.
 
 It sees what it was trained on (the lossless grid, or the feature vector, of its player) and
 samples its action from the network's distribution with the policy's seeded generator
@@ -21,8 +27,25 @@ from overcooked_pz.observations import feature_vector, lossless_grid
 from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState
 
-SHIPPED = Path(__file__).parent / "checkpoints" / "cramped_room"
+CHECKPOINTS = Path(__file__).parent / "checkpoints"
+SHIPPED = CHECKPOINTS / "cramped_room"
 """The policy trained by ``configs/ppo_cramped.yaml`` (shipped: it is small)."""
+
+
+def shipped_policies() -> list[str]:
+    """The names of the shipped policies (folders of ``baselines/ppo/checkpoints``)."""
+    return sorted(p.parent.name for p in CHECKPOINTS.glob("*/meta.json"))
+
+
+def resolve_checkpoint(checkpoint: str | Path) -> Path:
+    """A policy folder: ``checkpoint`` itself when it exists, else the shipped policy of that name."""
+    path = Path(checkpoint)
+    if path.exists() or path.is_absolute() or len(path.parts) != 1:
+        return path
+    if (CHECKPOINTS / path / "meta.json").exists():
+        return CHECKPOINTS / path
+    raise UserError(f"ppo: checkpoint: {str(checkpoint)!r} is neither a folder nor a shipped policy "
+                    f"({', '.join(shipped_policies())})")  # fmt: skip
 
 
 class PPOPolicy(Policy):
@@ -34,7 +57,7 @@ class PPOPolicy(Policy):
         super().__init__()
         from baselines.ppo.model import load_policy
 
-        self.model, self.meta = load_policy(checkpoint, device)
+        self.model, self.meta = load_policy(resolve_checkpoint(checkpoint), device)
         self.checkpoint = str(checkpoint)
         self.sample = sample
         self.device = device

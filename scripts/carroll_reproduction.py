@@ -1,0 +1,281 @@
+"""Carroll et al. 2019, Figure 4, on the batched kitchen: every agent beside the layout's held-out
+human proxy in both seats (old dynamics, 400 ticks), the paired difference PPO_BC - PPO_SP, the
+learning curves with the proxy, and the bar chart (docs/results/carroll.md).
+
+    python scripts/carroll_reproduction.py evaluate [--layouts L ...] [--seeds 10] [--games 8]
+    python scripts/carroll_reproduction.py curves [--games 8]      # the saved snapshots with the proxy
+    python scripts/carroll_reproduction.py report                  # table, CSV and charts from the JSON
+
+``evaluate`` keeps every finished (layout, agent) cell in its JSON file and skips it on a rerun
+with the same settings, so an interrupted run loses nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from overcooked_pz.errors import UserError  # noqa: E402
+from overcooked_pz.progress import Progress  # noqa: E402
+
+LAYOUTS = ("cramped_room", "asymmetric_advantages", "coordination_ring", "forced_coordination",
+           "counter_circuit_o_1order")  # fmt: skip
+SHORT = {"cramped_room": "cramped", "asymmetric_advantages": "asymmetric", "coordination_ring": "ring",
+         "forced_coordination": "forced", "counter_circuit_o_1order": "circuit"}  # fmt: skip
+SHIPPED = Path(__file__).resolve().parents[1] / "baselines" / "ppo" / "checkpoints"
+AGENTS = ("PPO_SP", "PPO_BC", "BC", "GA", "stay", "random")
+"""The table's agents (each + the human proxy), in the order of the table."""
+RESULTS = Path("docs/results/carroll.json")
+CURVES = Path("docs/results/carroll_curves.json")
+
+
+def agent_spec(name: str, layout: str, policies: Path) -> tuple[str, dict[str, Any]]:
+    """What :func:`baselines.ppo.proxy_eval.evaluate_agent` plays for a table row."""
+    if name in ("PPO_SP", "PPO_BC"):
+        kind = name[-2:].lower()
+        shipped, run = policies / f"{layout}_{kind}", policies / f"ppo_{kind}_{layout}"  # shipped or a runs/ folder
+        return f"ppo:{shipped if shipped.exists() or not run.exists() else run}", {}
+    return {"BC": "bc", "GA": "greedy", "stay": "stay", "random": "random"}[name], {}
+
+
+def _read(path: Path) -> dict[str, Any]:
+    if not path.exists():
+        return {}
+    from overcooked_pz.json_io import read_json
+
+    data = read_json(path, "a results file")
+    if not isinstance(data, dict):
+        raise UserError(f"{path}: expected a JSON object of results; move it away to start afresh")
+    return data
+
+
+def _write(path: Path, data: dict[str, Any]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(data, indent=1))
+    tmp.replace(path)
+
+
+def evaluate(args: argparse.Namespace) -> int:
+    from baselines.ppo.proxy_eval import evaluate_agent, human_pairs, paired_difference
+
+    out = Path(args.json)
+    data = _read(out)
+    cells = data.setdefault("cells", {})
+    seeds = list(range(args.seeds))
+    todo = [(la, a) for la in args.layouts for a in args.agents]
+    settings = {"seeds": seeds, "games_per_seed": args.games, "horizon": 400, "old_dynamics": True}
+    fresh = [(la, a) for la, a in todo if {k: cells.get(f"{la}/{a}", {}).get(k) for k in settings} != settings]
+    progress = Progress.on_stderr(len(fresh) * args.seeds * 400, unit="ticks")
+    for layout, name in fresh:
+        spec, params = agent_spec(name, layout, Path(args.policies))
+        progress.write(f"{layout}: {name} ({spec}) + human proxy, {args.seeds} seeds x {args.games} games")
+        tag = f"{SHORT[layout]} {name}"
+        result = evaluate_agent(spec, layout, seeds, args.games, params=params,
+                                on_tick=lambda tag=tag: progress.update(1, postfix=tag))  # fmt: skip
+        cells[f"{layout}/{name}"] = {"name": name, **result}
+        _write(out, data)
+    progress.close()
+    for layout in args.layouts:
+        cells[f"{layout}/human pairs"] = {"name": "human pairs", **human_pairs(layout)}
+        sp, bc = cells.get(f"{layout}/PPO_SP"), cells.get(f"{layout}/PPO_BC")
+        if sp and bc:
+            data.setdefault("paired", {})[layout] = paired_difference(bc, sp)
+    _write(out, data)
+    print(f"wrote {out}")
+    return report(args)
+
+
+def report(args: argparse.Namespace) -> int:
+    """The markdown table, the CSV and the bar chart from the results JSON."""
+    out = Path(args.json)
+    data = _read(out)
+    cells = data.get("cells", {})
+    if not cells:
+        raise UserError(f"{out}: no results yet; run the evaluate subcommand first")
+    layouts = [la for la in LAYOUTS if any(k.startswith(la + "/") for k in cells)]
+    rows = [*AGENTS, "human pairs"]
+    with out.with_suffix(".csv").open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["layout", "agent", "spec", "n", "mean", "ci95_low", "ci95_high", "agent_seat0", "agent_seat1"])
+        for la in layouts:
+            for name in rows:
+                c = cells.get(f"{la}/{name}")
+                if c:
+                    s0, s1 = (c.get(k, {}).get("mean", "") for k in ("agent_seat0", "agent_seat1"))
+                    w.writerow([la, name, c["agent"], c["both"]["n"], c["both"]["mean"], *c["both"]["ci95"], s0, s1])
+    lines = ["| + human proxy | " + " | ".join(SHORT[la] for la in layouts) + " |",
+             "|---|" + "---|" * len(layouts)]  # fmt: skip
+    for name in rows:
+        cols = []
+        for la in layouts:
+            c = cells.get(f"{la}/{name}")
+            cols.append("-" if not c else f"{c['both']['mean']:.1f} [{c['both']['ci95'][0]:.1f}, {c['both']['ci95'][1]:.1f}]")
+        label = "human pairs (their own first 400 ticks)" if name == "human pairs" else name
+        lines.append(f"| {label} | " + " | ".join(cols) + " |")
+    paired = data.get("paired", {})
+    cols = []
+    for la in layouts:
+        p = paired.get(la)
+        cols.append("-" if not p else f"{p['mean']:+.1f} [{p['ci95'][0]:+.1f}, {p['ci95'][1]:+.1f}] p {p['p_value']:.3f}")
+    lines.append("| **PPO_BC - PPO_SP** (paired) | " + " | ".join(cols) + " |")
+    table = "\n".join(lines) + "\n"
+    out.with_suffix(".md").write_text(table)
+    print(table)
+    chart(data, layouts, Path(args.img))
+    return 0
+
+
+def chart(data: dict[str, Any], layouts: list[str], folder: Path) -> Path:
+    """Figure 4's form: bars per layout, each agent + the proxy (both seats averaged, 95% intervals)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    cells = data["cells"]
+    rows = [*AGENTS, "human pairs"]
+    colours = {"PPO_SP": "tab:orange", "PPO_BC": "tab:blue", "BC": "tab:green", "GA": "tab:purple",
+               "stay": "lightgrey", "random": "darkgrey", "human pairs": "black"}  # fmt: skip
+    width = 0.8 / len(rows)
+    fig, ax = plt.subplots(figsize=(10, 4))
+    for j, name in enumerate(rows):
+        xs, ys, lo, hi = [], [], [], []
+        for i, la in enumerate(layouts):
+            c = cells.get(f"{la}/{name}")
+            if c:
+                xs.append(i + (j - (len(rows) - 1) / 2) * width)
+                ys.append(c["both"]["mean"])
+                lo.append(c["both"]["mean"] - c["both"]["ci95"][0])
+                hi.append(c["both"]["ci95"][1] - c["both"]["mean"])
+        label = f"{name} + H_proxy" if name != "human pairs" else "human pairs (own, first 400 ticks)"
+        ax.bar(xs, ys, width, yerr=[lo, hi], capsize=2, color=colours[name], label=label,
+               hatch="//" if name == "human pairs" else None, edgecolor="white" if name == "human pairs" else None)  # fmt: skip
+    ax.set_xticks(np.arange(len(layouts)), [SHORT[la] for la in layouts])
+    ax.set_ylabel("sparse reward per 400-tick game")
+    ax.set_title("Agents with the held-out human proxy, both seats averaged (95% intervals over seeds)", fontsize=10)
+    ax.legend(fontsize=7, ncol=4, loc="upper right", frameon=False)
+    fig.tight_layout()
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / "carroll_fig4.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print(f"wrote {path}")
+    return path
+
+
+def curves(args: argparse.Namespace) -> int:
+    """Every snapshot of the runs beside the proxy (``--games`` games, one seed), then a PNG per layout."""
+    from baselines.ppo.proxy_eval import evaluate_agent
+    from baselines.ppo.train import SNAPSHOTS
+
+    out = Path(args.json_curves)
+    data = _read(out)
+    todo = []
+    for la in args.layouts:
+        for kind in ("sp", "bc"):
+            run = Path(args.runs) / f"ppo_{kind}_{la}"
+            for snap in sorted((run / SNAPSHOTS).glob("update_*")):
+                key = f"{la}/{kind}/{snap.name}"
+                if data.get(key, {}).get("games_per_seed") != args.games:
+                    todo.append((la, kind, snap, key))
+    progress = Progress.on_stderr(len(todo) * 400, unit="ticks")
+    for la, kind, snap, key in todo:
+        meta = json.loads((snap / "meta.json").read_text())
+        tag = f"{SHORT[la]} {kind} {snap.name}"
+        result = evaluate_agent(f"ppo:{snap}", la, [100], args.games,
+                                on_tick=lambda tag=tag: progress.update(1, postfix=tag))  # fmt: skip
+        data[key] = {"layout": la, "kind": kind, "update": meta["updates"], "env_steps": meta["env_steps"],
+                     "wall_s": meta["wall_s"], "games_per_seed": args.games, "proxy": result["both"]}  # fmt: skip
+        _write(out, data)
+    progress.close()
+    for la in args.layouts:
+        plot_curves(la, data, Path(args.runs), Path(args.img))
+    return 0
+
+
+def plot_curves(layout: str, data: dict[str, Any], runs: Path, folder: Path) -> Path | None:
+    """Sparse return per game against wall time and kitchen-steps: the training partner's (from the
+    training log) and the human proxy's (the snapshots), for PPO_SP and PPO_BC."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from baselines.ppo.train import read_curve
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    drawn = False
+    for kind, colour in (("sp", "tab:orange"), ("bc", "tab:blue")):
+        log = [r for r in read_curve(runs / f"ppo_{kind}_{layout}") if r.get("sparse_mean") is not None]
+        snaps = sorted((v for v in data.values() if v.get("layout") == layout and v.get("kind") == kind),
+                       key=lambda v: v["update"])  # fmt: skip
+        who = "self-play" if kind == "sp" else "BC partner"
+        for ax, x_key, scale in ((axes[0], "env_steps", 1e6), (axes[1], "wall_s", 60)):
+            if log:
+                drawn = True
+                ax.plot([r[x_key] / scale for r in log], [r["sparse_mean"] for r in log], color=colour, lw=0.8,
+                        alpha=0.6, label=f"PPO_{kind.upper()} with its training partner ({who})")  # fmt: skip
+            if snaps:
+                ax.errorbar([v[x_key] / scale for v in snaps], [v["proxy"]["mean"] for v in snaps],
+                            yerr=[[v["proxy"]["mean"] - v["proxy"]["ci95"][0] for v in snaps],
+                                  [v["proxy"]["ci95"][1] - v["proxy"]["mean"] for v in snaps]],
+                            color=colour, marker="o", ls="--", capsize=2, label=f"PPO_{kind.upper()} + human proxy")  # fmt: skip
+    if not drawn:
+        plt.close(fig)
+        return None
+    axes[0].set_xlabel("kitchen-steps (millions)")
+    axes[1].set_xlabel("wall time (minutes, one core, shared machine)")
+    axes[0].set_ylabel("sparse reward per 400-tick game")
+    axes[0].set_ylim(bottom=0)
+    axes[1].legend(fontsize=7, loc="upper left", frameon=False)
+    fig.suptitle(f"{layout}: PPO_SP and PPO_BC learning curves", fontsize=10)
+    fig.tight_layout()
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"carroll_curve_{layout}.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(f"wrote {path}")
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--layouts", nargs="+", default=list(LAYOUTS), choices=LAYOUTS, metavar="LAYOUT")
+    common.add_argument("--json", default=str(RESULTS), help=f"results file (default {RESULTS})")
+    common.add_argument("--img", default="docs/results/img", help="folder of the PNGs")
+    common.add_argument("--threads", type=int, default=1, help="torch threads (1 is fastest on a shared CPU)")
+    ev = sub.add_parser("evaluate", parents=[common], help="every agent + the human proxy, both seats")
+    ev.add_argument("--agents", nargs="+", default=list(AGENTS), choices=AGENTS, metavar="AGENT")
+    ev.add_argument("--seeds", type=int, default=10)
+    ev.add_argument("--games", type=int, default=8, help="games per seed, half in each seat (even)")
+    ev.add_argument("--policies", default=str(SHIPPED), help="folder of the <layout>_sp / <layout>_bc policies")
+    cu = sub.add_parser("curves", parents=[common], help="the runs' snapshots + the human proxy, and the PNGs")
+    cu.add_argument("--runs", default="runs", help="folder of the training runs (ppo_{sp,bc}_<layout>)")
+    cu.add_argument("--games", type=int, default=8)
+    cu.add_argument("--json-curves", default=str(CURVES))
+    sub.add_parser("report", parents=[common], help="table, CSV and bar chart from the results JSON")
+    args = parser.parse_args(argv)
+    if getattr(args, "games", 2) % 2 or getattr(args, "games", 2) < 2:
+        parser.error(f"--games: {args.games}: an even number >= 2 (half the games in each seat)")
+    import torch
+
+    torch.set_num_threads(args.threads)
+    try:
+        return {"evaluate": evaluate, "curves": curves, "report": report}[args.command](args)
+    except UserError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,117 @@
+"""Carroll et al.'s reproduction: the PPO_SP and PPO_BC configs differ only in the partner, the
+shipped policies load by name and play, agents meet the human proxy in both seats, and the
+evaluation command keeps finished cells."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("torch")
+
+from baselines.ppo.config import load_config  # noqa: E402
+from baselines.ppo.policy import CHECKPOINTS, PPOPolicy, resolve_checkpoint  # noqa: E402
+from overcooked_pz.errors import UserError  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+CLASSIC = ("cramped_room", "asymmetric_advantages", "coordination_ring", "forced_coordination",
+           "counter_circuit_o_1order")  # fmt: skip
+SHIPPED_CARROLL = sorted(p.parent.name for p in CHECKPOINTS.glob("*_[sb][pc]/meta.json"))
+
+
+@pytest.mark.parametrize("layout", CLASSIC)
+def test_ppo_sp_and_ppo_bc_configs_differ_only_in_partner_seat_and_out(layout: str) -> None:
+    sp = load_config(ROOT / "configs" / f"ppo_sp_{layout}.yaml").to_dict()
+    bc = load_config(ROOT / "configs" / f"ppo_bc_{layout}.yaml").to_dict()
+    differing = {k for k in sp if sp[k] != bc[k]}
+    assert differing == {"partner", "partner_seat", "out"}
+
+
+def test_ppo_sp_configs_are_self_play_under_old_dynamics() -> None:
+    configs = [load_config(ROOT / "configs" / f"ppo_sp_{layout}.yaml") for layout in CLASSIC]
+    assert {(c.partner, c.old_dynamics) for c in configs} == {("self", True)}
+
+
+@pytest.mark.parametrize("name", SHIPPED_CARROLL)
+def test_a_shipped_reproduction_policy_says_its_partner_and_old_dynamics(name: str) -> None:
+    meta = json.loads((CHECKPOINTS / name / "meta.json").read_text())
+    layout, kind = name.rsplit("_", 1)
+    assert (meta["layout"], meta["partner"], meta["old_dynamics"]) == (layout, {"sp": "self", "bc": "bc"}[kind], True)
+
+
+@pytest.mark.slow
+def test_a_shipped_ppo_bc_loaded_by_name_helps_the_greedy_agent_more_than_standing_still() -> None:
+    from baselines import make_policy
+    from overcooked_pz.layout import load_layout
+    from overcooked_pz.rollout import rollout
+    from overcooked_pz.rules import initial_state
+
+    layout = load_layout("cramped_room")
+
+    def score(robot: object) -> float:
+        greedy = make_policy("greedy", old_dynamics=True)
+        robot.reset(layout, 0, seed=0)
+        greedy.reset(layout, 1, seed=0)
+        return rollout(layout, initial_state(layout), [robot, greedy], 400, old_dynamics=True).score
+
+    assert score(PPOPolicy(checkpoint="cramped_room_bc")) > score(make_policy("stay"))
+
+
+def test_an_unknown_policy_name_gets_one_line_listing_the_shipped_ones() -> None:
+    with pytest.raises(UserError, match=r"'nope' is neither a folder nor a shipped policy \(cramped_room"):
+        resolve_checkpoint("nope")
+
+
+def test_the_proxy_takes_seat_i_mod_2_and_the_agent_the_other() -> None:
+    from baselines.ppo.proxy_eval import play_with_proxy
+
+    result = play_with_proxy("stay", "cramped_room", seed=0, games=4, horizon=5)
+    assert result.agent_seats == (1, 0, 1, 0)
+
+
+def test_the_paired_difference_is_the_mean_of_per_seed_differences() -> None:
+    from baselines.ppo.proxy_eval import paired_difference
+
+    a = {"agent": "a", "seeds": [0, 1, 2], "both": {"per_seed": [10.0, 20.0, 30.0]}}
+    b = {"agent": "b", "seeds": [0, 1, 2], "both": {"per_seed": [5.0, 20.0, 20.0]}}
+    assert paired_difference(a, b)["mean"] == 5.0
+
+
+def test_a_paired_difference_on_other_seeds_is_refused() -> None:
+    from baselines.ppo.proxy_eval import paired_difference
+
+    a = {"agent": "a", "seeds": [0, 1], "both": {"per_seed": [1.0, 2.0]}}
+    b = {"agent": "b", "seeds": [0, 2], "both": {"per_seed": [1.0, 2.0]}}
+    with pytest.raises(UserError, match=r"the seeds differ \(\[0, 1\] vs \[0, 2\]\)"):
+        paired_difference(a, b)
+
+
+def test_the_human_pairs_row_counts_the_test_split_games() -> None:
+    from baselines.ppo.proxy_eval import human_pairs
+    from overcooked_pz.human_data import load_games
+
+    assert human_pairs("cramped_room")["both"]["n"] == len(load_games("cramped_room", "test"))
+
+
+@pytest.mark.slow
+def test_the_evaluation_command_writes_the_table_and_keeps_finished_cells(tmp_path: Path) -> None:
+    cmd = [sys.executable, str(ROOT / "scripts" / "carroll_reproduction.py"), "evaluate", "--layouts", "cramped_room",
+           "--agents", "stay", "--seeds", "2", "--games", "2", "--json", str(tmp_path / "r.json"),
+           "--img", str(tmp_path)]  # fmt: skip
+    first = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert first.returncode == 0, first.stderr
+    cell = json.loads((tmp_path / "r.json").read_text())["cells"]["cramped_room/stay"]
+    assert (cell["both"]["n"], cell["games_per_seed"]) == (2, 2)
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert "stay (stay) + human proxy" not in again.stderr  # the finished cell is not played again
+
+
+def test_the_evaluation_command_refuses_an_odd_number_of_games(tmp_path: Path) -> None:
+    cmd = [sys.executable, str(ROOT / "scripts" / "carroll_reproduction.py"), "evaluate", "--games", "3",
+           "--json", str(tmp_path / "r.json")]  # fmt: skip
+    out = subprocess.run(cmd, capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert "--games: 3: an even number >= 2" in out.stderr
