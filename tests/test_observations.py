@@ -141,3 +141,21 @@ def test_featurized_puts_the_partners_block_first_in_the_partners_view() -> None
 def test_featurized_observations_stay_inside_the_space(layout: str) -> None:
     observations, space = _rollout(layout, "featurized", steps=40)
     assert all(space.contains(o[a]) for o in observations for a in o)
+
+
+def test_the_interact_cost_table_gives_interact_cost_for_every_cell() -> None:
+    import math
+
+    from overcooked_pz.constants import DIRECTIONS
+    from overcooked_pz.planning.bfs import interact_cost, interact_costs
+    from overcooked_pz.state import PlayerState
+
+    layout = load_layout("counter_circuit_o_1order")
+    cells = list(layout.terrain_by_pos)
+    mismatches = []
+    for position in sorted(layout.floor)[:6]:
+        for facing in DIRECTIONS:
+            table = interact_costs(layout.floor, position, facing)
+            player = PlayerState(position, facing)
+            mismatches += [c for c in cells if table.get(c, math.inf) != interact_cost(layout, player, c)]
+    assert mismatches == []
