@@ -33,6 +33,8 @@ AGENTS = ("PPO_SP", "PPO_BC", "BC", "GA", "stay", "random")
 """The table's agents (each + the human proxy), in the order of the table."""
 RESULTS = Path("docs/results/carroll.json")
 CURVES = Path("docs/results/carroll_curves.json")
+BEGIN, END = "<!-- table: scripts/carroll_reproduction.py report -->", "<!-- end of table -->"
+"""The markers between which ``report`` writes the table into the results page."""
 
 
 def agent_spec(name: str, layout: str, policies: Path) -> tuple[str, dict[str, Any]]:
@@ -125,11 +127,39 @@ def report(args: argparse.Namespace) -> int:
         p = paired.get(la)
         cols.append("-" if not p else f"{p['mean']:+.1f} [{p['ci95'][0]:+.1f}, {p['ci95'][1]:+.1f}] p {p['p_value']:.3f}")
     lines.append("| **PPO_BC - PPO_SP** (paired) | " + " | ".join(cols) + " |")
-    table = "\n".join(lines) + "\n"
-    out.with_suffix(".md").write_text(table)
+    table = "\n".join(lines) + "\n\n" + training_table(layouts, Path(args.policies))
+    Path(args.table).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.table).write_text(table)
+    page = Path(args.page)
+    if page.exists() and BEGIN in page.read_text():
+        text = page.read_text()
+        head, rest = text.split(BEGIN, 1)
+        page.write_text(head + BEGIN + "\n" + table + END + rest.split(END, 1)[1])
+        print(f"updated the table in {page}")
     print(table)
     chart(data, layouts, Path(args.img))
     return 0
+
+
+def training_table(layouts: list[str], policies: Path) -> str:
+    """Per shipped policy: its training budget as spent (updates, kitchen-steps, minutes, the
+    shaped-reward weight at the end) and its return with its own training partner."""
+    lines = ["| policy | partner | updates | kitchen-steps | wall (min) | steps/s | shaped weight at end "
+             "| sparse with training partner (n games) |", "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    for la in layouts:
+        for kind in ("sp", "bc"):
+            meta_path = policies / f"{la}_{kind}" / "meta.json"
+            if not meta_path.exists():
+                continue
+            m = json.loads(meta_path.read_text())
+            c = m["config"]
+            weight = max(0.0, c["shaped_coef"] * (1 - m["env_steps"] / c["shaping_horizon"]))
+            ev = m.get("evaluation") or {}
+            lines.append(f"| `{la}_{kind}` | {m['partner']} | {m['updates']} | {m['env_steps'] / 1e6:.2f}M | "
+                         f"{m['wall_s'] / 60:.1f} | {m['env_steps'] / m['wall_s']:,.0f} | {weight:.2f} | "
+                         f"{ev.get('sparse_mean', float('nan')):.1f} ± {ev.get('sparse_ci95', float('nan')):.1f} "
+                         f"({ev.get('episodes', 0)}) |")  # fmt: skip
+    return "\n".join(lines) + "\n"
 
 
 def chart(data: dict[str, Any], layouts: list[str], folder: Path) -> Path:
@@ -253,12 +283,14 @@ def main(argv: list[str] | None = None) -> int:
     common.add_argument("--layouts", nargs="+", default=list(LAYOUTS), choices=LAYOUTS, metavar="LAYOUT")
     common.add_argument("--json", default=str(RESULTS), help=f"results file (default {RESULTS})")
     common.add_argument("--img", default="docs/results/img", help="folder of the PNGs")
+    common.add_argument("--table", default="runs/carroll_table.md", help="the markdown table (also printed)")
+    common.add_argument("--page", default="docs/results/carroll.md", help="the page whose table is replaced")
+    common.add_argument("--policies", default=str(SHIPPED), help="folder of the <layout>_sp / <layout>_bc policies")
     common.add_argument("--threads", type=int, default=1, help="torch threads (1 is fastest on a shared CPU)")
     ev = sub.add_parser("evaluate", parents=[common], help="every agent + the human proxy, both seats")
     ev.add_argument("--agents", nargs="+", default=list(AGENTS), choices=AGENTS, metavar="AGENT")
     ev.add_argument("--seeds", type=int, default=10)
     ev.add_argument("--games", type=int, default=8, help="games per seed, half in each seat (even)")
-    ev.add_argument("--policies", default=str(SHIPPED), help="folder of the <layout>_sp / <layout>_bc policies")
     cu = sub.add_parser("curves", parents=[common], help="the runs' snapshots + the human proxy, and the PNGs")
     cu.add_argument("--runs", default="runs", help="folder of the training runs (ppo_{sp,bc}_<layout>)")
     cu.add_argument("--games", type=int, default=8)
