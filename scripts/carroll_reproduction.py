@@ -191,8 +191,8 @@ def chart(data: dict[str, Any], layouts: list[str], folder: Path) -> Path:
     ax.set_xticks(np.arange(len(layouts)), [SHORT[la] for la in layouts])
     ax.set_ylabel("sparse reward per 400-tick game")
     ax.set_title("Agents with the held-out human proxy, both seats averaged (95% intervals over seeds)", fontsize=10)
-    ax.legend(fontsize=7, ncol=4, loc="upper right", frameon=False)
-    fig.tight_layout()
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=7, ncol=7, loc="lower center", frameon=False)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))  # the legend sits below the axes, covering no bar
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / "carroll_fig4.png"
     fig.savefig(path, dpi=110)
