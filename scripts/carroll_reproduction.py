@@ -202,8 +202,9 @@ def chart(data: dict[str, Any], layouts: list[str], folder: Path) -> Path:
 
 
 def curves(args: argparse.Namespace) -> int:
-    """Every snapshot of the runs beside the proxy (``--games`` games, one seed), then a PNG per layout."""
-    from baselines.ppo.proxy_eval import evaluate_agent
+    """Every snapshot of the runs, and the final policy, beside the proxy (``--games`` games of one
+    seed, half in each seat; interval over the games), then a PNG per layout."""
+    from baselines.ppo.proxy_eval import play_with_proxy, summarise
     from baselines.ppo.train import SNAPSHOTS
 
     out = Path(args.json_curves)
@@ -212,18 +213,19 @@ def curves(args: argparse.Namespace) -> int:
     for la in args.layouts:
         for kind in ("sp", "bc"):
             run = Path(args.runs) / f"ppo_{kind}_{la}"
-            for snap in sorted((run / SNAPSHOTS).glob("update_*")):
-                key = f"{la}/{kind}/{snap.name}"
+            folders = [*sorted((run / SNAPSHOTS).glob("update_*")), *([run] if (run / "curve.png").exists() else [])]
+            for snap in folders:
+                key = f"{la}/{kind}/{'final' if snap == run else snap.name}"
                 if data.get(key, {}).get("games_per_seed") != args.games:
                     todo.append((la, kind, snap, key))
     progress = Progress.on_stderr(len(todo) * 400, unit="ticks")
     for la, kind, snap, key in todo:
         meta = json.loads((snap / "meta.json").read_text())
-        tag = f"{SHORT[la]} {kind} {snap.name}"
-        result = evaluate_agent(f"ppo:{snap}", la, [100], args.games,
-                                on_tick=lambda tag=tag: progress.update(1, postfix=tag))  # fmt: skip
+        tag = f"{SHORT[la]} {kind} {key.rsplit('/', 1)[1]}"
+        result = play_with_proxy(f"ppo:{snap}", la, 100, args.games, on_tick=lambda tag=tag: progress.update(1, postfix=tag))
         data[key] = {"layout": la, "kind": kind, "update": meta["updates"], "env_steps": meta["env_steps"],
-                     "wall_s": meta["wall_s"], "games_per_seed": args.games, "proxy": result["both"]}  # fmt: skip
+                     "wall_s": meta["wall_s"], "games_per_seed": args.games,
+                     "proxy": summarise(result.scores).to_dict()}  # fmt: skip
         _write(out, data)
     progress.close()
     for la in args.layouts:
