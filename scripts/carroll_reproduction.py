@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -42,7 +43,8 @@ def agent_spec(name: str, layout: str, policies: Path) -> tuple[str, dict[str, A
     if name in ("PPO_SP", "PPO_BC"):
         kind = name[-2:].lower()
         shipped, run = policies / f"{layout}_{kind}", policies / f"ppo_{kind}_{layout}"  # shipped or a runs/ folder
-        return f"ppo:{shipped if shipped.exists() or not run.exists() else run}", {}
+        folder = shipped if shipped.exists() or not run.exists() else run
+        return f"ppo:{os.path.relpath(folder) if folder.is_relative_to(Path.cwd()) else folder}", {}
     return {"BC": "bc", "GA": "greedy", "stay": "stay", "random": "random"}[name], {}
 
 
