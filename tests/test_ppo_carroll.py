@@ -101,11 +101,13 @@ def test_the_human_pairs_row_counts_the_test_split_games() -> None:
 def test_the_evaluation_command_writes_the_table_and_keeps_finished_cells(tmp_path: Path) -> None:
     cmd = [sys.executable, str(ROOT / "scripts" / "carroll_reproduction.py"), "evaluate", "--layouts", "cramped_room",
            "--agents", "stay", "--seeds", "2", "--games", "2", "--json", str(tmp_path / "r.json"),
-           "--img", str(tmp_path)]  # fmt: skip
+           "--img", str(tmp_path), "--table", str(tmp_path / "t.md"), "--page", str(tmp_path / "page.md")]  # fmt: skip
+    (tmp_path / "page.md").write_text("# page\n<!-- table: scripts/carroll_reproduction.py report -->\nold\n<!-- end of table -->\n")
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert first.returncode == 0, first.stderr
     cell = json.loads((tmp_path / "r.json").read_text())["cells"]["cramped_room/stay"]
     assert (cell["both"]["n"], cell["games_per_seed"]) == (2, 2)
+    assert "| stay | " in (tmp_path / "page.md").read_text()
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert "stay (stay) + human proxy" not in again.stderr  # the finished cell is not played again
 
