@@ -117,3 +117,25 @@ def test_the_evaluation_command_refuses_an_odd_number_of_games(tmp_path: Path) -
            "--json", str(tmp_path / "r.json")]  # fmt: skip
     out = subprocess.run(cmd, capture_output=True, text=True, timeout=120, cwd=ROOT)
     assert "--games: 3: an even number >= 2" in out.stderr
+
+
+@pytest.mark.slow
+def test_snapshot_every_keeps_a_policy_every_n_updates_and_restart_removes_them(tmp_path: Path) -> None:
+    from baselines.ppo.config import parse_config
+    from baselines.ppo.train import train
+
+    tiny = {"num_envs": 4, "rollout_steps": 8, "minibatches": 2, "epochs": 1, "eval_episodes": 2,
+            "total_env_steps": 4 * 8 * 4, "snapshot_every": 2, "out": str(tmp_path / "run")}  # fmt: skip
+    train(parse_config(tiny), stream=None)
+    kept = sorted(p.name for p in (tmp_path / "run" / "snapshots").iterdir())
+    assert kept == ["update_00002", "update_00004"]
+    train(parse_config({**tiny, "total_env_steps": 4 * 8 * 1}), stream=None, restart=True)
+    assert sorted(p.name for p in (tmp_path / "run" / "snapshots").iterdir()) == []
+
+
+def test_train_ppo_time_limit_flag_overrides_the_config() -> None:
+    out = subprocess.run(
+        [sys.executable, "-m", "overcooked_pz", "train-ppo", str(ROOT / "configs" / "ppo_bc_cramped_room.yaml"),
+         "--check", "--time-limit-min", "30"], capture_output=True, text=True, timeout=120, cwd=ROOT,
+    )  # fmt: skip
+    assert json.loads(out.stdout)["time_limit_min"] == 30.0
