@@ -45,6 +45,7 @@ nav:
           - Monitors on unseen kitchens: results/monitors.md
           - Free-text adapters: results/free_text_adapters.md
           - PPO partners: results/ppo.md
+          - "Learning with people: PPO_BC vs PPO_SP (Carroll et al.)": results/carroll.md
           - Fresh kitchens: results/fresh_kitchens.md
           - Kitchens that need both players, and the ceiling: results/needboth.md
           - Human-likeness of partners: results/likeness.md

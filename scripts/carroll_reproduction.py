@@ -147,7 +147,7 @@ def training_table(layouts: list[str], policies: Path) -> str:
     """Per shipped policy: its training budget as spent (updates, kitchen-steps, minutes, the
     shaped-reward weight at the end) and its return with its own training partner."""
     lines = ["| policy | partner | updates | kitchen-steps | wall (min) | steps/s | shaped weight at end "
-             "| sparse with training partner (n games) |", "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+             "| sparse with training partner (mean ± 95% half-width, n games) |", "|---|---|---|---|---|---|---|---|"]  # fmt: skip
     for la in layouts:
         for kind in ("sp", "bc"):
             meta_path = policies / f"{la}_{kind}" / "meta.json"
