@@ -62,7 +62,7 @@ def test_a_shipped_ppo_bc_loaded_by_name_helps_the_greedy_agent_more_than_standi
 
 
 def test_an_unknown_policy_name_gets_one_line_listing_the_shipped_ones() -> None:
-    with pytest.raises(UserError, match=r"'nope' is neither a folder nor a shipped policy \(cramped_room"):
+    with pytest.raises(UserError, match=r"'nope' is neither a folder nor a shipped policy \(.*cramped_room_bc"):
         resolve_checkpoint("nope")
 
 
