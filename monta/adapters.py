@@ -101,12 +101,18 @@ def _since(start: float) -> float:
     return time.perf_counter() - start
 
 
-def _free_prompt_id(task: str, protocol: str, prompt: str) -> str | None:
-    """The free-text prompt asked for (``prompt`` when it names one, ``free_<task>_v2``; else v1),
-    None in the options protocol."""
+def _free_prompt_id(task: str, protocol: str, prompt: str, adapter: str | Path | None = None) -> str | None:
+    """The free-text prompt asked for (``prompt`` when it names one, ``free_<task>_v2``; else the
+    prompt a LoRA ``adapter`` was trained with, else v1), None in the options protocol."""
     if protocol != "free_text":
         return None
-    return check_prompt_id(task, prompt) if prompt.startswith("free_") else TEMPLATE_IDS[task]
+    if prompt.startswith("free_"):
+        return check_prompt_id(task, prompt)
+    if adapter is not None:
+        trained = read_metadata(adapter).get("template_id")
+        if isinstance(trained, str) and trained.startswith(f"free_{task}_v"):
+            return check_prompt_id(task, trained)
+    return TEMPLATE_IDS[task]
 
 
 def _backend(
@@ -209,7 +215,7 @@ class LLMSubtaskAdapter:
     ) -> None:
         self.protocol = _check_protocol(protocol).replace("_", " ")
         self.mode = _check_mode(mode, protocol)
-        self.free_prompt = _free_prompt_id("subtask_adapter", protocol, prompt)
+        self.free_prompt = _free_prompt_id("subtask_adapter", protocol, prompt, adapter)
         self.backend = _backend(backend, adapter, "subtask_adapter", protocol, self.free_prompt)
         self.prompt = prompt
         self.max_new_tokens = max_new_tokens
@@ -323,7 +329,7 @@ class LLMPathAdapter:
     ) -> None:
         self.protocol = _check_protocol(protocol).replace("_", " ")
         self.mode = _check_mode(mode, protocol)
-        self.free_prompt = _free_prompt_id("path_adapter", protocol, prompt)
+        self.free_prompt = _free_prompt_id("path_adapter", protocol, prompt, adapter)
         self.backend = _backend(backend, adapter, "path_adapter", protocol, self.free_prompt)
         self.prompt = prompt
         self.per_agent = per_agent

@@ -208,3 +208,83 @@ def test_shipped_free_text_configs_hold_out_the_evaluation_kitchens() -> None:
             "configs/modules_smollm2.yaml",
         )
     assert load_config(ROOT / "configs" / "adapter_lora_free_gpu.yaml").runtime.device == "auto"
+
+
+def test_v3_path_answers_are_the_v1_cells_without_a_closing_bracket() -> None:
+    frame, label = _labelled("path")[0]
+    s = frame.situation
+    v3 = free_prompt("path_adapter", s, "free_path_adapter_v3").choices
+    assert [a.value for a in v3] == [a.value for a in path_answers(s)]
+    cell = label.plan.temp_cell
+    who = "you" if label.plan.adapting == "robot" else "human"
+    assert f" {who} {cell[0]},{cell[1]}" in {a.text for a in v3}
+
+
+def test_v3_path_prompt_keeps_the_kitchen_in_its_cached_prefix() -> None:
+    s = _labelled("path")[0][0].situation
+    swapped = replace(s, robot=s.human)  # the same kitchen seen by the other player: another moment
+    a = free_prompt("path_adapter", s, "free_path_adapter_v3")
+    b = free_prompt("path_adapter", swapped, "free_path_adapter_v3")
+    assert a.prefix == b.prefix
+    assert a.suffix != b.suffix
+
+
+def test_v3_path_prompt_names_the_collision_cells() -> None:
+    from overcooked_pz.planning import first_collision
+
+    frame, _ = _labelled("path")[0]
+    s = frame.situation
+    hit = first_collision(*s.paths)
+    suffix = free_prompt("path_adapter", s, "free_path_adapter_v3").suffix
+    x, y = hit.cells[0]
+    assert f"at step {hit.time}: {hit.kind} at {x},{y}/" in suffix
+
+
+def test_free_text_training_takes_a_named_prompt() -> None:
+    assert template_for("path_adapter", "free_text", "free_path_adapter_v3").id == "free_path_adapter_v3"
+
+
+def test_an_unknown_training_prompt_is_one_config_error() -> None:
+    with pytest.raises(TrainConfigError, match="prompt: path_adapter.prompt: free-text prompts are"):
+        template_for("path_adapter", "free_text", "free_path_adapter_v9")
+
+
+def test_a_prompt_for_the_options_protocol_is_refused() -> None:
+    with pytest.raises(TrainConfigError, match="is for protocol: free_text"):
+        template_for("path_adapter", "options", "free_path_adapter_v3")
+
+
+def test_keep_curve_changes_the_fingerprint_but_its_default_does_not() -> None:
+    base = {"out": "x", "data": {"frames": "f"}}
+    plain = config_from_dict(base).fingerprint()
+    assert config_from_dict({**base, "train": {"keep_curve": False}}).fingerprint() == plain
+    assert config_from_dict({**base, "train": {"keep_curve": True}}).fingerprint() != plain
+
+
+@pytest.mark.slow
+def test_kept_curve_adapters_load_with_the_run_prompt(tmp_path: Path, frames_dir: Path, tiny_model: Path) -> None:
+    from monta.training.curve import kept_adapters
+    from monta.training.lora import train
+
+    out = tmp_path / "path"
+    config = tiny_train_config(
+        tiny_model, frames_dir, out, eval_before=True, test_after=False, max_options=3, eval_every=1, keep_curve=True
+    )
+    data = {"frames": str(frames_dir), "max_train": 4, "max_val": 1}
+    config = replace(
+        config,
+        task="path_adapter",
+        protocol="free_text",
+        prompt="free_path_adapter_v3",
+        data=replace(config.data, **data),
+    )
+    meta = train(config).metadata
+    kept = kept_adapters(out)
+    assert [p.name for p in kept] == ["step_000000", "step_000001", "step_000002"]
+    assert meta["template_id"] == "free_path_adapter_v3"
+    adapter = LLMPathAdapter(protocol="free_text", mode="score", adapter=str(kept[1]), backend={"threads": 1})
+    frame = next(f for f in load_frames(frames_dir / "test") if oracle.label(f.situation, with_cbs=False).conflict)
+    proposal = adapter.propose(frame.situation)
+    assert proposal.raw_text in {
+        a.text.strip() for a in free_prompt("path_adapter", frame.situation, "free_path_adapter_v3").choices
+    }

@@ -28,7 +28,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from monta.prompts import load_template
-from monta.prompts.choice import Choice, Prompted, step_lines
+from monta.prompts.choice import Choice, Prompted, cell_at, step_lines
 from overcooked_pz.adaptation import views
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import FLOOR, Pos
@@ -181,6 +181,53 @@ def path_prompt_v2(situation: Situation) -> Prompted:
     return Prompted(prompt, tuple(path_answers(s)), prefix)
 
 
+PATH_PREFIX_V3 = (
+    "Overcooked. You are the robot, the other player is the human. Your paths collide: one of you steps aside "
+    "to a cell, waits for the other to pass, then goes on, in the fewest team steps. Cells are x,y. Write who "
+    "and the cell, like: human 3,2\n"
+)
+
+
+def path_answers_v3(situation: Situation) -> list[Choice]:
+    """:func:`path_answers` written ``" you 3,2"``: no closing bracket, so an answer's last token is
+    its y digit and the scorer never feeds it (half the answer tokens of v1/v2 per call)."""
+    return [
+        Choice(f" {_who(c.value.adapting)} {c.value.temp_cell[0]},{c.value.temp_cell[1]}", c.value)
+        for c in path_answers(situation)
+    ]
+
+
+def _cells(path: tuple[Pos, ...], lo: int, hi: int) -> str:
+    return " ".join(f"{x},{y}" for x, y in (cell_at(path, t) for t in range(lo, hi + 1)))
+
+
+def path_prompt_v3(situation: Situation) -> Prompted:
+    """The latency prompt: the instruction and the kitchen (a per-kitchen prefix the backend keeps
+    cached), then only the decisive relations: where and when the paths clash and each agent's cells
+    from :data:`NEAR_STEPS` steps before the clash to one after (about 60 new tokens a call)."""
+    s = situation
+    hit = first_collision(*s.paths)
+    t = 1 if hit is None else hit.time
+    lo, hi = max(1, t - NEAR_STEPS), t + 1
+    clash = (
+        "Collision."
+        if hit is None
+        else f"Collision at step {t}: {hit.kind} at {_xy(hit.cells[0])}/{_xy(hit.cells[1])}."
+    )
+    prefix = PATH_PREFIX_V3 + "Kitchen (. floor, X counter):\n" + "\n".join(kitchen_lines(s)) + "\n"
+    lines = [clash]
+    for agent, who in ((s.robot, "You"), (s.human, "Human")):
+        lines.append(
+            f"{who} at {_xy(s.state.players[agent].position)}, steps {lo}-{hi}: {_cells(s.paths[agent], lo, hi)}"
+        )
+    lines.append("Answer:")
+    return Prompted(prefix + "\n".join(lines), tuple(path_answers_v3(s)), prefix)
+
+
+def _xy(cell: Pos) -> str:
+    return f"{cell[0]},{cell[1]}"
+
+
 PROMPTS = {"subtask_adapter": subtask_prompt, "path_adapter": path_prompt}
 """The v1 builders (training's :func:`~monta.training.adapter_data.template_for` uses these)."""
 VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
@@ -188,6 +235,7 @@ VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
     "free_path_adapter_v1": path_prompt,
     "free_subtask_adapter_v2": subtask_prompt_v2,
     "free_path_adapter_v2": path_prompt_v2,
+    "free_path_adapter_v3": path_prompt_v3,
 }
 """Every free-text prompt by id."""
 
@@ -219,6 +267,7 @@ __all__ = [
     "kitchen_lines",
     "path_answers",
     "path_prompt",
+    "path_prompt_v3",
     "subtask_answers",
     "subtask_prompt",
 ]

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from monta.prompts.choice import TEMPLATES, Template
-from monta.prompts.free_text import PROMPTS, TEMPLATE_IDS, free_prompt
+from monta.prompts.free_text import PROMPTS, TEMPLATE_IDS, VERSIONS, check_prompt_id, free_prompt
 from overcooked_pz.adaptation.evaluate.metrics import (
     evaluate_path_adapter,
     evaluate_subtask_adapter,
@@ -35,12 +35,20 @@ from .config import TrainConfigError
 from .dataset import Example
 
 
-def template_for(task: str, protocol: str = "options") -> Template:
-    """The versioned prompt an adapter of this task and protocol is trained and asked with."""
+def template_for(task: str, protocol: str = "options", prompt: str | None = None) -> Template:
+    """The versioned prompt an adapter of this task and protocol is trained and asked with
+    (``prompt``: a free-text prompt id of :data:`~monta.prompts.free_text.VERSIONS`; None: v1)."""
     if protocol == "free_text":
         if task not in PROMPTS:
             raise TrainConfigError(f"protocol: free_text has no prompt for task {task!r}")
-        return Template(TEMPLATE_IDS[task], PROMPTS[task])
+        if prompt is None:
+            return Template(TEMPLATE_IDS[task], PROMPTS[task])
+        try:
+            return Template(check_prompt_id(task, prompt), VERSIONS[prompt])
+        except UserError as exc:
+            raise TrainConfigError(f"prompt: {exc}") from None
+    if prompt is not None:
+        raise TrainConfigError(f"prompt: {prompt!r} is for protocol: free_text; the options protocol has one prompt")
     return TEMPLATES[task]
 
 
@@ -104,20 +112,24 @@ def free_text_chance(task: str, situation: Situation, label: oracle.Label, margi
     return sum(verdicts) / len(verdicts) if verdicts else 0.0
 
 
-def evaluate_free_text(task: str, backend: Any, examples: Sequence[Example]) -> dict[str, Any]:
-    """SR_sa / SR_pa of the free-text protocol (constrained decoding) on these examples' frames,
-    by the metrics module's own functions (per-frame rows dropped), with the chance level."""
+def evaluate_free_text(
+    task: str, backend: Any, examples: Sequence[Example], prompt: str | None = None
+) -> dict[str, Any]:
+    """SR_sa / SR_pa of the free-text protocol (constrained decoding, prompt id ``prompt``, default
+    v1) on these examples' frames, by the metrics module's own functions (per-frame rows dropped),
+    with the chance level."""
     from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
 
     frames = [ex.frame for ex in examples]
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
+    asked = {} if prompt is None else {"prompt": prompt}
     if task == "subtask_adapter":
         metrics = evaluate_subtask_adapter(
-            LLMSubtaskAdapter(backend, protocol="free_text", mode="score"), frames, labels
+            LLMSubtaskAdapter(backend, protocol="free_text", mode="score", **asked), frames, labels
         )
     else:
         metrics = evaluate_path_adapter(
-            LLMPathAdapter(backend, protocol="free_text", mode="score"), None, frames, labels
+            LLMPathAdapter(backend, protocol="free_text", mode="score", **asked), None, frames, labels
         )
     kind = task.removesuffix("_adapter")
     chance = [

@@ -103,6 +103,9 @@ class OptimSettings:
     eval_every: Count | None = None
     """Also evaluate on the val split every this many steps (points of the learning curve:
     examples seen vs val SR; the best adapter is still chosen at epoch ends)."""
+    keep_curve: Bool = False
+    """Keep the adapter of every learning-curve point (``OUT/curve/step_NNNNNN``), to measure the
+    curve on the test split afterwards (``scripts/adapter_curve.py``)."""
     eval_before: Bool = True
     """Evaluate the untuned model first (epoch 0), so the gain is measured, not assumed."""
     test_after: Bool = True
@@ -130,6 +133,8 @@ class TrainConfig:
     task: Str = "monitor"
     protocol: Str = "options"
     """Adapters: ``options`` (the listed candidates) or ``free_text`` (the answer written, constrained)."""
+    prompt: Name | None = None
+    """Free-text adapters: the prompt id (``free_path_adapter_v3``...; None: the task's v1)."""
     base_model: Str = DEFAULT_BASE
     gguf_file: Name | None = None
     seed: Annotated[int, Int(0)] = 0
@@ -145,6 +150,10 @@ class TrainConfig:
         """What a checkpoint must match to be resumed: everything but the runtime settings."""
         data = self.to_dict()
         data.pop("runtime")
+        if data["prompt"] is None:  # the runs made before these fields existed keep their fingerprint
+            data.pop("prompt")
+        if not data["train"]["keep_curve"]:
+            data["train"].pop("keep_curve")
         return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
 
 

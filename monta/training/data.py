@@ -24,7 +24,7 @@ from .events import TrainEvents
 
 def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, dict[str, Any]]:
     """The dataset (frames folder or freshly generated into OUT/data), with the teacher's labels if any."""
-    template = template_for(config.task, config.protocol)
+    template = template_for(config.task, config.protocol, config.prompt)
     test, exclude = None, None
     if config.data.heldout is not None:
         progress.message(f"loading the held-out evaluation frames of {config.data.heldout}")
@@ -124,7 +124,7 @@ def check_init_adapter(config: TrainConfig) -> None:
     if config.protocol == "options":
         check_metadata(meta, task=config.task, base=config.base_model, where="train.init_adapter")
         return
-    expected = template_for(config.task, config.protocol).id
+    expected = template_for(config.task, config.protocol, config.prompt).id
     found = (meta.get("task"), meta.get("base_model"), meta.get("template_id"))
     if found != (config.task, config.base_model, expected):
         raise TrainConfigError(

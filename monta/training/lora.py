@@ -65,6 +65,8 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
+CURVE = "curve"
+"""``OUT/curve/``: the adapter at each learning-curve point (``train.keep_curve``)."""
 MODULES = {"monitor": LoRAMonitor, "subtask_adapter": LoRASubtaskAdapter, "path_adapter": LoRAPathAdapter}
 
 
@@ -165,11 +167,16 @@ def batch_loss(
 
 
 def evaluate(
-    task: str, backend: AdapterBackend, examples: Sequence[Example], protocol: str = "options"
+    task: str,
+    backend: AdapterBackend,
+    examples: Sequence[Example],
+    protocol: str = "options",
+    prompt: str | None = None,
 ) -> dict[str, Any]:
-    """The evaluator's own metrics for the task on these examples' frames (per-frame rows dropped)."""
+    """The evaluator's own metrics for the task on these examples' frames (per-frame rows dropped);
+    ``prompt``: the free-text prompt id the adapter is asked with (None: v1)."""
     if protocol == "free_text":
-        return evaluate_free_text(task, backend, examples)
+        return evaluate_free_text(task, backend, examples, prompt)
     module = MODULES[task](backend=backend)
     frames = [ex.frame for ex in examples]
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
@@ -193,14 +200,19 @@ def selection_key(metrics: Mapping[str, Any]) -> tuple[float, float]:
 
 
 def _evaluate_now(
-    task: str, model: Any, backend: AdapterBackend, examples: Sequence[Example], protocol: str = "options"
+    task: str,
+    model: Any,
+    backend: AdapterBackend,
+    examples: Sequence[Example],
+    protocol: str = "options",
+    prompt: str | None = None,
 ) -> dict[str, Any]:
     import torch
 
     was_training = model.training
     model.eval()
     with torch.inference_mode():
-        metrics = evaluate(task, backend, examples, protocol)
+        metrics = evaluate(task, backend, examples, protocol, prompt)
     if was_training:
         model.train()
     return metrics
@@ -371,15 +383,14 @@ class _Run:
     def _epoch_end(self, epoch: int, running: tuple[float, float] | None) -> None:
         st = self.state
         began = time.perf_counter()
-        metrics = _evaluate_now(
-            self.config.task, self.model, self.backend, self.dataset.splits["val"], self.config.protocol
-        )
+        metrics = self._evaluate(self.dataset.splits["val"])
         st["eval_s"] += time.perf_counter() - began
         entry = {"epoch": epoch, "step": st["step"], "val": metrics}
         if running is not None:
             entry["train_loss"], entry["train_accuracy"] = running
         st["history"].append(entry)
         st.setdefault("curve", []).append(_curve_entry(st["step"], self.config.train.batch_size, metrics))
+        self._snapshot()
         self.progress.evaluated(epoch, metrics)
         key = list(selection_key(metrics))
         if epoch > 0 and (st["best"] is None or key > st["best"].get("key", [st["best"]["SR"], 0.0])):
@@ -391,9 +402,24 @@ class _Run:
         """A learning-curve point mid-epoch (val SR after ``step * batch_size`` examples seen)."""
         st = self.state
         began = time.perf_counter()
-        metrics = _evaluate_now(self.config.task, self.model, self.backend, self.dataset.splits["val"])
+        metrics = self._evaluate(self.dataset.splits["val"])  # in the run's protocol and prompt
         st["eval_s"] += time.perf_counter() - began
         st.setdefault("curve", []).append(_curve_entry(st["step"], self.config.train.batch_size, metrics))
+        self._snapshot()
+
+    def _evaluate(self, examples: Sequence[Example]) -> dict[str, Any]:
+        c = self.config
+        return _evaluate_now(c.task, self.model, self.backend, examples, c.protocol, c.prompt)
+
+    def _snapshot(self) -> None:
+        """With ``train.keep_curve``, the adapter as it is now in ``OUT/curve/step_NNNNNN`` (weights and
+        metadata: a usable adapter), so the learning curve can be measured on the test split later
+        (``scripts/adapter_curve.py``) without retraining."""
+        if not self.config.train.keep_curve:
+            return
+        where = self.out / CURVE / f"step_{self.state['step']:06d}"
+        self.model.save_pretrained(str(where), save_embedding_layers=False)
+        self._write_metadata(complete=False, where=where)
 
     def _checkpoint(self) -> None:
         save_checkpoint(self.out, self.model, self.optimizer, self.scheduler, self.state)
@@ -407,11 +433,9 @@ class _Run:
         if self.config.train.test_after and examples and st["best"] is not None:
             began = time.perf_counter()
             with self.model.disable_adapter():
-                test["untuned"] = _evaluate_now(
-                    self.config.task, self.model, self.backend, examples, self.config.protocol
-                )
+                test["untuned"] = self._evaluate(examples)
             self._load_best()
-            test["tuned"] = _evaluate_now(self.config.task, self.model, self.backend, examples, self.config.protocol)
+            test["tuned"] = self._evaluate(examples)
             st["eval_s"] += time.perf_counter() - began
         meta = self._write_metadata(complete=True, test=test)
         shutil.rmtree(self.out / CHECKPOINT, ignore_errors=True)
@@ -423,7 +447,9 @@ class _Run:
 
         set_peft_model_state_dict(self.model, load_file(str(self.out / "adapter_model.safetensors")))
 
-    def _write_metadata(self, *, complete: bool, test: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    def _write_metadata(
+        self, *, complete: bool, test: Mapping[str, Any] | None = None, where: Path | None = None
+    ) -> dict[str, Any]:
         import peft
         import transformers
 
@@ -445,7 +471,8 @@ class _Run:
             "data": {**dict(ds.info), "sizes": {s: len(v) for s, v in ds.splits.items()}},
             **self.teacher_info,
             "lora": dataclasses.asdict(c.lora),
-            "best_epoch": best.get("epoch"),
+            "best_epoch": best.get("epoch") if where is None else None,
+            "snapshot_step": st["step"] if where is not None else None,
             "best_step": best.get("step"),
             "best_val_SR": best.get("SR"),
             "epochs": st["history"],
@@ -465,9 +492,10 @@ class _Run:
                 "peft": peft.__version__,
             },
         }
-        (self.out / METADATA).write_text(json.dumps(meta, indent=1, default=_json_default))
+        target = self.out if where is None else where
+        (target / METADATA).write_text(json.dumps(meta, indent=1, default=_json_default))
         layouts = ds.info.get("layouts", {})
-        write_provenance(self.out, Provenance({s: tuple(v) for s, v in layouts.items()}))
+        write_provenance(target, Provenance({s: tuple(v) for s, v in layouts.items()}))
         return meta
 
 

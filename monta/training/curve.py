@@ -1,0 +1,149 @@
+"""A free-text adapter's learning curve on held-out frames, from the adapters a run kept.
+
+A run with ``train.keep_curve`` leaves the adapter of every learning-curve point in
+``OUT/curve/step_NNNNNN`` (:mod:`monta.training.lora`). Its own curve is on the val kitchens (what
+picks the best epoch); this measures each kept adapter once more on frames it was never chosen
+on: the held-out frames of an ``evaluate-modules`` config plus frames generated now on its
+held-out kitchens from a stated seed (near duplicates of the config's frames left out), by the
+metrics module's own SR_sa / SR_pa. Each point's result is written beside its adapter
+(``heldout.json``, keyed by the frames' hash), so a rerun after a kill skips what is done.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from monta.monitors.adapter_format import METADATA, read_metadata
+from overcooked_pz.adaptation.evaluate.metrics import evaluate_path_adapter, evaluate_subtask_adapter
+from overcooked_pz.adaptation.frame import Frame
+from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.errors import UserError
+
+from .lora import CURVE
+
+log = logging.getLogger(__name__)
+
+RESULT = "heldout.json"
+"""A kept adapter's held-out figures, written beside it."""
+
+
+@dataclass(frozen=True)
+class CurvePoint:
+    """One kept adapter measured on the held-out frames."""
+
+    step: int
+    examples_seen: int
+    SR: float | None
+    n: int
+    ci: tuple[float, float] | None
+    latency_median_s: float | None
+
+
+def kept_adapters(run: str | Path, points: int | None = None) -> list[Path]:
+    """The run's kept adapters by step; ``points``: that many, evenly spaced, first and last kept."""
+    folder = Path(run) / CURVE
+    found = sorted(p for p in folder.glob("step_*") if (p / METADATA).is_file()) if folder.is_dir() else []
+    if not found:
+        raise UserError(f"{run}: no kept adapters in {folder} (train with train.keep_curve: true)")
+    if points is None or points >= len(found):
+        return found
+    if points < 2:
+        return [found[-1]]
+    picks = sorted({round(k * (len(found) - 1) / (points - 1)) for k in range(points)})
+    return [found[k] for k in picks]
+
+
+def task_frames(task: str, frames: Sequence[Frame]) -> list[Frame]:
+    """The frames an adapter of ``task`` is judged on: its conflict kind, resolvable by the oracle."""
+    kind = task.removesuffix("_adapter")
+    out = []
+    for frame in frames:
+        label = oracle.label(frame.situation, with_cbs=False)
+        if label.conflict == kind and label.resolvable:
+            out.append(frame)
+    return out
+
+
+def frames_hash(frames: Sequence[Frame]) -> str:
+    """Which frames a result was measured on (their ids and layouts, in order)."""
+    digest = hashlib.sha256(json.dumps([[f.id, f.layout_name] for f in frames]).encode())
+    return digest.hexdigest()[:16]
+
+
+def measure_point(
+    adapter_dir: Path, frames: Sequence[Frame], *, threads: int = 1, key: str | None = None
+) -> dict[str, Any]:
+    """SR (n, interval) and adapter-call latency of one kept adapter on ``frames``, cached in
+    ``adapter_dir/heldout.json`` under the frames' hash."""
+    from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
+
+    key = key or frames_hash(frames)
+    cached = adapter_dir / RESULT
+    if cached.is_file():
+        done = json.loads(cached.read_text())
+        if done.get("frames_hash") == key:
+            return done
+    meta = read_metadata(adapter_dir)
+    task = meta["task"]
+    spec = {"threads": threads, "use_cache": False}
+    labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
+    if task == "path_adapter":
+        module = LLMPathAdapter(
+            spec, protocol="free_text", mode="score", prompt=meta["template_id"], adapter=adapter_dir
+        )
+        metrics = evaluate_path_adapter(module, None, frames, labels)
+    elif task == "subtask_adapter":
+        module = LLMSubtaskAdapter(
+            spec, protocol="free_text", mode="score", prompt=meta["template_id"], adapter=adapter_dir
+        )
+        metrics = evaluate_subtask_adapter(module, frames, labels)
+    else:
+        raise UserError(f"{adapter_dir}: task {task!r} is not a free-text adapter")
+    result = {
+        "frames_hash": key,
+        "step": meta.get("snapshot_step", meta.get("steps")),
+        "examples_seen": (meta.get("snapshot_step") or 0) * meta["config"]["train"]["batch_size"],
+        **{k: v for k, v in metrics.items() if k != "frames"},
+    }
+    cached.write_text(json.dumps(result, indent=1, default=str))
+    return result
+
+
+def point_of(result: dict[str, Any]) -> CurvePoint:
+    ci = result.get("SR_ci")
+    return CurvePoint(
+        step=int(result["step"]),
+        examples_seen=int(result["examples_seen"]),
+        SR=result.get("SR"),
+        n=int(result.get("SR_n") or 0),
+        ci=None if ci is None else (float(ci[0]), float(ci[1])),
+        latency_median_s=result.get("L_median"),
+    )
+
+
+def measure_curve(
+    run: str | Path,
+    frames: Sequence[Frame],
+    *,
+    points: int | None = None,
+    threads: int = 1,
+    on_point: Callable[[CurvePoint], None] | None = None,
+) -> list[CurvePoint]:
+    """Every chosen kept adapter of ``run`` on ``frames`` (already the task's frames), in step order."""
+    key = frames_hash(frames)
+    out = []
+    for adapter_dir in kept_adapters(run, points):
+        point = point_of(measure_point(adapter_dir, frames, threads=threads, key=key))
+        out.append(point)
+        if on_point is not None:
+            on_point(point)
+    return out
+
+
+__all__ = ["CurvePoint", "RESULT", "frames_hash", "kept_adapters", "measure_curve", "measure_point", "task_frames"]

@@ -1,0 +1,119 @@
+"""A free-text adapter run's learning curve on held-out frames: each adapter the run kept
+(``train.keep_curve``) scored on the held-out frames of an ``evaluate-modules`` config plus frames
+generated now on its held-out kitchens from ``--fresh-seed`` (``monta.training.curve``).
+
+Writes RUN/heldout_curve.json, a markdown table on stdout and (``--png``) the curve as a figure.
+Each point is cached beside its adapter, so a rerun after a kill resumes.
+
+    python scripts/adapter_curve.py runs/path_adapter_free_long_cpu --n-fresh 600 --points 5 \
+        --png docs/results/img/path_adapter_curve.png
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from dataclasses import asdict
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from monta.monitors.adapter_format import read_metadata  # noqa: E402
+from monta.training.adapter_data import heldout_frames  # noqa: E402
+from monta.training.curve import CurvePoint, kept_adapters, measure_curve, task_frames  # noqa: E402
+from overcooked_pz.errors import UserError  # noqa: E402
+
+
+def fresh_frames(config: str, n: int, seed: int) -> list:
+    """``n`` frames generated now on the config's held-out kitchens, none a near duplicate of its frames."""
+    from overcooked_pz.adaptation.evaluate.config import EvalConfigError, EvalSchema
+    from overcooked_pz.adaptation.frame import Frame
+    from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate
+    from overcooked_pz.validation import validate
+    from overcooked_pz.yaml_io import read_yaml_mapping
+
+    raw = validate(EvalSchema, read_yaml_mapping(Path(config), EvalConfigError, "sets"), error=EvalConfigError)
+    _, exclude = heldout_frames(config)
+    made = generate(
+        GenerateConfig(n=n, seed=seed, split=(1.0, 0.0, 0.0), layouts=tuple(raw.held_out_layouts), exclude=exclude),
+        progress=sys.stderr,
+    )
+    return [Frame.from_dict({**d, "id": f"fresh{seed}_{d['id']}"}) for d in made.frames["train"]]
+
+
+def plot(points: list[CurvePoint], png: Path, title: str, chance: float | None) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    xs = [p.examples_seen for p in points]
+    ys = [100 * (p.SR or 0.0) for p in points]
+    lo = [100 * (p.SR - p.ci[0]) if p.ci and p.SR is not None else 0.0 for p in points]
+    hi = [100 * (p.ci[1] - p.SR) if p.ci and p.SR is not None else 0.0 for p in points]
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, label="SmolLM2-135M + LoRA (95% Wilson)")
+    ax.axhline(43, color="tab:red", ls="--", lw=1, label="GPT-4o (the paper): 43%")
+    if chance is not None:
+        ax.axhline(100 * chance, color="grey", ls=":", lw=1, label=f"chance: {100 * chance:.1f}%")
+    ax.set_xlabel("training examples seen")
+    ax.set_ylabel("held-out SR_pa (%)")
+    ax.set_title(title, fontsize=9)
+    ax.set_ylim(0, 100)
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=110)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("run", help="a train-monitor output folder with curve/step_*/")
+    parser.add_argument("--heldout", default="configs/modules_smollm2.yaml", help="evaluate-modules config")
+    parser.add_argument("--n-fresh", type=int, default=0, help="frames to generate on its held-out kitchens")
+    parser.add_argument("--fresh-seed", type=int, default=7, help="seed of the generated frames")
+    parser.add_argument("--points", type=int, default=None, help="measure this many kept adapters (evenly spaced)")
+    parser.add_argument("--png", type=Path, default=None, help="write the curve as a figure here")
+    args = parser.parse_args(argv)
+    try:
+        task = read_metadata(kept_adapters(args.run)[0])["task"]
+        frames, _ = heldout_frames(args.heldout)
+        if args.n_fresh:
+            frames = frames + fresh_frames(args.heldout, args.n_fresh, args.fresh_seed)
+        frames = task_frames(task, frames)
+        print(f"{len(frames)} held-out {task} frames", file=sys.stderr, flush=True)
+
+        def show(p: CurvePoint) -> None:
+            ci = "-" if p.ci is None else f"[{100 * p.ci[0]:.1f}, {100 * p.ci[1]:.1f}]"
+            print(f"step {p.step}: SR {100 * (p.SR or 0):.1f}% {ci} n={p.n}", file=sys.stderr, flush=True)
+
+        points = measure_curve(args.run, frames, points=args.points, on_point=show)
+    except UserError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    from monta.training.adapter_data import free_text_chance
+    from overcooked_pz.adaptation.labels import oracle
+
+    chances = [free_text_chance(task, f.situation, oracle.label(f.situation, with_cbs=False)) for f in frames]
+    chance = sum(chances) / len(chances) if chances else None
+    out = Path(args.run) / "heldout_curve.json"
+    out.write_text(
+        json.dumps(
+            {"task": task, "n_frames": len(frames), "chance": chance, "points": [asdict(p) for p in points]}, indent=1
+        )
+    )
+    print("| examples seen | step | SR % [95% CI] | n | median call s |\n|---|---|---|---|---|")
+    for p in points:
+        ci = "-" if p.ci is None else f"[{100 * p.ci[0]:.1f}, {100 * p.ci[1]:.1f}]"
+        lat = "-" if p.latency_median_s is None else f"{p.latency_median_s:.2f}"
+        print(f"| {p.examples_seen} | {p.step} | {100 * (p.SR or 0):.1f} {ci} | {p.n} | {lat} |")
+    if chance is not None:
+        print(f"\nchance (a uniformly random well-formed answer): {100 * chance:.1f}% over n={len(frames)}")
+    if args.png is not None:
+        plot(points, args.png, f"{args.run}: held-out {task} (n={len(frames)})", chance)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
