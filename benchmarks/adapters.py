@@ -8,14 +8,20 @@ under any load):
 * ``cached``: the same, with the kept KV cache of the prompt prefix calls share (until the trie, the default);
 * ``trie+cached``: the answers' shared token prefixes once each (the default now);
 * ``trie+cached/v2``: the same with the shorter prompt ``free_*_adapter_v2`` (the kitchen cached too);
-* ``tuned/...``: the LoRA adapters given with ``--subtask``/``--path`` (directories from ``train-monitor``).
+* ``trie+cached/v3``: the path adapter's latency prompt ``free_path_adapter_v3`` (the kitchen cached,
+  then only the clash and both agents' cells near it; answers end at their y digit), skipped for a
+  task without a v3 prompt;
+* ``tuned/...``: the LoRA adapters given with ``--subtask``/``--path`` (directories from ``train-monitor``),
+  each with the prompt it was trained on, as is and with the backend's ``quantize: int8`` option.
 
 The frames are taken kitchen by kitchen (as a game asks them). Prints each variant's median wall time
 and median CPU time (``time.process_time``: the work itself, where the wall time on a shared machine
 also counts waiting for a core), the load average before and after, and checks that ``trie+cached``
 chose the same answer as ``plain`` on every frame (with the largest log-prob difference).
 
-    python -m benchmarks adapters [--frames 24] [--agree N] [--threads 1] [--subtask DIR] [--path DIR] [--json out.json]
+``--core N`` pins the process to that core (as ``taskset -c N``), so a call never migrates.
+
+    python -m benchmarks adapters [--frames 24] [--agree N] [--threads 1] [--core 1] [--subtask DIR] [--path DIR] [--json out.json]
 """
 
 from __future__ import annotations
@@ -33,6 +39,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter, constrained  # noqa: E402
 from monta.backends import make_backend  # noqa: E402
+from monta.prompts.free_text import VERSIONS  # noqa: E402
 from monta.training.adapter_data import heldout_frames  # noqa: E402
 from overcooked_pz.adaptation.labels import oracle  # noqa: E402
 
@@ -42,6 +49,7 @@ VARIANTS = {  # name: (option trie, kept prefix cache, free-text prompt version)
     "cached": (False, True, 1),
     "trie+cached": (True, True, 1),
     "trie+cached/v2": (True, True, 2),
+    "trie+cached/v3": (True, True, 3),
 }
 
 
@@ -85,15 +93,26 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--variants", default=",".join(VARIANTS), help="comma-separated subset of the variants")
     parser.add_argument("--subtask", help="a tuned free-text subtask adapter directory")
     parser.add_argument("--path", help="a tuned free-text path adapter directory")
+    parser.add_argument("--core", type=int, help="pin the process to this CPU core (as taskset -c CORE)")
     parser.add_argument("--json", help="write the results here")
     args = parser.parse_args(argv)
+    if args.core is not None:
+        try:
+            os.sched_setaffinity(0, {args.core})
+        except (OSError, ValueError) as exc:
+            parser.error(f"--core: cannot pin to core {args.core} ({exc})")
     unknown = sorted(set(args.variants.split(",")) - set(VARIANTS))
     if unknown:
         parser.error(f"--variants: unknown {', '.join(unknown)} (known: {', '.join(VARIANTS)})")
     frames, _ = heldout_frames(args.config)
     spec = {"kind": "local", "model": "smollm2-135m", "threads": args.threads, "use_cache": False}
     base = make_backend(spec)
-    results: dict[str, Any] = {"load_average_before": os.getloadavg(), "threads": args.threads}
+    results: dict[str, Any] = {
+        "load_average_before": os.getloadavg(),
+        "threads": args.threads,
+        "cores": sorted(os.sched_getaffinity(0)),
+        "dtype": str(base.dtype).removeprefix("torch."),
+    }
     for task, cls in ADAPTERS.items():
         ordered = sorted(
             (f for f in frames if oracle.label(f.situation, with_cbs=False).conflict == task),
@@ -103,20 +122,23 @@ def main(argv: list[str] | None = None) -> None:
         print(f"{task}: {len(situations)} held-out frames", flush=True)
         for name in args.variants.split(","):
             trie, reuse, version = VARIANTS[name]
+            if f"free_{task}_adapter_v{version}" not in VERSIONS:
+                continue
             base.option_trie, base.reuse_prefix, base._prefix = trie, reuse, None
             adapter = cls(base, protocol="free_text", mode="score", prompt=f"free_{task}_adapter_v{version}")
             results[f"{task}/{name}"] = _time(adapter, situations)
             print(f"  {task}/{name}: {results[f'{task}/{name}']}", flush=True)
         tuned = getattr(args, task)
-        if tuned:
-            name = f"{task}/tuned/trie+cached"
-            results[name] = _time(
-                cls({"threads": args.threads}, protocol="free_text", mode="score", adapter=tuned), situations
-            )
+        for quantize in (None, "int8") if tuned else ():
+            name = f"{task}/tuned/trie+cached" + ("" if quantize is None else f"+{quantize}")
+            spec = {"threads": args.threads, "use_cache": False, "quantize": quantize}
+            results[name] = _time(cls(spec, protocol="free_text", mode="score", adapter=tuned), situations)
             print(f"  {name}: {results[name]}", flush=True)
         if f"{task}/plain" in results:
             plain = results[f"{task}/plain"]
             for name in args.variants.split(","):
+                if f"{task}/{name}" not in results:
+                    continue
                 mine = results[f"{task}/{name}"]
                 print(
                     f"  {name} speed-up over plain: {plain['wall_s'] / mine['wall_s']:.2f}x wall, "

@@ -144,10 +144,20 @@ def _backend(
         raise AdapterError(
             f"{task}.backend.model: {spec.get('model')!r}, but {adapter} was trained on {meta.get('base_model')!r}"
         )
+    from monta.backends.base import BackendError
+    from monta.backends.local import check_quantize, int8_decoder
+
     device, threads = str(spec.get("device", "cpu")), spec.get("threads", 1)
+    try:
+        quantize = check_quantize(spec.get("quantize"))
+    except BackendError as exc:
+        raise AdapterError(f"{task}.backend.{exc}") from None
+    if quantize and device != "cpu":
+        raise AdapterError(f"{task}.backend.quantize: int8 runs on the CPU only, not device {device!r}")
     loaded = load_adapter_backend(Path(adapter), meta, device=device, threads=threads)
     # the LoRA weights folded into the (private) base: no extra matmuls per call
-    loaded._loaded = dataclasses.replace(loaded._loaded, model=loaded.model.merge_and_unload())
+    merged = loaded.model.merge_and_unload()
+    loaded._loaded = dataclasses.replace(loaded._loaded, model=int8_decoder(merged) if quantize else merged)
     if spec.get("use_cache") is False:  # measure real work: no result cache (the prefix KV cache stays)
         loaded._cache = None
     return loaded

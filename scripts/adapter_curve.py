@@ -21,25 +21,29 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from monta.monitors.adapter_format import read_metadata  # noqa: E402
 from monta.training.adapter_data import heldout_frames  # noqa: E402
-from monta.training.curve import CurvePoint, kept_adapters, measure_curve, task_frames  # noqa: E402
+from monta.training.curve import CurvePoint, done_steps, kept_adapters, measure_curve, task_frames  # noqa: E402
 from overcooked_pz.errors import UserError  # noqa: E402
 
 
-def fresh_frames(config: str, n: int, seed: int) -> list:
-    """``n`` frames generated now on the config's held-out kitchens, none a near duplicate of its frames."""
+def fresh_frames(config: str, n: int, seed: int, keep: Path) -> list:
+    """``n`` frames generated on the config's held-out kitchens from ``seed``, none a near duplicate
+    of its frames; written to ``keep`` once and read back from there on a rerun."""
     from overcooked_pz.adaptation.evaluate.config import EvalConfigError, EvalSchema
-    from overcooked_pz.adaptation.frame import Frame
-    from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate
+    from overcooked_pz.adaptation.frame import load_frames
+    from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate, write_set
     from overcooked_pz.validation import validate
     from overcooked_pz.yaml_io import read_yaml_mapping
 
-    raw = validate(EvalSchema, read_yaml_mapping(Path(config), EvalConfigError, "sets"), error=EvalConfigError)
-    _, exclude = heldout_frames(config)
-    made = generate(
-        GenerateConfig(n=n, seed=seed, split=(1.0, 0.0, 0.0), layouts=tuple(raw.held_out_layouts), exclude=exclude),
-        progress=sys.stderr,
-    )
-    return [Frame.from_dict({**d, "id": f"fresh{seed}_{d['id']}"}) for d in made.frames["train"]]
+    if not (keep / "train").is_dir():
+        raw = validate(EvalSchema, read_yaml_mapping(Path(config), EvalConfigError, "sets"), error=EvalConfigError)
+        _, exclude = heldout_frames(config)
+        layouts = tuple(raw.held_out_layouts)
+        made = generate(
+            GenerateConfig(n=n, seed=seed, split=(1.0, 0.0, 0.0), layouts=layouts, exclude=exclude),
+            progress=sys.stderr,
+        )
+        write_set(made, keep)
+    return load_frames(keep / "train")
 
 
 def plot(points: list[CurvePoint], png: Path, title: str, chance: float | None) -> None:
@@ -74,13 +78,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--n-fresh", type=int, default=0, help="frames to generate on its held-out kitchens")
     parser.add_argument("--fresh-seed", type=int, default=7, help="seed of the generated frames")
     parser.add_argument("--points", type=int, default=None, help="measure this many kept adapters (evenly spaced)")
+    parser.add_argument("--steps", default=None, help="comma-separated steps to measure (default: --points)")
+    parser.add_argument("--quantize", choices=["int8"], default=None, help="run the adapters with the int8 option")
     parser.add_argument("--png", type=Path, default=None, help="write the curve as a figure here")
     args = parser.parse_args(argv)
     try:
         task = read_metadata(kept_adapters(args.run)[0])["task"]
         frames, _ = heldout_frames(args.heldout)
         if args.n_fresh:
-            frames = frames + fresh_frames(args.heldout, args.n_fresh, args.fresh_seed)
+            keep = Path(args.run) / f"fresh_{args.fresh_seed}_{args.n_fresh}"
+            frames = frames + fresh_frames(args.heldout, args.n_fresh, args.fresh_seed, keep)
         frames = task_frames(task, frames)
         print(f"{len(frames)} held-out {task} frames", file=sys.stderr, flush=True)
 
@@ -88,7 +95,10 @@ def main(argv: list[str] | None = None) -> int:
             ci = "-" if p.ci is None else f"[{100 * p.ci[0]:.1f}, {100 * p.ci[1]:.1f}]"
             print(f"step {p.step}: SR {100 * (p.SR or 0):.1f}% {ci} n={p.n}", file=sys.stderr, flush=True)
 
-        points = measure_curve(args.run, frames, points=args.points, on_point=show)
+        steps = None if args.steps is None else [int(k) for k in args.steps.split(",")]
+        measure_curve(args.run, frames, points=args.points, steps=steps, quantize=args.quantize, on_point=show)
+        done = done_steps(args.run, frames, args.quantize)  # every point measured so far
+        points = measure_curve(args.run, frames, steps=done, quantize=args.quantize)
     except UserError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -97,7 +107,7 @@ def main(argv: list[str] | None = None) -> int:
 
     chances = [free_text_chance(task, f.situation, oracle.label(f.situation, with_cbs=False)) for f in frames]
     chance = sum(chances) / len(chances) if chances else None
-    out = Path(args.run) / "heldout_curve.json"
+    out = Path(args.run) / ("heldout_curve.json" if args.quantize is None else f"heldout_curve_{args.quantize}.json")
     out.write_text(
         json.dumps(
             {"task": task, "n_frames": len(frames), "chance": chance, "points": [asdict(p) for p in points]}, indent=1

@@ -17,6 +17,7 @@ that consecutive calls share (fixed instructions, a kitchen's grid) is kept betw
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import threading
 import time
@@ -208,6 +209,35 @@ def load_private(source: ModelSource, dtype: torch.dtype, device: str) -> Loaded
     return LoadedModel(model, tokenizer, threading.Lock(), elapsed)
 
 
+QUANTIZE = ("int8",)
+"""``quantize`` values: ``int8`` is dynamic int8 quantisation of the decoder's linear layers."""
+
+
+def check_quantize(value: Any) -> str | None:
+    """``quantize`` as given (None or one of :data:`QUANTIZE`), else a BackendError naming it."""
+    if value is not None and value not in QUANTIZE:
+        raise BackendError(f"quantize: expected null or {', '.join(QUANTIZE)}, got {value!r}")
+    return value
+
+
+def int8_decoder(model: Any) -> Any:
+    """A copy of ``model`` whose decoder linear layers run in dynamic int8 (weights int8, activations
+    quantised per call; fbgemm kernels on x86), the output head left in full precision so the
+    answers' log-probs keep their resolution. CPU only. Why: on an AVX2 CPU without bf16 it cuts
+    the adapters' forward pass by about a third; the answers can change, so it is an option whose
+    success rate is measured (docs/adapter-latency.md), never the default."""
+    import copy
+
+    torch = _require_torch()
+    from torch.ao.quantization import quantize_dynamic
+
+    quantized = copy.deepcopy(model)
+    decoder = quantized.get_decoder() if hasattr(quantized, "get_decoder") else quantized.model
+    with quiet_libraries("quantising the decoder to int8"):
+        quantize_dynamic(decoder, {torch.nn.Linear}, dtype=torch.qint8, inplace=True)
+    return quantized.eval()
+
+
 class LocalTransformersBackend(ModelBackend):
     """A transformers causal LM in this process (see the module docstring for how options are scored).
 
@@ -230,8 +260,10 @@ class LocalTransformersBackend(ModelBackend):
         use_cache: bool = True,
         allow_download: bool | None = None,
         option_trie: bool = True,
+        quantize: str | None = None,
     ) -> None:
         check_model_and_threads(model, threads)
+        self.quantize = check_quantize(quantize)
         if not isinstance(option_trie, bool):
             raise BackendError(f"option_trie: expected true or false, got {option_trie!r}")
         self.option_trie = option_trie
@@ -245,6 +277,10 @@ class LocalTransformersBackend(ModelBackend):
         super().__init__(f"local:{name}:{dtype_name}:{self.device}", cache=cache, use_cache=use_cache)
         apply_threads(threads)
         self._loaded = load_model(self.source, self.dtype, self.device)
+        if self.quantize == "int8":
+            if self.device != "cpu":
+                raise BackendError(f"quantize: int8 runs on the CPU only, not device {self.device!r}")
+            self._loaded = dataclasses.replace(self._loaded, model=int8_decoder(self._loaded.model))
 
     @property
     def model(self) -> Any:

@@ -45,12 +45,19 @@ class CurvePoint:
     latency_median_s: float | None
 
 
-def kept_adapters(run: str | Path, points: int | None = None) -> list[Path]:
-    """The run's kept adapters by step; ``points``: that many, evenly spaced, first and last kept."""
+def kept_adapters(run: str | Path, points: int | None = None, steps: Sequence[int] | None = None) -> list[Path]:
+    """The run's kept adapters by step; ``points``: that many, evenly spaced, first and last kept;
+    ``steps``: exactly those steps (a step the run did not keep is an error naming it)."""
     folder = Path(run) / CURVE
     found = sorted(p for p in folder.glob("step_*") if (p / METADATA).is_file()) if folder.is_dir() else []
     if not found:
         raise UserError(f"{run}: no kept adapters in {folder} (train with train.keep_curve: true)")
+    if steps is not None:
+        by_step = {int(p.name.removeprefix("step_")): p for p in found}
+        missing = sorted(set(steps) - set(by_step))
+        if missing:
+            raise UserError(f"--steps: {run} kept no adapter at step {missing[0]} (kept: {sorted(by_step)})")
+        return [by_step[k] for k in sorted(set(steps))]
     if points is None or points >= len(found):
         return found
     if points < 2:
@@ -76,22 +83,32 @@ def frames_hash(frames: Sequence[Frame]) -> str:
     return digest.hexdigest()[:16]
 
 
+def result_file(adapter_dir: Path, quantize: str | None = None) -> Path:
+    """Where a kept adapter's held-out result goes (one file per way of running it)."""
+    return adapter_dir / (RESULT if quantize is None else RESULT.replace(".json", f"_{quantize}.json"))
+
+
 def measure_point(
-    adapter_dir: Path, frames: Sequence[Frame], *, threads: int = 1, key: str | None = None
+    adapter_dir: Path,
+    frames: Sequence[Frame],
+    *,
+    threads: int = 1,
+    key: str | None = None,
+    quantize: str | None = None,
 ) -> dict[str, Any]:
-    """SR (n, interval) and adapter-call latency of one kept adapter on ``frames``, cached in
-    ``adapter_dir/heldout.json`` under the frames' hash."""
+    """SR (n, interval) and adapter-call latency of one kept adapter on ``frames`` (``quantize``: the
+    backend's int8 option), cached beside it under the frames' hash."""
     from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
 
     key = key or frames_hash(frames)
-    cached = adapter_dir / RESULT
+    cached = result_file(adapter_dir, quantize)
     if cached.is_file():
         done = json.loads(cached.read_text())
         if done.get("frames_hash") == key:
             return done
     meta = read_metadata(adapter_dir)
     task = meta["task"]
-    spec = {"threads": threads, "use_cache": False}
+    spec = {"threads": threads, "use_cache": False, "quantize": quantize}
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
     if task == "path_adapter":
         module = LLMPathAdapter(
@@ -132,18 +149,40 @@ def measure_curve(
     frames: Sequence[Frame],
     *,
     points: int | None = None,
+    steps: Sequence[int] | None = None,
     threads: int = 1,
+    quantize: str | None = None,
     on_point: Callable[[CurvePoint], None] | None = None,
 ) -> list[CurvePoint]:
     """Every chosen kept adapter of ``run`` on ``frames`` (already the task's frames), in step order."""
     key = frames_hash(frames)
     out = []
-    for adapter_dir in kept_adapters(run, points):
-        point = point_of(measure_point(adapter_dir, frames, threads=threads, key=key))
+    for adapter_dir in kept_adapters(run, points, steps):
+        point = point_of(measure_point(adapter_dir, frames, threads=threads, key=key, quantize=quantize))
         out.append(point)
         if on_point is not None:
             on_point(point)
     return out
 
 
-__all__ = ["CurvePoint", "RESULT", "frames_hash", "kept_adapters", "measure_curve", "measure_point", "task_frames"]
+__all__ = [
+    "CurvePoint",
+    "RESULT",
+    "done_steps",
+    "frames_hash",
+    "kept_adapters",
+    "measure_curve",
+    "measure_point",
+    "task_frames",
+]
+
+
+def done_steps(run: str | Path, frames: Sequence[Frame], quantize: str | None = None) -> list[int]:
+    """The steps whose kept adapter already has a result on exactly these frames."""
+    key = frames_hash(frames)
+    out = []
+    for adapter_dir in kept_adapters(run):
+        cached = result_file(adapter_dir, quantize)
+        if cached.is_file() and json.loads(cached.read_text()).get("frames_hash") == key:
+            out.append(int(adapter_dir.name.removeprefix("step_")))
+    return out
