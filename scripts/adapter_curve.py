@@ -77,6 +77,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--heldout", default="configs/modules_smollm2.yaml", help="evaluate-modules config")
     parser.add_argument("--n-fresh", type=int, default=0, help="frames to generate on its held-out kitchens")
     parser.add_argument("--fresh-seed", type=int, default=7, help="seed of the generated frames")
+    parser.add_argument("--max-frames", type=int, default=None, help="the first N task frames only (config's first)")
     parser.add_argument("--points", type=int, default=None, help="measure this many kept adapters (evenly spaced)")
     parser.add_argument("--steps", default=None, help="comma-separated steps to measure (default: --points)")
     parser.add_argument("--quantize", choices=["int8"], default=None, help="run the adapters with the int8 option")
@@ -88,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.n_fresh:
             keep = Path(args.run) / f"fresh_{args.fresh_seed}_{args.n_fresh}"
             frames = frames + fresh_frames(args.heldout, args.n_fresh, args.fresh_seed, keep)
-        frames = task_frames(task, frames)
+        frames = task_frames(task, frames)[: args.max_frames]
         print(f"{len(frames)} held-out {task} frames", file=sys.stderr, flush=True)
 
         def show(p: CurvePoint) -> None:
@@ -96,7 +97,15 @@ def main(argv: list[str] | None = None) -> int:
             print(f"step {p.step}: SR {100 * (p.SR or 0):.1f}% {ci} n={p.n}", file=sys.stderr, flush=True)
 
         steps = None if args.steps is None else [int(k) for k in args.steps.split(",")]
-        measure_curve(args.run, frames, points=args.points, steps=steps, quantize=args.quantize, on_point=show)
+        measure_curve(
+            args.run,
+            frames,
+            points=args.points,
+            steps=steps,
+            quantize=args.quantize,
+            on_point=show,
+            progress=sys.stderr,
+        )
         done = done_steps(args.run, frames, args.quantize)  # every point measured so far
         points = measure_curve(args.run, frames, steps=done, quantize=args.quantize)
     except UserError as exc:

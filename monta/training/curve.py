@@ -17,18 +17,21 @@ import logging
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 from monta.monitors.adapter_format import METADATA, read_metadata
-from overcooked_pz.adaptation.evaluate.metrics import evaluate_path_adapter, evaluate_subtask_adapter
+from overcooked_pz.adaptation.evaluate.metrics import adapter_summary, path_rows, path_summary, subtask_rows
 from overcooked_pz.adaptation.frame import Frame
 from overcooked_pz.adaptation.labels import oracle
 from overcooked_pz.errors import UserError
+from overcooked_pz.progress import Progress
 
 from .lora import CURVE
 
 log = logging.getLogger(__name__)
 
+CHUNK = 10
+"""Frames per progress update."""
 RESULT = "heldout.json"
 """A kept adapter's held-out figures, written beside it."""
 
@@ -95,9 +98,11 @@ def measure_point(
     threads: int = 1,
     key: str | None = None,
     quantize: str | None = None,
+    progress: TextIO | None = None,
 ) -> dict[str, Any]:
     """SR (n, interval) and adapter-call latency of one kept adapter on ``frames`` (``quantize``: the
-    backend's int8 option), cached beside it under the frames' hash."""
+    backend's int8 option), cached beside it under the frames' hash; ``progress``: a stream for the
+    project's progress display (frames done)."""
     from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
 
     key = key or frames_hash(frames)
@@ -110,18 +115,21 @@ def measure_point(
     task = meta["task"]
     spec = {"threads": threads, "use_cache": False, "quantize": quantize}
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
-    if task == "path_adapter":
-        module = LLMPathAdapter(
-            spec, protocol="free_text", mode="score", prompt=meta["template_id"], adapter=adapter_dir
-        )
-        metrics = evaluate_path_adapter(module, None, frames, labels)
-    elif task == "subtask_adapter":
-        module = LLMSubtaskAdapter(
-            spec, protocol="free_text", mode="score", prompt=meta["template_id"], adapter=adapter_dir
-        )
-        metrics = evaluate_subtask_adapter(module, frames, labels)
-    else:
+    if task not in ("path_adapter", "subtask_adapter"):
         raise UserError(f"{adapter_dir}: task {task!r} is not a free-text adapter")
+    cls = LLMPathAdapter if task == "path_adapter" else LLMSubtaskAdapter
+    module = cls(spec, protocol="free_text", mode="score", prompt=meta["template_id"], adapter=adapter_dir)
+    bar = Progress(len(frames), progress, unit="frames")
+    rows: list[dict[str, Any]] = []
+    for start in range(0, len(frames), CHUNK):  # the metrics module's rows, a chunk at a time (progress)
+        part, part_labels = frames[start : start + CHUNK], labels[start : start + CHUNK]
+        if task == "path_adapter":
+            rows += path_rows(module, None, part, part_labels)
+        else:
+            rows += subtask_rows(module, part, part_labels)
+        bar.update(len(part), postfix=adapter_dir.name)
+    bar.close()
+    metrics = path_summary(rows) if task == "path_adapter" else adapter_summary(rows)
     result = {
         "frames_hash": key,
         "step": meta.get("snapshot_step", meta.get("steps")),
@@ -153,12 +161,15 @@ def measure_curve(
     threads: int = 1,
     quantize: str | None = None,
     on_point: Callable[[CurvePoint], None] | None = None,
+    progress: TextIO | None = None,
 ) -> list[CurvePoint]:
     """Every chosen kept adapter of ``run`` on ``frames`` (already the task's frames), in step order."""
     key = frames_hash(frames)
     out = []
     for adapter_dir in kept_adapters(run, points, steps):
-        point = point_of(measure_point(adapter_dir, frames, threads=threads, key=key, quantize=quantize))
+        point = point_of(
+            measure_point(adapter_dir, frames, threads=threads, key=key, quantize=quantize, progress=progress)
+        )
         out.append(point)
         if on_point is not None:
             on_point(point)
