@@ -46,7 +46,7 @@ def fresh_frames(config: str, n: int, seed: int, keep: Path) -> list:
     return load_frames(keep / "train")
 
 
-def plot(points: list[CurvePoint], png: Path, title: str, chance: float | None) -> None:
+def plot(points: list[CurvePoint], png: Path, title: str, chance: float | None, val: list[dict]) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -57,12 +57,27 @@ def plot(points: list[CurvePoint], png: Path, title: str, chance: float | None) 
     lo = [100 * (p.SR - p.ci[0]) if p.ci and p.SR is not None else 0.0 for p in points]
     hi = [100 * (p.ci[1] - p.SR) if p.ci and p.SR is not None else 0.0 for p in points]
     fig, ax = plt.subplots(figsize=(6, 3.6))
-    ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, label="SmolLM2-135M + LoRA (95% Wilson)")
+    ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, label="held out (95% Wilson)")
+    if val:
+        vy = [100 * (v.get("SR") or 0.0) for v in val]
+        vci = [v.get("SR_ci") or [v.get("SR") or 0.0] * 2 for v in val]
+        verr = [[y - 100 * c[0] for y, c in zip(vy, vci)], [100 * c[1] - y for y, c in zip(vy, vci)]]
+        n = val[0].get("SR_n")
+        ax.errorbar(
+            [v["examples_seen"] for v in val],
+            vy,
+            yerr=verr,
+            marker="s",
+            ls="--",
+            capsize=3,
+            alpha=0.6,
+            label=f"validation kitchens (n={n}), picks the adapter",
+        )
     ax.axhline(43, color="tab:red", ls="--", lw=1, label="GPT-4o (the paper): 43%")
     if chance is not None:
         ax.axhline(100 * chance, color="grey", ls=":", lw=1, label=f"chance: {100 * chance:.1f}%")
     ax.set_xlabel("training examples seen")
-    ax.set_ylabel("held-out SR_pa (%)")
+    ax.set_ylabel("SR_pa (%)")
     ax.set_title(title, fontsize=9)
     ax.set_ylim(0, 100)
     ax.legend(fontsize=7, loc="upper left")
@@ -130,7 +145,8 @@ def main(argv: list[str] | None = None) -> int:
     if chance is not None:
         print(f"\nchance (a uniformly random well-formed answer): {100 * chance:.1f}% over n={len(frames)}")
     if args.png is not None:
-        plot(points, args.png, f"{args.run}: held-out {task} (n={len(frames)})", chance)
+        val = read_metadata(kept_adapters(args.run)[-1]).get("learning_curve") or []
+        plot(points, args.png, f"SmolLM2-135M + LoRA, free-text {task}, prompt v3", chance, val)
     return 0
 
 
