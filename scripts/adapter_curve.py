@@ -46,6 +46,23 @@ def fresh_frames(config: str, n: int, seed: int, keep: Path) -> list:
     return load_frames(keep / "train")
 
 
+def trivial_rows(task: str, frames: list) -> dict:
+    """The project's trivial choosers (``overcooked_pz.adaptation.proposals``: each rule over the
+    listed candidates) on the same frames, by the same metrics."""
+    from overcooked_pz.adaptation.evaluate.metrics import evaluate_path_adapter, evaluate_subtask_adapter
+    from overcooked_pz.adaptation.labels import oracle
+    from overcooked_pz.adaptation.proposals import RULES, TrivialPathAdapter, TrivialSubtaskAdapter
+
+    labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
+    out = {}
+    for rule in RULES:
+        if task == "path_adapter":
+            out[rule] = evaluate_path_adapter(TrivialPathAdapter(rule), None, frames, labels)
+        else:
+            out[rule] = evaluate_subtask_adapter(TrivialSubtaskAdapter(rule), frames, labels)
+    return out
+
+
 def plot(points: list[CurvePoint], png: Path, title: str, chance: float | None, val: list[dict]) -> None:
     import matplotlib
 
@@ -96,6 +113,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--points", type=int, default=None, help="measure this many kept adapters (evenly spaced)")
     parser.add_argument("--steps", default=None, help="comma-separated steps to measure (default: --points)")
     parser.add_argument("--quantize", choices=["int8"], default=None, help="run the adapters with the int8 option")
+    parser.add_argument("--trivial", action="store_true", help="also the trivial choosers on the same frames")
     parser.add_argument("--png", type=Path, default=None, help="write the curve as a figure here")
     args = parser.parse_args(argv)
     try:
@@ -144,6 +162,15 @@ def main(argv: list[str] | None = None) -> int:
         print(f"| {p.examples_seen} | {p.step} | {100 * (p.SR or 0):.1f} {ci} | {p.n} | {lat} |")
     if chance is not None:
         print(f"\nchance (a uniformly random well-formed answer): {100 * chance:.1f}% over n={len(frames)}")
+    if args.trivial:
+        print("\n| trivial chooser (options protocol's list) | SR % [95% CI] | n |\n|---|---|---|")
+        for rule, metrics in trivial_rows(task, frames).items():
+            ci = (
+                "-"
+                if metrics["SR_ci"] is None
+                else f"[{100 * metrics['SR_ci'][0]:.1f}, {100 * metrics['SR_ci'][1]:.1f}]"
+            )
+            print(f"| {rule} | {100 * (metrics['SR'] or 0):.1f} {ci} | {metrics['SR_n']} |")
     if args.png is not None:
         val = read_metadata(kept_adapters(args.run)[-1]).get("learning_curve") or []
         plot(points, args.png, f"SmolLM2-135M + LoRA, free-text {task}, prompt v3", chance, val)
