@@ -288,3 +288,26 @@ def test_kept_curve_adapters_load_with_the_run_prompt(tmp_path: Path, frames_dir
     assert proposal.raw_text in {
         a.text.strip() for a in free_prompt("path_adapter", frame.situation, "free_path_adapter_v3").choices
     }
+
+
+@pytest.mark.parametrize("name", ["adapter_lora_path_free_long_cpu", "adapter_lora_path_free_long_gpu"])
+def test_long_path_configs_train_v3_on_training_kitchens_and_keep_the_curve(name: str) -> None:
+    from monta.training.config import load_config
+
+    config = load_config(ROOT / "configs" / f"{name}.yaml")
+    assert (config.task, config.prompt, config.data.heldout, config.train.keep_curve) == (
+        "path_adapter",
+        "free_path_adapter_v3",
+        "configs/modules_smollm2.yaml",
+        True,
+    )
+    assert not {"monta_18", "monta_24", "monta_19", "monta_27"} & set(config.data.generate["layouts"])
+
+
+def test_long_monitor_config_keeps_its_curve_and_holds_out_the_test_kitchens() -> None:
+    from monta.training.config import load_config
+
+    config = load_config(ROOT / "configs" / "monitor_lora_long_cpu.yaml")
+    layouts = config.data.generate["layouts"]
+    assert config.train.keep_curve
+    assert not set(layouts["test"]) & set(layouts["train"])
