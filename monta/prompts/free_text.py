@@ -20,6 +20,11 @@ kitchen without agents (the same every call in one kitchen, so the backend's kep
 it too), then the decisive relations first (the conflict or the collision), the agents, and only
 what changes: the pots and counters, or both paths in the steps just before the collision. v1 stays the default
 (the measured results and the tuned adapters use it); :func:`free_prompt` takes the id.
+
+Version 3 (path only, ``free_path_adapter_v3``, built here) is the latency prompt: the instruction and
+the kitchen as the cached prefix, then only the clash and both agents' cells near it, and answers
+written ``" you 3,2"`` (their last token is never fed), ~110 new tokens a call against ~190 for v2
+(docs/adapter-latency.md). The same answer cells as v1 and v2.
 """
 
 from __future__ import annotations
