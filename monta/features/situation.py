@@ -21,6 +21,7 @@ import numpy as np
 
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.constants import MAX_INGREDIENTS
 from overcooked_pz.planning import collisions
 from overcooked_pz.state import Soup
 from overcooked_pz.tasks import SUBTASK_KINDS, subtasks_conflict
@@ -134,6 +135,35 @@ GROUPS: dict[str, Callable[[Situation], list[float]]] = {
 """Feature groups in vector order (robot's features before the human's within a group)."""
 
 
+def _meeting(s: Situation) -> list[float]:
+    """How the two greedy paths meet, as the situation summary says it in words
+    (:func:`~overcooked_pz.adaptation.views.path_meeting`: head-on, who reaches the first shared
+    cell when), and how full the pot each goal targets is: state and path geometry, not the
+    kitchen's collision rule or the recipe-DAG conflict rule."""
+    from overcooked_pz.adaptation.views import path_meeting
+
+    meet = path_meeting(*(s.paths[a] for a in _agents(s)))
+    out = [0.0] * 6 if meet is None else [
+        1.0,
+        float(meet.head_on),
+        meet.first_r / SCALE,
+        meet.first_h / SCALE,
+        abs(meet.first_r - meet.first_h) / SCALE,
+        float(meet.first_r == meet.first_h),
+    ]
+    for agent in _agents(s):
+        target = s.goals[agent].target
+        soup = s.state.objects.get(target) if target in s.layout.pots else None
+        filled = len(soup.ingredients) if isinstance(soup, Soup) else 0
+        out += [float(target in s.layout.pots), filled / MAX_INGREDIENTS]
+    return out
+
+
+RELATION_GROUPS: dict[str, Callable[[Situation], list[float]]] = {"meeting": _meeting}
+"""Groups read only when asked for by name (not in :data:`GROUPS`, so the feature monitor's saved
+models keep their inputs): the combined monitor's relations."""
+
+
 def check_groups(exclude: Sequence[str], where: str = "monitor.exclude") -> tuple[str, ...]:
     """The groups kept when ``exclude`` is left out; an unknown group name is refused."""
     unknown = [g for g in exclude if g not in GROUPS]
@@ -148,7 +178,7 @@ def situation_features(situation: Situation, groups: Sequence[str] = tuple(GROUP
     """The feature vector of one situation (float32), groups in :data:`GROUPS` order."""
     values: list[float] = []
     for name in groups:
-        values += GROUPS[name](situation)
+        values += (GROUPS.get(name) or RELATION_GROUPS[name])(situation)
     return np.asarray(values, dtype=np.float32)
 
 
@@ -159,4 +189,4 @@ def feature_matrix(situations: Sequence[Situation], groups: Sequence[str] = tupl
     return np.stack(rows) if rows else np.zeros((0, width), np.float32)
 
 
-__all__ = ["CONFLICT_KINDS", "GROUPS", "check_groups", "feature_matrix", "situation_features"]
+__all__ = ["CONFLICT_KINDS", "GROUPS", "RELATION_GROUPS", "check_groups", "feature_matrix", "situation_features"]

@@ -1,4 +1,4 @@
-"""The three MonTA module interfaces, the planning-tool oracles and the never-adapt baseline.
+"""The three MonTA module interfaces, the planning-tool oracles and the trivial monitors (never, always, random).
 
 A **Monitor** says, fast (the paper's target is 7 Hz), whether anyone must adapt and at which
 level; a **SubtaskAdapter** proposes new subtasks (and the instruction to the human); a
@@ -15,6 +15,7 @@ these protocols and register their kinds through entry points (:mod:`overcooked_
 
 from __future__ import annotations
 
+import random
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -108,6 +109,44 @@ class NeverAdaptMonitor:
         return MonitorDecision(False, None, 0.0)
 
 
+MONITOR_ANSWERS: tuple[str, ...] = ("none", "subtask", "path")
+"""A monitor's three answers (the SR_m classes)."""
+
+
+def _decision(answer: str, start: float) -> MonitorDecision:
+    adapt = answer != "none"
+    return MonitorDecision(adapt, answer if adapt else None, time.perf_counter() - start)  # type: ignore[arg-type]
+
+
+@dataclass(frozen=True)
+class ConstantMonitor:
+    """A trivial baseline (kind ``always``): one answer for every moment (``answer: subtask`` is
+    the majority class of a set drawn balanced by label type; ``none`` is never-adapt)."""
+
+    answer: str = "subtask"
+
+    def __post_init__(self) -> None:
+        if self.answer not in MONITOR_ANSWERS:
+            raise UserError(f"monitor.answer: expected one of {', '.join(MONITOR_ANSWERS)}, got {self.answer!r}")
+
+    def assess(self, situation: Situation) -> MonitorDecision:
+        return _decision(self.answer, time.perf_counter())
+
+
+@dataclass(frozen=True)
+class RandomMonitor:
+    """A trivial baseline (kind ``random``): a uniformly random answer, drawn from the seed and the
+    moment itself, so the same moment always gets the same answer (no state between calls)."""
+
+    seed: int = 0
+
+    def assess(self, situation: Situation) -> MonitorDecision:
+        from overcooked_pz.adaptation.views import situation_key
+
+        start = time.perf_counter()
+        return _decision(random.Random(f"{self.seed}:{situation_key(situation)}").choice(MONITOR_ANSWERS), start)
+
+
 class OracleSubtaskAdapter:
     """The oracle label's optimal subtask plan (the robot keeps its goal when the human adapts)."""
 
@@ -143,7 +182,9 @@ def _since(start: float) -> float:
 
 MODULE_KINDS: Mapping[str, Mapping[str, Callable[..., Any]]] = MappingProxyType(
     {
-        "monitor": MappingProxyType({"oracle": OracleMonitor, "never": NeverAdaptMonitor}),
+        "monitor": MappingProxyType(
+            {"oracle": OracleMonitor, "never": NeverAdaptMonitor, "always": ConstantMonitor, "random": RandomMonitor}
+        ),
         "subtask_adapter": MappingProxyType({"oracle": OracleSubtaskAdapter}),
         "path_adapter": MappingProxyType({"oracle": OraclePathAdapter}),
     }

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import TypeVar
 
 from overcooked_pz.adaptation.frame import Situation
@@ -233,17 +234,37 @@ def situation_summary(situation: Situation) -> str:
     return " ".join(lines)
 
 
-def _paths_sentence(path_r: Sequence[Pos], path_h: Sequence[Pos]) -> str:
+@dataclass(frozen=True)
+class PathMeeting:
+    """How two greedy paths meet: cells in common, whether they run head-on (one walks an edge
+    the other walks the other way), and the step at which each first reaches a shared cell."""
+
+    shared: int
+    head_on: bool
+    first_r: int
+    first_h: int
+
+
+def path_meeting(path_r: Sequence[Pos], path_h: Sequence[Pos]) -> PathMeeting | None:
+    """The meeting of the robot's and the human's paths; None when they share no cell. The
+    summary's sentence and the learned monitor's relation features both read it."""
     on_h, on_r = set(path_h), set(path_r)
     shared = on_r & on_h
     if not shared:
-        return "Their paths share no cell."
+        return None
     first_r = next(i for i, c in enumerate(path_r) if c in on_h)
     first_h = next(i for i, c in enumerate(path_h) if c in on_r)
     moves_r = {(a, b) for a, b in zip(path_r, path_r[1:]) if a != b}
     head_on = any((b, a) in moves_r for a, b in zip(path_h, path_h[1:]) if a != b)
-    how = "head-on, in opposite directions" if head_on else "crossing or following"
+    return PathMeeting(len(shared), head_on, first_r, first_h)
+
+
+def _paths_sentence(path_r: Sequence[Pos], path_h: Sequence[Pos]) -> str:
+    meet = path_meeting(path_r, path_h)
+    if meet is None:
+        return "Their paths share no cell."
+    how = "head-on, in opposite directions" if meet.head_on else "crossing or following"
     return (
-        f"Their paths share {len(shared)} cells, {how}; blue reaches the first shared cell at step "
-        f"{first_r}, green at step {first_h}."
+        f"Their paths share {meet.shared} cells, {how}; blue reaches the first shared cell at step "
+        f"{meet.first_r}, green at step {meet.first_h}."
     )

@@ -28,11 +28,19 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("config", metavar="CONFIG", help="YAML with sets and models (e.g. configs/modules_oracle.yaml)")
     parser.add_argument("--out", default=None, help="output folder (default: the config's out, else runs/CONFIG-NAME)")
+    parser.add_argument(
+        "--kitchen-seeds",
+        type=int,
+        nargs="+",
+        default=None,
+        metavar="SEED",
+        help="draw the config's generated kitchens from these seeds, one per kitchen group (results in OUT/kitchen_seeds_...)",
+    )
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    config = load_eval_config(args.config, out=args.out, progress=sys.stderr)
+    config = load_eval_config(args.config, out=args.out, progress=sys.stderr, kitchen_seeds=args.kitchen_seeds)
     sizes = ", ".join(f"{s.name} ({len(s.frames)})" for s in config.sets)
     held = ", ".join(config.held_out_layouts)
     print(f"evaluating {len(config.models)} model(s) on {sizes}; headline: layouts {held}", file=sys.stderr)

@@ -120,16 +120,27 @@ def kitchen_folder(output: str | Path) -> Path:
 def _forbidden(teams: Sequence[Any]) -> dict[frozenset[tuple[str, ...]], str]:
     """Twin key -> why a generated kitchen with it is not fresh: a learned module's training or
     validation kitchen, or a shipped one (learned modules' own keys win)."""
+    modules = [
+        (f"teams[{i}].partners[{k}].params", f" (team {team.name!r})", partner.params)
+        for i, team in enumerate(teams)
+        for k, partner in enumerate(team.partners)
+    ]
+    return forbidden_kitchens(modules)
+
+
+def forbidden_kitchens(modules: Sequence[tuple[str, str, Mapping[str, Any]]]) -> dict[frozenset[tuple[str, ...]], str]:
+    """Twin key -> why a kitchen with it is not fresh, for ``(where, whose, params)`` of every
+    module that may have learned something (a sweep's partners, an evaluation's models): the
+    kitchens their provenance names, then every shipped kitchen."""
     out: dict[frozenset[tuple[str, ...]], str] = {}
-    for i, team in enumerate(teams):
-        for k, partner in enumerate(team.partners):
-            for at, names in learned_layouts(partner.params, f"teams[{i}].partners[{k}].params"):
-                for name in names:
-                    try:
-                        key = kitchen_key(load_layout(name).terrain)
-                    except UserError:  # gone since it was learned: nothing to compare with
-                        continue
-                    out.setdefault(key, f"the kitchen {name} that {at} (team {team.name!r}) learned from")
+    for where, whose, params in modules:
+        for at, names in learned_layouts(params, where):
+            for name in names:
+                try:
+                    key = kitchen_key(load_layout(name).terrain)
+                except UserError:  # gone since it was learned: nothing to compare with
+                    continue
+                out.setdefault(key, f"the kitchen {name} that {at}{whose} learned from")
     for name, path in shipped_layout_paths().items():
         try:
             key = kitchen_key(load_layout(path).terrain)
@@ -166,6 +177,14 @@ def generate_kitchens(
     data: Any, output: str | Path, teams: Sequence[Any], where: str = "layouts.generate"
 ) -> tuple[GeneratedKitchen, ...]:
     """Draw every group, refuse twins (one line), write the kitchens beside ``output``."""
+    return draw_kitchens(data, kitchen_folder(output), _forbidden(teams), where)
+
+
+def draw_kitchens(
+    data: Any, folder: str | Path, forbidden: Mapping[frozenset[tuple[str, ...]], str], where: str
+) -> tuple[GeneratedKitchen, ...]:
+    """Draw every group of ``data``, refuse a twin of a ``forbidden`` kitchen or of another drawn
+    one (one line), write the kitchens into ``folder``."""
     groups = validate(GenerateGroups, data, at=where)
     if not groups:
         raise UserError(f"{where}: expected at least one group {{seed, count, fluency, size, prefix}}")
@@ -173,7 +192,6 @@ def generate_kitchens(
     for i, prefix in enumerate(prefixes):
         if prefixes.index(prefix) != i:
             raise UserError(f"{where}[{i}].prefix: {prefix!r} is also {where}[{prefixes.index(prefix)}]'s")
-    forbidden = _forbidden(teams)
     seen: dict[frozenset[tuple[str, ...]], str] = {}
     drawn: list[tuple[Layout, int, int]] = []
     for i, group in enumerate(groups):
@@ -189,8 +207,7 @@ def generate_kitchens(
                 raise UserError(f"{at}: {layout.name} (seed {group.seed}) is the same kitchen as {seen[key]}; pick another seed")
             seen[key] = layout.name
             drawn.append((layout, i, group.seed))
-    folder = kitchen_folder(output)
-    return tuple(_write(layout, folder, group, seed) for layout, group, seed in drawn)
+    return tuple(_write(layout, Path(folder), group, seed) for layout, group, seed in drawn)
 
 
 def _write(layout: Layout, folder: Path, group: int, seed: int) -> GeneratedKitchen:
@@ -232,8 +249,11 @@ def kitchens_table(kitchens: Sequence[GeneratedKitchen]) -> str:
 
 __all__ = [
     "KITCHEN_FOLDER",
+    "GenerateGroups",
     "GenerateSchema",
     "GeneratedKitchen",
+    "draw_kitchens",
+    "forbidden_kitchens",
     "generate_kitchens",
     "kitchen_folder",
     "kitchens_table",

@@ -132,10 +132,22 @@ def read_provenance(folder: str | Path, where: str) -> Provenance | None:
     if not isinstance(layouts, Mapping):
         raise HeldOutError(f"{where}: {path} field layouts: expected a mapping split -> names, got {layouts!r}")
     return Provenance(
-        {str(s): _names(v, f"{where}: {path} field layouts.{s}") for s, v in layouts.items()},
+        {str(s): _kitchen_files(_names(v, f"{where}: {path} field layouts.{s}"), path.parent) for s, v in layouts.items()},
         _names(data.get("games", []), f"{where}: {path} field games"),
         _names(data.get("frames", []), f"{where}: {path} field frames"),
     )
+
+
+def _kitchen_files(names: Sequence[str], folder: Path) -> tuple[str, ...]:
+    """Layout files named relative to the provenance file (an artifact shipping the generated
+    kitchens it learned from, ``kitchens/train_001.yaml``) as paths that load from anywhere;
+    shipped names and other paths as they are."""
+    out = []
+    for name in names:
+        local = folder / name
+        relative = name.endswith((".yaml", ".yml")) and not Path(name).is_absolute()
+        out.append(str(local) if relative and local.is_file() else name)
+    return tuple(out)
 
 
 def _adapter_layouts(folder: Path, where: str) -> tuple[str, ...]:
@@ -311,6 +323,9 @@ def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tu
             found.append((at, _embedding_layouts(spec, at)))
         elif spec.get("kind") == "learned" and isinstance(spec.get("path"), str):
             found.append((f"{at}.path", _chooser_layouts(spec, f"{at}.path")))
+        elif isinstance(spec.get("path"), str) and (Path(spec["path"]) / PROVENANCE).is_file():
+            saved = read_provenance(spec["path"], f"{at}.path")  # any other module saved as a folder
+            found.append((f"{at}.path", saved.learned_layouts() if saved else ()))
     return found
 
 

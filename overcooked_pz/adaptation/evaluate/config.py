@@ -17,7 +17,7 @@ above the oracle's best estimated cost a plan may be and still succeed; ``step_s
 from __future__ import annotations
 
 import json
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, TextIO
@@ -96,11 +96,20 @@ FRAMES_WHY = "frames per generated set; labelling that many takes hours"
 
 
 class GenerateSpec(Schema):
-    """``generate: {n, seed, layouts?}``: a fresh set drawn by ``scenarios generate``."""
+    """``generate: {n, seed, layouts? | kitchens?}``: a fresh set drawn by ``scenarios generate``;
+    ``kitchens`` (the sweep's ``layouts.generate`` groups, ``[{seed, count, fluency, size, prefix}]``)
+    draws the kitchens themselves at evaluation time first (see :func:`load_eval_config`)."""
 
     n: Annotated[int, Int(1, MAX_FRAMES, FRAMES_WHY)] = 70
     seed: Annotated[int, Int(0)] = 0
     layouts: list[Name] | None = None
+    kitchens: Any = None
+
+    @model_validator(mode="after")
+    def _one_pool(self) -> GenerateSpec:
+        if self.layouts is not None and self.kitchens is not None:
+            refuse("give 'layouts' (shipped kitchens) or 'kitchens' (generated now), not both")
+        return self
 
 
 class FrameSetSpec(Schema):
@@ -147,10 +156,28 @@ class EvalSchema(Schema):
     step_slack: Annotated[int, Int(0, 100_000, "steps beyond the oracle's makespan")] = STEP_SLACK
 
 
-def _frame_set(spec: FrameSetSpec, config_file: Path, where: str, progress: TextIO | None = None) -> FrameSet:
+@dataclass(frozen=True)
+class FreshKitchens:
+    """Where a set's kitchens drawn at evaluation time go, and the kitchens they must not twin."""
+
+    folder: Path
+    forbidden: Callable[[], Mapping[frozenset[tuple[str, ...]], str]]
+
+
+def _frame_set(
+    spec: FrameSetSpec, config_file: Path, where: str, progress: TextIO | None = None, fresh: FreshKitchens | None = None
+) -> FrameSet:
     path: Path | None = None
     if spec.generate is not None:
-        frames = _generated(spec.generate, f"{where}.generate", progress)
+        layouts = None
+        if spec.generate.kitchens is not None and fresh is not None:
+            from overcooked_pz.harness.fresh import draw_kitchens
+
+            drawn = draw_kitchens(spec.generate.kitchens, fresh.folder, fresh.forbidden(), f"{where}.generate.kitchens")
+            layouts = [k.path for k in drawn]
+            if progress is not None:
+                progress.write(f"{where}: {len(drawn)} kitchen(s) generated now -> {fresh.folder}\n")
+        frames = _generated(spec.generate, f"{where}.generate", progress, layouts)
         name = spec.name or "generated"
     else:
         assert spec.path is not None  # the schema asks for one of the two
@@ -164,10 +191,13 @@ def _frame_set(spec: FrameSetSpec, config_file: Path, where: str, progress: Text
     return FrameSet(name, tuple(frames), _set_kind(spec.kind, path, where))
 
 
-def _generated(spec: GenerateSpec, where: str, progress: TextIO | None = None) -> list[Frame]:
+def _generated(
+    spec: GenerateSpec, where: str, progress: TextIO | None = None, layouts: Sequence[str] | None = None
+) -> list[Frame]:
     from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate
 
-    config = GenerateConfig(n=spec.n, seed=spec.seed, split=(1.0, 0.0, 0.0), layouts=tuple(spec.layouts or ()))
+    pool = tuple(layouts if layouts is not None else spec.layouts or ())
+    config = GenerateConfig(n=spec.n, seed=spec.seed, split=(1.0, 0.0, 0.0), layouts=pool)
     data = generate(config, progress).frames["train"]
     return [frame_from_dict(d, f"{where}[{d['id']}]") for d in data]
 
@@ -186,15 +216,27 @@ def load_eval_config(
     out: str | Path | None = None,
     registry: Mapping[str, Mapping[str, Callable[..., Any]]] | None = None,
     progress: TextIO | None = None,
+    kitchen_seeds: Sequence[int] | None = None,
 ) -> EvalConfig:
     """Read an evaluate-modules YAML (see the module docstring); a set's relative ``path`` is
     looked for beside the config, then in the working folder, then in the project root
-    (:mod:`overcooked_pz.paths`); ``out`` is relative to the working folder. With a ``progress`` stream (stderr), the
+    (:mod:`overcooked_pz.paths`); ``out`` is relative to the working folder. A set whose
+    ``generate`` has ``kitchens`` first draws those kitchens (refusing, in one line, a twin of a
+    shipped kitchen or of one any model's modules learned from), writes them to ``OUT/kitchens/``
+    and adds them to the held-out layouts; ``kitchen_seeds`` replaces the groups' seeds, one per
+    group in order (the results then go to ``OUT/kitchen_seeds_S1_S2``). With a ``progress`` stream (stderr), the
     project's progress display counts the models loaded (a language model takes a while)."""
     path = Path(path)
     data = read_yaml_mapping(path, EvalConfigError, "sets and models")
+    if kitchen_seeds is not None:
+        data = with_kitchen_seeds(data, kitchen_seeds, f"{path}: --kitchen-seeds")
     raw = validate(EvalSchema, data, error=EvalConfigError, where=str(path))
-    frame_sets = tuple(_frame_set(s, path, f"{path}: sets[{k}]", progress) for k, s in enumerate(raw.sets))
+    target = Path(out or raw.out or f"runs/{path.stem}")
+    if kitchen_seeds is not None and out is None:
+        target = target / ("kitchen_seeds_" + "_".join(str(k) for k in kitchen_seeds))
+    fresh = FreshKitchens(target / "kitchens", lambda: _learned_kitchens(raw, path))
+    frame_sets = tuple(_frame_set(s, path, f"{path}: sets[{k}]", progress, fresh) for k, s in enumerate(raw.sets))
+    generated = tuple(f.layout_name for s, fs in zip(raw.sets, frame_sets) if s.generate and s.generate.kitchens for f in fs.frames)
     bar = Progress(len(raw.models), progress, unit="models loaded")
     entries = []
     for k, spec in enumerate(raw.models):
@@ -206,5 +248,47 @@ def load_eval_config(
     names = [e.name for e in entries]
     if len(set(names)) != len(names):
         raise EvalConfigError(f"{path}: models: duplicate names {names}")
-    target = Path(out or raw.out or f"runs/{path.stem}")
-    return EvalConfig(frame_sets, tuple(entries), target, tuple(raw.held_out_layouts), raw.margin, raw.step_slack)
+    held_out = tuple(dict.fromkeys([*raw.held_out_layouts, *generated]))  # drawn now: held out by construction
+    return EvalConfig(frame_sets, tuple(entries), target, held_out, raw.margin, raw.step_slack)
+
+
+def with_kitchen_seeds(data: Mapping[str, Any], seeds: Sequence[int], where: str) -> dict[str, Any]:
+    """The config with its sets' kitchen groups drawn from ``seeds`` (one per group, in order)."""
+    sets = data.get("sets")
+    groups = [
+        (i, k)
+        for i, spec in enumerate(sets if isinstance(sets, list) else [])
+        if isinstance(spec, Mapping) and isinstance(spec.get("generate"), Mapping)
+        for k, _ in enumerate(_as_list(spec["generate"].get("kitchens")))
+    ]
+    if not groups:
+        raise EvalConfigError(f"{where}: the config generates no kitchens (sets[i].generate.kitchens)")
+    if len(seeds) != len(groups):
+        raise EvalConfigError(f"{where}: expected {len(groups)} seed(s), one per kitchen group, got {len(seeds)}")
+    if any(s < 0 for s in seeds):
+        raise EvalConfigError(f"{where}: seeds are integers >= 0, got {list(seeds)}")
+    new_sets = [dict(spec) if isinstance(spec, Mapping) else spec for spec in sets]
+    for (i, k), seed in zip(groups, seeds):
+        generate = dict(new_sets[i]["generate"])
+        kitchens = [dict(g) if isinstance(g, Mapping) else g for g in _as_list(generate["kitchens"])]
+        kitchens[k] = {**kitchens[k], "seed": seed}
+        new_sets[i] = {**new_sets[i], "generate": {**generate, "kitchens": kitchens}}
+    return {**data, "sets": new_sets}
+
+
+def _as_list(value: Any) -> list[Any]:
+    if value is None:
+        return []
+    return [value] if isinstance(value, Mapping) else list(value) if isinstance(value, list) else [value]
+
+
+def _learned_kitchens(raw: EvalSchema, path: Path) -> Mapping[frozenset[tuple[str, ...]], str]:
+    """The kitchens no generated one may twin: every shipped kitchen and those any model's
+    modules learned from (their provenance, or the layouts a planned build will draw)."""
+    from overcooked_pz.harness.fresh import forbidden_kitchens
+
+    modules = [
+        (f"{path}: models[{k}]", f" (model {m.name!r})", {r: getattr(m, r) for r in ROLES if getattr(m, r)})
+        for k, m in enumerate(raw.models)
+    ]
+    return forbidden_kitchens(modules)

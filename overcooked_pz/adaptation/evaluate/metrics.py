@@ -111,11 +111,26 @@ def monitor_class(decision: MonitorDecision) -> str:
     return decision.kind if decision.kind in ("subtask", "path") else "unknown"
 
 
+def cold_situation(situation: Situation) -> Situation:
+    """The same moment with nothing computed yet (its greedy plans are built inside the monitor's
+    call) and the planner's BFS and reachability caches emptied, so the measured latency is the
+    monitor's own work from the state, never a result the labelling left behind."""
+    from overcooked_pz.planning import bfs
+    from overcooked_pz.tasks import reach
+
+    bfs.search.cache_clear()
+    reach._reach.cache_clear()
+    s = situation
+    return Situation(s.layout, s.state, s.goals, s.robot)
+
+
 def monitor_rows(monitor: Monitor, frames: Sequence[Frame], labels: Sequence[oracle.Label]) -> list[dict[str, Any]]:
-    """One row per frame: the true class, the predicted one, the measured latency."""
+    """One row per frame: the true class, the predicted one, the measured latency (of a call on
+    a :func:`cold_situation`)."""
     rows = []
     for frame, label in zip(frames, labels):
-        decision, latency = timed(lambda f=frame: monitor.assess(f.situation))
+        situation = cold_situation(frame.situation)
+        decision, latency = timed(lambda s=situation: monitor.assess(s))
         t, p = label.conflict or "none", monitor_class(decision)
         rows.append(
             {"id": frame.id, "layout": frame.layout_name, "truth": t, "pred": p, "ok": t == p, "latency_s": latency}
