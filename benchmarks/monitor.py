@@ -27,7 +27,13 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from overcooked_pz.adaptation.evaluate.metrics import CLASSES, MONITOR_HZ, monitor_class, monitor_summary
+from overcooked_pz.adaptation.evaluate.metrics import (
+    CLASSES,
+    MONITOR_HZ,
+    cold_situation,
+    monitor_class,
+    monitor_summary,
+)
 from overcooked_pz.adaptation.frame import Frame, Situation, load_frames
 from overcooked_pz.adaptation.interfaces import make_module
 from overcooked_pz.adaptation.labels import oracle
@@ -42,6 +48,7 @@ MONITORS: dict[str, tuple[dict[str, Any], bool]] = {
     # name: (monitor spec, slow)
     "oracle": ({"kind": "oracle"}, False),
     "never": ({"kind": "never"}, False),
+    "default": ({"kind": "combined"}, False),
     "features": (
         {"kind": "monta.monitors.feature_monitor:FeatureMonitor", "path": "runs/monitors/features_n1400_s0.json",
          "build": {"n": 1400, "val": 300, "seed": 0}},
@@ -73,18 +80,8 @@ MONITORS: dict[str, tuple[dict[str, Any], bool]] = {
 
 
 def fresh(situation: Situation) -> Situation:
-    """The same moment with nothing computed yet (its greedy plans are built inside the call)."""
-    s = situation
-    return Situation(s.layout, s.state, s.goals, s.robot)
-
-
-def cold_caches() -> None:
-    """Empty the planner's BFS and reachability caches, so a call does its own search."""
-    from overcooked_pz.planning import bfs
-    from overcooked_pz.tasks import reach
-
-    bfs.search.cache_clear()
-    reach._reach.cache_clear()
+    """The same moment, nothing computed yet, the planner's caches emptied (:func:`cold_situation`)."""
+    return cold_situation(situation)
 
 
 def rows_for(monitor: Any, frames: Sequence[Frame]) -> list[dict[str, Any]]:
@@ -93,7 +90,6 @@ def rows_for(monitor: Any, frames: Sequence[Frame]) -> list[dict[str, Any]]:
     for frame in frames:
         truth = oracle.assess(frame.situation) or "none"
         situation = fresh(frame.situation)
-        cold_caches()
         start = time.perf_counter()
         decision = monitor.assess(situation)
         latency = time.perf_counter() - start

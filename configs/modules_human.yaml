@@ -11,6 +11,7 @@ sets:
 models:
   - {name: oracle, monitor: {kind: oracle}, subtask_adapter: {kind: oracle}, path_adapter: {kind: oracle}}
   - {name: never, monitor: {kind: never}, subtask_adapter: {kind: never}, path_adapter: {kind: never}}
+  - {name: default monitor, monitor: {kind: combined, path: monta/monitors/shipped/default}}
   - {name: first-listed, subtask_adapter: {kind: first}, path_adapter: {kind: first}}
   - {name: random-listed, subtask_adapter: {kind: random, seed: 0}, path_adapter: {kind: random, seed: 0}}
   - {name: nearest-cell, subtask_adapter: {kind: nearest}, path_adapter: {kind: nearest}}

@@ -81,6 +81,11 @@ def decider_table(data: Mapping[str, Any], part: str) -> str:
             cells.append("-" if got is None else f"{pct(got[key])}{interval(got.get(f'{key}_ci'))} ({got.get(f'{key}_n')})")
         if cells != ["-", "-"]:
             lines.append(f"| {name} | {cells[0]} | {cells[1]} |")
+    chance = []
+    for role in ("subtask_adapter", "path_adapter"):
+        got = [(e.get(part) or {}).get(role) for e in data["models"].values()]
+        chance.append(next((pct(g["chance"]) for g in got if g and g.get("chance") is not None), "-"))
+    lines.append(f"| chance (uniform pick from the listed options) | {chance[0]} | {chance[1]} |")
     return "\n".join(lines)
 
 

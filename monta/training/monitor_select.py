@@ -133,14 +133,14 @@ def draw_kitchens_for(out: Path) -> tuple[tuple[str, ...], tuple[str, ...]]:
     return tuple(k.path for k in train), tuple(k.path for k in val)
 
 
-def labelled(kitchens: Sequence[str], n: int, seed: int, stream: TextIO | None) -> Split:
-    """``n`` balanced oracle-labelled frames on ``kitchens``."""
+def labelled(kitchens: Sequence[str], n: int, seed: int, stream: TextIO | None, split: str = "train") -> Split:
+    """``n`` balanced oracle-labelled frames on ``kitchens`` (ids ``SPLIT:FRAME``)."""
     from overcooked_pz.adaptation.frame import frame_from_dict
     from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate
 
     data = generate(GenerateConfig(n=n, seed=seed, split=(1.0, 0.0, 0.0), layouts=tuple(kitchens)), stream).frames
     frames = [frame_from_dict(d, d["id"]) for d in data["train"]]
-    return Split(tuple(kitchens), tuple(f.situation for f in frames), tuple(f.id for f in frames))
+    return Split(tuple(kitchens), tuple(f.situation for f in frames), tuple(f"{split}:{f.id}" for f in frames))
 
 
 def cached_embeddings(backend: Any, situations: Sequence[Situation], cache: Path, what: str) -> np.ndarray:
@@ -267,7 +267,7 @@ def select(
     train_files, val_files = draw_kitchens_for(out)
     say(f"kitchens: {len(train_files)} training, {len(val_files)} validation -> {out / 'kitchens'}")
     train = labelled(train_files, n, seed, stream)
-    val = labelled(val_files, val_n, seed + 1, stream)
+    val = labelled(val_files, val_n, seed + 1, stream, "val")
     y, yv = train.truth, val.truth
     feats, feats_v = feature_matrix(train.situations, WITH_RELATIONS), feature_matrix(val.situations, WITH_RELATIONS)
     sizes = {g: len(situation_features(train.situations[0], (g,))) for g in WITH_RELATIONS}
