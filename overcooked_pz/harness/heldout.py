@@ -132,10 +132,22 @@ def read_provenance(folder: str | Path, where: str) -> Provenance | None:
     if not isinstance(layouts, Mapping):
         raise HeldOutError(f"{where}: {path} field layouts: expected a mapping split -> names, got {layouts!r}")
     return Provenance(
-        {str(s): _names(v, f"{where}: {path} field layouts.{s}") for s, v in layouts.items()},
+        {str(s): _kitchen_files(_names(v, f"{where}: {path} field layouts.{s}"), path.parent) for s, v in layouts.items()},
         _names(data.get("games", []), f"{where}: {path} field games"),
         _names(data.get("frames", []), f"{where}: {path} field frames"),
     )
+
+
+def _kitchen_files(names: Sequence[str], folder: Path) -> tuple[str, ...]:
+    """Layout files named relative to the provenance file (an artifact shipping the generated
+    kitchens it learned from, ``kitchens/train_001.yaml``) as paths that load from anywhere;
+    shipped names and other paths as they are."""
+    out = []
+    for name in names:
+        local = folder / name
+        relative = name.endswith((".yaml", ".yml")) and not Path(name).is_absolute()
+        out.append(str(local) if relative and local.is_file() else name)
+    return tuple(out)
 
 
 def _adapter_layouts(folder: Path, where: str) -> tuple[str, ...]:
@@ -313,16 +325,19 @@ def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tu
             found.append((f"{at}.path", _chooser_layouts(spec, f"{at}.path")))
         elif spec.get("kind") == "modes" and isinstance(spec.get("path"), str):
             found.append((f"{at}.path", _saved_layouts(Path(spec["path"]), f"{at}.path")))
+        elif isinstance(spec.get("path"), str) and (Path(spec["path"]) / PROVENANCE).is_file():
+            saved = read_provenance(spec["path"], f"{at}.path")  # any other module saved as a folder
+            found.append((f"{at}.path", saved.learned_layouts() if saved else ()))
     return found
 
 
 def _saved_layouts(folder: Path, where: str) -> tuple[str, ...]:
-    """A model folder's learned layouts from its provenance, files named relative to the folder
-    resolved (a mode model ships its training kitchens beside it); none saved is refused."""
+    """A model folder's learned layouts from its provenance (kitchen files named relative to it
+    resolve beside it: a mode model ships its training kitchens); none saved is refused."""
     saved = read_provenance(folder, where)
     if saved is None:
         raise HeldOutError(f"{where}: {folder} has no {PROVENANCE}, so nothing says what it learned from; retrain it")
-    return tuple(str(folder / n) if (folder / n).is_file() else n for n in saved.learned_layouts())
+    return saved.learned_layouts()
 
 
 def _twins(learned: Sequence[str], evaluated: set[str]) -> list[str]:
