@@ -22,7 +22,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from baselines.joint import JointPlanner
-from monta.config import MonTAConfig, mode_model_path
+from monta.config import MonTAConfig, mode_model_path, translate_params
 from monta.decide.adapters import AdapterDecider
 from monta.decide.learned import LearnedDecider
 from monta.decide.simulate import LIVE_HORIZON, SimulateDecider
@@ -61,6 +61,12 @@ class MonTA(Policy):
     fields (``monitor`` may be given first), or ``config=`` a built one (or its fields as a mapping)."""
 
     name = "monta"
+
+    @staticmethod
+    def module_params(params: Mapping[str, Any]) -> dict[str, Any]:
+        """The params with the modules MonTA fills in when none is given (the default trio, the
+        shipped default monitor), for the guards that check what a learned module saw."""
+        return translate_params(params)
 
     def __init__(
         self,

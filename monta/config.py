@@ -125,7 +125,13 @@ class MonTAConfig(Schema):
     @classmethod
     def from_params(cls, params: Mapping[str, Any]) -> MonTAConfig:
         """A config entry's params (new keys, or the older ones of the module docstring) validated."""
-        return validate(cls, _translate(dict(params)), at="monta").check()
+        return validate(cls, translate_params(params), at="monta").check()
+
+
+def translate_params(params: Mapping[str, Any]) -> dict[str, Any]:
+    """A config entry's params as MonTA will run them (older keys translated, the default
+    modules filled in), not yet validated."""
+    return _translate(dict(params))
 
 
 def mode_model_path(spec: Any) -> str | None:
@@ -247,4 +253,4 @@ def _legacy_strategy(p: Mapping[str, Any], strategy_check: Any) -> str:
     return "learned" if p.get("strategy_model") is not None else "none"
 
 
-__all__ = ["DEFAULT_ADAPTER", "DEFAULT_MONITOR", "MonTAConfig", "mode_model_path"]
+__all__ = ["DEFAULT_ADAPTER", "DEFAULT_MONITOR", "MonTAConfig", "mode_model_path", "translate_params"]

@@ -123,6 +123,18 @@ def policy_factory(name: str, where: str = "policy") -> Callable[..., Any]:
     return POLICIES.load(name, where)
 
 
+def effective_params(name: str, params: Mapping[str, Any]) -> Mapping[str, Any]:
+    """A player's ``params`` with the modules its policy fills in when they are not given (a
+    policy's ``module_params`` hook: MonTA's shipped default monitor), so the held-out and
+    fresh-kitchen guards see every learned module that will play; the params as given when the
+    policy has no hook, is unknown, or the params are invalid (validation says why later)."""
+    try:
+        hook = getattr(policy_factory(name), "module_params", None)
+        return hook(params) if callable(hook) else params
+    except UserError:
+        return params
+
+
 def parameters_of(factory: Callable[..., Any]) -> list[str]:
     """The keyword parameters a factory accepts, following ``**kwargs`` up the class hierarchy."""
     return list(parameter_types(factory))

@@ -124,3 +124,12 @@ def test_a_bad_provenance_field_is_one_line_naming_it(tmp_path: Path) -> None:
     (tmp_path / "provenance.json").write_text(json.dumps({"format": "overcooked_pz.provenance", "layouts": {"train": "monta_21"}}))
     with pytest.raises(HeldOutError, match=r"provenance.json field layouts.train: expected a list of names, got 'monta_21'"):
         read_provenance(tmp_path, "params.monitor.path")
+
+
+def test_a_monta_left_to_its_default_monitor_is_refused_on_that_monitors_training_kitchen() -> None:
+    from monta.monitors.combined import SHIPPED
+
+    kitchen = str(SHIPPED / "kitchens" / "train_a_001.yaml")
+    sweep = {"name": "t", "teams": [{"name": "MonTA+GA", "partners": ["monta", "greedy"]}], "layouts": [kitchen]}
+    with pytest.raises(HeldOutError, match=r"params\.monitor\.path: trained on .*train_a_001\.yaml, which this sweep evaluates"):
+        parse_config(sweep)

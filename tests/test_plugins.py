@@ -64,7 +64,7 @@ def test_entry_points_register_the_policies_of_baselines_and_monta() -> None:
 
 
 def test_entry_points_register_monta_module_kinds_by_role() -> None:
-    assert list(module_kinds("monitor")) == ["embedding", "embedding_head", "features", "lora", "prompted"]
+    assert list(module_kinds("monitor")) == ["combined", "embedding", "embedding_head", "features", "lora", "prompted"]
     assert list(module_kinds("subtask_adapter")) == ["llm"]
     assert known_kinds("path_adapter") == ["llm", "oracle"]
     from monta.adapters import LLMPathAdapter

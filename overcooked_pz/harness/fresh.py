@@ -36,6 +36,7 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.generator import DEFAULT_ORDERS, MAX_SIDE, generate_layouts, layout_yaml
 from overcooked_pz.harness.heldout import HeldOutError, kitchen_key, learned_layouts
 from overcooked_pz.layout import Layout, LayoutError, load_layout, shipped_layout_paths
+from overcooked_pz.plugins import effective_params
 from overcooked_pz.tables import markdown_table
 from overcooked_pz.validation import Bool, Int, Name, Schema, Str, parse_fluency_range, refuse, shown, validate
 
@@ -121,7 +122,7 @@ def _forbidden(teams: Sequence[Any]) -> dict[frozenset[tuple[str, ...]], str]:
     """Twin key -> why a generated kitchen with it is not fresh: a learned module's training or
     validation kitchen, or a shipped one (learned modules' own keys win)."""
     modules = [
-        (f"teams[{i}].partners[{k}].params", f" (team {team.name!r})", partner.params)
+        (f"teams[{i}].partners[{k}].params", f" (team {team.name!r})", effective_params(partner.name, partner.params))
         for i, team in enumerate(teams)
         for k, partner in enumerate(team.partners)
     ]

@@ -40,6 +40,7 @@ from pathlib import Path
 from typing import Any
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.plugins import effective_params
 
 PROVENANCE = "provenance.json"
 """The one provenance file every learned artifact writes beside its own files."""
@@ -368,7 +369,8 @@ def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
     evaluated = set(layouts)
     for i, team in enumerate(teams):
         for k, partner in enumerate(team.partners):
-            for at, learned in learned_layouts(partner.params, f"teams[{i}].partners[{k}].params"):
+            params = effective_params(partner.name, partner.params)
+            for at, learned in learned_layouts(params, f"teams[{i}].partners[{k}].params"):
                 overlap = sorted(evaluated & set(learned)) or _twins(learned, evaluated)
                 if overlap:
                     raise HeldOutError(
