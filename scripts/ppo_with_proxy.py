@@ -1,9 +1,11 @@
-"""Trained PPO policies beside the held-out human proxy, in both seats (Carroll et al. 2019's
-evaluation): the sparse reward per 400-tick game, mean over seeds with 95% intervals, per learner
-seat, and the paired difference (per seed) of each policy against the first.
+"""Any trained PPO policy (or other agent) beside the layout's held-out human proxy, in both seats
+(Carroll et al. 2019's evaluation): the sparse reward per 400-tick game, mean over seeds with 95%
+intervals, per agent seat, and the paired difference (per seed) of each agent against the first.
+The same evaluation as `scripts/carroll_reproduction.py evaluate` (`baselines.ppo.proxy_eval`),
+for folders of your own runs.
 
-    python scripts/ppo_with_proxy.py runs/ppo_bc_cramped_room baselines/ppo/checkpoints/cramped_room \
-        [--partner human_proxy] [--seeds 10] [--episodes 32] [--new-dynamics] [--json out.json]
+    python scripts/ppo_with_proxy.py runs/ppo_bc_cramped_room baselines/ppo/checkpoints/cramped_room_sp \
+        [--agent greedy] [--seeds 10] [--games 16] [--new-dynamics] [--json out.json]
 """
 
 from __future__ import annotations
@@ -15,52 +17,58 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-import numpy as np  # noqa: E402
-
-from baselines.ppo.evaluate import evaluate_folder, mean_ci  # noqa: E402
+from baselines.ppo.model import load_policy  # noqa: E402
+from baselines.ppo.proxy_eval import evaluate_agent, paired_difference, policy_folder  # noqa: E402
 from overcooked_pz.errors import UserError  # noqa: E402
 from overcooked_pz.progress import Progress  # noqa: E402
+
+HORIZON = 400
+
+
+def _cell(summary: dict) -> str:
+    low, high = summary["ci95"]
+    return f"{summary['mean']:.1f} [{low:.1f}, {high:.1f}]"
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("policies", nargs="+", help="trained PPO policy folders (policy.pt + meta.json)")
-    parser.add_argument("--partner", default="human_proxy", help="partner (default: the layout's human proxy)")
+    parser.add_argument("policies", nargs="*", help="trained PPO policy folders (weights + meta.json)")
+    parser.add_argument("--agent", action="append", default=[], help="also a registered policy (greedy, bc, ...)")
+    parser.add_argument("--layout", default=None, help="layout of --agent rows (default: the first policy's)")
     parser.add_argument("--seeds", type=int, default=10)
-    parser.add_argument("--episodes", type=int, default=32, help="games per seed, half in each seat")
+    parser.add_argument("--games", type=int, default=16, help="games per seed, half in each seat (even)")
     parser.add_argument("--new-dynamics", action="store_true", help="today's rules (default: the data's, old)")
     parser.add_argument("--json", default=None, help="also write the results here")
     args = parser.parse_args()
-    progress = Progress.on_stderr(len(args.policies), unit="policies")
-    results = []
     try:
-        for folder in args.policies:
-            results.append(
-                evaluate_folder(
-                    folder, args.partner, seeds=args.seeds, episodes=args.episodes, old_dynamics=not args.new_dynamics
-                )  # fmt: skip
-            )
-            progress.update(1)
+        rows = [(policy_folder(folder), load_policy(folder)[1]["layout"]) for folder in args.policies]
+        layout = args.layout or (rows[0][1] if rows else None)
+        if layout is None:
+            raise UserError("give a policy folder or --layout for the --agent rows")
+        rows += [(agent, layout) for agent in args.agent]
+        if not rows:
+            raise UserError("nothing to evaluate: give policy folders or --agent")
+        progress = Progress.on_stderr(len(rows) * args.seeds * HORIZON, unit="ticks")
+        results = [
+            evaluate_agent(spec, lay, list(range(args.seeds)), args.games, horizon=HORIZON,
+                           old_dynamics=not args.new_dynamics, on_tick=lambda: progress.update(1))  # fmt: skip
+            for spec, lay in rows
+        ]
+        progress.close()
     except UserError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    progress.close()
     dyn = "new" if args.new_dynamics else "old"
-    print(
-        f"{args.partner} partner, {dyn} dynamics, {args.seeds} seeds x {args.episodes} games (mean ± 95% CI over seeds)"
-    )
-    print(f"{'policy':48} {'trained with':12} {'both seats':>14} {'learner seat 0':>16} {'learner seat 1':>16}")
+    print(f"human proxy, {dyn} dynamics, {args.seeds} seeds x {args.games} games (mean [95% interval] over seeds)")
+    print(f"{'agent':52} {'layout':24} {'both seats':>20} {'agent seat 0':>20} {'agent seat 1':>20}")
     for r in results:
-        cells = [
-            f"{r[k]['sparse_mean']:.1f} ± {r[k]['sparse_ci95']:.1f}" for k in ("all", "learner_seat0", "learner_seat1")
-        ]
-        print(f"{r['policy'][-48:]:48} {r['trained_with']:12} {cells[0]:>14} {cells[1]:>16} {cells[2]:>16}")
-    first = np.array(results[0]["all"]["per_seed"])
+        cells = [_cell(r[k]) for k in ("both", "agent_seat0", "agent_seat1")]
+        print(f"{r['agent'][-52:]:52} {r['layout']:24} {cells[0]:>20} {cells[1]:>20} {cells[2]:>20}")
     for r in results[1:]:
-        mean, half = mean_ci(first - np.array(r["all"]["per_seed"]))
-        print(
-            f"paired difference {results[0]['policy']} - {r['policy']}: {mean:.1f} ± {half:.1f} (n {args.seeds} seeds)"
-        )
+        if r["layout"] == results[0]["layout"]:
+            d = paired_difference(results[0], r)
+            print(f"paired difference {d['a']} - {d['b']}: {d['mean']:+.1f} [{d['ci95'][0]:+.1f}, {d['ci95'][1]:+.1f}], "
+                  f"p {d['p_value']} (n {d['n']} seeds)")  # fmt: skip
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1))
     return 0

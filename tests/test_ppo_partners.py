@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import io
 import json
+import subprocess
 import sys
 from pathlib import Path
 
@@ -304,12 +305,7 @@ def test_ppo_bc_configs_cover_the_five_classic_layouts() -> None:
     assert names == {f"ppo_bc_{layout}" for layout in classic}
 
 
-@pytest.mark.slow
-def test_evaluate_folder_reports_seeds_and_both_seats_beside_a_partner() -> None:
-    from baselines.ppo.evaluate import evaluate_folder
-    from baselines.ppo.policy import SHIPPED
-
-    result = evaluate_folder(SHIPPED, "stay", seeds=2, episodes=2, old_dynamics=False)
-    assert len(result["all"]["per_seed"]) == 2
-    assert result["all"]["sparse_mean"] == pytest.approx(np.mean(result["all"]["per_seed"]), abs=0.01)
-    assert [len(result[f"learner_seat{s}"]["per_seed"]) for s in (0, 1)] == [2, 2]
+def test_ppo_with_proxy_without_anything_to_evaluate_says_so_in_one_line() -> None:
+    script = Path(__file__).resolve().parents[1] / "scripts" / "ppo_with_proxy.py"
+    done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    assert (done.returncode, done.stderr.strip()) == (2, "error: give a policy folder or --layout for the --agent rows")

@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -68,30 +67,3 @@ def evaluate(
             result[f"learner_seat{seat}"] = {"episodes": int((slots[1] == seat).sum()), "sparse_mean": round(m, 2),
                                              "sparse_ci95": None if math.isnan(h) else round(h, 2)}  # fmt: skip
     return result
-
-
-def evaluate_folder(
-    folder: str | Path, partner: str = "human_proxy", *, seeds: int = 10, episodes: int = 32,
-    old_dynamics: bool = True, checkpoint: str | None = None,
-) -> dict[str, Any]:  # fmt: skip
-    """A trained policy folder beside ``partner`` (default: the layout's held-out human proxy) in
-    both seats: ``episodes`` games per seed (half in each seat), one mean per seed; the mean over
-    seeds with its 95% interval, overall and per learner seat, and the per-seed means (to pair)."""
-    from baselines.ppo.config import parse_config
-    from baselines.ppo.model import load_policy
-
-    model, meta = load_policy(folder)
-    config = parse_config({
-        "layout": meta["layout"], "obs": meta.get("obs", "grid"), "hidden": meta["hidden"],
-        "horizon": int(meta.get("horizon", 400)), "old_dynamics": old_dynamics, "partner": partner,
-        "partner_checkpoint": checkpoint, "num_envs": episodes, "rollout_steps": 1, "minibatches": 1,
-    })  # fmt: skip
-    per_seed = [evaluate(model, config, episodes, seed=1000 + s) for s in range(seeds)]
-    out: dict[str, Any] = {"policy": str(folder), "trained_with": meta.get("partner", "self"), "partner": partner,
-                           "layout": config.layout, "old_dynamics": old_dynamics, "seeds": seeds,
-                           "episodes_per_seed": episodes}  # fmt: skip
-    for key in ("all", "learner_seat0", "learner_seat1"):
-        values = [r["sparse_mean"] if key == "all" else r[key]["sparse_mean"] for r in per_seed]
-        mean, half = mean_ci(values)
-        out[key] = {"sparse_mean": round(mean, 2), "sparse_ci95": round(half, 2), "per_seed": values}
-    return out
