@@ -82,9 +82,10 @@ def _one_table(scores: dict[tuple[str, str], dict[int, float]], fluency: dict[st
     return text
 
 
-def table(path: Path, without: tuple[str, ...] = ()) -> str:
+def table(path: Path, without: tuple[str, ...] = (), seeds: tuple[int, ...] = ()) -> str:
     """One table per partner and clock (the greedy partner's first); with MonTA-oracle, every team
-    on the seeds it played (paired), else every seed; ``without``: base teams left out."""
+    on the seeds it played (paired), else every seed; ``without``: base teams left out; ``seeds``:
+    only these seeds (all when empty)."""
     scores: dict[tuple[str, str], dict[tuple[str, str], dict[int, float]]] = defaultdict(
         lambda: defaultdict(dict)
     )
@@ -92,7 +93,7 @@ def table(path: Path, without: tuple[str, ...] = ()) -> str:
     for line in path.read_text(encoding="utf-8").splitlines():
         record = json.loads(line)
         base, partner = _condition(str(record["team"]))
-        if base in without:
+        if base in without or (seeds and int(record["seed"]) not in seeds):
             continue
         cell = scores[partner, str(record.get("clock", "paused"))][record["layout_name"], base]
         cell[int(record["seed"])] = float(record["score"])
@@ -107,8 +108,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results", type=Path)
     parser.add_argument("--without", nargs="*", default=[], metavar="TEAM", help="base teams to leave out")
+    parser.add_argument("--seeds", nargs="*", type=int, default=[], metavar="SEED", help="only these seeds")
     args = parser.parse_args()
-    print(table(args.results, tuple(args.without)), end="")
+    print(table(args.results, tuple(args.without), tuple(args.seeds)), end="")
 
 
 if __name__ == "__main__":
