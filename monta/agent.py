@@ -56,6 +56,12 @@ COUNTERS = (
 """Counted in every episode's record, zero or not."""
 
 
+def _off(spec: Any) -> bool:
+    """Whether a module spec is ``never`` (a string or ``{kind: never}``)."""
+    kind = spec.get("kind") if isinstance(spec, Mapping) else spec
+    return isinstance(kind, str) and kind == "never"
+
+
 class MonTA(Policy):
     """Monitor-then-Adapt (see the module docstring); keywords: :class:`~monta.config.MonTAConfig`'s
     fields (``monitor`` may be given first), or ``config=`` a built one (or its fields as a mapping)."""
@@ -236,8 +242,8 @@ class MonTA(Policy):
         self.memory.clear()
         self.seat = Seat(layout, index, self.stats, self.send, self.config.old_dynamics)
         modules = self.modules()
-        if self.monitor is not None:
-            self.monitor.module = modules["monitor"]
+        if self.monitor is not None:  # a ``never`` monitor is not asked: it makes (and counts) no calls
+            self.monitor.module = None if _off(self.config.monitor) else modules["monitor"]
             self.monitor.reset(self.seat)
         if isinstance(self.decide, AdapterDecider):
             self.decide.adapters = {

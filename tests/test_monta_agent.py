@@ -218,3 +218,9 @@ def test_counterfactual_monta_oracle_beats_the_best_trivial_team(layout: str, pa
     score = play(layout, [monta, make_policy(partner)])
     assert score >= best
     assert monta.stats.counters["counterfactual_decisions"] > 0
+
+
+def test_a_never_monitor_is_not_asked_so_it_records_no_calls() -> None:
+    monta = MonTA(monitor="never")
+    play("monta_07", [monta, make_policy("greedy")], horizon=100)
+    assert "monitor" not in monta.stats.latencies
