@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -20,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from overcooked_pz.adaptation.interfaces import MonitorDecision
 from overcooked_pz.errors import UserError
 
 CLASSES = ("none", "subtask", "path")
@@ -48,6 +50,19 @@ class SoftmaxClassifier:
 
     def predict(self, x: np.ndarray) -> list[str]:
         return [self.classes[i] for i in self.logits(x).argmax(axis=1)]
+
+    def decide(self, inputs: Callable[[], np.ndarray], what: str) -> MonitorDecision:
+        """A monitor's verdict on one situation: the top class of ``inputs()``'s logits (adapt
+        unless ``none``), timed from here; an input that fails (``what`` names it) is no verdict."""
+        start = time.perf_counter()
+        try:
+            logits = self.logits(inputs())[0]
+        except UserError as exc:
+            return MonitorDecision(False, None, time.perf_counter() - start, "", f"{what} failed: {exc}")
+        kind = self.classes[int(logits.argmax())]
+        adapt = kind != "none"
+        raw = " ".join(f"{c}={v:.2f}" for c, v in zip(self.classes, logits))
+        return MonitorDecision(adapt, kind if adapt else None, time.perf_counter() - start, raw)  # type: ignore[arg-type]
 
     def calibrated(self, x: np.ndarray, truth: Sequence[str]) -> SoftmaxClassifier:
         """A copy whose per-class offsets maximise balanced accuracy on ``(x, truth)``; ties keep

@@ -17,7 +17,6 @@ MonTA (:data:`SHIPPED`); ``path: DIR`` another.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -83,15 +82,7 @@ class CombinedMonitor:
         return np.concatenate([rows, vectors.astype(np.float32)], axis=1)
 
     def assess(self, situation: Situation) -> MonitorDecision:
-        start = time.perf_counter()
-        try:
-            logits = self.model.logits(self.inputs([situation]))[0]
-        except UserError as exc:
-            return MonitorDecision(False, None, time.perf_counter() - start, "", f"input failed: {exc}")
-        kind = self.model.classes[int(logits.argmax())]
-        adapt = kind != "none"
-        raw = " ".join(f"{c}={v:.2f}" for c, v in zip(self.model.classes, logits))
-        return MonitorDecision(adapt, kind if adapt else None, time.perf_counter() - start, raw)  # type: ignore[arg-type]
+        return self.model.decide(lambda: self.inputs([situation]), "input")
 
 
 def load_model(folder: Path) -> tuple[dict[str, Any], SoftmaxClassifier]:

@@ -16,7 +16,6 @@ on one core).
 
 from __future__ import annotations
 
-import time
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -82,15 +81,7 @@ class EmbeddingHeadMonitor:
         return max(fits, key=lambda m: m.meta["val_balanced_accuracy"])
 
     def assess(self, situation: Situation) -> MonitorDecision:
-        start = time.perf_counter()
-        try:
-            logits = self.model.logits(self.embed([situation]))[0]
-        except UserError as exc:
-            return MonitorDecision(False, None, time.perf_counter() - start, "", f"embedding failed: {exc}")
-        kind = self.model.classes[int(logits.argmax())]
-        adapt = kind != "none"
-        raw = " ".join(f"{c}={v:.2f}" for c, v in zip(self.model.classes, logits))
-        return MonitorDecision(adapt, kind if adapt else None, time.perf_counter() - start, raw)  # type: ignore[arg-type]
+        return self.model.decide(lambda: self.embed([situation]), "embedding")
 
 
 __all__ = ["EmbeddingHeadMonitor"]
