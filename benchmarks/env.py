@@ -24,13 +24,9 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-LAYOUTS = (
-    "cramped_room",
-    "asymmetric_advantages",
-    "coordination_ring",
-    "forced_coordination",
-    "counter_circuit_o_1order",
-)
+from overcooked_pz.layout import CLASSIC_LAYOUTS
+
+LAYOUTS = CLASSIC_LAYOUTS
 
 REFERENCE = r"""
 import json, random, sys, time, logging, io, contextlib

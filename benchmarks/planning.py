@@ -20,17 +20,11 @@ import time
 from collections.abc import Callable, Sequence
 
 from overcooked_pz.constants import DIRECTIONS, Pos
-from overcooked_pz.layout import Layout, flood, layout_names, load_layout
+from overcooked_pz.layout import CLASSIC_LAYOUTS, Layout, flood, layout_names, load_layout
 from overcooked_pz.planning import NoPlanError, best_adaptation, cbs, plan_to_cell
 from overcooked_pz.planning.bfs import search
 
-CLASSIC = (
-    "cramped_room",
-    "asymmetric_advantages",
-    "coordination_ring",
-    "forced_coordination",
-    "counter_circuit_o_1order",
-)
+CLASSIC = CLASSIC_LAYOUTS
 
 
 def default_layouts() -> list[str]:

@@ -16,16 +16,10 @@ import time
 from collections.abc import Sequence
 
 from baselines import make_policy
-from overcooked_pz.layout import load_layout
+from overcooked_pz.layout import CLASSIC_LAYOUTS, load_layout
 from overcooked_pz.rules import initial_state, step
 
-LAYOUTS = (
-    "cramped_room",
-    "asymmetric_advantages",
-    "coordination_ring",
-    "forced_coordination",
-    "counter_circuit_o_1order",
-)
+LAYOUTS = CLASSIC_LAYOUTS
 BUDGET_MS = {"greedy": 1.0}
 """Per-``act`` budgets that used to be test assertions."""
 

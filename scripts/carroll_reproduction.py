@@ -23,10 +23,10 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from overcooked_pz.errors import UserError  # noqa: E402
+from overcooked_pz.layout import CLASSIC_LAYOUTS  # noqa: E402
 from overcooked_pz.progress import Progress  # noqa: E402
 
-LAYOUTS = ("cramped_room", "asymmetric_advantages", "coordination_ring", "forced_coordination",
-           "counter_circuit_o_1order")  # fmt: skip
+LAYOUTS = CLASSIC_LAYOUTS
 SHORT = {"cramped_room": "cramped", "asymmetric_advantages": "asymmetric", "coordination_ring": "ring",
          "forced_coordination": "forced", "counter_circuit_o_1order": "circuit"}  # fmt: skip
 SHIPPED = Path(__file__).resolve().parents[1] / "baselines" / "ppo" / "checkpoints"
