@@ -41,6 +41,7 @@ from monta.training.chooser import LearnedChooser, check_chooser_spec, make_choo
 from monta.training.modes import ModeModel, load_mode_model
 from overcooked_pz.adaptation.candidates import CounterfactualConfig
 from overcooked_pz.layout import Layout
+from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState
 
@@ -113,6 +114,13 @@ class MonTA(Policy):
         switch_every: int | None = None,
         switch_cooldown: int | None = None,
         max_switches: int | None = None,
+        switch_from: int | None = None,
+        switch_check: str | None = None,
+        check_horizon: int | None = None,
+        check_draws: int | None = None,
+        check_margin: float | None = None,
+        check_window: int | None = None,
+        partner_library: list[str] | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):
@@ -150,7 +158,8 @@ class MonTA(Policy):
         if path is not None:
             self.mode_model = load_mode_model(path)
         self.switch = (
-            ModeSwitch(self.mode_model, config.switch_every, config.switch_cooldown, config.max_switches)
+            ModeSwitch(self.mode_model, config.switch_every, config.switch_cooldown, config.max_switches,
+                       config.mode_check(), self._work_player, config.switch_from)
             if self.mode_model is not None and config.mode_switch
             else None
         )
@@ -227,6 +236,10 @@ class MonTA(Policy):
         update = {"strategy": "none", "decide": "adapters", "partner": default_partner}
         return type(self)(config=self.config.model_copy(update=update))
 
+    def _work_player(self) -> Policy:
+        """The robot a forward game plays for ``work``: the executor's greedy play, as a policy."""
+        return make_policy("greedy", **self.config.greedy())
+
     def _joint_seat(self) -> Policy:
         """The joint planner's player for this seat, its own rollout check off (the strategy check
         compares the trivial strategies already): the check's ``joint``."""
@@ -256,7 +269,7 @@ class MonTA(Policy):
         if self.strategy is not None:
             self.strategy.reset(self.seat)
         if self.switch is not None:
-            self.switch.reset(self.seat)
+            self.switch.reset(self.seat, 0 if seed is None else seed)
         if self.fallback is not None:
             self.fallback.reset(self.seat)
         for key in COUNTERS:

@@ -25,6 +25,8 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+from monta.mode_check import CheckConfig
+from monta.partner_inference import LIBRARY
 from overcooked_pz.adaptation.candidates import PartnerModel
 from overcooked_pz.errors import UserError
 from overcooked_pz.validation import Bool, Int, Number, Schema, Str, shown, validate
@@ -75,6 +77,13 @@ class MonTAConfig(Schema):
     switch_every: Annotated[int, Int(1)] = 20
     switch_cooldown: Annotated[int, Int(0)] = 40
     max_switches: Annotated[int, Int(0)] = 1
+    switch_from: Annotated[int, Int(1)] = 40
+    switch_check: Literal["none", "agree", "simulate"] = "none"
+    check_horizon: Annotated[int, Int(1)] = 400
+    check_draws: Annotated[int, Int(1)] = 2
+    check_margin: Annotated[float, Number()] = 0.0
+    check_window: Annotated[int, Int(1)] = 40
+    partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
     noise: Annotated[float, Number(0, 1)] = 0.0
@@ -85,6 +94,14 @@ class MonTAConfig(Schema):
     @property
     def partner_model(self) -> PartnerModel:
         return PartnerModel.parse(self.partner, "monta.partner")
+
+    def mode_check(self) -> CheckConfig | None:
+        """The mode switch's forward check (None: the model alone decides)."""
+        if self.switch_check == "none":
+            return None
+        library = tuple(self.partner_library) if self.partner_library is not None else tuple(LIBRARY)
+        return CheckConfig(self.switch_check, self.check_horizon, self.check_draws, self.check_margin,
+                           self.check_window, library)
 
     def greedy(self) -> dict[str, Any]:
         """The executor's keywords (:class:`~baselines.greedy.GreedyAgent`'s)."""
@@ -116,6 +133,9 @@ class MonTAConfig(Schema):
                 f"monta.mode_model: strategy: modes needs {{kind: modes, path: DIR}} (overcooked-pz train-modes), "
                 f"got {shown(self.mode_model)}"
             )
+        unknown = [n for n in self.partner_library or () if n not in LIBRARY]
+        if unknown:
+            raise UserError(f"monta.partner_library: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")
         if self.decide == "adapters" and self.monitor is None:
             raise UserError(
                 "monta.monitor: decide: adapters needs a monitor (e.g. prompted, {kind: embedding, path: DIR})"

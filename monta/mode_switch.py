@@ -12,18 +12,27 @@ most ``max_switches`` times a game (switching back and forth cost 180 points in 
 the first switch carries what the partner showed, later ones mostly the noise of the model).
 Both are asked through the clock (modules ``monitor`` and ``mode_model``), so under a real-time
 clock the switch lands later, while the robot keeps playing its mode.
+
+With a **check** (:mod:`monta.mode_check`, ``switch_check: agree`` or ``simulate``) a third module,
+``mode_check``, infers the partner's type from a small library and plays both modes forward
+against it; the switch then acts only on what the simulated game says (``agree``: the model
+proposes, the simulation must confirm; ``simulate``: the simulation decides at every due tick).
 """
 
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable
 from typing import Any, Protocol
 
 import numpy as np
 
 from monta.features.modes import PLAYED, WINDOW, Kitchen, mode_features
 from monta.memory import Seat
+from monta.mode_check import CheckConfig, Verdict, check_modes, mode_of
+from monta.partner_inference import available
 from monta.training.modes import ModeModel
+from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState
 
 NEVER = -(10**9)
@@ -40,28 +49,49 @@ class StrategyPlay(Protocol):
 class ModeSwitch:
     """The part (see the module docstring)."""
 
-    def __init__(self, model: ModeModel, every: int = 20, cooldown: int = 40, max_switches: int = 1) -> None:
+    def __init__(
+        self,
+        model: ModeModel,
+        every: int = 20,
+        cooldown: int = 40,
+        max_switches: int = 1,
+        check: CheckConfig | None = None,
+        work: Callable[[], Policy] | None = None,
+        start: int = WINDOW,
+    ) -> None:
         self.model = model
         self.every = every
         self.cooldown = cooldown
         self.max_switches = max_switches
+        self.check = check
+        self.work = work
+        self.start = start
         self.seat: Seat | None = None
+        self.seed = 0
         self._recent: deque[OvercookedState] = deque(maxlen=WINDOW + 1)
+        self._states: list[OvercookedState] = []
+        self._library: tuple[str, ...] = ()
         self._kitchen: Kitchen | None = None
         self._thought: Any = None
         self._module = "monitor"
         self._last_switch = NEVER
         self._switches = 0
 
-    def reset(self, seat: Seat) -> None:
+    def reset(self, seat: Seat, seed: int = 0) -> None:
         self.seat, self._kitchen, self._thought, self._module = seat, Kitchen.of(seat.layout), None, "monitor"
+        self.seed = seed
         self._recent.clear()
+        self._states = []
         self._last_switch, self._switches = NEVER, 0
+        if self.check is not None:
+            self._library = available(self.check.library, seat.layout, seat.old_dynamics)
 
     @property
     def gated_off(self) -> bool:
-        """Whether the model's switches lost points on its val kitchens (it never switches)."""
-        return self.model.margin is None
+        """Whether the switch never acts: the model's switches lost points on its val kitchens and
+        no simulation decides in its place."""
+        simulates = self.check is not None and self.check.rule == "simulate"
+        return self.model.margin is None and not simulates
 
     def step(self, state: OvercookedState, play: StrategyPlay) -> None:
         """Remember the state; on a due tick ask the monitor, then the model; switch when both land
@@ -69,10 +99,12 @@ class ModeSwitch:
         seat = self.seat
         assert seat is not None
         self._recent.append(state)
+        if self.check is not None:
+            self._states.append(state)
         if self.gated_off or play.chosen not in PLAYED.values() or self._switches >= self.max_switches:
             return
         t = state.timestep
-        due = t >= WINDOW and t % self.every == 0 and t - self._last_switch >= self.cooldown
+        due = t >= self.start and t % self.every == 0 and t - self._last_switch >= self.cooldown
         if self._thought is None and due:
             self._module = "monitor"
             self._thought = seat.think("monitor", self._observe, tuple(self._recent))
@@ -84,6 +116,11 @@ class ModeSwitch:
             if self._module == "monitor":  # the partner read: ask the model what the other mode wins
                 self._module = "mode_model"
                 self._thought = seat.think("mode_model", self._gain, value, play.chosen)
+            elif self._module == "mode_model" and self._checks(float(value)):  # play both modes forward
+                self._module = "mode_check"
+                self._thought = seat.think("mode_check", self._simulate, tuple(self._states), play.chosen)
+            elif self._module == "mode_check":
+                self._verdict(state, play, value)
             else:
                 self._decide(state, play, float(value))
 
@@ -96,10 +133,45 @@ class ModeSwitch:
         park_gain = float(self.model.predict(features)[0])
         return park_gain if playing == PLAYED["work"] else -park_gain
 
+    def _checks(self, gain: float) -> bool:
+        """Whether the forward games are played: under ``agree`` only for a proposal (the model's
+        gain passes its gate), under ``simulate`` at every due tick."""
+        if self.check is None:
+            return False
+        if self.check.rule == "simulate":
+            return True
+        return self.model.margin is not None and gain > self.model.margin
+
+    def _simulate(self, states: tuple[OvercookedState, ...], playing: str) -> Verdict:
+        seat = self.seat
+        assert seat is not None and self.check is not None and self.work is not None
+        mode = mode_of(playing)
+        assert mode is not None
+        return check_modes(seat.layout, states, seat.index, mode, self.check, self._library, self.work, self.seed,
+                           seat.old_dynamics)
+
+    def _verdict(self, state: OvercookedState, play: StrategyPlay, verdict: Verdict) -> None:
+        """Switch when the forward games' gain passes the check's margin (counted either way)."""
+        seat = self.seat
+        assert seat is not None and self.check is not None
+        seat.stats.count("mode_checks")
+        seat.stats.count(f"partner_inferred_{verdict.inference.partner}")
+        if verdict.gain <= self.check.margin:
+            seat.stats.count("mode_check_vetoes" if self.check.rule == "agree" else "mode_check_stays")
+            return
+        self._switch(state, play)
+
     def _decide(self, state: OvercookedState, play: StrategyPlay, gain: float) -> None:
         seat = self.seat
         assert seat is not None and self.model.margin is not None
         if gain <= self.model.margin or play.chosen not in PLAYED.values():
+            return
+        self._switch(state, play)
+
+    def _switch(self, state: OvercookedState, play: StrategyPlay) -> None:
+        seat = self.seat
+        assert seat is not None
+        if play.chosen not in PLAYED.values():
             return
         other = PLAYED["park"] if play.chosen == PLAYED["work"] else PLAYED["work"]
         play.switch(other, state)

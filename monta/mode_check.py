@@ -1,0 +1,100 @@
+"""The mode check: both modes played forward with the inferred partner before the mode switch acts.
+
+The mode model (:mod:`monta.training.modes`) predicts what the other mode wins from a few rates
+of the partner's play; on the fresh kitchens its switches won on open kitchens and lost as much
+on cramped ones (+4.0 [-10.7, +22.0] beside the greedy script), and it has no term for "the
+partner cannot finish an order alone" (forced_coordination with the human proxy: it kept parking
+on 5 of 6 seeds). The check asks the game instead: the partner's type is inferred from its last
+ticks (:func:`~monta.partner_inference.infer_partner`), and the rest of the game (at most
+``horizon`` ticks) is played once working and once parking from the state now, against that
+member rebuilt and fed the game so far, ``draws`` times with partner seeds drawn from the robot's
+own (it knows a model of its partner, not its random draws; both modes meet the same draws, so
+the difference is paired). The gain is the mean of (other mode - mode in play). Every forward
+game goes through the one rollout (:func:`~monta.strategy.simulate.play_forward`).
+
+``rule``: ``agree``: the switch acts only when the model's predicted gain passes its gate *and*
+the simulated gain passes ``margin`` (the check runs only when the model proposes);
+``simulate``: the simulated gain alone decides, at every due tick (the model's prediction is
+still made and recorded).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Literal
+
+from monta.features.modes import HORIZON, PLAYED
+from monta.partner_inference import LIBRARY, Inference, infer_partner, replay
+from monta.strategy.simulate import play_forward
+from overcooked_pz.layout import Layout
+from overcooked_pz.plugins import make_policy
+from overcooked_pz.policy import Policy
+from overcooked_pz.state import OvercookedState
+
+RULES = ("agree", "simulate")
+
+
+@dataclass(frozen=True)
+class CheckConfig:
+    """The check's settings (see the module docstring); ``window``: ticks the partner is read from."""
+
+    rule: Literal["agree", "simulate"] = "agree"
+    horizon: int = HORIZON
+    draws: int = 2
+    margin: float = 0.0
+    window: int = 40
+    library: tuple[str, ...] = field(default_factory=lambda: tuple(LIBRARY))
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What the check found: the inferred partner, each mode's mean forward score, and the gain of
+    the mode not in play over the one in play."""
+
+    inference: Inference
+    scores: dict[str, float]
+    gain: float
+
+
+def mode_robot(mode: str, work: Callable[[], Policy]) -> Policy:
+    """The robot a forward game plays for ``mode`` (``work``: the executor's greedy play)."""
+    return work() if mode == "work" else make_policy("park")
+
+
+def check_modes(
+    layout: Layout,
+    states: Sequence[OvercookedState],
+    robot: int,
+    playing: str,
+    config: CheckConfig,
+    names: Sequence[str],
+    work: Callable[[], Policy],
+    seed: int,
+    old_dynamics: bool = False,
+) -> Verdict:
+    """Infer the partner from ``states`` (the game so far, the last one now), then play both modes
+    forward (see the module docstring); ``playing``: the mode in play (``work`` or ``park``)."""
+    who = 1 - robot
+    inference = infer_partner(layout, states, who, names, config.window, seed, old_dynamics)
+    state, history = states[-1], states[:-1]
+    horizon = max(0, min(config.horizon, HORIZON - state.timestep))
+    totals = {"work": 0.0, "park": 0.0}
+    for k in range(config.draws):
+        partner_seed = 7919 * (seed + 1) + 31 * state.timestep + k
+        for mode in totals:
+            player = mode_robot(mode, work)
+            player.reset(layout, robot, seed)
+            partner = replay(inference.partner, layout, who, partner_seed, history, old_dynamics)
+            totals[mode] += play_forward(layout, state, player, partner, robot, horizon, old_dynamics)
+    scores = {mode: total / max(1, config.draws) for mode, total in totals.items()}
+    other = "park" if playing == "work" else "work"
+    return Verdict(inference, scores, scores[other] - scores[playing])
+
+
+def mode_of(strategy: str | None) -> str | None:
+    """The mode a whole-game strategy plays (None for any other)."""
+    return next((mode for mode, name in PLAYED.items() if name == strategy), None)
+
+
+__all__ = ["RULES", "CheckConfig", "Verdict", "check_modes", "mode_of", "mode_robot"]

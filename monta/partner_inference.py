@@ -1,0 +1,145 @@
+"""Online inference of the partner's type: which model of a small library best explains its last ticks.
+
+The mode check (:mod:`monta.mode_check`) plays both modes forward before the mode switch acts,
+and a forward game needs a partner. The robot does not know its partner; it knows a few models
+of partners (:data:`LIBRARY`: the greedy script, the humanlike members at their fitted pace, half
+and double tempo, and on the five classic layouts the behaviour-cloned ``bc`` model, learned from
+the 2019 *train* games, never the human proxies' test games). Each member is rebuilt and fed the
+game so far (the states, as :func:`~monta.training.mode_data.replayed` does, which brings a paced
+member's inner state to where it would be), and on every tick of the last ``window`` the
+probability it gave the partner's move is read: a member that sets ``last_probs`` or has
+``probabilities(state)`` (humanlike, bc) is scored on its distribution, a deterministic one
+(greedy) on its action smoothed by :data:`~overcooked_pz.likeness.EPSILON`, as the likeness
+tables score them. The partner's move is not observed, only the next state: every action of the
+partner that, with some action of the robot, gives the partner's next cell, facing and held item
+counts (:func:`partner_moves`). The member with the highest log-likelihood is the inference.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from overcooked_pz.constants import NUM_ACTIONS
+from overcooked_pz.errors import UserError
+from overcooked_pz.layout import Layout
+from overcooked_pz.likeness import EPSILON, smoothed
+from overcooked_pz.plugins import make_policy
+from overcooked_pz.policy import Policy
+from overcooked_pz.rules import step
+from overcooked_pz.state import OvercookedState
+
+LIBRARY: Mapping[str, Mapping[str, Any]] = {
+    "greedy": {"name": "greedy"},
+    "paced": {"name": "humanlike"},
+    "slow": {"name": "humanlike", "params": {"tempo": 0.5}},
+    "fast": {"name": "humanlike", "params": {"tempo": 2.0}},
+    "bc": {"name": "bc"},
+}
+"""The partner models the robot knows (``bc`` only where a model learned from train games ships)."""
+TAKES_DYNAMICS = ("greedy", "humanlike")
+"""Library policies that plan with the rules and must be told which cooking rules are in force."""
+
+
+def member(name: str, old_dynamics: bool = False) -> Policy:
+    """A fresh policy of library member ``name``."""
+    spec = LIBRARY[name]
+    params = dict(spec.get("params") or {})
+    if old_dynamics and spec["name"] in TAKES_DYNAMICS:
+        params["old_dynamics"] = True
+    return make_policy(str(spec["name"]), **params)
+
+
+def available(names: Sequence[str], layout: Layout, old_dynamics: bool = False) -> tuple[str, ...]:
+    """The members of ``names`` that can play ``layout`` (a ``bc`` model ships for five layouts)."""
+    usable = []
+    for name in names:
+        try:
+            member(name, old_dynamics).reset(layout, 1, 0)
+        except UserError:
+            continue
+        usable.append(name)
+    return tuple(usable)
+
+
+def partner_moves(
+    layout: Layout, before: OvercookedState, after: OvercookedState, who: int, old_dynamics: bool = False
+) -> frozenset[int]:
+    """The partner's actions that, with some action of the robot, turn ``before`` into ``after``'s
+    partner (cell, facing, held item): what the partner may have pressed."""
+    seen = after.players[who]
+    moves = set()
+    for mine in range(NUM_ACTIONS):
+        for theirs in range(NUM_ACTIONS):
+            if theirs in moves:
+                continue
+            joint = [mine, theirs] if who == 1 else [theirs, mine]
+            new, _ = step(layout, before, joint, old_dynamics=old_dynamics)
+            if new.players[who] == seen:
+                moves.add(theirs)
+    return frozenset(moves)
+
+
+def _distribution(policy: Policy, state: OvercookedState) -> tuple[float, ...]:
+    """What ``policy`` gives each action at ``state`` (it acts: its inner state moves on)."""
+    ahead = getattr(policy, "probabilities", None)
+    before = tuple(float(p) for p in ahead(state)) if callable(ahead) else None
+    action = int(policy.act(state, None))
+    policy.outbox = []
+    given = getattr(policy, "last_probs", None) or before
+    return tuple(given) if given else smoothed(action, EPSILON)
+
+
+def replay(
+    name: str, layout: Layout, who: int, seed: int, history: Sequence[OvercookedState], old_dynamics: bool = False
+) -> Policy:
+    """Member ``name`` rebuilt with ``seed`` and fed ``history``: a forward game's partner."""
+    policy = member(name, old_dynamics)
+    policy.reset(layout, who, seed)
+    for state in history:
+        policy.act(state, None)
+        policy.outbox = []
+    return policy
+
+
+@dataclass(frozen=True)
+class Inference:
+    """The likeliest member and every member's log-likelihood (nats over ``ticks`` ticks)."""
+
+    partner: str
+    loglik: Mapping[str, float]
+    ticks: int
+
+
+def infer_partner(
+    layout: Layout,
+    states: Sequence[OvercookedState],
+    who: int,
+    names: Sequence[str],
+    window: int,
+    seed: int = 0,
+    old_dynamics: bool = False,
+) -> Inference:
+    """The member of ``names`` likeliest to have played seat ``who``'s moves over the last ``window``
+    transitions of ``states`` (the game so far, oldest first; see the module docstring)."""
+    if not names:
+        raise ValueError("infer_partner: an empty library")
+    start = max(0, len(states) - 1 - window)
+    moves = [partner_moves(layout, states[t], states[t + 1], who, old_dynamics) for t in range(start, len(states) - 1)]
+    loglik = {}
+    for name in names:
+        policy = member(name, old_dynamics)
+        policy.reset(layout, who, seed)
+        total = 0.0
+        for t, state in enumerate(states[:-1]):
+            probs = _distribution(policy, state)
+            if t >= start and moves[t - start]:
+                total += math.log(max(1e-12, sum(probs[a] for a in moves[t - start])))
+        loglik[name] = total
+    best = max(names, key=lambda n: (loglik[n], -names.index(n)))
+    return Inference(best, loglik, len(moves))
+
+
+__all__ = ["LIBRARY", "Inference", "available", "infer_partner", "member", "partner_moves", "replay"]

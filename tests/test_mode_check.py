@@ -1,0 +1,115 @@
+"""The mode check: the partner's type inferred from its last ticks, both modes played forward
+against it, and the switch refused where the forward games say it loses."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from monta.agent import MonTA
+from monta.features.modes import DESIGN
+from monta.partner_inference import available, infer_partner, partner_moves
+from monta.training.modes import MODEL_FILE, ModeModel
+from overcooked_pz.constants import ACTION_NORTH, ACTION_SOUTH, ACTION_STAY
+from overcooked_pz.errors import UserError
+from overcooked_pz.layout import load_layout
+from overcooked_pz.plugins import make_policy
+from overcooked_pz.rollout import rollout
+from overcooked_pz.rules import initial_state, step
+
+FOUR = ("greedy", "paced", "slow", "fast")
+
+
+def _game(layout_name: str, partner: str, ticks: int = 60, **params: object) -> list:
+    """The states of a game of a greedy robot (seat 0) beside ``partner``, the last one included."""
+    layout = load_layout(layout_name)
+    robot, other = make_policy("greedy"), make_policy(partner, **params)
+    robot.reset(layout, 0, 0)
+    other.reset(layout, 1, 5)
+    game = rollout(layout, initial_state(layout), [robot, other], ticks, record=True)
+    return [*game.states, game.final]
+
+
+def test_partner_inference_picks_greedy_for_a_greedy_partners_window() -> None:
+    states = _game("cramped_room", "greedy")
+    assert infer_partner(load_layout("cramped_room"), states, 1, FOUR, 40, seed=9).partner == "greedy"
+
+
+def test_partner_inference_finds_a_slow_humanlike_partner_least_like_greedy() -> None:
+    states = _game("forced_coordination", "humanlike", tempo=0.5)
+    loglik = infer_partner(load_layout("forced_coordination"), states, 1, FOUR, 40, seed=9).loglik
+    assert min(loglik, key=loglik.__getitem__) == "greedy"
+
+
+def test_partner_moves_of_a_step_south_are_that_step_alone() -> None:
+    layout = load_layout("cramped_room")
+    start = initial_state(layout)
+    after, _ = step(layout, start, [ACTION_STAY, ACTION_SOUTH])
+    assert partner_moves(layout, start, after, 1) == frozenset({ACTION_SOUTH})
+
+
+def test_the_library_offers_bc_only_where_a_model_learned_from_train_games_ships() -> None:
+    names = ("greedy", "bc")
+    assert (available(names, load_layout("cramped_room")), available(names, load_layout("monta_01"))) == (
+        ("greedy", "bc"),
+        ("greedy",),
+    )
+
+
+def _save(folder: Path, beta: dict[str, float], first: dict[str, float], margin: float | None) -> dict:
+    folder.mkdir(exist_ok=True)
+    vec = [np.asarray([terms.get(n, 0.0) for n in DESIGN]) for terms in (beta, first)]
+    (folder / MODEL_FILE).write_text(json.dumps(ModeModel(vec[0], margin, {}, vec[1]).to_dict()))
+    return {"kind": "modes", "path": str(folder)}
+
+
+def _play(layout_name: str, spec: dict, ticks: int, **params: object) -> MonTA:
+    layout = load_layout(layout_name)
+    robot = MonTA(strategy="modes", mode_model=spec, **params)
+    partner = make_policy("greedy")
+    robot.reset(layout, 0, 0)
+    partner.reset(layout, 1, 1)
+    rollout(layout, initial_state(layout), [robot, partner], ticks)
+    return robot
+
+
+def test_the_simulation_gate_refuses_a_switch_the_simulation_says_loses(tmp_path: Path) -> None:
+    # works first, and the model always proposes parking; on forced_coordination parking scores 0
+    spec = _save(tmp_path / "m", {"left": 1e4}, {"left": -1e4}, margin=0.0)
+    robot = _play("forced_coordination", spec, 90, switch_check="agree")
+    assert (robot.stats.counters.get("mode_switches", 0), robot.stats.counters["mode_check_vetoes"]) == (0, 3)  # ticks 40, 60, 80
+
+
+def test_without_the_check_the_same_model_switches_to_park(tmp_path: Path) -> None:
+    spec = _save(tmp_path / "m", {"left": 1e4}, {"left": -1e4}, margin=0.0)
+    robot = _play("forced_coordination", spec, 90)
+    assert robot.stats.counters["strategy_park"] == 1
+
+
+def test_the_simulate_rule_turns_a_park_to_work_where_the_partner_cannot_finish_alone(tmp_path: Path) -> None:
+    # parks first, and the model (gated off) never proposes; the forward games find working wins
+    spec = _save(tmp_path / "m", {"left": 1e4}, {"left": 1e4}, margin=None)
+    robot = _play("forced_coordination", spec, 30, switch_check="simulate", switch_from=20, check_draws=1)
+    assert robot.stats.counters.get("strategy_greedy", 0) == 1
+
+
+def test_a_gated_off_model_with_the_agree_rule_never_checks(tmp_path: Path) -> None:
+    spec = _save(tmp_path / "m", {"left": 1e4}, {"left": 1e4}, margin=None)
+    robot = _play("forced_coordination", spec, 60, switch_check="agree", switch_from=20)
+    assert robot.stats.counters.get("mode_checks", 0) == 0
+
+
+def test_an_unknown_library_member_is_one_line(tmp_path: Path) -> None:
+    spec = _save(tmp_path / "m", {}, {}, margin=0.0)
+    with pytest.raises(UserError, match=r"monta\.partner_library: unknown member 'robot'"):
+        MonTA(strategy="modes", mode_model=spec, switch_check="simulate", partner_library=["greedy", "robot"])
+
+
+def test_a_partner_pressing_into_the_wall_it_faces_may_have_stayed() -> None:
+    layout = load_layout("cramped_room")
+    start = initial_state(layout)
+    after, _ = step(layout, start, [ACTION_STAY, ACTION_NORTH])  # it faces north, a counter there
+    assert ACTION_STAY in partner_moves(layout, start, after, 1)
