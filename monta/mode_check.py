@@ -9,7 +9,7 @@ ticks (:func:`~monta.partner_inference.infer_partner`), and the rest of the game
 ``horizon`` ticks) is played once working and once parking from the state now, against that
 member rebuilt and fed the game so far, ``draws`` times with partner seeds drawn from the robot's
 own (it knows a model of its partner, not its random draws; both modes meet the same draws, so
-the difference is paired). The gain is the mean of (other mode - mode in play). Every forward
+the difference is paired; once for a deterministic member, the greedy script). The gain is the mean of (other mode - mode in play). Every forward
 game goes through the one rollout (:func:`~monta.strategy.simulate.play_forward`).
 
 ``rule``: ``agree``: the switch acts only when the model's predicted gain passes its gate *and*
@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from monta.features.modes import HORIZON, PLAYED
-from monta.partner_inference import LIBRARY, Inference, infer_partner, replay
+from monta.partner_inference import DETERMINISTIC, LIBRARY, Inference, PartnerTracker, replay
 from monta.strategy.simulate import play_forward
 from overcooked_pz.layout import Layout
 from overcooked_pz.plugins import make_policy
@@ -68,26 +68,29 @@ def check_modes(
     robot: int,
     playing: str,
     config: CheckConfig,
-    names: Sequence[str],
+    tracker: PartnerTracker,
     work: Callable[[], Policy],
     seed: int,
     old_dynamics: bool = False,
 ) -> Verdict:
-    """Infer the partner from ``states`` (the game so far, the last one now), then play both modes
-    forward (see the module docstring); ``playing``: the mode in play (``work`` or ``park``)."""
+    """Infer the partner from ``states`` (the game so far, the last one now; ``tracker`` holds the
+    library fed up to its last call), then play both modes forward (see the module docstring);
+    ``playing``: the mode in play (``work`` or ``park``)."""
     who = 1 - robot
-    inference = infer_partner(layout, states, who, names, config.window, seed, old_dynamics)
+    tracker.observe(states)
+    inference = tracker.inference()
     state, history = states[-1], states[:-1]
     horizon = max(0, min(config.horizon, HORIZON - state.timestep))
     totals = {"work": 0.0, "park": 0.0}
-    for k in range(config.draws):
+    draws = 1 if inference.partner in DETERMINISTIC else config.draws
+    for k in range(draws):
         partner_seed = 7919 * (seed + 1) + 31 * state.timestep + k
         for mode in totals:
             player = mode_robot(mode, work)
             player.reset(layout, robot, seed)
             partner = replay(inference.partner, layout, who, partner_seed, history, old_dynamics)
             totals[mode] += play_forward(layout, state, player, partner, robot, horizon, old_dynamics)
-    scores = {mode: total / max(1, config.draws) for mode, total in totals.items()}
+    scores = {mode: total / draws for mode, total in totals.items()}
     other = "park" if playing == "work" else "work"
     return Verdict(inference, scores, scores[other] - scores[playing])
 

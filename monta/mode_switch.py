@@ -30,7 +30,7 @@ import numpy as np
 from monta.features.modes import PLAYED, WINDOW, Kitchen, mode_features
 from monta.memory import Seat
 from monta.mode_check import CheckConfig, Verdict, check_modes, mode_of
-from monta.partner_inference import available
+from monta.partner_inference import PartnerTracker, available
 from monta.training.modes import ModeModel
 from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState
@@ -70,7 +70,7 @@ class ModeSwitch:
         self.seed = 0
         self._recent: deque[OvercookedState] = deque(maxlen=WINDOW + 1)
         self._states: list[OvercookedState] = []
-        self._library: tuple[str, ...] = ()
+        self._tracker: PartnerTracker | None = None
         self._kitchen: Kitchen | None = None
         self._thought: Any = None
         self._module = "monitor"
@@ -84,7 +84,8 @@ class ModeSwitch:
         self._states = []
         self._last_switch, self._switches = NEVER, 0
         if self.check is not None:
-            self._library = available(self.check.library, seat.layout, seat.old_dynamics)
+            names = available(self.check.library, seat.layout, seat.old_dynamics)
+            self._tracker = PartnerTracker(seat.layout, seat.human, names, self.check.window, seed, seat.old_dynamics)
 
     @property
     def gated_off(self) -> bool:
@@ -104,7 +105,7 @@ class ModeSwitch:
         if self.gated_off or play.chosen not in PLAYED.values() or self._switches >= self.max_switches:
             return
         t = state.timestep
-        due = t >= self.start and t % self.every == 0 and t - self._last_switch >= self.cooldown
+        due = t >= self.start and (t - self.start) % self.every == 0 and t - self._last_switch >= self.cooldown
         if self._thought is None and due:
             self._module = "monitor"
             self._thought = seat.think("monitor", self._observe, tuple(self._recent))
@@ -144,10 +145,10 @@ class ModeSwitch:
 
     def _simulate(self, states: tuple[OvercookedState, ...], playing: str) -> Verdict:
         seat = self.seat
-        assert seat is not None and self.check is not None and self.work is not None
+        assert seat is not None and self.check is not None and self.work is not None and self._tracker is not None
         mode = mode_of(playing)
         assert mode is not None
-        return check_modes(seat.layout, states, seat.index, mode, self.check, self._library, self.work, self.seed,
+        return check_modes(seat.layout, states, seat.index, mode, self.check, self._tracker, self.work, self.seed,
                            seat.old_dynamics)
 
     def _verdict(self, state: OvercookedState, play: StrategyPlay, verdict: Verdict) -> None:

@@ -18,6 +18,7 @@ counts (:func:`partner_moves`). The member with the highest log-likelihood is th
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -39,6 +40,9 @@ LIBRARY: Mapping[str, Mapping[str, Any]] = {
     "bc": {"name": "bc"},
 }
 """The partner models the robot knows (``bc`` only where a model learned from train games ships)."""
+DETERMINISTIC = ("greedy",)
+"""Members whose forward games do not depend on their seed (up to the unstuck rule's rare draws):
+one forward game each is enough."""
 TAKES_DYNAMICS = ("greedy", "humanlike")
 """Library policies that plan with the rules and must be told which cooking rules are in force."""
 
@@ -113,6 +117,57 @@ class Inference:
     ticks: int
 
 
+class PartnerTracker:
+    """Each library member fed the game as it goes (so an inference costs the ticks since the last
+    one, not the whole game again), with the log-probability it gave each of the partner's last
+    ``window`` moves."""
+
+    def __init__(
+        self, layout: Layout, who: int, names: Sequence[str], window: int, seed: int = 0, old_dynamics: bool = False
+    ) -> None:
+        if not names:
+            raise ValueError("PartnerTracker: an empty library")
+        self.layout, self.who, self.names, self.old_dynamics = layout, who, tuple(names), old_dynamics
+        self._members = {name: member(name, old_dynamics) for name in self.names}
+        for policy in self._members.values():
+            policy.reset(layout, who, seed)
+        self._logp: dict[str, deque[float]] = {name: deque(maxlen=window) for name in self.names}
+        self._pending: tuple[OvercookedState, dict[str, tuple[float, ...]]] | None = None
+        self._fed = -1
+
+    def observe(self, states: Sequence[OvercookedState]) -> None:
+        """Feed the states of ``states`` not fed yet, all but the last (the state now: the next
+        move at it is not seen yet), scoring each member on the move that followed its last state."""
+        for state in states[:-1]:
+            if state.timestep > self._fed:
+                self._feed(state)
+        if states and self._pending is not None:
+            self._score(states[-1])
+
+    def _feed(self, state: OvercookedState) -> None:
+        if self._pending is not None:
+            self._score(state)
+        self._pending = (state, {name: _distribution(p, state) for name, p in self._members.items()})
+        self._fed = state.timestep
+
+    def _score(self, after: OvercookedState) -> None:
+        assert self._pending is not None
+        before, probs = self._pending
+        if after.timestep != before.timestep + 1:
+            return
+        moves = partner_moves(self.layout, before, after, self.who, self.old_dynamics)
+        if moves:
+            for name in self.names:
+                self._logp[name].append(math.log(max(1e-12, sum(probs[name][a] for a in moves))))
+        self._pending = None if after.timestep > self._fed else self._pending
+
+    def inference(self) -> Inference:
+        """The likeliest member over the window seen so far (ties: the earlier in the library)."""
+        loglik = {name: float(sum(self._logp[name])) for name in self.names}
+        best = max(self.names, key=lambda n: (loglik[n], -self.names.index(n)))
+        return Inference(best, loglik, len(self._logp[self.names[0]]))
+
+
 def infer_partner(
     layout: Layout,
     states: Sequence[OvercookedState],
@@ -124,22 +179,10 @@ def infer_partner(
 ) -> Inference:
     """The member of ``names`` likeliest to have played seat ``who``'s moves over the last ``window``
     transitions of ``states`` (the game so far, oldest first; see the module docstring)."""
-    if not names:
-        raise ValueError("infer_partner: an empty library")
-    start = max(0, len(states) - 1 - window)
-    moves = [partner_moves(layout, states[t], states[t + 1], who, old_dynamics) for t in range(start, len(states) - 1)]
-    loglik = {}
-    for name in names:
-        policy = member(name, old_dynamics)
-        policy.reset(layout, who, seed)
-        total = 0.0
-        for t, state in enumerate(states[:-1]):
-            probs = _distribution(policy, state)
-            if t >= start and moves[t - start]:
-                total += math.log(max(1e-12, sum(probs[a] for a in moves[t - start])))
-        loglik[name] = total
-    best = max(names, key=lambda n: (loglik[n], -names.index(n)))
-    return Inference(best, loglik, len(moves))
+    tracker = PartnerTracker(layout, who, names, window, seed, old_dynamics)
+    tracker.observe(states)
+    return tracker.inference()
 
 
-__all__ = ["LIBRARY", "Inference", "available", "infer_partner", "member", "partner_moves", "replay"]
+__all__ = ["DETERMINISTIC", "LIBRARY", "Inference", "PartnerTracker", "available", "infer_partner", "member",
+           "partner_moves", "replay"]

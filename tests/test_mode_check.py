@@ -11,7 +11,7 @@ import pytest
 
 from monta.agent import MonTA
 from monta.features.modes import DESIGN
-from monta.partner_inference import available, infer_partner, partner_moves
+from monta.partner_inference import PartnerTracker, available, infer_partner, partner_moves
 from monta.training.modes import MODEL_FILE, ModeModel
 from overcooked_pz.constants import ACTION_NORTH, ACTION_SOUTH, ACTION_STAY
 from overcooked_pz.errors import UserError
@@ -42,6 +42,15 @@ def test_partner_inference_finds_a_slow_humanlike_partner_least_like_greedy() ->
     states = _game("forced_coordination", "humanlike", tempo=0.5)
     loglik = infer_partner(load_layout("forced_coordination"), states, 1, FOUR, 40, seed=9).loglik
     assert min(loglik, key=loglik.__getitem__) == "greedy"
+
+
+def test_an_inference_fed_in_steps_equals_one_fed_the_game_at_once() -> None:
+    layout = load_layout("cramped_room")
+    states = _game("cramped_room", "humanlike", tempo=0.5)
+    tracker = PartnerTracker(layout, 1, FOUR, 40, seed=9)
+    for end in (11, 31, len(states)):
+        tracker.observe(states[:end])
+    assert tracker.inference().loglik == infer_partner(layout, states, 1, FOUR, 40, seed=9).loglik
 
 
 def test_partner_moves_of_a_step_south_are_that_step_alone() -> None:
