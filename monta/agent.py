@@ -6,6 +6,7 @@
 | monitor (:mod:`monta.monitoring`) | asks the fast module every ``monitor_every`` ticks whether to adapt | ``monitor`` |
 | decide (:mod:`monta.decide`) | decides an adaptation: adapters, simulation or learned chooser | ``subtask_adapter``, ``path_adapter`` / ``simulate`` / ``chooser`` |
 | mode switch (:mod:`monta.mode_switch`) | with ``strategy: modes``, switches live between working and parking | ``monitor``, ``mode_model`` |
+| mode check (:mod:`monta.mode_check`) | with ``switch_check``, infers the partner and plays both modes forward before a switch | ``mode_check`` |
 | fallback (:mod:`monta.fallback`) | hands items over a counter when nobody can give way | - |
 | executor (:mod:`monta.execute`) | carries out what was decided with the greedy agent's motion | - |
 

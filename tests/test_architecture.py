@@ -105,6 +105,8 @@ MONTA_PARTS = (
     "monta.config",
     "monta.features",
     "monta.mode_switch",
+    "monta.mode_check",
+    "monta.partner_inference",
 )
 """MonTA's parts: :mod:`monta.agent` composes them, so none of them may import it."""
 
