@@ -59,13 +59,19 @@ def park_action(
 
 class ParkAgent(Policy):
     """Walks to the cell out of its partner's work routes (:func:`~overcooked_pz.tasks.park_cell`,
-    chosen from the first state it sees) and stands there all game: the partner works alone."""
+    chosen from the first state it sees) and stands there all game: the partner works alone.
+    ``cell``: park there instead (a forward game of a robot already parked keeps its cell: one
+    picked again from a later state can stand in the partner's way)."""
 
     name = "park"
 
+    def __init__(self, cell: Pos | None = None) -> None:
+        super().__init__()
+        self.start_cell = None if cell is None else (int(cell[0]), int(cell[1]))
+
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         super().reset(layout, index, seed)
-        self.cell: Pos | None = None
+        self.cell: Pos | None = self.start_cell
 
     def act(self, state: OvercookedState, clock: Any = None) -> int:
         assert self.layout is not None

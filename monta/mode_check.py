@@ -24,11 +24,12 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Literal
 
+from baselines.simple import ParkAgent
 from monta.features.modes import HORIZON, PLAYED
 from monta.partner_inference import DETERMINISTIC, LIBRARY, Inference, PartnerTracker, replay
 from monta.strategy.simulate import play_forward
+from overcooked_pz.constants import Pos
 from overcooked_pz.layout import Layout
-from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState
 
@@ -57,9 +58,11 @@ class Verdict:
     gain: float
 
 
-def mode_robot(mode: str, work: Callable[[], Policy]) -> Policy:
-    """The robot a forward game plays for ``mode`` (``work``: the executor's greedy play)."""
-    return work() if mode == "work" else make_policy("park")
+def mode_robot(mode: str, work: Callable[[], Policy], parked_on: Pos | None = None) -> Policy:
+    """The robot a forward game plays for ``mode`` (``work``: the executor's greedy play; ``park``:
+    on ``parked_on`` when the robot parks there already, else on a cell picked from the state now,
+    as a switch to park picks it)."""
+    return work() if mode == "work" else ParkAgent(parked_on)
 
 
 def check_modes(
@@ -72,10 +75,11 @@ def check_modes(
     work: Callable[[], Policy],
     seed: int,
     old_dynamics: bool = False,
+    parked_on: Pos | None = None,
 ) -> Verdict:
     """Infer the partner from ``states`` (the game so far, the last one now; ``tracker`` holds the
     library fed up to its last call), then play both modes forward (see the module docstring);
-    ``playing``: the mode in play (``work`` or ``park``)."""
+    ``playing``: the mode in play (``work`` or ``park``, on ``parked_on``)."""
     who = 1 - robot
     tracker.observe(states)
     inference = tracker.inference()
@@ -86,7 +90,7 @@ def check_modes(
     for k in range(draws):
         partner_seed = 7919 * (seed + 1) + 31 * state.timestep + k
         for mode in totals:
-            player = mode_robot(mode, work)
+            player = mode_robot(mode, work, parked_on if mode == playing else None)
             player.reset(layout, robot, seed)
             partner = replay(inference.partner, layout, who, partner_seed, history, old_dynamics)
             totals[mode] += play_forward(layout, state, player, partner, robot, horizon, old_dynamics)

@@ -32,6 +32,7 @@ from monta.memory import Seat
 from monta.mode_check import CheckConfig, Verdict, check_modes, mode_of
 from monta.partner_inference import PartnerTracker, available
 from monta.training.modes import ModeModel
+from overcooked_pz.constants import Pos
 from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState
 
@@ -42,6 +43,9 @@ class StrategyPlay(Protocol):
     """What the switch changes: the strategy part's strategy in play (:class:`monta.strategy.play.StrategyPlay`)."""
 
     chosen: str | None
+
+    @property
+    def parked_on(self) -> Pos | None: ...
 
     def switch(self, strategy: str, state: OvercookedState) -> None: ...
 
@@ -119,7 +123,8 @@ class ModeSwitch:
                 self._thought = seat.think("mode_model", self._gain, value, play.chosen)
             elif self._module == "mode_model" and self._checks(float(value)):  # play both modes forward
                 self._module = "mode_check"
-                self._thought = seat.think("mode_check", self._simulate, tuple(self._states), play.chosen)
+                self._thought = seat.think("mode_check", self._simulate, tuple(self._states), play.chosen,
+                                           play.parked_on)
             elif self._module == "mode_check":
                 self._verdict(state, play, value)
             else:
@@ -143,13 +148,13 @@ class ModeSwitch:
             return True
         return self.model.margin is not None and gain > self.model.margin
 
-    def _simulate(self, states: tuple[OvercookedState, ...], playing: str) -> Verdict:
+    def _simulate(self, states: tuple[OvercookedState, ...], playing: str, parked_on: Pos | None) -> Verdict:
         seat = self.seat
         assert seat is not None and self.check is not None and self.work is not None and self._tracker is not None
         mode = mode_of(playing)
         assert mode is not None
         return check_modes(seat.layout, states, seat.index, mode, self.check, self._tracker, self.work, self.seed,
-                           seat.old_dynamics)
+                           seat.old_dynamics, parked_on)
 
     def _verdict(self, state: OvercookedState, play: StrategyPlay, verdict: Verdict) -> None:
         """Switch when the forward games' gain passes the check's margin (counted either way)."""

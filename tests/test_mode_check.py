@@ -11,6 +11,7 @@ import pytest
 
 from monta.agent import MonTA
 from monta.features.modes import DESIGN
+from monta.mode_check import mode_robot
 from monta.partner_inference import PartnerTracker, available, infer_partner, partner_moves
 from monta.training.modes import MODEL_FILE, ModeModel
 from overcooked_pz.constants import ACTION_NORTH, ACTION_SOUTH, ACTION_STAY
@@ -109,6 +110,15 @@ def test_a_gated_off_model_with_the_agree_rule_never_checks(tmp_path: Path) -> N
     spec = _save(tmp_path / "m", {"left": 1e4}, {"left": 1e4}, margin=None)
     robot = _play("forced_coordination", spec, 60, switch_check="agree", switch_from=20)
     assert robot.stats.counters.get("mode_checks", 0) == 0
+
+
+def test_a_parked_robots_forward_game_keeps_its_park_cell() -> None:
+    # a cell picked again from a later state can stand in the partner's way (gain2_low_006: 0 vs 100)
+    layout = load_layout("cramped_room")
+    robot = mode_robot("park", lambda: make_policy("greedy"), parked_on=(3, 2))  # a fresh park robot picks (2, 2)
+    robot.reset(layout, 0, 0)
+    final = rollout(layout, initial_state(layout), [robot, make_policy("stay")], 20).final
+    assert final.players[0].position == (3, 2)
 
 
 def test_an_unknown_library_member_is_one_line(tmp_path: Path) -> None:

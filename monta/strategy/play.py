@@ -84,6 +84,11 @@ class StrategyPlay:
         return self.source.predicted
 
     @property
+    def parked_on(self) -> Pos | None:
+        """The cell the robot parks on (None unless it plays ``park``)."""
+        return self._park if self.chosen == "park" else None
+
+    @property
     def adaptive(self) -> bool:
         """Whether the robot plays adaptively now (the source chose it or is still thinking, or a
         predicted wait is held back)."""
