@@ -1,13 +1,17 @@
 # Adaptation gain of learned MonTA with the mode check, greedy partner, on 12 kitchens generated
-# when this config is loaded from generator seeds no one had used (28401: 8 cramped, fluency
-# 0.23-0.40, 9x7; 28402: 4 open, 0.50-0.67, 8x6; the bands of experiments/fresh_gain, whose
+# when this config is loaded from generator seeds no one had used (28403: 8 cramped, fluency
+# 0.23-0.40, 9x7; 28404: 4 open, 0.50-0.67, 8x6; the bands of experiments/fresh_gain, whose
 # kitchens were evaluated before and are no longer fresh). The sweep refuses any kitchen that is a
 # twin of a shipped one or of one the mode model learned from (monta/models/modes/provenance.json).
-# Run once, after the design was frozen on the mode model's training and val kitchens.
+# Run once, after the design was frozen on the mode model's training and val kitchens. The first
+# frozen design (commit efd20fa) ran once on seeds 28401/28402 (--kitchen-seeds 28401 28402); it
+# showed a bug (a parked robot's forward game picked its park cell again), fixed in cc1925d, so
+# those kitchens are no longer fresh either: docs/results/adaptation_gain.md reports both.
 #
 #   nice -n 10 overcooked-pz sweep experiments/fresh_gain2/config.yaml
-#   nice -n 10 overcooked-pz sweep experiments/fresh_gain2/joint.yaml    # the ceiling, into the same results file
-#   overcooked-pz report runs/fresh_gain2/results.jsonl --gain --ablation MonTA-check+GA=MonTA-modes-pick+GA \
+#   nice -n 10 overcooked-pz sweep experiments/fresh_gain2/joint.yaml    # the ceiling (see joint.yaml)
+#   cat runs/fresh_gain2/results.jsonl runs/fresh_gain2_joint/results.jsonl > runs/fresh_gain2_with_joint.jsonl
+#   overcooked-pz report runs/fresh_gain2_with_joint.jsonl --gain --ablation MonTA-check+GA=MonTA-modes-pick+GA \
 #     --ablation MonTA-modes+GA=MonTA-modes-pick+GA --paired-over-layouts MonTA-check+GA joint
 #
 # MonTA-check+GA: the mode model's first-tick pick (work or park), then from tick 10 every 20 ticks
@@ -43,8 +47,8 @@ teams:
       - {name: greedy}
 layouts:
   generate:
-    - {seed: 28401, count: 8, fluency: "0.23:0.40", size: [9, 7], prefix: gain2_low}
-    - {seed: 28402, count: 4, fluency: "0.50:0.67", size: [8, 6], prefix: gain2_high}
+    - {seed: 28403, count: 8, fluency: "0.23:0.40", size: [9, 7], prefix: gain3_low}
+    - {seed: 28404, count: 4, fluency: "0.50:0.67", size: [8, 6], prefix: gain3_high}
 seeds: {n: 5}
 clocks:
   - {mode: paused}

@@ -27,8 +27,8 @@ teams:
       - {population: humanlike, members: [paced, slow, fast, switching]}
 layouts:
   generate:
-    - {seed: 28401, count: 8, fluency: "0.23:0.40", size: [9, 7], prefix: gain2_low}
-    - {seed: 28402, count: 4, fluency: "0.50:0.67", size: [8, 6], prefix: gain2_high}
+    - {seed: 28403, count: 8, fluency: "0.23:0.40", size: [9, 7], prefix: gain3_low}
+    - {seed: 28404, count: 4, fluency: "0.50:0.67", size: [8, 6], prefix: gain3_high}
 seeds: {n: 1}
 clocks:
   - {mode: paused}
