@@ -15,7 +15,7 @@ game goes through the one rollout (:func:`~monta.strategy.simulate.play_forward`
 ``rule``: ``agree``: the switch acts only when the model's predicted gain passes its gate *and*
 the simulated gain passes ``margin`` (the check runs only when the model proposes);
 ``simulate``: the simulated gain alone decides, at every due tick (the model's prediction is
-still made and recorded).
+still made, and counted as its calls).
 """
 
 from __future__ import annotations
