@@ -9,8 +9,9 @@ ticks (:func:`~monta.partner_inference.infer_partner`), and the rest of the game
 ``horizon`` ticks) is played once working and once parking from the state now, against that
 member rebuilt and fed the game so far, ``draws`` times with partner seeds drawn from the robot's
 own (it knows a model of its partner, not its random draws; both modes meet the same draws, so
-the difference is paired; once for a deterministic member, the greedy script). The gain is the mean of (other mode - mode in play). Every forward
-game goes through the one rollout (:func:`~monta.strategy.simulate.play_forward`).
+the difference is paired; once for a deterministic member, the greedy script), a parked robot on
+its own park cell. The gain is the mean of (other mode - mode in play). Every forward game goes
+through the one rollout (:func:`~monta.strategy.simulate.play_forward`).
 
 ``rule``: ``agree``: the switch acts only when the model's predicted gain passes its gate *and*
 the simulated gain passes ``margin`` (the check runs only when the model proposes);
