@@ -270,19 +270,42 @@ def test_batched_kitchen_equals_scalar_with_the_bc_partner_stepping_in_it(bc: Pa
     n = 8
     partner = BCPartner(load_model(bc), n, "random", np.random.default_rng(3))
     learner_rng = np.random.default_rng(4)
-    kitchens = BatchedKitchen("cramped_room", n)  # only its layout and size are read by the partner
 
-    def choose(t: int, obs: dict[str, np.ndarray]) -> np.ndarray:
+    def choose(t: int, obs: dict[str, np.ndarray], batch: BatchedKitchen) -> np.ndarray:
         if t and t % 100 == 0:
-            partner.episode_start(np.ones(n, dtype=bool), kitchens)
+            partner.episode_start(np.ones(n, dtype=bool), batch)
         learner = np.where(learner_rng.random(n) < 0.3, 5, learner_rng.integers(0, 6, n))
-        return joint_actions(kitchens, partner, learner, learner_slots(n, partner), obs["vector"])
+        return joint_actions(batch, partner, learner, learner_slots(n, partner), obs["vector"])
 
     result = run_differential(
         "cramped_room", n, 400, None, batch_actions=choose, old_dynamics=old_dynamics, horizon=200
     )
     assert result.transitions == n * 400
     assert result.resets == n * 2
+
+
+@pytest.mark.parametrize("layout", ["cramped_room", "forced_coordination"])
+def test_batched_kitchen_equals_scalar_with_the_shipped_featurized_bc_partner_stepping_in_it(layout: str) -> None:
+    """The differential check as training runs it beside the shipped BC model: its ``featurized``
+    observations built batched from the kitchen's arrays, random seats, old dynamics."""
+    from baselines.bc.model import load_model
+    from baselines.bc.policy import default_checkpoint
+    from overcooked_pz.vector.differential import run_differential
+
+    n = 8
+    model = load_model(default_checkpoint(layout, "bc"))
+    assert model.obs_type == "featurized"
+    partner = BCPartner(model, n, "random", np.random.default_rng(5))
+    learner_rng = np.random.default_rng(6)
+
+    def choose(t: int, obs: dict[str, np.ndarray], batch: BatchedKitchen) -> np.ndarray:
+        if t and t % 100 == 0:
+            partner.episode_start(np.ones(n, dtype=bool), batch)
+        learner = np.where(learner_rng.random(n) < 0.3, 5, learner_rng.integers(0, 6, n))
+        return joint_actions(batch, partner, learner, learner_slots(n, partner), obs["vector"])
+
+    result = run_differential(layout, n, 300, None, batch_actions=choose, old_dynamics=True, horizon=150)
+    assert result.transitions == n * 300
 
 
 @pytest.mark.parametrize("path", sorted((Path(__file__).resolve().parents[1] / "configs").glob("ppo_bc_*.yaml")))
@@ -309,3 +332,29 @@ def test_ppo_with_proxy_without_anything_to_evaluate_says_so_in_one_line() -> No
     script = Path(__file__).resolve().parents[1] / "scripts" / "ppo_with_proxy.py"
     done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
     assert (done.returncode, done.stderr.strip()) == (2, "error: give a policy folder or --layout for the --agent rows")
+
+
+def test_init_policy_starts_a_fresh_run_from_a_trained_policys_weights(bc: Path, tmp_path: Path) -> None:
+    """With lr 0 the run ends with exactly the weights it started from: the given policy's."""
+    import torch
+
+    from baselines.ppo.model import load_policy
+    from baselines.ppo.train import train
+
+    train(parse_config({**TINY, "out": str(tmp_path / "sp"), "total_env_steps": STEPS}), None)
+    config = parse_config({**TINY, "out": str(tmp_path / "ft"), "total_env_steps": STEPS, "lr": 0.0,
+                           "init_policy": str(tmp_path / "sp"), "partner": "bc", "partner_checkpoint": str(bc)})  # fmt: skip
+    train(config, None)
+    start, _ = load_policy(tmp_path / "sp")
+    end, _ = load_policy(tmp_path / "ft")
+    for (name, a), b in zip(start.state_dict().items(), end.state_dict().values()):
+        assert torch.equal(a, b), name
+
+
+def test_init_policy_of_another_network_is_refused_in_one_line(tmp_path: Path) -> None:
+    from baselines.ppo.train import train
+
+    train(parse_config({**TINY, "out": str(tmp_path / "sp"), "total_env_steps": STEPS}), None)
+    config = parse_config({**TINY, "out": str(tmp_path / "b"), "hidden": [32], "init_policy": str(tmp_path / "sp")})
+    with pytest.raises(UserError, match=r"init_policy: .*sp: the policy has hidden \[64, 64\], the config \[32\]"):
+        train(config, None)

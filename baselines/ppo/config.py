@@ -61,12 +61,17 @@ class PPOConfig:
     shaping_horizon: Positive = 2_500_000
     device: Name = "cpu"
     threads: Annotated[int, Int(1, 1024, "more threads than cores only slow torch down")] = 1
+    """torch's threads, and numpy's BLAS threads while training (the BC partner's forward pass)."""
     checkpoint_every: Positive = 10
     """Updates between checkpoints (a checkpoint is also written at the end and on Ctrl-C)."""
     snapshot_every: Positive | None = None
     """Updates between kept copies of the policy (``out/snapshots/update_NNNNN``), e.g. to evaluate
     the learning curve with another partner afterwards; none by default."""
     eval_episodes: Positive = 64
+    init_policy: Name | None = None
+    """A trained policy (a folder with ``policy.pt``, or a shipped policy's name) whose weights a
+    fresh run starts from, e.g. fine-tuning a self-play policy beside a BC partner; its layout,
+    observation and network must be the config's. A resumed run ignores it (the checkpoint wins)."""
 
     @property
     def batch_size(self) -> int:

@@ -3,7 +3,8 @@
 * ``self``: self-play, no partner (both seats are the learner);
 * ``bc`` / ``human_proxy``: a behaviour-cloned human model (:class:`baselines.bc.model.BCModel`,
   numpy; the layout's shipped one or ``partner_checkpoint``), batched: one forward pass over every
-  kitchen's partner observation (the ``vector`` encoding from the partner's own seat), actions
+  kitchen's partner observation (the model's encoding from the partner's own seat: ``vector`` from
+  the batched kitchen, ``featurized`` from :class:`overcooked_pz.vector.featurize.BatchFeaturizer`), actions
   sampled from the softmax with the partner's seeded generator, unstuck as the scalar policy is;
 * any registered policy by name (``greedy``, ``random``, ...): one scalar policy per kitchen, run
   alongside the batch on each kitchen's :class:`~overcooked_pz.state.OvercookedState` (the batched
@@ -25,6 +26,7 @@ from overcooked_pz.constants import NUM_ACTIONS
 from overcooked_pz.errors import UserError
 from overcooked_pz.policy import Policy
 from overcooked_pz.vector import BatchedKitchen
+from overcooked_pz.vector.featurize import BatchFeaturizer
 
 
 class Partner(Protocol):
@@ -92,6 +94,7 @@ class BCPartner(_Seating):
         self._keys = np.zeros((num_envs, max(self.k, 1), 6), dtype=np.int64)
         self._acts = np.zeros((num_envs, max(self.k, 1)), dtype=np.int64)
         self._count = np.zeros(num_envs, dtype=np.int64)
+        self._featurizer: BatchFeaturizer | None = None
 
     @staticmethod
     def _key(kitchens: BatchedKitchen) -> np.ndarray:
@@ -102,7 +105,11 @@ class BCPartner(_Seating):
         """``[N, 6]`` this tick's distribution per kitchen, the unstuck rule applied."""
         if getattr(self.model, "obs_type", "vector") == "vector":
             obs = vector[np.arange(self.num_envs), self.seats]
-        else:  # e.g. featurized: built per kitchen from its state (baselines.bc.model.observation_batch)
+        elif self.model.obs_type == "featurized":  # batched, equal to the scalar featuriser's
+            if self._featurizer is None or self._featurizer.kitchen is not kitchens.kitchen:
+                self._featurizer = BatchFeaturizer(kitchens.kitchen)
+            obs = self._featurizer.observe()[np.arange(self.num_envs), self.seats]
+        else:  # any other encoding: built per kitchen from its state (baselines.bc.model.observation_batch)
             k = kitchens.kitchen
             obs = self.model.observations([(kitchens.layout, k.get_state(i), int(s)) for i, s in enumerate(self.seats)])
         probs = self.model.probabilities(obs).astype(np.float64)

@@ -12,6 +12,7 @@ line per update: returns and CleanRL's diagnostics) and ``curve.png`` (the learn
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import pickle
@@ -28,7 +29,7 @@ from torch.distributions import Categorical
 
 from baselines.ppo.config import PPOConfig
 from baselines.ppo.evaluate import evaluate, mean_ci
-from baselines.ppo.model import ActorCritic, save_policy
+from baselines.ppo.model import ActorCritic, load_policy, save_policy
 from baselines.ppo.partners import joint_actions, learner_slots, make_partner, obs_type, split_obs, vector_size
 from overcooked_pz.errors import UserError
 from overcooked_pz.progress import Progress
@@ -170,6 +171,24 @@ class _Trainer:
             self.partner.load_state(state["partner"])
         self.obs = self.kitchens.observe()
         return True
+
+    def init_from(self, checkpoint: str) -> None:
+        """Start from a trained policy's weights (fresh optimiser and counters); one line naming
+        the field if the policy does not fit this config."""
+        from baselines.ppo.policy import resolve_checkpoint
+
+        try:
+            model, meta = load_policy(resolve_checkpoint(checkpoint), self.device)
+        except UserError as exc:
+            raise UserError(f"init_policy: {exc}") from None
+        c = self.config
+        mine = {"layout": c.layout, "obs": c.obs, "obs_size": self.obs_size, "hidden": list(c.hidden)}
+        for key, value in mine.items():
+            if meta.get(key) != value:
+                raise UserError(
+                    f"init_policy: {checkpoint}: the policy has {key} {meta.get(key)!r}, the config {value!r}"
+                )
+        self.model.load_state_dict(model.state_dict())
 
     # ------------------------------------------------------------ training
     def shaped_coef(self) -> float:
@@ -322,11 +341,27 @@ def _tensorboard(out: Path) -> Any:
     return SummaryWriter(str(out / "tensorboard"))
 
 
+def blas_threads(threads: int) -> contextlib.AbstractContextManager[Any]:
+    """numpy's BLAS held to ``threads`` threads while training (threadpoolctl, when installed): the
+    BC partner's small matrix products ran 5x slower on two BLAS threads on a loaded 2-core machine
+    (``python -m benchmarks bc_partner``), as torch does (``threads``)."""
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:
+        return contextlib.nullcontext()
+    return threadpool_limits(threads, user_api="blas")
+
+
 def train(
     config: PPOConfig, stream: TextIO | None = sys.stderr, restart: bool = False, tensorboard: bool = False
 ) -> TrainResult:
     """Train (or resume) as the config says; writes the folder described in the module doc
     (``tensorboard``: also TensorBoard event files in ``out/tensorboard``)."""
+    with blas_threads(config.threads):
+        return _train(config, stream, restart, tensorboard)
+
+
+def _train(config: PPOConfig, stream: TextIO | None, restart: bool, tensorboard: bool) -> TrainResult:
     out = Path(config.out)
     writer = _tensorboard(out) if tensorboard else None
     if restart and out.exists():
@@ -338,6 +373,9 @@ def train(
             snapshot.rmdir()
     trainer = _Trainer(config, stream)
     resumed = trainer.load()
+    if not resumed and config.init_policy is not None:
+        trainer.init_from(config.init_policy)
+        _say(stream, f"starting from the weights of {config.init_policy}")
     out.mkdir(parents=True, exist_ok=True)
     if not resumed:
         (out / CURVE).unlink(missing_ok=True)

@@ -22,9 +22,10 @@ from overcooked_pz.vector.batched import BatchedKitchen
 
 ActionSource = Callable[[int, Sequence[OvercookedState]], np.ndarray]
 """``(step, scalar states) -> [N, players]`` joint actions for the next step."""
-BatchActionSource = Callable[[int, dict[str, np.ndarray]], np.ndarray]
-"""``(step, the batched kitchen's observations {"grid", "vector"}) -> [N, players]`` joint actions:
-a policy stepping inside the batched kitchen, as a training partner does."""
+BatchActionSource = Callable[[int, dict[str, np.ndarray], BatchedKitchen], np.ndarray]
+"""``(step, the batched kitchen's observations {"grid", "vector"}, the batched kitchen) -> [N,
+players]`` joint actions: a policy stepping inside the batched kitchen, as a training partner does
+(a ``featurized`` BC partner reads the kitchen's arrays)."""
 
 
 class Mismatch(AssertionError):
@@ -78,7 +79,7 @@ def run_differential(
     _compare_all(batch, states, obs, None, None, None, horizon, -1, check_obs)
     deliveries = resets = 0
     for t in range(steps):
-        joint = np.asarray(actions(t, states) if actions is not None else batch_actions(t, obs))
+        joint = np.asarray(actions(t, states) if actions is not None else batch_actions(t, obs, batch))
         out = batch.step(joint)
         infos, dones = [], []
         for e in range(num_envs):

@@ -1,0 +1,35 @@
+# Stage 2 of the Carroll et al. reproduction on counter_circuit_o_1order (docs/results/carroll.md): both agents start from the
+# shipped 8.5-minute self-play policy (baselines/ppo/checkpoints/counter_circuit_o_1order_sp) and train the same kitchen-steps
+# more, with the same hyper-parameters; only the partner differs (self: PPO_SP trained longer; bc: "PPO_BC
+# (SP-initialised)"). Chosen before any proxy evaluation. `overcooked-pz train-ppo configs/ppo_stage2_bc_counter_circuit_o_1order.yaml`
+layout: counter_circuit_o_1order
+out: runs/ppo_stage2_bc_counter_circuit_o_1order
+seed: 0
+init_policy: counter_circuit_o_1order_sp    # the shipped self-play policy (stage 1: configs/ppo_sp_counter_circuit_o_1order.yaml)
+partner: bc                # the layout's shipped BC model (train split of the human games)
+partner_seat: random       # the partner's seat is drawn at every episode start
+old_dynamics: true         # the human games' rules: a full pot starts cooking by itself
+total_env_steps: 1800000   # kitchen-steps on top of stage 1's: the binding budget, equal for both agents
+time_limit_min: 20         # a safety stop only (one core, shared machine)
+num_envs: 64               # kitchens
+rollout_steps: 128
+horizon: 400
+obs: grid                  # the learner's observation: the lossless encoding, flattened
+hidden: [64, 64]
+lr: 0.00025                # half of stage 1's: fine-tuning a trained policy
+anneal_lr: true
+epochs: 4
+minibatches: 4
+gamma: 0.99
+gae_lambda: 0.95
+clip: 0.2
+ent_coef: 0.01
+vf_coef: 0.5
+max_grad_norm: 0.5
+shaped_coef: 0.5           # shaped-reward weight at the start of stage 2 ...
+shaping_horizon: 900000    # ... falling linearly to 0 over the first half of its kitchen-steps
+device: cpu
+threads: 1
+checkpoint_every: 10       # updates
+snapshot_every: 30         # updates: kept policies, evaluated with the human proxy for the learning curve
+eval_episodes: 16          # with the training partner, half in each seat (the proxy evaluation is separate)

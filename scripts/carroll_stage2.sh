@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Stage 2 of the Carroll et al. reproduction (docs/results/carroll.md): from each layout's shipped
+# self-play policy, PPO_SP trains on in self-play and "PPO_BC (SP-initialised)" beside the BC model,
+# the same kitchen-steps each (configs/ppo_stage2_{sp,bc}_<layout>.yaml), one run at a time, niced.
+# Each run's CPU time (user + sys, one core) goes to runs/carroll_logs/stage2_cpu.tsv.
+# A finished run (its curve.png written) is skipped; an interrupted one resumes from its checkpoint.
+#   bash scripts/carroll_stage2.sh [sp|bc|both] [LAYOUT ...]
+set -u
+kinds=${1:-both}; shift || true
+[ "$kinds" = both ] && kinds="sp bc"
+layouts=("$@")
+if [ ${#layouts[@]} -eq 0 ]; then
+  layouts=(cramped_room asymmetric_advantages coordination_ring forced_coordination counter_circuit_o_1order)
+fi
+mkdir -p runs/carroll_logs
+for kind in $kinds; do
+  for layout in "${layouts[@]}"; do
+    name="ppo_stage2_${kind}_${layout}"
+    if [ -e "runs/${name}/curve.png" ]; then echo "$(date -u +%H:%M:%S) skip ${name} (finished)"; continue; fi
+    echo "$(date -u +%H:%M:%S) train ${name}"
+    /usr/bin/time -f "${name}\t%U\t%S\t%e" -a -o runs/carroll_logs/stage2_cpu.tsv \
+      nice -n 5 overcooked-pz train-ppo "configs/${name}.yaml" > "runs/carroll_logs/${name}.log" 2>&1 \
+      || echo "$(date -u +%H:%M:%S) FAILED ${name} (see runs/carroll_logs/${name}.log)"
+  done
+done
+echo "$(date -u +%H:%M:%S) done"
