@@ -30,8 +30,24 @@ LAYOUTS = CLASSIC_LAYOUTS
 SHORT = {"cramped_room": "cramped", "asymmetric_advantages": "asymmetric", "coordination_ring": "ring",
          "forced_coordination": "forced", "counter_circuit_o_1order": "circuit"}  # fmt: skip
 SHIPPED = Path(__file__).resolve().parents[1] / "baselines" / "ppo" / "checkpoints"
-AGENTS = ("PPO_SP", "PPO_BC", "BC", "GA", "stay", "random")
+AGENTS = ("PPO_BC_SPinit", "PPO_SP_long", "PPO_SP", "PPO_BC", "BC", "GA", "stay", "random", "MonTA")
 """The table's agents (each + the human proxy), in the order of the table."""
+PPO_AGENTS = {
+    "PPO_SP": ("sp", "ppo_sp_{}"), "PPO_BC": ("bc", "ppo_bc_{}"),
+    "PPO_SP_long": ("sp_long", "ppo_stage2_sp_{}"), "PPO_BC_SPinit": ("bc_spinit", "ppo_stage2_bc_{}"),
+}  # fmt: skip
+"""A PPO agent's shipped folder suffix (``<layout>_<suffix>``) and its training run's folder."""
+LABELS = {
+    "PPO_BC_SPinit": "PPO_BC (SP-initialised)", "PPO_SP_long": "PPO_SP (trained on, same steps)",
+    "PPO_SP": "PPO_SP (stage 1 alone; previous run)", "PPO_BC": "PPO_BC (from scratch, 8.5 min; previous run)",
+    "MonTA": "MonTA (learned mode switch)",
+}  # fmt: skip
+PAIRS = {"paired_spinit": ("PPO_BC_SPinit", "PPO_SP_long"), "paired": ("PPO_BC", "PPO_SP")}
+PAIR_LABELS = {"paired_spinit": "PPO_BC (SP-init) - PPO_SP (trained on)", "paired": "PPO_BC - PPO_SP, previous run"}
+"""The paired differences of the table: this run's headline, then the previous run's."""
+MONTA = {"strategy": "modes", "mode_model": {"kind": "modes", "path": "monta/models/modes"}}
+CPU = Path("docs/results/carroll_cpu.tsv")
+"""Per training run: ``name, user s, sys s, wall s`` (``/usr/bin/time``; scripts/carroll_stage2.sh)."""
 RESULTS = Path("docs/results/carroll.json")
 CURVES = Path("docs/results/carroll_curves.json")
 BEGIN, END = "<!-- table: scripts/carroll_reproduction.py report -->", "<!-- end of table -->"
@@ -40,11 +56,13 @@ BEGIN, END = "<!-- table: scripts/carroll_reproduction.py report -->", "<!-- end
 
 def agent_spec(name: str, layout: str, policies: Path) -> tuple[str, dict[str, Any]]:
     """What :func:`baselines.ppo.proxy_eval.evaluate_agent` plays for a table row."""
-    if name in ("PPO_SP", "PPO_BC"):
-        kind = name[-2:].lower()
-        shipped, run = policies / f"{layout}_{kind}", policies / f"ppo_{kind}_{layout}"  # shipped or a runs/ folder
+    if name in PPO_AGENTS:
+        suffix, run_name = PPO_AGENTS[name]
+        shipped, run = policies / f"{layout}_{suffix}", policies / run_name.format(layout)  # shipped or a runs/ folder
         folder = shipped if shipped.exists() or not run.exists() else run
         return f"ppo:{os.path.relpath(folder) if folder.is_relative_to(Path.cwd()) else folder}", {}
+    if name == "MonTA":
+        return "monta", MONTA
     return {"BC": "bc", "GA": "greedy", "stay": "stay", "random": "random"}[name], {}
 
 
@@ -88,9 +106,10 @@ def evaluate(args: argparse.Namespace) -> int:
     progress.close()
     for layout in args.layouts:
         cells[f"{layout}/human pairs"] = {"name": "human pairs", **human_pairs(layout)}
-        sp, bc = cells.get(f"{layout}/PPO_SP"), cells.get(f"{layout}/PPO_BC")
-        if sp and bc:
-            data.setdefault("paired", {})[layout] = paired_difference(bc, sp)
+        for key, (a, b) in PAIRS.items():
+            first, second = cells.get(f"{layout}/{a}"), cells.get(f"{layout}/{b}")
+            if first and second:
+                data.setdefault(key, {})[layout] = paired_difference(first, second)
     _write(out, data)
     print(f"wrote {out}")
     return report(args)
@@ -121,15 +140,19 @@ def report(args: argparse.Namespace) -> int:
         for la in layouts:
             c = cells.get(f"{la}/{name}")
             cols.append("-" if not c else f"{c['both']['mean']:.1f} [{c['both']['ci95'][0]:.1f}, {c['both']['ci95'][1]:.1f}]")
-        label = "human pairs (their own first 400 ticks)" if name == "human pairs" else name
+        if all(c == "-" for c in cols):
+            continue
+        label = "human pairs (their own first 400 ticks)" if name == "human pairs" else LABELS.get(name, name)
         lines.append(f"| {label} | " + " | ".join(cols) + " |")
-    paired = data.get("paired", {})
-    cols = []
-    for la in layouts:
-        p = paired.get(la)
-        cols.append("-" if not p else f"{p['mean']:+.1f} [{p['ci95'][0]:+.1f}, {p['ci95'][1]:+.1f}] p {p['p_value']:.3f}")
-    lines.append("| **PPO_BC - PPO_SP** (paired) | " + " | ".join(cols) + " |")
-    table = "\n".join(lines) + "\n\n" + training_table(layouts, Path(args.policies))
+    for key in PAIRS:
+        paired = data.get(key, {})
+        cols = []
+        for la in layouts:
+            p = paired.get(la)
+            cols.append("-" if not p else f"{p['mean']:+.1f} [{p['ci95'][0]:+.1f}, {p['ci95'][1]:+.1f}] p {p['p_value']:.3f}")
+        if any(c != "-" for c in cols):
+            lines.append(f"| **{PAIR_LABELS[key]}** (paired) | " + " | ".join(cols) + " |")
+    table = "\n".join(lines) + "\n\n" + training_table(layouts, Path(args.policies), Path(args.cpu))
     Path(args.table).parent.mkdir(parents=True, exist_ok=True)
     Path(args.table).write_text(table)
     page = Path(args.page)
@@ -143,22 +166,39 @@ def report(args: argparse.Namespace) -> int:
     return 0
 
 
-def training_table(layouts: list[str], policies: Path) -> str:
-    """Per shipped policy: its training budget as spent (updates, kitchen-steps, minutes, the
-    shaped-reward weight at the end) and its return with its own training partner."""
-    lines = ["| policy | partner | updates | kitchen-steps | wall (min) | steps/s | shaped weight at end "
-             "| sparse with training partner (mean ± 95% half-width, n games) |", "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+def cpu_minutes(path: Path) -> dict[str, float]:
+    """Training run name -> CPU minutes (user + sys) from ``path`` (see :data:`CPU`); {} if absent."""
+    if not path.exists():
+        return {}
+    out = {}
+    for line in path.read_text().splitlines():
+        parts = line.split("\t")
+        if len(parts) == 4:
+            out[parts[0]] = (float(parts[1]) + float(parts[2])) / 60
+    return out
+
+
+def training_table(layouts: list[str], policies: Path, cpu_path: Path = CPU) -> str:
+    """Per shipped policy: its training budget as spent (updates, kitchen-steps, minutes, CPU
+    minutes where measured, the shaped-reward weight at the end) and its return with its own
+    training partner. A stage-2 policy's figures are its own stage's (stage 1 is the ``_sp`` row)."""
+    cpu = cpu_minutes(cpu_path)
+    lines = ["| policy | partner | starts from | updates | kitchen-steps | wall (min) | CPU (min) | steps/s "
+             "| shaped weight at end | sparse with training partner (mean ± 95% half-width, n games) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
     for la in layouts:
-        for kind in ("sp", "bc"):
-            meta_path = policies / f"{la}_{kind}" / "meta.json"
+        for suffix, run_name in PPO_AGENTS.values():
+            meta_path = policies / f"{la}_{suffix}" / "meta.json"
             if not meta_path.exists():
                 continue
             m = json.loads(meta_path.read_text())
             c = m["config"]
             weight = max(0.0, c["shaped_coef"] * (1 - m["env_steps"] / c["shaping_horizon"]))
             ev = m.get("evaluation") or {}
-            lines.append(f"| `{la}_{kind}` | {m['partner']} | {m['updates']} | {m['env_steps'] / 1e6:.2f}M | "
-                         f"{m['wall_s'] / 60:.1f} | {m['env_steps'] / m['wall_s']:,.0f} | {weight:.2f} | "
+            minutes = cpu.get(run_name.format(la))
+            lines.append(f"| `{la}_{suffix}` | {m['partner']} | {c.get('init_policy') or 'scratch'} | {m['updates']} | "
+                         f"{m['env_steps'] / 1e6:.2f}M | {m['wall_s'] / 60:.1f} | "
+                         f"{'-' if minutes is None else f'{minutes:.1f}'} | {m['env_steps'] / m['wall_s']:,.0f} | {weight:.2f} | "
                          f"{ev.get('sparse_mean', float('nan')):.1f} ± {ev.get('sparse_ci95', float('nan')):.1f} "
                          f"({ev.get('episodes', 0)}) |")  # fmt: skip
     return "\n".join(lines) + "\n"
@@ -174,10 +214,12 @@ def chart(data: dict[str, Any], layouts: list[str], folder: Path) -> Path:
 
     cells = data["cells"]
     rows = [*AGENTS, "human pairs"]
-    colours = {"PPO_SP": "tab:orange", "PPO_BC": "tab:blue", "BC": "tab:green", "GA": "tab:purple",
-               "stay": "lightgrey", "random": "darkgrey", "human pairs": "black"}  # fmt: skip
+    rows = [r for r in rows if any(f"{la}/{r}" in cells for la in layouts)]
+    colours = {"PPO_BC_SPinit": "tab:blue", "PPO_SP_long": "tab:orange", "PPO_SP": "navajowhite",
+               "PPO_BC": "lightsteelblue", "BC": "tab:green", "GA": "tab:purple", "stay": "lightgrey",
+               "random": "darkgrey", "MonTA": "tab:red", "human pairs": "black"}  # fmt: skip
     width = 0.8 / len(rows)
-    fig, ax = plt.subplots(figsize=(10, 4))
+    fig, ax = plt.subplots(figsize=(11, 4.6))
     for j, name in enumerate(rows):
         xs, ys, lo, hi = [], [], [], []
         for i, la in enumerate(layouts):
@@ -187,14 +229,14 @@ def chart(data: dict[str, Any], layouts: list[str], folder: Path) -> Path:
                 ys.append(c["both"]["mean"])
                 lo.append(c["both"]["mean"] - c["both"]["ci95"][0])
                 hi.append(c["both"]["ci95"][1] - c["both"]["mean"])
-        label = f"{name} + H_proxy" if name != "human pairs" else "human pairs (own, first 400 ticks)"
+        label = f"{LABELS.get(name, name)} + H_proxy" if name != "human pairs" else "human pairs (own, first 400 ticks)"
         ax.bar(xs, ys, width, yerr=[lo, hi], capsize=2, color=colours[name], label=label,
                hatch="//" if name == "human pairs" else None, edgecolor="white" if name == "human pairs" else None)  # fmt: skip
     ax.set_xticks(np.arange(len(layouts)), [SHORT[la] for la in layouts])
     ax.set_ylabel("sparse reward per 400-tick game")
     ax.set_title("Agents with the held-out human proxy, both seats averaged (95% intervals over seeds)", fontsize=10)
-    fig.legend(*ax.get_legend_handles_labels(), fontsize=7, ncol=7, loc="lower center", frameon=False)
-    fig.tight_layout(rect=(0, 0.07, 1, 1))  # the legend sits below the axes, covering no bar
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=7, ncol=4, loc="lower center", frameon=False)
+    fig.tight_layout(rect=(0, 0.14, 1, 1))  # the legend sits below the axes, covering no bar
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / "carroll_fig4.png"
     fig.savefig(path, dpi=110)
@@ -213,8 +255,8 @@ def curves(args: argparse.Namespace) -> int:
     data = _read(out)
     todo = []
     for la in args.layouts:
-        for kind in ("sp", "bc"):
-            run = Path(args.runs) / f"ppo_{kind}_{la}"
+        for kind, run_name in STAGES.items():
+            run = Path(args.runs) / run_name.format(la)
             folders = [*sorted((run / SNAPSHOTS).glob("update_*")), *([run] if (run / "curve.png").exists() else [])]
             for snap in folders:
                 key = f"{la}/{kind}/{'final' if snap == run else snap.name}"
@@ -235,9 +277,18 @@ def curves(args: argparse.Namespace) -> int:
     return 0
 
 
+STAGES = {"sp": "ppo_sp_{}", "bc": "ppo_bc_{}", "sp_long": "ppo_stage2_sp_{}", "bc_spinit": "ppo_stage2_bc_{}"}
+"""Curve kind -> training run folder; the stage-2 runs start where stage 1's ``sp`` run ended."""
+CURVE_STYLE = {
+    "sp": ("tab:orange", "PPO_SP stage 1"), "bc": ("lightsteelblue", "PPO_BC from scratch (previous run)"),
+    "sp_long": ("darkorange", "PPO_SP trained on"), "bc_spinit": ("tab:blue", "PPO_BC (SP-initialised)"),
+}  # fmt: skip
+
+
 def plot_curves(layout: str, data: dict[str, Any], runs: Path, folder: Path) -> Path | None:
     """Sparse return per game against wall time and kitchen-steps: the training partner's (from the
-    training log) and the human proxy's (the snapshots), for PPO_SP and PPO_BC."""
+    training log) and the human proxy's (the snapshots), for every run; a stage-2 run is drawn from
+    where stage 1's self-play run ended (its steps and minutes count)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -247,21 +298,30 @@ def plot_curves(layout: str, data: dict[str, Any], runs: Path, folder: Path) -> 
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
     drawn = False
-    for kind, colour in (("sp", "tab:orange"), ("bc", "tab:blue")):
-        log = [r for r in read_curve(runs / f"ppo_{kind}_{layout}") if r.get("sparse_mean") is not None]
+    def read_log(kind: str) -> list[dict[str, Any]]:  # the run's log, else the shipped policy's copy
+        return read_curve(runs / STAGES[kind].format(layout)) or read_curve(SHIPPED / f"{layout}_{kind}")
+
+    stage1 = read_log("sp")
+    start = {"env_steps": stage1[-1]["env_steps"], "wall_s": stage1[-1]["wall_s"]} if stage1 else None
+    for kind in STAGES:
+        colour, name = CURVE_STYLE[kind]
+        offset = start if kind in ("sp_long", "bc_spinit") else {"env_steps": 0, "wall_s": 0.0}
+        if offset is None:
+            continue
+        log = [r for r in read_log(kind) if r.get("sparse_mean") is not None]
         snaps = sorted((v for v in data.values() if v.get("layout") == layout and v.get("kind") == kind),
                        key=lambda v: v["update"])  # fmt: skip
-        who = "self-play" if kind == "sp" else "BC partner"
+        who = "self-play" if kind.startswith("sp") else "BC partner"
         for ax, x_key, scale in ((axes[0], "env_steps", 1e6), (axes[1], "wall_s", 60)):
             if log:
                 drawn = True
-                ax.plot([r[x_key] / scale for r in log], [r["sparse_mean"] for r in log], color=colour, lw=0.8,
-                        alpha=0.6, label=f"PPO_{kind.upper()} with its training partner ({who})")  # fmt: skip
+                ax.plot([(r[x_key] + offset[x_key]) / scale for r in log], [r["sparse_mean"] for r in log],
+                        color=colour, lw=0.8, alpha=0.6, label=f"{name} with its training partner ({who})")  # fmt: skip
             if snaps:
-                ax.errorbar([v[x_key] / scale for v in snaps], [v["proxy"]["mean"] for v in snaps],
+                ax.errorbar([(v[x_key] + offset[x_key]) / scale for v in snaps], [v["proxy"]["mean"] for v in snaps],
                             yerr=[[v["proxy"]["mean"] - v["proxy"]["ci95"][0] for v in snaps],
                                   [v["proxy"]["ci95"][1] - v["proxy"]["mean"] for v in snaps]],
-                            color=colour, marker="o", ls="--", capsize=2, label=f"PPO_{kind.upper()} + human proxy")  # fmt: skip
+                            color=colour, marker="o", ls="--", capsize=2, label=f"{name} + human proxy")  # fmt: skip
     if not drawn:
         plt.close(fig)
         return None
@@ -270,7 +330,7 @@ def plot_curves(layout: str, data: dict[str, Any], runs: Path, folder: Path) -> 
     axes[0].set_ylabel("sparse reward per 400-tick game")
     axes[0].set_ylim(bottom=0)
     axes[1].legend(fontsize=7, loc="upper left", frameon=False)
-    fig.suptitle(f"{layout}: PPO_SP and PPO_BC learning curves", fontsize=10)
+    fig.suptitle(f"{layout}: learning curves (stage 2 from the end of stage 1's self-play run)", fontsize=10)
     fig.tight_layout()
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"carroll_curve_{layout}.png"
@@ -291,12 +351,13 @@ def main(argv: list[str] | None = None) -> int:
     common.add_argument("--page", default="docs/results/carroll.md", help="the page whose table is replaced")
     common.add_argument("--policies", default=str(SHIPPED), help="folder of the <layout>_sp / <layout>_bc policies")
     common.add_argument("--threads", type=int, default=1, help="torch threads (1 is fastest on a shared CPU)")
+    common.add_argument("--cpu", default=str(CPU), help="CPU time per training run (TSV from /usr/bin/time)")
     ev = sub.add_parser("evaluate", parents=[common], help="every agent + the human proxy, both seats")
     ev.add_argument("--agents", nargs="+", default=list(AGENTS), choices=AGENTS, metavar="AGENT")
     ev.add_argument("--seeds", type=int, default=10)
     ev.add_argument("--games", type=int, default=8, help="games per seed, half in each seat (even)")
     cu = sub.add_parser("curves", parents=[common], help="the runs' snapshots + the human proxy, and the PNGs")
-    cu.add_argument("--runs", default="runs", help="folder of the training runs (ppo_{sp,bc}_<layout>)")
+    cu.add_argument("--runs", default="runs", help="folder of the training runs (ppo_{sp,bc}_<layout>, ppo_stage2_...)")
     cu.add_argument("--games", type=int, default=8)
     cu.add_argument("--json-curves", default=str(CURVES))
     sub.add_parser("report", parents=[common], help="table, CSV and bar chart from the results JSON")
@@ -304,10 +365,12 @@ def main(argv: list[str] | None = None) -> int:
     if getattr(args, "games", 2) % 2 or getattr(args, "games", 2) < 2:
         parser.error(f"--games: {args.games}: an even number >= 2 (half the games in each seat)")
     import torch
+    from threadpoolctl import threadpool_limits
 
     torch.set_num_threads(args.threads)
     try:
-        return {"evaluate": evaluate, "curves": curves, "report": report}[args.command](args)
+        with threadpool_limits(args.threads, user_api="blas"):  # numpy's BLAS too (the BC models)
+            return {"evaluate": evaluate, "curves": curves, "report": report}[args.command](args)
     except UserError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

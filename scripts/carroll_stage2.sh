@@ -13,6 +13,7 @@ if [ ${#layouts[@]} -eq 0 ]; then
   layouts=(cramped_room asymmetric_advantages coordination_ring forced_coordination counter_circuit_o_1order)
 fi
 mkdir -p runs/carroll_logs
+export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1   # numpy BLAS on one thread (benchmarks/bc_partner.py)
 for kind in $kinds; do
   for layout in "${layouts[@]}"; do
     name="ppo_stage2_${kind}_${layout}"

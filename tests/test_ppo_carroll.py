@@ -31,6 +31,21 @@ def test_ppo_sp_and_ppo_bc_configs_differ_only_in_partner_seat_and_out(layout: s
     assert differing == {"partner", "partner_seat", "out"}
 
 
+@pytest.mark.parametrize("layout", CLASSIC)
+def test_stage2_configs_differ_only_in_partner_seat_and_out(layout: str) -> None:
+    """PPO_SP trained on and PPO_BC (SP-initialised): one recipe, only the partner differs."""
+    sp = load_config(ROOT / "configs" / f"ppo_stage2_sp_{layout}.yaml").to_dict()
+    bc = load_config(ROOT / "configs" / f"ppo_stage2_bc_{layout}.yaml").to_dict()
+    assert {k for k in sp if sp[k] != bc[k]} == {"partner", "partner_seat", "out"}
+
+
+def test_stage2_configs_start_from_the_layouts_stage1_self_play_policy_under_one_recipe() -> None:
+    configs = {layout: load_config(ROOT / "configs" / f"ppo_stage2_bc_{layout}.yaml").to_dict() for layout in CLASSIC}
+    assert {la: c["init_policy"] for la, c in configs.items()} == {la: f"{la}_sp" for la in CLASSIC}
+    recipes = {json.dumps({k: v for k, v in c.items() if k not in ("layout", "out", "init_policy")}) for c in configs.values()}
+    assert len(recipes) == 1
+
+
 def test_ppo_sp_configs_are_self_play_under_old_dynamics() -> None:
     configs = [load_config(ROOT / "configs" / f"ppo_sp_{layout}.yaml") for layout in CLASSIC]
     assert {(c.partner, c.old_dynamics) for c in configs} == {("self", True)}
