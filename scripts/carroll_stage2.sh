@@ -5,6 +5,7 @@
 # Each run's CPU time (user + sys, one core) goes to runs/carroll_logs/stage2_cpu.tsv.
 # A finished run (its curve.png written) is skipped; an interrupted one resumes from its checkpoint.
 #   bash scripts/carroll_stage2.sh [sp|bc|both] [LAYOUT ...]
+#   SEED=1 bash scripts/carroll_stage2.sh both coordination_ring   # another training seed (out ..._seed1)
 set -u
 kinds=${1:-both}; shift || true
 [ "$kinds" = both ] && kinds="sp bc"
@@ -16,11 +17,13 @@ mkdir -p runs/carroll_logs
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1   # numpy BLAS on one thread (benchmarks/bc_partner.py)
 for kind in $kinds; do
   for layout in "${layouts[@]}"; do
-    name="ppo_stage2_${kind}_${layout}"
+    config="configs/ppo_stage2_${kind}_${layout}.yaml"
+    name="ppo_stage2_${kind}_${layout}${SEED:+_seed${SEED}}"
     if [ -e "runs/${name}/curve.png" ]; then echo "$(date -u +%H:%M:%S) skip ${name} (finished)"; continue; fi
     echo "$(date -u +%H:%M:%S) train ${name}"
     /usr/bin/time -f "${name}\t%U\t%S\t%e" -a -o runs/carroll_logs/stage2_cpu.tsv \
-      nice -n 5 overcooked-pz train-ppo "configs/${name}.yaml" > "runs/carroll_logs/${name}.log" 2>&1 \
+      nice -n 5 overcooked-pz train-ppo "$config" ${SEED:+--seed "$SEED" --out "runs/${name}"} \
+      > "runs/carroll_logs/${name}.log" 2>&1 \
       || echo "$(date -u +%H:%M:%S) FAILED ${name} (see runs/carroll_logs/${name}.log)"
   done
 done

@@ -154,3 +154,15 @@ def test_train_ppo_time_limit_flag_overrides_the_config() -> None:
          "--check", "--time-limit-min", "30"], capture_output=True, text=True, timeout=120, cwd=ROOT,
     )  # fmt: skip
     assert json.loads(out.stdout)["time_limit_min"] == 30.0
+
+
+def test_train_ppo_seed_flag_overrides_the_config() -> None:
+    import contextlib
+    import io
+
+    from overcooked_pz.cli import main
+
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        main(["train-ppo", str(ROOT / "configs" / "ppo_stage2_bc_coordination_ring.yaml"), "--check", "--seed", "1"])
+    assert json.loads(buffer.getvalue())["seed"] == 1

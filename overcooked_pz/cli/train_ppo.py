@@ -34,6 +34,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--out", default=None, help="output folder (default: the config's out)")
     parser.add_argument("--device", default=None, help="torch device (default: the config's, cpu)")
     parser.add_argument("--threads", type=int, default=None, help="torch threads (default: the config's, 1)")
+    parser.add_argument("--seed", type=int, default=None, help="training seed (default: the config's)")
     parser.add_argument(
         "--time-limit-min", type=float, default=None,
         help="minutes of training (default: the config's time_limit_min); raise it to train a finished run on",
@@ -50,7 +51,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from baselines.ppo.config import load_config
 
-    given = {"out": args.out, "device": args.device, "threads": args.threads, "time_limit_min": args.time_limit_min}
+    given = {"out": args.out, "device": args.device, "threads": args.threads, "time_limit_min": args.time_limit_min,
+             "seed": args.seed}  # fmt: skip
     overrides = {k: v for k, v in given.items() if v is not None}
     config = load_config(args.config, overrides)
     if args.check:
