@@ -358,3 +358,12 @@ def test_init_policy_of_another_network_is_refused_in_one_line(tmp_path: Path) -
     config = parse_config({**TINY, "out": str(tmp_path / "b"), "hidden": [32], "init_policy": str(tmp_path / "sp")})
     with pytest.raises(UserError, match=r"init_policy: .*sp: the policy has hidden \[64, 64\], the config \[32\]"):
         train(config, None)
+
+
+def test_training_holds_numpys_blas_to_the_configs_threads() -> None:
+    threadpoolctl = pytest.importorskip("threadpoolctl")
+    from baselines.ppo.train import blas_threads
+
+    with threadpoolctl.threadpool_limits(2, user_api="blas"), blas_threads(1):  # from 2, whatever the machine
+        inside = {i["num_threads"] for i in threadpoolctl.threadpool_info() if i["user_api"] == "blas"}
+    assert inside == {1}
