@@ -30,20 +30,26 @@ LAYOUTS = CLASSIC_LAYOUTS
 SHORT = {"cramped_room": "cramped", "asymmetric_advantages": "asymmetric", "coordination_ring": "ring",
          "forced_coordination": "forced", "counter_circuit_o_1order": "circuit"}  # fmt: skip
 SHIPPED = Path(__file__).resolve().parents[1] / "baselines" / "ppo" / "checkpoints"
-AGENTS = ("PPO_BC_SPinit", "PPO_SP_long", "PPO_SP", "PPO_BC", "BC", "GA", "stay", "random", "MonTA")
+AGENTS = ("PPO_BC_SPinit", "PPO_SP_long", "PPO_BC_SPinit_seed1", "PPO_SP_long_seed1", "PPO_SP", "PPO_BC", "BC", "GA",
+          "stay", "random", "MonTA")  # fmt: skip
 """The table's agents (each + the human proxy), in the order of the table."""
 PPO_AGENTS = {
     "PPO_SP": ("sp", "ppo_sp_{}"), "PPO_BC": ("bc", "ppo_bc_{}"),
     "PPO_SP_long": ("sp_long", "ppo_stage2_sp_{}"), "PPO_BC_SPinit": ("bc_spinit", "ppo_stage2_bc_{}"),
+    "PPO_SP_long_seed1": ("sp_long_seed1", "ppo_stage2_sp_{}_seed1"),
+    "PPO_BC_SPinit_seed1": ("bc_spinit_seed1", "ppo_stage2_bc_{}_seed1"),
 }  # fmt: skip
 """A PPO agent's shipped folder suffix (``<layout>_<suffix>``) and its training run's folder."""
 LABELS = {
     "PPO_BC_SPinit": "PPO_BC (SP-initialised)", "PPO_SP_long": "PPO_SP (trained on, same steps)",
     "PPO_SP": "PPO_SP (stage 1 alone; previous run)", "PPO_BC": "PPO_BC (from scratch, 8.5 min; previous run)",
-    "MonTA": "MonTA (learned mode switch)",
+    "MonTA": "MonTA (learned mode switch)", "PPO_BC_SPinit_seed1": "PPO_BC (SP-initialised), training seed 1",
+    "PPO_SP_long_seed1": "PPO_SP (trained on), training seed 1",
 }  # fmt: skip
-PAIRS = {"paired_spinit": ("PPO_BC_SPinit", "PPO_SP_long"), "paired": ("PPO_BC", "PPO_SP")}
-PAIR_LABELS = {"paired_spinit": "PPO_BC (SP-init) - PPO_SP (trained on)", "paired": "PPO_BC - PPO_SP, previous run"}
+PAIRS = {"paired_spinit": ("PPO_BC_SPinit", "PPO_SP_long"), "paired_spinit_seed1": ("PPO_BC_SPinit_seed1", "PPO_SP_long_seed1"),
+         "paired": ("PPO_BC", "PPO_SP")}  # fmt: skip
+PAIR_LABELS = {"paired_spinit": "PPO_BC (SP-init) - PPO_SP (trained on)",
+               "paired_spinit_seed1": "the same, training seed 1", "paired": "PPO_BC - PPO_SP, previous run"}  # fmt: skip
 """The paired differences of the table: this run's headline, then the previous run's."""
 MONTA = {"strategy": "modes", "mode_model": {"kind": "modes", "path": "monta/models/modes"}}
 CPU = Path("docs/results/carroll_cpu.tsv")
@@ -214,7 +220,7 @@ def chart(data: dict[str, Any], layouts: list[str], folder: Path) -> Path:
 
     cells = data["cells"]
     rows = [*AGENTS, "human pairs"]
-    rows = [r for r in rows if any(f"{la}/{r}" in cells for la in layouts)]
+    rows = [r for r in rows if any(f"{la}/{r}" in cells for la in layouts) and not r.endswith("_seed1")]
     colours = {"PPO_BC_SPinit": "tab:blue", "PPO_SP_long": "tab:orange", "PPO_SP": "navajowhite",
                "PPO_BC": "lightsteelblue", "BC": "tab:green", "GA": "tab:purple", "stay": "lightgrey",
                "random": "darkgrey", "MonTA": "tab:red", "human pairs": "black"}  # fmt: skip
