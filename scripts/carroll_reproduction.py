@@ -287,7 +287,7 @@ STAGES = {"sp": "ppo_sp_{}", "bc": "ppo_bc_{}", "sp_long": "ppo_stage2_sp_{}", "
 """Curve kind -> training run folder; the stage-2 runs start where stage 1's ``sp`` run ended."""
 CURVE_STYLE = {
     "sp": ("tab:orange", "PPO_SP stage 1"), "bc": ("lightsteelblue", "PPO_BC from scratch (previous run)"),
-    "sp_long": ("darkorange", "PPO_SP trained on"), "bc_spinit": ("tab:blue", "PPO_BC (SP-initialised)"),
+    "sp_long": ("saddlebrown", "PPO_SP trained on"), "bc_spinit": ("tab:blue", "PPO_BC (SP-initialised)"),
 }  # fmt: skip
 
 
