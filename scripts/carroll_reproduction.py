@@ -359,7 +359,8 @@ def main(argv: list[str] | None = None) -> int:
     common.add_argument("--threads", type=int, default=1, help="torch threads (1 is fastest on a shared CPU)")
     common.add_argument("--cpu", default=str(CPU), help="CPU time per training run (TSV from /usr/bin/time)")
     ev = sub.add_parser("evaluate", parents=[common], help="every agent + the human proxy, both seats")
-    ev.add_argument("--agents", nargs="+", default=list(AGENTS), choices=AGENTS, metavar="AGENT")
+    ev.add_argument("--agents", nargs="+", default=[a for a in AGENTS if not a.endswith("_seed1")], choices=AGENTS,
+                    metavar="AGENT", help="default: all but the seed-1 runs (those: --policies runs)")  # fmt: skip
     ev.add_argument("--seeds", type=int, default=10)
     ev.add_argument("--games", type=int, default=8, help="games per seed, half in each seat (even)")
     cu = sub.add_parser("curves", parents=[common], help="the runs' snapshots + the human proxy, and the PNGs")
