@@ -23,6 +23,7 @@ from overcooked_pz.constants import (
     SERVING,
     TOMATO_DISPENSER,
 )
+from overcooked_pz.layout import Layout
 from overcooked_pz.observations import (
     FEATURE_KINDS,
     FEATURIZED_POTS,
@@ -32,7 +33,15 @@ from overcooked_pz.observations import (
 )
 from overcooked_pz.planning.bfs import interact_costs
 from overcooked_pz.vector.kitchen import VectorKitchen
-from overcooked_pz.vector.lookup import DISH_CODE, NOTHING, OBJECT_CODES, ONION_CODE, SOUP_CODE, TOMATO_CODE
+from overcooked_pz.vector.lookup import (
+    DISH_CODE,
+    NOTHING,
+    OBJECT_CODES,
+    ONION_CODE,
+    SOUP_CODE,
+    TOMATO_CODE,
+    LayoutTables,
+)
 
 _KIND_LOOSE = (ONION_CODE, TOMATO_CODE, DISH_CODE, SOUP_CODE, None, None)
 """The loose object that counts as each :data:`FEATURE_KINDS` entry (None: none does)."""
@@ -82,7 +91,7 @@ class BatchFeaturizer:
         for name, code in OBJECT_CODES.items():
             self._held[code, HELD_NAMES.index(name)] = 1.0
 
-    def _pot_tables(self, lay, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _pot_tables(self, lay: Layout, t: LayoutTables) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Per (cell, facing): the two nearest pots' cells (-1: no pot in that slot), reachable
         flags and ``(dx, dy)``, in the scalar order (reachable first by cost, then layout order)."""
         c, slots = t.num_cells, FEATURIZED_POTS
