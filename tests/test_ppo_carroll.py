@@ -31,6 +31,21 @@ def test_ppo_sp_and_ppo_bc_configs_differ_only_in_partner_seat_and_out(layout: s
     assert differing == {"partner", "partner_seat", "out"}
 
 
+@pytest.mark.parametrize("layout", CLASSIC)
+def test_stage2_configs_differ_only_in_partner_seat_and_out(layout: str) -> None:
+    """PPO_SP trained on and PPO_BC (SP-initialised): one recipe, only the partner differs."""
+    sp = load_config(ROOT / "configs" / f"ppo_stage2_sp_{layout}.yaml").to_dict()
+    bc = load_config(ROOT / "configs" / f"ppo_stage2_bc_{layout}.yaml").to_dict()
+    assert {k for k in sp if sp[k] != bc[k]} == {"partner", "partner_seat", "out"}
+
+
+def test_stage2_configs_start_from_the_layouts_stage1_self_play_policy_under_one_recipe() -> None:
+    configs = {layout: load_config(ROOT / "configs" / f"ppo_stage2_bc_{layout}.yaml").to_dict() for layout in CLASSIC}
+    assert {la: c["init_policy"] for la, c in configs.items()} == {la: f"{la}_sp" for la in CLASSIC}
+    recipes = {json.dumps({k: v for k, v in c.items() if k not in ("layout", "out", "init_policy")}) for c in configs.values()}
+    assert len(recipes) == 1
+
+
 def test_ppo_sp_configs_are_self_play_under_old_dynamics() -> None:
     configs = [load_config(ROOT / "configs" / f"ppo_sp_{layout}.yaml") for layout in CLASSIC]
     assert {(c.partner, c.old_dynamics) for c in configs} == {("self", True)}
@@ -41,6 +56,19 @@ def test_a_shipped_reproduction_policy_says_its_partner_and_old_dynamics(name: s
     meta = json.loads((CHECKPOINTS / name / "meta.json").read_text())
     layout, kind = name.rsplit("_", 1)
     assert (meta["layout"], meta["partner"], meta["old_dynamics"]) == (layout, {"sp": "self", "bc": "bc"}[kind], True)
+
+
+SHIPPED_STAGE2 = sorted(p.parent.name for p in CHECKPOINTS.glob("*_sp_long/meta.json")) + sorted(
+    p.parent.name for p in CHECKPOINTS.glob("*_bc_spinit/meta.json")
+)
+
+
+@pytest.mark.parametrize("name", SHIPPED_STAGE2)
+def test_a_shipped_stage2_policy_started_from_its_layouts_self_play_policy(name: str) -> None:
+    meta = json.loads((CHECKPOINTS / name / "meta.json").read_text())
+    layout, kind = name.removesuffix("_sp_long").removesuffix("_bc_spinit"), name.rsplit("_", 2)[-2]
+    got = (meta["layout"], meta["partner"], meta["old_dynamics"], meta["config"]["init_policy"])
+    assert got == (layout, {"sp": "self", "bc": "bc"}[kind], True, f"{layout}_sp")
 
 
 @pytest.mark.slow
@@ -139,3 +167,15 @@ def test_train_ppo_time_limit_flag_overrides_the_config() -> None:
          "--check", "--time-limit-min", "30"], capture_output=True, text=True, timeout=120, cwd=ROOT,
     )  # fmt: skip
     assert json.loads(out.stdout)["time_limit_min"] == 30.0
+
+
+def test_train_ppo_seed_flag_overrides_the_config() -> None:
+    import contextlib
+    import io
+
+    from overcooked_pz.cli import main
+
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        main(["train-ppo", str(ROOT / "configs" / "ppo_stage2_bc_coordination_ring.yaml"), "--check", "--seed", "1"])
+    assert json.loads(buffer.getvalue())["seed"] == 1
