@@ -75,3 +75,92 @@ def test_int8_decoder_scores_close_to_full_precision(tiny_model: Path) -> None:
         full = score_option_trie(model, tree, "cpu")
         int8 = score_option_trie(int8_decoder(model), tree, "cpu")
     assert torch.allclose(full, int8, atol=0.05)
+
+
+# ------------------------------------------------------------------ python -m benchmarks adapters: its refusals
+
+
+def _bench(argv: list[str], capsys: pytest.CaptureFixture[str]) -> str:
+    from benchmarks.adapters import main
+
+    with pytest.raises(SystemExit) as stop:
+        main(argv)
+    assert stop.value.code == 2
+    return capsys.readouterr().err.strip().splitlines()[-1]
+
+
+def test_bench_refuses_a_tuned_folder_that_is_no_adapter(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    line = _bench(["--subtask", str(tmp_path)], capsys)
+    assert line.endswith(f"error: --subtask: {tmp_path} is not an adapter folder (no monta_adapter.json)")
+
+
+def test_bench_refuses_an_unknown_variant_in_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    line = _bench(["--variants", "trie+cached/v9"], capsys)
+    assert "error: --variants: unknown trie+cached/v9 (known: plain, cached," in line
+
+
+def test_bench_refuses_zero_frames(capsys: pytest.CaptureFixture[str]) -> None:
+    assert _bench(["--frames", "0"], capsys).endswith("error: --frames: expected an int >= 1, got 0")
+
+
+def test_bench_summary_ranks_by_wall_time_and_says_by_how_much_a_target_is_missed() -> None:
+    from benchmarks.adapters import _summary
+
+    results = {
+        "subtask/slow": {"wall_s": 0.9, "cpu_s": 0.6, "n": 10},
+        "subtask/fast": {"wall_s": 0.4, "cpu_s": 0.3, "n": 10},
+        "load_average_before": (1.0, 1.0, 1.0),
+    }
+    lines = _summary(results)
+    assert [ln.split()[0] for ln in lines[1:]] == ["subtask/fast", "subtask/slow"]
+    assert lines[1].endswith("met")
+    assert lines[2].endswith("missed by 0.40 s")
+
+
+# ------------------------------------------------------------------ the LLM adapters' evaluation configs
+
+
+BOTH_V3 = {"free_subtask_adapter_v3", "free_path_adapter_v3"}
+TUNED_V3 = "runs/subtask_adapter_free_v3_cpu"
+
+
+@pytest.mark.parametrize(
+    ("name", "prompts", "adapters"),
+    [
+        ("modules_fresh_llm", BOTH_V3, set()),
+        ("modules_fresh_llm_tuned", set(), {TUNED_V3}),
+        ("modules_human_llm", BOTH_V3, {TUNED_V3}),
+    ],
+)
+def test_llm_module_configs_ask_the_v3_prompts_or_the_v3_adapter(name: str, prompts: set, adapters: set) -> None:
+    llm = _llm_specs(name)
+    assert {spec["prompt"] for spec in llm if "adapter" not in spec} == prompts
+    assert {spec["adapter"] for spec in llm if "adapter" in spec} == adapters
+
+
+@pytest.mark.parametrize("name", ["modules_fresh_llm", "modules_fresh_llm_tuned", "modules_human_llm"])
+def test_llm_module_configs_time_real_work_without_the_result_cache(name: str) -> None:
+    assert {spec["backend"]["use_cache"] for spec in _llm_specs(name)} == {False}
+
+
+def _llm_specs(name: str) -> list[dict]:
+    from overcooked_pz.adaptation.evaluate.config import EvalSchema
+    from overcooked_pz.validation import validate
+    from overcooked_pz.yaml_io import read_yaml_mapping
+
+    path = ROOT / "configs" / f"{name}.yaml"
+    raw = validate(EvalSchema, read_yaml_mapping(path, UserError, "sets and models"), error=UserError, where=str(path))
+    specs = [getattr(m, role) for m in raw.models for role in ("subtask_adapter", "path_adapter")]
+    return [spec for spec in specs if spec and spec["kind"] == "llm"]
+
+
+def test_eval_sets_are_drawn_without_loading_the_models(tmp_path: Path) -> None:
+    from overcooked_pz.adaptation.evaluate.config import load_eval_sets
+
+    config = tmp_path / "c.yaml"
+    config.write_text(
+        f"sets:\n  - {{path: {ROOT / 'scenarios' / 'subtask_adaptation'}, layouts: [monta_18]}}\n"
+        "models:\n  - {name: unloadable, subtask_adapter: {kind: llm, backend: {kind: local, model: /nowhere}}}\n"
+    )
+    drawn = load_eval_sets(config)
+    assert {f.layout_name for f in drawn.sets[0].frames} == {"monta_18"}

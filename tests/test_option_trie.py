@@ -171,7 +171,7 @@ def test_smollm2_trie_and_kept_cache_score_as_the_plain_layout() -> None:
         (task, s, version)
         for task in ("subtask_adapter", "path_adapter")
         for s in [*_same_kitchen(task.split("_")[0]), _conflicts(task.split("_")[0])[-1]]
-        for version in (None, f"free_{task}_v2")
+        for version in (None, f"free_{task}_v2", f"free_{task}_v3")
     ]
     for task, s, version in cases:
         prompted = free_prompt(task, s, version)
@@ -188,3 +188,85 @@ def test_option_trie_setting_must_be_a_bool() -> None:
 
     with pytest.raises(UserError, match=r"adapter.backend.option_trie: expected true or false, got 'yes'"):
         make_backend({"kind": "local", "model": "smollm2-135m", "option_trie": "yes"}, where="adapter.backend")
+
+
+# ------------------------------------------------------------------ the subtask adapter's latency prompt (v3)
+
+
+def test_v3_subtask_answers_are_the_v1_answers_in_fewer_characters() -> None:
+    s = next(s for s in _conflicts("subtask") if len(free_prompt("subtask_adapter", s).options) > 1)
+    v1 = free_prompt("subtask_adapter", s).choices
+    v3 = free_prompt("subtask_adapter", s, "free_subtask_adapter_v3").choices
+    assert [a.value for a in v3] == [a.value for a in v1]
+    assert sum(len(a.text) for a in v3) < sum(len(a.text) for a in v1)
+
+
+def test_v3_subtask_answer_writes_the_cell_as_x_comma_y() -> None:
+    s = _conflicts("subtask")[0]
+    answer = free_prompt("subtask_adapter", s, "free_subtask_adapter_v3").choices[0]
+    side, goal = answer.value
+    assert answer.text.endswith(f" {goal.target[0]},{goal.target[1]}")
+
+
+def test_v3_subtask_prompt_keeps_the_kitchen_in_its_cached_prefix() -> None:
+    a, b = (free_prompt("subtask_adapter", s, "free_subtask_adapter_v3") for s in _same_kitchen("subtask"))
+    assert a.prefix == b.prefix
+    assert a.suffix != b.suffix
+
+
+def test_v3_subtask_prompt_prefix_holds_the_grid_without_agents() -> None:
+    from monta.prompts.free_text import kitchen_lines
+
+    s = _conflicts("subtask")[0]
+    prompted = free_prompt("subtask_adapter", s, "free_subtask_adapter_v3")
+    assert "\n".join(kitchen_lines(s)) in prompted.prefix
+
+
+def test_v3_subtask_prompt_opens_its_suffix_with_the_conflict() -> None:
+    from overcooked_pz.tasks import subtasks_conflict
+
+    s = _conflicts("subtask")[0]
+    conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
+    first = free_prompt("subtask_adapter", s, "free_subtask_adapter_v3").suffix.splitlines()[0]
+    assert first == f"Conflict: {conflict.reason}."
+
+
+def test_v3_subtask_prompt_gives_each_goal_its_planner_distance() -> None:
+    from overcooked_pz.tasks import interact_cost
+
+    s = _conflicts("subtask")[0]
+    robot = s.state.players[s.robot]
+    steps = interact_cost(s.layout, robot, s.goals[s.robot].target)
+    line = free_prompt("subtask_adapter", s, "free_subtask_adapter_v3").suffix.splitlines()[1]
+    assert line.startswith(f"You {robot.position[0]},{robot.position[1]} holds ")
+    assert line.endswith(f", {steps:g} steps.")
+
+
+def test_v3_subtask_prompt_after_its_prefix_is_shorter_than_v2s() -> None:
+    s = _conflicts("subtask")[0]
+    v2 = free_prompt("subtask_adapter", s, "free_subtask_adapter_v2")
+    v3 = free_prompt("subtask_adapter", s, "free_subtask_adapter_v3")
+    assert len(v3.suffix) + sum(map(len, v3.options)) < len(v2.suffix) + sum(map(len, v2.options))
+
+
+def test_v3_prompts_score_with_the_kept_prefix_as_without_it(tiny_model: Path) -> None:
+    """Both v3 prompts in a row, two moments of one kitchen then another kitchen (so the kept cache
+    grows, is reused and is cropped): the same log-probs as the uncached plain layout."""
+    if TORCH_MISSING:
+        pytest.skip(f"not installed: {TORCH_MISSING}")
+    from monta.backends import make_backend
+
+    backend = make_backend({"kind": "local", "model": str(tiny_model), "threads": 1, "use_cache": False})
+    cases = [
+        (task, s)
+        for task in ("subtask_adapter", "path_adapter")
+        for s in [*_same_kitchen(task.split("_")[0]), _conflicts(task.split("_")[0])[-1]]
+    ]
+    for task, s in cases:
+        prompted = free_prompt(task, s, f"free_{task}_v3")
+        backend.option_trie, backend.reuse_prefix = False, False
+        plain = backend.score_options(prompted.prompt, prompted.options)
+        backend.option_trie, backend.reuse_prefix = True, True
+        cached = backend.score_options(prompted.prompt, prompted.options)
+        assert np.allclose(cached.logprobs, plain.logprobs, atol=1e-4), (task, s.layout.name)
+    assert backend._prefix is not None  # the kept cache was really used

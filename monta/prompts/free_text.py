@@ -25,10 +25,17 @@ Version 3 (path only, ``free_path_adapter_v3``, built here) is the latency promp
 the kitchen as the cached prefix, then only the clash and both agents' cells near it, and answers
 written ``" you 3,2"`` (their last token is never fed), ~110 new tokens a call against ~190 for v2
 (docs/adapter-latency.md). The same answer cells as v1 and v2.
+
+Version 3 of the subtask prompt (``free_subtask_adapter_v3``) follows the same pattern: the
+instruction, the kitchen and its fixed cells (pots, dispensers, serving) as the cached prefix, then
+the decisive relations first (why the goals conflict, each agent's goal and how many actions away
+it is), then the pots and counters; answers written ``" you: pickup tomato 3,6"`` (the same
+(side, subtask) answers as v1 and v2, about half their tokens).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -39,7 +46,8 @@ from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import FLOOR, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.planning import first_collision
-from overcooked_pz.tasks import region, subtasks_conflict
+from overcooked_pz.state import Soup
+from overcooked_pz.tasks import Subtask, interact_cost, region, subtasks_conflict
 
 TEMPLATE_IDS = {"subtask_adapter": "free_subtask_adapter_v1", "path_adapter": "free_path_adapter_v1"}
 """Each task's default free-text prompt (v1, built in code here)."""
@@ -233,6 +241,87 @@ def _xy(cell: Pos) -> str:
     return f"{cell[0]},{cell[1]}"
 
 
+SUBTASK_PREFIX_V3 = (
+    "Overcooked. You are the robot, the other player is the human. Your subtasks conflict: one of you changes "
+    "to another subtask so the team delivers soonest. Cells are x,y. Write who and the new subtask, like: "
+    "human: pickup dish 3,6\n"
+)
+
+
+def _goal_v3(goal: Subtask) -> str:
+    """A subtask as v3 writes it: the bare phrase and the cell as ``x,y`` (``pickup onion 6,3``)."""
+    bare = str(Subtask(goal.kind))
+    return bare if goal.target is None else f"{bare} {_xy(goal.target)}"
+
+
+def subtask_answers_v3(situation: Situation) -> list[Choice]:
+    """:func:`subtask_answers` written ``" you: pickup tomato 3,6"``: the bare phrase and the cell
+    without brackets or ``from``/``at`` words (about half the tokens of v1/v2; the last token, the y
+    digit, is never fed to the model)."""
+    return [Choice(f" {_who(c.value[0])}: {_goal_v3(c.value[1])}", c.value) for c in subtask_answers(situation)]
+
+
+def _fixtures_v3(situation: Situation) -> str:
+    """The kitchen's fixed cells: pots, dispensers and serving (the same every call in one kitchen)."""
+    layout = situation.layout
+    parts = [f"pots {' '.join(_xy(p) for p in layout.pots)}"] if layout.pots else []
+    for symbol, name in (("O", "onions"), ("T", "tomatoes"), ("D", "dishes"), ("S", "serving")):
+        cells = layout.locations(symbol)
+        if cells:
+            parts.append(f"{name} {' '.join(_xy(c) for c in cells)}")
+    return "Fixed: " + "; ".join(parts) + "."
+
+
+def _agent_v3(situation: Situation, agent: int, who: str) -> str:
+    """One agent, what it holds, its goal and how many actions away the goal is (the planner's BFS):
+    who is nearer the contested step is what decides who should change."""
+    s = situation
+    player = s.state.players[agent]
+    goal = s.goals[agent]
+    steps = math.inf if goal.target is None else interact_cost(s.layout, player, goal.target)
+    held = player.held.name if player.held else "nothing"
+    away = "unreachable" if steps == math.inf else f"{steps:g} steps"
+    return f"{who} {_xy(player.position)} holds {held}, goal {_goal_v3(goal)}, {away}."
+
+
+def _pot_v3(soup: object) -> str:
+    """A pot's contents in few tokens: ``empty``, ``onion+onion idle``, ``... cooking 15 left``, ``... ready``."""
+    if not isinstance(soup, Soup) or not soup.ingredients:
+        return "empty"
+    contents = "+".join(soup.ingredients)
+    if soup.is_ready:
+        return f"{contents} ready"
+    if soup.is_cooking:
+        return f"{contents} cooking {soup.cook_time_remaining} left"
+    return f"{contents} idle"
+
+
+def subtask_prompt_v3(situation: Situation) -> Prompted:
+    """The subtask adapter's latency prompt: the instruction, the kitchen and its fixed cells (a
+    per-kitchen prefix the backend keeps cached), then the decisive relations first: why the goals
+    conflict, each agent's goal and its distance, and only then the pots and counters."""
+    s = situation
+    conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
+    prefix = (
+        SUBTASK_PREFIX_V3
+        + "Kitchen (. floor, X counter):\n"
+        + "\n".join(kitchen_lines(s))
+        + "\n"
+        + _fixtures_v3(s)
+        + "\n"
+    )
+    pots = [f"pot {_xy(p)} {_pot_v3(s.state.objects.get(p))}" for p in s.layout.pots]
+    placed = sorted((pos, o) for pos, o in s.state.objects.items() if pos not in s.layout.pots)
+    lines = [
+        f"Conflict: {conflict.reason if conflict else 'the goals may conflict'}.",
+        _agent_v3(s, s.robot, "You"),
+        _agent_v3(s, s.human, "Human"),
+        "; ".join(pots + [f"{o.name} on {_xy(pos)}" for pos, o in placed]) + "." if pots or placed else "No pots.",
+        "Answer:",
+    ]
+    return Prompted(prefix + "\n".join(lines), tuple(subtask_answers_v3(s)), prefix)
+
+
 PROMPTS = {"subtask_adapter": subtask_prompt, "path_adapter": path_prompt}
 """The v1 builders (training's :func:`~monta.training.adapter_data.template_for` uses these)."""
 VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
@@ -241,6 +330,7 @@ VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
     "free_subtask_adapter_v2": subtask_prompt_v2,
     "free_path_adapter_v2": path_prompt_v2,
     "free_path_adapter_v3": path_prompt_v3,
+    "free_subtask_adapter_v3": subtask_prompt_v3,
 }
 """Every free-text prompt by id."""
 
@@ -274,5 +364,7 @@ __all__ = [
     "path_prompt",
     "path_prompt_v3",
     "subtask_answers",
+    "subtask_answers_v3",
     "subtask_prompt",
+    "subtask_prompt_v3",
 ]

@@ -165,7 +165,11 @@ class FreshKitchens:
 
 
 def _frame_set(
-    spec: FrameSetSpec, config_file: Path, where: str, progress: TextIO | None = None, fresh: FreshKitchens | None = None
+    spec: FrameSetSpec,
+    config_file: Path,
+    where: str,
+    progress: TextIO | None = None,
+    fresh: FreshKitchens | None = None,
 ) -> FrameSet:
     path: Path | None = None
     if spec.generate is not None:
@@ -211,6 +215,43 @@ def _model(spec: ModelSpec, where: str, registry: Mapping[str, Mapping[str, Call
     return ModelEntry(spec.name, **modules)
 
 
+@dataclass(frozen=True)
+class EvalSets:
+    """An evaluate-modules file's frame sets, drawn as :func:`load_eval_config` draws them, without
+    loading its models: for scripts that need the very frames a config evaluates (chance levels,
+    latency benchmarks)."""
+
+    raw: EvalSchema
+    sets: tuple[FrameSet, ...]
+    out: Path
+    held_out_layouts: tuple[str, ...]
+
+
+def load_eval_sets(
+    path: str | Path,
+    out: str | Path | None = None,
+    progress: TextIO | None = None,
+    kitchen_seeds: Sequence[int] | None = None,
+) -> EvalSets:
+    """The frame sets of an evaluate-modules YAML (kitchens generated now are drawn, checked and
+    written to ``OUT/kitchens/`` and added to the held-out layouts, as :func:`load_eval_config` says)."""
+    path = Path(path)
+    data = read_yaml_mapping(path, EvalConfigError, "sets and models")
+    if kitchen_seeds is not None:
+        data = with_kitchen_seeds(data, kitchen_seeds, f"{path}: --kitchen-seeds")
+    raw = validate(EvalSchema, data, error=EvalConfigError, where=str(path))
+    target = Path(out or raw.out or f"runs/{path.stem}")
+    if kitchen_seeds is not None and out is None:
+        target = target / ("kitchen_seeds_" + "_".join(str(k) for k in kitchen_seeds))
+    fresh = FreshKitchens(target / "kitchens", lambda: _learned_kitchens(raw, path))
+    frame_sets = tuple(_frame_set(s, path, f"{path}: sets[{k}]", progress, fresh) for k, s in enumerate(raw.sets))
+    generated = tuple(
+        f.layout_name for s, fs in zip(raw.sets, frame_sets) if s.generate and s.generate.kitchens for f in fs.frames
+    )
+    held_out = tuple(dict.fromkeys([*raw.held_out_layouts, *generated]))  # drawn now: held out by construction
+    return EvalSets(raw, frame_sets, target, held_out)
+
+
 def load_eval_config(
     path: str | Path,
     out: str | Path | None = None,
@@ -227,16 +268,8 @@ def load_eval_config(
     group in order (the results then go to ``OUT/kitchen_seeds_S1_S2``). With a ``progress`` stream (stderr), the
     project's progress display counts the models loaded (a language model takes a while)."""
     path = Path(path)
-    data = read_yaml_mapping(path, EvalConfigError, "sets and models")
-    if kitchen_seeds is not None:
-        data = with_kitchen_seeds(data, kitchen_seeds, f"{path}: --kitchen-seeds")
-    raw = validate(EvalSchema, data, error=EvalConfigError, where=str(path))
-    target = Path(out or raw.out or f"runs/{path.stem}")
-    if kitchen_seeds is not None and out is None:
-        target = target / ("kitchen_seeds_" + "_".join(str(k) for k in kitchen_seeds))
-    fresh = FreshKitchens(target / "kitchens", lambda: _learned_kitchens(raw, path))
-    frame_sets = tuple(_frame_set(s, path, f"{path}: sets[{k}]", progress, fresh) for k, s in enumerate(raw.sets))
-    generated = tuple(f.layout_name for s, fs in zip(raw.sets, frame_sets) if s.generate and s.generate.kitchens for f in fs.frames)
+    drawn = load_eval_sets(path, out, progress, kitchen_seeds)
+    raw = drawn.raw
     bar = Progress(len(raw.models), progress, unit="models loaded")
     entries = []
     for k, spec in enumerate(raw.models):
@@ -248,8 +281,7 @@ def load_eval_config(
     names = [e.name for e in entries]
     if len(set(names)) != len(names):
         raise EvalConfigError(f"{path}: models: duplicate names {names}")
-    held_out = tuple(dict.fromkeys([*raw.held_out_layouts, *generated]))  # drawn now: held out by construction
-    return EvalConfig(frame_sets, tuple(entries), target, held_out, raw.margin, raw.step_slack)
+    return EvalConfig(drawn.sets, tuple(entries), drawn.out, drawn.held_out_layouts, raw.margin, raw.step_slack)
 
 
 def with_kitchen_seeds(data: Mapping[str, Any], seeds: Sequence[int], where: str) -> dict[str, Any]:
