@@ -1,12 +1,12 @@
 # overcooked-pz evaluate-modules configs/modules_fresh_llm_tuned.yaml
 # The LoRA-tuned SmolLM2-135M subtask adapter (configs/adapter_lora_subtask_free_v3_cpu.yaml: prompt
-# free_subtask_adapter_v3, trained on frames of the shipped training kitchens only), fp32, on the
+# free_subtask_adapter_v3, trained on frames of the shipped training kitchens only), fp32 and int8, on the
 # frames of configs/modules_fresh_llm.yaml (the same 12 kitchens generated when the
 # config is loaded, seeds 31001/31002, and the same 420 frames, seed 31000; a generated kitchen that
 # twins one the adapter learned from is refused). That config has the untuned and trivial rows.
 # Latency is real work: no result cache; the prompt prefix KV cache is kept.
 #   nice -n 10 overcooked-pz train-monitor configs/adapter_lora_subtask_free_v3_cpu.yaml   # first
-# Expected wall time on 2 shared CPU cores: 10-15 minutes (180 model calls).
+# Expected wall time on 2 shared CPU cores: 20-30 minutes (360 model calls).
 out: runs/modules_fresh_llm_tuned
 held_out_layouts: []
 sets:
@@ -25,3 +25,10 @@ models:
       mode: score
       adapter: runs/subtask_adapter_free_v3_cpu
       backend: {threads: 1, use_cache: false}
+  - name: smollm2-tuned-v3-int8
+    subtask_adapter:
+      kind: llm
+      protocol: free_text
+      mode: score
+      adapter: runs/subtask_adapter_free_v3_cpu
+      backend: {threads: 1, use_cache: false, quantize: int8}
