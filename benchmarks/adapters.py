@@ -60,7 +60,7 @@ VARIANTS = {  # name: (option trie, kept prefix cache, free-text prompt version,
 }
 DEFAULT_VARIANTS = [v for v in VARIANTS if v != "trie+cached/v3+bf16"]
 TUNED = {
-    "subtask": "runs/subtask_adapter_free_v3_cpu",
+    "subtask": "monta/models/subtask_adapter_v3",
     "path": "runs/path_adapter_free_long_cpu/curve/step_000080",
 }
 """The best tuned adapters of docs/results/free_text_adapters.md, used when this checkout has them."""

@@ -23,12 +23,12 @@ models:
       kind: llm
       protocol: free_text
       mode: score
-      adapter: runs/subtask_adapter_free_v3_cpu
+      adapter: monta/models/subtask_adapter_v3
       backend: {threads: 1, use_cache: false}
   - name: smollm2-tuned-v3-int8
     subtask_adapter:
       kind: llm
       protocol: free_text
       mode: score
-      adapter: runs/subtask_adapter_free_v3_cpu
+      adapter: monta/models/subtask_adapter_v3
       backend: {threads: 1, use_cache: false, quantize: int8}

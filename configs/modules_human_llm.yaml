@@ -18,7 +18,7 @@ models:
       kind: llm
       protocol: free_text
       mode: score
-      adapter: runs/subtask_adapter_free_v3_cpu
+      adapter: monta/models/subtask_adapter_v3
       backend: {threads: 1, use_cache: false}
   - name: smollm2-untuned-v3
     subtask_adapter:

@@ -121,7 +121,7 @@ def test_bench_summary_ranks_by_wall_time_and_says_by_how_much_a_target_is_misse
 
 
 BOTH_V3 = {"free_subtask_adapter_v3", "free_path_adapter_v3"}
-TUNED_V3 = "runs/subtask_adapter_free_v3_cpu"
+TUNED_V3 = "monta/models/subtask_adapter_v3"
 
 
 @pytest.mark.parametrize(
