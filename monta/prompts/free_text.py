@@ -25,6 +25,10 @@ Version 3 (path only, ``free_path_adapter_v3``, built here) is the latency promp
 the kitchen as the cached prefix, then only the clash and both agents' cells near it, and answers
 written ``" you 3,2"`` (their last token is never fed), ~110 new tokens a call against ~190 for v2
 (docs/adapter-latency.md). The same answer cells as v1 and v2.
+
+Version 4 (path only, ``free_path_adapter_v4``, :mod:`monta.prompts.relative_path`) is kitchen-relative:
+maps centred on each agent and answers written as a move from the agent's cell (``" human 1 left"``),
+so a tuned model cannot learn the training kitchens' absolute cells. The same answer cells again.
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from dataclasses import dataclass
 
 from monta.prompts import load_template
 from monta.prompts.choice import Choice, Prompted, cell_at, step_lines
+from monta.prompts.relative_path import path_prompt_v4
 from overcooked_pz.adaptation import views
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import FLOOR, Pos
@@ -241,6 +246,7 @@ VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
     "free_subtask_adapter_v2": subtask_prompt_v2,
     "free_path_adapter_v2": path_prompt_v2,
     "free_path_adapter_v3": path_prompt_v3,
+    "free_path_adapter_v4": path_prompt_v4,
 }
 """Every free-text prompt by id."""
 

@@ -87,14 +87,17 @@ def check_disjoint(
 
 
 def sample_answers(example: Example, limit: int | None, seed: int) -> Example:
-    """The example with the target and at most ``limit - 1`` other answers (seeded by the frame)."""
+    """The example with the target, its equally good answers, and other answers up to ``limit`` in
+    all (at least one wrong one; seeded by the frame)."""
     choices = example.prompted.choices
     if limit is None or len(choices) <= limit:
         return example
-    others = [k for k in range(len(choices)) if k != example.target]
-    keep = sorted(random.Random(f"{seed}:{example.frame.id}").sample(others, max(1, limit - 1)) + [example.target])
+    good = [example.target, *example.equivalent]
+    others = [k for k in range(len(choices)) if k not in set(good)]
+    wrong = random.Random(f"{seed}:{example.frame.id}").sample(others, min(len(others), max(1, limit - len(good))))
+    keep = sorted(wrong + good)
     prompted = replace(example.prompted, choices=tuple(choices[k] for k in keep))
-    return Example(example.frame, prompted, keep.index(example.target))
+    return Example(example.frame, prompted, keep.index(example.target), tuple(keep.index(k) for k in example.equivalent))
 
 
 def free_text_chance(task: str, situation: Situation, label: oracle.Label, margin: float = 0.0) -> float:

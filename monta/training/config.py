@@ -113,6 +113,10 @@ class OptimSettings:
     init_adapter: Name | None = None
     """Start from an earlier adapter of this base and template (its metadata is checked)."""
     max_options: Count | None = None
+    equal_targets: Bool = False
+    """Path adapter: every answer the oracle rates exactly as good as its own (same side, same team
+    cost) counts as right in the loss (the log of their summed probability), so training does not
+    teach the oracle's tie-break among equal cells; evaluation is unchanged (SR_pa)."""
     """Train on the target plus at most ``max_options - 1`` seeded-random other answers per example
     (a sampled ranking loss; the free-text protocol has dozens of answers); evaluation scores all."""
 
@@ -154,6 +158,8 @@ class TrainConfig:
             data.pop("prompt")
         if not data["train"]["keep_curve"]:
             data["train"].pop("keep_curve")
+        if not data["train"]["equal_targets"]:
+            data["train"].pop("equal_targets")
         return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
 
 

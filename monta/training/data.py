@@ -18,8 +18,10 @@ from overcooked_pz.adaptation.frame import FrameError
 
 from .adapter_data import check_disjoint, heldout_frames, sample_answers, template_for
 from .config import TrainConfig, TrainConfigError
-from .dataset import Dataset, build_dataset
+from .dataset import Dataset, build_dataset, equal_options
 from .events import TrainEvents
+from .kitchens import FOLDER as KITCHENS
+from .kitchens import draw_training_kitchens, kitchen_files
 
 
 def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, dict[str, Any]]:
@@ -35,12 +37,17 @@ def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, d
 
     if config.data.frames is not None:
         dataset = build(config.data.frames)
+        root = Path(config.data.frames)
     else:
         try:
             dataset = build(_generated(config, progress, exclude=exclude))
         except FrameError as exc:  # frames of an older layout or generator: draw them again
             progress.message(f"regenerating the data ({exc})")
             dataset = build(_generated(config, progress, fresh=True, exclude=exclude))
+        root = Path(config.out) / "data"
+    files = kitchen_files(root / KITCHENS)
+    if files:  # generated kitchens: the adapter ships the ones it learned from (provenance)
+        dataset = replace(dataset, info={**dataset.info, "kitchen_files": files})
     if exclude is not None and test is not None:
         held = frozenset(f.layout_name for f in test)
         for split in ("train", "val"):
@@ -50,6 +57,12 @@ def prepare_data(config: TrainConfig, progress: TrainEvents) -> tuple[Dataset, d
         from .distill import distill
 
         dataset, teacher_info = distill(dataset, config.data.teacher, progress.message)
+    if config.train.equal_targets and config.task == "path_adapter":  # the oracle's equally good cells
+        train = tuple(
+            replace(ex, equivalent=equal_options(ex.frame.situation, ex.prompted, ex.target))
+            for ex in dataset.splits["train"]
+        )
+        dataset = replace(dataset, splits={**dataset.splits, "train": train})
     if config.train.max_options is not None:  # after the teacher, which answers among all the answers
         train = tuple(sample_answers(ex, config.train.max_options, config.seed) for ex in dataset.splits["train"])
         dataset = replace(dataset, splits={**dataset.splits, "train": train})
@@ -62,11 +75,12 @@ def _generated(
     from overcooked_pz.adaptation.sets.generate import GenerateConfig, generate, write_set
 
     spec = dict(config.data.generate or {})
-    unknown = set(spec) - {"n", "seed", "layouts", "jobs", "split", "exclude_layouts"}
+    known = ("n", "seed", "layouts", "kitchens", "jobs", "split", "exclude_layouts")
+    unknown = set(spec) - set(known)
     if unknown:
-        raise TrainConfigError(
-            f"data.generate.{sorted(unknown)[0]}: unknown field (known: n, seed, layouts, jobs, split, exclude_layouts)"
-        )
+        raise TrainConfigError(f"data.generate.{sorted(unknown)[0]}: unknown field (known: {', '.join(known)})")
+    if "kitchens" in spec and "layouts" in spec:
+        raise TrainConfigError("data.generate: give either layouts (shipped kitchens) or kitchens (generated ones)")
     target = Path(config.out) / "data"
     stamp = target / "generate.json"
     if exclude is not None:
@@ -83,6 +97,13 @@ def _generated(
         exclude=exclude,
         **({"split": tuple(spec["split"])} if "split" in spec else {}),
     )
+    if "kitchens" in spec:  # many generated kitchens, few frames each (monta.training.kitchens)
+        progress.message(f"drawing the training and validation kitchens into {target / KITCHENS}")
+        drawn = draw_training_kitchens(spec["kitchens"], target / KITCHENS)
+        progress.message(f"{len(drawn['train'])} train and {len(drawn['val'])} val kitchens, none a twin of a shipped one")
+        write_set(_by_split({**spec, "layouts": drawn}, gen, progress), target)
+        stamp.write_text(json.dumps(spec))
+        return target
     if isinstance(spec.get("layouts"), Mapping):
         write_set(_by_split(spec, gen, progress), target)
         stamp.write_text(json.dumps(spec))
@@ -108,7 +129,8 @@ def _by_split(spec: Mapping[str, Any], base: Any, progress: TrainEvents) -> Any:
     for split, names in layouts.items():
         n = int(sizes[split] if isinstance(sizes, Mapping) else sizes)
         config = dataclasses.replace(base, n=n, split=(1.0, 0.0, 0.0), layouts=tuple(names))
-        progress.message(f"generating {n} {split} frames on {', '.join(names)}")
+        shown = ", ".join(names) if len(names) <= 8 else f"{len(names)} kitchens"
+        progress.message(f"generating {n} {split} frames on {shown}")
         made = generate(config, progress=getattr(progress, "stream", None)).frames["train"]
         frames[split] = [{**d, "id": f"{split}_{k:06d}"} for k, d in enumerate(made)]
         manifest["by_split"][split] = {"n": len(made), "layouts": list(names)}

@@ -33,6 +33,9 @@ class Example:
     frame: Frame
     prompted: Prompted
     target: int
+    equivalent: tuple[int, ...] = ()
+    """Other options the oracle rates exactly as good as ``target`` (``train.equal_targets``: the
+    loss then rewards the whole set, not the oracle's tie-break among equal plans)."""
 
     @property
     def label(self) -> str:
@@ -77,6 +80,26 @@ def oracle_target(task: str, situation: Situation, prompted: Prompted) -> int | 
         elif choice.value.adapting == plan.adapting and choice.value.temp_cell == plan.temp_cell:
             return k
     return None
+
+
+def equal_options(situation: Situation, prompted: Prompted, target: int) -> tuple[int, ...]:
+    """Path answers (other than ``target``) whose give-way plan the oracle rates as good as its own:
+    the right side (either, when the oracle says both) and the same team cost."""
+    label = oracle.label(situation, with_cbs=False)
+    if label.plan is None or label.conflict != "path":
+        return ()
+    s, best = situation, label.plan.cost
+    good = set()
+    for agent in (s.robot, s.human):
+        for option in oracle.path_options(s, agent):
+            side = "self" if option.adapting == "robot" else "other"
+            if option.cost == best and (label.who == "both" or side == label.who):
+                good.add((option.adapting, option.temp_cell))
+    return tuple(
+        k
+        for k, choice in enumerate(prompted.choices)
+        if k != target and (choice.value.adapting, choice.value.temp_cell) in good
+    )
 
 
 def make_example(task: str, frame: Frame, template: Template | None = None) -> Example | None:

@@ -51,7 +51,7 @@ from monta.monitors.lora import LoRAMonitor, LoRAPathAdapter, LoRASubtaskAdapter
 from monta.monitors.prefix_scorer import PrefixScorer, split_tree
 from overcooked_pz.adaptation.evaluate.run import evaluate_monitor, evaluate_path_adapter, evaluate_subtask_adapter
 from overcooked_pz.adaptation.labels import oracle
-from overcooked_pz.harness.heldout import Provenance, write_provenance
+from overcooked_pz.harness.heldout import write_provenance
 
 from .adapter_data import evaluate_free_text
 from .checkpoint import CHECKPOINT, check_resumable, load_init, load_state, restore, save_checkpoint
@@ -59,6 +59,7 @@ from .config import TrainConfig, TrainConfigError
 from .data import check_init_adapter, prepare_data
 from .dataset import Dataset, Example
 from .events import SilentProgress, TrainEvents
+from .kitchens import ship_kitchens
 
 if TYPE_CHECKING:
     import torch
@@ -126,9 +127,10 @@ def _lora_model(base: Any, config: TrainConfig) -> Any:
 
 @dataclass(frozen=True)
 class Encoded(OptionTree):
-    """An example as token ids, with the index of its right option."""
+    """An example as token ids, with the index of its right option (and of equally good ones)."""
 
     target: int
+    equivalent: tuple[int, ...] = ()
 
 
 def encode(backend: AdapterBackend, example: Example) -> Encoded:
@@ -137,10 +139,10 @@ def encode(backend: AdapterBackend, example: Example) -> Encoded:
     prompted = example.prompted
     if prompted.prefix:
         tree = split_tree(backend, prompted.prefix, prompted.suffix, prompted.options)
-        return Encoded(tree.prompt_ids, tree.option_ids, example.target)
+        return Encoded(tree.prompt_ids, tree.option_ids, example.target, example.equivalent)
     prompt = backend.prompt_ids(example.prompted.prompt)
     options = backend.option_ids(example.prompted.options)
-    return Encoded(tuple(prompt), tuple(tuple(o) for o in options), example.target)
+    return Encoded(tuple(prompt), tuple(tuple(o) for o in options), example.target, example.equivalent)
 
 
 def batch_loss(
@@ -148,19 +150,45 @@ def batch_loss(
 ) -> tuple[torch.Tensor, float]:
     """Cross-entropy over the option scores, and the batch's accuracy. With ``prefix`` (a prompt
     whose static prefix every example shares), the prefix runs once for the batch and each
-    example continues from its keys and values (recomputed every step: the weights moved)."""
+    example continues from its keys and values (recomputed every step: the weights moved); when
+    the examples' options differ (free text: each kitchen's cells), each example is scored with its
+    own options; the loss is :func:`option_loss`."""
     import torch
 
     if prefix is not None:
         prefix.reset()
         p = len(prefix.prefix_ids)
-        scores = prefix.score_ids([e.prompt_ids[p:] for e in batch], [list(o) for o in batch[0].option_ids])
+        rows = [e.prompt_ids[p:] for e in batch]
+        if all(e.option_ids == batch[0].option_ids for e in batch):
+            scores = prefix.score_ids(rows, [list(o) for o in batch[0].option_ids])
+        else:
+            width = max(len(e.option_ids) for e in batch)
+            parts = [prefix.score_ids([row], [list(o) for o in e.option_ids])[0] for row, e in zip(rows, batch)]
+            pad = torch.tensor(-math.inf, device=parts[0].device)
+            scores = torch.stack([torch.cat([s, pad.expand(width - len(s))]) for s in parts])
     else:
         scores = score_option_trees(model, batch, device)
-    targets = torch.tensor([e.target for e in batch], device=device)
-    loss = torch.nn.functional.cross_entropy(scores, targets)
-    accuracy = float((scores.argmax(-1) == targets).float().mean())
-    return loss, accuracy
+    return option_loss(scores, batch)
+
+
+def option_loss(scores: torch.Tensor, batch: Sequence[Encoded]) -> tuple[torch.Tensor, float]:
+    """Cross-entropy of (B, K) option scores against each example's right option, and the accuracy.
+    An example with ``equivalent`` options is right on any of them: minus the log of their summed
+    probability, and a pick among them counts as a hit."""
+    import torch
+
+    if not any(e.equivalent for e in batch):
+        targets = torch.tensor([e.target for e in batch], device=scores.device)
+        loss = torch.nn.functional.cross_entropy(scores, targets)
+        accuracy = float((scores.argmax(-1) == targets).float().mean())
+        return loss, accuracy
+    good = torch.zeros(scores.shape, dtype=torch.bool, device=scores.device)
+    for b, e in enumerate(batch):
+        good[b, [e.target, *e.equivalent]] = True
+    log_all = torch.logsumexp(scores, dim=-1)
+    log_good = torch.logsumexp(scores.masked_fill(~good, -math.inf), dim=-1)
+    accuracy = float(good.gather(1, scores.argmax(-1, keepdim=True)).float().mean())
+    return (log_all - log_good).mean(), accuracy
 
 
 # ------------------------------------------------------------------ evaluation
@@ -468,7 +496,10 @@ class _Run:
             "threads": c.runtime.threads,
             "seed": c.seed,
             "data_hash": ds.data_hash(),
-            "data": {**dict(ds.info), "sizes": {s: len(v) for s, v in ds.splits.items()}},
+            "data": {
+                **{k: v for k, v in ds.info.items() if k != "kitchen_files"},
+                "sizes": {s: len(v) for s, v in ds.splits.items()},
+            },
             **self.teacher_info,
             "lora": dataclasses.asdict(c.lora),
             "best_epoch": best.get("epoch") if where is None else None,
@@ -495,7 +526,7 @@ class _Run:
         target = self.out if where is None else where
         (target / METADATA).write_text(json.dumps(meta, indent=1, default=_json_default))
         layouts = ds.info.get("layouts", {})
-        write_provenance(target, Provenance({s: tuple(v) for s, v in layouts.items()}))
+        write_provenance(target, ship_kitchens(target, layouts, ds.info.get("kitchen_files") or {}))
         return meta
 
 
