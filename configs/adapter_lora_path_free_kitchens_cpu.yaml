@@ -5,7 +5,7 @@
 # - the kitchen-relative prompt free_path_adapter_v4 (maps centred on each agent, answers as a move from
 #   the agent's cell: " human 1 left 1 up"), so no absolute cell is learnable;
 # - every answer the oracle rates as good as its own counts as right in the loss (train.equal_targets);
-# - a small LoRA (r 8, top 8 layers), lr 3e-4, one epoch, a val point (and the adapter kept) every 30 steps.
+# - a small LoRA (r 8, top 8 layers), lr 3e-4, one epoch, a val point (and the adapter kept) every 25 steps, 200 steps.
 #   nice -n 15 overcooked-pz train-monitor configs/adapter_lora_path_free_kitchens_cpu.yaml
 #   python scripts/adapter_curve.py runs/path_adapter_free_kitchens_cpu --n-fresh 400 --fresh-seed 7 --max-frames 150
 # Checkpointed every 10 steps: rerun the same command to resume after a kill.
@@ -40,13 +40,14 @@ train:
   batch_size: 4
   lr: 3.0e-4
   warmup_steps: 10
+  max_steps: 200               # 800 examples: the LR decays to zero there
   save_every: 10
-  eval_every: 30
+  eval_every: 25
   keep_curve: true
   max_options: 8
   equal_targets: true
   test_after: false
 runtime:
   device: auto
-  dtype: bf16
+  dtype: auto                  # fp32 on this AVX2 CPU: bf16 matmuls are emulated there, ~40x slower
   threads: 1

@@ -16,6 +16,11 @@ import json
 import sys
 from dataclasses import asdict
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from overcooked_pz.adaptation.frame import Situation
+    from overcooked_pz.adaptation.interfaces import PathProposal
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -61,6 +66,37 @@ def trivial_rows(task: str, frames: list) -> dict:
         else:
             out[rule] = evaluate_subtask_adapter(TrivialSubtaskAdapter(rule), frames, labels)
     return out
+
+
+class StayAdapter:
+    """A free-text constant answer: the named side waits on its own cell (``" you stay"`` /
+    ``" human stay"`` in the kitchen-relative prompt v4, the most common training answers there)."""
+
+    def __init__(self, side: str) -> None:
+        self.side = side
+
+    def propose(self, situation: Situation) -> PathProposal:
+        from overcooked_pz.adaptation.interfaces import PathProposal
+        from overcooked_pz.adaptation.labels import oracle
+
+        s = situation
+        cell = s.state.players[s.robot if self.side == "robot" else s.human].position
+        text = f"{'you' if self.side == 'robot' else 'human'} stay"
+        return PathProposal(
+            self.side, cell, oracle.path_instruction(self.side, cell), oracle.path_intent(self.side, cell), 0.0, text
+        )
+
+
+def constant_rows(frames: list) -> dict:
+    """The free-text constants (:class:`StayAdapter`) on the same frames, by the same metrics."""
+    from overcooked_pz.adaptation.evaluate.metrics import evaluate_path_adapter
+    from overcooked_pz.adaptation.labels import oracle
+
+    labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
+    return {
+        f"{'you' if side == 'robot' else 'human'} stay": evaluate_path_adapter(StayAdapter(side), None, frames, labels)
+        for side in ("robot", "human")
+    }
 
 
 def plot(points: list[CurvePoint], png: Path, title: str, chance: float | None, val: list[dict]) -> None:
@@ -171,6 +207,11 @@ def main(argv: list[str] | None = None) -> int:
                 else f"[{100 * metrics['SR_ci'][0]:.1f}, {100 * metrics['SR_ci'][1]:.1f}]"
             )
             print(f"| {rule} | {100 * (metrics['SR'] or 0):.1f} {ci} | {metrics['SR_n']} |")
+        if task == "path_adapter":
+            print("\n| free-text constant answer | SR % [95% CI] | n |\n|---|---|---|")
+            for name, metrics in constant_rows(frames).items():
+                lo, hi = metrics["SR_ci"] or (0.0, 0.0)
+                print(f"| {name} | {100 * (metrics['SR'] or 0):.1f} [{100 * lo:.1f}, {100 * hi:.1f}] | {metrics['SR_n']} |")
     if args.png is not None:
         val = read_metadata(kept_adapters(args.run)[-1]).get("learning_curve") or []
         plot(points, args.png, f"SmolLM2-135M + LoRA, free-text {task}, prompt v3", chance, val)

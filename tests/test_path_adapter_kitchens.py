@@ -202,13 +202,38 @@ def test_shipped_kitchens_make_evaluation_refuse_the_same_seed(tmp_path: Path) -
         draw_kitchens([{**GROUP, "prefix": "fresh"}], tmp_path / "eval", forbidden, "layouts.generate")
 
 
-def test_kitchens_config_trains_v4_on_generated_kitchens_only() -> None:
+@pytest.mark.parametrize("name", ["adapter_lora_path_free_kitchens_cpu", "adapter_lora_path_free_kitchens_gpu"])
+def test_kitchens_configs_train_v4_on_generated_kitchens_only(name: str) -> None:
     from monta.training.config import load_config
 
-    config = load_config(ROOT / "configs" / "adapter_lora_path_free_kitchens_cpu.yaml")
+    config = load_config(ROOT / "configs" / f"{name}.yaml")
     assert (config.prompt, config.train.equal_targets, config.data.heldout) == (
         V4,
         True,
         "configs/modules_smollm2.yaml",
     )
     assert "layouts" not in config.data.generate
+
+
+@pytest.mark.slow
+def test_v4_adapter_trains_with_equal_targets_and_answers_a_move(
+    tmp_path: Path, frames_dir: Path, tiny_model: Path
+) -> None:
+    """The static v4 prefix is scored once per step while each example keeps its own answers."""
+    from dataclasses import replace
+
+    from conftest import tiny_train_config
+
+    from monta.adapters import LLMPathAdapter
+    from monta.training.lora import train
+
+    out = tmp_path / "path"
+    config = tiny_train_config(tiny_model, frames_dir, out, test_after=False, max_options=4, equal_targets=True)
+    data = {"frames": str(frames_dir), "max_train": 4, "max_val": 1}
+    config = replace(config, task="path_adapter", protocol="free_text", prompt=V4, data=replace(config.data, **data))
+    meta = train(config).metadata
+    assert meta["steps"] == 2
+    adapter = LLMPathAdapter(protocol="free_text", mode="score", adapter=str(out), backend={"threads": 1})
+    frame = next(f for f in load_frames(frames_dir / "test") if oracle.label(f.situation, with_cbs=False).conflict)
+    proposal = adapter.propose(frame.situation)
+    assert proposal.raw_text in {a.text.strip() for a in free_prompt("path_adapter", frame.situation, V4).choices}
