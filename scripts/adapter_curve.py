@@ -213,8 +213,9 @@ def main(argv: list[str] | None = None) -> int:
                 lo, hi = metrics["SR_ci"] or (0.0, 0.0)
                 print(f"| {name} | {100 * (metrics['SR'] or 0):.1f} [{100 * lo:.1f}, {100 * hi:.1f}] | {metrics['SR_n']} |")
     if args.png is not None:
-        val = read_metadata(kept_adapters(args.run)[-1]).get("learning_curve") or []
-        plot(points, args.png, f"SmolLM2-135M + LoRA, free-text {task}, prompt v3", chance, val)
+        last = read_metadata(kept_adapters(args.run)[-1])
+        prompt = str(last.get("template_id", "")).rsplit("_", 1)[-1]  # free_path_adapter_v4 -> v4
+        plot(points, args.png, f"SmolLM2-135M + LoRA, free-text {task}, prompt {prompt}", chance, last.get("learning_curve") or [])
     return 0
 
 
