@@ -34,9 +34,9 @@ so a tuned model cannot learn the training kitchens' absolute cells. The same an
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 
 from monta.prompts import load_template
+from monta.prompts.cell_answer import CellAnswer
 from monta.prompts.choice import Choice, Prompted, cell_at, step_lines
 from monta.prompts.relative_path import path_prompt_v4
 from overcooked_pz.adaptation import views
@@ -57,14 +57,6 @@ PATH_PREFIX = (
     "waits for the other to pass, then goes on, in the fewest team steps. Write who and the cell, like: "
     "human (3,2)\n"
 )
-
-
-@dataclass(frozen=True)
-class CellAnswer:
-    """A written give-way answer: who adapts and the temporary cell (named as the oracle's options)."""
-
-    adapting: str
-    temp_cell: Pos
 
 
 def _who(side: str) -> str:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from monta.prompts.cell_answer import CellAnswer
 from monta.prompts.choice import Choice, Prompted
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import Pos
@@ -77,8 +78,6 @@ def cell_of(origin: Pos, offset: tuple[int, int]) -> Pos:
 def path_answers_v4(situation: Situation) -> list[Choice]:
     """Every well-formed answer, as a move from the adapting agent's own cell: the same ``(side,
     cell)`` values, in the same order, as :func:`~monta.prompts.free_text.path_answers`."""
-    from monta.prompts.free_text import CellAnswer
-
     s = situation
     out = []
     for side, agent in (("robot", s.robot), ("human", s.human)):
