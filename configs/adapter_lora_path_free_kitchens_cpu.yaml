@@ -6,7 +6,7 @@
 #   the agent's cell: " human 1 left 1 up"), so no absolute cell is learnable;
 # - every answer the oracle rates as good as its own counts as right in the loss (train.equal_targets);
 # - a small LoRA (r 8, top 8 layers), lr 3e-4, one epoch, a val point (and the adapter kept) every 25 steps, 200 steps.
-#   nice -n 15 overcooked-pz train-monitor configs/adapter_lora_path_free_kitchens_cpu.yaml
+#   nice -n 10 overcooked-pz train-monitor configs/adapter_lora_path_free_kitchens_cpu.yaml
 #   python scripts/adapter_curve.py runs/path_adapter_free_kitchens_cpu --n-fresh 400 --fresh-seed 7 --max-frames 150
 # Checkpointed every 10 steps: rerun the same command to resume after a kill.
 out: runs/path_adapter_free_kitchens_cpu
