@@ -31,16 +31,21 @@ instruction, the kitchen and its fixed cells (pots, dispensers, serving) as the 
 the decisive relations first (why the goals conflict, each agent's goal and how many actions away
 it is), then the pots and counters; answers written ``" you: pickup tomato 3,6"`` (the same
 (side, subtask) answers as v1 and v2, about half their tokens).
+
+Version 4 (path only, ``free_path_adapter_v4``, :mod:`monta.prompts.relative_path`) is kitchen-relative:
+maps centred on each agent and answers written as a move from the agent's cell (``" human 1 left"``),
+so a tuned model cannot learn the training kitchens' absolute cells. The same answer cells again.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 
 from monta.prompts import load_template
+from monta.prompts.cell_answer import CellAnswer
 from monta.prompts.choice import Choice, Prompted, cell_at, step_lines
+from monta.prompts.relative_path import path_prompt_v4
 from overcooked_pz.adaptation import views
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import FLOOR, Pos
@@ -60,14 +65,6 @@ PATH_PREFIX = (
     "waits for the other to pass, then goes on, in the fewest team steps. Write who and the cell, like: "
     "human (3,2)\n"
 )
-
-
-@dataclass(frozen=True)
-class CellAnswer:
-    """A written give-way answer: who adapts and the temporary cell (named as the oracle's options)."""
-
-    adapting: str
-    temp_cell: Pos
 
 
 def _who(side: str) -> str:
@@ -331,6 +328,7 @@ VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
     "free_path_adapter_v2": path_prompt_v2,
     "free_path_adapter_v3": path_prompt_v3,
     "free_subtask_adapter_v3": subtask_prompt_v3,
+    "free_path_adapter_v4": path_prompt_v4,
 }
 """Every free-text prompt by id."""
 
