@@ -145,9 +145,18 @@ def test_a_random_monitor_gives_every_answer_over_a_set() -> None:
 # ------------------------------------------------------------------ kitchens generated at evaluation time
 
 
+@pytest.fixture
+def tmp_path(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """The tests' folder, made the working directory: the generator seeds its label probes by the
+    kitchen's file name, so ``out`` is given relative (as the shipped configs give it) and the frames
+    do not depend on where pytest puts its folders."""
+    monkeypatch.chdir(tmp_path)
+    return tmp_path
+
+
 def _config(tmp_path: Path, models: list, group: dict = GROUP, n: int = 7) -> Path:
     path = tmp_path / "c.yaml"
-    data = {"out": str(tmp_path / "out"), "sets": [{"name": "fresh", "generate": {"n": n, "seed": 1, "kitchens": [group]}}]}
+    data = {"out": "out", "sets": [{"name": "fresh", "generate": {"n": n, "seed": 1, "kitchens": [group]}}]}
     path.write_text(yaml.safe_dump({**data, "models": models}))
     return path
 
