@@ -26,10 +26,10 @@ import numpy as np
 from monta.features.modes import DESIGN, FEATURES, design
 from monta.training.mode_data import TRAIN_PARTNERS, Fork, as_arrays, data_game
 from overcooked_pz.errors import UserError
-from overcooked_pz.generator import generate_layouts, layout_yaml
-from overcooked_pz.harness.heldout import Provenance, kitchen_key, write_provenance
+from overcooked_pz.harness.fresh import draw_kitchens, forbidden_kitchens
+from overcooked_pz.harness.heldout import Provenance, write_provenance
 from overcooked_pz.json_io import read_json
-from overcooked_pz.layout import load_layout, shipped_layout_paths
+from overcooked_pz.layout import load_layout
 from overcooked_pz.progress import Progress
 
 logger = logging.getLogger(__name__)
@@ -171,23 +171,17 @@ def choose_margin(model: ModeModel, val: Sequence[Fork]) -> tuple[float | None, 
 
 
 def training_kitchens(out: Path) -> tuple[list[str], list[str]]:
-    """Draw :data:`TRAIN_GROUPS`, refuse a twin of a shipped kitchen, write them to ``out/kitchens``;
-    (train files, val files)."""
-    shipped = {kitchen_key(load_layout(p).terrain): n for n, p in shipped_layout_paths().items()}
-    folder = out / "kitchens"
-    folder.mkdir(parents=True, exist_ok=True)
+    """Draw :data:`TRAIN_GROUPS` into ``out/kitchens`` with the sweeps' generator (a twin of a
+    shipped kitchen or of another drawn one refused); (train files, val files): every
+    :data:`VAL_EVERY`-th kitchen of a group is a val kitchen."""
+    groups = [{**g, "fluency": list(g["fluency"]), "size": list(g["size"])} for g in TRAIN_GROUPS]
+    drawn = draw_kitchens(groups, out / "kitchens", forbidden_kitchens([]), "train-modes: TRAIN_GROUPS")
     train: list[str] = []
     val: list[str] = []
-    for group in TRAIN_GROUPS:
-        layouts = generate_layouts(group["count"], size=group["size"], fluency=group["fluency"], seed=group["seed"],
-                                   name_prefix=group["prefix"])
-        for k, layout in enumerate(layouts):
-            twin = shipped.get(kitchen_key(layout.terrain))
-            if twin is not None:
-                raise UserError(f"train-modes: {layout.name} is the shipped kitchen {twin}; change the seed")
-            path = folder / f"{layout.name}.yaml"
-            path.write_text(layout_yaml(layout), encoding="utf-8")
-            (val if k % VAL_EVERY == VAL_EVERY - 1 else train).append(str(path))
+    seen: dict[int, int] = {}
+    for kitchen in drawn:
+        k = seen[kitchen.group] = seen.get(kitchen.group, -1) + 1
+        (val if k % VAL_EVERY == VAL_EVERY - 1 else train).append(kitchen.path)
     return train, val
 
 

@@ -112,25 +112,14 @@ class Split:
         return [oracle.assess(s) or "none" for s in self.situations]
 
 
-def draw_split(groups: Sequence[Mapping[str, Any]], folder: Path, forbidden: Mapping[Any, str], where: str) -> list[Any]:
-    """The kitchens of one split, written into ``folder`` (a twin of a forbidden one refused)."""
-    from overcooked_pz.harness.fresh import draw_kitchens
-
-    return list(draw_kitchens([dict(g) for g in groups], folder, forbidden, where))
-
-
 def draw_kitchens_for(out: Path) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """Training and validation kitchen files under ``out/kitchens``, disjoint from every shipped
     kitchen and from each other (up to mirroring)."""
-    from overcooked_pz.harness.fresh import forbidden_kitchens
-    from overcooked_pz.harness.heldout import kitchen_key
-    from overcooked_pz.layout import load_layout
+    from monta.training.kitchens import draw_training_kitchens
 
-    shipped = forbidden_kitchens([])
-    train = draw_split(TRAIN_KITCHENS, out / "kitchens", shipped, "TRAIN_KITCHENS")
-    keys = {kitchen_key(load_layout(k.path).terrain): f"the training kitchen {k.name}" for k in train}
-    val = draw_split(VALIDATION_KITCHENS, out / "kitchens", {**shipped, **keys}, "VALIDATION_KITCHENS")
-    return tuple(k.path for k in train), tuple(k.path for k in val)
+    drawn = draw_training_kitchens({"train": TRAIN_KITCHENS, "val": VALIDATION_KITCHENS}, out / "kitchens",
+                                   where="TRAIN_KITCHENS/VALIDATION_KITCHENS")
+    return tuple(drawn["train"]), tuple(drawn["val"])
 
 
 def labelled(kitchens: Sequence[str], n: int, seed: int, stream: TextIO | None, split: str = "train") -> Split:
