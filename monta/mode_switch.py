@@ -170,9 +170,8 @@ class ModeSwitch:
     def _decide(self, state: OvercookedState, play: StrategyPlay, gain: float) -> None:
         seat = self.seat
         assert seat is not None and self.model.margin is not None
-        if gain <= self.model.margin or play.chosen not in PLAYED.values():
-            return
-        self._switch(state, play)
+        if gain > self.model.margin:
+            self._switch(state, play)
 
     def _switch(self, state: OvercookedState, play: StrategyPlay) -> None:
         seat = self.seat

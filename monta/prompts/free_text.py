@@ -51,7 +51,7 @@ from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import FLOOR, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.planning import first_collision
-from overcooked_pz.state import Soup
+from overcooked_pz.render.ansi import pot_text
 from overcooked_pz.tasks import Subtask, interact_cost, region, subtasks_conflict
 
 TEMPLATE_IDS = {"subtask_adapter": "free_subtask_adapter_v1", "path_adapter": "free_path_adapter_v1"}
@@ -281,18 +281,6 @@ def _agent_v3(situation: Situation, agent: int, who: str) -> str:
     return f"{who} {_xy(player.position)} holds {held}, goal {_goal_v3(goal)}, {away}."
 
 
-def _pot_v3(soup: object) -> str:
-    """A pot's contents in few tokens: ``empty``, ``onion+onion idle``, ``... cooking 15 left``, ``... ready``."""
-    if not isinstance(soup, Soup) or not soup.ingredients:
-        return "empty"
-    contents = "+".join(soup.ingredients)
-    if soup.is_ready:
-        return f"{contents} ready"
-    if soup.is_cooking:
-        return f"{contents} cooking {soup.cook_time_remaining} left"
-    return f"{contents} idle"
-
-
 def subtask_prompt_v3(situation: Situation) -> Prompted:
     """The subtask adapter's latency prompt: the instruction, the kitchen and its fixed cells (a
     per-kitchen prefix the backend keeps cached), then the decisive relations first: why the goals
@@ -307,7 +295,7 @@ def subtask_prompt_v3(situation: Situation) -> Prompted:
         + _fixtures_v3(s)
         + "\n"
     )
-    pots = [f"pot {_xy(p)} {_pot_v3(s.state.objects.get(p))}" for p in s.layout.pots]
+    pots = [f"pot {_xy(p)} {pot_text(s.state.objects.get(p))}" for p in s.layout.pots]
     placed = sorted((pos, o) for pos, o in s.state.objects.items() if pos not in s.layout.pots)
     lines = [
         f"Conflict: {conflict.reason if conflict else 'the goals may conflict'}.",
