@@ -168,8 +168,7 @@ class ModeSwitch:
         self._switch(state, play)
 
     def _decide(self, state: OvercookedState, play: StrategyPlay, gain: float) -> None:
-        seat = self.seat
-        assert seat is not None and self.model.margin is not None
+        assert self.model.margin is not None
         if gain > self.model.margin:
             self._switch(state, play)
 

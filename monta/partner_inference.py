@@ -23,10 +23,11 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from monta.training.mode_data import replayed
 from overcooked_pz.constants import NUM_ACTIONS
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import Layout
-from overcooked_pz.likeness import EPSILON, smoothed
+from overcooked_pz.likeness import EPSILON, act_with_distribution, smoothed
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Policy
 from overcooked_pz.rules import step
@@ -87,12 +88,9 @@ def partner_moves(
 
 
 def _distribution(policy: Policy, state: OvercookedState) -> tuple[float, ...]:
-    """What ``policy`` gives each action at ``state`` (it acts: its inner state moves on)."""
-    ahead = getattr(policy, "probabilities", None)
-    before = tuple(float(p) for p in ahead(state)) if callable(ahead) else None
-    action = int(policy.act(state, None))
-    policy.outbox = []
-    given = getattr(policy, "last_probs", None) or before
+    """What ``policy`` gives each action at ``state`` (it acts: its inner state moves on), a
+    deterministic policy's action smoothed as the likeness tables smooth it."""
+    given, action = act_with_distribution(policy, state)
     return tuple(given) if given else smoothed(action, EPSILON)
 
 
@@ -100,11 +98,8 @@ def replay(
     name: str, layout: Layout, who: int, seed: int, history: Sequence[OvercookedState], old_dynamics: bool = False
 ) -> Policy:
     """Member ``name`` rebuilt with ``seed`` and fed ``history``: a forward game's partner."""
-    policy = member(name, old_dynamics)
-    policy.reset(layout, who, seed)
-    for state in history:
-        policy.act(state, None)
-        policy.outbox = []
+    policy = replayed(lambda: member(name, old_dynamics), layout, who, seed, history)
+    policy.outbox = []
     return policy
 
 

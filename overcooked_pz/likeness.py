@@ -29,6 +29,7 @@ import logging
 import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 from overcooked_pz.clock import ClockSpec, make_clock
 from overcooked_pz.constants import ACTION_INTERACT, ACTION_STAY, DIRECTIONS, NUM_ACTIONS
@@ -170,6 +171,17 @@ def one_hot(action: int) -> tuple[float, ...]:
     return tuple(1.0 if a == action else 0.0 for a in range(NUM_ACTIONS))
 
 
+def act_with_distribution(policy: Policy, state: OvercookedState, clock: Any = None) -> tuple[Sequence[float] | None, int]:
+    """``policy`` acts at ``state`` (its inner state moves on, its messages are dropped); the
+    distribution it gave its action (``last_probs``, else ``probabilities(state)`` asked first;
+    None for a deterministic policy) and the action."""
+    ahead = getattr(policy, "probabilities", None)
+    before = tuple(float(p) for p in ahead(state)) if callable(ahead) else None
+    action = int(policy.act(state, clock))
+    policy.outbox = []  # nobody reads messages in a recorded or an imagined game
+    return getattr(policy, "last_probs", None) or before, action
+
+
 # ----------------------------------------------------------------------------- what is scored
 @dataclass(frozen=True)
 class Predictor:
@@ -195,7 +207,6 @@ def _units(
         unit = _Unit(scored=predictor.kind != "human")
         policy = None
         clock = None
-        before = None
         if predictor.kind == "policy":
             assert predictor.make is not None
             policy = predictor.make()
@@ -203,16 +214,12 @@ def _units(
             if game.game_id in getattr(policy, "trained_games", ()):
                 raise UserError(f"{predictor.label}: learned from {game.game_id}; score it on the other split")
             clock = make_clock(ClockSpec(), policy.stats)
-            before = getattr(policy, "probabilities", None)
         previous = ACTION_STAY
         for t, state in enumerate(game.states[: game.ticks]):
             human = game.actions[t][seat]
             if policy is not None:
-                ahead = tuple(float(p) for p in before(state)) if callable(before) else None
-                action = int(policy.act(state, clock))
-                given = getattr(policy, "last_probs", None) or ahead
+                given, action = act_with_distribution(policy, state, clock)
                 probs, does = (given, given) if given else (smoothed(action, epsilon), one_hot(action))
-                policy.outbox = []  # nobody reads messages in a recorded game
                 assert clock is not None
                 clock.advance()
             elif predictor.kind == "repeat":
@@ -313,6 +320,7 @@ def layouts_of(games: Iterable[HumanGame]) -> list[str]:
 
 __all__ = [
     "EPSILON",
+    "act_with_distribution",
     "METRICS",
     "SCORE_TICKS",
     "Estimate",
