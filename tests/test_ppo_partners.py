@@ -10,6 +10,7 @@ import json
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -260,16 +261,14 @@ def test_bc_checkpoint_of_another_layout_or_missing_is_refused(tmp_path: Path) -
         )
 
 
-@pytest.mark.parametrize("old_dynamics", [True, False])
-def test_batched_kitchen_equals_scalar_with_the_bc_partner_stepping_in_it(bc: Path, old_dynamics: bool) -> None:
-    """The differential check with the BC partner choosing from the batched kitchen's own vector
+def _differential_beside(model: Any, layout: str, steps: int, horizon: int, old_dynamics: bool, seed: int) -> Any:
+    """The differential check with a BC partner of ``model`` choosing from the batched kitchen's own
     observations (as in training), random seats, and a random learner that interacts often."""
-    from baselines.bc.model import load_model
     from overcooked_pz.vector.differential import run_differential
 
     n = 8
-    partner = BCPartner(load_model(bc), n, "random", np.random.default_rng(3))
-    learner_rng = np.random.default_rng(4)
+    partner = BCPartner(model, n, "random", np.random.default_rng(seed))
+    learner_rng = np.random.default_rng(seed + 1)
 
     def choose(t: int, obs: dict[str, np.ndarray], batch: BatchedKitchen) -> np.ndarray:
         if t and t % 100 == 0:
@@ -277,35 +276,29 @@ def test_batched_kitchen_equals_scalar_with_the_bc_partner_stepping_in_it(bc: Pa
         learner = np.where(learner_rng.random(n) < 0.3, 5, learner_rng.integers(0, 6, n))
         return joint_actions(batch, partner, learner, learner_slots(n, partner), obs["vector"])
 
-    result = run_differential(
-        "cramped_room", n, 400, None, batch_actions=choose, old_dynamics=old_dynamics, horizon=200
-    )
-    assert result.transitions == n * 400
-    assert result.resets == n * 2
+    return run_differential(layout, n, steps, None, batch_actions=choose, old_dynamics=old_dynamics, horizon=horizon)
+
+
+@pytest.mark.parametrize("old_dynamics", [True, False])
+def test_batched_kitchen_equals_scalar_with_the_bc_partner_stepping_in_it(bc: Path, old_dynamics: bool) -> None:
+    from baselines.bc.model import load_model
+
+    result = _differential_beside(load_model(bc), "cramped_room", 400, 200, old_dynamics, seed=3)
+    assert result.transitions == 8 * 400
+    assert result.resets == 8 * 2
 
 
 @pytest.mark.parametrize("layout", ["cramped_room", "forced_coordination"])
 def test_batched_kitchen_equals_scalar_with_the_shipped_featurized_bc_partner_stepping_in_it(layout: str) -> None:
-    """The differential check as training runs it beside the shipped BC model: its ``featurized``
-    observations built batched from the kitchen's arrays, random seats, old dynamics."""
+    """As training runs it beside the shipped BC model: its ``featurized`` observations built
+    batched from the kitchen's arrays, old dynamics."""
     from baselines.bc.model import load_model
     from baselines.bc.policy import default_checkpoint
-    from overcooked_pz.vector.differential import run_differential
 
-    n = 8
     model = load_model(default_checkpoint(layout, "bc"))
     assert model.obs_type == "featurized"
-    partner = BCPartner(model, n, "random", np.random.default_rng(5))
-    learner_rng = np.random.default_rng(6)
-
-    def choose(t: int, obs: dict[str, np.ndarray], batch: BatchedKitchen) -> np.ndarray:
-        if t and t % 100 == 0:
-            partner.episode_start(np.ones(n, dtype=bool), batch)
-        learner = np.where(learner_rng.random(n) < 0.3, 5, learner_rng.integers(0, 6, n))
-        return joint_actions(batch, partner, learner, learner_slots(n, partner), obs["vector"])
-
-    result = run_differential(layout, n, 300, None, batch_actions=choose, old_dynamics=True, horizon=150)
-    assert result.transitions == n * 300
+    result = _differential_beside(model, layout, 300, 150, True, seed=5)
+    assert result.transitions == 8 * 300
 
 
 @pytest.mark.parametrize("path", sorted((Path(__file__).resolve().parents[1] / "configs").glob("ppo_bc_*.yaml")))
