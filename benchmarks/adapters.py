@@ -59,11 +59,9 @@ VARIANTS = {  # name: (option trie, kept prefix cache, free-text prompt version,
     "trie+cached/v3+bf16": (True, True, 3, "bf16"),
 }
 DEFAULT_VARIANTS = [v for v in VARIANTS if v != "trie+cached/v3+bf16"]
-TUNED = {
-    "subtask": "monta/models/subtask_adapter_v3",
-    "path": "runs/path_adapter_free_long_cpu/curve/step_000080",
-}
-"""The best tuned adapters of docs/results/free_text_adapters.md, used when this checkout has them."""
+TUNED: dict[str, str | None] = {"subtask": "monta/models/subtask_adapter_v3", "path": None}
+"""The shipped tuned adapters (docs/results/free_text_adapters.md); no tuned path adapter ships:
+none beat the untuned model on held-out frames."""
 TARGET_S = 0.5
 """The issue's target: each adapter call <= 0.5 s median wall on one idle core."""
 
@@ -101,7 +99,10 @@ def _tuned_dir(parser: argparse.ArgumentParser, task: str, given: str | None) ->
     """The tuned adapter to time: ``--TASK DIR``, none for ``--TASK none``, else the default where it exists."""
     if given is not None and given.lower() == "none":
         return None
-    folder = Path(given or TUNED[task])
+    if given is None and TUNED[task] is None:
+        print(f"{task}/tuned: skipped (none ships; give --{task} DIR)", flush=True)
+        return None
+    folder = Path(given or str(TUNED[task]))
     if (folder / "monta_adapter.json").is_file():
         return str(folder)
     if given is not None:
@@ -126,7 +127,7 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--subtask", help=f"a tuned free-text subtask adapter directory, or none (default {TUNED['subtask']})"
     )
-    parser.add_argument("--path", help=f"a tuned free-text path adapter directory, or none (default {TUNED['path']})")
+    parser.add_argument("--path", help="a tuned free-text path adapter directory (default: none ships)")
     parser.add_argument("--core", type=int, help="pin the process to this CPU core (as taskset -c CORE)")
     parser.add_argument("--json", help="write the results here")
     return parser
