@@ -35,7 +35,7 @@ from monta.mode_switch import ModeSwitch
 from monta.modules import make
 from monta.monitoring import Monitor
 from monta.strategy.learned import LearnedStrategy
-from monta.strategy.modes import ModeStrategy
+from monta.strategy.modes import ModeStrategy, WorkFirst
 from monta.strategy.play import StrategyPlay
 from monta.strategy.simulate import SimulatedStrategy, StrategyCheckConfig
 from monta.training.chooser import LearnedChooser, check_chooser_spec, make_chooser
@@ -122,6 +122,8 @@ class MonTA(Policy):
         check_margin: float | None = None,
         check_window: int | None = None,
         partner_library: list[str] | None = None,
+        check_partner: str | None = None,
+        first_pick: str | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):
@@ -209,7 +211,8 @@ class MonTA(Policy):
             return StrategyPlay(source, self.memory, config.strategy_horizon)
         if config.strategy == "modes":
             assert self.mode_model is not None
-            return StrategyPlay(ModeStrategy(self.mode_model), self.memory, config.strategy_horizon)
+            source = WorkFirst() if config.first_pick == "work" else ModeStrategy(self.mode_model)
+            return StrategyPlay(source, self.memory, config.strategy_horizon)
         if config.strategy == "learned":
             model = self._strategy_source()
             if model is None or model.strategy is None:

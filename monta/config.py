@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 from monta.mode_check import CheckConfig
-from monta.partner_inference import LIBRARY
+from monta.partner_inference import DEFAULT_LIBRARY, LIBRARY
 from overcooked_pz.adaptation.candidates import PartnerModel
 from overcooked_pz.errors import UserError
 from overcooked_pz.validation import Bool, Int, Number, Schema, Str, shown, validate
@@ -83,6 +83,8 @@ class MonTAConfig(Schema):
     check_draws: Annotated[int, Int(1)] = 2
     check_margin: Annotated[float, Number()] = 0.0
     check_window: Annotated[int, Int(1)] = 40
+    check_partner: Literal["likeliest", "posterior"] = "likeliest"
+    first_pick: Literal["model", "work"] = "model"
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -99,9 +101,9 @@ class MonTAConfig(Schema):
         """The mode switch's forward check (None: the model alone decides)."""
         if self.switch_check == "none":
             return None
-        library = tuple(self.partner_library) if self.partner_library is not None else tuple(LIBRARY)
+        library = tuple(self.partner_library) if self.partner_library is not None else DEFAULT_LIBRARY
         return CheckConfig(self.switch_check, self.check_horizon, self.check_draws, self.check_margin,
-                           self.check_window, library)
+                           self.check_window, library, self.check_partner)
 
     def greedy(self) -> dict[str, Any]:
         """The executor's keywords (:class:`~baselines.greedy.GreedyAgent`'s)."""
@@ -133,6 +135,9 @@ class MonTAConfig(Schema):
                 f"monta.mode_model: strategy: modes needs {{kind: modes, path: DIR}} (overcooked-pz train-modes), "
                 f"got {shown(self.mode_model)}"
             )
+        if self.first_pick != "model" and self.strategy != "modes":
+            raise UserError(f"monta.first_pick: {self.first_pick} is a first pick of strategy: modes, "
+                            f"got strategy: {self.strategy}")
         unknown = [n for n in self.partner_library or () if n not in LIBRARY]
         if unknown:
             raise UserError(f"monta.partner_library: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")

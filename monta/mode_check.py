@@ -13,6 +13,13 @@ the difference is paired; once for a deterministic member, the greedy script), a
 its own park cell. The gain is the mean of (other mode - mode in play). Every forward game goes
 through the one rollout (:func:`~monta.strategy.simulate.play_forward`).
 
+``partner``: ``likeliest`` plays against the likeliest member alone (the second stop); ``posterior``
+against every member whose posterior weight (:meth:`~monta.partner_inference.Inference.posterior`)
+is at least :data:`POSTERIOR_FLOOR`, each member's forward scores weighted by it: where the window
+cannot tell two members apart, a switch must win against both (beside humanlike partners the
+likeliest member alone flipped between slow and paced from one look to the next, and the switch
+followed it back to park). ``margin`` is the hysteresis: the other mode must win by more than it.
+
 ``rule``: ``agree``: the switch acts only when the model's predicted gain passes its gate *and*
 the simulated gain passes ``margin`` (the check runs only when the model proposes);
 ``simulate``: the simulated gain alone decides, at every due tick (the model's prediction is
@@ -27,7 +34,7 @@ from typing import Literal
 
 from baselines.simple import ParkAgent
 from monta.features.modes import HORIZON, PLAYED
-from monta.partner_inference import DETERMINISTIC, LIBRARY, Inference, PartnerTracker, replay
+from monta.partner_inference import DEFAULT_LIBRARY, DETERMINISTIC, Inference, PartnerTracker, replay
 from monta.strategy.simulate import play_forward
 from overcooked_pz.constants import Pos
 from overcooked_pz.layout import Layout
@@ -35,6 +42,10 @@ from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState
 
 RULES = ("agree", "simulate")
+PARTNERS = ("likeliest", "posterior")
+POSTERIOR_FLOOR = 0.05
+"""A member below this posterior weight gets no forward games (its share of the verdict is small,
+its games cost as much as the likeliest's)."""
 
 
 @dataclass(frozen=True)
@@ -46,7 +57,8 @@ class CheckConfig:
     draws: int = 2
     margin: float = 0.0
     window: int = 40
-    library: tuple[str, ...] = field(default_factory=lambda: tuple(LIBRARY))
+    library: tuple[str, ...] = field(default_factory=lambda: tuple(DEFAULT_LIBRARY))
+    partner: Literal["likeliest", "posterior"] = "likeliest"
 
 
 @dataclass(frozen=True)
@@ -57,6 +69,7 @@ class Verdict:
     inference: Inference
     scores: dict[str, float]
     gain: float
+    weights: dict[str, float] = field(default_factory=dict)
 
 
 def mode_robot(mode: str, work: Callable[[], Policy], parked_on: Pos | None = None) -> Policy:
@@ -86,18 +99,30 @@ def check_modes(
     inference = tracker.inference()
     state, history = states[-1], states[:-1]
     horizon = max(0, min(config.horizon, HORIZON - state.timestep))
-    totals = {"work": 0.0, "park": 0.0}
-    draws = 1 if inference.partner in DETERMINISTIC else config.draws
-    for k in range(draws):
-        partner_seed = 7919 * (seed + 1) + 31 * state.timestep + k
-        for mode in totals:
-            player = mode_robot(mode, work, parked_on if mode == playing else None)
-            player.reset(layout, robot, seed)
-            partner = replay(inference.partner, layout, who, partner_seed, history, old_dynamics)
-            totals[mode] += play_forward(layout, state, player, partner, robot, horizon, old_dynamics)
-    scores = {mode: total / draws for mode, total in totals.items()}
+    weights = partner_weights(inference, config.partner)
+    scores = {"work": 0.0, "park": 0.0}
+    for name, weight in weights.items():
+        draws = 1 if name in DETERMINISTIC else config.draws
+        for k in range(draws):
+            partner_seed = 7919 * (seed + 1) + 31 * state.timestep + k
+            for mode in scores:
+                player = mode_robot(mode, work, parked_on if mode == playing else None)
+                player.reset(layout, robot, seed)
+                partner = replay(name, layout, who, partner_seed, history, old_dynamics)
+                played = play_forward(layout, state, player, partner, robot, horizon, old_dynamics)
+                scores[mode] += weight * played / draws
     other = "park" if playing == "work" else "work"
-    return Verdict(inference, scores, scores[other] - scores[playing])
+    return Verdict(inference, scores, scores[other] - scores[playing], weights)
+
+
+def partner_weights(inference: Inference, partner: str) -> dict[str, float]:
+    """The members the forward games are played against and each one's weight (summing to 1):
+    the likeliest alone, or the members of the posterior above :data:`POSTERIOR_FLOOR`."""
+    if partner == "likeliest":
+        return {inference.partner: 1.0}
+    kept = {name: w for name, w in inference.posterior().items() if w >= POSTERIOR_FLOOR}
+    total = sum(kept.values())
+    return {name: w / total for name, w in kept.items()}
 
 
 def mode_of(strategy: str | None) -> str | None:
@@ -105,4 +130,5 @@ def mode_of(strategy: str | None) -> str | None:
     return next((mode for mode, name in PLAYED.items() if name == strategy), None)
 
 
-__all__ = ["RULES", "CheckConfig", "Verdict", "check_modes", "mode_of", "mode_robot"]
+__all__ = ["PARTNERS", "POSTERIOR_FLOOR", "RULES", "CheckConfig", "Verdict", "check_modes", "mode_of", "mode_robot",
+           "partner_weights"]

@@ -39,9 +39,13 @@ LIBRARY: Mapping[str, Mapping[str, Any]] = {
     "slow": {"name": "humanlike", "params": {"tempo": 0.5}},
     "fast": {"name": "humanlike", "params": {"tempo": 2.0}},
     "bc": {"name": "bc"},
+    "stay": {"name": "stay"},
 }
-"""The partner models the robot knows (``bc`` only where a model learned from train games ships)."""
-DETERMINISTIC = ("greedy",)
+"""The partner models the robot knows (``bc`` only where a model learned from train games ships;
+``stay``: a partner that idles, as one that stops mid-game does: beside it parking scores nothing)."""
+DEFAULT_LIBRARY = ("greedy", "paced", "slow", "fast", "bc")
+"""The library a check infers among when none is named (the second stop's, kept as it ran)."""
+DETERMINISTIC = ("greedy", "stay")
 """Members whose forward games do not depend on their seed (up to the unstuck rule's rare draws):
 one forward game each is enough."""
 TAKES_DYNAMICS = ("greedy", "humanlike")
@@ -111,6 +115,14 @@ class Inference:
     loglik: Mapping[str, float]
     ticks: int
 
+    def posterior(self) -> dict[str, float]:
+        """Each member's probability given the window (a uniform prior over the library: before any
+        tick is seen, every member weighs the same)."""
+        top = max(self.loglik.values())
+        weights = {name: math.exp(value - top) for name, value in self.loglik.items()}
+        total = sum(weights.values())
+        return {name: w / total for name, w in weights.items()}
+
 
 class PartnerTracker:
     """Each library member fed the game as it goes (so an inference costs the ticks since the last
@@ -179,5 +191,5 @@ def infer_partner(
     return tracker.inference()
 
 
-__all__ = ["DETERMINISTIC", "LIBRARY", "Inference", "PartnerTracker", "available", "infer_partner", "member",
+__all__ = ["DEFAULT_LIBRARY", "DETERMINISTIC", "LIBRARY", "Inference", "PartnerTracker", "available", "infer_partner", "member",
            "partner_moves", "replay"]

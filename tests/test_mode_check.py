@@ -11,8 +11,8 @@ import pytest
 
 from monta.agent import MonTA
 from monta.features.modes import DESIGN
-from monta.mode_check import mode_robot
-from monta.partner_inference import PartnerTracker, available, infer_partner, partner_moves
+from monta.mode_check import CheckConfig, check_modes, mode_robot, partner_weights
+from monta.partner_inference import Inference, PartnerTracker, available, infer_partner, partner_moves
 from monta.training.modes import MODEL_FILE, ModeModel
 from overcooked_pz.constants import ACTION_NORTH, ACTION_SOUTH, ACTION_STAY
 from overcooked_pz.errors import UserError
@@ -132,3 +132,55 @@ def test_a_partner_pressing_into_the_wall_it_faces_may_have_stayed() -> None:
     start = initial_state(layout)
     after, _ = step(layout, start, [ACTION_STAY, ACTION_NORTH])  # it faces north, a counter there
     assert ACTION_STAY in partner_moves(layout, start, after, 1)
+
+
+# ---------------------------------------------------------------- the third stop's parts
+
+
+def test_a_work_first_robot_works_at_tick_0_where_the_model_would_park(tmp_path: Path) -> None:
+    # the model's first value says park by a mile; first_pick: work does not assume the partner
+    spec = _save(tmp_path / "m", {}, {"left": 1e4}, margin=None)
+    robot = _play("cramped_room", spec, 5, switch_check="simulate", first_pick="work")
+    assert (robot.stats.counters.get("strategy_greedy", 0), robot.stats.counters.get("strategy_park", 0)) == (1, 0)
+
+
+def test_first_pick_work_outside_the_modes_strategy_is_one_line() -> None:
+    with pytest.raises(UserError, match=r"monta\.first_pick: work is a first pick of strategy: modes"):
+        MonTA(strategy="none", monitor="never", first_pick="work")
+
+
+def test_an_idle_partner_is_inferred_as_the_stay_member() -> None:
+    states = _game("cramped_room", "stay")
+    assert infer_partner(load_layout("cramped_room"), states, 1, (*FOUR, "stay"), 40, seed=9).partner == "stay"
+
+
+def test_before_any_tick_the_posterior_weighs_every_member_the_same() -> None:
+    tracker = PartnerTracker(load_layout("cramped_room"), 1, FOUR, 40, seed=9)
+    assert set(tracker.inference().posterior().values()) == {0.25}
+
+
+def test_the_posterior_check_plays_against_both_of_two_tied_members_and_drops_an_unlikely_one() -> None:
+    inference = Inference("slow", {"slow": -10.0, "paced": -10.0, "greedy": -60.0}, 40)
+    assert partner_weights(inference, "posterior") == {"slow": 0.5, "paced": 0.5}
+
+
+def test_the_likeliest_check_plays_against_the_likeliest_member_alone() -> None:
+    inference = Inference("slow", {"slow": -10.0, "paced": -10.0, "greedy": -60.0}, 40)
+    assert partner_weights(inference, "likeliest") == {"slow": 1.0}
+
+
+def test_a_margin_above_what_the_other_mode_wins_keeps_the_robot_parked(tmp_path: Path) -> None:
+    # the same game as the simulate rule's turn to work above, with a hysteresis no forward game passes
+    spec = _save(tmp_path / "m", {"left": 1e4}, {"left": 1e4}, margin=None)
+    robot = _play("forced_coordination", spec, 30, switch_check="simulate", switch_from=20, check_draws=1,
+                  check_margin=1e6)
+    assert robot.stats.counters.get("strategy_greedy", 0) == 0
+
+
+def test_beside_an_idle_partner_the_posterior_check_scores_parking_at_nothing() -> None:
+    layout = load_layout("cramped_room")
+    states = _game("cramped_room", "stay", ticks=30)
+    tracker = PartnerTracker(layout, 1, ("greedy", "stay"), 40, seed=9)
+    config = CheckConfig("simulate", 100, 1, 0.0, 40, ("greedy", "stay"), "posterior")
+    verdict = check_modes(layout, states, 0, "work", config, tracker, lambda: make_policy("greedy"), seed=0)
+    assert verdict.scores["park"] == 0.0

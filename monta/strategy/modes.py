@@ -8,6 +8,12 @@ the small share of the game the switch takes to correct it
 (:data:`~monta.training.modes.CORRECTED_SHARE`). Later ticks belong to the mode
 switch (:mod:`monta.mode_switch`); with it off this pick is played all game: the strategy-only
 ablation. Asked through the clock as module ``strategy_model``.
+
+``first_pick: work`` (:class:`WorkFirst`) works until the partner has been seen instead: parking
+first assumes a partner that finishes orders alone (the greedy script the model learned beside
+most), which a partner who idles, dawdles or needs the robot's hands does not (beside the humanlike
+population the model's first park cost the check its first 10 ticks on most kitchens). The mode
+switch then decides from what the partner showed.
 """
 
 from __future__ import annotations
@@ -34,4 +40,14 @@ class ModeStrategy:
         return StrategyScores(best, {PLAYED["work"]: 0.0, PLAYED["park"]: park_gain})
 
 
-__all__ = ["PLAYED", "ModeStrategy"]
+class WorkFirst:
+    """Work from the first tick, whatever the kitchen: no partner assumed before it is seen."""
+
+    module = "first_pick"
+    predicted = False
+
+    def pick(self, layout: Layout, state: OvercookedState, robot: int, listens: bool) -> StrategyScores:
+        return StrategyScores(PLAYED["work"], {PLAYED["work"]: 0.0})
+
+
+__all__ = ["PLAYED", "ModeStrategy", "WorkFirst"]
