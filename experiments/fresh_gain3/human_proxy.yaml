@@ -1,0 +1,61 @@
+# Third stop, the human proxies (behaviour-cloned from the 2019 *test* games) on the five classic
+# layouts, the 2019 rules, paused, 6 seeds (as fresh_gain2/human_proxy.yaml). The check's library
+# holds bc (learned from the *train* games) there; no member is the proxy. The layouts are the
+# paper's, not fresh; the design was chosen beside bc, never the proxies (dev_bc.yaml).
+#
+#   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/human_proxy.yaml
+#   overcooked-pz report runs/fresh_gain3_human_proxy/results.jsonl --gain --fluency-rule park+HP,GA+HP \
+#     --ablation MonTA-check3+HP=MonTA-work-pick+HP --ablation MonTA-check+HP=MonTA-modes-pick+HP \
+#     --paired-over-layouts MonTA-check3+HP GA+HP --paired-over-layouts MonTA-check3+HP joint+HP
+# MonTA-check3: the second stop's MonTA-check with four parts changed, each a named param (docs/monta.md):
+# first_pick: work (works until the partner has been seen: no partner assumed at tick 0), a `stay`
+# member in the partner library (a partner that idles or stops), check_partner: posterior (forward
+# games against every member the window cannot tell apart, weighted by its posterior), check_margin: 10
+# (hysteresis: the other mode must win by more than 10 points) and check_horizon: 150 (a cheaper check).
+# Its strategy-only ablation is MonTA-work-pick (first_pick: work, mode_switch: false: work all game).
+# Frozen on the mode model's val kitchens and the bc stand-in (dev*.yaml), then run once.
+name: fresh_gain3_human_proxy
+teams:
+  - name: GA+HP
+    partners: [{name: greedy}, {name: human_proxy}]
+  - name: stay+HP
+    partners: [{name: stay}, {name: human_proxy}]
+  - name: park+HP
+    partners: [{name: park}, {name: human_proxy}]
+  - name: joint+HP
+    partners: [{name: joint}, {name: human_proxy}]
+  - name: MonTA-check3+HP
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate, switch_from: 10,
+                 max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay],
+                 check_partner: posterior, check_margin: 10, check_horizon: 150}
+      - {name: human_proxy}
+  - name: MonTA-work-pick+HP
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work}
+      - {name: human_proxy}
+  - name: MonTA-check+HP
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate, switch_from: 10,
+                 max_switches: 3}
+      - {name: human_proxy}
+  - name: MonTA-modes-pick+HP
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false}
+      - {name: human_proxy}
+layouts:
+  names: [cramped_room, asymmetric_advantages, coordination_ring, forced_coordination, counter_circuit_o_1order]
+seeds: {n: 6}
+clocks:
+  - {mode: paused}
+horizon: 400
+old_dynamics: true
+output: runs/fresh_gain3_human_proxy/results.jsonl
+report:
+  gain:
+    fluency_rule: {below: park+HP, otherwise: GA+HP, threshold: 0.45}
+    ablations: {MonTA-check3+HP: MonTA-work-pick+HP, MonTA-check+HP: MonTA-modes-pick+HP}
