@@ -3,10 +3,10 @@
 # an evaluation kitchen. Greedy partner, 2 seeds. MonTA-check+GA is the second stop's team as it ran;
 # the others change one named part at a time (see docs/results/adaptation_gain.md, third stop).
 #
-#   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/dev.yaml
+#   nice -n 10 python experiments/fresh_gain3/dev_sweep.py experiments/fresh_gain3/dev.yaml --quiet
 #   overcooked-pz report runs/fresh_gain3_dev/results.jsonl --gain --ablation MonTA-check+GA=MonTA-modes-pick+GA \
-#     --ablation MonTA-work+GA=MonTA-modes-pick+GA --ablation MonTA-post+GA=MonTA-modes-pick+GA \
-#     --ablation MonTA-post150+GA=MonTA-modes-pick+GA
+#     --ablation MonTA-work+GA=MonTA-work-pick+GA --ablation MonTA-post+GA=MonTA-work-pick+GA \
+#     --ablation MonTA-post150+GA=MonTA-work-pick+GA --ablation MonTA-post0+GA=MonTA-work-pick+GA
 name: fresh_gain3_dev
 teams:
   - name: GA+GA
@@ -17,6 +17,11 @@ teams:
     partners:
       - name: monta
         params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false}
+      - {name: greedy}
+  - name: MonTA-work-pick+GA
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work}
       - {name: greedy}
   - name: MonTA-check+GA
     partners:
@@ -39,6 +44,11 @@ teams:
       - name: monta
         params: {<<: *check, first_pick: work, partner_library: *library, check_partner: posterior, check_margin: 10,
                  check_horizon: 150}
+      - {name: greedy}
+  - name: MonTA-post0+GA
+    partners:
+      - name: monta
+        params: {<<: *check, first_pick: work, partner_library: *library, check_partner: posterior, check_horizon: 150}
       - {name: greedy}
 layouts:
   - monta/models/modes/kitchens/modes_low_004.yaml

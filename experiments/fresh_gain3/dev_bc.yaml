@@ -1,7 +1,7 @@
 # DEVELOPMENT ONLY: the human-proxy setting's stand-in: the `bc` partner (behaviour-cloned from the
 # 2019 *train* games, never the proxies' test games) on the five classic layouts, the 2019 rules, 2 seeds.
 #
-#   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/dev_bc.yaml --quiet
+#   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/dev_bc.yaml --quiet   (bc is built for these layouts: the guard lets it)
 name: fresh_gain3_dev_bc
 teams:
   - name: GA+BC

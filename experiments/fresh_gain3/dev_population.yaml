@@ -33,6 +33,11 @@ teams:
       - name: monta
         params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate, switch_from: 10, max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay], check_partner: posterior, check_margin: 10, check_horizon: 150}
       - {population: humanlike}
+  - name: MonTA-post0+HL
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate, switch_from: 10, max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay], check_partner: posterior, check_horizon: 150}
+      - {population: humanlike}
   - name: GA+SW
     partners: [{name: greedy}, {population: switching}]
   - name: park+SW

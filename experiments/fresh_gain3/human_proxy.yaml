@@ -5,7 +5,7 @@
 #
 #   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/human_proxy.yaml
 #   overcooked-pz report runs/fresh_gain3_human_proxy/results.jsonl --gain --fluency-rule park+HP,GA+HP \
-#     --ablation MonTA-check3+HP=MonTA-work-pick+HP --ablation MonTA-check+HP=MonTA-modes-pick+HP \
+#     --ablation MonTA-check3+HP=MonTA-work-pick+HP \
 #     --paired-over-layouts MonTA-check3+HP GA+HP --paired-over-layouts MonTA-check3+HP joint+HP
 # MonTA-check3: the second stop's MonTA-check with four parts changed, each a named param (docs/monta.md):
 # first_pick: work (works until the partner has been seen: no partner assumed at tick 0), a `stay`
@@ -36,17 +36,6 @@ teams:
       - name: monta
         params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work}
       - {name: human_proxy}
-  - name: MonTA-check+HP
-    partners:
-      - name: monta
-        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate, switch_from: 10,
-                 max_switches: 3}
-      - {name: human_proxy}
-  - name: MonTA-modes-pick+HP
-    partners:
-      - name: monta
-        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false}
-      - {name: human_proxy}
 layouts:
   names: [cramped_room, asymmetric_advantages, coordination_ring, forced_coordination, counter_circuit_o_1order]
 seeds: {n: 6}
@@ -58,4 +47,4 @@ output: runs/fresh_gain3_human_proxy/results.jsonl
 report:
   gain:
     fluency_rule: {below: park+HP, otherwise: GA+HP, threshold: 0.45}
-    ablations: {MonTA-check3+HP: MonTA-work-pick+HP, MonTA-check+HP: MonTA-modes-pick+HP}
+    ablations: {MonTA-check3+HP: MonTA-work-pick+HP}
