@@ -5,7 +5,7 @@
 #
 #   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/config.yaml
 #   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/joint.yaml
-#   cat runs/fresh_gain3/results.jsonl runs/fresh_gain3_joint/results.jsonl > runs/fresh_gain3_with_joint.jsonl
+#   { cat runs/fresh_gain3/results.jsonl; sed 's#runs/fresh_gain3_joint/kitchens/#runs/fresh_gain3/kitchens/#g' runs/fresh_gain3_joint/results.jsonl; } > runs/fresh_gain3_with_joint.jsonl
 #   overcooked-pz report runs/fresh_gain3_with_joint.jsonl --gain --ablation MonTA-check3+GA=MonTA-work-pick+GA \
 #     --ablation MonTA-check+GA=MonTA-modes-pick+GA --paired-over-layouts MonTA-check3+GA joint
 # MonTA-check3: the second stop's MonTA-check with four parts changed, each a named param (docs/monta.md):

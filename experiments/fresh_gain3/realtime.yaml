@@ -3,7 +3,7 @@
 #
 #   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/realtime.yaml
 #   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/joint_realtime.yaml
-#   cat runs/fresh_gain3_realtime/results.jsonl runs/fresh_gain3_joint_realtime/results.jsonl > runs/fresh_gain3_realtime_with_joint.jsonl
+#   { cat runs/fresh_gain3_realtime/results.jsonl; sed 's#runs/fresh_gain3_joint_realtime/kitchens/#runs/fresh_gain3_realtime/kitchens/#g' runs/fresh_gain3_joint_realtime/results.jsonl; } > runs/fresh_gain3_realtime_with_joint.jsonl
 #   overcooked-pz report runs/fresh_gain3_realtime_with_joint.jsonl --gain --ablation MonTA-check3+GA=MonTA-work-pick+GA \
 #     --ablation MonTA-check+GA=MonTA-modes-pick+GA --paired-over-layouts MonTA-check3+GA joint
 # MonTA-check3: the second stop's MonTA-check with four parts changed, each a named param (docs/monta.md):
