@@ -50,6 +50,19 @@ teams:
       - name: monta
         params: {<<: *check, first_pick: work, partner_library: *library, check_partner: posterior, check_horizon: 150}
       - {name: greedy}
+  # after the evaluation run, dev only: an earlier first look (docs: 'Not done at the third stop')
+  - name: MonTA-post150-from5+GA
+    partners:
+      - name: monta
+        params: {<<: *check, first_pick: work, partner_library: *library, check_partner: posterior, check_margin: 10,
+                 check_horizon: 150, switch_from: 5}
+      - {name: greedy}
+  - name: MonTA-post150-from2+GA
+    partners:
+      - name: monta
+        params: {<<: *check, first_pick: work, partner_library: *library, check_partner: posterior, check_margin: 10,
+                 check_horizon: 150, switch_from: 2}
+      - {name: greedy}
 layouts:
   - monta/models/modes/kitchens/modes_low_004.yaml
   - monta/models/modes/kitchens/modes_low_008.yaml
