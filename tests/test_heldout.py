@@ -133,3 +133,62 @@ def test_a_monta_left_to_its_default_monitor_is_refused_on_that_monitors_trainin
     sweep = {"name": "t", "teams": [{"name": "MonTA+GA", "partners": ["monta", "greedy"]}], "layouts": [kitchen]}
     with pytest.raises(HeldOutError, match=r"params\.monitor\.path: trained on .*train_a_001\.yaml, which this sweep evaluates"):
         parse_config(sweep)
+
+
+MODES = Path(__file__).resolve().parents[1] / "monta" / "models" / "modes"
+
+
+def _modes_sweep(kitchen: str, development: bool = True) -> dict:
+    """A MonTA with the shipped mode model beside greedy on one of that model's own kitchens."""
+    params = {"strategy": "modes", "mode_model": {"kind": "modes", "path": str(MODES)}, "mode_switch": False}
+    return {
+        "name": "dev",
+        "teams": [{"name": "MonTA+GA", "partners": [{"name": "monta", "params": params}, "greedy"]}],
+        "layouts": [str(MODES / "kitchens" / kitchen)],
+        "horizon": 3,
+        "development": development,
+    }
+
+
+def test_development_sweep_still_refuses_a_training_kitchen() -> None:
+    with pytest.raises(HeldOutError, match=r"development: true: layout .*modes_low_001\.yaml is in the train split"):
+        parse_config(_modes_sweep("modes_low_001.yaml"))
+
+
+def test_development_sweep_allows_a_val_kitchen() -> None:
+    config = parse_config(_modes_sweep("modes_low_004.yaml"))
+    assert config.layouts == (str(MODES / "kitchens" / "modes_low_004.yaml"),)
+
+
+def test_without_development_the_val_kitchen_is_refused_as_held_out() -> None:
+    with pytest.raises(HeldOutError, match=r"trained on .*modes_low_004\.yaml, which this sweep evaluates"):
+        parse_config(_modes_sweep("modes_low_004.yaml", development=False))
+
+
+def test_development_sweep_refuses_a_kitchen_outside_the_val_split() -> None:
+    sweep = {**_modes_sweep("modes_low_004.yaml"), "layouts": ["cramped_room"]}
+    with pytest.raises(HeldOutError, match=r"layout cramped_room is not in the val split of .*mode_model\.path"):
+        parse_config(sweep)
+
+
+def test_development_sweep_without_a_learned_module_is_refused() -> None:
+    sweep = {"teams": [{"partners": ["greedy", "greedy"]}], "layouts": ["cramped_room"], "development": True}
+    with pytest.raises(HeldOutError, match="no learned module in this sweep has a val split"):
+        parse_config(sweep)
+
+
+def test_development_records_are_stamped_and_reported_as_development(tmp_path: Path) -> None:
+    from overcooked_pz.harness.report import write_report
+    from overcooked_pz.harness.runner import episodes, run_episode
+
+    record = run_episode(episodes(parse_config(_modes_sweep("modes_low_004.yaml")))[0])
+    assert record["settings"]["development"] == "true"
+    write_report([record], tmp_path)
+    assert (tmp_path / "report.md").read_text().startswith("# DEVELOPMENT (not held out): Results")
+
+
+def test_a_held_out_sweep_records_no_development_stamp() -> None:
+    from overcooked_pz.harness.runner import episodes
+
+    sweep = {"teams": [{"partners": ["greedy", "greedy"]}], "layouts": ["cramped_room"]}
+    assert "development" not in dict(episodes(parse_config(sweep))[0].settings)

@@ -3,7 +3,7 @@
 # an evaluation kitchen. Greedy partner, 2 seeds. MonTA-check+GA is the second stop's team as it ran;
 # the others change one named part at a time (see docs/results/adaptation_gain.md, third stop).
 #
-#   nice -n 10 python experiments/fresh_gain3/dev_sweep.py experiments/fresh_gain3/dev.yaml --quiet
+#   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/dev.yaml --quiet
 #   overcooked-pz report runs/fresh_gain3_dev/results.jsonl --gain --ablation MonTA-check+GA=MonTA-modes-pick+GA \
 #     --ablation MonTA-work+GA=MonTA-work-pick+GA --ablation MonTA-post+GA=MonTA-work-pick+GA \
 #     --ablation MonTA-post150+GA=MonTA-work-pick+GA --ablation MonTA-post0+GA=MonTA-work-pick+GA
@@ -75,4 +75,5 @@ seeds: {n: 2}
 clocks:
   - {mode: paused}
 horizon: 400
+development: true  # the val kitchens only (checked); every record stamped; reports say development
 output: runs/fresh_gain3_dev/results.jsonl

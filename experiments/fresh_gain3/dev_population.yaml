@@ -1,7 +1,7 @@
 # DEVELOPMENT ONLY (see dev.yaml): the humanlike (7 members) and switching (4 members) partner
 # populations on the mode model's 7 val kitchens, 1 seed.
 #
-#   nice -n 10 python experiments/fresh_gain3/dev_sweep.py experiments/fresh_gain3/dev_population.yaml --quiet
+#   nice -n 10 overcooked-pz sweep experiments/fresh_gain3/dev_population.yaml --quiet
 name: fresh_gain3_dev_population
 teams:
   - name: GA+HL
@@ -79,4 +79,5 @@ seeds: {n: 1}
 clocks:
   - {mode: paused}
 horizon: 400
+development: true  # the val kitchens only (checked); every record stamped; reports say development
 output: runs/fresh_gain3_dev_population/results.jsonl

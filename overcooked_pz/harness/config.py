@@ -13,6 +13,7 @@ A sweep is teams x layouts x seeds x clocks::
     horizon: 400
     old_dynamics: false
     record: false                           # keep trajectories for ``overcooked-pz replay``
+    development: false                      # true: tune on learned modules' val kitchens only
     output: runs/quickstart/results.jsonl   # the default: runs/NAME/results.jsonl
     ray: {address: auto}
 
@@ -28,6 +29,12 @@ folder, then in the project root (:mod:`overcooked_pz.paths`); ``seeds: 3`` is t
 ``horizon`` and ``seeds.n`` are bounded (:data:`MAX_HORIZON`, :data:`MAX_SEEDS`), and each
 partner's ``params`` are checked against its constructor's types, then the policy is built once,
 so a bad value fails while loading (and in ``--dry-run``), never inside an episode.
+
+``development: true`` is the one way to run a sweep on kitchens a learned module picked its
+threshold on: the held-out guard is replaced by :func:`~overcooked_pz.harness.heldout.check_development`
+(every layout in every learned module's recorded ``val`` split, none in its train or test splits),
+every record is stamped ``settings.development: "true"`` and ``overcooked-pz report`` titles such
+results as development, not held out.
 """
 
 from __future__ import annotations
@@ -47,7 +54,7 @@ from overcooked_pz.clock import ClockSpec, check_while_thinking, parse_clock
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.fresh import GeneratedKitchen, generate_kitchens, with_kitchen_seeds
 from overcooked_pz.harness.gain import FluencyRule, GainSettings, check_settings
-from overcooked_pz.harness.heldout import check_held_out
+from overcooked_pz.harness.heldout import check_development, check_held_out
 from overcooked_pz.harness.population import expand_populations
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.paths import find_input, resolve_input
@@ -157,6 +164,8 @@ class SweepConfig:
     """The layouts ``layouts: {generate: ...}`` drew for this sweep (see :mod:`overcooked_pz.harness.fresh`)."""
     gain: GainSettings | None = None
     """``report: {gain: {...}}``: the adaptation-gain section's rule and ablations (:mod:`overcooked_pz.harness.gain`)."""
+    development: bool = False
+    """``development: true``: a tuning run on val kitchens (:func:`~overcooked_pz.harness.heldout.check_development`)."""
 
     def to_config(self) -> dict[str, Any]:
         """The resolved config as plain data (what the hash and ``--dry-run`` listings show)."""
@@ -169,6 +178,7 @@ class SweepConfig:
             "horizon": self.horizon,
             "old_dynamics": self.old_dynamics,
             "record": self.record,
+            **({"development": True} if self.development else {}),
         }
 
     @property
@@ -281,6 +291,8 @@ class SweepSchema(Schema):
     horizon: Annotated[int, Int(1, MAX_HORIZON, HORIZON_WHY)] = 400
     old_dynamics: Bool = False
     record: Bool = False
+    development: Bool = False
+    """Tuning data, not a result: only learned modules' val kitchens, every record stamped."""
     output: Name | None = None
     ray: RaySchema | None = None
     report: ReportSchema | None = None
@@ -311,7 +323,10 @@ def parse_config(data: Any, default_name: str = "sweep", config_file: str | Path
     layouts = parse_layouts(named, config_file) if named is not None else ()
     kitchens = generate_kitchens(generate, output, teams) if generate is not None else ()
     layouts += tuple(k.path for k in kitchens)
-    check_held_out(teams, layouts)
+    if raw.development:
+        check_development(teams, layouts)  # val kitchens only; records stamped, reports say so
+    else:
+        check_held_out(teams, layouts)
     _check_old_dynamics(layouts, raw.old_dynamics)
     return SweepConfig(
         name=name,
@@ -322,6 +337,7 @@ def parse_config(data: Any, default_name: str = "sweep", config_file: str | Path
         horizon=raw.horizon,
         old_dynamics=raw.old_dynamics,
         record=raw.record,
+        development=raw.development,
         output=output,
         ray_address=raw.ray.address if raw.ray else None,
         fluency={n: layout_fluency(n) for n in layouts},

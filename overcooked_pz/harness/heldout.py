@@ -310,25 +310,34 @@ def check_human_games_held_out(trained: Iterable[str], evaluated: Iterable[str],
 
 def learned_layouts(params: Mapping[str, Any], where: str) -> list[tuple[str, tuple[str, ...]]]:
     """Every learned module inside a partner's ``params``: (its field, the layouts it learned from)."""
-    found: list[tuple[str, tuple[str, ...]]] = []
+    return [(at, learned) for at, learned, _ in _learned_modules(params, where)]
+
+
+def _learned_modules(params: Mapping[str, Any], where: str) -> list[tuple[str, tuple[str, ...], Provenance | None]]:
+    """Every learned module inside ``params``: (its field, its learned layouts, its provenance
+    file where it has one: the splits a development sweep reads)."""
+    found: list[tuple[str, tuple[str, ...], Provenance | None]] = []
     for at, spec in _walk(params, where):
         if is_human_model(spec):  # built for its layout; its games are checked apart
             continue
         adapter = spec.get("adapter")
         saved = read_provenance(adapter, f"{at}.adapter") if isinstance(adapter, str) else None
         if saved is not None:
-            found.append((f"{at}.adapter", saved.learned_layouts()))
+            found.append((f"{at}.adapter", saved.learned_layouts(), saved))
         elif isinstance(adapter, str) and (Path(adapter) / LEGACY_ADAPTER_FILE).is_file():
-            found.append((f"{at}.adapter", _adapter_layouts(Path(adapter), f"{at}.adapter")))
+            found.append((f"{at}.adapter", _adapter_layouts(Path(adapter), f"{at}.adapter"), None))
         elif spec.get("kind") == "embedding" and "model" not in spec:  # a backend spec names a model
-            found.append((at, _embedding_layouts(spec, at)))
+            path = spec.get("path")
+            saved = read_provenance(path, at) if isinstance(path, str) else None
+            found.append((at, _embedding_layouts(spec, at), saved))
         elif spec.get("kind") == "learned" and isinstance(spec.get("path"), str):
-            found.append((f"{at}.path", _chooser_layouts(spec, f"{at}.path")))
+            found.append((f"{at}.path", _chooser_layouts(spec, f"{at}.path"), read_provenance(spec["path"], at)))
         elif spec.get("kind") == "modes" and isinstance(spec.get("path"), str):
-            found.append((f"{at}.path", _saved_layouts(Path(spec["path"]), f"{at}.path")))
+            layouts = _saved_layouts(Path(spec["path"]), f"{at}.path")
+            found.append((f"{at}.path", layouts, read_provenance(spec["path"], f"{at}.path")))
         elif isinstance(spec.get("path"), str) and (Path(spec["path"]) / PROVENANCE).is_file():
             saved = read_provenance(spec["path"], f"{at}.path")  # any other module saved as a folder
-            found.append((f"{at}.path", saved.learned_layouts() if saved else ()))
+            found.append((f"{at}.path", saved.learned_layouts() if saved else (), saved))
     return found
 
 
@@ -380,12 +389,64 @@ def check_held_out(teams: Sequence[Any], layouts: Sequence[str]) -> None:
                     )
 
 
+DEVELOPMENT_SPLIT = "val"
+"""The one split a development sweep may run on: what a module picked its threshold or
+checkpoint on, never what it was fitted on (``train``) nor what it is tested on (any other split)."""
+
+
+def check_development(teams: Sequence[Any], layouts: Sequence[str]) -> None:
+    """Refuse (one line) a ``development: true`` sweep unless every layout is in the recorded
+    :data:`DEVELOPMENT_SPLIT` of every learned module of the sweep, and in none of its other
+    splits (train, test), up to mirroring. A design may be tuned there, never reported as held out;
+    a module without a provenance file records no val split, so it is refused."""
+    modules = [
+        (team.name, at, saved)
+        for i, team in enumerate(teams)
+        for k, partner in enumerate(team.partners)
+        for at, _, saved in _learned_modules(
+            effective_params(partner.name, partner.params), f"teams[{i}].partners[{k}].params"
+        )
+    ]
+    if not modules:
+        raise HeldOutError("development: true: no learned module in this sweep has a val split to develop on")
+    keys = {name: _kitchen_key(name) for name in layouts}
+    for team, at, saved in modules:
+        if saved is None:
+            raise HeldOutError(f"development: true: {at} (team {team!r}) has no {PROVENANCE}, so no val split")
+        splits = {split: _keys(names) for split, names in saved.layouts.items()}
+        for name, key in keys.items():
+            other = sorted(s for s, found in splits.items() if s != DEVELOPMENT_SPLIT and (name in found or key in found))
+            if other:
+                raise HeldOutError(
+                    f"development: true: layout {name} is in the {other[0]} split of {at} (team {team!r}); "
+                    f"development runs only on its {DEVELOPMENT_SPLIT} split"
+                )
+            val = splits.get(DEVELOPMENT_SPLIT, set())
+            if name not in val and key not in val:
+                raise HeldOutError(
+                    f"development: true: layout {name} is not in the {DEVELOPMENT_SPLIT} split of {at} (team {team!r})"
+                )
+
+
+def _keys(names: Sequence[str]) -> set[Any]:
+    """The names of a split and their kitchens (up to mirroring), for a twin-proof lookup."""
+    out: set[Any] = set(names)
+    for name in names:
+        try:
+            out.add(_kitchen_key(name))
+        except UserError:  # a name that no longer loads: matched by name alone
+            continue
+    return out
+
+
 __all__ = [
     "BC_FORMAT",
+    "DEVELOPMENT_SPLIT",
     "PAPER_HELD_OUT",
     "PROVENANCE",
     "HeldOutError",
     "Provenance",
+    "check_development",
     "check_held_out",
     "check_human_games_held_out",
     "is_human_model",

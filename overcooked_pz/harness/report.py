@@ -460,6 +460,12 @@ def share_table(cells: Sequence[Cell], ceiling: str) -> str:
     return markdown_table(header, body, [False] + [True] * len(rows))
 
 
+def development_episodes(records: Sequence[Mapping[str, Any]]) -> int:
+    """How many records a ``development: true`` sweep stamped (``settings.development``): tuning
+    data, which a report must never present as a held-out result."""
+    return sum(1 for r in records if isinstance(r.get("settings"), Mapping) and r["settings"].get("development") == "true")
+
+
 def default_report_dir(results: str | Path) -> Path:
     """``runs/NAME/results.jsonl`` -> ``runs/NAME/report``; ``x/foo.jsonl`` -> ``x/foo_report``."""
     results = Path(results)
@@ -498,10 +504,18 @@ def write_report(
         raise UserError(f"{out}: cannot create report folder: {exc.strerror or exc}") from None
     cells = summarize_scores(records)
     episodes = sum(c.n for c in cells)
+    tuned = development_episodes(records)
+    if tuned:
+        title = f"DEVELOPMENT (not held out): {title}"
     caption = (
         f"{episodes} episode{'' if episodes == 1 else 's'}; each cell is the score's mean ± std (episodes) over seeds, "
         "layouts by teaming fluency (in brackets), most fluent first."
     )
+    if tuned:
+        caption = (
+            f"DEVELOPMENT results, not held out: {tuned} of {episodes} episodes ran with development: true, on the "
+            "val kitchens a learned module was tuned on. " + caption
+        )
     table = f"{caption}\n\n{score_table(cells)}\n\n{interval_table(records, baseline, seed)}"
     populations = population_table(records, seed)
     if populations is not None:

@@ -92,6 +92,7 @@ def episodes(config: SweepConfig) -> list[EpisodeSpec]:
                 ("layout", layouts[layout]),
                 ("clock", stable_hash(clock.to_config())),
                 ("run", config.config_hash),
+                *((("development", "true"),) if config.development else ()),
             ),
         )
         for team in config.teams
