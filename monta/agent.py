@@ -124,6 +124,7 @@ class MonTA(Policy):
         partner_library: list[str] | None = None,
         check_partner: str | None = None,
         first_pick: str | None = None,
+        check_state: str | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):

@@ -84,6 +84,7 @@ class MonTAConfig(Schema):
     check_margin: Annotated[float, Number()] = 0.0
     check_window: Annotated[int, Int(1)] = 40
     check_partner: Literal["likeliest", "posterior"] = "likeliest"
+    check_state: Literal["rebuild", "snapshot"] = "rebuild"
     first_pick: Literal["model", "work"] = "model"
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
@@ -103,7 +104,7 @@ class MonTAConfig(Schema):
             return None
         library = tuple(self.partner_library) if self.partner_library is not None else DEFAULT_LIBRARY
         return CheckConfig(self.switch_check, self.check_horizon, self.check_draws, self.check_margin,
-                           self.check_window, library, self.check_partner)
+                           self.check_window, library, self.check_partner, self.check_state)
 
     def greedy(self) -> dict[str, Any]:
         """The executor's keywords (:class:`~baselines.greedy.GreedyAgent`'s)."""

@@ -20,6 +20,13 @@ cannot tell two members apart, a switch must win against both (beside humanlike 
 likeliest member alone flipped between slow and paced from one look to the next, and the switch
 followed it back to park). ``margin`` is the hysteresis: the other mode must win by more than it.
 
+``state``: how a forward game's partner gets to now. ``rebuild`` (the third stop's) rebuilds the
+member and feeds it the whole game so far, so a check's cost grows with the tick, with partner
+seeds drawn afresh at every check; ``snapshot`` copies a replica per member and draw that is fed
+the game as it goes (:class:`~monta.partner_inference.ForwardPartners`), so each check costs the
+ticks since the last one; its draw seeds are fixed for the game (:func:`draw_seed`), and a copy
+plays the forward games a rebuild with those seeds plays.
+
 ``rule``: ``agree``: the switch acts only when the model's predicted gain passes its gate *and*
 the simulated gain passes ``margin`` (the check runs only when the model proposes);
 ``simulate``: the simulated gain alone decides, at every due tick (the model's prediction is
@@ -34,7 +41,7 @@ from typing import Literal
 
 from baselines.simple import ParkAgent
 from monta.features.modes import HORIZON, PLAYED
-from monta.partner_inference import DEFAULT_LIBRARY, DETERMINISTIC, Inference, PartnerTracker, replay
+from monta.partner_inference import DEFAULT_LIBRARY, DETERMINISTIC, ForwardPartners, Inference, PartnerTracker, replay
 from monta.strategy.simulate import play_forward
 from overcooked_pz.constants import Pos
 from overcooked_pz.layout import Layout
@@ -43,6 +50,7 @@ from overcooked_pz.state import OvercookedState
 
 RULES = ("agree", "simulate")
 PARTNERS = ("likeliest", "posterior")
+STATES = ("rebuild", "snapshot")
 POSTERIOR_FLOOR = 0.05
 """A member below this posterior weight gets no forward games (its share of the verdict is small,
 its games cost as much as the likeliest's)."""
@@ -59,6 +67,7 @@ class CheckConfig:
     window: int = 40
     library: tuple[str, ...] = field(default_factory=lambda: tuple(DEFAULT_LIBRARY))
     partner: Literal["likeliest", "posterior"] = "likeliest"
+    state: Literal["rebuild", "snapshot"] = "rebuild"
 
 
 @dataclass(frozen=True)
@@ -90,10 +99,12 @@ def check_modes(
     seed: int,
     old_dynamics: bool = False,
     parked_on: Pos | None = None,
+    forward: ForwardPartners | None = None,
 ) -> Verdict:
     """Infer the partner from ``states`` (the game so far, the last one now; ``tracker`` holds the
     library fed up to its last call), then play both modes forward (see the module docstring);
-    ``playing``: the mode in play (``work`` or ``park``, on ``parked_on``)."""
+    ``playing``: the mode in play (``work`` or ``park``, on ``parked_on``); ``forward``: the
+    replicas ``state: snapshot`` copies (fed here up to now)."""
     who = 1 - robot
     tracker.observe(states)
     inference = tracker.inference()
@@ -104,15 +115,26 @@ def check_modes(
     for name, weight in weights.items():
         draws = 1 if name in DETERMINISTIC else config.draws
         for k in range(draws):
-            partner_seed = 7919 * (seed + 1) + 31 * state.timestep + k
+            partner_seed = draw_seed(seed, state.timestep, k, config.state)
             for mode in scores:
                 player = mode_robot(mode, work, parked_on if mode == playing else None)
                 player.reset(layout, robot, seed)
-                partner = replay(name, layout, who, partner_seed, history, old_dynamics)
+                partner = (
+                    forward.partner(name, partner_seed, history)
+                    if forward is not None and config.state == "snapshot"
+                    else replay(name, layout, who, partner_seed, history, old_dynamics)
+                )
                 played = play_forward(layout, state, player, partner, robot, horizon, old_dynamics)
                 scores[mode] += weight * played / draws
     other = "park" if playing == "work" else "work"
     return Verdict(inference, scores, scores[other] - scores[playing], weights)
+
+
+def draw_seed(seed: int, timestep: int, k: int, state: str = "rebuild") -> int:
+    """The seed of a forward game's partner draw ``k``: from the robot's own seed, and under
+    ``rebuild`` the tick (fresh draws each check); under ``snapshot`` fixed for the game (its
+    replicas were seeded when made)."""
+    return 7919 * (seed + 1) + (31 * timestep if state == "rebuild" else 0) + k
 
 
 def partner_weights(inference: Inference, partner: str) -> dict[str, float]:
@@ -130,5 +152,5 @@ def mode_of(strategy: str | None) -> str | None:
     return next((mode for mode, name in PLAYED.items() if name == strategy), None)
 
 
-__all__ = ["PARTNERS", "POSTERIOR_FLOOR", "RULES", "CheckConfig", "Verdict", "check_modes", "mode_of", "mode_robot",
-           "partner_weights"]
+__all__ = ["PARTNERS", "POSTERIOR_FLOOR", "RULES", "STATES", "CheckConfig", "Verdict", "check_modes", "draw_seed",
+           "mode_of", "mode_robot", "partner_weights"]

@@ -30,7 +30,7 @@ import numpy as np
 from monta.features.modes import PLAYED, WINDOW, Kitchen, mode_features
 from monta.memory import Seat
 from monta.mode_check import CheckConfig, Verdict, check_modes, mode_of
-from monta.partner_inference import PartnerTracker, available
+from monta.partner_inference import ForwardPartners, PartnerTracker, available
 from monta.training.modes import ModeModel
 from overcooked_pz.constants import Pos
 from overcooked_pz.policy import Policy
@@ -75,6 +75,7 @@ class ModeSwitch:
         self._recent: deque[OvercookedState] = deque(maxlen=WINDOW + 1)
         self._states: list[OvercookedState] = []
         self._tracker: PartnerTracker | None = None
+        self._forward: ForwardPartners | None = None
         self._kitchen: Kitchen | None = None
         self._thought: Any = None
         self._module = "monitor"
@@ -90,6 +91,7 @@ class ModeSwitch:
         if self.check is not None:
             names = available(self.check.library, seat.layout, seat.old_dynamics)
             self._tracker = PartnerTracker(seat.layout, seat.human, names, self.check.window, seed, seat.old_dynamics)
+            self._forward = ForwardPartners(seat.layout, seat.human, seat.old_dynamics)
 
     @property
     def gated_off(self) -> bool:
@@ -154,7 +156,7 @@ class ModeSwitch:
         mode = mode_of(playing)
         assert mode is not None
         return check_modes(seat.layout, states, seat.index, mode, self.check, self._tracker, self.work, self.seed,
-                           seat.old_dynamics, parked_on)
+                           seat.old_dynamics, parked_on, self._forward)
 
     def _verdict(self, state: OvercookedState, play: StrategyPlay, verdict: Verdict) -> None:
         """Switch when the forward games' gain passes the check's margin (counted either way)."""

@@ -17,6 +17,7 @@ counts (:func:`partner_moves`). The member with the highest log-likelihood is th
 
 from __future__ import annotations
 
+import copy
 import math
 from collections import deque
 from collections.abc import Mapping, Sequence
@@ -107,6 +108,35 @@ def replay(
     return policy
 
 
+class ForwardPartners:
+    """Each member's forward-game partners (one per draw seed) fed the game as it goes, so a
+    forward game's partner is a copy of one brought up to now (the ticks since the last check)
+    instead of a member rebuilt and fed the whole game again (:func:`replay`, whose cost grows
+    with the tick). A copy is where :func:`replay` with the same seed and history would be: the
+    same member fed the same states in order (``test_partner_inference`` checks the forward
+    games' scores are the same); the seeds do not depend on the tick, so they must be fixed when
+    the replicas are made."""
+
+    def __init__(self, layout: Layout, who: int, old_dynamics: bool = False) -> None:
+        self.layout, self.who, self.old_dynamics = layout, who, old_dynamics
+        self._fed: dict[tuple[str, int], tuple[Policy, int]] = {}
+
+    def partner(self, name: str, seed: int, history: Sequence[OvercookedState]) -> Policy:
+        """Member ``name`` with ``seed`` as if rebuilt and fed ``history`` (the game so far, oldest
+        first, the state now left out): a copy, so the forward game does not move the replica."""
+        policy, fed = self._fed.get((name, seed), (None, -1))
+        if policy is None:
+            policy = member(name, self.old_dynamics)
+            policy.reset(self.layout, self.who, seed)
+        for state in history:
+            if state.timestep > fed:
+                policy.act(state, None)
+                fed = state.timestep
+        policy.outbox = []
+        self._fed[(name, seed)] = (policy, fed)
+        return copy.deepcopy(policy, {id(self.layout): self.layout})  # the layout is shared, never changed  # the layout is shared, never changed
+
+
 @dataclass(frozen=True)
 class Inference:
     """The likeliest member and every member's log-likelihood (nats over ``ticks`` ticks)."""
@@ -191,5 +221,5 @@ def infer_partner(
     return tracker.inference()
 
 
-__all__ = ["DEFAULT_LIBRARY", "DETERMINISTIC", "LIBRARY", "Inference", "PartnerTracker", "available", "infer_partner", "member",
+__all__ = ["DEFAULT_LIBRARY", "DETERMINISTIC", "LIBRARY", "ForwardPartners", "Inference", "PartnerTracker", "available", "infer_partner", "member",
            "partner_moves", "replay"]

@@ -113,6 +113,11 @@ class OvercookedState:
     def __hash__(self) -> int:
         return hash((self.players, tuple(sorted(self.objects.items())), self.timestep))
 
+    def __deepcopy__(self, memo: dict[int, Any]) -> OvercookedState:
+        """A state is a value (nothing in it changes in place), so a copy of a policy that
+        remembers states shares them, as it shares a tuple (its ``objects`` proxy cannot be copied)."""
+        return self
+
     def with_players(self, players: tuple[PlayerState, ...]) -> OvercookedState:
         return replace(self, players=players)
 

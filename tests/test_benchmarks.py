@@ -9,7 +9,7 @@ from benchmarks import benchmark_names
 from benchmarks.__main__ import main
 
 EXPECTED = {
-    "adapters", "backends", "bc_partner", "chooser", "env", "fluency", "harness", "monitor",
+    "adapters", "backends", "bc_partner", "chooser", "env", "fluency", "harness", "mode_check", "monitor",
     "parsing", "planning", "policies", "resolve", "vector",
 }  # fmt: skip
 

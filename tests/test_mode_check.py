@@ -11,8 +11,16 @@ import pytest
 
 from monta.agent import MonTA
 from monta.features.modes import DESIGN
-from monta.mode_check import CheckConfig, check_modes, mode_robot, partner_weights
-from monta.partner_inference import Inference, PartnerTracker, available, infer_partner, partner_moves
+from monta.mode_check import CheckConfig, check_modes, draw_seed, mode_robot, partner_weights
+from monta.partner_inference import (
+    ForwardPartners,
+    Inference,
+    PartnerTracker,
+    available,
+    infer_partner,
+    partner_moves,
+    replay,
+)
 from monta.training.modes import MODEL_FILE, ModeModel
 from overcooked_pz.constants import ACTION_NORTH, ACTION_SOUTH, ACTION_STAY
 from overcooked_pz.errors import UserError
@@ -184,3 +192,42 @@ def test_beside_an_idle_partner_the_posterior_check_scores_parking_at_nothing() 
     config = CheckConfig("simulate", 100, 1, 0.0, 40, ("greedy", "stay"), "posterior")
     verdict = check_modes(layout, states, 0, "work", config, tracker, lambda: make_policy("greedy"), seed=0)
     assert verdict.scores["park"] == 0.0
+
+
+def test_a_snapshot_partner_plays_the_forward_games_a_rebuilt_one_with_its_seed_plays() -> None:
+    from monta.strategy.simulate import play_forward
+
+    layout = load_layout("cramped_room")
+    states = _game("cramped_room", "humanlike", ticks=200)
+    forward = ForwardPartners(layout, 1)
+
+    def scores(partner_of) -> list[int]:
+        out = []
+        for t in (40, 120, 200):  # one replica fed on from tick to tick, as a game's checks feed it
+            for name in ("greedy", "paced", "slow", "stay"):
+                for seed in (11, 12):
+                    robot = make_policy("greedy")
+                    robot.reset(layout, 0, 0)
+                    out.append(play_forward(layout, states[t], robot, partner_of(name, seed, states[:t]), 0, 80, False))
+        return out
+
+    rebuilt = scores(lambda name, seed, history: replay(name, layout, 1, seed, history))
+    assert scores(forward.partner) == rebuilt
+
+
+def test_the_snapshot_check_reaches_the_verdict_of_the_rebuild_with_the_same_seeds() -> None:
+    layout = load_layout("cramped_room")
+    states = _game("cramped_room", "humanlike", ticks=150)
+    config = CheckConfig("simulate", 80, 2, 0.0, 40, ("greedy", "paced", "slow", "stay"), "posterior", "snapshot")
+    verdicts = []
+    for forward in (None, ForwardPartners(layout, 1)):  # None: every partner rebuilt with draw_seed's seeds
+        tracker = PartnerTracker(layout, 1, config.library, 40, seed=3)
+        verdict = check_modes(layout, states, 0, "work", config, tracker, lambda: make_policy("greedy"), 3,
+                              forward=forward)
+        verdicts.append(verdict.scores)
+    assert verdicts[1] == verdicts[0]
+
+
+def test_snapshot_draw_seeds_are_fixed_for_the_game() -> None:
+    # its replicas are seeded once; a seed that moved with the tick would need a rebuild
+    assert draw_seed(3, 10, 1, "snapshot") == draw_seed(3, 30, 1, "snapshot")
