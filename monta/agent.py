@@ -31,11 +31,13 @@ from monta.execute import Executor
 from monta.fallback import Fallback, give_way_cell, handoff_counter, partner_intent
 from monta.goals import Goals
 from monta.memory import Detour, Handoff, Memory, Override, Seat
+from monta.mode_check import CheckConfig
 from monta.mode_switch import ModeSwitch
 from monta.modules import make
 from monta.monitoring import Monitor
+from monta.partner_inference import DEFAULT_LIBRARY
 from monta.strategy.learned import LearnedStrategy
-from monta.strategy.modes import ModeStrategy, WorkFirst
+from monta.strategy.modes import ForwardFirst, ModeStrategy, WorkFirst
 from monta.strategy.play import StrategyPlay
 from monta.strategy.simulate import SimulatedStrategy, StrategyCheckConfig
 from monta.training.chooser import LearnedChooser, check_chooser_spec, make_chooser
@@ -212,7 +214,7 @@ class MonTA(Policy):
             return StrategyPlay(source, self.memory, config.strategy_horizon)
         if config.strategy == "modes":
             assert self.mode_model is not None
-            source = WorkFirst() if config.first_pick == "work" else ModeStrategy(self.mode_model)
+            source = self._first_pick(seed)
             return StrategyPlay(source, self.memory, config.strategy_horizon)
         if config.strategy == "learned":
             model = self._strategy_source()
@@ -220,6 +222,19 @@ class MonTA(Policy):
                 return None
             return StrategyPlay(LearnedStrategy(model), self.memory, config.strategy_horizon)
         return None
+
+    def _first_pick(self, seed: int) -> ModeStrategy | WorkFirst | ForwardFirst:
+        """``first_pick``: the mode model's pick, work, or forward games at tick 0 over the library."""
+        config = self.config
+        if config.first_pick == "work":
+            return WorkFirst()
+        if config.first_pick == "forward":
+            check = config.mode_check() or CheckConfig(library=tuple(config.partner_library or DEFAULT_LIBRARY))
+            forward = ForwardFirst(check, self._work_player, config.old_dynamics)
+            forward.seed = seed
+            return forward
+        assert self.mode_model is not None
+        return ModeStrategy(self.mode_model)
 
     def _strategy_source(self) -> LearnedChooser | None:
         if self.config.strategy_model is not None:

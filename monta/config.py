@@ -85,7 +85,7 @@ class MonTAConfig(Schema):
     check_window: Annotated[int, Int(1)] = 40
     check_partner: Literal["likeliest", "posterior"] = "likeliest"
     check_state: Literal["rebuild", "snapshot"] = "rebuild"
-    first_pick: Literal["model", "work"] = "model"
+    first_pick: Literal["model", "work", "forward"] = "model"
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None

@@ -231,3 +231,21 @@ def test_the_snapshot_check_reaches_the_verdict_of_the_rebuild_with_the_same_see
 def test_snapshot_draw_seeds_are_fixed_for_the_game() -> None:
     # its replicas are seeded once; a seed that moved with the tick would need a rebuild
     assert draw_seed(3, 10, 1, "snapshot") == draw_seed(3, 30, 1, "snapshot")
+
+
+def _forward_first_pick(layout_name: str, library: tuple[str, ...]) -> str:
+    from monta.strategy.modes import ForwardFirst
+
+    layout = load_layout(layout_name)
+    check = CheckConfig("simulate", 150, 1, 10.0, 40, library, "likeliest", "snapshot")
+    return ForwardFirst(check, lambda: make_policy("greedy")).pick(layout, initial_state(layout), 0, False).best
+
+
+def test_a_forward_first_pick_parks_where_parking_wins_beside_the_only_member() -> None:
+    # modes_low_003 (a training kitchen of the mode model: fine for a test): 40 parked vs 0 working in 150 ticks
+    assert _forward_first_pick("monta/models/modes/kitchens/modes_low_003.yaml", ("greedy",)) == "park"
+
+
+def test_a_forward_first_pick_works_where_an_idle_member_could_be_the_partner() -> None:
+    # the same kitchen: beside a stay member parking scores nothing, and the uniform prior weighs it as much
+    assert _forward_first_pick("monta/models/modes/kitchens/modes_low_003.yaml", ("greedy", "stay")) == "greedy"

@@ -14,13 +14,24 @@ first assumes a partner that finishes orders alone (the greedy script the model 
 most), which a partner who idles, dawdles or needs the robot's hands does not (beside the humanlike
 population the model's first park cost the check its first 10 ticks on most kitchens). The mode
 switch then decides from what the partner showed.
+
+``first_pick: forward`` (:class:`ForwardFirst`) asks the game instead of the model: at tick 0 both
+modes are played forward against every library member at the same weight (no partner seen yet:
+the library's uniform prior), as the mode check plays them (:func:`~monta.mode_check.check_modes`,
+its horizon, draws and margin), and the robot parks only when parking wins by more than the margin.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import replace
+
 from monta.features.modes import PLAYED, Kitchen, mode_features
+from monta.mode_check import CheckConfig, check_modes
+from monta.partner_inference import ForwardPartners, PartnerTracker, available
 from monta.training.modes import ModeModel
 from overcooked_pz.layout import Layout
+from overcooked_pz.policy import Policy
 from overcooked_pz.rollout import StrategyScores
 from overcooked_pz.state import OvercookedState
 
@@ -50,4 +61,26 @@ class WorkFirst:
         return StrategyScores(PLAYED["work"], {PLAYED["work"]: 0.0})
 
 
-__all__ = ["PLAYED", "ModeStrategy", "WorkFirst"]
+class ForwardFirst:
+    """Work or park from the first tick, whichever wins in forward games against the whole library
+    at the same weight (see the module docstring); ``seed``: the episode's, set by the agent."""
+
+    module = "first_pick"
+    predicted = False
+
+    def __init__(self, check: CheckConfig, work: Callable[[], Policy], old_dynamics: bool = False) -> None:
+        self.check = replace(check, partner="posterior")  # every member, weighted by the (uniform) posterior
+        self.work, self.old_dynamics, self.seed = work, old_dynamics, 0
+
+    def pick(self, layout: Layout, state: OvercookedState, robot: int, listens: bool) -> StrategyScores:
+        names = available(self.check.library, layout, self.old_dynamics)
+        check = replace(self.check, library=names)
+        tracker = PartnerTracker(layout, 1 - robot, names, check.window, self.seed, self.old_dynamics)
+        forward = ForwardPartners(layout, 1 - robot, self.old_dynamics)
+        verdict = check_modes(layout, [state], robot, "work", check, tracker, self.work, self.seed,
+                              self.old_dynamics, forward=forward)
+        best = PLAYED["park"] if verdict.gain > check.margin else PLAYED["work"]
+        return StrategyScores(best, {PLAYED[mode]: score for mode, score in verdict.scores.items()})
+
+
+__all__ = ["PLAYED", "ForwardFirst", "ModeStrategy", "WorkFirst"]
