@@ -8,7 +8,10 @@ modes forward (posterior over ``greedy, paced, slow, fast, stay``, 150 ticks, 2 
 with its own tracker fed from the start; every check is timed whole (inference, partners, forward
 games). A rebuild check's cost grows with the tick (it replays every tick so far for each member
 and draw); a snapshot check's should not. Target: late (tick >= 250) / early (tick < 100) mean
-time of a snapshot check <= 1.5, and the snapshot's late checks faster than the rebuild's.
+time of a snapshot check <= 1.5, and the snapshot's late checks faster than the rebuild's. The
+forward games shrink after tick 250 (they stop at tick 400), which hides part of a rebuild's growth,
+so the partners' preparation alone is timed too: the ``paced`` member's two draws made ready at each
+look, by a rebuild and by a replica's copy.
 
     python -m benchmarks mode_check [--layout FILE] [--repeats 1] [--json out.json]
 """
@@ -23,8 +26,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from monta.mode_check import CheckConfig, check_modes  # noqa: E402
-from monta.partner_inference import ForwardPartners, PartnerTracker  # noqa: E402
+from monta.mode_check import CheckConfig, check_modes, draw_seed  # noqa: E402
+from monta.partner_inference import ForwardPartners, PartnerTracker, replay  # noqa: E402
 from overcooked_pz.layout import load_layout  # noqa: E402
 from overcooked_pz.plugins import make_policy  # noqa: E402
 from overcooked_pz.rollout import rollout  # noqa: E402
@@ -57,6 +60,28 @@ def _checks(layout_name: str, state: str) -> list[tuple[int, float, dict[str, fl
     return out
 
 
+def _preparation(layout_name: str) -> dict[str, list[float]]:
+    """Seconds to make the ``paced`` member's two draws ready at each look, both ways."""
+    layout = load_layout(layout_name)
+    robot, other = make_policy("greedy"), make_policy("humanlike")
+    robot.reset(layout, 0, 0)
+    other.reset(layout, 1, 5)
+    game = rollout(layout, initial_state(layout), [robot, other], 400, record=True)
+    states = [*game.states, game.final]
+    forward = ForwardPartners(layout, 1)
+    out: dict[str, list[float]] = {"rebuild": [], "snapshot": []}
+    for t in LOOKS:
+        began = time.perf_counter()
+        for k in range(2):
+            replay("paced", layout, 1, draw_seed(0, t, k), states[:t])
+        out["rebuild"].append(time.perf_counter() - began)
+        began = time.perf_counter()
+        for k in range(2):
+            forward.partner("paced", draw_seed(0, t, k, "snapshot"), states[:t])
+        out["snapshot"].append(time.perf_counter() - began)
+    return out
+
+
 def _mean(xs: list[float]) -> float:
     return sum(xs) / len(xs)
 
@@ -83,6 +108,13 @@ def main(argv: list[str] | None = None) -> int:
               f"(n={len(late)}); late/early {_mean(late) / _mean(early):.2f}")
     for t, a, b in zip(LOOKS, best["rebuild"], best["snapshot"]):
         print(f"  tick {t:3d}: rebuild {a * 1000:6.0f} ms  snapshot {b * 1000:6.0f} ms")
+    prepared = _preparation(args.layout)
+    for state, seconds in prepared.items():
+        early = [s for t, s in zip(LOOKS, seconds) if t < 100]
+        late = [s for t, s in zip(LOOKS, seconds) if t >= 250]
+        figures[f"{state}_partners"] = {"early_s": _mean(early), "late_s": _mean(late)}
+        print(f"partners ready ({state}, paced x 2 draws): tick < 100: {_mean(early) * 1000:.1f} ms; "
+              f"tick >= 250: {_mean(late) * 1000:.1f} ms")
     flat = figures["snapshot"]["late_over_early"] <= TARGET_FLAT
     faster = figures["snapshot"]["late_s"] < figures["rebuild"]["late_s"]
     print(f"target snapshot late/early <= {TARGET_FLAT}: {'met' if flat else 'MISSED'}; "

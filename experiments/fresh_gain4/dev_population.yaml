@@ -1,5 +1,7 @@
 # DEVELOPMENT ONLY (the fourth stop's design round): the humanlike population (7 members) on the 7 val kitchens, 1 seed
-# (the switching population is left to the evaluation: CPU).
+# (the switching population is left to the evaluation: CPU). No fc3 / fwd-pick here: the forward first
+# pick works on all 7 val kitchens at seed 0 (fresh_gain4_dev: fwd-pick == work-pick on every kitchen and
+# seed), so beside any partner fc3 plays check3s's game.
 # Variants (docs/results/adaptation_gain.md, fourth stop): check3s = the third stop's MonTA-check3 with
 # check_state: snapshot; mc3 = check3s with the mode model's first pick (first_pick: model); fc3 = check3s
 # with the first pick from forward games at tick 0 over the library (first_pick: forward); *-pick = the
@@ -24,11 +26,6 @@ teams:
       - name: monta
         params: {<<: *c3, first_pick: model}
       - {population: humanlike}
-  - name: MonTA-fc3+HL
-    partners:
-      - name: monta
-        params: {<<: *c3, first_pick: forward}
-      - {population: humanlike}
   - name: MonTA-modes-pick+HL
     partners:
       - name: monta
@@ -38,11 +35,6 @@ teams:
     partners:
       - name: monta
         params: {<<: *pick, first_pick: work}
-      - {population: humanlike}
-  - name: MonTA-fwd-pick+HL
-    partners:
-      - name: monta
-        params: {<<: *c3, first_pick: forward, mode_switch: false}
       - {population: humanlike}
 layouts:
   - monta/models/modes/kitchens/modes_low_004.yaml
