@@ -17,6 +17,7 @@ counts (:func:`partner_moves`). The member with the highest log-likelihood is th
 
 from __future__ import annotations
 
+import copy
 import math
 from collections import deque
 from collections.abc import Mapping, Sequence
@@ -39,9 +40,13 @@ LIBRARY: Mapping[str, Mapping[str, Any]] = {
     "slow": {"name": "humanlike", "params": {"tempo": 0.5}},
     "fast": {"name": "humanlike", "params": {"tempo": 2.0}},
     "bc": {"name": "bc"},
+    "stay": {"name": "stay"},
 }
-"""The partner models the robot knows (``bc`` only where a model learned from train games ships)."""
-DETERMINISTIC = ("greedy",)
+"""The partner models the robot knows (``bc`` only where a model learned from train games ships;
+``stay``: a partner that idles, as one that stops mid-game does: beside it parking scores nothing)."""
+DEFAULT_LIBRARY = ("greedy", "paced", "slow", "fast", "bc")
+"""The library a check infers among when none is named (the second stop's, kept as it ran)."""
+DETERMINISTIC = ("greedy", "stay")
 """Members whose forward games do not depend on their seed (up to the unstuck rule's rare draws):
 one forward game each is enough."""
 TAKES_DYNAMICS = ("greedy", "humanlike")
@@ -103,6 +108,35 @@ def replay(
     return policy
 
 
+class ForwardPartners:
+    """Each member's forward-game partners (one per draw seed) fed the game as it goes, so a
+    forward game's partner is a copy of one brought up to now (the ticks since the last check)
+    instead of a member rebuilt and fed the whole game again (:func:`replay`, whose cost grows
+    with the tick). A copy is where :func:`replay` with the same seed and history would be: the
+    same member fed the same states in order (``test_partner_inference`` checks the forward
+    games' scores are the same); the seeds do not depend on the tick, so they must be fixed when
+    the replicas are made."""
+
+    def __init__(self, layout: Layout, who: int, old_dynamics: bool = False) -> None:
+        self.layout, self.who, self.old_dynamics = layout, who, old_dynamics
+        self._fed: dict[tuple[str, int], tuple[Policy, int]] = {}
+
+    def partner(self, name: str, seed: int, history: Sequence[OvercookedState]) -> Policy:
+        """Member ``name`` with ``seed`` as if rebuilt and fed ``history`` (the game so far, oldest
+        first, the state now left out): a copy, so the forward game does not move the replica."""
+        policy, fed = self._fed.get((name, seed), (None, -1))
+        if policy is None:
+            policy = member(name, self.old_dynamics)
+            policy.reset(self.layout, self.who, seed)
+        for state in history:
+            if state.timestep > fed:
+                policy.act(state, None)
+                fed = state.timestep
+        policy.outbox = []
+        self._fed[(name, seed)] = (policy, fed)
+        return copy.deepcopy(policy, {id(self.layout): self.layout})  # the layout is shared, never changed  # the layout is shared, never changed
+
+
 @dataclass(frozen=True)
 class Inference:
     """The likeliest member and every member's log-likelihood (nats over ``ticks`` ticks)."""
@@ -110,6 +144,14 @@ class Inference:
     partner: str
     loglik: Mapping[str, float]
     ticks: int
+
+    def posterior(self) -> dict[str, float]:
+        """Each member's probability given the window (a uniform prior over the library: before any
+        tick is seen, every member weighs the same)."""
+        top = max(self.loglik.values())
+        weights = {name: math.exp(value - top) for name, value in self.loglik.items()}
+        total = sum(weights.values())
+        return {name: w / total for name, w in weights.items()}
 
 
 class PartnerTracker:
@@ -179,5 +221,5 @@ def infer_partner(
     return tracker.inference()
 
 
-__all__ = ["DETERMINISTIC", "LIBRARY", "Inference", "PartnerTracker", "available", "infer_partner", "member",
+__all__ = ["DEFAULT_LIBRARY", "DETERMINISTIC", "LIBRARY", "ForwardPartners", "Inference", "PartnerTracker", "available", "infer_partner", "member",
            "partner_moves", "replay"]

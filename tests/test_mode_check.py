@@ -11,8 +11,16 @@ import pytest
 
 from monta.agent import MonTA
 from monta.features.modes import DESIGN
-from monta.mode_check import mode_robot
-from monta.partner_inference import PartnerTracker, available, infer_partner, partner_moves
+from monta.mode_check import CheckConfig, check_modes, draw_seed, mode_robot, partner_weights
+from monta.partner_inference import (
+    ForwardPartners,
+    Inference,
+    PartnerTracker,
+    available,
+    infer_partner,
+    partner_moves,
+    replay,
+)
 from monta.training.modes import MODEL_FILE, ModeModel
 from overcooked_pz.constants import ACTION_NORTH, ACTION_SOUTH, ACTION_STAY
 from overcooked_pz.errors import UserError
@@ -132,3 +140,112 @@ def test_a_partner_pressing_into_the_wall_it_faces_may_have_stayed() -> None:
     start = initial_state(layout)
     after, _ = step(layout, start, [ACTION_STAY, ACTION_NORTH])  # it faces north, a counter there
     assert ACTION_STAY in partner_moves(layout, start, after, 1)
+
+
+# ---------------------------------------------------------------- the third stop's parts
+
+
+def test_a_work_first_robot_works_at_tick_0_where_the_model_would_park(tmp_path: Path) -> None:
+    # the model's first value says park by a mile; first_pick: work does not assume the partner
+    spec = _save(tmp_path / "m", {}, {"left": 1e4}, margin=None)
+    robot = _play("cramped_room", spec, 5, switch_check="simulate", first_pick="work")
+    assert (robot.stats.counters.get("strategy_greedy", 0), robot.stats.counters.get("strategy_park", 0)) == (1, 0)
+
+
+def test_first_pick_work_outside_the_modes_strategy_is_one_line() -> None:
+    with pytest.raises(UserError, match=r"monta\.first_pick: work is a first pick of strategy: modes"):
+        MonTA(strategy="none", monitor="never", first_pick="work")
+
+
+def test_an_idle_partner_is_inferred_as_the_stay_member() -> None:
+    states = _game("cramped_room", "stay")
+    assert infer_partner(load_layout("cramped_room"), states, 1, (*FOUR, "stay"), 40, seed=9).partner == "stay"
+
+
+def test_before_any_tick_the_posterior_weighs_every_member_the_same() -> None:
+    tracker = PartnerTracker(load_layout("cramped_room"), 1, FOUR, 40, seed=9)
+    assert set(tracker.inference().posterior().values()) == {0.25}
+
+
+def test_the_posterior_check_plays_against_both_of_two_tied_members_and_drops_an_unlikely_one() -> None:
+    inference = Inference("slow", {"slow": -10.0, "paced": -10.0, "greedy": -60.0}, 40)
+    assert partner_weights(inference, "posterior") == {"slow": 0.5, "paced": 0.5}
+
+
+def test_the_likeliest_check_plays_against_the_likeliest_member_alone() -> None:
+    inference = Inference("slow", {"slow": -10.0, "paced": -10.0, "greedy": -60.0}, 40)
+    assert partner_weights(inference, "likeliest") == {"slow": 1.0}
+
+
+def test_a_margin_above_what_the_other_mode_wins_keeps_the_robot_parked(tmp_path: Path) -> None:
+    # the same game as the simulate rule's turn to work above, with a hysteresis no forward game passes
+    spec = _save(tmp_path / "m", {"left": 1e4}, {"left": 1e4}, margin=None)
+    robot = _play("forced_coordination", spec, 30, switch_check="simulate", switch_from=20, check_draws=1,
+                  check_margin=1e6)
+    assert robot.stats.counters.get("strategy_greedy", 0) == 0
+
+
+def test_beside_an_idle_partner_the_posterior_check_scores_parking_at_nothing() -> None:
+    layout = load_layout("cramped_room")
+    states = _game("cramped_room", "stay", ticks=30)
+    tracker = PartnerTracker(layout, 1, ("greedy", "stay"), 40, seed=9)
+    config = CheckConfig("simulate", 100, 1, 0.0, 40, ("greedy", "stay"), "posterior")
+    verdict = check_modes(layout, states, 0, "work", config, tracker, lambda: make_policy("greedy"), seed=0)
+    assert verdict.scores["park"] == 0.0
+
+
+def test_a_snapshot_partner_plays_the_forward_games_a_rebuilt_one_with_its_seed_plays() -> None:
+    from monta.strategy.simulate import play_forward
+
+    layout = load_layout("cramped_room")
+    states = _game("cramped_room", "humanlike", ticks=200)
+    forward = ForwardPartners(layout, 1)
+
+    def scores(partner_of) -> list[int]:
+        out = []
+        for t in (40, 120, 200):  # one replica fed on from tick to tick, as a game's checks feed it
+            for name in ("greedy", "paced", "slow", "stay"):
+                for seed in (11, 12):
+                    robot = make_policy("greedy")
+                    robot.reset(layout, 0, 0)
+                    out.append(play_forward(layout, states[t], robot, partner_of(name, seed, states[:t]), 0, 80, False))
+        return out
+
+    rebuilt = scores(lambda name, seed, history: replay(name, layout, 1, seed, history))
+    assert scores(forward.partner) == rebuilt
+
+
+def test_the_snapshot_check_reaches_the_verdict_of_the_rebuild_with_the_same_seeds() -> None:
+    layout = load_layout("cramped_room")
+    states = _game("cramped_room", "humanlike", ticks=150)
+    config = CheckConfig("simulate", 80, 2, 0.0, 40, ("greedy", "paced", "slow", "stay"), "posterior", "snapshot")
+    verdicts = []
+    for forward in (None, ForwardPartners(layout, 1)):  # None: every partner rebuilt with draw_seed's seeds
+        tracker = PartnerTracker(layout, 1, config.library, 40, seed=3)
+        verdict = check_modes(layout, states, 0, "work", config, tracker, lambda: make_policy("greedy"), 3,
+                              forward=forward)
+        verdicts.append(verdict.scores)
+    assert verdicts[1] == verdicts[0]
+
+
+def test_snapshot_draw_seeds_are_fixed_for_the_game() -> None:
+    # its replicas are seeded once; a seed that moved with the tick would need a rebuild
+    assert draw_seed(3, 10, 1, "snapshot") == draw_seed(3, 30, 1, "snapshot")
+
+
+def _forward_first_pick(layout_name: str, library: tuple[str, ...]) -> str:
+    from monta.strategy.modes import ForwardFirst
+
+    layout = load_layout(layout_name)
+    check = CheckConfig("simulate", 150, 1, 10.0, 40, library, "likeliest", "snapshot")
+    return ForwardFirst(check, lambda: make_policy("greedy")).pick(layout, initial_state(layout), 0, False).best
+
+
+def test_a_forward_first_pick_parks_where_parking_wins_beside_the_only_member() -> None:
+    # modes_low_003 (a training kitchen of the mode model: fine for a test): 40 parked vs 0 working in 150 ticks
+    assert _forward_first_pick("monta/models/modes/kitchens/modes_low_003.yaml", ("greedy",)) == "park"
+
+
+def test_a_forward_first_pick_works_where_an_idle_member_could_be_the_partner() -> None:
+    # the same kitchen: beside a stay member parking scores nothing, and the uniform prior weighs it as much
+    assert _forward_first_pick("monta/models/modes/kitchens/modes_low_003.yaml", ("greedy", "stay")) == "greedy"
