@@ -24,7 +24,6 @@ never raise on model output.
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -32,7 +31,7 @@ from typing import Any
 
 from monta.backends import ModelBackend
 from monta.backends.base import OptionScores
-from monta.monitors.adapter_format import AdapterError, load_adapter_backend, read_metadata
+from monta.monitors.adapter_format import AdapterError, fold_adapter, load_adapter_backend, read_metadata
 from monta.monitors.prompted import backend_from
 from monta.parsing import (
     Parsed,
@@ -145,7 +144,7 @@ def _backend(
             f"{task}.backend.model: {spec.get('model')!r}, but {adapter} was trained on {meta.get('base_model')!r}"
         )
     from monta.backends.base import BackendError
-    from monta.backends.local import check_quantize, int8_decoder
+    from monta.backends.local import check_quantize
 
     device, threads = str(spec.get("device", "cpu")), spec.get("threads", 1)
     try:
@@ -154,10 +153,7 @@ def _backend(
         raise AdapterError(f"{task}.backend.{exc}") from None
     if quantize and device != "cpu":
         raise AdapterError(f"{task}.backend.quantize: int8 runs on the CPU only, not device {device!r}")
-    loaded = load_adapter_backend(Path(adapter), meta, device=device, threads=threads)
-    # the LoRA weights folded into the (private) base: no extra matmuls per call
-    merged = loaded.model.merge_and_unload()
-    loaded._loaded = dataclasses.replace(loaded._loaded, model=int8_decoder(merged) if quantize else merged)
+    loaded = fold_adapter(load_adapter_backend(Path(adapter), meta, device=device, threads=threads), quantize)
     if spec.get("use_cache") is False:  # measure real work: no result cache (the prefix KV cache stays)
         loaded._cache = None
     return loaded

@@ -302,12 +302,3 @@ def test_long_path_configs_train_v3_on_training_kitchens_and_keep_the_curve(name
         True,
     )
     assert not {"monta_18", "monta_24", "monta_19", "monta_27"} & set(config.data.generate["layouts"])
-
-
-def test_long_monitor_config_keeps_its_curve_and_holds_out_the_test_kitchens() -> None:
-    from monta.training.config import load_config
-
-    config = load_config(ROOT / "configs" / "monitor_lora_long_cpu.yaml")
-    layouts = config.data.generate["layouts"]
-    assert config.train.keep_curve
-    assert not set(layouts["test"]) & set(layouts["train"])

@@ -252,7 +252,9 @@ def test_generated_data_can_name_each_splits_layouts(tmp_path: Path) -> None:
     dataset, _ = prepare_data(config, SilentProgress())
     for split, names in layouts.items():
         assert {ex.frame.layout_name for ex in dataset.splits[split]} <= set(names)
-    bad = config_from_dict({"out": str(tmp_path / "b"), "data": {"generate": {"n": 7, "layouts": {"train": ["monta_15"]}}}})
+    bad = config_from_dict(
+        {"out": str(tmp_path / "b"), "data": {"generate": {"n": 7, "layouts": {"train": ["monta_15"]}}}}
+    )
     with pytest.raises(TrainConfigError, match="data.generate.layouts"):
         prepare_data(bad, SilentProgress())
 
@@ -286,6 +288,44 @@ def test_lora_monitor_loads_and_answers(trained: tuple[Path, dict], frames_dir: 
     frames = load_frames(frames_dir / "test")[:3]
     batched = monitor.assess_many([f.situation for f in frames])
     assert [d.raw_text for d in batched] == [monitor.assess(f.situation).raw_text for f in frames]
+
+
+@pytest.mark.slow
+def test_lora_monitor_folds_its_adapter_and_scores_as_the_unfolded_one(
+    trained: tuple[Path, dict], frames_dir: Path
+) -> None:
+    """Inference runs the base with the LoRA weights merged in (no extra matmuls a call), with the
+    scores of the adapter applied on the fly."""
+    import torch
+
+    from monta.monitors.adapter_format import load_adapter_backend, read_metadata
+    from monta.monitors.lora import LoRAMonitor
+    from monta.monitors.prefix_scorer import PrefixScorer
+
+    out, _ = trained
+    folded = LoRAMonitor(adapter=str(out), device="cpu", threads=1)
+    assert not hasattr(folded.backend.model, "peft_config")
+    unfolded = load_adapter_backend(out, read_metadata(out), device="cpu", threads=1)
+    prompts = [TEMPLATES["monitor"].build(f.situation) for f in load_frames(frames_dir / "val")[:3]]
+    suffixes, options = [p.suffix for p in prompts], prompts[0].options
+    expected = PrefixScorer(unfolded, prompts[0].prefix).score(suffixes, options)
+    got = folded.scorer(prompts[0].prefix).score(suffixes, options)
+    assert torch.allclose(got, expected, atol=1e-4)
+    with unfolded.model.disable_adapter():
+        base = PrefixScorer(unfolded, prompts[0].prefix).score(suffixes, options)
+    assert not torch.allclose(base, expected, atol=1e-4), "the adapter changes the scores, so folding is tested"
+
+
+@pytest.mark.slow
+def test_a_kept_monitor_is_measured_on_frames_and_cached(trained: tuple[Path, dict], frames_dir: Path) -> None:
+    from monta.training.curve import RESULT, frames_hash, measure_point
+
+    out, _ = trained
+    frames = load_frames(frames_dir / "test")[:4]
+    result = measure_point(out, frames)
+    assert result["SR_n"] == len(frames)
+    assert result["calls"] == len(frames), "every frame one timed assess call"
+    assert json.loads((out / RESULT).read_text())["frames_hash"] == frames_hash(frames)
 
 
 def test_mismatched_adapters_are_refused(

@@ -149,3 +149,13 @@ def load_adapter_backend(
         raise UserError(f"{adapter}: refused: not a LoRA adapter of tensors ({first})") from None
     name = f"{adapter.resolve()}@{meta.get('data_hash', '')}:{meta.get('best_epoch', '')}"
     return AdapterBackend(dataclasses.replace(loaded, model=model), name=name, device=where, threads=threads)
+
+
+def fold_adapter(backend: AdapterBackend, quantize: str | None = None) -> AdapterBackend:
+    """The LoRA weights folded into the backend's (private) base, so a call runs no extra matmuls
+    (and, with ``quantize: int8``, the merged decoder quantized); for inference only, never training."""
+    from monta.backends.local import int8_decoder
+
+    merged = backend._loaded.model.merge_and_unload()
+    backend._loaded = dataclasses.replace(backend._loaded, model=int8_decoder(merged) if quantize else merged)
+    return backend

@@ -19,7 +19,14 @@ from pathlib import Path
 from typing import Any
 
 from monta.backends.base import BackendError, OptionScores
-from monta.monitors.adapter_format import METADATA, AdapterError, check_metadata, load_adapter_backend, read_metadata
+from monta.monitors.adapter_format import (
+    METADATA,
+    AdapterError,
+    check_metadata,
+    fold_adapter,
+    load_adapter_backend,
+    read_metadata,
+)
 from monta.monitors.prefix_scorer import PrefixScorer
 from monta.prompts.choice import TEMPLATES, Prompted
 from overcooked_pz.adaptation.frame import Situation
@@ -58,6 +65,8 @@ class _LoRAChooser:
             meta = read_metadata(adapter)
             check_metadata(meta, task=self.task, base=base)
             backend = load_adapter_backend(Path(adapter), meta, device=device, dtype=dtype, threads=threads)
+            if self.task == "monitor":  # inference only: the LoRA weights folded in, no extra matmuls a call
+                backend = fold_adapter(backend)
         self.backend = backend
         self.template = TEMPLATES[self.task]
 

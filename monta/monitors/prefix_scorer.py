@@ -114,24 +114,50 @@ class PrefixScorer:
         cache = copy.deepcopy(self._prefix_cache())
         if batch > 1:
             cache.batch_repeat_interleave(batch)
+        # the suffix's last token predicts an option's first; token j > 0 is predicted at start + j - 1
+        wanted = [
+            [[n - 1] + [start + j - 1 for j in range(1, length)] for start, length in spans]
+            for n, _, _, spans in layouts
+        ]
+        keep = _kept_positions(wanted)
+        extra = {"logits_to_keep": keep.to(device)} if _keeps_logits(model) else {}
         out = model(
             input_ids=input_ids.to(device),
             attention_mask=mask.to(device),
             position_ids=positions.to(device),
             use_cache=True,
             **{cache_keyword(model): cache},
+            **extra,
         )
-        logprobs = torch.log_softmax(out.logits.float(), dim=-1)
+        logprobs = torch.log_softmax(out.logits.float(), dim=-1)  # (B, kept or all positions, V)
         missing = torch.tensor(-math.inf, device=logprobs.device)
         scored = []
-        for b, (n, _, _, spans) in enumerate(layouts):
+        for b, per_option in enumerate(wanted):
+            where = {int(q): k for k, q in enumerate(keep[b])} if extra else None
             sums = []
-            for (start, length), o in zip(spans, option_ids):
-                # the suffix's last token predicts an option's first; token j > 0 is predicted at start + j - 1
-                predicting = [n - 1] + [start + j - 1 for j in range(1, length)]
-                sums.append(logprobs[b, predicting, list(o)].sum())
+            for predicting, o in zip(per_option, option_ids):
+                at = predicting if where is None else [where[q] for q in predicting]
+                sums.append(logprobs[b, at, list(o)].sum())
             scored.append(torch.stack(sums + [missing] * (len(option_ids) - len(sums))))
         return torch.stack(scored)
+
+
+def _kept_positions(wanted: Sequence[Sequence[Sequence[int]]]) -> torch.Tensor:
+    """(B, P) the positions whose logits are read, per row (padded with the row's last one), so the
+    vocabulary projection runs on those few positions instead of every token of the suffix."""
+    import torch
+
+    rows = [sorted({q for predicting in per_option for q in predicting}) for per_option in wanted]
+    width = max(len(r) for r in rows)
+    return torch.tensor([r + [r[-1]] * (width - len(r)) for r in rows], dtype=torch.long)
+
+
+def _keeps_logits(model: Any) -> bool:
+    """Whether the model's forward takes ``logits_to_keep`` as positions (transformers' causal LMs do)."""
+    import inspect
+
+    base = model.get_base_model() if hasattr(model, "get_base_model") else model
+    return "logits_to_keep" in inspect.signature(base.forward).parameters
 
 
 __all__ = ["PrefixScorer", "split_tree"]

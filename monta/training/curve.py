@@ -1,11 +1,11 @@
-"""A free-text adapter's learning curve on held-out frames, from the adapters a run kept.
+"""A free-text adapter's or the LoRA monitor's learning curve on held-out frames, from the adapters a run kept.
 
 A run with ``train.keep_curve`` leaves the adapter of every learning-curve point in
 ``OUT/curve/step_NNNNNN`` (:mod:`monta.training.lora`). Its own curve is on the val kitchens (what
 picks the best epoch); this measures each kept adapter once more on frames it was never chosen
 on: the held-out frames of an ``evaluate-modules`` config plus frames generated now on its
 held-out kitchens from a stated seed (near duplicates of the config's frames left out), by the
-metrics module's own SR_sa / SR_pa. Each point's result is written beside its adapter
+metrics module's own SR_sa / SR_pa / SR_m (the monitor's calls timed on a cold situation). Each point's result is written beside its adapter
 (``heldout.json``, keyed by the frames' hash), so a rerun after a kill skips what is done.
 """
 
@@ -14,13 +14,20 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
 from monta.monitors.adapter_format import METADATA, read_metadata
-from overcooked_pz.adaptation.evaluate.metrics import adapter_summary, path_rows, path_summary, subtask_rows
+from overcooked_pz.adaptation.evaluate.metrics import (
+    adapter_summary,
+    monitor_rows,
+    monitor_summary,
+    path_rows,
+    path_summary,
+    subtask_rows,
+)
 from overcooked_pz.adaptation.frame import Frame
 from overcooked_pz.adaptation.labels import oracle
 from overcooked_pz.errors import UserError
@@ -103,8 +110,6 @@ def measure_point(
     """SR (n, interval) and adapter-call latency of one kept adapter on ``frames`` (``quantize``: the
     backend's int8 option), cached beside it under the frames' hash; ``progress``: a stream for the
     project's progress display (frames done)."""
-    from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
-
     key = key or frames_hash(frames)
     cached = result_file(adapter_dir, quantize)
     if cached.is_file():
@@ -113,23 +118,22 @@ def measure_point(
             return done
     meta = read_metadata(adapter_dir)
     task = meta["task"]
-    spec = {"threads": threads, "use_cache": False, "quantize": quantize}
+    module = _module(adapter_dir, meta, threads, quantize)
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
-    if task not in ("path_adapter", "subtask_adapter"):
-        raise UserError(f"{adapter_dir}: task {task!r} is not a free-text adapter")
-    cls = LLMPathAdapter if task == "path_adapter" else LLMSubtaskAdapter
-    module = cls(spec, protocol="free_text", mode="score", prompt=meta["template_id"], adapter=adapter_dir)
     bar = Progress(len(frames), progress, unit="frames")
     rows: list[dict[str, Any]] = []
     for start in range(0, len(frames), CHUNK):  # the metrics module's rows, a chunk at a time (progress)
         part, part_labels = frames[start : start + CHUNK], labels[start : start + CHUNK]
-        if task == "path_adapter":
+        if task == "monitor":
+            rows += monitor_rows(module, part, part_labels)
+        elif task == "path_adapter":
             rows += path_rows(module, None, part, part_labels)
         else:
             rows += subtask_rows(module, part, part_labels)
         bar.update(len(part), postfix=adapter_dir.name)
     bar.close()
-    metrics = path_summary(rows) if task == "path_adapter" else adapter_summary(rows)
+    summaries = {"monitor": monitor_summary, "path_adapter": path_summary}
+    metrics = summaries.get(task, adapter_summary)(rows)
     result = {
         "frames_hash": key,
         "step": meta.get("snapshot_step", meta.get("steps")),
@@ -138,6 +142,25 @@ def measure_point(
     }
     cached.write_text(json.dumps(result, indent=1, default=str))
     return result
+
+
+def _module(adapter_dir: Path, meta: Mapping[str, Any], threads: int, quantize: str | None) -> Any:
+    """The kept adapter as the module it was trained to be: the LoRA monitor (its cached prefix, one
+    call per frame), or a free-text adapter asked with its own prompt."""
+    task = meta.get("task")
+    if task == "monitor":
+        if quantize is not None:
+            raise UserError(f"{adapter_dir}: --quantize is for the free-text adapters, not the monitor")
+        from monta.monitors.lora import LoRAMonitor
+
+        return LoRAMonitor(adapter_dir, threads=threads)
+    if task not in ("path_adapter", "subtask_adapter"):
+        raise UserError(f"{adapter_dir}: task {task!r} is neither the monitor nor a free-text adapter")
+    from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
+
+    spec = {"threads": threads, "use_cache": False, "quantize": quantize}
+    cls = LLMPathAdapter if task == "path_adapter" else LLMSubtaskAdapter
+    return cls(spec, protocol="free_text", mode="score", prompt=meta["template_id"], adapter=adapter_dir)
 
 
 def point_of(result: dict[str, Any]) -> CurvePoint:

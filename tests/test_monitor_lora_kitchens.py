@@ -1,0 +1,94 @@
+"""The long LoRA monitor run on generated kitchens (configs/monitor_lora_long_*.yaml), its data
+and its learning-curve command (scripts/monitor_curve.py)."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import pytest
+
+from monta.training.config import config_from_dict, load_config
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = ["monitor_lora_long_cpu", "monitor_lora_long_gpu"]
+GROUP = {"seed": 76001, "count": 3, "fluency": "0:0.5", "size": [9, 7], "prefix": "t_train"}
+VAL_GROUP = {"seed": 77001, "count": 2, "fluency": "0:0.5", "size": [9, 7], "prefix": "t_val"}
+
+
+@pytest.mark.parametrize("name", CONFIGS)
+def test_long_monitor_configs_learn_from_generated_kitchens_only(name: str) -> None:
+    config = load_config(ROOT / "configs" / f"{name}.yaml")
+    assert "layouts" not in config.data.generate, "no shipped (benchmark) kitchen in training or selection"
+    assert sorted(config.data.generate["kitchens"]) == ["train", "val"]
+
+
+@pytest.mark.parametrize("name", CONFIGS)
+def test_long_monitor_configs_keep_every_curve_point_and_test_nothing_themselves(name: str) -> None:
+    config = load_config(ROOT / "configs" / f"{name}.yaml")
+    assert (config.task, config.train.keep_curve, config.train.test_after) == ("monitor", True, False)
+
+
+def test_gpu_monitor_config_draws_the_cpu_runs_data() -> None:
+    """Same generate section, so the CPU run's data folder is reused as it is on a lent device."""
+    cpu, gpu = (load_config(ROOT / "configs" / f"{name}.yaml") for name in CONFIGS)
+    assert dict(gpu.data.generate) == dict(cpu.data.generate)
+
+
+def test_long_monitor_kitchen_seeds_are_not_the_fresh_evaluations() -> None:
+    from overcooked_pz.yaml_io import read_yaml_mapping
+
+    config = load_config(ROOT / "configs" / "monitor_lora_long_cpu.yaml")
+    learned = {g["seed"] for split in ("train", "val") for g in config.data.generate["kitchens"][split]}
+    fresh = read_yaml_mapping(ROOT / "configs" / "modules_fresh.yaml", ValueError)
+    evaluated = {g["seed"] for s in fresh["sets"] for g in s["generate"]["kitchens"]}
+    assert not learned & evaluated
+
+
+@pytest.mark.slow
+def test_monitor_data_from_generated_kitchens_is_balanced_and_on_them_only(tmp_path: Path) -> None:
+    from monta.training.data import prepare_data
+    from monta.training.events import SilentProgress
+
+    spec = {"seed": 5, "n": {"train": 42, "val": 21}, "kitchens": {"train": [GROUP], "val": [VAL_GROUP]}}
+    config = config_from_dict({"out": str(tmp_path), "data": {"generate": spec, "val_per_class": 2}})
+    dataset, _ = prepare_data(config, SilentProgress())
+    drawn = sorted(p.stem for p in (tmp_path / "data" / "kitchens").glob("*.yaml"))
+    train, val = dataset.splits["train"], dataset.splits["val"]
+    assert sorted({ex.frame.layout_name for ex in train}) == [n for n in drawn if n.startswith("t_train")]
+    assert {ex.frame.layout_name for ex in val} <= {"t_val_001", "t_val_002"}
+    counts = [ex.label for ex in train]
+    assert len({counts.count(c) for c in set(counts)}) == 1, "none / subtask / path balanced"
+    assert sorted(dataset.info["kitchen_files"]) == drawn, "the kitchens the adapter will ship in its provenance"
+
+
+def _script():
+    spec = importlib.util.spec_from_file_location("monitor_curve", ROOT / "scripts" / "monitor_curve.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_monitor_curve_prints_the_val_points_and_cost_of_a_running_job(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    run = tmp_path / "run"
+    (run / "checkpoint").mkdir(parents=True)
+    curve = [
+        {"step": 0, "examples_seen": 0, "SR": 1 / 3, "SR_n": 120, "SR_ci": [0.25, 0.42], "class_recall": {}},
+        {"step": 25, "examples_seen": 200, "SR": 0.6, "SR_n": 120, "SR_ci": [0.51, 0.68], "class_recall": {}},
+    ]
+    state = {"step": 30, "train_s": 600.0, "eval_s": 90.0, "curve": curve}
+    (run / "checkpoint" / "state.json").write_text(json.dumps(state))
+    assert _script().main([str(run)]) == 0
+    out = capsys.readouterr().out
+    assert "| 200 | 25 | 60.0 [51.0, 68.0] | 120 |" in out
+    assert "(20.0 s a step)" in out
+
+
+def test_monitor_curve_of_a_folder_without_a_run_is_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert _script().main([str(tmp_path)]) == 2
+    assert capsys.readouterr().err.startswith("error: ")
