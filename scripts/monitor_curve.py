@@ -109,10 +109,14 @@ def main(argv: list[str] | None = None) -> int:
             f"| {e['examples_seen']} | {e['step']} | {100 * (e.get('SR') or 0):.1f} {ci_text(e.get('SR_ci'))} | {e.get('SR_n')} | {per} |"
         )
     if points:
-        print("\n| examples seen | step | held-out SR_m % [95% CI] | n | Hz (1 / median call) |\n|---|---|---|---|---|")
+        print(
+            "\n| examples seen | step | held-out SR_m % [95% CI] | n | Hz (1 / median wall) | Hz (1 / median CPU) |"
+            "\n|---|---|---|---|---|---|"
+        )
         for p in points:
             hz = "-" if not p.latency_median_s else f"{1 / p.latency_median_s:.1f}"
-            print(f"| {p.examples_seen} | {p.step} | {100 * (p.SR or 0):.1f} {ci_text(p.ci)} | {p.n} | {hz} |")
+            cpu = "-" if not p.cpu_median_s else f"{1 / p.cpu_median_s:.1f}"
+            print(f"| {p.examples_seen} | {p.step} | {100 * (p.SR or 0):.1f} {ci_text(p.ci)} | {p.n} | {hz} | {cpu} |")
     return 0
 
 

@@ -353,3 +353,22 @@ def test_markdown_table_marks_slow_modules_and_shows_units():
     assert f"500.0 ms (2 Hz, below {MONITOR_HZ:g} Hz)" in table
     assert "90.0% [60.0, 98.0] n=10" in table
     assert report_markdown({**results, "models": {"slow": {**results["models"]["slow"], "training_layouts": {}}}})
+
+
+class _WaitingMonitor:
+    """Waits (no CPU) before answering: its wall time is the wait, its CPU time nearly none."""
+
+    def assess(self, situation):  # noqa: ANN001, ANN201
+        import time
+
+        time.sleep(0.03)
+        return MonitorDecision(False, None, 0.03)
+
+
+def test_monitor_rows_time_cpu_apart_from_waiting(frames_and_labels) -> None:  # noqa: ANN001
+    from overcooked_pz.adaptation.evaluate.metrics import monitor_rows
+
+    frames, labels = frames_and_labels
+    row = monitor_rows(_WaitingMonitor(), frames[:1], labels[:1])[0]
+    assert row["latency_s"] >= 0.03
+    assert row["cpu_s"] < 0.015, "a call's CPU time leaves out the time it waited"

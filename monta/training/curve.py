@@ -53,6 +53,8 @@ class CurvePoint:
     n: int
     ci: tuple[float, float] | None
     latency_median_s: float | None
+    cpu_median_s: float | None = None
+    """The monitor's median CPU time of one call (the calling thread's): its cost on a loaded machine."""
 
 
 def kept_adapters(run: str | Path, points: int | None = None, steps: Sequence[int] | None = None) -> list[Path]:
@@ -172,6 +174,7 @@ def point_of(result: dict[str, Any]) -> CurvePoint:
         n=int(result.get("SR_n") or 0),
         ci=None if ci is None else (float(ci[0]), float(ci[1])),
         latency_median_s=result.get("L_median"),
+        cpu_median_s=result.get("L_cpu_median"),
     )
 
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 import statistics
+import time
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
@@ -126,14 +127,25 @@ def cold_situation(situation: Situation) -> Situation:
 
 def monitor_rows(monitor: Monitor, frames: Sequence[Frame], labels: Sequence[oracle.Label]) -> list[dict[str, Any]]:
     """One row per frame: the true class, the predicted one, the measured latency (of a call on
-    a :func:`cold_situation`)."""
+    a :func:`cold_situation`): wall time, and the calling thread's CPU time (on a loaded machine
+    the wall time includes waiting for a core; a 1-thread model runs in the calling thread)."""
     rows = []
     for frame, label in zip(frames, labels):
         situation = cold_situation(frame.situation)
+        began = time.thread_time()
         decision, latency = timed(lambda s=situation: monitor.assess(s))
+        cpu = time.thread_time() - began
         t, p = label.conflict or "none", monitor_class(decision)
         rows.append(
-            {"id": frame.id, "layout": frame.layout_name, "truth": t, "pred": p, "ok": t == p, "latency_s": latency}
+            {
+                "id": frame.id,
+                "layout": frame.layout_name,
+                "truth": t,
+                "pred": p,
+                "ok": t == p,
+                "latency_s": latency,
+                "cpu_s": cpu,
+            }
         )
     return rows
 
@@ -153,6 +165,7 @@ def monitor_summary(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
         **flat("precision", rate(tp, sum(1 for p in pred if p != "none"))),
         **flat("recall", rate(tp, sum(1 for t in truth if t != "none"))),
         **latency_summary([r["latency_s"] for r in rows], MONITOR_HZ),
+        "L_cpu_median": statistics.median(cpu) if (cpu := [r["cpu_s"] for r in rows if "cpu_s" in r]) else None,
         "n": len(rows),
         "frames": list(rows),
     }
