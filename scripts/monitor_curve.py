@@ -21,14 +21,15 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from monta.monitors.adapter_format import read_metadata  # noqa: E402
+from monta.monitors.adapter_format import METADATA, read_metadata  # noqa: E402
 from monta.training.checkpoint import CHECKPOINT, STATE  # noqa: E402
 from monta.training.curve import CurvePoint, kept_adapters, measure_curve  # noqa: E402
 from overcooked_pz.errors import UserError  # noqa: E402
 
 
 def run_state(run: Path) -> dict[str, Any]:
-    """The run's progress: its checkpoint's state while it trains, else the finished metadata."""
+    """The run's progress: its checkpoint's state while it trains, else the finished metadata (or,
+    before the first checkpoint, the last kept curve point's)."""
     state = run / CHECKPOINT / STATE
     if state.is_file():
         data = json.loads(state.read_text())
@@ -38,7 +39,10 @@ def run_state(run: Path) -> dict[str, Any]:
             "eval_s": data["eval_s"],
             "curve": data.get("curve", []),
         }
-    meta = read_metadata(run)
+    if (run / METADATA).is_file():
+        meta = read_metadata(run)
+    else:  # before its first checkpoint: the last kept curve point
+        meta = read_metadata(kept_adapters(run)[-1])
     return {
         "steps": meta["steps"],
         "train_s": meta["train_time_s"],
