@@ -3,7 +3,8 @@
 # Same prompt (lora_monitor_v3, prefix computed once per step) and the same layout groups as
 # configs/monitor_lora_cpu.yaml: train kitchens only, best epoch on monta_20/26, test on the
 # held-out monta_18/24. Swap base_model for a larger Hugging Face model (folder or id) if you
-# have its weights.
+# have its weights. The recipe on generated kitchens only (no shipped kitchen in training or
+# selection; headline on kitchens drawn at evaluation time) is configs/monitor_lora_long_gpu.yaml.
 out: runs/monitor_lora_full
 task: monitor
 base_model: smollm2-135m
