@@ -29,26 +29,21 @@ from overcooked_pz.errors import UserError  # noqa: E402
 
 def run_state(run: Path) -> dict[str, Any]:
     """The run's progress: its checkpoint's state while it trains, else the finished metadata (or,
-    before the first checkpoint, the last kept curve point's)."""
+    before the first checkpoint, the last kept curve point's); the curve also holds the points kept
+    since the last checkpoint (each kept adapter's metadata has the curve up to it)."""
     state = run / CHECKPOINT / STATE
     if state.is_file():
         data = json.loads(state.read_text())
-        return {
-            "steps": data["step"],
-            "train_s": data["train_s"],
-            "eval_s": data["eval_s"],
-            "curve": data.get("curve", []),
-        }
-    if (run / METADATA).is_file():
-        meta = read_metadata(run)
-    else:  # before its first checkpoint: the last kept curve point
-        meta = read_metadata(kept_adapters(run)[-1])
-    return {
-        "steps": meta["steps"],
-        "train_s": meta["train_time_s"],
-        "eval_s": meta["eval_time_s"],
-        "curve": meta.get("learning_curve", []),
-    }
+        out = {"steps": data["step"], "train_s": data["train_s"], "eval_s": data["eval_s"]}
+        curve = data.get("curve", [])
+    else:
+        meta = read_metadata(run) if (run / METADATA).is_file() else read_metadata(kept_adapters(run)[-1])
+        out = {"steps": meta["steps"], "train_s": meta["train_time_s"], "eval_s": meta["eval_time_s"]}
+        curve = meta.get("learning_curve", [])
+    kept = kept_adapters(run) if (run / "curve").is_dir() else []
+    later = read_metadata(kept[-1]).get("learning_curve", []) if kept else []
+    by_step = {e["step"]: e for e in [*curve, *later]}
+    return {**out, "curve": [by_step[k] for k in sorted(by_step)]}
 
 
 def fresh_frames(config: str, run: Path, kitchen_seeds: list[int] | None) -> list:

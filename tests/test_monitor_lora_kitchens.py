@@ -79,8 +79,12 @@ def test_monitor_curve_prints_the_val_points_and_cost_of_a_running_job(
         {"step": 0, "examples_seen": 0, "SR": 1 / 3, "SR_n": 120, "SR_ci": [0.25, 0.42], "class_recall": {}},
         {"step": 25, "examples_seen": 200, "SR": 0.6, "SR_n": 120, "SR_ci": [0.51, 0.68], "class_recall": {}},
     ]
-    state = {"step": 30, "train_s": 600.0, "eval_s": 90.0, "curve": curve}
+    state = {"step": 30, "train_s": 600.0, "eval_s": 90.0, "curve": curve[:1]}
     (run / "checkpoint" / "state.json").write_text(json.dumps(state))
+    kept = run / "curve" / "step_000025"  # kept after the last checkpoint: its point is shown too
+    kept.mkdir(parents=True)
+    meta = {"format": "monta-lora-adapter/1", "task": "monitor", "learning_curve": curve}
+    (kept / "monta_adapter.json").write_text(json.dumps(meta))
     assert _script().main([str(run)]) == 0
     out = capsys.readouterr().out
     assert "| 200 | 25 | 60.0 [51.0, 68.0] | 120 |" in out
