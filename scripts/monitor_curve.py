@@ -54,7 +54,10 @@ def fresh_frames(config: str, run: Path, kitchen_seeds: list[int] | None) -> lis
 
     first = kept_adapters(run)[0]
     learned = forbidden_kitchens([(str(first), "", {"monitor": {"kind": "lora", "adapter": str(first)}})])
-    drawn = load_eval_sets(config, run / "fresh_eval", sys.stderr, kitchen_seeds)
+    out = run / "fresh_eval" / Path(config).stem
+    if kitchen_seeds is not None:
+        out = out / ("kitchen_seeds_" + "_".join(str(k) for k in kitchen_seeds))
+    drawn = load_eval_sets(config, out, sys.stderr, kitchen_seeds)
     frames = [f for s in drawn.sets for f in s.frames]
     for frame in frames:
         why = learned.get(kitchen_key(frame.situation.layout.terrain))

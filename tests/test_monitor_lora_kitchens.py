@@ -96,3 +96,27 @@ def test_monitor_curve_of_a_folder_without_a_run_is_one_line(
 ) -> None:
     assert _script().main([str(tmp_path)]) == 2
     assert capsys.readouterr().err.startswith("error: ")
+
+
+def test_monitor_curve_refuses_an_evaluation_kitchen_the_run_learned_from(tmp_path: Path) -> None:
+    from monta.training.kitchens import draw_training_kitchens, kitchen_files, ship_kitchens
+    from overcooked_pz.errors import UserError
+    from overcooked_pz.harness.heldout import write_provenance
+
+    group = {"seed": 76001, "count": 1, "fluency": "0:0.5", "size": [9, 7], "prefix": "learned"}
+    drawn = draw_training_kitchens({"train": [group], "val": [VAL_GROUP]}, tmp_path / "data" / "kitchens")
+    kept = tmp_path / "run" / "curve" / "step_000000"
+    kept.mkdir(parents=True)
+    (kept / "monta_adapter.json").write_text(json.dumps({"format": "monta-lora-adapter/1", "task": "monitor"}))
+    names = {split: [Path(p).stem for p in paths] for split, paths in drawn.items()}
+    write_provenance(kept, ship_kitchens(kept, names, kitchen_files(tmp_path / "data" / "kitchens")))
+    config = tmp_path / "eval.yaml"
+    fresh = {**group, "prefix": "fresh"}  # the same seed: the same kitchen
+    sets = [{"name": "fresh", "generate": {"n": 7, "seed": 1, "kitchens": [fresh]}}]
+    config.write_text(
+        json.dumps({"held_out_layouts": [], "sets": sets, "models": [{"name": "never", "monitor": {"kind": "never"}}]})
+    )
+    with pytest.raises(
+        UserError, match="is the kitchen .*learned_001.yaml that .* learned from; pick other --kitchen-seeds"
+    ):
+        _script().fresh_frames(str(config), tmp_path / "run", None)
