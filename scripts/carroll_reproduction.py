@@ -30,14 +30,15 @@ LAYOUTS = CLASSIC_LAYOUTS
 SHORT = {"cramped_room": "cramped", "asymmetric_advantages": "asymmetric", "coordination_ring": "ring",
          "forced_coordination": "forced", "counter_circuit_o_1order": "circuit"}  # fmt: skip
 SHIPPED = Path(__file__).resolve().parents[1] / "baselines" / "ppo" / "checkpoints"
-AGENTS = ("PPO_BC_SPinit", "PPO_SP_long", "PPO_BC_SPinit_seed1", "PPO_SP_long_seed1", "PPO_SP", "PPO_BC", "BC", "GA",
-          "stay", "random", "MonTA")  # fmt: skip
+AGENTS = ("PPO_BC_SPinit", "PPO_SP_long", "PPO_BC_SPinit_seed1", "PPO_SP_long_seed1", "PPO_BC_30min", "PPO_SP", "PPO_BC",
+          "BC", "GA", "stay", "random", "SAA", "MonTA", "MonTA_check", "MonTA_oracle_bc")  # fmt: skip
 """The table's agents (each + the human proxy), in the order of the table."""
 PPO_AGENTS = {
     "PPO_SP": ("sp", "ppo_sp_{}"), "PPO_BC": ("bc", "ppo_bc_{}"),
     "PPO_SP_long": ("sp_long", "ppo_stage2_sp_{}"), "PPO_BC_SPinit": ("bc_spinit", "ppo_stage2_bc_{}"),
     "PPO_SP_long_seed1": ("sp_long_seed1", "ppo_stage2_sp_{}_seed1"),
     "PPO_BC_SPinit_seed1": ("bc_spinit_seed1", "ppo_stage2_bc_{}_seed1"),
+    "PPO_BC_30min": ("bc_30min", "ppo_stage2_bc_{}_30min"),
 }  # fmt: skip
 """A PPO agent's shipped folder suffix (``<layout>_<suffix>``) and its training run's folder."""
 LABELS = {
@@ -45,6 +46,9 @@ LABELS = {
     "PPO_SP": "PPO_SP (stage 1 alone; previous run)", "PPO_BC": "PPO_BC (from scratch, 8.5 min; previous run)",
     "MonTA": "MonTA (learned mode switch)", "PPO_BC_SPinit_seed1": "PPO_BC (SP-initialised), training seed 1",
     "PPO_SP_long_seed1": "PPO_SP (trained on), training seed 1",
+    "PPO_BC_30min": "PPO_BC (SP-initialised, stage 2 x3: 30-min budget)", "SAA": "SAA (SmolLM2-135M picks each subtask)",
+    "MonTA_check": "MonTA-check (mode switch, forward check with its partner library)",
+    "MonTA_oracle_bc": "MonTA-oracle, BC model as its partner model (planning with a human model)",
 }  # fmt: skip
 PAIRS = {"paired_spinit": ("PPO_BC_SPinit", "PPO_SP_long"), "paired_spinit_seed1": ("PPO_BC_SPinit_seed1", "PPO_SP_long_seed1"),
          "paired": ("PPO_BC", "PPO_SP")}  # fmt: skip
@@ -52,6 +56,23 @@ PAIR_LABELS = {"paired_spinit": "PPO_BC (SP-init) - PPO_SP (trained on)",
                "paired_spinit_seed1": "the same, training seed 1", "paired": "PPO_BC - PPO_SP, previous run"}  # fmt: skip
 """The paired differences of the table: this run's headline, then the previous run's."""
 MONTA = {"strategy": "modes", "mode_model": {"kind": "modes", "path": "monta/models/modes"}}
+MONTA_CHECK = {**MONTA, "switch_check": "simulate", "switch_from": 10, "max_switches": 3}
+"""MonTA's best learned configuration: the mode switch checked forward with its partner library
+(``monta.partner_inference.LIBRARY``: on the classic layouts it holds ``bc``, learned from the 2019
+train games only; the proxy is the test games')."""
+MONTA_ORACLE_BC = {"decide": "simulate", "strategy": "simulate", "allow_oracle": True, "partner": "bc"}
+"""MonTA-oracle with the BC model (train games) as the partner model its simulations play: Carroll
+et al.'s "planning with a human model", here the learned model, not the proxy itself."""
+SAA = {"backend": {"kind": "local", "model": "smollm2-135m", "dtype": "float32", "threads": 1}}
+"""SAA as shipped (SmolLM2-135M-Instruct scoring the numbered subtasks, prompt saa_subtask_v1), fp32,
+one torch thread. The tuned LoRA adapter (monta/models/subtask_adapter_v3) answers MonTA's free-text
+subtask prompt, not SAA's numbered one, so SAA cannot use it."""
+PARAMS = {"MonTA": MONTA, "MonTA_check": MONTA_CHECK, "MonTA_oracle_bc": MONTA_ORACLE_BC, "SAA": SAA}
+"""The params of the rows played by a registered policy (``monta`` or ``saa``)."""
+OWN_RUNS = ("PPO_BC_SPinit_seed1", "PPO_SP_long_seed1", "PPO_BC_30min", "SAA", "MonTA_check", "MonTA_oracle_bc")
+"""Rows ``evaluate`` runs only when named: their own training runs, or a cost sized apart (fewer games)."""
+FULL = (10, 16)
+"""The table's default size: seeds x games per seed; a row of another size says its own in its label."""
 CPU = Path("docs/results/carroll_cpu.tsv")
 """Per training run: ``name, user s, sys s, wall s`` (``/usr/bin/time``; scripts/carroll_stage2.sh)."""
 RESULTS = Path("docs/results/carroll.json")
@@ -67,8 +88,8 @@ def agent_spec(name: str, layout: str, policies: Path) -> tuple[str, dict[str, A
         shipped, run = policies / f"{layout}_{suffix}", policies / run_name.format(layout)  # shipped or a runs/ folder
         folder = shipped if shipped.exists() or not run.exists() else run
         return f"ppo:{os.path.relpath(folder) if folder.is_relative_to(Path.cwd()) else folder}", {}
-    if name == "MonTA":
-        return "monta", MONTA
+    if name in PARAMS:
+        return ("saa" if name == "SAA" else "monta"), PARAMS[name]
     return {"BC": "bc", "GA": "greedy", "stay": "stay", "random": "random"}[name], {}
 
 
@@ -132,13 +153,13 @@ def report(args: argparse.Namespace) -> int:
     rows = [*AGENTS, "human pairs"]
     with out.with_suffix(".csv").open("w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["layout", "agent", "spec", "n", "mean", "ci95_low", "ci95_high", "agent_seat0", "agent_seat1"])
+        w.writerow(["layout", "agent", "spec", "n", "games_per_seed", "mean", "ci95_low", "ci95_high", "agent_seat0", "agent_seat1"])
         for la in layouts:
             for name in rows:
                 c = cells.get(f"{la}/{name}")
                 if c:
                     s0, s1 = (c.get(k, {}).get("mean", "") for k in ("agent_seat0", "agent_seat1"))
-                    w.writerow([la, name, c["agent"], c["both"]["n"], c["both"]["mean"], *c["both"]["ci95"], s0, s1])
+                    w.writerow([la, name, c["agent"], c["both"]["n"], c.get("games_per_seed", ""), c["both"]["mean"], *c["both"]["ci95"], s0, s1])
     lines = ["| + human proxy | " + " | ".join(SHORT[la] for la in layouts) + " |",
              "|---|" + "---|" * len(layouts)]  # fmt: skip
     for name in rows:
@@ -148,7 +169,8 @@ def report(args: argparse.Namespace) -> int:
             cols.append("-" if not c else f"{c['both']['mean']:.1f} [{c['both']['ci95'][0]:.1f}, {c['both']['ci95'][1]:.1f}]")
         if all(c == "-" for c in cols):
             continue
-        label = "human pairs (their own first 400 ticks)" if name == "human pairs" else LABELS.get(name, name)
+        label = "human pairs (their own first 400 ticks)" if name == "human pairs" else LABELS.get(name, name) + size_note(
+            [cells[f"{la}/{name}"] for la in layouts if f"{la}/{name}" in cells])
         lines.append(f"| {label} | " + " | ".join(cols) + " |")
     for key in PAIRS:
         paired = data.get(key, {})
@@ -170,6 +192,14 @@ def report(args: argparse.Namespace) -> int:
     print(table)
     chart(data, layouts, Path(args.img))
     return 0
+
+
+def size_note(row: list[dict[str, Any]]) -> str:
+    """`` (n S seeds x G games)`` for a row evaluated at another size than :data:`FULL` ('' else)."""
+    sizes = sorted({(len(c["seeds"]), c["games_per_seed"]) for c in row if "games_per_seed" in c})
+    if not sizes or sizes == [FULL]:
+        return ""
+    return " (n " + "; ".join(f"{s} seeds x {g} games" for s, g in sizes) + ")"
 
 
 def cpu_minutes(path: Path) -> dict[str, float]:
@@ -223,7 +253,8 @@ def chart(data: dict[str, Any], layouts: list[str], folder: Path) -> Path:
     rows = [r for r in rows if any(f"{la}/{r}" in cells for la in layouts) and not r.endswith("_seed1")]
     colours = {"PPO_BC_SPinit": "tab:blue", "PPO_SP_long": "tab:orange", "PPO_SP": "navajowhite",
                "PPO_BC": "lightsteelblue", "BC": "tab:green", "GA": "tab:purple", "stay": "lightgrey",
-               "random": "darkgrey", "MonTA": "tab:red", "human pairs": "black"}  # fmt: skip
+               "random": "darkgrey", "MonTA": "lightcoral", "MonTA_check": "tab:red", "MonTA_oracle_bc": "darkred",
+               "SAA": "tab:cyan", "PPO_BC_30min": "navy", "human pairs": "black"}  # fmt: skip
     width = 0.8 / len(rows)
     fig, ax = plt.subplots(figsize=(11, 4.6))
     for j, name in enumerate(rows):
@@ -283,12 +314,16 @@ def curves(args: argparse.Namespace) -> int:
     return 0
 
 
-STAGES = {"sp": "ppo_sp_{}", "bc": "ppo_bc_{}", "sp_long": "ppo_stage2_sp_{}", "bc_spinit": "ppo_stage2_bc_{}"}
+STAGES = {"sp": "ppo_sp_{}", "bc": "ppo_bc_{}", "sp_long": "ppo_stage2_sp_{}", "bc_spinit": "ppo_stage2_bc_{}",
+          "bc_30min": "ppo_stage2_bc_{}_30min"}  # fmt: skip
 """Curve kind -> training run folder; the stage-2 runs start where stage 1's ``sp`` run ended."""
 CURVE_STYLE = {
     "sp": ("tab:orange", "PPO_SP stage 1"), "bc": ("lightsteelblue", "PPO_BC from scratch (previous run)"),
     "sp_long": ("saddlebrown", "PPO_SP trained on"), "bc_spinit": ("tab:blue", "PPO_BC (SP-initialised)"),
+    "bc_30min": ("navy", "PPO_BC (SP-init), stage 2 x3 (30-min budget)"),
 }  # fmt: skip
+STAGE2 = ("sp_long", "bc_spinit", "bc_30min")
+"""The curve kinds that start where stage 1's self-play run ended."""
 
 
 def plot_curves(layout: str, data: dict[str, Any], runs: Path, folder: Path) -> Path | None:
@@ -311,7 +346,7 @@ def plot_curves(layout: str, data: dict[str, Any], runs: Path, folder: Path) -> 
     start = {"env_steps": stage1[-1]["env_steps"], "wall_s": stage1[-1]["wall_s"]} if stage1 else None
     for kind in STAGES:
         colour, name = CURVE_STYLE[kind]
-        offset = start if kind in ("sp_long", "bc_spinit") else {"env_steps": 0, "wall_s": 0.0}
+        offset = start if kind in STAGE2 else {"env_steps": 0, "wall_s": 0.0}
         if offset is None:
             continue
         log = [r for r in read_log(kind) if r.get("sparse_mean") is not None]
@@ -359,8 +394,9 @@ def main(argv: list[str] | None = None) -> int:
     common.add_argument("--threads", type=int, default=1, help="torch threads (1 is fastest on a shared CPU)")
     common.add_argument("--cpu", default=str(CPU), help="CPU time per training run (TSV from /usr/bin/time)")
     ev = sub.add_parser("evaluate", parents=[common], help="every agent + the human proxy, both seats")
-    ev.add_argument("--agents", nargs="+", default=[a for a in AGENTS if not a.endswith("_seed1")], choices=AGENTS,
-                    metavar="AGENT", help="default: all but the seed-1 runs (those: --policies runs)")  # fmt: skip
+    ev.add_argument("--agents", nargs="+", default=[a for a in AGENTS if a not in OWN_RUNS], choices=AGENTS,
+                    metavar="AGENT", help="default: all but the seed-1 and 30-min runs (those: --policies runs) and "
+                    "the model and planner rows sized apart (SAA, MonTA_check, MonTA_oracle_bc)")  # fmt: skip
     ev.add_argument("--seeds", type=int, default=10)
     ev.add_argument("--games", type=int, default=8, help="games per seed, half in each seat (even)")
     cu = sub.add_parser("curves", parents=[common], help="the runs' snapshots + the human proxy, and the PNGs")

@@ -6,6 +6,8 @@
 # A finished run (its curve.png written) is skipped; an interrupted one resumes from its checkpoint.
 #   bash scripts/carroll_stage2.sh [sp|bc|both] [LAYOUT ...]
 #   SEED=1 bash scripts/carroll_stage2.sh both coordination_ring   # another training seed (out ..._seed1)
+#   VARIANT=_30min NICE=10 bash scripts/carroll_stage2.sh bc coordination_ring forced_coordination
+#       # configs/ppo_stage2_bc_<layout>_30min.yaml: stage 2 to its plateau inside the 30-minute budget
 set -u
 kinds=${1:-both}; shift || true
 [ "$kinds" = both ] && kinds="sp bc"
@@ -17,12 +19,12 @@ mkdir -p runs/carroll_logs
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1   # numpy BLAS on one thread (benchmarks/bc_partner.py)
 for kind in $kinds; do
   for layout in "${layouts[@]}"; do
-    config="configs/ppo_stage2_${kind}_${layout}.yaml"
-    name="ppo_stage2_${kind}_${layout}${SEED:+_seed${SEED}}"
+    config="configs/ppo_stage2_${kind}_${layout}${VARIANT:-}.yaml"
+    name="ppo_stage2_${kind}_${layout}${VARIANT:-}${SEED:+_seed${SEED}}"
     if [ -e "runs/${name}/curve.png" ]; then echo "$(date -u +%H:%M:%S) skip ${name} (finished)"; continue; fi
     echo "$(date -u +%H:%M:%S) train ${name}"
     /usr/bin/time -f "${name}\t%U\t%S\t%e" -a -o runs/carroll_logs/stage2_cpu.tsv \
-      nice -n 5 overcooked-pz train-ppo "$config" ${SEED:+--seed "$SEED" --out "runs/${name}"} \
+      nice -n "${NICE:-5}" overcooked-pz train-ppo "$config" ${SEED:+--seed "$SEED" --out "runs/${name}"} \
       > "runs/carroll_logs/${name}.log" 2>&1 \
       || echo "$(date -u +%H:%M:%S) FAILED ${name} (see runs/carroll_logs/${name}.log)"
   done

@@ -179,3 +179,52 @@ def test_train_ppo_seed_flag_overrides_the_config() -> None:
     with contextlib.redirect_stdout(buffer):
         main(["train-ppo", str(ROOT / "configs" / "ppo_stage2_bc_coordination_ring.yaml"), "--check", "--seed", "1"])
     assert json.loads(buffer.getvalue())["seed"] == 1
+
+
+@pytest.mark.parametrize("layout", ["coordination_ring", "forced_coordination"])
+def test_a_30_minute_stage2_config_is_the_stage2_recipe_with_three_times_the_kitchen_steps(layout: str) -> None:
+    shipped = load_config(ROOT / "configs" / f"ppo_stage2_bc_{layout}.yaml").to_dict()
+    longer = load_config(ROOT / "configs" / f"ppo_stage2_bc_{layout}_30min.yaml").to_dict()
+    changed = {k: longer[k] for k in shipped if shipped[k] != longer[k]}
+    assert changed == {"out": f"runs/ppo_stage2_bc_{layout}_30min", "total_env_steps": 3 * shipped["total_env_steps"],
+                       "time_limit_min": 21.5}  # fmt: skip
+
+
+def _reproduction_script() -> object:
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("carroll_reproduction", ROOT / "scripts" / "carroll_reproduction.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.parametrize("row", ["MonTA", "MonTA_check", "MonTA_oracle_bc"])
+def test_the_monta_rows_of_the_reproduction_pass_montas_config_validator(row: str) -> None:
+    from monta.config import MonTAConfig
+
+    spec, params = _reproduction_script().agent_spec(row, "cramped_room", CHECKPOINTS)
+    assert (spec, type(MonTAConfig.from_params(params)).__name__) == ("monta", "MonTAConfig")
+
+
+def test_the_oracle_row_plans_with_the_train_split_bc_model_not_the_proxy() -> None:
+    from monta.config import MonTAConfig
+
+    _, params = _reproduction_script().agent_spec("MonTA_oracle_bc", "cramped_room", CHECKPOINTS)
+    config = MonTAConfig.from_params(params)
+    assert (config.decide, config.strategy, config.partner_model.name) == ("simulate", "simulate", "bc")
+
+
+@pytest.mark.slow
+def test_the_report_names_the_size_of_a_row_evaluated_on_fewer_games(tmp_path: Path) -> None:
+    cell = {"agent": "saa", "seeds": [0, 1, 2], "games_per_seed": 2,
+            "both": {"mean": 12.0, "ci95": [10.0, 14.0], "n": 3, "per_seed": [10.0, 12.0, 14.0]}}  # fmt: skip
+    full = {**cell, "agent": "stay", "seeds": list(range(10)), "games_per_seed": 16}
+    (tmp_path / "r.json").write_text(json.dumps({"cells": {"cramped_room/SAA": cell, "cramped_room/stay": full}}))
+    cmd = [sys.executable, str(ROOT / "scripts" / "carroll_reproduction.py"), "report", "--json", str(tmp_path / "r.json"),
+           "--img", str(tmp_path), "--table", str(tmp_path / "t.md"), "--page", str(tmp_path / "none.md")]  # fmt: skip
+    out = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    lines = (tmp_path / "t.md").read_text().splitlines()
+    rows = [line.split(" | ")[0] for line in lines if line.startswith(("| SAA", "| stay"))]
+    assert (out.returncode, rows) == (0, ["| stay", "| SAA (SmolLM2-135M picks each subtask) (n 3 seeds x 2 games)"])
