@@ -17,6 +17,7 @@ import csv
 import json
 import os
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
@@ -126,9 +127,11 @@ def evaluate(args: argparse.Namespace) -> int:
         spec, params = agent_spec(name, layout, Path(args.policies))
         progress.write(f"{layout}: {name} ({spec}) + human proxy, {args.seeds} seeds x {args.games} games")
         tag = f"{SHORT[layout]} {name}"
+        started = time.process_time()
         result = evaluate_agent(spec, layout, seeds, args.games, params=params,
                                 on_tick=lambda tag=tag: progress.update(1, postfix=tag))  # fmt: skip
-        cells[f"{layout}/{name}"] = {"name": name, **result}
+        cpu_s = time.process_time() - started  # this process's CPU time: the cost of the cell's games
+        cells[f"{layout}/{name}"] = {"name": name, **result, "cpu_s_per_game": round(cpu_s / len(seeds) / args.games, 2)}
         _write(out, data)
     progress.close()
     for layout in args.layouts:
