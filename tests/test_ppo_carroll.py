@@ -58,15 +58,14 @@ def test_a_shipped_reproduction_policy_says_its_partner_and_old_dynamics(name: s
     assert (meta["layout"], meta["partner"], meta["old_dynamics"]) == (layout, {"sp": "self", "bc": "bc"}[kind], True)
 
 
-SHIPPED_STAGE2 = sorted(p.parent.name for p in CHECKPOINTS.glob("*_sp_long/meta.json")) + sorted(
-    p.parent.name for p in CHECKPOINTS.glob("*_bc_spinit/meta.json")
-)
+SHIPPED_STAGE2 = sorted(p.parent.name for kind in ("sp_long", "bc_spinit", "bc_30min")
+                        for p in CHECKPOINTS.glob(f"*_{kind}/meta.json"))  # fmt: skip
 
 
 @pytest.mark.parametrize("name", SHIPPED_STAGE2)
 def test_a_shipped_stage2_policy_started_from_its_layouts_self_play_policy(name: str) -> None:
     meta = json.loads((CHECKPOINTS / name / "meta.json").read_text())
-    layout, kind = name.removesuffix("_sp_long").removesuffix("_bc_spinit"), name.rsplit("_", 2)[-2]
+    layout, kind = name.removesuffix("_sp_long").removesuffix("_bc_spinit").removesuffix("_bc_30min"), name.rsplit("_", 2)[-2]
     got = (meta["layout"], meta["partner"], meta["old_dynamics"], meta["config"]["init_policy"])
     assert got == (layout, {"sp": "self", "bc": "bc"}[kind], True, f"{layout}_sp")
 
