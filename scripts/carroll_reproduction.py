@@ -52,9 +52,11 @@ LABELS = {
     "MonTA_oracle_bc": "MonTA-oracle, BC model as its partner model (planning with a human model)",
 }  # fmt: skip
 PAIRS = {"paired_spinit": ("PPO_BC_SPinit", "PPO_SP_long"), "paired_spinit_seed1": ("PPO_BC_SPinit_seed1", "PPO_SP_long_seed1"),
-         "paired": ("PPO_BC", "PPO_SP")}  # fmt: skip
+         "paired_30min": ("PPO_BC_30min", "PPO_BC_SPinit"), "paired": ("PPO_BC", "PPO_SP")}  # fmt: skip
 PAIR_LABELS = {"paired_spinit": "PPO_BC (SP-init) - PPO_SP (trained on)",
-               "paired_spinit_seed1": "the same, training seed 1", "paired": "PPO_BC - PPO_SP, previous run"}  # fmt: skip
+               "paired_spinit_seed1": "the same, training seed 1",
+               "paired_30min": "PPO_BC stage 2 x3 (30-min budget) - PPO_BC (SP-init)",
+               "paired": "PPO_BC - PPO_SP, previous run"}  # fmt: skip
 """The paired differences of the table: this run's headline, then the previous run's."""
 MONTA = {"strategy": "modes", "mode_model": {"kind": "modes", "path": "monta/models/modes"}}
 MONTA_CHECK = {**MONTA, "switch_check": "simulate", "switch_from": 10, "max_switches": 3}
