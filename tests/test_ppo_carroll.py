@@ -134,7 +134,7 @@ def test_the_evaluation_command_writes_the_table_and_keeps_finished_cells(tmp_pa
     assert first.returncode == 0, first.stderr
     cell = json.loads((tmp_path / "r.json").read_text())["cells"]["cramped_room/stay"]
     assert (cell["both"]["n"], cell["games_per_seed"]) == (2, 2)
-    assert "| stay | " in (tmp_path / "page.md").read_text()
+    assert "| stay (n 2 seeds x 2 games) | " in (tmp_path / "page.md").read_text()
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert "stay (stay) + human proxy" not in again.stderr  # the finished cell is not played again
 
