@@ -40,14 +40,19 @@ LOOKS = tuple(range(10, 400, 20))
 TARGET_FLAT = 1.5
 
 
-def _checks(layout_name: str, state: str) -> list[tuple[int, float, dict[str, float]]]:
-    """(tick, seconds, scores) of each look of one recorded game, checked the ``state`` way."""
+def _recorded_game(layout_name: str):  # noqa: ANN202 - (layout, states) of the game both measurements replay
+    """The kitchen and the states of one recorded game, greedy robot beside the humanlike partner."""
     layout = load_layout(layout_name)
     robot, other = make_policy("greedy"), make_policy("humanlike")
     robot.reset(layout, 0, 0)
     other.reset(layout, 1, 5)
     game = rollout(layout, initial_state(layout), [robot, other], 400, record=True)
-    states = [*game.states, game.final]
+    return layout, [*game.states, game.final]
+
+
+def _checks(layout_name: str, state: str) -> list[tuple[int, float, dict[str, float]]]:
+    """(tick, seconds, scores) of each look of one recorded game, checked the ``state`` way."""
+    layout, states = _recorded_game(layout_name)
     config = CheckConfig("simulate", 150, 2, 10.0, 40, LIBRARY, "posterior", state)  # type: ignore[arg-type]
     tracker = PartnerTracker(layout, 1, LIBRARY, config.window, seed=0)
     forward = ForwardPartners(layout, 1)
@@ -62,12 +67,7 @@ def _checks(layout_name: str, state: str) -> list[tuple[int, float, dict[str, fl
 
 def _preparation(layout_name: str) -> dict[str, list[float]]:
     """Seconds to make the ``paced`` member's two draws ready at each look, both ways."""
-    layout = load_layout(layout_name)
-    robot, other = make_policy("greedy"), make_policy("humanlike")
-    robot.reset(layout, 0, 0)
-    other.reset(layout, 1, 5)
-    game = rollout(layout, initial_state(layout), [robot, other], 400, record=True)
-    states = [*game.states, game.final]
+    layout, states = _recorded_game(layout_name)
     forward = ForwardPartners(layout, 1)
     out: dict[str, list[float]] = {"rebuild": [], "snapshot": []}
     for t in LOOKS:
