@@ -260,3 +260,16 @@ def bc_stand_in(folder: Path, layout: str = "cramped_room", *, seed: int = 0, fa
         {"layout": layout, "kind": "test stand-in", "old_dynamics": True},
     )
     return save_model(model, folder)
+
+
+def load_script(name: str) -> Any:
+    """The module of ``scripts/NAME.py`` (scripts are not a package), loaded fresh for a test."""
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[1] / "scripts" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:
+        raise ImportError(f"{path}: not a loadable script")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module

@@ -3,11 +3,11 @@ and its learning-curve command (scripts/monitor_curve.py)."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
+from conftest import load_script
 
 from monta.training.config import config_from_dict, load_config
 
@@ -63,13 +63,6 @@ def test_monitor_data_from_generated_kitchens_is_balanced_and_on_them_only(tmp_p
     assert sorted(dataset.info["kitchen_files"]) == drawn, "the kitchens the adapter will ship in its provenance"
 
 
-def _script():
-    spec = importlib.util.spec_from_file_location("monitor_curve", ROOT / "scripts" / "monitor_curve.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_monitor_curve_prints_the_val_points_and_cost_of_a_running_job(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -85,7 +78,7 @@ def test_monitor_curve_prints_the_val_points_and_cost_of_a_running_job(
     kept.mkdir(parents=True)
     meta = {"format": "monta-lora-adapter/1", "task": "monitor", "learning_curve": curve}
     (kept / "monta_adapter.json").write_text(json.dumps(meta))
-    assert _script().main([str(run)]) == 0
+    assert load_script("monitor_curve").main([str(run)]) == 0
     out = capsys.readouterr().out
     assert "| 200 | 25 | 60.0 [51.0, 68.0] | 120 |" in out
     assert "(20.0 s a step)" in out
@@ -94,7 +87,7 @@ def test_monitor_curve_prints_the_val_points_and_cost_of_a_running_job(
 def test_monitor_curve_of_a_folder_without_a_run_is_one_line(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    assert _script().main([str(tmp_path)]) == 2
+    assert load_script("monitor_curve").main([str(tmp_path)]) == 2
     assert capsys.readouterr().err.startswith("error: ")
 
 
@@ -119,4 +112,4 @@ def test_monitor_curve_refuses_an_evaluation_kitchen_the_run_learned_from(tmp_pa
     with pytest.raises(
         UserError, match="is the kitchen .*learned_001.yaml that .* learned from; pick other --kitchen-seeds"
     ):
-        _script().fresh_frames(str(config), tmp_path / "run", None)
+        load_script("monitor_curve").fresh_frames(str(config), tmp_path / "run", None)

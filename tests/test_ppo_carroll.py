@@ -13,6 +13,8 @@ import pytest
 
 pytest.importorskip("torch")
 
+from conftest import load_script
+
 from baselines.ppo.config import load_config  # noqa: E402
 from baselines.ppo.policy import CHECKPOINTS, PPOPolicy, resolve_checkpoint  # noqa: E402
 from overcooked_pz.errors import UserError  # noqa: E402
@@ -189,28 +191,18 @@ def test_a_30_minute_stage2_config_is_the_stage2_recipe_with_three_times_the_kit
                        "time_limit_min": 21.5}  # fmt: skip
 
 
-def _reproduction_script() -> object:
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("carroll_reproduction", ROOT / "scripts" / "carroll_reproduction.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.parametrize("row", ["MonTA", "MonTA_check", "MonTA_oracle_bc"])
 def test_the_monta_rows_of_the_reproduction_pass_montas_config_validator(row: str) -> None:
     from monta.config import MonTAConfig
 
-    spec, params = _reproduction_script().agent_spec(row, "cramped_room", CHECKPOINTS)
+    spec, params = load_script("carroll_reproduction").agent_spec(row, "cramped_room", CHECKPOINTS)
     assert (spec, type(MonTAConfig.from_params(params)).__name__) == ("monta", "MonTAConfig")
 
 
 def test_the_oracle_row_plans_with_the_train_split_bc_model_not_the_proxy() -> None:
     from monta.config import MonTAConfig
 
-    _, params = _reproduction_script().agent_spec("MonTA_oracle_bc", "cramped_room", CHECKPOINTS)
+    _, params = load_script("carroll_reproduction").agent_spec("MonTA_oracle_bc", "cramped_room", CHECKPOINTS)
     config = MonTAConfig.from_params(params)
     assert (config.decide, config.strategy, config.partner_model.name) == ("simulate", "simulate", "bc")
 
