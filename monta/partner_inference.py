@@ -134,7 +134,7 @@ class ForwardPartners:
                 fed = state.timestep
         policy.outbox = []
         self._fed[(name, seed)] = (policy, fed)
-        return copy.deepcopy(policy, {id(self.layout): self.layout})  # the layout is shared, never changed  # the layout is shared, never changed
+        return copy.deepcopy(policy, {id(self.layout): self.layout})  # the layout is shared, never changed
 
 
 @dataclass(frozen=True)
@@ -221,5 +221,5 @@ def infer_partner(
     return tracker.inference()
 
 
-__all__ = ["DEFAULT_LIBRARY", "DETERMINISTIC", "LIBRARY", "ForwardPartners", "Inference", "PartnerTracker", "available", "infer_partner", "member",
-           "partner_moves", "replay"]
+__all__ = ["DEFAULT_LIBRARY", "DETERMINISTIC", "LIBRARY", "ForwardPartners", "Inference", "PartnerTracker", "available",
+           "infer_partner", "member", "partner_moves", "replay"]
