@@ -127,6 +127,8 @@ class MonTA(Policy):
         check_partner: str | None = None,
         first_pick: str | None = None,
         check_state: str | None = None,
+        park_hands: str | None = None,
+        park_yield: bool | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):
@@ -211,16 +213,16 @@ class MonTA(Policy):
                 config.partner_model, check, self._adaptive_copy, config.old_dynamics, delegates
             )
             source.seed = seed
-            return StrategyPlay(source, self.memory, config.strategy_horizon)
+            return StrategyPlay(source, self.memory, config.strategy_horizon, config.park_hands, config.park_yield)
         if config.strategy == "modes":
             assert self.mode_model is not None
             source = self._first_pick(seed)
-            return StrategyPlay(source, self.memory, config.strategy_horizon)
+            return StrategyPlay(source, self.memory, config.strategy_horizon, config.park_hands, config.park_yield)
         if config.strategy == "learned":
             model = self._strategy_source()
             if model is None or model.strategy is None:
                 return None
-            return StrategyPlay(LearnedStrategy(model), self.memory, config.strategy_horizon)
+            return StrategyPlay(LearnedStrategy(model), self.memory, config.strategy_horizon, config.park_hands, config.park_yield)
         return None
 
     def _first_pick(self, seed: int) -> ModeStrategy | WorkFirst | ForwardFirst:

@@ -86,6 +86,8 @@ class MonTAConfig(Schema):
     check_partner: Literal["likeliest", "posterior"] = "likeliest"
     check_state: Literal["rebuild", "snapshot"] = "rebuild"
     first_pick: Literal["model", "work", "forward"] = "model"
+    park_hands: Literal["keep", "set_down"] = "keep"
+    park_yield: Bool = False
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -104,7 +106,8 @@ class MonTAConfig(Schema):
             return None
         library = tuple(self.partner_library) if self.partner_library is not None else DEFAULT_LIBRARY
         return CheckConfig(self.switch_check, self.check_horizon, self.check_draws, self.check_margin,
-                           self.check_window, library, self.check_partner, self.check_state)
+                           self.check_window, library, self.check_partner, self.check_state,
+                           self.park_hands, self.park_yield)
 
     def greedy(self) -> dict[str, Any]:
         """The executor's keywords (:class:`~baselines.greedy.GreedyAgent`'s)."""

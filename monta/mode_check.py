@@ -27,6 +27,15 @@ the game as it goes (:class:`~monta.partner_inference.ForwardPartners`), so each
 ticks since the last one; its draw seeds are fixed for the game (:func:`draw_seed`), and a copy
 plays the forward games a rebuild with those seeds plays.
 
+``park_hands: set_down`` (:data:`baselines.simple.HANDS`): the parked robot of a forward game
+first sets down what it holds, as the robot's own park then does. Parking with the pot's last
+onion in hand leaves a greedy partner waiting for that onion, so from mid-game parking's forward
+game scored 0 where the same park empty-handed scored 40 (cramped dev kitchens), and the check
+never left work in kitchens where parking from the start won. ``park_yield: true``: while the
+partner blocks every way to the park cell, that robot steps off the partner's greedy route
+(:func:`~overcooked_pz.adaptation.candidates.step_aside`, as a live park then does) instead of
+waiting in the corridor the partner needs.
+
 ``rule``: ``agree``: the switch acts only when the model's predicted gain passes its gate *and*
 the simulated gain passes ``margin`` (the check runs only when the model proposes);
 ``simulate``: the simulated gain alone decides, at every due tick (the model's prediction is
@@ -68,6 +77,12 @@ class CheckConfig:
     library: tuple[str, ...] = field(default_factory=lambda: tuple(DEFAULT_LIBRARY))
     partner: Literal["likeliest", "posterior"] = "likeliest"
     state: Literal["rebuild", "snapshot"] = "rebuild"
+    park_hands: Literal["keep", "set_down"] = "keep"
+    """What the forward games' parked robot does with what it holds (:data:`baselines.simple.HANDS`),
+    as the robot's own park does (``park_hands`` of the MonTA config)."""
+    park_yield: bool = False
+    """Whether that parked robot steps off the partner's route while its cell is out of reach
+    (``park_yield``), as the robot's own park does."""
 
 
 @dataclass(frozen=True)
@@ -81,11 +96,18 @@ class Verdict:
     weights: dict[str, float] = field(default_factory=dict)
 
 
-def mode_robot(mode: str, work: Callable[[], Policy], parked_on: Pos | None = None) -> Policy:
+def mode_robot(
+    mode: str,
+    work: Callable[[], Policy],
+    parked_on: Pos | None = None,
+    hands: str = "keep",
+    yield_way: bool = False,
+    old_dynamics: bool = False,
+) -> Policy:
     """The robot a forward game plays for ``mode`` (``work``: the executor's greedy play; ``park``:
     on ``parked_on`` when the robot parks there already, else on a cell picked from the state now,
-    as a switch to park picks it)."""
-    return work() if mode == "work" else ParkAgent(parked_on)
+    as a switch to park picks it; ``hands``, ``yield_way``: as a live park)."""
+    return work() if mode == "work" else ParkAgent(parked_on, hands, yield_way, old_dynamics)
 
 
 def check_modes(
@@ -117,7 +139,8 @@ def check_modes(
         for k in range(draws):
             partner_seed = draw_seed(seed, state.timestep, k, config.state)
             for mode in scores:
-                player = mode_robot(mode, work, parked_on if mode == playing else None)
+                player = mode_robot(mode, work, parked_on if mode == playing else None, config.park_hands,
+                                    config.park_yield, old_dynamics)
                 player.reset(layout, robot, seed)
                 partner = (
                     forward.partner(name, partner_seed, history)

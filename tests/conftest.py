@@ -273,3 +273,28 @@ def load_script(name: str) -> Any:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+# ------------------------------------------------------------------ a robot holding the pot's last onion
+
+LAST_ONION = layout_from_yaml_dict(
+    {"name": "last_onion", "grid": "XXXXXXX\nX  2  X\nXXX XXX\nD 1  OX\nXXXSPXX", "orders": [["onion"] * 3]}
+)
+"""A side corridor above a one-pot kitchen (the robot, seat 0, below the doorway; the partner in the
+corridor), one order of three onions."""
+
+
+def holding_last_onion() -> OvercookedState:
+    """:data:`LAST_ONION` one tick in with two onions in the pot and the robot holding the third: a
+    greedy partner counts that onion as on its way and fetches none."""
+    from overcooked_pz.state import Soup
+
+    s = initial_state(LAST_ONION)
+    return s.next_tick((replace(s.players[0], held=Item("onion")), s.players[1]), {(4, 4): Soup(("onion", "onion"))})
+
+
+def doorway_standoff() -> OvercookedState:
+    """:data:`LAST_ONION` with the robot in the corridor's doorway (3, 2) and the partner in the
+    corridor at (3, 1), on the robot's way to its park cell (2, 1): each waits for the other."""
+    s = initial_state(LAST_ONION)
+    return s.with_players((replace(s.players[0], position=(3, 2)), replace(s.players[1], position=(3, 1))))

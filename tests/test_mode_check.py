@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import LAST_ONION, doorway_standoff, holding_last_onion
 
 from monta.agent import MonTA
 from monta.features.modes import DESIGN
@@ -249,3 +250,47 @@ def test_a_forward_first_pick_parks_where_parking_wins_beside_the_only_member() 
 def test_a_forward_first_pick_works_where_an_idle_member_could_be_the_partner() -> None:
     # the same kitchen: beside a stay member parking scores nothing, and the uniform prior weighs it as much
     assert _forward_first_pick("monta/models/modes/kitchens/modes_low_003.yaml", ("greedy", "stay")) == "greedy"
+
+
+def _park_verdict(hands: str) -> float:
+    state = holding_last_onion()
+    tracker = PartnerTracker(LAST_ONION, 1, ("greedy",), 40, seed=9)
+    config = CheckConfig("simulate", 100, 1, 0.0, 40, ("greedy",), "posterior", park_hands=hands)
+    verdict = check_modes(LAST_ONION, [state], 0, "work", config, tracker, lambda: make_policy("greedy"), seed=0)
+    return verdict.scores["park"]
+
+
+def test_the_checks_park_holding_the_pots_last_onion_scores_nothing_beside_a_greedy_partner() -> None:
+    assert _park_verdict("keep") == 0.0
+
+
+def test_the_checks_park_that_sets_down_first_scores_what_the_greedy_partner_then_cooks() -> None:
+    assert _park_verdict("set_down") == 40.0
+
+
+def test_a_set_down_park_of_the_live_robot_empties_its_hands_before_parking() -> None:
+    robot = make_policy("monta", strategy="modes", mode_model={"kind": "modes", "path": "monta/models/modes"},
+                        mode_switch=False, monitor="never", park_hands="set_down")
+    robot.reset(LAST_ONION, 0, 0)
+    robot.strategy.switch("park", holding_last_onion())  # as the mode switch's adaptation does
+    state = holding_last_onion()
+    for _ in range(8):
+        state = step(LAST_ONION, state, [robot.act(state, None), ACTION_STAY])[0]
+    assert state.players[0].held is None
+
+
+def _standoff_verdict(yield_way: bool, seed: int = 3) -> float:
+    tracker = PartnerTracker(LAST_ONION, 1, ("greedy",), 40, seed=9)
+    config = CheckConfig("simulate", 100, 1, 0.0, 40, ("greedy",), "posterior", park_yield=yield_way)
+    verdict = check_modes(LAST_ONION, [doorway_standoff()], 0, "work", config, tracker, lambda: make_policy("greedy"),
+                          seed=seed)
+    return verdict.scores["park"]
+
+
+def test_the_checks_park_waiting_in_the_doorway_scores_nothing_on_a_draw_where_the_partner_waits_too() -> None:
+    # robot seed 3: the greedy partner's draw never steps back either (on most draws it does)
+    assert _standoff_verdict(False) == 0.0
+
+
+def test_the_checks_yielding_park_scores_what_the_partner_serves_once_let_through() -> None:
+    assert [_standoff_verdict(True, seed) for seed in range(6)] == [40.0] * 6

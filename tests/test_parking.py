@@ -8,22 +8,25 @@ from typing import Any
 
 import numpy as np
 import pytest
-from conftest import Prefers, play
+from conftest import LAST_ONION, Prefers, doorway_standoff, holding_last_onion, play
 
 from baselines import joint
 from baselines.joint import STRATEGIES as TEAM_STRATEGIES
+from baselines.simple import ParkAgent, set_down_action
 from monta.features.candidate_rows import start_features
 from monta.strategy.simulate import STRATEGIES, StrategyCheckConfig, check_strategies
 from monta.training.strategy_model import StrategyModel
 from overcooked_pz.adaptation.candidates import PartnerModel
-from overcooked_pz.constants import DIRECTION_ACTION
+from overcooked_pz.constants import ACTION_SOUTH, ACTION_STAY, DIRECTION_ACTION
 from overcooked_pz.errors import UserError
 from overcooked_pz.layout import load_layout
 from overcooked_pz.layout.files import layout_from_yaml_dict
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Policy
+from overcooked_pz.rollout import rollout
 from overcooked_pz.rules import initial_state
 from overcooked_pz.tasks import park_cell
+from overcooked_pz.tasks.reach import reachable
 
 # the robot (1) starts on the cell between the pot stub and the dish, the human (2) in a side
 # corridor that no work needs: standing still shuts the human off, parking in that corridor does not
@@ -174,3 +177,79 @@ def test_a_predicted_park_with_a_free_way_walks_to_its_cell() -> None:
     robot.reset(layout, 0, 0)
     robot.act(initial_state(layout), None)
     assert robot.stats.counters.get("park_cleared_way") is None
+
+
+def _parked_score(hands: str) -> float:
+    robot, partner = ParkAgent(hands=hands), make_policy("greedy")
+    robot.reset(LAST_ONION, 0, 0)
+    partner.reset(LAST_ONION, 1, 0)
+    return rollout(LAST_ONION, holding_last_onion(), [robot, partner], 100).score
+
+
+def test_parking_with_the_pots_last_onion_in_hand_leaves_a_greedy_partner_waiting_for_it() -> None:
+    assert _parked_score("keep") == 0.0
+
+
+def test_a_park_that_sets_down_what_it_holds_lets_the_greedy_partner_cook_and_serve() -> None:
+    assert _parked_score("set_down") == 40.0
+
+
+def test_setting_down_puts_the_onion_on_a_free_counter_the_partner_reaches() -> None:
+    robot = ParkAgent(hands="set_down")
+    robot.reset(LAST_ONION, 0, 0)
+    game = rollout(LAST_ONION, holding_last_onion(), [robot, make_policy("stay")], 8, record=True)
+    dropped = {c for c, o in game.final.objects.items() if getattr(o, "name", None) == "onion"}
+    assert (game.final.players[0].held, dropped <= set(reachable(LAST_ONION, (3, 1))), len(dropped)) == (None, True, 1)
+
+
+def test_setting_down_with_empty_hands_is_no_move() -> None:
+    assert set_down_action(LAST_ONION, initial_state(LAST_ONION), 0) is None
+
+
+def test_an_unknown_park_hands_value_is_one_line() -> None:
+    with pytest.raises(UserError, match="park.hands: expected one of keep, set_down, got 'drop'"):
+        ParkAgent(hands="drop")
+
+
+def test_an_unknown_monta_park_hands_value_is_one_line() -> None:
+    with pytest.raises(UserError, match="monta.park_hands: expected one of 'keep' or 'set_down', got 'drop'"):
+        make_policy("monta", monitor="never", park_hands="drop")
+
+
+def _yielding(yield_way: bool) -> ParkAgent:
+    robot = ParkAgent(yield_way=yield_way)
+    robot.reset(LAST_ONION, 0, 0)
+    return robot
+
+
+def test_a_park_blocked_by_its_partner_waits_where_it_stands() -> None:
+    assert _yielding(False).act(doorway_standoff()) == ACTION_STAY
+
+
+def test_a_yielding_park_blocked_by_its_partner_backs_out_of_the_doorway() -> None:
+    assert _yielding(True).act(doorway_standoff()) == ACTION_SOUTH
+
+
+def _standoff_score(yield_way: bool, seed: int = 0) -> float:
+    partner = make_policy("greedy")
+    partner.reset(LAST_ONION, 1, seed)
+    return rollout(LAST_ONION, doorway_standoff(), [_yielding(yield_way), partner], 100).score
+
+
+def test_a_waiting_park_in_the_doorway_costs_every_order_where_the_partner_waits_too() -> None:
+    # partner seed 0: the greedy script's unstuck draws never step it back (on most seeds they do)
+    assert _standoff_score(False) == 0.0
+
+
+def test_a_yielding_park_lets_the_greedy_partner_through_to_serve_on_every_seed() -> None:
+    assert [_standoff_score(True, seed) for seed in range(6)] == [40.0] * 6
+
+
+def test_a_non_boolean_park_yield_is_one_line() -> None:
+    with pytest.raises(UserError, match="park.yield_way: expected true or false, got 'yes'"):
+        ParkAgent(yield_way="yes")  # type: ignore[arg-type]
+
+
+def test_a_non_boolean_monta_park_yield_is_one_line() -> None:
+    with pytest.raises(UserError, match="monta.park_yield"):
+        make_policy("monta", monitor="never", park_yield="often")

@@ -21,7 +21,9 @@ asked to wait walks on (the prediction is made again for a partner that does not
 predicted wait starts only once the partner would hear it somewhere that leaves the robot able to
 deliver alone (:meth:`StrategyPlay._hold_wait`: under a real-time clock the prediction lands a tick
 late, when the partner may already stand in the robot's one corridor), and a late park first
-steps off the partner's greedy route (:meth:`StrategyPlay._clear_way`).
+steps off the partner's greedy route (:meth:`StrategyPlay._clear_way`). With ``park_hands:
+set_down`` every park first sets down what the robot holds (:func:`baselines.simple.set_down_action`);
+with ``park_yield: true`` every park (a switch's too) clears the way as a predicted one does.
 """
 
 from __future__ import annotations
@@ -32,10 +34,9 @@ from baselines.simple import park_action
 from monta.features.candidate_rows import can_finish_alone, when_heard
 from monta.memory import Memory, Seat, watch_listener
 from monta.strategy.simulate import wait_message
-from overcooked_pz.adaptation.candidates import greedy_route, pocket_cells, wait_intent
+from overcooked_pz.adaptation.candidates import step_aside, wait_intent
 from overcooked_pz.constants import ACTION_STAY, Pos
 from overcooked_pz.layout import Layout
-from overcooked_pz.planning.bfs import plan_to_cell
 from overcooked_pz.policy import Policy
 from overcooked_pz.rollout import Rollout, StrategyScores
 from overcooked_pz.state import OvercookedState
@@ -60,8 +61,14 @@ class StrategySource(Protocol):
 class StrategyPlay:
     """The strategy part (see the module docstring)."""
 
-    def __init__(self, source: StrategySource, memory: Memory, wait_every: int) -> None:
+    def __init__(
+        self, source: StrategySource, memory: Memory, wait_every: int, park_hands: str = "keep", park_yield: bool = False
+    ) -> None:
         self.source = source
+        self.park_hands = park_hands
+        """What a park does with what the robot holds (:data:`baselines.simple.HANDS`)."""
+        self.park_yield = park_yield
+        """Whether every park (not only a predicted one) clears the way when its cell is out of reach."""
         self.memory = memory
         self.wait_every = wait_every
         self.seat: Seat | None = None
@@ -193,25 +200,18 @@ class StrategyPlay:
         """This tick's move under ``park``; a predicted park may first have to clear the way."""
         seat = self.seat
         assert seat is not None and self._park is not None
-        blocked = (lambda: self._clear_way(state)) if self.predicted else None
-        return park_action(seat.layout, state, seat.index, self._park, blocked)
+        blocked = (lambda: self._clear_way(state)) if self.predicted or self.park_yield else None
+        return park_action(seat.layout, state, seat.index, self._park, blocked, self.park_hands)
 
     def _clear_way(self, state: OvercookedState) -> int | None:
         """With the park cell out of reach around the partner: a step off the partner's greedy
         route when the robot stands on it; None otherwise."""
         seat = self.seat
         assert seat is not None
-        me = state.players[seat.index]
-        partner = state.players[seat.human].position
-        route = greedy_route(seat.layout, state, seat.human, seat.old_dynamics)
-        if me.position not in route:
-            return None
-        pockets = pocket_cells(seat.layout, state, seat.index, route, 1)
-        plan = plan_to_cell(seat.layout, me.position, me.orientation, pockets[0], (partner,)) if pockets else None
-        if plan is None or not plan.actions:
-            return None
-        seat.stats.count("park_cleared_way")
-        return plan.actions[0]
+        action = step_aside(seat.layout, state, seat.index, seat.old_dynamics)
+        if action is not None:
+            seat.stats.count("park_cleared_way")
+        return action
 
     def _hold_wait(self, state: OvercookedState) -> bool:
         """Whether a predicted ``human_wait`` may start now: the partner, frozen where it will

@@ -204,6 +204,21 @@ def pocket_cells(layout: Layout, state: OvercookedState, agent: int, avoid: froz
     return [c for _, c in options[:n]]
 
 
+def step_aside(layout: Layout, state: OvercookedState, agent: int, old_dynamics: bool = False) -> int | None:
+    """The first move to the nearest cell off the partner's greedy route (:func:`pocket_cells`,
+    around the partner) when ``agent`` stands on that route; None when it does not, or no such cell
+    is reachable now. Why: a robot that waits in a corridor for a partner that waits for it to
+    leave deadlocks both; backing off along the corridor lets the partner pass."""
+    me = state.players[agent]
+    partner = 1 - agent
+    route = greedy_route(layout, state, partner, old_dynamics)
+    if me.position not in route:
+        return None
+    pockets = pocket_cells(layout, state, agent, route, 1)
+    plan = plan_to_cell(layout, me.position, me.orientation, pockets[0], (state.players[partner].position,)) if pockets else None
+    return plan.actions[0] if plan is not None and plan.actions else None
+
+
 def greedy_route(layout: Layout, state: OvercookedState, agent: int, old_dynamics: bool = False) -> frozenset[Pos]:
     """The cells of ``agent``'s greedy plan now, with where it stands (its way: what a pocket cell
     keeps off)."""

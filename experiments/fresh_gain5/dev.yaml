@@ -1,0 +1,48 @@
+# DEVELOPMENT ONLY (the fifth stop's design round): the mode model's 7 val kitchens beside the greedy script, 2 seeds.
+# check5 = the fourth stop's MonTA-check4 (first_pick: work, stay member, check_partner: posterior, check_margin: 10,
+# check_horizon: 150, check_state: snapshot) + park_hands: set_down (a park first sets down what the robot holds,
+# in its forward games and live); check5y = check5 + park_yield: true (a park steps off the partner's
+# route while its cell is out of reach). work-pick = its strategy-only ablation (work all game).
+# check4's dev figures are the fourth stop's runs (fresh_gain4_dev*.yaml, the same kitchens and seeds).
+#
+#   nice -n 10 overcooked-pz sweep experiments/fresh_gain5/dev.yaml --quiet
+name: fresh_gain5_dev
+teams:
+  - name: GA+GA
+    partners: [{name: greedy}, {name: greedy}]
+  - name: park+GA
+    partners: [{name: park}, {name: greedy}]
+  - name: MonTA-check5+GA
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate,
+                     switch_from: 10, max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay],
+                     check_partner: posterior, check_margin: 10, check_horizon: 150, check_state: snapshot, park_hands: set_down}
+      - {name: greedy}
+  - name: MonTA-check5y+GA
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate,
+                     switch_from: 10, max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay],
+                     check_partner: posterior, check_margin: 10, check_horizon: 150, check_state: snapshot, park_hands: set_down,
+                     park_yield: true}
+      - {name: greedy}
+  - name: MonTA-work-pick+GA
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work}
+      - {name: greedy}
+layouts:
+  - monta/models/modes/kitchens/modes_low_004.yaml
+  - monta/models/modes/kitchens/modes_low_008.yaml
+  - monta/models/modes/kitchens/modes_low_012.yaml
+  - monta/models/modes/kitchens/modes_low_016.yaml
+  - monta/models/modes/kitchens/modes_mid_004.yaml
+  - monta/models/modes/kitchens/modes_high_004.yaml
+  - monta/models/modes/kitchens/modes_high_008.yaml
+seeds: {n: 2}
+clocks:
+  - {mode: paused}
+horizon: 400
+development: true  # the val kitchens only (checked); every record stamped; reports say development
+output: runs/fresh_gain5_dev/results.jsonl
