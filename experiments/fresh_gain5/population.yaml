@@ -1,0 +1,39 @@
+# Fifth stop, the humanlike population, all 7 members (paced, slow, fast, noisy, stubborn, compliant, switching), on the 12 fresh kitchens of config.yaml, paused, 2 seeds.
+#
+#   nice -n 10 overcooked-pz sweep experiments/fresh_gain5/population.yaml
+#   overcooked-pz report runs/fresh_gain5_population/results.jsonl --gain --pool-population \
+#     --fluency-rule park+HL,GA+HL --ablation MonTA-check5+HL=MonTA-work-pick+HL
+# MonTA-check5: the fourth stop's MonTA-check4 (first_pick: work, stay member, check_partner: posterior,
+# check_margin: 10, check_horizon: 150, check_state: snapshot) + park_hands: set_down: a park (live, after a switch,
+# and in the check's forward games) first sets down what the robot holds on a free counter, since the greedy rules
+# count an item another player holds as on its way (parking with the pot's last onion froze a greedy partner).
+# Its strategy-only ablation is MonTA-work-pick (work all game).
+# Frozen on the mode model's val kitchens and the bc stand-in (dev*.yaml, development data) and dev-only generated kitchens (dev_deadlock.yaml, seeds 28611/28612), then run once.
+name: fresh_gain5_population
+teams:
+  - name: GA+HL
+    partners: [{name: greedy}, {population: humanlike}]
+  - name: park+HL
+    partners: [{name: park}, {population: humanlike}]
+  - name: MonTA-check5+HL
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate, switch_from: 10,
+                 max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay],
+                 check_partner: posterior, check_margin: 10, check_horizon: 150, check_state: snapshot,
+                 park_hands: set_down}
+      - {population: humanlike}
+  - name: MonTA-work-pick+HL
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work}
+      - {population: humanlike}
+layouts:
+  generate:
+    - {seed: 28409, count: 8, fluency: "0.23:0.40", size: [9, 7], prefix: fresh5_low}
+    - {seed: 28410, count: 4, fluency: "0.50:0.67", size: [8, 6], prefix: fresh5_high}
+seeds: {n: 2}
+clocks:
+  - {mode: paused}
+horizon: 400
+output: runs/fresh_gain5_population/results.jsonl
