@@ -61,6 +61,7 @@ __all__ = [
     "LocalTransformersBackend",
     "ModelSource",
     "apply_threads",
+    "keep_layers",
     "resolve_device",
     "resolve_dtype",
     "resolve_model",
@@ -236,6 +237,34 @@ def int8_decoder(model: Any) -> Any:
     with quiet_libraries("quantising the decoder to int8"):
         quantize_dynamic(decoder, {torch.nn.Linear}, dtype=torch.qint8, inplace=True)
     return quantized.eval()
+
+
+def decoder_layers(model: Any) -> Any:
+    """The causal LM's stack of decoder layers: the ``nn.ModuleList`` in its decoder as long as the
+    config's layer count (``model.layers`` on Llama-likes, ``transformer.h`` on GPT-2-likes)."""
+    torch = _require_torch()
+    n = getattr(model.config, "num_hidden_layers", None)
+    decoder = model.get_decoder() if hasattr(model, "get_decoder") else model
+    for module in (decoder, model):
+        for child in module.children():
+            if isinstance(child, torch.nn.ModuleList) and len(child) == n:
+                return module, child
+    raise BackendError(f"base_layers: cannot find the {n} decoder layers of {type(model).__name__}")
+
+
+def keep_layers(model: Any, k: int) -> Any:
+    """``model`` cut to its first ``k`` decoder layers (the embeddings, final norm and head kept), in
+    place. Why: on a CPU a forward pass costs about the same per layer, so a monitor on the first
+    ``k`` of 30 layers runs ~30/k times faster, and LoRA retrains the cut model for the task."""
+    owner, layers = decoder_layers(model)
+    if not 1 <= k <= len(layers):
+        raise BackendError(f"base_layers: {k}, but the model has {len(layers)} decoder layers (give 1 to {len(layers)})")
+    name = next(n for n, child in owner.named_children() if child is layers)
+    setattr(owner, name, type(layers)(list(layers)[:k]))
+    model.config.num_hidden_layers = k
+    if isinstance(getattr(model.config, "layer_types", None), list):  # per-layer attention kinds
+        model.config.layer_types = model.config.layer_types[:k]
+    return model
 
 
 class LocalTransformersBackend(ModelBackend):

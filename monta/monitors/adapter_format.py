@@ -23,12 +23,13 @@ from monta.backends.local import (
     LocalTransformersBackend,
     ModelSource,
     apply_threads,
+    keep_layers,
     load_private,
     resolve_device,
     resolve_dtype,
     resolve_model,
 )
-from monta.prompts.choice import TEMPLATES
+from monta.prompts.choice import MONITOR_TEMPLATES, TEMPLATES
 from overcooked_pz.errors import UserError
 from overcooked_pz.progress import quiet_libraries
 
@@ -64,7 +65,7 @@ def check_metadata(meta: Mapping[str, Any], *, task: str, base: str | None = Non
     if base is not None and base != meta.get("base_model"):
         raise AdapterError(f"{where}: trained on base {meta.get('base_model')!r}, not {base!r}; use that base")
     expected = TEMPLATES[task].id
-    if meta.get("template_id") != expected:
+    if meta.get("template_id") != expected and not (task == "monitor" and meta.get("template_id") in MONITOR_TEMPLATES):
         raise AdapterError(
             f"{where}: trained with prompt template {meta.get('template_id')!r}, but this code has {expected!r}; "
             "retrain the adapter (a tuned model only knows the prompt it was tuned on)"
@@ -111,6 +112,14 @@ def load_fresh(source: ModelSource, dtype: torch.dtype, device: str) -> LoadedMo
         raise AdapterError(f"base_model: {exc}") from None
 
 
+def cut_layers(model: Any, k: int) -> Any:
+    """:func:`~monta.backends.local.keep_layers`, its refusal an :class:`AdapterError` (one line)."""
+    try:
+        return keep_layers(model, k)
+    except BackendError as exc:
+        raise AdapterError(str(exc)) from None
+
+
 class AdapterBackend(LocalTransformersBackend):
     """The local backend around a model that already carries an adapter (prompt rendering, option
     scoring and timing are the local backend's own, so tuned and untuned models are scored alike)."""
@@ -141,6 +150,8 @@ def load_adapter_backend(
     where = resolve_device(device)
     chosen = resolve_dtype(dtype or meta.get("dtype", "auto"), where)
     loaded = load_fresh(source, chosen, where)
+    if meta.get("base_layers"):  # trained on the base's first N layers: cut it the same way
+        loaded = dataclasses.replace(loaded, model=cut_layers(loaded.model, meta["base_layers"]))
     try:
         with quiet_libraries(f"loading the adapter {adapter}"):  # peft: "Could not find a config file"
             model = PeftModel.from_pretrained(loaded.model, str(adapter)).to(where).eval()

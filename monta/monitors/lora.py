@@ -28,7 +28,7 @@ from monta.monitors.adapter_format import (
     read_metadata,
 )
 from monta.monitors.prefix_scorer import PrefixScorer
-from monta.prompts.choice import TEMPLATES, Prompted
+from monta.prompts.choice import MONITOR_TEMPLATES, TEMPLATES, Prompted, Template
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.adaptation.interfaces import MonitorDecision, PathProposal, SubtaskProposal
 from overcooked_pz.adaptation.labels import oracle
@@ -58,7 +58,9 @@ class _LoRAChooser:
         dtype: str | None = None,
         base: str | None = None,
         backend: Any = None,
+        template: Template | None = None,
     ) -> None:
+        """``template``: the prompt (None: the adapter's ``template_id``, else the task's default)."""
         if backend is None:
             if adapter is None:
                 raise AdapterError("adapter: give the directory written by train-monitor")
@@ -67,8 +69,9 @@ class _LoRAChooser:
             backend = load_adapter_backend(Path(adapter), meta, device=device, dtype=dtype, threads=threads)
             if self.task == "monitor":  # inference only: the LoRA weights folded in, no extra matmuls a call
                 backend = fold_adapter(backend)
+                template = template or MONITOR_TEMPLATES.get(meta.get("template_id"))
         self.backend = backend
-        self.template = TEMPLATES[self.task]
+        self.template = template or TEMPLATES[self.task]
 
     def choose(self, situation: Situation) -> tuple[Prompted, OptionScores]:
         prompted = self.template.build(situation)

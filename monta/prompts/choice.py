@@ -34,7 +34,9 @@ from typing import Any
 from overcooked_pz.adaptation import views
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.constants import POT
 from overcooked_pz.planning.collisions import cell_at, first_collision
+from overcooked_pz.state import Soup
 from overcooked_pz.tasks import Subtask
 from overcooked_pz.text_view import object_words
 
@@ -178,6 +180,68 @@ def monitor_prompt_v3(situation: Situation) -> Prompted:
     return Prompted(MONITOR_PREFIX + suffix, choices, MONITOR_PREFIX)
 
 
+def _pot_short(soup: Any) -> str:
+    """A pot in a few tokens: ``empty``, or its ingredient counts and state (idle / cooking / ready)."""
+    if not isinstance(soup, Soup) or not soup.ingredients:
+        return "empty"
+    counts = " ".join(f"{soup.ingredients.count(i)} {i}" for i in sorted(set(soup.ingredients)))
+    state = "ready" if soup.is_ready else "cooking" if soup.is_cooking else "idle"
+    return f"{counts} {state}"
+
+
+def _goal_short(situation: Situation, goal: Subtask | None) -> str:
+    """A goal's kind without its cell (the cells only matter through "same target"), plus the pot it
+    targets by number (a pot's free slots decide the pot conflicts)."""
+    if goal is None:
+        return "nothing"
+    pots = list(situation.layout.pots)
+    words = str(Subtask(goal.kind))
+    return f"{words} pot{pots.index(goal.target) + 1}" if goal.target in pots else words
+
+
+def relation_lines_v4(situation: Situation) -> list[str]:
+    """:func:`relation_lines` in as few tokens as possible: the clash's kind, each goal and held
+    item, same target / kind, the pots and the counters' objects, no coordinates."""
+    s = situation
+    if any(p is None for p in s.plans):
+        clash = "none"
+    else:
+        paths = oracle.expected_paths(s)
+        hit = first_collision(paths[s.robot], paths[s.human])
+        clash = "none" if hit is None else hit.kind
+    gr, gh = s.goals[s.robot], s.goals[s.human]
+    held = [_held_short(s.state.players[a].held) for a in (s.robot, s.human)]
+    same_target = gr is not None and gh is not None and gr.target is not None and gr.target == gh.target
+    same_kind = gr is not None and gh is not None and gr.kind == gh.kind
+    pots = "; ".join(f"pot{k + 1} {_pot_short(s.state.objects.get(p))}" for k, p in enumerate(s.layout.pots))
+    placed = sorted(o.name for pos, o in s.state.objects.items() if s.layout.terrain_at(pos) != POT)
+    lines = [
+        f"clash {clash}",
+        f"you {_goal_short(s, gr)}, holding {held[0]}",
+        f"human {_goal_short(s, gh)}, holding {held[1]}",
+        f"same target {'yes' if same_target else 'no'}, kind {'yes' if same_kind else 'no'}",
+        pots,
+    ]
+    if placed:
+        lines.append("counters " + " ".join(placed))
+    return lines
+
+
+def _held_short(held: Any) -> str:
+    """What an agent holds in a word or two (a plated soup: ``soup``)."""
+    if held is None:
+        return "nothing"
+    return "soup" if isinstance(held, Soup) else held.name
+
+
+def monitor_prompt_v4(situation: Situation) -> Prompted:
+    """v3's prefix (cached) and relations, the relations in ~30 tokens (:func:`relation_lines_v4`),
+    for the truncated fast monitor whose cost grows with every suffix token."""
+    suffix = "\n".join([*relation_lines_v4(situation), "Answer:"])
+    choices = tuple(Choice(f" {c}", c) for c in MONITOR_CLASSES)
+    return Prompted(MONITOR_PREFIX + suffix, choices, MONITOR_PREFIX)
+
+
 def subtask_candidates(situation: Situation) -> list[tuple[str, Subtask]]:
     """``("robot" | "human", new subtask)`` for every valid subtask other than the agent's goal."""
     s = situation
@@ -222,8 +286,13 @@ def path_prompt(situation: Situation) -> Prompted:
     return Prompted("\n".join(lines), tuple(Choice(f" {LETTERS[k]}", o) for k, o in enumerate(candidates)))
 
 
+MONITOR_TEMPLATES: Mapping[str, Template] = {
+    t.id: t for t in (Template("lora_monitor_v3", monitor_prompt_v3), Template("lora_monitor_v4", monitor_prompt_v4))
+}
+"""Every monitor prompt an adapter may be trained with (``train-monitor``'s ``prompt``; v3 the default)."""
+
 TEMPLATES: Mapping[str, Template] = {
-    "monitor": Template("lora_monitor_v3", monitor_prompt_v3),
+    "monitor": MONITOR_TEMPLATES["lora_monitor_v3"],
     "subtask_adapter": Template("lora_subtask_adapter_v1", subtask_prompt),
     "path_adapter": Template("lora_path_adapter_v1", path_prompt),
 }

@@ -18,7 +18,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from monta.prompts.choice import TEMPLATES, Template
+from monta.prompts.choice import MONITOR_TEMPLATES, TEMPLATES, Template
 from monta.prompts.free_text import PROMPTS, TEMPLATE_IDS, VERSIONS, check_prompt_id, free_prompt
 from overcooked_pz.adaptation.evaluate.metrics import (
     evaluate_path_adapter,
@@ -47,6 +47,10 @@ def template_for(task: str, protocol: str = "options", prompt: str | None = None
             return Template(check_prompt_id(task, prompt), VERSIONS[prompt])
         except UserError as exc:
             raise TrainConfigError(f"prompt: {exc}") from None
+    if prompt is not None and task == "monitor":
+        if prompt not in MONITOR_TEMPLATES:
+            raise TrainConfigError(f"prompt: {prompt!r} is not a monitor prompt (known: {', '.join(MONITOR_TEMPLATES)})")
+        return MONITOR_TEMPLATES[prompt]
     if prompt is not None:
         raise TrainConfigError(f"prompt: {prompt!r} is for protocol: free_text; the options protocol has one prompt")
     return TEMPLATES[task]

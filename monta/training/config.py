@@ -138,9 +138,13 @@ class TrainConfig:
     protocol: Str = "options"
     """Adapters: ``options`` (the listed candidates) or ``free_text`` (the answer written, constrained)."""
     prompt: Name | None = None
-    """Free-text adapters: the prompt id (``free_path_adapter_v3``...; None: the task's v1)."""
+    """Free-text adapters: the prompt id (``free_path_adapter_v3``...; None: the task's v1); the
+    monitor: one of :data:`~monta.prompts.choice.MONITOR_TEMPLATES` (None: ``lora_monitor_v3``)."""
     base_model: Str = DEFAULT_BASE
     gguf_file: Name | None = None
+    base_layers: Count | None = None
+    """Keep only the base model's first N decoder layers (and its final norm and head): a smaller,
+    faster model from the same weights, which LoRA then tunes (None: every layer)."""
     seed: Annotated[int, Int(0)] = 0
     data: Annotated[DataConfig, BeforeValidator(_section)] = field(default_factory=DataConfig)
     lora: Annotated[LoraSettings, BeforeValidator(_section)] = field(default_factory=LoraSettings)
@@ -154,8 +158,9 @@ class TrainConfig:
         """What a checkpoint must match to be resumed: everything but the runtime settings."""
         data = self.to_dict()
         data.pop("runtime")
-        if data["prompt"] is None:  # the runs made before these fields existed keep their fingerprint
-            data.pop("prompt")
+        for key in ("prompt", "base_layers"):  # the runs made before these fields existed keep their fingerprint
+            if data[key] is None:
+                data.pop(key)
         if not data["train"]["keep_curve"]:
             data["train"].pop("keep_curve")
         if not data["train"]["equal_targets"]:

@@ -53,7 +53,7 @@ from overcooked_pz.adaptation.evaluate.run import evaluate_monitor, evaluate_pat
 from overcooked_pz.adaptation.labels import oracle
 from overcooked_pz.harness.heldout import write_provenance
 
-from .adapter_data import evaluate_free_text
+from .adapter_data import evaluate_free_text, template_for
 from .checkpoint import CHECKPOINT, check_resumable, load_init, load_state, restore, save_checkpoint
 from .config import TrainConfig, TrainConfigError
 from .data import check_init_adapter, prepare_data
@@ -205,7 +205,7 @@ def evaluate(
     ``prompt``: the free-text prompt id the adapter is asked with (None: v1)."""
     if protocol == "free_text":
         return evaluate_free_text(task, backend, examples, prompt)
-    module = MODULES[task](backend=backend)
+    module = MODULES[task](backend=backend, template=template_for(task, protocol, prompt))
     frames = [ex.frame for ex in examples]
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
     if task == "monitor":
@@ -318,6 +318,10 @@ class _Run:
         start = time.perf_counter()
         with _config_errors():
             loaded = adapter_format.load_fresh(source, self.dtype, self.device)
+            if config.base_layers is not None:
+                loaded = dataclasses.replace(
+                    loaded, model=adapter_format.cut_layers(loaded.model, config.base_layers)
+                )
         torch.manual_seed(config.seed)
         random.seed(config.seed)
         self.model = load_init(_lora_model(loaded.model, config), config)
@@ -489,6 +493,7 @@ class _Run:
             "protocol": c.protocol,
             "base_model": c.base_model,
             "gguf_file": c.gguf_file,
+            "base_layers": c.base_layers,
             "template_id": ds.template_id,
             "options": _option_set(ds),
             "dtype": str(self.dtype).removeprefix("torch."),
