@@ -10,7 +10,7 @@ thread's (``time.thread_time``: what the call costs on a core of its own, whatev
 wall time includes waiting for a core on a shared machine. Rows: the full model with v3 and v4
 (the reference), then every K with v4; ratios are against the full model with v3.
 
-    python -m benchmarks monitor_depth [--layers 8,10,12,15] [--frames scenarios/subtask_adaptation] [--n 20]
+    python -m benchmarks monitor_depth [--layers 8,10,12,15] [--frames scenarios/live] [--n 20]
 """
 
 from __future__ import annotations
@@ -90,7 +90,7 @@ def run(layers: Sequence[int], frames: Sequence[Any]) -> list[dict[str, Any]]:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--layers", default="8,10,12,15", help="comma-separated depths K to cut the base to")
-    parser.add_argument("--frames", default="scenarios/subtask_adaptation", help="a frames folder (the calls' inputs)")
+    parser.add_argument("--frames", default="scenarios/live", help="a frames folder (the calls' inputs)")
     parser.add_argument("--n", type=int, default=20, help="calls per row")
     parser.add_argument("--json", default=None, help="also write the rows here")
     args = parser.parse_args(argv)
