@@ -10,6 +10,7 @@ from benchmarks.__main__ import main
 
 EXPECTED = {
     "adapters", "backends", "bc_partner", "chooser", "env", "fluency", "harness", "mode_check", "monitor",
+    "monitor_depth",
     "parsing", "planning", "policies", "resolve", "vector",
 }  # fmt: skip
 
