@@ -4,9 +4,9 @@
 # A call costs ~0.115 s of CPU on this AVX2 core (8.7 Hz; python -m benchmarks monitor_depth),
 # against 0.46 s for the full model with v3.
 # Data: exactly configs/monitor_lora_long_cpu.yaml's (200 generated training kitchens, 16
-# validation kitchens, none a twin of a shipped one; 1,000 examples a class, val 40 a class), one
-# epoch (375 steps of 8), a val point every 25 steps with the adapter kept; the step is picked on
-# val only. The long run's frames can be reused as they are (its generate.json matches):
+# validation kitchens, none a twin of a shipped one; 1,000 examples a class, val 40 a class), 250
+# steps of 8 (2,000 examples, two thirds of an epoch; the rate decays to 0 at step 250), a val point
+# every 25 steps with the adapter kept; the step is picked on val only. The long run's frames can be reused as they are (its generate.json matches):
 #   mkdir -p runs/monitor_lora_fast_cpu && cp -r runs/monitor_lora_long_cpu/data runs/monitor_lora_fast_cpu/
 #   nohup nice -n 10 overcooked-pz train-monitor configs/monitor_lora_fast_cpu.yaml > runs/monitor_lora_fast_cpu.log 2>&1 &
 #   python scripts/monitor_curve.py runs/monitor_lora_fast_cpu
@@ -40,6 +40,7 @@ lora:
   layers: null                  # every kept layer
 train:
   epochs: 1
+  max_steps: 250
   batch_size: 8
   lr: 5.0e-4
   warmup_steps: 20

@@ -110,7 +110,7 @@ def test_v4_states_the_relations_of_each_frame(frames_dir: Path) -> None:
         assert prompted.prefix == MONITOR_PREFIX
         lines = prompted.suffix.splitlines()
         hit = None if any(p is None for p in s.plans) else first_collision(*oracle.expected_paths(s))
-        assert lines[0] == f"clash {'none' if hit is None else hit.kind}"
+        assert lines[0] == ("clash no" if hit is None else f"clash yes {hit.kind}")
         collided += hit is not None
         gr, gh = s.goals[s.robot], s.goals[s.human]
         assert lines[1].startswith(f"you {str(type(gr)(gr.kind))}")
@@ -135,7 +135,7 @@ def test_v4_reads_a_known_frame_word_for_word() -> None:
 KNOWN_ID = "live_monta_07_GA-GA_s0_t027"
 KNOWN_SUFFIX = (  # v3 says: a vertex clash at step 1; you: pot ingredient into pot at (8, 3), holding an
     # onion; human: serve soup from pot at (8, 2), holding a dish; pot (8,2) onion x3 cooking, pot (8,3) empty
-    "clash vertex\n"
+    "clash yes vertex\n"
     "you pot ingredient pot2, holding onion\n"
     "human serve soup pot1, holding dish\n"
     "same target no, kind no\n"

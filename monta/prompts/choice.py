@@ -200,15 +200,14 @@ def _goal_short(situation: Situation, goal: Subtask | None) -> str:
 
 
 def relation_lines_v4(situation: Situation) -> list[str]:
-    """:func:`relation_lines` in as few tokens as possible: the clash's kind, each goal and held
-    item, same target / kind, the pots and the counters' objects, no coordinates."""
+    """:func:`relation_lines` in as few tokens as possible: whether the expected paths clash (and
+    how), each goal and held item, same target / kind, the pots and the counters' objects, no
+    coordinates. The clash is ``yes vertex`` / ``yes swap`` / ``no``: with ``clash vertex`` /
+    ``clash swap`` / ``clash none`` the 10-layer monitor learned vertex -> path but read swap as
+    none (val SR_m stuck at 80.0%, path recall 60%, docs/results/monitors.md)."""
     s = situation
-    if any(p is None for p in s.plans):
-        clash = "none"
-    else:
-        paths = oracle.expected_paths(s)
-        hit = first_collision(paths[s.robot], paths[s.human])
-        clash = "none" if hit is None else hit.kind
+    hit = None if any(p is None for p in s.plans) else first_collision(*oracle.expected_paths(s))
+    clash = "no" if hit is None else f"yes {hit.kind}"  # yes/no first: a vertex and a swap are one relation
     gr, gh = s.goals[s.robot], s.goals[s.human]
     held = [_held_short(s.state.players[a].held) for a in (s.robot, s.human)]
     same_target = gr is not None and gh is not None and gr.target is not None and gr.target == gh.target
