@@ -21,7 +21,7 @@ sets:
         - {seed: 31001, count: 8, fluency: "0:0.5", size: [9, 7], prefix: fresh_eval_a}
         - {seed: 31002, count: 4, fluency: "0:0.5", size: [8, 6], prefix: fresh_eval_b}
 models:
-  - {name: lora-fast (10 layers, v4), monitor: {kind: lora, adapter: ADAPTER, threads: 1}}
+  - {name: "lora-fast (10 layers, v4)", monitor: {kind: lora, adapter: runs/monitor_lora_fast_cpu/curve/step_000100, threads: 1}}
   - {name: oracle, monitor: {kind: oracle}}
   - {name: never, monitor: {kind: never}}
   - {name: always-subtask, monitor: {kind: always, answer: subtask}}
