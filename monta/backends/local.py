@@ -254,8 +254,9 @@ def decoder_layers(model: Any) -> Any:
 
 def keep_layers(model: Any, k: int) -> Any:
     """``model`` cut to its first ``k`` decoder layers (the embeddings, final norm and head kept), in
-    place. Why: on a CPU a forward pass costs about the same per layer, so a monitor on the first
-    ``k`` of 30 layers runs ~30/k times faster, and LoRA retrains the cut model for the task."""
+    place. Why: on a CPU a forward pass costs about the same per layer, so a call's cost falls
+    about in proportion to ``k`` (``python -m benchmarks monitor_depth``), and LoRA retrains the
+    cut model for the task."""
     owner, layers = decoder_layers(model)
     if not 1 <= k <= len(layers):
         raise BackendError(f"base_layers: {k}, but the model has {len(layers)} decoder layers (give 1 to {len(layers)})")
