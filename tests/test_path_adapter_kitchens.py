@@ -7,14 +7,18 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from conftest import LIVE_ROW, live_row_state
 
 from monta.prompts.free_text import free_prompt, path_answers
-from monta.prompts.relative_path import cell_of, local_map, offset_text, parse_offset
+from monta.prompts.relative_path import cell_of, local_map, nearest_wait, offset_text, parse_offset
 from monta.training.adapter_data import sample_answers, template_for
 from monta.training.config import TrainConfigError, config_from_dict
 from monta.training.dataset import equal_options, make_example
-from overcooked_pz.adaptation.frame import Frame, load_frames
+from overcooked_pz.adaptation.frame import Frame, Situation, load_frames
 from overcooked_pz.adaptation.labels import oracle
+from overcooked_pz.planning import distances
+from overcooked_pz.tasks import Subtask
+from overcooked_pz.tasks.subtasks import PICKUP_DISH, PICKUP_ONION
 
 ROOT = Path(__file__).resolve().parents[1]
 V4 = "free_path_adapter_v4"
@@ -237,3 +241,63 @@ def test_v4_adapter_trains_with_equal_targets_and_answers_a_move(
     frame = next(f for f in load_frames(frames_dir / "test") if oracle.label(f.situation, with_cbs=False).conflict)
     proposal = adapter.propose(frame.situation)
     assert proposal.raw_text in {a.text.strip() for a in free_prompt("path_adapter", frame.situation, V4).choices}
+
+
+# ------------------------------------------------------------------ v5: the decisive relations first
+
+V5 = "free_path_adapter_v5"
+
+
+def _row_clash(robot: tuple[int, int], human: tuple[int, int]) -> Situation:
+    """LIVE_ROW: the robot walks west to the onion, the human (with an onion) east to the dish; the
+    only waiting cell is the pocket (3, 2) under the row's middle."""
+    goals = (Subtask(PICKUP_ONION, (1, 2)), Subtask(PICKUP_DISH, (5, 2)))
+    return Situation(LIVE_ROW, live_row_state(robot, human, "onion"), goals, 0)
+
+
+def _relations(s: Situation) -> list[str]:
+    return [line for line in free_prompt("path_adapter", s, V5).prompt.split("\n") if ": carry " in line]
+
+
+def test_v5_states_the_robots_pocket_and_its_detour_when_only_the_robot_can_give_way() -> None:
+    you, _ = _relations(_row_clash((4, 1), (1, 1)))
+    assert you == "You: carry nothing, 3 steps to goal; nearest wait: you 1 left 1 down, +2 steps for you."
+
+
+def test_v5_says_the_human_cannot_give_way_from_its_dead_end() -> None:
+    _, human = _relations(_row_clash((4, 1), (1, 1)))
+    assert human == "Human: carry an onion, 4 steps to goal; human cannot let the other pass."
+
+
+def test_v5_states_the_humans_pocket_when_only_the_human_can_give_way() -> None:
+    _, human = _relations(_row_clash((5, 1), (2, 1)))
+    assert human == "Human: carry an onion, 3 steps to goal; nearest wait: human 1 right 1 down, +2 steps for human."
+
+
+def test_v5_nearest_wait_is_an_answer_of_the_prompt() -> None:
+    prompted = free_prompt("path_adapter", _row_clash((4, 1), (1, 1)), V5)
+    assert " you 1 left 1 down" in prompted.options
+
+
+def test_v5_relations_come_before_the_maps() -> None:
+    lines = free_prompt("path_adapter", _row_clash((4, 1), (1, 1)), V5).prompt.split("\n")
+    assert lines.index("You map:") > max(k for k, line in enumerate(lines) if line.startswith("Human: carry"))
+
+
+def test_v5_nearest_wait_is_the_nearest_clear_cell_not_the_oracles_cheapest() -> None:
+    """On the scenario frames the oracle sometimes waits farther away (a cheaper team plan): v5 still
+    names the nearest, so it never copies the oracle's pick."""
+    differs = 0
+    for frame, label in _path_frames():
+        s = frame.situation
+        agent = s.robot if label.plan.adapting == "robot" else s.human
+        plan = nearest_wait(s, agent)
+        reach = distances(s.layout, s.state.players[agent].position)
+        assert reach[plan.temp_cell] <= reach[label.plan.temp_cell]
+        differs += plan.temp_cell != label.plan.temp_cell
+    assert differs > 0
+
+
+def test_v5_answers_are_the_v4_answers() -> None:
+    s = _path_frames()[0][0].situation
+    assert free_prompt("path_adapter", s, V5).options == free_prompt("path_adapter", s, V4).options

@@ -22,7 +22,7 @@ from monta.prompts.cell_answer import CellAnswer
 from monta.prompts.choice import Choice, Prompted
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import Pos
-from overcooked_pz.planning import first_collision
+from overcooked_pz.planning import AdaptationPlan, adaptation_plans, arrival, distances, first_collision
 from overcooked_pz.planning.collisions import cell_at
 from overcooked_pz.tasks import region
 
@@ -140,14 +140,87 @@ def path_prompt_v4(situation: Situation) -> Prompted:
     return Prompted(PATH_PREFIX_V4 + "\n".join(lines), tuple(path_answers_v4(s)), PATH_PREFIX_V4)
 
 
+# ------------------------------------------------------------------ v5: the decisive relations first
+
+PATH_PREFIX_V5 = (
+    "Overcooked. You are the robot, the other player is the human. Your paths collide: one of you steps aside "
+    "to a cell, waits for the other to pass, then goes on, in the fewest team steps. For each player: what it "
+    "carries, its steps to its goal, its nearest cell to wait while the other passes (a move from its own "
+    "cell) and the extra steps giving way there costs it. Then a map centred on each player (@): . floor, "
+    "X counter, R or H the other player, r your path, h the human's path, b both. Write who and the move "
+    "to the waiting cell, like: human 1 left 1 up, or: you stay\n"
+)
+
+
+def nearest_wait(situation: Situation, agent: int) -> AdaptationPlan | None:
+    """The give-way plan of ``agent`` through its NEAREST temporary cell that clears the partner (fewest
+    moves from its cell, then the planner's order), or None when no cell does. A relation any planner
+    sees (the options protocol's "nearest" chooser per side), not the oracle's pick, which is the
+    cheapest team plan over every cell and both sides."""
+    s = situation
+    paths = s.paths
+    goals = tuple(p[-1] for p in paths)
+    clear = [p for p in adaptation_plans(s.layout, paths, agent, goals=goals) if not p.collides]
+    if not clear:
+        return None
+    reach = distances(s.layout, paths[agent][0])
+    return min(clear, key=lambda p: reach[p.temp_cell])  # stable: the planner's cheapest among the nearest
+
+
+def _carries(situation: Situation, agent: int) -> str:
+    held = situation.state.players[agent].held
+    if held is None:
+        return "nothing"
+    return f"{'an' if held.name[0] in 'aeiou' else 'a'} {held.name}"
+
+
+def relation_lines(situation: Situation) -> list[str]:
+    """Per agent, in the answer's own words: what it carries, its steps to its goal on its path, and its
+    nearest waiting cell with the extra steps giving way there costs it (:func:`nearest_wait`)."""
+    s = situation
+    lines = []
+    for agent, who, word in ((s.robot, "You", "you"), (s.human, "Human", "human")):
+        own = s.paths[agent]
+        steps = arrival(own, own[-1])
+        head = f"{who}: carry {_carries(s, agent)}, {steps} steps to goal"
+        plan = nearest_wait(s, agent)
+        if plan is None:
+            lines.append(f"{head}; {word} cannot let the other pass.")
+            continue
+        origin = s.state.players[agent].position
+        move = offset_text((plan.temp_cell[0] - origin[0], plan.temp_cell[1] - origin[1]))
+        extra = plan.cost - steps
+        lines.append(f"{head}; nearest wait: {word} {move}, +{extra} steps for {word}.")
+    return lines
+
+
+def path_prompt_v5(situation: Situation) -> Prompted:
+    """v4 with the decisive relations first (:func:`relation_lines`) and only the two maps after them
+    (no move words): the same answers, so the same chance level."""
+    s = situation
+    hit = first_collision(*s.paths)
+    t = 1 if hit is None else hit.time
+    lines = ["Collision." if hit is None else f"Collision at step {t}: {hit.kind}."]
+    lines += relation_lines(s)
+    for agent, who in ((s.robot, "You"), (s.human, "Human")):
+        lines.append(f"{who} map:")
+        lines += local_map(s, agent, t + 1)
+    lines.append("Answer:")
+    return Prompted(PATH_PREFIX_V5 + "\n".join(lines), tuple(path_answers_v4(s)), PATH_PREFIX_V5)
+
+
 __all__ = [
     "PATH_PREFIX_V4",
+    "PATH_PREFIX_V5",
     "RADIUS",
     "cell_of",
     "local_map",
     "moves_text",
+    "nearest_wait",
     "offset_text",
     "parse_offset",
     "path_answers_v4",
     "path_prompt_v4",
+    "path_prompt_v5",
+    "relation_lines",
 ]
