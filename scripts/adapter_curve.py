@@ -87,16 +87,44 @@ class StayAdapter:
         )
 
 
+class NearestWaitAdapter:
+    """A reader of the v5 prompt's relations, no model: the side whose nearest clearing wait
+    (:func:`~monta.prompts.relative_path.nearest_wait`) costs it fewer extra steps (the robot on a
+    tie) goes there. What a tuned v5 adapter must beat to have learned more than copying a line."""
+
+    def propose(self, situation: Situation) -> PathProposal:
+        from monta.prompts.relative_path import nearest_wait
+        from overcooked_pz.adaptation.interfaces import PathProposal
+        from overcooked_pz.adaptation.labels import oracle
+        from overcooked_pz.planning import arrival
+
+        s = situation
+        best = None
+        for side, agent in (("robot", s.robot), ("human", s.human)):
+            plan = nearest_wait(s, agent)
+            if plan is not None:
+                extra = plan.cost - arrival(s.paths[agent])
+                if best is None or extra < best[0]:
+                    best = (extra, side, plan.temp_cell)
+        if best is None:
+            return PathProposal(None, None, oracle.NO_ADAPTATION, failure="no side can wait clear")
+        _, side, cell = best
+        return PathProposal(side, cell, oracle.path_instruction(side, cell), oracle.path_intent(side, cell), 0.0, side)
+
+
 def constant_rows(frames: list) -> dict:
-    """The free-text constants (:class:`StayAdapter`) on the same frames, by the same metrics."""
+    """The free-text constants (:class:`StayAdapter`) and the v5 relations' reader
+    (:class:`NearestWaitAdapter`) on the same frames, by the same metrics."""
     from overcooked_pz.adaptation.evaluate.metrics import evaluate_path_adapter
     from overcooked_pz.adaptation.labels import oracle
 
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
-    return {
+    out = {
         f"{'you' if side == 'robot' else 'human'} stay": evaluate_path_adapter(StayAdapter(side), None, frames, labels)
         for side in ("robot", "human")
     }
+    out["v5 relations: the cheaper nearest wait"] = evaluate_path_adapter(NearestWaitAdapter(), None, frames, labels)
+    return out
 
 
 def plot(points: list[CurvePoint], png: Path, title: str, chance: float | None, val: list[dict]) -> None:

@@ -7,7 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from conftest import LIVE_ROW, live_row_state
+from conftest import LIVE_ROW, live_row_state, load_script
 
 from monta.prompts.free_text import free_prompt, path_answers
 from monta.prompts.relative_path import cell_of, local_map, nearest_wait, offset_text, parse_offset
@@ -301,3 +301,14 @@ def test_v5_nearest_wait_is_the_nearest_clear_cell_not_the_oracles_cheapest() ->
 def test_v5_answers_are_the_v4_answers() -> None:
     s = _path_frames()[0][0].situation
     assert free_prompt("path_adapter", s, V5).options == free_prompt("path_adapter", s, V4).options
+
+
+def test_nearest_wait_reader_sends_the_side_whose_nearest_wait_clears_the_other() -> None:
+    reader = load_script("adapter_curve").NearestWaitAdapter()
+    proposal = reader.propose(_row_clash((5, 1), (2, 1)))
+    assert (proposal.adapting_agent, proposal.temp_cell) == ("human", (3, 2))
+
+
+def test_nearest_wait_reader_proposes_nothing_when_neither_side_can_wait_clear() -> None:
+    proposal = load_script("adapter_curve").NearestWaitAdapter().propose(_row_clash((4, 1), (2, 1)))
+    assert proposal.failure == "no side can wait clear"

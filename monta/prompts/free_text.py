@@ -35,6 +35,10 @@ it is), then the pots and counters; answers written ``" you: pickup tomato 3,6"`
 Version 4 (path only, ``free_path_adapter_v4``, :mod:`monta.prompts.relative_path`) is kitchen-relative:
 maps centred on each agent and answers written as a move from the agent's cell (``" human 1 left"``),
 so a tuned model cannot learn the training kitchens' absolute cells. The same answer cells again.
+
+Version 5 (path only, ``free_path_adapter_v5``, same module) is v4 with the decisive relations first:
+per agent what it carries, its steps to its goal, and its nearest waiting cell that clears the partner
+(written as the answer would be) with the extra steps it costs, read off the planner; then the maps.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The kitchen-relative free-text path prompt (``free_path_adapter_v4``): nothing to memorise per kitchen.
+"""The kitchen-relative free-text path prompts (``free_path_adapter_v4``/``_v5``): nothing to memorise per kitchen.
 
 v1-v3 show the whole kitchen in absolute coordinates and ask for an absolute cell (``" human 3,2"``),
 so a model tuned on a few kitchens learns which cells *those* kitchens' answers use, not how to read a
@@ -12,6 +12,10 @@ The encoding is exact: every cell an agent can walk to is one offset from its ce
 (:func:`offset_text` / :func:`cell_of`), so the answers are the same ``(side, cell)`` set as v1-v3
 (:func:`~monta.prompts.free_text.path_answers`), the oracle's label is one of them and SR_pa judges
 the cell the offset names.
+
+v5 (:func:`path_prompt_v5`) puts first what decides the answer, as the tuned v4 adapter never learned
+to read it off the maps (a one-answer constant beat it): per agent its nearest waiting cell that clears
+the partner, written as the answer would be, and the extra steps giving way there costs it.
 """
 
 from __future__ import annotations
