@@ -59,9 +59,8 @@ VARIANTS = {  # name: (option trie, kept prefix cache, free-text prompt version,
     "trie+cached/v3+bf16": (True, True, 3, "bf16"),
 }
 DEFAULT_VARIANTS = [v for v in VARIANTS if v != "trie+cached/v3+bf16"]
-TUNED: dict[str, str | None] = {"subtask": "monta/models/subtask_adapter_v3", "path": None}
-"""The shipped tuned adapters (docs/results/free_text_adapters.md); no tuned path adapter ships:
-none beat the untuned model on held-out frames."""
+TUNED: dict[str, str | None] = {"subtask": "monta/models/subtask_adapter_v3", "path": "monta/models/path_adapter_v5"}
+"""The shipped tuned adapters (docs/results/free_text_adapters.md)."""
 TARGET_S = 0.5
 """The issue's target: each adapter call <= 0.5 s median wall on one idle core."""
 
@@ -127,7 +126,7 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--subtask", help=f"a tuned free-text subtask adapter directory, or none (default {TUNED['subtask']})"
     )
-    parser.add_argument("--path", help="a tuned free-text path adapter directory (default: none ships)")
+    parser.add_argument("--path", help=f"a tuned free-text path adapter directory, or none (default {TUNED['path']})")
     parser.add_argument("--core", type=int, help="pin the process to this CPU core (as taskset -c CORE)")
     parser.add_argument("--json", help="write the results here")
     return parser

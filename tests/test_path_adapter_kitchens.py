@@ -4,6 +4,7 @@ training kitchens (twins refused, shipped with the adapter so evaluation refuses
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -312,3 +313,15 @@ def test_nearest_wait_reader_sends_the_side_whose_nearest_wait_clears_the_other(
 def test_nearest_wait_reader_proposes_nothing_when_neither_side_can_wait_clear() -> None:
     proposal = load_script("adapter_curve").NearestWaitAdapter().propose(_row_clash((4, 1), (2, 1)))
     assert proposal.failure == "no side can wait clear"
+
+
+def test_the_shipped_v5_path_adapter_answers_with_the_v5_prompt() -> None:
+    meta = json.loads((ROOT / "monta" / "models" / "path_adapter_v5" / "monta_adapter.json").read_text())
+    assert meta["template_id"] == V5
+
+
+def test_the_shipped_v5_path_adapter_ships_every_kitchen_it_learned_from() -> None:
+    folder = ROOT / "monta" / "models" / "path_adapter_v5"
+    layouts = json.loads((folder / "provenance.json").read_text())["layouts"]
+    learned = [*layouts["train"], *layouts["val"]]
+    assert [p for p in learned if not (folder / p).is_file()] == []
