@@ -35,6 +35,10 @@ it is), then the pots and counters; answers written ``" you: pickup tomato 3,6"`
 Version 4 (path only, ``free_path_adapter_v4``, :mod:`monta.prompts.relative_path`) is kitchen-relative:
 maps centred on each agent and answers written as a move from the agent's cell (``" human 1 left"``),
 so a tuned model cannot learn the training kitchens' absolute cells. The same answer cells again.
+
+Version 5 (path only, ``free_path_adapter_v5``, same module) is v4 with the decisive relations first:
+per agent what it carries, its steps to its goal, and its nearest waiting cell that clears the partner
+(written as the answer would be) with the extra steps it costs, read off the planner; then the maps.
 """
 
 from __future__ import annotations
@@ -45,7 +49,7 @@ from collections.abc import Callable
 from monta.prompts import load_template
 from monta.prompts.cell_answer import CellAnswer
 from monta.prompts.choice import Choice, Prompted, cell_at, step_lines
-from monta.prompts.relative_path import path_prompt_v4
+from monta.prompts.relative_path import path_prompt_v4, path_prompt_v5
 from overcooked_pz.adaptation import views
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import FLOOR, Pos
@@ -317,6 +321,7 @@ VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
     "free_path_adapter_v3": path_prompt_v3,
     "free_subtask_adapter_v3": subtask_prompt_v3,
     "free_path_adapter_v4": path_prompt_v4,
+    "free_path_adapter_v5": path_prompt_v5,
 }
 """Every free-text prompt by id."""
 
