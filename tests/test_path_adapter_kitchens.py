@@ -304,6 +304,19 @@ def test_v5_answers_are_the_v4_answers() -> None:
     assert free_prompt("path_adapter", s, V5).options == free_prompt("path_adapter", s, V4).options
 
 
+def test_v6_is_the_clash_and_the_v5_relations_without_the_maps() -> None:
+    s = _row_clash((4, 1), (1, 1))
+    v5 = free_prompt("path_adapter", s, V5)
+    v6 = free_prompt("path_adapter", s, "free_path_adapter_v6")
+    v5_lines = v5.prompt[len(v5.prefix) :].split("\n")
+    assert v6.prompt[len(v6.prefix) :].split("\n") == [*v5_lines[: v5_lines.index("You map:")], "Answer:"]
+
+
+def test_v6_answers_are_the_v5_answers() -> None:
+    s = _path_frames()[0][0].situation
+    assert free_prompt("path_adapter", s, "free_path_adapter_v6").options == free_prompt("path_adapter", s, V5).options
+
+
 def test_nearest_wait_reader_sends_the_side_whose_nearest_wait_clears_the_other() -> None:
     reader = load_script("adapter_curve").NearestWaitAdapter()
     proposal = reader.propose(_row_clash((5, 1), (2, 1)))

@@ -49,7 +49,7 @@ from collections.abc import Callable
 from monta.prompts import load_template
 from monta.prompts.cell_answer import CellAnswer
 from monta.prompts.choice import Choice, Prompted, cell_at, step_lines
-from monta.prompts.relative_path import path_prompt_v4, path_prompt_v5
+from monta.prompts.relative_path import path_prompt_v4, path_prompt_v5, path_prompt_v6
 from overcooked_pz.adaptation import views
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import FLOOR, Pos
@@ -322,6 +322,7 @@ VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
     "free_subtask_adapter_v3": subtask_prompt_v3,
     "free_path_adapter_v4": path_prompt_v4,
     "free_path_adapter_v5": path_prompt_v5,
+    "free_path_adapter_v6": path_prompt_v6,
 }
 """Every free-text prompt by id."""
 

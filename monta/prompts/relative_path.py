@@ -213,9 +213,33 @@ def path_prompt_v5(situation: Situation) -> Prompted:
     return Prompted(PATH_PREFIX_V5 + "\n".join(lines), tuple(path_answers_v4(s)), PATH_PREFIX_V5)
 
 
+# ------------------------------------------------------------------ v6: the relations alone
+
+PATH_PREFIX_V6 = (
+    "Overcooked. You are the robot, the other player is the human. Your paths collide: one of you steps aside "
+    "to a cell, waits for the other to pass, then goes on, in the fewest team steps. For each player: what it "
+    "carries, its steps to its goal, its nearest cell to wait while the other passes (a move from its own "
+    "cell) and the extra steps giving way there costs it. Write who and the move to the waiting cell, "
+    "like: human 1 left 1 up, or: you stay\n"
+)
+
+
+def path_prompt_v6(situation: Situation) -> Prompted:
+    """v5 without the two maps: the clash and :func:`relation_lines` only. Why: the maps are most of
+    v5's suffix and of its cost per call (0.76 s on an idle core against the 0.5 s target), and the
+    tuned v5 adapter stays below a reader of the relations alone; the same answers, so the same
+    chance level."""
+    hit = first_collision(*situation.paths)
+    lines = ["Collision." if hit is None else f"Collision at step {hit.time}: {hit.kind}."]
+    lines += relation_lines(situation)
+    lines.append("Answer:")
+    return Prompted(PATH_PREFIX_V6 + "\n".join(lines), tuple(path_answers_v4(situation)), PATH_PREFIX_V6)
+
+
 __all__ = [
     "PATH_PREFIX_V4",
     "PATH_PREFIX_V5",
+    "PATH_PREFIX_V6",
     "RADIUS",
     "cell_of",
     "local_map",
@@ -226,5 +250,6 @@ __all__ = [
     "path_answers_v4",
     "path_prompt_v4",
     "path_prompt_v5",
+    "path_prompt_v6",
     "relation_lines",
 ]
