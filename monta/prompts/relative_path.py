@@ -27,7 +27,7 @@ from monta.prompts.choice import Choice, Prompted
 from overcooked_pz.adaptation.frame import Situation
 from overcooked_pz.constants import Pos
 from overcooked_pz.planning import AdaptationPlan, adaptation_plans, arrival, distances, first_collision
-from overcooked_pz.planning.collisions import cell_at
+from overcooked_pz.planning.collisions import Collision, cell_at
 from overcooked_pz.tasks import region
 
 RADIUS = 2
@@ -130,13 +130,18 @@ def local_map(situation: Situation, agent: int, upto: int) -> list[str]:
     return rows
 
 
+def clash_line(hit: Collision | None) -> str:
+    """The paths' first collision as the path prompts' first line (v4-v6)."""
+    return "Collision." if hit is None else f"Collision at step {hit.time}: {hit.kind}."
+
+
 def path_prompt_v4(situation: Situation) -> Prompted:
     """The kitchen-relative prompt: the clash, then per agent its moves and its map, then ``Answer:``."""
     s = situation
     hit = first_collision(*s.paths)
     t = 1 if hit is None else hit.time
     upto = t + 1
-    lines = ["Collision." if hit is None else f"Collision at step {t}: {hit.kind}."]
+    lines = [clash_line(hit)]
     for agent, who in ((s.robot, "You"), (s.human, "Human")):
         lines.append(f"{who} moves: {moves_text(s.paths[agent], upto)}")
         lines += local_map(s, agent, upto)
@@ -146,14 +151,15 @@ def path_prompt_v4(situation: Situation) -> Prompted:
 
 # ------------------------------------------------------------------ v5: the decisive relations first
 
-PATH_PREFIX_V5 = (
+_PATH_TASK = (
     "Overcooked. You are the robot, the other player is the human. Your paths collide: one of you steps aside "
     "to a cell, waits for the other to pass, then goes on, in the fewest team steps. For each player: what it "
     "carries, its steps to its goal, its nearest cell to wait while the other passes (a move from its own "
-    "cell) and the extra steps giving way there costs it. Then a map centred on each player (@): . floor, "
-    "X counter, R or H the other player, r your path, h the human's path, b both. Write who and the move "
-    "to the waiting cell, like: human 1 left 1 up, or: you stay\n"
+    "cell) and the extra steps giving way there costs it. "
 )
+_PATH_MAP_KEY = "Then a map centred on each player (@): . floor, X counter, R or H the other player, r your path, h the human's path, b both. "
+_PATH_ANSWER = "Write who and the move to the waiting cell, like: human 1 left 1 up, or: you stay\n"
+PATH_PREFIX_V5 = _PATH_TASK + _PATH_MAP_KEY + _PATH_ANSWER
 
 
 def nearest_wait(situation: Situation, agent: int) -> AdaptationPlan | None:
@@ -204,7 +210,7 @@ def path_prompt_v5(situation: Situation) -> Prompted:
     s = situation
     hit = first_collision(*s.paths)
     t = 1 if hit is None else hit.time
-    lines = ["Collision." if hit is None else f"Collision at step {t}: {hit.kind}."]
+    lines = [clash_line(hit)]
     lines += relation_lines(s)
     for agent, who in ((s.robot, "You"), (s.human, "Human")):
         lines.append(f"{who} map:")
@@ -215,13 +221,8 @@ def path_prompt_v5(situation: Situation) -> Prompted:
 
 # ------------------------------------------------------------------ v6: the relations alone
 
-PATH_PREFIX_V6 = (
-    "Overcooked. You are the robot, the other player is the human. Your paths collide: one of you steps aside "
-    "to a cell, waits for the other to pass, then goes on, in the fewest team steps. For each player: what it "
-    "carries, its steps to its goal, its nearest cell to wait while the other passes (a move from its own "
-    "cell) and the extra steps giving way there costs it. Write who and the move to the waiting cell, "
-    "like: human 1 left 1 up, or: you stay\n"
-)
+PATH_PREFIX_V6 = _PATH_TASK + _PATH_ANSWER
+"""v5's instruction without the maps' key."""
 
 
 def path_prompt_v6(situation: Situation) -> Prompted:
@@ -229,9 +230,7 @@ def path_prompt_v6(situation: Situation) -> Prompted:
     v5's suffix and of its cost per call (0.76 s on an idle core against the 0.5 s target), and the
     tuned v5 adapter stays below a reader of the relations alone; the same answers, so the same
     chance level."""
-    hit = first_collision(*situation.paths)
-    lines = ["Collision." if hit is None else f"Collision at step {hit.time}: {hit.kind}."]
-    lines += relation_lines(situation)
+    lines = [clash_line(first_collision(*situation.paths)), *relation_lines(situation)]
     lines.append("Answer:")
     return Prompted(PATH_PREFIX_V6 + "\n".join(lines), tuple(path_answers_v4(situation)), PATH_PREFIX_V6)
 
@@ -242,6 +241,7 @@ __all__ = [
     "PATH_PREFIX_V6",
     "RADIUS",
     "cell_of",
+    "clash_line",
     "local_map",
     "moves_text",
     "nearest_wait",
