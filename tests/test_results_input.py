@@ -18,6 +18,7 @@ from hypothesis import strategies as st
 from overcooked_pz.cli import main
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness import results as results_module
+from overcooked_pz.harness.gain import activity
 from overcooked_pz.harness.report import interval_table, named_layouts, score_table, summarize_scores
 from overcooked_pz.harness.results import ResultsFile, load_records
 
@@ -221,3 +222,18 @@ def test_a_sweep_on_a_full_disk_stops_in_one_line_and_keeps_its_finished_episode
     line = only_error_line(capsys)
     assert line.startswith(f"overcooked-pz sweep: error: {output}: cannot write an episode's record: No space left")
     assert len(ResultsFile(output).records()) == 1
+
+
+def test_a_null_counter_reads_as_zero_in_the_score_table(tmp_path: Path) -> None:
+    # Found by the fuzz test above: the schema allows ``"deliveries": null``, and the table crashed on it.
+    path = tmp_path / "null.jsonl"
+    path.write_text(json.dumps({**GOOD, "deliveries": None}) + "\n" + json.dumps({**GOOD, "seed": 1, "deliveries": 4}) + "\n")
+    (cell,) = summarize_scores(named_layouts(load_records(path)))
+    assert cell.deliveries == 2.0
+
+
+def test_a_null_adaptation_count_reads_as_no_adaptation_in_the_activity_counts(tmp_path: Path) -> None:
+    path = tmp_path / "null.jsonl"
+    path.write_text(json.dumps({**GOOD, "adaptations": None}) + "\n" + json.dumps({**GOOD, "seed": 1, "adaptations": 3}) + "\n")
+    counts = activity(load_records(path))
+    assert (counts.adapted, counts.adaptations) == (1, 3)

@@ -187,9 +187,11 @@ def _calls(record: Mapping[str, Any], modules: Sequence[str]) -> int:
 
 def activity(records: Sequence[Mapping[str, Any]]) -> Activity:
     """How often the monitor and the adapters acted in these episodes."""
+    from overcooked_pz.harness.results import record_count  # results -> keys -> config imports this module
+
     monitor = [_calls(r, MONITOR_MODULES) for r in records]
     adapter = [_calls(r, ADAPTER_MODULES) for r in records]
-    adaptations = [int(r.get("adaptations", 0)) for r in records]
+    adaptations = [int(record_count(r, "adaptations")) for r in records]
     return Activity(
         len(records), sum(m > 0 for m in monitor), sum(monitor), sum(a > 0 for a in adaptations), sum(adapter), sum(adaptations)
     )

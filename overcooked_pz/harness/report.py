@@ -17,6 +17,7 @@ from typing import Any
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.intervals import ALPHA, bootstrap_interval, compare
 from overcooked_pz.harness.population import population_table
+from overcooked_pz.harness.results import record_count
 from overcooked_pz.tables import markdown_table
 
 
@@ -75,7 +76,7 @@ def summarize_scores(records: Sequence[Mapping[str, Any]]) -> list[Cell]:
                 _mean(scores),
                 _std(scores),
                 *(
-                    _mean([float(r.get(k, 0)) for r in recs])
+                    _mean([record_count(r, k) for r in recs])
                     for k in ("deliveries", "collisions", "blocked_steps", "stuck_steps", "adaptations", "instructions")
                 ),
             )
