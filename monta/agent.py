@@ -129,6 +129,8 @@ class MonTA(Policy):
         check_state: str | None = None,
         park_hands: str | None = None,
         park_yield: bool | None = None,
+        trigger_idle: int | None = None,
+        check_alone: bool | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):
@@ -167,7 +169,8 @@ class MonTA(Policy):
             self.mode_model = load_mode_model(path)
         self.switch = (
             ModeSwitch(self.mode_model, config.switch_every, config.switch_cooldown, config.max_switches,
-                       config.mode_check(), self._work_player, config.switch_from)
+                       config.mode_check(), self._work_player, config.switch_from, config.trigger_idle,
+                       config.check_alone)
             if self.mode_model is not None and config.mode_switch
             else None
         )

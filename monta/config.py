@@ -88,6 +88,8 @@ class MonTAConfig(Schema):
     first_pick: Literal["model", "work", "forward"] = "model"
     park_hands: Literal["keep", "set_down"] = "keep"
     park_yield: Bool = False
+    trigger_idle: Annotated[int, Int(0)] = 0
+    check_alone: Bool = False
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -142,6 +144,12 @@ class MonTAConfig(Schema):
         if self.first_pick != "model" and self.strategy != "modes":
             raise UserError(f"monta.first_pick: {self.first_pick} is a first pick of strategy: modes, "
                             f"got strategy: {self.strategy}")
+        if self.trigger_idle and self.switch_check == "none":
+            raise UserError(f"monta.trigger_idle: {self.trigger_idle} triggers the mode check; it needs "
+                            "switch_check: agree or simulate, got switch_check: none")
+        if self.check_alone and self.switch_check != "simulate":
+            raise UserError(f"monta.check_alone: true skips the monitor and mode model only where the check "
+                            f"decides alone; it needs switch_check: simulate, got switch_check: {self.switch_check}")
         unknown = [n for n in self.partner_library or () if n not in LIBRARY]
         if unknown:
             raise UserError(f"monta.partner_library: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")

@@ -122,14 +122,16 @@ def check_modes(
     old_dynamics: bool = False,
     parked_on: Pos | None = None,
     forward: ForwardPartners | None = None,
+    last: int | None = None,
 ) -> Verdict:
     """Infer the partner from ``states`` (the game so far, the last one now; ``tracker`` holds the
     library fed up to its last call), then play both modes forward (see the module docstring);
     ``playing``: the mode in play (``work`` or ``park``, on ``parked_on``); ``forward``: the
-    replicas ``state: snapshot`` copies (fed here up to now)."""
+    replicas ``state: snapshot`` copies (fed here up to now); ``last``: read the partner over its last
+    ``last`` ticks only (an event-triggered check, :mod:`monta.mode_switch`), not the whole window."""
     who = 1 - robot
     tracker.observe(states)
-    inference = tracker.inference()
+    inference = tracker.inference(last)
     state, history = states[-1], states[:-1]
     horizon = max(0, min(config.horizon, HORIZON - state.timestep))
     weights = partner_weights(inference, config.partner)

@@ -17,6 +17,16 @@ With a **check** (:mod:`monta.mode_check`, ``switch_check: agree`` or ``simulate
 ``mode_check``, infers the partner's type from a small library and plays both modes forward
 against it; the switch then acts only on what the simulated game says (``agree``: the model
 proposes, the simulation must confirm; ``simulate``: the simulation decides at every due tick).
+
+**Event-triggered checks** (``trigger_idle: k``, the MonTA idea: the fast monitor that runs every
+tick decides when the slow part runs): besides the periodic schedule, the check runs at once when
+the partner has stood still (same cell, facing and held item) for ``k`` ticks, and that check reads
+the partner over those ``k`` ticks only, not the whole window: a partner that stops mid-game is read
+as the idle member at once instead of after the window has filled with idle ticks, while the greedy
+script's own waits (at most 12-17 ticks beside a working or parked robot on the dev kitchens) stay
+below ``k = 20``. ``check_alone: true`` (with ``switch_check: simulate``, where the monitor's read
+and the mode model's prediction decide nothing): a due check is played at once, without asking the
+monitor and the model first, so under a real-time clock the switch lands two thoughts earlier.
 """
 
 from __future__ import annotations
@@ -62,6 +72,8 @@ class ModeSwitch:
         check: CheckConfig | None = None,
         work: Callable[[], Policy] | None = None,
         start: int = WINDOW,
+        trigger_idle: int = 0,
+        check_alone: bool = False,
     ) -> None:
         self.model = model
         self.every = every
@@ -70,6 +82,8 @@ class ModeSwitch:
         self.check = check
         self.work = work
         self.start = start
+        self.trigger_idle = trigger_idle
+        self.check_alone = check_alone
         self.seat: Seat | None = None
         self.seed = 0
         self._recent: deque[OvercookedState] = deque(maxlen=WINDOW + 1)
@@ -79,8 +93,11 @@ class ModeSwitch:
         self._kitchen: Kitchen | None = None
         self._thought: Any = None
         self._module = "monitor"
+        self._last: int | None = None
         self._last_switch = NEVER
         self._switches = 0
+        self._still = 0
+        self._triggered = False
 
     def reset(self, seat: Seat, seed: int = 0) -> None:
         self.seat, self._kitchen, self._thought, self._module = seat, Kitchen.of(seat.layout), None, "monitor"
@@ -88,6 +105,7 @@ class ModeSwitch:
         self._recent.clear()
         self._states = []
         self._last_switch, self._switches = NEVER, 0
+        self._still, self._triggered = 0, False
         if self.check is not None:
             names = available(self.check.library, seat.layout, seat.old_dynamics)
             self._tracker = PartnerTracker(seat.layout, seat.human, names, self.check.window, seed, seat.old_dynamics)
@@ -105,16 +123,27 @@ class ModeSwitch:
         and the predicted gain passes the gate."""
         seat = self.seat
         assert seat is not None
+        self._watch(state)
         self._recent.append(state)
         if self.check is not None:
             self._states.append(state)
         if self.gated_off or play.chosen not in PLAYED.values() or self._switches >= self.max_switches:
             return
         t = state.timestep
-        due = t >= self.start and (t - self.start) % self.every == 0 and t - self._last_switch >= self.cooldown
+        periodic = (t - self.start) % self.every == 0
+        due = t >= self.start and (periodic or self._triggered) and t - self._last_switch >= self.cooldown
         if self._thought is None and due:
-            self._module = "monitor"
-            self._thought = seat.think("monitor", self._observe, tuple(self._recent))
+            self._last = self.trigger_idle if self._triggered else None
+            if self._triggered:
+                seat.stats.count("mode_check_triggers")
+            self._triggered = False
+            if self.check_alone and self.check is not None and self.check.rule == "simulate":
+                self._module = "mode_check"
+                self._thought = seat.think("mode_check", self._simulate, tuple(self._states), play.chosen,
+                                           play.parked_on, self._last)
+            else:
+                self._module = "monitor"
+                self._thought = seat.think("monitor", self._observe, tuple(self._recent))
         while self._thought is not None and self._thought.ready:
             thought, self._thought = self._thought, None
             value = seat.result(thought, self._module, state)
@@ -126,11 +155,24 @@ class ModeSwitch:
             elif self._module == "mode_model" and self._checks(float(value)):  # play both modes forward
                 self._module = "mode_check"
                 self._thought = seat.think("mode_check", self._simulate, tuple(self._states), play.chosen,
-                                           play.parked_on)
+                                           play.parked_on, self._last)
             elif self._module == "mode_check":
                 self._verdict(state, play, value)
             else:
                 self._decide(state, play, float(value))
+
+    def _watch(self, state: OvercookedState) -> None:
+        """The fast monitor's tick: how long the partner has stood still (cell, facing, held item);
+        at ``trigger_idle`` ticks a check is due at once (once a stretch; the partner moving re-arms it)."""
+        if not self.trigger_idle or self.check is None or self.seat is None or not self._recent:
+            return
+        who = self.seat.human
+        still = state.players[who] == self._recent[-1].players[who]
+        self._still = self._still + 1 if still else 0
+        if not still:
+            self._triggered = False
+        elif self._still == self.trigger_idle:
+            self._triggered = True
 
     def _observe(self, recent: tuple[OvercookedState, ...]) -> np.ndarray:
         assert self.seat is not None and self._kitchen is not None
@@ -150,13 +192,15 @@ class ModeSwitch:
             return True
         return self.model.margin is not None and gain > self.model.margin
 
-    def _simulate(self, states: tuple[OvercookedState, ...], playing: str, parked_on: Pos | None) -> Verdict:
+    def _simulate(
+        self, states: tuple[OvercookedState, ...], playing: str, parked_on: Pos | None, last: int | None = None
+    ) -> Verdict:
         seat = self.seat
         assert seat is not None and self.check is not None and self.work is not None and self._tracker is not None
         mode = mode_of(playing)
         assert mode is not None
         return check_modes(seat.layout, states, seat.index, mode, self.check, self._tracker, self.work, self.seed,
-                           seat.old_dynamics, parked_on, self._forward)
+                           seat.old_dynamics, parked_on, self._forward, last)
 
     def _verdict(self, state: OvercookedState, play: StrategyPlay, verdict: Verdict) -> None:
         """Switch when the forward games' gain passes the check's margin (counted either way)."""

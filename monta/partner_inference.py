@@ -198,11 +198,14 @@ class PartnerTracker:
                 self._logp[name].append(math.log(max(1e-12, sum(probs[name][a] for a in moves))))
         self._pending = None if after.timestep > self._fed else self._pending
 
-    def inference(self) -> Inference:
-        """The likeliest member over the window seen so far (ties: the earlier in the library)."""
-        loglik = {name: float(sum(self._logp[name])) for name in self.names}
+    def inference(self, last: int | None = None) -> Inference:
+        """The likeliest member over the window seen so far (ties: the earlier in the library), or
+        over its ``last`` ticks only (an event-triggered check reads the partner since the event)."""
+        seen = len(self._logp[self.names[0]])
+        keep = seen if last is None else min(seen, last)
+        loglik = {name: float(sum(list(self._logp[name])[seen - keep:])) for name in self.names}
         best = max(self.names, key=lambda n: (loglik[n], -self.names.index(n)))
-        return Inference(best, loglik, len(self._logp[self.names[0]]))
+        return Inference(best, loglik, keep)
 
 
 def infer_partner(

@@ -298,3 +298,17 @@ def doorway_standoff() -> OvercookedState:
     corridor at (3, 1), on the robot's way to its park cell (2, 1): each waits for the other."""
     s = initial_state(LAST_ONION)
     return s.with_players((replace(s.players[0], position=(3, 2)), replace(s.players[1], position=(3, 1))))
+
+
+def mode_model_spec(folder: Path, beta: dict[str, float], first: dict[str, float], margin: float | None) -> dict:
+    """A hand-set mode model saved in ``folder`` (``beta``: the switch's gain terms, ``first``: the
+    first pick's; a positive ``left`` term says park) and its ``{kind: modes, path}`` spec."""
+    import json
+
+    from monta.features.modes import DESIGN
+    from monta.training.modes import MODEL_FILE, ModeModel
+
+    folder.mkdir(exist_ok=True)
+    vec = [np.asarray([terms.get(n, 0.0) for n in DESIGN]) for terms in (beta, first)]
+    (folder / MODEL_FILE).write_text(json.dumps(ModeModel(vec[0], margin, {}, vec[1]).to_dict()))
+    return {"kind": "modes", "path": str(folder)}
