@@ -1,7 +1,9 @@
 # DEVELOPMENT ONLY (the sixth stop's design round): the mode model's 7 val kitchens beside the 4 switching members, 1 seed.
 # check5 = the fifth stop's MonTA-check5; check6t = check5 + trigger_idle: 20 (a check at once when the partner has
-# stood still 20 ticks, reading the partner over those ticks); work-pick = the strategy-only ablation.
+# stood still 20 ticks, reading the partner over those ticks); work-pick = the strategy-only ablation. The check5, trivial
+# and work-pick episodes are the fifth stop's records (same specs, kitchens, seeds; paused play is deterministic):
 #
+#   cp /work/wt/gain5/runs/fresh_gain5_dev_switching/results.jsonl runs/fresh_gain6_dev_switching/results.jsonl  (check5y lines dropped)
 #   taskset -c 1 nice -n 10 overcooked-pz sweep experiments/fresh_gain6/dev_switching.yaml --quiet
 name: fresh_gain6_dev_switching
 teams:
