@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from dataclasses import replace
 from functools import lru_cache
 from typing import Any
 
@@ -84,7 +85,11 @@ class GreedyAgent(Policy):
     forced_coordination). ``boltzmann_rationality`` (None: argmin)
     samples subtasks with probability ~ exp(-beta * cost), resampled only when the candidate set
     changes (so it does not dither), and actions by exp(-beta * cost-to-go). ``noise``: the
-    probability of a uniformly random action. It never adapts and never talks.
+    probability of a uniformly random action. ``still_partner_items`` (0: off, Overcooked-AI's
+    rule): once the partner has stood still (same cell, facing, held item) that many ticks, plan
+    as if its hands were empty: the greedy rules count an item another player holds as on its way
+    (:func:`~overcooked_pz.tasks.needs.ingredient_needs`), so beside a partner that stopped holding
+    the pot's last onion the robot waits for that onion all game. It never adapts and never talks.
     """
 
     name = "greedy"
@@ -97,6 +102,7 @@ class GreedyAgent(Policy):
         block_partner: str = "always",
         handoffs: bool = True,
         old_dynamics: bool = False,
+        still_partner_items: int = 0,
     ) -> None:
         super().__init__()
         if block_partner not in BLOCK_MODES:
@@ -105,6 +111,9 @@ class GreedyAgent(Policy):
             raise UserError(f"noise: {noise} is not a probability in [0, 1]")
         if boltzmann_rationality is not None and boltzmann_rationality < 0:
             raise UserError(f"boltzmann_rationality: {boltzmann_rationality} must be >= 0")
+        if isinstance(still_partner_items, bool) or not isinstance(still_partner_items, int) or still_partner_items < 0:
+            raise UserError(f"still_partner_items: {still_partner_items!r} is not a whole number of ticks >= 0")
+        self.still_partner_items = still_partner_items
         self.auto_unstuck = auto_unstuck
         self.boltzmann_rationality = boltzmann_rationality
         self.noise = noise
@@ -118,6 +127,9 @@ class GreedyAgent(Policy):
         self._recent: deque[tuple[Pos, Pos, str | None]] = deque(maxlen=STUCK_WINDOW)
         self._last_action: int = ACTION_STAY
         self._options_key: tuple[Subtask, ...] = ()
+        self._partner_seen: tuple[Any, ...] | None = None
+        self._partner_still = 0
+        self._watched = -1
 
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         super().reset(layout, index, seed)
@@ -214,8 +226,31 @@ class GreedyAgent(Policy):
     # -------------------------------------------------------------- act
 
     def act(self, state: OvercookedState, clock: Any = None) -> int:
-        action = self._act(state)
+        action = self._act(self._planned_on(state))
         return self._finish(state, action)
+
+    def watch(self, state: OvercookedState) -> None:
+        """Count how long the partner has stood still (once a tick; a player that does not act on
+        every tick, MonTA's executor while it parks, is shown each state through this)."""
+        if not self.still_partner_items or state.timestep == self._watched:
+            return
+        self._watched = state.timestep
+        others = tuple(p for i, p in enumerate(state.players) if i != self.index)
+        self._partner_still = self._partner_still + 1 if others == self._partner_seen else 0
+        self._partner_seen = others
+
+    def _planned_on(self, state: OvercookedState) -> OvercookedState:
+        """The state the plan is made on: ``state``, or with a still partner's hands emptied
+        (``still_partner_items``; the action is played on the real state)."""
+        if not self.still_partner_items:
+            return state
+        self.watch(state)
+        others = tuple(p for i, p in enumerate(state.players) if i != self.index)
+        if self._partner_still < self.still_partner_items or all(p.held is None for p in others):
+            return state
+        self.stats.count("still_partner_plans")
+        players = tuple(p if i == self.index else replace(p, held=None) for i, p in enumerate(state.players))
+        return state.with_players(players)
 
     def _act(self, state: OvercookedState) -> int:
         assert self.layout is not None

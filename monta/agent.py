@@ -131,6 +131,8 @@ class MonTA(Policy):
         park_yield: bool | None = None,
         trigger_idle: int | None = None,
         check_alone: bool | None = None,
+        check_greedy_draws: int | None = None,
+        still_partner_items: int | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):
@@ -309,6 +311,7 @@ class MonTA(Policy):
         collects one decided on an earlier tick), the fallback hands an item over when nobody can
         give way, and the executor carries out whatever is committed."""
         self.seat.clock = clock
+        self.executor.watch(state)
         if self.strategy is not None:
             self.strategy.step(state)
             if self.switch is not None:

@@ -90,6 +90,8 @@ class MonTAConfig(Schema):
     park_yield: Bool = False
     trigger_idle: Annotated[int, Int(0)] = 0
     check_alone: Bool = False
+    check_greedy_draws: Annotated[int, Int(1)] = 1
+    still_partner_items: Annotated[int, Int(0)] = 0
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -109,11 +111,12 @@ class MonTAConfig(Schema):
         library = tuple(self.partner_library) if self.partner_library is not None else DEFAULT_LIBRARY
         return CheckConfig(self.switch_check, self.check_horizon, self.check_draws, self.check_margin,
                            self.check_window, library, self.check_partner, self.check_state,
-                           self.park_hands, self.park_yield)
+                           self.park_hands, self.park_yield, self.check_greedy_draws)
 
     def greedy(self) -> dict[str, Any]:
         """The executor's keywords (:class:`~baselines.greedy.GreedyAgent`'s)."""
-        keys = ("auto_unstuck", "boltzmann_rationality", "noise", "block_partner", "handoffs", "old_dynamics")
+        keys = ("auto_unstuck", "boltzmann_rationality", "noise", "block_partner", "handoffs", "old_dynamics",
+                "still_partner_items")
         return {k: getattr(self, k) for k in keys}
 
     def check(self) -> MonTAConfig:

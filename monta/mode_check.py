@@ -83,6 +83,10 @@ class CheckConfig:
     park_yield: bool = False
     """Whether that parked robot steps off the partner's route while its cell is out of reach
     (``park_yield``), as the robot's own park does."""
+    greedy_draws: int = 1
+    """Forward games per mode against the greedy member (``check_greedy_draws``): 1 (the earlier
+    stops'), or more: its unstuck rule draws random moves, and the robot knows the script, not its
+    partner's seed, so in cramped kitchens one draw can say park wins by 40 where it loses."""
 
 
 @dataclass(frozen=True)
@@ -137,7 +141,7 @@ def check_modes(
     weights = partner_weights(inference, config.partner)
     scores = {"work": 0.0, "park": 0.0}
     for name, weight in weights.items():
-        draws = 1 if name in DETERMINISTIC else config.draws
+        draws = config.greedy_draws if name == "greedy" else 1 if name in DETERMINISTIC else config.draws
         for k in range(draws):
             partner_seed = draw_seed(seed, state.timestep, k, config.state)
             for mode in scores:

@@ -131,3 +131,75 @@ def test_check_alone_beside_the_agree_rule_is_one_line(never_park: dict) -> None
 def test_a_negative_trigger_is_one_line(never_park: dict) -> None:
     with pytest.raises(UserError, match=r"monta\.trigger_idle"):
         MonTA(strategy="modes", mode_model=never_park, switch_check="simulate", trigger_idle=-1)
+
+
+# ---------------------------------------------------------------- a still partner's items
+
+
+def _pot_beside_a_still_partner(still_partner_items: int) -> tuple[str, ...]:
+    """The pot's ingredients after 60 ticks of a greedy robot (seat 1) beside a partner that stands
+    holding the pot's last onion (seat 0, :func:`conftest.holding_last_onion` with the seats' roles
+    swapped)."""
+    from conftest import LAST_ONION, holding_last_onion
+
+    still, robot = make_policy("stay"), make_policy("greedy", still_partner_items=still_partner_items)
+    still.reset(LAST_ONION, 0, 0)
+    robot.reset(LAST_ONION, 1, 0)
+    final = rollout(LAST_ONION, holding_last_onion(), [still, robot], 60).final
+    return final.objects[(4, 4)].ingredients
+
+
+def test_a_greedy_robot_waits_all_game_for_the_onion_a_still_partner_holds() -> None:
+    assert _pot_beside_a_still_partner(0) == ("onion", "onion")
+
+
+def test_with_still_partner_items_it_fetches_the_last_onion_itself() -> None:
+    assert _pot_beside_a_still_partner(5) == ("onion", "onion", "onion")
+
+
+def test_a_moving_partners_items_still_count_as_on_their_way() -> None:
+    # the greedy partner on cramped_room never stands still 5 ticks in 30: no plan is made on emptied hands
+    layout = load_layout("cramped_room")
+    robot, other = make_policy("greedy", still_partner_items=5), make_policy("greedy")
+    robot.reset(layout, 0, 0)
+    other.reset(layout, 1, 1)
+    rollout(layout, initial_state(layout), [robot, other], 30)
+    assert robot.stats.counters.get("still_partner_plans", 0) == 0
+
+
+def test_a_negative_still_partner_items_is_one_line() -> None:
+    with pytest.raises(UserError, match=r"still_partner_items: -1 is not a whole number of ticks >= 0"):
+        make_policy("greedy", still_partner_items=-1)
+
+
+def test_monta_hands_still_partner_items_to_its_executor_and_its_forward_work(never_park: dict) -> None:
+    robot = MonTA(strategy="modes", mode_model=never_park, **SIMULATE, still_partner_items=7)
+    assert (robot.executor.still_partner_items, robot._work_player().still_partner_items) == (7, 7)
+
+
+# ---------------------------------------------------------------- greedy draws
+
+
+def test_more_greedy_draws_play_more_forward_games_against_the_greedy_member() -> None:
+    from monta.mode_check import CheckConfig, check_modes
+
+    layout = load_layout("cramped_room")
+    robot, other = make_policy("greedy"), make_policy("greedy")
+    robot.reset(layout, 0, 0)
+    other.reset(layout, 1, 1)
+    game = rollout(layout, initial_state(layout), [robot, other], 30, record=True)
+    states = [*game.states, game.final]
+    played: list[int] = []
+
+    def work() -> object:
+        played.append(1)
+        return make_policy("greedy")
+
+    config = CheckConfig("simulate", 20, 2, 0.0, 40, ("greedy",), "posterior", greedy_draws=3)
+    check_modes(layout, states, 0, "work", config, PartnerTracker(layout, 1, ("greedy",), 40), work, seed=0)
+    assert len(played) == 3  # one work game per draw (the park games play a park robot)
+
+
+def test_a_zero_greedy_draws_is_one_line(never_park: dict) -> None:
+    with pytest.raises(UserError, match=r"monta\.check_greedy_draws"):
+        MonTA(strategy="modes", mode_model=never_park, switch_check="simulate", check_greedy_draws=0)

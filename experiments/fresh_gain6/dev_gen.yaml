@@ -2,7 +2,9 @@
 # (28613: 8 cramped, fluency 0.23-0.40, 9x7; 28614: 4 open, 0.50-0.67, 8x6; the bands of the fresh sets; never a
 # headline), greedy partner, 2 seeds, paused (real time: dev_gen_realtime.yaml). check5 = MonTA-check5;
 # check6t = check5 + trigger_idle: 20 (paused, check_alone changes
-# no decision: the monitor, model and check all land on the tick they are asked). No learned module has these kitchens in a split, so the
+# no decision: the monitor, model and check all land on the tick they are asked); check6g = check5 +
+# check_greedy_draws: 3 (three forward games per mode against the greedy member: its unstuck draws); check6m = check5 +
+# check_margin: 20. No learned module has these kitchens in a split, so the
 # run carries no development flag; it is dev-only by this declaration (and docs/results/adaptation_gain.md).
 #
 #   taskset -c 1 nice -n 10 overcooked-pz sweep experiments/fresh_gain6/dev_gen.yaml --quiet
@@ -24,6 +26,16 @@ teams:
       - name: monta
         params: {<<: *c5, trigger_idle: 20}
       - {name: greedy}
+  - name: MonTA-check6g+GA
+    partners:
+      - name: monta
+        params: {<<: *c5, check_greedy_draws: 3}
+      - {name: greedy}
+  - name: MonTA-check6m+GA
+    partners:
+      - name: monta
+        params: {<<: *c5, check_margin: 20}
+      - {name: greedy}
   - name: MonTA-work-pick+GA
     partners:
       - name: monta
@@ -41,4 +53,5 @@ output: runs/fresh_gain6_dev_gen/results.jsonl
 report:
   gain:
     fluency_rule: {below: park+GA, otherwise: GA+GA, threshold: 0.45}
-    ablations: {MonTA-check5+GA: MonTA-work-pick+GA, MonTA-check6t+GA: MonTA-work-pick+GA}
+    ablations: {MonTA-check5+GA: MonTA-work-pick+GA, MonTA-check6t+GA: MonTA-work-pick+GA, MonTA-check6g+GA: MonTA-work-pick+GA,
+                MonTA-check6m+GA: MonTA-work-pick+GA}

@@ -1,6 +1,9 @@
 # DEVELOPMENT ONLY (the sixth stop's design round): the mode model's 7 val kitchens beside the 4 switching members, 1 seed.
 # check5 = the fifth stop's MonTA-check5; check6t = check5 + trigger_idle: 20 (a check at once when the partner has
-# stood still 20 ticks, reading the partner over those ticks); work-pick = the strategy-only ablation. The check5, trivial
+# stood still 20 ticks, reading the partner over those ticks); check6i = check5 + still_partner_items: 20 (once the partner has stood still 20 ticks, the robot's
+# greedy play, live and in the forward games, plans as if its hands were empty); check6it = check6i + trigger_idle: 20;
+# work-pick-i = work all game with still_partner_items: 20 (check6i's strategy-only ablation);
+# work-pick = the strategy-only ablation. The check5, trivial
 # and work-pick episodes are the fifth stop's records (same specs, kitchens, seeds; paused play is deterministic):
 #
 #   cp /work/wt/gain5/runs/fresh_gain5_dev_switching/results.jsonl runs/fresh_gain6_dev_switching/results.jsonl  (check5y lines dropped)
@@ -23,10 +26,26 @@ teams:
       - name: monta
         params: {<<: *c5, trigger_idle: 20}
       - {population: switching}
+  - name: MonTA-check6i+SW
+    partners:
+      - name: monta
+        params: {<<: *c5, still_partner_items: 20}
+      - {population: switching}
+  - name: MonTA-check6it+SW
+    partners:
+      - name: monta
+        params: {<<: *c5, still_partner_items: 20, trigger_idle: 20}
+      - {population: switching}
   - name: MonTA-work-pick+SW
     partners:
       - name: monta
         params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work}
+      - {population: switching}
+  - name: MonTA-work-pick-i+SW
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work,
+                 still_partner_items: 20}
       - {population: switching}
 layouts:
   - monta/models/modes/kitchens/modes_low_004.yaml
