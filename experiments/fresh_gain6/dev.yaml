@@ -1,4 +1,6 @@
 # DEVELOPMENT ONLY (the sixth stop's design round): the mode model's 7 val kitchens beside the greedy script, 2 seeds.
+# check6i = check5 + still_partner_items: 20 (a partner still 20 ticks: plan as if its hands were empty), work-pick-i
+# its ablation (work all game, the same executor); check6g = check5 + check_greedy_draws: 3.
 # check5 = the fifth stop's MonTA-check5; check6t = check5 + trigger_idle: 20. The check5, trivial and work-pick
 # episodes are the fifth stop's records (same specs, kitchens, seeds; paused play is deterministic), copied first:
 #
@@ -13,7 +15,7 @@ teams:
   - name: MonTA-check5+GA
     partners:
       - name: monta
-        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate,
+        params: &c5 {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate,
                      switch_from: 10, max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay],
                      check_partner: posterior, check_margin: 10, check_horizon: 150, check_state: snapshot, park_hands: set_down}
       - {name: greedy}
@@ -24,6 +26,22 @@ teams:
                      switch_from: 10, max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay],
                      check_partner: posterior, check_margin: 10, check_horizon: 150, check_state: snapshot, park_hands: set_down,
                      trigger_idle: 20}
+      - {name: greedy}
+  - name: MonTA-check6i+GA
+    partners:
+      - name: monta
+        params: {<<: *c5, still_partner_items: 20}
+      - {name: greedy}
+  - name: MonTA-check6g+GA
+    partners:
+      - name: monta
+        params: {<<: *c5, check_greedy_draws: 3}
+      - {name: greedy}
+  - name: MonTA-work-pick-i+GA
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work,
+                 still_partner_items: 20}
       - {name: greedy}
   - name: MonTA-work-pick+GA
     partners:

@@ -36,6 +36,17 @@ teams:
       - name: monta
         params: {<<: *c5, check_margin: 20}
       - {name: greedy}
+  - name: MonTA-check6i+GA
+    partners:
+      - name: monta
+        params: {<<: *c5, still_partner_items: 20}
+      - {name: greedy}
+  - name: MonTA-work-pick-i+GA
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work,
+                 still_partner_items: 20}
+      - {name: greedy}
   - name: MonTA-work-pick+GA
     partners:
       - name: monta

@@ -1,4 +1,6 @@
 # DEVELOPMENT ONLY (the sixth stop's design round): the humanlike population (7 members) on the 7 val kitchens, 1 seed.
+# check6i = check5 + still_partner_items: 20 (a partner still 20 ticks: plan as if its hands were empty), work-pick-i
+# its ablation (work all game, the same executor).
 # check5 = the fifth stop's MonTA-check5; check6t = check5 + trigger_idle: 20 (a check at once when the partner
 # has stood still 20 ticks, reading the partner over those ticks). work-pick = the strategy-only ablation.
 # The check5, trivial and work-pick episodes are the fifth stop's records (same specs, kitchens and seeds; paused
@@ -15,7 +17,7 @@ teams:
   - name: MonTA-check5+HL
     partners:
       - name: monta
-        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate,
+        params: &c5 {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, switch_check: simulate,
                      switch_from: 10, max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay],
                      check_partner: posterior, check_margin: 10, check_horizon: 150, check_state: snapshot, park_hands: set_down}
       - {population: humanlike}
@@ -26,6 +28,17 @@ teams:
                      switch_from: 10, max_switches: 3, first_pick: work, partner_library: [greedy, paced, slow, fast, bc, stay],
                      check_partner: posterior, check_margin: 10, check_horizon: 150, check_state: snapshot, park_hands: set_down,
                      trigger_idle: 20}
+      - {population: humanlike}
+  - name: MonTA-check6i+HL
+    partners:
+      - name: monta
+        params: {<<: *c5, still_partner_items: 20}
+      - {population: humanlike}
+  - name: MonTA-work-pick-i+HL
+    partners:
+      - name: monta
+        params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work,
+                 still_partner_items: 20}
       - {population: humanlike}
   - name: MonTA-work-pick+HL
     partners:
