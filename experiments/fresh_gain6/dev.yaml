@@ -6,6 +6,7 @@
 #
 #   cp /work/wt/gain5/runs/fresh_gain5_dev/results.jsonl runs/fresh_gain6_dev/results.jsonl  (check5y lines dropped)
 #   taskset -c 1 nice -n 10 overcooked-pz sweep experiments/fresh_gain6/dev.yaml --quiet
+# Added in the round: check6gi = check6g + still_partner_items: 20.
 name: fresh_gain6_dev
 teams:
   - name: GA+GA
@@ -42,6 +43,11 @@ teams:
       - name: monta
         params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work,
                  still_partner_items: 20}
+      - {name: greedy}
+  - name: MonTA-check6gi+GA
+    partners:
+      - name: monta
+        params: {<<: *c5, check_greedy_draws: 3, still_partner_items: 20}
       - {name: greedy}
   - name: MonTA-work-pick+GA
     partners:

@@ -8,6 +8,7 @@
 #
 #   cp /work/wt/gain5/runs/fresh_gain5_dev_bc/results.jsonl runs/fresh_gain6_dev_bc/results.jsonl  (check5y lines dropped)
 #   taskset -c 1 nice -n 10 overcooked-pz sweep experiments/fresh_gain6/dev_bc.yaml --quiet
+# Added in the round: check6gi = check5 + check_greedy_draws: 3 + still_partner_items: 20.
 name: fresh_gain6_dev_bc
 teams:
   - name: GA+BC
@@ -39,6 +40,11 @@ teams:
       - name: monta
         params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work,
                  still_partner_items: 20}
+      - {name: bc}
+  - name: MonTA-check6gi+BC
+    partners:
+      - name: monta
+        params: {<<: *c5, check_greedy_draws: 3, still_partner_items: 20}
       - {name: bc}
   - name: MonTA-work-pick+BC
     partners:

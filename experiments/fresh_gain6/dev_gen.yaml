@@ -8,6 +8,7 @@
 # run carries no development flag; it is dev-only by this declaration (and docs/results/adaptation_gain.md).
 #
 #   taskset -c 1 nice -n 10 overcooked-pz sweep experiments/fresh_gain6/dev_gen.yaml --quiet
+# Added in the round: check6gi = check6g + still_partner_items: 20.
 name: fresh_gain6_dev_gen
 teams:
   - name: GA+GA
@@ -46,6 +47,11 @@ teams:
       - name: monta
         params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work,
                  still_partner_items: 20}
+      - {name: greedy}
+  - name: MonTA-check6gi+GA
+    partners:
+      - name: monta
+        params: {<<: *c5, check_greedy_draws: 3, still_partner_items: 20}
       - {name: greedy}
   - name: MonTA-work-pick+GA
     partners:

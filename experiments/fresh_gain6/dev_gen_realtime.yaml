@@ -6,6 +6,7 @@
 # run carries no development flag; it is dev-only by this declaration (and docs/results/adaptation_gain.md).
 #
 #   taskset -c 1 nice -n 10 overcooked-pz sweep experiments/fresh_gain6/dev_gen_realtime.yaml --quiet
+# Added in the round: check6g = check5 + check_greedy_draws: 3; check6gi = check6g + still_partner_items: 20.
 name: fresh_gain6_dev_gen_realtime
 teams:
   - name: GA+GA
@@ -28,6 +29,16 @@ teams:
     partners:
       - name: monta
         params: {<<: *c5, check_alone: true, trigger_idle: 20}
+      - {name: greedy}
+  - name: MonTA-check6g+GA
+    partners:
+      - name: monta
+        params: {<<: *c5, check_greedy_draws: 3}
+      - {name: greedy}
+  - name: MonTA-check6gi+GA
+    partners:
+      - name: monta
+        params: {<<: *c5, check_greedy_draws: 3, still_partner_items: 20}
       - {name: greedy}
   - name: MonTA-work-pick+GA
     partners:

@@ -8,6 +8,7 @@
 #
 #   cp /work/wt/gain5/runs/fresh_gain5_dev_population/results.jsonl runs/fresh_gain6_dev_population/results.jsonl  (check5y lines dropped)
 #   taskset -c 1 nice -n 10 overcooked-pz sweep experiments/fresh_gain6/dev_population.yaml --quiet
+# Added in the round: check6gi = check5 + check_greedy_draws: 3 + still_partner_items: 20.
 name: fresh_gain6_dev_population
 teams:
   - name: GA+HL
@@ -39,6 +40,11 @@ teams:
       - name: monta
         params: {strategy: modes, mode_model: {kind: modes, path: monta/models/modes}, mode_switch: false, first_pick: work,
                  still_partner_items: 20}
+      - {population: humanlike}
+  - name: MonTA-check6gi+HL
+    partners:
+      - name: monta
+        params: {<<: *c5, check_greedy_draws: 3, still_partner_items: 20}
       - {population: humanlike}
   - name: MonTA-work-pick+HL
     partners:

@@ -8,6 +8,7 @@
 #
 #   cp /work/wt/gain5/runs/fresh_gain5_dev_switching/results.jsonl runs/fresh_gain6_dev_switching/results.jsonl  (check5y lines dropped)
 #   taskset -c 1 nice -n 10 overcooked-pz sweep experiments/fresh_gain6/dev_switching.yaml --quiet
+# Added in the round: check6gi = check5 + check_greedy_draws: 3 + still_partner_items: 20.
 name: fresh_gain6_dev_switching
 teams:
   - name: GA+SW
@@ -35,6 +36,11 @@ teams:
     partners:
       - name: monta
         params: {<<: *c5, still_partner_items: 20, trigger_idle: 20}
+      - {population: switching}
+  - name: MonTA-check6gi+SW
+    partners:
+      - name: monta
+        params: {<<: *c5, check_greedy_draws: 3, still_partner_items: 20}
       - {population: switching}
   - name: MonTA-work-pick+SW
     partners:
