@@ -229,6 +229,11 @@ class GreedyAgent(Policy):
         action = self._act(self._planned_on(state))
         return self._finish(state, action)
 
+    @property
+    def still_partner_ticks(self) -> int:
+        """Ticks the partner has stood still, as last watched (0 with ``still_partner_items`` off)."""
+        return self._partner_still
+
     def watch(self, state: OvercookedState) -> None:
         """Count how long the partner has stood still (once a tick; a player that does not act on
         every tick, MonTA's executor while it parks, is shown each state through this)."""

@@ -203,3 +203,15 @@ def test_more_greedy_draws_play_more_forward_games_against_the_greedy_member() -
 def test_a_zero_greedy_draws_is_one_line(never_park: dict) -> None:
     with pytest.raises(UserError, match=r"monta\.check_greedy_draws"):
         MonTA(strategy="modes", mode_model=never_park, switch_check="simulate", check_greedy_draws=0)
+
+
+def test_a_parked_monta_keeps_counting_how_long_its_partner_has_stood_still(tmp_path: Path) -> None:
+    # parks from tick 0 (its executor does not act), beside an idle partner: once it works, the count is not restarted
+    spec = mode_model_spec(tmp_path / "m", {}, {"left": 1e4}, margin=None)
+    layout = load_layout("cramped_room")
+    robot = MonTA(strategy="modes", mode_model=spec, mode_switch=False, still_partner_items=5)
+    other = make_policy("stay")
+    robot.reset(layout, 0, 0)
+    other.reset(layout, 1, 1)
+    rollout(layout, initial_state(layout), [robot, other], 30)
+    assert robot.executor.still_partner_ticks == 29
