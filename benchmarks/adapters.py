@@ -15,7 +15,8 @@ the same frames (so the ratios hold under any load):
   several times slower than fp32);
 * ``tuned/...``: the LoRA adapters (``--subtask``/``--path`` directories from ``train-monitor``; by
   default the best ones of docs/results/free_text_adapters.md where this checkout has them), each
-  with the prompt it was trained on, as is and with ``quantize: int8``.
+  with the prompt it was trained on, with each backend of ``--tuned`` (default as is and with
+  ``quantize: int8``; ``prepack`` adds ``prepack: true``, :mod:`monta.backends.cpu_kernels`).
 
 The frames are taken kitchen by kitchen (as a game asks them); the first call of a variant is a
 warm-up and not counted. Prints each variant's median wall time and median CPU time
@@ -25,7 +26,8 @@ trie+cached chose the same answer as plain (v1 and v3 prompts, with the largest 
 
 ``--core N`` pins the process to that core (as ``taskset -c N``), so a call never migrates.
 
-    python -m benchmarks adapters [--frames 12] [--agree 3] [--threads 1] [--core 0] [--subtask DIR|none] [--path DIR|none] [--json out.json]
+    python -m benchmarks adapters [--frames 12] [--agree 3] [--threads 1] [--core 0] [--subtask DIR|none] [--path DIR|none]
+        [--tuned fp32,int8,prepack,int8+prepack] [--json out.json]
 """
 
 from __future__ import annotations
@@ -61,6 +63,12 @@ VARIANTS = {  # name: (option trie, kept prefix cache, free-text prompt version,
 DEFAULT_VARIANTS = [v for v in VARIANTS if v != "trie+cached/v3+bf16"]
 TUNED: dict[str, str | None] = {"subtask": "monta/models/subtask_adapter_v3", "path": "monta/models/path_adapter_v5"}
 """The shipped tuned adapters (docs/results/free_text_adapters.md)."""
+TUNED_BACKENDS = {  # --tuned name: the tuned adapter's backend settings
+    "fp32": {},
+    "int8": {"quantize": "int8"},
+    "prepack": {"prepack": True},
+    "int8+prepack": {"quantize": "int8", "prepack": True},
+}
 TARGET_S = 0.5
 """The issue's target: each adapter call <= 0.5 s median wall on one idle core."""
 
@@ -127,6 +135,11 @@ def _parser() -> argparse.ArgumentParser:
         "--subtask", help=f"a tuned free-text subtask adapter directory, or none (default {TUNED['subtask']})"
     )
     parser.add_argument("--path", help=f"a tuned free-text path adapter directory, or none (default {TUNED['path']})")
+    parser.add_argument(
+        "--tuned",
+        default="fp32,int8",
+        help=f"comma-separated backends of the tuned adapters (known: {', '.join(TUNED_BACKENDS)})",
+    )
     parser.add_argument("--core", type=int, help="pin the process to this CPU core (as taskset -c CORE)")
     parser.add_argument("--json", help="write the results here")
     return parser
@@ -162,6 +175,10 @@ def main(argv: list[str] | None = None) -> None:
     unknown = sorted(set(names) - set(VARIANTS))
     if unknown:
         parser.error(f"--variants: unknown {', '.join(unknown)} (known: {', '.join(VARIANTS)})")
+    tuned = args.tuned.split(",")
+    bad = sorted(set(tuned) - set(TUNED_BACKENDS))
+    if bad:
+        parser.error(f"--tuned: unknown {', '.join(bad)} (known: {', '.join(TUNED_BACKENDS)})")
     tuned_dirs = {task: _tuned_dir(parser, task, getattr(args, task)) for task in ADAPTERS}
     try:
         drawn = load_eval_sets(args.config, progress=sys.stderr)
@@ -198,9 +215,9 @@ def main(argv: list[str] | None = None) -> None:
             adapter = cls(base, protocol="free_text", mode="score", prompt=f"free_{task}_adapter_v{version}")
             results[f"{task}/{name}"] = _time(adapter, situations)
             print(f"  {task}/{name}: {results[f'{task}/{name}']}", flush=True)
-        for quantize in (None, "int8") if tuned_dirs[task] else ():
-            name = f"{task}/tuned/trie+cached" + ("" if quantize is None else f"+{quantize}")
-            tuned_spec = {"threads": args.threads, "use_cache": False, "quantize": quantize}
+        for setting in tuned if tuned_dirs[task] else ():
+            name = f"{task}/tuned/trie+cached" + ("" if setting == "fp32" else f"+{setting}")
+            tuned_spec = {"threads": args.threads, "use_cache": False, **TUNED_BACKENDS[setting]}
             try:
                 adapter = cls(tuned_spec, protocol="free_text", mode="score", adapter=tuned_dirs[task])
             except UserError as exc:

@@ -153,7 +153,13 @@ def _backend(
         raise AdapterError(f"{task}.backend.{exc}") from None
     if quantize and device != "cpu":
         raise AdapterError(f"{task}.backend.quantize: int8 runs on the CPU only, not device {device!r}")
-    loaded = fold_adapter(load_adapter_backend(Path(adapter), meta, device=device, threads=threads), quantize)
+    from monta.backends.cpu_kernels import check_prepack
+
+    try:
+        prepack = check_prepack(spec.get("prepack", False), device)
+    except BackendError as exc:
+        raise AdapterError(f"{task}.backend.{exc}") from None
+    loaded = fold_adapter(load_adapter_backend(Path(adapter), meta, device=device, threads=threads), quantize, prepack)
     if spec.get("use_cache") is False:  # measure real work: no result cache (the prefix KV cache stays)
         loaded._cache = None
     return loaded

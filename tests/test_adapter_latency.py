@@ -99,6 +99,11 @@ def test_bench_refuses_an_unknown_variant_in_one_line(capsys: pytest.CaptureFixt
     assert "error: --variants: unknown trie+cached/v9 (known: plain, cached," in line
 
 
+def test_bench_refuses_an_unknown_tuned_backend_in_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    line = _bench(["--tuned", "fp32,int4"], capsys)
+    assert "error: --tuned: unknown int4 (known: fp32, int8, prepack, int8+prepack)" in line
+
+
 def test_bench_refuses_zero_frames(capsys: pytest.CaptureFixture[str]) -> None:
     assert _bench(["--frames", "0"], capsys).endswith("error: --frames: expected an int >= 1, got 0")
 

@@ -270,3 +270,71 @@ def test_v3_prompts_score_with_the_kept_prefix_as_without_it(tiny_model: Path) -
         cached = backend.score_options(prompted.prompt, prompted.options)
         assert np.allclose(cached.logprobs, plain.logprobs, atol=1e-4), (task, s.layout.name)
     assert backend._prefix is not None  # the kept cache was really used
+
+
+# ------------------------------------------------------------------ the subtask adapter's shorter prompt (v4)
+
+V4 = "free_subtask_adapter_v4"
+
+
+def test_v4_subtask_answers_are_the_v3_answers() -> None:
+    s = next(s for s in _conflicts("subtask") if len(free_prompt("subtask_adapter", s).options) > 1)
+    v3 = free_prompt("subtask_adapter", s, "free_subtask_adapter_v3").choices
+    assert free_prompt("subtask_adapter", s, V4).choices == v3
+
+
+def test_v4_subtask_prompt_keeps_v3s_kitchen_in_its_cached_prefix() -> None:
+    s = _conflicts("subtask")[0]
+    v3 = free_prompt("subtask_adapter", s, "free_subtask_adapter_v3")
+    kitchen = v3.prefix.split("\n", 1)[1]  # after the one-line instruction
+    assert free_prompt("subtask_adapter", s, V4).prefix.endswith(kitchen)
+
+
+def test_v4_subtask_prompt_is_shorter_than_v3_after_the_prefix_on_every_scenario() -> None:
+    longer = [
+        s.layout.name
+        for s in _conflicts("subtask")
+        if len(free_prompt("subtask_adapter", s, V4).suffix)
+        >= len(free_prompt("subtask_adapter", s, "free_subtask_adapter_v3").suffix)
+    ]
+    assert longer == []
+
+
+def test_v4_subtask_agent_line_ends_with_the_planner_distance() -> None:
+    from overcooked_pz.tasks import interact_cost
+
+    s = _conflicts("subtask")[0]
+    robot = s.state.players[s.robot]
+    steps = interact_cost(s.layout, robot, s.goals[s.robot].target)
+    line = free_prompt("subtask_adapter", s, V4).suffix.splitlines()[1]
+    assert line.startswith(f"You {robot.position[0]},{robot.position[1]} ")
+    assert line.endswith(f", {steps:g}.")
+
+
+def test_v4_conflict_line_writes_a_cell_as_x_comma_y() -> None:
+    from monta.prompts.free_text import _reason_v4
+    from overcooked_pz.tasks import Conflict
+
+    assert _reason_v4(Conflict("same_counter", "both use counter (2, 5)", ())) == "both use counter 2,5"
+
+
+def test_v4_conflict_line_shortens_the_two_dishes_reason() -> None:
+    from monta.prompts.free_text import _reason_v4
+    from overcooked_pz.tasks import Conflict
+
+    long = "1 soup(s) in the pots and 0 dish(es) already out: one more dish is enough"
+    assert _reason_v4(Conflict("two_dishes", long, ())) == "one more dish is enough"
+
+
+def test_v4_pot_counts_its_ingredients() -> None:
+    from monta.prompts.free_text import _pot_v4
+    from overcooked_pz.state import Soup
+
+    assert _pot_v4(Soup(("onion", "tomato", "onion"))) == "2 onion 1 tomato idle"
+
+
+def test_v4_cooking_pot_gives_the_ticks_left_without_the_word() -> None:
+    from monta.prompts.free_text import _pot_v4
+    from overcooked_pz.state import Soup
+
+    assert _pot_v4(Soup(("onion",) * 3, cooking_tick=2, cook_time=20)) == "3 onion cooking 18"

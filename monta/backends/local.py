@@ -259,7 +259,9 @@ def keep_layers(model: Any, k: int) -> Any:
     cut model for the task."""
     owner, layers = decoder_layers(model)
     if not 1 <= k <= len(layers):
-        raise BackendError(f"base_layers: {k}, but the model has {len(layers)} decoder layers (give 1 to {len(layers)})")
+        raise BackendError(
+            f"base_layers: {k}, but the model has {len(layers)} decoder layers (give 1 to {len(layers)})"
+        )
     name = next(n for n, child in owner.named_children() if child is layers)
     setattr(owner, name, type(layers)(list(layers)[:k]))
     model.config.num_hidden_layers = k
@@ -274,6 +276,7 @@ class LocalTransformersBackend(ModelBackend):
     ``threads`` sets torch's process-wide thread count before each call (None: leave it alone; on a
     loaded 2-core machine 1 thread was 4-5x faster than 2). ``option_trie`` scores the options'
     shared token prefixes once (the same log-probs as laying each option out in full, far fewer tokens).
+    ``prepack`` runs the linear layers on oneDNN-prepacked weights (:mod:`monta.backends.cpu_kernels`).
     """
 
     kind = "local"
@@ -291,6 +294,7 @@ class LocalTransformersBackend(ModelBackend):
         allow_download: bool | None = None,
         option_trie: bool = True,
         quantize: str | None = None,
+        prepack: bool = False,
     ) -> None:
         check_model_and_threads(model, threads)
         self.quantize = check_quantize(quantize)
@@ -299,6 +303,9 @@ class LocalTransformersBackend(ModelBackend):
         self.option_trie = option_trie
         self.source = resolve_model(model, gguf_file, allow_download)
         self.device = resolve_device(device)
+        from .cpu_kernels import check_prepack, prepack_linears
+
+        self.prepack = check_prepack(prepack, self.device)
         self.dtype = resolve_dtype(dtype, self.device)
         self.threads = threads
         self.model_name = model
@@ -311,6 +318,8 @@ class LocalTransformersBackend(ModelBackend):
             if self.device != "cpu":
                 raise BackendError(f"quantize: int8 runs on the CPU only, not device {self.device!r}")
             self._loaded = dataclasses.replace(self._loaded, model=int8_decoder(self._loaded.model))
+        if self.prepack:
+            self._loaded = dataclasses.replace(self._loaded, model=prepack_linears(self._loaded.model))
 
     @property
     def model(self) -> Any:

@@ -162,11 +162,17 @@ def load_adapter_backend(
     return AdapterBackend(dataclasses.replace(loaded, model=model), name=name, device=where, threads=threads)
 
 
-def fold_adapter(backend: AdapterBackend, quantize: str | None = None) -> AdapterBackend:
+def fold_adapter(backend: AdapterBackend, quantize: str | None = None, prepack: bool = False) -> AdapterBackend:
     """The LoRA weights folded into the backend's (private) base, so a call runs no extra matmuls
-    (and, with ``quantize: int8``, the merged decoder quantized); for inference only, never training."""
+    (and, with ``quantize: int8``, the merged decoder quantized; with ``prepack``, the remaining fp32
+    linear layers on oneDNN-prepacked weights); for inference only, never training."""
     from monta.backends.local import int8_decoder
 
     merged = backend._loaded.model.merge_and_unload()
-    backend._loaded = dataclasses.replace(backend._loaded, model=int8_decoder(merged) if quantize else merged)
+    model = int8_decoder(merged) if quantize else merged
+    if prepack:
+        from monta.backends.cpu_kernels import prepack_linears
+
+        model = prepack_linears(model)
+    backend._loaded = dataclasses.replace(backend._loaded, model=model)
     return backend

@@ -32,6 +32,10 @@ the decisive relations first (why the goals conflict, each agent's goal and how 
 it is), then the pots and counters; answers written ``" you: pickup tomato 3,6"`` (the same
 (side, subtask) answers as v1 and v2, about half their tokens).
 
+Version 4 of the subtask prompt (``free_subtask_adapter_v4``) is v3 in fewer tokens a call: the same
+cached prefix (its instruction says what each agent line holds), the same relations in the same order
+and the same answers, with the filler words dropped (about 20 fewer tokens a call than v3).
+
 Version 4 (path only, ``free_path_adapter_v4``, :mod:`monta.prompts.relative_path`) is kitchen-relative:
 maps centred on each agent and answers written as a move from the agent's cell (``" human 1 left"``),
 so a tuned model cannot learn the training kitchens' absolute cells. The same answer cells again.
@@ -44,6 +48,7 @@ per agent what it carries, its steps to its goal, and its nearest waiting cell t
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 
 from monta.prompts import load_template
@@ -56,7 +61,7 @@ from overcooked_pz.constants import FLOOR, Pos
 from overcooked_pz.errors import UserError
 from overcooked_pz.planning import first_collision
 from overcooked_pz.render.ansi import pot_text
-from overcooked_pz.tasks import Subtask, interact_cost, region, subtasks_conflict
+from overcooked_pz.tasks import Conflict, Subtask, interact_cost, region, subtasks_conflict
 
 TEMPLATE_IDS = {"subtask_adapter": "free_subtask_adapter_v1", "path_adapter": "free_path_adapter_v1"}
 """Each task's default free-text prompt (v1, built in code here)."""
@@ -285,20 +290,20 @@ def _agent_v3(situation: Situation, agent: int, who: str) -> str:
     return f"{who} {_xy(player.position)} holds {held}, goal {_goal_v3(goal)}, {away}."
 
 
+def _kitchen_v3(situation: Situation) -> str:
+    """The kitchen grid and its fixed cells: the per-kitchen part of the v3/v4 subtask prompts' cached prefix."""
+    return (
+        "Kitchen (. floor, X counter):\n" + "\n".join(kitchen_lines(situation)) + "\n" + _fixtures_v3(situation) + "\n"
+    )
+
+
 def subtask_prompt_v3(situation: Situation) -> Prompted:
     """The subtask adapter's latency prompt: the instruction, the kitchen and its fixed cells (a
     per-kitchen prefix the backend keeps cached), then the decisive relations first: why the goals
     conflict, each agent's goal and its distance, and only then the pots and counters."""
     s = situation
     conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
-    prefix = (
-        SUBTASK_PREFIX_V3
-        + "Kitchen (. floor, X counter):\n"
-        + "\n".join(kitchen_lines(s))
-        + "\n"
-        + _fixtures_v3(s)
-        + "\n"
-    )
+    prefix = SUBTASK_PREFIX_V3 + _kitchen_v3(s)
     pots = [f"pot {_xy(p)} {pot_text(s.state.objects.get(p))}" for p in s.layout.pots]
     placed = sorted((pos, o) for pos, o in s.state.objects.items() if pos not in s.layout.pots)
     lines = [
@@ -311,6 +316,68 @@ def subtask_prompt_v3(situation: Situation) -> Prompted:
     return Prompted(prefix + "\n".join(lines), tuple(subtask_answers_v3(s)), prefix)
 
 
+_SHORT_REASONS_V4 = {"two_dishes": "one more dish is enough", "one_slot_left": "the pots take one of the two, not both"}
+"""v4's conflict line for the two long reasons (the others are v3's with their cells written ``x,y``)."""
+
+
+def _reason_v4(conflict: Conflict | None) -> str:
+    """The conflict in fewer tokens than v3: a short phrase for the long reasons, cells as ``x,y``."""
+    if conflict is None:
+        return "the goals may conflict"
+    short = _SHORT_REASONS_V4.get(conflict.kind)
+    return short or re.sub(r"\((\d+), (\d+)\)", r"\1,\2", conflict.reason)
+
+
+def _agent_v4(situation: Situation, agent: int, who: str) -> str:
+    """v3's agent line without its filler words: ``You 3,4 onion, pot ingredient 1,0, 12.`` (the last
+    number: the planner's steps to the goal, as v3's ``12 steps``)."""
+    s = situation
+    player = s.state.players[agent]
+    goal = s.goals[agent]
+    steps = math.inf if goal.target is None else interact_cost(s.layout, player, goal.target)
+    held = player.held.name if player.held else "nothing"
+    away = "unreachable" if steps == math.inf else f"{steps:g}"
+    return f"{who} {_xy(player.position)} {held}, {_goal_v3(goal)}, {away}."
+
+
+def _pot_v4(soup: object) -> str:
+    """A pot in few tokens: ``empty``, ``2 onion 1 tomato idle``, ``3 onion cooking 13`` or ``... ready``."""
+    text = pot_text(soup)  # "onion+onion cooking 7 left" / "... idle" / "... ready" / "empty"
+    if text == "empty":
+        return text
+    contents, state = text.split(" ", 1)
+    names = contents.split("+")
+    counted = " ".join(f"{names.count(n)} {n}" for n in dict.fromkeys(names))
+    return f"{counted} {state.removesuffix(' left')}"
+
+
+def subtask_prompt_v4(situation: Situation) -> Prompted:
+    """v3 in fewer tokens a call (docs/adapter-latency.md): the same cached prefix and the same
+    answers, then the same relations in the same order with the filler words dropped (the conflict
+    shortened, ``holds``/``goal``/``steps`` gone, a pot's ingredients counted). Why: a call's cost on
+    a CPU is about proportional to the tokens after the cached prefix."""
+    s = situation
+    conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
+    prefix = SUBTASK_PREFIX_V4 + _kitchen_v3(s)
+    pots = [f"pot {_xy(p)} {_pot_v4(s.state.objects.get(p))}" for p in s.layout.pots]
+    placed = sorted((pos, o) for pos, o in s.state.objects.items() if pos not in s.layout.pots)
+    lines = [
+        f"Conflict: {_reason_v4(conflict)}.",
+        _agent_v4(s, s.robot, "You"),
+        _agent_v4(s, s.human, "Human"),
+        "; ".join(pots + [f"{o.name} {_xy(pos)}" for pos, o in placed]) + "." if pots or placed else "No pots.",
+        "Answer:",
+    ]
+    return Prompted(prefix + "\n".join(lines), tuple(subtask_answers_v3(s)), prefix)
+
+
+SUBTASK_PREFIX_V4 = (
+    "Overcooked. You are the robot, the other player is the human. Your subtasks conflict: one of you changes "
+    "to another subtask so the team delivers soonest. Cells are x,y. Each player: its cell, what it holds, its "
+    "goal and the steps to it. Write who and the new subtask, like: human: pickup dish 3,6\n"
+)
+
+
 PROMPTS = {"subtask_adapter": subtask_prompt, "path_adapter": path_prompt}
 """The v1 builders (training's :func:`~monta.training.adapter_data.template_for` uses these)."""
 VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
@@ -320,6 +387,7 @@ VERSIONS: dict[str, Callable[[Situation], Prompted]] = {
     "free_path_adapter_v2": path_prompt_v2,
     "free_path_adapter_v3": path_prompt_v3,
     "free_subtask_adapter_v3": subtask_prompt_v3,
+    "free_subtask_adapter_v4": subtask_prompt_v4,
     "free_path_adapter_v4": path_prompt_v4,
     "free_path_adapter_v5": path_prompt_v5,
     "free_path_adapter_v6": path_prompt_v6,
@@ -359,4 +427,5 @@ __all__ = [
     "subtask_answers_v3",
     "subtask_prompt",
     "subtask_prompt_v3",
+    "subtask_prompt_v4",
 ]
