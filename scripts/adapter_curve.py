@@ -177,6 +177,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--points", type=int, default=None, help="measure this many kept adapters (evenly spaced)")
     parser.add_argument("--steps", default=None, help="comma-separated steps to measure (default: --points)")
     parser.add_argument("--quantize", choices=["int8"], default=None, help="run the adapters with the int8 option")
+    parser.add_argument("--prepack", action="store_true", help="run the adapters with prepack: true (same answers)")
     parser.add_argument("--trivial", action="store_true", help="also the trivial choosers on the same frames")
     parser.add_argument("--png", type=Path, default=None, help="write the curve as a figure here")
     args = parser.parse_args(argv)
@@ -200,11 +201,12 @@ def main(argv: list[str] | None = None) -> int:
             points=args.points,
             steps=steps,
             quantize=args.quantize,
+            prepack=args.prepack,
             on_point=show,
             progress=sys.stderr,
         )
-        done = done_steps(args.run, frames, args.quantize)  # every point measured so far
-        points = measure_curve(args.run, frames, steps=done, quantize=args.quantize)
+        done = done_steps(args.run, frames, args.quantize, args.prepack)  # every point measured so far
+        points = measure_curve(args.run, frames, steps=done, quantize=args.quantize, prepack=args.prepack)
     except UserError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -213,7 +215,8 @@ def main(argv: list[str] | None = None) -> int:
 
     chances = [free_text_chance(task, f.situation, oracle.label(f.situation, with_cbs=False)) for f in frames]
     chance = sum(chances) / len(chances) if chances else None
-    out = Path(args.run) / ("heldout_curve.json" if args.quantize is None else f"heldout_curve_{args.quantize}.json")
+    way = "".join(f"_{part}" for part in (args.quantize, "prepack" if args.prepack else None) if part)
+    out = Path(args.run) / f"heldout_curve{way}.json"
     out.write_text(
         json.dumps(
             {"task": task, "n_frames": len(frames), "chance": chance, "points": [asdict(p) for p in points]}, indent=1
@@ -239,11 +242,19 @@ def main(argv: list[str] | None = None) -> int:
             print("\n| free-text constant answer | SR % [95% CI] | n |\n|---|---|---|")
             for name, metrics in constant_rows(frames).items():
                 lo, hi = metrics["SR_ci"] or (0.0, 0.0)
-                print(f"| {name} | {100 * (metrics['SR'] or 0):.1f} [{100 * lo:.1f}, {100 * hi:.1f}] | {metrics['SR_n']} |")
+                print(
+                    f"| {name} | {100 * (metrics['SR'] or 0):.1f} [{100 * lo:.1f}, {100 * hi:.1f}] | {metrics['SR_n']} |"
+                )
     if args.png is not None:
         last = read_metadata(kept_adapters(args.run)[-1])
         prompt = str(last.get("template_id", "")).rsplit("_", 1)[-1]  # free_path_adapter_v4 -> v4
-        plot(points, args.png, f"SmolLM2-135M + LoRA, free-text {task}, prompt {prompt}", chance, last.get("learning_curve") or [])
+        plot(
+            points,
+            args.png,
+            f"SmolLM2-135M + LoRA, free-text {task}, prompt {prompt}",
+            chance,
+            last.get("learning_curve") or [],
+        )
     return 0
 
 

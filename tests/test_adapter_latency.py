@@ -52,6 +52,15 @@ def test_a_measured_point_is_read_back_for_the_same_frames(tmp_path: Path) -> No
     assert measure_point(folder, frames)["SR"] == 0.5
 
 
+def test_each_way_of_running_a_kept_adapter_has_its_own_result_file(tmp_path: Path) -> None:
+    from monta.training.curve import result_file
+
+    names = [
+        result_file(tmp_path, q, p).name for q, p in ((None, False), ("int8", False), (None, True), ("int8", True))
+    ]
+    assert names == ["heldout.json", "heldout_int8.json", "heldout_prepack.json", "heldout_int8_prepack.json"]
+
+
 def test_int8_decoder_leaves_the_output_head_in_full_precision(tiny_model: Path) -> None:
     torch = pytest.importorskip("torch")
     transformers = pytest.importorskip("transformers")

@@ -95,9 +95,10 @@ def frames_hash(frames: Sequence[Frame]) -> str:
     return digest.hexdigest()[:16]
 
 
-def result_file(adapter_dir: Path, quantize: str | None = None) -> Path:
+def result_file(adapter_dir: Path, quantize: str | None = None, prepack: bool = False) -> Path:
     """Where a kept adapter's held-out result goes (one file per way of running it)."""
-    return adapter_dir / (RESULT if quantize is None else RESULT.replace(".json", f"_{quantize}.json"))
+    suffix = "".join(f"_{part}" for part in (quantize, "prepack" if prepack else None) if part)
+    return adapter_dir / RESULT.replace(".json", f"{suffix}.json")
 
 
 def measure_point(
@@ -107,20 +108,21 @@ def measure_point(
     threads: int = 1,
     key: str | None = None,
     quantize: str | None = None,
+    prepack: bool = False,
     progress: TextIO | None = None,
 ) -> dict[str, Any]:
     """SR (n, interval) and adapter-call latency of one kept adapter on ``frames`` (``quantize``: the
-    backend's int8 option), cached beside it under the frames' hash; ``progress``: a stream for the
-    project's progress display (frames done)."""
+    backend's int8 option; ``prepack``: its oneDNN-prepacked linears), cached beside it under the
+    frames' hash; ``progress``: a stream for the project's progress display (frames done)."""
     key = key or frames_hash(frames)
-    cached = result_file(adapter_dir, quantize)
+    cached = result_file(adapter_dir, quantize, prepack)
     if cached.is_file():
         done = json.loads(cached.read_text())
         if done.get("frames_hash") == key:
             return done
     meta = read_metadata(adapter_dir)
     task = meta["task"]
-    module = _module(adapter_dir, meta, threads, quantize)
+    module = _module(adapter_dir, meta, threads, quantize, prepack)
     labels = [oracle.label(f.situation, with_cbs=False) for f in frames]
     bar = Progress(len(frames), progress, unit="frames")
     rows: list[dict[str, Any]] = []
@@ -146,13 +148,15 @@ def measure_point(
     return result
 
 
-def _module(adapter_dir: Path, meta: Mapping[str, Any], threads: int, quantize: str | None) -> Any:
+def _module(
+    adapter_dir: Path, meta: Mapping[str, Any], threads: int, quantize: str | None, prepack: bool = False
+) -> Any:
     """The kept adapter as the module it was trained to be: the LoRA monitor (its cached prefix, one
     call per frame), or a free-text adapter asked with its own prompt."""
     task = meta.get("task")
     if task == "monitor":
-        if quantize is not None:
-            raise UserError(f"{adapter_dir}: --quantize is for the free-text adapters, not the monitor")
+        if quantize is not None or prepack:
+            raise UserError(f"{adapter_dir}: --quantize and --prepack are for the free-text adapters, not the monitor")
         from monta.monitors.lora import LoRAMonitor
 
         return LoRAMonitor(adapter_dir, threads=threads)
@@ -160,7 +164,7 @@ def _module(adapter_dir: Path, meta: Mapping[str, Any], threads: int, quantize: 
         raise UserError(f"{adapter_dir}: task {task!r} is neither the monitor nor a free-text adapter")
     from monta.adapters import LLMPathAdapter, LLMSubtaskAdapter
 
-    spec = {"threads": threads, "use_cache": False, "quantize": quantize}
+    spec = {"threads": threads, "use_cache": False, "quantize": quantize, "prepack": prepack}
     cls = LLMPathAdapter if task == "path_adapter" else LLMSubtaskAdapter
     return cls(spec, protocol="free_text", mode="score", prompt=meta["template_id"], adapter=adapter_dir)
 
@@ -186,6 +190,7 @@ def measure_curve(
     steps: Sequence[int] | None = None,
     threads: int = 1,
     quantize: str | None = None,
+    prepack: bool = False,
     on_point: Callable[[CurvePoint], None] | None = None,
     progress: TextIO | None = None,
 ) -> list[CurvePoint]:
@@ -194,7 +199,9 @@ def measure_curve(
     out = []
     for adapter_dir in kept_adapters(run, points, steps):
         point = point_of(
-            measure_point(adapter_dir, frames, threads=threads, key=key, quantize=quantize, progress=progress)
+            measure_point(
+                adapter_dir, frames, threads=threads, key=key, quantize=quantize, prepack=prepack, progress=progress
+            )
         )
         out.append(point)
         if on_point is not None:
@@ -214,12 +221,14 @@ __all__ = [
 ]
 
 
-def done_steps(run: str | Path, frames: Sequence[Frame], quantize: str | None = None) -> list[int]:
+def done_steps(
+    run: str | Path, frames: Sequence[Frame], quantize: str | None = None, prepack: bool = False
+) -> list[int]:
     """The steps whose kept adapter already has a result on exactly these frames."""
     key = frames_hash(frames)
     out = []
     for adapter_dir in kept_adapters(run):
-        cached = result_file(adapter_dir, quantize)
+        cached = result_file(adapter_dir, quantize, prepack)
         if cached.is_file() and json.loads(cached.read_text()).get("frames_hash") == key:
             out.append(int(adapter_dir.name.removeprefix("step_")))
     return out

@@ -1,0 +1,25 @@
+# overcooked-pz evaluate-modules configs/modules_fresh_llm_fast.yaml
+# The tuned subtask adapters in their fast configurations (docs/adapter-latency.md, section 7), on the
+# frames of configs/modules_fresh_llm.yaml (the same 12 kitchens generated when the config is loaded,
+# seeds 31001/31002, and the same 420 frames, seed 31000; a kitchen that twins one an adapter learned
+# from is refused), so SR_sa compares with configs/modules_fresh_llm_tuned.yaml's rows (fp32, int8).
+# `prepack: true` changes no answer (float rounding only), so its row must equal the fp32 one.
+# Latency is real work: no result cache; the prompt prefix KV cache is kept.
+out: runs/modules_fresh_llm_fast
+held_out_layouts: []
+sets:
+  - name: fresh
+    generate:
+      n: 420
+      seed: 31000
+      kitchens:
+        - {seed: 31001, count: 8, fluency: "0:0.5", size: [9, 7], prefix: fresh_eval_a}
+        - {seed: 31002, count: 4, fluency: "0:0.5", size: [8, 6], prefix: fresh_eval_b}
+models:
+  - name: smollm2-tuned-v3-prepack
+    subtask_adapter:
+      kind: llm
+      protocol: free_text
+      mode: score
+      adapter: monta/models/subtask_adapter_v3
+      backend: {threads: 1, use_cache: false, prepack: true}
