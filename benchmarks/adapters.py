@@ -61,7 +61,7 @@ VARIANTS = {  # name: (option trie, kept prefix cache, free-text prompt version,
     "trie+cached/v3+bf16": (True, True, 3, "bf16"),
 }
 DEFAULT_VARIANTS = [v for v in VARIANTS if v != "trie+cached/v3+bf16"]
-TUNED: dict[str, str | None] = {"subtask": "monta/models/subtask_adapter_v3", "path": "monta/models/path_adapter_v5"}
+TUNED: dict[str, str | None] = {"subtask": "monta/models/subtask_adapter_v3", "path": "monta/models/path_adapter_v6"}
 """The shipped tuned adapters (docs/results/free_text_adapters.md)."""
 TUNED_BACKENDS = {  # --tuned name: the tuned adapter's backend settings
     "fp32": {},

@@ -1,5 +1,6 @@
 # overcooked-pz evaluate-modules configs/modules_fresh_llm_fast.yaml
-# The tuned subtask adapters in their fast configurations (docs/adapter-latency.md, section 7), on the
+# The tuned subtask adapters in their fast configurations (v3 with prepack; v4, the shorter prompt,
+# configs/adapter_lora_subtask_free_v4_cpu.yaml, its val-picked epoch 1) (docs/adapter-latency.md, section 7), on the
 # frames of configs/modules_fresh_llm.yaml (the same 12 kitchens generated when the config is loaded,
 # seeds 31001/31002, and the same 420 frames, seed 31000; a kitchen that twins one an adapter learned
 # from is refused), so SR_sa compares with configs/modules_fresh_llm_tuned.yaml's rows (fp32, int8).
@@ -22,4 +23,18 @@ models:
       protocol: free_text
       mode: score
       adapter: monta/models/subtask_adapter_v3
+      backend: {threads: 1, use_cache: false, prepack: true}
+  - name: smollm2-tuned-v4
+    subtask_adapter:
+      kind: llm
+      protocol: free_text
+      mode: score
+      adapter: runs/subtask_adapter_free_v4_cpu
+      backend: {threads: 1, use_cache: false}
+  - name: smollm2-tuned-v4-prepack
+    subtask_adapter:
+      kind: llm
+      protocol: free_text
+      mode: score
+      adapter: runs/subtask_adapter_free_v4_cpu
       backend: {threads: 1, use_cache: false, prepack: true}

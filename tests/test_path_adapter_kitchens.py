@@ -338,3 +338,15 @@ def test_the_shipped_v5_path_adapter_ships_every_kitchen_it_learned_from() -> No
     layouts = json.loads((folder / "provenance.json").read_text())["layouts"]
     learned = [*layouts["train"], *layouts["val"]]
     assert [p for p in learned if not (folder / p).is_file()] == []
+
+
+def test_the_shipped_v6_path_adapter_answers_with_the_v6_prompt() -> None:
+    meta = json.loads((ROOT / "monta" / "models" / "path_adapter_v6" / "monta_adapter.json").read_text())
+    assert meta["template_id"] == "free_path_adapter_v6"
+
+
+def test_the_shipped_v6_path_adapter_ships_every_kitchen_it_learned_from() -> None:
+    folder = ROOT / "monta" / "models" / "path_adapter_v6"
+    layouts = json.loads((folder / "provenance.json").read_text())["layouts"]
+    learned = [*layouts["train"], *layouts["val"]]
+    assert [p for p in learned if not (folder / p).is_file()] == []
