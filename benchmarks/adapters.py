@@ -68,6 +68,7 @@ TUNED_BACKENDS = {  # --tuned name: the tuned adapter's backend settings
     "int8": {"quantize": "int8"},
     "prepack": {"prepack": True},
     "int8+prepack": {"quantize": "int8", "prepack": True},
+    "int8-mlp-in+prepack": {"quantize": "int8-mlp-in", "prepack": True},
 }
 TARGET_S = 0.5
 """The issue's target: each adapter call <= 0.5 s median wall on one idle core."""

@@ -152,7 +152,7 @@ def _backend(
     except BackendError as exc:
         raise AdapterError(f"{task}.backend.{exc}") from None
     if quantize and device != "cpu":
-        raise AdapterError(f"{task}.backend.quantize: int8 runs on the CPU only, not device {device!r}")
+        raise AdapterError(f"{task}.backend.quantize: {quantize} runs on the CPU only, not device {device!r}")
     from monta.backends.cpu_kernels import check_prepack
 
     try:

@@ -24,7 +24,7 @@ def _kept(run: Path, steps: list[int]) -> None:
 
 
 def test_an_unknown_quantize_value_is_one_backend_error() -> None:
-    with pytest.raises(UserError, match="quantize: expected null or int8, got 'int4'"):
+    with pytest.raises(UserError, match="quantize: expected null or int8, int8-mlp-in, got 'int4'"):
         make_backend({"kind": "local", "quantize": "int4"})
 
 
@@ -110,7 +110,7 @@ def test_bench_refuses_an_unknown_variant_in_one_line(capsys: pytest.CaptureFixt
 
 def test_bench_refuses_an_unknown_tuned_backend_in_one_line(capsys: pytest.CaptureFixture[str]) -> None:
     line = _bench(["--tuned", "fp32,int4"], capsys)
-    assert "error: --tuned: unknown int4 (known: fp32, int8, prepack, int8+prepack)" in line
+    assert "error: --tuned: unknown int4 (known: fp32, int8, prepack, int8+prepack, int8-mlp-in+prepack)" in line
 
 
 def test_bench_refuses_zero_frames(capsys: pytest.CaptureFixture[str]) -> None:

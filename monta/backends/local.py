@@ -210,8 +210,13 @@ def load_private(source: ModelSource, dtype: torch.dtype, device: str) -> Loaded
     return LoadedModel(model, tokenizer, threading.Lock(), elapsed)
 
 
-QUANTIZE = ("int8",)
-"""``quantize`` values: ``int8`` is dynamic int8 quantisation of the decoder's linear layers."""
+QUANTIZE = ("int8", "int8-mlp-in")
+"""``quantize`` values: ``int8`` is dynamic int8 quantisation of the decoder's linear layers;
+``int8-mlp-in`` of the MLPs' two input products only (``gate_proj``/``up_proj``, weights per output
+channel), leaving attention and ``down_proj`` (whose input carries the activations' outliers) in fp32."""
+
+MLP_IN = ("gate_proj", "up_proj")
+"""The linear layers ``int8-mlp-in`` quantises (Llama-like names)."""
 
 
 def check_quantize(value: Any) -> str | None:
@@ -221,21 +226,32 @@ def check_quantize(value: Any) -> str | None:
     return value
 
 
-def int8_decoder(model: Any) -> Any:
+def int8_decoder(model: Any, quantize: str = "int8") -> Any:
     """A copy of ``model`` whose decoder linear layers run in dynamic int8 (weights int8, activations
     quantised per call; fbgemm kernels on x86), the output head left in full precision so the
-    answers' log-probs keep their resolution. CPU only. Why: on an AVX2 CPU without bf16 it cuts
-    the adapters' forward pass by about a third; the answers can change, so it is an option whose
-    success rate is measured (docs/adapter-latency.md), never the default."""
+    answers' log-probs keep their resolution; ``int8-mlp-in``: only the MLPs' input products
+    (:data:`MLP_IN`). CPU only. Why: on an AVX2 CPU without bf16 it cuts the adapters' forward pass
+    by about a third (``int8``); the answers can change, so it is an option whose success rate is
+    measured (docs/adapter-latency.md), never the default."""
     import copy
 
     torch = _require_torch()
-    from torch.ao.quantization import quantize_dynamic
+    from torch.ao.quantization import per_channel_dynamic_qconfig, quantize_dynamic
 
     quantized = copy.deepcopy(model)
     decoder = quantized.get_decoder() if hasattr(quantized, "get_decoder") else quantized.model
+    if quantize == "int8-mlp-in":
+        spec: Any = {
+            name: per_channel_dynamic_qconfig
+            for name, module in decoder.named_modules()
+            if isinstance(module, torch.nn.Linear) and name.rsplit(".", 1)[-1] in MLP_IN
+        }
+        if not spec:
+            raise BackendError(f"quantize: int8-mlp-in finds no {'/'.join(MLP_IN)} layers in {type(model).__name__}")
+    else:
+        spec = {torch.nn.Linear}
     with quiet_libraries("quantising the decoder to int8"):
-        quantize_dynamic(decoder, {torch.nn.Linear}, dtype=torch.qint8, inplace=True)
+        quantize_dynamic(decoder, spec, dtype=torch.qint8, inplace=True)
     return quantized.eval()
 
 
@@ -314,10 +330,10 @@ class LocalTransformersBackend(ModelBackend):
         super().__init__(f"local:{name}:{dtype_name}:{self.device}", cache=cache, use_cache=use_cache)
         apply_threads(threads)
         self._loaded = load_model(self.source, self.dtype, self.device)
-        if self.quantize == "int8":
+        if self.quantize:
             if self.device != "cpu":
-                raise BackendError(f"quantize: int8 runs on the CPU only, not device {self.device!r}")
-            self._loaded = dataclasses.replace(self._loaded, model=int8_decoder(self._loaded.model))
+                raise BackendError(f"quantize: {self.quantize} runs on the CPU only, not device {self.device!r}")
+            self._loaded = dataclasses.replace(self._loaded, model=int8_decoder(self._loaded.model, self.quantize))
         if self.prepack:
             self._loaded = dataclasses.replace(self._loaded, model=prepack_linears(self._loaded.model))
 

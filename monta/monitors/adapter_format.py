@@ -169,7 +169,7 @@ def fold_adapter(backend: AdapterBackend, quantize: str | None = None, prepack: 
     from monta.backends.local import int8_decoder
 
     merged = backend._loaded.model.merge_and_unload()
-    model = int8_decoder(merged) if quantize else merged
+    model = int8_decoder(merged, quantize) if quantize else merged
     if prepack:
         from monta.backends.cpu_kernels import prepack_linears
 
