@@ -176,7 +176,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--max-frames", type=int, default=None, help="the first N task frames only (config's first)")
     parser.add_argument("--points", type=int, default=None, help="measure this many kept adapters (evenly spaced)")
     parser.add_argument("--steps", default=None, help="comma-separated steps to measure (default: --points)")
-    parser.add_argument("--quantize", choices=["int8", "int8-mlp-in"], default=None, help="run the adapters with the int8 option")
+    parser.add_argument(
+        "--quantize", choices=["int8", "int8-mlp-in"], default=None, help="run the adapters with the int8 option"
+    )
     parser.add_argument("--prepack", action="store_true", help="run the adapters with prepack: true (same answers)")
     parser.add_argument("--trivial", action="store_true", help="also the trivial choosers on the same frames")
     parser.add_argument("--png", type=Path, default=None, help="write the curve as a figure here")

@@ -72,6 +72,28 @@ def test_int8_decoder_leaves_the_output_head_in_full_precision(tiny_model: Path)
     assert "quantized" in type(quantized.model.layers[0].self_attn.q_proj).__module__
 
 
+def test_int8_mlp_in_quantises_only_the_mlps_input_products(tiny_model: Path) -> None:
+    torch = pytest.importorskip("torch")
+    transformers = pytest.importorskip("transformers")
+    from monta.backends.local import int8_decoder
+
+    model = transformers.AutoModelForCausalLM.from_pretrained(tiny_model, torch_dtype=torch.float32).eval()
+    layer = int8_decoder(model, "int8-mlp-in").model.layers[0]
+    kinds = {
+        name: "quantized" in type(getattr(layer.mlp, name)).__module__ for name in ("gate_proj", "up_proj", "down_proj")
+    }
+    assert kinds == {"gate_proj": True, "up_proj": True, "down_proj": False}
+
+
+def test_int8_mlp_in_leaves_attention_in_full_precision(tiny_model: Path) -> None:
+    torch = pytest.importorskip("torch")
+    transformers = pytest.importorskip("transformers")
+    from monta.backends.local import int8_decoder
+
+    model = transformers.AutoModelForCausalLM.from_pretrained(tiny_model, torch_dtype=torch.float32).eval()
+    assert type(int8_decoder(model, "int8-mlp-in").model.layers[0].self_attn.q_proj) is torch.nn.Linear
+
+
 def test_int8_decoder_scores_close_to_full_precision(tiny_model: Path) -> None:
     torch = pytest.importorskip("torch")
     transformers = pytest.importorskip("transformers")
