@@ -11,14 +11,17 @@ head by ~35% in CPU time (docs/adapter-latency.md, section 7).
 from __future__ import annotations
 
 import copy
+from functools import cache
 from typing import Any
 
 from .base import BackendError
 
 
 def _torch() -> Any:
-    import torch
-
+    try:
+        import torch
+    except ImportError as exc:
+        raise BackendError(f"prepack: needs torch ({exc}); pip install 'overcooked-pz[llm]'") from None
     return torch
 
 
@@ -29,7 +32,8 @@ def can_prepack() -> bool:
 
 
 def check_prepack(value: Any, device: str) -> bool:
-    """``prepack`` as given (a bool), else a BackendError naming it; True needs the CPU and oneDNN."""
+    """``prepack`` as given (a bool), else a BackendError naming it; True needs the CPU and oneDNN
+    (checked before any model is loaded)."""
     if not isinstance(value, bool):
         raise BackendError(f"prepack: expected true or false, got {value!r}")
     if value and device != "cpu":
@@ -39,25 +43,37 @@ def check_prepack(value: Any, device: str) -> bool:
     return value
 
 
-class PackedLinear(_torch().nn.Module):
-    """An ``nn.Linear`` whose weight is reordered once for oneDNN (fp32, CPU; forward only)."""
+@cache
+def _packed_linear_class() -> type:
+    """:class:`PackedLinear`'s class, made on first use (so this module imports without torch)."""
+    torch = _torch()
 
-    def __init__(self, linear: Any) -> None:
-        super().__init__()
-        torch = _torch()
-        self.in_features, self.out_features = linear.in_features, linear.out_features
-        weight = linear.weight.detach().float().contiguous()
-        self._packed = torch.ops.mkldnn._reorder_linear_weight(weight, None)
-        self.bias = None if linear.bias is None else linear.bias.detach().float()
+    class PackedLinear(torch.nn.Module):
+        """An ``nn.Linear`` whose weight is reordered once for oneDNN (fp32, CPU; forward only)."""
 
-    def forward(self, x: Any) -> Any:
-        return _torch().ops.mkldnn._linear_pointwise(x, self._packed, self.bias, "none", [], "")
+        def __init__(self, linear: Any) -> None:
+            super().__init__()
+            self.in_features, self.out_features = linear.in_features, linear.out_features
+            weight = linear.weight.detach().float().contiguous()
+            self._packed = torch.ops.mkldnn._reorder_linear_weight(weight, None)
+            self.bias = None if linear.bias is None else linear.bias.detach().float()
 
-    def __deepcopy__(self, memo: dict) -> PackedLinear:  # an opaque oneDNN tensor has no storage to copy
-        raise BackendError("prepack: a prepacked model cannot be copied; prepack the copy instead")
+        def forward(self, x: Any) -> Any:
+            return torch.ops.mkldnn._linear_pointwise(x, self._packed, self.bias, "none", [], "")
 
-    def extra_repr(self) -> str:
-        return f"in_features={self.in_features}, out_features={self.out_features}, bias={self.bias is not None}"
+        def __deepcopy__(self, memo: dict) -> Any:  # an opaque oneDNN tensor has no storage to copy
+            raise BackendError("prepack: a prepacked model cannot be copied; prepack the copy instead")
+
+        def extra_repr(self) -> str:
+            return f"in_features={self.in_features}, out_features={self.out_features}, bias={self.bias is not None}"
+
+    return PackedLinear
+
+
+def __getattr__(name: str) -> Any:
+    if name == "PackedLinear":  # ``from monta.backends.cpu_kernels import PackedLinear``
+        return _packed_linear_class()
+    raise AttributeError(name)
 
 
 def prepack_linears(model: Any) -> Any:
@@ -69,10 +85,10 @@ def prepack_linears(model: Any) -> Any:
     for parent in list(packed.modules()):
         for name, child in list(parent.named_children()):
             if type(child) is torch.nn.Linear and child.weight.dtype == torch.float32:
-                setattr(parent, name, PackedLinear(child))
+                setattr(parent, name, _packed_linear_class()(child))
     return packed.eval()
 
 
 def packed_count(model: Any) -> int:
     """How many of ``model``'s linear layers are prepacked (for logs and tests)."""
-    return sum(isinstance(m, PackedLinear) for m in model.modules())
+    return sum(isinstance(m, _packed_linear_class()) for m in model.modules())

@@ -40,6 +40,7 @@ from .base import (
     truncate_at_stop,
 )
 from .cache import ResultCache
+from .cpu_kernels import check_prepack
 from .resolve import resolve_model_id
 from .scoring import (
     MIN_PREFIX,
@@ -319,8 +320,6 @@ class LocalTransformersBackend(ModelBackend):
         self.option_trie = option_trie
         self.source = resolve_model(model, gguf_file, allow_download)
         self.device = resolve_device(device)
-        from .cpu_kernels import check_prepack, prepack_linears
-
         self.prepack = check_prepack(prepack, self.device)
         self.dtype = resolve_dtype(dtype, self.device)
         self.threads = threads
@@ -335,6 +334,8 @@ class LocalTransformersBackend(ModelBackend):
                 raise BackendError(f"quantize: {self.quantize} runs on the CPU only, not device {self.device!r}")
             self._loaded = dataclasses.replace(self._loaded, model=int8_decoder(self._loaded.model, self.quantize))
         if self.prepack:
+            from .cpu_kernels import prepack_linears
+
             self._loaded = dataclasses.replace(self._loaded, model=prepack_linears(self._loaded.model))
 
     @property
