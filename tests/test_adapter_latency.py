@@ -174,7 +174,9 @@ def test_llm_module_configs_ask_the_v3_prompts_or_the_v3_adapter(name: str, prom
     assert {spec["adapter"] for spec in llm if "adapter" in spec} == adapters
 
 
-@pytest.mark.parametrize("name", ["modules_fresh_llm", "modules_fresh_llm_tuned", "modules_human_llm"])
+@pytest.mark.parametrize(
+    "name", ["modules_fresh_llm", "modules_fresh_llm_tuned", "modules_fresh_llm_fast", "modules_human_llm"]
+)
 def test_llm_module_configs_time_real_work_without_the_result_cache(name: str) -> None:
     assert {spec["backend"]["use_cache"] for spec in _llm_specs(name)} == {False}
 
