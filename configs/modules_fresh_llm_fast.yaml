@@ -47,3 +47,10 @@ models:
       mode: score
       adapter: monta/models/subtask_adapter_v3
       backend: {threads: 1, use_cache: false, quantize: int8-mlp-in, prepack: true}
+  - name: smollm2-tuned-v4-192-prepack
+    subtask_adapter:
+      kind: llm
+      protocol: free_text
+      mode: score
+      adapter: monta/models/subtask_adapter_v4
+      backend: {threads: 1, use_cache: false, prepack: true}
