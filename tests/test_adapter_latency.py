@@ -24,7 +24,7 @@ def _kept(run: Path, steps: list[int]) -> None:
 
 
 def test_an_unknown_quantize_value_is_one_backend_error() -> None:
-    with pytest.raises(UserError, match="quantize: expected null or int8, got 'int4'"):
+    with pytest.raises(UserError, match="quantize: expected null or int8, int8-mlp-in, got 'int4'"):
         make_backend({"kind": "local", "quantize": "int4"})
 
 
@@ -52,6 +52,15 @@ def test_a_measured_point_is_read_back_for_the_same_frames(tmp_path: Path) -> No
     assert measure_point(folder, frames)["SR"] == 0.5
 
 
+def test_each_way_of_running_a_kept_adapter_has_its_own_result_file(tmp_path: Path) -> None:
+    from monta.training.curve import result_file
+
+    names = [
+        result_file(tmp_path, q, p).name for q, p in ((None, False), ("int8", False), (None, True), ("int8", True))
+    ]
+    assert names == ["heldout.json", "heldout_int8.json", "heldout_prepack.json", "heldout_int8_prepack.json"]
+
+
 def test_int8_decoder_leaves_the_output_head_in_full_precision(tiny_model: Path) -> None:
     torch = pytest.importorskip("torch")
     transformers = pytest.importorskip("transformers")
@@ -61,6 +70,28 @@ def test_int8_decoder_leaves_the_output_head_in_full_precision(tiny_model: Path)
     quantized = int8_decoder(model)
     assert type(quantized.lm_head) is torch.nn.Linear
     assert "quantized" in type(quantized.model.layers[0].self_attn.q_proj).__module__
+
+
+def test_int8_mlp_in_quantises_only_the_mlps_input_products(tiny_model: Path) -> None:
+    torch = pytest.importorskip("torch")
+    transformers = pytest.importorskip("transformers")
+    from monta.backends.local import int8_decoder
+
+    model = transformers.AutoModelForCausalLM.from_pretrained(tiny_model, torch_dtype=torch.float32).eval()
+    layer = int8_decoder(model, "int8-mlp-in").model.layers[0]
+    kinds = {
+        name: "quantized" in type(getattr(layer.mlp, name)).__module__ for name in ("gate_proj", "up_proj", "down_proj")
+    }
+    assert kinds == {"gate_proj": True, "up_proj": True, "down_proj": False}
+
+
+def test_int8_mlp_in_leaves_attention_in_full_precision(tiny_model: Path) -> None:
+    torch = pytest.importorskip("torch")
+    transformers = pytest.importorskip("transformers")
+    from monta.backends.local import int8_decoder
+
+    model = transformers.AutoModelForCausalLM.from_pretrained(tiny_model, torch_dtype=torch.float32).eval()
+    assert type(int8_decoder(model, "int8-mlp-in").model.layers[0].self_attn.q_proj) is torch.nn.Linear
 
 
 def test_int8_decoder_scores_close_to_full_precision(tiny_model: Path) -> None:
@@ -97,6 +128,11 @@ def test_bench_refuses_a_tuned_folder_that_is_no_adapter(tmp_path: Path, capsys:
 def test_bench_refuses_an_unknown_variant_in_one_line(capsys: pytest.CaptureFixture[str]) -> None:
     line = _bench(["--variants", "trie+cached/v9"], capsys)
     assert "error: --variants: unknown trie+cached/v9 (known: plain, cached," in line
+
+
+def test_bench_refuses_an_unknown_tuned_backend_in_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    line = _bench(["--tuned", "fp32,int4"], capsys)
+    assert "error: --tuned: unknown int4 (known: fp32, int8, prepack, int8+prepack, int8-mlp-in+prepack)" in line
 
 
 def test_bench_refuses_zero_frames(capsys: pytest.CaptureFixture[str]) -> None:
@@ -138,7 +174,9 @@ def test_llm_module_configs_ask_the_v3_prompts_or_the_v3_adapter(name: str, prom
     assert {spec["adapter"] for spec in llm if "adapter" in spec} == adapters
 
 
-@pytest.mark.parametrize("name", ["modules_fresh_llm", "modules_fresh_llm_tuned", "modules_human_llm"])
+@pytest.mark.parametrize(
+    "name", ["modules_fresh_llm", "modules_fresh_llm_tuned", "modules_fresh_llm_fast", "modules_human_llm"]
+)
 def test_llm_module_configs_time_real_work_without_the_result_cache(name: str) -> None:
     assert {spec["backend"]["use_cache"] for spec in _llm_specs(name)} == {False}
 

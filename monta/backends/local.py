@@ -40,6 +40,7 @@ from .base import (
     truncate_at_stop,
 )
 from .cache import ResultCache
+from .cpu_kernels import check_prepack
 from .resolve import resolve_model_id
 from .scoring import (
     MIN_PREFIX,
@@ -210,8 +211,13 @@ def load_private(source: ModelSource, dtype: torch.dtype, device: str) -> Loaded
     return LoadedModel(model, tokenizer, threading.Lock(), elapsed)
 
 
-QUANTIZE = ("int8",)
-"""``quantize`` values: ``int8`` is dynamic int8 quantisation of the decoder's linear layers."""
+QUANTIZE = ("int8", "int8-mlp-in")
+"""``quantize`` values: ``int8`` is dynamic int8 quantisation of the decoder's linear layers;
+``int8-mlp-in`` of the MLPs' two input products only (``gate_proj``/``up_proj``, weights per output
+channel), leaving attention and ``down_proj`` (whose input carries the activations' outliers) in fp32."""
+
+MLP_IN = ("gate_proj", "up_proj")
+"""The linear layers ``int8-mlp-in`` quantises (Llama-like names)."""
 
 
 def check_quantize(value: Any) -> str | None:
@@ -221,21 +227,32 @@ def check_quantize(value: Any) -> str | None:
     return value
 
 
-def int8_decoder(model: Any) -> Any:
+def int8_decoder(model: Any, quantize: str = "int8") -> Any:
     """A copy of ``model`` whose decoder linear layers run in dynamic int8 (weights int8, activations
     quantised per call; fbgemm kernels on x86), the output head left in full precision so the
-    answers' log-probs keep their resolution. CPU only. Why: on an AVX2 CPU without bf16 it cuts
-    the adapters' forward pass by about a third; the answers can change, so it is an option whose
-    success rate is measured (docs/adapter-latency.md), never the default."""
+    answers' log-probs keep their resolution; ``int8-mlp-in``: only the MLPs' input products
+    (:data:`MLP_IN`). CPU only. Why: on an AVX2 CPU without bf16 it cuts the adapters' forward pass
+    by about a third (``int8``); the answers can change, so it is an option whose success rate is
+    measured (docs/adapter-latency.md), never the default."""
     import copy
 
     torch = _require_torch()
-    from torch.ao.quantization import quantize_dynamic
+    from torch.ao.quantization import per_channel_dynamic_qconfig, quantize_dynamic
 
     quantized = copy.deepcopy(model)
     decoder = quantized.get_decoder() if hasattr(quantized, "get_decoder") else quantized.model
+    if quantize == "int8-mlp-in":
+        spec: Any = {
+            name: per_channel_dynamic_qconfig
+            for name, module in decoder.named_modules()
+            if isinstance(module, torch.nn.Linear) and name.rsplit(".", 1)[-1] in MLP_IN
+        }
+        if not spec:
+            raise BackendError(f"quantize: int8-mlp-in finds no {'/'.join(MLP_IN)} layers in {type(model).__name__}")
+    else:
+        spec = {torch.nn.Linear}
     with quiet_libraries("quantising the decoder to int8"):
-        quantize_dynamic(decoder, {torch.nn.Linear}, dtype=torch.qint8, inplace=True)
+        quantize_dynamic(decoder, spec, dtype=torch.qint8, inplace=True)
     return quantized.eval()
 
 
@@ -259,7 +276,9 @@ def keep_layers(model: Any, k: int) -> Any:
     cut model for the task."""
     owner, layers = decoder_layers(model)
     if not 1 <= k <= len(layers):
-        raise BackendError(f"base_layers: {k}, but the model has {len(layers)} decoder layers (give 1 to {len(layers)})")
+        raise BackendError(
+            f"base_layers: {k}, but the model has {len(layers)} decoder layers (give 1 to {len(layers)})"
+        )
     name = next(n for n, child in owner.named_children() if child is layers)
     setattr(owner, name, type(layers)(list(layers)[:k]))
     model.config.num_hidden_layers = k
@@ -274,6 +293,7 @@ class LocalTransformersBackend(ModelBackend):
     ``threads`` sets torch's process-wide thread count before each call (None: leave it alone; on a
     loaded 2-core machine 1 thread was 4-5x faster than 2). ``option_trie`` scores the options'
     shared token prefixes once (the same log-probs as laying each option out in full, far fewer tokens).
+    ``prepack`` runs the linear layers on oneDNN-prepacked weights (:mod:`monta.backends.cpu_kernels`).
     """
 
     kind = "local"
@@ -291,6 +311,7 @@ class LocalTransformersBackend(ModelBackend):
         allow_download: bool | None = None,
         option_trie: bool = True,
         quantize: str | None = None,
+        prepack: bool = False,
     ) -> None:
         check_model_and_threads(model, threads)
         self.quantize = check_quantize(quantize)
@@ -299,6 +320,7 @@ class LocalTransformersBackend(ModelBackend):
         self.option_trie = option_trie
         self.source = resolve_model(model, gguf_file, allow_download)
         self.device = resolve_device(device)
+        self.prepack = check_prepack(prepack, self.device)
         self.dtype = resolve_dtype(dtype, self.device)
         self.threads = threads
         self.model_name = model
@@ -307,10 +329,14 @@ class LocalTransformersBackend(ModelBackend):
         super().__init__(f"local:{name}:{dtype_name}:{self.device}", cache=cache, use_cache=use_cache)
         apply_threads(threads)
         self._loaded = load_model(self.source, self.dtype, self.device)
-        if self.quantize == "int8":
+        if self.quantize:
             if self.device != "cpu":
-                raise BackendError(f"quantize: int8 runs on the CPU only, not device {self.device!r}")
-            self._loaded = dataclasses.replace(self._loaded, model=int8_decoder(self._loaded.model))
+                raise BackendError(f"quantize: {self.quantize} runs on the CPU only, not device {self.device!r}")
+            self._loaded = dataclasses.replace(self._loaded, model=int8_decoder(self._loaded.model, self.quantize))
+        if self.prepack:
+            from .cpu_kernels import prepack_linears
+
+            self._loaded = dataclasses.replace(self._loaded, model=prepack_linears(self._loaded.model))
 
     @property
     def model(self) -> Any:
