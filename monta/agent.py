@@ -129,6 +129,10 @@ class MonTA(Policy):
         check_state: str | None = None,
         park_hands: str | None = None,
         park_yield: bool | None = None,
+        trigger_idle: int | None = None,
+        check_alone: bool | None = None,
+        check_greedy_draws: int | None = None,
+        still_partner_items: int | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):
@@ -167,7 +171,8 @@ class MonTA(Policy):
             self.mode_model = load_mode_model(path)
         self.switch = (
             ModeSwitch(self.mode_model, config.switch_every, config.switch_cooldown, config.max_switches,
-                       config.mode_check(), self._work_player, config.switch_from)
+                       config.mode_check(), self._work_player, config.switch_from, config.trigger_idle,
+                       config.check_alone)
             if self.mode_model is not None and config.mode_switch
             else None
         )
@@ -306,6 +311,7 @@ class MonTA(Policy):
         collects one decided on an earlier tick), the fallback hands an item over when nobody can
         give way, and the executor carries out whatever is committed."""
         self.seat.clock = clock
+        self.executor.watch(state)
         if self.strategy is not None:
             self.strategy.step(state)
             if self.switch is not None:

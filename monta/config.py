@@ -88,6 +88,10 @@ class MonTAConfig(Schema):
     first_pick: Literal["model", "work", "forward"] = "model"
     park_hands: Literal["keep", "set_down"] = "keep"
     park_yield: Bool = False
+    trigger_idle: Annotated[int, Int(0)] = 0
+    check_alone: Bool = False
+    check_greedy_draws: Annotated[int, Int(1)] = 1
+    still_partner_items: Annotated[int, Int(0)] = 0
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -107,11 +111,12 @@ class MonTAConfig(Schema):
         library = tuple(self.partner_library) if self.partner_library is not None else DEFAULT_LIBRARY
         return CheckConfig(self.switch_check, self.check_horizon, self.check_draws, self.check_margin,
                            self.check_window, library, self.check_partner, self.check_state,
-                           self.park_hands, self.park_yield)
+                           self.park_hands, self.park_yield, self.check_greedy_draws)
 
     def greedy(self) -> dict[str, Any]:
         """The executor's keywords (:class:`~baselines.greedy.GreedyAgent`'s)."""
-        keys = ("auto_unstuck", "boltzmann_rationality", "noise", "block_partner", "handoffs", "old_dynamics")
+        keys = ("auto_unstuck", "boltzmann_rationality", "noise", "block_partner", "handoffs", "old_dynamics",
+                "still_partner_items")
         return {k: getattr(self, k) for k in keys}
 
     def check(self) -> MonTAConfig:
@@ -142,6 +147,12 @@ class MonTAConfig(Schema):
         if self.first_pick != "model" and self.strategy != "modes":
             raise UserError(f"monta.first_pick: {self.first_pick} is a first pick of strategy: modes, "
                             f"got strategy: {self.strategy}")
+        if self.trigger_idle and self.switch_check == "none":
+            raise UserError(f"monta.trigger_idle: {self.trigger_idle} triggers the mode check; it needs "
+                            "switch_check: agree or simulate, got switch_check: none")
+        if self.check_alone and self.switch_check != "simulate":
+            raise UserError(f"monta.check_alone: true skips the monitor and mode model only where the check "
+                            f"decides alone; it needs switch_check: simulate, got switch_check: {self.switch_check}")
         unknown = [n for n in self.partner_library or () if n not in LIBRARY]
         if unknown:
             raise UserError(f"monta.partner_library: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")
