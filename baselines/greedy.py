@@ -89,7 +89,11 @@ class GreedyAgent(Policy):
     rule): once the partner has stood still (same cell, facing, held item) that many ticks, plan
     as if its hands were empty: the greedy rules count an item another player holds as on its way
     (:func:`~overcooked_pz.tasks.needs.ingredient_needs`), so beside a partner that stopped holding
-    the pot's last onion the robot waits for that onion all game. It never adapts and never talks.
+    the pot's last onion the robot waits for that onion all game. ``solo`` (default False): plan
+    as if the partner held and claimed nothing, every tick (the still partner's rule with no wait):
+    beside a slow or erratic partner the greedy rules wait for items that arrive late or never;
+    collisions are still avoided (the partner's cell is planned around as always). MonTA's mode
+    ``solo`` plays it. It never adapts and never talks.
     """
 
     name = "greedy"
@@ -103,6 +107,7 @@ class GreedyAgent(Policy):
         handoffs: bool = True,
         old_dynamics: bool = False,
         still_partner_items: int = 0,
+        solo: bool = False,
     ) -> None:
         super().__init__()
         if block_partner not in BLOCK_MODES:
@@ -113,7 +118,11 @@ class GreedyAgent(Policy):
             raise UserError(f"boltzmann_rationality: {boltzmann_rationality} must be >= 0")
         if isinstance(still_partner_items, bool) or not isinstance(still_partner_items, int) or still_partner_items < 0:
             raise UserError(f"still_partner_items: {still_partner_items!r} is not a whole number of ticks >= 0")
+        if not isinstance(solo, bool):
+            raise UserError(f"solo: {solo!r} is not true or false")
         self.still_partner_items = still_partner_items
+        self.solo = solo
+        """Plan as if the partner held nothing (MonTA's executor has it set while its mode is ``solo``)."""
         self.auto_unstuck = auto_unstuck
         self.boltzmann_rationality = boltzmann_rationality
         self.noise = noise
@@ -240,15 +249,17 @@ class GreedyAgent(Policy):
         self._partner_seen = others
 
     def _planned_on(self, state: OvercookedState) -> OvercookedState:
-        """The state the plan is made on: ``state``, or with a still partner's hands emptied
-        (``still_partner_items``; the action is played on the real state)."""
-        if not self.still_partner_items:
+        """The state the plan is made on: ``state``, or with the partner's hands emptied (``solo``,
+        or a partner still for ``still_partner_items`` ticks; the action is played on the real state)."""
+        if not self.solo and not self.still_partner_items:
             return state
         self.watch(state)
         others = tuple(p for i, p in enumerate(state.players) if i != self.index)
-        if self._partner_still < self.still_partner_items or all(p.held is None for p in others):
+        if all(p.held is None for p in others):
             return state
-        self.stats.count("still_partner_plans")
+        if not self.solo and self._partner_still < self.still_partner_items:
+            return state
+        self.stats.count("solo_plans" if self.solo else "still_partner_plans")
         players = tuple(p if i == self.index else replace(p, held=None) for i, p in enumerate(state.players))
         return state.with_players(players)
 

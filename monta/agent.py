@@ -29,6 +29,7 @@ from monta.decide.learned import LearnedDecider
 from monta.decide.simulate import LIVE_HORIZON, SimulateDecider
 from monta.execute import Executor
 from monta.fallback import Fallback, give_way_cell, handoff_counter, partner_intent
+from monta.features.modes import PLAYED
 from monta.goals import Goals
 from monta.memory import Detour, Handoff, Memory, Override, Seat
 from monta.mode_check import CheckConfig
@@ -133,6 +134,7 @@ class MonTA(Policy):
         check_alone: bool | None = None,
         check_greedy_draws: int | None = None,
         still_partner_items: int | None = None,
+        check_modes: list[str] | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):
@@ -263,9 +265,10 @@ class MonTA(Policy):
         update = {"strategy": "none", "decide": "adapters", "partner": default_partner}
         return type(self)(config=self.config.model_copy(update=update))
 
-    def _work_player(self) -> Policy:
-        """The robot a forward game plays for ``work``: the executor's greedy play, as a policy."""
-        return make_policy("greedy", **self.config.greedy())
+    def _work_player(self, solo: bool = False) -> Policy:
+        """The robot a forward game plays for ``work`` (``solo``: for ``solo``): the executor's
+        greedy play, as a policy."""
+        return make_policy("greedy", **self.config.greedy(), solo=solo)
 
     def _joint_seat(self) -> Policy:
         """The joint planner's player for this seat, its own rollout check off (the strategy check
@@ -319,6 +322,7 @@ class MonTA(Policy):
             move = self.strategy.move(state)
             if move is not None:
                 return move
+            self.executor.solo = self.strategy.chosen == PLAYED["solo"]
             if not self.strategy.adaptive:
                 return self.executor.act(state, clock)
         self.decide.step(state)

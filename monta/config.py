@@ -25,7 +25,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from monta.mode_check import CheckConfig
+from monta.mode_check import MODES, CheckConfig
 from monta.partner_inference import DEFAULT_LIBRARY, LIBRARY
 from overcooked_pz.adaptation.candidates import PartnerModel
 from overcooked_pz.errors import UserError
@@ -92,6 +92,7 @@ class MonTAConfig(Schema):
     check_alone: Bool = False
     check_greedy_draws: Annotated[int, Int(1)] = 1
     still_partner_items: Annotated[int, Int(0)] = 0
+    check_modes: list[str] | None = None
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -111,7 +112,12 @@ class MonTAConfig(Schema):
         library = tuple(self.partner_library) if self.partner_library is not None else DEFAULT_LIBRARY
         return CheckConfig(self.switch_check, self.check_horizon, self.check_draws, self.check_margin,
                            self.check_window, library, self.check_partner, self.check_state,
-                           self.park_hands, self.park_yield, self.check_greedy_draws)
+                           self.park_hands, self.park_yield, self.check_greedy_draws, self.played_modes)
+
+    @property
+    def played_modes(self) -> tuple[str, ...]:
+        """The modes the check plays forward (``check_modes``; default work and park)."""
+        return tuple(self.check_modes) if self.check_modes is not None else CheckConfig.modes
 
     def greedy(self) -> dict[str, Any]:
         """The executor's keywords (:class:`~baselines.greedy.GreedyAgent`'s)."""
@@ -153,6 +159,8 @@ class MonTAConfig(Schema):
         if self.check_alone and self.switch_check != "simulate":
             raise UserError(f"monta.check_alone: true skips the monitor and mode model only where the check "
                             f"decides alone; it needs switch_check: simulate, got switch_check: {self.switch_check}")
+        if self.check_modes is not None:
+            self._check_modes()
         unknown = [n for n in self.partner_library or () if n not in LIBRARY]
         if unknown:
             raise UserError(f"monta.partner_library: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")
@@ -161,6 +169,18 @@ class MonTAConfig(Schema):
                 "monta.monitor: decide: adapters needs a monitor (e.g. prompted, {kind: embedding, path: DIR})"
             )
         return self
+
+    def _check_modes(self) -> None:
+        """``check_modes``: known modes, each once, work and park among them, and a check to play them."""
+        modes = self.check_modes or []
+        bad = [m for m in modes if m not in MODES]
+        if bad:
+            raise UserError(f"monta.check_modes: unknown mode {bad[0]!r} (known: {', '.join(MODES)})")
+        if len(set(modes)) != len(modes) or not {"work", "park"} <= set(modes):
+            raise UserError(f"monta.check_modes: {modes} must hold work and park, each mode once")
+        if self.switch_check == "none":
+            raise UserError("monta.check_modes: the modes are played by the mode check; it needs "
+                            "switch_check: agree or simulate, got switch_check: none")
 
     @classmethod
     def from_params(cls, params: Mapping[str, Any]) -> MonTAConfig:

@@ -36,6 +36,13 @@ partner blocks every way to the park cell, that robot steps off the partner's gr
 (:func:`~overcooked_pz.adaptation.candidates.step_aside`, as a live park then does) instead of
 waiting in the corridor the partner needs.
 
+``modes`` (``check_modes`` of the MonTA config; default ``work, park``, the earlier stops'): the
+modes played forward. ``solo`` is the robot's greedy play planned as if the partner held and
+claimed nothing (:class:`baselines.greedy.GreedyAgent`'s ``solo``): beside a slow or erratic
+partner the greedy rules wait for an onion or a dish the partner holds, which arrives late or never.
+With three modes the gain is the best other mode's score minus the mode in play's, and the switch
+goes to that mode (:attr:`Verdict.switch_to`; ties: the earlier in ``modes``).
+
 ``rule``: ``agree``: the switch acts only when the model's predicted gain passes its gate *and*
 the simulated gain passes ``margin`` (the check runs only when the model proposes);
 ``simulate``: the simulated gain alone decides, at every due tick (the model's prediction is
@@ -60,6 +67,8 @@ from overcooked_pz.state import OvercookedState
 RULES = ("agree", "simulate")
 PARTNERS = ("likeliest", "posterior")
 STATES = ("rebuild", "snapshot")
+MODES = ("work", "park", "solo")
+"""The modes a check can play forward (``check_modes``)."""
 POSTERIOR_FLOOR = 0.05
 """A member below this posterior weight gets no forward games (its share of the verdict is small,
 its games cost as much as the likeliest's)."""
@@ -87,17 +96,20 @@ class CheckConfig:
     """Forward games per mode against the greedy member (``check_greedy_draws``): 1 (the earlier
     stops'), or more: its unstuck rule draws random moves, and the robot knows the script, not its
     partner's seed, so in cramped kitchens one draw can say park wins by 40 where it loses."""
+    modes: tuple[str, ...] = ("work", "park")
+    """The modes played forward (``check_modes``, from :data:`MODES`)."""
 
 
 @dataclass(frozen=True)
 class Verdict:
     """What the check found: the inferred partner, each mode's mean forward score, and the gain of
-    the mode not in play over the one in play."""
+    best other mode (``switch_to``) over the one in play."""
 
     inference: Inference
     scores: dict[str, float]
     gain: float
     weights: dict[str, float] = field(default_factory=dict)
+    switch_to: str = ""
 
 
 def mode_robot(
@@ -110,8 +122,13 @@ def mode_robot(
 ) -> Policy:
     """The robot a forward game plays for ``mode`` (``work``: the executor's greedy play; ``park``:
     on ``parked_on`` when the robot parks there already, else on a cell picked from the state now,
-    as a switch to park picks it; ``hands``, ``yield_way``: as a live park)."""
-    return work() if mode == "work" else ParkAgent(parked_on, hands, yield_way, old_dynamics)
+    as a switch to park picks it; ``hands``, ``yield_way``: as a live park; ``solo``: the greedy play
+    planned as if the partner held nothing, ``work(solo=True)``)."""
+    if mode == "work":
+        return work()
+    if mode == "solo":
+        return work(solo=True)
+    return ParkAgent(parked_on, hands, yield_way, old_dynamics)
 
 
 def check_modes(
@@ -139,7 +156,7 @@ def check_modes(
     state, history = states[-1], states[:-1]
     horizon = max(0, min(config.horizon, HORIZON - state.timestep))
     weights = partner_weights(inference, config.partner)
-    scores = {"work": 0.0, "park": 0.0}
+    scores = dict.fromkeys(config.modes, 0.0)
     for name, weight in weights.items():
         draws = config.greedy_draws if name == "greedy" else 1 if name in DETERMINISTIC else config.draws
         for k in range(draws):
@@ -155,8 +172,9 @@ def check_modes(
                 )
                 played = play_forward(layout, state, player, partner, robot, horizon, old_dynamics)
                 scores[mode] += weight * played / draws
-    other = "park" if playing == "work" else "work"
-    return Verdict(inference, scores, scores[other] - scores[playing], weights)
+    others = [mode for mode in config.modes if mode != playing]
+    other = max(others, key=lambda mode: (scores[mode], -others.index(mode)))
+    return Verdict(inference, scores, scores[other] - scores[playing], weights, other)
 
 
 def draw_seed(seed: int, timestep: int, k: int, state: str = "rebuild") -> int:
@@ -181,5 +199,5 @@ def mode_of(strategy: str | None) -> str | None:
     return next((mode for mode, name in PLAYED.items() if name == strategy), None)
 
 
-__all__ = ["PARTNERS", "POSTERIOR_FLOOR", "RULES", "STATES", "CheckConfig", "Verdict", "check_modes", "draw_seed",
+__all__ = ["MODES", "PARTNERS", "POSTERIOR_FLOOR", "RULES", "STATES", "CheckConfig", "Verdict", "check_modes", "draw_seed",
            "mode_of", "mode_robot", "partner_weights"]

@@ -17,6 +17,8 @@ With a **check** (:mod:`monta.mode_check`, ``switch_check: agree`` or ``simulate
 ``mode_check``, infers the partner's type from a small library and plays both modes forward
 against it; the switch then acts only on what the simulated game says (``agree``: the model
 proposes, the simulation must confirm; ``simulate``: the simulation decides at every due tick).
+With ``check_modes: [work, park, solo]`` the check plays a third mode, ``solo`` (greedy play
+planned as if the partner held nothing), and the switch goes to whichever mode won.
 
 **Event-triggered checks** (``trigger_idle: k``, the MonTA idea: the fast monitor that runs every
 tick decides when the slow part runs): besides the periodic schedule, the check runs at once when
@@ -211,19 +213,20 @@ class ModeSwitch:
         if verdict.gain <= self.check.margin:
             seat.stats.count("mode_check_vetoes" if self.check.rule == "agree" else "mode_check_stays")
             return
-        self._switch(state, play)
+        self._switch(state, play, verdict.switch_to)
 
     def _decide(self, state: OvercookedState, play: StrategyPlay, gain: float) -> None:
         assert self.model.margin is not None
         if gain > self.model.margin:
             self._switch(state, play)
 
-    def _switch(self, state: OvercookedState, play: StrategyPlay) -> None:
+    def _switch(self, state: OvercookedState, play: StrategyPlay, to: str = "") -> None:
+        """Play mode ``to`` (the check's pick) from now; without one, the other of work and park."""
         seat = self.seat
         assert seat is not None
         if play.chosen not in PLAYED.values():
             return
-        other = PLAYED["park"] if play.chosen == PLAYED["work"] else PLAYED["work"]
+        other = PLAYED[to] if to else PLAYED["park"] if play.chosen == PLAYED["work"] else PLAYED["work"]
         play.switch(other, state)
         self._last_switch = state.timestep
         self._switches += 1

@@ -22,7 +22,7 @@ from overcooked_pz.analysis import teaming_fluency
 from overcooked_pz.layout import Layout
 from overcooked_pz.state import OvercookedState
 
-PLAYED = {"work": "greedy", "park": "park"}
+PLAYED = {"work": "greedy", "park": "park", "solo": "solo"}
 """A mode -> the whole-game strategy that plays it (:class:`~monta.strategy.play.StrategyPlay`'s names)."""
 WINDOW = 40
 """Ticks of history the partner's type is read from."""

@@ -79,7 +79,7 @@ class ForwardFirst:
         forward = ForwardPartners(layout, 1 - robot, self.old_dynamics)
         verdict = check_modes(layout, [state], robot, "work", check, tracker, self.work, self.seed,
                               self.old_dynamics, forward=forward)
-        best = PLAYED["park"] if verdict.gain > check.margin else PLAYED["work"]
+        best = PLAYED[verdict.switch_to] if verdict.gain > check.margin else PLAYED["work"]
         return StrategyScores(best, {PLAYED[mode]: score for mode, score in verdict.scores.items()})
 
 
