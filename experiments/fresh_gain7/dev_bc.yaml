@@ -1,5 +1,6 @@
 # DEVELOPMENT ONLY (the seventh stop's design round): the bc stand-in (learned from the 2019 train games) on the five classic layouts, 2 seeds.
 # check6 = MonTA-check6 (the sixth stop's frozen team, here named MonTA-check6gi as in its dev records);
+# Added in the round: check7d = check7 + check_draws: 4 (four forward games per mode against every random member).
 # check7 = check6 + check_modes: [work, park, solo] (the check plays a third mode: greedy play planned as if the
 # partner held and claimed nothing). GA-solo = that play all game (a script: a trivial team). work-pick-i = the
 # strategy-only ablation of both (work all game, still_partner_items: 20). The GA, park, check6gi and work-pick-i
@@ -33,6 +34,11 @@ teams:
     partners:
       - name: monta
         params: {<<: *c6, check_modes: [work, park, solo]}
+      - {name: bc}
+  - name: MonTA-check7d+BC
+    partners:
+      - name: monta
+        params: {<<: *c6, check_modes: [work, park, solo], check_draws: 4}
       - {name: bc}
 layouts:
   names: [cramped_room, asymmetric_advantages, coordination_ring, forced_coordination, counter_circuit_o_1order]
