@@ -281,13 +281,19 @@ def _fixtures_v3(situation: Situation) -> str:
 def _agent_v3(situation: Situation, agent: int, who: str) -> str:
     """One agent, what it holds, its goal and how many actions away the goal is (the planner's BFS):
     who is nearer the contested step is what decides who should change."""
+    cell, held, goal, steps = _agent_facts(situation, agent)
+    return f"{who} {cell} holds {held}, goal {goal}, {steps if steps == 'unreachable' else steps + ' steps'}."
+
+
+def _agent_facts(situation: Situation, agent: int) -> tuple[str, str, str, str]:
+    """An agent's cell, what it holds, its goal and the planner's steps to it (or ``unreachable``),
+    as the v3 and v4 agent lines write them."""
     s = situation
     player = s.state.players[agent]
     goal = s.goals[agent]
     steps = math.inf if goal.target is None else interact_cost(s.layout, player, goal.target)
     held = player.held.name if player.held else "nothing"
-    away = "unreachable" if steps == math.inf else f"{steps:g} steps"
-    return f"{who} {_xy(player.position)} holds {held}, goal {_goal_v3(goal)}, {away}."
+    return _xy(player.position), held, _goal_v3(goal), "unreachable" if steps == math.inf else f"{steps:g}"
 
 
 def _kitchen_v3(situation: Situation) -> str:
@@ -301,16 +307,39 @@ def subtask_prompt_v3(situation: Situation) -> Prompted:
     """The subtask adapter's latency prompt: the instruction, the kitchen and its fixed cells (a
     per-kitchen prefix the backend keeps cached), then the decisive relations first: why the goals
     conflict, each agent's goal and its distance, and only then the pots and counters."""
+    return _subtask_prompt(
+        situation,
+        SUBTASK_PREFIX_V3,
+        lambda c: c.reason if c else "the goals may conflict",
+        _agent_v3,
+        pot_text,
+        "{name} on {cell}",
+    )
+
+
+def _subtask_prompt(
+    situation: Situation,
+    instruction: str,
+    reason: Callable[[Conflict | None], str],
+    agent: Callable[[Situation, int, str], str],
+    pot: Callable[[object], str],
+    placed: str,
+) -> Prompted:
+    """The one layout of the subtask prompts v3 and v4 (they differ only in how each line is worded):
+    the cached prefix (instruction and kitchen), then the conflict, the two agents, the pots and the
+    placed items, and v3's answers."""
     s = situation
     conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
-    prefix = SUBTASK_PREFIX_V3 + _kitchen_v3(s)
-    pots = [f"pot {_xy(p)} {pot_text(s.state.objects.get(p))}" for p in s.layout.pots]
-    placed = sorted((pos, o) for pos, o in s.state.objects.items() if pos not in s.layout.pots)
+    prefix = instruction + _kitchen_v3(s)
+    pots = [f"pot {_xy(p)} {pot(s.state.objects.get(p))}" for p in s.layout.pots]
+    items = sorted((pos, o) for pos, o in s.state.objects.items() if pos not in s.layout.pots)
     lines = [
-        f"Conflict: {conflict.reason if conflict else 'the goals may conflict'}.",
-        _agent_v3(s, s.robot, "You"),
-        _agent_v3(s, s.human, "Human"),
-        "; ".join(pots + [f"{o.name} on {_xy(pos)}" for pos, o in placed]) + "." if pots or placed else "No pots.",
+        f"Conflict: {reason(conflict)}.",
+        agent(s, s.robot, "You"),
+        agent(s, s.human, "Human"),
+        "; ".join(pots + [placed.format(name=o.name, cell=_xy(pos)) for pos, o in items]) + "."
+        if pots or items
+        else "No pots.",
         "Answer:",
     ]
     return Prompted(prefix + "\n".join(lines), tuple(subtask_answers_v3(s)), prefix)
@@ -331,13 +360,8 @@ def _reason_v4(conflict: Conflict | None) -> str:
 def _agent_v4(situation: Situation, agent: int, who: str) -> str:
     """v3's agent line without its filler words: ``You 3,4 onion, pot ingredient 1,0, 12.`` (the last
     number: the planner's steps to the goal, as v3's ``12 steps``)."""
-    s = situation
-    player = s.state.players[agent]
-    goal = s.goals[agent]
-    steps = math.inf if goal.target is None else interact_cost(s.layout, player, goal.target)
-    held = player.held.name if player.held else "nothing"
-    away = "unreachable" if steps == math.inf else f"{steps:g}"
-    return f"{who} {_xy(player.position)} {held}, {_goal_v3(goal)}, {away}."
+    cell, held, goal, steps = _agent_facts(situation, agent)
+    return f"{who} {cell} {held}, {goal}, {steps}."
 
 
 def _pot_v4(soup: object) -> str:
@@ -356,19 +380,7 @@ def subtask_prompt_v4(situation: Situation) -> Prompted:
     answers, then the same relations in the same order with the filler words dropped (the conflict
     shortened, ``holds``/``goal``/``steps`` gone, a pot's ingredients counted). Why: a call's cost on
     a CPU is about proportional to the tokens after the cached prefix."""
-    s = situation
-    conflict = subtasks_conflict(s.layout, s.state, s.goals[0], s.goals[1])
-    prefix = SUBTASK_PREFIX_V4 + _kitchen_v3(s)
-    pots = [f"pot {_xy(p)} {_pot_v4(s.state.objects.get(p))}" for p in s.layout.pots]
-    placed = sorted((pos, o) for pos, o in s.state.objects.items() if pos not in s.layout.pots)
-    lines = [
-        f"Conflict: {_reason_v4(conflict)}.",
-        _agent_v4(s, s.robot, "You"),
-        _agent_v4(s, s.human, "Human"),
-        "; ".join(pots + [f"{o.name} {_xy(pos)}" for pos, o in placed]) + "." if pots or placed else "No pots.",
-        "Answer:",
-    ]
-    return Prompted(prefix + "\n".join(lines), tuple(subtask_answers_v3(s)), prefix)
+    return _subtask_prompt(situation, SUBTASK_PREFIX_V4, _reason_v4, _agent_v4, _pot_v4, "{name} {cell}")
 
 
 SUBTASK_PREFIX_V4 = (
