@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.harness.counters import record_count
 from overcooked_pz.harness.intervals import bootstrap_interval
 from overcooked_pz.tables import markdown_table
 
@@ -187,8 +188,6 @@ def _calls(record: Mapping[str, Any], modules: Sequence[str]) -> int:
 
 def activity(records: Sequence[Mapping[str, Any]]) -> Activity:
     """How often the monitor and the adapters acted in these episodes."""
-    from overcooked_pz.harness.results import record_count  # results -> keys -> config imports this module
-
     monitor = [_calls(r, MONITOR_MODULES) for r in records]
     adapter = [_calls(r, ADAPTER_MODULES) for r in records]
     adaptations = [int(record_count(r, "adaptations")) for r in records]

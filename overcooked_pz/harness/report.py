@@ -15,9 +15,9 @@ from pathlib import Path
 from typing import Any
 
 from overcooked_pz.errors import UserError
+from overcooked_pz.harness.counters import record_count
 from overcooked_pz.harness.intervals import ALPHA, bootstrap_interval, compare
 from overcooked_pz.harness.population import population_table
-from overcooked_pz.harness.results import record_count
 from overcooked_pz.tables import markdown_table
 
 

@@ -73,13 +73,6 @@ class RecordSchema(BaseModel):
     latency_samples: dict[str, list[Annotated[float, Number(0)]]] | None = None
 
 
-def record_count(rec: Mapping[str, Any], key: str) -> float:
-    """A record's counter (``deliveries``, ``adaptations``, ...): absent and ``null`` both read 0,
-    since the schema allows either for a counter a run did not keep."""
-    value = rec.get(key)
-    return 0.0 if value is None else float(value)
-
-
 def check_record(rec: Any, where: str) -> dict[str, Any]:
     """``rec`` if it is a usable record, else a UserError: ``where: field: expected ..., got VALUE``."""
     if not isinstance(rec, dict):
