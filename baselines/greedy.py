@@ -66,6 +66,26 @@ def _waiting_cells(terrain: tuple[str, ...], floor: frozenset[Pos], cells: froze
     return tuple(sorted(quiet or open_cells))
 
 
+class StillCounter:
+    """How many ticks in a row some players have stood still (same cell, facing and held item),
+    counted once a tick: the greedy play's ``still_partner_items`` and MonTA's ``trigger_idle``
+    both read it."""
+
+    def __init__(self) -> None:
+        self.ticks = 0
+        self._seen: tuple[PlayerState, ...] | None = None
+        self._at = -1
+
+    def update(self, state: OvercookedState, players: tuple[int, ...]) -> int:
+        """Count ``state`` (a second call on the same tick counts nothing) and return the ticks."""
+        if state.timestep != self._at:
+            self._at = state.timestep
+            now = tuple(state.players[i] for i in players)
+            self.ticks = self.ticks + 1 if now == self._seen else 0
+            self._seen = now
+        return self.ticks
+
+
 class GreedyAgent(Policy):
     """Overcooked-AI's GreedyHumanModel generalised to every order (see
     :func:`~overcooked_pz.tasks.greedy_choices`): each tick it picks the lowest-cost subtask of the
@@ -136,9 +156,7 @@ class GreedyAgent(Policy):
         self._recent: deque[tuple[Pos, Pos, str | None]] = deque(maxlen=STUCK_WINDOW)
         self._last_action: int = ACTION_STAY
         self._options_key: tuple[Subtask, ...] = ()
-        self._partner_seen: tuple[Any, ...] | None = None
-        self._partner_still = 0
-        self._watched = -1
+        self._partner_still = StillCounter()
 
     def reset(self, layout: Layout, index: int, seed: int | None = None) -> None:
         super().reset(layout, index, seed)
@@ -241,17 +259,13 @@ class GreedyAgent(Policy):
     @property
     def still_partner_ticks(self) -> int:
         """Ticks the partner has stood still, as last watched (0 with ``still_partner_items`` off)."""
-        return self._partner_still
+        return self._partner_still.ticks
 
     def watch(self, state: OvercookedState) -> None:
         """Count how long the partner has stood still (once a tick; a player that does not act on
         every tick, MonTA's executor while it parks, is shown each state through this)."""
-        if not self.still_partner_items or state.timestep == self._watched:
-            return
-        self._watched = state.timestep
-        others = tuple(p for i, p in enumerate(state.players) if i != self.index)
-        self._partner_still = self._partner_still + 1 if others == self._partner_seen else 0
-        self._partner_seen = others
+        if self.still_partner_items:
+            self._partner_still.update(state, tuple(i for i in range(len(state.players)) if i != self.index))
 
     def _planned_on(self, state: OvercookedState) -> OvercookedState:
         """The state the plan is made on: ``state``, or with the partner's hands emptied (``solo``,
@@ -262,7 +276,7 @@ class GreedyAgent(Policy):
         others = tuple(p for i, p in enumerate(state.players) if i != self.index)
         if all(p.held is None for p in others):
             return state
-        if not self.solo and self._partner_still < self.still_partner_items:
+        if not self.solo and self._partner_still.ticks < self.still_partner_items:
             return state
         self.stats.count("solo_plans" if self.solo else "still_partner_plans")
         players = tuple(p if i == self.index else replace(p, held=None) for i, p in enumerate(state.players))

@@ -39,6 +39,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from baselines.greedy import StillCounter
 from monta.features.modes import PLAYED, WINDOW, Kitchen, mode_features
 from monta.memory import Seat
 from monta.mode_check import CheckConfig, Verdict, check_modes, mode_of
@@ -98,7 +99,7 @@ class ModeSwitch:
         self._last: int | None = None
         self._last_switch = NEVER
         self._switches = 0
-        self._still = 0
+        self._still = StillCounter()
         self._triggered = False
 
     def reset(self, seat: Seat, seed: int = 0) -> None:
@@ -107,7 +108,7 @@ class ModeSwitch:
         self._recent.clear()
         self._states = []
         self._last_switch, self._switches = NEVER, 0
-        self._still, self._triggered = 0, False
+        self._still, self._triggered = StillCounter(), False
         if self.check is not None:
             names = available(self.check.library, seat.layout, seat.old_dynamics)
             self._tracker = PartnerTracker(seat.layout, seat.human, names, self.check.window, seed, seat.old_dynamics)
@@ -166,14 +167,12 @@ class ModeSwitch:
     def _watch(self, state: OvercookedState) -> None:
         """The fast monitor's tick: how long the partner has stood still (cell, facing, held item);
         at ``trigger_idle`` ticks a check is due at once (once a stretch; the partner moving re-arms it)."""
-        if not self.trigger_idle or self.check is None or self.seat is None or not self._recent:
+        if not self.trigger_idle or self.check is None or self.seat is None:
             return
-        who = self.seat.human
-        still = state.players[who] == self._recent[-1].players[who]
-        self._still = self._still + 1 if still else 0
-        if not still:
+        ticks = self._still.update(state, (self.seat.human,))
+        if ticks == 0:
             self._triggered = False
-        elif self._still == self.trigger_idle:
+        elif ticks == self.trigger_idle:
             self._triggered = True
 
     def _observe(self, recent: tuple[OvercookedState, ...]) -> np.ndarray:
