@@ -76,12 +76,13 @@ def __getattr__(name: str) -> Any:
     raise AttributeError(name)
 
 
-def prepack_linears(model: Any) -> Any:
+def prepack_linears(model: Any, private: bool = False) -> Any:
     """A copy of ``model`` whose plain fp32 ``nn.Linear`` layers are :class:`PackedLinear` (dynamic
     int8 layers and other modules are left as they are); ``model`` itself is not changed (a loaded
-    model may be shared). CPU, inference only."""
+    model may be shared), unless ``private`` says nobody else holds it (then it is packed in place,
+    not copied). CPU, inference only."""
     torch = _torch()
-    packed = copy.deepcopy(model)
+    packed = model if private else copy.deepcopy(model)
     for parent in list(packed.modules()):
         for name, child in list(parent.named_children()):
             if type(child) is torch.nn.Linear and child.weight.dtype == torch.float32:

@@ -269,6 +269,16 @@ def decoder_layers(model: Any) -> Any:
     raise BackendError(f"base_layers: cannot find the {n} decoder layers of {type(model).__name__}")
 
 
+def cpu_variant(model: Any, quantize: str | None = None, prepack: bool = False, private: bool = False) -> Any:
+    """The model a CPU backend runs: ``quantize`` (:func:`int8_decoder`) then ``prepack``
+    (:func:`~monta.backends.cpu_kernels.prepack_linears`), copying ``model`` once at most (none when
+    ``private`` says nobody else holds it and nothing is quantised)."""
+    from .cpu_kernels import prepack_linears
+
+    out = int8_decoder(model, quantize) if quantize else model
+    return prepack_linears(out, private=private or out is not model) if prepack else out
+
+
 def keep_layers(model: Any, k: int) -> Any:
     """``model`` cut to its first ``k`` decoder layers (the embeddings, final norm and head kept), in
     place. Why: on a CPU a forward pass costs about the same per layer, so a call's cost falls
@@ -329,14 +339,11 @@ class LocalTransformersBackend(ModelBackend):
         super().__init__(f"local:{name}:{dtype_name}:{self.device}", cache=cache, use_cache=use_cache)
         apply_threads(threads)
         self._loaded = load_model(self.source, self.dtype, self.device)
-        if self.quantize:
-            if self.device != "cpu":
-                raise BackendError(f"quantize: {self.quantize} runs on the CPU only, not device {self.device!r}")
-            self._loaded = dataclasses.replace(self._loaded, model=int8_decoder(self._loaded.model, self.quantize))
-        if self.prepack:
-            from .cpu_kernels import prepack_linears
-
-            self._loaded = dataclasses.replace(self._loaded, model=prepack_linears(self._loaded.model))
+        if self.quantize and self.device != "cpu":
+            raise BackendError(f"quantize: {self.quantize} runs on the CPU only, not device {self.device!r}")
+        if self.quantize or self.prepack:
+            model = cpu_variant(self._loaded.model, self.quantize, self.prepack)
+            self._loaded = dataclasses.replace(self._loaded, model=model)
 
     @property
     def model(self) -> Any:

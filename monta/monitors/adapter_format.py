@@ -166,13 +166,9 @@ def fold_adapter(backend: AdapterBackend, quantize: str | None = None, prepack: 
     """The LoRA weights folded into the backend's (private) base, so a call runs no extra matmuls
     (and, with ``quantize: int8``, the merged decoder quantized; with ``prepack``, the remaining fp32
     linear layers on oneDNN-prepacked weights); for inference only, never training."""
-    from monta.backends.local import int8_decoder
+    from monta.backends.local import cpu_variant
 
-    merged = backend._loaded.model.merge_and_unload()
-    model = int8_decoder(merged, quantize) if quantize else merged
-    if prepack:
-        from monta.backends.cpu_kernels import prepack_linears
-
-        model = prepack_linears(model)
+    merged = backend._loaded.model.merge_and_unload()  # the backend's private base, merged
+    model = cpu_variant(merged, quantize, prepack, private=True)
     backend._loaded = dataclasses.replace(backend._loaded, model=model)
     return backend
