@@ -148,3 +148,38 @@ def test_the_hindsight_row_is_given_once_per_partner() -> None:
     section = gain_section(_proxy_records())
     labels = [line.split("|")[1].strip() for line in section.splitlines() if "best trivial team per kitchen" in line]
     assert labels == ["best trivial team per kitchen (hindsight): GA+GA, park+GA", "best trivial team per kitchen (hindsight): GA+HP, park+HP"]
+
+
+def _population_config() -> dict[str, Any]:
+    return {
+        "teams": [{"name": "GA+SW", "partners": ["greedy", {"population": "switching"}]},
+                  {"name": "park+SW", "partners": ["park", {"population": "switching"}]}],
+        "layouts": ["cramped_room"],
+        "report": {"gain": {"fluency_rule": {"below": "park+SW", "otherwise": "GA+SW"}}},
+    }
+
+
+def test_config_accepts_a_population_base_team_in_the_gain_settings() -> None:
+    assert parse_config(_population_config()).gain.rule.below == "park+SW"
+
+
+def test_config_still_refuses_a_base_team_no_population_expands() -> None:
+    data = _population_config()
+    data["report"]["gain"]["fluency_rule"]["below"] = "stay+SW"
+    with pytest.raises(UserError, match=r"^report\.gain\.fluency_rule\.below: 'stay\+SW' is not a team of this sweep"):
+        parse_config(data)
+
+
+def test_sweep_gain_section_pools_the_members_under_their_base_team() -> None:
+    from overcooked_pz.cli.sweep import sweep_sections
+    from overcooked_pz.harness.population import POPULATIONS
+
+    config = parse_config(_population_config())
+    members = list(POPULATIONS["switching"])
+    records = [{"team": f"{team}@switching.{m}", "clock": "paused", "layout": "cramped_room", "seed": 0,
+                "score": 20.0 * i + (100 if team == "GA+SW" else 0), "fluency": 0.8,
+                "partners": [{"name": team.split("+")[0].replace("GA", "greedy"), "params": {}}, {"name": "humanlike", "params": {}}]}
+               for team in ("GA+SW", "park+SW") for i, m in enumerate(members)]
+    section = sweep_sections(config, records)[-1]
+    row = next(line for line in section.splitlines() if line.startswith("| fluency rule"))
+    assert f"| {100 + 20.0 * sum(range(len(members))) / len(members):.1f} [" in row

@@ -17,6 +17,7 @@ from overcooked_pz.harness.executors import EXECUTORS, SweepInterrupted, run_swe
 from overcooked_pz.harness.fresh import kitchens_table
 from overcooked_pz.harness.gain import gain_section
 from overcooked_pz.harness.keys import record_key
+from overcooked_pz.harness.population import pooled_records
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
 from overcooked_pz.harness.runner import episodes
@@ -130,7 +131,9 @@ def sweep_sections(config: SweepConfig, records: list[dict]) -> list[str]:
     """The report sections a config asks for: its generated kitchens and the adaptation gain."""
     sections = [kitchens_table(config.kitchens)] if config.kitchens else []
     if config.gain is not None:
-        sections.append(gain_section(records, config.gain))
+        named = {config.gain.rule.below, config.gain.rule.otherwise, *config.gain.ablations, *config.gain.ablations.values()}
+        teams = {str(r.get("team")) for r in records}
+        sections.append(gain_section(pooled_records(records) if named - teams else records, config.gain))
     return sections
 
 
