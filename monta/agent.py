@@ -7,6 +7,7 @@
 | decide (:mod:`monta.decide`) | decides an adaptation: adapters, simulation or learned chooser | ``subtask_adapter``, ``path_adapter`` / ``simulate`` / ``chooser`` |
 | mode switch (:mod:`monta.mode_switch`) | with ``strategy: modes``, switches live between working and parking | ``monitor``, ``mode_model`` |
 | mode check (:mod:`monta.mode_check`) | with ``switch_check``, infers the partner and plays both modes forward before a switch | ``mode_check`` |
+| subtask check (:mod:`monta.subtask_check`) | with ``subtask_check``, plays the robot's next subtask candidates forward against that partner and commits to one that wins | ``subtask_check`` |
 | fallback (:mod:`monta.fallback`) | hands items over a counter when nobody can give way | - |
 | executor (:mod:`monta.execute`) | carries out what was decided with the greedy agent's motion | - |
 
@@ -41,6 +42,7 @@ from monta.strategy.learned import LearnedStrategy
 from monta.strategy.modes import ForwardFirst, ModeStrategy, WorkFirst
 from monta.strategy.play import StrategyPlay
 from monta.strategy.simulate import SimulatedStrategy, StrategyCheckConfig
+from monta.subtask_check import SubtaskCheck
 from monta.training.chooser import LearnedChooser, check_chooser_spec, make_chooser
 from monta.training.modes import ModeModel, load_mode_model
 from overcooked_pz.adaptation.candidates import CounterfactualConfig
@@ -135,6 +137,15 @@ class MonTA(Policy):
         check_greedy_draws: int | None = None,
         still_partner_items: int | None = None,
         check_modes: list[str] | None = None,
+        subtask_check: bool | None = None,
+        subtask_candidates: int | None = None,
+        subtask_horizon: int | None = None,
+        subtask_draws: int | None = None,
+        subtask_margin: float | None = None,
+        subtask_shaping: float | None = None,
+        subtask_commit: int | None = None,
+        subtask_every: int | None = None,
+        subtask_beside: list[str] | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):
@@ -176,6 +187,12 @@ class MonTA(Policy):
                        config.mode_check(), self._work_player, config.switch_from, config.trigger_idle,
                        config.check_alone)
             if self.mode_model is not None and config.mode_switch
+            else None
+        )
+        subtask_config = config.subtask_check_config()
+        self.subtasks = (
+            SubtaskCheck(subtask_config, self._subtask_robot, config.handoffs, config.switch_from)
+            if subtask_config is not None and self.switch is not None
             else None
         )
 
@@ -270,6 +287,11 @@ class MonTA(Policy):
         greedy play, as a policy."""
         return make_policy("greedy", **self.config.greedy(), solo=solo)
 
+    def _subtask_robot(self, memory: Memory) -> Policy:
+        """The robot a subtask check's forward game plays: the executor's greedy play (solo while the
+        robot plays solo) carrying out the commitment ``memory`` holds."""
+        return Executor(memory, **self.config.greedy(), solo=self.executor.solo)
+
     def _joint_seat(self) -> Policy:
         """The joint planner's player for this seat, its own rollout check off (the strategy check
         compares the trivial strategies already): the check's ``joint``."""
@@ -300,6 +322,8 @@ class MonTA(Policy):
             self.strategy.reset(self.seat)
         if self.switch is not None:
             self.switch.reset(self.seat, 0 if seed is None else seed)
+        if self.subtasks is not None and self.switch is not None:
+            self.subtasks.reset(self.seat, self.memory, 0 if seed is None else seed, *self.switch.partners)
         if self.fallback is not None:
             self.fallback.reset(self.seat)
         for key in COUNTERS:
@@ -319,6 +343,8 @@ class MonTA(Policy):
             self.strategy.step(state)
             if self.switch is not None:
                 self.switch.step(state, self.strategy)
+            if self.subtasks is not None:
+                self.subtasks.step(state, self.strategy.chosen in (PLAYED["work"], PLAYED["solo"]))
             move = self.strategy.move(state)
             if move is not None:
                 return move

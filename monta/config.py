@@ -27,6 +27,7 @@ from typing import Annotated, Any, Literal
 
 from monta.mode_check import MODES, CheckConfig
 from monta.partner_inference import DEFAULT_LIBRARY, LIBRARY
+from monta.subtask_check import SubtaskCheckConfig
 from overcooked_pz.adaptation.candidates import PartnerModel
 from overcooked_pz.errors import UserError
 from overcooked_pz.validation import Bool, Int, Number, Schema, Str, shown, validate
@@ -93,6 +94,15 @@ class MonTAConfig(Schema):
     check_greedy_draws: Annotated[int, Int(1)] = 1
     still_partner_items: Annotated[int, Int(0)] = 0
     check_modes: list[str] | None = None
+    subtask_check: Bool = False
+    subtask_candidates: Annotated[int, Int(1)] = 3
+    subtask_horizon: Annotated[int, Int(1)] = 60
+    subtask_draws: Annotated[int, Int(1)] = 2
+    subtask_margin: Annotated[float, Number(0)] = 5.0
+    subtask_shaping: Annotated[float, Number(0)] = 1.0
+    subtask_commit: Annotated[int, Int(1)] = 30
+    subtask_every: Annotated[int, Int(1)] = 4
+    subtask_beside: list[str] | None = None
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -113,6 +123,15 @@ class MonTAConfig(Schema):
         return CheckConfig(self.switch_check, self.check_horizon, self.check_draws, self.check_margin,
                            self.check_window, library, self.check_partner, self.check_state,
                            self.park_hands, self.park_yield, self.check_greedy_draws, self.played_modes)
+
+    def subtask_check_config(self) -> SubtaskCheckConfig | None:
+        """The subtask check's settings (None: off)."""
+        if not self.subtask_check:
+            return None
+        beside = tuple(self.subtask_beside) if self.subtask_beside is not None else None
+        return SubtaskCheckConfig(self.subtask_candidates, self.subtask_horizon, self.subtask_draws,
+                                  self.check_greedy_draws, self.subtask_margin, self.subtask_shaping,
+                                  self.subtask_commit, self.subtask_every, beside)
 
     @property
     def played_modes(self) -> tuple[str, ...]:
@@ -161,6 +180,13 @@ class MonTAConfig(Schema):
                             f"decides alone; it needs switch_check: simulate, got switch_check: {self.switch_check}")
         if self.check_modes is not None:
             self._check_modes()
+        if self.subtask_check and (self.switch_check == "none" or self.strategy != "modes"):
+            raise UserError("monta.subtask_check: true plays subtasks forward against the partner the mode check "
+                            f"infers; it needs strategy: modes and switch_check: agree or simulate, got strategy: "
+                            f"{self.strategy}, switch_check: {self.switch_check}")
+        unknown = [n for n in self.subtask_beside or () if n not in LIBRARY]
+        if unknown:
+            raise UserError(f"monta.subtask_beside: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")
         unknown = [n for n in self.partner_library or () if n not in LIBRARY]
         if unknown:
             raise UserError(f"monta.partner_library: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")

@@ -115,6 +115,12 @@ class ModeSwitch:
             self._forward = ForwardPartners(seat.layout, seat.human, seat.old_dynamics)
 
     @property
+    def partners(self) -> tuple[PartnerTracker | None, ForwardPartners | None]:
+        """The check's partner tracker and forward replicas (None without a check), which the
+        subtask check (:mod:`monta.subtask_check`) shares: one inference a tick, one set of replicas."""
+        return self._tracker, self._forward
+
+    @property
     def gated_off(self) -> bool:
         """Whether the switch never acts: the model's switches lost points on its val kitchens and
         no simulation decides in its place."""

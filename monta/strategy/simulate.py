@@ -48,7 +48,7 @@ from overcooked_pz.harness.runner import teammate_seed
 from overcooked_pz.layout import Layout
 from overcooked_pz.plugins import make_policy
 from overcooked_pz.policy import Message, Policy
-from overcooked_pz.rollout import StrategyScores, Team, best_strategy, rollout
+from overcooked_pz.rollout import Rollout, StrategyScores, Team, best_strategy, rollout
 from overcooked_pz.state import OvercookedState
 
 STRATEGIES = ("adaptive", "greedy", "stay", "park", "human_wait")
@@ -125,9 +125,24 @@ def play_forward(
 ) -> float:
     """The team's score over ``horizon`` ticks from ``state``, messages delivered each tick as the
     runner does; ``wait_every``: the robot asks the partner to wait that often (``human_wait``)."""
-    players = [robot, partner] if robot_index == 0 else [partner, robot]
     before = None if wait_every is None else _asks_to_wait(partner, robot_index, wait_every, state.timestep)
-    return rollout(layout, state, players, horizon, old_dynamics=old_dynamics, before=before).score
+    return forward_game(layout, state, robot, partner, robot_index, horizon, old_dynamics, before).score
+
+
+def forward_game(
+    layout: Layout,
+    state: OvercookedState,
+    robot: Policy,
+    partner: Policy,
+    robot_index: int,
+    horizon: int,
+    old_dynamics: bool,
+    before: Callable[[OvercookedState], None] | None = None,
+) -> Rollout:
+    """:func:`play_forward`'s game itself (its final state too, for a shaped value);
+    ``before(state)`` runs at the start of each tick (a forward robot's commitment expiring, say)."""
+    players = [robot, partner] if robot_index == 0 else [partner, robot]
+    return rollout(layout, state, players, horizon, old_dynamics=old_dynamics, before=before)
 
 
 def check_strategies(
@@ -206,6 +221,7 @@ __all__ = [
     "StrategyCheckConfig",
     "StrategyScores",
     "check_strategies",
+    "forward_game",
     "play_forward",
     "strategies_for",
     "wait_message",

@@ -1,0 +1,291 @@
+"""The subtask check: the robot's next subtask played forward against the inferred partner.
+
+Beside people-like partners working all game is the best trivial team on every kitchen, so a
+whole-game switch between work, park and solo has nothing to win (the seventh stop: -0.7 [-2.0,
++0.0] beside the human proxies). What the greedy rules miss there is what the partner is about to
+do: they count an item the partner *holds* as on its way, never an item it is walking to, so the
+robot fetches the onion the partner fetches too, or waits with a dish while the partner plates.
+This part is model-predictive control over the robot's next subtask: when the greedy play is
+about to pick one (the robot's hands changed, or the greedy pick changed kind), it lists the
+candidates (:func:`candidate_subtasks`: the greedy rule's other options by cost, then the cheapest
+valid subtask of each other kind), and plays a short forward game per candidate in which the robot
+commits to it (:class:`Commitment`, until done, invalid or ``commit`` ticks) and then plays greedy,
+against the partner the mode check infers (the same :class:`~monta.partner_inference.PartnerTracker`
+and :class:`~monta.partner_inference.ForwardPartners` replicas, the posterior above
+:data:`~monta.mode_check.POSTERIOR_FLOOR`, the same partner draws for every candidate: the
+differences are paired), and once with plain greedy play (what the robot does anyway). Every
+forward game goes through the one rollout (:func:`~monta.strategy.simulate.forward_game`).
+
+A game's value is its score plus ``shaping`` times the kitchen's progress it made
+(:func:`progress`: ingredients in pots, soups cooking or plated, dishes in hand), so a 60-tick
+game that serves nothing still tells a candidate that fills the pot from one that duplicates the
+partner's onion. The robot commits to the best candidate only when it beats greedy play by more
+than ``margin``; otherwise it plays greedy (counted as ``subtask_check_stays``). A pick counts as
+an adaptation (``adaptations``, ``subtask_check_picks``), a check as ``subtask_checks`` and its
+wall time as module ``subtask_check`` (only when made).
+
+Gated like the mode switch: the check needs the mode check's tracker (``switch_check``), it does
+nothing while the robot parks, and ``beside`` names the members beside which it may act (the
+likeliest member of the inference; None: all).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from monta.memory import Memory, Override, Seat
+from monta.mode_check import draw_seed, partner_weights
+from monta.partner_inference import DETERMINISTIC, ForwardPartners, Inference, PartnerTracker
+from monta.strategy.simulate import forward_game
+from overcooked_pz.constants import DISH, INGREDIENTS, SOUP
+from overcooked_pz.layout import Layout
+from overcooked_pz.planning.bfs import interact_cost
+from overcooked_pz.policy import Policy
+from overcooked_pz.state import OvercookedState, Soup
+from overcooked_pz.tasks import Subtask, greedy_choices, subtask_done, valid_subtasks
+
+Robot = Callable[[Memory], Policy]
+"""Builds a forward game's robot: the executor's greedy play reading its commitment from ``memory``."""
+
+
+@dataclass(frozen=True)
+class SubtaskCheckConfig:
+    """``candidates``: subtasks played forward besides greedy play; ``horizon``: ticks a forward game
+    lasts; ``draws``: partner draws per random member (the greedy member: ``greedy_draws``);
+    ``margin``: points a candidate must win over greedy play; ``shaping``: points per unit of
+    :func:`progress`; ``commit``: ticks a commitment lasts at most; ``every``: ticks between
+    checks at least; ``beside``: members beside which it acts (None: all)."""
+
+    candidates: int = 3
+    horizon: int = 60
+    draws: int = 2
+    greedy_draws: int = 1
+    margin: float = 5.0
+    shaping: float = 1.0
+    commit: int = 30
+    every: int = 4
+    beside: tuple[str, ...] | None = None
+
+
+@dataclass(frozen=True)
+class SubtaskVerdict:
+    """The inferred partner, greedy play's value, each candidate's (paired draws), the best one and
+    its gain over greedy play."""
+
+    inference: Inference
+    greedy: float
+    scores: dict[Subtask, float] = field(default_factory=dict)
+    best: Subtask | None = None
+    gain: float = 0.0
+
+
+def progress(state: OvercookedState) -> float:
+    """How far the kitchen is towards its next deliveries: an ingredient in a pot or on a plate
+    counts 1, a soup cooking or ready 2 more, a plated soup 1 more, a dish or an ingredient in hand
+    0.5 (a delivery, 20 points, is worth more than all of it)."""
+    total = 0.0
+    for obj in state.objects.values():
+        if isinstance(obj, Soup):
+            total += len(obj.ingredients) + (2 if not obj.is_idle else 0)
+    for player in state.players:
+        held = player.held
+        if isinstance(held, Soup) and held.name == SOUP:
+            total += len(held.ingredients) + 3
+        elif held is not None and (held.name == DISH or held.name in INGREDIENTS):
+            total += 0.5
+    return total
+
+
+def candidate_subtasks(
+    layout: Layout, state: OvercookedState, robot: int, k: int, old_dynamics: bool = False, handoffs: bool = True
+) -> list[Subtask]:
+    """Up to ``k`` subtasks other than the greedy pick: the greedy rule's other options by cost, then
+    the cheapest valid subtask of each kind the rule did not offer (a dish while the rule fetches an
+    onion, say); drops on a counter only where the rule offers them."""
+    options = sorted(greedy_choices(layout, state, robot, old_dynamics, handoffs), key=lambda o: (o[1], o[0].sort_key))
+    out = [s for s, _ in options[1:]]
+    offered = {s.kind for s, _ in options}
+    player = state.players[robot]
+    cheapest: dict[str, tuple[float, Subtask]] = {}
+    for s in valid_subtasks(layout, state, robot, old_dynamics):
+        if s.kind in offered or s.kind == "drop_item" or s.target is None:
+            continue
+        cost = interact_cost(layout, player, s.target)
+        if s.kind not in cheapest or (cost, s.sort_key) < (cheapest[s.kind][0], cheapest[s.kind][1].sort_key):
+            cheapest[s.kind] = (cost, s)
+    out += [s for c, s in sorted(cheapest.values(), key=lambda c: (c[0], c[1].sort_key)) if c < math.inf]
+    return out[:k]
+
+
+class Commitment:
+    """A robot committed to a subtask (``memory.robot_override``) until it is done, stops being
+    valid, or ``until``: the one expiry rule of the live robot and of a forward game's robot."""
+
+    def __init__(self, memory: Memory, layout: Layout, index: int, old_dynamics: bool = False) -> None:
+        self.memory, self.layout, self.index, self.old_dynamics = memory, layout, index, old_dynamics
+        self._prev: OvercookedState | None = None
+
+    def commit(self, subtask: Subtask, until: int, state: OvercookedState) -> None:
+        self.memory.robot_override = Override(subtask, until)
+        self._prev = state
+
+    def step(self, state: OvercookedState) -> bool:
+        """Drop the commitment that is over at ``state``; whether one is still held."""
+        override = self.memory.robot_override
+        prev, self._prev = self._prev, state
+        if override is None:
+            return False
+        done = prev is not None and prev.timestep + 1 == state.timestep and subtask_done(
+            self.layout, prev, state, self.index, override.subtask)
+        if done or state.timestep > override.until or override.subtask not in valid_subtasks(
+                self.layout, state, self.index, self.old_dynamics):
+            self.memory.robot_override = None
+            return False
+        return True
+
+
+def check_subtasks(
+    layout: Layout,
+    states: Sequence[OvercookedState],
+    robot: int,
+    config: SubtaskCheckConfig,
+    tracker: PartnerTracker,
+    forward: ForwardPartners,
+    make_robot: Robot,
+    seed: int,
+    old_dynamics: bool = False,
+    handoffs: bool = True,
+) -> SubtaskVerdict:
+    """Infer the partner from ``states`` (the game so far, the last one now), then play greedy play
+    and each candidate forward against every member of the posterior, the same draws for each (see
+    the module docstring)."""
+    tracker.observe(states)
+    inference = tracker.inference()
+    state, history = states[-1], states[:-1]
+    candidates = candidate_subtasks(layout, state, robot, config.candidates, old_dynamics, handoffs)
+    if not candidates:
+        return SubtaskVerdict(inference, 0.0)
+    start = progress(state)
+    values: dict[Subtask | None, float] = dict.fromkeys([None, *candidates], 0.0)
+    for name, weight in partner_weights(inference, "posterior").items():
+        draws = config.greedy_draws if name == "greedy" else 1 if name in DETERMINISTIC else config.draws
+        for k in range(draws):
+            partner_seed = draw_seed(seed, state.timestep, k, "snapshot")
+            for subtask in values:
+                memory = Memory()
+                player = make_robot(memory)
+                player.reset(layout, robot, seed)
+                commitment = Commitment(memory, layout, robot, old_dynamics)
+                if subtask is not None:
+                    commitment.commit(subtask, state.timestep + config.commit, state)
+                partner = forward.partner(name, partner_seed, history)
+                game = forward_game(layout, state, player, partner, robot, config.horizon, old_dynamics,
+                                    before=commitment.step)
+                value = game.score + config.shaping * (progress(game.final) - start)
+                values[subtask] += weight * value / draws
+    greedy = values.pop(None)
+    best = max(candidates, key=lambda s: (values[s], -candidates.index(s)))
+    return SubtaskVerdict(inference, greedy, dict(values), best, values[best] - greedy)
+
+
+class SubtaskCheck:
+    """The part (see the module docstring). ``make_robot`` builds the forward games' robot (the
+    executor's greedy play); :meth:`reset` hands it the mode check's tracker and replicas."""
+
+    module = "subtask_check"
+
+    def __init__(self, config: SubtaskCheckConfig, make_robot: Robot, handoffs: bool = True, start: int = 10) -> None:
+        self.config = config
+        self.make_robot = make_robot
+        self.handoffs = handoffs
+        self.start = start
+        self.seat: Seat | None = None
+        self.seed = 0
+        self._tracker: PartnerTracker | None = None
+        self._forward: ForwardPartners | None = None
+        self._commitment: Commitment | None = None
+        self._states: list[OvercookedState] = []
+        self._thought: Any = None
+        self._asked: OvercookedState | None = None
+        self._last_check = -(10**9)
+        self._seen: tuple[Any, str | None] | None = None
+
+    def reset(
+        self, seat: Seat, memory: Memory, seed: int, tracker: PartnerTracker | None, forward: ForwardPartners | None
+    ) -> None:
+        self.seat, self.seed, self._tracker, self._forward = seat, seed, tracker, forward
+        self._commitment = Commitment(memory, seat.layout, seat.index, seat.old_dynamics)
+        self._states, self._thought, self._asked, self._last_check, self._seen = [], None, None, -(10**9), None
+
+    @property
+    def gated_off(self) -> bool:
+        """Whether the check never acts: it has no partner tracker (no mode check to share)."""
+        return self._tracker is None or self._forward is None
+
+    def step(self, state: OvercookedState, working: bool) -> None:
+        """Remember the state, expire the commitment, and, while the robot works, check a new
+        subtask pick (through the clock) and commit to a winning candidate when it lands."""
+        seat, commitment = self.seat, self._commitment
+        assert seat is not None and commitment is not None
+        self._states.append(state)
+        if not working:
+            commitment.memory.robot_override = None
+            self._thought = None
+            return
+        held = commitment.step(state)
+        if self.gated_off:
+            return
+        if self._thought is None and not held and self._due(state):
+            self._asked, self._last_check = state, state.timestep
+            self._thought = seat.think(self.module, self._check, tuple(self._states))
+        if self._thought is not None and self._thought.ready:
+            thought, self._thought = self._thought, None
+            verdict = seat.result(thought, self.module, state)
+            if verdict is not None:
+                self._adopt(state, verdict)
+
+    def _due(self, state: OvercookedState) -> bool:
+        """A new pick is about to be made: the robot's hands changed or the greedy pick changed
+        kind since the last tick (at most once every ``every`` ticks, from ``start``)."""
+        assert self.seat is not None
+        me = state.players[self.seat.index]
+        options = greedy_choices(self.seat.layout, state, self.seat.index, self.seat.old_dynamics, self.handoffs)
+        kind = min(options, key=lambda o: (o[1], o[0].sort_key))[0].kind if options else None
+        seen, self._seen = self._seen, (me.held, kind)
+        changed = seen is None or seen != (me.held, kind)
+        return changed and state.timestep >= self.start and state.timestep - self._last_check >= self.config.every
+
+    def _check(self, states: tuple[OvercookedState, ...]) -> SubtaskVerdict:
+        seat = self.seat
+        assert seat is not None and self._tracker is not None and self._forward is not None
+        return check_subtasks(seat.layout, states, seat.index, self.config, self._tracker, self._forward,
+                              self.make_robot, self.seed, seat.old_dynamics, self.handoffs)
+
+    def _adopt(self, state: OvercookedState, verdict: SubtaskVerdict) -> None:
+        """Commit to the verdict's best candidate when it wins by more than the margin, beside an
+        allowed member, and is still valid now (a real-time verdict lands late)."""
+        seat, commitment = self.seat, self._commitment
+        assert seat is not None and commitment is not None
+        seat.stats.count("subtask_checks")
+        beside = self.config.beside
+        if verdict.best is None or verdict.gain <= self.config.margin or (
+                beside is not None and verdict.inference.partner not in beside):
+            seat.stats.count("subtask_check_stays")
+            return
+        asked = self._asked
+        if asked is not None and asked.players[seat.index].held != state.players[seat.index].held:
+            seat.stats.count("subtask_check_late")
+            return
+        if verdict.best not in valid_subtasks(seat.layout, state, seat.index, seat.old_dynamics):
+            seat.stats.count("subtask_check_late")
+            return
+        commitment.commit(verdict.best, state.timestep + self.config.commit, state)
+        seat.stats.count("subtask_check_picks")
+        seat.stats.count("adaptations")
+
+
+__all__ = ["Commitment", "SubtaskCheck", "SubtaskCheckConfig", "SubtaskVerdict", "candidate_subtasks",
+           "check_subtasks", "progress"]
