@@ -146,6 +146,7 @@ class MonTA(Policy):
         subtask_commit: int | None = None,
         subtask_every: int | None = None,
         subtask_beside: list[str] | None = None,
+        subtask_confirm: int | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):

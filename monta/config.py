@@ -103,6 +103,7 @@ class MonTAConfig(Schema):
     subtask_commit: Annotated[int, Int(1)] = 30
     subtask_every: Annotated[int, Int(1)] = 4
     subtask_beside: list[str] | None = None
+    subtask_confirm: Annotated[int, Int(0)] = 0
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -131,7 +132,8 @@ class MonTAConfig(Schema):
         beside = tuple(self.subtask_beside) if self.subtask_beside is not None else None
         return SubtaskCheckConfig(self.subtask_candidates, self.subtask_horizon, self.subtask_draws,
                                   self.check_greedy_draws, self.subtask_margin, self.subtask_shaping,
-                                  self.subtask_commit, self.subtask_every, beside)
+                                  self.subtask_commit, self.subtask_every, beside,
+                                  self.subtask_confirm)
 
     @property
     def played_modes(self) -> tuple[str, ...]:

@@ -55,7 +55,7 @@ Robot = Callable[[Memory], Policy]
 class SubtaskCheckConfig:
     """``candidates``: subtasks played forward besides greedy play; ``horizon``: ticks a forward game
     lasts; ``draws``: partner draws per random member (the greedy member: ``greedy_draws``);
-    ``margin``: points a candidate must win over greedy play; ``shaping``: points per unit of
+    ``margin``: points a candidate must win over greedy play (on the ``confirm`` draws when set); ``shaping``: points per unit of
     :func:`progress`; ``commit``: ticks a commitment lasts at most; ``every``: ticks between
     checks at least; ``beside``: members beside which it acts (None: all)."""
 
@@ -68,6 +68,9 @@ class SubtaskCheckConfig:
     commit: int = 30
     every: int = 4
     beside: tuple[str, ...] | None = None
+    confirm: int = 0
+    """Fresh partner draws a winning candidate is played again with (0: off); its gain is then the
+    gain on those draws alone (the best of several noisy estimates is biased up)."""
 
 
 @dataclass(frozen=True)
@@ -169,26 +172,39 @@ def check_subtasks(
     if not candidates:
         return SubtaskVerdict(inference, 0.0)
     start = progress(state)
-    values: dict[Subtask | None, float] = dict.fromkeys([None, *candidates], 0.0)
-    for name, weight in partner_weights(inference, "posterior").items():
-        draws = config.greedy_draws if name == "greedy" else 1 if name in DETERMINISTIC else config.draws
-        for k in range(draws):
-            partner_seed = draw_seed(seed, state.timestep, k, "snapshot")
-            for subtask in values:
-                memory = Memory()
-                player = make_robot(memory)
-                player.reset(layout, robot, seed)
-                commitment = Commitment(memory, layout, robot, old_dynamics)
-                if subtask is not None:
-                    commitment.commit(subtask, state.timestep + config.commit, state)
-                partner = forward.partner(name, partner_seed, history)
-                game = forward_game(layout, state, player, partner, robot, config.horizon, old_dynamics,
-                                    before=commitment.step)
-                value = game.score + config.shaping * (progress(game.final) - start)
-                values[subtask] += weight * value / draws
-    greedy = values.pop(None)
-    best = max(candidates, key=lambda s: (values[s], -candidates.index(s)))
-    return SubtaskVerdict(inference, greedy, dict(values), best, values[best] - greedy)
+    weights = partner_weights(inference, "posterior")
+
+    def values(subtasks: Sequence[Subtask | None], first: int, draws: int) -> dict[Subtask | None, float]:
+        """Each of ``subtasks`` (None: greedy play) scored over partner draws ``first`` on (``draws``
+        of them; the greedy member ``greedy_draws``, ``stay`` one), weighted over the posterior."""
+        out = dict.fromkeys(subtasks, 0.0)
+        for name, weight in weights.items():
+            n = config.greedy_draws if name == "greedy" else 1 if name in DETERMINISTIC else draws
+            for k in range(first, first + n):
+                partner_seed = draw_seed(seed, state.timestep, k, "snapshot")
+                for subtask in out:
+                    out[subtask] += weight * _value(subtask, name, partner_seed) / n
+        return out
+
+    def _value(subtask: Subtask | None, name: str, partner_seed: int) -> float:
+        memory = Memory()
+        player = make_robot(memory)
+        player.reset(layout, robot, seed)
+        commitment = Commitment(memory, layout, robot, old_dynamics)
+        if subtask is not None:
+            commitment.commit(subtask, state.timestep + config.commit, state)
+        partner = forward.partner(name, partner_seed, history)
+        game = forward_game(layout, state, player, partner, robot, config.horizon, old_dynamics, before=commitment.step)
+        return game.score + config.shaping * (progress(game.final) - start)
+
+    scores = values([None, *candidates], 0, config.draws)
+    greedy = scores.pop(None)
+    best = max(candidates, key=lambda s: (scores[s], -candidates.index(s)))
+    gain = scores[best] - greedy
+    if config.confirm and gain > config.margin:  # fresh draws: the best of several noisy estimates is biased up
+        again = values([None, best], max(config.draws, config.greedy_draws), config.confirm)
+        gain = again[best] - again[None]
+    return SubtaskVerdict(inference, greedy, dict(scores), best, gain)
 
 
 class SubtaskCheck:

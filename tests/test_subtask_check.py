@@ -203,3 +203,35 @@ def test_no_candidates_is_one_line(work_model: dict) -> None:
 def test_a_subtask_check_that_is_not_a_bool_is_one_line(work_model: dict) -> None:
     with pytest.raises(UserError, match=r"subtask_check"):
         MonTA(mode_model=work_model, **LIVE, subtask_check="yes")
+
+
+def _games(monkeypatch: pytest.MonkeyPatch, confirm: int) -> list[int]:
+    """One entry per forward game one check plays (draws: 1, the greedy member only)."""
+    import monta.subtask_check as module
+
+    seeds: list[int] = []
+
+    def counting(layout, state, robot, partner, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003, ANN202
+        seeds.append(1)
+        return forward_game(layout, state, robot, partner, *args, **kwargs)
+
+    monkeypatch.setattr(module, "forward_game", counting)
+    layout, states, _ = _game()
+    config = SubtaskCheckConfig(candidates=4, horizon=60, draws=1, margin=0.0, confirm=confirm)
+    check_subtasks(layout, states, 0, config, PartnerTracker(layout, 1, ("greedy",), 40), ForwardPartners(layout, 1),
+                   Executor, seed=0)
+    return seeds
+
+
+def test_without_confirmation_greedy_play_and_each_candidate_are_played_once(monkeypatch: pytest.MonkeyPatch) -> None:
+    layout, states, _ = _game()
+    assert len(_games(monkeypatch, 0)) == 1 + len(candidate_subtasks(layout, states[-1], 0, 4))
+
+
+def test_a_confirmation_plays_greedy_play_and_the_pick_again(monkeypatch: pytest.MonkeyPatch) -> None:
+    assert len(_games(monkeypatch, 1)) - len(_games(monkeypatch, 0)) == 2
+
+
+def test_a_negative_confirmation_count_is_one_line(work_model: dict) -> None:
+    with pytest.raises(UserError, match=r"subtask_confirm"):
+        MonTA(mode_model=work_model, **LIVE, subtask_check=True, subtask_confirm=-1)
