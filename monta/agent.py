@@ -147,6 +147,7 @@ class MonTA(Policy):
         subtask_every: int | None = None,
         subtask_beside: list[str] | None = None,
         subtask_confirm: int | None = None,
+        subtask_stall: int | None = None,
     ) -> None:
         super().__init__()
         if isinstance(config, Mapping):

@@ -104,6 +104,7 @@ class MonTAConfig(Schema):
     subtask_every: Annotated[int, Int(1)] = 4
     subtask_beside: list[str] | None = None
     subtask_confirm: Annotated[int, Int(0)] = 0
+    subtask_stall: Annotated[int, Int(0)] = 0
     partner_library: list[str] | None = None
     auto_unstuck: Bool = True
     boltzmann_rationality: Annotated[float, Number(0)] | None = None
@@ -133,7 +134,7 @@ class MonTAConfig(Schema):
         return SubtaskCheckConfig(self.subtask_candidates, self.subtask_horizon, self.subtask_draws,
                                   self.check_greedy_draws, self.subtask_margin, self.subtask_shaping,
                                   self.subtask_commit, self.subtask_every, beside,
-                                  self.subtask_confirm)
+                                  stall=self.subtask_stall, confirm=self.subtask_confirm)
 
     @property
     def played_modes(self) -> tuple[str, ...]:

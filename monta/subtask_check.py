@@ -27,6 +27,12 @@ wall time as module ``subtask_check`` (only when made).
 Gated like the mode switch: the check needs the mode check's tracker (``switch_check``), it does
 nothing while the robot parks, and ``beside`` names the members beside which it may act (the
 likeliest member of the inference; None: all).
+
+``stall`` (``subtask_stall``): the monitor's trouble signal. A check is also due once the kitchen has
+made no progress (held items and objects unchanged) for ``stall`` ticks since the later of the last
+change and the last check, on the *wide* candidates (every valid subtask by cost, the other pot too):
+beside ``bc`` on coordination_ring a partner holding a dish stood 160 ticks on the pot's stand cell
+while the robot held the onion that pot waited for, and no pick was due (hands and pick unchanged).
 """
 
 from __future__ import annotations
@@ -36,6 +42,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from baselines.joint import task_signature
 from monta.memory import Memory, Override, Seat
 from monta.mode_check import draw_seed, partner_weights
 from monta.partner_inference import DETERMINISTIC, ForwardPartners, Inference, PartnerTracker
@@ -68,6 +75,9 @@ class SubtaskCheckConfig:
     commit: int = 30
     every: int = 4
     beside: tuple[str, ...] | None = None
+    stall: int = 0
+    """Ticks without progress in the kitchen (:func:`~baselines.joint.task_signature` unchanged) after
+    which a check is due as well, on the wide candidates (0: off)."""
     confirm: int = 0
     """Fresh partner draws a winning candidate is played again with (0: off); its gain is then the
     gain on those draws alone (the best of several noisy estimates is biased up)."""
@@ -103,11 +113,18 @@ def progress(state: OvercookedState) -> float:
 
 
 def candidate_subtasks(
-    layout: Layout, state: OvercookedState, robot: int, k: int, old_dynamics: bool = False, handoffs: bool = True
+    layout: Layout,
+    state: OvercookedState,
+    robot: int,
+    k: int,
+    old_dynamics: bool = False,
+    handoffs: bool = True,
+    wide: bool = False,
 ) -> list[Subtask]:
     """Up to ``k`` subtasks other than the greedy pick: the greedy rule's other options by cost, then
     the cheapest valid subtask of each kind the rule did not offer (a dish while the rule fetches an
-    onion, say); drops on a counter only where the rule offers them."""
+    onion, say); drops on a counter only where the rule offers them. ``wide`` (a stalled kitchen):
+    then every other valid subtask by cost too (the other pot, when the partner stands at this one)."""
     options = sorted(greedy_choices(layout, state, robot, old_dynamics, handoffs), key=lambda o: (o[1], o[0].sort_key))
     out = [s for s, _ in options[1:]]
     offered = {s.kind for s, _ in options}
@@ -120,6 +137,11 @@ def candidate_subtasks(
         if s.kind not in cheapest or (cost, s.sort_key) < (cheapest[s.kind][0], cheapest[s.kind][1].sort_key):
             cheapest[s.kind] = (cost, s)
     out += [s for c, s in sorted(cheapest.values(), key=lambda c: (c[0], c[1].sort_key)) if c < math.inf]
+    if wide:
+        pick = options[0][0] if options else None
+        rest = [(interact_cost(layout, player, s.target), s) for s in valid_subtasks(layout, state, robot, old_dynamics)
+                if s.target is not None and s.kind != "drop_item" and s != pick and s not in out]
+        out += [s for c, s in sorted(rest, key=lambda c: (c[0], c[1].sort_key)) if c < math.inf]
     return out[:k]
 
 
@@ -161,6 +183,7 @@ def check_subtasks(
     seed: int,
     old_dynamics: bool = False,
     handoffs: bool = True,
+    wide: bool = False,
 ) -> SubtaskVerdict:
     """Infer the partner from ``states`` (the game so far, the last one now), then play greedy play
     and each candidate forward against every member of the posterior, the same draws for each (see
@@ -168,7 +191,7 @@ def check_subtasks(
     tracker.observe(states)
     inference = tracker.inference()
     state, history = states[-1], states[:-1]
-    candidates = candidate_subtasks(layout, state, robot, config.candidates, old_dynamics, handoffs)
+    candidates = candidate_subtasks(layout, state, robot, config.candidates, old_dynamics, handoffs, wide)
     if not candidates:
         return SubtaskVerdict(inference, 0.0)
     start = progress(state)
@@ -228,6 +251,9 @@ class SubtaskCheck:
         self._asked: OvercookedState | None = None
         self._last_check = -(10**9)
         self._seen: tuple[Any, str | None] | None = None
+        self._signature: Any = None
+        self._progressed = 0
+        self._wide = False
 
     def reset(
         self, seat: Seat, memory: Memory, seed: int, tracker: PartnerTracker | None, forward: ForwardPartners | None
@@ -235,6 +261,7 @@ class SubtaskCheck:
         self.seat, self.seed, self._tracker, self._forward = seat, seed, tracker, forward
         self._commitment = Commitment(memory, seat.layout, seat.index, seat.old_dynamics)
         self._states, self._thought, self._asked, self._last_check, self._seen = [], None, None, -(10**9), None
+        self._signature, self._progressed, self._wide = None, 0, False
 
     @property
     def gated_off(self) -> bool:
@@ -247,6 +274,9 @@ class SubtaskCheck:
         seat, commitment = self.seat, self._commitment
         assert seat is not None and commitment is not None
         self._states.append(state)
+        signature = task_signature(state)
+        if signature != self._signature:
+            self._signature, self._progressed = signature, state.timestep
         if not working:
             commitment.memory.robot_override = None
             self._thought = None
@@ -256,7 +286,7 @@ class SubtaskCheck:
             return
         if self._thought is None and not held and self._due(state):
             self._asked, self._last_check = state, state.timestep
-            self._thought = seat.think(self.module, self._check, tuple(self._states))
+            self._thought = seat.think(self.module, self._check, tuple(self._states), self._wide)
         if self._thought is not None and self._thought.ready:
             thought, self._thought = self._thought, None
             verdict = seat.result(thought, self.module, state)
@@ -272,13 +302,19 @@ class SubtaskCheck:
         kind = min(options, key=lambda o: (o[1], o[0].sort_key))[0].kind if options else None
         seen, self._seen = self._seen, (me.held, kind)
         changed = seen is None or seen != (me.held, kind)
-        return changed and state.timestep >= self.start and state.timestep - self._last_check >= self.config.every
+        stall = self.config.stall
+        self._wide = bool(stall) and state.timestep - max(self._progressed, self._last_check) >= stall
+        if state.timestep < self.start or state.timestep - self._last_check < self.config.every:
+            return False
+        if self._wide:
+            self.seat.stats.count("subtask_check_stalls")
+        return changed or self._wide
 
-    def _check(self, states: tuple[OvercookedState, ...]) -> SubtaskVerdict:
+    def _check(self, states: tuple[OvercookedState, ...], wide: bool = False) -> SubtaskVerdict:
         seat = self.seat
         assert seat is not None and self._tracker is not None and self._forward is not None
         return check_subtasks(seat.layout, states, seat.index, self.config, self._tracker, self._forward,
-                              self.make_robot, self.seed, seat.old_dynamics, self.handoffs)
+                              self.make_robot, self.seed, seat.old_dynamics, self.handoffs, wide)
 
     def _adopt(self, state: OvercookedState, verdict: SubtaskVerdict) -> None:
         """Commit to the verdict's best candidate when it wins by more than the margin, beside an

@@ -235,3 +235,54 @@ def test_a_confirmation_plays_greedy_play_and_the_pick_again(monkeypatch: pytest
 def test_a_negative_confirmation_count_is_one_line(work_model: dict) -> None:
     with pytest.raises(UserError, match=r"subtask_confirm"):
         MonTA(mode_model=work_model, **LIVE, subtask_check=True, subtask_confirm=-1)
+
+
+# ---------------------------------------------------------------- the stall trigger
+
+
+def _stalled(robot: MonTA) -> MonTA:
+    """``robot`` (seat 1) 60 ticks beside a partner that stands holding the pot's last onion in
+    :data:`conftest.LAST_ONION`'s corridor: the kitchen makes no progress."""
+    from dataclasses import replace
+
+    from conftest import LAST_ONION, holding_last_onion
+
+    s = holding_last_onion()
+    start = s.with_players((replace(s.players[0], position=(1, 1)), s.players[1]))
+    still = make_policy("stay")
+    still.reset(LAST_ONION, 0, 0)
+    robot.reset(LAST_ONION, 1, 0)
+    rollout(LAST_ONION, start, [still, robot], 60)
+    return robot
+
+
+def test_a_stalled_kitchen_makes_a_check_due(work_model: dict) -> None:
+    params = {**LIVE, "partner_library": ["greedy", "stay"]}
+    robot = _stalled(MonTA(mode_model=work_model, **params, subtask_check=True, subtask_stall=10))
+    assert robot.stats.counters["subtask_check_stalls"] >= 1
+
+
+def test_without_the_stall_trigger_no_stall_check_is_made(work_model: dict) -> None:
+    params = {**LIVE, "partner_library": ["greedy", "stay"]}
+    robot = _stalled(MonTA(mode_model=work_model, **params, subtask_check=True))
+    assert "subtask_check_stalls" not in robot.stats.counters
+
+
+def _ring_onion() -> tuple[Layout, OvercookedState]:
+    """coordination_ring's GA+GA game (seed 0) at tick 17: the robot holds an onion and the greedy
+    rule offers only the pot it completes first."""
+    layout = load_layout("coordination_ring")
+    robot, partner = make_policy("greedy"), make_policy("greedy")
+    robot.reset(layout, 0, 0)
+    partner.reset(layout, 1, 0)
+    return layout, rollout(layout, initial_state(layout), [robot, partner], 17).final
+
+
+def test_the_narrow_candidates_offer_no_other_pot() -> None:
+    layout, state = _ring_onion()
+    assert candidate_subtasks(layout, state, 0, 20) == []
+
+
+def test_the_wide_candidates_offer_the_other_pot() -> None:
+    layout, state = _ring_onion()
+    assert candidate_subtasks(layout, state, 0, 20, wide=True) == [Subtask(POT_INGREDIENT, (3, 0))]

@@ -2,7 +2,8 @@
 # check7d = MonTA-check7 (the seventh stop's frozen team, named MonTA-check7d in its dev records); check6gi = MonTA-check6.
 # check8 = check7d + subtask_check: true (the robot's next subtask played forward against the inferred partner,
 # monta/subtask_check.py: 3 candidates, 60-tick forward games, 2 draws per random member, margin 5, shaping 1);
-# added in the round: check8d = check8 + subtask_draws: 4, subtask_margin: 10; check8h = check8d + subtask_horizon: 100.
+# added in the round: check8d = check8 + subtask_draws: 4, subtask_margin: 10; check8h = check8d + subtask_horizon: 100;
+# check8c = check8 + subtask_confirm: 4 (a winning candidate played again on 4 fresh draws, committed only if it still wins).
 # work-pick-i = the strategy-only ablation of all three (work all game, still_partner_items: 20).
 # The GA, park, GA-solo, check6gi, check7d and work-pick-i episodes are the seventh stop's records (same specs, kitchens,
 # seeds; paused play is deterministic), copied first:
@@ -50,6 +51,11 @@ teams:
     partners:
       - name: monta
         params: {<<: *c7, subtask_check: true, subtask_draws: 4, subtask_margin: 10, subtask_horizon: 100}
+      - {population: humanlike}
+  - name: MonTA-check8c+HL
+    partners:
+      - name: monta
+        params: {<<: *c7, subtask_check: true, subtask_confirm: 4}
       - {population: humanlike}
 layouts:
   - monta/models/modes/kitchens/modes_low_004.yaml
