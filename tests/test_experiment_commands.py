@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 from overcooked_pz.cli import main
+from overcooked_pz.errors import UserError
 
 ROOT = Path(__file__).resolve().parents[1]
 FOLDS = ROOT / "experiments" / "paper_fluency_chooser" / "folds"
@@ -84,3 +85,25 @@ def test_sweep_teams_names_an_unknown_team(tmp_path: Path, capsys: pytest.Captur
     assert capsys.readouterr().err.strip() == (
         "overcooked-pz sweep: error: --teams: no team 'MonTA+GA' in two_teams (teams: GA+GA, stay+GA)"
     )
+
+
+def test_sweep_teams_takes_a_population_base_team_for_all_its_members() -> None:
+    from overcooked_pz.cli.sweep import select_teams
+    from overcooked_pz.harness.config import parse_config
+    from overcooked_pz.harness.population import POPULATIONS
+
+    config = parse_config({"teams": [{"name": "GA+SW", "partners": ["greedy", {"population": "switching"}]},
+                                     {"name": "park+SW", "partners": ["park", {"population": "switching"}]}],
+                           "layouts": ["cramped_room"]})
+    chosen = select_teams(config, ["park+SW"])
+    assert [t.name for t in chosen.teams] == [f"park+SW@switching.{m}" for m in POPULATIONS["switching"]]
+
+
+def test_sweep_teams_lists_population_teams_by_their_base_name() -> None:
+    from overcooked_pz.cli.sweep import select_teams
+    from overcooked_pz.harness.config import parse_config
+
+    config = parse_config({"teams": [{"name": "GA+SW", "partners": ["greedy", {"population": "switching"}]}],
+                           "layouts": ["cramped_room"]})
+    with pytest.raises(UserError, match=r"^--teams: no team 'park\+SW' in sweep \(teams: GA\+SW\)$"):
+        select_teams(config, ["park+SW"])

@@ -17,7 +17,7 @@ from overcooked_pz.harness.executors import EXECUTORS, SweepInterrupted, run_swe
 from overcooked_pz.harness.fresh import kitchens_table
 from overcooked_pz.harness.gain import gain_section
 from overcooked_pz.harness.keys import record_key
-from overcooked_pz.harness.population import pooled_records
+from overcooked_pz.harness.population import pooled_records, population_of
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
 from overcooked_pz.harness.runner import episodes
@@ -138,15 +138,20 @@ def sweep_sections(config: SweepConfig, records: list[dict]) -> list[str]:
 
 
 def select_teams(config: SweepConfig, names: list[str] | None) -> SweepConfig:
-    """The config with only the named teams (episode keys do not depend on the other teams)."""
+    """The config with only the named teams (episode keys do not depend on the other teams); a
+    population's base team (``park+HL``) names all its members (``park+HL@humanlike.slow``, ...)."""
     if not names:
         return config
     known = [team.name for team in config.teams]
-    unknown = [name for name in names if name not in known]
+    base = {name: parsed[0] for name in known if (parsed := population_of(name)) is not None}
+    unknown = [name for name in names if name not in known and name not in base.values()]
     if unknown:
-        raise UserError(f"--teams: no team {unknown[0]!r} in {config.name} (teams: {', '.join(known)})")
-    ceiling = config.ceiling if config.ceiling in names else None  # its share table needs the ceiling team
-    return replace(config, teams=tuple(team for team in config.teams if team.name in names), ceiling=ceiling)
+        shown = list(dict.fromkeys(base.get(name, name) for name in known))
+        raise UserError(f"--teams: no team {unknown[0]!r} in {config.name} (teams: {', '.join(shown)})")
+    chosen = set(names)
+    ceiling = config.ceiling if config.ceiling in chosen else None  # its share table needs the ceiling team
+    teams = tuple(team for team in config.teams if team.name in chosen or base.get(team.name) in chosen)
+    return replace(config, teams=teams, ceiling=ceiling)
 
 
 @contextmanager
