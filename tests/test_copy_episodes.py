@@ -81,3 +81,33 @@ def test_a_missing_source_is_one_line_and_touches_no_target(tmp_path: Path, caps
         f"overcooked-pz copy-episodes: error: {tmp_path / 'none.jsonl'}: no such results file",
         False,
     )
+
+
+GENERATED = """
+name: {name}
+teams:
+  - {{name: GA+GA, partners: [{{name: greedy}}, {{name: greedy}}]}}
+layouts:
+  generate:
+    - {{seed: 2026, count: 1, fluency: "0.2:0.4", size: [9, 7], prefix: fresh_low}}
+seeds: [0]
+horizon: 20
+output: {out}
+"""
+
+
+def test_a_generated_kitchen_is_matched_by_content_and_copied_with_the_targets_path(tmp_path: Path) -> None:
+    source_out, target_out = tmp_path / "a" / "results.jsonl", tmp_path / "b" / "results.jsonl"
+    source = load_config(_write(tmp_path, "a.yaml", GENERATED.format(name="a", out=source_out), source_out))
+    source_out.write_text("".join(json.dumps(run_episode(spec)) + "\n" for spec in episodes(source)))
+    target = _write(tmp_path, "b.yaml", GENERATED.format(name="b", out=target_out), target_out)
+    copy_episodes(source_out, target)
+    assert [r["layout"] for r in load_records(target_out)] == [spec.layout for spec in episodes(load_config(target))]
+
+
+def test_a_kitchen_file_of_the_same_name_but_other_content_is_not_copied(tmp_path: Path) -> None:
+    source_out, target_out = tmp_path / "a" / "results.jsonl", tmp_path / "b" / "results.jsonl"
+    source = load_config(_write(tmp_path, "a.yaml", GENERATED.format(name="a", out=source_out), source_out))
+    source_out.write_text("".join(json.dumps(run_episode(spec)) + "\n" for spec in episodes(source)))
+    other = GENERATED.format(name="b", out=target_out).replace("seed: 2026", "seed: 2027")
+    assert copy_episodes(source_out, _write(tmp_path, "b.yaml", other, target_out)) == 0

@@ -9,7 +9,7 @@
 # Both teams' strategy-only ablation is MonTA-work-pick-i (work all game, same executor, still_partner_items: 20).
 # GA-solo (the greedy play planned as if the partner held nothing) is a trivial team.
 #
-#   grep the other teams from runs/fresh_gain7_human_proxy (see the results page), then:
+#   overcooked-pz copy-episodes runs/fresh_gain7_human_proxy/results.jsonl --config experiments/fresh_gain8_eval/human_proxy.yaml
 #   taskset -c 0 overcooked-pz sweep experiments/fresh_gain8_eval/human_proxy.yaml
 name: fresh_gain8_eval_human_proxy
 teams:

@@ -1,5 +1,7 @@
-# DEVELOPMENT ONLY (eighth stop): experiments/fresh_gain7/dev.yaml with MonTA-check7 (= check7d) and two variants whose first check comes earlier
-# (switch_from: 1 / 3 / 5 instead of 10). The other teams' records are copied from the seventh stop's run (paused play is deterministic).
+# DEVELOPMENT ONLY (eighth stop): experiments/fresh_gain7/dev.yaml with MonTA-check7 (= check7d) and three variants whose first check comes earlier
+# (switch_from: 1 / 3 / 5 instead of 10). The other teams' records are copied from the seventh stop's run (paused play is deterministic):
+#   overcooked-pz copy-episodes runs/fresh_gain7_dev/results.jsonl --config experiments/fresh_gain8_start/dev.yaml
+#   overcooked-pz sweep experiments/fresh_gain8_start/dev.yaml --quiet
 name: fresh_gain8_start_dev
 teams:
 - name: GA+GA

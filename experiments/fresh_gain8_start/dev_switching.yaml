@@ -1,5 +1,7 @@
-# DEVELOPMENT ONLY (eighth stop): experiments/fresh_gain7/dev_switching.yaml with MonTA-check7 (= check7d) and two variants whose first check comes earlier
-# (switch_from: 3 instead of 10). The other teams' records are copied from the seventh stop's run (paused play is deterministic).
+# DEVELOPMENT ONLY (eighth stop): experiments/fresh_gain7/dev_switching.yaml with MonTA-check7 (= check7d) and a variant whose first check comes earlier
+# (switch_from: 3 instead of 10). The other teams' records are copied from the seventh stop's run (paused play is deterministic):
+#   overcooked-pz copy-episodes runs/fresh_gain7_dev_switching/results.jsonl --config experiments/fresh_gain8_start/dev_switching.yaml
+#   overcooked-pz sweep experiments/fresh_gain8_start/dev_switching.yaml --quiet
 name: fresh_gain8_start_dev_switching
 teams:
 - name: GA+SW

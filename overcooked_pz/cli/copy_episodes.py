@@ -4,6 +4,10 @@ A record of SOURCE is copied into CONFIG's results (or ``--into``) only when its
 layout, seed, clock and the hash of every setting that changes its results:
 :mod:`overcooked_pz.harness.keys`) is an episode of CONFIG and is not there yet, so CONFIG's sweep
 then skips exactly those episodes and reports them as its own.
+
+A generated kitchen is written under each sweep's own output folder (``runs/NAME/kitchens/``), so
+two sweeps drawing it from the same seed name it by two paths: a record whose kitchen file has the
+name and the content hash (its ``settings.layout``) of one of CONFIG's is copied with CONFIG's path.
 """
 
 from __future__ import annotations
@@ -38,8 +42,10 @@ def copy_episodes(source: str | Path, config_path: str | Path, target: str | Pat
     """Copy the records of ``source`` that are episodes of the config and not yet in ``target``
     (default: the config's output); returns how many."""
     config = load_config(config_path)
-    wanted = {spec.key for spec in episodes(config)}
-    records = load_records(source)  # before the target is touched: a bad source changes nothing
+    specs = episodes(config)
+    wanted = {spec.key for spec in specs}
+    same_kitchen = {(Path(s.layout).name, dict(s.settings)["layout"]): s.layout for s in specs}
+    records = [_as_configs(r, same_kitchen) for r in load_records(source)]  # a bad source changes nothing
     out = ResultsFile(target if target is not None else config.output)
     out.prepare()
     copied = 0
@@ -52,6 +58,15 @@ def copy_episodes(source: str | Path, config_path: str | Path, target: str | Pat
                 have.add(key)
                 copied += 1
     return copied
+
+
+def _as_configs(record: dict, same_kitchen: dict[tuple[str, str], str]) -> dict:
+    """The record with its kitchen path replaced by the config's path of the same kitchen file."""
+    settings = record.get("settings")
+    if not isinstance(settings, dict):
+        return record
+    layout = same_kitchen.get((Path(str(record.get("layout", ""))).name, settings.get("layout")))
+    return record if layout is None else {**record, "layout": layout}
 
 
 def run(args: argparse.Namespace) -> int:

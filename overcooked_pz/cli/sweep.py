@@ -17,7 +17,7 @@ from overcooked_pz.harness.executors import EXECUTORS, SweepInterrupted, run_swe
 from overcooked_pz.harness.fresh import kitchens_table
 from overcooked_pz.harness.gain import gain_section
 from overcooked_pz.harness.keys import record_key
-from overcooked_pz.harness.population import pooled_records, population_of
+from overcooked_pz.harness.population import base_teams, pooled_records
 from overcooked_pz.harness.report import default_report_dir, write_report
 from overcooked_pz.harness.results import load_records
 from overcooked_pz.harness.runner import episodes
@@ -143,7 +143,7 @@ def select_teams(config: SweepConfig, names: list[str] | None) -> SweepConfig:
     if not names:
         return config
     known = [team.name for team in config.teams]
-    base = {name: parsed[0] for name in known if (parsed := population_of(name)) is not None}
+    base = base_teams(known)
     unknown = [name for name in names if name not in known and name not in base.values()]
     if unknown:
         shown = list(dict.fromkeys(base.get(name, name) for name in known))

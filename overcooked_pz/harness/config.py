@@ -55,7 +55,7 @@ from overcooked_pz.errors import UserError
 from overcooked_pz.harness.fresh import GeneratedKitchen, generate_kitchens, with_kitchen_seeds
 from overcooked_pz.harness.gain import FluencyRule, GainSettings, check_settings
 from overcooked_pz.harness.heldout import check_development, check_held_out
-from overcooked_pz.harness.population import expand_populations, population_of
+from overcooked_pz.harness.population import base_teams, expand_populations
 from overcooked_pz.layout import LayoutError, layout_names, load_layout, unknown_layout_message
 from overcooked_pz.paths import find_input, resolve_input
 from overcooked_pz.plugins import POLICIES, did_you_mean, load_object, policy_parameters
@@ -355,8 +355,7 @@ def parse_gain(data: GainSchema | None, teams: Sequence[TeamSpec]) -> GainSettin
     rule = FluencyRule(**data.fluency_rule.model_dump()) if data.fluency_rule else FluencyRule()
     settings = GainSettings(rule, dict(data.ablations or {}))
     names = [t.name for t in teams]
-    pooled = [parsed[0] for parsed in map(population_of, names) if parsed is not None]
-    check_settings(settings, list(dict.fromkeys(names + pooled)), "report.gain")
+    check_settings(settings, list(dict.fromkeys([*names, *base_teams(names).values()])), "report.gain")
     return settings
 
 

@@ -77,6 +77,12 @@ def population_of(team: str) -> tuple[str, str, str] | None:
     return m["base"], m["population"], m["member"]
 
 
+def base_teams(teams: Sequence[str]) -> dict[str, str]:
+    """Each expanded member team's base team (``park+HL@humanlike.slow`` -> ``park+HL``), which a
+    config or ``--teams`` may name for all its members."""
+    return {team: parsed[0] for team in teams if (parsed := population_of(team)) is not None}
+
+
 def _members(entry: Mapping[str, Any], where: str) -> list[tuple[str, Mapping[str, Any]]]:
     extra = sorted(set(entry) - {"population", "members"})
     if extra:
@@ -186,4 +192,4 @@ def pooled_records(records: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]
     return out
 
 
-__all__ = ["POPULATIONS", "expand_populations", "pooled_records", "member_team_name", "population_of", "population_table"]
+__all__ = ["POPULATIONS", "base_teams", "expand_populations", "pooled_records", "member_team_name", "population_of", "population_table"]
