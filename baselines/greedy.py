@@ -29,6 +29,7 @@ from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState, PlayerState
 from overcooked_pz.tasks import (
     Subtask,
+    choice_order,
     greedy_choices,
     interact_cost,
     region,
@@ -172,7 +173,7 @@ class GreedyAgent(Policy):
         if not options:
             return None
         if self.boltzmann_rationality is None:
-            return min(options, key=lambda o: (o[1], o[0].sort_key))[0]
+            return min(options, key=choice_order)[0]
         key = tuple(sorted((s for s, _ in options), key=lambda t: t.sort_key))
         if key == self._options_key and self.subtask in key:
             return self.subtask

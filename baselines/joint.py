@@ -50,6 +50,7 @@ from overcooked_pz.tasks import (
     DROP_ITEM,
     PICKUP_ITEM,
     Subtask,
+    choice_order,
     estimate_delivery_time,
     greedy_choices,
     interact_cost,
@@ -175,7 +176,7 @@ def candidate_pairs(
     for hand-offs only where a kitchen needs them); the joint planner chooses among them."""
     options: list[list[tuple[Subtask | None, float]]] = []
     for agent in (0, 1):
-        choices = sorted(greedy_choices(layout, state, agent, old_dynamics), key=lambda o: (o[1], o[0].sort_key))
+        choices = sorted(greedy_choices(layout, state, agent, old_dynamics), key=choice_order)
         extra = _extra_handoffs(layout, state, agent, choices, old_dynamics) if handoffs else []
         options.append([*choices, *extra, (None, IDLE_COST)])
     pairs = []

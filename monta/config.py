@@ -187,12 +187,10 @@ class MonTAConfig(Schema):
             raise UserError("monta.subtask_check: true plays subtasks forward against the partner the mode check "
                             f"infers; it needs strategy: modes and switch_check: agree or simulate, got strategy: "
                             f"{self.strategy}, switch_check: {self.switch_check}")
-        unknown = [n for n in self.subtask_beside or () if n not in LIBRARY]
-        if unknown:
-            raise UserError(f"monta.subtask_beside: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")
-        unknown = [n for n in self.partner_library or () if n not in LIBRARY]
-        if unknown:
-            raise UserError(f"monta.partner_library: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")
+        for name, members in (("subtask_beside", self.subtask_beside), ("partner_library", self.partner_library)):
+            unknown = [n for n in members or () if n not in LIBRARY]
+            if unknown:
+                raise UserError(f"monta.{name}: unknown member {unknown[0]!r} (known: {', '.join(LIBRARY)})")
         if self.decide == "adapters" and self.monitor is None:
             raise UserError(
                 "monta.monitor: decide: adapters needs a monitor (e.g. prompted, {kind: embedding, path: DIR})"

@@ -15,7 +15,7 @@ from baselines.greedy import GreedyAgent
 from monta.memory import Detour, Memory
 from overcooked_pz.constants import ACTION_STAY
 from overcooked_pz.state import OvercookedState
-from overcooked_pz.tasks import Subtask, greedy_choices
+from overcooked_pz.tasks import Subtask, choice_order, greedy_choices
 
 
 class Executor(GreedyAgent):
@@ -35,7 +35,7 @@ class Executor(GreedyAgent):
             return super().choose_subtask(state)
         options = [o for o in greedy_choices(self.layout, state, self.index, self.old_dynamics, self.handoffs)]
         options = [o for o in options if o[0].target != h.counter]
-        return min(options, key=lambda o: (o[1], o[0].sort_key))[0] if options else None
+        return min(options, key=choice_order)[0] if options else None
 
     def robot_goal(self, state: OvercookedState) -> Subtask | None:
         """The robot's own goal: an adapted subtask while it lasts, else the greedy choice."""

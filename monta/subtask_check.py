@@ -52,7 +52,7 @@ from overcooked_pz.layout import Layout
 from overcooked_pz.planning.bfs import interact_cost
 from overcooked_pz.policy import Policy
 from overcooked_pz.state import OvercookedState, Soup
-from overcooked_pz.tasks import Subtask, greedy_choices, subtask_done, valid_subtasks
+from overcooked_pz.tasks import Subtask, choice_order, greedy_choices, greedy_subtask, subtask_done, valid_subtasks
 
 Robot = Callable[[Memory], Policy]
 """Builds a forward game's robot: the executor's greedy play reading its commitment from ``memory``."""
@@ -125,7 +125,7 @@ def candidate_subtasks(
     the cheapest valid subtask of each kind the rule did not offer (a dish while the rule fetches an
     onion, say); drops on a counter only where the rule offers them. ``wide`` (a stalled kitchen):
     then every other valid subtask by cost too (the other pot, when the partner stands at this one)."""
-    options = sorted(greedy_choices(layout, state, robot, old_dynamics, handoffs), key=lambda o: (o[1], o[0].sort_key))
+    options = sorted(greedy_choices(layout, state, robot, old_dynamics, handoffs), key=choice_order)
     out = [s for s, _ in options[1:]]
     offered = {s.kind for s, _ in options}
     player = state.players[robot]
@@ -298,8 +298,8 @@ class SubtaskCheck:
         kind since the last tick (at most once every ``every`` ticks, from ``start``)."""
         assert self.seat is not None
         me = state.players[self.seat.index]
-        options = greedy_choices(self.seat.layout, state, self.seat.index, self.seat.old_dynamics, self.handoffs)
-        kind = min(options, key=lambda o: (o[1], o[0].sort_key))[0].kind if options else None
+        pick = greedy_subtask(self.seat.layout, state, self.seat.index, self.seat.old_dynamics, self.handoffs)
+        kind = pick.kind if pick is not None else None
         seen, self._seen = self._seen, (me.held, kind)
         changed = seen is None or seen != (me.held, kind)
         stall = self.config.stall

@@ -17,7 +17,7 @@ from overcooked_pz.tasks.assignment import Assignment, estimate_delivery_time, o
 from overcooked_pz.tasks.completion import resolve_target, subtask_done
 from overcooked_pz.tasks.conflicts import Conflict, subtasks_conflict
 from overcooked_pz.tasks.dag import dag_frontier, recipe_dag, state_soup_recipe
-from overcooked_pz.tasks.greedy import greedy_choices, greedy_plan, greedy_subtask
+from overcooked_pz.tasks.greedy import choice_order, greedy_choices, greedy_plan, greedy_subtask
 from overcooked_pz.tasks.needs import (
     ingredient_needs,
     is_optimal_addition,
@@ -72,6 +72,7 @@ __all__ = [
     "dag_frontier",
     "estimate_delivery_time",
     "front",
+    "choice_order",
     "greedy_choices",
     "greedy_plan",
     "greedy_subtask",

@@ -234,9 +234,15 @@ def _empty_hand_choices(
     return options
 
 
+def choice_order(option: tuple[Subtask, float]) -> tuple[float, tuple[str, Pos]]:
+    """The greedy rule's order of its options: lowest cost first, ties in cell order."""
+    subtask, cost = option
+    return cost, subtask.sort_key
+
+
 def greedy_subtask(
     layout: Layout, state: OvercookedState, agent: int, old_dynamics: bool = False, handoffs: bool = True
 ) -> Subtask | None:
     """The lowest-cost subtask of :func:`greedy_choices` (ties: the first in cell order)."""
     options = greedy_choices(layout, state, agent, old_dynamics, handoffs)
-    return min(options, key=lambda o: (o[1], o[0].sort_key))[0] if options else None
+    return min(options, key=choice_order)[0] if options else None
