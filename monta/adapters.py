@@ -144,18 +144,12 @@ def _backend(
             f"{task}.backend.model: {spec.get('model')!r}, but {adapter} was trained on {meta.get('base_model')!r}"
         )
     from monta.backends.base import BackendError
+    from monta.backends.cpu_kernels import check_prepack
     from monta.backends.local import check_quantize
 
     device, threads = str(spec.get("device", "cpu")), spec.get("threads", 1)
     try:
-        quantize = check_quantize(spec.get("quantize"))
-    except BackendError as exc:
-        raise AdapterError(f"{task}.backend.{exc}") from None
-    if quantize and device != "cpu":
-        raise AdapterError(f"{task}.backend.quantize: {quantize} runs on the CPU only, not device {device!r}")
-    from monta.backends.cpu_kernels import check_prepack
-
-    try:
+        quantize = check_quantize(spec.get("quantize"), device)
         prepack = check_prepack(spec.get("prepack", False), device)
     except BackendError as exc:
         raise AdapterError(f"{task}.backend.{exc}") from None

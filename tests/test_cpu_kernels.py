@@ -88,3 +88,15 @@ def test_tuned_adapter_prepack_must_be_a_bool() -> None:
             mode="score",
             adapter=str(ROOT / "monta" / "models" / "subtask_adapter_v3"),
         )
+
+
+def test_tuned_adapter_quantize_off_the_cpu_is_one_line() -> None:
+    from monta.adapters import LLMSubtaskAdapter
+
+    with pytest.raises(UserError, match=r"^subtask_adapter.backend.quantize: int8 runs on the CPU only, not device 'cuda'$"):
+        LLMSubtaskAdapter(
+            {"quantize": "int8", "device": "cuda"},
+            protocol="free_text",
+            mode="score",
+            adapter=str(ROOT / "monta" / "models" / "subtask_adapter_v3"),
+        )

@@ -220,10 +220,13 @@ MLP_IN = ("gate_proj", "up_proj")
 """The linear layers ``int8-mlp-in`` quantises (Llama-like names)."""
 
 
-def check_quantize(value: Any) -> str | None:
-    """``quantize`` as given (None or one of :data:`QUANTIZE`), else a BackendError naming it."""
+def check_quantize(value: Any, device: str | None = None) -> str | None:
+    """``quantize`` as given (None or one of :data:`QUANTIZE`), else a BackendError naming it; a
+    value needs the CPU when ``device`` is given (checked before any model is loaded)."""
     if value is not None and value not in QUANTIZE:
         raise BackendError(f"quantize: expected null or {', '.join(QUANTIZE)}, got {value!r}")
+    if value and device is not None and device != "cpu":
+        raise BackendError(f"quantize: {value} runs on the CPU only, not device {device!r}")
     return value
 
 
@@ -339,8 +342,7 @@ class LocalTransformersBackend(ModelBackend):
         super().__init__(f"local:{name}:{dtype_name}:{self.device}", cache=cache, use_cache=use_cache)
         apply_threads(threads)
         self._loaded = load_model(self.source, self.dtype, self.device)
-        if self.quantize and self.device != "cpu":
-            raise BackendError(f"quantize: {self.quantize} runs on the CPU only, not device {self.device!r}")
+        check_quantize(self.quantize, self.device)
         if self.quantize or self.prepack:
             model = cpu_variant(self._loaded.model, self.quantize, self.prepack)
             self._loaded = dataclasses.replace(self._loaded, model=model)
