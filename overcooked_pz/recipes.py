@@ -7,6 +7,7 @@ rewards of another. Here a :class:`RecipeBook` is a frozen value owned by its la
 from __future__ import annotations
 
 import itertools
+from collections import Counter
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -148,6 +149,14 @@ class RecipeBook:
             return self.order_bonus * self.value(recipe)
         return self.value(recipe)
 
+    @cached_property
+    def _reachable(self) -> dict[tuple, float]:
+        return {}
+
+    @cached_property
+    def _targets(self) -> dict[tuple, Recipe | None]:
+        return {}
+
     def best_reachable_value(
         self,
         recipe: Recipe | None,
@@ -155,7 +164,20 @@ class RecipeBook:
         bonus: tuple[Recipe, ...],
         ingredients: tuple[str, ...] = INGREDIENTS,
     ) -> float:
-        """Highest order value reachable by adding ``ingredients`` to ``recipe`` (None: empty pot)."""
+        """Highest order value reachable by adding ``ingredients`` to ``recipe`` (None: empty pot).
+
+        Remembered per book: the greedy rules ask it for every pot on every tick of every forward
+        game, and a kitchen has a handful of pot contents and order lists (a third of a mode
+        check's time went to walking the same recipe graph again)."""
+        key = (recipe, orders, bonus, ingredients)
+        best = self._reachable.get(key)
+        if best is None:
+            best = self._reachable[key] = self._search_reachable(recipe, orders, bonus, ingredients)
+        return best
+
+    def _search_reachable(
+        self, recipe: Recipe | None, orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...], ingredients: tuple[str, ...]
+    ) -> float:
         start = list(Recipe((i,)) for i in ingredients) if recipe is None else [recipe]
         best, seen, stack = 0.0, set(), start
         while stack:
@@ -166,3 +188,22 @@ class RecipeBook:
             best = max(best, self.order_value(current, orders, bonus))
             stack.extend(current.neighbors(ingredients))
         return best
+
+    def target(self, contents: tuple[str, ...], orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...]) -> Recipe | None:
+        """The order a pot holding ``contents`` should become: the highest value, then the fewest
+        ingredients missing (None when no order is reachable); remembered per book, as above."""
+        key = (tuple(sorted(contents)), orders, bonus)
+        if key in self._targets:
+            return self._targets[key]
+        have = Counter(contents)
+        best: tuple[float, int, Recipe] | None = None
+        for recipe in orders:
+            need = Counter(recipe.ingredients)
+            if any(have[i] > need[i] for i in have):
+                continue
+            value = self.order_value(recipe, orders, bonus)
+            candidate = (value, -(len(recipe.ingredients) - len(contents)), recipe)
+            if value > 0 and (best is None or candidate[:2] > best[:2]):
+                best = candidate
+        found = self._targets[key] = None if best is None else best[2]
+        return found

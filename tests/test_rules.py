@@ -247,3 +247,21 @@ def test_an_unknown_symbol_of_another_tile_table_is_refused_by_the_standard_one(
     known = r"X counter, O onion, T tomato, D dish, P pot, S serving, space floor"
     with pytest.raises(LayoutError, match=rf"unknown symbol 'L' \(known: {known}"):
         parse_grid(["XXPXX", "L1  X", "X  2X", "XDXSX"])
+
+
+def test_best_reachable_value_is_remembered_per_order_list() -> None:
+    book = RecipeBook(onion_value=3, tomato_value=2)
+    onion_tomato, three_onions = Recipe(("onion", "tomato")), Recipe(("onion",) * 3)
+    assert book.best_reachable_value(Recipe(("onion",)), (onion_tomato,), (onion_tomato,)) == 10
+    assert book.best_reachable_value(Recipe(("onion",)), (onion_tomato,), ()) == 5
+    assert book.best_reachable_value(Recipe(("onion",)), (three_onions,), ()) == 9
+    assert book.best_reachable_value(Recipe(("tomato",)), (three_onions,), ()) == 0
+
+
+def test_target_recipe_is_remembered_per_order_list_whatever_the_order_of_the_contents() -> None:
+    book = RecipeBook(onion_value=3, tomato_value=2)
+    onion_tomato, three_onions = Recipe(("onion", "tomato")), Recipe(("onion",) * 3)
+    assert book.target(("onion",), (onion_tomato, three_onions), ()) == three_onions
+    assert book.target(("tomato", "onion"), (onion_tomato, three_onions), ()) == onion_tomato
+    assert book.target(("onion", "tomato"), (three_onions,), ()) is None
+    assert book.target(("onion",), (onion_tomato,), ()) == onion_tomato

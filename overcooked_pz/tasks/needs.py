@@ -31,17 +31,7 @@ def reachable_value(layout: Layout, state: OvercookedState, ingredients: Sequenc
 
 def target_recipe(layout: Layout, state: OvercookedState, ingredients: Sequence[str]) -> Recipe | None:
     """The order a pot holding ``ingredients`` should become: highest value, then fewest missing."""
-    have = Counter(ingredients)
-    best: tuple[float, int, Recipe] | None = None
-    for recipe in state.all_orders:
-        need = Counter(recipe.ingredients)
-        if any(have[i] > need[i] for i in have):
-            continue
-        value = layout.recipe_book.order_value(recipe, *_orders(state))
-        key = (value, -(len(recipe.ingredients) - len(ingredients)), recipe)
-        if value > 0 and (best is None or key[:2] > best[:2]):
-            best = key
-    return None if best is None else best[2]
+    return layout.recipe_book.target(tuple(ingredients), *_orders(state))
 
 
 def missing_ingredients(layout: Layout, state: OvercookedState, ingredients: Sequence[str]) -> Counter[str]:
