@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import argparse
 from typing import Any
 
 import pytest
 
-from overcooked_pz.cli.report import gain_settings
+from overcooked_pz.cli.report import comparison_sections, gain_settings
 from overcooked_pz.errors import UserError
 from overcooked_pz.harness.gain import episode_scores, paired
 from overcooked_pz.harness.population import POOLED_SEED, pooled_records
@@ -55,3 +56,19 @@ def test_a_fluency_rule_without_two_teams_is_one_line() -> None:
 def test_the_fluency_rule_option_names_the_rules_teams() -> None:
     rule = gain_settings(_records(), [], "park+HL,GA+HL").rule
     assert (rule.below, rule.otherwise) == ("park+HL", "GA+HL")
+
+
+def _comparison_args(**given: Any) -> argparse.Namespace:
+    defaults = {"share_of": None, "paired_over_layouts": [], "upper_bounds": False, "bound": [], "gain": False,
+                "ablation": [], "fluency_rule": None, "seed": 0, "pool_population": True}
+    return argparse.Namespace(**{**defaults, **given})
+
+
+def test_paired_over_layouts_names_population_base_teams_when_pooled() -> None:
+    (text,) = comparison_sections(_records(), _comparison_args(paired_over_layouts=[("M", "A")]))
+    assert "- paused, n=2 layouts: +20.0 [+20.0, +20.0]; M 120.0" in text
+
+
+def test_paired_over_layouts_without_pooling_refuses_a_base_team() -> None:
+    with pytest.raises(UserError, match=r"--paired-over-layouts: no team 'M' in the results"):
+        comparison_sections(_records(), _comparison_args(paired_over_layouts=[("M", "A")], pool_population=False))

@@ -94,7 +94,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     compare.add_argument(
         "--pool-population",
         action="store_true",
-        help="with --gain: each population team as one team (its base name), the members pooled per kitchen",
+        help="each population team as one team (its base name), the members pooled per kitchen, in --gain, "
+        "--paired-over-layouts, --share-of and the bounds",
     )
     compare.add_argument(
         "--fluency-rule",
@@ -165,6 +166,8 @@ def select_records(
 def comparison_sections(records: list[dict[str, Any]], args: argparse.Namespace) -> list[str]:
     """The Markdown sections the comparison options ask for, in the options' order."""
     sections = []
+    if args.pool_population:
+        records = pooled_records(records)
     if args.share_of:
         sections.append(share_of_table(records, args.share_of, seed=args.seed))
     sections += [paired_over_layouts_text(records, a, b, seed=args.seed) for a, b in args.paired_over_layouts]
@@ -173,9 +176,8 @@ def comparison_sections(records: list[dict[str, Any]], args: argparse.Namespace)
         option = "--upper-bounds" if args.upper_bounds and not args.bound else "--bound"
         sections.append(bound_report(records, bounds, seed=args.seed, option=option))
     if args.gain or args.ablation:
-        gained = pooled_records(records) if args.pool_population else records
-        settings = gain_settings(gained, args.ablation, args.fluency_rule)
-        sections.append(gain_section(gained, settings, seed=args.seed))
+        settings = gain_settings(records, args.ablation, args.fluency_rule)
+        sections.append(gain_section(records, settings, seed=args.seed))
     return sections
 
 
