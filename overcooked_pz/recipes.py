@@ -167,8 +167,8 @@ class RecipeBook:
         """Highest order value reachable by adding ``ingredients`` to ``recipe`` (None: empty pot).
 
         Remembered per book: the greedy rules ask it for every pot on every tick of every forward
-        game, and a kitchen has a handful of pot contents and order lists (a third of a mode
-        check's time went to walking the same recipe graph again)."""
+        game, and a kitchen has a handful of pot contents and order lists (walking the same recipe
+        graph again was about a tenth of a mode check's time)."""
         key = (recipe, orders, bonus, ingredients)
         best = self._reachable.get(key)
         if best is None:
