@@ -86,7 +86,16 @@ def test_section_shows_the_adaptation_gain_beside_the_team() -> None:
 
 
 def test_section_shows_no_gain_beside_a_trivial_team() -> None:
-    assert _rows()["GA+GA"].endswith("|  |  |  |  |  |  |")
+    assert _rows()["GA+GA"].endswith("|  |  |  |  |  |  |  |")
+
+
+def test_section_counts_the_kitchens_below_tied_and_above_the_best_trivial_team() -> None:
+    # best trivial: park+GA on low (110), GA+GA on high (210); S+GA scores 100 and 200, M+GA 120 and 220
+    assert "| 2 / 0 / 0 |" in _rows()["S+GA"]
+
+
+def test_a_team_above_the_best_trivial_team_on_every_kitchen_is_counted_above() -> None:
+    assert "| 0 / 0 / 2 |" in _rows()["M+GA"]
 
 
 def test_section_shows_the_fluency_rule_mean_over_kitchens() -> None:

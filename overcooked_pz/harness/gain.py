@@ -46,6 +46,9 @@ model the mode switch's)."""
 OFF = ("never", "off", "none")
 """A module spec that makes no calls."""
 
+TIE = 1e-9
+"""A kitchen's mean difference within this of 0 is a tie."""
+
 Scores = dict[tuple[str, int], float]
 """Score by (kitchen, seed)."""
 
@@ -78,10 +81,19 @@ class Paired:
     interval: tuple[float, float]
     kitchens: int
     episodes: int
+    below: int = 0
+    """Kitchens whose mean difference is below 0 (the others are tied or above)."""
+    above: int = 0
 
     def __str__(self) -> str:
         lo, hi = self.interval
         return f"{self.difference:+.1f} [{lo:+.1f}, {hi:+.1f}]"
+
+    @property
+    def tally(self) -> str:
+        """Kitchens below / tied / above: where a mean difference comes from (a few large losses or
+        many small ones)."""
+        return f"{self.below} / {self.kitchens - self.below - self.above} / {self.above}"
 
 
 @dataclass(frozen=True)
@@ -144,7 +156,8 @@ def paired(a: Scores, b: Scores, seed: int = 0) -> Paired | None:
         return None
     means = [sum(d) / len(d) for d in by_kitchen.values()]
     episodes = sum(len(d) for d in by_kitchen.values())
-    return Paired(sum(means) / len(means), bootstrap_interval(means, seed=seed), len(means), episodes)
+    below, above = sum(m < -TIE for m in means), sum(m > TIE for m in means)
+    return Paired(sum(means) / len(means), bootstrap_interval(means, seed=seed), len(means), episodes, below, above)
 
 
 def rule_scores(scores: Mapping[tuple[str, str], Scores], rule: FluencyRule, clock: str, fluency: Mapping[str, float]) -> Scores:
@@ -239,35 +252,39 @@ def gain_section(records: Sequence[Mapping[str, Any]], settings: GainSettings | 
     fluency = {str(r["layout"]): float(r["fluency"]) for r in records if r.get("fluency") is not None}
     rule_ok = all((t in teams) for t in (settings.rule.below, settings.rule.otherwise))
     clocks = list(dict.fromkeys(str(r["clock"]) for r in records))
-    header = ["team", "clock", "score", "minus fluency rule", "minus best trivial", "ablation", "adaptation gain",
-              "monitor called", "adapters adapted"]
+    header = ["team", "clock", "score", "minus fluency rule", "minus best trivial",
+              "kitchens below / tied / above best trivial", "ablation", "adaptation gain", "monitor called",
+              "adapters adapted"]
+    blank = [""] * (len(header) - 3)
     body: list[list[str]] = []
     for clock in clocks:
         rule = rule_scores(scores, settings.rule, clock, fluency) if rule_ok else {}
         mine_trivial = {t: partners.get((t, clock), {}) for t in trivial if (t, clock) in scores}
-        body.append([f"fluency rule ({settings.rule})", clock, _mean_cell(rule, seed), "", "", "", "", "", ""])
+        body.append([f"fluency rule ({settings.rule})", clock, _mean_cell(rule, seed), *blank])
         for group in _partner_groups(mine_trivial):
             best, _ = best_trivial(scores, group, clock)
             label = "best trivial team per kitchen (hindsight)" + (f": {', '.join(group)}" if len(mine_trivial) > len(group) else "")
-            body.append([label, clock, _mean_cell(best, seed), "", "", "", "", "", ""])
+            body.append([label, clock, _mean_cell(best, seed), *blank])
         for team in teams:
             mine = scores.get((team, clock))
             if not mine:
                 continue
             if team in trivial:  # context: what the rule and the hindsight pick choose from
-                body.append([team, clock, _mean_cell(mine, seed), "", "", "", "", "", ""])
+                body.append([team, clock, _mean_cell(mine, seed), *blank])
                 continue
             pool = beside_same_partner(partners.get((team, clock), {}), mine_trivial) or [t for t in all_script if t in mine_trivial]
             best, _ = best_trivial(scores, pool, clock)
             ablation = settings.ablations.get(team)
             gain = paired(mine, scores.get((ablation, clock), {}), seed) if ablation else None
+            versus_best = paired(mine, best, seed)
             act = activity([r for r in records if r["team"] == team and r["clock"] == clock])
             body.append([
                 team,
                 clock,
                 _mean_cell(mine, seed),
                 str(paired(mine, rule, seed) or "-"),
-                str(paired(mine, best, seed) or "-"),
+                str(versus_best or "-"),
+                "-" if versus_best is None else versus_best.tally,
                 ablation or "-",
                 "-" if gain is None else f"{gain} ({gain.kitchens} kitchens, {gain.episodes} pairs)",
                 f"{act.monitored}/{act.episodes} ({act.monitor_calls} calls)",
@@ -280,12 +297,13 @@ def gain_section(records: Sequence[Mapping[str, Any]], settings: GainSettings | 
         f"trivial team ({', '.join(trivial) or 'none here'}) with the highest mean there, picked in hindsight, among "
         "those that played beside the team's partner on its episodes (else the all-script teams). "
         "Differences are paired by kitchen and seed: per-kitchen mean of the per-seed differences, 95% bootstrap "
-        f"over kitchens (seed {seed}). Adaptation gain: team minus its strategy-only ablation (same whole-game "
+        f"over kitchens (seed {seed}); kitchens below / tied / above: of those kitchens, where the team's mean "
+        "is below, equal to or above the best trivial team's. Adaptation gain: team minus its strategy-only ablation (same whole-game "
         "pick, monitor and adapters off). Monitor called / adapters adapted: episodes with at least one monitor "
         "call / one adaptation, of all the team's episodes (from the records' latency counts and adaptation "
         "counters; modules set to never and cache hits make no calls; the first-tick strategy pick is neither)."
     )
-    return f"{caption}\n\n{markdown_table(header, body, [False, False] + [True] * 7)}"
+    return f"{caption}\n\n{markdown_table(header, body, [False, False] + [True] * (len(header) - 2))}"
 
 
 __all__ = [
