@@ -189,6 +189,20 @@ class RecipeBook:
             stack.extend(current.neighbors(ingredients))
         return best
 
+    @cached_property
+    def _missing(self) -> dict[tuple, Mapping[str, int]]:
+        return {}
+
+    def missing(self, contents: tuple[str, ...], orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...]) -> Mapping[str, int]:
+        """Ingredients still to add to ``contents`` to reach its :meth:`target` (empty when none is
+        reachable), remembered per book: copy before changing it."""
+        key = (tuple(sorted(contents)), orders, bonus)
+        found = self._missing.get(key)
+        if found is None:
+            recipe = self.target(contents, orders, bonus)
+            found = self._missing[key] = Counter() if recipe is None else Counter(recipe.ingredients) - Counter(contents)
+        return found
+
     def target(self, contents: tuple[str, ...], orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...]) -> Recipe | None:
         """The order a pot holding ``contents`` should become: the highest value, then the fewest
         ingredients missing (None when no order is reachable); remembered per book, as above."""

@@ -265,3 +265,11 @@ def test_target_recipe_is_remembered_per_order_list_whatever_the_order_of_the_co
     assert book.target(("tomato", "onion"), (onion_tomato, three_onions), ()) == onion_tomato
     assert book.target(("onion", "tomato"), (three_onions,), ()) is None
     assert book.target(("onion",), (onion_tomato,), ()) == onion_tomato
+
+
+def test_missing_ingredients_are_remembered_per_order_list() -> None:
+    book = RecipeBook(onion_value=3, tomato_value=2)
+    onion_tomato, three_onions = Recipe(("onion", "tomato")), Recipe(("onion",) * 3)
+    assert book.missing(("onion",), (three_onions,), ()) == {"onion": 2}
+    assert book.missing(("onion",), (onion_tomato,), ()) == {"tomato": 1}
+    assert book.missing(("tomato",), (three_onions,), ()) == {}

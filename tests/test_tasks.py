@@ -210,6 +210,18 @@ def test_ingredient_needs_count_what_partners_carry() -> None:
     assert ingredient_needs(KITCHEN, state, exclude=1)["onion"] == 2
 
 
+def test_ingredient_needs_answers_are_the_callers_to_change() -> None:
+    state = make_state(KITCHEN, objects={POT: Soup(("onion",))})
+    ingredient_needs(KITCHEN, state)["onion"] += 5  # the layout remembers the answer; the caller's copy is its own
+    assert ingredient_needs(KITCHEN, state)["onion"] == 2
+
+
+def test_ingredient_needs_remembered_for_one_hand_are_not_given_for_another() -> None:
+    empty = make_state(KITCHEN, objects={POT: Soup(("onion",))})
+    holding = make_state(KITCHEN, held=(None, ONION), objects={POT: Soup(("onion",))})
+    assert (ingredient_needs(KITCHEN, empty)["onion"], ingredient_needs(KITCHEN, holding)["onion"]) == (2, 1)
+
+
 # ------------------------------------------------------------------ assignment
 
 

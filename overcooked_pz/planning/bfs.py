@@ -88,14 +88,30 @@ def search(floor: frozenset[Pos], start: Pos, facing: Pos, blocked: frozenset[Po
 
 
 def _tree(layout: Layout, position: Pos, orientation: Pos, blocked: Iterable[Pos]) -> SearchTree:
+    if not blocked:  # the common case: no set to build, the same cached tree
+        return search(layout.floor, position, orientation, _NOTHING)
     return search(layout.floor, position, orientation, frozenset(blocked) - {position})
+
+
+_NOTHING: frozenset[Pos] = frozenset()
 
 
 def plan_to_interact(
     layout: Layout, position: Pos, orientation: Pos, target: Pos, blocked: Iterable[Pos] = ()
 ) -> Plan | None:
     """Shortest plan to stand next to ``target``, face it and interact; None if unreachable."""
-    tree = _tree(layout, position, orientation, blocked)
+    block = _NOTHING if not blocked else frozenset(blocked) - {position}
+    return _plan_to_interact(layout.floor, position, orientation, target, block)
+
+
+@lru_cache(maxsize=16384)
+def _plan_to_interact(
+    floor: frozenset[Pos], position: Pos, orientation: Pos, target: Pos, blocked: frozenset[Pos]
+) -> Plan | None:
+    """:func:`plan_to_interact` on the cached tree, itself cached (a plan is a value: the greedy
+    rules ask for the same one on every tick a player stands still, and the forward games of a
+    check meet the same cells again)."""
+    tree = search(floor, position, orientation, blocked)
     best: tuple[int, Node] | None = None
     for d in DIRECTIONS:
         stand = (target[0] - d[0], target[1] - d[1])

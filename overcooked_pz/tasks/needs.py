@@ -36,8 +36,7 @@ def target_recipe(layout: Layout, state: OvercookedState, ingredients: Sequence[
 
 def missing_ingredients(layout: Layout, state: OvercookedState, ingredients: Sequence[str]) -> Counter[str]:
     """Ingredients still to add to reach :func:`target_recipe` (empty when none is reachable)."""
-    recipe = target_recipe(layout, state, ingredients)
-    return Counter() if recipe is None else Counter(recipe.ingredients) - Counter(ingredients)
+    return Counter(layout.recipe_book.missing(tuple(ingredients), *_orders(state)))
 
 
 def is_optimal_addition(layout: Layout, state: OvercookedState, ingredients: Sequence[str], ingredient: str) -> bool:
@@ -85,13 +84,27 @@ def others_of(state: OvercookedState, agent: int) -> list[PlayerState]:
 
 def ingredient_needs(layout: Layout, state: OvercookedState, exclude: int | None = None) -> Counter[str]:
     """Ingredients the idle pots still need, after the ones held by players other than ``exclude``
-    are (virtually) put into the pot where they fit best."""
-    pots = {p: list(s.ingredients) if (s := soup_at(state, p)) else [] for p in layout.pots}
-    pots = {p: c for p, c in pots.items() if soup_at(state, p) is None or soup_at(state, p).is_idle}
-    for i, player in enumerate(state.players):
-        name = held_name(player)
-        if i == exclude or name not in INGREDIENTS:
-            continue
+    are (virtually) put into the pot where they fit best.
+
+    A function of the idle pots' contents, those held ingredients and the orders only, remembered
+    per layout (a kitchen has a few hundred such combinations; the greedy rules ask on every tick)."""
+    idle = tuple(
+        (p, soup.ingredients if soup is not None else ())
+        for p in layout.pots
+        if (soup := soup_at(state, p)) is None or soup.is_idle
+    )
+    held = tuple(name for i, player in enumerate(state.players) if i != exclude and (name := held_name(player)) in INGREDIENTS)
+    key = (idle, held, state.all_orders, state.bonus_orders)
+    memo: dict = layout.derived("ingredient_needs", lambda _: {})
+    found = memo.get(key)
+    if found is None:
+        found = memo[key] = _needs(layout, state, dict(idle), held)
+    return Counter(found)
+
+
+def _needs(layout: Layout, state: OvercookedState, idle: dict[Pos, tuple[str, ...]], held: tuple[str, ...]) -> Counter[str]:
+    pots = {p: list(contents) for p, contents in idle.items()}
+    for name in held:
         fits = [p for p, c in pots.items() if missing_ingredients(layout, state, c)[name] > 0]
         if fits:
             pots[max(fits, key=lambda p: len(pots[p]))].append(name)
