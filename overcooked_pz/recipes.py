@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import itertools
 from collections import Counter
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import Any
 
 from overcooked_pz.constants import (
     DEFAULT_COOK_TIME,
@@ -150,12 +151,17 @@ class RecipeBook:
         return self.value(recipe)
 
     @cached_property
-    def _reachable(self) -> dict[tuple, float]:
+    def _memo(self) -> dict[tuple, Any]:
         return {}
 
-    @cached_property
-    def _targets(self) -> dict[tuple, Recipe | None]:
-        return {}
+    def _remembered(self, key: tuple, compute: Callable[[], Any]) -> Any:
+        """``compute()``, remembered per book under ``key``: the greedy rules ask the same few
+        questions (a kitchen has a handful of pot contents and order lists) for every pot on every
+        tick of every forward game; walking the recipe graph again was a tenth of a mode check."""
+        memo = self._memo
+        if key not in memo:
+            memo[key] = compute()
+        return memo[key]
 
     def best_reachable_value(
         self,
@@ -164,16 +170,9 @@ class RecipeBook:
         bonus: tuple[Recipe, ...],
         ingredients: tuple[str, ...] = INGREDIENTS,
     ) -> float:
-        """Highest order value reachable by adding ``ingredients`` to ``recipe`` (None: empty pot).
-
-        Remembered per book: the greedy rules ask it for every pot on every tick of every forward
-        game, and a kitchen has a handful of pot contents and order lists (walking the same recipe
-        graph again was about a tenth of a mode check's time)."""
-        key = (recipe, orders, bonus, ingredients)
-        best = self._reachable.get(key)
-        if best is None:
-            best = self._reachable[key] = self._search_reachable(recipe, orders, bonus, ingredients)
-        return best
+        """Highest order value reachable by adding ``ingredients`` to ``recipe`` (None: empty pot)."""
+        return self._remembered(("reachable", recipe, orders, bonus, ingredients),
+                                lambda: self._search_reachable(recipe, orders, bonus, ingredients))
 
     def _search_reachable(
         self, recipe: Recipe | None, orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...], ingredients: tuple[str, ...]
@@ -189,26 +188,23 @@ class RecipeBook:
             stack.extend(current.neighbors(ingredients))
         return best
 
-    @cached_property
-    def _missing(self) -> dict[tuple, Mapping[str, int]]:
-        return {}
-
     def missing(self, contents: tuple[str, ...], orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...]) -> Mapping[str, int]:
         """Ingredients still to add to ``contents`` to reach its :meth:`target` (empty when none is
-        reachable), remembered per book: copy before changing it."""
-        key = (tuple(sorted(contents)), orders, bonus)
-        found = self._missing.get(key)
-        if found is None:
+        reachable); remembered, so copy it before changing it."""
+
+        def compute() -> Counter[str]:
             recipe = self.target(contents, orders, bonus)
-            found = self._missing[key] = Counter() if recipe is None else Counter(recipe.ingredients) - Counter(contents)
-        return found
+            return Counter() if recipe is None else Counter(recipe.ingredients) - Counter(contents)
+
+        return self._remembered(("missing", tuple(sorted(contents)), orders, bonus), compute)
 
     def target(self, contents: tuple[str, ...], orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...]) -> Recipe | None:
         """The order a pot holding ``contents`` should become: the highest value, then the fewest
-        ingredients missing (None when no order is reachable); remembered per book, as above."""
-        key = (tuple(sorted(contents)), orders, bonus)
-        if key in self._targets:
-            return self._targets[key]
+        ingredients missing (None when no order is reachable); remembered."""
+        return self._remembered(("target", tuple(sorted(contents)), orders, bonus),
+                                lambda: self._best_target(contents, orders, bonus))
+
+    def _best_target(self, contents: tuple[str, ...], orders: tuple[Recipe, ...], bonus: tuple[Recipe, ...]) -> Recipe | None:
         have = Counter(contents)
         best: tuple[float, int, Recipe] | None = None
         for recipe in orders:
@@ -219,5 +215,4 @@ class RecipeBook:
             candidate = (value, -(len(recipe.ingredients) - len(contents)), recipe)
             if value > 0 and (best is None or candidate[:2] > best[:2]):
                 best = candidate
-        found = self._targets[key] = None if best is None else best[2]
-        return found
+        return None if best is None else best[2]

@@ -87,21 +87,23 @@ def search(floor: frozenset[Pos], start: Pos, facing: Pos, blocked: frozenset[Po
     return SearchTree(dist, parent)
 
 
-def _tree(layout: Layout, position: Pos, orientation: Pos, blocked: Iterable[Pos]) -> SearchTree:
-    if not blocked:  # the common case: no set to build, the same cached tree
-        return search(layout.floor, position, orientation, _NOTHING)
-    return search(layout.floor, position, orientation, frozenset(blocked) - {position})
-
-
 _NOTHING: frozenset[Pos] = frozenset()
+
+
+def _block(blocked: Iterable[Pos], position: Pos) -> frozenset[Pos]:
+    """The cells a search from ``position`` avoids (never its own); an empty list builds no set."""
+    return frozenset(blocked) - {position} if blocked else _NOTHING
+
+
+def _tree(layout: Layout, position: Pos, orientation: Pos, blocked: Iterable[Pos]) -> SearchTree:
+    return search(layout.floor, position, orientation, _block(blocked, position))
 
 
 def plan_to_interact(
     layout: Layout, position: Pos, orientation: Pos, target: Pos, blocked: Iterable[Pos] = ()
 ) -> Plan | None:
     """Shortest plan to stand next to ``target``, face it and interact; None if unreachable."""
-    block = _NOTHING if not blocked else frozenset(blocked) - {position}
-    return _plan_to_interact(layout.floor, position, orientation, target, block)
+    return _plan_to_interact(layout.floor, position, orientation, target, _block(blocked, position))
 
 
 @lru_cache(maxsize=16384)
